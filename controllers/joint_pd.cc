@@ -6,34 +6,56 @@
 
 namespace forcesim::controllers {
 
-JointPdController::JointPdController(const JointPdGains& gains, double timestep) : gains_(gains), timestep_(timestep) {
-  if (gains.kp.size() != gains.kd.size())
-    throw std::invalid_argument("JointPdGains: expected kp and kd of the same size, got " +
-                                std::to_string(gains.kp.size()) + " and " + std::to_string(gains.kd.size()));
-  if (!(timestep > 0)) throw std::invalid_argument("JointPdController: expected a positive timestep");
+JointPdLaw::JointPdLaw(const ControlLawSetup& setup) : joints_(setup.joints), period_(setup.period) {
+  const Eigen::Index n = static_cast<Eigen::Index>(joints_.size());
+  auto gain = [&](const char* name) {
+    const auto it = setup.gains.find(name);
+    if (it == setup.gains.end() || it->second.size() != n)
+      throw std::invalid_argument(std::string("joint_pd: expected gain ") + name + " for each of " + std::to_string(n) +
+                                  " joints");
+    return it->second;
+  };
+  if (!(period_ > 0)) throw std::invalid_argument("joint_pd: expected a positive period");
+  kp_ = gain("kp");
+  kd_ = gain("kd");
+  const Eigen::VectorXd cutoff = gain("velocity_filter_cutoff");
   // Discrete first-order low-pass: alpha = dt / (dt + 1 / (2 pi fc)).
-  const double tau = 1.0 / (2 * M_PI * gains.velocity_filter_cutoff_hz);
-  filter_alpha_ = timestep / (timestep + tau);
-  q_previous_ = dq_hat_ = tau_ = Eigen::VectorXd::Zero(gains.kp.size());
+  filter_alpha_.resize(n);
+  for (Eigen::Index k = 0; k < n; ++k) {
+    const double tau = 1.0 / (2 * M_PI * cutoff(k));
+    filter_alpha_(k) = period_ / (period_ + tau);
+  }
+  q_previous_ = dq_hat_ = Eigen::VectorXd::Zero(n);
 }
 
-void JointPdController::Reset() {
+void JointPdLaw::Reset() {
   has_previous_ = false;
   dq_hat_.setZero();
 }
 
-const Eigen::VectorXd& JointPdController::Update(const Eigen::VectorXd& q, const Eigen::VectorXd& q_ref,
-                                                 const Eigen::VectorXd& dq_ref, const Eigen::VectorXd& tau_ff) {
-  const Eigen::Index n = gains_.kp.size();
-  if (q.size() != n || q_ref.size() != n || dq_ref.size() != n || tau_ff.size() != n)
-    throw std::invalid_argument("JointPdController::Update: expected vectors of size " + std::to_string(n));
-  if (has_previous_) {
-    dq_hat_ += filter_alpha_ * ((q - q_previous_) / timestep_ - dq_hat_);
+void JointPdLaw::Update(const ControllerInput& input, ActuatorCommand& command) {
+  const Eigen::VectorXd& q = input.sensors->joint_positions;
+  for (size_t k = 0; k < joints_.size(); ++k) {
+    const int j = joints_[k];
+    if (has_previous_) dq_hat_(k) += filter_alpha_(k) * ((q(j) - q_previous_(k)) / period_ - dq_hat_(k));
+    q_previous_(k) = q(j);
+    command.joint_torque(j) = kp_(k) * (input.joint_position_reference(j) - q(j)) +
+                              kd_(k) * (input.joint_velocity_reference(j) - dq_hat_(k));
   }
-  q_previous_ = q;
   has_previous_ = true;
-  tau_ = gains_.kp.cwiseProduct(q_ref - q) + gains_.kd.cwiseProduct(dq_ref - dq_hat_) + tau_ff;
-  return tau_;
 }
+
+ControlLawInfo JointPdLaw::Info() {
+  ControlLawInfo info;
+  info.name = "joint_pd";
+  info.description = "joint PD on the encoders, joint torques out: tau = kp (q_ref - q) + kd (dq_ref - dq_hat)";
+  info.gains = {{"kp", "N m/rad", 60, 0, "stiffness"},
+                {"kd", "N m s/rad", 2, 0, "damping on the filtered encoder velocity"},
+                {"velocity_filter_cutoff", "Hz", 50, 1e-6, "cut-off of the first-order filter on the encoder velocity"}};
+  info.make = [](const ControlLawSetup& setup) { return std::make_unique<JointPdLaw>(setup); };
+  return info;
+}
+
+FORCESIM_REGISTER_CONTROL_LAW(JointPdLaw::Info())
 
 }  // namespace forcesim::controllers

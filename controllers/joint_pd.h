@@ -1,38 +1,33 @@
-// Joint-space PD tracking from encoder readings only (the placeholder until the
-// torque/impedance controllers built on the estimator arrive):
-//   tau = Kp (q_ref - q) + Kd (dq_ref - dq_hat) + tau_ff,
-// with dq_hat a first-order low-pass of the encoder backward difference.
+// Joint-space PD tracking from the encoders only, on ideal joint-torque actuation:
+//   tau = Kp (q_ref - q) + Kd (dq_ref - dq_hat),
+// with dq_hat a first-order low-pass of the encoder backward difference over the law's period.
+// The placeholder until the thesis' position, torque and impedance laws arrive (registered as
+// `joint_pd`).
 #pragma once
 
 #include <Eigen/Core>
 
+#include "controllers/control_law.h"
+
 namespace forcesim::controllers {
 
-struct JointPdGains {
-  Eigen::VectorXd kp;  // [N m / rad]
-  Eigen::VectorXd kd;  // [N m s / rad]
-  double velocity_filter_cutoff_hz = 50;
-};
-
-class JointPdController {
+class JointPdLaw : public ControlLaw {
  public:
-  JointPdController(const JointPdGains& gains, double timestep);
+  // Gains: kp [N m/rad], kd [N m s/rad], velocity_filter_cutoff [Hz], one per joint of `setup`.
+  explicit JointPdLaw(const ControlLawSetup& setup);
 
-  // Clears the velocity estimate; the next Update() starts from q with zero velocity.
-  void Reset();
+  void Reset() override;
+  void Update(const ControllerInput& input, ActuatorCommand& command) override;
+  ActuatorCommand::Kind output() const override { return ActuatorCommand::Kind::kJointTorque; }
 
-  // q: encoder positions [rad]; q_ref, dq_ref: reference; tau_ff: feed-forward [N m].
-  // Returns the torque command; allocation-free after construction.
-  const Eigen::VectorXd& Update(const Eigen::VectorXd& q, const Eigen::VectorXd& q_ref, const Eigen::VectorXd& dq_ref,
-                                const Eigen::VectorXd& tau_ff);
-
+  static ControlLawInfo Info();
 
  private:
-  JointPdGains gains_;
-  double timestep_;
-  double filter_alpha_;
+  std::vector<int> joints_;
+  double period_;
+  Eigen::VectorXd kp_, kd_, filter_alpha_;
   bool has_previous_ = false;
-  Eigen::VectorXd q_previous_, dq_hat_, tau_;
+  Eigen::VectorXd q_previous_, dq_hat_;
 };
 
 }  // namespace forcesim::controllers

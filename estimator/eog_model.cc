@@ -77,7 +77,7 @@ EogModel::EogModel(const RobotDescription& robot, const EogOptions& options)
       s.name = d.name;
       s.edge = e;
       s.X_child_sensor = d.X_child_sensor;
-      s.child_to_parent = d.direction == ForceTorqueSensorDescription::MeasureDirection::kChildToParent;
+      s.direction = d.direction;
       ft_sensors_.push_back(s);
     }
     edges_.push_back(edge);

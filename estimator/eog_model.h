@@ -52,9 +52,9 @@ struct EogForceTorqueSensor {
   std::string name;
   int edge = -1;
   Eigen::Isometry3d X_child_sensor = Eigen::Isometry3d::Identity();  // sensor frame in the child node
-  // true: the reading is the wrench of the child (forward sub-link) on the parent (backward
-  // sub-link), URDF child_to_parent, as iCub's sensors; false: parent_to_child.
-  bool child_to_parent = true;
+  // child_to_parent: the reading is the wrench of the child (forward sub-link) on the parent
+  // (backward sub-link), as iCub's sensors.
+  FtMeasureDirection direction = FtMeasureDirection::kChildToParent;
   int parent_subgraph = -1, child_subgraph = -1;
 };
 

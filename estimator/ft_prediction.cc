@@ -15,9 +15,9 @@ void PredictForceTorque(const EogModel& model, EogData& data) {
   for (size_t i = 0; i < model.ft_sensors().size(); ++i) {
     const EogForceTorqueSensor& s = model.ft_sensors()[i];
     const Wrench parent_on_child = data.predicted_wrench_parent_on_node[model.edges()[s.edge].child_node];
-    const Wrench in_sensor =
+    const Wrench parent_on_child_in_sensor =
         TransportToChild(s.X_child_sensor.linear(), s.X_child_sensor.translation(), parent_on_child);
-    data.predicted_ft[i] = s.child_to_parent ? Reaction(in_sensor) : in_sensor;
+    data.predicted_ft[i] = FtReadingFromParentOnChild(parent_on_child_in_sensor, s.direction);
   }
 }
 

@@ -164,13 +164,8 @@ void ParseForceTorqueSensors(const std::string& file, RobotDescription& robot) {
     } else {
       Fail(file, element + " <frame>", "expected child, parent or sensor, got '" + frame + "'");
     }
-    if (direction == "child_to_parent") {
-      ft.direction = ForceTorqueSensorDescription::MeasureDirection::kChildToParent;
-    } else if (direction == "parent_to_child") {
-      ft.direction = ForceTorqueSensorDescription::MeasureDirection::kParentToChild;
-    } else {
+    if (!ParseFtMeasureDirection(direction, ft.direction))
       Fail(file, element + " <measure_direction>", "expected child_to_parent or parent_to_child, got '" + direction + "'");
-    }
     robot.ft_sensors.push_back(ft);
   }
 }

@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "estimator/spatial.h"
+
 namespace forcesim {
 
 // Thrown when a robot description cannot be loaded; what() names the file, the element
@@ -62,11 +64,10 @@ struct JointDescription {
 
 struct ForceTorqueSensorDescription {
   enum class Frame { kChild, kParent, kSensor };
-  enum class MeasureDirection { kChildToParent, kParentToChild };
   std::string name;
   int joint = -1;  // the fixed joint that cuts the link in two
   Frame frame = Frame::kChild;
-  MeasureDirection direction = MeasureDirection::kChildToParent;
+  FtMeasureDirection direction = FtMeasureDirection::kChildToParent;
   // Pose of the sensor frame in the child link frame (identity for Frame::kChild).
   Eigen::Isometry3d X_child_sensor = Eigen::Isometry3d::Identity();
 };

@@ -9,6 +9,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <string>
 
 namespace forcesim {
 
@@ -45,5 +46,29 @@ inline Wrench operator-(const Wrench& a, const Wrench& b) { return {a.force - b.
 
 // The reaction: the wrench that the other body exerts back (Newton's third law).
 inline Wrench Reaction(const Wrench& w) { return {-w.force, -w.torque}; }
+
+// Which side's wrench a 6-axis F/T sensor reports (URDF <measure_direction>): child_to_parent is
+// the wrench the child (distal) side exerts on the parent (proximal) side, as iCub's sensors.
+enum class FtMeasureDirection { kChildToParent, kParentToChild };
+
+// The one conversion between an F/T reading and the wrenches on the two sides of the sensor
+// (same frame and point as the reading). Used by the simulator's readout, its truth and the
+// estimator alike.
+inline Wrench FtReadingFromParentOnChild(const Wrench& parent_on_child, FtMeasureDirection direction) {
+  return direction == FtMeasureDirection::kParentToChild ? parent_on_child : Reaction(parent_on_child);
+}
+// The URDF spelling of a direction ("child_to_parent", "parent_to_child") and back; false for
+// any other text.
+inline const char* FtMeasureDirectionName(FtMeasureDirection direction) {
+  return direction == FtMeasureDirection::kChildToParent ? "child_to_parent" : "parent_to_child";
+}
+inline bool ParseFtMeasureDirection(const std::string& text, FtMeasureDirection& direction) {
+  if (text != "child_to_parent" && text != "parent_to_child") return false;
+  direction = text == "child_to_parent" ? FtMeasureDirection::kChildToParent : FtMeasureDirection::kParentToChild;
+  return true;
+}
+inline Wrench ChildOnParentFromFtReading(const Wrench& reading, FtMeasureDirection direction) {
+  return direction == FtMeasureDirection::kChildToParent ? reading : Reaction(reading);
+}
 
 }  // namespace forcesim

@@ -76,7 +76,7 @@ void ComputeWrenches(const EogModel& model, const EogMeasurements& m, EogData& d
   for (size_t i = 0; i < model.ft_sensors().size(); ++i) {
     const EogForceTorqueSensor& s = model.ft_sensors()[i];
     const EogEdge& edge = model.edges()[s.edge];
-    const Wrench child_on_parent_in_sensor = s.child_to_parent ? m.ft[i] : Reaction(m.ft[i]);
+    const Wrench child_on_parent_in_sensor = ChildOnParentFromFtReading(m.ft[i], s.direction);
     const Wrench child_on_parent_in_child =
         TransportToParent(s.X_child_sensor.linear(), s.X_child_sensor.translation(), child_on_parent_in_sensor);
     const Wrench parent_on_child_in_child = Reaction(child_on_parent_in_child);

@@ -15,6 +15,14 @@ add_library(forcesim_scenarios
   offline_estimation.cc
   run_plots.cc
   video_overlays.cc
+  robot_config.cc
+  session.cc
+  observers/csv_observer.cc
+  observers/grading_observer.cc
+  observers/plot_observer.cc
+  observers/progress_observer.cc
+  observers/sensor_statistics_observer.cc
+  observers/video_observer.cc
 )
 add_library(forcesim::scenarios ALIAS forcesim_scenarios)
 target_include_directories(forcesim_scenarios PUBLIC ${PROJECT_SOURCE_DIR}

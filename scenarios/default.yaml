@@ -8,13 +8,15 @@ duration: 6.0          # [s]
 keyframe: home
 noise: ideal
 
-controller:            # joint PD on the encoders [N m/rad], [N m s/rad]
-  kp: 60
-  kd: 2
-  joints:
-    torso: {kp: 400, kd: 8}
-    l_wrist: {kp: 5, kd: 0.05}
-    r_wrist: {kp: 5, kd: 0.05}
+controllers:           # one control law per set of joint groups (models/icub/robot.yaml)
+  - law: joint_pd      # joint PD on the encoders, joint torques out
+    groups: all
+    period: 0.001      # [s], a multiple of the 1 ms step
+    gains: {kp: 60, kd: 2}           # [N m/rad], [N m s/rad]
+    joint_gains:                     # per joint name prefix, the longest wins
+      torso: {kp: 400, kd: 8}
+      l_wrist: {kp: 5, kd: 0.05}
+      r_wrist: {kp: 5, kd: 0.05}
 
 trajectory:            # references [rad]; offsets default to the keyframe
   - {joint: l_shoulder_pitch, type: sine, amplitude: 0.35, frequency: 0.25}

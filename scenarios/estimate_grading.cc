@@ -139,42 +139,47 @@ double EstimateGrader::joint_torque_rms() const {
   return ticks_ > 0 ? std::sqrt(sum_sq / (static_cast<double>(ticks_) * model_.num_joints())) : 0;
 }
 
-std::string FormatPredictionErrorTable(const std::vector<std::string>& ft_names,
+const ThesisTable41Row* FindThesisTable41Row(const std::string& limb) {
+  for (const ThesisTable41Row& r : ThesisTable41())
+    if (limb == r.limb) return &r;
+  return nullptr;
+}
+
+std::string FormatPredictionErrorTable(const RobotConfig& robot, const std::vector<std::string>& ft_names,
                                        const std::vector<SixAxisStatistics>& errors) {
   std::ostringstream out;
   out << std::fixed << std::setprecision(4);
   out << "F/T prediction error, predicted minus measured (thesis Table 4.1 layout), f [N], mu [N m]\n";
   out << std::setw(24) << "" << std::setw(9) << "e_f0" << std::setw(9) << "e_f1" << std::setw(9) << "e_f2"
       << std::setw(9) << "e_mu0" << std::setw(9) << "e_mu1" << std::setw(9) << "e_mu2" << "   ticks\n";
-  const char* limbs[] = {"right arm", "left arm", "right leg", "left leg"};
-  const char* sensors[] = {"r_arm_ft", "l_arm_ft", "r_leg_ft", "l_leg_ft"};
   auto row = [&](const std::string& label, const double* v, int n) {
     out << std::setw(24) << std::left << label << std::right;
     for (int k = 0; k < n; ++k) out << std::setw(9) << v[k];
   };
-  for (int r = 0; r < 4; ++r) {
-    const auto it = std::find(ft_names.begin(), ft_names.end(), sensors[r]);
+  for (const RobotConfig::ForceTorqueSensorLabel& label : robot.ft_sensors) {
+    const auto it = std::find(ft_names.begin(), ft_names.end(), label.sensor);
     if (it == ft_names.end()) continue;
     const SixAxisStatistics& s = errors[it - ft_names.begin()];
     const Vector6d mean = s.mean(), sigma = s.sigma();
-    row(std::string(limbs[r]) + " mean", mean.data(), 6);
+    row(label.limb + " mean", mean.data(), 6);
     out << "   " << s.count() << "\n";
-    row(std::string(limbs[r]) + " sigma", sigma.data(), 6);
+    row(label.limb + " sigma", sigma.data(), 6);
     out << "\n";
-    const ThesisTable41Row& t = ThesisTable41()[r];
-    row("  thesis mean (5 of 6)", t.mean, 5);
+    const ThesisTable41Row* t = FindThesisTable41Row(label.limb);
+    if (!t) continue;
+    row("  thesis mean (5 of 6)", t->mean, 5);
     out << "\n";
-    row("  thesis sigma (5 of 6)", t.sigma, 5);
+    row("  thesis sigma (5 of 6)", t->sigma, 5);
     out << "\n";
   }
   out << "(the thesis text keeps five of the six columns of Table 4.1; which one is missing is not known)\n";
   return out.str();
 }
 
-std::string EstimateGrader::PredictionErrorTable() const {
+std::string EstimateGrader::PredictionErrorTable(const RobotConfig& robot) const {
   std::vector<std::string> names;
   for (const auto& s : model_.ft_sensors()) names.push_back(s.name);
-  return FormatPredictionErrorTable(names, prediction_error_);
+  return FormatPredictionErrorTable(robot, names, prediction_error_);
 }
 
 std::string EstimateGrader::EstimateErrorTable() const {

@@ -9,6 +9,7 @@
 
 #include "estimator/eog_data.h"
 #include "scenarios/estimator_bridge.h"
+#include "scenarios/robot_config.h"
 #include "sim/robot_layout.h"
 #include "sim/truth_frame.h"
 
@@ -40,9 +41,13 @@ struct ThesisTable41Row {
 };
 const std::vector<ThesisTable41Row>& ThesisTable41();
 
-// Table 4.1 layout for the iCub's four sensors (r_arm_ft, l_arm_ft, r_leg_ft, l_leg_ft) with the
-// thesis' numbers beside; `errors` is indexed like `ft_names`.
-std::string FormatPredictionErrorTable(const std::vector<std::string>& ft_names,
+// The thesis' row for a limb label ("right arm", ...), or nullptr.
+const ThesisTable41Row* FindThesisTable41Row(const std::string& limb);
+
+// Table 4.1 layout: one pair of rows per entry of `robot.ft_sensors` (in its order, with its limb
+// label) and the thesis' numbers beside where the thesis has that limb; `errors` is indexed like
+// `ft_names` (the estimator's sensor order).
+std::string FormatPredictionErrorTable(const RobotConfig& robot, const std::vector<std::string>& ft_names,
                                        const std::vector<SixAxisStatistics>& errors);
 
 class EstimateGrader {
@@ -57,7 +62,7 @@ class EstimateGrader {
 
   // Table 4.1 layout: predicted minus measured F/T for each sensor whose distal side was not
   // touched, mean and sigma per axis, with the thesis' numbers beside.
-  std::string PredictionErrorTable() const;
+  std::string PredictionErrorTable(const RobotConfig& robot) const;
   // Joint torque and external wrench errors.
   std::string EstimateErrorTable() const;
 

@@ -4,20 +4,6 @@
 
 namespace forcesim::scenarios {
 
-estimator::EogOptions IcubEstimatorOptions(bool fixed_base_kinematics, const Eigen::Vector3d& gravity_in_base) {
-  estimator::EogOptions o;
-  o.fixed_base = fixed_base_kinematics;
-  o.imu_frame = "imu_frame";
-  o.base_link = "root_link";
-  o.gravity_in_base = gravity_in_base;
-  o.default_contacts = {{"l_hand_dh_frame", Eigen::Vector3d::Zero()},
-                        {"r_hand_dh_frame", Eigen::Vector3d::Zero()},
-                        {"l_sole", Eigen::Vector3d::Zero()},
-                        {"r_sole", Eigen::Vector3d::Zero()},
-                        {"root_link", Eigen::Vector3d::Zero()}};
-  return o;
-}
-
 SimEstimatorMap::SimEstimatorMap(const estimator::EogModel& model, const sim::RobotLayout& layout) {
   auto fail = [&](const std::string& what) {
     throw std::runtime_error("estimator model " + model.source_file() + " and scene " + layout.scene_file +

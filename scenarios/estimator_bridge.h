@@ -1,6 +1,6 @@
 // Wires the simulator's streams to the estimator by name: the SensorFrame (what the robot has)
-// becomes the estimator's EogMeasurements; the TruthFrame is only used to grade. The estimator's
-// iCub configuration lives here, not in estimator/ (which assumes no particular robot).
+// becomes the estimator's EogMeasurements; the TruthFrame is only used to grade. The robot's
+// estimator options come from its configuration (scenarios/robot_config.h).
 #pragma once
 
 #include <string>
@@ -13,13 +13,6 @@
 #include "sim/truth_frame.h"
 
 namespace forcesim::scenarios {
-
-// The project iCub's estimator options: kinematics from the head IMU (`imu_frame`) or from the
-// fixed base with `gravity_in_base`; the unknowns of the limbs at the hands (l/r_hand_dh_frame)
-// and the soles (l/r_sole) when nothing is touched there; the central sub-graph's at the
-// root_link origin (with a fixed base that is the pole's wrench on the robot; for a free robot
-// a residual).
-estimator::EogOptions IcubEstimatorOptions(bool fixed_base_kinematics, const Eigen::Vector3d& gravity_in_base);
 
 // Index maps between a simulator layout and an estimator model; throws std::runtime_error naming
 // any joint, F/T sensor or link that one side has and the other lacks.

@@ -41,11 +41,18 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile)
       ->needs(offline_option)
       ->group("Offline estimation");
-  app.add_option("--urdf", offline.urdf, "estimator model (default: models/icub_urdf/icub.urdf)")
+  app.add_option("--robot", offline.robot_config,
+                 "robot configuration (robot.yaml: F/T labels, IMU frame, default contacts, estimator URDF; default: "
+                 "the project iCub's)")
       ->check(CLI::ExistingFile)
       ->needs(offline_option)
       ->group("Offline estimation");
-  app.add_flag("--fixed-base", offline.fixed_base_kinematics, "kinematics from a fixed base with gravity -z in root_link")
+  app.add_option("--urdf", offline.urdf, "estimator model (default: the robot configuration's estimator_urdf)")
+      ->check(CLI::ExistingFile)
+      ->needs(offline_option)
+      ->group("Offline estimation");
+  app.add_flag("--fixed-base", offline.fixed_base_kinematics,
+               "kinematics from a fixed base with gravity -z in the configuration's base link")
       ->needs(offline_option)
       ->group("Offline estimation");
   app.add_flag("--imu-angular-acceleration", offline.imu_has_angular_acceleration,

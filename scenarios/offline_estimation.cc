@@ -12,6 +12,7 @@
 #include "scenarios/csv_reader.h"
 #include "scenarios/estimate_grading.h"
 #include "scenarios/estimator_bridge.h"
+#include "scenarios/robot_config.h"
 #include "scenarios/run_recorder.h"
 
 namespace forcesim::scenarios {
@@ -40,9 +41,9 @@ struct SkinRow {
 }  // namespace
 
 OfflineSummary RunOfflineEstimation(const OfflineOptions& o) {
-  const std::string urdf =
-      o.urdf.empty() ? (fs::path(FORCESIM_MODELS_DIR) / "icub_urdf" / "icub.urdf").string() : o.urdf;
-  const estimator::EogModel model(LoadRobotDescription(urdf), IcubEstimatorOptions(o.fixed_base_kinematics, o.gravity_in_base));
+  const RobotConfig robot = LoadRobotConfig(o.robot_config.empty() ? DefaultRobotConfigFile() : o.robot_config);
+  const std::string urdf = o.urdf.empty() ? robot.estimator_urdf : o.urdf;
+  const estimator::EogModel model(LoadRobotDescription(urdf), EstimatorOptions(robot, o.fixed_base_kinematics, o.gravity_in_base));
 
   // The sample time, from the time column: the differentiators need uniform sampling.
   std::vector<double> times;
@@ -195,7 +196,7 @@ OfflineSummary RunOfflineEstimation(const OfflineOptions& o) {
   table << "offline estimation of " << o.sensors_csv << "\n" << summary.rows << " rows over " << summary.duration
         << " s (every " << dt << " s); model " << urdf << "; kinematics from " << (o.fixed_base_kinematics ? "the fixed base" : "the IMU")
         << "; IMU angular acceleration " << (o.imu_has_angular_acceleration ? "from the log" : "differentiated from the gyro")
-        << "\n" << FormatPredictionErrorTable(names, prediction) << "estimates: " << summary.estimates_csv << "\n";
+        << "\n" << FormatPredictionErrorTable(robot, names, prediction) << "estimates: " << summary.estimates_csv << "\n";
   summary.table = table.str();
   std::ofstream(fs::path(o.output_dir) / "summary.txt") << summary.table;
   return summary;

@@ -11,7 +11,8 @@ namespace forcesim::scenarios {
 struct OfflineOptions {
   std::string sensors_csv;  // required
   std::string skin_csv;     // optional; empty: skin.csv next to sensors_csv if present
-  std::string urdf;         // the estimator's model; empty: the project URDF
+  std::string robot_config;  // robot.yaml; empty: the project iCub (models/icub/robot.yaml)
+  std::string urdf;         // the estimator's model; empty: the robot configuration's estimator_urdf
   bool fixed_base_kinematics = false;                     // else from the IMU
   Eigen::Vector3d gravity_in_base{0, 0, -9.81};            // fixed base only
   bool imu_has_angular_acceleration = false;              // else differentiated from the gyro

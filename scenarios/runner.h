@@ -1,14 +1,15 @@
-// Runs one scenario headless: simulator -> sensor frame -> controller -> command, with the
-// truth on the side; writes CSV streams, a summary and an off-screen rendered MP4.
+// Runs one scenario headless: a Session stepped to the end, watched by the observers the run
+// asks for (CSV streams, grading, plots, video, progress, statistics), then the summary.
 #pragma once
 
 #include <iosfwd>
+#include <memory>
 #include <string>
 #include <vector>
 
-#include "controllers/joint_pd.h"
-#include "scenarios/estimate_grading.h"
+#include "scenarios/run_observer.h"
 #include "scenarios/scenario.h"
+#include "scenarios/session.h"
 
 namespace forcesim::scenarios {
 
@@ -20,31 +21,9 @@ struct RunOptions {
   std::ostream* progress = nullptr;  // progress lines on long runs (nullptr: silent)
 };
 
-// The estimator's grades of a run (empty when the estimator was off).
-struct EstimateReport {
-  std::vector<std::string> ft_sensors;                // estimator F/T order
-  std::vector<SixAxisStatistics> prediction_error;    // predicted minus measured, untouched limbs
-  std::vector<std::string> subgraphs;                 // named after their default link
-  std::vector<SixAxisStatistics> external_error;      // estimate minus truth, one-contact ticks
-  double joint_torque_rms = 0;                        // over joints and graded ticks [N m]
-  double joint_torque_max = 0;                        // [N m]
-};
-
-struct RunSummary {
-  std::string output_dir;
-  std::vector<std::string> files;
-  long ticks = 0;
-  double simulated_seconds = 0;
-  double wall_seconds = 0;             // whole loop
-  double simulation_wall_seconds = 0;  // simulator ticks only (physics + sensors + truth)
-  double render_wall_seconds = 0;
-  int video_frames = 0;
-  std::string table;  // the printed summary
-  EstimateReport estimates;
-};
-
-// The scenario's PD gains per joint (defaults, then the longest matching name prefix).
-controllers::JointPdGains PdGains(const Scenario& scenario, const std::vector<std::string>& joint_names);
+// Steps `session` from its current state to the end, calling every observer after each tick and
+// Finish() on each once at the end, in order. Returns the summary without its table.
+RunSummary RunSession(Session& session, const std::vector<RunObserver*>& observers);
 
 // Throws ScenarioError / sim::SimError with a clear message; on a divergence the files
 // written so far are kept.

@@ -2,13 +2,16 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 
 #include "scenarios/default_scenario_text.h"
+#include "scenarios/yaml_fields.h"
 #include "estimator/robot_description.h"
 #include "sim/robot_layout.h"
 
@@ -16,121 +19,6 @@ namespace forcesim::scenarios {
 namespace {
 
 namespace fs = std::filesystem;
-
-// A YAML map whose fields are read with their full path for error messages; fields that
-// were never read are typos and are rejected.
-class Fields {
- public:
-  Fields(const YAML::Node& node, std::string file, std::string path)
-      : node_(node), file_(std::move(file)), path_(std::move(path)) {
-    if (!node_.IsMap()) Fail("", "expected a map of fields");
-    std::set<std::string> seen;
-    for (const auto& kv : node_)
-      if (!seen.insert(kv.first.as<std::string>()).second) Fail(kv.first.as<std::string>(), "given twice; expected once");
-  }
-
-  [[noreturn]] void Fail(const std::string& key, const std::string& what) const {
-    const std::string field = path_.empty() ? key : (key.empty() ? path_ : path_ + "." + key);
-    throw ScenarioError(file_ + ": " + (field.empty() ? "document" : field) + ": " + what);
-  }
-  std::string Path(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
-  const std::string& file() const { return file_; }
-
-  bool Has(const std::string& key) const { return static_cast<bool>(node_[key]); }
-  YAML::Node Node(const std::string& key) {
-    used_.insert(key);
-    return node_[key];
-  }
-
-  double Number(const std::string& key) {
-    const YAML::Node n = Required(key);
-    try {
-      const double v = n.as<double>();
-      if (!std::isfinite(v)) Fail(key, "expected a finite number");
-      return v;
-    } catch (const YAML::BadConversion&) {
-      Fail(key, "expected a number, got '" + n.as<std::string>("?") + "'");
-    }
-  }
-  double Number(const std::string& key, double fallback) { return Has(key) ? Number(key) : (used_.insert(key), fallback); }
-  double Positive(const std::string& key, std::optional<double> fallback = std::nullopt) {
-    const double v = fallback && !Has(key) ? Number(key, *fallback) : Number(key);
-    if (!(v > 0)) Fail(key, "expected a positive number, got " + Text(v));
-    return v;
-  }
-  double NonNegative(const std::string& key, double fallback) {
-    const double v = Number(key, fallback);
-    if (v < 0) Fail(key, "expected a number >= 0, got " + Text(v));
-    return v;
-  }
-  int Integer(const std::string& key, int fallback) {
-    if (!Has(key)) return used_.insert(key), fallback;
-    const YAML::Node n = Node(key);
-    try {
-      return n.as<int>();
-    } catch (const YAML::BadConversion&) {
-      Fail(key, "expected an integer, got '" + n.as<std::string>("?") + "'");
-    }
-  }
-  bool Boolean(const std::string& key, bool fallback) {
-    if (!Has(key)) return used_.insert(key), fallback;
-    const YAML::Node n = Node(key);
-    try {
-      return n.as<bool>();
-    } catch (const YAML::BadConversion&) {
-      Fail(key, "expected true or false, got '" + n.as<std::string>("?") + "'");
-    }
-  }
-  std::string String(const std::string& key) {
-    const YAML::Node n = Required(key);
-    if (!n.IsScalar()) Fail(key, "expected a string");
-    return n.as<std::string>();
-  }
-  std::string String(const std::string& key, const std::string& fallback) {
-    return Has(key) ? String(key) : (used_.insert(key), fallback);
-  }
-  Eigen::Vector3d Vector3(const std::string& key) {
-    const YAML::Node n = Required(key);
-    if (!n.IsSequence() || n.size() != 3) Fail(key, "expected a list of three numbers [x, y, z]");
-    Eigen::Vector3d v;
-    for (int i = 0; i < 3; ++i) {
-      try {
-        v(i) = n[i].as<double>();
-      } catch (const YAML::BadConversion&) {
-        Fail(key, "expected a list of three numbers [x, y, z]");
-      }
-      if (!std::isfinite(v(i))) Fail(key, "expected finite numbers");
-    }
-    return v;
-  }
-  Eigen::Vector3d Vector3(const std::string& key, const Eigen::Vector3d& fallback) {
-    return Has(key) ? Vector3(key) : (used_.insert(key), fallback);
-  }
-
-  void RejectUnknown() const {
-    for (const auto& kv : node_) {
-      const std::string key = kv.first.as<std::string>();
-      if (!used_.count(key)) Fail(key, "unknown field (check its spelling)");
-    }
-  }
-
- private:
-  static std::string Text(double v) {
-    std::ostringstream s;
-    s << v;
-    return s.str();
-  }
-  YAML::Node Required(const std::string& key) {
-    used_.insert(key);
-    const YAML::Node n = node_[key];
-    if (!n || n.IsNull()) Fail(key, "missing; this field is required");
-    return n;
-  }
-
-  YAML::Node node_;
-  std::string file_, path_;
-  std::set<std::string> used_;
-};
 
 void ReadVectorNoise(Fields& f, const std::string& prefix, sim::VectorChannelNoise& noise) {
   noise.sigma = f.NonNegative(prefix + "_sigma", noise.sigma);
@@ -196,11 +84,13 @@ sim::SensorNoiseSettings ReadNoise(const YAML::Node& node, const std::string& fi
   return s;
 }
 
-std::string ResolveScene(const std::string& scene, const std::string& base_dir, const Fields& f) {
-  const fs::path p(scene);
-  if (scene.empty()) f.Fail("scene", "expected the path of an MJCF scene file");
+// A relative path resolves next to the scenario, then in the project's models folder.
+std::string ResolveFile(const std::string& file, const std::string& base_dir, const Fields& f, const std::string& key,
+                        const std::string& what) {
+  const fs::path p(file);
+  if (file.empty()) f.Fail(key, "expected the path of " + what);
   if (p.is_absolute()) {
-    if (!fs::is_regular_file(p)) f.Fail("scene", "file '" + scene + "' not found (or not a file)");
+    if (!fs::is_regular_file(p)) f.Fail(key, "file '" + file + "' not found (or not a file)");
     return p.string();
   }
   for (const fs::path& dir : {fs::path(base_dir), fs::path(FORCESIM_MODELS_DIR)}) {
@@ -208,7 +98,120 @@ std::string ResolveScene(const std::string& scene, const std::string& base_dir, 
     const fs::path candidate = (dir / p).lexically_normal();
     if (fs::is_regular_file(candidate)) return candidate.string();
   }
-  f.Fail("scene", "file '" + scene + "' not found next to the scenario nor in " + std::string(FORCESIM_MODELS_DIR));
+  f.Fail(key, "file '" + file + "' not found next to the scenario nor in " + std::string(FORCESIM_MODELS_DIR));
+}
+
+std::string Join(const std::vector<std::string>& names) {
+  std::string all;
+  for (const auto& n : names) all += (all.empty() ? "" : ", ") + n;
+  return all;
+}
+
+std::string GainNames(const controllers::ControlLawInfo& info) {
+  std::string all;
+  for (const auto& g : info.gains) all += (all.empty() ? "" : ", ") + g.name + " [" + g.unit + "]";
+  return all;
+}
+
+// A rate: a period [s] that is a whole number of simulation steps.
+double Period(Fields& f, const std::string& key, double timestep, double fallback) {
+  const double period = f.Positive(key, fallback);
+  const double steps = period / timestep;
+  if (std::abs(steps - std::round(steps)) > 1e-9 * steps || std::round(steps) < 1)
+    f.Fail(key, "expected a multiple of the scene's timestep (" + NumberText(timestep) + " s), got " + NumberText(period));
+  return std::round(steps) * timestep;
+}
+
+// controllers: a list of {law, groups, period, gains, joints}; every joint in exactly one. Without
+// the field: joint_pd with its default gains on every joint.
+std::vector<ControllerSettings> ReadControllers(Fields& f, const sim::RobotLayout& layout, const RobotConfig& robot) {
+  YAML::Node list = f.Node("controllers");
+  if (!list) list = YAML::Load("[{law: joint_pd, groups: all}]");
+  if (!list.IsSequence() || list.size() == 0) f.Fail("controllers", "expected a list of {law, groups, gains}");
+  std::vector<int> law_of_joint(layout.num_joints(), -1);
+  std::vector<ControllerSettings> out;
+  for (size_t i = 0; i < list.size(); ++i) {
+    const std::string path = "controllers[" + std::to_string(i) + "]";
+    Fields c(list[i], f.file(), path);
+    ControllerSettings settings;
+    settings.law = c.String("law");
+    const controllers::ControlLawInfo* info = controllers::FindControlLaw(settings.law);
+    if (!info) {
+      c.Fail("law", "unknown control law '" + settings.law + "'; laws are: " + Join(controllers::ControlLawNames()));
+    }
+    const YAML::Node groups = c.Node("groups");
+    if (!groups) c.Fail("groups", "missing; expected a joint group, a list of them, or all (groups: " + robot.JointGroupNames() + ")");
+    if (groups.IsScalar()) settings.groups = {groups.as<std::string>()};
+    else settings.groups = c.StringList("groups");
+    std::vector<std::string> joint_names;
+    for (const std::string& g : settings.groups) {
+      if (g == "all") {
+        joint_names = layout.joint_names;
+        continue;
+      }
+      const RobotConfig::JointGroup* group = robot.FindJointGroup(g);
+      if (!group) c.Fail("groups", "unknown joint group '" + g + "' in " + robot.source + "; groups are: all, " + robot.JointGroupNames());
+      joint_names.insert(joint_names.end(), group->joints.begin(), group->joints.end());
+    }
+    for (const std::string& name : joint_names) {
+      const int k = layout.FindJoint(name);
+      if (k < 0) c.Fail("groups", "joint '" + name + "' of the robot configuration is not in the scene " + layout.scene_file);
+      if (law_of_joint[k] >= 0)
+        c.Fail("groups", "joint '" + name + "' is already driven by controllers[" + std::to_string(law_of_joint[k]) +
+                             "]; expected each joint in one law");
+      law_of_joint[k] = static_cast<int>(i);
+      settings.setup.joints.push_back(k);
+      settings.setup.joint_names.push_back(name);
+    }
+    settings.setup.period = Period(c, "period", layout.timestep, layout.timestep);
+
+    // Gains: the law's defaults, then `gains` for all its joints, then `joint_gains` per joint
+    // name prefix (the longest matching prefix wins).
+    const int n = static_cast<int>(settings.setup.joints.size());
+    const std::string expected_gains = "expected a gain of " + settings.law + " (" + GainNames(*info) + ")";
+    std::map<std::string, double> law_wide;
+    for (const controllers::GainSpec& spec : info->gains) law_wide[spec.name] = spec.default_value;
+    if (c.Has("gains")) {
+      Fields g(c.Node("gains"), f.file(), path + ".gains");
+      for (const controllers::GainSpec& spec : info->gains) law_wide[spec.name] = g.Number(spec.name, law_wide[spec.name]);
+      g.RejectUnknown(expected_gains);
+    }
+    for (const controllers::GainSpec& spec : info->gains)
+      settings.setup.gains[spec.name] = Eigen::VectorXd::Constant(n, law_wide[spec.name]);
+    if (c.Has("joint_gains")) {
+      const YAML::Node joints = c.Node("joint_gains");
+      if (!joints.IsMap()) c.Fail("joint_gains", "expected a map: joint name prefix -> {gain: value}");
+      std::vector<size_t> best(n, 0);
+      for (const auto& kv : joints) {
+        const std::string prefix = kv.first.as<std::string>();
+        Fields g(kv.second, f.file(), path + ".joint_gains." + prefix);
+        bool matches = false;
+        for (int k = 0; k < n; ++k) matches |= settings.setup.joint_names[k].rfind(prefix, 0) == 0;
+        if (!matches) g.Fail("", "'" + prefix + "' matches none of this law's joints (groups " + Join(settings.groups) + ")");
+        std::map<std::string, double> values = law_wide;
+        for (const controllers::GainSpec& spec : info->gains) values[spec.name] = g.Number(spec.name, law_wide[spec.name]);
+        g.RejectUnknown(expected_gains);
+        for (int k = 0; k < n; ++k) {
+          if (settings.setup.joint_names[k].rfind(prefix, 0) != 0 || prefix.size() <= best[k]) continue;
+          best[k] = prefix.size();
+          for (const controllers::GainSpec& spec : info->gains) settings.setup.gains[spec.name](k) = values[spec.name];
+        }
+      }
+    }
+    for (const controllers::GainSpec& spec : info->gains)
+      for (int k = 0; k < n; ++k)
+        if (!(settings.setup.gains[spec.name](k) >= spec.minimum))
+          c.Fail("gains", spec.name + " of joint " + settings.setup.joint_names[k] + ": expected >= " +
+                              NumberText(spec.minimum) + " [" + spec.unit + "], got " +
+                              NumberText(settings.setup.gains[spec.name](k)));
+    c.RejectUnknown();
+    out.push_back(std::move(settings));
+  }
+  std::string missing;
+  for (int k = 0; k < layout.num_joints(); ++k)
+    if (law_of_joint[k] < 0) missing += (missing.empty() ? "" : ", ") + layout.joint_names[k];
+  if (!missing.empty()) f.Fail("controllers", "joints without a control law: " + missing + "; expected every joint in one (groups: all, " + robot.JointGroupNames() + ")");
+  return out;
 }
 
 Scenario Parse(const YAML::Node& root, const std::string& file, const std::string& base_dir) {
@@ -219,48 +222,40 @@ Scenario Parse(const YAML::Node& root, const std::string& file, const std::strin
   if (s.name.empty() || s.name.find_first_of("/\\ ") != std::string::npos || s.name == "." || s.name == "..")
     f.Fail("name", "expected a non-empty name without spaces or slashes, not . or .. (it names the output folder)");
   s.description = f.String("description", "");
-  s.scene_file = ResolveScene(f.String("scene"), base_dir, f);
+  s.scene_file = ResolveFile(f.String("scene"), base_dir, f, "scene", "an MJCF scene file");
   s.duration = f.Positive("duration");
   if (s.duration > 1e6) f.Fail("duration", "expected at most 1e6 s");
   s.keyframe = f.String("keyframe", "home");
   s.noise = ReadNoise(f.Node("noise"), file, s.noise_preset);
 
-  // Names are checked against the scene itself.
+  // The robot configuration (names checked against its estimator URDF) and, below, every name
+  // against the scene itself.
+  std::string robot_file = DefaultRobotConfigFile();
+  if (f.Has("robot")) {
+    robot_file = ResolveFile(f.String("robot"), base_dir, f, "robot", "a robot configuration (robot.yaml)");
+  }
+  try {
+    s.robot = LoadRobotConfig(robot_file);
+  } catch (const ScenarioError& e) {
+    f.Fail("robot", e.what());
+  }
   sim::RobotLayout layout;
   try {
-    const sim::MjModelPtr model = sim::LoadMujocoModel(s.scene_file);
-    layout = sim::DiscoverRobotLayout(model.get(), s.scene_file);
-    if (s.duration < model->opt.timestep)
-      f.Fail("duration", "expected at least one timestep of the scene (" + std::to_string(model->opt.timestep) + " s)");
-    if (mj_name2id(model.get(), mjOBJ_KEY, s.keyframe.c_str()) < 0) f.Fail("keyframe", "unknown keyframe '" + s.keyframe + "' in " + s.scene_file);
+    layout = sim::LoadSceneLayout(s.scene_file);
   } catch (const sim::SimError& e) {
     f.Fail("scene", e.what());
   }
+  if (s.duration < layout.timestep)
+    f.Fail("duration", "expected at least one timestep of the scene (" + std::to_string(layout.timestep) + " s)");
+  if (std::find(layout.keyframe_names.begin(), layout.keyframe_names.end(), s.keyframe) == layout.keyframe_names.end())
+    f.Fail("keyframe", "unknown keyframe '" + s.keyframe + "' in " + s.scene_file);
   auto known_joints = [&] {
     std::string all;
     for (const auto& n : layout.joint_names) all += (all.empty() ? "" : ", ") + n;
     return all;
   };
 
-  if (f.Has("controller")) {
-    Fields c(f.Node("controller"), file, "controller");
-    s.default_kp = c.NonNegative("kp", s.default_kp);
-    s.default_kd = c.NonNegative("kd", s.default_kd);
-    if (c.Has("joints")) {
-      const YAML::Node joints = c.Node("joints");
-      if (!joints.IsMap()) c.Fail("joints", "expected a map: joint name prefix -> {kp, kd}");
-      for (const auto& kv : joints) {
-        const std::string prefix = kv.first.as<std::string>();
-        Fields g(kv.second, file, "controller.joints." + prefix);
-        bool matches = false;
-        for (const auto& n : layout.joint_names) matches |= n.rfind(prefix, 0) == 0;
-        if (!matches) g.Fail("", "'" + prefix + "' matches no joint; joints are: " + known_joints());
-        s.gains.push_back({prefix, g.NonNegative("kp", s.default_kp), g.NonNegative("kd", s.default_kd)});
-        g.RejectUnknown();
-      }
-    }
-    c.RejectUnknown();
-  }
+  s.controllers = ReadControllers(f, layout, s.robot);
 
   if (f.Has("trajectory")) {
     const YAML::Node list = f.Node("trajectory");
@@ -330,10 +325,11 @@ Scenario Parse(const YAML::Node& root, const std::string& file, const std::strin
     }
   }
 
-  s.estimator.urdf = (fs::path(FORCESIM_MODELS_DIR) / "icub_urdf" / "icub.urdf").string();
+  s.estimator.urdf = s.robot.estimator_urdf;
   if (f.Has("estimator")) {
     Fields e(f.Node("estimator"), file, "estimator");
     s.estimator.enabled = e.Boolean("enabled", true);
+    s.estimator.period = Period(e, "period", layout.timestep, s.estimator.period);
     const std::string derivatives = e.String("derivatives", "differentiate");
     if (derivatives != "differentiate" && derivatives != "exact")
       e.Fail("derivatives", "expected differentiate (adaptive-window from the encoders) or exact (oracle from the truth)");

@@ -9,16 +9,14 @@
 #include <string>
 #include <vector>
 
+#include "controllers/control_law.h"
+#include "scenarios/robot_config.h"
+#include "scenarios/scenario_error.h"
 #include "sim/noise_model.h"
 #include "sim/push.h"
 
 namespace forcesim::scenarios {
 
-// A malformed or inconsistent scenario; what() is "<file>: <field>: <expectation>".
-class ScenarioError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 // Reference of one joint: offset + amplitude sin(2 pi f t + phase), or min-jerk segments
 // through waypoints (time [s], position [rad]); the offset defaults to the keyframe value.
@@ -32,9 +30,12 @@ struct JointReference {
   std::vector<std::pair<double, double>> waypoints;
 };
 
-struct GainOverride {
-  std::string joint_prefix;  // applies to every joint whose name starts with it (longest wins)
-  double kp = 0, kd = 0;
+// One control law on a set of joint groups, as the scenario gives it; `setup` is resolved against
+// the scene (joint indices in the robot's joint order, one value of every gain per joint).
+struct ControllerSettings {
+  std::string law;                  // a registered control law (controllers/control_law.h)
+  std::vector<std::string> groups;  // joint groups of the robot configuration ("all": every joint)
+  controllers::ControlLawSetup setup;
 };
 
 struct VideoSettings {
@@ -52,7 +53,8 @@ struct EstimatorScenarioSettings {
   bool enabled = true;
   bool exact_derivatives = false;       // oracle dq, ddq from the truth instead of differentiated encoders
   bool fixed_base_kinematics = false;   // kinematics from the fixed base instead of the head IMU
-  std::string urdf;                     // the estimator's model (default: the project URDF)
+  std::string urdf;                     // the estimator's model (default: the robot configuration's)
+  double period = 1e-3;                 // [s] between updates, a multiple of the scene's timestep
   std::vector<std::pair<std::string, double>> mass_scale;  // model errors: link -> factor on its mass
   // Adaptive-window differentiators (Janabi-Sharifi et al. 2000): longest windows [samples] and
   // thresholds (largest accepted residual); unset thresholds follow the sensors' noise settings.
@@ -76,8 +78,8 @@ struct Scenario {
   std::string keyframe = "home";
   std::string noise_preset = "ideal";
   sim::SensorNoiseSettings noise;
-  double default_kp = 60, default_kd = 2;
-  std::vector<GainOverride> gains;
+  RobotConfig robot;         // models/<robot>/robot.yaml (default: the project iCub)
+  std::vector<ControllerSettings> controllers;  // every joint in exactly one
   std::vector<JointReference> references;
   std::vector<sim::Push> pushes;
   EstimatorScenarioSettings estimator;

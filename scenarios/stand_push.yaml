@@ -6,19 +6,20 @@ scene: icub_mjcf/scene_floating.xml
 duration: 3.0
 noise: realistic
 
-controller:
-  kp: 60
-  kd: 2
-  joints:
-    torso: {kp: 400, kd: 8}
-    l_hip: {kp: 400, kd: 8}
-    r_hip: {kp: 400, kd: 8}
-    l_knee: {kp: 400, kd: 8}
-    r_knee: {kp: 400, kd: 8}
-    l_ankle: {kp: 400, kd: 8}
-    r_ankle: {kp: 400, kd: 8}
-    l_wrist: {kp: 5, kd: 0.05}
-    r_wrist: {kp: 5, kd: 0.05}
+controllers:
+  - law: joint_pd
+    groups: all
+    gains: {kp: 60, kd: 2}
+    joint_gains:
+      torso: {kp: 400, kd: 8}
+      l_hip: {kp: 400, kd: 8}
+      r_hip: {kp: 400, kd: 8}
+      l_knee: {kp: 400, kd: 8}
+      r_knee: {kp: 400, kd: 8}
+      l_ankle: {kp: 400, kd: 8}
+      r_ankle: {kp: 400, kd: 8}
+      l_wrist: {kp: 5, kd: 0.05}
+      r_wrist: {kp: 5, kd: 0.05}
 
 pushes:
   - {link: chest, point: [0.0, 0.12, 0.06], force: [-12.0, 0.0, 0.0], start: 1.0, duration: 1.0}

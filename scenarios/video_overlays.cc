@@ -2,11 +2,10 @@
 
 #include <algorithm>
 
-#include "sim/mujoco_eigen.h"
 
 namespace forcesim::scenarios {
 
-void BuildForceOverlays(const sim::TruthFrame& truth, const sim::RobotLayout& layout, const mjData* d,
+void BuildForceOverlays(const sim::TruthFrame& truth, const sim::RobotLayout& layout,
                         const estimator::EogData* estimate, const SimEstimatorMap* map, double newtons_per_meter,
                         std::vector<sim::ArrowOverlay>& arrows, std::vector<sim::PointOverlay>& points) {
   arrows.clear();
@@ -35,9 +34,9 @@ void BuildForceOverlays(const sim::TruthFrame& truth, const sim::RobotLayout& la
     for (const estimator::SubgraphEstimate& e : estimate->subgraphs) {
       const int sim_link = map->sim_link_of_estimator_link[e.link];
       if (!e.contact || sim_link < 0) continue;
-      const int b = layout.link_body[sim_link];
-      const Eigen::Matrix3d R = sim::BodyRotation(d, b);
-      add_arrow(sim::BodyPosition(d, b) + R * e.point_in_link, R * e.wrench_at_point_in_link.force, 0.012, orange);
+      const Eigen::Matrix3d& R = truth.link_rotation_world[sim_link];
+      add_arrow(truth.link_position_world[sim_link] + R * e.point_in_link, R * e.wrench_at_point_in_link.force, 0.012,
+                orange);
     }
   }
   for (const sim::ContactTruth& c : truth.contacts) {

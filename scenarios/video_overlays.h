@@ -3,8 +3,6 @@
 // sub-graph whose external wrench the estimator places at a skin contact.
 #pragma once
 
-#include <mujoco/mujoco.h>
-
 #include <vector>
 
 #include "estimator/eog_data.h"
@@ -15,8 +13,8 @@
 namespace forcesim::scenarios {
 
 // estimate and map may be null (no estimator). Arrow length = force / newtons_per_meter [m].
-// The estimate's link-frame force is drawn with the link pose of `d` (display only).
-void BuildForceOverlays(const sim::TruthFrame& truth, const sim::RobotLayout& layout, const mjData* d,
+// The estimate's link-frame force is drawn with the truth's link pose (display only).
+void BuildForceOverlays(const sim::TruthFrame& truth, const sim::RobotLayout& layout,
                         const estimator::EogData* estimate, const SimEstimatorMap* map, double newtons_per_meter,
                         std::vector<sim::ArrowOverlay>& arrows, std::vector<sim::PointOverlay>& points);
 

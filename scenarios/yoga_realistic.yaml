@@ -10,17 +10,18 @@ estimator:
   derivatives: differentiate   # adaptive-window least squares on the encoders, as on the robot
   kinematics: imu              # from the head IMU (its angular acceleration differentiated)
 
-controller:
-  kp: 60
-  kd: 2
-  joints:
-    torso: {kp: 400, kd: 8}
-    l_hip: {kp: 150, kd: 4}
-    r_hip: {kp: 150, kd: 4}
-    l_knee: {kp: 150, kd: 4}
-    r_knee: {kp: 150, kd: 4}
-    l_wrist: {kp: 5, kd: 0.05}
-    r_wrist: {kp: 5, kd: 0.05}
+controllers:
+  - law: joint_pd
+    groups: all
+    gains: {kp: 60, kd: 2}
+    joint_gains:
+      torso: {kp: 400, kd: 8}
+      l_hip: {kp: 150, kd: 4}
+      r_hip: {kp: 150, kd: 4}
+      l_knee: {kp: 150, kd: 4}
+      r_knee: {kp: 150, kd: 4}
+      l_wrist: {kp: 5, kd: 0.05}
+      r_wrist: {kp: 5, kd: 0.05}
 
 trajectory:
   - {joint: l_shoulder_pitch, type: sine, amplitude: 0.4, frequency: 0.3}

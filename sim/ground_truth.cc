@@ -13,6 +13,8 @@ void SizeTruthFrame(const mjModel* m, const RobotLayout& layout, TruthFrame& tru
   truth.external.assign(layout.num_links(), ExternalWrenchTruth{});
   truth.joint_wrench_parent_on_child_at_joint_in_child.assign(n, Wrench{});
   truth.ft.assign(layout.ft.size(), Wrench{});
+  truth.link_position_world.assign(layout.num_links(), Eigen::Vector3d::Zero());
+  truth.link_rotation_world.assign(layout.num_links(), Eigen::Matrix3d::Identity());
 }
 
 Wrench ComBasedToWrenchAt(const mjModel* m, const mjData* d, int b, const mjtNum* com_based, const Eigen::Vector3d& p) {
@@ -23,6 +25,12 @@ Wrench ComBasedToWrenchAt(const mjModel* m, const mjData* d, int b, const mjtNum
 void ExtractGroundTruth(const mjModel* m, const mjData* d, const RobotLayout& layout,
                         const std::vector<ResolvedPush>& active_pushes, const mjtNum* qpos_at_t,
                         const mjtNum* qvel_at_t, TruthFrame& truth) {
+
+  // Link poses at t (mj_step1's kinematics; mj_step2 integrates without recomputing them).
+  for (int l = 0; l < layout.num_links(); ++l) {
+    truth.link_position_world[l] = BodyPosition(d, layout.link_body[l]);
+    truth.link_rotation_world[l] = BodyRotation(d, layout.link_body[l]);
+  }
 
   // Joint space state at t (qacc is the forward-dynamics acceleration at t).
   for (int k = 0; k < layout.num_joints(); ++k) {
@@ -111,8 +119,8 @@ void ExtractGroundTruth(const mjModel* m, const mjData* d, const RobotLayout& la
     const ForceTorqueSensorLayout& ft = layout.ft[i];
     const Eigen::Vector3d site = Vec3(d->site_xpos + 3 * ft.site);
     const Wrench parent_on_child_at_site_in_world = ComBasedToWrenchAt(m, d, ft.body, d->cfrc_int + 6 * ft.body, site);
-    const Wrench in_site = ExpressIn(Mat3(d->site_xmat + 9 * ft.site), parent_on_child_at_site_in_world);
-    truth.ft[i] = ft.sign_to_sensor_convention < 0 ? Reaction(in_site) : in_site;
+    const Wrench parent_on_child_in_site = ExpressIn(Mat3(d->site_xmat + 9 * ft.site), parent_on_child_at_site_in_world);
+    truth.ft[i] = FtReadingFromParentOnChild(parent_on_child_in_site, ft.direction);
   }
 }
 

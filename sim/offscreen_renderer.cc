@@ -7,6 +7,7 @@
 #include <cstring>
 
 #include "sim/robot_layout.h"
+#include "sim/simulator.h"
 
 namespace forcesim::sim {
 namespace {
@@ -82,6 +83,14 @@ OffscreenRenderer::OffscreenRenderer(const mjModel* m, int width, int height, co
 
   bottom_up_.assign(static_cast<size_t>(width) * height * 3, 0);
   image_.assign(bottom_up_.size(), 0);
+}
+
+OffscreenRenderer::OffscreenRenderer(const Simulator& simulator, int width, int height, const CameraSettings& camera)
+    : OffscreenRenderer(simulator.model(), width, height, camera) {}
+
+const std::vector<uint8_t>& OffscreenRenderer::Render(const Simulator& simulator, const std::vector<ArrowOverlay>& arrows,
+                                                      const std::vector<PointOverlay>& points, const std::string& label) {
+  return Render(simulator.data(), arrows, points, label);
 }
 
 OffscreenRenderer::~OffscreenRenderer() { Free(); }

@@ -14,6 +14,8 @@ struct osmesa_context;
 
 namespace forcesim::sim {
 
+class Simulator;
+
 // An arrow drawn on top of the scene, tip at from_world + vector_world; the head is the last
 // third of its length and 1.75 times as wide as the shaft (MuJoCo's arrow).
 struct ArrowOverlay {
@@ -49,6 +51,8 @@ class OffscreenRenderer {
   // (naming the offwidth/offheight values to raise) or when the OSMesa or MuJoCo rendering
   // context cannot be created.
   OffscreenRenderer(const mjModel* m, int width, int height, const CameraSettings& camera = {});
+  // The simulator's scene (the simulator must outlive the renderer).
+  OffscreenRenderer(const Simulator& simulator, int width, int height, const CameraSettings& camera = {});
   ~OffscreenRenderer();
   OffscreenRenderer(const OffscreenRenderer&) = delete;
   OffscreenRenderer& operator=(const OffscreenRenderer&) = delete;
@@ -67,6 +71,10 @@ class OffscreenRenderer {
   // returns the data's scratch stack). Throws SimError when the OSMesa context cannot be made
   // current.
   const std::vector<uint8_t>& Render(const mjData* d, const std::vector<ArrowOverlay>& arrows = {},
+                                     const std::vector<PointOverlay>& points = {}, const std::string& label = "");
+
+  // The simulator's current state.
+  const std::vector<uint8_t>& Render(const Simulator& simulator, const std::vector<ArrowOverlay>& arrows = {},
                                      const std::vector<PointOverlay>& points = {}, const std::string& label = "");
 
   int width() const { return width_; }    // [pixels]

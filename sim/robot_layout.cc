@@ -56,6 +56,8 @@ int RobotLayout::FindForceTorqueSensor(const std::string& name) const {
 RobotLayout DiscoverRobotLayout(const mjModel* m, const std::string& scene_file) {
   RobotLayout layout;
   layout.scene_file = scene_file;
+  layout.timestep = m->opt.timestep;
+  for (int k = 0; k < m->nkey; ++k) layout.keyframe_names.push_back(Name(m, mjOBJ_KEY, k));
   auto fail = [&](const std::string& what) -> void { throw SimError(scene_file + ": " + what); };
 
   // The IMU: the one gyro, with an accelerometer on the same site.
@@ -146,17 +148,17 @@ RobotLayout DiscoverRobotLayout(const mjModel* m, const std::string& scene_file)
     if (text < 0) fail("<custom>: expected <text name=\"ft_measure_direction:" + ft.name + "\"> (child_to_parent or parent_to_child)");
     std::string direction(m->text_data + m->text_adr[text], m->text_size[text]);
     direction = direction.c_str();  // drop the terminating zero MuJoCo may count
-    if (direction == "child_to_parent") {
-      ft.sign_to_sensor_convention = -1;
-    } else if (direction == "parent_to_child") {
-      ft.sign_to_sensor_convention = 1;
-    } else {
+    if (!ParseFtMeasureDirection(direction, ft.direction))
       fail("<text name=\"ft_measure_direction:" + ft.name + "\">: expected child_to_parent or parent_to_child, got '" + direction + "'");
-    }
     if (layout.body_to_link[ft.body] < 0) fail("F/T sensor '" + ft.name + "': its site is not on the robot");
     layout.ft.push_back(ft);
   }
   return layout;
+}
+
+RobotLayout LoadSceneLayout(const std::string& scene_file) {
+  const MjModelPtr model = LoadMujocoModel(scene_file);
+  return DiscoverRobotLayout(model.get(), scene_file);
 }
 
 }  // namespace forcesim::sim

@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "sim/spatial.h"
+
 namespace forcesim::sim {
 
 // A scene, model or simulation problem; what() names the file or time, the element and
@@ -37,8 +39,9 @@ struct ForceTorqueSensorLayout {
   int body = -1;       // the distal body of the split link
   int force_adr = -1;  // sensordata addresses
   int torque_adr = -1;
-  // MuJoCo reports the wrench of the parent on the child; -1 turns it into child_to_parent.
-  double sign_to_sensor_convention = -1;
+  // MuJoCo's force/torque sensors report the wrench of the parent on the child; the reading is
+  // converted to this direction by FtReadingFromParentOnChild.
+  FtMeasureDirection direction = FtMeasureDirection::kChildToParent;
 };
 
 struct ImuLayout {
@@ -52,6 +55,8 @@ struct ImuLayout {
 
 struct RobotLayout {
   std::string scene_file;
+  double timestep = 0;                     // [s]
+  std::vector<std::string> keyframe_names;  // the scene's <key> names
   int root_body = -1;        // the robot's root link
   bool floating_base = false;
   int free_joint_qpos_adr = -1;
@@ -82,5 +87,8 @@ struct RobotLayout {
 // named <ft>_force and <ft>_torque, with custom text ft_measure_direction:<ft>).
 // Throws SimError naming what is missing.
 RobotLayout DiscoverRobotLayout(const mjModel* m, const std::string& scene_file);
+
+// Loads a scene and discovers its robot, for checking names before a run (throws SimError).
+RobotLayout LoadSceneLayout(const std::string& scene_file);
 
 }  // namespace forcesim::sim

@@ -12,12 +12,11 @@ void SizeSensorFrame(const RobotLayout& layout, SensorFrame& frame) {
 }
 
 void ReadIdealSensors(const mjData* d, const RobotLayout& layout, const mjtNum* qpos_at_t, SensorFrame& frame) {
-  // F/T: MuJoCo gives the wrench of the parent on the child's subtree in the site frame;
-  // the sign turns it into the sensor's declared convention.
+  // F/T: MuJoCo gives the wrench of the parent on the child's subtree in the site frame.
   for (size_t i = 0; i < layout.ft.size(); ++i) {
     const ForceTorqueSensorLayout& ft = layout.ft[i];
-    frame.ft[i].force = ft.sign_to_sensor_convention * Vec3(d->sensordata + ft.force_adr);
-    frame.ft[i].torque = ft.sign_to_sensor_convention * Vec3(d->sensordata + ft.torque_adr);
+    const Wrench parent_on_child_in_site{Vec3(d->sensordata + ft.force_adr), Vec3(d->sensordata + ft.torque_adr)};
+    frame.ft[i] = FtReadingFromParentOnChild(parent_on_child_in_site, ft.direction);
   }
 
   // IMU: gyro and accelerometer are in the site frame; frameangacc is in the world frame.

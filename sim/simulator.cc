@@ -64,6 +64,9 @@ void Simulator::Reset(const std::string& keyframe) {
   tick_ = 0;
   data_->time = 0;
   mj_forward(model_.get(), data_.get());
+  home_joint_positions_.resize(layout_.num_joints());
+  for (int k = 0; k < layout_.num_joints(); ++k) home_joint_positions_(k) = data_->qpos[layout_.joint_qpos_adr[k]];
+  gravity_in_root_link_ = BodyRotation(data_.get(), layout_.root_body).transpose() * Vec3(model_->opt.gravity);
   for (int w = 0; w < mjNWARNING; ++w) warning_counts_[w] = data_->warning[w].number;
   noise_.Reset();
   CheckWarnings();

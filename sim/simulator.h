@@ -49,6 +49,12 @@ class Simulator {
   const RobotLayout& layout() const { return layout_; }
   const std::string& scene_file() const { return scene_file_; }
   const NoiseModel& noise() const { return noise_; }
+  // The joint positions of the keyframe the last Reset() started from [rad], layout order: the
+  // posture the robot was commanded to before the run.
+  const Eigen::VectorXd& home_joint_positions() const { return home_joint_positions_; }
+  // Gravity in the root link frame at the last Reset() [m/s^2]: for a robot welded to the world,
+  // what its mounting makes known.
+  const Eigen::Vector3d& gravity_in_root_link() const { return gravity_in_root_link_; }
 
   // The MuJoCo model and state, for rendering and for tests that set up states directly.
   const mjModel* model() const { return model_.get(); }
@@ -70,6 +76,8 @@ class Simulator {
   std::vector<int> warning_counts_;
   SensorFrame sensors_;
   TruthFrame truth_;
+  Eigen::VectorXd home_joint_positions_;
+  Eigen::Vector3d gravity_in_root_link_ = Eigen::Vector3d::Zero();
 };
 
 }  // namespace forcesim::sim

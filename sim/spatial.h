@@ -4,7 +4,10 @@
 #include "estimator/spatial.h"
 
 namespace forcesim::sim {
+using forcesim::ChildOnParentFromFtReading;
 using forcesim::ExpressIn;
+using forcesim::FtMeasureDirection;
+using forcesim::FtReadingFromParentOnChild;
 using forcesim::Reaction;
 using forcesim::ShiftWrench;
 using forcesim::Wrench;

@@ -58,6 +58,10 @@ struct TruthFrame {
   std::vector<Wrench> joint_wrench_parent_on_child_at_joint_in_child;  // one per joint
   std::vector<Wrench> ft;                         // one per F/T sensor, noise-free, sensor convention
   Eigen::VectorXd joint_torque;                   // [N m], transmitted torque per joint
+  // Pose of every link frame in W (RobotLayout::link_names order): for drawing and for
+  // expressing the true external wrenches in link frames.
+  std::vector<Eigen::Vector3d> link_position_world;
+  std::vector<Eigen::Matrix3d> link_rotation_world;
 };
 
 }  // namespace forcesim::sim

@@ -16,6 +16,7 @@
 #include "sim/mujoco_eigen.h"
 #include "sim/simulator.h"
 #include "tests/support/random_state.h"
+#include "tests/support/icub.h"
 
 namespace forcesim {
 namespace {
@@ -34,9 +35,7 @@ constexpr double kTolerance = 1e-8;
 
 EogOptions Options(bool fixed_base, const sim::Simulator& sim) {
   // gravity in the base link frame, from the scene (the estimator's configuration, not a reading)
-  return scenarios::IcubEstimatorOptions(
-      fixed_base, sim::BodyRotation(sim.data(), sim.layout().root_body).transpose() *
-                      Eigen::Vector3d(sim.model()->opt.gravity[0], sim.model()->opt.gravity[1], sim.model()->opt.gravity[2]));
+  return test_support::IcubEstimatorOptions(fixed_base, sim.gravity_in_root_link());
 }
 
 class EogExactness : public ::testing::TestWithParam<bool> {};

@@ -11,6 +11,7 @@
 #include "sim/mujoco_eigen.h"
 #include "sim/simulator.h"
 #include "tests/support/random_state.h"
+#include "tests/support/icub.h"
 
 namespace forcesim {
 namespace {
@@ -20,7 +21,7 @@ const std::string kModels = FORCESIM_MODELS_DIR;
 struct Rig {
   explicit Rig(const std::string& scene, bool fixed_base_kinematics, const RobotDescription& description)
       : sim(kModels + scene),
-        model(description, scenarios::IcubEstimatorOptions(
+        model(description, test_support::IcubEstimatorOptions(
                                fixed_base_kinematics,
                                sim::BodyRotation(sim.data(), sim.layout().root_body).transpose() * Eigen::Vector3d(0, 0, -9.81))),
         map(model, sim.layout()),

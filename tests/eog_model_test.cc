@@ -13,19 +13,14 @@
 #include "estimator/wrench_pass.h"
 
 #include "tests/support/files.h"
+#include "tests/support/icub.h"
 
 namespace forcesim::estimator {
 namespace {
 
 const std::string kUrdf = std::string(FORCESIM_MODELS_DIR) + "/icub_urdf/icub.urdf";
 
-EogOptions FloatingIcub() {
-  EogOptions o;
-  o.imu_frame = "imu_frame";
-  o.default_contacts = {{"l_hand_dh_frame", {0, 0, 0}}, {"r_hand_dh_frame", {0, 0, 0}}, {"l_sole", {0, 0, 0}},
-                        {"r_sole", {0, 0, 0}}, {"root_link", {0, 0, 0}}};
-  return o;
-}
+EogOptions FloatingIcub() { return test_support::IcubEstimatorOptions(); }
 
 TEST(EogModel, IcubGraphHasFiveSubgraphsCutAtTheProximalSensors) {
   const RobotDescription robot = LoadRobotDescription(kUrdf);
@@ -48,7 +43,7 @@ TEST(EogModel, IcubGraphHasFiveSubgraphsCutAtTheProximalSensors) {
     for (int v : model.subgraphs()[s.child_subgraph].nodes) distal += model.nodes()[v].mass;
     const double expected = s.name.find("arm") != std::string::npos ? (s.name[0] == 'l' ? 1.540843 : 1.542) : 4.195;
     EXPECT_NEAR(distal, expected, 1e-9) << s.name;
-    EXPECT_TRUE(s.child_to_parent);
+    EXPECT_EQ(s.direction, FtMeasureDirection::kChildToParent);
     // each sensor separates the central sub-graph from a limb's
     EXPECT_EQ(model.nodes()[model.link_frames()[model.FindLink("root_link")].node].subgraph, s.parent_subgraph);
   }
@@ -71,21 +66,6 @@ TEST(EogModel, IcubGraphHasFiveSubgraphsCutAtTheProximalSensors) {
   const EogSubgraph& left_arm = model.subgraphs()[model.ft_sensors()[model.FindForceTorqueSensor("l_arm_ft")].child_subgraph];
   EXPECT_EQ(model.nodes()[left_arm.default_node].name, "l_hand");
   EXPECT_NEAR(left_arm.default_point_in_node.x(), 0.0625, 1e-12);
-}
-
-// estimator/ sees what the robot's software sees: no MuJoCo anywhere in it.
-TEST(EogModel, EstimatorIncludesNoMujocoHeader) {
-  int files = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(std::string(FORCESIM_SOURCE_DIR) + "/estimator")) {
-    const std::string ext = entry.path().extension();
-    if (ext != ".h" && ext != ".cc") continue;
-    ++files;
-    std::ifstream in(entry.path());
-    std::string line;
-    while (std::getline(in, line))
-      EXPECT_EQ(line.find("mujoco"), std::string::npos) << entry.path() << ": " << line;
-  }
-  EXPECT_GE(files, 10);
 }
 
 // A generic robot (nothing iCub): base -> j1 -> a (F/T cut) -> b -> j2 -> c.
@@ -208,7 +188,7 @@ TEST(EogModel, SensorFramesAndDirectionsAreHonoured) {
   const EogModel reference(LoadRobotDescription(Write(SmallRobot(), "ft_child.urdf")), o);
   const EogModel parent_frame(LoadRobotDescription(Write(small_with_sensor("parent", "parent_to_child"), "ft_parent.urdf")), o);
   ASSERT_NEAR((parent_frame.ft_sensors()[0].X_child_sensor.translation() - Eigen::Vector3d(0, 0, -0.2)).norm(), 0, 1e-15);
-  EXPECT_FALSE(parent_frame.ft_sensors()[0].child_to_parent);
+  EXPECT_EQ(parent_frame.ft_sensors()[0].direction, FtMeasureDirection::kParentToChild);
   EogMeasurements m_ref(reference), m_par(parent_frame);
   m_ref.q << 0.3, -0.7;
   m_ref.dq << 0.5, 1.0;

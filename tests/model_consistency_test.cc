@@ -137,7 +137,7 @@ TEST_P(ModelConsistency, SensorFramesAgree) {
   const sim::RobotLayout layout = sim::DiscoverRobotLayout(model_.get(), GetParam());
   EXPECT_EQ(layout.imu.site_name, "imu_frame");
   EXPECT_EQ(layout.ft.size(), 4u);
-  for (const auto& ft : layout.ft) EXPECT_EQ(ft.sign_to_sensor_convention, -1.0) << ft.name;  // child_to_parent
+  for (const auto& ft : layout.ft) EXPECT_EQ(ft.direction, FtMeasureDirection::kChildToParent) << ft.name;
 }
 
 INSTANTIATE_TEST_SUITE_P(FixedAndFloating, ModelConsistency, ::testing::Values("icub.xml", "icub_floating.xml"));

@@ -11,6 +11,7 @@
 #include "scenarios/run_recorder.h"
 #include "scenarios/runner.h"
 #include "scenarios/trajectory.h"
+#include "sim/robot_layout.h"
 #include "sim/simulator.h"
 
 #include "tests/support/files.h"
@@ -97,8 +98,26 @@ TEST(Scenario, BadScenariosNameFileFieldAndExpectation) {
   ExpectScenarioError(std::string(kMinimal) + "noise: loud\n", "noise", "expected ideal or realistic");
   ExpectScenarioError(std::string(kMinimal) + "noise: {preset: realistic, ft: {force_sigma: -1}}\n",
                       "noise.ft.force_sigma", ">= 0");
-  ExpectScenarioError(std::string(kMinimal) + "controller: {joints: {q_elbow: {kp: 1}}}\n", "controller.joints.q_elbow",
-                      "matches no joint");
+  ExpectScenarioError(std::string(kMinimal) + "controller: {kp: 1}\n", "controller", "unknown field");
+  ExpectScenarioError(std::string(kMinimal) + "controllers:\n  - {law: joint_pd, groups: all, joint_gains: {q_elbow: {kp: 1}}}\n",
+                      "controllers[0].joint_gains.q_elbow", "matches none of this law's joints");
+  ExpectScenarioError(std::string(kMinimal) + "controllers:\n  - {law: pid, groups: all}\n", "controllers[0].law",
+                      "unknown control law 'pid'; laws are: joint_pd");
+  ExpectScenarioError(std::string(kMinimal) + "controllers:\n  - {law: joint_pd, groups: all, gains: {kq: 1}}\n",
+                      "controllers[0].gains.kq", "expected a gain of joint_pd (kp [N m/rad], kd");
+  ExpectScenarioError(std::string(kMinimal) + "controllers:\n  - {law: joint_pd, groups: all, gains: {kp: -1}}\n",
+                      "controllers[0].gains", "kp of joint l_hip_pitch: expected >= 0 [N m/rad], got -1");
+  ExpectScenarioError(std::string(kMinimal) + "controllers:\n  - {law: joint_pd, groups: [left_hand]}\n",
+                      "controllers[0].groups", "unknown joint group 'left_hand'");
+  ExpectScenarioError(std::string(kMinimal) + "controllers:\n  - {law: joint_pd}\n", "controllers[0].groups", "missing");
+  ExpectScenarioError(std::string(kMinimal) + "controllers:\n  - {law: joint_pd, groups: all}\n  - {law: joint_pd, groups: left_arm}\n",
+                      "controllers[1].groups", "joint 'l_shoulder_pitch' is already driven by controllers[0]");
+  ExpectScenarioError(std::string(kMinimal) + "controllers:\n  - {law: joint_pd, groups: [left_arm, right_arm, torso, head, left_leg]}\n",
+                      "controllers", "joints without a control law: r_hip_pitch");
+  ExpectScenarioError(std::string(kMinimal) + "controllers:\n  - {law: joint_pd, groups: all, period: 0.0015}\n",
+                      "controllers[0].period", "multiple of the scene's timestep (0.001 s), got 0.0015");
+  ExpectScenarioError(std::string(kMinimal) + "estimator: {period: 0.0105}\n", "estimator.period", "multiple of");
+  ExpectScenarioError(std::string(kMinimal) + "robot: nowhere/robot.yaml\n", "robot", "not found");
   ExpectScenarioError(std::string(kMinimal) + "output: {video: {width: 641}}\n", "output.video.width", "even");
   ExpectScenarioError("name: x\nscene: icub_mjcf/scene.xml\nduration: 0.0004\n", "duration", "at least one timestep");
   ExpectScenarioError("name: x\nscene: icub_mjcf/scene.xml\nduration: 1e300\n", "duration", "at most");
@@ -125,6 +144,39 @@ TEST(Scenario, BadScenariosNameFileFieldAndExpectation) {
   ExpectScenarioError(std::string(kMinimal) + "duration: 2\n", "duration", "given twice");
   ExpectScenarioError("name: [unclosed\n", "line", "YAML syntax error");
   ExpectScenarioError("", "document", "empty");
+}
+
+TEST(Scenario, ControllersResolveGroupsGainsAndPeriods) {
+  const Scenario s = LoadScenarioText(std::string(kMinimal) + R"(controllers:
+  - law: joint_pd
+    groups: [left_arm, right_arm]
+    period: 0.005
+    gains: {kp: 30}
+    joint_gains: {l_wrist: {kp: 5, kd: 0.05}, l_wrist_pitch: {kd: 0.5}}
+  - {law: joint_pd, groups: [torso, head, left_leg, right_leg]}
+)", "<test>", "");
+  ASSERT_EQ(s.controllers.size(), 2u);
+  const controllers::ControlLawSetup& arms = s.controllers[0].setup;
+  EXPECT_EQ(arms.joints.size(), 14u);
+  EXPECT_DOUBLE_EQ(arms.period, 0.005);
+  const sim::RobotLayout layout = sim::LoadSceneLayout(s.scene_file);
+  for (size_t k = 0; k < arms.joints.size(); ++k) {
+    const std::string& name = arms.joint_names[k];
+    EXPECT_EQ(layout.joint_names[arms.joints[k]], name);
+    // the longest prefix wins and starts from the law-wide values, not from a shorter prefix's
+    const double kp = name.rfind("l_wrist_pitch", 0) == 0 ? 30 : name.rfind("l_wrist", 0) == 0 ? 5 : 30;
+    const double kd = name.rfind("l_wrist_pitch", 0) == 0 ? 0.5 : name.rfind("l_wrist", 0) == 0 ? 0.05 : 2;
+    EXPECT_EQ(arms.gains.at("kp")(k), kp) << name;
+    EXPECT_EQ(arms.gains.at("kd")(k), kd) << name;
+    EXPECT_EQ(arms.gains.at("velocity_filter_cutoff")(k), 50) << name;
+  }
+  EXPECT_EQ(s.controllers[1].setup.joints.size(), 18u);
+  EXPECT_DOUBLE_EQ(s.controllers[1].setup.period, 0.001);
+  // without a controllers field: joint_pd with its defaults on every joint
+  const Scenario plain = LoadScenarioText(kMinimal, "<test>", "");
+  ASSERT_EQ(plain.controllers.size(), 1u);
+  EXPECT_EQ(plain.controllers[0].law, "joint_pd");
+  EXPECT_EQ(plain.controllers[0].setup.joints.size(), 32u);
 }
 
 TEST(Scenario, TrajectoryFollowsSineAndMinJerkWaypoints) {

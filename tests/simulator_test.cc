@@ -41,24 +41,48 @@ void HoldRandomStaticPose(Simulator& sim, std::mt19937_64& rng) {
   sim.SetJointTorqueCommand(hold);
 }
 
-controllers::JointPdController HoldController(const RobotLayout& layout, double timestep) {
-  controllers::JointPdGains gains;
-  gains.kp = Eigen::VectorXd::Constant(layout.num_joints(), 60);
-  gains.kd = Eigen::VectorXd::Constant(layout.num_joints(), 2);
-  for (int k = 0; k < layout.num_joints(); ++k) {
-    const std::string& n = layout.joint_names[k];
-    if (n.find("hip") != std::string::npos || n.find("knee") != std::string::npos ||
-        n.find("ankle") != std::string::npos || n.find("torso") != std::string::npos) {
-      gains.kp(k) = 400;
-      gains.kd(k) = 8;
+// Holds the start posture with the joint PD law: stiff legs and torso, soft wrists.
+struct HoldController {
+  explicit HoldController(const Simulator& sim) {
+    const RobotLayout& layout = sim.layout();
+    const int n = layout.num_joints();
+    controllers::ControlLawSetup setup;
+    setup.period = sim.timestep();
+    setup.gains["kp"] = Eigen::VectorXd::Constant(n, 60);
+    setup.gains["kd"] = Eigen::VectorXd::Constant(n, 2);
+    setup.gains["velocity_filter_cutoff"] = Eigen::VectorXd::Constant(n, 50);
+    for (int k = 0; k < n; ++k) {
+      setup.joints.push_back(k);
+      setup.joint_names.push_back(layout.joint_names[k]);
+      const std::string& name = layout.joint_names[k];
+      if (name.find("hip") != std::string::npos || name.find("knee") != std::string::npos ||
+          name.find("ankle") != std::string::npos || name.find("torso") != std::string::npos) {
+        setup.gains["kp"](k) = 400;
+        setup.gains["kd"](k) = 8;
+      }
+      if (name.find("wrist") != std::string::npos) {
+        setup.gains["kp"](k) = 5;
+        setup.gains["kd"](k) = 0.05;
+      }
     }
-    if (n.find("wrist") != std::string::npos) {
-      gains.kp(k) = 5;
-      gains.kd(k) = 0.05;
-    }
+    law = std::make_unique<controllers::JointPdLaw>(setup);
+    start.joint_positions = sim.home_joint_positions();
+    input.sensors = &start;
+    input.joint_position_reference = sim.home_joint_positions();
+    input.joint_velocity_reference = Eigen::VectorXd::Zero(n);
+    command.joint_torque = Eigen::VectorXd::Zero(n);
   }
-  return controllers::JointPdController(gains, timestep);
-}
+  // The command from the latest sensor frame (the start posture before the first tick).
+  const Eigen::VectorXd& Update(const Simulator& sim) {
+    if (sim.time() > 0) input.sensors = &sim.sensors();
+    law->Update(input, command);
+    return command.joint_torque;
+  }
+  std::unique_ptr<controllers::JointPdLaw> law;
+  sim::SensorFrame start;
+  controllers::ControllerInput input;
+  controllers::ActuatorCommand command;
+};
 
 TEST(Simulator, StaticForceTorqueReadsDistalWeight) {
   Simulator sim(kRobotOnly);
@@ -214,17 +238,13 @@ TEST(Simulator, StandingRobotContactForcesCarryItsWeight) {
   Simulator sim(kFloatingScene);
   const RobotLayout& layout = sim.layout();
   ASSERT_TRUE(layout.floating_base);
-  auto pd = HoldController(layout, sim.timestep());
-  Eigen::VectorXd q_ref(layout.num_joints()), zero = Eigen::VectorXd::Zero(layout.num_joints());
-  for (int k = 0; k < layout.num_joints(); ++k) q_ref(k) = sim.data()->qpos[layout.joint_qpos_adr[k]];
-  Eigen::VectorXd q = q_ref;
+  HoldController pd(sim);
   const double weight = mj_getTotalmass(sim.model()) * 9.81;
   double sum_normal = 0, sum_external_z = 0;
   int samples = 0;
   for (int tick = 0; tick < 2000; ++tick) {
-    sim.SetJointTorqueCommand(pd.Update(q, q_ref, zero, zero));
+    sim.SetJointTorqueCommand(pd.Update(sim));
     sim.Tick();
-    q = sim.sensors().joint_positions;
     if (tick < 1500) continue;
     const TruthFrame& truth = sim.truth();
     for (const ContactTruth& c : truth.contacts) {
@@ -247,14 +267,10 @@ TEST(Simulator, StandingRobotContactForcesCarryItsWeight) {
 TEST(Simulator, ExternalWrenchTruthEqualsSumOfContactForces) {
   Simulator sim(kFloatingScene);
   const RobotLayout& layout = sim.layout();
-  auto pd = HoldController(layout, sim.timestep());
-  Eigen::VectorXd q_ref(layout.num_joints()), zero = Eigen::VectorXd::Zero(layout.num_joints());
-  for (int k = 0; k < layout.num_joints(); ++k) q_ref(k) = sim.data()->qpos[layout.joint_qpos_adr[k]];
-  Eigen::VectorXd q = q_ref;
+  HoldController pd(sim);
   for (int tick = 0; tick < 300; ++tick) {
-    sim.SetJointTorqueCommand(pd.Update(q, q_ref, zero, zero));
+    sim.SetJointTorqueCommand(pd.Update(sim));
     sim.Tick();
-    q = sim.sensors().joint_positions;
   }
   const TruthFrame& truth = sim.truth();
   int checked = 0;

@@ -7,6 +7,7 @@
 #include "estimator/whole_body_estimator.h"
 #include "sim/mujoco_eigen.h"
 #include "sim/simulator.h"
+#include "tests/support/icub.h"
 
 namespace forcesim::scenarios {
 namespace {
@@ -22,7 +23,7 @@ TEST(VideoOverlays, EstimatedArrowsCoincideWithTrueOnesForIdealSensors) {
   push.duration = 1;
   sim.AddPush(push);
   const estimator::EogModel model(LoadRobotDescription(kModels + "/icub_urdf/icub.urdf"),
-                                  IcubEstimatorOptions(false, Eigen::Vector3d(0, 0, -9.81)));
+                                  test_support::IcubEstimatorOptions(false, Eigen::Vector3d(0, 0, -9.81)));
   const SimEstimatorMap map(model, sim.layout());
   estimator::WholeBodyEstimator estimator(model, estimator::EstimatorSettings{});
   for (int tick = 0; tick < 20; ++tick) sim.Tick();  // standing: the feet touch the floor
@@ -33,7 +34,7 @@ TEST(VideoOverlays, EstimatedArrowsCoincideWithTrueOnesForIdealSensors) {
   std::vector<sim::ArrowOverlay> arrows;
   std::vector<sim::PointOverlay> points;
   constexpr double kNewtonsPerMeter = 50;
-  BuildForceOverlays(sim.truth(), sim.layout(), sim.data(), &estimator.data(), &map, kNewtonsPerMeter, arrows, points);
+  BuildForceOverlays(sim.truth(), sim.layout(), &estimator.data(), &map, kNewtonsPerMeter, arrows, points);
   const auto& contacts = sim.truth().contacts;
   ASSERT_GE(contacts.size(), 4u);
   EXPECT_EQ(points.size(), contacts.size());
@@ -54,7 +55,7 @@ TEST(VideoOverlays, EstimatedArrowsCoincideWithTrueOnesForIdealSensors) {
   }
   EXPECT_EQ(at_push, 2);
   // without an estimator only the truth is drawn
-  BuildForceOverlays(sim.truth(), sim.layout(), sim.data(), nullptr, nullptr, kNewtonsPerMeter, arrows, points);
+  BuildForceOverlays(sim.truth(), sim.layout(), nullptr, nullptr, kNewtonsPerMeter, arrows, points);
   EXPECT_EQ(static_cast<long>(arrows.size()), green);
 }
 

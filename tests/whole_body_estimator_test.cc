@@ -10,6 +10,7 @@
 #include <random>
 
 #include "scenarios/estimator_bridge.h"
+#include "tests/support/icub.h"
 
 namespace forcesim::estimator {
 namespace {
@@ -17,7 +18,7 @@ namespace {
 const std::string kUrdf = std::string(FORCESIM_MODELS_DIR) + "/icub_urdf/icub.urdf";
 
 EogModel IcubModel() {
-  return EogModel(LoadRobotDescription(kUrdf), scenarios::IcubEstimatorOptions(false, Eigen::Vector3d(0, 0, -9.81)));
+  return EogModel(LoadRobotDescription(kUrdf), test_support::IcubEstimatorOptions(false, Eigen::Vector3d(0, 0, -9.81)));
 }
 
 // omega_y(t) = A sin(2 pi f t) + noise; the pipeline's angular acceleration against A w cos(w t).

@@ -310,9 +310,7 @@ class MjcfBuilder {
     // this tag to emulate the URDF's measure_direction.
     auto* text = Child(custom_, "text");
     text->SetAttribute("name", ("ft_measure_direction:" + ft.name).c_str());
-    text->SetAttribute(
-        "data", ft.direction == ForceTorqueSensorDescription::MeasureDirection::kChildToParent ? "child_to_parent"
-                                                                                              : "parent_to_child");
+    text->SetAttribute("data", FtMeasureDirectionName(ft.direction));
   }
 
   void WriteImu(int imu_link) {

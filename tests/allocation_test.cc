@@ -1,14 +1,20 @@
-// One estimator tick allocates nothing on the heap: 32 joints, floating base from the IMU, one
-// contact per sub-graph, differentiated encoders and gyro. malloc itself is interposed (glibc's
-// __libc_malloc does the work), so Eigen's temporaries and operator new are both counted.
+// The per-tick calls allocate nothing on the heap: one estimator tick (32 joints, floating base
+// from the IMU, one contact per sub-graph, differentiated encoders and gyro), one control-law
+// tick, and one whole Session::Step() (controllers, actuation, physics, frames, estimator).
+// malloc itself is interposed (glibc's __libc_malloc does the work), so Eigen's temporaries and
+// operator new are both counted.
 #include <gtest/gtest.h>
 
 #include <atomic>
 #include <cstdlib>
 
 #include "estimator/whole_body_estimator.h"
+#include "controllers/joint_pd.h"
 #include "scenarios/estimator_bridge.h"
+#include "scenarios/scenario.h"
+#include "scenarios/session.h"
 #include "sim/simulator.h"
+#include "tests/support/icub.h"
 
 extern "C" {
 void* __libc_malloc(size_t size);
@@ -49,7 +55,7 @@ TEST(EstimatorAllocation, TickAllocatesNothing) {
     sim.AddPush(push);
   }
   const estimator::EogModel model(LoadRobotDescription(std::string(FORCESIM_MODELS_DIR) + "/icub_urdf/icub.urdf"),
-                                  scenarios::IcubEstimatorOptions(false, Eigen::Vector3d(0, 0, -9.81)));
+                                  test_support::IcubEstimatorOptions(false, Eigen::Vector3d(0, 0, -9.81)));
   const scenarios::SimEstimatorMap map(model, sim.layout());
   estimator::WholeBodyEstimator estimator(model, estimator::EstimatorSettings::ForSensors(200000, 0, false, 0.0055));
   ASSERT_EQ(model.num_joints(), 32);
@@ -83,6 +89,48 @@ TEST(EstimatorAllocation, TickAllocatesNothing) {
   grow.push_back(b(0));
   counting = false;
   EXPECT_GE(allocations.load(), 1);
+}
+
+TEST(ControllerAllocation, JointPdLawTickAllocatesNothing) {
+  const scenarios::Scenario scenario = scenarios::DefaultScenario();
+  ASSERT_EQ(scenario.controllers.size(), 1u);
+  controllers::JointPdLaw law(scenario.controllers[0].setup);
+  sim::SensorFrame sensors;
+  sensors.joint_positions = Eigen::VectorXd::LinSpaced(32, -0.5, 0.5);
+  controllers::ControllerInput input;
+  input.sensors = &sensors;
+  input.joint_position_reference = Eigen::VectorXd::Zero(32);
+  input.joint_velocity_reference = Eigen::VectorXd::Zero(32);
+  controllers::ActuatorCommand command;
+  command.joint_torque = Eigen::VectorXd::Zero(32);
+  long worst = 0;
+  for (int tick = 0; tick < 20; ++tick) {
+    sensors.joint_positions.array() += 1e-3;
+    allocations = 0;
+    counting = true;
+    law.Update(input, command);
+    counting = false;
+    worst = std::max(worst, allocations.load());
+  }
+  EXPECT_EQ(worst, 0) << "heap allocations in one control-law tick";
+  EXPECT_NE(command.joint_torque.norm(), 0.0);
+}
+
+TEST(SessionAllocation, StepAllocatesNothing) {
+  scenarios::Scenario scenario = scenarios::DefaultScenario();
+  scenario.noise = sim::SensorNoiseSettings::Realistic();
+  scenario.pushes[0].start_time = 0.02;  // the hand pushed: skin contact, least squares
+  scenarios::Session session(scenario);
+  long worst = 0;
+  for (int tick = 0; tick < 60; ++tick) {
+    allocations = 0;
+    counting = true;
+    session.Step();
+    counting = false;
+    worst = std::max(worst, allocations.load());
+  }
+  EXPECT_EQ(session.sensors().skin.size(), 1u);
+  EXPECT_EQ(worst, 0) << "heap allocations in one session step";
 }
 
 }  // namespace

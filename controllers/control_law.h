@@ -1,0 +1,96 @@
+// The controller interface. A control law drives one set of joints (a joint group of the robot
+// configuration, or several) from what the robot's software has — the sensor frame, the
+// estimator's virtual joint torques, the references and its own nominal parameters — never the
+// simulator's truth or MuJoCo. It runs at its own period; between its updates the session holds
+// its last command (zero-order hold, as the motor boards hold the last value they received).
+//
+// Adding a law: one file in controllers/ that defines a ControlLaw and registers it with
+// FORCESIM_REGISTER_CONTROL_LAW; scenarios then name it (`law: <name>`) with its gains.
+#pragma once
+
+#include <Eigen/Core>
+#include <functional>
+#include <limits>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "sim/sensor_frame.h"
+
+namespace forcesim::controllers {
+
+// What every law sees at one of its ticks. Joint vectors are in the robot's joint order (the
+// order of SensorFrame::joint_positions).
+struct ControllerInput {
+  double time = 0;  // [s], the instant the command will act from
+  // The latest sensor frame (of the previous 1 ms tick; before the first tick every field is
+  // zero except joint_positions, which hold the commanded start posture).
+  const sim::SensorFrame* sensors = nullptr;
+  // The estimator's latest virtual joint torques (thesis eq. 4.1) [N m], held between its
+  // updates; NaN where the estimator cannot observe a joint (between two contacts) or has not
+  // run yet.
+  Eigen::VectorXd virtual_joint_torques;
+  double virtual_torques_time = -std::numeric_limits<double>::infinity();  // [s] when computed
+  Eigen::VectorXd joint_position_reference;  // [rad]
+  Eigen::VectorXd joint_velocity_reference;  // [rad/s]
+};
+
+// What the actuators receive. A law writes only its own joints' (or motors') entries.
+struct ActuatorCommand {
+  enum class Kind { kJointTorque, kMotorDuty };
+  Eigen::VectorXd joint_torque;  // [N m] per joint: ideal joint-torque actuation
+  Eigen::VectorXd motor_duty;    // PWM duty per motor in the boards' units: motor-side actuation
+};
+
+// A gain a law takes, with its default: a scenario may give it for all the law's joints and
+// override it per joint name prefix.
+struct GainSpec {
+  std::string name;     // e.g. "kp"
+  std::string unit;     // e.g. "N m/rad"
+  double default_value = 0;
+  double minimum = 0;   // smallest accepted value
+  std::string meaning;  // one line for --help and errors
+};
+
+// How a law instance is set up: its joints, its period and one value of each gain per joint.
+struct ControlLawSetup {
+  std::vector<int> joints;               // indices in the robot's joint order
+  std::vector<std::string> joint_names;  // the same joints' names
+  double period = 1e-3;                  // [s], a multiple of the simulation step
+  std::map<std::string, Eigen::VectorXd> gains;  // GainSpec::name -> one value per entry of joints
+};
+
+class ControlLaw {
+ public:
+  virtual ~ControlLaw() = default;
+  // Forgets any history (filters, integrals); the next Update() starts afresh.
+  virtual void Reset() = 0;
+  // Writes the command entries of its joints from `input`. Called once per period; must not
+  // allocate.
+  virtual void Update(const ControllerInput& input, ActuatorCommand& command) = 0;
+  // Which part of the command it writes.
+  virtual ActuatorCommand::Kind output() const = 0;
+};
+
+struct ControlLawInfo {
+  std::string name;         // what scenarios write after `law:`
+  std::string description;  // one line
+  std::vector<GainSpec> gains;
+  std::function<std::unique_ptr<ControlLaw>(const ControlLawSetup&)> make;
+};
+
+// The registry of laws, filled by FORCESIM_REGISTER_CONTROL_LAW at start-up.
+bool RegisterControlLaw(const ControlLawInfo& info);
+const ControlLawInfo* FindControlLaw(const std::string& name);  // nullptr when unknown
+std::vector<std::string> ControlLawNames();                     // sorted
+
+#define FORCESIM_CONTROL_LAW_CAT2(a, b) a##b
+#define FORCESIM_CONTROL_LAW_CAT(a, b) FORCESIM_CONTROL_LAW_CAT2(a, b)
+#define FORCESIM_REGISTER_CONTROL_LAW(info_expression)                                      \
+  namespace {                                                                               \
+  const bool FORCESIM_CONTROL_LAW_CAT(registered_control_law_, __LINE__) =                  \
+      ::forcesim::controllers::RegisterControlLaw(info_expression);                         \
+  }
+
+}  // namespace forcesim::controllers

@@ -1,0 +1,43 @@
+#include "scenarios/observers/grading_observer.h"
+
+#include <sstream>
+
+namespace forcesim::scenarios {
+
+GradingObserver::GradingObserver(const Session& session)
+    : grader_(session.estimator_model(), session.layout(), session.estimator_map()) {}
+
+void GradingObserver::OnTick(const Session& session) {
+  const sim::TruthFrame& truth = session.truth();
+  if (!session.estimated_this_tick() || truth.time < kGradingStart) return;
+  grader_.Add(session.estimator().measurements(), session.estimator().data(), truth, session.sensors(),
+              truth.link_rotation_world);
+}
+
+void GradingObserver::Finish(const Session& session, RunSummary& summary) {
+  const EstimatorScenarioSettings& es = session.scenario().estimator;
+  std::ostringstream out;
+  out << "\nestimator       EOG from " << es.urdf << "\n                kinematics from "
+      << (es.fixed_base_kinematics ? "the fixed base" : "the head IMU") << ", joint derivatives "
+      << (es.exact_derivatives ? "exact (oracle)" : "by adaptive-window least squares")
+      << (es.mass_scale.empty() ? "" : ", with model mass errors") << "; every "
+      << session.estimator_period_ticks() * session.timestep() * 1e3 << " ms; graded from t = " << kGradingStart
+      << " s\n";
+  out << grader_.EstimateErrorTable() << grader_.PredictionErrorTable(session.robot());
+  summary.sections += out.str();
+
+  const estimator::EogModel& model = session.estimator_model();
+  EstimateReport& r = summary.estimates;
+  for (size_t i = 0; i < model.ft_sensors().size(); ++i) {
+    r.ft_sensors.push_back(model.ft_sensors()[i].name);
+    r.prediction_error.push_back(grader_.prediction_error(static_cast<int>(i)));
+  }
+  for (size_t g = 0; g < model.subgraphs().size(); ++g) {
+    r.subgraphs.push_back(model.subgraphs()[g].default_link);
+    r.external_error.push_back(grader_.external_error(static_cast<int>(g)));
+  }
+  r.joint_torque_rms = grader_.joint_torque_rms();
+  r.joint_torque_max = grader_.joint_torque_max_abs_error();
+}
+
+}  // namespace forcesim::scenarios

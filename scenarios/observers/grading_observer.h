@@ -1,0 +1,27 @@
+// Grades the estimator against the simulator's truth at every tick the estimator updates
+// (from kGradingStart on, when the differentiators' windows are full) and adds the estimate
+// error tables, in the thesis' Table 4.1 layout, to the summary.
+#pragma once
+
+#include <memory>
+
+#include "scenarios/estimate_grading.h"
+#include "scenarios/run_observer.h"
+
+namespace forcesim::scenarios {
+
+// Grading starts once the adaptive windows (25 samples) are full [s].
+constexpr double kGradingStart = 0.05;
+
+class GradingObserver : public RunObserver {
+ public:
+  explicit GradingObserver(const Session& session);
+  void OnTick(const Session& session) override;
+  void Finish(const Session& session, RunSummary& summary) override;
+  const EstimateGrader& grader() const { return grader_; }
+
+ private:
+  EstimateGrader grader_;
+};
+
+}  // namespace forcesim::scenarios

@@ -1,0 +1,93 @@
+// One run of a scenario, stepped tick by tick: the loop that the runner, the benchmarks and the
+// tests share. Built once from a scenario (MuJoCo model, simulator, estimator, control laws,
+// references); Reset() starts it again without reloading anything.
+//
+// Step() follows the real robot's order within one 1 ms tick k (time t_k):
+//   1. each control law whose period is due computes its command from the latest measurements
+//      (the sensor frame of tick k-1) and the latest estimates; the others hold theirs;
+//   2. actuation: the held command is applied;
+//   3. physics: the simulator integrates to t_{k+1}, producing the sensor and truth frames of t_k;
+//   4. the estimator, when its period is due, updates from that sensor frame; its outputs are
+//      held until its next update (as the motor boards hold the last virtual torque).
+#pragma once
+
+#include <chrono>
+#include <memory>
+#include <vector>
+
+#include "controllers/control_law.h"
+#include "estimator/whole_body_estimator.h"
+#include "scenarios/estimator_bridge.h"
+#include "scenarios/scenario.h"
+#include "scenarios/trajectory.h"
+#include "sim/simulator.h"
+
+namespace forcesim::scenarios {
+
+class Session {
+ public:
+  // Throws ScenarioError, sim::SimError or DescriptionError with a clear message.
+  explicit Session(const Scenario& scenario);
+
+  // Back to t = 0: the simulator at the scenario's keyframe, the estimator's and the control
+  // laws' histories cleared, the pushes kept.
+  void Reset();
+  // One tick (see above). Throws sim::SimError on a divergence, std::invalid_argument when the
+  // estimator receives a non-finite measurement.
+  void Step();
+  bool finished() const { return tick_ >= num_ticks_; }
+
+  long tick() const { return tick_; }  // ticks stepped since Reset()
+  long num_ticks() const { return num_ticks_; }
+  double timestep() const { return simulator_.timestep(); }
+
+  const Scenario& scenario() const { return scenario_; }
+  const RobotConfig& robot() const { return scenario_.robot; }
+  const sim::Simulator& simulator() const { return simulator_; }
+  const sim::RobotLayout& layout() const { return simulator_.layout(); }
+  // Of the last Step(): what the robot measured and what really happened, at the same instant.
+  const sim::SensorFrame& sensors() const { return simulator_.sensors(); }
+  const sim::TruthFrame& truth() const { return simulator_.truth(); }
+  // What the control laws saw and commanded in the last Step().
+  const controllers::ControllerInput& controller_input() const { return controller_input_; }
+  const controllers::ActuatorCommand& command() const { return command_; }
+
+  bool has_estimator() const { return estimator_ != nullptr; }
+  // Only with has_estimator(): the estimator, its model and the index maps to the simulator.
+  const estimator::EogModel& estimator_model() const { return *eog_model_; }
+  const estimator::WholeBodyEstimator& estimator() const { return *estimator_; }
+  const SimEstimatorMap& estimator_map() const { return *map_; }
+  // The estimator updated in the last Step() (its outputs are that tick's, not held ones).
+  bool estimated_this_tick() const { return estimated_this_tick_; }
+  long estimator_period_ticks() const { return estimator_period_ticks_; }
+
+  // Wall time spent in the physics (simulator ticks: physics + sensor and truth frames) [s].
+  double physics_wall_seconds() const { return std::chrono::duration<double>(physics_wall_).count(); }
+
+ private:
+  struct LawInstance {
+    std::unique_ptr<controllers::ControlLaw> law;
+    long period_ticks = 1;
+  };
+
+  Scenario scenario_;
+  sim::Simulator simulator_;
+  JointTrajectory trajectory_;
+  std::vector<LawInstance> laws_;
+  std::unique_ptr<estimator::EogModel> eog_model_;
+  std::unique_ptr<estimator::WholeBodyEstimator> estimator_;
+  std::unique_ptr<SimEstimatorMap> map_;
+  long estimator_period_ticks_ = 1;
+  long num_ticks_ = 0;
+  long tick_ = 0;
+  bool estimated_this_tick_ = false;
+  sim::SensorFrame start_frame_;  // the controllers' "latest measurements" before the first tick
+  controllers::ControllerInput controller_input_;
+  controllers::ActuatorCommand command_;
+  std::chrono::steady_clock::duration physics_wall_{};
+};
+
+// A period [s] as a whole number of simulation steps (the scenario loader has checked it).
+long PeriodTicks(double period, double timestep);
+
+}  // namespace forcesim::scenarios

@@ -1,0 +1,98 @@
+#include "scenarios/robot_config.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+
+#include "estimator/eog_model.h"
+#include "estimator/robot_description.h"
+#include "scenarios/estimate_grading.h"
+#include "tests/support/files.h"
+#include "tests/support/icub.h"
+
+namespace forcesim::scenarios {
+namespace {
+
+namespace fs = std::filesystem;
+
+TEST(RobotConfig, IcubGroupsPartitionItsJointsAsItsControlBoardsDo) {
+  const RobotConfig& icub = test_support::Icub();
+  EXPECT_EQ(icub.name, "icub");
+  EXPECT_TRUE(fs::is_regular_file(icub.estimator_urdf));
+  const RobotDescription urdf = LoadRobotDescription(icub.estimator_urdf);
+  std::set<std::string> grouped;
+  int count = 0;
+  for (const auto& g : icub.joint_groups)
+    for (const auto& j : g.joints) grouped.insert(j), ++count;
+  int movable = 0;
+  for (const auto& j : urdf.joints) {
+    if (!j.movable()) continue;
+    ++movable;
+    EXPECT_TRUE(grouped.count(j.name)) << j.name;
+  }
+  EXPECT_EQ(movable, 32);
+  EXPECT_EQ(count, 32);  // no joint twice
+  // 7 per arm, 6 per leg, 3 torso, 3 neck (the mission's iCub)
+  for (const auto& [group, size] : std::vector<std::pair<std::string, size_t>>{
+           {"left_arm", 7}, {"right_arm", 7}, {"left_leg", 6}, {"right_leg", 6}, {"torso", 3}, {"head", 3}}) {
+    ASSERT_NE(icub.FindJointGroup(group), nullptr) << group;
+    EXPECT_EQ(icub.FindJointGroup(group)->joints.size(), size) << group;
+  }
+}
+
+TEST(RobotConfig, IcubSensorsAreTheThesisRowsAndEverySubgraphHasItsDefault) {
+  const RobotConfig& icub = test_support::Icub();
+  ASSERT_EQ(icub.ft_sensors.size(), 4u);
+  for (const auto& label : icub.ft_sensors) EXPECT_NE(FindThesisTable41Row(label.limb), nullptr) << label.limb;
+  // The Table 4.1 rows as the thesis orders them: right arm, left arm, right leg, left leg.
+  EXPECT_EQ(Table41Limbs(icub), (std::vector<std::string>{"right arm", "left arm", "right leg", "left leg"}));
+  const estimator::EogModel model(LoadRobotDescription(icub.estimator_urdf), EstimatorOptions(icub, false));
+  ASSERT_EQ(model.subgraphs().size(), 5u);
+  std::set<std::string> defaults;
+  for (const auto& g : model.subgraphs()) defaults.insert(g.default_link);
+  EXPECT_EQ(defaults.size(), 5u);  // one given default per sub-graph, none falling back to a top node
+  for (const auto& c : icub.default_contacts) EXPECT_TRUE(defaults.count(c.link)) << c.link;
+}
+
+// A broken copy of the iCub configuration fails with file, field and expectation.
+void ExpectConfigError(const std::string& from, const std::string& to, const std::string& field,
+                       const std::string& expectation) {
+  std::string text = test_support::ReadFile(DefaultRobotConfigFile());
+  const size_t at = text.find(from);
+  ASSERT_NE(at, std::string::npos) << from;
+  text.replace(at, from.size(), to);
+  const std::string path = test_support::TestTempDir() + "robot.yaml";
+  std::string urdf_line = "estimator_urdf: " + test_support::IcubUrdf();
+  const size_t u = text.find("estimator_urdf: ../icub_urdf/icub.urdf");
+  if (u != std::string::npos) text.replace(u, std::string("estimator_urdf: ../icub_urdf/icub.urdf").size(), urdf_line);
+  std::ofstream(path) << text;
+  try {
+    LoadRobotConfig(path);
+    ADD_FAILURE() << "no error for " << field;
+  } catch (const ScenarioError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find(path), std::string::npos) << what;
+    EXPECT_NE(what.find(field), std::string::npos) << "field '" << field << "' not named in: " << what;
+    EXPECT_NE(what.find(expectation), std::string::npos) << "'" << expectation << "' not in: " << what;
+  }
+}
+
+TEST(RobotConfig, BadConfigurationsNameFileFieldAndExpectation) {
+  ExpectConfigError("l_elbow, l_wrist_prosup", "l_elbw, l_wrist_prosup", "joint_groups.left_arm[3]",
+                    "unknown movable joint 'l_elbw'");
+  ExpectConfigError("torso: [torso_pitch, torso_roll, torso_yaw]", "torso: [torso_pitch, torso_roll, torso_yaw, l_knee]",
+                    "joint_groups.left_leg[3]", "already in group torso");
+  ExpectConfigError("head: [neck_pitch, neck_roll, neck_yaw]", "head: [neck_pitch, neck_roll]", "joint_groups",
+                    "joint 'neck_yaw' is in no group");
+  ExpectConfigError("{sensor: r_arm_ft", "{sensor: r_arm_fts", "ft_sensors[0].sensor", "unknown F/T sensor 'r_arm_fts'");
+  ExpectConfigError("{link: l_sole", "{link: l_sol", "default_contacts[2].link", "unknown link 'l_sol'");
+  ExpectConfigError("imu_frame: imu_frame", "imu_frame: imu", "imu_frame", "unknown link 'imu'");
+  ExpectConfigError("head: [", "all: [", "joint_groups.all", "reserved");
+  ExpectConfigError("name: icub", "name: icub\ncolour: blue", "colour", "unknown field");
+  ExpectConfigError("name: icub", "nam: icub", "name", "missing");
+}
+
+}  // namespace
+}  // namespace forcesim::scenarios

@@ -1,0 +1,183 @@
+// The Session: the one loop, compared with the same loop wired by hand, reset and run again,
+// and at its rates (estimator and control laws with their own periods, outputs held between).
+#include "scenarios/session.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "controllers/joint_pd.h"
+#include "estimator/robot_description.h"
+#include "scenarios/estimator_bridge.h"
+#include "scenarios/scenario.h"
+#include "scenarios/trajectory.h"
+#include "sim/simulator.h"
+#include "tests/support/icub.h"
+
+namespace forcesim::scenarios {
+namespace {
+
+// What a tick leaves behind, to compare runs bit for bit.
+struct TickRecord {
+  Eigen::VectorXd joint_torque_truth, encoders, estimated_torques, command;
+  Wrench ft0;
+};
+
+std::vector<TickRecord> StepAndRecord(Session& session, int ticks) {
+  std::vector<TickRecord> out;
+  for (int k = 0; k < ticks; ++k) {
+    session.Step();
+    out.push_back({session.truth().joint_torque, session.sensors().joint_positions,
+                   session.has_estimator() ? session.estimator().data().joint_torques : Eigen::VectorXd(),
+                   session.command().joint_torque, session.sensors().ft[0]});
+  }
+  return out;
+}
+
+void ExpectIdentical(const std::vector<TickRecord>& a, const std::vector<TickRecord>& b) {
+  ASSERT_EQ(a.size(), b.size());
+  for (size_t k = 0; k < a.size(); ++k) {
+    // exact equality: the same computation in the same order (NaN != NaN, so compare as arrays)
+    EXPECT_TRUE(a[k].joint_torque_truth.cwiseEqual(b[k].joint_torque_truth).all()) << "tick " << k;
+    EXPECT_TRUE(a[k].encoders.cwiseEqual(b[k].encoders).all()) << "tick " << k;
+    EXPECT_TRUE((a[k].estimated_torques.array() == b[k].estimated_torques.array() ||
+                 (a[k].estimated_torques.array().isNaN() && b[k].estimated_torques.array().isNaN()))
+                    .all())
+        << "tick " << k;
+    EXPECT_TRUE(a[k].command.cwiseEqual(b[k].command).all()) << "tick " << k;
+    EXPECT_EQ(a[k].ft0.force, b[k].ft0.force) << "tick " << k;
+  }
+}
+
+Scenario ShortDefault(double duration, bool realistic) {
+  Scenario s = DefaultScenario();
+  s.duration = duration;
+  s.pushes[0].start_time = 0.1;  // the hand pushed during the run
+  if (realistic) s.noise = sim::SensorNoiseSettings::Realistic();
+  return s;
+}
+
+TEST(Session, ResetRunsTheSameScenarioAgainBitForBit) {
+  Session session(ShortDefault(0.3, true));
+  const auto first = StepAndRecord(session, 300);
+  EXPECT_TRUE(session.finished());
+  session.Reset();
+  EXPECT_EQ(session.tick(), 0);
+  EXPECT_EQ(session.simulator().time(), 0.0);
+  ExpectIdentical(first, StepAndRecord(session, 300));
+}
+
+// The session against the loop wired by hand from the pieces (simulator, references, joint PD,
+// estimator from the robot configuration), in the robot's order: command from the previous
+// tick's encoders, physics, estimator on this tick's frame.
+TEST(Session, EqualsTheLoopWiredByHand) {
+  const Scenario scenario = ShortDefault(0.3, true);
+  Session session(scenario);
+  const auto from_session = StepAndRecord(session, 300);
+
+  sim::Simulator simulator(scenario.scene_file, scenario.noise);
+  simulator.Reset(scenario.keyframe);
+  for (const sim::Push& p : scenario.pushes) simulator.AddPush(p);
+  const int n = simulator.layout().num_joints();
+  const JointTrajectory trajectory(scenario.references, simulator.layout().joint_names, simulator.home_joint_positions());
+  controllers::JointPdLaw pd(scenario.controllers[0].setup);
+  const estimator::EogModel model(LoadRobotDescription(test_support::IcubUrdf()),
+                                  test_support::IcubEstimatorOptions(false, simulator.gravity_in_root_link()));
+  const sim::SensorNoiseSettings& noise = scenario.noise;
+  estimator::WholeBodyEstimator estimator(
+      model, estimator::EstimatorSettings::ForSensors(noise.encoders.ticks_per_revolution, noise.encoders.sigma,
+                                                      noise.imu.provides_angular_acceleration,
+                                                      noise.imu.angular_velocity.sigma, simulator.timestep()));
+  const SimEstimatorMap map(model, simulator.layout());
+  sim::SensorFrame start;
+  start.joint_positions = simulator.home_joint_positions();
+  controllers::ControllerInput input;
+  input.sensors = &start;
+  input.joint_position_reference.resize(n);
+  input.joint_velocity_reference.resize(n);
+  controllers::ActuatorCommand command;
+  command.joint_torque = Eigen::VectorXd::Zero(n);
+  std::vector<TickRecord> by_hand;
+  for (int k = 0; k < 300; ++k) {
+    trajectory.Evaluate(simulator.time(), input.joint_position_reference, input.joint_velocity_reference);
+    pd.Update(input, command);
+    simulator.SetJointTorqueCommand(command.joint_torque);
+    simulator.Tick();
+    input.sensors = &simulator.sensors();
+    CopySensorFrame(simulator.sensors(), map, estimator.input());
+    estimator.Update();
+    by_hand.push_back({simulator.truth().joint_torque, simulator.sensors().joint_positions,
+                       estimator.data().joint_torques, command.joint_torque, simulator.sensors().ft[0]});
+  }
+  ExpectIdentical(from_session, by_hand);
+  EXPECT_EQ(session.sensors().skin.size(), 1u);  // the push was on: the comparison covers a contact
+}
+
+// Estimator every 10 ms: it updates on ticks 0, 10, 20, ...; between updates the controllers see
+// the last virtual torques, unchanged; at its updates (ideal sensors, exact derivatives) they are
+// the true joint torques of that instant.
+TEST(Session, EstimatorRunsAtItsPeriodAndItsOutputsAreHeld) {
+  Scenario scenario = ShortDefault(0.2, false);
+  scenario.estimator.period = 0.01;
+  scenario.estimator.exact_derivatives = true;
+  Session session(scenario);
+  EXPECT_EQ(session.estimator_period_ticks(), 10);
+  EXPECT_DOUBLE_EQ(session.estimator().settings().sample_time, 0.01);
+  Eigen::VectorXd held;
+  int updates = 0;
+  for (int k = 0; k < 200; ++k) {
+    session.Step();
+    const controllers::ControllerInput& in = session.controller_input();
+    EXPECT_EQ(session.estimated_this_tick(), k % 10 == 0) << "tick " << k;
+    if (session.estimated_this_tick()) {
+      ++updates;
+      held = in.virtual_joint_torques;
+      EXPECT_DOUBLE_EQ(in.virtual_torques_time, session.truth().time);
+      double worst = 0;
+      for (int j = 0; j < session.layout().num_joints(); ++j)
+        worst = std::max(worst, std::abs(in.virtual_joint_torques(j) - session.truth().joint_torque(j)));
+      // exact physics: the estimator's torques equal the simulator's to round-off (1e-8 N m, the
+      // exactness tests' bound over 32 joints)
+      EXPECT_LT(worst, 1e-8) << "tick " << k;
+    } else {
+      EXPECT_TRUE(in.virtual_joint_torques.cwiseEqual(held).all()) << "tick " << k;
+      EXPECT_NEAR(in.virtual_torques_time, 0.01 * (k / 10), 1e-12) << "tick " << k;
+    }
+  }
+  EXPECT_EQ(updates, 20);
+}
+
+// A law every 5 ms holds its joints' commands between its updates; a 1 ms law on the other
+// joints updates every tick; the simulator receives the held command.
+TEST(Session, EachControlLawRunsAtItsPeriodAndItsCommandIsHeld) {
+  Scenario scenario = LoadScenarioText(R"(name: rates
+scene: icub_mjcf/scene.xml
+duration: 0.1
+controllers:
+  - {law: joint_pd, groups: [left_arm], period: 0.005}
+  - {law: joint_pd, groups: [torso, head, right_arm, left_leg, right_leg], period: 0.001}
+trajectory:
+  - {joint: l_elbow, type: sine, amplitude: 0.3, frequency: 2}
+  - {joint: r_elbow, type: sine, amplitude: 0.3, frequency: 2}
+estimator: {enabled: false}
+)", "<test>", "");
+  Session session(scenario);
+  const sim::RobotLayout& layout = session.layout();
+  const int l_elbow = layout.FindJoint("l_elbow"), r_elbow = layout.FindJoint("r_elbow");
+  Eigen::VectorXd previous = Eigen::VectorXd::Zero(layout.num_joints());
+  int l_changes = 0, r_changes = 0;
+  for (int k = 0; k < 100; ++k) {
+    session.Step();
+    const Eigen::VectorXd& command = session.command().joint_torque;
+    if (k % 5 != 0) EXPECT_EQ(command(l_elbow), previous(l_elbow)) << "tick " << k;
+    l_changes += command(l_elbow) != previous(l_elbow);
+    r_changes += command(r_elbow) != previous(r_elbow);
+    EXPECT_EQ(session.simulator().data()->ctrl[layout.joint_actuator[l_elbow]], command(l_elbow));
+    previous = command;
+  }
+  EXPECT_EQ(l_changes, 20);  // every update moves a joint tracking a 2 Hz sine
+  EXPECT_EQ(r_changes, 100);
+}
+
+}  // namespace
+}  // namespace forcesim::scenarios
