@@ -19,6 +19,6 @@ find_library(KDL_PARSER_LIBRARY kdl_parser REQUIRED)
 add_executable(estimator_benchmark estimator_benchmark.cc)
 target_include_directories(estimator_benchmark PRIVATE ${orocos_kdl_INCLUDE_DIRS} ${KDL_PARSER_INCLUDE_DIR}
                            ${urdfdom_INCLUDE_DIRS})
-target_link_libraries(estimator_benchmark PRIVATE forcesim::estimator forcesim::sim benchmark::benchmark
+target_link_libraries(estimator_benchmark PRIVATE forcesim::scenarios benchmark::benchmark
                       ${KDL_PARSER_LIBRARY} ${orocos_kdl_LIBRARIES} ${urdfdom_LIBRARIES})
 target_compile_definitions(estimator_benchmark PRIVATE FORCESIM_MODELS_DIR="${FORCESIM_MODELS_DIR}")

@@ -33,6 +33,7 @@
 #include "estimator/wrench_pass.h"
 #include "sim/mujoco_eigen.h"
 #include "sim/simulator.h"
+#include "tests/support/icub.h"
 #include "tests/support/random_state.h"
 
 namespace {
@@ -59,14 +60,8 @@ Eigen::Vector3d GravityInBody(const mjModel* m, const mjData* d, int body) {
   return forcesim::sim::BodyRotation(d, body).transpose() * Eigen::Map<const Eigen::Vector3d>(m->opt.gravity);
 }
 
-EogOptions Options() {
-  EogOptions o;
-  o.fixed_base = false;
-  o.imu_frame = "imu_frame";
-  o.default_contacts = {{"l_hand_dh_frame", {0, 0, 0}}, {"r_hand_dh_frame", {0, 0, 0}}, {"l_sole", {0, 0, 0}},
-                        {"r_sole", {0, 0, 0}}, {"root_link", {0, 0, 0}}};
-  return o;
-}
+// The estimator options of the project iCub (models/icub/robot.yaml), kinematics from the IMU.
+EogOptions Options() { return forcesim::test_support::IcubEstimatorOptions(); }
 
 // Everything the benchmarks share, built once in main() before any timing.
 struct Testbed {
