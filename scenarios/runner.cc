@@ -68,10 +68,11 @@ RunSummary RunScenario(const Scenario& scenario, const RunOptions& options) {
   table << std::setprecision(3) << "simulated       " << summary.simulated_seconds << " s in " << summary.ticks
         << " ticks of " << session.timestep() * 1e3 << " ms\n";
   table << "controllers    ";
-  for (const ControllerSettings& c : scenario.controllers) {
-    table << " " << c.law << " on";
-    for (const std::string& g : c.groups) table << " " << g;
-    table << " every " << std::setprecision(0) << c.setup.period * 1e3 << " ms;";
+  for (size_t i = 0; i < scenario.controllers.size(); ++i) {
+    const ControllerSettings& c = scenario.controllers[i];
+    table << (i ? "; " : " ") << c.law << " (";
+    for (size_t g = 0; g < c.groups.size(); ++g) table << (g ? ", " : "") << c.groups[g];
+    table << ") every " << std::setprecision(0) << c.setup.period * 1e3 << " ms";
   }
   table << "\n";
   table << std::setprecision(1) << "real-time factor " << summary.simulated_seconds / summary.simulation_wall_seconds
