@@ -7,6 +7,7 @@
 
 #include "estimator/robot_description.h"
 #include "scenarios/yaml_fields.h"
+#include "sim/transmission.h"
 
 namespace forcesim::scenarios {
 namespace fs = std::filesystem;
@@ -24,6 +25,121 @@ std::string RobotConfig::JointGroupNames() const {
 }
 
 std::string DefaultRobotConfigFile() { return (fs::path(FORCESIM_MODELS_DIR) / "icub" / "robot.yaml").string(); }
+
+namespace {
+
+Eigen::MatrixXd Matrix(Fields& f, const std::string& key, int n) {
+  const YAML::Node node = f.Node(key);
+  const std::string expected = "expected a " + std::to_string(n) + "x" + std::to_string(n) + " matrix [[...], ...] of numbers";
+  if (!node || !node.IsSequence() || static_cast<int>(node.size()) != n) f.Fail(key, expected);
+  Eigen::MatrixXd m(n, n);
+  for (int r = 0; r < n; ++r) {
+    if (!node[r].IsSequence() || static_cast<int>(node[r].size()) != n) f.Fail(key, expected);
+    for (int c = 0; c < n; ++c) {
+      try {
+        m(r, c) = node[r][c].as<double>();
+      } catch (const YAML::BadConversion&) {
+        f.Fail(key, expected);
+      }
+      if (!std::isfinite(m(r, c))) f.Fail(key, expected);
+    }
+  }
+  return m;
+}
+
+void ReadActuation(Fields& f, const std::string& path, const RobotDescription& description,
+                   sim::ActuationParameters& actuation) {
+  // Motor types: named parameter sets, each with its source.
+  const YAML::Node types = f.Node("motor_types");
+  if (!types || !types.IsMap()) f.Fail("motor_types", "expected a map: motor type -> parameters");
+  std::map<std::string, sim::BrushlessMotorParameters> type_of;
+  for (const auto& kv : types) {
+    sim::BrushlessMotorParameters m;
+    m.name = kv.first.as<std::string>();
+    Fields p(kv.second, path, "motor_types." + m.name);
+    m.resistance = p.Positive("resistance");
+    m.inductance = p.NonNegative("inductance", 0);
+    m.torque_constant = p.Positive("torque_constant");
+    m.back_emf_constant = p.Positive("back_emf_constant");
+    m.rotor_inertia = p.Positive("rotor_inertia");
+    m.viscous_friction = p.NonNegative("viscous_friction", 0);
+    m.static_friction = p.NonNegative("static_friction", 0);
+    m.supply_voltage = p.Positive("supply_voltage");
+    m.duty_per_volt = p.Positive("duty_per_volt");
+    m.duty_full_scale = p.Positive("duty_full_scale");
+    m.source = p.String("source");
+    p.RejectUnknown();
+    type_of[m.name] = m;
+  }
+  auto motor_of_type = [&](Fields& t, const std::string& key, const std::string& type, const std::string& name) {
+    const auto it = type_of.find(type);
+    if (it == type_of.end()) t.Fail(key, "motor type '" + type + "' has no parameters in motor_types");
+    sim::BrushlessMotorParameters m = it->second;
+    m.name = name;
+    actuation.motors.push_back(m);
+  };
+
+  // Coupled transmissions: joints, one motor type per motor, M2J, gear ratios.
+  const YAML::Node coupled = f.Node("transmissions");
+  if (coupled && !coupled.IsSequence()) f.Fail("transmissions", "expected a list of transmissions");
+  for (size_t i = 0; coupled && i < coupled.size(); ++i) {
+    Fields t(coupled[i], path, "transmissions[" + std::to_string(i) + "]");
+    sim::TransmissionParameters tr;
+    tr.name = t.String("name");
+    tr.joints = t.StringList("joints");
+    const int n = static_cast<int>(tr.joints.size());
+    const std::vector<std::string> motor_types = t.StringList("motor_types");
+    if (static_cast<int>(motor_types.size()) != n)
+      t.Fail("motor_types", "expected one motor type per joint (" + std::to_string(n) + ")");
+    for (int k = 0; k < n; ++k) {
+      tr.motors.push_back(tr.name + "_m" + std::to_string(k));
+      motor_of_type(t, "motor_types", motor_types[k], tr.motors.back());
+    }
+    tr.motor_to_joint = Matrix(t, "motor_to_joint", n);
+    const YAML::Node gears = t.Node("gear_ratio");
+    if (!gears || !gears.IsSequence() || static_cast<int>(gears.size()) != n)
+      t.Fail("gear_ratio", "expected one gear ratio per motor (" + std::to_string(n) + ")");
+    tr.gear_ratio.resize(n);
+    for (int k = 0; k < n; ++k) tr.gear_ratio(k) = gears[k].as<double>();
+    tr.source = t.String("source");
+    t.RejectUnknown();
+    actuation.transmissions.push_back(tr);
+  }
+  // One motor per joint: a list of {joints, motor_type, gear_ratio, source}.
+  const YAML::Node single = f.Node("single_joint_transmissions");
+  if (single && !single.IsSequence()) f.Fail("single_joint_transmissions", "expected a list of {joints, motor_type, gear_ratio, source}");
+  for (size_t i = 0; single && i < single.size(); ++i) {
+    Fields t(single[i], path, "single_joint_transmissions[" + std::to_string(i) + "]");
+    const std::vector<std::string> joints = t.StringList("joints");
+    const std::string type = t.String("motor_type");
+    const double gear = t.Positive("gear_ratio");
+    const std::string source = t.String("source");
+    t.RejectUnknown();
+    for (const std::string& joint : joints) {
+      sim::TransmissionParameters tr;
+      tr.name = joint;
+      tr.joints = {joint};
+      tr.motors = {joint + "_motor"};
+      motor_of_type(t, "motor_type", type, tr.motors[0]);
+      tr.motor_to_joint = Eigen::MatrixXd::Identity(1, 1);
+      tr.gear_ratio = Eigen::VectorXd::Constant(1, gear);
+      tr.source = source;
+      actuation.transmissions.push_back(tr);
+    }
+  }
+  // The whole map must be valid on the URDF's joints: invertible couplings, each joint and
+  // motor in one transmission.
+  std::vector<std::string> joints;
+  for (const JointDescription& j : description.joints)
+    if (j.movable()) joints.push_back(j.name);
+  try {
+    sim::Transmission check(actuation, joints);
+  } catch (const std::invalid_argument& e) {
+    f.Fail("transmissions", e.what());
+  }
+}
+
+}  // namespace
 
 RobotConfig LoadRobotConfig(const std::string& path) {
   std::ifstream in(path);
@@ -103,6 +219,7 @@ RobotConfig LoadRobotConfig(const std::string& path) {
     }
     for (const JointDescription& j : description.joints)
       if (j.movable() && !group_of_joint.count(j.name)) g.Fail("", "joint '" + j.name + "' is in no group; expected every movable joint in one");
+    ReadActuation(f, path, description, r.actuation);
     f.RejectUnknown();
   } catch (const YAML::Exception& e) {
     throw ScenarioError(path + ": line " + std::to_string(e.mark.line + 1) + ": " + e.msg);

@@ -10,6 +10,7 @@
 
 #include "estimator/eog_model.h"
 #include "scenarios/scenario_error.h"
+#include "sim/actuation_parameters.h"
 
 namespace forcesim::scenarios {
 
@@ -31,6 +32,9 @@ struct RobotConfig {
   std::vector<ForceTorqueSensorLabel> ft_sensors;  // Table 4.1 row order
   std::vector<estimator::DefaultContact> default_contacts;
   std::vector<JointGroup> joint_groups;  // every movable URDF joint in exactly one
+  // Motors and transmissions (every movable joint in exactly one transmission), checked by
+  // building a sim::Transmission on the URDF's joints.
+  sim::ActuationParameters actuation;
 
   // The group of that name, or nullptr.
   const JointGroup* FindJointGroup(const std::string& group) const;
@@ -42,8 +46,9 @@ struct RobotConfig {
 std::string DefaultRobotConfigFile();
 
 // Loads and checks a robot configuration: every name it gives (IMU frame, base link, F/T
-// sensors, contact links, joints) must be in its estimator URDF, and every movable joint in
-// exactly one group. Throws ScenarioError "<file>: <field>: <expectation>".
+// sensors, contact links, joints) must be in its estimator URDF, every movable joint in exactly
+// one group and one transmission, every coupling invertible and every motor type defined with
+// positive electrical parameters. Throws ScenarioError "<file>: <field>: <expectation>".
 RobotConfig LoadRobotConfig(const std::string& path);
 
 // The estimator options of this robot: kinematics from the IMU, or from the fixed base with

@@ -8,6 +8,8 @@ add_library(forcesim_sim
   offscreen_renderer.cc
   video_writer.cc
   png_writer.cc
+  transmission.cc
+  brushless_motor.cc
 )
 add_library(forcesim::sim ALIAS forcesim_sim)
 target_include_directories(forcesim_sim PUBLIC ${PROJECT_SOURCE_DIR})

@@ -92,6 +92,16 @@ TEST(RobotConfig, BadConfigurationsNameFileFieldAndExpectation) {
   ExpectConfigError("head: [", "all: [", "joint_groups.all", "reserved");
   ExpectConfigError("name: icub", "name: icub\ncolour: blue", "colour", "unknown field");
   ExpectConfigError("name: icub", "nam: icub", "name", "missing");
+  // actuation: a singular coupling, a motor type without parameters, a joint in two transmissions
+  ExpectConfigError("[[0.5, 0.5, 0], [-0.5, 0.5, 0], [0.275, 0.275, 0.55]]", "[[0.5, 0.5, 0], [0.5, 0.5, 0], [0.275, 0.275, 0.55]]",
+                    "transmissions", "transmission 'torso': coupling matrix is singular");
+  ExpectConfigError("motor_types: [rbe_01210, rbe_01210, rbe_01210]", "motor_types: [rbe_01210, rbe_9999, rbe_01210]",
+                    "transmissions[2].motor_types", "motor type 'rbe_9999' has no parameters");
+  ExpectConfigError("joints: [l_elbow, r_elbow,", "joints: [l_knee, l_elbow, r_elbow,", "transmissions",
+                    "joint 'l_knee' is already driven by transmission 'l_knee'");
+  ExpectConfigError("motor_to_joint: [[1, 1], [0, 1]]", "motor_to_joint: [[1, 1, 0], [0, 1, 0]]",
+                    "transmissions[3].motor_to_joint", "expected a 2x2 matrix");
+  ExpectConfigError("resistance: 0.664", "resistance: -0.664", "motor_types.rbe_shoulder_1.resistance", "positive");
 }
 
 }  // namespace

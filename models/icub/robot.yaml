@@ -39,3 +39,90 @@ joint_groups:
   right_arm: [r_shoulder_pitch, r_shoulder_roll, r_shoulder_yaw, r_elbow, r_wrist_prosup, r_wrist_pitch, r_wrist_yaw]
   left_leg: [l_hip_pitch, l_hip_roll, l_hip_yaw, l_knee, l_ankle_pitch, l_ankle_roll]
   right_leg: [r_hip_pitch, r_hip_roll, r_hip_yaw, r_knee, r_ankle_pitch, r_ankle_roll]
+
+# ---------------------------------------------------------------------------------------------
+# Actuation (thesis Sect. 5.1): brushless motors and their transmissions to the joints.
+# Conventions (robots-configuration's *-mec.xml): q_j = M2J q_m with q_m the motor angles after
+# the gearbox; motor shaft angle = gear_ratio * q_m. Every movable joint is in one transmission.
+# Where a value has no source for that joint it says so; the README lists the same gaps.
+motor_types:
+  # Shoulder motor 1 (shoulder pitch side): thesis Table 5.1, column M1. The thesis gives no
+  # inductance or static friction: L and the static friction are iCubGenova01's shoulder motor
+  # (robots-configuration robots-icebox/iCubGenova01/hardware/motorSpecs/icub_left_arm.xml).
+  # Supply 48 V: iCubGenova01. h = 33.25 duty/V: thesis Table 5.1; full scale 800: the
+  # brushless boards (icub-firmware motorControllerDsp56f807; 800 / h = 24.1 V binds before the
+  # supply does).
+  rbe_shoulder_1:
+    {resistance: 0.664, inductance: 0.32e-3, torque_constant: 0.0410, back_emf_constant: 0.0410,
+     rotor_inertia: 9.2e-6, viscous_friction: 2.09e-6, static_friction: 0.015,
+     supply_voltage: 48, duty_per_volt: 33.25, duty_full_scale: 800,
+     source: "thesis Table 5.1 M1; L and static friction iCubGenova01 icub_left_arm.xml (shoulder); supply iCubGenova01; h Table 5.1; full scale 800 brushless boards"}
+  # Kollmorgen RBE-01210 (thesis Table 6.1: shoulder, elbow, legs, torso): the electrical and
+  # mechanical values of thesis Table 5.1, columns M2/M3; L and static friction iCubGenova01's
+  # elbow motor (same R = 0.698 ohm and back-EMF 0.0236 V s/rad).
+  rbe_01210:
+    {resistance: 0.698, inductance: 0.28e-3, torque_constant: 0.0236, back_emf_constant: 0.0236,
+     rotor_inertia: 9.2e-6, viscous_friction: 9.18e-7, static_friction: 0.012,
+     supply_voltage: 48, duty_per_volt: 33.25, duty_full_scale: 800,
+     source: "thesis Table 5.1 M2/M3 (RBE-01210, Table 6.1); L and static friction iCubGenova01 icub_left_arm.xml (elbow); supply iCubGenova01; h Table 5.1; full scale 800 brushless boards"}
+  # Wrists, neck: the thesis-era robot has brushed Faulhaber motors with planetary gearboxes
+  # there (thesis Sect. 2, Table 6.1) whose parameters no source gives; the issue's stand-in is
+  # the RBE-01210 set through 100:1. NO SOURCE for these joints' motors.
+  stand_in_no_source:
+    {resistance: 0.698, inductance: 0.28e-3, torque_constant: 0.0236, back_emf_constant: 0.0236,
+     rotor_inertia: 9.2e-6, viscous_friction: 9.18e-7, static_friction: 0.012,
+     supply_voltage: 48, duty_per_volt: 33.25, duty_full_scale: 800,
+     source: "NO SOURCE: brushed Faulhaber motors on the real robot; RBE-01210 values used as a stand-in"}
+
+transmissions:
+  # Shoulder cable differential, thesis eq. 5.42 (a = 40/65): M2J = [[1,0,0],[1,a,0],[0,-a,a]];
+  # robots-configuration iCubLisboa01/hardware/mechanicals/left_arm-eb1-j0_3-mec.xml and
+  # right_arm-eb3-j0_3-mec.xml. Three motors in the torso, 100:1 harmonic drives (CSD).
+  - name: l_shoulder
+    joints: [l_shoulder_pitch, l_shoulder_roll, l_shoulder_yaw]
+    motor_types: [rbe_shoulder_1, rbe_01210, rbe_01210]
+    motor_to_joint: [[1, 0, 0], [1, 0.6153846153846154, 0], [0, -0.6153846153846154, 0.6153846153846154]]
+    gear_ratio: [100, 100, 100]
+    source: "thesis eq. 5.42, a = 40/65; iCubLisboa01 left_arm-eb1-j0_3-mec.xml; gears thesis Table 5.1"
+  - name: r_shoulder
+    joints: [r_shoulder_pitch, r_shoulder_roll, r_shoulder_yaw]
+    motor_types: [rbe_shoulder_1, rbe_01210, rbe_01210]
+    motor_to_joint: [[1, 0, 0], [1, 0.6153846153846154, 0], [0, -0.6153846153846154, 0.6153846153846154]]
+    gear_ratio: [100, 100, 100]
+    source: "thesis eq. 5.42, a = 40/65; iCubLisboa01 right_arm-eb3-j0_3-mec.xml; gears thesis Table 5.1"
+  # Torso differential, alpha = 22/80: iCubLisboa01/hardware/mechanicals/torso-eb5-j0_2-mec.xml,
+  # rows in its AxisName order (torso_yaw, torso_roll, torso_pitch); Gearbox_M2J 100 (the file's
+  # sign, -100, only sets the motors' positive direction).
+  - name: torso
+    joints: [torso_yaw, torso_roll, torso_pitch]
+    motor_types: [rbe_01210, rbe_01210, rbe_01210]
+    motor_to_joint: [[0.5, 0.5, 0], [-0.5, 0.5, 0], [0.275, 0.275, 0.55]]
+    gear_ratio: [100, 100, 100]
+    source: "iCubLisboa01 torso-eb5-j0_2-mec.xml (matrixM2J, Gearbox_M2J)"
+  # Wrist pitch/yaw semi-differential (tendons): pitch = m1 + m2, yaw = m2 as the project's
+  # reference notes give the rows; NO robotology file found for it. Gears: NO SOURCE (100:1 stand-in).
+  - name: l_wrist
+    joints: [l_wrist_pitch, l_wrist_yaw]
+    motor_types: [stand_in_no_source, stand_in_no_source]
+    motor_to_joint: [[1, 1], [0, 1]]
+    gear_ratio: [100, 100]
+    source: "semi-differential rows [1 1; 0 1]: NO robotology file; gears NO SOURCE"
+  - name: r_wrist
+    joints: [r_wrist_pitch, r_wrist_yaw]
+    motor_types: [stand_in_no_source, stand_in_no_source]
+    motor_to_joint: [[1, 1], [0, 1]]
+    gear_ratio: [100, 100]
+    source: "semi-differential rows [1 1; 0 1]: NO robotology file; gears NO SOURCE"
+
+# Every other joint: one motor through a 100:1 harmonic drive (thesis Sect. 5.1: brushless
+# motors with CSD harmonic drives "1:100 or bigger"; legs and torso 100:1).
+single_joint_transmissions:
+  - joints: [l_elbow, r_elbow, l_hip_pitch, l_hip_roll, l_hip_yaw, l_knee, l_ankle_pitch, l_ankle_roll,
+             r_hip_pitch, r_hip_roll, r_hip_yaw, r_knee, r_ankle_pitch, r_ankle_roll]
+    motor_type: rbe_01210
+    gear_ratio: 100
+    source: "RBE-01210 with 100:1 CSD harmonic drive (thesis Sect. 5.1, Table 6.1)"
+  - joints: [l_wrist_prosup, r_wrist_prosup, neck_pitch, neck_roll, neck_yaw]
+    motor_type: stand_in_no_source
+    gear_ratio: 100
+    source: "NO SOURCE: brushed motors with planetary gearboxes (1:256-1:1024) on the real robot; 100:1 stand-in"
