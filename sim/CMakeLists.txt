@@ -10,6 +10,7 @@ add_library(forcesim_sim
   png_writer.cc
   transmission.cc
   brushless_motor.cc
+  motor_plant.cc
 )
 add_library(forcesim::sim ALIAS forcesim_sim)
 target_include_directories(forcesim_sim PUBLIC ${PROJECT_SOURCE_DIR})

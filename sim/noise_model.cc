@@ -73,6 +73,18 @@ void NoiseModel::Corrupt(SensorFrame& frame) {
     if (enc.sigma > 0) q += enc.sigma * normal_(generator_);
     frame.joint_positions(i) = Quantize(q, tick);
   }
+
+  // Motor hall encoders and currents (present with the motors only).
+  const EncoderNoise& hall = settings_.motor_encoders;
+  const double hall_tick = hall.ticks_per_revolution > 0 ? 2 * M_PI / hall.ticks_per_revolution : 0;
+  for (Eigen::Index i = 0; i < frame.motor_positions.size(); ++i) {
+    double theta = frame.motor_positions(i) + hall.offset;
+    if (hall.sigma > 0) theta += hall.sigma * normal_(generator_);
+    frame.motor_positions(i) = Quantize(theta, hall_tick);
+  }
+  if (settings_.motor_current_sigma > 0)
+    for (Eigen::Index i = 0; i < frame.motor_currents.size(); ++i)
+      frame.motor_currents(i) += settings_.motor_current_sigma * normal_(generator_);
 }
 
 }  // namespace forcesim::sim

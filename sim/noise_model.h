@@ -41,7 +41,9 @@ struct EncoderNoise {
 struct SensorNoiseSettings {
   ForceTorqueNoise ft;
   ImuNoise imu;
-  EncoderNoise encoders;
+  EncoderNoise encoders;        // joint encoders [rad at the joint]
+  EncoderNoise motor_encoders;  // motor hall encoders [rad at the shaft] (iCub: 48 ticks per motor turn)
+  double motor_current_sigma = 0;  // [A]
   uint64_t seed = 1;
 
   static SensorNoiseSettings Ideal() { return {}; }

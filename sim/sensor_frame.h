@@ -35,6 +35,10 @@ struct SensorFrame {
   ImuMeasurement imu;
   Eigen::VectorXd joint_positions;  // encoders [rad], RobotLayout::joint_names order
   std::vector<SkinContact> skin;    // one entry per link in contact (capacity reserved once)
+  // With the motors in the loop (empty otherwise), per motor in the plant's order: the hall
+  // encoders' shaft angle [rad at the motor shaft] and the measured current [A].
+  Eigen::VectorXd motor_positions;
+  Eigen::VectorXd motor_currents;
 };
 
 }  // namespace forcesim::sim

@@ -54,6 +54,19 @@ Simulator::Simulator(const std::string& scene_file, const SensorNoiseSettings& n
   warning_counts_.assign(mjNWARNING, 0);
   SizeSensorFrame(layout_, sensors_);
   SizeTruthFrame(model_.get(), layout_, truth_);
+  // Ideal joint torques: the motor tendons (if the scene has them) carry no friction.
+  for (int t = 0; t < model_->ntendon; ++t) model_->tendon_damping[t] = model_->tendon_frictionloss[t] = 0;
+  Reset();
+}
+
+void Simulator::UseMotors(const ActuationParameters& plant) {
+  motors_ = std::make_unique<MotorPlant>(model_.get(), layout_, plant);
+  for (int k = 0; k < layout_.num_joints(); ++k) data_->ctrl[layout_.joint_actuator[k]] = 0;
+  const int n = motors_->num_motors();
+  sensors_.motor_positions = sensors_.motor_currents = Eigen::VectorXd::Zero(n);
+  MotorTruth& t = truth_.motors;
+  t.shaft_angle = t.shaft_speed = t.duty = t.voltage = t.back_emf_voltage = t.current = t.mean_current =
+      t.shaft_torque = t.electrical_power = t.mechanical_power = Eigen::VectorXd::Zero(n);
   Reset();
 }
 
@@ -69,10 +82,17 @@ void Simulator::Reset(const std::string& keyframe) {
   gravity_in_root_link_ = BodyRotation(data_.get(), layout_.root_body).transpose() * Vec3(model_->opt.gravity);
   for (int w = 0; w < mjNWARNING; ++w) warning_counts_[w] = data_->warning[w].number;
   noise_.Reset();
+  if (motors_) motors_->Reset();
   CheckWarnings();
 }
 
+void Simulator::SetMotorDutyCommand(const Eigen::VectorXd& duty) {
+  if (!motors_) throw SimError("motor duty command: the scene runs ideal joint torques (call UseMotors first)");
+  motors_->SetDuty(duty);
+}
+
 void Simulator::SetJointTorqueCommand(const Eigen::VectorXd& torques) {
+  if (motors_) throw SimError("joint torque command: the motors are in the loop; command their duty instead");
   if (torques.size() != layout_.num_joints()) {
     std::ostringstream msg;
     msg << "joint torque command: expected " << layout_.num_joints() << " values, got " << torques.size();
@@ -108,8 +128,13 @@ void Simulator::Tick() {
   std::memcpy(qpos_at_t_.data(), d->qpos, sizeof(mjtNum) * m->nq);
   std::memcpy(qvel_at_t_.data(), d->qvel, sizeof(mjtNum) * m->nv);
 
-  // Position and velocity stages at t: kinematics, contacts, pos/vel sensors.
-  mj_step1(m, d);
+  // Position and velocity stages at t: kinematics, contacts, pos/vel sensors (with the motors,
+  // the rotor inertia their couplings reflect enters the mass matrix first).
+  if (motors_) {
+    Step1WithCoupledRotorInertia();
+  } else {
+    mj_step1(m, d);
+  }
 
   // Pushes at t: force at the point, converted to MuJoCo's [force, torque about xipos].
   active_pushes_.clear();
@@ -124,6 +149,9 @@ void Simulator::Tick() {
     Eigen::Map<Eigen::Vector3d>(d->xfrc_applied + 6 * b + 3) += p.push.torque_world + arm.cross(p.push.force_world);
   }
 
+  // Motors at t: duty -> voltage -> current over the step -> shaft torques on the tendons.
+  if (motors_) motors_->Actuate(d, qpos_at_t_.data(), qvel_at_t_.data(), m->opt.timestep);
+
   // Acceleration stage at t (force and acceleration sensors, cfrc_*), then integration.
   mj_step2(m, d);
   d->time = static_cast<double>(++tick_) * m->opt.timestep;
@@ -131,10 +159,43 @@ void Simulator::Tick() {
 
   ReadIdealSensors(d, layout_, qpos_at_t_.data(), sensors_);
   ReadTactileSkin(m, d, layout_, active_pushes_, sensors_.skin);
+  if (motors_) {
+    sensors_.motor_positions = motors_->shaft_angle();
+    sensors_.motor_currents = motors_->current();
+  }
   sensors_.time = t;
   noise_.Corrupt(sensors_);
   ExtractGroundTruth(m, d, layout_, active_pushes_, qpos_at_t_.data(), qvel_at_t_.data(), truth_);
   truth_.time = t;
+  if (motors_) {
+    MotorTruth& mt = truth_.motors;
+    const MotorPlant& p = *motors_;
+    mt.shaft_angle = p.shaft_angle();
+    mt.shaft_speed = p.shaft_speed();
+    mt.duty = p.duty();
+    mt.voltage = p.voltage();
+    mt.back_emf_voltage = p.back_emf_voltage();
+    mt.current = p.current();
+    mt.mean_current = p.mean_current();
+    mt.shaft_torque = p.shaft_torque();
+    mt.electrical_power = p.voltage().cwiseProduct(p.mean_current());
+    mt.mechanical_power = p.shaft_torque().cwiseProduct(p.shaft_speed());
+  }
+}
+
+// mj_step1 of MuJoCo 2.2.2, with the coupled rotor inertia added to qM after the position stage.
+void Simulator::Step1WithCoupledRotorInertia() {
+  const mjModel* m = model_.get();
+  mjData* d = data_.get();
+  mj_checkPos(m, d);
+  mj_checkVel(m, d);
+  mj_fwdPosition(m, d);
+  motors_->AddCoupledRotorInertia(m, d);
+  mj_sensorPos(m, d);
+  mj_energyPos(m, d);
+  mj_fwdVelocity(m, d);
+  mj_sensorVel(m, d);
+  mj_energyVel(m, d);
 }
 
 void Simulator::CheckWarnings() {

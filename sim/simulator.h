@@ -13,6 +13,10 @@
 #include <string>
 #include <vector>
 
+#include <memory>
+
+#include "sim/actuation_parameters.h"
+#include "sim/motor_plant.h"
 #include "sim/noise_model.h"
 #include "sim/push.h"
 #include "sim/robot_layout.h"
@@ -30,9 +34,20 @@ class Simulator {
   // stay (their times count from the reset); ClearPushes() removes them.
   void Reset(const std::string& keyframe = "home");
 
-  // Motor torques [N m], one per joint in layout().joint_names order; MuJoCo clamps them to
-  // the effort limits. Throws SimError on a wrong size or a non-finite entry.
+  // Actuation. By default every joint has an ideal torque motor (the tendons of the real
+  // motors are slack: no friction, no electrics; the hinges keep their reflected armature).
+  // UseMotors() puts the brushless motors and their transmissions in the loop (motor_plant.h)
+  // with `plant` as the plant's own parameters; from then on the command is a duty per motor.
+  void UseMotors(const ActuationParameters& plant);
+  bool has_motors() const { return motors_ != nullptr; }
+  const MotorPlant& motors() const { return *motors_; }  // only with has_motors()
+
+  // Ideal actuation: torques [N m], one per joint in layout().joint_names order; MuJoCo clamps
+  // them to the effort limits. Throws SimError on a wrong size or a non-finite entry, or when
+  // the motors are in the loop.
   void SetJointTorqueCommand(const Eigen::VectorXd& torques);
+  // With the motors: PWM duty per motor (MotorPlant order), held until the next call.
+  void SetMotorDutyCommand(const Eigen::VectorXd& duty);
 
   // Schedules a push; throws SimError for an unknown link or a non-finite or negative field.
   void AddPush(const Push& push);
@@ -60,9 +75,11 @@ class Simulator {
   const mjModel* model() const { return model_.get(); }
   const mjData* data() const { return data_.get(); }
   mjData* mutable_data() { return data_.get(); }
+  mjModel* mutable_model() { return model_.get(); }
 
  private:
   void CheckWarnings();
+  void Step1WithCoupledRotorInertia();
 
   std::string scene_file_;
   MjModelPtr model_;
@@ -77,6 +94,7 @@ class Simulator {
   SensorFrame sensors_;
   TruthFrame truth_;
   Eigen::VectorXd home_joint_positions_;
+  std::unique_ptr<MotorPlant> motors_;
   Eigen::Vector3d gravity_in_root_link_ = Eigen::Vector3d::Zero();
 };
 

@@ -44,6 +44,22 @@ struct ExternalWrenchTruth {
   int num_points = 0;               // contact and push points that make it up
 };
 
+// The motors' exact state over the step that starts at this instant, per motor in the plant's
+// order (empty with ideal joint-torque actuation). Shaft quantities are on the motor side of the
+// gears; the power balance is V i = R i^2 + L i di/dt + k_omega dtheta_m i (eq. 5.2).
+struct MotorTruth {
+  Eigen::VectorXd shaft_angle;        // theta_m = G q_j [rad]
+  Eigen::VectorXd shaft_speed;        // [rad/s]
+  Eigen::VectorXd duty;               // PWM command, boards' units
+  Eigen::VectorXd voltage;            // bridge voltage after saturation [V]
+  Eigen::VectorXd back_emf_voltage;   // k_omega dtheta_m [V]
+  Eigen::VectorXd current;            // at this instant [A]
+  Eigen::VectorXd mean_current;       // over the step [A]
+  Eigen::VectorXd shaft_torque;       // k_t i_mean, what the tendon applies [N m]
+  Eigen::VectorXd electrical_power;   // V i_mean [W]
+  Eigen::VectorXd mechanical_power;   // shaft torque * dtheta_m [W]
+};
+
 struct TruthFrame {
   double time = 0;
   Eigen::VectorXd q, dq, ddq;  // joint positions [rad], velocities [rad/s], accelerations [rad/s^2]
@@ -62,6 +78,7 @@ struct TruthFrame {
   // expressing the true external wrenches in link frames.
   std::vector<Eigen::Vector3d> link_position_world;
   std::vector<Eigen::Matrix3d> link_rotation_world;
+  MotorTruth motors;
 };
 
 }  // namespace forcesim::sim

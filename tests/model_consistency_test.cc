@@ -4,6 +4,7 @@
 #include <mujoco/mujoco.h>
 
 #include <Eigen/Geometry>
+#include <Eigen/LU>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -14,6 +15,7 @@
 #include "sim/robot_layout.h"
 
 #include "tests/support/files.h"
+#include "tests/support/icub.h"
 
 namespace forcesim {
 namespace {
@@ -109,7 +111,9 @@ TEST_P(ModelConsistency, JointsAxesLimitsAndMotorsAgree) {
     EXPECT_TRUE(m->jnt_limited[j]) << joint.name;
     EXPECT_NEAR(m->jnt_range[2 * j], joint.lower, kTol) << joint.name;
     EXPECT_NEAR(m->jnt_range[2 * j + 1], joint.upper, kTol) << joint.name;
-    EXPECT_NEAR(m->dof_damping[m->jnt_dofadr[j]], joint.damping, kTol) << joint.name;
+    // the URDF's damping="1" has no physical source: the joints get generate.yaml's (0); the
+    // motors' friction lives on their tendons
+    EXPECT_NEAR(m->dof_damping[m->jnt_dofadr[j]], models::LoadMjcfOptions(kOptions).joint_damping, kTol) << joint.name;
     const int a = mj_name2id(m, mjOBJ_ACTUATOR, joint.name.c_str());
     ASSERT_GE(a, 0) << "no motor named after " << joint.name;
     EXPECT_EQ(m->actuator_trnid[2 * a], j);
@@ -117,7 +121,45 @@ TEST_P(ModelConsistency, JointsAxesLimitsAndMotorsAgree) {
     EXPECT_NEAR(m->actuator_ctrlrange[2 * a], -joint.effort, kTol) << joint.name;
   }
   EXPECT_EQ(hinges, 32);
-  EXPECT_EQ(m->nu, 32);
+  EXPECT_EQ(m->nu, 64);  // an ideal torque motor per joint, a motor per tendon
+}
+
+// The motors' tendons against the robot configuration by hand: coefficients = N M2J^-1 row by
+// row, friction on the tendon, and each hinge's armature = sum over its motors of I_m g^2 (the
+// diagonal of G^T I_m G, eq. 5.18) from the tendons' own coefficients.
+TEST_P(ModelConsistency, MotorTendonsAndArmatureFollowTheTransmissions) {
+  const mjModel* m = model_.get();
+  const sim::ActuationParameters& actuation = test_support::Icub().actuation;
+  Eigen::VectorXd armature = Eigen::VectorXd::Zero(m->njnt);
+  int tendons = 0;
+  for (const sim::TransmissionParameters& t : actuation.transmissions) {
+    const Eigen::MatrixXd J2M = t.motor_to_joint.inverse();
+    for (size_t r = 0; r < t.motors.size(); ++r) {
+      const sim::BrushlessMotorParameters& motor = actuation.motors[actuation.FindMotor(t.motors[r])];
+      const int tendon = mj_name2id(m, mjOBJ_TENDON, motor.name.c_str());
+      ASSERT_GE(tendon, 0) << motor.name;
+      ++tendons;
+      EXPECT_EQ(m->tendon_damping[tendon], motor.viscous_friction) << motor.name;
+      EXPECT_EQ(m->tendon_frictionloss[tendon], motor.static_friction) << motor.name;
+      for (size_t c = 0; c < t.joints.size(); ++c) {
+        const int j = mj_name2id(m, mjOBJ_JOINT, t.joints[c].c_str());
+        double coef = 0;
+        for (int w = m->tendon_adr[tendon]; w < m->tendon_adr[tendon] + m->tendon_num[tendon]; ++w)
+          if (m->wrap_objid[w] == j) coef = m->wrap_prm[w];
+        EXPECT_NEAR(coef, t.gear_ratio(r) * J2M(r, c), 1e-9) << motor.name << " on " << t.joints[c];
+        armature(j) += motor.rotor_inertia * coef * coef;
+      }
+      const int a = mj_name2id(m, mjOBJ_ACTUATOR, motor.name.c_str());
+      ASSERT_GE(a, 0) << motor.name;
+      EXPECT_EQ(m->actuator_trntype[a], mjTRN_TENDON);
+      EXPECT_EQ(m->actuator_trnid[2 * a], tendon);
+    }
+  }
+  EXPECT_EQ(tendons, 32);
+  for (int j = 0; j < m->njnt; ++j)
+    if (m->jnt_type[j] == mjJNT_HINGE) EXPECT_NEAR(m->dof_armature[m->jnt_dofadr[j]], armature(j), 1e-12) << j;
+  // the shoulder's motors reflect several times an uncoupled joint's 100^2 I_m
+  EXPECT_GT(m->dof_armature[m->jnt_dofadr[mj_name2id(m, mjOBJ_JOINT, "l_shoulder_pitch")]], 0.5);
 }
 
 TEST_P(ModelConsistency, SensorFramesAgree) {

@@ -10,13 +10,15 @@ imu:
   frame: imu_frame       # the head IMU frame (a fixed-joint link of the URDF)
   name: imu              # sensors: imu_gyro, imu_accelerometer, imu_angular_acceleration_world
 
-# Reflected motor inertia [kg m^2] (joint space; not part of any link wrench).
-armature:
-  default: 0.01
-  by_prefix:
-    l_wrist: 0.002
-    r_wrist: 0.002
-    neck: 0.005
+# The robot configuration: its motors and transmissions become one fixed tendon per motor
+# (length = shaft angle, damping = D_m, frictionloss = static friction) with a motor on it, and
+# each hinge's armature is the rotor inertia reflected onto it (diag of G^T I_m G, eq. 5.18).
+robot: ../icub/robot.yaml
+
+# Joint damping [N m s/rad]. The URDF's damping="1" (icub-models) has no physical source; the
+# damping the real joints have comes from the motor side: D_m and the back-EMF (simulated with
+# the motors) and the static friction (tendon frictionloss). Nothing remains at the joints.
+joint_damping: 0
 
 collision:
   exclusion_margin: 0.005    # [m] bodies closer than this at home do not collide

@@ -23,32 +23,32 @@
             <geom name="root_link_collision_0" class="collision" pos="0 0 -0.06" type="box" size="0.05 0.085 0.055"/>
             <body name="l_hip_1" pos="0 -0.0681 -0.1199" quat="0 0.7071067811865475 0 -0.7071067811865476">
                 <inertial pos="0 -0.0782 0" quat="0.7126898883620608 -0.016643950958418228 0.009865089767997753 -0.7012123657828893" mass="0.754" diaginertia="0.0003464298695945849 0.00047105452762061554 0.0005103846027847997"/>
-                <joint name="l_hip_pitch" axis="0 -1 0" range="-0.767945 2.30383" damping="1" armature="0.01"/>
+                <joint name="l_hip_pitch" axis="0 -1 0" range="-0.767945 2.30383" damping="0" armature="0.092"/>
                 <body name="l_hip_2" quat="0 0.7071067811865475 0 0.7071067811865476">
                     <inertial pos="0 0 0.03045" quat="0.48986563696780855 -0.4897205979411831 -0.5101458582780319 -0.5098593893928244" mass="0.526" diaginertia="0.000293680782931732 0.0005620211760471748 0.0007380490410210934"/>
-                    <joint name="l_hip_roll" axis="1 0 0" range="-2.07694 0.296706" damping="1" armature="0.01"/>
+                    <joint name="l_hip_roll" axis="1 0 0" range="-2.07694 0.296706" damping="0" armature="0.092"/>
                     <geom name="l_hip_2_visual_0" class="visual" type="sphere" size="0.042" rgba="0.85 0.85 0.85 1"/>
                     <geom name="l_hip_2_collision_0" class="collision" type="sphere" size="0.042"/>
                     <body name="l_hip_3" pos="0 0 0.0665">
                         <site name="l_leg_ft"/>
                         <body name="l_upper_leg" pos="0 0 -0.0665" quat="0.7071067811865476 -0.7071067811865475 0 0">
                             <inertial pos="0.00144 -0.15943 -0.00039" quat="0.4886358456885202 -0.5164175946854584 -0.5079388605183559 0.4863599409725935" mass="2.175" diaginertia="0.0014220706217554766 0.007553973558394655 0.007591895819849867"/>
-                            <joint name="l_hip_yaw" axis="0 1 0" range="-1.37881 1.37881" damping="1" armature="0.01"/>
+                            <joint name="l_hip_yaw" axis="0 1 0" range="-1.37881 1.37881" damping="0" armature="0.092"/>
                             <geom name="l_upper_leg_visual_0" class="visual" pos="0 -0.12685 0" quat="0.5 0.5 0.4999999999999999 -0.5000000000000001" type="capsule" size="0.045 0.09675" rgba="0.85 0.85 0.85 1"/>
                             <geom name="l_upper_leg_collision_0" class="collision" pos="0 -0.12685 0" quat="0.5 0.5 0.4999999999999999 -0.5000000000000001" type="capsule" size="0.045 0.09675"/>
                             <body name="l_lower_leg" pos="0 -0.2236 0" quat="0 0.7071067811865476 0.7071067811865475 0">
                                 <inertial pos="-0.1071 0.00182 0.00211" quat="0.7128294783166517 -0.7007576267228364 -0.025752403310123986 0.012235078926637624" mass="1.264" diaginertia="0.000987754756791437 0.004208824215627758 0.0044605710275808005"/>
-                                <joint name="l_knee" axis="0 0 -1" range="-2.18166 0.401426" damping="1" armature="0.01"/>
+                                <joint name="l_knee" axis="0 0 -1" range="-2.18166 0.401426" damping="0" armature="0.092"/>
                                 <geom name="l_lower_leg_visual_0" class="visual" pos="-0.1065 0 0" quat="0.7071067811865476 0 -0.7071067811865475 0" type="capsule" size="0.038 0.1065" rgba="0.85 0.85 0.85 1"/>
                                 <geom name="l_lower_leg_collision_0" class="collision" pos="-0.1065 0 0" quat="0.7071067811865476 0 -0.7071067811865475 0" type="capsule" size="0.038 0.1065"/>
                                 <body name="l_ankle_1" pos="-0.213 0 0" quat="0.7071067811865476 -0.7071067811865475 0 0">
                                     <inertial pos="-0.0054 0.00163 0.0172" quat="0.5403329487829603 0.5211499422648792 0.5008857221692983 -0.43076273685610794" mass="0.746" diaginertia="0.0003073910761307907 0.0006381377680513897 0.0006893581558178196"/>
-                                    <joint name="l_ankle_pitch" axis="0 -1 0" range="-0.733038 0.366519" damping="1" armature="0.01"/>
+                                    <joint name="l_ankle_pitch" axis="0 -1 0" range="-0.733038 0.366519" damping="0" armature="0.092"/>
                                     <geom name="l_ankle_1_visual_0" class="visual" type="sphere" size="0.026" rgba="0.85 0.85 0.85 1"/>
                                     <geom name="l_ankle_1_collision_0" class="collision" type="sphere" size="0.026"/>
                                     <body name="l_foot">
                                         <inertial pos="-0.041 0 0" quat="0.7071067811865476 0 -0.7071067811865475 0" mass="0.01" diaginertia="3.333333333e-06 1.441666667e-05 1.708333333e-05"/>
-                                        <joint name="l_ankle_roll" axis="0 0 1" range="-0.418879 0.418879" damping="1" armature="0.01"/>
+                                        <joint name="l_ankle_roll" axis="0 0 1" range="-0.418879 0.418879" damping="0" armature="0.092"/>
                                         <geom name="l_foot_visual_0" class="visual" pos="-0.031 0 0.025" quat="0.7071067811865476 0 0.7071067811865475 0" type="box" size="0.065 0.03 0.01" rgba="0.25 0.25 0.28 1"/>
                                         <geom name="l_foot_collision_0" class="collision" pos="-0.031 0 0.025" quat="0.7071067811865476 0 0.7071067811865475 0" type="box" size="0.065 0.03 0.01"/>
                                         <site name="l_sole" pos="-0.041 0 0"/>
@@ -61,32 +61,32 @@
             </body>
             <body name="r_hip_1" pos="0 0.0681 -0.1199" quat="0.7071067811865476 0 0.7071067811865475 0">
                 <inertial pos="0 -0.0782 0" quat="0.7126898883620608 0.016643950958418228 -0.009865089767997753 -0.7012123657828893" mass="0.754" diaginertia="0.0003464298695945849 0.00047105452762061554 0.0005103846027847997"/>
-                <joint name="r_hip_pitch" axis="0 1 0" range="-0.767945 2.30383" damping="1" armature="0.01"/>
+                <joint name="r_hip_pitch" axis="0 1 0" range="-0.767945 2.30383" damping="0" armature="0.092"/>
                 <body name="r_hip_2" quat="0.7071067811865476 0 0.7071067811865475 0">
                     <inertial pos="0 0 0.03045" quat="0.4897205979411831 -0.48986563696780855 -0.5098593893928244 -0.5101458582780319" mass="0.526" diaginertia="0.000293680782931732 0.0005620211760471748 0.0007380490410210934"/>
-                    <joint name="r_hip_roll" axis="-1 0 0" range="-2.07694 0.296706" damping="1" armature="0.01"/>
+                    <joint name="r_hip_roll" axis="-1 0 0" range="-2.07694 0.296706" damping="0" armature="0.092"/>
                     <geom name="r_hip_2_visual_0" class="visual" type="sphere" size="0.042" rgba="0.85 0.85 0.85 1"/>
                     <geom name="r_hip_2_collision_0" class="collision" type="sphere" size="0.042"/>
                     <body name="r_hip_3" pos="0 0 0.0665">
                         <site name="r_leg_ft"/>
                         <body name="r_upper_leg" pos="0 0 -0.0665" quat="0.7071067811865476 -0.7071067811865475 0 0">
                             <inertial pos="0.00144 -0.15943 0.00039" quat="0.5164175946854584 -0.4886358456885202 -0.4863599409725935 0.5079388605183559" mass="2.175" diaginertia="0.0014220706217554766 0.007553973558394655 0.007591895819849867"/>
-                            <joint name="r_hip_yaw" axis="0 -1 0" range="-1.37881 1.37881" damping="1" armature="0.01"/>
+                            <joint name="r_hip_yaw" axis="0 -1 0" range="-1.37881 1.37881" damping="0" armature="0.092"/>
                             <geom name="r_upper_leg_visual_0" class="visual" pos="0 -0.12685 0" quat="0.5000000000000001 0.4999999999999999 0.5 -0.5" type="capsule" size="0.045 0.09675" rgba="0.85 0.85 0.85 1"/>
                             <geom name="r_upper_leg_collision_0" class="collision" pos="0 -0.12685 0" quat="0.5000000000000001 0.4999999999999999 0.5 -0.5" type="capsule" size="0.045 0.09675"/>
                             <body name="r_lower_leg" pos="0 -0.2236 0" quat="0 0.7071067811865476 0.7071067811865475 0">
                                 <inertial pos="-0.1071 0.00182 -0.00211" quat="0.7007576267228365 -0.7128294783166516 -0.012235078926637616 0.025752403310123982" mass="1.264" diaginertia="0.000987754756791437 0.004208824215627758 0.0044605710275808005"/>
-                                <joint name="r_knee" axis="0 0 -1" range="-2.18166 0.401426" damping="1" armature="0.01"/>
+                                <joint name="r_knee" axis="0 0 -1" range="-2.18166 0.401426" damping="0" armature="0.092"/>
                                 <geom name="r_lower_leg_visual_0" class="visual" pos="-0.1065 0 0" quat="0.7071067811865476 0 -0.7071067811865475 0" type="capsule" size="0.038 0.1065" rgba="0.85 0.85 0.85 1"/>
                                 <geom name="r_lower_leg_collision_0" class="collision" pos="-0.1065 0 0" quat="0.7071067811865476 0 -0.7071067811865475 0" type="capsule" size="0.038 0.1065"/>
                                 <body name="r_ankle_1" pos="-0.213 0 0" quat="0.7071067811865476 0.7071067811865475 0 0">
                                     <inertial pos="-0.0054 0.00163 -0.0172" quat="0.5403329487829603 -0.5211499422648792 -0.5008857221692983 -0.43076273685610794" mass="0.746" diaginertia="0.0003073910761307907 0.0006381377680513897 0.0006893581558178196"/>
-                                    <joint name="r_ankle_pitch" axis="0 1 0" range="-0.733038 0.366519" damping="1" armature="0.01"/>
+                                    <joint name="r_ankle_pitch" axis="0 1 0" range="-0.733038 0.366519" damping="0" armature="0.092"/>
                                     <geom name="r_ankle_1_visual_0" class="visual" type="sphere" size="0.026" rgba="0.85 0.85 0.85 1"/>
                                     <geom name="r_ankle_1_collision_0" class="collision" type="sphere" size="0.026"/>
                                     <body name="r_foot" quat="0 1 0 0">
                                         <inertial pos="-0.041 0 0" quat="0.7071067811865476 0 -0.7071067811865475 0" mass="0.01" diaginertia="3.333333333e-06 1.441666667e-05 1.708333333e-05"/>
-                                        <joint name="r_ankle_roll" axis="0 0 -1" range="-0.418879 0.418879" damping="1" armature="0.01"/>
+                                        <joint name="r_ankle_roll" axis="0 0 -1" range="-0.418879 0.418879" damping="0" armature="0.092"/>
                                         <geom name="r_foot_visual_0" class="visual" pos="-0.031 0 0.025" quat="0.7071067811865476 0 0.7071067811865475 0" type="box" size="0.065 0.03 0.01" rgba="0.25 0.25 0.28 1"/>
                                         <geom name="r_foot_collision_0" class="collision" pos="-0.031 0 0.025" quat="0.7071067811865476 0 0.7071067811865475 0" type="box" size="0.065 0.03 0.01"/>
                                         <site name="r_sole" pos="-0.041 0 0"/>
@@ -99,26 +99,26 @@
             </body>
             <body name="torso_1" quat="0 0.7071067811865475 0 0.7071067811865476">
                 <inertial pos="0 0 0" quat="1 0 0 0" mass="0.001" diaginertia="1.6e-07 1.6e-07 1.6e-07"/>
-                <joint name="torso_pitch" axis="0 1 0" range="-0.383972 1.46608" damping="1" armature="0.01"/>
+                <joint name="torso_pitch" axis="0 1 0" range="-0.383972 1.46608" damping="0" armature="0.30413223140495865"/>
                 <body name="torso_2" pos="0.032 0 0" quat="0.5000000000000001 0.5 -0.4999999999999999 -0.5">
                     <inertial pos="0 0 0" quat="1 0 0 0" mass="0.001" diaginertia="1.6e-07 1.6e-07 1.6e-07"/>
-                    <joint name="torso_roll" axis="0 1 0" range="-0.680678 0.680678" damping="1" armature="0.01"/>
+                    <joint name="torso_roll" axis="0 1 0" range="-0.680678 0.680678" damping="0" armature="0.184"/>
                     <body name="chest" pos="0 -0.0055 0" quat="0.5000000000000001 -0.5 0.4999999999999999 -0.5">
                         <inertial pos="0.00222898 0.075 0" quat="0.48319530031701685 0.5158928253141156 0.5167431452481056 -0.4830666790206738" mass="4.81" diaginertia="0.012756334181846664 0.0747200288001955 0.08175363701795782"/>
-                        <joint name="torso_yaw" axis="0 -1 0" range="-1.02974 1.02974" damping="1" armature="0.01"/>
+                        <joint name="torso_yaw" axis="0 -1 0" range="-1.02974 1.02974" damping="0" armature="0.276"/>
                         <geom name="chest_visual_0" class="visual" pos="-0.0055 0.088 0" quat="0 0 -0.7071067811865475 -0.7071067811865476" type="box" size="0.055 0.075 0.1" rgba="0.85 0.85 0.85 1"/>
                         <geom name="chest_collision_0" class="collision" pos="-0.0055 0.088 0" quat="0 0 -0.7071067811865475 -0.7071067811865476" type="box" size="0.055 0.075 0.1"/>
                         <body name="l_shoulder_1" pos="0.00525 0.1433 -0.11026" quat="0.560985526796931 0.4304593345768794 0.43045933457687935 0.5609855267969309">
                             <inertial pos="-5e-06 0.0187 -0.00119" quat="0.00013471433500252206 -0.7071773343541774 0.7070361963218551 0.00012930000522273094" mass="0.189" diaginertia="9.330991856270476e-06 5.442100179638103e-05 5.4862006347348514e-05"/>
-                            <joint name="l_shoulder_pitch" axis="0 -1 0" range="-1.65806 0.0872665" damping="1" armature="0.01"/>
+                            <joint name="l_shoulder_pitch" axis="0 -1 0" range="-1.65806 0.0872665" damping="0" armature="0.577875"/>
                             <geom name="l_shoulder_1_visual_0" class="visual" pos="0 -2.56960808e-05 -5.864905312e-05" type="sphere" size="0.036" rgba="0.85 0.85 0.85 1"/>
                             <geom name="l_shoulder_1_collision_0" class="collision" pos="0 -2.56960808e-05 -5.864905312e-05" type="sphere" size="0.036"/>
                             <body name="l_shoulder_2" quat="0.5000000000000001 0.5 -0.4999999999999999 -0.5">
                                 <inertial pos="9.4e-05 -0.00627 0.0166" quat="0.6217632816578503 -0.3302739369335173 -0.6277322473475316 0.3320869973433362" mass="0.179" diaginertia="6.900374354339808e-05 0.0001131920742784719 0.00013720518217812997"/>
-                                <joint name="l_shoulder_roll" axis="0 1 0" range="0 2.80649" damping="1" armature="0.01"/>
+                                <joint name="l_shoulder_roll" axis="0 1 0" range="0 2.80649" damping="0" armature="0.485875"/>
                                 <body name="l_shoulder_3" quat="0.7933533402912352 0 0 0.6087614290087207">
                                     <inertial pos="0.00559398 9.77357e-05 0.0501346" quat="0.9933903651393168 0.033511197257799524 -0.10887626510820021 0.014090457863846025" mass="0.156157" diaginertia="4.743955766458959e-05 5.78613995987429e-05 6.812054273666758e-05"/>
-                                    <joint name="l_shoulder_yaw" axis="0 0 1" range="-0.645772 1.74533" damping="1" armature="0.01"/>
+                                    <joint name="l_shoulder_yaw" axis="0 0 1" range="-0.645772 1.74533" damping="0" armature="0.2429375"/>
                                     <geom name="l_shoulder_3_visual_0" class="visual" pos="0.00745 -4e-05 0.034" quat="0.7029444809983095 -0.07660976852867543 0.0766097685286754 -0.7029444809983098" type="capsule" size="0.033 0.0348175" rgba="0.85 0.85 0.85 1"/>
                                     <geom name="l_shoulder_3_collision_0" class="collision" pos="0.00745 -4e-05 0.034" quat="0.7029444809983095 -0.07660976852867543 0.0766097685286754 -0.7029444809983098" type="capsule" size="0.033 0.0348175"/>
                                     <body name="l_upper_arm" pos="0.015 0 0.068">
@@ -128,20 +128,20 @@
                                         <geom name="l_upper_arm_collision_0" class="collision" pos="-5e-05 -4e-05 0.04215" quat="0.7071067811865476 0 0 -0.7071067811865475" type="capsule" size="0.031 0.04215"/>
                                         <body name="l_elbow_1" pos="0 0 0.08428">
                                             <inertial pos="-0.0013 0.00371 -0.00105" quat="0.07736542579611949 0.7124876271863071 0.6918270322597553 0.0880416346535571" mass="0.074" diaginertia="9.223125790346033e-06 2.830791694717941e-05 3.006995726247458e-05"/>
-                                            <joint name="l_elbow" axis="0 1 0" range="0.0959931 1.85005" damping="1" armature="0.01"/>
+                                            <joint name="l_elbow" axis="0 1 0" range="0.0959931 1.85005" damping="0" armature="0.092"/>
                                             <geom name="l_elbow_1_visual_0" class="visual" pos="-5e-05 -4e-05 2e-05" type="sphere" size="0.029" rgba="0.85 0.85 0.85 1"/>
                                             <geom name="l_elbow_1_collision_0" class="collision" pos="-5e-05 -4e-05 2e-05" type="sphere" size="0.029"/>
                                             <body name="l_forearm" pos="-0.015 0 0" quat="0.5000000000000001 0.5 -0.4999999999999999 -0.5">
                                                 <inertial pos="0.000347 0.066 0.00476" quat="0.4875766296718229 -0.5085998779774762 -0.4941301160918526 0.509343324968743" mass="0.525" diaginertia="0.00016384372696661445 0.0006987608170123481 0.0007654264560210376"/>
-                                                <joint name="l_wrist_prosup" axis="0 1 0" range="-0.872665 0.872665" damping="1" armature="0.002"/>
+                                                <joint name="l_wrist_prosup" axis="0 1 0" range="-0.872665 0.872665" damping="0" armature="0.092"/>
                                                 <geom name="l_forearm_visual_0" class="visual" pos="4e-05 0.06867 0" quat="0.4998178838521597 -0.500182049839405 -0.500182049839405 -0.4998178838521597" type="capsule" size="0.026 0.06865" rgba="0.25 0.25 0.28 1"/>
                                                 <geom name="l_forearm_collision_0" class="collision" pos="4e-05 0.06867 0" quat="0.4998178838521597 -0.500182049839405 -0.500182049839405 -0.4998178838521597" type="capsule" size="0.026 0.06865"/>
                                                 <body name="l_wrist_1" pos="0 0.1373 0" quat="0.5000000000000001 0.5 0.4999999999999999 0.5">
                                                     <inertial pos="0 0 0" quat="1 0 0 0" mass="0.001" diaginertia="1.6e-07 1.6e-07 1.6e-07"/>
-                                                    <joint name="l_wrist_pitch" axis="0 1 0" range="-1.13446 0.174533" damping="1" armature="0.002"/>
+                                                    <joint name="l_wrist_pitch" axis="0 1 0" range="-1.13446 0.174533" damping="0" armature="0.092"/>
                                                     <body name="l_hand">
                                                         <inertial pos="0.07023 -0.00805 -0.007" quat="0.0723931035471376 0.011645000842870734 -0.06557675841058655 0.9951498988949065" mass="0.213" diaginertia="0.00015514203418095192 0.00024750334507855833 0.00038302762074048975"/>
-                                                        <joint name="l_wrist_yaw" axis="0 0 1" range="-0.436332 0.436332" damping="1" armature="0.002"/>
+                                                        <joint name="l_wrist_yaw" axis="0 0 1" range="-0.436332 0.436332" damping="0" armature="0.184"/>
                                                         <geom name="l_hand_visual_0" class="visual" pos="0.04802 -5e-05 4e-05" quat="0.5000000000000001 -0.5 -0.4999999999999999 0.5" type="box" size="0.028 0.012 0.048" rgba="0.25 0.25 0.28 1"/>
                                                         <geom name="l_hand_collision_0" class="collision" pos="0.04802 -5e-05 4e-05" quat="0.5000000000000001 -0.5 -0.4999999999999999 0.5" type="box" size="0.028 0.012 0.048"/>
                                                         <site name="l_hand_dh_frame" pos="0.0625 0 -0.016"/>
@@ -155,15 +155,15 @@
                         </body>
                         <body name="neck_1" pos="0.00231 0.1933 0" quat="0.5000000000000001 0.5 0.4999999999999999 0.5">
                             <inertial pos="0 0 0" quat="1 0 0 0" mass="0.001" diaginertia="1.6e-07 1.6e-07 1.6e-07"/>
-                            <joint name="neck_pitch" axis="0 1 0" range="-0.698132 0.523599" damping="1" armature="0.005"/>
+                            <joint name="neck_pitch" axis="0 1 0" range="-0.698132 0.523599" damping="0" armature="0.092"/>
                             <body name="neck_2" pos="0.0095 0 0" quat="0.5000000000000001 -0.5 0.4999999999999999 -0.5">
                                 <inertial pos="0 0 0" quat="1 0 0 0" mass="0.001" diaginertia="1.6e-07 1.6e-07 1.6e-07"/>
-                                <joint name="neck_roll" axis="0 -1 0" range="-1.22173 1.0472" damping="1" armature="0.005"/>
+                                <joint name="neck_roll" axis="0 -1 0" range="-1.22173 1.0472" damping="0" armature="0.092"/>
                                 <geom name="neck_2_visual_0" class="visual" pos="0 1e-05 0.0102" quat="0.7071067811865476 0 0 -0.7071067811865475" type="capsule" size="0.022 0.017" rgba="0.85 0.85 0.85 1"/>
                                 <geom name="neck_2_collision_0" class="collision" pos="0 1e-05 0.0102" quat="0.7071067811865476 0 0 -0.7071067811865475" type="capsule" size="0.022 0.017"/>
                                 <body name="head" quat="0.5000000000000001 -0.5 -0.4999999999999999 0.5">
                                     <inertial pos="0.0185 -0.1108 0" quat="1 0 0 0" mass="1.33687" diaginertia="0.0030079575 0.0030079575 0.0030079575"/>
-                                    <joint name="neck_yaw" axis="0 -1 0" range="-0.959931 0.959931" damping="1" armature="0.005"/>
+                                    <joint name="neck_yaw" axis="0 -1 0" range="-0.959931 0.959931" damping="0" armature="0.092"/>
                                     <geom name="head_visual_0" class="visual" pos="0.01851 -0.1108 0" type="sphere" size="0.075" rgba="0.25 0.25 0.28 1"/>
                                     <geom name="head_collision_0" class="collision" pos="0.01851 -0.1108 0" type="sphere" size="0.075"/>
                                     <site name="imu_frame" pos="0.0185 -0.1108 0.0066" quat="0.7071067811865476 0.7071067811865475 0 0"/>
@@ -172,15 +172,15 @@
                         </body>
                         <body name="r_shoulder_1" pos="0.00525 0.1433 0.11026" quat="0.560985526796931 -0.4304593345768794 -0.43045933457687935 0.5609855267969309">
                             <inertial pos="5e-06 0.0187 0.00119" quat="0.511784075366859 0.48804042387542007 -0.5116750831585943 -0.48793669070795964" mass="0.189" diaginertia="2.4199451709438842e-05 0.00011320054381690144 0.00012300000447365979"/>
-                            <joint name="r_shoulder_pitch" axis="0 1 0" range="-1.65806 0.0872665" damping="1" armature="0.01"/>
+                            <joint name="r_shoulder_pitch" axis="0 1 0" range="-1.65806 0.0872665" damping="0" armature="0.577875"/>
                             <geom name="r_shoulder_1_visual_0" class="visual" pos="0 -2.56960808e-05 5.864905312e-05" type="sphere" size="0.036" rgba="0.85 0.85 0.85 1"/>
                             <geom name="r_shoulder_1_collision_0" class="collision" pos="0 -2.56960808e-05 5.864905312e-05" type="sphere" size="0.036"/>
                             <body name="r_shoulder_2" quat="0.5000000000000001 -0.5 0.4999999999999999 -0.5">
                                 <inertial pos="-9.4e-05 -0.00627 -0.0166" quat="0.6234327634812907 0.32824330459921575 -0.6266972791595304 -0.3329240794804565" mass="0.179" diaginertia="6.889986420692752e-05 0.0001133963069350381 0.00013700382885803444"/>
-                                <joint name="r_shoulder_roll" axis="0 -1 0" range="0 2.80649" damping="1" armature="0.01"/>
+                                <joint name="r_shoulder_roll" axis="0 -1 0" range="0 2.80649" damping="0" armature="0.485875"/>
                                 <body name="r_shoulder_3" quat="0 0.7933533402912352 0.6087614290087207 0">
                                     <inertial pos="0.00553932 -2.47652e-05 0.0493895" quat="0.9885986309096279 0.13059523956879335 -0.06479057373956475 0.037680391718730596" mass="0.155" diaginertia="3.3881392679182915e-05 4.160732252991078e-05 6.721718479090635e-05"/>
-                                    <joint name="r_shoulder_yaw" axis="0 0 -1" range="-0.645772 1.74533" damping="1" armature="0.01"/>
+                                    <joint name="r_shoulder_yaw" axis="0 0 -1" range="-0.645772 1.74533" damping="0" armature="0.2429375"/>
                                     <geom name="r_shoulder_3_visual_0" class="visual" pos="0.00745 4e-05 0.034" quat="0.7029444809983095 -0.07660976852867543 0.0766097685286754 -0.7029444809983098" type="capsule" size="0.033 0.0348175" rgba="0.85 0.85 0.85 1"/>
                                     <geom name="r_shoulder_3_collision_0" class="collision" pos="0.00745 4e-05 0.034" quat="0.7029444809983095 -0.07660976852867543 0.0766097685286754 -0.7029444809983098" type="capsule" size="0.033 0.0348175"/>
                                     <body name="r_upper_arm" pos="0.015 0 0.068">
@@ -190,20 +190,20 @@
                                         <geom name="r_upper_arm_collision_0" class="collision" pos="-5e-05 4e-05 0.04215" quat="0.7071067811865476 0 0 -0.7071067811865475" type="capsule" size="0.031 0.04215"/>
                                         <body name="r_elbow_1" pos="0 0 0.08428" quat="0 0 1 0">
                                             <inertial pos="0.0013 -0.00371 0.00105" quat="0.07941346813663884 0.7120146907920859 0.6918153541364983 0.09011158058625326" mass="0.074" diaginertia="9.219822739677838e-06 2.8317882357559027e-05 3.0002294902763096e-05"/>
-                                            <joint name="r_elbow" axis="0 1 0" range="0.0959931 1.85005" damping="1" armature="0.01"/>
+                                            <joint name="r_elbow" axis="0 1 0" range="0.0959931 1.85005" damping="0" armature="0.092"/>
                                             <geom name="r_elbow_1_visual_0" class="visual" pos="5e-05 4e-05 -2e-05" type="sphere" size="0.029" rgba="0.85 0.85 0.85 1"/>
                                             <geom name="r_elbow_1_collision_0" class="collision" pos="5e-05 4e-05 -2e-05" type="sphere" size="0.029"/>
                                             <body name="r_forearm" pos="0.015 0 0" quat="0.5000000000000001 0.5 -0.4999999999999999 -0.5">
                                                 <inertial pos="-0.000347 -0.066 -0.00476" quat="0.5048275433021735 0.49980256028345244 -0.5118584680200885 -0.48306051481540707" mass="0.525" diaginertia="0.00016332936825192722 0.0006995803291650553 0.0007660903025830173"/>
-                                                <joint name="r_wrist_prosup" axis="0 1 0" range="-0.872665 0.872665" damping="1" armature="0.002"/>
+                                                <joint name="r_wrist_prosup" axis="0 1 0" range="-0.872665 0.872665" damping="0" armature="0.092"/>
                                                 <geom name="r_forearm_visual_0" class="visual" pos="-4e-05 -0.06867 0" quat="0.5001820498394052 0.4998178838521596 0.4998178838521597 -0.500182049839405" type="capsule" size="0.026 0.06865" rgba="0.25 0.25 0.28 1"/>
                                                 <geom name="r_forearm_collision_0" class="collision" pos="-4e-05 -0.06867 0" quat="0.5001820498394052 0.4998178838521596 0.4998178838521597 -0.500182049839405" type="capsule" size="0.026 0.06865"/>
                                                 <body name="r_wrist_1" pos="0 -0.1373 0" quat="0.5000000000000001 0.5 0.4999999999999999 0.5">
                                                     <inertial pos="0 0 0" quat="1 0 0 0" mass="0.001" diaginertia="1.6e-07 1.6e-07 1.6e-07"/>
-                                                    <joint name="r_wrist_pitch" axis="0 1 0" range="-1.13446 0.174533" damping="1" armature="0.002"/>
+                                                    <joint name="r_wrist_pitch" axis="0 1 0" range="-1.13446 0.174533" damping="0" armature="0.092"/>
                                                     <body name="r_hand" quat="0 0 0 1">
                                                         <inertial pos="0.07023 -0.00805 0.007" quat="0.9954297783577469 -0.06525341240219001 -0.014156228334637814 -0.06827261330763754" mass="0.213" diaginertia="0.00015206634417850695 0.0002494741015975588 0.00038045955422393436"/>
-                                                        <joint name="r_wrist_yaw" axis="0 0 1" range="-0.436332 0.436332" damping="1" armature="0.002"/>
+                                                        <joint name="r_wrist_yaw" axis="0 0 1" range="-0.436332 0.436332" damping="0" armature="0.184"/>
                                                         <geom name="r_hand_visual_0" class="visual" pos="0.04802 -5e-05 -4e-05" quat="0.5000000000000001 -0.5 -0.4999999999999999 0.5" type="box" size="0.028 0.012 0.048" rgba="0.25 0.25 0.28 1"/>
                                                         <geom name="r_hand_collision_0" class="collision" pos="0.04802 -5e-05 -4e-05" quat="0.5000000000000001 -0.5 -0.4999999999999999 0.5" type="box" size="0.028 0.012 0.048"/>
                                                         <site name="r_hand_dh_frame" pos="0.0625 0 0.016"/>
@@ -239,6 +239,115 @@
         <exclude body1="r_shoulder_1" body2="r_upper_arm"/>
         <exclude body1="r_upper_leg" body2="root_link"/>
     </contact>
+    <tendon>
+        <fixed name="l_shoulder_m0" limited="false" damping="2.09e-06" frictionloss="0.015">
+            <joint joint="l_shoulder_pitch" coef="100"/>
+        </fixed>
+        <fixed name="l_shoulder_m1" limited="false" damping="9.18e-07" frictionloss="0.012">
+            <joint joint="l_shoulder_pitch" coef="-162.5"/>
+            <joint joint="l_shoulder_roll" coef="162.5"/>
+        </fixed>
+        <fixed name="l_shoulder_m2" limited="false" damping="9.18e-07" frictionloss="0.012">
+            <joint joint="l_shoulder_pitch" coef="-162.5"/>
+            <joint joint="l_shoulder_roll" coef="162.5"/>
+            <joint joint="l_shoulder_yaw" coef="162.5"/>
+        </fixed>
+        <fixed name="r_shoulder_m0" limited="false" damping="2.09e-06" frictionloss="0.015">
+            <joint joint="r_shoulder_pitch" coef="100"/>
+        </fixed>
+        <fixed name="r_shoulder_m1" limited="false" damping="9.18e-07" frictionloss="0.012">
+            <joint joint="r_shoulder_pitch" coef="-162.5"/>
+            <joint joint="r_shoulder_roll" coef="162.5"/>
+        </fixed>
+        <fixed name="r_shoulder_m2" limited="false" damping="9.18e-07" frictionloss="0.012">
+            <joint joint="r_shoulder_pitch" coef="-162.5"/>
+            <joint joint="r_shoulder_roll" coef="162.5"/>
+            <joint joint="r_shoulder_yaw" coef="162.5"/>
+        </fixed>
+        <fixed name="torso_m0" limited="false" damping="9.18e-07" frictionloss="0.012">
+            <joint joint="torso_roll" coef="-100"/>
+            <joint joint="torso_yaw" coef="100"/>
+        </fixed>
+        <fixed name="torso_m1" limited="false" damping="9.18e-07" frictionloss="0.012">
+            <joint joint="torso_roll" coef="100"/>
+            <joint joint="torso_yaw" coef="100"/>
+        </fixed>
+        <fixed name="torso_m2" limited="false" damping="9.18e-07" frictionloss="0.012">
+            <joint joint="torso_pitch" coef="181.8181818181818"/>
+            <joint joint="torso_yaw" coef="-100"/>
+        </fixed>
+        <fixed name="l_wrist_m0" limited="false" damping="9.18e-07" frictionloss="0.012">
+            <joint joint="l_wrist_pitch" coef="100"/>
+            <joint joint="l_wrist_yaw" coef="-100"/>
+        </fixed>
+        <fixed name="l_wrist_m1" limited="false" damping="9.18e-07" frictionloss="0.012">
+            <joint joint="l_wrist_yaw" coef="100"/>
+        </fixed>
+        <fixed name="r_wrist_m0" limited="false" damping="9.18e-07" frictionloss="0.012">
+            <joint joint="r_wrist_pitch" coef="100"/>
+            <joint joint="r_wrist_yaw" coef="-100"/>
+        </fixed>
+        <fixed name="r_wrist_m1" limited="false" damping="9.18e-07" frictionloss="0.012">
+            <joint joint="r_wrist_yaw" coef="100"/>
+        </fixed>
+        <fixed name="l_elbow_motor" limited="false" damping="9.18e-07" frictionloss="0.012">
+            <joint joint="l_elbow" coef="100"/>
+        </fixed>
+        <fixed name="r_elbow_motor" limited="false" damping="9.18e-07" frictionloss="0.012">
+            <joint joint="r_elbow" coef="100"/>
+        </fixed>
+        <fixed name="l_hip_pitch_motor" limited="false" damping="9.18e-07" frictionloss="0.012">
+            <joint joint="l_hip_pitch" coef="100"/>
+        </fixed>
+        <fixed name="l_hip_roll_motor" limited="false" damping="9.18e-07" frictionloss="0.012">
+            <joint joint="l_hip_roll" coef="100"/>
+        </fixed>
+        <fixed name="l_hip_yaw_motor" limited="false" damping="9.18e-07" frictionloss="0.012">
+            <joint joint="l_hip_yaw" coef="100"/>
+        </fixed>
+        <fixed name="l_knee_motor" limited="false" damping="9.18e-07" frictionloss="0.012">
+            <joint joint="l_knee" coef="100"/>
+        </fixed>
+        <fixed name="l_ankle_pitch_motor" limited="false" damping="9.18e-07" frictionloss="0.012">
+            <joint joint="l_ankle_pitch" coef="100"/>
+        </fixed>
+        <fixed name="l_ankle_roll_motor" limited="false" damping="9.18e-07" frictionloss="0.012">
+            <joint joint="l_ankle_roll" coef="100"/>
+        </fixed>
+        <fixed name="r_hip_pitch_motor" limited="false" damping="9.18e-07" frictionloss="0.012">
+            <joint joint="r_hip_pitch" coef="100"/>
+        </fixed>
+        <fixed name="r_hip_roll_motor" limited="false" damping="9.18e-07" frictionloss="0.012">
+            <joint joint="r_hip_roll" coef="100"/>
+        </fixed>
+        <fixed name="r_hip_yaw_motor" limited="false" damping="9.18e-07" frictionloss="0.012">
+            <joint joint="r_hip_yaw" coef="100"/>
+        </fixed>
+        <fixed name="r_knee_motor" limited="false" damping="9.18e-07" frictionloss="0.012">
+            <joint joint="r_knee" coef="100"/>
+        </fixed>
+        <fixed name="r_ankle_pitch_motor" limited="false" damping="9.18e-07" frictionloss="0.012">
+            <joint joint="r_ankle_pitch" coef="100"/>
+        </fixed>
+        <fixed name="r_ankle_roll_motor" limited="false" damping="9.18e-07" frictionloss="0.012">
+            <joint joint="r_ankle_roll" coef="100"/>
+        </fixed>
+        <fixed name="l_wrist_prosup_motor" limited="false" damping="9.18e-07" frictionloss="0.012">
+            <joint joint="l_wrist_prosup" coef="100"/>
+        </fixed>
+        <fixed name="r_wrist_prosup_motor" limited="false" damping="9.18e-07" frictionloss="0.012">
+            <joint joint="r_wrist_prosup" coef="100"/>
+        </fixed>
+        <fixed name="neck_pitch_motor" limited="false" damping="9.18e-07" frictionloss="0.012">
+            <joint joint="neck_pitch" coef="100"/>
+        </fixed>
+        <fixed name="neck_roll_motor" limited="false" damping="9.18e-07" frictionloss="0.012">
+            <joint joint="neck_roll" coef="100"/>
+        </fixed>
+        <fixed name="neck_yaw_motor" limited="false" damping="9.18e-07" frictionloss="0.012">
+            <joint joint="neck_yaw" coef="100"/>
+        </fixed>
+    </tendon>
     <actuator>
         <motor name="l_hip_pitch" class="icub" joint="l_hip_pitch" ctrlrange="-84 84"/>
         <motor name="l_hip_roll" class="icub" joint="l_hip_roll" ctrlrange="-84 84"/>
@@ -272,6 +381,38 @@
         <motor name="r_wrist_prosup" class="icub" joint="r_wrist_prosup" ctrlrange="-0.45 0.45"/>
         <motor name="r_wrist_pitch" class="icub" joint="r_wrist_pitch" ctrlrange="-0.65 0.65"/>
         <motor name="r_wrist_yaw" class="icub" joint="r_wrist_yaw" ctrlrange="-0.65 0.65"/>
+        <motor name="l_shoulder_m0" tendon="l_shoulder_m0" ctrllimited="false"/>
+        <motor name="l_shoulder_m1" tendon="l_shoulder_m1" ctrllimited="false"/>
+        <motor name="l_shoulder_m2" tendon="l_shoulder_m2" ctrllimited="false"/>
+        <motor name="r_shoulder_m0" tendon="r_shoulder_m0" ctrllimited="false"/>
+        <motor name="r_shoulder_m1" tendon="r_shoulder_m1" ctrllimited="false"/>
+        <motor name="r_shoulder_m2" tendon="r_shoulder_m2" ctrllimited="false"/>
+        <motor name="torso_m0" tendon="torso_m0" ctrllimited="false"/>
+        <motor name="torso_m1" tendon="torso_m1" ctrllimited="false"/>
+        <motor name="torso_m2" tendon="torso_m2" ctrllimited="false"/>
+        <motor name="l_wrist_m0" tendon="l_wrist_m0" ctrllimited="false"/>
+        <motor name="l_wrist_m1" tendon="l_wrist_m1" ctrllimited="false"/>
+        <motor name="r_wrist_m0" tendon="r_wrist_m0" ctrllimited="false"/>
+        <motor name="r_wrist_m1" tendon="r_wrist_m1" ctrllimited="false"/>
+        <motor name="l_elbow_motor" tendon="l_elbow_motor" ctrllimited="false"/>
+        <motor name="r_elbow_motor" tendon="r_elbow_motor" ctrllimited="false"/>
+        <motor name="l_hip_pitch_motor" tendon="l_hip_pitch_motor" ctrllimited="false"/>
+        <motor name="l_hip_roll_motor" tendon="l_hip_roll_motor" ctrllimited="false"/>
+        <motor name="l_hip_yaw_motor" tendon="l_hip_yaw_motor" ctrllimited="false"/>
+        <motor name="l_knee_motor" tendon="l_knee_motor" ctrllimited="false"/>
+        <motor name="l_ankle_pitch_motor" tendon="l_ankle_pitch_motor" ctrllimited="false"/>
+        <motor name="l_ankle_roll_motor" tendon="l_ankle_roll_motor" ctrllimited="false"/>
+        <motor name="r_hip_pitch_motor" tendon="r_hip_pitch_motor" ctrllimited="false"/>
+        <motor name="r_hip_roll_motor" tendon="r_hip_roll_motor" ctrllimited="false"/>
+        <motor name="r_hip_yaw_motor" tendon="r_hip_yaw_motor" ctrllimited="false"/>
+        <motor name="r_knee_motor" tendon="r_knee_motor" ctrllimited="false"/>
+        <motor name="r_ankle_pitch_motor" tendon="r_ankle_pitch_motor" ctrllimited="false"/>
+        <motor name="r_ankle_roll_motor" tendon="r_ankle_roll_motor" ctrllimited="false"/>
+        <motor name="l_wrist_prosup_motor" tendon="l_wrist_prosup_motor" ctrllimited="false"/>
+        <motor name="r_wrist_prosup_motor" tendon="r_wrist_prosup_motor" ctrllimited="false"/>
+        <motor name="neck_pitch_motor" tendon="neck_pitch_motor" ctrllimited="false"/>
+        <motor name="neck_roll_motor" tendon="neck_roll_motor" ctrllimited="false"/>
+        <motor name="neck_yaw_motor" tendon="neck_yaw_motor" ctrllimited="false"/>
     </actuator>
     <sensor>
         <force name="l_leg_ft_force" site="l_leg_ft"/>

@@ -4,6 +4,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <charconv>
 #include <cstring>
 #include <memory>
@@ -18,6 +19,8 @@
 #include <stdexcept>
 
 #include "estimator/robot_description.h"
+#include "scenarios/robot_config.h"
+#include "sim/transmission.h"
 
 namespace forcesim::models {
 namespace {
@@ -73,7 +76,24 @@ T Optional(const YAML::Node& node, const std::string& file, const std::string& f
 class MjcfBuilder {
  public:
   MjcfBuilder(const MjcfOptions& options, const MjcfOutputSpec& output)
-      : options_(options), output_(output), robot_(LoadRobotDescription(options.urdf, MassPropertyCheck::kSimulation)) {}
+      : options_(options), output_(output), robot_(LoadRobotDescription(options.urdf, MassPropertyCheck::kSimulation)) {
+    try {
+      actuation_ = scenarios::LoadRobotConfig(options.robot_config).actuation;
+    } catch (const std::exception& e) {
+      Fail(options.options_file, "robot", e.what());
+    }
+    for (const JointDescription& j : robot_.joints)
+      if (j.movable()) movable_joints_.push_back(j.name);
+    try {
+      transmission_ = std::make_unique<sim::Transmission>(actuation_, movable_joints_);
+    } catch (const std::invalid_argument& e) {
+      Fail(options.options_file, "robot", e.what());
+    }
+    Eigen::VectorXd rotor_inertia(transmission_->num_motors());
+    for (int k = 0; k < transmission_->num_motors(); ++k)
+      rotor_inertia(k) = actuation_.motors[transmission_->motor_parameters_index()[k]].rotor_inertia;
+    reflected_inertia_ = transmission_->ReflectedDiagonal(rotor_inertia);
+  }
 
   std::string Build() {
     const int imu_link = robot_.FindLink(options_.imu_frame);
@@ -118,6 +138,7 @@ class MjcfBuilder {
     EmitLink(robot_.root_link, Isometry3d::Identity(), root);
 
     WriteImu(imu_link);
+    WriteMotorTendons(mujoco);
     mujoco->InsertEndChild(actuators_);
     mujoco->InsertEndChild(sensors_);
     mujoco->InsertEndChild(custom_);
@@ -224,15 +245,10 @@ class MjcfBuilder {
     write(link.collisions, "collision");
   }
 
+  // The rotor inertia its motors reflect onto the joint: diag(G^T I_m G) (eq. 5.18).
   double ArmatureFor(const std::string& joint) const {
-    double armature = options_.armature_default;
-    size_t best = 0;
-    for (const auto& [prefix, value] : options_.armature_by_prefix)
-      if (joint.rfind(prefix, 0) == 0 && prefix.size() > best) {
-        best = prefix.size();
-        armature = value;
-      }
-    return armature;
+    const auto it = std::find(movable_joints_.begin(), movable_joints_.end(), joint);
+    return reflected_inertia_(it - movable_joints_.begin(), it - movable_joints_.begin());
   }
 
   // Writes the contents of `link` (placed at X_body_link in the current body) and recurses.
@@ -279,7 +295,7 @@ class MjcfBuilder {
     } else {
       hinge->SetAttribute("limited", "false");
     }
-    hinge->SetAttribute("damping", Num(joint.damping).c_str());
+    hinge->SetAttribute("damping", Num(options_.joint_damping).c_str());
     if (joint.friction > 0) hinge->SetAttribute("frictionloss", Num(joint.friction).c_str());
     hinge->SetAttribute("armature", Num(ArmatureFor(joint.name)).c_str());
     joint_order_.push_back(joint.name);
@@ -292,6 +308,31 @@ class MjcfBuilder {
       motor->SetAttribute("ctrlrange", Nums({-joint.effort, joint.effort}).c_str());
     } else {
       motor->SetAttribute("ctrllimited", "false");
+    }
+  }
+
+  // One fixed tendon per motor: length = shaft angle (row k of G = N J2M), damping = D_m,
+  // frictionloss = the static friction; a motor on it whose force is the shaft torque.
+  void WriteMotorTendons(tinyxml2::XMLElement* mujoco) {
+    auto* tendon = Child(mujoco, "tendon");
+    const Eigen::MatrixXd& G = transmission_->joint_to_motor();
+    for (int k = 0; k < transmission_->num_motors(); ++k) {
+      const sim::BrushlessMotorParameters& motor = actuation_.motors[transmission_->motor_parameters_index()[k]];
+      auto* fixed = Child(tendon, "fixed");
+      fixed->SetAttribute("name", motor.name.c_str());
+      fixed->SetAttribute("limited", "false");
+      fixed->SetAttribute("damping", Num(motor.viscous_friction).c_str());
+      fixed->SetAttribute("frictionloss", Num(motor.static_friction).c_str());
+      for (int j = 0; j < G.cols(); ++j) {
+        if (G(k, j) == 0) continue;
+        auto* coef = Child(fixed, "joint");
+        coef->SetAttribute("joint", movable_joints_[j].c_str());
+        coef->SetAttribute("coef", Num(G(k, j)).c_str());
+      }
+      auto* actuator = Child(actuators_, "motor");
+      actuator->SetAttribute("name", motor.name.c_str());
+      actuator->SetAttribute("tendon", motor.name.c_str());
+      actuator->SetAttribute("ctrllimited", "false");
     }
   }
 
@@ -410,6 +451,10 @@ class MjcfBuilder {
   tinyxml2::XMLElement* actuators_ = nullptr;
   tinyxml2::XMLElement* custom_ = nullptr;
   std::vector<std::string> joint_order_;
+  sim::ActuationParameters actuation_;
+  std::vector<std::string> movable_joints_;  // URDF order, the transmission's joint order
+  std::unique_ptr<sim::Transmission> transmission_;
+  Eigen::MatrixXd reflected_inertia_;
   std::set<std::string> site_names_;
 };
 
@@ -445,14 +490,9 @@ MjcfOptions LoadMjcfOptionsFromYaml(const std::string& file) {
   if (!imu || !imu.IsMap()) Fail(file, "imu", "missing; expected a map with frame and name");
   o.imu_frame = Required<std::string>(imu, file + ": imu", "frame");
   o.imu_name = Required<std::string>(imu, file + ": imu", "name");
-  const YAML::Node armature = root["armature"];
-  if (armature) {
-    o.armature_default = Required<double>(armature, file + ": armature", "default");
-    if (armature["by_prefix"]) {
-      for (const auto& kv : armature["by_prefix"])
-        o.armature_by_prefix.emplace_back(kv.first.as<std::string>(), kv.second.as<double>());
-    }
-  }
+  o.robot_config = (dir / Required<std::string>(root, file, "robot")).lexically_normal().string();
+  o.joint_damping = Required<double>(root, file, "joint_damping");
+  if (!(o.joint_damping >= 0)) Fail(file, "joint_damping", "expected a damping >= 0 [N m s/rad]");
   const YAML::Node collision = root["collision"];
   if (collision) {
     o.exclusion_margin = Optional<double>(collision, file + ": collision", "exclusion_margin", 0.005);

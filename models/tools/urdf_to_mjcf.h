@@ -2,8 +2,13 @@
 // simulator and the estimator are built from one description and cannot silently disagree.
 //
 // Rules (see models/icub_mjcf/README.md for the full derivation):
-//  - a movable joint gives a body with a hinge, its limits, damping, friction and armature,
-//    and a torque motor whose control range is the URDF effort limit;
+//  - a movable joint gives a body with a hinge, its limits, friction, the armature of its
+//    motors' rotors reflected through the transmission (the diagonal of G^T I_m G, thesis
+//    eq. 5.18) and the joint damping of the options (the URDF's damping="1" has no physical
+//    source), and an ideal joint-torque motor whose control range is the URDF effort limit;
+//  - each motor of the robot configuration gives a fixed tendon (length = shaft angle
+//    G_k q_j, with the motor's viscous and static friction as tendon damping and frictionloss)
+//    and a motor on it (force = shaft torque, applied to the joints as G_k^T tau_m);
 //  - a fixed joint that holds an F/T sensor keeps its child as a jointless body (the split
 //    link: the proximal body keeps the joint, the distal body carries the distal mass
 //    properties and the sensor site with a force and a torque sensor);
@@ -34,8 +39,8 @@ struct MjcfOptions {
   double timestep = 0.001;
   std::string imu_frame;
   std::string imu_name;
-  double armature_default = 0;
-  std::vector<std::pair<std::string, double>> armature_by_prefix;  // longest prefix wins
+  std::string robot_config;  // the robot configuration (motors, transmissions), resolved
+  double joint_damping = 0;  // [N m s/rad] on every hinge
   double exclusion_margin = 0.005;  // [m]
   double friction[3] = {1, 0.005, 0.0001};
   std::vector<std::pair<std::string, double>> home;  // joint name -> position [rad]
