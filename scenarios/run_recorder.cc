@@ -16,13 +16,28 @@ void AddWrenchColumns(std::vector<std::string>& columns, const std::string& pref
 
 }  // namespace
 
-std::vector<std::string> SensorColumns(const sim::RobotLayout& layout) {
+std::vector<std::string> SensorColumns(const sim::RobotLayout& layout, const std::vector<std::string>& motors) {
   std::vector<std::string> c{"time [s]"};
   for (const auto& ft : layout.ft) AddWrenchColumns(c, "ft." + ft.name, ft.name + " sensor frame");
   AddXyz(c, "imu.angular_velocity", "[rad/s] {" + layout.imu.site_name + "}");
   AddXyz(c, "imu.linear_acceleration", "[m/s^2] {" + layout.imu.site_name + "}");
   AddXyz(c, "imu.angular_acceleration", "[rad/s^2] {" + layout.imu.site_name + "}");
   for (const auto& j : layout.joint_names) c.push_back("q." + j + " [rad]");
+  for (const auto& m : motors) c.push_back("motor." + m + ".position [rad] {motor shaft; hall encoder}");
+  for (const auto& m : motors) c.push_back("motor." + m + ".current [A]");
+  return c;
+}
+
+std::vector<std::string> MotorTruthColumns(const std::vector<std::string>& motors) {
+  std::vector<std::string> c{"time [s]"};
+  const std::pair<const char*, const char*> quantities[] = {
+      {"shaft_angle", "[rad] {motor shaft}"},  {"shaft_speed", "[rad/s] {motor shaft}"},
+      {"duty", "[duty]"},                      {"voltage", "[V]"},
+      {"back_emf_voltage", "[V]"},             {"current", "[A]"},
+      {"mean_current", "[A] {over the step}"}, {"shaft_torque", "[N m] {motor shaft}"},
+      {"electrical_power", "[W]"},             {"mechanical_power", "[W]"}};
+  for (const auto& [quantity, unit] : quantities)
+    for (const auto& m : motors) c.push_back("motor." + m + "." + quantity + " " + unit);
   return c;
 }
 
@@ -43,8 +58,10 @@ std::vector<std::string> TruthColumns(const sim::RobotLayout& layout) {
   return t;
 }
 
-RunRecorder::RunRecorder(const std::string& dir, const sim::RobotLayout& layout) : layout_(layout) {
-  sensors_ = std::make_unique<CsvWriter>(dir + "/sensors.csv", SensorColumns(layout));
+RunRecorder::RunRecorder(const std::string& dir, const sim::RobotLayout& layout, const std::vector<std::string>& motors)
+    : layout_(layout) {
+  sensors_ = std::make_unique<CsvWriter>(dir + "/sensors.csv", SensorColumns(layout, motors));
+  if (!motors.empty()) motors_ = std::make_unique<CsvWriter>(dir + "/truth_motors.csv", MotorTruthColumns(motors));
   skin_ = std::make_unique<CsvWriter>(
       dir + "/skin.csv", std::vector<std::string>{"time [s]", "link", "centroid.x [m] {link}", "centroid.y [m] {link}",
                                                   "centroid.z [m] {link}", "points"});
@@ -74,7 +91,19 @@ void RunRecorder::Record(const sim::SensorFrame& s, const sim::TruthFrame& t) {
   for (const auto& w : s.ft) sensors_->Add(w.force).Add(w.torque);
   sensors_->Add(s.imu.angular_velocity).Add(s.imu.linear_acceleration).Add(s.imu.angular_acceleration);
   for (Eigen::Index k = 0; k < s.joint_positions.size(); ++k) sensors_->Add(s.joint_positions(k));
+  for (Eigen::Index k = 0; k < s.motor_positions.size(); ++k) sensors_->Add(s.motor_positions(k));
+  for (Eigen::Index k = 0; k < s.motor_currents.size(); ++k) sensors_->Add(s.motor_currents(k));
   sensors_->EndRow();
+
+  if (motors_) {
+    const sim::MotorTruth& m = t.motors;
+    motors_->Add(t.time);
+    for (const Eigen::VectorXd* v : {&m.shaft_angle, &m.shaft_speed, &m.duty, &m.voltage, &m.back_emf_voltage,
+                                     &m.current, &m.mean_current, &m.shaft_torque, &m.electrical_power,
+                                     &m.mechanical_power})
+      for (Eigen::Index k = 0; k < v->size(); ++k) motors_->Add((*v)(k));
+    motors_->EndRow();
+  }
 
   for (const auto& c : s.skin) {
     skin_->Add(s.time).Add(layout_.link_names[c.link]).Add(c.centroid_in_link).Add(static_cast<double>(c.num_points));

@@ -13,8 +13,13 @@
 
 namespace forcesim::scenarios {
 
-// Column names of sensors.csv in order (the offline estimator reads the same layout).
-std::vector<std::string> SensorColumns(const sim::RobotLayout& layout);
+// Column names of sensors.csv in order (the offline estimator reads the same layout); with the
+// motors in the loop, their hall encoders and currents follow the joints.
+std::vector<std::string> SensorColumns(const sim::RobotLayout& layout, const std::vector<std::string>& motors = {});
+
+// truth_motors.csv: per motor its exact shaft angle and speed, duty, voltage, back-EMF,
+// current, mean current over the step, shaft torque, electrical and mechanical power.
+std::vector<std::string> MotorTruthColumns(const std::vector<std::string>& motors);
 
 // Column names of truth.csv in order.
 std::vector<std::string> TruthColumns(const sim::RobotLayout& layout);
@@ -50,12 +55,13 @@ class GradingRecorder {
 
 class RunRecorder {
  public:
-  RunRecorder(const std::string& output_dir, const sim::RobotLayout& layout);
+  // motors: the plant's motor names (empty with ideal joint torques: no motor columns).
+  RunRecorder(const std::string& output_dir, const sim::RobotLayout& layout, const std::vector<std::string>& motors = {});
   void Record(const sim::SensorFrame& sensors, const sim::TruthFrame& truth);
 
  private:
   const sim::RobotLayout& layout_;
-  std::unique_ptr<CsvWriter> sensors_, skin_, truth_, contacts_, external_, joint_wrenches_;
+  std::unique_ptr<CsvWriter> sensors_, skin_, truth_, contacts_, external_, joint_wrenches_, motors_;
 };
 
 }  // namespace forcesim::scenarios

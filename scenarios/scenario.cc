@@ -256,6 +256,10 @@ Scenario Parse(const YAML::Node& root, const std::string& file, const std::strin
   };
 
   s.controllers = ReadControllers(f, layout, s.robot);
+  const std::string actuation = f.String("actuation", "motors");
+  if (actuation != "motors" && actuation != "ideal_joint_torque")
+    f.Fail("actuation", "expected motors (the robot configuration's motors and transmissions) or ideal_joint_torque");
+  s.actuation = actuation == "motors" ? Scenario::Actuation::kMotors : Scenario::Actuation::kIdealJointTorque;
 
   if (f.Has("trajectory")) {
     const YAML::Node list = f.Node("trajectory");

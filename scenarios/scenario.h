@@ -79,6 +79,9 @@ struct Scenario {
   std::string noise_preset = "ideal";
   sim::SensorNoiseSettings noise;
   RobotConfig robot;         // models/<robot>/robot.yaml (default: the project iCub)
+  // motors: the brushless motors and transmissions of the robot configuration in the loop
+  // (commands in duty); ideal_joint_torque: a perfect torque source at every joint.
+  enum class Actuation { kMotors, kIdealJointTorque } actuation = Actuation::kMotors;
   std::vector<ControllerSettings> controllers;  // every joint in exactly one
   std::vector<JointReference> references;
   std::vector<sim::Push> pushes;

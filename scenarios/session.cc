@@ -37,6 +37,12 @@ Session::Session(const Scenario& scenario)
                   ResetTo(simulator_, scenario.keyframe).home_joint_positions()) {
   for (const sim::Push& p : scenario_.pushes) simulator_.AddPush(p);
   const int n = simulator_.layout().num_joints();
+  if (scenario_.actuation == Scenario::Actuation::kMotors) {
+    // The plant's copy and the controllers' nominal copy of the same parameters.
+    simulator_.UseMotors(scenario_.robot.actuation);
+    to_duty_ = std::make_unique<controllers::JointTorqueToDuty>(scenario_.robot.actuation, simulator_.layout().joint_names);
+    command_.motor_duty = Eigen::VectorXd::Zero(to_duty_->num_motors());
+  }
   num_ticks_ = std::max(1L, static_cast<long>(std::llround(scenario_.duration / simulator_.timestep())));
 
   // Control laws, each on its joints at its period; one command vector they all write into.
@@ -47,7 +53,7 @@ Session::Session(const Scenario& scenario)
     LawInstance instance{info->make(c.setup), PeriodTicks(c.setup.period, simulator_.timestep())};
     if (instance.law->output() != controllers::ActuatorCommand::Kind::kJointTorque)
       throw ScenarioError(scenario_.source + ": controllers: law '" + c.law +
-                          "' commands motors, but this scene has joint-torque actuation only");
+                          "' commands motor duty; only joint-torque laws exist so far");
     laws_.push_back(std::move(instance));
   }
   controller_input_.joint_position_reference = Eigen::VectorXd::Zero(n);
@@ -84,6 +90,7 @@ void Session::Reset() {
   controller_input_.virtual_joint_torques.setConstant(std::numeric_limits<double>::quiet_NaN());
   controller_input_.virtual_torques_time = -std::numeric_limits<double>::infinity();
   command_.joint_torque.setZero();
+  command_.motor_duty.setZero();
   tick_ = 0;
   estimated_this_tick_ = false;
   physics_wall_ = {};
@@ -98,7 +105,12 @@ void Session::Step() {
     if (tick_ % l.period_ticks == 0) l.law->Update(controller_input_, command_);
 
   // 2. Actuation (held between the laws' updates).
-  simulator_.SetJointTorqueCommand(command_.joint_torque);
+  if (to_duty_) {
+    to_duty_->Convert(command_.joint_torque, command_.motor_duty);
+    simulator_.SetMotorDutyCommand(command_.motor_duty);
+  } else {
+    simulator_.SetJointTorqueCommand(command_.joint_torque);
+  }
 
   // 3. Physics: the sensor and truth frames of t.
   const auto physics_start = std::chrono::steady_clock::now();

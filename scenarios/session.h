@@ -5,7 +5,8 @@
 // Step() follows the real robot's order within one 1 ms tick k (time t_k):
 //   1. each control law whose period is due computes its command from the latest measurements
 //      (the sensor frame of tick k-1) and the latest estimates; the others hold theirs;
-//   2. actuation: the held command is applied;
+//   2. actuation: the held command is applied (with the motors, joint torques become duty
+//      through the controllers' nominal motor model, joint_torque_to_duty.h);
 //   3. physics: the simulator integrates to t_{k+1}, producing the sensor and truth frames of t_k;
 //   4. the estimator, when its period is due, updates from that sensor frame; its outputs are
 //      held until its next update (as the motor boards hold the last virtual torque).
@@ -16,6 +17,7 @@
 #include <vector>
 
 #include "controllers/control_law.h"
+#include "controllers/joint_torque_to_duty.h"
 #include "estimator/whole_body_estimator.h"
 #include "scenarios/estimator_bridge.h"
 #include "scenarios/scenario.h"
@@ -74,6 +76,7 @@ class Session {
   sim::Simulator simulator_;
   JointTrajectory trajectory_;
   std::vector<LawInstance> laws_;
+  std::unique_ptr<controllers::JointTorqueToDuty> to_duty_;  // with the motors: the nominal model
   std::unique_ptr<estimator::EogModel> eog_model_;
   std::unique_ptr<estimator::WholeBodyEstimator> estimator_;
   std::unique_ptr<SimEstimatorMap> map_;

@@ -8,12 +8,17 @@ add_library(forcesim_sim
   offscreen_renderer.cc
   video_writer.cc
   png_writer.cc
-  transmission.cc
-  brushless_motor.cc
   motor_plant.cc
 )
 add_library(forcesim::sim ALIAS forcesim_sim)
+
+# The actuation's parameters and algebra without MuJoCo (transmissions, motor electrics): the
+# plant is built from them here and the controllers' nominal models in controllers/.
+add_library(forcesim_actuation transmission.cc brushless_motor.cc)
+add_library(forcesim::actuation ALIAS forcesim_actuation)
+target_include_directories(forcesim_actuation PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(forcesim_actuation PUBLIC Eigen3::Eigen)
 target_include_directories(forcesim_sim PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(forcesim_sim PUBLIC forcesim::mujoco forcesim::spatial Eigen3::Eigen)
+target_link_libraries(forcesim_sim PUBLIC forcesim::mujoco forcesim::spatial forcesim::actuation Eigen3::Eigen)
 target_link_libraries(forcesim_sim PRIVATE PkgConfig::OSMESA PkgConfig::LIBAV PkgConfig::PNG)
 target_compile_definitions(forcesim_sim PUBLIC FORCESIM_MODELS_DIR="${FORCESIM_MODELS_DIR}")

@@ -44,6 +44,7 @@ Transmission::Transmission(const ActuationParameters& parameters, const std::vec
     }
     // G = N J2M, J2M = M2J^-1 (eq. 5.10)
     block.G = t.gear_ratio.asDiagonal() * t.motor_to_joint.inverse();
+    block.G_inverse_transpose = (t.motor_to_joint * t.gear_ratio.cwiseInverse().asDiagonal()).transpose();
     blocks_.push_back(block);
   }
   for (size_t j = 0; j < joint_names.size(); ++j)
@@ -69,6 +70,15 @@ void Transmission::JointTorquesFromMotorTorques(const Eigen::VectorXd& tau_m, Ei
       double sum = 0;
       for (size_t r = 0; r < b.joints.size(); ++r) sum += b.G(r, c) * tau_m(b.first_motor + r);
       tau_j(b.joints[c]) = sum;
+    }
+}
+
+void Transmission::MotorTorquesFromJointTorques(const Eigen::VectorXd& tau_j, Eigen::VectorXd& tau_m) const {
+  for (const Block& b : blocks_)
+    for (size_t r = 0; r < b.joints.size(); ++r) {
+      double sum = 0;
+      for (size_t c = 0; c < b.joints.size(); ++c) sum += b.G_inverse_transpose(r, c) * tau_j(b.joints[c]);
+      tau_m(b.first_motor + r) = sum;
     }
 }
 

@@ -35,6 +35,8 @@ class Transmission {
   void MotorAnglesFromJointAngles(const Eigen::VectorXd& q_j, Eigen::VectorXd& theta_m) const;
   // tau_j = G^T tau_m. Allocation-free.
   void JointTorquesFromMotorTorques(const Eigen::VectorXd& tau_m, Eigen::VectorXd& tau_j) const;
+  // The shaft torques that give joint torques tau_j: tau_m = G^-T tau_j (per block). Allocation-free.
+  void MotorTorquesFromJointTorques(const Eigen::VectorXd& tau_j, Eigen::VectorXd& tau_m) const;
   // G^T diag(d) G for a per-motor diagonal d (I_m or D_m) (joints x joints).
   Eigen::MatrixXd ReflectedDiagonal(const Eigen::VectorXd& per_motor) const;
 
@@ -42,6 +44,7 @@ class Transmission {
     std::vector<int> joints;  // indices into q_j
     int first_motor = 0;      // its motors are first_motor .. first_motor + joints.size() - 1
     Eigen::MatrixXd G;        // N J2M of this block
+    Eigen::MatrixXd G_inverse_transpose;  // G^-T = N^-1 M2J^T
   };
   const std::vector<Block>& blocks() const { return blocks_; }
 

@@ -225,7 +225,9 @@ TEST(Runner, ShortRunWritesStreamsThatMatchTheSimulator) {
   std::string header, row;
   std::getline(sensors, header);
   sim::Simulator reference(s.scene_file, s.noise);
-  const auto expected_columns = SensorColumns(reference.layout());
+  reference.UseMotors(s.robot.actuation);
+  const auto expected_columns = SensorColumns(reference.layout(), reference.motors().motor_names());
+  EXPECT_NE(header.find("motor.l_shoulder_m0.position [rad] {motor shaft; hall encoder}"), std::string::npos);
   EXPECT_EQ(SplitCsvLine(header), expected_columns);
   EXPECT_NE(header.find("ft.l_arm_ft.force.x [N] {l_arm_ft sensor frame}"), std::string::npos);
   int rows = 0;

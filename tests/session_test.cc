@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "controllers/joint_pd.h"
+#include "controllers/joint_torque_to_duty.h"
 #include "estimator/robot_description.h"
 #include "scenarios/estimator_bridge.h"
 #include "scenarios/scenario.h"
@@ -76,6 +77,9 @@ TEST(Session, EqualsTheLoopWiredByHand) {
   const auto from_session = StepAndRecord(session, 300);
 
   sim::Simulator simulator(scenario.scene_file, scenario.noise);
+  simulator.UseMotors(scenario.robot.actuation);
+  const controllers::JointTorqueToDuty to_duty(scenario.robot.actuation, simulator.layout().joint_names);
+  Eigen::VectorXd duty(to_duty.num_motors());
   simulator.Reset(scenario.keyframe);
   for (const sim::Push& p : scenario.pushes) simulator.AddPush(p);
   const int n = simulator.layout().num_joints();
@@ -101,7 +105,8 @@ TEST(Session, EqualsTheLoopWiredByHand) {
   for (int k = 0; k < 300; ++k) {
     trajectory.Evaluate(simulator.time(), input.joint_position_reference, input.joint_velocity_reference);
     pd.Update(input, command);
-    simulator.SetJointTorqueCommand(command.joint_torque);
+    to_duty.Convert(command.joint_torque, duty);
+    simulator.SetMotorDutyCommand(duty);
     simulator.Tick();
     input.sensors = &simulator.sensors();
     CopySensorFrame(simulator.sensors(), map, estimator.input());
@@ -111,6 +116,7 @@ TEST(Session, EqualsTheLoopWiredByHand) {
   }
   ExpectIdentical(from_session, by_hand);
   EXPECT_EQ(session.sensors().skin.size(), 1u);  // the push was on: the comparison covers a contact
+  EXPECT_TRUE(session.command().motor_duty.cwiseEqual(duty).all());
 }
 
 // Estimator every 10 ms: it updates on ticks 0, 10, 20, ...; between updates the controllers see
@@ -147,6 +153,37 @@ TEST(Session, EstimatorRunsAtItsPeriodAndItsOutputsAreHeld) {
   EXPECT_EQ(updates, 20);
 }
 
+// The estimator is untouched by the motors (the F/T sensors sit after the shoulder): with ideal
+// sensors and exact derivatives its torques are the simulator's, motors or ideal joint torques.
+TEST(Session, EstimatesStayExactWithTheMotorsInTheLoop) {
+  for (const auto actuation : {Scenario::Actuation::kMotors, Scenario::Actuation::kIdealJointTorque}) {
+    Scenario scenario = ShortDefault(0.3, false);
+    scenario.actuation = actuation;
+    scenario.estimator.exact_derivatives = true;
+    Session session(scenario);
+    EXPECT_EQ(session.simulator().has_motors(), actuation == Scenario::Actuation::kMotors);
+    double worst_torque = 0, worst_wrench = 0;
+    for (int k = 0; k < 300; ++k) {
+      session.Step();
+      const estimator::EogData& e = session.estimator().data();
+      const SimEstimatorMap& map = session.estimator_map();
+      for (size_t j = 0; j < map.sim_joint_of_estimator_joint.size(); ++j)
+        worst_torque = std::max(worst_torque, std::abs(e.joint_torques(j) - session.truth().joint_torque(map.sim_joint_of_estimator_joint[j])));
+      for (const auto& g : e.subgraphs) {
+        if (!g.contact) continue;
+        const int link = map.sim_link_of_estimator_link[g.link];
+        const Eigen::Matrix3d& R = session.truth().link_rotation_world[link];
+        const Eigen::Vector3d f_true = R.transpose() * session.truth().external[link].wrench_at_point_in_world.force;
+        worst_wrench = std::max(worst_wrench, (g.wrench_at_point_in_link.force - f_true).norm());
+      }
+    }
+    // the exactness tests' bound (1e-8 N m over 32 joints, round-off of the recursions)
+    EXPECT_LT(worst_torque, 1e-8);
+    EXPECT_LT(worst_wrench, 1e-8);
+    EXPECT_GT(session.truth().external[session.layout().FindLink("l_hand")].wrench_at_point_in_world.force.norm(), 1);
+  }
+}
+
 // A law every 5 ms holds its joints' commands between its updates; a 1 ms law on the other
 // joints updates every tick; the simulator receives the held command.
 TEST(Session, EachControlLawRunsAtItsPeriodAndItsCommandIsHeld) {
@@ -160,6 +197,7 @@ trajectory:
   - {joint: l_elbow, type: sine, amplitude: 0.3, frequency: 2}
   - {joint: r_elbow, type: sine, amplitude: 0.3, frequency: 2}
 estimator: {enabled: false}
+actuation: ideal_joint_torque
 )", "<test>", "");
   Session session(scenario);
   const sim::RobotLayout& layout = session.layout();

@@ -5,7 +5,10 @@ namespace forcesim::scenarios {
 CsvObserver::CsvObserver(const Session& session, const std::string& output_dir, int every_ticks,
                          const GradingObserver* grading)
     : output_dir_(output_dir), every_ticks_(every_ticks), grading_(grading) {
-  streams_ = std::make_unique<RunRecorder>(output_dir, session.layout());
+  const std::vector<std::string> no_motors;
+  streams_ = std::make_unique<RunRecorder>(
+      output_dir, session.layout(), session.simulator().has_motors() ? session.simulator().motors().motor_names() : no_motors);
+  has_motors_ = session.simulator().has_motors();
   if (session.has_estimator()) {
     estimates_ = std::make_unique<EstimateRecorder>(output_dir, session.estimator_model());
     if (grading_) grading_csv_ = std::make_unique<GradingRecorder>(output_dir, session.estimator_model());
@@ -27,6 +30,7 @@ void CsvObserver::Finish(const Session&, RunSummary& summary) {
   for (const char* f : {"sensors.csv", "skin.csv", "truth.csv", "truth_contacts.csv", "truth_external_wrenches.csv",
                         "truth_joint_wrenches.csv"})
     summary.files.push_back(output_dir_ + "/" + f);
+  if (has_motors_) summary.files.push_back(output_dir_ + "/truth_motors.csv");
   if (estimates_) {
     estimates_.reset();
     summary.files.push_back(output_dir_ + "/estimates.csv");

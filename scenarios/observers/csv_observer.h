@@ -21,6 +21,7 @@ class CsvObserver : public RunObserver {
  private:
   std::string output_dir_;
   int every_ticks_;
+  bool has_motors_ = false;
   const GradingObserver* grading_;
   std::unique_ptr<RunRecorder> streams_;
   std::unique_ptr<EstimateRecorder> estimates_;
