@@ -10,6 +10,7 @@
 namespace {
 
 using forcesim::scenarios::DefaultScenario;
+using forcesim::scenarios::Scenario;
 using forcesim::scenarios::Session;
 
 void StepToTheEnd(benchmark::State& state, Session& session) {
@@ -23,26 +24,32 @@ void StepToTheEnd(benchmark::State& state, Session& session) {
   state.counters["sim_seconds"] = benchmark::Counter(ticks * session.timestep(), benchmark::Counter::kIsRate);
 }
 
-// Physics + sensor frame + truth frame + the joint PD; Arg: 0 ideal sensors, 1 realistic noise.
+// Physics + sensor frame + truth frame + the joint PD, estimator off.
+// Args: 0 ideal / 1 realistic sensors; 0 ideal joint torques / 1 motors and transmissions.
 void BM_DefaultScenarioTick(benchmark::State& state) {
   auto scenario = DefaultScenario();
   scenario.estimator.enabled = false;
   if (state.range(0)) scenario.noise = forcesim::sim::SensorNoiseSettings::Realistic();
+  scenario.actuation = state.range(1) ? Scenario::Actuation::kMotors : Scenario::Actuation::kIdealJointTorque;
   Session session(scenario);
   StepToTheEnd(state, session);
-  state.SetLabel(state.range(0) ? "realistic noise" : "ideal sensors");
+  state.SetLabel(std::string(state.range(0) ? "realistic noise" : "ideal sensors") +
+                 (state.range(1) ? ", motors" : ", ideal joint torques"));
 }
-BENCHMARK(BM_DefaultScenarioTick)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_DefaultScenarioTick)->Args({0, 0})->Args({1, 0})->Args({1, 1})->Unit(benchmark::kMicrosecond);
 
-// The whole closed loop as the default run has it: the estimator too, at its 1 ms period.
-void BM_DefaultScenarioClosedLoopWithEstimator(benchmark::State& state) {
+// The whole closed loop: realistic sensors, motors, the joint PD and the estimator at its period
+// (Arg, ms: 1, or 10 as the real robot's observer).
+void BM_ClosedLoopWithMotorsAndEstimator(benchmark::State& state) {
   auto scenario = DefaultScenario();
-  if (state.range(0)) scenario.noise = forcesim::sim::SensorNoiseSettings::Realistic();
+  scenario.noise = forcesim::sim::SensorNoiseSettings::Realistic();
+  scenario.actuation = Scenario::Actuation::kMotors;
+  scenario.estimator.period = 1e-3 * state.range(0);
   Session session(scenario);
   StepToTheEnd(state, session);
-  state.SetLabel(state.range(0) ? "realistic noise" : "ideal sensors");
+  state.SetLabel("estimator every " + std::to_string(state.range(0)) + " ms");
 }
-BENCHMARK(BM_DefaultScenarioClosedLoopWithEstimator)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ClosedLoopWithMotorsAndEstimator)->Arg(1)->Arg(10)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

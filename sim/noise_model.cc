@@ -24,6 +24,9 @@ SensorNoiseSettings SensorNoiseSettings::Realistic() {
   // Joint positions from motor-side incremental encoders: 500 lines x 4 through a 100:1
   // harmonic drive = 200000 ticks per joint revolution.
   s.encoders.ticks_per_revolution = 200000;
+  // Motor hall sensors (with the motors in the loop): 3 sensors, 8 changes, 48 ticks per motor
+  // revolution (thesis Sect. 5.3).
+  s.motor_encoders.ticks_per_revolution = 48;
   return s;
 }
 

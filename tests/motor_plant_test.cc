@@ -103,6 +103,54 @@ TEST(MotorPlant, ShortCircuitedMotorsDampTheJointsByTheirBackEmf) {
   EXPECT_NEAR(100.0 * 100.0 * k1, 25.3, 0.05);  // the thesis-era shoulder motor's 25 N m s/rad
 }
 
+// With no joint damping left (the motors' friction is on their tendons, explicit), Euler moves
+// the state with the truth's acceleration: (dq(t+h) - dq(t)) / h = ddq(t), with the motors'
+// static friction, gravity and joint motion all acting.
+TEST(MotorPlant, TheTruthsAccelerationIsTheOneThatMovesTheState) {
+  Simulator sim(kScene);
+  sim.UseMotors(test_support::Icub().actuation);
+  const int n_m = sim.motors().num_motors();
+  double worst = 0;
+  Eigen::VectorXd previous_dq, previous_ddq;
+  for (int tick = 0; tick < 400; ++tick) {
+    Eigen::VectorXd duty(n_m);
+    for (int k = 0; k < n_m; ++k) duty(k) = 150 * std::sin(0.02 * tick + k);
+    sim.SetMotorDutyCommand(duty);
+    sim.Tick();
+    if (tick > 0) {
+      const Eigen::VectorXd fd = (sim.truth().dq - previous_dq) / sim.timestep();
+      worst = std::max(worst, (fd - previous_ddq).cwiseAbs().maxCoeff());
+    }
+    previous_dq = sim.truth().dq;
+    previous_ddq = sim.truth().ddq;
+  }
+  EXPECT_LT(worst, 1e-9) << "rad/s^2";
+  EXPECT_GT(previous_dq.cwiseAbs().maxCoeff(), 0.05);  // the joints did move
+}
+
+// The hall encoders read the shaft angle in steps of 2 pi / 48 (thesis Sect. 5.3): within half a
+// tick of the truth, on the tick grid, and 100 times finer at the joint of a 100:1 motor.
+TEST(MotorPlant, HallEncodersQuantiseTheShaftAngle) {
+  Simulator sim(kScene, SensorNoiseSettings::Realistic());
+  sim.UseMotors(test_support::Icub().actuation);
+  const int n_m = sim.motors().num_motors();
+  const double tick = 2 * M_PI / 48;
+  int moved = 0;
+  for (int t = 0; t < 200; ++t) {
+    sim.SetMotorDutyCommand(Eigen::VectorXd::Constant(n_m, 60.0));
+    sim.Tick();
+    for (int k = 0; k < n_m; ++k) {
+      const double measured = sim.sensors().motor_positions(k), truth = sim.truth().motors.shaft_angle(k);
+      EXPECT_LE(std::abs(measured - truth), tick / 2 + 1e-12);
+      EXPECT_NEAR(std::remainder(measured, tick), 0, 1e-9);
+      moved += t == 199 && std::abs(truth) > 2 * tick;
+    }
+  }
+  EXPECT_GT(moved, 10);
+  EXPECT_EQ(sim.sensors().motor_currents.size(), n_m);
+  EXPECT_TRUE(sim.sensors().motor_currents.isApprox(sim.truth().motors.current));
+}
+
 TEST(MotorPlant, BadMotorCommandsAndScenesAreNamedErrors) {
   Simulator sim(kScene);
   EXPECT_THROW(sim.SetMotorDutyCommand(Eigen::VectorXd::Zero(32)), SimError);  // ideal joint torques
