@@ -1,6 +1,7 @@
 #include "estimator/adaptive_window_differentiator.h"
 
 #include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -44,6 +45,7 @@ AdaptiveWindowDifferentiator::AdaptiveWindowDifferentiator(int num_channels, con
   const int n = settings.max_window;
   history_ = Eigen::MatrixXd::Zero(n, num_channels);
   window_ = Eigen::VectorXd::Zero(n);
+  sums_ = Eigen::Matrix<double, 6, Eigen::Dynamic>::Zero(6, n + 1);
   // Normal matrix of the quadratic fit over ages i = 0..m-1: entry (r, c) = sum of i^(r + c), integers
   // that double holds exactly up to m of about 2000 (sum i^4 < 2^53).
   quadratic_inverse_.assign(n + 1, Eigen::Matrix3d::Zero());
@@ -74,6 +76,7 @@ void AdaptiveWindowDifferentiator::Reset() {
   acceleration_.setZero();
   velocity_window_.setZero();
   acceleration_window_.setZero();
+  icub_windows_started_ = false;
 }
 
 void AdaptiveWindowDifferentiator::Update(const Eigen::Ref<const Eigen::VectorXd>& sample) {
@@ -87,7 +90,71 @@ void AdaptiveWindowDifferentiator::Update(const Eigen::Ref<const Eigen::VectorXd
   newest_row_ = (newest_row_ + 1) % settings_.max_window;
   history_.row(newest_row_) = sample.transpose();
   if (num_samples_ < settings_.max_window) ++num_samples_;
-  for (int channel = 0; channel < num_channels_; ++channel) UpdateChannel(channel);
+  if (settings_.search == AdaptiveWindowSettings::Search::kIcub && num_samples_ == settings_.max_window) {
+    if (!icub_windows_started_) {  // iCub's windows start at N when its buffer first fills
+      velocity_window_.setConstant(settings_.max_window);
+      acceleration_window_.setConstant(settings_.max_window);
+      icub_windows_started_ = true;
+    }
+    for (int channel = 0; channel < num_channels_; ++channel) UpdateChannelIcub(channel);
+  } else {
+    for (int channel = 0; channel < num_channels_; ++channel) UpdateChannel(channel);
+  }
+}
+
+void AdaptiveWindowDifferentiator::UpdateChannelIcub(int channel) {
+  const int n = settings_.max_window;
+  const int rows = settings_.max_window;
+  const double newest = history_(newest_row_, channel);
+  for (int i = 0, row = newest_row_; i < n; ++i, row = (row == 0 ? rows - 1 : row - 1)) {
+    window_(i) = history_(row, channel) - newest;
+  }
+  // Running sums of the normal equations for every length m (index m), as in the full search.
+  double s0 = 0, s1 = 0, s2 = 0, y0 = 0, y1 = 0, y2 = 0;
+  for (int m = 1; m <= n; ++m) {
+    const double i = m - 1;
+    const double z = window_(m - 1);
+    s0 += 1;
+    s1 += i;
+    s2 += i * i;
+    y0 += z;
+    y1 += i * z;
+    y2 += i * i * z;
+    sums_(0, m) = s0;
+    sums_(1, m) = s1;
+    sums_(2, m) = s2;
+    sums_(3, m) = y0;
+    sums_(4, m) = y1;
+    sums_(5, m) = y2;
+  }
+  if (settings_.fits != AdaptiveWindowSettings::Fits::kAccelerationOnly) {
+    int& w = velocity_window_(channel);
+    const int first = std::max(w - 1, 2), last = std::min(w + 1, n);
+    double c1 = 0;
+    for (int m = first; m <= last; ++m) {
+      const double S0 = sums_(0, m), S1 = sums_(1, m), S2 = sums_(2, m), Y0 = sums_(3, m), Y1 = sums_(4, m);
+      c1 = (S0 * Y1 - S1 * Y0) / (S0 * S2 - S1 * S1);
+      const double c0 = (Y0 - c1 * S1) / S0;
+      if (m > 2 && !FitsWithin(window_, m, c0, c1, 0, settings_.threshold)) {
+        w = m;
+        break;
+      }
+    }
+    velocity_(channel) = -c1 / settings_.sample_time;
+  }
+  if (settings_.fits != AdaptiveWindowSettings::Fits::kVelocityOnly) {
+    int& w = acceleration_window_(channel);
+    const int first = std::max(w - 1, kMinWindow), last = std::min(w + 1, n);
+    Eigen::Vector3d c = Eigen::Vector3d::Zero();
+    for (int m = first; m <= last; ++m) {
+      c = quadratic_inverse_[m] * Eigen::Vector3d(sums_(3, m), sums_(4, m), sums_(5, m));
+      if (m > kMinWindow && !FitsWithin(window_, m, c(0), c(1), c(2), settings_.threshold)) {
+        w = m;
+        break;
+      }
+    }
+    acceleration_(channel) = 2 * c(2) / (settings_.sample_time * settings_.sample_time);
+  }
 }
 
 void AdaptiveWindowDifferentiator::UpdateChannel(int channel) {

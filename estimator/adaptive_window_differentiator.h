@@ -35,6 +35,17 @@ struct AdaptiveWindowSettings {
   // Which fits to compute (each costs the same): both, or only the one a caller reads.
   enum class Fits { kBoth, kVelocityOnly, kAccelerationOnly };
   Fits fits = Fits::kBoth;
+  // How the window is found each sample:
+  //  - kFull: every window from the shortest up, growth stopping at the first rejected one (the
+  //    paper's search, O(N^2) per channel);
+  //  - kIcub: as iCub's ctrlLib AWPolyEstimator (icub-main src/libraries/ctrlLib/src/
+  //    adaptWinPolyEstimator.cpp) once N samples are in: from the last window w only the lengths
+  //    w-1, w, w+1 (within the fit's minimum and N) are tried in growing order; the first rejected
+  //    one becomes the new window and the estimate is its fit's, as in iCub; with none rejected,
+  //    the window stays and the estimate is the longest tried fit's. O(N) per channel. Before
+  //    N samples, the full search.
+  enum class Search { kFull, kIcub };
+  Search search = Search::kFull;
 };
 
 // Estimates the first and second time derivative of num_channels channels from uniformly sampled
@@ -70,6 +81,7 @@ class AdaptiveWindowDifferentiator {
 
  private:
   void UpdateChannel(int channel);
+  void UpdateChannelIcub(int channel);
 
   int num_channels_;
   AdaptiveWindowSettings settings_;
@@ -77,8 +89,11 @@ class AdaptiveWindowDifferentiator {
   Eigen::MatrixXd history_;
   int newest_row_ = 0;
   int num_samples_ = 0;  // samples in history_, saturates at max_window
+  bool icub_windows_started_ = false;  // Search::kIcub: the windows have been set to N
   // One channel's window, newest first, relative to the newest sample (conditioning).
   Eigen::VectorXd window_;
+  // Running sums s0, s1, s2, y0, y1, y2 of the normal equations for each window length (column m).
+  Eigen::Matrix<double, 6, Eigen::Dynamic> sums_;
   // Inverse of the quadratic fit's normal matrix for a window of m samples, at index m.
   std::vector<Eigen::Matrix3d> quadratic_inverse_;
   Eigen::VectorXd velocity_;

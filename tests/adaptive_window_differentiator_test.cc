@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/QR>
+
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -379,6 +381,91 @@ TEST(AdaptiveWindowDifferentiator, RejectsWrongSizesAndNonFiniteSamplesWithoutCh
   EXPECT_NEAR(d.velocity()(0), 0.1, 1e-9);
   EXPECT_NEAR(d.velocity()(1), -0.2, 1e-9);
   EXPECT_EQ(d.velocity_window()(0), 8);
+}
+
+// iCub's AWPolyEstimator written out again from its description, independently of the
+// differentiator's running sums: per channel a window length w (N once the buffer is full); each
+// sample fits the lengths w-1, w, w+1 (within [order + 1, N]) by QR least squares on times from
+// the oldest buffered sample, tests every sample of the window, and the first length that fails
+// becomes w with its fit's derivative as the estimate; with none failing, the longest fit's.
+struct IcubReference {
+  int order, N;
+  double D, dt;
+  int w;
+  std::vector<double> buffer;
+  double Update(double x) {
+    buffer.push_back(x);
+    if (static_cast<int>(buffer.size()) > N) buffer.erase(buffer.begin());
+    const int n1 = w > order + 1 ? w - 1 : order + 1, n2 = w < N ? w + 1 : N;
+    Eigen::VectorXd coeff;
+    for (int n = n1; n <= n2; ++n) {
+      Eigen::MatrixXd R(n, order + 1);
+      Eigen::VectorXd y(n), t(n);
+      for (int k = 0; k < n; ++k) {
+        t(k) = (N - n + k) * dt;
+        y(k) = buffer[N - n + k];
+        for (int p = 0; p <= order; ++p) R(k, p) = std::pow(t(k), p);
+      }
+      coeff = R.householderQr().solve(y);
+      bool stop = false;
+      for (int k = 0; k < n && !stop; ++k) stop = std::abs(y(k) - R.row(k).dot(coeff)) > D;
+      if (stop) {
+        w = n;
+        break;
+      }
+    }
+    return order == 1 ? coeff(1) : 2 * coeff(2);
+  }
+};
+
+TEST(AdaptiveWindowDifferentiator, IcubSearchIsIcubsAwPolyEstimator) {
+  for (const int order : {1, 2}) {
+    AdaptiveWindowSettings settings;
+    settings.max_window = order == 1 ? 16 : 25;
+    settings.threshold = 2.2937e-3;  // no simple fraction of the quantum: no residual sits exactly on it
+    settings.fits = order == 1 ? AdaptiveWindowSettings::Fits::kVelocityOnly : AdaptiveWindowSettings::Fits::kAccelerationOnly;
+    settings.search = AdaptiveWindowSettings::Search::kIcub;
+    AdaptiveWindowDifferentiator awd(1, settings);
+    IcubReference reference{order, settings.max_window, settings.threshold, settings.sample_time, settings.max_window, {}};
+    // a quantised signal whose curvature changes: the window shrinks and regrows
+    std::mt19937_64 rng(11);
+    std::normal_distribution<double> noise(0, 2e-4);
+    int compared = 0, window_changes = 0, previous_window = settings.max_window;
+    for (int k = 0; k < 3000; ++k) {
+      const double t = k * 1e-3;
+      const double x = std::round((0.4 * std::sin(2 * M_PI * 3.0 * t) + 0.2 * std::sin(2 * M_PI * 7.3 * t) + noise(rng)) / 1e-3) * 1e-3;
+      awd.Update(Eigen::VectorXd::Constant(1, x));
+      const double expected = k + 1 >= settings.max_window ? reference.Update(x) : (reference.buffer.push_back(x), 0.0);
+      if (k + 1 <= settings.max_window) {  // before the buffer is full the full search runs
+        previous_window = order == 1 ? awd.velocity_window()(0) : awd.acceleration_window()(0);
+        continue;
+      }
+      const double got = order == 1 ? awd.velocity()(0) : awd.acceleration()(0);
+      const int window = order == 1 ? awd.velocity_window()(0) : awd.acceleration_window()(0);
+      EXPECT_NEAR(got, expected, 1e-6 * (1 + std::abs(expected))) << "order " << order << " sample " << k;
+      EXPECT_EQ(window, reference.w) << "order " << order << " sample " << k;
+      EXPECT_LE(std::abs(window - previous_window), 1);  // +-1 sample per tick
+      window_changes += window != previous_window;
+      previous_window = window;
+      ++compared;
+    }
+    EXPECT_GT(compared, 2900);
+    EXPECT_GT(window_changes, 20) << "order " << order << ": the windows must move for the comparison to mean much";
+  }
+}
+
+TEST(AdaptiveWindowDifferentiator, IcubSearchIsExactOnRampAndParabola) {
+  AdaptiveWindowSettings settings;
+  settings.max_window = 16;
+  settings.search = AdaptiveWindowSettings::Search::kIcub;
+  AdaptiveWindowDifferentiator awd(2, settings);
+  for (int k = 0; k < 100; ++k) {
+    const double t = k * 1e-3;
+    awd.Update(Eigen::Vector2d(0.3 + 2.0 * t, -1.5 * t * t));
+  }
+  EXPECT_NEAR(awd.velocity()(0), 2.0, 1e-9);
+  EXPECT_NEAR(awd.acceleration()(1), -3.0, 1e-6);
+  EXPECT_EQ(awd.velocity_window()(0), 16);
 }
 
 }  // namespace
