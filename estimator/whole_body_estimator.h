@@ -26,6 +26,10 @@ struct EstimatorSettings {
   // The IMU's angular acceleration from its gyro (linear fit), when the IMU does not provide it.
   bool differentiate_imu_angular_velocity = false;
   AdaptiveWindowSettings imu_angular_acceleration{16, 0.02, 1e-3, AdaptiveWindowSettings::Fits::kVelocityOnly};
+  // The window search of all three differentiators (adaptive_window_differentiator.h).
+  void SetWindowSearch(AdaptiveWindowSettings::Search search) {
+    joint_velocity.search = joint_acceleration.search = imu_angular_acceleration.search = search;
+  }
   // Settings for encoders of `ticks_per_revolution` and an IMU with gyro noise `gyro_sigma`.
   static EstimatorSettings ForSensors(int ticks_per_revolution, double encoder_sigma, bool imu_has_angular_acceleration,
                                       double gyro_sigma, double sample_time = 1e-3);

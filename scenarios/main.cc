@@ -68,7 +68,15 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber)
       ->needs(offline_option)
       ->group("Offline estimation");
+  std::string window_search = "icub";
+  app.add_option("--window-search", window_search,
+                 "the differentiators' window search: full (every window each sample) or icub (iCub's ctrlLib, "
+                 "+-1 sample per sample; default, as the robot)")
+      ->check(CLI::IsMember({"full", "icub"}))
+      ->needs(offline_option)
+      ->group("Offline estimation");
   CLI11_PARSE(app, argc, argv);
+  offline.icub_window_search = window_search == "icub";
 
   if (print_default) {
     std::cout << DefaultScenarioText();

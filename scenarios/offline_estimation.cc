@@ -74,9 +74,11 @@ OfflineSummary RunOfflineEstimation(const OfflineOptions& o) {
       throw std::runtime_error(o.sensors_csv + ": line " + std::to_string(i + 3) + ": time: expected uniform sampling every " +
                                std::to_string(dt) + " s (the differentiators need it), got a step of " +
                                std::to_string(steps[i]) + " s; resample the log");
-  estimator::WholeBodyEstimator estimator(
-      model, estimator::EstimatorSettings::ForSensors(o.encoder_ticks_per_revolution, 0, o.imu_has_angular_acceleration,
-                                                      o.gyro_sigma, dt));
+  estimator::EstimatorSettings settings = estimator::EstimatorSettings::ForSensors(
+      o.encoder_ticks_per_revolution, 0, o.imu_has_angular_acceleration, o.gyro_sigma, dt);
+  settings.SetWindowSearch(o.icub_window_search ? estimator::AdaptiveWindowSettings::Search::kIcub
+                                                : estimator::AdaptiveWindowSettings::Search::kFull);
+  estimator::WholeBodyEstimator estimator(model, settings);
 
   // Skin contacts in time order; each row joins the sensor row within half a sample of it.
   std::vector<SkinRow> skin;

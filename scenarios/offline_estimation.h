@@ -18,6 +18,7 @@ struct OfflineOptions {
   bool imu_has_angular_acceleration = false;              // else differentiated from the gyro
   int encoder_ticks_per_revolution = 200000;              // sets the differentiators' thresholds
   double gyro_sigma = 0.0055;                             // [rad/s]
+  bool icub_window_search = true;                         // the differentiators' search: iCub's, else full
   std::string output_dir;   // receives estimates.csv and summary.txt
 };
 

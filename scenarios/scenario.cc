@@ -371,6 +371,11 @@ Scenario Parse(const YAML::Node& root, const std::string& file, const std::strin
     s.estimator.velocity_window = window("velocity_window", s.estimator.velocity_window);
     s.estimator.acceleration_window = window("acceleration_window", s.estimator.acceleration_window);
     s.estimator.imu_window = window("imu_window", s.estimator.imu_window);
+    const std::string search = e.String("window_search", "icub");
+    if (search != "full" && search != "icub")
+      e.Fail("window_search", "expected full (every window each sample) or icub (iCub's ctrlLib: +-1 sample per sample)");
+    s.estimator.window_search = search == "icub" ? estimator::AdaptiveWindowSettings::Search::kIcub
+                                                 : estimator::AdaptiveWindowSettings::Search::kFull;
     if (e.Has("encoder_threshold")) s.estimator.encoder_threshold = e.Positive("encoder_threshold");
     if (e.Has("gyro_threshold")) s.estimator.gyro_threshold = e.Positive("gyro_threshold");
     if (e.Has("mass_scale")) {

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "controllers/control_law.h"
+#include "estimator/adaptive_window_differentiator.h"
 #include "scenarios/robot_config.h"
 #include "scenarios/scenario_error.h"
 #include "sim/noise_model.h"
@@ -59,6 +60,9 @@ struct EstimatorScenarioSettings {
   // Adaptive-window differentiators (Janabi-Sharifi et al. 2000): longest windows [samples] and
   // thresholds (largest accepted residual); unset thresholds follow the sensors' noise settings.
   int velocity_window = 16, acceleration_window = 25, imu_window = 16;
+  // full: every window each sample (the paper's search); icub: iCub's ctrlLib search, +-1 sample
+  // per sample from the last window.
+  estimator::AdaptiveWindowSettings::Search window_search = estimator::AdaptiveWindowSettings::Search::kIcub;
   std::optional<double> encoder_threshold;  // [rad]
   std::optional<double> gyro_threshold;     // [rad/s]
 };

@@ -70,6 +70,7 @@ Session::Session(const Scenario& scenario)
     estimator::EstimatorSettings settings = estimator::EstimatorSettings::ForSensors(
         noise.encoders.ticks_per_revolution, noise.encoders.sigma, noise.imu.provides_angular_acceleration,
         noise.imu.angular_velocity.sigma, estimator_period_ticks_ * simulator_.timestep());
+    settings.SetWindowSearch(es.window_search);
     settings.joint_velocity.max_window = es.velocity_window;
     settings.joint_acceleration.max_window = es.acceleration_window;
     settings.imu_angular_acceleration.max_window = es.imu_window;

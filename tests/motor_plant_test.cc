@@ -51,6 +51,7 @@ TEST(MotorPlant, KnownMotorTorquesGiveTheAccelerationsOfTheReflectedInertia) {
   mjData* d = mj_makeData(m);
   mjModel* bare = mj_copyModel(nullptr, m);
   for (int i = 0; i < bare->nv; ++i) bare->dof_armature[i] = 0;
+  bare->opt.jacobian = mjJAC_DENSE;  // ten_J as a dense ntendon x nv matrix
   mj_resetDataKeyframe(bare, d, mj_name2id(bare, mjOBJ_KEY, "home"));
   mj_forward(bare, d);
   Eigen::MatrixXd M_links(m->nv, m->nv);

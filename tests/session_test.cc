@@ -88,10 +88,11 @@ TEST(Session, EqualsTheLoopWiredByHand) {
   const estimator::EogModel model(LoadRobotDescription(test_support::IcubUrdf()),
                                   test_support::IcubEstimatorOptions(false, simulator.gravity_in_root_link()));
   const sim::SensorNoiseSettings& noise = scenario.noise;
-  estimator::WholeBodyEstimator estimator(
-      model, estimator::EstimatorSettings::ForSensors(noise.encoders.ticks_per_revolution, noise.encoders.sigma,
-                                                      noise.imu.provides_angular_acceleration,
-                                                      noise.imu.angular_velocity.sigma, simulator.timestep()));
+  estimator::EstimatorSettings settings = estimator::EstimatorSettings::ForSensors(
+      noise.encoders.ticks_per_revolution, noise.encoders.sigma, noise.imu.provides_angular_acceleration,
+      noise.imu.angular_velocity.sigma, simulator.timestep());
+  settings.SetWindowSearch(estimator::AdaptiveWindowSettings::Search::kIcub);  // the scenarios' default
+  estimator::WholeBodyEstimator estimator(model, settings);
   const SimEstimatorMap map(model, simulator.layout());
   sim::SensorFrame start;
   start.joint_positions = simulator.home_joint_positions();
