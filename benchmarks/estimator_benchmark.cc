@@ -74,6 +74,12 @@ struct Testbed {
   // torques, F/T prediction.
   forcesim::estimator::WholeBodyEstimator pipeline{
       model, forcesim::estimator::EstimatorSettings::ForSensors(200000, 0, false, 0.0055)};
+  // The same with iCub's window search (+-1 sample per tick), the scenarios' default.
+  forcesim::estimator::WholeBodyEstimator pipeline_icub{model, [] {
+    auto s = forcesim::estimator::EstimatorSettings::ForSensors(200000, 0, false, 0.0055);
+    s.SetWindowSearch(forcesim::estimator::AdaptiveWindowSettings::Search::kIcub);
+    return s;
+  }()};
 
   // MuJoCo: own mjData at the state of time t (qpos, qvel, qacc).
   forcesim::sim::MjDataPtr mj;
@@ -248,16 +254,18 @@ void BM_EstimatorTick(benchmark::State& state) {
 
 // The full tick: WholeBodyEstimator::Update() on the same streams (q, IMU, F/T, skin). With the
 // same q every iteration the adaptive windows stay at their longest: the costliest case.
+// Arg 0: the full window search; 1: iCub's.
 void BM_EstimatorFullUpdate(benchmark::State& state) {
-  auto& input = bed->pipeline.input();
+  forcesim::estimator::WholeBodyEstimator& pipeline = state.range(0) ? bed->pipeline_icub : bed->pipeline;
+  auto& input = pipeline.input();
   input.q = bed->measurements.q;
   input.imu_angular_velocity = bed->measurements.imu_angular_velocity;
   input.imu_linear_acceleration = bed->measurements.imu_linear_acceleration;
   input.ft = bed->measurements.ft;
   input.contacts = bed->measurements.contacts;
   for (auto _ : state) {
-    bed->pipeline.Update();
-    benchmark::DoNotOptimize(bed->pipeline.data().joint_torques.data());
+    pipeline.Update();
+    benchmark::DoNotOptimize(pipeline.data().joint_torques.data());
     benchmark::ClobberMemory();
   }
 }
@@ -304,7 +312,8 @@ class RecordingReporter : public benchmark::ConsoleReporter {
   void ReportRuns(const std::vector<Run>& runs) override {
     for (const Run& run : runs) {
       if (run.error_occurred || run.iterations == 0) continue;
-      const std::string name = run.run_name.function_name;
+      const std::string name =
+          run.run_name.function_name + (run.run_name.args.empty() ? "" : "/" + run.run_name.args);
       const double seconds = run.GetAdjustedRealTime() / benchmark::GetTimeUnitMultiplier(run.time_unit);
       // With --benchmark_repetitions, the median; otherwise the single run.
       if (run.run_type == Run::RT_Aggregate) {
@@ -338,7 +347,8 @@ int main(int argc, char** argv) {
   std::fflush(stdout);
 
   benchmark::RegisterBenchmark("BM_EstimatorTick", BM_EstimatorTick)->Unit(benchmark::kMicrosecond);
-  benchmark::RegisterBenchmark("BM_EstimatorFullUpdate", BM_EstimatorFullUpdate)->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark("BM_EstimatorFullUpdate", BM_EstimatorFullUpdate)->Arg(0)->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark("BM_EstimatorFullUpdate", BM_EstimatorFullUpdate)->Arg(1)->Unit(benchmark::kMicrosecond);
   benchmark::RegisterBenchmark("BM_MujocoRne", BM_MujocoRne)->Unit(benchmark::kMicrosecond);
   benchmark::RegisterBenchmark("BM_MujocoInverse", BM_MujocoInverse)->Unit(benchmark::kMicrosecond);
   benchmark::RegisterBenchmark("BM_KdlTreeRne", BM_KdlTreeRne)->Unit(benchmark::kMicrosecond);
@@ -350,8 +360,11 @@ int main(int argc, char** argv) {
   const std::pair<const char*, const char*> peers[] = {
       {"mujoco_rne", "BM_MujocoRne"}, {"mujoco_inverse", "BM_MujocoInverse"}, {"kdl", "BM_KdlTreeRne"}};
   std::printf("time estimator %.3f us\n", 1e6 * estimator);
-  std::printf("time estimator_full_update %.3f us (differentiators + passes + torques + F/T prediction)\n",
-              1e6 * reporter.Seconds("BM_EstimatorFullUpdate"));
+  std::printf("time estimator_full_update %.3f us (differentiators with the full window search + passes + torques + F/T "
+              "prediction)\n",
+              1e6 * reporter.Seconds("BM_EstimatorFullUpdate/0"));
+  std::printf("time estimator_full_update_icub_search %.3f us (the same with iCub's window search)\n",
+              1e6 * reporter.Seconds("BM_EstimatorFullUpdate/1"));
   for (const auto& [label, name] : peers) std::printf("time %s %.3f us\n", label, 1e6 * reporter.Seconds(name));
   for (const auto& [label, name] : peers) std::printf("ratio %s %.4f\n", label, estimator / reporter.Seconds(name));
   return 0;
