@@ -29,7 +29,8 @@ sim::SensorNoiseSettings ReadNoise(const YAML::Node& node, const std::string& fi
   auto preset = [&](const std::string& name, const std::string& field) {
     if (name == "ideal") return sim::SensorNoiseSettings::Ideal();
     if (name == "realistic") return sim::SensorNoiseSettings::Realistic();
-    throw ScenarioError(file + ": " + field + ": expected ideal or realistic, got '" + name + "'");
+    if (name == "icub_2010") return sim::SensorNoiseSettings::Icub2010();
+    throw ScenarioError(file + ": " + field + ": expected ideal, realistic or icub_2010, got '" + name + "'");
   };
   if (!node) {
     preset_name = "ideal";

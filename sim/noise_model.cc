@@ -30,6 +30,13 @@ SensorNoiseSettings SensorNoiseSettings::Realistic() {
   return s;
 }
 
+SensorNoiseSettings SensorNoiseSettings::Icub2010() {
+  SensorNoiseSettings s = Realistic();
+  s.encoders.ticks_per_revolution = 4096;
+  s.motor_encoders.ticks_per_revolution = 48;
+  return s;
+}
+
 NoiseModel::NoiseModel(const SensorNoiseSettings& settings) : settings_(settings), generator_(settings.seed) {}
 
 void NoiseModel::Reset() {

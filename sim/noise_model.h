@@ -49,6 +49,11 @@ struct SensorNoiseSettings {
   static SensorNoiseSettings Ideal() { return {}; }
   // Settings of the order of iCub's sensors (used by the "realistic" scenarios).
   static SensorNoiseSettings Realistic();
+  // The thesis-era robot's position sensors: "realistic" with the joints' absolute hall-effect
+  // encoders at 4096 ticks per revolution (thesis Sect. 5.3, Table 5.1 gamma = 651.9 ticks/rad)
+  // and the motors' hall sensors at 48 ticks per motor revolution. Its F/T and IMU are still
+  // "realistic"'s (their sourcing is open work).
+  static SensorNoiseSettings Icub2010();
 };
 
 // Applies the settings to ideal readings; owns the random stream.

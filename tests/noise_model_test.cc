@@ -144,5 +144,28 @@ TEST(NoiseModel, ImuWithoutAngularAccelerationReadsZero) {
   EXPECT_FALSE(f.imu.has_angular_acceleration);
 }
 
+// The thesis-era position sensors: joint encoders in steps of 2 pi / 4096 (thesis Table 5.1:
+// gamma = 651.9 ticks/rad) and motor hall encoders in steps of 2 pi / 48.
+TEST(NoiseModel, Icub2010QuantisesJointsAt4096AndMotorsAt48TicksPerTurn) {
+  const SensorNoiseSettings s = SensorNoiseSettings::Icub2010();
+  EXPECT_EQ(s.encoders.ticks_per_revolution, 4096);
+  EXPECT_NEAR(s.encoders.ticks_per_revolution / (2 * M_PI), 651.9, 0.05);
+  NoiseModel noise(s);
+  SensorFrame frame;
+  frame.ft.assign(4, Wrench{});
+  frame.joint_positions = Eigen::VectorXd::LinSpaced(7, -1.3, 0.9);
+  frame.motor_positions = Eigen::VectorXd::LinSpaced(5, -40.0, 33.0);
+  const Eigen::VectorXd q = frame.joint_positions, theta = frame.motor_positions;
+  noise.Corrupt(frame);
+  for (Eigen::Index k = 0; k < q.size(); ++k) {
+    EXPECT_LE(std::abs(frame.joint_positions(k) - q(k)), M_PI / 4096 + 1e-12);
+    EXPECT_NEAR(std::remainder(frame.joint_positions(k), 2 * M_PI / 4096), 0, 1e-12);
+  }
+  for (Eigen::Index k = 0; k < theta.size(); ++k) {
+    EXPECT_LE(std::abs(frame.motor_positions(k) - theta(k)), M_PI / 48 + 1e-12);
+    EXPECT_NEAR(std::remainder(frame.motor_positions(k), 2 * M_PI / 48), 0, 1e-9);
+  }
+}
+
 }  // namespace
 }  // namespace forcesim::sim

@@ -95,7 +95,7 @@ TEST(Scenario, BadScenariosNameFileFieldAndExpectation) {
                       "pushes[0].force", "three numbers");
   ExpectScenarioError(std::string(kMinimal) + "pushes:\n  - {link: l_hand, force: [1, 0, 0]}\n",
                       "pushes[0].duration", "missing");
-  ExpectScenarioError(std::string(kMinimal) + "noise: loud\n", "noise", "expected ideal or realistic");
+  ExpectScenarioError(std::string(kMinimal) + "noise: loud\n", "noise", "expected ideal, realistic or icub_2010");
   ExpectScenarioError(std::string(kMinimal) + "noise: {preset: realistic, ft: {force_sigma: -1}}\n",
                       "noise.ft.force_sigma", ">= 0");
   ExpectScenarioError(std::string(kMinimal) + "controller: {kp: 1}\n", "controller", "unknown field");
