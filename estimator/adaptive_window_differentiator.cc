@@ -102,13 +102,17 @@ void AdaptiveWindowDifferentiator::Update(const Eigen::Ref<const Eigen::VectorXd
   }
 }
 
-void AdaptiveWindowDifferentiator::UpdateChannelIcub(int channel) {
-  const int n = settings_.max_window;
+void AdaptiveWindowDifferentiator::LoadWindow(int channel, int n) {
   const int rows = settings_.max_window;
   const double newest = history_(newest_row_, channel);
   for (int i = 0, row = newest_row_; i < n; ++i, row = (row == 0 ? rows - 1 : row - 1)) {
     window_(i) = history_(row, channel) - newest;
   }
+}
+
+void AdaptiveWindowDifferentiator::UpdateChannelIcub(int channel) {
+  const int n = settings_.max_window;
+  LoadWindow(channel, n);
   // Running sums of the normal equations for every length m (index m), as in the full search.
   double s0 = 0, s1 = 0, s2 = 0, y0 = 0, y1 = 0, y2 = 0;
   for (int m = 1; m <= n; ++m) {
@@ -159,11 +163,7 @@ void AdaptiveWindowDifferentiator::UpdateChannelIcub(int channel) {
 
 void AdaptiveWindowDifferentiator::UpdateChannel(int channel) {
   const int n = num_samples_;
-  const int rows = settings_.max_window;
-  const double newest = history_(newest_row_, channel);
-  for (int i = 0, row = newest_row_; i < n; ++i, row = (row == 0 ? rows - 1 : row - 1)) {
-    window_(i) = history_(row, channel) - newest;
-  }
+  LoadWindow(channel, n);
   double velocity = 0;
   double acceleration = 0;
   int velocity_window = 0;

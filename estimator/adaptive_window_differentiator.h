@@ -82,6 +82,8 @@ class AdaptiveWindowDifferentiator {
  private:
   void UpdateChannel(int channel);
   void UpdateChannelIcub(int channel);
+  // window_(i) = channel's sample of age i minus the newest, for the newest n samples.
+  void LoadWindow(int channel, int n);
 
   int num_channels_;
   AdaptiveWindowSettings settings_;

@@ -73,23 +73,17 @@ sim::SensorNoiseSettings ReadNoise(const YAML::Node& node, const std::string& fi
     s.imu.provides_angular_acceleration = imu.Boolean("provides_angular_acceleration", s.imu.provides_angular_acceleration);
     imu.RejectUnknown();
   }
-  if (f.Has("motor_encoders")) {
-    Fields enc(f.Node("motor_encoders"), file, "noise.motor_encoders");
-    s.motor_encoders.sigma = enc.NonNegative("sigma", s.motor_encoders.sigma);
-    s.motor_encoders.offset = enc.Number("offset", s.motor_encoders.offset);
-    s.motor_encoders.ticks_per_revolution = enc.Integer("ticks_per_revolution", s.motor_encoders.ticks_per_revolution);
-    if (s.motor_encoders.ticks_per_revolution < 0) enc.Fail("ticks_per_revolution", "expected 0 (none) or a positive count");
+  for (const auto& [key, encoder] : {std::pair<const char*, sim::EncoderNoise*>{"encoders", &s.encoders},
+                                      std::pair<const char*, sim::EncoderNoise*>{"motor_encoders", &s.motor_encoders}}) {
+    if (!f.Has(key)) continue;
+    Fields enc(f.Node(key), file, std::string("noise.") + key);
+    encoder->sigma = enc.NonNegative("sigma", encoder->sigma);
+    encoder->offset = enc.Number("offset", encoder->offset);
+    encoder->ticks_per_revolution = enc.Integer("ticks_per_revolution", encoder->ticks_per_revolution);
+    if (encoder->ticks_per_revolution < 0) enc.Fail("ticks_per_revolution", "expected 0 (none) or a positive count");
     enc.RejectUnknown();
   }
   s.motor_current_sigma = f.NonNegative("motor_current_sigma", s.motor_current_sigma);
-  if (f.Has("encoders")) {
-    Fields enc(f.Node("encoders"), file, "noise.encoders");
-    s.encoders.sigma = enc.NonNegative("sigma", s.encoders.sigma);
-    s.encoders.offset = enc.Number("offset", s.encoders.offset);
-    s.encoders.ticks_per_revolution = enc.Integer("ticks_per_revolution", s.encoders.ticks_per_revolution);
-    if (s.encoders.ticks_per_revolution < 0) enc.Fail("ticks_per_revolution", "expected 0 (none) or a positive count");
-    enc.RejectUnknown();
-  }
   f.RejectUnknown();
   return s;
 }

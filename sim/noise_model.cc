@@ -51,6 +51,15 @@ Eigen::Vector3d NoiseModel::Perturb(const Eigen::Vector3d& v, const VectorChanne
   return out;
 }
 
+void NoiseModel::CorruptEncoders(const EncoderNoise& encoder, Eigen::VectorXd& angles) {
+  const double tick = encoder.ticks_per_revolution > 0 ? 2 * M_PI / encoder.ticks_per_revolution : 0;
+  for (Eigen::Index i = 0; i < angles.size(); ++i) {
+    double angle = angles(i) + encoder.offset;
+    if (encoder.sigma > 0) angle += encoder.sigma * normal_(generator_);
+    angles(i) = Quantize(angle, tick);
+  }
+}
+
 void NoiseModel::Corrupt(SensorFrame& frame) {
   const ForceTorqueNoise& ft = settings_.ft;
   const double force_quantum = ft.bits > 0 ? 2 * ft.force_full_scale / std::ldexp(1.0, ft.bits) : 0;
@@ -76,22 +85,9 @@ void NoiseModel::Corrupt(SensorFrame& frame) {
   }
   frame.imu.has_angular_acceleration = imu.provides_angular_acceleration;
 
-  const EncoderNoise& enc = settings_.encoders;
-  const double tick = enc.ticks_per_revolution > 0 ? 2 * M_PI / enc.ticks_per_revolution : 0;
-  for (Eigen::Index i = 0; i < frame.joint_positions.size(); ++i) {
-    double q = frame.joint_positions(i) + enc.offset;
-    if (enc.sigma > 0) q += enc.sigma * normal_(generator_);
-    frame.joint_positions(i) = Quantize(q, tick);
-  }
-
-  // Motor hall encoders and currents (present with the motors only).
-  const EncoderNoise& hall = settings_.motor_encoders;
-  const double hall_tick = hall.ticks_per_revolution > 0 ? 2 * M_PI / hall.ticks_per_revolution : 0;
-  for (Eigen::Index i = 0; i < frame.motor_positions.size(); ++i) {
-    double theta = frame.motor_positions(i) + hall.offset;
-    if (hall.sigma > 0) theta += hall.sigma * normal_(generator_);
-    frame.motor_positions(i) = Quantize(theta, hall_tick);
-  }
+  // Joint encoders; motor hall encoders and currents (present with the motors only).
+  CorruptEncoders(settings_.encoders, frame.joint_positions);
+  CorruptEncoders(settings_.motor_encoders, frame.motor_positions);
   if (settings_.motor_current_sigma > 0)
     for (Eigen::Index i = 0; i < frame.motor_currents.size(); ++i)
       frame.motor_currents(i) += settings_.motor_current_sigma * normal_(generator_);

@@ -66,6 +66,7 @@ class NoiseModel {
 
  private:
   Eigen::Vector3d Perturb(const Eigen::Vector3d& v, const VectorChannelNoise& noise);
+  void CorruptEncoders(const EncoderNoise& encoder, Eigen::VectorXd& angles);
   SensorNoiseSettings settings_;
   std::mt19937_64 generator_;
   std::normal_distribution<double> normal_{0.0, 1.0};
