@@ -15,6 +15,7 @@ add_library(forcesim_estimator
   ft_prediction.cc
   adaptive_window_differentiator.cc
   whole_body_estimator.cc
+  joint_space_inertia.cc
 )
 add_library(forcesim::estimator ALIAS forcesim_estimator)
 target_include_directories(forcesim_estimator PUBLIC ${PROJECT_SOURCE_DIR})
