@@ -5,7 +5,7 @@
 file(GLOB FORCESIM_CONTROLLER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 add_library(forcesim_controllers STATIC ${FORCESIM_CONTROLLER_SOURCES})
 target_include_directories(forcesim_controllers PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(forcesim_controllers PUBLIC Eigen3::Eigen forcesim::spatial forcesim::actuation)
+target_link_libraries(forcesim_controllers PUBLIC Eigen3::Eigen forcesim::spatial forcesim::actuation forcesim::estimator)
 add_library(forcesim_controllers_whole INTERFACE)
 target_link_libraries(forcesim_controllers_whole INTERFACE "$<LINK_LIBRARY:WHOLE_ARCHIVE,forcesim_controllers>")
 add_library(forcesim::controllers ALIAS forcesim_controllers_whole)

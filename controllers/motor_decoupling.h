@@ -1,0 +1,61 @@
+// The decoupled control input of thesis Sect. 5.2 (eq. 5.20-5.25, the shoulder's eq. 5.44-5.46):
+// the PWM duty per motor that makes the joints accelerate as theta_j'' = y (eq. 5.24) through the
+// coupled transmissions, from the controller's own nominal copy of the motors, gears and links.
+//
+// From the motor side of eq. 5.18 with the inductance neglected (eq. 5.21), theta_m = G q_j:
+//   V = (R / k_t) [ I_m G y + D_m theta_m' + G^-T (I_j(q) y + tau_j) ] + c k_omega theta_m',
+//   u = h V,
+// i.e. u = I_U y + D_U theta_m' + T_tau tau_j with I_U = h R/k_t (I_m G + G^-T I_j), D_U =
+// h (R D_m / k_t + c k_omega), T_tau = h R/k_t G^-T. (The thesis prints (D_m + k_omega) in D_U,
+// eq. 5.22 and 5.46; the back-EMF enters the voltage as k_omega theta_m' and the viscous friction as
+// R D_m / k_t theta_m', which is what is implemented.) Options, as the real robot ran (Sect. 5.2.5):
+//   c, the back-EMF compensation: 1 full, 0 off, or any scale;
+//   the reflected link inertia G^-T I_j(q) y on or off (off on the robot: I_m N^2 dominates);
+//   the load term T_tau tau_j on or off (off on the robot: model errors defeated it).
+#pragma once
+
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "estimator/joint_space_inertia.h"
+#include "sim/actuation_parameters.h"
+#include "sim/transmission.h"
+
+namespace forcesim::controllers {
+
+struct DecouplingOptions {
+  double back_emf_compensation = 1.0;  // c
+  bool reflected_link_inertia = false;
+  bool load_torque = false;
+};
+
+class MotorDecoupling {
+ public:
+  // joint_names: the robot's joint order (the order of y, q, tau_j). nominal_urdf: the links'
+  // model, needed only with reflected_link_inertia (may be null otherwise). Throws
+  // std::invalid_argument for a bad transmission or a joint the URDF lacks.
+  MotorDecoupling(const sim::ActuationParameters& nominal, const std::vector<std::string>& joint_names,
+                  const DecouplingOptions& options, const RobotDescription* nominal_urdf = nullptr);
+
+  // duty per motor (Transmission motor order) for joint accelerations y [rad/s^2] at positions q
+  // [rad], shaft speeds theta_m' [rad/s] and load torques tau_j [N m] (used with load_torque).
+  // Allocation-free.
+  void Compute(const Eigen::VectorXd& y, const Eigen::VectorXd& q, const Eigen::VectorXd& shaft_speed,
+               const Eigen::VectorXd& tau_j, Eigen::VectorXd& duty);
+
+  const sim::Transmission& transmission() const { return transmission_; }
+  const DecouplingOptions& options() const { return options_; }
+
+ private:
+  sim::Transmission transmission_;
+  DecouplingOptions options_;
+  std::vector<sim::BrushlessMotorParameters> motors_;  // transmission order
+  std::unique_ptr<estimator::JointSpaceInertia> link_inertia_;
+  std::vector<int> urdf_joint_of_joint_;
+  Eigen::VectorXd q_urdf_, y_urdf_, joint_torque_, motor_torque_, motor_acceleration_;
+  Eigen::MatrixXd M_;
+};
+
+}  // namespace forcesim::controllers
