@@ -32,14 +32,19 @@ struct ControllerInput {
   // run yet.
   Eigen::VectorXd virtual_joint_torques;
   double virtual_torques_time = -std::numeric_limits<double>::infinity();  // [s] when computed
-  Eigen::VectorXd joint_position_reference;  // [rad]
-  Eigen::VectorXd joint_velocity_reference;  // [rad/s]
+  Eigen::VectorXd joint_position_reference;      // [rad]
+  Eigen::VectorXd joint_velocity_reference;      // [rad/s]
+  Eigen::VectorXd joint_acceleration_reference;  // [rad/s^2]
 };
 
 // What the actuators receive. A law writes only its own joints' (or motors') entries.
 struct ActuatorCommand {
-  enum class Kind { kJointTorque, kMotorDuty };
-  Eigen::VectorXd joint_torque;  // [N m] per joint: ideal joint-torque actuation
+  enum class Kind { kJointTorque, kJointAcceleration, kMotorDuty };
+  Eigen::VectorXd joint_torque;  // [N m] per joint: ideal joint-torque actuation, or through the
+                                 // motors' nominal static model (joint_torque_to_duty.h)
+  // y [rad/s^2] per joint: the decoupled input of thesis eq. 5.24, turned into duty by the
+  // decoupling of eq. 5.25 (motor_decoupling.h); needs the motors
+  Eigen::VectorXd joint_acceleration;
   Eigen::VectorXd motor_duty;    // PWM duty per motor in the boards' units: motor-side actuation
 };
 

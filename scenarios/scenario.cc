@@ -264,6 +264,31 @@ Scenario Parse(const YAML::Node& root, const std::string& file, const std::strin
   if (actuation != "motors" && actuation != "ideal_joint_torque")
     f.Fail("actuation", "expected motors (the robot configuration's motors and transmissions) or ideal_joint_torque");
   s.actuation = actuation == "motors" ? Scenario::Actuation::kMotors : Scenario::Actuation::kIdealJointTorque;
+  if (f.Has("plant")) {
+    Fields p(f.Node("plant"), file, "plant");
+    for (const char* name : {"resistance", "inductance", "torque_constant", "back_emf_constant", "rotor_inertia",
+                             "viscous_friction", "static_friction"})
+      if (p.Has(name)) s.plant_scale.emplace_back(name, p.NonNegative(name, 1.0));
+    p.RejectUnknown("expected a motor parameter to scale (resistance, inductance, torque_constant, back_emf_constant, "
+                    "rotor_inertia, viscous_friction, static_friction)");
+    for (const auto& [name, factor] : s.plant_scale)
+      if (factor == 0 && std::string(name) != "inductance" && std::string(name) != "viscous_friction" &&
+          std::string(name) != "static_friction")
+        p.Fail(name, "expected a factor > 0 (only the inductance and the frictions may vanish)");
+  }
+  if (f.Has("decoupling")) {
+    Fields d(f.Node("decoupling"), file, "decoupling");
+    s.decoupling.back_emf_compensation = d.NonNegative("back_emf_compensation", s.decoupling.back_emf_compensation);
+    s.decoupling.reflected_link_inertia = d.Boolean("reflected_link_inertia", s.decoupling.reflected_link_inertia);
+    s.decoupling.load_torque = d.Boolean("load_torque", s.decoupling.load_torque);
+    d.RejectUnknown();
+  }
+  for (size_t i = 0; i < s.controllers.size(); ++i)
+    if (controllers::FindControlLaw(s.controllers[i].law)->make(s.controllers[i].setup)->output() ==
+            controllers::ActuatorCommand::Kind::kJointAcceleration &&
+        s.actuation != Scenario::Actuation::kMotors)
+      f.Fail("controllers[" + std::to_string(i) + "].law", "'" + s.controllers[i].law +
+                 "' commands joint accelerations through the decoupled motor input; expected actuation: motors");
 
   if (f.Has("trajectory")) {
     const YAML::Node list = f.Node("trajectory");

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "controllers/control_law.h"
+#include "controllers/motor_decoupling.h"
 #include "estimator/adaptive_window_differentiator.h"
 #include "scenarios/robot_config.h"
 #include "scenarios/scenario_error.h"
@@ -87,6 +88,11 @@ struct Scenario {
   // (commands in duty); ideal_joint_torque: a perfect torque source at every joint.
   enum class Actuation { kMotors, kIdealJointTorque } actuation = Actuation::kMotors;
   std::vector<ControllerSettings> controllers;  // every joint in exactly one
+  // The plant's motors: the robot configuration's, each parameter scaled by these factors (the
+  // controllers keep the nominal values): model error on purpose, or an idealised plant.
+  std::vector<std::pair<std::string, double>> plant_scale;
+  // How laws that command joint accelerations (eq. 5.24) become duty (eq. 5.25).
+  controllers::DecouplingOptions decoupling;
   std::vector<JointReference> references;
   std::vector<sim::Push> pushes;
   EstimatorScenarioSettings estimator;

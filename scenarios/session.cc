@@ -38,8 +38,20 @@ Session::Session(const Scenario& scenario)
   for (const sim::Push& p : scenario_.pushes) simulator_.AddPush(p);
   const int n = simulator_.layout().num_joints();
   if (scenario_.actuation == Scenario::Actuation::kMotors) {
-    // The plant's copy and the controllers' nominal copy of the same parameters.
-    simulator_.UseMotors(scenario_.robot.actuation);
+    // The plant's copy (scaled where the scenario says) and the controllers' nominal copy.
+    sim::ActuationParameters plant = scenario_.robot.actuation;
+    for (sim::BrushlessMotorParameters& m : plant.motors)
+      for (const auto& [name, factor] : scenario_.plant_scale) {
+        double* value = name == "resistance"          ? &m.resistance
+                        : name == "inductance"        ? &m.inductance
+                        : name == "torque_constant"   ? &m.torque_constant
+                        : name == "back_emf_constant" ? &m.back_emf_constant
+                        : name == "rotor_inertia"     ? &m.rotor_inertia
+                        : name == "viscous_friction"  ? &m.viscous_friction
+                                                      : &m.static_friction;
+        *value *= factor;
+      }
+    simulator_.UseMotors(plant);
     to_duty_ = std::make_unique<controllers::JointTorqueToDuty>(scenario_.robot.actuation, simulator_.layout().joint_names);
     command_.motor_duty = Eigen::VectorXd::Zero(to_duty_->num_motors());
   }
@@ -51,11 +63,44 @@ Session::Session(const Scenario& scenario)
     const controllers::ControlLawInfo* info = controllers::FindControlLaw(c.law);
     if (!info) throw ScenarioError(scenario_.source + ": controllers: unknown control law '" + c.law + "'");
     LawInstance instance{info->make(c.setup), PeriodTicks(c.setup.period, simulator_.timestep())};
-    if (instance.law->output() != controllers::ActuatorCommand::Kind::kJointTorque)
+    if (instance.law->output() == controllers::ActuatorCommand::Kind::kMotorDuty)
       throw ScenarioError(scenario_.source + ": controllers: law '" + c.law +
-                          "' commands motor duty; only joint-torque laws exist so far");
+                          "' commands motor duty directly; the session drives motors from joint torques or accelerations");
+    if (instance.law->output() == controllers::ActuatorCommand::Kind::kJointAcceleration && !to_duty_)
+      throw ScenarioError(scenario_.source + ": controllers: law '" + c.law + "' needs actuation: motors");
     laws_.push_back(std::move(instance));
   }
+  // Per motor, how its law's command becomes duty; a transmission's joints share one kind.
+  command_.joint_acceleration = Eigen::VectorXd::Zero(n);
+  if (to_duty_) {
+    std::vector<controllers::ActuatorCommand::Kind> kind_of_joint(n, controllers::ActuatorCommand::Kind::kJointTorque);
+    for (size_t i = 0; i < laws_.size(); ++i)
+      for (int j : scenario_.controllers[i].setup.joints) kind_of_joint[j] = laws_[i].law->output();
+    const sim::Transmission& t = simulator_.motors().transmission();
+    motor_decoupled_.assign(t.num_motors(), false);
+    bool any = false;
+    for (const sim::Transmission::Block& b : t.blocks()) {
+      const auto kind = kind_of_joint[b.joints[0]];
+      for (int j : b.joints)
+        if (kind_of_joint[j] != kind)
+          throw ScenarioError(scenario_.source + ": controllers: joints '" + simulator_.layout().joint_names[b.joints[0]] +
+                              "' and '" + simulator_.layout().joint_names[j] +
+                              "' share motors through a coupling; expected one kind of law (torque or acceleration) on both");
+      for (size_t r = 0; r < b.joints.size(); ++r)
+        motor_decoupled_[b.first_motor + r] = kind == controllers::ActuatorCommand::Kind::kJointAcceleration;
+      any |= kind == controllers::ActuatorCommand::Kind::kJointAcceleration;
+    }
+    if (any) {
+      if (scenario_.decoupling.reflected_link_inertia)
+        nominal_urdf_ = std::make_unique<RobotDescription>(LoadRobotDescription(scenario_.robot.estimator_urdf));
+      decoupling_ = std::make_unique<controllers::MotorDecoupling>(scenario_.robot.actuation, simulator_.layout().joint_names,
+                                                                   scenario_.decoupling, nominal_urdf_.get());
+    }
+    const int n_m = t.num_motors();
+    previous_hall_ = shaft_speed_ = duty_from_torque_ = duty_decoupled_ = Eigen::VectorXd::Zero(n_m);
+    load_torque_ = Eigen::VectorXd::Zero(n);
+  }
+  controller_input_.joint_acceleration_reference = Eigen::VectorXd::Zero(n);
   controller_input_.joint_position_reference = Eigen::VectorXd::Zero(n);
   controller_input_.joint_velocity_reference = Eigen::VectorXd::Zero(n);
   controller_input_.virtual_joint_torques = Eigen::VectorXd::Constant(n, std::numeric_limits<double>::quiet_NaN());
@@ -92,6 +137,9 @@ void Session::Reset() {
   controller_input_.virtual_torques_time = -std::numeric_limits<double>::infinity();
   command_.joint_torque.setZero();
   command_.motor_duty.setZero();
+  command_.joint_acceleration.setZero();
+  has_previous_hall_ = false;
+  shaft_speed_.setZero();
   tick_ = 0;
   estimated_this_tick_ = false;
   physics_wall_ = {};
@@ -101,13 +149,31 @@ void Session::Step() {
   // 1. Controllers: the latest measurements and estimates -> the command of this tick.
   const double t = simulator_.time();
   controller_input_.time = t;
-  trajectory_.Evaluate(t, controller_input_.joint_position_reference, controller_input_.joint_velocity_reference);
+  trajectory_.Evaluate(t, controller_input_.joint_position_reference, controller_input_.joint_velocity_reference,
+                       controller_input_.joint_acceleration_reference);
   for (LawInstance& l : laws_)
     if (tick_ % l.period_ticks == 0) l.law->Update(controller_input_, command_);
 
   // 2. Actuation (held between the laws' updates).
   if (to_duty_) {
-    to_duty_->Convert(command_.joint_torque, command_.motor_duty);
+    to_duty_->Convert(command_.joint_torque, duty_from_torque_);
+    if (decoupling_) {
+      // shaft speeds from the motor hall encoders: backward difference of the latest two readings
+      const sim::SensorFrame& s = *controller_input_.sensors;
+      if (&s != &start_frame_ && s.motor_positions.size() == shaft_speed_.size()) {
+        if (has_previous_hall_) shaft_speed_ = (s.motor_positions - previous_hall_) / timestep();
+        previous_hall_ = s.motor_positions;
+        has_previous_hall_ = true;
+      }
+      // the load term uses the estimator's held virtual torques where they are known
+      for (Eigen::Index j = 0; j < load_torque_.size(); ++j) {
+        const double tau = controller_input_.virtual_joint_torques(j);
+        load_torque_(j) = std::isfinite(tau) ? tau : 0.0;
+      }
+      decoupling_->Compute(command_.joint_acceleration, s.joint_positions, shaft_speed_, load_torque_, duty_decoupled_);
+    }
+    for (Eigen::Index k = 0; k < command_.motor_duty.size(); ++k)
+      command_.motor_duty(k) = motor_decoupled_[k] ? duty_decoupled_(k) : duty_from_torque_(k);
     simulator_.SetMotorDutyCommand(command_.motor_duty);
   } else {
     simulator_.SetJointTorqueCommand(command_.joint_torque);

@@ -6,7 +6,9 @@
 //   1. each control law whose period is due computes its command from the latest measurements
 //      (the sensor frame of tick k-1) and the latest estimates; the others hold theirs;
 //   2. actuation: the held command is applied (with the motors, joint torques become duty
-//      through the controllers' nominal motor model, joint_torque_to_duty.h);
+//      through the controllers' nominal motor model, joint_torque_to_duty.h, and joint
+//      accelerations through the decoupling of thesis eq. 5.25, motor_decoupling.h, with the
+//      shaft speeds from the motor hall encoders);
 //   3. physics: the simulator integrates to t_{k+1}, producing the sensor and truth frames of t_k;
 //   4. the estimator, when its period is due, updates from that sensor frame; its outputs are
 //      held until its next update (as the motor boards hold the last virtual torque).
@@ -18,6 +20,7 @@
 
 #include "controllers/control_law.h"
 #include "controllers/joint_torque_to_duty.h"
+#include "controllers/motor_decoupling.h"
 #include "estimator/whole_body_estimator.h"
 #include "scenarios/estimator_bridge.h"
 #include "scenarios/scenario.h"
@@ -77,6 +80,11 @@ class Session {
   JointTrajectory trajectory_;
   std::vector<LawInstance> laws_;
   std::unique_ptr<controllers::JointTorqueToDuty> to_duty_;  // with the motors: the nominal model
+  std::unique_ptr<controllers::MotorDecoupling> decoupling_;  // with joint-acceleration laws
+  std::unique_ptr<RobotDescription> nominal_urdf_;            // the decoupling's links
+  std::vector<bool> motor_decoupled_;     // per motor: its law commands joint accelerations
+  Eigen::VectorXd previous_hall_, shaft_speed_, duty_from_torque_, duty_decoupled_, load_torque_;
+  bool has_previous_hall_ = false;
   std::unique_ptr<estimator::EogModel> eog_model_;
   std::unique_ptr<estimator::WholeBodyEstimator> estimator_;
   std::unique_ptr<SimEstimatorMap> map_;

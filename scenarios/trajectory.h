@@ -17,6 +17,8 @@ class JointTrajectory {
 
   // q_ref [rad] and dq_ref [rad/s] at time t [s].
   void Evaluate(double t, Eigen::VectorXd& q_ref, Eigen::VectorXd& dq_ref) const;
+  // ... and ddq_ref [rad/s^2].
+  void Evaluate(double t, Eigen::VectorXd& q_ref, Eigen::VectorXd& dq_ref, Eigen::VectorXd& ddq_ref) const;
 
  private:
   struct Entry {
@@ -26,6 +28,7 @@ class JointTrajectory {
   };
   std::vector<Entry> entries_;
   Eigen::VectorXd home_;
+  mutable Eigen::VectorXd ddq_scratch_;  // for the two-output Evaluate
 };
 
 }  // namespace forcesim::scenarios
