@@ -116,6 +116,31 @@ TEST(ControllerAllocation, JointPdLawTickAllocatesNothing) {
   EXPECT_NE(command.joint_torque.norm(), 0.0);
 }
 
+TEST(SessionAllocation, DecoupledPositionControlStepAllocatesNothing) {
+  const scenarios::Scenario scenario = scenarios::LoadScenarioText(R"(name: decoupled
+scene: icub_mjcf/scene.xml
+duration: 1
+noise: realistic
+decoupling: {reflected_link_inertia: true, load_torque: true}
+controllers:
+  - {law: position, groups: [left_arm, right_arm], gains: {kp: 100, kd: 20}}
+  - {law: joint_pd, groups: [torso, head, left_leg, right_leg]}
+trajectory:
+  - {joint: l_elbow, type: sine, amplitude: 0.3, frequency: 1}
+)", "<test>", "");
+  scenarios::Session session(scenario);
+  long worst = 0;
+  for (int tick = 0; tick < 60; ++tick) {
+    allocations = 0;
+    counting = true;
+    session.Step();
+    counting = false;
+    worst = std::max(worst, allocations.load());
+  }
+  EXPECT_EQ(worst, 0) << "heap allocations in one step with the decoupled position law";
+  EXPECT_NE(session.command().joint_acceleration.norm(), 0.0);
+}
+
 TEST(SessionAllocation, StepAllocatesNothing) {
   scenarios::Scenario scenario = scenarios::DefaultScenario();
   scenario.noise = sim::SensorNoiseSettings::Realistic();
