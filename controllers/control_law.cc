@@ -1,6 +1,7 @@
 #include "controllers/control_law.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace forcesim::controllers {
@@ -14,6 +15,16 @@ std::map<std::string, ControlLawInfo>& Registry() {
 }
 
 }  // namespace
+
+Eigen::VectorXi DerivativeSamples(const Eigen::VectorXd& gain, const std::string& law) {
+  Eigen::VectorXi samples(gain.size());
+  for (Eigen::Index k = 0; k < gain.size(); ++k) {
+    samples(k) = static_cast<int>(std::lround(gain(k)));
+    if (samples(k) < 1 || std::abs(gain(k) - samples(k)) > 1e-9)
+      throw std::invalid_argument(law + ": derivative_samples: expected a whole number >= 1, got " + std::to_string(gain(k)));
+  }
+  return samples;
+}
 
 bool RegisterControlLaw(const ControlLawInfo& info) {
   if (info.name.empty() || !info.make) throw std::logic_error("RegisterControlLaw: a law needs a name and a factory");

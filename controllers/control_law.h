@@ -85,6 +85,10 @@ struct ControlLawInfo {
   std::function<std::unique_ptr<ControlLaw>(const ControlLawSetup&)> make;
 };
 
+// A gain that counts samples (e.g. a derivative's N): whole numbers >= 1, else
+// std::invalid_argument naming the law.
+Eigen::VectorXi DerivativeSamples(const Eigen::VectorXd& gain, const std::string& law);
+
 // The registry of laws, filled by FORCESIM_REGISTER_CONTROL_LAW at start-up.
 bool RegisterControlLaw(const ControlLawInfo& info);
 const ControlLawInfo* FindControlLaw(const std::string& name);  // nullptr when unknown

@@ -19,35 +19,22 @@ PositionLaw::PositionLaw(const ControlLawSetup& setup) : joints_(setup.joints), 
   kd_ = gain("kd");
   ki_ = gain("ki");
   integral_limit_ = gain("integral_limit");
-  const Eigen::VectorXd samples = gain("derivative_samples");
-  derivative_samples_.resize(n);
-  for (Eigen::Index k = 0; k < n; ++k) {
-    derivative_samples_(k) = static_cast<int>(std::lround(samples(k)));
-    if (derivative_samples_(k) < 1 || std::abs(samples(k) - derivative_samples_(k)) > 1e-9)
-      throw std::invalid_argument("position: derivative_samples: expected a whole number >= 1");
-    longest_ = std::max(longest_, derivative_samples_(k));
-  }
-  past_q_ = Eigen::MatrixXd::Zero(longest_ + 1, n);
-  integral_ = Eigen::VectorXd::Zero(n);
+  derivative_ = std::make_unique<BoardDerivative>(DerivativeSamples(gain("derivative_samples"), "position"), period_);
+  q_ = integral_ = Eigen::VectorXd::Zero(n);
 }
 
 void PositionLaw::Reset() {
-  newest_ = -1;
-  filled_ = 0;
+  derivative_->Reset();
   integral_.setZero();
 }
 
 void PositionLaw::Update(const ControllerInput& input, ActuatorCommand& command) {
   const Eigen::VectorXd& q = input.sensors->joint_positions;
-  const int rows = longest_ + 1;
-  newest_ = (newest_ + 1) % rows;
-  ++filled_;
+  for (size_t k = 0; k < joints_.size(); ++k) q_(k) = q(joints_[k]);
+  const Eigen::VectorXd& dq_hat = derivative_->Update(q_);  // the boards' derivative
   for (size_t k = 0; k < joints_.size(); ++k) {
     const int j = joints_[k];
-    past_q_(newest_, k) = q(j);
-    // the boards' derivative: mean of the last N backward differences = (q_k - q_{k-N}) / (N dt)
-    const int N = std::min(derivative_samples_(k), filled_ - 1);
-    const double dq = N > 0 ? (q(j) - past_q_((newest_ - N + rows) % rows, k)) / (N * period_) : 0.0;
+    const double dq = dq_hat(k);
     const double e = input.joint_position_reference(j) - q(j);
     integral_(k) = std::clamp(integral_(k) + e * period_, -integral_limit_(k), integral_limit_(k));
     // eq. 5.26 (5.29 with the integral)

@@ -10,7 +10,9 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <memory>
 
+#include "controllers/board_derivative.h"
 #include "controllers/control_law.h"
 
 namespace forcesim::controllers {
@@ -30,11 +32,8 @@ class PositionLaw : public ControlLaw {
   std::vector<int> joints_;
   double period_;
   Eigen::VectorXd kp_, kd_, ki_, integral_limit_;
-  Eigen::VectorXi derivative_samples_;
-  int longest_ = 1;
-  Eigen::MatrixXd past_q_;  // ring buffer of the last longest_ encoder readings (rows), one column per joint
-  int newest_ = -1, filled_ = 0;
-  Eigen::VectorXd integral_;
+  std::unique_ptr<BoardDerivative> derivative_;
+  Eigen::VectorXd q_, integral_;
 };
 
 }  // namespace forcesim::controllers

@@ -1,0 +1,27 @@
+// The joint velocity as iCub's motor boards compute their derivative: the mean of the last N
+// backward differences of the encoder readings, (q_k - q_{k-N}) / (N dt) (N = 10 on the brushless
+// boards, icub-firmware motorControllerDsp56f807 pid.c), per joint. Allocation-free per sample.
+#pragma once
+
+#include <Eigen/Core>
+
+namespace forcesim::controllers {
+
+class BoardDerivative {
+ public:
+  // samples: N per joint (whole numbers >= 1); period: the sampling period [s].
+  BoardDerivative(const Eigen::VectorXi& samples, double period);
+  void Reset();
+  // Pushes this period's readings q (one per joint) and returns the velocities [rad/s]; fewer
+  // than N + 1 readings so far use what there is (0 for the first).
+  const Eigen::VectorXd& Update(const Eigen::VectorXd& q);
+
+ private:
+  Eigen::VectorXi samples_;
+  double period_;
+  Eigen::MatrixXd past_;  // ring buffer, rows = readings, one column per joint
+  int newest_ = -1, filled_ = 0;
+  Eigen::VectorXd velocity_;
+};
+
+}  // namespace forcesim::controllers
