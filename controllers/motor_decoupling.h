@@ -27,6 +27,9 @@ namespace forcesim::controllers {
 
 struct DecouplingOptions {
   double back_emf_compensation = 1.0;  // c
+  // The shaft speeds come from the motor hall encoders as the boards' derivative over this many
+  // samples (one hall tick at 1 kHz is 131 rad/s at the shaft; 10 samples bring it to 13 rad/s).
+  int shaft_speed_samples = 10;
   bool reflected_link_inertia = false;
   bool load_torque = false;
 };

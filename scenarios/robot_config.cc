@@ -100,7 +100,10 @@ void ReadActuation(Fields& f, const std::string& path, const RobotDescription& d
     if (!gears || !gears.IsSequence() || static_cast<int>(gears.size()) != n)
       t.Fail("gear_ratio", "expected one gear ratio per motor (" + std::to_string(n) + ")");
     tr.gear_ratio.resize(n);
-    for (int k = 0; k < n; ++k) tr.gear_ratio(k) = gears[k].as<double>();
+    for (int k = 0; k < n; ++k) {
+      tr.gear_ratio(k) = gears[k].as<double>();
+      if (!std::isfinite(tr.gear_ratio(k)) || !(tr.gear_ratio(k) > 0)) t.Fail("gear_ratio", "expected finite ratios > 0");
+    }
     tr.source = t.String("source");
     t.RejectUnknown();
     actuation.transmissions.push_back(tr);

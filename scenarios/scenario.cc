@@ -147,6 +147,9 @@ std::vector<ControllerSettings> ReadControllers(Fields& f, const sim::RobotLayou
     if (!groups) c.Fail("groups", "missing; expected a joint group, a list of them, or all (groups: " + robot.JointGroupNames() + ")");
     if (groups.IsScalar()) settings.groups = {groups.as<std::string>()};
     else settings.groups = c.StringList("groups");
+    if (settings.groups.empty()) c.Fail("groups", "expected at least one joint group (or all)");
+    if (settings.groups.size() > 1 && std::find(settings.groups.begin(), settings.groups.end(), "all") != settings.groups.end())
+      c.Fail("groups", "'all' already means every joint; expected it alone");
     std::vector<std::string> joint_names;
     for (const std::string& g : settings.groups) {
       if (g == "all") {
@@ -281,6 +284,9 @@ Scenario Parse(const YAML::Node& root, const std::string& file, const std::strin
     s.decoupling.back_emf_compensation = d.NonNegative("back_emf_compensation", s.decoupling.back_emf_compensation);
     s.decoupling.reflected_link_inertia = d.Boolean("reflected_link_inertia", s.decoupling.reflected_link_inertia);
     s.decoupling.load_torque = d.Boolean("load_torque", s.decoupling.load_torque);
+    s.decoupling.shaft_speed_samples = d.Integer("shaft_speed_samples", s.decoupling.shaft_speed_samples);
+    if (s.decoupling.shaft_speed_samples < 1 || s.decoupling.shaft_speed_samples > 1000)
+      d.Fail("shaft_speed_samples", "expected 1 to 1000 samples");
     d.RejectUnknown();
   }
   for (size_t i = 0; i < s.controllers.size(); ++i)

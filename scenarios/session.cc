@@ -97,8 +97,11 @@ Session::Session(const Scenario& scenario)
                                                                    scenario_.decoupling, nominal_urdf_.get());
     }
     const int n_m = t.num_motors();
-    previous_hall_ = shaft_speed_ = duty_from_torque_ = duty_decoupled_ = Eigen::VectorXd::Zero(n_m);
+    duty_from_torque_ = duty_decoupled_ = Eigen::VectorXd::Zero(n_m);
+    shaft_speed_ = std::make_unique<controllers::BoardDerivative>(
+        Eigen::VectorXi::Constant(n_m, scenario_.decoupling.shaft_speed_samples), simulator_.timestep());
     load_torque_ = Eigen::VectorXd::Zero(n);
+    zero_speed_ = Eigen::VectorXd::Zero(n_m);
   }
   controller_input_.joint_acceleration_reference = Eigen::VectorXd::Zero(n);
   controller_input_.joint_position_reference = Eigen::VectorXd::Zero(n);
@@ -138,8 +141,7 @@ void Session::Reset() {
   command_.joint_torque.setZero();
   command_.motor_duty.setZero();
   command_.joint_acceleration.setZero();
-  has_previous_hall_ = false;
-  shaft_speed_.setZero();
+  if (shaft_speed_) shaft_speed_->Reset();
   tick_ = 0;
   estimated_this_tick_ = false;
   physics_wall_ = {};
@@ -158,19 +160,16 @@ void Session::Step() {
   if (to_duty_) {
     to_duty_->Convert(command_.joint_torque, duty_from_torque_);
     if (decoupling_) {
-      // shaft speeds from the motor hall encoders: backward difference of the latest two readings
+      // shaft speeds from the motor hall encoders (the boards' derivative), from the first real frame on
       const sim::SensorFrame& s = *controller_input_.sensors;
-      if (&s != &start_frame_ && s.motor_positions.size() == shaft_speed_.size()) {
-        if (has_previous_hall_) shaft_speed_ = (s.motor_positions - previous_hall_) / timestep();
-        previous_hall_ = s.motor_positions;
-        has_previous_hall_ = true;
-      }
+      const Eigen::VectorXd* speed = &zero_speed_;
+      if (&s != &start_frame_) speed = &shaft_speed_->Update(s.motor_positions);
       // the load term uses the estimator's held virtual torques where they are known
       for (Eigen::Index j = 0; j < load_torque_.size(); ++j) {
         const double tau = controller_input_.virtual_joint_torques(j);
         load_torque_(j) = std::isfinite(tau) ? tau : 0.0;
       }
-      decoupling_->Compute(command_.joint_acceleration, s.joint_positions, shaft_speed_, load_torque_, duty_decoupled_);
+      decoupling_->Compute(command_.joint_acceleration, s.joint_positions, *speed, load_torque_, duty_decoupled_);
     }
     for (Eigen::Index k = 0; k < command_.motor_duty.size(); ++k)
       command_.motor_duty(k) = motor_decoupled_[k] ? duty_decoupled_(k) : duty_from_torque_(k);

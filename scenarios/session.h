@@ -18,6 +18,7 @@
 #include <memory>
 #include <vector>
 
+#include "controllers/board_derivative.h"
 #include "controllers/control_law.h"
 #include "controllers/joint_torque_to_duty.h"
 #include "controllers/motor_decoupling.h"
@@ -83,8 +84,8 @@ class Session {
   std::unique_ptr<controllers::MotorDecoupling> decoupling_;  // with joint-acceleration laws
   std::unique_ptr<RobotDescription> nominal_urdf_;            // the decoupling's links
   std::vector<bool> motor_decoupled_;     // per motor: its law commands joint accelerations
-  Eigen::VectorXd previous_hall_, shaft_speed_, duty_from_torque_, duty_decoupled_, load_torque_;
-  bool has_previous_hall_ = false;
+  std::unique_ptr<controllers::BoardDerivative> shaft_speed_;  // from the hall encoders
+  Eigen::VectorXd duty_from_torque_, duty_decoupled_, load_torque_, zero_speed_;
   std::unique_ptr<estimator::EogModel> eog_model_;
   std::unique_ptr<estimator::WholeBodyEstimator> estimator_;
   std::unique_ptr<SimEstimatorMap> map_;

@@ -34,6 +34,12 @@ MotorPlant::MotorPlant(mjModel* m, const RobotLayout& layout, const ActuationPar
     const int actuator = mj_name2id(m, mjOBJ_ACTUATOR, name.c_str());
     if (actuator < 0 || m->actuator_trntype[actuator] != mjTRN_TENDON || m->actuator_trnid[2 * actuator] != tendon)
       fail("no <motor name=\"" + name + "\" tendon=\"" + name + "\"> actuator");
+    // the actuator must pass the shaft torque through unchanged: a plain motor, gear 1, no limits
+    if (m->actuator_gear[6 * actuator] != 1 || m->actuator_gainprm[mjNGAIN * actuator] != 1 ||
+        m->actuator_biasprm[mjNBIAS * actuator] != 0 || m->actuator_biasprm[mjNBIAS * actuator + 1] != 0 ||
+        m->actuator_biasprm[mjNBIAS * actuator + 2] != 0 || m->actuator_ctrllimited[actuator] ||
+        m->actuator_forcelimited[actuator] || m->actuator_dyntype[actuator] != mjDYN_NONE)
+      fail("motor '" + name + "': expected a plain <motor> with gear 1 and no control or force limits");
     Eigen::VectorXd coefficients = Eigen::VectorXd::Zero(n_joints);
     for (int w = m->tendon_adr[tendon]; w < m->tendon_adr[tendon] + m->tendon_num[tendon]; ++w) {
       if (m->wrap_type[w] != mjWRAP_JOINT) fail("tendon '" + name + "': expected a fixed tendon of joints");
@@ -71,6 +77,10 @@ MotorPlant::MotorPlant(mjModel* m, const RobotLayout& layout, const ActuationPar
       if (j != ancestor)
         fail("joints '" + layout.joint_names[a] + "' and '" + layout.joint_names[b] +
              "' are coupled but not on one kinematic chain");
+      // MuJoCo's factorisation skips "simple" dofs, which would ignore the added entry
+      if (m->dof_simplenum[i] > 0 || m->dof_simplenum[ancestor] > 0)
+        fail("joints '" + layout.joint_names[a] + "' and '" + layout.joint_names[b] +
+             "' are coupled but MuJoCo treats one as a simple dof");
       off_diagonal_.push_back({address, I_r(a, b)});
     }
   }

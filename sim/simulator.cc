@@ -54,13 +54,22 @@ Simulator::Simulator(const std::string& scene_file, const SensorNoiseSettings& n
   warning_counts_.assign(mjNWARNING, 0);
   SizeSensorFrame(layout_, sensors_);
   SizeTruthFrame(model_.get(), layout_, truth_);
-  // Ideal joint torques: the motor tendons (if the scene has them) carry no friction.
-  for (int t = 0; t < model_->ntendon; ++t) model_->tendon_damping[t] = model_->tendon_frictionloss[t] = 0;
+  // Ideal joint torques: the motor tendons (those a tendon motor of the same name drives) are
+  // slack, without friction; other tendons keep theirs.
+  for (int a = 0; a < model_->nu; ++a) {
+    if (model_->actuator_trntype[a] != mjTRN_TENDON) continue;
+    const int t = model_->actuator_trnid[2 * a];
+    const char* tendon = mj_id2name(model_.get(), mjOBJ_TENDON, t);
+    const char* actuator = mj_id2name(model_.get(), mjOBJ_ACTUATOR, a);
+    if (tendon && actuator && std::string(tendon) == actuator) model_->tendon_damping[t] = model_->tendon_frictionloss[t] = 0;
+  }
   Reset();
 }
 
 void Simulator::UseMotors(const ActuationParameters& plant) {
   motors_ = std::make_unique<MotorPlant>(model_.get(), layout_, plant);
+  // the constraint weights follow the plant's armature (mj_setConst recomputes *_invweight0)
+  mj_setConst(model_.get(), data_.get());
   for (int k = 0; k < layout_.num_joints(); ++k) data_->ctrl[layout_.joint_actuator[k]] = 0;
   const int n = motors_->num_motors();
   sensors_.motor_positions = sensors_.motor_currents = Eigen::VectorXd::Zero(n);
@@ -82,7 +91,10 @@ void Simulator::Reset(const std::string& keyframe) {
   gravity_in_root_link_ = BodyRotation(data_.get(), layout_.root_body).transpose() * Vec3(model_->opt.gravity);
   for (int w = 0; w < mjNWARNING; ++w) warning_counts_[w] = data_->warning[w].number;
   noise_.Reset();
-  if (motors_) motors_->Reset();
+  if (motors_) {
+    motors_->Reset();
+    for (int k = 0; k < layout_.num_joints(); ++k) data_->ctrl[layout_.joint_actuator[k]] = 0;  // no keyframe ctrl
+  }
   CheckWarnings();
 }
 

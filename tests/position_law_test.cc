@@ -50,7 +50,8 @@ std::pair<double, double> StepError(Session& session, const std::string& joint, 
 
 const std::string kZeroGravity = std::string(FORCESIM_TEST_DATA_DIR) + "/icub_zero_gravity.xml";
 const std::string kExactPlant =
-    "plant: {inductance: 0, static_friction: 0}\ndecoupling: {back_emf_compensation: 1, reflected_link_inertia: true}\n";
+    "plant: {inductance: 0, static_friction: 0}\n"
+    "decoupling: {back_emf_compensation: 1, reflected_link_inertia: true, shaft_speed_samples: 1}\n";
 
 TEST(PositionLaw, StepResponseIsTheClosedFormOfEq527) {
   for (const auto& [joint, target] : std::vector<std::pair<std::string, double>>{{"l_elbow", 0.9}, {"l_shoulder_roll", 0.5}}) {

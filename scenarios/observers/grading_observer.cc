@@ -1,15 +1,22 @@
 #include "scenarios/observers/grading_observer.h"
 
+#include <algorithm>
 #include <sstream>
 
 namespace forcesim::scenarios {
+
+double GradingStart(const Session& session) {
+  const EstimatorScenarioSettings& es = session.scenario().estimator;
+  const int longest = std::max({es.velocity_window, es.acceleration_window, es.imu_window});
+  return std::max(kGradingStart, longest * session.estimator_period_ticks() * session.timestep());
+}
 
 GradingObserver::GradingObserver(const Session& session)
     : grader_(session.estimator_model(), session.layout(), session.estimator_map()) {}
 
 void GradingObserver::OnTick(const Session& session) {
   const sim::TruthFrame& truth = session.truth();
-  if (!session.estimated_this_tick() || truth.time < kGradingStart) return;
+  if (!session.estimated_this_tick() || truth.time < GradingStart(session)) return;
   grader_.Add(session.estimator().measurements(), session.estimator().data(), truth, session.sensors(),
               truth.link_rotation_world);
 }
@@ -21,7 +28,7 @@ void GradingObserver::Finish(const Session& session, RunSummary& summary) {
       << (es.fixed_base_kinematics ? "the fixed base" : "the head IMU") << ", joint derivatives "
       << (es.exact_derivatives ? "exact (oracle)" : "by adaptive-window least squares")
       << (es.mass_scale.empty() ? "" : ", with model mass errors") << "; every "
-      << session.estimator_period_ticks() * session.timestep() * 1e3 << " ms; graded from t = " << kGradingStart
+      << session.estimator_period_ticks() * session.timestep() * 1e3 << " ms; graded from t = " << GradingStart(session)
       << " s\n";
   out << grader_.EstimateErrorTable() << grader_.PredictionErrorTable(session.robot());
   summary.sections += out.str();

@@ -10,8 +10,10 @@
 
 namespace forcesim::scenarios {
 
-// Grading starts once the adaptive windows (25 samples) are full [s].
+// Grading starts once the adaptive windows are full: their longest window times the estimator's
+// period, and not before kGradingStart [s].
 constexpr double kGradingStart = 0.05;
+double GradingStart(const Session& session);
 
 class GradingObserver : public RunObserver {
  public:
