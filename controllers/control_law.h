@@ -46,6 +46,8 @@ struct ActuatorCommand {
   // decoupling of eq. 5.25 (motor_decoupling.h); needs the motors
   Eigen::VectorXd joint_acceleration;
   Eigen::VectorXd motor_duty;    // PWM duty per motor in the boards' units: motor-side actuation
+  // Per joint, 1 while its law has fallen back (e.g. to holding position without torques).
+  Eigen::VectorXi joint_fallback;
 };
 
 // A gain a law takes, with its default: a scenario may give it for all the law's joints and

@@ -72,6 +72,7 @@ Session::Session(const Scenario& scenario)
   }
   // Per motor, how its law's command becomes duty; a transmission's joints share one kind.
   command_.joint_acceleration = Eigen::VectorXd::Zero(n);
+  command_.joint_fallback = Eigen::VectorXi::Zero(n);
   if (to_duty_) {
     std::vector<controllers::ActuatorCommand::Kind> kind_of_joint(n, controllers::ActuatorCommand::Kind::kJointTorque);
     for (size_t i = 0; i < laws_.size(); ++i)
@@ -141,6 +142,7 @@ void Session::Reset() {
   command_.joint_torque.setZero();
   command_.motor_duty.setZero();
   command_.joint_acceleration.setZero();
+  command_.joint_fallback.setZero();
   if (shaft_speed_) shaft_speed_->Reset();
   tick_ = 0;
   estimated_this_tick_ = false;

@@ -1,0 +1,94 @@
+// Impedance on the estimator's virtual torques through the decoupled motor input (thesis eq.
+// 5.37) in the closed loop: a push on the hand deflects every arm joint by tau_ext / K_d (eq. 5.36)
+// within 2 %, tau_ext from the simulator's truth. The decoupling carries the load term T_tau tau_j
+// of eq. 5.44 with the estimator's virtual torques (which contain the links' inertia, so that term
+// is left out): only then is theta'' = y with a load on the joints. Then the fallback: without virtual torques (no
+// estimator, or torques older than the 200 ms watchdog) the law holds position and says so.
+#include "controllers/impedance_law.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "scenarios/scenario.h"
+#include "scenarios/session.h"
+
+namespace forcesim::scenarios {
+namespace {
+
+const std::string kZeroGravity = std::string(FORCESIM_TEST_DATA_DIR) + "/icub_zero_gravity.xml";
+
+TEST(ImpedanceLaw, APushDeflectsEachJointByTheExternalTorqueOverTheStiffness) {
+  Session session(LoadScenarioText("name: impedance\nscene: " + kZeroGravity + R"(
+duration: 4.0
+estimator: {derivatives: exact, kinematics: fixed_base}
+plant: {inductance: 0, static_friction: 0}
+decoupling: {load_torque: true, shaft_speed_samples: 1}
+controllers:
+  - law: impedance
+    groups: left_arm
+    gains: {stiffness: 20, damping: 4, inertia: 0.5, derivative_samples: 1}
+    joint_gains: {l_elbow: {inertia: 0.2}, l_wrist: {inertia: 0.05, stiffness: 5, damping: 0.5}}
+  - {law: position, groups: [torso, head, right_arm, left_leg, right_leg]}
+pushes:
+  - {link: l_hand, point: [0.06, 0.0, -0.01], force: [0.0, 4.0, -6.0], start: 0.3, duration: 10}
+)", "<test>", ""));
+  while (!session.finished()) session.Step();
+  const sim::RobotLayout& layout = session.layout();
+  const RobotConfig::JointGroup& arm = *session.robot().FindJointGroup("left_arm");
+  int checked = 0;
+  for (const std::string& name : arm.joints) {
+    const int j = layout.FindJoint(name);
+    const double stiffness = name.rfind("l_wrist", 0) == 0 ? 5 : 20;
+    // at rest the joint transmits -tau_ext (it holds the push): deflection = tau_ext / K_d
+    const double predicted = -session.truth().joint_torque(j) / stiffness;
+    const double deflection = session.truth().q(j) - session.simulator().home_joint_positions()(j);
+    EXPECT_NEAR(deflection, predicted, 0.02 * std::abs(predicted) + 2e-4) << name;
+    EXPECT_EQ(session.command().joint_fallback(j), 0) << name;
+    checked += std::abs(predicted) > 0.02;
+  }
+  EXPECT_GE(checked, 3);  // the push really loads several joints
+  EXPECT_LT(session.truth().dq.cwiseAbs().maxCoeff(), 1e-3);  // at rest
+}
+
+TEST(ImpedanceLaw, WithoutVirtualTorquesItHoldsPositionAndSaysSo) {
+  Session session(LoadScenarioText("name: no_torques\nscene: " + kZeroGravity + R"(
+duration: 0.5
+estimator: {enabled: false}
+controllers:
+  - {law: impedance, groups: all}
+)", "<test>", ""));
+  while (!session.finished()) session.Step();
+  EXPECT_EQ(session.command().joint_fallback.sum(), session.layout().num_joints());
+  EXPECT_LT((session.truth().q - session.simulator().home_joint_positions()).cwiseAbs().maxCoeff(), 0.05);
+}
+
+TEST(ImpedanceLaw, TheWatchdogTripsWhenTheTorquesAreOlderThan200ms) {
+  controllers::ControlLawSetup setup;
+  setup.joints = {0};
+  setup.joint_names = {"j"};
+  for (const auto& g : controllers::ImpedanceLaw::Info().gains) setup.gains[g.name] = Eigen::VectorXd::Constant(1, g.default_value);
+  controllers::ImpedanceLaw law(setup);
+  sim::SensorFrame sensors;
+  sensors.joint_positions = Eigen::VectorXd::Constant(1, 0.3);
+  controllers::ControllerInput input;
+  input.sensors = &sensors;
+  input.joint_position_reference = input.joint_velocity_reference = input.joint_acceleration_reference =
+      Eigen::VectorXd::Zero(1);
+  input.virtual_joint_torques = Eigen::VectorXd::Constant(1, 0.1);
+  controllers::ActuatorCommand command;
+  command.joint_acceleration = Eigen::VectorXd::Zero(1);
+  command.joint_fallback = Eigen::VectorXi::Zero(1);
+  input.virtual_torques_time = 1.0;
+  input.time = 1.2;  // exactly the watchdog: still fresh
+  law.Update(input, command);
+  EXPECT_EQ(command.joint_fallback(0), 0);
+  EXPECT_NEAR(command.joint_acceleration(0), (5.0 * (0 - 0.3) - 0.1) / 0.2, 1e-12);  // eq. 5.37 by hand
+  input.time = 1.201;  // one tick later: stale
+  law.Update(input, command);
+  EXPECT_EQ(command.joint_fallback(0), 1);
+  EXPECT_NEAR(command.joint_acceleration(0), 0.0, 1e-9);  // holding where it is, at rest
+}
+
+}  // namespace
+}  // namespace forcesim::scenarios
