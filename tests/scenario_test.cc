@@ -102,7 +102,7 @@ TEST(Scenario, BadScenariosNameFileFieldAndExpectation) {
   ExpectScenarioError(std::string(kMinimal) + "controllers:\n  - {law: joint_pd, groups: all, joint_gains: {q_elbow: {kp: 1}}}\n",
                       "controllers[0].joint_gains.q_elbow", "matches none of this law's joints");
   ExpectScenarioError(std::string(kMinimal) + "controllers:\n  - {law: pid, groups: all}\n", "controllers[0].law",
-                      "unknown control law 'pid'; laws are: impedance, joint_pd, position");
+                      "unknown control law 'pid'; laws are: impedance, joint_pd, position, torque");
   ExpectScenarioError(std::string(kMinimal) + "controllers:\n  - {law: joint_pd, groups: all, gains: {kq: 1}}\n",
                       "controllers[0].gains.kq", "expected a gain of joint_pd (kp [N m/rad], kd");
   ExpectScenarioError(std::string(kMinimal) + "controllers:\n  - {law: joint_pd, groups: all, gains: {kp: -1}}\n",
