@@ -16,6 +16,14 @@ std::map<std::string, ControlLawInfo>& Registry() {
 
 }  // namespace
 
+Eigen::VectorXd GainOf(const ControlLawSetup& setup, const char* name, const std::string& law) {
+  const auto it = setup.gains.find(name);
+  if (it == setup.gains.end() || it->second.size() != static_cast<Eigen::Index>(setup.joints.size()))
+    throw std::invalid_argument(law + ": expected gain " + name + " for each of " + std::to_string(setup.joints.size()) +
+                                " joints");
+  return it->second;
+}
+
 Eigen::VectorXi DerivativeSamples(const Eigen::VectorXd& gain, const std::string& law) {
   Eigen::VectorXi samples(gain.size());
   for (Eigen::Index k = 0; k < gain.size(); ++k) {

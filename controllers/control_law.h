@@ -87,6 +87,10 @@ struct ControlLawInfo {
   std::function<std::unique_ptr<ControlLaw>(const ControlLawSetup&)> make;
 };
 
+// The law's values of one gain, one per joint of `setup`; std::invalid_argument naming the law
+// when it is missing or has the wrong size.
+Eigen::VectorXd GainOf(const ControlLawSetup& setup, const char* name, const std::string& law);
+
 // A gain that counts samples (e.g. a derivative's N): whole numbers >= 1, else
 // std::invalid_argument naming the law.
 Eigen::VectorXi DerivativeSamples(const Eigen::VectorXd& gain, const std::string& law);

@@ -21,6 +21,7 @@
 
 #include "controllers/board_derivative.h"
 #include "controllers/control_law.h"
+#include "controllers/torque_fallback.h"
 
 namespace forcesim::controllers {
 
@@ -38,10 +39,10 @@ class ImpedanceLaw : public ControlLaw {
 
  private:
   std::vector<int> joints_;
-  Eigen::VectorXd inertia_, damping_, stiffness_, torque_offset_, watchdog_, hold_kp_, hold_kd_;
+  Eigen::VectorXd inertia_, damping_, stiffness_, torque_offset_;
   std::unique_ptr<BoardDerivative> derivative_;
-  Eigen::VectorXd q_, q_hold_;
-  std::vector<bool> holding_;
+  TorqueFallback fallback_;
+  Eigen::VectorXd q_;
 };
 
 }  // namespace forcesim::controllers

@@ -8,13 +8,7 @@ namespace forcesim::controllers {
 
 JointPdLaw::JointPdLaw(const ControlLawSetup& setup) : joints_(setup.joints), period_(setup.period) {
   const Eigen::Index n = static_cast<Eigen::Index>(joints_.size());
-  auto gain = [&](const char* name) {
-    const auto it = setup.gains.find(name);
-    if (it == setup.gains.end() || it->second.size() != n)
-      throw std::invalid_argument(std::string("joint_pd: expected gain ") + name + " for each of " + std::to_string(n) +
-                                  " joints");
-    return it->second;
-  };
+  auto gain = [&](const char* name) { return GainOf(setup, name, "joint_pd"); };
   if (!(period_ > 0)) throw std::invalid_argument("joint_pd: expected a positive period");
   kp_ = gain("kp");
   kd_ = gain("kd");

@@ -9,12 +9,7 @@ namespace forcesim::controllers {
 
 PositionLaw::PositionLaw(const ControlLawSetup& setup) : joints_(setup.joints), period_(setup.period) {
   const Eigen::Index n = static_cast<Eigen::Index>(joints_.size());
-  auto gain = [&](const char* name) {
-    const auto it = setup.gains.find(name);
-    if (it == setup.gains.end() || it->second.size() != n)
-      throw std::invalid_argument(std::string("position: expected gain ") + name + " for each of " + std::to_string(n) + " joints");
-    return it->second;
-  };
+  auto gain = [&](const char* name) { return GainOf(setup, name, "position"); };
   kp_ = gain("kp");
   kd_ = gain("kd");
   ki_ = gain("ki");

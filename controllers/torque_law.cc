@@ -7,31 +7,23 @@
 
 namespace forcesim::controllers {
 
-TorqueLaw::TorqueLaw(const ControlLawSetup& setup) : joints_(setup.joints), period_(setup.period) {
+TorqueLaw::TorqueLaw(const ControlLawSetup& setup)
+    : joints_(setup.joints), period_(setup.period), fallback_(setup, "torque") {
   const Eigen::Index n = static_cast<Eigen::Index>(joints_.size());
-  auto gain = [&](const char* name) {
-    const auto it = setup.gains.find(name);
-    if (it == setup.gains.end() || it->second.size() != n)
-      throw std::invalid_argument(std::string("torque: expected gain ") + name + " for each of " + std::to_string(n) + " joints");
-    return it->second;
-  };
+  auto gain = [&](const char* name) { return GainOf(setup, name, "torque"); };
   torque_ = gain("torque");
   inertia_ = gain("inertia");
   damping_ = gain("damping");
   ki_ = gain("ki");
   integral_limit_ = gain("integral_limit");
-  watchdog_ = gain("watchdog");
-  hold_kp_ = gain("hold_kp");
-  hold_kd_ = gain("hold_kd");
   derivative_ = std::make_unique<BoardDerivative>(DerivativeSamples(gain("derivative_samples"), "torque"), period_);
-  q_ = q_hold_ = integral_ = Eigen::VectorXd::Zero(n);
-  holding_.assign(n, false);
+  q_ = integral_ = Eigen::VectorXd::Zero(n);
 }
 
 void TorqueLaw::Reset() {
   derivative_->Reset();
   integral_.setZero();
-  holding_.assign(holding_.size(), false);
+  fallback_.Reset();
 }
 
 void TorqueLaw::Update(const ControllerInput& input, ActuatorCommand& command) {
@@ -40,19 +32,14 @@ void TorqueLaw::Update(const ControllerInput& input, ActuatorCommand& command) {
   const Eigen::VectorXd& dq = derivative_->Update(q_);  // the boards' derivative
   for (size_t k = 0; k < joints_.size(); ++k) {
     const int j = joints_[k];
-    const double tau_hat = input.virtual_joint_torques(j);
-    if (!std::isfinite(tau_hat) || input.time - input.virtual_torques_time > watchdog_(k)) {
-      if (!holding_[k]) q_hold_(k) = q(j);
-      holding_[k] = true;
-      command.joint_acceleration(j) = hold_kp_(k) * (q_hold_(k) - q(j)) - hold_kd_(k) * dq(k);
-    } else {
-      holding_[k] = false;
-      const double error = torque_(k) - tau_hat;
+    const bool holding = fallback_.Hold(static_cast<int>(k), j, input, dq(k), command.joint_acceleration(j));
+    if (!holding) {
+      const double error = torque_(k) - input.virtual_joint_torques(j);
       integral_(k) = std::clamp(integral_(k) + error * period_, -integral_limit_(k), integral_limit_(k));
       // eq. 5.31 (5.34 with the integral)
       command.joint_acceleration(j) = (error - damping_(k) * dq(k) + ki_(k) * integral_(k)) / inertia_(k);
     }
-    command.joint_fallback(j) = holding_[k];
+    command.joint_fallback(j) = holding;
   }
 }
 
@@ -65,10 +52,8 @@ ControlLawInfo TorqueLaw::Info() {
                 {"damping", "N m s/rad", 1.0, 0, "desired damping D_d"},
                 {"ki", "1/s", 0, 0, "integral of the torque error (eq. 5.34)"},
                 {"integral_limit", "N m s", 1.0, 0, "clamp of the error integral"},
-                {"watchdog", "s", 0.2, 0, "virtual torques older than this: hold position (the boards' 200 ms)"},
-                {"hold_kp", "1/s^2", 100, 0, "the fallback's position gain"},
-                {"hold_kd", "1/s", 20, 0, "the fallback's damping"},
                 {"derivative_samples", "samples", 10, 1, "the boards' derivative: mean of the last N differences"}};
+  for (const GainSpec& g : TorqueFallback::Gains()) info.gains.push_back(g);
   info.make = [](const ControlLawSetup& setup) { return std::make_unique<TorqueLaw>(setup); };
   return info;
 }

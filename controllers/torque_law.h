@@ -13,6 +13,7 @@
 
 #include "controllers/board_derivative.h"
 #include "controllers/control_law.h"
+#include "controllers/torque_fallback.h"
 
 namespace forcesim::controllers {
 
@@ -31,10 +32,10 @@ class TorqueLaw : public ControlLaw {
  private:
   std::vector<int> joints_;
   double period_;
-  Eigen::VectorXd torque_, inertia_, damping_, ki_, integral_limit_, watchdog_, hold_kp_, hold_kd_;
+  Eigen::VectorXd torque_, inertia_, damping_, ki_, integral_limit_;
   std::unique_ptr<BoardDerivative> derivative_;
-  Eigen::VectorXd q_, q_hold_, integral_;
-  std::vector<bool> holding_;
+  TorqueFallback fallback_;
+  Eigen::VectorXd q_, integral_;
 };
 
 }  // namespace forcesim::controllers

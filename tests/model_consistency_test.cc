@@ -157,7 +157,9 @@ TEST_P(ModelConsistency, MotorTendonsAndArmatureFollowTheTransmissions) {
   }
   EXPECT_EQ(tendons, 32);
   for (int j = 0; j < m->njnt; ++j)
-    if (m->jnt_type[j] == mjJNT_HINGE) EXPECT_NEAR(m->dof_armature[m->jnt_dofadr[j]], armature(j), 1e-12) << j;
+    if (m->jnt_type[j] == mjJNT_HINGE) {
+      EXPECT_NEAR(m->dof_armature[m->jnt_dofadr[j]], armature(j), 1e-12) << j;
+    }
   // the shoulder's motors reflect several times an uncoupled joint's 100^2 I_m
   EXPECT_GT(m->dof_armature[m->jnt_dofadr[mj_name2id(m, mjOBJ_JOINT, "l_shoulder_pitch")]], 0.5);
 }

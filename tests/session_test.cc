@@ -208,7 +208,9 @@ actuation: ideal_joint_torque
   for (int k = 0; k < 100; ++k) {
     session.Step();
     const Eigen::VectorXd& command = session.command().joint_torque;
-    if (k % 5 != 0) EXPECT_EQ(command(l_elbow), previous(l_elbow)) << "tick " << k;
+    if (k % 5 != 0) {
+      EXPECT_EQ(command(l_elbow), previous(l_elbow)) << "tick " << k;
+    }
     l_changes += command(l_elbow) != previous(l_elbow);
     r_changes += command(r_elbow) != previous(r_elbow);
     EXPECT_EQ(session.simulator().data()->ctrl[layout.joint_actuator[l_elbow]], command(l_elbow));
