@@ -32,6 +32,9 @@ struct ControllerInput {
   // run yet.
   Eigen::VectorXd virtual_joint_torques;
   double virtual_torques_time = -std::numeric_limits<double>::infinity();  // [s] when computed
+  // The gravity compensator's torques tau_g (thesis eq. 6.5) [N m], held between its updates;
+  // zero when the scenario runs none.
+  Eigen::VectorXd gravity_torques;
   Eigen::VectorXd joint_position_reference;      // [rad]
   Eigen::VectorXd joint_velocity_reference;      // [rad/s]
   Eigen::VectorXd joint_acceleration_reference;  // [rad/s^2]

@@ -13,6 +13,7 @@ ImpedanceLaw::ImpedanceLaw(const ControlLawSetup& setup) : joints_(setup.joints)
   damping_ = gain("damping");
   stiffness_ = gain("stiffness");
   torque_offset_ = gain("torque_offset");
+  gravity_compensation_ = gain("gravity_compensation");
   derivative_ = std::make_unique<BoardDerivative>(DerivativeSamples(gain("derivative_samples"), "impedance"), setup.period);
   q_ = Eigen::VectorXd::Zero(n);
 }
@@ -33,7 +34,8 @@ void ImpedanceLaw::Update(const ControllerInput& input, ActuatorCommand& command
       // eq. 5.37
       const double tau_d = inertia_(k) * input.joint_acceleration_reference(j) +
                            damping_(k) * (input.joint_velocity_reference(j) - dq(k)) +
-                           stiffness_(k) * (input.joint_position_reference(j) - q(j)) + torque_offset_(k);
+                           stiffness_(k) * (input.joint_position_reference(j) - q(j)) + torque_offset_(k) +
+                           gravity_compensation_(k) * input.gravity_torques(j);  // tau_hat_d = tau_g (Sect. 6.3)
       command.joint_acceleration(j) = (tau_d - input.virtual_joint_torques(j)) / inertia_(k);
     }
     command.joint_fallback(j) = holding;
@@ -48,7 +50,8 @@ ControlLawInfo ImpedanceLaw::Info() {
                 {"damping", "N m s/rad", 1.0, 0, "desired damping D_d"},
                 {"stiffness", "N m/rad", 5.0, 0, "desired stiffness K_d"},
                 {"torque_offset", "N m", 0, -1e9, "torque offset tau_hat_d (e.g. gravity)"},
-                {"derivative_samples", "samples", 10, 1, "the boards' derivative: mean of the last N differences"}};
+                {"derivative_samples", "samples", 10, 1, "the boards' derivative: mean of the last N differences"},
+                {"gravity_compensation", "", 0, 0, "scale of the gravity compensator's tau_g added to the torque reference"}};
   for (const GainSpec& g : TorqueFallback::Gains()) info.gains.push_back(g);
   info.make = [](const ControlLawSetup& setup) { return std::make_unique<ImpedanceLaw>(setup); };
   return info;

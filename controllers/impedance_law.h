@@ -28,7 +28,8 @@ namespace forcesim::controllers {
 class ImpedanceLaw : public ControlLaw {
  public:
   // Gains per joint: inertia [kg m^2], damping [N m s/rad], stiffness [N m/rad], torque_offset
-  // [N m], watchdog [s], hold_kp [1/s^2], hold_kd [1/s], derivative_samples.
+  // [N m], gravity_compensation (scale of tau_g in tau_hat_d), watchdog [s], hold_kp [1/s^2],
+  // hold_kd [1/s], derivative_samples.
   explicit ImpedanceLaw(const ControlLawSetup& setup);
 
   void Reset() override;
@@ -39,7 +40,7 @@ class ImpedanceLaw : public ControlLaw {
 
  private:
   std::vector<int> joints_;
-  Eigen::VectorXd inertia_, damping_, stiffness_, torque_offset_;
+  Eigen::VectorXd inertia_, damping_, stiffness_, torque_offset_, gravity_compensation_;
   std::unique_ptr<BoardDerivative> derivative_;
   TorqueFallback fallback_;
   Eigen::VectorXd q_;

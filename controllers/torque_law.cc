@@ -12,6 +12,7 @@ TorqueLaw::TorqueLaw(const ControlLawSetup& setup)
   const Eigen::Index n = static_cast<Eigen::Index>(joints_.size());
   auto gain = [&](const char* name) { return GainOf(setup, name, "torque"); };
   torque_ = gain("torque");
+  gravity_compensation_ = gain("gravity_compensation");
   inertia_ = gain("inertia");
   damping_ = gain("damping");
   ki_ = gain("ki");
@@ -34,7 +35,8 @@ void TorqueLaw::Update(const ControllerInput& input, ActuatorCommand& command) {
     const int j = joints_[k];
     const bool holding = fallback_.Hold(static_cast<int>(k), j, input, dq(k), command.joint_acceleration(j));
     if (!holding) {
-      const double error = torque_(k) - input.virtual_joint_torques(j);
+      const double tau_d = torque_(k) + gravity_compensation_(k) * input.gravity_torques(j);  // Sect. 6.3
+      const double error = tau_d - input.virtual_joint_torques(j);
       integral_(k) = std::clamp(integral_(k) + error * period_, -integral_limit_(k), integral_limit_(k));
       // eq. 5.31 (5.34 with the integral)
       command.joint_acceleration(j) = (error - damping_(k) * dq(k) + ki_(k) * integral_(k)) / inertia_(k);
@@ -52,7 +54,8 @@ ControlLawInfo TorqueLaw::Info() {
                 {"damping", "N m s/rad", 1.0, 0, "desired damping D_d"},
                 {"ki", "1/s", 0, 0, "integral of the torque error (eq. 5.34)"},
                 {"integral_limit", "N m s", 1.0, 0, "clamp of the error integral"},
-                {"derivative_samples", "samples", 10, 1, "the boards' derivative: mean of the last N differences"}};
+                {"derivative_samples", "samples", 10, 1, "the boards' derivative: mean of the last N differences"},
+                {"gravity_compensation", "", 0, 0, "scale of the gravity compensator's tau_g added to the torque reference"}};
   for (const GainSpec& g : TorqueFallback::Gains()) info.gains.push_back(g);
   info.make = [](const ControlLawSetup& setup) { return std::make_unique<TorqueLaw>(setup); };
   return info;

@@ -32,7 +32,7 @@ class TorqueLaw : public ControlLaw {
  private:
   std::vector<int> joints_;
   double period_;
-  Eigen::VectorXd torque_, inertia_, damping_, ki_, integral_limit_;
+  Eigen::VectorXd torque_, inertia_, damping_, ki_, integral_limit_, gravity_compensation_;
   std::unique_ptr<BoardDerivative> derivative_;
   TorqueFallback fallback_;
   Eigen::VectorXd q_, integral_;

@@ -279,6 +279,17 @@ Scenario Parse(const YAML::Node& root, const std::string& file, const std::strin
           std::string(name) != "static_friction")
         p.Fail(name, "expected a factor > 0 (only the inductance and the frictions may vanish)");
   }
+  if (f.Has("gravity_compensation")) {
+    Fields g(f.Node("gravity_compensation"), file, "gravity_compensation");
+    s.gravity_compensation.enabled = g.Boolean("enabled", true);
+    s.gravity_compensation.period = Period(g, "period", layout.timestep, s.gravity_compensation.period);
+    const std::string kinematics = g.String("kinematics", "imu");
+    if (kinematics != "imu" && kinematics != "fixed_base") g.Fail("kinematics", "expected imu or fixed_base");
+    s.gravity_compensation.fixed_base = kinematics == "fixed_base";
+    if (s.gravity_compensation.fixed_base && layout.floating_base)
+      g.Fail("kinematics", "fixed_base needs a scene whose robot is welded to the world; this one floats");
+    g.RejectUnknown();
+  }
   if (f.Has("decoupling")) {
     Fields d(f.Node("decoupling"), file, "decoupling");
     s.decoupling.back_emf_compensation = d.NonNegative("back_emf_compensation", s.decoupling.back_emf_compensation);

@@ -91,6 +91,12 @@ struct Scenario {
   // The plant's motors: the robot configuration's, each parameter scaled by these factors (the
   // controllers keep the nominal values): model error on purpose, or an idealised plant.
   std::vector<std::pair<std::string, double>> plant_scale;
+  // The gravity compensator (thesis Sect. 6.3): its period and kinematic source.
+  struct GravityCompensation {
+    bool enabled = false;
+    double period = 0.01;       // [s] (icub-main's gravityCompensator: 10-20 ms)
+    bool fixed_base = false;    // gravity from the fixed base instead of the head IMU
+  } gravity_compensation;
   // How laws that command joint accelerations (eq. 5.24) become duty (eq. 5.25).
   controllers::DecouplingOptions decoupling;
   std::vector<JointReference> references;

@@ -105,6 +105,15 @@ Session::Session(const Scenario& scenario)
     zero_speed_ = Eigen::VectorXd::Zero(n_m);
   }
   controller_input_.joint_acceleration_reference = Eigen::VectorXd::Zero(n);
+  controller_input_.gravity_torques = Eigen::VectorXd::Zero(n);
+  if (scenario_.gravity_compensation.enabled) {
+    gravity_period_ticks_ = PeriodTicks(scenario_.gravity_compensation.period, simulator_.timestep());
+    gravity_compensator_ = std::make_unique<controllers::GravityCompensator>(
+        std::make_unique<estimator::EogModel>(
+            LoadRobotDescription(scenario_.robot.estimator_urdf),
+            EstimatorOptions(scenario_.robot, scenario_.gravity_compensation.fixed_base, simulator_.gravity_in_root_link())),
+        simulator_.layout().joint_names);
+  }
   controller_input_.joint_position_reference = Eigen::VectorXd::Zero(n);
   controller_input_.joint_velocity_reference = Eigen::VectorXd::Zero(n);
   controller_input_.virtual_joint_torques = Eigen::VectorXd::Constant(n, std::numeric_limits<double>::quiet_NaN());
@@ -138,6 +147,8 @@ void Session::Reset() {
   start_frame_.joint_positions = simulator_.home_joint_positions();
   controller_input_.sensors = &start_frame_;
   controller_input_.virtual_joint_torques.setConstant(std::numeric_limits<double>::quiet_NaN());
+  controller_input_.gravity_torques.setZero();
+  next_gravity_tick_ = 0;
   controller_input_.virtual_torques_time = -std::numeric_limits<double>::infinity();
   command_.joint_torque.setZero();
   command_.motor_duty.setZero();
@@ -150,6 +161,13 @@ void Session::Reset() {
 }
 
 void Session::Step() {
+  // 0. The gravity compensator at its period, from the latest frame (eq. 6.5).
+  if (gravity_compensator_ && tick_ >= next_gravity_tick_ && controller_input_.sensors != &start_frame_) {
+    controller_input_.gravity_torques = gravity_compensator_->Compute(controller_input_.sensors->joint_positions,
+                                                                      controller_input_.sensors->imu.linear_acceleration);
+    next_gravity_tick_ = tick_ + gravity_period_ticks_;  // from the first real frame on, every period
+  }
+
   // 1. Controllers: the latest measurements and estimates -> the command of this tick.
   const double t = simulator_.time();
   controller_input_.time = t;

@@ -3,6 +3,7 @@
 // references); Reset() starts it again without reloading anything.
 //
 // Step() follows the real robot's order within one 1 ms tick k (time t_k):
+//   0. the gravity compensator, when its period is due, updates tau_g from the latest frame;
 //   1. each control law whose period is due computes its command from the latest measurements
 //      (the sensor frame of tick k-1) and the latest estimates; the others hold theirs;
 //   2. actuation: the held command is applied (with the motors, joint torques become duty
@@ -20,6 +21,7 @@
 
 #include "controllers/board_derivative.h"
 #include "controllers/control_law.h"
+#include "controllers/gravity_compensator.h"
 #include "controllers/joint_torque_to_duty.h"
 #include "controllers/motor_decoupling.h"
 #include "estimator/whole_body_estimator.h"
@@ -84,6 +86,8 @@ class Session {
   std::unique_ptr<controllers::MotorDecoupling> decoupling_;  // with joint-acceleration laws
   std::unique_ptr<RobotDescription> nominal_urdf_;            // the decoupling's links
   std::vector<bool> motor_decoupled_;     // per motor: its law commands joint accelerations
+  std::unique_ptr<controllers::GravityCompensator> gravity_compensator_;
+  long gravity_period_ticks_ = 1, next_gravity_tick_ = 0;
   std::unique_ptr<controllers::BoardDerivative> shaft_speed_;  // from the hall encoders
   Eigen::VectorXd duty_from_torque_, duty_decoupled_, load_torque_, zero_speed_;
   std::unique_ptr<estimator::EogModel> eog_model_;

@@ -76,6 +76,7 @@ TEST(ImpedanceLaw, TheWatchdogTripsWhenTheTorquesAreOlderThan200ms) {
   input.joint_position_reference = input.joint_velocity_reference = input.joint_acceleration_reference =
       Eigen::VectorXd::Zero(1);
   input.virtual_joint_torques = Eigen::VectorXd::Constant(1, 0.1);
+  input.gravity_torques = Eigen::VectorXd::Zero(1);
   controllers::ActuatorCommand command;
   command.joint_acceleration = Eigen::VectorXd::Zero(1);
   command.joint_fallback = Eigen::VectorXi::Zero(1);
@@ -88,6 +89,35 @@ TEST(ImpedanceLaw, TheWatchdogTripsWhenTheTorquesAreOlderThan200ms) {
   law.Update(input, command);
   EXPECT_EQ(command.joint_fallback(0), 1);
   EXPECT_NEAR(command.joint_acceleration(0), 0.0, 1e-9);  // holding where it is, at rest
+}
+
+// Gravity compensation (thesis Sect. 6.3): under gravity the impedance keeps a static error
+// tau_g / K_d; with the compensator's tau_g (eq. 6.5, every 10 ms) as tau_hat_d it drops to a few
+// percent of it.
+TEST(ImpedanceLaw, GravityCompensationRemovesTheStaticError) {
+  auto static_error = [](bool compensate) {
+    Session session(LoadScenarioText(std::string(R"(name: gravity
+scene: icub_mjcf/scene.xml
+duration: 3.0
+estimator: {derivatives: exact, kinematics: fixed_base}
+plant: {inductance: 0, static_friction: 0}
+decoupling: {load_torque: true, shaft_speed_samples: 1}
+gravity_compensation: {period: 0.01, kinematics: fixed_base}
+controllers:
+  - law: impedance
+    groups: left_arm
+    gains: {stiffness: 20, damping: 4, inertia: 0.5, derivative_samples: 1, gravity_compensation: )") +
+                                         (compensate ? "1" : "0") + R"(}
+    joint_gains: {l_elbow: {inertia: 0.2}, l_wrist: {inertia: 0.05, stiffness: 5, damping: 0.5}}
+  - {law: position, groups: [torso, head, right_arm, left_leg, right_leg]}
+)", "<test>", ""));
+    while (!session.finished()) session.Step();
+    const int j = session.layout().FindJoint("l_shoulder_pitch");
+    return std::abs(session.truth().q(j) - session.simulator().home_joint_positions()(j));
+  };
+  const double without = static_error(false), with = static_error(true);
+  EXPECT_GT(without, 0.02);  // tau_g / K_d: about a newton metre over 20 N m/rad
+  EXPECT_LT(with, 0.05 * without);
 }
 
 }  // namespace
