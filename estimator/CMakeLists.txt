@@ -16,6 +16,7 @@ add_library(forcesim_estimator
   adaptive_window_differentiator.cc
   whole_body_estimator.cc
   joint_space_inertia.cc
+  contact_detector.cc
 )
 add_library(forcesim::estimator ALIAS forcesim_estimator)
 target_include_directories(forcesim_estimator PUBLIC ${PROJECT_SOURCE_DIR})

@@ -17,6 +17,7 @@ add_library(forcesim_scenarios
   video_overlays.cc
   robot_config.cc
   session.cc
+  observers/contact_detection_observer.cc
   observers/csv_observer.cc
   observers/grading_observer.cc
   observers/plot_observer.cc

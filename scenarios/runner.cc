@@ -6,6 +6,7 @@
 #include <iomanip>
 #include <sstream>
 
+#include "scenarios/observers/contact_detection_observer.h"
 #include "scenarios/observers/csv_observer.h"
 #include "scenarios/observers/grading_observer.h"
 #include "scenarios/observers/plot_observer.h"
@@ -48,6 +49,7 @@ RunSummary RunScenario(const Scenario& scenario, const RunOptions& options) {
   add(std::make_unique<SensorStatisticsObserver>(session));
   GradingObserver* grading = nullptr;
   if (session.has_estimator()) grading = static_cast<GradingObserver*>(add(std::make_unique<GradingObserver>(session)));
+  if (session.contact_detector()) add(std::make_unique<ContactDetectionObserver>(session));
   if (csv) add(std::make_unique<CsvObserver>(session, output_dir, scenario.output.csv_every_ticks, grading));
   if (grading && csv && options.plots) add(std::make_unique<PlotObserver>(output_dir, *grading));
   if (video) add(std::make_unique<VideoObserver>(session, output_dir));

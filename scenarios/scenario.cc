@@ -279,6 +279,15 @@ Scenario Parse(const YAML::Node& root, const std::string& file, const std::strin
           std::string(name) != "static_friction")
         p.Fail(name, "expected a factor > 0 (only the inductance and the frictions may vanish)");
   }
+  if (f.Has("contact_detection")) {
+    Fields c(f.Node("contact_detection"), file, "contact_detection");
+    s.contact_detection = c.Boolean("enabled", true);
+    s.contact_detector.calibration_time = c.Positive("calibration_time", s.contact_detector.calibration_time);
+    s.contact_detector.k = c.Positive("k", s.contact_detector.k);
+    s.contact_detector.release_ratio = c.Positive("release_ratio", s.contact_detector.release_ratio);
+    if (s.contact_detector.release_ratio > 1) c.Fail("release_ratio", "expected a ratio in (0, 1]");
+    c.RejectUnknown();
+  }
   if (f.Has("gravity_compensation")) {
     Fields g(f.Node("gravity_compensation"), file, "gravity_compensation");
     s.gravity_compensation.enabled = g.Boolean("enabled", true);
@@ -434,6 +443,8 @@ Scenario Parse(const YAML::Node& root, const std::string& file, const std::strin
     e.RejectUnknown();
   }
 
+  if (s.contact_detection && !s.estimator.enabled)
+    f.Fail("contact_detection", "needs the estimator (estimator.enabled: true)");
   if (f.Has("output")) {
     Fields o(f.Node("output"), file, "output");
     s.output.csv = o.Boolean("csv", true);

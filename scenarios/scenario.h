@@ -12,6 +12,7 @@
 #include "controllers/control_law.h"
 #include "controllers/motor_decoupling.h"
 #include "estimator/adaptive_window_differentiator.h"
+#include "estimator/contact_detector.h"
 #include "scenarios/robot_config.h"
 #include "scenarios/scenario_error.h"
 #include "sim/noise_model.h"
@@ -91,6 +92,9 @@ struct Scenario {
   // The plant's motors: the robot configuration's, each parameter scaled by these factors (the
   // controllers keep the nominal values): model error on purpose, or an idealised plant.
   std::vector<std::pair<std::string, double>> plant_scale;
+  // Contact detection at the F/T sensors (thesis eq. 6.1), beside the estimator.
+  bool contact_detection = false;
+  estimator::ContactDetectorSettings contact_detector;
   // The gravity compensator (thesis Sect. 6.3): its period and kinematic source.
   struct GravityCompensation {
     bool enabled = false;

@@ -136,6 +136,10 @@ Session::Session(const Scenario& scenario)
     if (es.gyro_threshold) settings.imu_angular_acceleration.threshold = *es.gyro_threshold;
     estimator_ = std::make_unique<estimator::WholeBodyEstimator>(*eog_model_, settings);
     map_ = std::make_unique<SimEstimatorMap>(*eog_model_, simulator_.layout());
+    if (scenario_.contact_detection)
+      contact_detector_ = std::make_unique<estimator::ContactDetector>(
+          static_cast<int>(eog_model_->ft_sensors().size()), scenario_.contact_detector,
+          estimator_period_ticks_ * simulator_.timestep());
   }
   Reset();
 }
@@ -144,6 +148,7 @@ void Session::Reset() {
   simulator_.Reset(scenario_.keyframe);
   for (LawInstance& l : laws_) l.law->Reset();
   if (estimator_) estimator_->Reset();
+  if (contact_detector_) contact_detector_->Reset();
   start_frame_.joint_positions = simulator_.home_joint_positions();
   controller_input_.sensors = &start_frame_;
   controller_input_.virtual_joint_torques.setConstant(std::numeric_limits<double>::quiet_NaN());
@@ -218,6 +223,7 @@ void Session::Step() {
     for (size_t j = 0; j < map_->sim_joint_of_estimator_joint.size(); ++j)
       controller_input_.virtual_joint_torques(map_->sim_joint_of_estimator_joint[j]) = tau(j);
     controller_input_.virtual_torques_time = simulator_.sensors().time;
+    if (contact_detector_) contact_detector_->Update(estimator_->measurements().ft, estimator_->data().predicted_ft);
   }
   ++tick_;
 }

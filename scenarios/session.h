@@ -24,6 +24,7 @@
 #include "controllers/gravity_compensator.h"
 #include "controllers/joint_torque_to_duty.h"
 #include "controllers/motor_decoupling.h"
+#include "estimator/contact_detector.h"
 #include "estimator/whole_body_estimator.h"
 #include "scenarios/estimator_bridge.h"
 #include "scenarios/scenario.h"
@@ -69,6 +70,10 @@ class Session {
   bool estimated_this_tick() const { return estimated_this_tick_; }
   long estimator_period_ticks() const { return estimator_period_ticks_; }
 
+  // Contact detection at the F/T sensors (estimator order), updated with the estimator; null
+  // when the scenario runs none.
+  const estimator::ContactDetector* contact_detector() const { return contact_detector_.get(); }
+
   // Wall time spent in the physics (simulator ticks: physics + sensor and truth frames) [s].
   double physics_wall_seconds() const { return std::chrono::duration<double>(physics_wall_).count(); }
 
@@ -93,6 +98,7 @@ class Session {
   std::unique_ptr<estimator::EogModel> eog_model_;
   std::unique_ptr<estimator::WholeBodyEstimator> estimator_;
   std::unique_ptr<SimEstimatorMap> map_;
+  std::unique_ptr<estimator::ContactDetector> contact_detector_;
   long estimator_period_ticks_ = 1;
   long num_ticks_ = 0;
   long tick_ = 0;

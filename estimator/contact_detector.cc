@@ -1,0 +1,43 @@
+#include "estimator/contact_detector.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace forcesim::estimator {
+
+ContactDetector::ContactDetector(int num_sensors, const ContactDetectorSettings& settings, double sample_time)
+    : settings_(settings), sample_time_(sample_time) {
+  if (num_sensors < 1) throw std::invalid_argument("ContactDetector: expected at least one F/T sensor");
+  if (!(settings.calibration_time > 0) || !(settings.k > 0) || !(settings.release_ratio > 0) ||
+      !(settings.release_ratio <= 1) || !(sample_time > 0))
+    throw std::invalid_argument("ContactDetector: expected calibration_time, k, sample_time > 0 and 0 < release_ratio <= 1");
+  sum_squares_.assign(num_sensors, 0.0);
+  threshold_.assign(num_sensors, 0.0);
+  residual_.assign(num_sensors, 0.0);
+  contact_.assign(num_sensors, false);
+}
+
+void ContactDetector::Reset() {
+  samples_ = 0;
+  std::fill(sum_squares_.begin(), sum_squares_.end(), 0.0);
+  std::fill(threshold_.begin(), threshold_.end(), 0.0);
+  std::fill(contact_.begin(), contact_.end(), false);
+}
+
+void ContactDetector::Update(const std::vector<Wrench>& measured, const std::vector<Wrench>& predicted) {
+  const bool calibrating = !calibrated();
+  ++samples_;
+  for (size_t i = 0; i < residual_.size(); ++i) {
+    // eq. 6.1: the force part of the prediction error
+    residual_[i] = (measured[i].force - predicted[i].force).norm();
+    if (calibrating) {
+      sum_squares_[i] += residual_[i] * residual_[i];
+      threshold_[i] = settings_.k * std::sqrt(sum_squares_[i] / samples_);
+      continue;
+    }
+    contact_[i] = contact_[i] ? residual_[i] > settings_.release_ratio * threshold_[i] : residual_[i] > threshold_[i];
+  }
+}
+
+}  // namespace forcesim::estimator

@@ -1,0 +1,81 @@
+#include "scenarios/observers/contact_detection_observer.h"
+
+#include <algorithm>
+#include <iomanip>
+#include <sstream>
+
+namespace forcesim::scenarios {
+
+ContactDetectionObserver::ContactDetectionObserver(const Session& session) {
+  const estimator::EogModel& model = session.estimator_model();
+  for (const auto& s : model.ft_sensors()) child_subgraph_.push_back(s.child_subgraph);
+  for (int l = 0; l < session.layout().num_links(); ++l)
+    subgraph_of_link_.push_back(
+        model.nodes()[model.link_frames()[session.estimator_map().estimator_link_of_sim_link[l]].node].subgraph);
+  const size_t n = child_subgraph_.size();
+  truth_.assign(n, false);
+  previous_truth_.assign(n, false);
+  detected_.assign(n, false);
+  onset_time_.assign(n, -1);
+  offset_time_.assign(n, -1);
+  grades_.assign(n, SensorGrade{});
+}
+
+void ContactDetectionObserver::OnTick(const Session& session) {
+  const estimator::ContactDetector* detector = session.contact_detector();
+  if (!detector || !session.estimated_this_tick() || !detector->calibrated()) return;
+  const sim::TruthFrame& truth = session.truth();
+  const double t = truth.time, dt = session.estimator_period_ticks() * session.timestep();
+  std::fill(truth_.begin(), truth_.end(), false);
+  for (size_t l = 0; l < truth.external.size(); ++l) {
+    if (!truth.external[l].active) continue;
+    for (size_t i = 0; i < child_subgraph_.size(); ++i) truth_[i] = truth_[i] || subgraph_of_link_[l] == child_subgraph_[i];
+  }
+  for (size_t i = 0; i < truth_.size(); ++i) {
+    SensorGrade& g = grades_[i];
+    const bool xi = detector->contact()[i];
+    if (truth_[i] && !previous_truth_[i]) {  // onset
+      ++g.onsets;
+      onset_time_[i] = t;
+      offset_time_[i] = -1;
+    }
+    if (!truth_[i] && previous_truth_[i]) {  // offset
+      ++g.offsets;
+      offset_time_[i] = t;
+      onset_time_[i] = -1;
+    }
+    if (xi && onset_time_[i] >= 0) {
+      g.worst_onset_latency = std::max(g.worst_onset_latency, t - onset_time_[i]);
+      ++g.detected_onsets;
+      onset_time_[i] = -1;
+    }
+    if (!xi && offset_time_[i] >= 0) {
+      g.worst_offset_latency = std::max(g.worst_offset_latency, t - offset_time_[i]);
+      offset_time_[i] = -1;
+    }
+    if (xi && !truth_[i]) g.false_positive_seconds += dt;
+    if (!xi && truth_[i]) g.missed_seconds += dt;
+    previous_truth_[i] = truth_[i];
+  }
+}
+
+void ContactDetectionObserver::Finish(const Session& session, RunSummary& summary) {
+  const estimator::ContactDetector* detector = session.contact_detector();
+  if (!detector) return;
+  std::ostringstream out;
+  out << std::fixed << std::setprecision(3)
+      << "\ncontact detection (thesis eq. 6.1: |f_measured - f_predicted| > eta = k x no-contact RMS)\n"
+      << std::left << std::setw(18) << "F/T sensor" << std::right << std::setw(10) << "eta [N]" << std::setw(9) << "onsets"
+      << std::setw(10) << "detected" << std::setw(14) << "onset lag [s]" << std::setw(15) << "offset lag [s]"
+      << std::setw(12) << "false + [s]" << std::setw(12) << "missed [s]\n";
+  for (size_t i = 0; i < grades_.size(); ++i) {
+    const SensorGrade& g = grades_[i];
+    out << std::left << std::setw(18) << session.estimator_model().ft_sensors()[i].name << std::right << std::setw(10)
+        << detector->threshold()[i] << std::setw(9) << g.onsets << std::setw(10) << g.detected_onsets << std::setw(14)
+        << g.worst_onset_latency << std::setw(15) << g.worst_offset_latency << std::setw(12) << g.false_positive_seconds
+        << std::setw(12) << g.missed_seconds << "\n";
+  }
+  summary.sections += out.str();
+}
+
+}  // namespace forcesim::scenarios

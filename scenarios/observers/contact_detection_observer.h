@@ -1,0 +1,34 @@
+// Grades the contact detector (thesis eq. 6.1) against the truth: per F/T sensor, whether the
+// truth has a contact or push on its distal sub-graph, tick by tick after the calibration window;
+// the detection latency at each onset and offset, the time of false positives and of missed
+// contact. Adds a table to the summary.
+#pragma once
+
+#include <vector>
+
+#include "scenarios/run_observer.h"
+
+namespace forcesim::scenarios {
+
+class ContactDetectionObserver : public RunObserver {
+ public:
+  struct SensorGrade {
+    double false_positive_seconds = 0, missed_seconds = 0;
+    double worst_onset_latency = 0, worst_offset_latency = 0;  // [s]
+    int onsets = 0, offsets = 0, detected_onsets = 0;
+  };
+
+  explicit ContactDetectionObserver(const Session& session);
+  void OnTick(const Session& session) override;
+  void Finish(const Session& session, RunSummary& summary) override;
+  const std::vector<SensorGrade>& grades() const { return grades_; }  // estimator F/T order
+
+ private:
+  std::vector<int> child_subgraph_;   // per sensor
+  std::vector<int> subgraph_of_link_;  // per simulator link
+  std::vector<bool> truth_, previous_truth_, detected_;
+  std::vector<double> onset_time_, offset_time_;  // of the pending transition, -1 when none
+  std::vector<SensorGrade> grades_;
+};
+
+}  // namespace forcesim::scenarios

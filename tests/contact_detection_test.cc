@@ -1,0 +1,65 @@
+// Contact detection (thesis eq. 6.1) with realistic sensors, graded against the truth: over 10 s of
+// free motion no false positive at eta = 6 x the no-contact RMS of the start-up second; a 7.2 N push
+// on the hand is detected within 20 ms and released within 50 ms.
+#include "estimator/contact_detector.h"
+
+#include <gtest/gtest.h>
+
+#include "scenarios/observers/contact_detection_observer.h"
+#include "scenarios/runner.h"
+#include "scenarios/scenario.h"
+#include "scenarios/session.h"
+
+namespace forcesim::scenarios {
+namespace {
+
+Scenario DefaultWithDetection(double duration, bool push) {
+  Scenario s = DefaultScenario();
+  s.duration = duration;
+  s.noise = sim::SensorNoiseSettings::Realistic();
+  s.contact_detection = true;
+  if (!push) s.pushes.clear();
+  return s;
+}
+
+int Sensor(const Session& session, const std::string& name) { return session.estimator_model().FindForceTorqueSensor(name); }
+
+TEST(ContactDetection, NoFalsePositiveOverTenSecondsOfFreeMotion) {
+  Session session(DefaultWithDetection(10.0, false));
+  ContactDetectionObserver grading(session);
+  RunSession(session, {&grading});
+  for (size_t i = 0; i < grading.grades().size(); ++i) {
+    EXPECT_EQ(grading.grades()[i].false_positive_seconds, 0.0) << session.estimator_model().ft_sensors()[i].name;
+    EXPECT_GT(session.contact_detector()->threshold()[i], 0.0);
+  }
+  // the moving left arm's threshold is set by its own start-up residual, not a guess
+  EXPECT_LT(session.contact_detector()->threshold()[Sensor(session, "l_arm_ft")], 7.2);
+}
+
+TEST(ContactDetection, APushOnTheHandIsDetectedWithin20msAndReleasedWithin50ms) {
+  Session session(DefaultWithDetection(5.0, true));  // the default push: 7.2 N on the left hand from 2 s to 4 s
+  ContactDetectionObserver grading(session);
+  RunSession(session, {&grading});
+  const auto& arm = grading.grades()[Sensor(session, "l_arm_ft")];
+  EXPECT_EQ(arm.onsets, 1);
+  EXPECT_EQ(arm.detected_onsets, 1);
+  EXPECT_LE(arm.worst_onset_latency, 0.020);
+  EXPECT_LE(arm.worst_offset_latency, 0.050);
+  EXPECT_EQ(arm.false_positive_seconds, 0.0);
+  EXPECT_LE(arm.missed_seconds, 0.025);
+  // the other limbs feel nothing
+  for (const char* other : {"r_arm_ft", "l_leg_ft", "r_leg_ft"}) {
+    EXPECT_EQ(grading.grades()[Sensor(session, other)].onsets, 0) << other;
+    EXPECT_EQ(grading.grades()[Sensor(session, other)].false_positive_seconds, 0.0) << other;
+  }
+}
+
+TEST(ContactDetection, BadSettingsAreRejected) {
+  EXPECT_THROW(estimator::ContactDetector(0, {}, 1e-3), std::invalid_argument);
+  estimator::ContactDetectorSettings bad;
+  bad.release_ratio = 1.5;
+  EXPECT_THROW(estimator::ContactDetector(4, bad, 1e-3), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace forcesim::scenarios
