@@ -66,12 +66,12 @@ void ContactDetectionObserver::Finish(const Session& session, RunSummary& summar
   out << std::fixed << std::setprecision(3)
       << "\ncontact detection (thesis eq. 6.1: |f_measured - f_predicted| > eta = k x no-contact RMS)\n"
       << std::left << std::setw(18) << "F/T sensor" << std::right << std::setw(10) << "eta [N]" << std::setw(9) << "onsets"
-      << std::setw(10) << "detected" << std::setw(14) << "onset lag [s]" << std::setw(15) << "offset lag [s]"
+      << std::setw(10) << "detected" << std::setw(15) << "onset lag [s]" << std::setw(15) << "offset lag [s]"
       << std::setw(12) << "false + [s]" << std::setw(12) << "missed [s]\n";
   for (size_t i = 0; i < grades_.size(); ++i) {
     const SensorGrade& g = grades_[i];
     out << std::left << std::setw(18) << session.estimator_model().ft_sensors()[i].name << std::right << std::setw(10)
-        << detector->threshold()[i] << std::setw(9) << g.onsets << std::setw(10) << g.detected_onsets << std::setw(14)
+        << detector->threshold()[i] << std::setw(9) << g.onsets << std::setw(10) << g.detected_onsets << std::setw(15)
         << g.worst_onset_latency << std::setw(15) << g.worst_offset_latency << std::setw(12) << g.false_positive_seconds
         << std::setw(12) << g.missed_seconds << "\n";
   }
