@@ -10,7 +10,7 @@ BoardDerivative::BoardDerivative(const Eigen::VectorXi& samples, double period) 
     throw std::invalid_argument("BoardDerivative: expected N >= 1 samples per joint");
   if (!(period > 0)) throw std::invalid_argument("BoardDerivative: expected a positive period");
   past_ = Eigen::MatrixXd::Zero(samples.maxCoeff() + 1, samples.size());
-  velocity_ = Eigen::VectorXd::Zero(samples.size());
+  velocity_ = selected_ = Eigen::VectorXd::Zero(samples.size());
 }
 
 void BoardDerivative::Reset() {
@@ -29,6 +29,11 @@ const Eigen::VectorXd& BoardDerivative::Update(const Eigen::VectorXd& q) {
     velocity_(k) = N > 0 ? (q(k) - past_((newest_ - N + rows) % rows, k)) / (N * period_) : 0.0;
   }
   return velocity_;
+}
+
+const Eigen::VectorXd& BoardDerivative::Update(const Eigen::VectorXd& q, const std::vector<int>& joints) {
+  for (size_t k = 0; k < joints.size(); ++k) selected_(static_cast<Eigen::Index>(k)) = q(joints[k]);
+  return Update(selected_);
 }
 
 }  // namespace forcesim::controllers

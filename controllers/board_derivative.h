@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <vector>
 
 namespace forcesim::controllers {
 
@@ -15,13 +16,16 @@ class BoardDerivative {
   // Pushes this period's readings q (one per joint) and returns the velocities [rad/s]; fewer
   // than N + 1 readings so far use what there is (0 for the first).
   const Eigen::VectorXd& Update(const Eigen::VectorXd& q);
+  // The same for the joints `joints` of a longer reading (e.g. the robot's encoders): entry k of
+  // the result is joint joints[k].
+  const Eigen::VectorXd& Update(const Eigen::VectorXd& q, const std::vector<int>& joints);
 
  private:
   Eigen::VectorXi samples_;
   double period_;
   Eigen::MatrixXd past_;  // ring buffer, rows = readings, one column per joint
   int newest_ = -1, filled_ = 0;
-  Eigen::VectorXd velocity_;
+  Eigen::VectorXd velocity_, selected_;
 };
 
 }  // namespace forcesim::controllers

@@ -76,17 +76,16 @@ class ControlLaw {
   virtual ~ControlLaw() = default;
   // Forgets any history (filters, integrals); the next Update() starts afresh.
   virtual void Reset() = 0;
-  // Writes the command entries of its joints from `input`. Called once per period; must not
-  // allocate.
+  // Writes the command entries of its joints from `input` (the part ControlLawInfo::output
+  // names). Called once per period; must not allocate.
   virtual void Update(const ControllerInput& input, ActuatorCommand& command) = 0;
-  // Which part of the command it writes.
-  virtual ActuatorCommand::Kind output() const = 0;
 };
 
 struct ControlLawInfo {
   std::string name;         // what scenarios write after `law:`
   std::string description;  // one line
   std::vector<GainSpec> gains;
+  ActuatorCommand::Kind output = ActuatorCommand::Kind::kJointTorque;  // the part of the command it writes
   std::function<std::unique_ptr<ControlLaw>(const ControlLawSetup&)> make;
 };
 

@@ -7,7 +7,6 @@
 namespace forcesim::controllers {
 
 ImpedanceLaw::ImpedanceLaw(const ControlLawSetup& setup) : joints_(setup.joints), fallback_(setup, "impedance") {
-  const Eigen::Index n = static_cast<Eigen::Index>(joints_.size());
   auto gain = [&](const char* name) { return GainOf(setup, name, "impedance"); };
   inertia_ = gain("inertia");
   damping_ = gain("damping");
@@ -15,7 +14,6 @@ ImpedanceLaw::ImpedanceLaw(const ControlLawSetup& setup) : joints_(setup.joints)
   torque_offset_ = gain("torque_offset");
   gravity_compensation_ = gain("gravity_compensation");
   derivative_ = std::make_unique<BoardDerivative>(DerivativeSamples(gain("derivative_samples"), "impedance"), setup.period);
-  q_ = Eigen::VectorXd::Zero(n);
 }
 
 void ImpedanceLaw::Reset() {
@@ -25,8 +23,7 @@ void ImpedanceLaw::Reset() {
 
 void ImpedanceLaw::Update(const ControllerInput& input, ActuatorCommand& command) {
   const Eigen::VectorXd& q = input.sensors->joint_positions;
-  for (size_t k = 0; k < joints_.size(); ++k) q_(k) = q(joints_[k]);
-  const Eigen::VectorXd& dq = derivative_->Update(q_);  // the boards' derivative
+  const Eigen::VectorXd& dq = derivative_->Update(q, joints_);  // the boards' derivative
   for (size_t k = 0; k < joints_.size(); ++k) {
     const int j = joints_[k];
     const bool holding = fallback_.Hold(static_cast<int>(k), j, input, dq(k), command.joint_acceleration(j));
@@ -53,6 +50,7 @@ ControlLawInfo ImpedanceLaw::Info() {
                 {"derivative_samples", "samples", 10, 1, "the boards' derivative: mean of the last N differences"},
                 {"gravity_compensation", "", 0, 0, "scale of the gravity compensator's tau_g added to the torque reference"}};
   for (const GainSpec& g : TorqueFallback::Gains()) info.gains.push_back(g);
+  info.output = ActuatorCommand::Kind::kJointAcceleration;
   info.make = [](const ControlLawSetup& setup) { return std::make_unique<ImpedanceLaw>(setup); };
   return info;
 }

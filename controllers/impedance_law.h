@@ -34,7 +34,6 @@ class ImpedanceLaw : public ControlLaw {
 
   void Reset() override;
   void Update(const ControllerInput& input, ActuatorCommand& command) override;
-  ActuatorCommand::Kind output() const override { return ActuatorCommand::Kind::kJointAcceleration; }
 
   static ControlLawInfo Info();
 
@@ -43,7 +42,6 @@ class ImpedanceLaw : public ControlLaw {
   Eigen::VectorXd inertia_, damping_, stiffness_, torque_offset_, gravity_compensation_;
   std::unique_ptr<BoardDerivative> derivative_;
   TorqueFallback fallback_;
-  Eigen::VectorXd q_;
 };
 
 }  // namespace forcesim::controllers

@@ -46,6 +46,7 @@ ControlLawInfo JointPdLaw::Info() {
   info.gains = {{"kp", "N m/rad", 60, 0, "stiffness"},
                 {"kd", "N m s/rad", 2, 0, "damping on the filtered encoder velocity"},
                 {"velocity_filter_cutoff", "Hz", 50, 1e-6, "cut-off of the first-order filter on the encoder velocity"}};
+  info.output = ActuatorCommand::Kind::kJointTorque;
   info.make = [](const ControlLawSetup& setup) { return std::make_unique<JointPdLaw>(setup); };
   return info;
 }

@@ -18,7 +18,6 @@ class JointPdLaw : public ControlLaw {
 
   void Reset() override;
   void Update(const ControllerInput& input, ActuatorCommand& command) override;
-  ActuatorCommand::Kind output() const override { return ActuatorCommand::Kind::kJointTorque; }
 
   static ControlLawInfo Info();
 

@@ -15,7 +15,7 @@ PositionLaw::PositionLaw(const ControlLawSetup& setup) : joints_(setup.joints), 
   ki_ = gain("ki");
   integral_limit_ = gain("integral_limit");
   derivative_ = std::make_unique<BoardDerivative>(DerivativeSamples(gain("derivative_samples"), "position"), period_);
-  q_ = integral_ = Eigen::VectorXd::Zero(n);
+  integral_ = Eigen::VectorXd::Zero(n);
 }
 
 void PositionLaw::Reset() {
@@ -25,8 +25,7 @@ void PositionLaw::Reset() {
 
 void PositionLaw::Update(const ControllerInput& input, ActuatorCommand& command) {
   const Eigen::VectorXd& q = input.sensors->joint_positions;
-  for (size_t k = 0; k < joints_.size(); ++k) q_(k) = q(joints_[k]);
-  const Eigen::VectorXd& dq_hat = derivative_->Update(q_);  // the boards' derivative
+  const Eigen::VectorXd& dq_hat = derivative_->Update(q, joints_);  // the boards' derivative
   for (size_t k = 0; k < joints_.size(); ++k) {
     const int j = joints_[k];
     const double dq = dq_hat(k);
@@ -47,6 +46,7 @@ ControlLawInfo PositionLaw::Info() {
                 {"ki", "1/s^3", 0, 0, "integral of the position error (eq. 5.29)"},
                 {"integral_limit", "rad s", 0.1, 0, "clamp of the error integral"},
                 {"derivative_samples", "samples", 10, 1, "the boards' derivative: mean of the last N differences"}};
+  info.output = ActuatorCommand::Kind::kJointAcceleration;
   info.make = [](const ControlLawSetup& setup) { return std::make_unique<PositionLaw>(setup); };
   return info;
 }

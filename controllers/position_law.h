@@ -24,7 +24,6 @@ class PositionLaw : public ControlLaw {
 
   void Reset() override;
   void Update(const ControllerInput& input, ActuatorCommand& command) override;
-  ActuatorCommand::Kind output() const override { return ActuatorCommand::Kind::kJointAcceleration; }
 
   static ControlLawInfo Info();
 
@@ -33,7 +32,7 @@ class PositionLaw : public ControlLaw {
   double period_;
   Eigen::VectorXd kp_, kd_, ki_, integral_limit_;
   std::unique_ptr<BoardDerivative> derivative_;
-  Eigen::VectorXd q_, integral_;
+  Eigen::VectorXd integral_;
 };
 
 }  // namespace forcesim::controllers

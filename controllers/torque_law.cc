@@ -18,7 +18,7 @@ TorqueLaw::TorqueLaw(const ControlLawSetup& setup)
   ki_ = gain("ki");
   integral_limit_ = gain("integral_limit");
   derivative_ = std::make_unique<BoardDerivative>(DerivativeSamples(gain("derivative_samples"), "torque"), period_);
-  q_ = integral_ = Eigen::VectorXd::Zero(n);
+  integral_ = Eigen::VectorXd::Zero(n);
 }
 
 void TorqueLaw::Reset() {
@@ -29,8 +29,7 @@ void TorqueLaw::Reset() {
 
 void TorqueLaw::Update(const ControllerInput& input, ActuatorCommand& command) {
   const Eigen::VectorXd& q = input.sensors->joint_positions;
-  for (size_t k = 0; k < joints_.size(); ++k) q_(k) = q(joints_[k]);
-  const Eigen::VectorXd& dq = derivative_->Update(q_);  // the boards' derivative
+  const Eigen::VectorXd& dq = derivative_->Update(q, joints_);  // the boards' derivative
   for (size_t k = 0; k < joints_.size(); ++k) {
     const int j = joints_[k];
     const bool holding = fallback_.Hold(static_cast<int>(k), j, input, dq(k), command.joint_acceleration(j));
@@ -57,6 +56,7 @@ ControlLawInfo TorqueLaw::Info() {
                 {"derivative_samples", "samples", 10, 1, "the boards' derivative: mean of the last N differences"},
                 {"gravity_compensation", "", 0, 0, "scale of the gravity compensator's tau_g added to the torque reference"}};
   for (const GainSpec& g : TorqueFallback::Gains()) info.gains.push_back(g);
+  info.output = ActuatorCommand::Kind::kJointAcceleration;
   info.make = [](const ControlLawSetup& setup) { return std::make_unique<TorqueLaw>(setup); };
   return info;
 }

@@ -25,7 +25,6 @@ class TorqueLaw : public ControlLaw {
 
   void Reset() override;
   void Update(const ControllerInput& input, ActuatorCommand& command) override;
-  ActuatorCommand::Kind output() const override { return ActuatorCommand::Kind::kJointAcceleration; }
 
   static ControlLawInfo Info();
 
@@ -35,7 +34,7 @@ class TorqueLaw : public ControlLaw {
   Eigen::VectorXd torque_, inertia_, damping_, ki_, integral_limit_, gravity_compensation_;
   std::unique_ptr<BoardDerivative> derivative_;
   TorqueFallback fallback_;
-  Eigen::VectorXd q_, integral_;
+  Eigen::VectorXd integral_;
 };
 
 }  // namespace forcesim::controllers

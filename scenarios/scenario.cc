@@ -269,15 +269,17 @@ Scenario Parse(const YAML::Node& root, const std::string& file, const std::strin
   s.actuation = actuation == "motors" ? Scenario::Actuation::kMotors : Scenario::Actuation::kIdealJointTorque;
   if (f.Has("plant")) {
     Fields p(f.Node("plant"), file, "plant");
-    for (const char* name : {"resistance", "inductance", "torque_constant", "back_emf_constant", "rotor_inertia",
-                             "viscous_friction", "static_friction"})
-      if (p.Has(name)) s.plant_scale.emplace_back(name, p.NonNegative(name, 1.0));
-    p.RejectUnknown("expected a motor parameter to scale (resistance, inductance, torque_constant, back_emf_constant, "
-                    "rotor_inertia, viscous_friction, static_friction)");
-    for (const auto& [name, factor] : s.plant_scale)
-      if (factor == 0 && std::string(name) != "inductance" && std::string(name) != "viscous_friction" &&
-          std::string(name) != "static_friction")
+    std::string names;
+    for (const auto& [name, parameter] : sim::ScalableMotorParameters()) {
+      names += (names.empty() ? "" : ", ") + name;
+      if (!p.Has(name)) continue;
+      const double factor = p.NonNegative(name, 1.0);
+      // only the inductance and the frictions may vanish
+      if (factor == 0 && name != "inductance" && name != "viscous_friction" && name != "static_friction")
         p.Fail(name, "expected a factor > 0 (only the inductance and the frictions may vanish)");
+      s.plant_scale.emplace_back(parameter, factor);
+    }
+    p.RejectUnknown("expected a motor parameter to scale (" + names + ")");
   }
   if (f.Has("contact_detection")) {
     Fields c(f.Node("contact_detection"), file, "contact_detection");
@@ -309,12 +311,15 @@ Scenario Parse(const YAML::Node& root, const std::string& file, const std::strin
       d.Fail("shaft_speed_samples", "expected 1 to 1000 samples");
     d.RejectUnknown();
   }
-  for (size_t i = 0; i < s.controllers.size(); ++i)
-    if (controllers::FindControlLaw(s.controllers[i].law)->make(s.controllers[i].setup)->output() ==
-            controllers::ActuatorCommand::Kind::kJointAcceleration &&
-        s.actuation != Scenario::Actuation::kMotors)
-      f.Fail("controllers[" + std::to_string(i) + "].law", "'" + s.controllers[i].law +
-                 "' commands joint accelerations through the decoupled motor input; expected actuation: motors");
+  for (size_t i = 0; i < s.controllers.size(); ++i) {
+    const controllers::ActuatorCommand::Kind output = controllers::FindControlLaw(s.controllers[i].law)->output;
+    const std::string field = "controllers[" + std::to_string(i) + "].law";
+    if (output == controllers::ActuatorCommand::Kind::kMotorDuty)
+      f.Fail(field, "'" + s.controllers[i].law + "' commands motor duty directly; expected a law of joint torques or accelerations");
+    if (output == controllers::ActuatorCommand::Kind::kJointAcceleration && s.actuation != Scenario::Actuation::kMotors)
+      f.Fail(field, "'" + s.controllers[i].law +
+                        "' commands joint accelerations through the decoupled motor input; expected actuation: motors");
+  }
 
   if (f.Has("trajectory")) {
     const YAML::Node list = f.Node("trajectory");

@@ -91,7 +91,7 @@ struct Scenario {
   std::vector<ControllerSettings> controllers;  // every joint in exactly one
   // The plant's motors: the robot configuration's, each parameter scaled by these factors (the
   // controllers keep the nominal values): model error on purpose, or an idealised plant.
-  std::vector<std::pair<std::string, double>> plant_scale;
+  std::vector<std::pair<double sim::BrushlessMotorParameters::*, double>> plant_scale;  // parameter, factor
   // Contact detection at the F/T sensors (thesis eq. 6.1), beside the estimator.
   bool contact_detection = false;
   estimator::ContactDetectorSettings contact_detector;

@@ -41,16 +41,7 @@ Session::Session(const Scenario& scenario)
     // The plant's copy (scaled where the scenario says) and the controllers' nominal copy.
     sim::ActuationParameters plant = scenario_.robot.actuation;
     for (sim::BrushlessMotorParameters& m : plant.motors)
-      for (const auto& [name, factor] : scenario_.plant_scale) {
-        double* value = name == "resistance"          ? &m.resistance
-                        : name == "inductance"        ? &m.inductance
-                        : name == "torque_constant"   ? &m.torque_constant
-                        : name == "back_emf_constant" ? &m.back_emf_constant
-                        : name == "rotor_inertia"     ? &m.rotor_inertia
-                        : name == "viscous_friction"  ? &m.viscous_friction
-                                                      : &m.static_friction;
-        *value *= factor;
-      }
+      for (const auto& [parameter, factor] : scenario_.plant_scale) m.*parameter *= factor;
     simulator_.UseMotors(plant);
     to_duty_ = std::make_unique<controllers::JointTorqueToDuty>(scenario_.robot.actuation, simulator_.layout().joint_names);
     command_.motor_duty = Eigen::VectorXd::Zero(to_duty_->num_motors());
@@ -62,13 +53,11 @@ Session::Session(const Scenario& scenario)
   for (const ControllerSettings& c : scenario_.controllers) {
     const controllers::ControlLawInfo* info = controllers::FindControlLaw(c.law);
     if (!info) throw ScenarioError(scenario_.source + ": controllers: unknown control law '" + c.law + "'");
-    LawInstance instance{info->make(c.setup), PeriodTicks(c.setup.period, simulator_.timestep())};
-    if (instance.law->output() == controllers::ActuatorCommand::Kind::kMotorDuty)
-      throw ScenarioError(scenario_.source + ": controllers: law '" + c.law +
-                          "' commands motor duty directly; the session drives motors from joint torques or accelerations");
-    if (instance.law->output() == controllers::ActuatorCommand::Kind::kJointAcceleration && !to_duty_)
-      throw ScenarioError(scenario_.source + ": controllers: law '" + c.law + "' needs actuation: motors");
-    laws_.push_back(std::move(instance));
+    // the loader checks that its output suits the actuation; a scenario edited in code may not
+    if (info->output == controllers::ActuatorCommand::Kind::kMotorDuty ||
+        (info->output == controllers::ActuatorCommand::Kind::kJointAcceleration && !to_duty_))
+      throw ScenarioError(scenario_.source + ": controllers: law '" + c.law + "' does not suit the scenario's actuation");
+    laws_.push_back({info->make(c.setup), PeriodTicks(c.setup.period, simulator_.timestep()), info->output});
   }
   // Per motor, how its law's command becomes duty; a transmission's joints share one kind.
   command_.joint_acceleration = Eigen::VectorXd::Zero(n);
@@ -76,7 +65,7 @@ Session::Session(const Scenario& scenario)
   if (to_duty_) {
     std::vector<controllers::ActuatorCommand::Kind> kind_of_joint(n, controllers::ActuatorCommand::Kind::kJointTorque);
     for (size_t i = 0; i < laws_.size(); ++i)
-      for (int j : scenario_.controllers[i].setup.joints) kind_of_joint[j] = laws_[i].law->output();
+      for (int j : scenario_.controllers[i].setup.joints) kind_of_joint[j] = laws_[i].output;
     const sim::Transmission& t = simulator_.motors().transmission();
     motor_decoupled_.assign(t.num_motors(), false);
     bool any = false;
@@ -92,10 +81,9 @@ Session::Session(const Scenario& scenario)
       any |= kind == controllers::ActuatorCommand::Kind::kJointAcceleration;
     }
     if (any) {
-      if (scenario_.decoupling.reflected_link_inertia)
-        nominal_urdf_ = std::make_unique<RobotDescription>(LoadRobotDescription(scenario_.robot.estimator_urdf));
       decoupling_ = std::make_unique<controllers::MotorDecoupling>(scenario_.robot.actuation, simulator_.layout().joint_names,
-                                                                   scenario_.decoupling, nominal_urdf_.get());
+                                                                   scenario_.decoupling,
+                                                                   scenario_.decoupling.reflected_link_inertia ? &NominalUrdf() : nullptr);
     }
     const int n_m = t.num_motors();
     duty_from_torque_ = duty_decoupled_ = Eigen::VectorXd::Zero(n_m);
@@ -110,7 +98,7 @@ Session::Session(const Scenario& scenario)
     gravity_period_ticks_ = PeriodTicks(scenario_.gravity_compensation.period, simulator_.timestep());
     gravity_compensator_ = std::make_unique<controllers::GravityCompensator>(
         std::make_unique<estimator::EogModel>(
-            LoadRobotDescription(scenario_.robot.estimator_urdf),
+            NominalUrdf(),
             EstimatorOptions(scenario_.robot, scenario_.gravity_compensation.fixed_base, simulator_.gravity_in_root_link())),
         simulator_.layout().joint_names);
   }
@@ -142,6 +130,11 @@ Session::Session(const Scenario& scenario)
           estimator_period_ticks_ * simulator_.timestep());
   }
   Reset();
+}
+
+const RobotDescription& Session::NominalUrdf() {
+  if (!nominal_urdf_) nominal_urdf_ = std::make_unique<RobotDescription>(LoadRobotDescription(scenario_.robot.estimator_urdf));
+  return *nominal_urdf_;
 }
 
 void Session::Reset() {

@@ -81,6 +81,7 @@ class Session {
   struct LawInstance {
     std::unique_ptr<controllers::ControlLaw> law;
     long period_ticks = 1;
+    controllers::ActuatorCommand::Kind output;
   };
 
   Scenario scenario_;
@@ -89,7 +90,10 @@ class Session {
   std::vector<LawInstance> laws_;
   std::unique_ptr<controllers::JointTorqueToDuty> to_duty_;  // with the motors: the nominal model
   std::unique_ptr<controllers::MotorDecoupling> decoupling_;  // with joint-acceleration laws
-  std::unique_ptr<RobotDescription> nominal_urdf_;            // the decoupling's links
+  // The controllers' own model of the links (the robot configuration's URDF, loaded once, never
+  // the estimator's possibly mass-scaled copy).
+  const RobotDescription& NominalUrdf();
+  std::unique_ptr<RobotDescription> nominal_urdf_;
   std::vector<bool> motor_decoupled_;     // per motor: its law commands joint accelerations
   std::unique_ptr<controllers::GravityCompensator> gravity_compensator_;
   long gravity_period_ticks_ = 1, next_gravity_tick_ = 0;

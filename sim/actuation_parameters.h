@@ -16,6 +16,7 @@
 
 #include <Eigen/Core>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace forcesim::sim {
@@ -35,6 +36,19 @@ struct BrushlessMotorParameters {
   double duty_full_scale = 0;        // largest |duty| the board accepts
   std::string source;                // where each value comes from (thesis table, robotology file)
 };
+
+// The motor parameters a scenario may scale on the plant (model error on purpose), by name.
+inline const std::vector<std::pair<std::string, double BrushlessMotorParameters::*>>& ScalableMotorParameters() {
+  static const std::vector<std::pair<std::string, double BrushlessMotorParameters::*>> parameters = {
+      {"resistance", &BrushlessMotorParameters::resistance},
+      {"inductance", &BrushlessMotorParameters::inductance},
+      {"torque_constant", &BrushlessMotorParameters::torque_constant},
+      {"back_emf_constant", &BrushlessMotorParameters::back_emf_constant},
+      {"rotor_inertia", &BrushlessMotorParameters::rotor_inertia},
+      {"viscous_friction", &BrushlessMotorParameters::viscous_friction},
+      {"static_friction", &BrushlessMotorParameters::static_friction}};
+  return parameters;
+}
 
 // Motors coupled to joints by one coupling matrix (one joint group of a board, or one joint).
 struct TransmissionParameters {

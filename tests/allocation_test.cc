@@ -116,6 +116,19 @@ TEST(ControllerAllocation, JointPdLawTickAllocatesNothing) {
   EXPECT_NE(command.joint_torque.norm(), 0.0);
 }
 
+// The most heap allocations any of `ticks` session steps made.
+long WorstAllocationsPerStep(scenarios::Session& session, int ticks) {
+  long worst = 0;
+  for (int tick = 0; tick < ticks; ++tick) {
+    allocations = 0;
+    counting = true;
+    session.Step();
+    counting = false;
+    worst = std::max(worst, allocations.load());
+  }
+  return worst;
+}
+
 TEST(SessionAllocation, DecoupledPositionControlStepAllocatesNothing) {
   const scenarios::Scenario scenario = scenarios::LoadScenarioText(R"(name: decoupled
 scene: icub_mjcf/scene.xml
@@ -129,15 +142,7 @@ trajectory:
   - {joint: l_elbow, type: sine, amplitude: 0.3, frequency: 1}
 )", "<test>", "");
   scenarios::Session session(scenario);
-  long worst = 0;
-  for (int tick = 0; tick < 60; ++tick) {
-    allocations = 0;
-    counting = true;
-    session.Step();
-    counting = false;
-    worst = std::max(worst, allocations.load());
-  }
-  EXPECT_EQ(worst, 0) << "heap allocations in one step with the decoupled position law";
+  EXPECT_EQ(WorstAllocationsPerStep(session, 60), 0) << "heap allocations in one step with the decoupled position law";
   EXPECT_NE(session.command().joint_acceleration.norm(), 0.0);
 }
 
@@ -146,16 +151,8 @@ TEST(SessionAllocation, StepAllocatesNothing) {
   scenario.noise = sim::SensorNoiseSettings::Realistic();
   scenario.pushes[0].start_time = 0.02;  // the hand pushed: skin contact, least squares
   scenarios::Session session(scenario);
-  long worst = 0;
-  for (int tick = 0; tick < 60; ++tick) {
-    allocations = 0;
-    counting = true;
-    session.Step();
-    counting = false;
-    worst = std::max(worst, allocations.load());
-  }
+  EXPECT_EQ(WorstAllocationsPerStep(session, 60), 0) << "heap allocations in one session step";
   EXPECT_EQ(session.sensors().skin.size(), 1u);
-  EXPECT_EQ(worst, 0) << "heap allocations in one session step";
 }
 
 }  // namespace
