@@ -51,6 +51,20 @@ struct ActuatorCommand {
   Eigen::VectorXd motor_duty;    // PWM duty per motor in the boards' units: motor-side actuation
   // Per joint, 1 while its law has fallen back (e.g. to holding position without torques).
   Eigen::VectorXi joint_fallback;
+  // Per joint, the torque tau_d [N m] its law wants the joint to transmit (the torque and
+  // impedance laws' reference, the PD's joint torque); NaN where a law tracks no torque
+  // (position control, a fallback) or no law drives the joint. For the outputs only.
+  Eigen::VectorXd desired_torque;
+
+  // Every entry sized: zero commands, no fallback, NaN desired torques.
+  static ActuatorCommand Idle(int num_joints, int num_motors) {
+    ActuatorCommand c;
+    c.joint_torque = c.joint_acceleration = Eigen::VectorXd::Zero(num_joints);
+    c.motor_duty = Eigen::VectorXd::Zero(num_motors);
+    c.joint_fallback = Eigen::VectorXi::Zero(num_joints);
+    c.desired_torque = Eigen::VectorXd::Constant(num_joints, std::numeric_limits<double>::quiet_NaN());
+    return c;
+  }
 };
 
 // A gain a law takes, with its default: a scenario may give it for all the law's joints and

@@ -1,6 +1,7 @@
 #include "controllers/impedance_law.h"
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -27,6 +28,7 @@ void ImpedanceLaw::Update(const ControllerInput& input, ActuatorCommand& command
   for (size_t k = 0; k < joints_.size(); ++k) {
     const int j = joints_[k];
     const bool holding = fallback_.Hold(static_cast<int>(k), j, input, dq(k), command.joint_acceleration(j));
+    command.desired_torque(j) = std::numeric_limits<double>::quiet_NaN();
     if (!holding) {
       // eq. 5.37
       const double tau_d = inertia_(k) * input.joint_acceleration_reference(j) +
@@ -34,6 +36,7 @@ void ImpedanceLaw::Update(const ControllerInput& input, ActuatorCommand& command
                            stiffness_(k) * (input.joint_position_reference(j) - q(j)) + torque_offset_(k) +
                            gravity_compensation_(k) * input.gravity_torques(j);  // tau_hat_d = tau_g (Sect. 6.3)
       command.joint_acceleration(j) = (tau_d - input.virtual_joint_torques(j)) / inertia_(k);
+      command.desired_torque(j) = tau_d;
     }
     command.joint_fallback(j) = holding;
   }

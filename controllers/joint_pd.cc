@@ -35,6 +35,7 @@ void JointPdLaw::Update(const ControllerInput& input, ActuatorCommand& command) 
     q_previous_(k) = q(j);
     command.joint_torque(j) = kp_(k) * (input.joint_position_reference(j) - q(j)) +
                               kd_(k) * (input.joint_velocity_reference(j) - dq_hat_(k));
+    command.desired_torque(j) = command.joint_torque(j);
   }
   has_previous_ = true;
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -33,12 +34,14 @@ void TorqueLaw::Update(const ControllerInput& input, ActuatorCommand& command) {
   for (size_t k = 0; k < joints_.size(); ++k) {
     const int j = joints_[k];
     const bool holding = fallback_.Hold(static_cast<int>(k), j, input, dq(k), command.joint_acceleration(j));
+    command.desired_torque(j) = std::numeric_limits<double>::quiet_NaN();
     if (!holding) {
       const double tau_d = torque_(k) + gravity_compensation_(k) * input.gravity_torques(j);  // Sect. 6.3
       const double error = tau_d - input.virtual_joint_torques(j);
       integral_(k) = std::clamp(integral_(k) + error * period_, -integral_limit_(k), integral_limit_(k));
       // eq. 5.31 (5.34 with the integral)
       command.joint_acceleration(j) = (error - damping_(k) * dq(k) + ki_(k) * integral_(k)) / inertia_(k);
+      command.desired_torque(j) = tau_d;
     }
     command.joint_fallback(j) = holding;
   }

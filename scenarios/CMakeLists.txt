@@ -18,6 +18,7 @@ add_library(forcesim_scenarios
   robot_config.cc
   session.cc
   observers/contact_detection_observer.cc
+  observers/control_observer.cc
   observers/csv_observer.cc
   observers/grading_observer.cc
   observers/plot_observer.cc

@@ -29,6 +29,19 @@ int ColumnStartingWith(const std::vector<std::string>& columns, const std::strin
 
 std::string Quoted(const std::string& s) { return "'" + s + "'"; }
 
+void RunGnuplot(const std::string& run_dir, const std::string& script) {
+  const std::string log = script.substr(0, script.size() - 3) + ".log";
+  const std::string command = "cd '" + run_dir + "' && gnuplot " + script + " 2> " + log;
+  const int status = std::system(command.c_str());
+  if (status != 0)
+    throw std::runtime_error(run_dir + "/" + script + ": gnuplot failed (exit status " + std::to_string(status) + ", see " +
+                             log + "); install Debian's gnuplot-nox");
+}
+
+const char* kGnuplotPreamble =
+    "set datafile separator ','\nset terminal pngcairo size 1400,1000 font ',10' noenhanced\nset grid\n"
+    "set key top right font ',8'\nset xlabel 'time [s]'\n";
+
 }  // namespace
 
 std::vector<std::string> WriteRunPlots(const std::string& run_dir, const sim::RobotLayout& layout,
@@ -40,9 +53,7 @@ std::vector<std::string> WriteRunPlots(const std::string& run_dir, const sim::Ro
   fs::create_directories(fs::path(run_dir) / "plots");
   std::vector<std::string> pngs;
   std::ofstream gp(fs::path(run_dir) / "plots.gp");
-  gp << "# gnuplot script written by icub_forcesim_run; run from the run folder: gnuplot plots.gp\n"
-     << "set datafile separator ','\nset terminal pngcairo size 1400,1000 font ',10' noenhanced\nset grid\n"
-     << "set key top right font ',8'\nset xlabel 'time [s]'\n";
+  gp << "# gnuplot script written by icub_forcesim_run; run from the run folder: gnuplot plots.gp\n" << kGnuplotPreamble;
   const char* axes[] = {"x", "y", "z"};
   const char* colours[] = {"#d62728", "#2ca02c", "#1f77b4"};
 
@@ -101,13 +112,41 @@ std::vector<std::string> WriteRunPlots(const std::string& run_dir, const sim::Ro
     pngs.push_back((fs::path(run_dir) / "plots" / "external_wrench.png").string());
   }
   gp.close();
-
-  const std::string command = "cd '" + run_dir + "' && gnuplot plots.gp 2> plots.log";
-  const int status = std::system(command.c_str());
-  if (status != 0)
-    throw std::runtime_error(run_dir + "/plots.gp: gnuplot failed (exit status " + std::to_string(status) +
-                             ", see plots.log); install Debian's gnuplot-nox");
+  RunGnuplot(run_dir, "plots.gp");
   return pngs;
+}
+
+std::vector<std::string> WriteControlPlots(const std::string& run_dir, const std::vector<std::string>& joints) {
+  if (joints.empty()) return {};
+  fs::create_directories(fs::path(run_dir) / "plots");
+  std::ofstream gp(fs::path(run_dir) / "control_plots.gp");
+  gp << "# gnuplot script written by icub_forcesim_run; run from the run folder: gnuplot control_plots.gp\n"
+     << kGnuplotPreamble << "data = 'plots/control_plot_data.csv'\n";
+  const int rows = (static_cast<int>(joints.size()) + 1) / 2;
+  gp << "set output 'plots/control_positions.png'\nset multiplot layout " << rows
+     << ",2 title 'Controlled joints: reference (dashed) and true position (solid)'\nset ylabel 'position [deg]'\n";
+  for (size_t k = 0; k < joints.size(); ++k) {
+    const int first = 2 + 5 * static_cast<int>(k);  // q_ref of joint k
+    gp << "set title " << Quoted(joints[k]) << "\nplot data skip 1 using 1:($" << first
+       << "*180/pi) with lines lw 2 dt 2 lc rgb 'black' title 'reference', data skip 1 using 1:($" << first + 1
+       << "*180/pi) with lines lw 1 lc rgb '#d62728' title 'true'\n";
+  }
+  gp << "unset multiplot\n";
+  gp << "set output 'plots/control_torques.png'\nset multiplot layout " << rows
+     << ",2 title 'Controlled joints: desired torque tau_d (dashed), virtual torque as the law saw it (orange), true "
+        "torque (black)'\nset ylabel 'torque [N m]'\n";
+  for (size_t k = 0; k < joints.size(); ++k) {
+    const int first = 2 + 5 * static_cast<int>(k);
+    gp << "set title " << Quoted(joints[k]) << "\nplot data skip 1 using 1:" << first + 4
+       << " with lines lw 0.8 lc rgb 'black' title 'true', data skip 1 using 1:" << first + 3
+       << " with lines lw 1 lc rgb '#ff7f0e' title 'virtual (seen)', data skip 1 using 1:" << first + 2
+       << " with lines lw 2 dt 2 lc rgb '#1f77b4' title 'desired'\n";
+  }
+  gp << "unset multiplot\n";
+  gp.close();
+  RunGnuplot(run_dir, "control_plots.gp");
+  return {(fs::path(run_dir) / "plots" / "control_positions.png").string(),
+          (fs::path(run_dir) / "plots" / "control_torques.png").string()};
 }
 
 }  // namespace forcesim::scenarios

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "scenarios/observers/contact_detection_observer.h"
+#include "scenarios/observers/control_observer.h"
 #include "scenarios/observers/csv_observer.h"
 #include "scenarios/observers/grading_observer.h"
 #include "scenarios/observers/plot_observer.h"
@@ -52,6 +53,10 @@ RunSummary RunScenario(const Scenario& scenario, const RunOptions& options) {
   if (session.contact_detector()) add(std::make_unique<ContactDetectionObserver>(session));
   if (csv) add(std::make_unique<CsvObserver>(session, output_dir, scenario.output.csv_every_ticks, grading));
   if (grading && csv && options.plots) add(std::make_unique<PlotObserver>(output_dir, *grading));
+  // after the CSV observer, whose truth.csv its plots read
+  if (!scenario.controllers.empty())
+    add(std::make_unique<ControlObserver>(session, csv ? output_dir : std::string(), scenario.output.csv_every_ticks,
+                                          csv && options.plots));
   if (video) add(std::make_unique<VideoObserver>(session, output_dir));
   if (options.progress) add(std::make_unique<ProgressObserver>(*options.progress));
   std::vector<RunObserver*> observers;

@@ -44,12 +44,11 @@ Session::Session(const Scenario& scenario)
       for (const auto& [parameter, factor] : scenario_.plant_scale) m.*parameter *= factor;
     simulator_.UseMotors(plant);
     to_duty_ = std::make_unique<controllers::JointTorqueToDuty>(scenario_.robot.actuation, simulator_.layout().joint_names);
-    command_.motor_duty = Eigen::VectorXd::Zero(to_duty_->num_motors());
   }
+  command_ = controllers::ActuatorCommand::Idle(n, to_duty_ ? to_duty_->num_motors() : 0);
   num_ticks_ = std::max(1L, static_cast<long>(std::llround(scenario_.duration / simulator_.timestep())));
 
   // Control laws, each on its joints at its period; one command vector they all write into.
-  command_.joint_torque = Eigen::VectorXd::Zero(n);
   for (const ControllerSettings& c : scenario_.controllers) {
     const controllers::ControlLawInfo* info = controllers::FindControlLaw(c.law);
     if (!info) throw ScenarioError(scenario_.source + ": controllers: unknown control law '" + c.law + "'");
@@ -60,8 +59,6 @@ Session::Session(const Scenario& scenario)
     laws_.push_back({info->make(c.setup), PeriodTicks(c.setup.period, simulator_.timestep()), info->output});
   }
   // Per motor, how its law's command becomes duty; a transmission's joints share one kind.
-  command_.joint_acceleration = Eigen::VectorXd::Zero(n);
-  command_.joint_fallback = Eigen::VectorXi::Zero(n);
   if (to_duty_) {
     std::vector<controllers::ActuatorCommand::Kind> kind_of_joint(n, controllers::ActuatorCommand::Kind::kJointTorque);
     for (size_t i = 0; i < laws_.size(); ++i)
@@ -152,6 +149,7 @@ void Session::Reset() {
   command_.motor_duty.setZero();
   command_.joint_acceleration.setZero();
   command_.joint_fallback.setZero();
+  command_.desired_torque.setConstant(std::numeric_limits<double>::quiet_NaN());
   if (shaft_speed_) shaft_speed_->Reset();
   tick_ = 0;
   estimated_this_tick_ = false;

@@ -101,7 +101,7 @@ TEST(ControllerAllocation, JointPdLawTickAllocatesNothing) {
   input.sensors = &sensors;
   input.joint_position_reference = Eigen::VectorXd::Zero(32);
   input.joint_velocity_reference = Eigen::VectorXd::Zero(32);
-  controllers::ActuatorCommand command;
+  controllers::ActuatorCommand command = controllers::ActuatorCommand::Idle(32, 0);
   command.joint_torque = Eigen::VectorXd::Zero(32);
   long worst = 0;
   for (int tick = 0; tick < 20; ++tick) {

@@ -77,7 +77,7 @@ TEST(ImpedanceLaw, TheWatchdogTripsWhenTheTorquesAreOlderThan200ms) {
       Eigen::VectorXd::Zero(1);
   input.virtual_joint_torques = Eigen::VectorXd::Constant(1, 0.1);
   input.gravity_torques = Eigen::VectorXd::Zero(1);
-  controllers::ActuatorCommand command;
+  controllers::ActuatorCommand command = controllers::ActuatorCommand::Idle(1, 0);
   command.joint_acceleration = Eigen::VectorXd::Zero(1);
   command.joint_fallback = Eigen::VectorXi::Zero(1);
   input.virtual_torques_time = 1.0;

@@ -100,7 +100,7 @@ TEST(Session, EqualsTheLoopWiredByHand) {
   input.sensors = &start;
   input.joint_position_reference.resize(n);
   input.joint_velocity_reference.resize(n);
-  controllers::ActuatorCommand command;
+  controllers::ActuatorCommand command = controllers::ActuatorCommand::Idle(n, 0);
   command.joint_torque = Eigen::VectorXd::Zero(n);
   std::vector<TickRecord> by_hand;
   for (int k = 0; k < 300; ++k) {

@@ -70,7 +70,7 @@ struct HoldController {
     input.sensors = &start;
     input.joint_position_reference = sim.home_joint_positions();
     input.joint_velocity_reference = Eigen::VectorXd::Zero(n);
-    command.joint_torque = Eigen::VectorXd::Zero(n);
+    command = controllers::ActuatorCommand::Idle(n, 0);
   }
   // The command from the latest sensor frame (the start posture before the first tick).
   const Eigen::VectorXd& Update(const Simulator& sim) {

@@ -1,0 +1,186 @@
+#include "scenarios/observers/control_observer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <iomanip>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+#include "scenarios/run_plots.h"
+
+namespace forcesim::scenarios {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kDegrees = 180.0 / M_PI;
+
+}  // namespace
+
+double ControlObserver::JointGrade::PositionRms() const { return ticks ? std::sqrt(position_sum_squares / ticks) : kNaN; }
+double ControlObserver::JointGrade::TorqueRms() const {
+  return torque_ticks ? std::sqrt(torque_sum_squares / torque_ticks) : kNaN;
+}
+double ControlObserver::JointGrade::SeenRms() const { return seen_ticks ? std::sqrt(seen_sum_squares / seen_ticks) : kNaN; }
+
+std::vector<std::string> ControlObserver::Columns(const Session& session) {
+  std::vector<std::string> c = {"time [s]"};
+  const auto& names = session.layout().joint_names;
+  for (const ControllerSettings& s : session.scenario().controllers) {
+    const controllers::ControlLawInfo* info = controllers::FindControlLaw(s.law);
+    const bool y = info && info->output == controllers::ActuatorCommand::Kind::kJointAcceleration;
+    for (int j : s.setup.joints) {
+      const std::string& n = names[j];
+      c.push_back("q_ref." + n + " [rad]");
+      c.push_back("q_encoder." + n + " [rad]");
+      c.push_back("tau_desired." + n + " [N m] {NaN: no torque tracked}");
+      c.push_back("tau_hat_seen." + n + " [N m] {virtual torque as the law saw it; NaN: none}");
+      c.push_back("tau_gravity." + n + " [N m] {gravity compensator; eq. 6.5}");
+      c.push_back(y ? "y." + n + " [rad/s^2] {decoupled input; eq. 5.24}" : "tau_command." + n + " [N m]");
+      c.push_back("fallback." + n + " {1: holding position}");
+    }
+  }
+  if (session.simulator().has_motors())
+    for (const std::string& m : session.simulator().motors().motor_names()) c.push_back("duty." + m + " {boards' PWM units}");
+  if (session.contact_detector())
+    for (const auto& s : session.estimator_model().ft_sensors()) c.push_back("xi." + s.name + " {1: contact detected; eq. 6.1}");
+  return c;
+}
+
+ControlObserver::ControlObserver(const Session& session, const std::string& output_dir, int every_ticks, bool plots)
+    : output_dir_(output_dir), every_ticks_(every_ticks), plots_(plots) {
+  for (const ControllerSettings& s : session.scenario().controllers) {
+    const controllers::ControlLawInfo* info = controllers::FindControlLaw(s.law);
+    for (int j : s.setup.joints) {
+      JointGrade g;
+      g.joint = j;
+      g.law = s.law;
+      g.q_min = std::numeric_limits<double>::infinity();
+      g.q_max = -g.q_min;
+      grades_.push_back(g);
+      acceleration_output_.push_back(info && info->output == controllers::ActuatorCommand::Kind::kJointAcceleration);
+    }
+  }
+  if (!output_dir_.empty() && !grades_.empty()) csv_ = std::make_unique<CsvWriter>(output_dir_ + "/controllers.csv", Columns(session));
+}
+
+void ControlObserver::OnTick(const Session& session) {
+  const controllers::ControllerInput& in = session.controller_input();
+  const controllers::ActuatorCommand& cmd = session.command();
+  const sim::TruthFrame& truth = session.truth();
+  const double dt = session.timestep();
+  for (JointGrade& g : grades_) {
+    const int j = g.joint;
+    // the reference and command of tick k act over [t_k, t_k+1); the truth frame is of t_k
+    const double e_q = in.joint_position_reference(j) - truth.q(j);
+    ++g.ticks;
+    g.position_sum_squares += e_q * e_q;
+    g.position_max = std::max(g.position_max, std::abs(e_q));
+    g.q_min = std::min(g.q_min, truth.q(j));
+    g.q_max = std::max(g.q_max, truth.q(j));
+    if (cmd.joint_fallback(j)) g.fallback_seconds += dt;
+    const double tau_d = cmd.desired_torque(j);
+    if (std::isfinite(tau_d)) {
+      const double e = tau_d - truth.joint_torque(j);
+      ++g.torque_ticks;
+      g.torque_sum_squares += e * e;
+      g.torque_max = std::max(g.torque_max, std::abs(e));
+    }
+    const double seen = in.virtual_joint_torques(j);
+    if (std::isfinite(seen)) {
+      const double e = seen - truth.joint_torque(j);
+      ++g.seen_ticks;
+      g.seen_sum_squares += e * e;
+    }
+  }
+  if (plots_ && csv_ && (session.tick() - 1) % kPlotStrideTicks == 0) {
+    plot_rows_.push_back(truth.time);
+    for (const JointGrade& g : grades_) {
+      const int j = g.joint;
+      for (double v : {in.joint_position_reference(j), truth.q(j), cmd.desired_torque(j), in.virtual_joint_torques(j),
+                       truth.joint_torque(j)})
+        plot_rows_.push_back(v);
+    }
+  }
+  if (!csv_ || (session.tick() - 1) % every_ticks_ != 0) return;
+  csv_->Add(truth.time);
+  for (size_t k = 0; k < grades_.size(); ++k) {
+    const int j = grades_[k].joint;
+    csv_->Add(in.joint_position_reference(j))
+        .Add(session.sensors().joint_positions(j))
+        .Add(cmd.desired_torque(j))
+        .Add(in.virtual_joint_torques(j))
+        .Add(in.gravity_torques(j))
+        .Add(acceleration_output_[k] ? cmd.joint_acceleration(j) : cmd.joint_torque(j))
+        .Add(static_cast<double>(cmd.joint_fallback(j)));
+  }
+  if (session.simulator().has_motors())
+    for (Eigen::Index m = 0; m < cmd.motor_duty.size(); ++m) csv_->Add(cmd.motor_duty(m));
+  if (const estimator::ContactDetector* d = session.contact_detector())
+    for (bool xi : d->contact()) csv_->Add(xi ? 1.0 : 0.0);
+  csv_->EndRow();
+}
+
+void ControlObserver::Finish(const Session& session, RunSummary& summary) {
+  if (grades_.empty()) return;
+  const auto& names = session.layout().joint_names;
+  std::ostringstream out;
+  out << std::fixed << "\ncontrol: tracking against the truth over the whole run (q_ref - q; tau_d - tau; tau^ as the law saw it - tau)\n"
+      << std::left << std::setw(24) << "joint" << std::setw(11) << "law" << std::right << std::setw(11) << "q RMS[deg]"
+      << std::setw(11) << "q max[deg]" << std::setw(12) << "tau RMS[Nm]" << std::setw(12) << "tau max[Nm]" << std::setw(14)
+      << "tau^ err [Nm]" << std::setw(14) << "fallback [s]" << "\n";
+  auto cell = [&](double v, int width, int precision) {
+    if (std::isfinite(v))
+      out << std::setw(width) << std::setprecision(precision) << v;
+    else
+      out << std::setw(width) << "-";
+  };
+  for (const JointGrade& g : grades_) {
+    out << std::left << std::setw(24) << names[g.joint] << std::setw(11) << g.law << std::right;
+    cell(g.PositionRms() * kDegrees, 11, 3);
+    cell(g.position_max * kDegrees, 11, 3);
+    cell(g.TorqueRms(), 12, 4);
+    cell(g.torque_ticks ? g.torque_max : kNaN, 12, 4);
+    cell(g.SeenRms(), 14, 4);
+    cell(g.fallback_seconds, 14, 3);
+    out << "\n";
+  }
+  summary.sections += out.str();
+  if (!csv_) return;
+  csv_.reset();
+  summary.files.push_back(output_dir_ + "/controllers.csv");
+  if (!plots_) return;
+  // The joints that moved most (at most six), in the scenario's order.
+  std::vector<size_t> order(grades_.size());
+  for (size_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) {
+    return grades_[a].q_max - grades_[a].q_min > grades_[b].q_max - grades_[b].q_min;
+  });
+  order.resize(std::min<size_t>(6, order.size()));
+  std::sort(order.begin(), order.end());
+  std::vector<std::string> joints;
+  for (size_t k : order) joints.push_back(names[grades_[k].joint]);
+  try {
+    std::filesystem::create_directories(output_dir_ + "/plots");
+    {
+      std::vector<std::string> columns = {"time [s]"};
+      for (size_t k : order)
+        for (const char* q : {"q_ref", "q_true", "tau_desired", "tau_hat_seen", "tau_true"})
+          columns.push_back(std::string(q) + "." + names[grades_[k].joint]);
+      CsvWriter data(output_dir_ + "/plots/control_plot_data.csv", columns);
+      const size_t width = 1 + 5 * grades_.size();
+      for (size_t row = 0; row + width <= plot_rows_.size(); row += width) {
+        data.Add(plot_rows_[row]);
+        for (size_t k : order)
+          for (size_t c = 0; c < 5; ++c) data.Add(plot_rows_[row + 1 + 5 * k + c]);
+        data.EndRow();
+      }
+    }
+    for (const auto& png : WriteControlPlots(output_dir_, joints)) summary.files.push_back(png);
+  } catch (const std::runtime_error& e) {
+    summary.footer_lines += std::string("control plots   not drawn: ") + e.what() + "\n";
+  }
+}
+
+}  // namespace forcesim::scenarios

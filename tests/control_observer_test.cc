@@ -1,0 +1,104 @@
+// The control observer's outputs against the run's own files: the tracking RMS it prints equals
+// the one computed here from controllers.csv and truth.csv (a CSV round trip through a different
+// code path), and the columns carry what the laws saw and commanded: an impedance at rest has
+// tau_d equal to the virtual torque it saw (y = (tau_d - tau_hat) / I_d = 0), a position law
+// tracks no torque (NaN), and the contact flag xi is up while the hand is pushed.
+#include "scenarios/observers/control_observer.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <map>
+
+#include "scenarios/csv_reader.h"
+#include "scenarios/runner.h"
+#include "scenarios/scenario.h"
+#include "scenarios/session.h"
+
+namespace forcesim::scenarios {
+namespace {
+
+const std::string kZeroGravity = std::string(FORCESIM_TEST_DATA_DIR) + "/icub_zero_gravity.xml";
+
+// Columns by quantity name, one vector of values each.
+std::map<std::string, std::vector<double>> ReadColumns(const std::string& path) {
+  std::vector<std::string> names;
+  std::map<std::string, std::vector<double>> columns;
+  ReadCsvRows(path, [&](const std::vector<std::string>& fields, long line) {
+    for (size_t c = 0; c < fields.size(); ++c) {
+      if (line == 1)
+        names.push_back(ColumnQuantity(fields[c]));
+      else
+        columns[names[c]].push_back(std::stod(fields[c]));
+    }
+  });
+  return columns;
+}
+
+TEST(ControlObserver, ItsGradesEqualTheOnesComputedFromItsFiles) {
+  const std::string dir = (std::filesystem::temp_directory_path() / "forcesim_control_observer_test").string();
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  Session session(LoadScenarioText("name: observed\nscene: " + kZeroGravity + R"(
+duration: 2.5
+estimator: {derivatives: exact, kinematics: fixed_base}
+plant: {static_friction: 0}
+contact_detection: {calibration_time: 0.2}
+decoupling: {load_torque: true}
+controllers:
+  - {law: impedance, groups: left_arm, gains: {stiffness: 20, damping: 4, inertia: 0.5}}
+  - {law: position, groups: [torso, head, right_arm, left_leg, right_leg]}
+trajectory:
+  - {joint: torso_yaw, type: sine, amplitude: 0.2, frequency: 0.5}
+pushes:
+  - {link: l_hand, point: [0.06, 0.0, -0.01], force: [0.0, 4.0, -6.0], start: 0.5, duration: 10}
+)", "<test>", ""));
+  ControlObserver observer(session, dir, 1, false);
+  RunSession(session, {&observer});
+
+  auto control = ReadColumns(dir + "/controllers.csv");
+  ASSERT_FALSE(control.empty());
+  const size_t rows = control["time"].size();
+  EXPECT_EQ(rows, static_cast<size_t>(session.num_ticks()));
+  const sim::RobotLayout& layout = session.layout();
+  // The true positions are not in controllers.csv: gather them tick by tick from a second run.
+  session.Reset();
+  std::vector<Eigen::VectorXd> q_true;
+  while (!session.finished()) {
+    session.Step();
+    q_true.push_back(session.truth().q);
+  }
+  ASSERT_EQ(q_true.size(), rows);
+  for (const ControlObserver::JointGrade& g : observer.grades()) {
+    const std::string& name = layout.joint_names[g.joint];
+    const std::vector<double>& q_ref = control.at("q_ref." + name);
+    double sum = 0;
+    for (size_t r = 0; r < rows; ++r) sum += std::pow(q_ref[r] - q_true[r](g.joint), 2);
+    EXPECT_NEAR(g.PositionRms(), std::sqrt(sum / rows), 1e-12) << name;
+  }
+  for (const ControlObserver::JointGrade& g : observer.grades()) {
+    if (layout.joint_names[g.joint] == "torso_yaw") {
+      EXPECT_GT(g.PositionRms(), 1e-4);  // a real tracking error
+    }
+  }
+  // The impedance at rest: tau_d equals the virtual torque it saw; the position law tracks no torque.
+  EXPECT_NEAR(control.at("tau_desired.l_shoulder_pitch").back(), control.at("tau_hat_seen.l_shoulder_pitch").back(), 0.05);
+  EXPECT_TRUE(std::isfinite(control.at("tau_desired.l_shoulder_pitch").back()));
+  EXPECT_TRUE(std::isnan(control.at("tau_desired.torso_pitch").back()));
+  EXPECT_EQ(control.at("fallback.l_elbow").back(), 0.0);
+  EXPECT_EQ(control.at("y.l_elbow").back(), session.command().joint_acceleration(layout.FindJoint("l_elbow")));
+  // xi on the left arm's sensor: down before the push, up at the end.
+  const std::vector<double>& xi = control.at("xi.l_arm_ft");
+  const std::vector<double>& t = control.at("time");
+  for (size_t r = 0; r < rows; ++r)
+    if (t[r] > 0.25 && t[r] < 0.49) {
+      EXPECT_EQ(xi[r], 0.0) << t[r];
+    }
+  EXPECT_EQ(xi.back(), 1.0);
+  // The duty per motor is what the session commanded last.
+  EXPECT_EQ(control.at("duty." + session.simulator().motors().motor_names()[0]).back(), session.command().motor_duty(0));
+}
+
+}  // namespace
+}  // namespace forcesim::scenarios
