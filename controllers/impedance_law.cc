@@ -1,5 +1,6 @@
 #include "controllers/impedance_law.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -7,19 +8,24 @@
 
 namespace forcesim::controllers {
 
-ImpedanceLaw::ImpedanceLaw(const ControlLawSetup& setup) : joints_(setup.joints), fallback_(setup, "impedance") {
+ImpedanceLaw::ImpedanceLaw(const ControlLawSetup& setup)
+    : joints_(setup.joints), period_(setup.period), fallback_(setup, "impedance") {
   auto gain = [&](const char* name) { return GainOf(setup, name, "impedance"); };
   inertia_ = gain("inertia");
   damping_ = gain("damping");
   stiffness_ = gain("stiffness");
   torque_offset_ = gain("torque_offset");
   gravity_compensation_ = gain("gravity_compensation");
+  ki_ = gain("ki");
+  integral_limit_ = gain("integral_limit");
+  integral_ = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(joints_.size()));
   derivative_ = std::make_unique<BoardDerivative>(DerivativeSamples(gain("derivative_samples"), "impedance"), setup.period);
 }
 
 void ImpedanceLaw::Reset() {
   derivative_->Reset();
   fallback_.Reset();
+  integral_.setZero();
 }
 
 void ImpedanceLaw::Update(const ControllerInput& input, ActuatorCommand& command) {
@@ -35,7 +41,9 @@ void ImpedanceLaw::Update(const ControllerInput& input, ActuatorCommand& command
                            damping_(k) * (input.joint_velocity_reference(j) - dq(k)) +
                            stiffness_(k) * (input.joint_position_reference(j) - q(j)) + torque_offset_(k) +
                            gravity_compensation_(k) * input.gravity_torques(j);  // tau_hat_d = tau_g (Sect. 6.3)
-      command.joint_acceleration(j) = (tau_d - input.virtual_joint_torques(j)) / inertia_(k);
+      const double error = tau_d - input.virtual_joint_torques(j);
+      integral_(k) = std::clamp(integral_(k) + error * period_, -integral_limit_(k), integral_limit_(k));
+      command.joint_acceleration(j) = (error + ki_(k) * integral_(k)) / inertia_(k);  // eq. 5.37 (5.38 with ki)
       command.desired_torque(j) = tau_d;
     }
     command.joint_fallback(j) = holding;
@@ -51,7 +59,9 @@ ControlLawInfo ImpedanceLaw::Info() {
                 {"stiffness", "N m/rad", 5.0, 0, "desired stiffness K_d"},
                 {"torque_offset", "N m", 0, -1e9, "torque offset tau_hat_d (e.g. gravity)"},
                 {"derivative_samples", "samples", 10, 1, "the boards' derivative: mean of the last N differences"},
-                {"gravity_compensation", "", 0, 0, "scale of the gravity compensator's tau_g added to the torque reference"}};
+                {"gravity_compensation", "", 0, 0, "scale of the gravity compensator's tau_g added to the torque reference"},
+                {"ki", "1/s", 0, 0, "integral of the torque error (eq. 5.38)"},
+                {"integral_limit", "N m s", 1.0, 0, "clamp of the torque error's integral"}};
   for (const GainSpec& g : TorqueFallback::Gains()) info.gains.push_back(g);
   info.output = ActuatorCommand::Kind::kJointAcceleration;
   info.make = [](const ControlLawSetup& setup) { return std::make_unique<ImpedanceLaw>(setup); };

@@ -10,6 +10,13 @@
 // the same virtual torques): without it a static load deflects the joint by (1 + I_d / (I_r + I_j))
 // times tau_ext / K_d instead (Sect. 5.2.5 reports that the real robot ran without the term).
 //
+// The integral variant (Sect. 5.2.4, eq. 5.38/5.39): the torque error is also integrated,
+//   y = (tau_d - tau_hat + ki int (tau_d - tau_hat)) / I_d   (K_p = 1 / I_d, K_i = ki / I_d),
+// the integral clamped to +-integral_limit as on the boards. At rest the integral stops only where
+// tau_d = tau_hat, so the stiffness law K_d e = tau_ext holds whatever the plant does with y (a
+// neglected load term, wrong motor constants). The printed eq. 5.38 also subtracts K_i K_p theta_d;
+// the text defines that term nowhere else, and it is left out.
+//
 // Fallback: when the virtual torque of a joint is not a number (the estimator cannot observe it,
 // e.g. between two contacts) or older than `watchdog` seconds (the boards' 200 ms), the joint holds
 // the position it had at that moment with a PD on y (hold_kp, hold_kd) until torques return; the
@@ -29,7 +36,7 @@ class ImpedanceLaw : public ControlLaw {
  public:
   // Gains per joint: inertia [kg m^2], damping [N m s/rad], stiffness [N m/rad], torque_offset
   // [N m], gravity_compensation (scale of tau_g in tau_hat_d), watchdog [s], hold_kp [1/s^2],
-  // hold_kd [1/s], derivative_samples.
+  // hold_kd [1/s], derivative_samples, ki [1/s], integral_limit [N m s].
   explicit ImpedanceLaw(const ControlLawSetup& setup);
 
   void Reset() override;
@@ -39,7 +46,8 @@ class ImpedanceLaw : public ControlLaw {
 
  private:
   std::vector<int> joints_;
-  Eigen::VectorXd inertia_, damping_, stiffness_, torque_offset_, gravity_compensation_;
+  double period_;
+  Eigen::VectorXd inertia_, damping_, stiffness_, torque_offset_, gravity_compensation_, ki_, integral_limit_, integral_;
   std::unique_ptr<BoardDerivative> derivative_;
   TorqueFallback fallback_;
 };

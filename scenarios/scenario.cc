@@ -157,8 +157,14 @@ std::vector<ControllerSettings> ReadControllers(Fields& f, const sim::RobotLayou
         continue;
       }
       const RobotConfig::JointGroup* group = robot.FindJointGroup(g);
-      if (!group) c.Fail("groups", "unknown joint group '" + g + "' in " + robot.source + "; groups are: all, " + robot.JointGroupNames());
-      joint_names.insert(joint_names.end(), group->joints.begin(), group->joints.end());
+      if (group) {
+        joint_names.insert(joint_names.end(), group->joints.begin(), group->joints.end());
+      } else if (layout.FindJoint(g) >= 0) {
+        joint_names.push_back(g);  // one joint by its name
+      } else {
+        c.Fail("groups", "'" + g + "' is neither a joint group of " + robot.source + " nor a joint of the scene; groups are: all, " +
+                             robot.JointGroupNames());
+      }
     }
     for (const std::string& name : joint_names) {
       const int k = layout.FindJoint(name);

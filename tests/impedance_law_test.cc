@@ -51,6 +51,52 @@ pushes:
   EXPECT_LT(session.truth().dq.cwiseAbs().maxCoeff(), 1e-3);  // at rest
 }
 
+// The decoupling without its load term (as the real robot ran, Sect. 5.2.5) is a plant/model
+// mismatch: theta'' != y under a load, and the push deflects the joints by more than
+// tau_ext / K_d. The integral of the torque error (eq. 5.38) restores the stiffness law; without
+// it the error stays (the negative control).
+struct Deflection {
+  double worst_relative_error = 0;  // max over loaded joints of |deflection - tau_ext/K_d| / |tau_ext/K_d|
+  double speed = 0;                 // largest joint speed at the end [rad/s]
+};
+Deflection PushedArmWithoutTheLoadTerm(double ki) {
+  Session session(LoadScenarioText("name: impedance_integral\nscene: " + kZeroGravity + R"(
+duration: 8.0
+estimator: {derivatives: exact, kinematics: fixed_base}
+plant: {inductance: 0, static_friction: 0}
+decoupling: {load_torque: false, shaft_speed_samples: 1}
+controllers:
+  - law: impedance
+    groups: left_arm
+    gains: {stiffness: 20, damping: 4, inertia: 0.5, derivative_samples: 1, integral_limit: 100, ki: )" +
+                                   std::to_string(ki) + R"(}
+    joint_gains: {l_elbow: {inertia: 0.2}, l_wrist: {inertia: 0.05, stiffness: 5, damping: 0.5}}
+  - {law: position, groups: [torso, head, right_arm, left_leg, right_leg]}
+pushes:
+  - {link: l_hand, point: [0.06, 0.0, -0.01], force: [0.0, 4.0, -6.0], start: 0.3, duration: 10}
+)", "<test>", ""));
+  while (!session.finished()) session.Step();
+  Deflection d;
+  for (const std::string& name : session.robot().FindJointGroup("left_arm")->joints) {
+    const int j = session.layout().FindJoint(name);
+    const double stiffness = name.rfind("l_wrist", 0) == 0 ? 5 : 20;
+    const double predicted = -session.truth().joint_torque(j) / stiffness;
+    if (std::abs(predicted) < 0.02) continue;
+    const double deflection = session.truth().q(j) - session.simulator().home_joint_positions()(j);
+    d.worst_relative_error = std::max(d.worst_relative_error, std::abs(deflection - predicted) / std::abs(predicted));
+  }
+  d.speed = session.truth().dq.cwiseAbs().maxCoeff();
+  return d;
+}
+
+TEST(ImpedanceLaw, TheTorqueIntegralRemovesTheErrorOfANeglectedLoadTerm) {
+  const Deflection proportional = PushedArmWithoutTheLoadTerm(0);
+  const Deflection integral = PushedArmWithoutTheLoadTerm(5);
+  EXPECT_GT(proportional.worst_relative_error, 0.1);  // the mismatch shows
+  EXPECT_LT(integral.worst_relative_error, 0.02);    // and the integral removes it
+  EXPECT_LT(integral.speed, 1e-3);
+}
+
 TEST(ImpedanceLaw, WithoutVirtualTorquesItHoldsPositionAndSaysSo) {
   Session session(LoadScenarioText("name: no_torques\nscene: " + kZeroGravity + R"(
 duration: 0.5

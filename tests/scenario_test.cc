@@ -108,7 +108,7 @@ TEST(Scenario, BadScenariosNameFileFieldAndExpectation) {
   ExpectScenarioError(std::string(kMinimal) + "controllers:\n  - {law: joint_pd, groups: all, gains: {kp: -1}}\n",
                       "controllers[0].gains", "kp of joint l_hip_pitch: expected >= 0 [N m/rad], got -1");
   ExpectScenarioError(std::string(kMinimal) + "controllers:\n  - {law: joint_pd, groups: [left_hand]}\n",
-                      "controllers[0].groups", "unknown joint group 'left_hand'");
+                      "controllers[0].groups", "'left_hand' is neither a joint group");
   ExpectScenarioError(std::string(kMinimal) + "controllers:\n  - {law: joint_pd}\n", "controllers[0].groups", "missing");
   ExpectScenarioError(std::string(kMinimal) + "controllers:\n  - {law: joint_pd, groups: all}\n  - {law: joint_pd, groups: left_arm}\n",
                       "controllers[1].groups", "joint 'l_shoulder_pitch' is already driven by controllers[0]");

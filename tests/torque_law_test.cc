@@ -1,9 +1,13 @@
 // Torque control on the virtual joint torques through the decoupled motor input (thesis eq. 5.31)
 // in the closed loop: a free elbow with tau_d settles at the velocity (tau_d - tau_hat) / D_d of
-// eq. 5.32 (gravity off, plant = nominal model, the decoupling's load term on), within 2 %.
+// eq. 5.32 (gravity off, plant = nominal model, the decoupling's load term on), within 2 %. With
+// the integral of eq. 5.34, the torque error a neglected load term leaves at rest is removed.
 #include "controllers/torque_law.h"
 
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
 
 #include "scenarios/scenario.h"
 #include "scenarios/session.h"
@@ -29,6 +33,42 @@ controllers:
   EXPECT_NEAR(session.truth().dq(elbow), (0.3 - tau_hat) / 1.0, 0.02 * 0.3);
   EXPECT_NEAR(session.truth().dq(elbow), 0.3, 0.05 * 0.3);  // tau_hat small: the elbow carries only its own load
   EXPECT_EQ(session.command().joint_fallback(elbow), 0);
+}
+
+// The integral variant (eq. 5.34) in the closed loop. The elbow, in torque control under gravity,
+// turns until gravity's torque matches tau_d and stops there. Without the decoupling's load term
+// (as the real robot ran) theta'' != y under a load, so at rest the proportional law leaves a torque
+// error e = I_d y: the negative control. With the integral the joint can rest only where the
+// error is zero. (ki = 2 1/s: the gravity 'spring' of the elbow is weak, and a larger ki rings for
+// longer than the 10 s run.)
+struct Rest {
+  double torque_error = 0;  // tau_d - tau_true at the end [N m]
+  double speed = 0;         // |dq| of the elbow at the end [rad/s]
+};
+Rest ElbowInTorqueControl(double ki) {
+  Session session(LoadScenarioText(R"(name: torque_integral
+scene: icub_mjcf/scene.xml
+duration: 10.0
+estimator: {derivatives: exact, kinematics: fixed_base}
+plant: {inductance: 0, static_friction: 0}
+decoupling: {load_torque: false, shaft_speed_samples: 1}
+controllers:
+  - {law: torque, groups: l_elbow, gains: {torque: 0.4, inertia: 0.2, damping: 1, derivative_samples: 1, integral_limit: 100, ki: )" +
+                                       std::to_string(ki) + R"(}}
+  - {law: position, groups: [torso, head, right_arm, left_leg, right_leg, l_shoulder_pitch, l_shoulder_roll, l_shoulder_yaw,
+                             l_wrist_prosup, l_wrist_pitch, l_wrist_yaw]}
+)", "<test>", ""));
+  while (!session.finished()) session.Step();
+  const int elbow = session.layout().FindJoint("l_elbow");
+  return {session.command().desired_torque(elbow) - session.truth().joint_torque(elbow), std::abs(session.truth().dq(elbow))};
+}
+
+TEST(TorqueLaw, TheTorqueIntegralRemovesTheErrorOfANeglectedLoadTerm) {
+  const Rest proportional = ElbowInTorqueControl(0);
+  const Rest integral = ElbowInTorqueControl(2);
+  EXPECT_GT(std::abs(proportional.torque_error), 0.1);  // the mismatch shows: 0.27 N m of 0.4
+  EXPECT_LT(std::abs(integral.torque_error), 0.02 * 0.4);
+  EXPECT_LT(integral.speed, 1e-3);
 }
 
 }  // namespace
