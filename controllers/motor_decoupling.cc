@@ -1,13 +1,20 @@
 #include "controllers/motor_decoupling.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace forcesim::controllers {
 
 MotorDecoupling::MotorDecoupling(const sim::ActuationParameters& nominal, const std::vector<std::string>& joint_names,
-                                 const DecouplingOptions& options, const RobotDescription* nominal_urdf)
+                                 const DecouplingOptions& options, const RobotDescription* nominal_urdf,
+                                 double sample_time)
     : transmission_(nominal, joint_names), options_(options) {
+  if (!(sample_time > 0)) throw std::invalid_argument("MotorDecoupling: expected a positive sample time");
+  if (!(options.command_filter_cutoff >= 0) || !(options.coulomb_compensation >= 0) || !(options.coulomb_speed > 0))
+    throw std::invalid_argument("MotorDecoupling: expected command_filter_cutoff >= 0, coulomb_compensation >= 0, coulomb_speed > 0");
+  if (options.command_filter_cutoff > 0)
+    filter_alpha_ = sample_time / (sample_time + 1.0 / (2 * M_PI * options.command_filter_cutoff));
   const int n_m = transmission_.num_motors(), n = transmission_.num_joints();
   for (int k = 0; k < n_m; ++k) motors_.push_back(nominal.motors[transmission_.motor_parameters_index()[k]]);
   if (options.reflected_link_inertia) {
@@ -23,7 +30,7 @@ MotorDecoupling::MotorDecoupling(const sim::ActuationParameters& nominal, const 
     M_ = Eigen::MatrixXd::Zero(link_inertia_->num_joints(), link_inertia_->num_joints());
   }
   joint_torque_ = Eigen::VectorXd::Zero(n);
-  motor_torque_ = motor_acceleration_ = Eigen::VectorXd::Zero(n_m);
+  motor_torque_ = motor_acceleration_ = filtered_torque_ = Eigen::VectorXd::Zero(n_m);
 }
 
 void MotorDecoupling::Compute(const Eigen::VectorXd& y, const Eigen::VectorXd& q, const Eigen::VectorXd& shaft_speed,
@@ -46,12 +53,25 @@ void MotorDecoupling::Compute(const Eigen::VectorXd& y, const Eigen::VectorXd& q
   if (duty.size() != motor_torque_.size()) duty.resize(motor_torque_.size());
   for (size_t k = 0; k < motors_.size(); ++k) {
     const sim::BrushlessMotorParameters& m = motors_[k];
+    double commanded = m.rotor_inertia * motor_acceleration_(k) + motor_torque_(k);  // from y and the load
+    if (options_.command_filter_cutoff > 0) {
+      filtered_torque_(k) = filter_started_ ? filtered_torque_(k) + filter_alpha_ * (commanded - filtered_torque_(k)) : commanded;
+      commanded = filtered_torque_(k);
+    }
+    double coulomb = 0;
+    if (options_.coulomb_compensation > 0 && m.static_friction > 0) {
+      const double w = shaft_speed(k);
+      const double direction = std::abs(w) >= options_.coulomb_speed ? (w > 0 ? 1.0 : -1.0)
+                                                                     : std::clamp(commanded / m.static_friction, -1.0, 1.0);
+      coulomb = options_.coulomb_compensation * m.static_friction * direction;
+    }
     // eq. 5.21 solved for the voltage, then u = h V (eq. 5.25)
-    const double shaft_torque = m.rotor_inertia * motor_acceleration_(k) + m.viscous_friction * shaft_speed(k) + motor_torque_(k);
+    const double shaft_torque = commanded + m.viscous_friction * shaft_speed(k) + coulomb;
     const double voltage =
         m.resistance / m.torque_constant * shaft_torque + options_.back_emf_compensation * m.back_emf_constant * shaft_speed(k);
     duty(k) = m.duty_per_volt * voltage;
   }
+  filter_started_ = true;
 }
 
 }  // namespace forcesim::controllers

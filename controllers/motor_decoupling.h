@@ -12,6 +12,14 @@
 //   c, the back-EMF compensation: 1 full, 0 off, or any scale;
 //   the reflected link inertia G^-T I_j(q) y on or off (off on the robot: I_m N^2 dominates);
 //   the load term T_tau tau_j on or off (off on the robot: model errors defeated it).
+// And the boards' firmware around it (controller_facts: PID -> optional 3 Hz low-pass -> decoupling
+// -> back-EMF compensation -> Coulomb compensation -> saturation):
+//   an optional first-order low-pass on the commanded shaft torque (the part from y and the load),
+//   alpha = dt / (dt + 1 / (2 pi f_c)), f_c = command_filter_cutoff (the boards' option: 3 Hz);
+//   Coulomb compensation: + c_f tau_s d per motor, tau_s the nominal static friction, d the
+//   direction of motion: sign(theta_m') when |theta_m'| >= coulomb_speed, else the commanded
+//   shaft torque over tau_s clamped to [-1, 1] (at rest the compensation follows the command, with
+//   no jump at zero; a stalled joint that the law pushes gets the breakaway torque it needs).
 #pragma once
 
 #include <Eigen/Core>
@@ -32,6 +40,10 @@ struct DecouplingOptions {
   int shaft_speed_samples = 10;
   bool reflected_link_inertia = false;
   bool load_torque = false;
+  double command_filter_cutoff = 0;  // [Hz]; 0: no filter
+  double coulomb_compensation = 0;   // c_f: 0 off, 1 the nominal static friction
+  double coulomb_speed = 15;         // [rad/s] shaft speed from which the sign of the speed decides
+                                     // (above the 13 rad/s resolution of the hall derivative)
 };
 
 class MotorDecoupling {
@@ -39,8 +51,12 @@ class MotorDecoupling {
   // joint_names: the robot's joint order (the order of y, q, tau_j). nominal_urdf: the links'
   // model, needed only with reflected_link_inertia (may be null otherwise). Throws
   // std::invalid_argument for a bad transmission or a joint the URDF lacks.
+  // sample_time: the period of Compute() calls (the filter's step).
   MotorDecoupling(const sim::ActuationParameters& nominal, const std::vector<std::string>& joint_names,
-                  const DecouplingOptions& options, const RobotDescription* nominal_urdf = nullptr);
+                  const DecouplingOptions& options, const RobotDescription* nominal_urdf = nullptr,
+                  double sample_time = 1e-3);
+  // Forgets the command filter's state.
+  void Reset() { filter_started_ = false; }
 
   // duty per motor (Transmission motor order) for joint accelerations y [rad/s^2] at positions q
   // [rad], shaft speeds theta_m' [rad/s] and load torques tau_j [N m] (used with load_torque).
@@ -57,7 +73,9 @@ class MotorDecoupling {
   std::vector<sim::BrushlessMotorParameters> motors_;  // transmission order
   std::unique_ptr<estimator::JointSpaceInertia> link_inertia_;
   std::vector<int> urdf_joint_of_joint_;
-  Eigen::VectorXd q_urdf_, y_urdf_, joint_torque_, motor_torque_, motor_acceleration_;
+  Eigen::VectorXd q_urdf_, y_urdf_, joint_torque_, motor_torque_, motor_acceleration_, filtered_torque_;
+  double filter_alpha_ = 1;
+  bool filter_started_ = false;
   Eigen::MatrixXd M_;
 };
 

@@ -313,6 +313,9 @@ Scenario Parse(const YAML::Node& root, const std::string& file, const std::strin
     s.decoupling.reflected_link_inertia = d.Boolean("reflected_link_inertia", s.decoupling.reflected_link_inertia);
     s.decoupling.load_torque = d.Boolean("load_torque", s.decoupling.load_torque);
     s.decoupling.shaft_speed_samples = d.Integer("shaft_speed_samples", s.decoupling.shaft_speed_samples);
+    s.decoupling.command_filter_cutoff = d.NonNegative("command_filter_cutoff", s.decoupling.command_filter_cutoff);
+    s.decoupling.coulomb_compensation = d.NonNegative("coulomb_compensation", s.decoupling.coulomb_compensation);
+    s.decoupling.coulomb_speed = d.Positive("coulomb_speed", s.decoupling.coulomb_speed);
     if (s.decoupling.shaft_speed_samples < 1 || s.decoupling.shaft_speed_samples > 1000)
       d.Fail("shaft_speed_samples", "expected 1 to 1000 samples");
     d.RejectUnknown();

@@ -80,7 +80,8 @@ Session::Session(const Scenario& scenario)
     if (any) {
       decoupling_ = std::make_unique<controllers::MotorDecoupling>(scenario_.robot.actuation, simulator_.layout().joint_names,
                                                                    scenario_.decoupling,
-                                                                   scenario_.decoupling.reflected_link_inertia ? &NominalUrdf() : nullptr);
+                                                                   scenario_.decoupling.reflected_link_inertia ? &NominalUrdf() : nullptr,
+                                                                   simulator_.timestep());
     }
     const int n_m = t.num_motors();
     duty_from_torque_ = duty_decoupled_ = Eigen::VectorXd::Zero(n_m);
@@ -151,6 +152,7 @@ void Session::Reset() {
   command_.joint_fallback.setZero();
   command_.desired_torque.setConstant(std::numeric_limits<double>::quiet_NaN());
   if (shaft_speed_) shaft_speed_->Reset();
+  if (decoupling_) decoupling_->Reset();
   tick_ = 0;
   estimated_this_tick_ = false;
   physics_wall_ = {};

@@ -70,5 +70,59 @@ TEST(MotorDecoupling, TheJointsAccelerateAsCommandedThroughEveryCoupling) {
   EXPECT_GT(error, 1e-2 * scale);  // the torso and hips carry links heavier than their rotors
 }
 
+// The boards' options around the decoupling, against their closed forms on the nominal model:
+// the first-order command filter (a step in y reaches 1 - (1 - alpha)^k of its unfiltered duty
+// after k samples, alpha = dt / (dt + 1 / (2 pi f_c))), and the Coulomb compensation (the duty of
+// the static friction torque, R tau_s / k_t h, in the direction of the speed when moving, in
+// proportion to the command at rest).
+TEST(MotorDecoupling, TheCommandFilterAndTheCoulombCompensationFollowTheirClosedForms) {
+  const sim::ActuationParameters nominal = test_support::Icub().actuation;
+  const std::vector<std::string> joints = {"l_elbow"};
+  sim::ActuationParameters elbow_only = nominal;
+  elbow_only.transmissions.clear();
+  for (const auto& t : nominal.transmissions)
+    if (t.joints == joints) elbow_only.transmissions.push_back(t);
+  ASSERT_EQ(elbow_only.transmissions.size(), 1u);
+  const Eigen::VectorXd q = Eigen::VectorXd::Zero(1), zero = Eigen::VectorXd::Zero(1);
+  Eigen::VectorXd y = Eigen::VectorXd::Constant(1, 2.0), duty, unfiltered;
+  MotorDecoupling plain(elbow_only, joints, DecouplingOptions{});
+  plain.Compute(y, q, zero, zero, unfiltered);
+
+  DecouplingOptions filtered_options;
+  filtered_options.command_filter_cutoff = 3;
+  const double dt = 1e-3, alpha = dt / (dt + 1 / (2 * M_PI * 3));
+  MotorDecoupling filtered(elbow_only, joints, filtered_options, nullptr, dt);
+  filtered.Compute(zero, q, zero, zero, duty);  // starts at rest
+  for (int k = 1; k <= 200; ++k) {
+    filtered.Compute(y, q, zero, zero, duty);
+    ASSERT_NEAR(duty(0), unfiltered(0) * (1 - std::pow(1 - alpha, k)), 1e-12 * std::abs(unfiltered(0))) << k;
+  }
+  EXPECT_NEAR(duty(0) / unfiltered(0), 1 - std::exp(-2 * M_PI * 3 * 0.2), 0.01);  // ~ the continuous filter
+
+  const sim::Transmission& t = plain.transmission();
+  const sim::BrushlessMotorParameters& m = nominal.motors[t.motor_parameters_index()[0]];
+  const double friction_duty = m.duty_per_volt * m.resistance / m.torque_constant * m.static_friction;
+  DecouplingOptions coulomb_options;
+  coulomb_options.coulomb_compensation = 1;
+  coulomb_options.back_emf_compensation = 0;
+  MotorDecoupling coulomb(elbow_only, joints, coulomb_options);
+  DecouplingOptions no_coulomb = coulomb_options;
+  no_coulomb.coulomb_compensation = 0;
+  MotorDecoupling reference(elbow_only, joints, no_coulomb);
+  Eigen::VectorXd base;
+  const Eigen::VectorXd fast = Eigen::VectorXd::Constant(1, -40.0);  // shaft speed [rad/s], above coulomb_speed
+  reference.Compute(y, q, fast, zero, base);
+  coulomb.Compute(y, q, fast, zero, duty);
+  EXPECT_NEAR(duty(0) - base(0), -friction_duty, 1e-9);  // against the motion, not the command
+  // at rest a small command gets its own size again (up to the friction), a large one the friction
+  const double shaft_torque_per_y = m.rotor_inertia * t.joint_to_motor()(0, 0);
+  for (double torque_fraction : {0.25, 3.0}) {
+    const Eigen::VectorXd y_rest = Eigen::VectorXd::Constant(1, torque_fraction * m.static_friction / shaft_torque_per_y);
+    reference.Compute(y_rest, q, zero, zero, base);
+    coulomb.Compute(y_rest, q, zero, zero, duty);
+    EXPECT_NEAR(duty(0) - base(0), std::min(torque_fraction, 1.0) * friction_duty, 1e-9 * friction_duty) << torque_fraction;
+  }
+}
+
 }  // namespace
 }  // namespace forcesim::controllers

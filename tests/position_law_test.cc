@@ -88,6 +88,20 @@ TEST(PositionLaw, OnTheRealPlantTheStepStopsWithinTheStaticFrictionBand) {
   EXPECT_GT(worst, 0.002);  // no longer the ideal second-order response
 }
 
+TEST(PositionLaw, CoulombCompensationShrinksTheStaticFrictionBand) {
+  // The same step with the boards' Coulomb compensation (the nominal static friction, in the
+  // direction of the commanded torque at rest): the roll stops much closer to its target.
+  auto final_error = [](const std::string& decoupling) {
+    Session session(StepScenario(kZeroGravity, "l_shoulder_roll", 0.5, decoupling));
+    while (!session.finished()) session.Step();
+    return std::abs(session.truth().q(session.layout().FindJoint("l_shoulder_roll")) - 0.5);
+  };
+  const double without = final_error("decoupling: {back_emf_compensation: 1}\n");
+  const double with = final_error("decoupling: {back_emf_compensation: 1, coulomb_compensation: 1}\n");
+  EXPECT_GT(without, 1e-3);
+  EXPECT_LT(with, 0.1 * without);
+}
+
 TEST(PositionLaw, TheIntegralRemovesTheErrorGravityLeaves) {
   // gravity on, not in the model (no load term): the PD keeps a steady error; eq. 5.29 removes it
   auto steady_error = [](const std::string& gains) {
