@@ -62,7 +62,8 @@ void MotorDecoupling::Compute(const Eigen::VectorXd& y, const Eigen::VectorXd& q
     if (options_.coulomb_compensation > 0 && m.static_friction > 0) {
       const double w = shaft_speed(k);
       const double direction = std::abs(w) >= options_.coulomb_speed ? (w > 0 ? 1.0 : -1.0)
-                                                                     : std::clamp(commanded / m.static_friction, -1.0, 1.0);
+                               : options_.coulomb_at_rest         ? std::clamp(commanded / m.static_friction, -1.0, 1.0)
+                                                                  : 0.0;
       coulomb = options_.coulomb_compensation * m.static_friction * direction;
     }
     // eq. 5.21 solved for the voltage, then u = h V (eq. 5.25)

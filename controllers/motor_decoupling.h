@@ -12,14 +12,17 @@
 //   c, the back-EMF compensation: 1 full, 0 off, or any scale;
 //   the reflected link inertia G^-T I_j(q) y on or off (off on the robot: I_m N^2 dominates);
 //   the load term T_tau tau_j on or off (off on the robot: model errors defeated it).
-// And the boards' firmware around it (controller_facts: PID -> optional 3 Hz low-pass -> decoupling
-// -> back-EMF compensation -> Coulomb compensation -> saturation):
+// And the boards' firmware around it (icub-firmware: the DSP boards filter the PID output, then
+// decouple, then add back-EMF and friction compensation; the Ethernet boards' Pid.c adds the
+// Coulomb term after the filter too):
 //   an optional first-order low-pass on the commanded shaft torque (the part from y and the load),
-//   alpha = dt / (dt + 1 / (2 pi f_c)), f_c = command_filter_cutoff (the boards' option: 3 Hz);
+//   alpha = dt / (dt + 1 / (2 pi f_c)), f_c = command_filter_cutoff (the boards' filterType: 3 Hz);
 //   Coulomb compensation: + c_f tau_s d per motor, tau_s the nominal static friction, d the
-//   direction of motion: sign(theta_m') when |theta_m'| >= coulomb_speed, else the commanded
-//   shaft torque over tau_s clamped to [-1, 1] (at rest the compensation follows the command, with
-//   no jump at zero; a stalled joint that the law pushes gets the breakaway torque it needs).
+//   direction of motion: sign(theta_m') when |theta_m'| >= coulomb_speed (Pid.c's velocityThres;
+//   nothing below it, as the firmware), or, with coulomb_at_rest, below it the commanded shaft
+//   torque over tau_s clamped to [-1, 1] (not the firmware's: a stalled joint that the law pushes
+//   gets the breakaway torque it needs, with no jump at zero). The 2010 boards of the thesis had no
+//   Coulomb compensation (added to the DSP firmware in 2015), hence c_f = 0 by default.
 #pragma once
 
 #include <Eigen/Core>
@@ -44,6 +47,7 @@ struct DecouplingOptions {
   double coulomb_compensation = 0;   // c_f: 0 off, 1 the nominal static friction
   double coulomb_speed = 15;         // [rad/s] shaft speed from which the sign of the speed decides
                                      // (above the 13 rad/s resolution of the hall derivative)
+  bool coulomb_at_rest = false;      // below coulomb_speed: follow the command (true) or nothing
 };
 
 class MotorDecoupling {

@@ -316,6 +316,7 @@ Scenario Parse(const YAML::Node& root, const std::string& file, const std::strin
     s.decoupling.command_filter_cutoff = d.NonNegative("command_filter_cutoff", s.decoupling.command_filter_cutoff);
     s.decoupling.coulomb_compensation = d.NonNegative("coulomb_compensation", s.decoupling.coulomb_compensation);
     s.decoupling.coulomb_speed = d.Positive("coulomb_speed", s.decoupling.coulomb_speed);
+    s.decoupling.coulomb_at_rest = d.Boolean("coulomb_at_rest", s.decoupling.coulomb_at_rest);
     if (s.decoupling.shaft_speed_samples < 1 || s.decoupling.shaft_speed_samples > 1000)
       d.Fail("shaft_speed_samples", "expected 1 to 1000 samples");
     d.RejectUnknown();

@@ -105,6 +105,8 @@ TEST(MotorDecoupling, TheCommandFilterAndTheCoulombCompensationFollowTheirClosed
   DecouplingOptions coulomb_options;
   coulomb_options.coulomb_compensation = 1;
   coulomb_options.back_emf_compensation = 0;
+  MotorDecoupling firmware(elbow_only, joints, coulomb_options);  // nothing below coulomb_speed
+  coulomb_options.coulomb_at_rest = true;
   MotorDecoupling coulomb(elbow_only, joints, coulomb_options);
   DecouplingOptions no_coulomb = coulomb_options;
   no_coulomb.coulomb_compensation = 0;
@@ -114,6 +116,11 @@ TEST(MotorDecoupling, TheCommandFilterAndTheCoulombCompensationFollowTheirClosed
   reference.Compute(y, q, fast, zero, base);
   coulomb.Compute(y, q, fast, zero, duty);
   EXPECT_NEAR(duty(0) - base(0), -friction_duty, 1e-9);  // against the motion, not the command
+  firmware.Compute(y, q, fast, zero, duty);
+  EXPECT_NEAR(duty(0) - base(0), -friction_duty, 1e-9);
+  reference.Compute(y, q, zero, zero, base);
+  firmware.Compute(y, q, zero, zero, duty);
+  EXPECT_EQ(duty(0), base(0));  // the firmware's deadband
   // at rest a small command gets its own size again (up to the friction), a large one the friction
   const double shaft_torque_per_y = m.rotor_inertia * t.joint_to_motor()(0, 0);
   for (double torque_fraction : {0.25, 3.0}) {

@@ -89,15 +89,19 @@ TEST(PositionLaw, OnTheRealPlantTheStepStopsWithinTheStaticFrictionBand) {
 }
 
 TEST(PositionLaw, CoulombCompensationShrinksTheStaticFrictionBand) {
-  // The same step with the boards' Coulomb compensation (the nominal static friction, in the
-  // direction of the commanded torque at rest): the roll stops much closer to its target.
+  // The same step with Coulomb compensation (the nominal static friction, in the direction of the
+  // commanded torque at rest): the roll stops much closer to its target.
   auto final_error = [](const std::string& decoupling) {
     Session session(StepScenario(kZeroGravity, "l_shoulder_roll", 0.5, decoupling));
     while (!session.finished()) session.Step();
     return std::abs(session.truth().q(session.layout().FindJoint("l_shoulder_roll")) - 0.5);
   };
   const double without = final_error("decoupling: {back_emf_compensation: 1}\n");
-  const double with = final_error("decoupling: {back_emf_compensation: 1, coulomb_compensation: 1}\n");
+  const double with = final_error("decoupling: {back_emf_compensation: 1, coulomb_compensation: 1, coulomb_at_rest: true}\n");
+  // the firmware's own (the sign of the speed above a threshold, nothing below) cannot free a
+  // joint that friction has stopped
+  const double firmware = final_error("decoupling: {back_emf_compensation: 1, coulomb_compensation: 1}\n");
+  EXPECT_GT(firmware, 0.5 * without);
   EXPECT_GT(without, 1e-3);
   EXPECT_LT(with, 0.1 * without);
 }
