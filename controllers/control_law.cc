@@ -24,6 +24,18 @@ Eigen::VectorXd GainOf(const ControlLawSetup& setup, const char* name, const std
   return it->second;
 }
 
+void ControlLaw::SetGain(const std::string& name, const Eigen::VectorXd& values) {
+  for (auto& [bound, target] : bound_gains_) {
+    if (bound != name) continue;
+    if (values.size() != target->size())
+      throw std::invalid_argument("SetGain " + name + ": expected " + std::to_string(target->size()) + " values, got " +
+                                  std::to_string(values.size()));
+    *target = values;  // same size: no allocation
+    return;
+  }
+  throw std::invalid_argument("SetGain: gain '" + name + "' cannot change during a run");
+}
+
 Eigen::VectorXi DerivativeSamples(const Eigen::VectorXd& gain, const std::string& law) {
   Eigen::VectorXi samples(gain.size());
   for (Eigen::Index k = 0; k < gain.size(); ++k) {

@@ -14,6 +14,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "sim/sensor_frame.h"
@@ -75,6 +76,7 @@ struct GainSpec {
   double default_value = 0;
   double minimum = 0;   // smallest accepted value
   std::string meaning;  // one line for --help and errors
+  bool runtime = true;  // a scenario may change it during a run (controllers[i].schedule)
 };
 
 // How a law instance is set up: its joints, its period and one value of each gain per joint.
@@ -93,6 +95,19 @@ class ControlLaw {
   // Writes the command entries of its joints from `input` (the part ControlLawInfo::output
   // names). Called once per period; must not allocate.
   virtual void Update(const ControllerInput& input, ActuatorCommand& command) = 0;
+
+  // Changes a gain during a run, one value per joint of the law (as iCub's high-level commands
+  // changed stiffness and damping, thesis Sect. 5.2.5); takes effect at the next Update(). Throws
+  // std::invalid_argument for a gain the law cannot change at run time or a wrong size. Does not
+  // allocate.
+  void SetGain(const std::string& name, const Eigen::VectorXd& values);
+
+ protected:
+  // Makes the law's gain `name` changeable by SetGain: the law keeps its values in *values.
+  void BindGain(const std::string& name, Eigen::VectorXd* values) { bound_gains_.emplace_back(name, values); }
+
+ private:
+  std::vector<std::pair<std::string, Eigen::VectorXd*>> bound_gains_;
 };
 
 struct ControlLawInfo {

@@ -19,6 +19,12 @@ ImpedanceLaw::ImpedanceLaw(const ControlLawSetup& setup)
   ki_ = gain("ki");
   integral_limit_ = gain("integral_limit");
   integral_ = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(joints_.size()));
+  BindGain("inertia", &inertia_);
+  BindGain("damping", &damping_);
+  BindGain("stiffness", &stiffness_);
+  BindGain("torque_offset", &torque_offset_);
+  BindGain("gravity_compensation", &gravity_compensation_);
+  BindGain("ki", &ki_);
   derivative_ = std::make_unique<BoardDerivative>(DerivativeSamples(gain("derivative_samples"), "impedance"), setup.period);
 }
 
@@ -58,10 +64,10 @@ ControlLawInfo ImpedanceLaw::Info() {
                 {"damping", "N m s/rad", 1.0, 0, "desired damping D_d"},
                 {"stiffness", "N m/rad", 5.0, 0, "desired stiffness K_d"},
                 {"torque_offset", "N m", 0, -1e9, "torque offset tau_hat_d (e.g. gravity)"},
-                {"derivative_samples", "samples", 10, 1, "the boards' derivative: mean of the last N differences"},
+                {"derivative_samples", "samples", 10, 1, "the boards' derivative: mean of the last N differences", false},
                 {"gravity_compensation", "", 0, 0, "scale of the gravity compensator's tau_g added to the torque reference"},
                 {"ki", "1/s", 0, 0, "integral of the torque error (eq. 5.38)"},
-                {"integral_limit", "N m s", 1.0, 0, "clamp of the torque error's integral"}};
+                {"integral_limit", "N m s", 1.0, 0, "clamp of the torque error's integral", false}};
   for (const GainSpec& g : TorqueFallback::Gains()) info.gains.push_back(g);
   info.output = ActuatorCommand::Kind::kJointAcceleration;
   info.make = [](const ControlLawSetup& setup) { return std::make_unique<ImpedanceLaw>(setup); };

@@ -12,6 +12,8 @@ JointPdLaw::JointPdLaw(const ControlLawSetup& setup) : joints_(setup.joints), pe
   if (!(period_ > 0)) throw std::invalid_argument("joint_pd: expected a positive period");
   kp_ = gain("kp");
   kd_ = gain("kd");
+  BindGain("kp", &kp_);
+  BindGain("kd", &kd_);
   const Eigen::VectorXd cutoff = gain("velocity_filter_cutoff");
   // Discrete first-order low-pass: alpha = dt / (dt + 1 / (2 pi fc)).
   filter_alpha_.resize(n);
@@ -46,7 +48,7 @@ ControlLawInfo JointPdLaw::Info() {
   info.description = "joint PD on the encoders, joint torques out: tau = kp (q_ref - q) + kd (dq_ref - dq_hat)";
   info.gains = {{"kp", "N m/rad", 60, 0, "stiffness"},
                 {"kd", "N m s/rad", 2, 0, "damping on the filtered encoder velocity"},
-                {"velocity_filter_cutoff", "Hz", 50, 1e-6, "cut-off of the first-order filter on the encoder velocity"}};
+                {"velocity_filter_cutoff", "Hz", 50, 1e-6, "cut-off of the first-order filter on the encoder velocity", false}};
   info.output = ActuatorCommand::Kind::kJointTorque;
   info.make = [](const ControlLawSetup& setup) { return std::make_unique<JointPdLaw>(setup); };
   return info;

@@ -16,6 +16,9 @@ PositionLaw::PositionLaw(const ControlLawSetup& setup) : joints_(setup.joints), 
   integral_limit_ = gain("integral_limit");
   derivative_ = std::make_unique<BoardDerivative>(DerivativeSamples(gain("derivative_samples"), "position"), period_);
   integral_ = Eigen::VectorXd::Zero(n);
+  BindGain("kp", &kp_);
+  BindGain("kd", &kd_);
+  BindGain("ki", &ki_);
 }
 
 void PositionLaw::Reset() {
@@ -44,8 +47,8 @@ ControlLawInfo PositionLaw::Info() {
   info.gains = {{"kp", "1/s^2", 100, 0, "stiffness of the error dynamics e'' + kd e' + kp e = 0"},
                 {"kd", "1/s", 20, 0, "damping of the error dynamics"},
                 {"ki", "1/s^3", 0, 0, "integral of the position error (eq. 5.29)"},
-                {"integral_limit", "rad s", 0.1, 0, "clamp of the error integral"},
-                {"derivative_samples", "samples", 10, 1, "the boards' derivative: mean of the last N differences"}};
+                {"integral_limit", "rad s", 0.1, 0, "clamp of the error integral", false},
+                {"derivative_samples", "samples", 10, 1, "the boards' derivative: mean of the last N differences", false}};
   info.output = ActuatorCommand::Kind::kJointAcceleration;
   info.make = [](const ControlLawSetup& setup) { return std::make_unique<PositionLaw>(setup); };
   return info;

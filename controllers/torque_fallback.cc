@@ -25,9 +25,9 @@ bool TorqueFallback::Hold(int k, int j, const ControllerInput& input, double dq,
 }
 
 std::vector<GainSpec> TorqueFallback::Gains() {
-  return {{"watchdog", "s", 0.2, 0, "virtual torques older than this: hold position (the boards' 200 ms)"},
-          {"hold_kp", "1/s^2", 100, 0, "the fallback's position gain"},
-          {"hold_kd", "1/s", 20, 0, "the fallback's damping"}};
+  return {{"watchdog", "s", 0.2, 0, "virtual torques older than this: hold position (the boards' 200 ms)", false},
+          {"hold_kp", "1/s^2", 100, 0, "the fallback's position gain", false},
+          {"hold_kd", "1/s", 20, 0, "the fallback's damping", false}};
 }
 
 }  // namespace forcesim::controllers

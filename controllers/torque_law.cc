@@ -20,6 +20,11 @@ TorqueLaw::TorqueLaw(const ControlLawSetup& setup)
   integral_limit_ = gain("integral_limit");
   derivative_ = std::make_unique<BoardDerivative>(DerivativeSamples(gain("derivative_samples"), "torque"), period_);
   integral_ = Eigen::VectorXd::Zero(n);
+  BindGain("torque", &torque_);
+  BindGain("gravity_compensation", &gravity_compensation_);
+  BindGain("inertia", &inertia_);
+  BindGain("damping", &damping_);
+  BindGain("ki", &ki_);
 }
 
 void TorqueLaw::Reset() {
@@ -55,8 +60,8 @@ ControlLawInfo TorqueLaw::Info() {
                 {"inertia", "kg m^2", 0.2, 1e-6, "desired inertia I_d"},
                 {"damping", "N m s/rad", 1.0, 0, "desired damping D_d"},
                 {"ki", "1/s", 0, 0, "integral of the torque error (eq. 5.34)"},
-                {"integral_limit", "N m s", 1.0, 0, "clamp of the error integral"},
-                {"derivative_samples", "samples", 10, 1, "the boards' derivative: mean of the last N differences"},
+                {"integral_limit", "N m s", 1.0, 0, "clamp of the error integral", false},
+                {"derivative_samples", "samples", 10, 1, "the boards' derivative: mean of the last N differences", false},
                 {"gravity_compensation", "", 0, 0, "scale of the gravity compensator's tau_g added to the torque reference"}};
   for (const GainSpec& g : TorqueFallback::Gains()) info.gains.push_back(g);
   info.output = ActuatorCommand::Kind::kJointAcceleration;

@@ -111,12 +111,6 @@ std::string Join(const std::vector<std::string>& names) {
   return all;
 }
 
-std::string GainNames(const controllers::ControlLawInfo& info) {
-  std::string all;
-  for (const auto& g : info.gains) all += (all.empty() ? "" : ", ") + g.name + " [" + g.unit + "]";
-  return all;
-}
-
 // A rate: a period [s] that is a whole number of simulation steps.
 double Period(Fields& f, const std::string& key, double timestep, double fallback) {
   const double period = f.Positive(key, fallback);
@@ -126,9 +120,66 @@ double Period(Fields& f, const std::string& key, double timestep, double fallbac
   return std::round(steps) * timestep;
 }
 
+// Applies `gains` (all the law's joints) and then `joint_gains` (per joint name prefix, the longest
+// prefix winning) of node `c` to `values` (one vector per gain), and checks each against its
+// minimum. runtime_only: only gains a law can change during a run are accepted.
+void ResolveGains(Fields& c, const std::string& path, const controllers::ControlLawInfo& info,
+                  const ControllerSettings& settings, bool runtime_only, std::map<std::string, Eigen::VectorXd>& values) {
+  const int n = static_cast<int>(settings.setup.joints.size());
+  std::string accepted;
+  for (const controllers::GainSpec& spec : info.gains)
+    if (spec.runtime || !runtime_only) accepted += (accepted.empty() ? "" : ", ") + spec.name + " [" + spec.unit + "]";
+  const std::string expected = runtime_only ? "expected a gain of " + settings.law + " that can change during a run (" + accepted + ")"
+                                            : "expected a gain of " + settings.law + " (" + accepted + ")";
+  auto read = [&](Fields& g, const std::vector<bool>& applies) {
+    for (const controllers::GainSpec& spec : info.gains) {
+      if (runtime_only && !spec.runtime) continue;
+      if (!g.Has(spec.name)) continue;
+      const double v = g.Number(spec.name);
+      for (int k = 0; k < n; ++k)
+        if (applies[k]) values[spec.name](k) = v;
+    }
+    g.RejectUnknown(expected);
+  };
+  if (c.Has("gains")) {
+    Fields g(c.Node("gains"), c.file(), path + ".gains");
+    read(g, std::vector<bool>(n, true));
+  }
+  if (c.Has("joint_gains")) {
+    const YAML::Node joints = c.Node("joint_gains");
+    if (!joints.IsMap()) c.Fail("joint_gains", "expected a map: joint name prefix -> {gain: value}");
+    // each joint takes the entry of its longest matching prefix (on top of `gains`)
+    std::vector<size_t> longest(n, 0);
+    for (const auto& kv : joints) {
+      const std::string prefix = kv.first.as<std::string>();
+      for (int k = 0; k < n; ++k)
+        if (settings.setup.joint_names[k].rfind(prefix, 0) == 0) longest[k] = std::max(longest[k], prefix.size());
+    }
+    for (const auto& kv : joints) {
+      const std::string prefix = kv.first.as<std::string>();
+      Fields g(kv.second, c.file(), path + ".joint_gains." + prefix);
+      std::vector<bool> applies(n, false);
+      bool matches = false;
+      for (int k = 0; k < n; ++k) {
+        const bool match = settings.setup.joint_names[k].rfind(prefix, 0) == 0;
+        matches |= match;
+        applies[k] = match && prefix.size() == longest[k];
+      }
+      if (!matches) g.Fail("", "'" + prefix + "' matches none of this law's joints (groups " + Join(settings.groups) + ")");
+      read(g, applies);
+    }
+  }
+  for (const controllers::GainSpec& spec : info.gains)
+    for (int k = 0; k < n; ++k)
+      if (!(values[spec.name](k) >= spec.minimum))
+        c.Fail("gains", spec.name + " of joint " + settings.setup.joint_names[k] + ": expected >= " + NumberText(spec.minimum) +
+                            " [" + spec.unit + "], got " + NumberText(values[spec.name](k)));
+}
+
 // controllers: a list of {law, groups, period, gains, joints}; every joint in exactly one. Without
 // the field: joint_pd with its default gains on every joint.
-std::vector<ControllerSettings> ReadControllers(Fields& f, const sim::RobotLayout& layout, const RobotConfig& robot) {
+std::vector<ControllerSettings> ReadControllers(Fields& f, const sim::RobotLayout& layout, const RobotConfig& robot,
+                                                double duration) {
   YAML::Node list = f.Node("controllers");
   if (!list) list = YAML::Load("[{law: joint_pd, groups: all}]");
   if (!list.IsSequence() || list.size() == 0) f.Fail("controllers", "expected a list of {law, groups, gains}");
@@ -181,42 +232,35 @@ std::vector<ControllerSettings> ReadControllers(Fields& f, const sim::RobotLayou
     // Gains: the law's defaults, then `gains` for all its joints, then `joint_gains` per joint
     // name prefix (the longest matching prefix wins).
     const int n = static_cast<int>(settings.setup.joints.size());
-    const std::string expected_gains = "expected a gain of " + settings.law + " (" + GainNames(*info) + ")";
-    std::map<std::string, double> law_wide;
-    for (const controllers::GainSpec& spec : info->gains) law_wide[spec.name] = spec.default_value;
-    if (c.Has("gains")) {
-      Fields g(c.Node("gains"), f.file(), path + ".gains");
-      for (const controllers::GainSpec& spec : info->gains) law_wide[spec.name] = g.Number(spec.name, law_wide[spec.name]);
-      g.RejectUnknown(expected_gains);
-    }
     for (const controllers::GainSpec& spec : info->gains)
-      settings.setup.gains[spec.name] = Eigen::VectorXd::Constant(n, law_wide[spec.name]);
-    if (c.Has("joint_gains")) {
-      const YAML::Node joints = c.Node("joint_gains");
-      if (!joints.IsMap()) c.Fail("joint_gains", "expected a map: joint name prefix -> {gain: value}");
-      std::vector<size_t> best(n, 0);
-      for (const auto& kv : joints) {
-        const std::string prefix = kv.first.as<std::string>();
-        Fields g(kv.second, f.file(), path + ".joint_gains." + prefix);
-        bool matches = false;
-        for (int k = 0; k < n; ++k) matches |= settings.setup.joint_names[k].rfind(prefix, 0) == 0;
-        if (!matches) g.Fail("", "'" + prefix + "' matches none of this law's joints (groups " + Join(settings.groups) + ")");
-        std::map<std::string, double> values = law_wide;
-        for (const controllers::GainSpec& spec : info->gains) values[spec.name] = g.Number(spec.name, law_wide[spec.name]);
-        g.RejectUnknown(expected_gains);
-        for (int k = 0; k < n; ++k) {
-          if (settings.setup.joint_names[k].rfind(prefix, 0) != 0 || prefix.size() <= best[k]) continue;
-          best[k] = prefix.size();
-          for (const controllers::GainSpec& spec : info->gains) settings.setup.gains[spec.name](k) = values[spec.name];
-        }
+      settings.setup.gains[spec.name] = Eigen::VectorXd::Constant(n, spec.default_value);
+    ResolveGains(c, path, *info, settings, /*runtime_only=*/false, settings.setup.gains);
+
+    // schedule: [{time, gains, joint_gains}], each on top of the gains before it.
+    if (c.Has("schedule")) {
+      const YAML::Node list = c.Node("schedule");
+      if (!list.IsSequence()) c.Fail("schedule", "expected a list of {time, gains, joint_gains}");
+      std::map<std::string, Eigen::VectorXd> current = settings.setup.gains;
+      double previous = -1;
+      for (size_t k = 0; k < list.size(); ++k) {
+        const std::string entry_path = path + ".schedule[" + std::to_string(k) + "]";
+        Fields e(list[k], f.file(), entry_path);
+        ControllerSettings::GainChange change;
+        change.time = e.Number("time");
+        if (change.time < 0) e.Fail("time", "expected a time >= 0 [s]");
+        if (change.time <= previous) e.Fail("time", "expected times in increasing order");
+        if (change.time >= duration) e.Fail("time", "expected a time before the end of the run (duration " + NumberText(duration) + " s)");
+        previous = change.time;
+        if (!e.Has("gains") && !e.Has("joint_gains")) e.Fail("", "expected gains or joint_gains to change");
+        std::map<std::string, Eigen::VectorXd> next = current;
+        ResolveGains(e, entry_path, *info, settings, /*runtime_only=*/true, next);
+        for (const auto& [name, values] : next)
+          if (values != current.at(name)) change.gains[name] = values;
+        e.RejectUnknown();
+        current = next;
+        settings.schedule.push_back(std::move(change));
       }
     }
-    for (const controllers::GainSpec& spec : info->gains)
-      for (int k = 0; k < n; ++k)
-        if (!(settings.setup.gains[spec.name](k) >= spec.minimum))
-          c.Fail("gains", spec.name + " of joint " + settings.setup.joint_names[k] + ": expected >= " +
-                              NumberText(spec.minimum) + " [" + spec.unit + "], got " +
-                              NumberText(settings.setup.gains[spec.name](k)));
     c.RejectUnknown();
     out.push_back(std::move(settings));
   }
@@ -268,7 +312,7 @@ Scenario Parse(const YAML::Node& root, const std::string& file, const std::strin
     return all;
   };
 
-  s.controllers = ReadControllers(f, layout, s.robot);
+  s.controllers = ReadControllers(f, layout, s.robot, s.duration);
   const std::string actuation = f.String("actuation", "motors");
   if (actuation != "motors" && actuation != "ideal_joint_torque")
     f.Fail("actuation", "expected motors (the robot configuration's motors and transmissions) or ideal_joint_torque");

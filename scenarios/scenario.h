@@ -39,6 +39,13 @@ struct ControllerSettings {
   std::string law;                  // a registered control law (controllers/control_law.h)
   std::vector<std::string> groups;  // joint groups of the robot configuration ("all": every joint)
   controllers::ControlLawSetup setup;
+  // Gains changed during the run: from `time` on, each named gain takes the given values (one
+  // per joint of setup, resolved like the initial gains); in time order.
+  struct GainChange {
+    double time = 0;  // [s]
+    std::map<std::string, Eigen::VectorXd> gains;
+  };
+  std::vector<GainChange> schedule;
 };
 
 struct VideoSettings {

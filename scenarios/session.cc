@@ -56,7 +56,16 @@ Session::Session(const Scenario& scenario)
     if (info->output == controllers::ActuatorCommand::Kind::kMotorDuty ||
         (info->output == controllers::ActuatorCommand::Kind::kJointAcceleration && !to_duty_))
       throw ScenarioError(scenario_.source + ": controllers: law '" + c.law + "' does not suit the scenario's actuation");
-    laws_.push_back({info->make(c.setup), PeriodTicks(c.setup.period, simulator_.timestep()), info->output});
+    laws_.push_back({info->make(c.setup), PeriodTicks(c.setup.period, simulator_.timestep()), info->output, &c, 0});
+    // the loader has checked the scheduled gains against the law's spec; a law must honour them
+    for (const ControllerSettings::GainChange& change : c.schedule)
+      for (const auto& [name, values] : change.gains) {
+        try {
+          laws_.back().law->SetGain(name, c.setup.gains.at(name));  // a dry run with the initial values
+        } catch (const std::invalid_argument& e) {
+          throw ScenarioError(scenario_.source + ": controllers: law '" + c.law + "': " + e.what());
+        }
+      }
   }
   // Per motor, how its law's command becomes duty; a transmission's joints share one kind.
   if (to_duty_) {
@@ -137,7 +146,13 @@ const RobotDescription& Session::NominalUrdf() {
 
 void Session::Reset() {
   simulator_.Reset(scenario_.keyframe);
-  for (LawInstance& l : laws_) l.law->Reset();
+  for (LawInstance& l : laws_) {
+    l.law->Reset();
+    // back to the initial gains of the changed ones
+    for (const ControllerSettings::GainChange& change : l.settings->schedule)
+      for (const auto& [name, values] : change.gains) l.law->SetGain(name, l.settings->setup.gains.at(name));
+    l.next_change = 0;
+  }
   if (estimator_) estimator_->Reset();
   if (contact_detector_) contact_detector_->Reset();
   start_frame_.joint_positions = simulator_.home_joint_positions();
@@ -158,6 +173,17 @@ void Session::Reset() {
   physics_wall_ = {};
 }
 
+void Session::ApplyGainChanges(double time) {
+  // a change at `time` acts from the first tick at or after it (half a step of tolerance)
+  for (LawInstance& l : laws_) {
+    const auto& schedule = l.settings->schedule;
+    while (l.next_change < schedule.size() && schedule[l.next_change].time <= time + 0.5 * simulator_.timestep()) {
+      for (const auto& [name, values] : schedule[l.next_change].gains) l.law->SetGain(name, values);
+      ++l.next_change;
+    }
+  }
+}
+
 void Session::Step() {
   // 0. The gravity compensator at its period, from the latest frame (eq. 6.5).
   if (gravity_compensator_ && tick_ >= next_gravity_tick_ && controller_input_.sensors != &start_frame_) {
@@ -171,6 +197,7 @@ void Session::Step() {
   controller_input_.time = t;
   trajectory_.Evaluate(t, controller_input_.joint_position_reference, controller_input_.joint_velocity_reference,
                        controller_input_.joint_acceleration_reference);
+  ApplyGainChanges(t);
   for (LawInstance& l : laws_)
     if (tick_ % l.period_ticks == 0) l.law->Update(controller_input_, command_);
 

@@ -82,7 +82,10 @@ class Session {
     std::unique_ptr<controllers::ControlLaw> law;
     long period_ticks = 1;
     controllers::ActuatorCommand::Kind output;
+    const ControllerSettings* settings = nullptr;  // in scenario_
+    size_t next_change = 0;                        // of settings->schedule
   };
+  void ApplyGainChanges(double time);
 
   Scenario scenario_;
   sim::Simulator simulator_;

@@ -97,6 +97,49 @@ TEST(ImpedanceLaw, TheTorqueIntegralRemovesTheErrorOfANeglectedLoadTerm) {
   EXPECT_LT(integral.speed, 1e-3);
 }
 
+// Stiffness changed during the run (the scenario's schedule, as iCub's high-level commands did,
+// thesis Fig. 5.8): under the same push the deflection follows tau_ext / K_d before and after.
+TEST(ImpedanceLaw, AScheduledStiffnessChangesTheDeflectionDuringTheRun) {
+  Session session(LoadScenarioText("name: impedance_schedule\nscene: " + kZeroGravity + R"(
+duration: 6.0
+estimator: {derivatives: exact, kinematics: fixed_base}
+plant: {inductance: 0, static_friction: 0}
+decoupling: {load_torque: true, shaft_speed_samples: 1}
+controllers:
+  - law: impedance
+    groups: left_arm
+    gains: {stiffness: 20, damping: 4, inertia: 0.5, derivative_samples: 1}
+    joint_gains: {l_elbow: {inertia: 0.2}, l_wrist: {inertia: 0.05, stiffness: 5, damping: 0.5}}
+    schedule:
+      - {time: 3.0, gains: {stiffness: 40, damping: 6}, joint_gains: {l_wrist: {stiffness: 10, damping: 0.7}}}
+  - {law: position, groups: [torso, head, right_arm, left_leg, right_leg]}
+pushes:
+  - {link: l_hand, point: [0.06, 0.0, -0.01], force: [0.0, 4.0, -6.0], start: 0.3, duration: 10}
+)", "<test>", ""));
+  const sim::RobotLayout& layout = session.layout();
+  const int elbow = layout.FindJoint("l_elbow"), wrist = layout.FindJoint("l_wrist_pitch");
+  auto deflection_error = [&](int j, double stiffness) {
+    const double predicted = -session.truth().joint_torque(j) / stiffness;
+    const double deflection = session.truth().q(j) - session.simulator().home_joint_positions()(j);
+    return std::abs(deflection - predicted) / std::abs(predicted);
+  };
+  while (session.truth().time < 2.999) session.Step();
+  const long ticks_before = session.tick();
+  const double elbow_before = session.truth().q(elbow) - session.simulator().home_joint_positions()(elbow);
+  EXPECT_LT(deflection_error(elbow, 20), 0.02);
+  EXPECT_LT(deflection_error(wrist, 5), 0.02);
+  while (!session.finished()) session.Step();
+  const double elbow_after = session.truth().q(elbow) - session.simulator().home_joint_positions()(elbow);
+  EXPECT_LT(deflection_error(elbow, 40), 0.02);
+  EXPECT_LT(deflection_error(wrist, 10), 0.02);
+  EXPECT_GT(std::abs(elbow_before), 0.02);
+  EXPECT_NEAR(elbow_after / elbow_before, 0.5, 0.05);  // the arm's pose changed a little: the lever arms too
+  // Reset() starts again from the initial gains
+  session.Reset();
+  while (session.tick() < ticks_before) session.Step();
+  EXPECT_NEAR(session.truth().q(elbow) - session.simulator().home_joint_positions()(elbow), elbow_before, 1e-9);
+}
+
 TEST(ImpedanceLaw, WithoutVirtualTorquesItHoldsPositionAndSaysSo) {
   Session session(LoadScenarioText("name: no_torques\nscene: " + kZeroGravity + R"(
 duration: 0.5

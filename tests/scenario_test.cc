@@ -110,6 +110,16 @@ TEST(Scenario, BadScenariosNameFileFieldAndExpectation) {
   ExpectScenarioError(std::string(kMinimal) + "controllers:\n  - {law: joint_pd, groups: [left_hand]}\n",
                       "controllers[0].groups", "'left_hand' is neither a joint group");
   ExpectScenarioError(std::string(kMinimal) + "controllers:\n  - {law: joint_pd}\n", "controllers[0].groups", "missing");
+  ExpectScenarioError(std::string(kMinimal) + "controllers:\n  - {law: joint_pd, groups: all, schedule: [{time: 0.05, gains: {velocity_filter_cutoff: 9}}]}\n",
+                      "controllers[0].schedule[0].gains.velocity_filter_cutoff", "that can change during a run (kp [N m/rad], kd");
+  ExpectScenarioError(std::string(kMinimal) + "controllers:\n  - {law: joint_pd, groups: all, schedule: [{time: 0.05, gains: {kp: 1}}, {time: 0.02, gains: {kp: 2}}]}\n",
+                      "controllers[0].schedule[1].time", "increasing order");
+  ExpectScenarioError(std::string(kMinimal) + "controllers:\n  - {law: joint_pd, groups: all, schedule: [{time: 0.1, gains: {kp: 1}}]}\n",
+                      "controllers[0].schedule[0].time", "before the end of the run (duration 0.1 s)");
+  ExpectScenarioError(std::string(kMinimal) + "controllers:\n  - {law: joint_pd, groups: all, schedule: [{time: 0.05}]}\n",
+                      "controllers[0].schedule[0]", "expected gains or joint_gains");
+  ExpectScenarioError(std::string(kMinimal) + "controllers:\n  - {law: joint_pd, groups: all, schedule: [{time: 0.05, gains: {kp: -3}}]}\n",
+                      "controllers[0].schedule[0].gains", "kp of joint l_hip_pitch: expected >= 0");
   ExpectScenarioError(std::string(kMinimal) + "controllers:\n  - {law: joint_pd, groups: all}\n  - {law: joint_pd, groups: left_arm}\n",
                       "controllers[1].groups", "joint 'l_shoulder_pitch' is already driven by controllers[0]");
   ExpectScenarioError(std::string(kMinimal) + "controllers:\n  - {law: joint_pd, groups: [left_arm, right_arm, torso, head, left_leg]}\n",
@@ -172,11 +182,52 @@ TEST(Scenario, ControllersResolveGroupsGainsAndPeriods) {
   }
   EXPECT_EQ(s.controllers[1].setup.joints.size(), 18u);
   EXPECT_DOUBLE_EQ(s.controllers[1].setup.period, 0.001);
+  EXPECT_TRUE(s.controllers[0].schedule.empty());
+  // a schedule: each entry on top of the gains before it; only the changed gains are kept
+  const Scenario scheduled = LoadScenarioText(std::string(kMinimal) + R"(controllers:
+  - law: joint_pd
+    groups: all
+    gains: {kp: 30}
+    schedule:
+      - {time: 0.02, gains: {kp: 40}, joint_gains: {l_wrist: {kd: 0.1}}}
+      - {time: 0.05, joint_gains: {l_elbow: {kp: 7}}}
+)", "<test>", "");
+  const ControllerSettings& all = scheduled.controllers[0];
+  ASSERT_EQ(all.schedule.size(), 2u);
+  EXPECT_EQ(all.schedule[0].time, 0.02);
+  EXPECT_EQ(all.schedule[0].gains.count("velocity_filter_cutoff"), 0u);
+  const int wrist = layout.FindJoint("l_wrist_pitch"), elbow = layout.FindJoint("l_elbow");
+  EXPECT_EQ(all.schedule[0].gains.at("kp")(wrist), 40);
+  EXPECT_EQ(all.schedule[0].gains.at("kd")(wrist), 0.1);
+  EXPECT_EQ(all.schedule[0].gains.at("kd")(elbow), 2);
+  EXPECT_EQ(all.schedule[1].gains.count("kd"), 0u);  // unchanged by the second entry
+  EXPECT_EQ(all.schedule[1].gains.at("kp")(elbow), 7);
+  EXPECT_EQ(all.schedule[1].gains.at("kp")(wrist), 40);
   // without a controllers field: joint_pd with its defaults on every joint
   const Scenario plain = LoadScenarioText(kMinimal, "<test>", "");
   ASSERT_EQ(plain.controllers.size(), 1u);
   EXPECT_EQ(plain.controllers[0].law, "joint_pd");
   EXPECT_EQ(plain.controllers[0].setup.joints.size(), 32u);
+}
+
+// Every gain a law says can change during a run, it can (SetGain on a built law), and the others
+// it refuses.
+TEST(Scenario, EveryLawHonoursItsRuntimeGains) {
+  for (const std::string& name : controllers::ControlLawNames()) {
+    const controllers::ControlLawInfo& info = *controllers::FindControlLaw(name);
+    controllers::ControlLawSetup setup;
+    setup.joints = {0, 1};
+    setup.joint_names = {"a", "b"};
+    for (const auto& g : info.gains) setup.gains[g.name] = Eigen::VectorXd::Constant(2, std::max(g.default_value, 1.0));
+    const auto law = info.make(setup);
+    for (const auto& g : info.gains) {
+      if (g.runtime)
+        EXPECT_NO_THROW(law->SetGain(g.name, Eigen::VectorXd::Constant(2, 2.0))) << name << "." << g.name;
+      else
+        EXPECT_THROW(law->SetGain(g.name, Eigen::VectorXd::Constant(2, 2.0)), std::invalid_argument) << name << "." << g.name;
+    }
+    EXPECT_THROW(law->SetGain(info.gains[0].name, Eigen::VectorXd::Constant(3, 2.0)), std::invalid_argument) << name;
+  }
 }
 
 TEST(Scenario, TrajectoryFollowsSineAndMinJerkWaypoints) {
