@@ -127,5 +127,68 @@ controllers:
   EXPECT_LT(with, 0.05 * without);  // the integral removes it
 }
 
+// A held posture on the thesis' hardware: 4096-tick joint encoders (the position loop's feedback)
+// and 48-tick motor halls (the back-EMF compensation's speed), the motors with their static
+// friction, gravity on. The position loop with its integral (eq. 5.29) and the boards' derivative
+// (mean of the last 10 differences) holds every joint within a few encoder ticks and does not
+// chatter: the noise-free F/T force varies by less than half the sensor's own noise (sigma 0.3 N).
+// The negative control: the same loop with a one-sample derivative turns each encoder tick into a
+// kd x 1.5 rad/s kick and shakes the arms by about 1 N (13 N peak to peak). Gains: no source for
+// the boards' position gains; these are chosen (the defaults, kp 100 without an integral, leave
+// the torso 8 degrees below its reference).
+struct Hold {
+  double worst_error_ticks = 0, worst_motion_ticks = 0;
+  double worst_ft_force_sigma = 0;  // [N], noise-free F/T force, any sensor and axis
+};
+Hold HoldPosture(int derivative_samples) {
+  Session session(LoadScenarioText(R"(name: hold
+scene: icub_mjcf/scene.xml
+duration: 5.0
+noise: icub_2010
+estimator: {enabled: false}
+controllers:
+  - {law: position, groups: all, gains: {kp: 400, kd: 40, ki: 2000, integral_limit: 1, derivative_samples: )" +
+                                       std::to_string(derivative_samples) + "}}\n", "<test>", ""));
+  const double ticks_per_rad = 4096 / (2 * M_PI);
+  const int n = session.layout().num_joints();
+  Eigen::VectorXd q_min = Eigen::VectorXd::Constant(n, 1e9), q_max = -q_min;
+  double worst_error = 0;
+  const int n_ft = static_cast<int>(session.truth().ft.size());
+  std::vector<Eigen::Vector3d> sum(n_ft, Eigen::Vector3d::Zero()), sum_squares(n_ft, Eigen::Vector3d::Zero());
+  long samples = 0;
+  while (!session.finished()) {
+    session.Step();
+    if (session.truth().time < 3.0) continue;  // settled: the integral has taken up gravity
+    const Eigen::VectorXd& q = session.truth().q;
+    q_min = q_min.cwiseMin(q);
+    q_max = q_max.cwiseMax(q);
+    worst_error = std::max(worst_error, (q - session.controller_input().joint_position_reference).cwiseAbs().maxCoeff());
+    for (int i = 0; i < n_ft; ++i) {
+      sum[i] += session.truth().ft[i].force;
+      sum_squares[i] += session.truth().ft[i].force.cwiseAbs2();
+    }
+    ++samples;
+  }
+  Hold hold;
+  hold.worst_error_ticks = worst_error * ticks_per_rad;
+  hold.worst_motion_ticks = (q_max - q_min).maxCoeff() * ticks_per_rad;
+  for (int i = 0; i < n_ft; ++i) {
+    const Eigen::Vector3d mean = sum[i] / samples;
+    const Eigen::Vector3d variance = sum_squares[i] / samples - mean.cwiseAbs2();
+    hold.worst_ft_force_sigma = std::max(hold.worst_ft_force_sigma, variance.cwiseMax(0).cwiseSqrt().maxCoeff());
+  }
+  return hold;
+}
+
+TEST(PositionLaw, AHeldPostureOnTheThesisHardwareStaysWithinAFewEncoderTicks) {
+  const Hold boards = HoldPosture(10);
+  EXPECT_LT(boards.worst_error_ticks, 4.0);   // within 4 ticks of the reference (measured 2.5)
+  EXPECT_LT(boards.worst_motion_ticks, 5.0);  // moving by at most 5 (measured 3.5)
+  EXPECT_LT(boards.worst_ft_force_sigma, 0.15);  // measured 0.08 N
+  EXPECT_GT(boards.worst_ft_force_sigma, 1e-4);  // the quantised loop does move the limbs a little
+  const Hold one_sample = HoldPosture(1);
+  EXPECT_GT(one_sample.worst_ft_force_sigma, 0.5);  // chatter (measured 1.0 N)
+}
+
 }  // namespace
 }  // namespace forcesim::scenarios
