@@ -151,12 +151,18 @@ void ControlObserver::Finish(const Session& session, RunSummary& summary) {
   csv_.reset();
   summary.files.push_back(output_dir_ + "/controllers.csv");
   if (!plots_) return;
-  // The joints that moved most (at most six), in the scenario's order.
-  std::vector<size_t> order(grades_.size());
-  for (size_t k = 0; k < order.size(); ++k) order[k] = k;
-  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) {
-    return grades_[a].q_max - grades_[a].q_min > grades_[b].q_max - grades_[b].q_min;
-  });
+  // At most six joints, in the scenario's order: those whose law tracks a torque first, then
+  // those that moved most; a joint that moved less than 0.2 deg and tracks no torque is left out.
+  auto score = [&](size_t k) {
+    const JointGrade& g = grades_[k];
+    return (g.torque_ticks > 0 ? 1e3 : 0.0) + (g.q_max - g.q_min);
+  };
+  std::vector<size_t> order;
+  for (size_t k = 0; k < grades_.size(); ++k)
+    if (grades_[k].torque_ticks > 0 || grades_[k].q_max - grades_[k].q_min > 0.2 / kDegrees) order.push_back(k);
+  if (order.empty())
+    for (size_t k = 0; k < grades_.size(); ++k) order.push_back(k);
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return score(a) > score(b); });
   order.resize(std::min<size_t>(6, order.size()));
   std::sort(order.begin(), order.end());
   std::vector<std::string> joints;
