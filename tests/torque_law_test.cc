@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <tuple>
 
 #include "scenarios/scenario.h"
 #include "scenarios/session.h"
@@ -33,6 +34,32 @@ controllers:
   EXPECT_NEAR(session.truth().dq(elbow), (0.3 - tau_hat) / 1.0, 0.02 * 0.3);
   EXPECT_NEAR(session.truth().dq(elbow), 0.3, 0.05 * 0.3);  // tau_hat small: the elbow carries only its own load
   EXPECT_EQ(session.command().joint_fallback(elbow), 0);
+}
+
+// The same on the coupled shoulder (three motors through the differential, eq. 5.42): each joint
+// settles at its own (tau_d - tau_hat) / D_d, the decoupling keeping them apart.
+TEST(TorqueLaw, TheCoupledShoulderSettlesAtTheTorqueErrorsOverTheDamping) {
+  Session session(LoadScenarioText("name: torque_shoulder\nscene: " + std::string(FORCESIM_TEST_DATA_DIR) + R"(/icub_zero_gravity.xml
+duration: 1.0
+estimator: {derivatives: exact, kinematics: fixed_base}
+plant: {inductance: 0, static_friction: 0}
+decoupling: {load_torque: true, shaft_speed_samples: 1}
+controllers:
+  - {law: torque, groups: [left_arm], gains: {torque: 0, inertia: 0.5, damping: 5, derivative_samples: 1},
+     joint_gains: {l_shoulder_pitch: {torque: 0.2, inertia: 0.1, damping: 1}, l_shoulder_roll: {torque: -0.15, inertia: 0.1, damping: 1},
+                   l_shoulder_yaw: {torque: 0.1, inertia: 0.05, damping: 0.5}}}
+  - {law: position, groups: [torso, head, right_arm, left_leg, right_leg]}
+)", "<test>", ""));
+  while (!session.finished()) session.Step();
+  // I_d / D_d = 0.1 s: after 1 s the transient is e^-10 of the way
+  for (const auto& [name, tau_d, damping] : {std::tuple{"l_shoulder_pitch", 0.2, 1.0}, std::tuple{"l_shoulder_roll", -0.15, 1.0},
+                                             std::tuple{"l_shoulder_yaw", 0.1, 0.5}}) {
+    const int j = session.layout().FindJoint(name);
+    const double tau_hat = session.controller_input().virtual_joint_torques(j);
+    const double expected = (tau_d - tau_hat) / damping;
+    EXPECT_NEAR(session.truth().dq(j), expected, 0.02 * std::abs(expected)) << name;
+    EXPECT_GT(std::abs(expected), 0.05) << name;
+  }
 }
 
 // The integral variant (eq. 5.34) in the closed loop. The elbow, in torque control under gravity,
