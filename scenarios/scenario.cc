@@ -473,6 +473,19 @@ Scenario Parse(const YAML::Node& root, const std::string& file, const std::strin
       if (w < 3 || w > 200) e.Fail(key, "expected a window of 3 to 200 samples");
       return w;
     };
+    if (e.Has("outages")) {
+      const YAML::Node list = e.Node("outages");
+      if (!list.IsSequence()) e.Fail("outages", "expected a list of {start, duration}");
+      double previous_end = -1;
+      for (size_t k = 0; k < list.size(); ++k) {
+        Fields o(list[k], file, "estimator.outages[" + std::to_string(k) + "]");
+        const double start = o.NonNegative("start", 0), duration = o.Positive("duration");
+        if (start < previous_end) o.Fail("start", "expected outages in time order, not overlapping");
+        previous_end = start + duration;
+        s.estimator.outages.emplace_back(start, duration);
+        o.RejectUnknown();
+      }
+    }
     s.estimator.velocity_window = window("velocity_window", s.estimator.velocity_window);
     s.estimator.acceleration_window = window("acceleration_window", s.estimator.acceleration_window);
     s.estimator.imu_window = window("imu_window", s.estimator.imu_window);

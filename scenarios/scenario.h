@@ -74,6 +74,9 @@ struct EstimatorScenarioSettings {
   estimator::AdaptiveWindowSettings::Search window_search = estimator::AdaptiveWindowSettings::Search::kIcub;
   std::optional<double> encoder_threshold;  // [rad]
   std::optional<double> gyro_threshold;     // [rad/s]
+  // Windows [start, start + duration) [s] in which the virtual torques do not reach the
+  // controllers (a lost link to the boards); the estimator itself runs on.
+  std::vector<std::pair<double, double>> outages;  // (start, duration), in time order
 };
 
 struct OutputSettings {

@@ -239,10 +239,17 @@ void Session::Step() {
     } else {
       estimator_->Update();
     }
-    const Eigen::VectorXd& tau = estimator_->data().joint_torques;
-    for (size_t j = 0; j < map_->sim_joint_of_estimator_joint.size(); ++j)
-      controller_input_.virtual_joint_torques(map_->sim_joint_of_estimator_joint[j]) = tau(j);
-    controller_input_.virtual_torques_time = simulator_.sensors().time;
+    // the torques reach the controllers unless the scenario has cut the link
+    const double now = simulator_.sensors().time;
+    bool delivered = true;
+    for (const auto& [start, duration] : scenario_.estimator.outages)
+      delivered = delivered && !(now >= start - 1e-12 && now < start + duration - 1e-12);
+    if (delivered) {
+      const Eigen::VectorXd& tau = estimator_->data().joint_torques;
+      for (size_t j = 0; j < map_->sim_joint_of_estimator_joint.size(); ++j)
+        controller_input_.virtual_joint_torques(map_->sim_joint_of_estimator_joint[j]) = tau(j);
+      controller_input_.virtual_torques_time = now;
+    }
     if (contact_detector_) contact_detector_->Update(estimator_->measurements().ft, estimator_->data().predicted_ft);
   }
   ++tick_;

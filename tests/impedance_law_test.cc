@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "scenarios/scenario.h"
@@ -150,6 +151,48 @@ controllers:
   while (!session.finished()) session.Step();
   EXPECT_EQ(session.command().joint_fallback.sum(), session.layout().num_joints());
   EXPECT_LT((session.truth().q - session.simulator().home_joint_positions()).cwiseAbs().maxCoeff(), 0.05);
+}
+
+// The watchdog in the closed loop: the link that carries the virtual torques to the boards is cut
+// for 0.5 s (estimator.outages) while the estimator runs every 10 ms. The arm falls back to holding
+// its position within the boards' 200 ms plus one law period of the cut, holds still, and returns
+// to impedance control within one estimator period plus one law period of the link's return.
+TEST(ImpedanceLaw, WhenTheVirtualTorquesStopTheArmHoldsWithinTheWatchdogAndOnePeriod) {
+  Session session(LoadScenarioText("name: outage\nscene: " + kZeroGravity + R"(
+duration: 2.0
+estimator: {derivatives: exact, kinematics: fixed_base, period: 0.01, outages: [{start: 1.0, duration: 0.5}]}
+decoupling: {load_torque: true}
+controllers:
+  - {law: impedance, groups: left_arm, gains: {stiffness: 20, damping: 4, inertia: 0.5}}
+  - {law: position, groups: [torso, head, right_arm, left_leg, right_leg]}
+pushes:
+  - {link: l_hand, point: [0.06, 0.0, -0.01], force: [0.0, 4.0, -6.0], start: 0.3, duration: 10}
+)", "<test>", ""));
+  const int elbow = session.layout().FindJoint("l_elbow");
+  const double law_period = 1e-3, estimator_period = 0.01;
+  double fallback_on = -1, fallback_off = -1, q_at_fallback = 0, worst_hold_motion = 0;
+  while (!session.finished()) {
+    session.Step();
+    const double t = session.controller_input().time;
+    const bool holding = session.command().joint_fallback(elbow) != 0;
+    if (t < 0.05) continue;  // before the first virtual torques every joint holds
+    if (t < 1.0) {
+      ASSERT_FALSE(holding) << t;
+    }
+    if (holding && fallback_on < 0) {
+      fallback_on = t;
+      q_at_fallback = session.truth().q(elbow);
+    }
+    if (holding) worst_hold_motion = std::max(worst_hold_motion, std::abs(session.truth().q(elbow) - q_at_fallback));
+    if (!holding && fallback_on > 0 && fallback_off < 0) fallback_off = t;
+  }
+  ASSERT_GT(fallback_on, 0);
+  EXPECT_GT(fallback_on - 1.0, 0.2 - estimator_period);        // the last torques came at most one period before the cut
+  EXPECT_LE(fallback_on - 1.0, 0.2 + law_period + 1e-9);       // within 200 ms + one period
+  ASSERT_GT(fallback_off, 0);
+  EXPECT_GE(fallback_off, 1.5 - 1e-9);
+  EXPECT_LE(fallback_off - 1.5, estimator_period + law_period + 1e-9);
+  EXPECT_LT(worst_hold_motion, 5e-3);  // it held (the hold is a PD: a small sag under the push)
 }
 
 TEST(ImpedanceLaw, TheWatchdogTripsWhenTheTorquesAreOlderThan200ms) {

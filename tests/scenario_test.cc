@@ -110,6 +110,9 @@ TEST(Scenario, BadScenariosNameFileFieldAndExpectation) {
   ExpectScenarioError(std::string(kMinimal) + "controllers:\n  - {law: joint_pd, groups: [left_hand]}\n",
                       "controllers[0].groups", "'left_hand' is neither a joint group");
   ExpectScenarioError(std::string(kMinimal) + "controllers:\n  - {law: joint_pd}\n", "controllers[0].groups", "missing");
+  ExpectScenarioError(std::string(kMinimal) + "estimator: {outages: [{start: 0.05, duration: 0.02}, {start: 0.06, duration: 0.01}]}\n",
+                      "estimator.outages[1].start", "in time order, not overlapping");
+  ExpectScenarioError(std::string(kMinimal) + "estimator: {outages: [{start: 0.05}]}\n", "estimator.outages[0].duration", "missing");
   ExpectScenarioError(std::string(kMinimal) + "controllers:\n  - {law: joint_pd, groups: all, schedule: [{time: 0.05, gains: {velocity_filter_cutoff: 9}}]}\n",
                       "controllers[0].schedule[0].gains.velocity_filter_cutoff", "that can change during a run (kp [N m/rad], kd");
   ExpectScenarioError(std::string(kMinimal) + "controllers:\n  - {law: joint_pd, groups: all, schedule: [{time: 0.05, gains: {kp: 1}}, {time: 0.02, gains: {kp: 2}}]}\n",
