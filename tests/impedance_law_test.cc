@@ -195,6 +195,40 @@ pushes:
   EXPECT_LT(worst_hold_motion, 5e-3);  // it held (the hold is a PD: a small sag under the push)
 }
 
+// Two contacts in one sub-graph (the forearm and the hand, both reported by the skin): the
+// estimator cannot observe the torques of the joints between them and gives NaN there (never a
+// guess). Those joints fall back to holding their position and say so; the others stay in
+// impedance control; no NaN reaches a command.
+TEST(ImpedanceLaw, JointsWhoseTorqueIsUnobservableFallBackAndTheOthersDoNot) {
+  Session session(LoadScenarioText("name: two_contacts\nscene: " + kZeroGravity + R"(
+duration: 2.5
+estimator: {derivatives: exact, kinematics: fixed_base}
+plant: {static_friction: 0}
+decoupling: {load_torque: true}
+controllers:
+  - {law: impedance, groups: left_arm, gains: {stiffness: 20, damping: 4, inertia: 0.5}}
+  - {law: position, groups: [torso, head, right_arm, left_leg, right_leg]}
+pushes:
+  - {link: l_forearm, point: [0.0, 0.0, 0.0], force: [0.0, 0.0, -3.0], start: 0.3, duration: 10}
+  - {link: l_hand, point: [0.06, 0.0, -0.01], force: [0.0, 4.0, -6.0], start: 0.3, duration: 10}
+)", "<test>", ""));
+  while (!session.finished()) {
+    session.Step();
+    ASSERT_TRUE(session.command().joint_acceleration.allFinite()) << session.truth().time;
+    ASSERT_TRUE(session.command().motor_duty.allFinite()) << session.truth().time;
+  }
+  int unobservable = 0, observable = 0;
+  for (const std::string& name : session.robot().FindJointGroup("left_arm")->joints) {
+    const int j = session.layout().FindJoint(name);
+    const bool nan = std::isnan(session.controller_input().virtual_joint_torques(j));
+    EXPECT_EQ(session.command().joint_fallback(j), nan ? 1 : 0) << name;
+    (nan ? unobservable : observable)++;
+  }
+  EXPECT_GE(unobservable, 2);  // between the contacts: the wrist's pitch and yaw
+  EXPECT_GE(observable, 3);    // the shoulder, measured through the F/T sensor
+  EXPECT_LT(session.truth().dq.cwiseAbs().maxCoeff(), 0.02);  // and nothing runs away (settling: 0.009 rad/s)
+}
+
 TEST(ImpedanceLaw, TheWatchdogTripsWhenTheTorquesAreOlderThan200ms) {
   controllers::ControlLawSetup setup;
   setup.joints = {0};
