@@ -7,6 +7,7 @@ target_compile_definitions(render_benchmark PRIVATE FORCESIM_MODELS_DIR="${FORCE
 
 add_executable(simulation_benchmark simulation_benchmark.cc)
 target_link_libraries(simulation_benchmark PRIVATE forcesim::scenarios benchmark::benchmark)
+target_compile_definitions(simulation_benchmark PRIVATE FORCESIM_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/scenarios")
 
 # The EOG estimator tick against MuJoCo's and Orocos KDL's inverse dynamics on the same iCub.
 # Debian's kdl_parserConfig.cmake (catkin) pulls in ROS urdf -> pluginlib -> ament_cmake_core,

@@ -51,6 +51,19 @@ void BM_ClosedLoopWithMotorsAndEstimator(benchmark::State& state) {
 }
 BENCHMARK(BM_ClosedLoopWithMotorsAndEstimator)->Arg(1)->Arg(10)->Unit(benchmark::kMicrosecond);
 
+// The thesis' controllers closing the loop: scenarios/impedance_right_arm.yaml (thesis-era
+// sensors, motors with friction, impedance on the right arm's four joints with gravity
+// compensation every 10 ms, the position law with its integral on the other 28 joints) with the
+// estimator every Arg ms (10 as the shipped scenario, 1 for the fastest feedback).
+void BM_ImpedanceWithGravityCompensation(benchmark::State& state) {
+  auto scenario = forcesim::scenarios::LoadScenarioFile(std::string(FORCESIM_SCENARIOS_DIR) + "/impedance_right_arm.yaml");
+  scenario.estimator.period = 1e-3 * state.range(0);
+  Session session(scenario);
+  StepToTheEnd(state, session);
+  state.SetLabel("impedance + gravity compensation, estimator every " + std::to_string(state.range(0)) + " ms");
+}
+BENCHMARK(BM_ImpedanceWithGravityCompensation)->Arg(1)->Arg(10)->Unit(benchmark::kMicrosecond);
+
 }  // namespace
 
 BENCHMARK_MAIN();

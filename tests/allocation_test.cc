@@ -5,6 +5,8 @@
 // operator new are both counted.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <atomic>
 #include <cstdlib>
 
@@ -144,6 +146,34 @@ trajectory:
   scenarios::Session session(scenario);
   EXPECT_EQ(WorstAllocationsPerStep(session, 60), 0) << "heap allocations in one step with the decoupled position law";
   EXPECT_NE(session.command().joint_acceleration.norm(), 0.0);
+}
+
+// The thesis' loop: impedance and torque laws on the virtual torques, the gravity compensator, the
+// command filter and Coulomb compensation, a gain change inside the measured ticks, contact
+// detection.
+TEST(SessionAllocation, ImpedanceWithGravityCompensationStepAllocatesNothing) {
+  const scenarios::Scenario scenario = scenarios::LoadScenarioText(R"(name: impedance
+scene: icub_mjcf/scene.xml
+duration: 1
+noise: icub_2010
+estimator: {period: 0.002}
+gravity_compensation: {period: 0.004}
+contact_detection: {calibration_time: 0.01}
+decoupling: {load_torque: true, command_filter_cutoff: 3, coulomb_compensation: 1, coulomb_at_rest: true}
+controllers:
+  - law: impedance
+    groups: right_arm
+    gains: {stiffness: 30, damping: 3, inertia: 0.05, gravity_compensation: 1, ki: 1}
+    schedule: [{time: 0.03, gains: {stiffness: 10}}]
+  - {law: torque, groups: left_arm, gains: {gravity_compensation: 1}}
+  - {law: position, groups: [torso, head, left_leg, right_leg]}
+pushes:
+  - {link: r_hand, force: [0, 0, -5], start: 0.02, duration: 1}
+)", "<test>", "");
+  scenarios::Session session(scenario);
+  EXPECT_EQ(WorstAllocationsPerStep(session, 60), 0) << "heap allocations in one step of the impedance loop";
+  EXPECT_TRUE(std::isfinite(session.command().desired_torque(session.layout().FindJoint("r_elbow"))));
+  EXPECT_NE(session.controller_input().gravity_torques.norm(), 0.0);
 }
 
 TEST(SessionAllocation, StepAllocatesNothing) {
