@@ -13,6 +13,7 @@ ContactDetector::ContactDetector(int num_sensors, const ContactDetectorSettings&
       !(settings.release_ratio <= 1) || !(sample_time > 0))
     throw std::invalid_argument("ContactDetector: expected calibration_time, k, sample_time > 0 and 0 < release_ratio <= 1");
   sum_squares_.assign(num_sensors, 0.0);
+  torque_sum_squares_.assign(num_sensors, 0.0);
   threshold_.assign(num_sensors, 0.0);
   residual_.assign(num_sensors, 0.0);
   contact_.assign(num_sensors, false);
@@ -21,6 +22,7 @@ ContactDetector::ContactDetector(int num_sensors, const ContactDetectorSettings&
 void ContactDetector::Reset() {
   samples_ = 0;
   std::fill(sum_squares_.begin(), sum_squares_.end(), 0.0);
+  std::fill(torque_sum_squares_.begin(), torque_sum_squares_.end(), 0.0);
   std::fill(threshold_.begin(), threshold_.end(), 0.0);
   std::fill(contact_.begin(), contact_.end(), false);
 }
@@ -28,12 +30,25 @@ void ContactDetector::Reset() {
 void ContactDetector::Update(const std::vector<Wrench>& measured, const std::vector<Wrench>& predicted) {
   const bool calibrating = !calibrated();
   ++samples_;
+  const bool wrench = settings_.residual == ContactDetectorSettings::Residual::kWrench;
   for (size_t i = 0; i < residual_.size(); ++i) {
-    // eq. 6.1: the force part of the prediction error
-    residual_[i] = (measured[i].force - predicted[i].force).norm();
+    // eq. 6.1: the prediction error's force part (and torque part)
+    const double force = (measured[i].force - predicted[i].force).norm();
+    const double torque = (measured[i].torque - predicted[i].torque).norm();
     if (calibrating) {
-      sum_squares_[i] += residual_[i] * residual_[i];
-      threshold_[i] = settings_.k * std::sqrt(sum_squares_[i] / samples_);
+      sum_squares_[i] += force * force;
+      torque_sum_squares_[i] += torque * torque;
+    }
+    if (!wrench) {
+      residual_[i] = force;
+    } else {
+      // normalised by the no-contact RMS of each part (so far, while calibrating)
+      const double rms_f = std::sqrt(sum_squares_[i] / samples_), rms_m = std::sqrt(torque_sum_squares_[i] / samples_);
+      const double f = rms_f > 0 ? force / rms_f : 0.0, m = rms_m > 0 ? torque / rms_m : 0.0;
+      residual_[i] = std::sqrt((f * f + m * m) / 2);
+    }
+    if (calibrating) {
+      threshold_[i] = wrench ? settings_.k : settings_.k * std::sqrt(sum_squares_[i] / samples_);
       continue;
     }
     contact_[i] = contact_[i] ? residual_[i] > settings_.release_ratio * threshold_[i] : residual_[i] > threshold_[i];

@@ -6,6 +6,12 @@
 // start-up, assumed free of contact (as iCub's observer assumes for its F/T offsets), the RMS of
 // the residual norm is measured per sensor and eta = k * RMS. A contact, once detected, ends when
 // the residual falls below release_ratio * eta (hysteresis). Allocation-free per update.
+//
+// The residual is the force part (eq. 6.1 as printed, [N]) or the full wrench: the force and
+// torque parts each divided by their own no-contact RMS from the calibration window,
+//   r = sqrt((|df| / rms_f)^2 + (|dm| / rms_m)^2) / sqrt(2)   (dimensionless, RMS 1 without contact),
+// so that a contact that shows mostly in the torque (a couple, a push near the sensor's axis) is
+// seen too; eta = k then.
 #pragma once
 
 #include <vector>
@@ -18,6 +24,8 @@ struct ContactDetectorSettings {
   double calibration_time = 1.0;  // [s] of contact-free start-up that set eta
   double k = 6.0;                 // eta = k * RMS of the no-contact residual norm
   double release_ratio = 0.7;     // a contact ends below release_ratio * eta
+  enum class Residual { kForce, kWrench };
+  Residual residual = Residual::kForce;
 };
 
 class ContactDetector {
@@ -31,14 +39,16 @@ class ContactDetector {
 
   bool calibrated() const { return samples_ * sample_time_ >= settings_.calibration_time; }
   const std::vector<bool>& contact() const { return contact_; }            // xi per sensor
-  const std::vector<double>& threshold() const { return threshold_; }      // eta [N], once calibrated
-  const std::vector<double>& residual() const { return residual_; }        // || f_m - f_p || [N]
+  // eta, once calibrated: [N] for the force residual, dimensionless for the wrench's
+  const std::vector<double>& threshold() const { return threshold_; }
+  const std::vector<double>& residual() const { return residual_; }  // || f_m - f_p || [N], or the wrench's
+  const ContactDetectorSettings& settings() const { return settings_; }
 
  private:
   ContactDetectorSettings settings_;
   double sample_time_;
   long samples_ = 0;
-  std::vector<double> sum_squares_, threshold_, residual_;
+  std::vector<double> sum_squares_, torque_sum_squares_, threshold_, residual_;
   std::vector<bool> contact_;
 };
 

@@ -338,6 +338,11 @@ Scenario Parse(const YAML::Node& root, const std::string& file, const std::strin
     s.contact_detector.k = c.Positive("k", s.contact_detector.k);
     s.contact_detector.release_ratio = c.Positive("release_ratio", s.contact_detector.release_ratio);
     if (s.contact_detector.release_ratio > 1) c.Fail("release_ratio", "expected a ratio in (0, 1]");
+    const std::string residual = c.String("residual", "force");
+    if (residual != "force" && residual != "wrench")
+      c.Fail("residual", "expected force (|f_measured - f_predicted|, eq. 6.1) or wrench (force and torque, each over its no-contact RMS)");
+    s.contact_detector.residual = residual == "wrench" ? estimator::ContactDetectorSettings::Residual::kWrench
+                                                       : estimator::ContactDetectorSettings::Residual::kForce;
     c.RejectUnknown();
   }
   if (f.Has("gravity_compensation")) {

@@ -1,6 +1,7 @@
 // Contact detection (thesis eq. 6.1) with realistic sensors, graded against the truth: over 10 s of
 // free motion no false positive at eta = 6 x the no-contact RMS of the start-up second; a 7.2 N push
-// on the hand is detected within 20 ms and released within 50 ms.
+// on the hand is detected within 20 ms and released within 50 ms; a pure couple is seen only by the
+// full-wrench residual.
 #include "estimator/contact_detector.h"
 
 #include <gtest/gtest.h>
@@ -25,15 +26,21 @@ Scenario DefaultWithDetection(double duration, bool push) {
 int Sensor(const Session& session, const std::string& name) { return session.estimator_model().FindForceTorqueSensor(name); }
 
 TEST(ContactDetection, NoFalsePositiveOverTenSecondsOfFreeMotion) {
-  Session session(DefaultWithDetection(10.0, false));
-  ContactDetectionObserver grading(session);
-  RunSession(session, {&grading});
-  for (size_t i = 0; i < grading.grades().size(); ++i) {
-    EXPECT_EQ(grading.grades()[i].false_positive_seconds, 0.0) << session.estimator_model().ft_sensors()[i].name;
-    EXPECT_GT(session.contact_detector()->threshold()[i], 0.0);
+  for (const auto residual : {estimator::ContactDetectorSettings::Residual::kForce, estimator::ContactDetectorSettings::Residual::kWrench}) {
+    Scenario s = DefaultWithDetection(10.0, false);
+    s.contact_detector.residual = residual;
+    Session session(s);
+    ContactDetectionObserver grading(session);
+    RunSession(session, {&grading});
+    for (size_t i = 0; i < grading.grades().size(); ++i) {
+      EXPECT_EQ(grading.grades()[i].false_positive_seconds, 0.0) << session.estimator_model().ft_sensors()[i].name;
+      EXPECT_GT(session.contact_detector()->threshold()[i], 0.0);
+    }
+    // the moving left arm's threshold is set by its own start-up residual, not a guess
+    if (residual == estimator::ContactDetectorSettings::Residual::kForce) {
+      EXPECT_LT(session.contact_detector()->threshold()[Sensor(session, "l_arm_ft")], 7.2);
+    }
   }
-  // the moving left arm's threshold is set by its own start-up residual, not a guess
-  EXPECT_LT(session.contact_detector()->threshold()[Sensor(session, "l_arm_ft")], 7.2);
 }
 
 TEST(ContactDetection, APushOnTheHandIsDetectedWithin20msAndReleasedWithin50ms) {
@@ -52,6 +59,29 @@ TEST(ContactDetection, APushOnTheHandIsDetectedWithin20msAndReleasedWithin50ms) 
     EXPECT_EQ(grading.grades()[Sensor(session, other)].onsets, 0) << other;
     EXPECT_EQ(grading.grades()[Sensor(session, other)].false_positive_seconds, 0.0) << other;
   }
+}
+
+// A pure couple on the hand (no force): the force residual of eq. 6.1 cannot see it, the wrench
+// residual does, and it keeps the free-motion record clean.
+TEST(ContactDetection, TheWrenchResidualSeesACoupleTheForceResidualMisses) {
+  auto grade_couple = [](estimator::ContactDetectorSettings::Residual residual) {
+    Scenario s = DefaultWithDetection(5.0, true);
+    s.pushes[0].force_world = Eigen::Vector3d::Zero();
+    s.pushes[0].torque_world = Eigen::Vector3d(0.0, 0.8, 0.0);  // [N m], world frame
+    s.contact_detector.residual = residual;
+    Session session(s);
+    ContactDetectionObserver grading(session);
+    RunSession(session, {&grading});
+    return grading.grades()[Sensor(session, "l_arm_ft")];
+  };
+  const auto force = grade_couple(estimator::ContactDetectorSettings::Residual::kForce);
+  const auto wrench = grade_couple(estimator::ContactDetectorSettings::Residual::kWrench);
+  EXPECT_EQ(force.detected_onsets, 0);
+  EXPECT_GT(force.missed_seconds, 1.5);
+  EXPECT_EQ(wrench.detected_onsets, 1);
+  EXPECT_LE(wrench.worst_onset_latency, 0.020);
+  EXPECT_LE(wrench.missed_seconds, 0.025);
+  EXPECT_EQ(wrench.false_positive_seconds, 0.0);
 }
 
 TEST(ContactDetection, BadSettingsAreRejected) {

@@ -62,10 +62,13 @@ void ContactDetectionObserver::OnTick(const Session& session) {
 void ContactDetectionObserver::Finish(const Session& session, RunSummary& summary) {
   const estimator::ContactDetector* detector = session.contact_detector();
   if (!detector) return;
+  const bool wrench = detector->settings().residual == estimator::ContactDetectorSettings::Residual::kWrench;
   std::ostringstream out;
   out << std::fixed << std::setprecision(3)
-      << "\ncontact detection (thesis eq. 6.1: |f_measured - f_predicted| > eta = k x no-contact RMS)\n"
-      << std::left << std::setw(18) << "F/T sensor" << std::right << std::setw(10) << "eta [N]" << std::setw(9) << "onsets"
+      << (wrench ? "\ncontact detection (thesis eq. 6.1 on the wrench: force and torque parts over their no-contact RMS > eta = k)\n"
+                 : "\ncontact detection (thesis eq. 6.1: |f_measured - f_predicted| > eta = k x no-contact RMS)\n")
+      << std::left << std::setw(18) << "F/T sensor" << std::right << std::setw(10) << (wrench ? "eta [-]" : "eta [N]")
+      << std::setw(9) << "onsets"
       << std::setw(10) << "detected" << std::setw(15) << "onset lag [s]" << std::setw(15) << "offset lag [s]"
       << std::setw(12) << "false + [s]" << std::setw(12) << "missed [s]\n";
   for (size_t i = 0; i < grades_.size(); ++i) {
