@@ -44,7 +44,10 @@ std::vector<std::string> ControlObserver::Columns(const Session& session) {
   if (session.simulator().has_motors())
     for (const std::string& m : session.simulator().motors().motor_names()) c.push_back("duty." + m + " {boards' PWM units}");
   if (session.contact_detector())
-    for (const auto& s : session.estimator_model().ft_sensors()) c.push_back("xi." + s.name + " {1: contact detected; eq. 6.1}");
+    for (const auto& s : session.estimator_model().ft_sensors()) {
+      c.push_back("xi." + s.name + " {1: contact detected; eq. 6.1}");
+      c.push_back("contact_residual." + s.name + " {[N] force residual or [-] wrench residual; eq. 6.1}");
+    }
   return c;
 }
 
@@ -118,7 +121,7 @@ void ControlObserver::OnTick(const Session& session) {
   if (session.simulator().has_motors())
     for (Eigen::Index m = 0; m < cmd.motor_duty.size(); ++m) csv_->Add(cmd.motor_duty(m));
   if (const estimator::ContactDetector* d = session.contact_detector())
-    for (bool xi : d->contact()) csv_->Add(xi ? 1.0 : 0.0);
+    for (size_t i = 0; i < d->contact().size(); ++i) csv_->Add(d->contact()[i] ? 1.0 : 0.0).Add(d->residual()[i]);
   csv_->EndRow();
 }
 
