@@ -19,21 +19,33 @@ namespace {
 
 const std::string kZeroGravity = std::string(FORCESIM_TEST_DATA_DIR) + "/icub_zero_gravity.xml";
 
-TEST(ImpedanceLaw, APushDeflectsEachJointByTheExternalTorqueOverTheStiffness) {
-  Session session(LoadScenarioText("name: impedance\nscene: " + kZeroGravity + R"(
-duration: 4.0
+// The left arm in impedance control (K_d 20 N m/rad, 5 at the wrist), gravity off, the plant equal
+// to the nominal model but for the motors' inductance and friction, the hand pushed from 0.3 s on.
+// extra_gains goes into the law's gains, law_extra below the law (e.g. a schedule).
+Scenario PushedLeftArm(double duration, const std::string& decoupling, const std::string& extra_gains = "",
+                       const std::string& law_extra = "") {
+  return LoadScenarioText("name: pushed_left_arm\nscene: " + kZeroGravity + "\nduration: " + std::to_string(duration) + R"(
 estimator: {derivatives: exact, kinematics: fixed_base}
 plant: {inductance: 0, static_friction: 0}
-decoupling: {load_torque: true, shaft_speed_samples: 1}
+decoupling: )" + decoupling + R"(
 controllers:
   - law: impedance
     groups: left_arm
-    gains: {stiffness: 20, damping: 4, inertia: 0.5, derivative_samples: 1}
+    gains: {stiffness: 20, damping: 4, inertia: 0.5, derivative_samples: 1)" + extra_gains + R"(}
     joint_gains: {l_elbow: {inertia: 0.2}, l_wrist: {inertia: 0.05, stiffness: 5, damping: 0.5}}
-  - {law: position, groups: [torso, head, right_arm, left_leg, right_leg]}
+)" + law_extra + R"(  - {law: position, groups: [torso, head, right_arm, left_leg, right_leg]}
 pushes:
   - {link: l_hand, point: [0.06, 0.0, -0.01], force: [0.0, 4.0, -6.0], start: 0.3, duration: 10}
-)", "<test>", ""));
+)", "<test>", "");
+}
+
+// At rest the joint transmits -tau_ext (it holds the push): the deflection tau_ext / K_d predicted
+// from the truth, and the actual one.
+double PredictedDeflection(const Session& session, int j, double stiffness) { return -session.truth().joint_torque(j) / stiffness; }
+double ActualDeflection(const Session& session, int j) { return session.truth().q(j) - session.simulator().home_joint_positions()(j); }
+
+TEST(ImpedanceLaw, APushDeflectsEachJointByTheExternalTorqueOverTheStiffness) {
+  Session session(PushedLeftArm(4.0, "{load_torque: true, shaft_speed_samples: 1}"));
   while (!session.finished()) session.Step();
   const sim::RobotLayout& layout = session.layout();
   const RobotConfig::JointGroup& arm = *session.robot().FindJointGroup("left_arm");
@@ -41,9 +53,8 @@ pushes:
   for (const std::string& name : arm.joints) {
     const int j = layout.FindJoint(name);
     const double stiffness = name.rfind("l_wrist", 0) == 0 ? 5 : 20;
-    // at rest the joint transmits -tau_ext (it holds the push): deflection = tau_ext / K_d
-    const double predicted = -session.truth().joint_torque(j) / stiffness;
-    const double deflection = session.truth().q(j) - session.simulator().home_joint_positions()(j);
+    const double predicted = PredictedDeflection(session, j, stiffness);
+    const double deflection = ActualDeflection(session, j);
     EXPECT_NEAR(deflection, predicted, 0.02 * std::abs(predicted) + 2e-4) << name;
     EXPECT_EQ(session.command().joint_fallback(j), 0) << name;
     checked += std::abs(predicted) > 0.02;
@@ -61,30 +72,16 @@ struct Deflection {
   double speed = 0;                 // largest joint speed at the end [rad/s]
 };
 Deflection PushedArmWithoutTheLoadTerm(double ki) {
-  Session session(LoadScenarioText("name: impedance_integral\nscene: " + kZeroGravity + R"(
-duration: 8.0
-estimator: {derivatives: exact, kinematics: fixed_base}
-plant: {inductance: 0, static_friction: 0}
-decoupling: {load_torque: false, shaft_speed_samples: 1}
-controllers:
-  - law: impedance
-    groups: left_arm
-    gains: {stiffness: 20, damping: 4, inertia: 0.5, derivative_samples: 1, integral_limit: 100, ki: )" +
-                                   std::to_string(ki) + R"(}
-    joint_gains: {l_elbow: {inertia: 0.2}, l_wrist: {inertia: 0.05, stiffness: 5, damping: 0.5}}
-  - {law: position, groups: [torso, head, right_arm, left_leg, right_leg]}
-pushes:
-  - {link: l_hand, point: [0.06, 0.0, -0.01], force: [0.0, 4.0, -6.0], start: 0.3, duration: 10}
-)", "<test>", ""));
+  Session session(PushedLeftArm(8.0, "{load_torque: false, shaft_speed_samples: 1}",
+                                ", integral_limit: 100, ki: " + std::to_string(ki)));
   while (!session.finished()) session.Step();
   Deflection d;
   for (const std::string& name : session.robot().FindJointGroup("left_arm")->joints) {
     const int j = session.layout().FindJoint(name);
     const double stiffness = name.rfind("l_wrist", 0) == 0 ? 5 : 20;
-    const double predicted = -session.truth().joint_torque(j) / stiffness;
+    const double predicted = PredictedDeflection(session, j, stiffness);
     if (std::abs(predicted) < 0.02) continue;
-    const double deflection = session.truth().q(j) - session.simulator().home_joint_positions()(j);
-    d.worst_relative_error = std::max(d.worst_relative_error, std::abs(deflection - predicted) / std::abs(predicted));
+    d.worst_relative_error = std::max(d.worst_relative_error, std::abs(ActualDeflection(session, j) - predicted) / std::abs(predicted));
   }
   d.speed = session.truth().dq.cwiseAbs().maxCoeff();
   return d;
@@ -101,36 +98,22 @@ TEST(ImpedanceLaw, TheTorqueIntegralRemovesTheErrorOfANeglectedLoadTerm) {
 // Stiffness changed during the run (the scenario's schedule, as iCub's high-level commands did,
 // thesis Fig. 5.8): under the same push the deflection follows tau_ext / K_d before and after.
 TEST(ImpedanceLaw, AScheduledStiffnessChangesTheDeflectionDuringTheRun) {
-  Session session(LoadScenarioText("name: impedance_schedule\nscene: " + kZeroGravity + R"(
-duration: 6.0
-estimator: {derivatives: exact, kinematics: fixed_base}
-plant: {inductance: 0, static_friction: 0}
-decoupling: {load_torque: true, shaft_speed_samples: 1}
-controllers:
-  - law: impedance
-    groups: left_arm
-    gains: {stiffness: 20, damping: 4, inertia: 0.5, derivative_samples: 1}
-    joint_gains: {l_elbow: {inertia: 0.2}, l_wrist: {inertia: 0.05, stiffness: 5, damping: 0.5}}
-    schedule:
-      - {time: 3.0, gains: {stiffness: 40, damping: 6}, joint_gains: {l_wrist: {stiffness: 10, damping: 0.7}}}
-  - {law: position, groups: [torso, head, right_arm, left_leg, right_leg]}
-pushes:
-  - {link: l_hand, point: [0.06, 0.0, -0.01], force: [0.0, 4.0, -6.0], start: 0.3, duration: 10}
-)", "<test>", ""));
+  Session session(PushedLeftArm(
+      6.0, "{load_torque: true, shaft_speed_samples: 1}", "",
+      "    schedule:\n      - {time: 3.0, gains: {stiffness: 40, damping: 6}, joint_gains: {l_wrist: {stiffness: 10, damping: 0.7}}}\n"));
   const sim::RobotLayout& layout = session.layout();
   const int elbow = layout.FindJoint("l_elbow"), wrist = layout.FindJoint("l_wrist_pitch");
   auto deflection_error = [&](int j, double stiffness) {
-    const double predicted = -session.truth().joint_torque(j) / stiffness;
-    const double deflection = session.truth().q(j) - session.simulator().home_joint_positions()(j);
-    return std::abs(deflection - predicted) / std::abs(predicted);
+    const double predicted = PredictedDeflection(session, j, stiffness);
+    return std::abs(ActualDeflection(session, j) - predicted) / std::abs(predicted);
   };
   while (session.truth().time < 2.999) session.Step();
   const long ticks_before = session.tick();
-  const double elbow_before = session.truth().q(elbow) - session.simulator().home_joint_positions()(elbow);
+  const double elbow_before = ActualDeflection(session, elbow);
   EXPECT_LT(deflection_error(elbow, 20), 0.02);
   EXPECT_LT(deflection_error(wrist, 5), 0.02);
   while (!session.finished()) session.Step();
-  const double elbow_after = session.truth().q(elbow) - session.simulator().home_joint_positions()(elbow);
+  const double elbow_after = ActualDeflection(session, elbow);
   EXPECT_LT(deflection_error(elbow, 40), 0.02);
   EXPECT_LT(deflection_error(wrist, 10), 0.02);
   EXPECT_GT(std::abs(elbow_before), 0.02);
@@ -138,7 +121,7 @@ pushes:
   // Reset() starts again from the initial gains
   session.Reset();
   while (session.tick() < ticks_before) session.Step();
-  EXPECT_NEAR(session.truth().q(elbow) - session.simulator().home_joint_positions()(elbow), elbow_before, 1e-9);
+  EXPECT_NEAR(ActualDeflection(session, elbow), elbow_before, 1e-9);
 }
 
 TEST(ImpedanceLaw, WithoutVirtualTorquesItHoldsPositionAndSaysSo) {

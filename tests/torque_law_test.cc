@@ -16,17 +16,23 @@
 namespace forcesim::scenarios {
 namespace {
 
-TEST(TorqueLaw, AFreeJointSettlesAtTheTorqueErrorOverTheDamping) {
-  Session session(LoadScenarioText("name: torque\nscene: " + std::string(FORCESIM_TEST_DATA_DIR) + R"(/icub_zero_gravity.xml
-duration: 1.2
+// The left arm in torque control in zero gravity (tau_d 0, I_d 0.5, D_d 5 unless joint_gains say
+// otherwise), the plant equal to the nominal model but for the motors' inductance and friction.
+Scenario FreeLeftArm(double duration, const std::string& joint_gains) {
+  return LoadScenarioText("name: torque\nscene: " + std::string(FORCESIM_TEST_DATA_DIR) + "/icub_zero_gravity.xml\nduration: " +
+                              std::to_string(duration) + R"(
 estimator: {derivatives: exact, kinematics: fixed_base}
 plant: {inductance: 0, static_friction: 0}
 decoupling: {load_torque: true, shaft_speed_samples: 1}
 controllers:
   - {law: torque, groups: [left_arm], gains: {torque: 0, inertia: 0.5, damping: 5, derivative_samples: 1},
-     joint_gains: {l_elbow: {torque: 0.3, inertia: 0.2, damping: 1}}}
+     joint_gains: )" + joint_gains + R"(}
   - {law: position, groups: [torso, head, right_arm, left_leg, right_leg]}
-)", "<test>", ""));
+)", "<test>", "");
+}
+
+TEST(TorqueLaw, AFreeJointSettlesAtTheTorqueErrorOverTheDamping) {
+  Session session(FreeLeftArm(1.2, "{l_elbow: {torque: 0.3, inertia: 0.2, damping: 1}}"));
   while (!session.finished()) session.Step();
   const int elbow = session.layout().FindJoint("l_elbow");
   // I_d / D_d = 0.2 s: after 1.2 s the transient is e^-6 of the way
@@ -39,17 +45,9 @@ controllers:
 // The same on the coupled shoulder (three motors through the differential, eq. 5.42): each joint
 // settles at its own (tau_d - tau_hat) / D_d, the decoupling keeping them apart.
 TEST(TorqueLaw, TheCoupledShoulderSettlesAtTheTorqueErrorsOverTheDamping) {
-  Session session(LoadScenarioText("name: torque_shoulder\nscene: " + std::string(FORCESIM_TEST_DATA_DIR) + R"(/icub_zero_gravity.xml
-duration: 1.0
-estimator: {derivatives: exact, kinematics: fixed_base}
-plant: {inductance: 0, static_friction: 0}
-decoupling: {load_torque: true, shaft_speed_samples: 1}
-controllers:
-  - {law: torque, groups: [left_arm], gains: {torque: 0, inertia: 0.5, damping: 5, derivative_samples: 1},
-     joint_gains: {l_shoulder_pitch: {torque: 0.2, inertia: 0.1, damping: 1}, l_shoulder_roll: {torque: -0.15, inertia: 0.1, damping: 1},
-                   l_shoulder_yaw: {torque: 0.1, inertia: 0.05, damping: 0.5}}}
-  - {law: position, groups: [torso, head, right_arm, left_leg, right_leg]}
-)", "<test>", ""));
+  Session session(FreeLeftArm(1.0, "{l_shoulder_pitch: {torque: 0.2, inertia: 0.1, damping: 1}, "
+                                   "l_shoulder_roll: {torque: -0.15, inertia: 0.1, damping: 1}, "
+                                   "l_shoulder_yaw: {torque: 0.1, inertia: 0.05, damping: 0.5}}"));
   while (!session.finished()) session.Step();
   // I_d / D_d = 0.1 s: after 1 s the transient is e^-10 of the way
   for (const auto& [name, tau_d, damping] : {std::tuple{"l_shoulder_pitch", 0.2, 1.0}, std::tuple{"l_shoulder_roll", -0.15, 1.0},
