@@ -1,5 +1,6 @@
 #include "estimator/contact_detector.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -21,6 +22,7 @@ ContactDetector::ContactDetector(int num_sensors, const ContactDetectorSettings&
 
 void ContactDetector::Reset() {
   samples_ = 0;
+  calibration_samples_ = 0;
   std::fill(sum_squares_.begin(), sum_squares_.end(), 0.0);
   std::fill(torque_sum_squares_.begin(), torque_sum_squares_.end(), 0.0);
   std::fill(threshold_.begin(), threshold_.end(), 0.0);
@@ -30,6 +32,8 @@ void ContactDetector::Reset() {
 void ContactDetector::Update(const std::vector<Wrench>& measured, const std::vector<Wrench>& predicted) {
   const bool calibrating = !calibrated();
   ++samples_;
+  if (calibrating) ++calibration_samples_;
+  const double n = static_cast<double>(calibration_samples_);
   const bool wrench = settings_.residual == ContactDetectorSettings::Residual::kWrench;
   for (size_t i = 0; i < residual_.size(); ++i) {
     // eq. 6.1: the prediction error's force part (and torque part)
@@ -43,12 +47,13 @@ void ContactDetector::Update(const std::vector<Wrench>& measured, const std::vec
       residual_[i] = force;
     } else {
       // normalised by the no-contact RMS of each part (so far, while calibrating)
-      const double rms_f = std::sqrt(sum_squares_[i] / samples_), rms_m = std::sqrt(torque_sum_squares_[i] / samples_);
-      const double f = rms_f > 0 ? force / rms_f : 0.0, m = rms_m > 0 ? torque / rms_m : 0.0;
+      const double rms_f = std::max(std::sqrt(sum_squares_[i] / n), 1e-12);
+      const double rms_m = std::max(std::sqrt(torque_sum_squares_[i] / n), 1e-12);
+      const double f = force / rms_f, m = torque / rms_m;
       residual_[i] = std::sqrt((f * f + m * m) / 2);
     }
     if (calibrating) {
-      threshold_[i] = wrench ? settings_.k : settings_.k * std::sqrt(sum_squares_[i] / samples_);
+      threshold_[i] = wrench ? settings_.k : settings_.k * std::sqrt(sum_squares_[i] / n);
       continue;
     }
     contact_[i] = contact_[i] ? residual_[i] > settings_.release_ratio * threshold_[i] : residual_[i] > threshold_[i];

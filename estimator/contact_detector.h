@@ -11,7 +11,8 @@
 // torque parts each divided by their own no-contact RMS from the calibration window,
 //   r = sqrt((|df| / rms_f)^2 + (|dm| / rms_m)^2) / sqrt(2)   (dimensionless, RMS 1 without contact),
 // so that a contact that shows mostly in the torque (a couple, a push near the sensor's axis) is
-// seen too; eta = k then.
+// seen too; eta = k then. (A part whose no-contact RMS is 0, as with noise-free sensors and the
+// exact model, is divided by 1e-12 instead: any difference counts.)
 #pragma once
 
 #include <vector>
@@ -47,7 +48,8 @@ class ContactDetector {
  private:
   ContactDetectorSettings settings_;
   double sample_time_;
-  long samples_ = 0;
+  long samples_ = 0;              // updates since Reset()
+  long calibration_samples_ = 0;  // of them, in the calibration window
   std::vector<double> sum_squares_, torque_sum_squares_, threshold_, residual_;
   std::vector<bool> contact_;
 };

@@ -6,6 +6,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <random>
+
 #include "scenarios/observers/contact_detection_observer.h"
 #include "scenarios/runner.h"
 #include "scenarios/scenario.h"
@@ -29,9 +33,6 @@ TEST(ContactDetection, NoFalsePositiveOverTenSecondsOfFreeMotion) {
   for (const auto residual : {estimator::ContactDetectorSettings::Residual::kForce, estimator::ContactDetectorSettings::Residual::kWrench}) {
     Scenario s = DefaultWithDetection(10.0, false);
     s.contact_detector.residual = residual;
-    // the wrench residual needs k = 8: its torque part varies with the motion more than the
-    // start-up second shows (RMS 1.5-1.7 afterwards against 1 in the window, peaks 6.0)
-    if (residual == estimator::ContactDetectorSettings::Residual::kWrench) s.contact_detector.k = 8;
     Session session(s);
     ContactDetectionObserver grading(session);
     RunSession(session, {&grading});
@@ -70,9 +71,8 @@ TEST(ContactDetection, TheWrenchResidualSeesACoupleTheForceResidualMisses) {
   auto grade_couple = [](estimator::ContactDetectorSettings::Residual residual) {
     Scenario s = DefaultWithDetection(5.0, true);
     s.pushes[0].force_world = Eigen::Vector3d::Zero();
-    s.pushes[0].torque_world = Eigen::Vector3d(0.0, 1.5, 0.0);  // [N m], world frame: a twist of the hand
+    s.pushes[0].torque_world = Eigen::Vector3d(0.0, 1.5, 0.0);  // [N m], world frame: a twist of the hand (0.8 N m stays below eta: residual 4.7)
     s.contact_detector.residual = residual;
-    if (residual == estimator::ContactDetectorSettings::Residual::kWrench) s.contact_detector.k = 8;
     Session session(s);
     ContactDetectionObserver grading(session);
     RunSession(session, {&grading});
@@ -88,6 +88,32 @@ TEST(ContactDetection, TheWrenchResidualSeesACoupleTheForceResidualMisses) {
   EXPECT_LE(wrench.worst_offset_latency, 0.050);
   // the only detection without contact is the release after it (measured 2 ms)
   EXPECT_LE(wrench.false_positive_seconds, wrench.worst_offset_latency + 1e-9);
+}
+
+// The wrench residual's normalisers are the calibration window's: on stationary white noise its RMS
+// stays at 1 (the force and torque parts each at their no-contact RMS) however long the run, and
+// eta = k = 6 is never reached.
+TEST(ContactDetection, TheWrenchResidualIsStationaryOnStationaryNoise) {
+  estimator::ContactDetectorSettings settings;
+  settings.residual = estimator::ContactDetectorSettings::Residual::kWrench;
+  estimator::ContactDetector detector(1, settings, 1e-3);
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> force(0, 0.3), torque(0, 0.01);
+  std::vector<Wrench> measured(1), predicted(1);
+  double sum_squares = 0, worst = 0;
+  long late = 0;
+  for (long k = 0; k < 100000; ++k) {  // 100 s at 1 kHz
+    measured[0].force = Eigen::Vector3d(force(rng), force(rng), force(rng));
+    measured[0].torque = Eigen::Vector3d(torque(rng), torque(rng), torque(rng));
+    detector.Update(measured, predicted);
+    if (k < 50000) continue;
+    sum_squares += detector.residual()[0] * detector.residual()[0];
+    worst = std::max(worst, detector.residual()[0]);
+    ++late;
+    ASSERT_FALSE(detector.contact()[0]) << k;
+  }
+  EXPECT_NEAR(std::sqrt(sum_squares / late), 1.0, 0.05);  // 50 to 100 s after the start
+  EXPECT_LT(worst, 3.5);  // sqrt(chi^2_6 / 6) beyond 3.5 has a probability of 1e-15
 }
 
 TEST(ContactDetection, BadSettingsAreRejected) {
