@@ -112,6 +112,8 @@ Session::Session(const Scenario& scenario)
   controller_input_.joint_position_reference = Eigen::VectorXd::Zero(n);
   controller_input_.joint_velocity_reference = Eigen::VectorXd::Zero(n);
   controller_input_.virtual_joint_torques = Eigen::VectorXd::Constant(n, std::numeric_limits<double>::quiet_NaN());
+  delivered_torques_ = controller_input_.virtual_joint_torques;
+  law_joint_positions_ = Eigen::VectorXd::Zero(n);
   start_frame_ = simulator_.sensors();
 
   // The estimator: its own URDF model, fed with the sensor frame only, at its own period.
@@ -161,6 +163,9 @@ void Session::Reset() {
   controller_input_.gravity_torques.setZero();
   next_gravity_tick_ = 0;
   controller_input_.virtual_torques_time = -std::numeric_limits<double>::infinity();
+  delivery_pending_ = false;
+  delivered_torques_.setConstant(std::numeric_limits<double>::quiet_NaN());
+  law_joint_positions_ = start_frame_.joint_positions;
   command_.joint_torque.setZero();
   command_.motor_duty.setZero();
   command_.joint_acceleration.setZero();
@@ -185,6 +190,12 @@ void Session::ApplyGainChanges(double time) {
 }
 
 void Session::Step() {
+  // The estimator's torques of the last tick reach the boards.
+  if (delivery_pending_) {
+    controller_input_.virtual_joint_torques = delivered_torques_;  // same size: no allocation
+    controller_input_.virtual_torques_time = delivered_time_;
+    delivery_pending_ = false;
+  }
   // 0. The gravity compensator at its period, from the latest frame (eq. 6.5).
   if (gravity_compensator_ && tick_ >= next_gravity_tick_ && controller_input_.sensors != &start_frame_) {
     controller_input_.gravity_torques = gravity_compensator_->Compute(controller_input_.sensors->joint_positions,
@@ -200,6 +211,7 @@ void Session::Step() {
   ApplyGainChanges(t);
   for (LawInstance& l : laws_)
     if (tick_ % l.period_ticks == 0) l.law->Update(controller_input_, command_);
+  law_joint_positions_ = controller_input_.sensors->joint_positions;  // for the outputs
 
   // 2. Actuation (held between the laws' updates).
   if (to_duty_) {
@@ -247,8 +259,9 @@ void Session::Step() {
     if (delivered) {
       const Eigen::VectorXd& tau = estimator_->data().joint_torques;
       for (size_t j = 0; j < map_->sim_joint_of_estimator_joint.size(); ++j)
-        controller_input_.virtual_joint_torques(map_->sim_joint_of_estimator_joint[j]) = tau(j);
-      controller_input_.virtual_torques_time = now;
+        delivered_torques_(map_->sim_joint_of_estimator_joint[j]) = tau(j);
+      delivered_time_ = now;
+      delivery_pending_ = true;
     }
     if (contact_detector_) contact_detector_->Update(estimator_->measurements().ft, estimator_->data().predicted_ft);
   }

@@ -57,8 +57,12 @@ class Session {
   // Of the last Step(): what the robot measured and what really happened, at the same instant.
   const sim::SensorFrame& sensors() const { return simulator_.sensors(); }
   const sim::TruthFrame& truth() const { return simulator_.truth(); }
-  // What the control laws saw and commanded in the last Step().
+  // What the control laws saw and commanded in the last Step(): the held virtual torques and
+  // tau_g, the references and the time of that step (the estimator's newest torques reach the laws
+  // at the next step, as on the robot); the encoder readings they used are law_joint_positions()
+  // (input.sensors points at the simulator's newest frame once Step() returns).
   const controllers::ControllerInput& controller_input() const { return controller_input_; }
+  const Eigen::VectorXd& law_joint_positions() const { return law_joint_positions_; }
   const controllers::ActuatorCommand& command() const { return command_; }
 
   bool has_estimator() const { return estimator_ != nullptr; }
@@ -111,6 +115,11 @@ class Session {
   long tick_ = 0;
   bool estimated_this_tick_ = false;
   sim::SensorFrame start_frame_;  // the controllers' "latest measurements" before the first tick
+  Eigen::VectorXd law_joint_positions_;  // the encoders the laws used in the last Step()
+  // The estimator's newest torques, delivered to the laws at the next Step().
+  Eigen::VectorXd delivered_torques_;
+  double delivered_time_ = 0;
+  bool delivery_pending_ = false;
   controllers::ControllerInput controller_input_;
   controllers::ActuatorCommand command_;
   std::chrono::steady_clock::duration physics_wall_{};

@@ -1,6 +1,8 @@
-// The control observer's outputs against the run's own files: the tracking RMS it prints equals
-// the one computed here from controllers.csv and truth.csv (a CSV round trip through a different
-// code path), and the columns carry what the laws saw and commanded: an impedance at rest has
+// The control observer's outputs against the run's own file and a replay: its tracking grades
+// (position, desired torque, the virtual torque as seen, all against the truth) equal the ones
+// recomputed here from controllers.csv and the replayed truth, the virtual torque the laws saw is
+// the estimator's output of the tick before (delivered at the next tick), and the columns carry
+// what the laws saw and commanded: an impedance at rest has
 // tau_d equal to the virtual torque it saw (y = (tau_d - tau_hat) / I_d = 0), a position law
 // tracks no torque (NaN), and the contact flag xi is up while the hand is pushed.
 #include "scenarios/observers/control_observer.h"
@@ -62,21 +64,52 @@ pushes:
   const size_t rows = control["time"].size();
   EXPECT_EQ(rows, static_cast<size_t>(session.num_ticks()));
   const sim::RobotLayout& layout = session.layout();
-  // The true positions are not in controllers.csv: gather them tick by tick from a second run.
+  // The truth and the estimator's own outputs are not in controllers.csv: gather them tick by tick
+  // from a second run (Reset() replays the first bit for bit).
   session.Reset();
-  std::vector<Eigen::VectorXd> q_true;
+  std::vector<Eigen::VectorXd> q_true, tau_true, tau_estimated;
   while (!session.finished()) {
     session.Step();
     q_true.push_back(session.truth().q);
+    tau_true.push_back(session.truth().joint_torque);
+    Eigen::VectorXd tau = Eigen::VectorXd::Zero(session.layout().num_joints());
+    for (size_t j = 0; j < session.estimator_map().sim_joint_of_estimator_joint.size(); ++j)
+      tau(session.estimator_map().sim_joint_of_estimator_joint[j]) = session.estimator().data().joint_torques(j);
+    tau_estimated.push_back(tau);
   }
   ASSERT_EQ(q_true.size(), rows);
+  int torque_graded = 0;
   for (const ControlObserver::JointGrade& g : observer.grades()) {
     const std::string& name = layout.joint_names[g.joint];
     const std::vector<double>& q_ref = control.at("q_ref." + name);
-    double sum = 0;
-    for (size_t r = 0; r < rows; ++r) sum += std::pow(q_ref[r] - q_true[r](g.joint), 2);
+    const std::vector<double>& tau_d = control.at("tau_desired." + name);
+    const std::vector<double>& seen = control.at("tau_hat_seen." + name);
+    double sum = 0, torque_sum = 0, seen_sum = 0;
+    long torque_n = 0, seen_n = 0;
+    for (size_t r = 0; r < rows; ++r) {
+      sum += std::pow(q_ref[r] - q_true[r](g.joint), 2);
+      if (std::isfinite(tau_d[r])) {
+        torque_sum += std::pow(tau_d[r] - tau_true[r](g.joint), 2);
+        ++torque_n;
+      }
+      if (std::isfinite(seen[r])) {
+        seen_sum += std::pow(seen[r] - tau_true[r](g.joint), 2);
+        ++seen_n;
+      }
+      // the laws of tick r saw the estimator's torques of tick r - 1 (estimator every 1 ms)
+      if (r > 0) {
+        ASSERT_EQ(seen[r], tau_estimated[r - 1](g.joint)) << name << " row " << r;
+      }
+    }
     EXPECT_NEAR(g.PositionRms(), std::sqrt(sum / rows), 1e-12) << name;
+    EXPECT_EQ(g.torque_ticks, torque_n) << name;
+    if (torque_n > 0) {
+      EXPECT_NEAR(g.TorqueRms(), std::sqrt(torque_sum / torque_n), 1e-12) << name;
+    }
+    EXPECT_NEAR(g.SeenRms(), std::sqrt(seen_sum / seen_n), 1e-12) << name;
+    torque_graded += torque_n > 0;
   }
+  EXPECT_EQ(torque_graded, 7);  // the impedance-controlled arm; the position law tracks no torque
   for (const ControlObserver::JointGrade& g : observer.grades()) {
     if (layout.joint_names[g.joint] == "torso_yaw") {
       EXPECT_GT(g.PositionRms(), 1e-4);  // a real tracking error

@@ -5,6 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
+
+#include <cmath>
 
 #include "controllers/joint_pd.h"
 #include "controllers/joint_torque_to_duty.h"
@@ -130,25 +133,32 @@ TEST(Session, EstimatorRunsAtItsPeriodAndItsOutputsAreHeld) {
   Session session(scenario);
   EXPECT_EQ(session.estimator_period_ticks(), 10);
   EXPECT_DOUBLE_EQ(session.estimator().settings().sample_time, 0.01);
-  Eigen::VectorXd held;
+  // The laws of tick k see the torques of the estimator's last update before it (ticks 0, 10, ...),
+  // delivered at the next tick as on the robot, and held between updates.
+  Eigen::VectorXd newest, held = Eigen::VectorXd::Constant(session.layout().num_joints(), std::nan(""));
+  double newest_time = -1, held_time = -std::numeric_limits<double>::infinity();
   int updates = 0;
   for (int k = 0; k < 200; ++k) {
     session.Step();
     const controllers::ControllerInput& in = session.controller_input();
     EXPECT_EQ(session.estimated_this_tick(), k % 10 == 0) << "tick " << k;
+    EXPECT_TRUE(in.virtual_joint_torques.cwiseEqual(held).all() || (k == 0 && in.virtual_joint_torques.hasNaN()))
+        << "tick " << k;
+    EXPECT_EQ(in.virtual_torques_time, held_time) << "tick " << k;
     if (session.estimated_this_tick()) {
       ++updates;
-      held = in.virtual_joint_torques;
-      EXPECT_DOUBLE_EQ(in.virtual_torques_time, session.truth().time);
-      double worst = 0;
-      for (int j = 0; j < session.layout().num_joints(); ++j)
-        worst = std::max(worst, std::abs(in.virtual_joint_torques(j) - session.truth().joint_torque(j)));
+      newest = Eigen::VectorXd::Zero(session.layout().num_joints());
+      const Eigen::VectorXd& tau = session.estimator().data().joint_torques;
+      for (size_t j = 0; j < session.estimator_map().sim_joint_of_estimator_joint.size(); ++j)
+        newest(session.estimator_map().sim_joint_of_estimator_joint[j]) = tau(j);
+      newest_time = session.truth().time;
       // exact physics: the estimator's torques equal the simulator's to round-off (1e-8 N m, the
       // exactness tests' bound over 32 joints)
-      EXPECT_LT(worst, 1e-8) << "tick " << k;
-    } else {
-      EXPECT_TRUE(in.virtual_joint_torques.cwiseEqual(held).all()) << "tick " << k;
-      EXPECT_NEAR(in.virtual_torques_time, 0.01 * (k / 10), 1e-12) << "tick " << k;
+      EXPECT_LT((newest - session.truth().joint_torque).cwiseAbs().maxCoeff(), 1e-8) << "tick " << k;
+    }
+    if (newest_time >= 0) {  // what the next tick's laws will see
+      held = newest;
+      held_time = newest_time;
     }
   }
   EXPECT_EQ(updates, 20);

@@ -111,7 +111,7 @@ void ControlObserver::OnTick(const Session& session) {
   for (size_t k = 0; k < grades_.size(); ++k) {
     const int j = grades_[k].joint;
     csv_->Add(in.joint_position_reference(j))
-        .Add(session.sensors().joint_positions(j))
+        .Add(session.law_joint_positions()(j))
         .Add(cmd.desired_torque(j))
         .Add(in.virtual_joint_torques(j))
         .Add(in.gravity_torques(j))
