@@ -48,7 +48,8 @@ void ImpedanceLaw::Update(const ControllerInput& input, ActuatorCommand& command
                            stiffness_(k) * (input.joint_position_reference(j) - q(j)) + torque_offset_(k) +
                            gravity_compensation_(k) * input.gravity_torques(j);  // tau_hat_d = tau_g (Sect. 6.3)
       const double error = tau_d - input.virtual_joint_torques(j);
-      integral_(k) = std::clamp(integral_(k) + error * period_, -integral_limit_(k), integral_limit_(k));
+      // integrated only while ki > 0: a ki switched on during a run starts from zero
+      if (ki_(k) > 0) integral_(k) = std::clamp(integral_(k) + error * period_, -integral_limit_(k), integral_limit_(k));
       command.joint_acceleration(j) = (error + ki_(k) * integral_(k)) / inertia_(k);  // eq. 5.37 (5.38 with ki)
       command.desired_torque(j) = tau_d;
     }

@@ -33,7 +33,8 @@ void PositionLaw::Update(const ControllerInput& input, ActuatorCommand& command)
     const int j = joints_[k];
     const double dq = dq_hat(k);
     const double e = input.joint_position_reference(j) - q(j);
-    integral_(k) = std::clamp(integral_(k) + e * period_, -integral_limit_(k), integral_limit_(k));
+    // integrated only while ki > 0: a ki switched on during a run starts from zero
+    if (ki_(k) > 0) integral_(k) = std::clamp(integral_(k) + e * period_, -integral_limit_(k), integral_limit_(k));
     // eq. 5.26 (5.29 with the integral)
     command.joint_acceleration(j) = input.joint_acceleration_reference(j) +
                                     kd_(k) * (input.joint_velocity_reference(j) - dq) + kp_(k) * e + ki_(k) * integral_(k);

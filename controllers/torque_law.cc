@@ -43,7 +43,8 @@ void TorqueLaw::Update(const ControllerInput& input, ActuatorCommand& command) {
     if (!holding) {
       const double tau_d = torque_(k) + gravity_compensation_(k) * input.gravity_torques(j);  // Sect. 6.3
       const double error = tau_d - input.virtual_joint_torques(j);
-      integral_(k) = std::clamp(integral_(k) + error * period_, -integral_limit_(k), integral_limit_(k));
+      // integrated only while ki > 0: a ki switched on during a run starts from zero
+      if (ki_(k) > 0) integral_(k) = std::clamp(integral_(k) + error * period_, -integral_limit_(k), integral_limit_(k));
       // eq. 5.31 (5.34 with the integral)
       command.joint_acceleration(j) = (error - damping_(k) * dq(k) + ki_(k) * integral_(k)) / inertia_(k);
       command.desired_torque(j) = tau_d;

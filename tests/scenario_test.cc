@@ -213,24 +213,69 @@ TEST(Scenario, ControllersResolveGroupsGainsAndPeriods) {
   EXPECT_EQ(plain.controllers[0].setup.joints.size(), 32u);
 }
 
-// Every gain a law says can change during a run, it can (SetGain on a built law), and the others
-// it refuses.
+// Every gain a law says can change during a run, it can, and the law uses the new value: the same
+// inputs give another command after SetGain. The others it refuses. An integral switched on during
+// a run starts from zero (no wound-up kick).
+controllers::ControlLawSetup TwoJointSetup(const controllers::ControlLawInfo& info) {
+  controllers::ControlLawSetup setup;
+  setup.joints = {0, 1};
+  setup.joint_names = {"a", "b"};
+  for (const auto& g : info.gains) setup.gains[g.name] = Eigen::VectorXd::Constant(2, std::max(g.default_value, 1.0));
+  return setup;
+}
+
+// Three updates on fixed references with errors everywhere; the last command of both joints.
+Eigen::VectorXd CommandAfterThreeUpdates(controllers::ControlLaw& law, const controllers::ControlLawInfo& info) {
+  sim::SensorFrame sensors;
+  sensors.joint_positions = Eigen::Vector2d(0.1, -0.2);
+  controllers::ControllerInput input;
+  input.sensors = &sensors;
+  input.joint_position_reference = Eigen::Vector2d(0.3, 0.1);
+  input.joint_velocity_reference = Eigen::Vector2d(0.2, -0.1);
+  input.joint_acceleration_reference = Eigen::Vector2d(1.0, 2.0);
+  input.virtual_joint_torques = Eigen::Vector2d(0.4, -0.3);
+  input.gravity_torques = Eigen::Vector2d(0.5, 0.7);
+  controllers::ActuatorCommand command = controllers::ActuatorCommand::Idle(2, 0);
+  for (int k = 0; k < 3; ++k) {
+    input.time = input.virtual_torques_time = 1e-3 * k;
+    sensors.joint_positions.array() += 1e-3 * (k + 1);
+    law.Update(input, command);
+  }
+  return info.output == controllers::ActuatorCommand::Kind::kJointTorque ? command.joint_torque : command.joint_acceleration;
+}
+
 TEST(Scenario, EveryLawHonoursItsRuntimeGains) {
   for (const std::string& name : controllers::ControlLawNames()) {
     const controllers::ControlLawInfo& info = *controllers::FindControlLaw(name);
-    controllers::ControlLawSetup setup;
-    setup.joints = {0, 1};
-    setup.joint_names = {"a", "b"};
-    for (const auto& g : info.gains) setup.gains[g.name] = Eigen::VectorXd::Constant(2, std::max(g.default_value, 1.0));
-    const auto law = info.make(setup);
+    const controllers::ControlLawSetup setup = TwoJointSetup(info);
+    const Eigen::VectorXd before = CommandAfterThreeUpdates(*info.make(setup), info);
     for (const auto& g : info.gains) {
-      if (g.runtime)
-        EXPECT_NO_THROW(law->SetGain(g.name, Eigen::VectorXd::Constant(2, 2.0))) << name << "." << g.name;
-      else
-        EXPECT_THROW(law->SetGain(g.name, Eigen::VectorXd::Constant(2, 2.0)), std::invalid_argument) << name << "." << g.name;
+      const auto law = info.make(setup);
+      const Eigen::VectorXd changed = setup.gains.at(g.name) * 2 + Eigen::VectorXd::Constant(2, 0.5);
+      if (!g.runtime) {
+        EXPECT_THROW(law->SetGain(g.name, changed), std::invalid_argument) << name << "." << g.name;
+        continue;
+      }
+      ASSERT_NO_THROW(law->SetGain(g.name, changed)) << name << "." << g.name;
+      EXPECT_GT((CommandAfterThreeUpdates(*law, info) - before).cwiseAbs().maxCoeff(), 1e-9) << name << "." << g.name;
     }
-    EXPECT_THROW(law->SetGain(info.gains[0].name, Eigen::VectorXd::Constant(3, 2.0)), std::invalid_argument) << name;
+    EXPECT_THROW(info.make(setup)->SetGain(info.gains[0].name, Eigen::VectorXd::Constant(3, 2.0)), std::invalid_argument) << name;
   }
+  // impedance without damping (its torque error then does not depend on the derivative): A keeps
+  // ki = 0, B switches to 5 after three updates, C has 5 from the start. After three more, B's
+  // integral holds only the errors since the switch: B - A is half of C - A.
+  const controllers::ControlLawInfo& impedance = *controllers::FindControlLaw("impedance");
+  controllers::ControlLawSetup setup = TwoJointSetup(impedance);
+  setup.gains.at("damping").setZero();
+  setup.gains.at("ki").setZero();
+  const auto a = impedance.make(setup), b = impedance.make(setup), c = impedance.make(setup);
+  c->SetGain("ki", Eigen::VectorXd::Constant(2, 5.0));
+  for (auto* law : {a.get(), b.get(), c.get()}) CommandAfterThreeUpdates(*law, impedance);
+  b->SetGain("ki", Eigen::VectorXd::Constant(2, 5.0));
+  const Eigen::VectorXd ya = CommandAfterThreeUpdates(*a, impedance), yb = CommandAfterThreeUpdates(*b, impedance),
+                        yc = CommandAfterThreeUpdates(*c, impedance);
+  ASSERT_GT((yc - ya).cwiseAbs().minCoeff(), 1e-6);
+  EXPECT_LT(((yb - ya) - 0.5 * (yc - ya)).cwiseAbs().maxCoeff(), 1e-9 * (yc - ya).cwiseAbs().maxCoeff());
 }
 
 TEST(Scenario, TrajectoryFollowsSineAndMinJerkWaypoints) {
