@@ -133,8 +133,8 @@ void ResolveGains(Fields& c, const std::string& path, const controllers::Control
                                             : "expected a gain of " + settings.law + " (" + accepted + ")";
   auto read = [&](Fields& g, const std::vector<bool>& applies) {
     for (const controllers::GainSpec& spec : info.gains) {
-      if (runtime_only && !spec.runtime) continue;
       if (!g.Has(spec.name)) continue;
+      if (runtime_only && !spec.runtime) g.Fail(spec.name, "cannot change during a run; " + expected);
       const double v = g.Number(spec.name);
       for (int k = 0; k < n; ++k)
         if (applies[k]) values[spec.name](k) = v;
@@ -150,8 +150,12 @@ void ResolveGains(Fields& c, const std::string& path, const controllers::Control
     if (!joints.IsMap()) c.Fail("joint_gains", "expected a map: joint name prefix -> {gain: value}");
     // each joint takes the entry of its longest matching prefix (on top of `gains`)
     std::vector<size_t> longest(n, 0);
+    std::vector<std::string> seen;
     for (const auto& kv : joints) {
       const std::string prefix = kv.first.as<std::string>();
+      if (prefix.empty()) c.Fail("joint_gains", "expected joint name prefixes, got an empty one");
+      if (std::find(seen.begin(), seen.end(), prefix) != seen.end()) c.Fail("joint_gains." + prefix, "given twice");
+      seen.push_back(prefix);
       for (int k = 0; k < n; ++k)
         if (settings.setup.joint_names[k].rfind(prefix, 0) == 0) longest[k] = std::max(longest[k], prefix.size());
     }
@@ -479,12 +483,15 @@ Scenario Parse(const YAML::Node& root, const std::string& file, const std::strin
       return w;
     };
     if (e.Has("outages")) {
+      if (!s.estimator.enabled) e.Fail("outages", "the estimator is off (enabled: false): no virtual torques to cut");
       const YAML::Node list = e.Node("outages");
       if (!list.IsSequence()) e.Fail("outages", "expected a list of {start, duration}");
       double previous_end = -1;
       for (size_t k = 0; k < list.size(); ++k) {
         Fields o(list[k], file, "estimator.outages[" + std::to_string(k) + "]");
-        const double start = o.NonNegative("start", 0), duration = o.Positive("duration");
+        const double start = o.Number("start"), duration = o.Positive("duration");
+        if (start < 0) o.Fail("start", "expected a time >= 0 [s]");
+        if (start >= s.duration) o.Fail("start", "expected a time before the end of the run (duration " + NumberText(s.duration) + " s)");
         if (start < previous_end) o.Fail("start", "expected outages in time order, not overlapping");
         previous_end = start + duration;
         s.estimator.outages.emplace_back(start, duration);

@@ -179,10 +179,10 @@ void Session::Reset() {
 }
 
 void Session::ApplyGainChanges(double time) {
-  // a change at `time` acts from the first tick at or after it (half a step of tolerance)
+  // a change at `time` acts from the first tick at or after it (1e-9 s for the round-off of t)
   for (LawInstance& l : laws_) {
     const auto& schedule = l.settings->schedule;
-    while (l.next_change < schedule.size() && schedule[l.next_change].time <= time + 0.5 * simulator_.timestep()) {
+    while (l.next_change < schedule.size() && schedule[l.next_change].time <= time + 1e-9) {
       for (const auto& [name, values] : schedule[l.next_change].gains) l.law->SetGain(name, values);
       ++l.next_change;
     }

@@ -113,8 +113,15 @@ TEST(Scenario, BadScenariosNameFileFieldAndExpectation) {
   ExpectScenarioError(std::string(kMinimal) + "estimator: {outages: [{start: 0.05, duration: 0.02}, {start: 0.06, duration: 0.01}]}\n",
                       "estimator.outages[1].start", "in time order, not overlapping");
   ExpectScenarioError(std::string(kMinimal) + "estimator: {outages: [{start: 0.05}]}\n", "estimator.outages[0].duration", "missing");
+  ExpectScenarioError(std::string(kMinimal) + "estimator: {outages: [{duration: 0.05}]}\n", "estimator.outages[0].start", "missing");
+  ExpectScenarioError(std::string(kMinimal) + "estimator: {outages: [{start: 0.1, duration: 0.05}]}\n", "estimator.outages[0].start",
+                      "before the end of the run");
+  ExpectScenarioError(std::string(kMinimal) + "estimator: {enabled: false, outages: [{start: 0.01, duration: 0.05}]}\n",
+                      "estimator.outages", "the estimator is off");
   ExpectScenarioError(std::string(kMinimal) + "controllers:\n  - {law: joint_pd, groups: all, schedule: [{time: 0.05, gains: {velocity_filter_cutoff: 9}}]}\n",
-                      "controllers[0].schedule[0].gains.velocity_filter_cutoff", "that can change during a run (kp [N m/rad], kd");
+                      "controllers[0].schedule[0].gains.velocity_filter_cutoff", "cannot change during a run");
+  ExpectScenarioError(std::string(kMinimal) + "controllers:\n  - {law: joint_pd, groups: all, joint_gains: {'': {kp: 3}}}\n",
+                      "controllers[0].joint_gains", "an empty one");
   ExpectScenarioError(std::string(kMinimal) + "controllers:\n  - {law: joint_pd, groups: all, schedule: [{time: 0.05, gains: {kp: 1}}, {time: 0.02, gains: {kp: 2}}]}\n",
                       "controllers[0].schedule[1].time", "increasing order");
   ExpectScenarioError(std::string(kMinimal) + "controllers:\n  - {law: joint_pd, groups: all, schedule: [{time: 0.1, gains: {kp: 1}}]}\n",
