@@ -373,6 +373,12 @@ Scenario Parse(const YAML::Node& root, const std::string& file, const std::strin
     if (s.decoupling.shaft_speed_samples < 1 || s.decoupling.shaft_speed_samples > 1000)
       d.Fail("shaft_speed_samples", "expected 1 to 1000 samples");
     d.RejectUnknown();
+    // the decoupling exists only for laws that command joint accelerations
+    bool decoupled = false;
+    for (const ControllerSettings& c : s.controllers)
+      decoupled |= controllers::FindControlLaw(c.law)->output == controllers::ActuatorCommand::Kind::kJointAcceleration;
+    if (!decoupled)
+      f.Fail("decoupling", "has no effect: no control law commands joint accelerations (position, torque, impedance)");
   }
   for (size_t i = 0; i < s.controllers.size(); ++i) {
     const controllers::ActuatorCommand::Kind output = controllers::FindControlLaw(s.controllers[i].law)->output;
