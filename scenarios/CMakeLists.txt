@@ -17,6 +17,8 @@ add_library(forcesim_scenarios
   video_overlays.cc
   robot_config.cc
   session.cc
+  line_fit.cc
+  observers/stiffness_observer.cc
   observers/contact_detection_observer.cc
   observers/control_observer.cc
   observers/csv_observer.cc
@@ -30,7 +32,7 @@ add_library(forcesim::scenarios ALIAS forcesim_scenarios)
 target_include_directories(forcesim_scenarios PUBLIC ${PROJECT_SOURCE_DIR}
   PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(forcesim_scenarios PUBLIC forcesim::sim forcesim::controllers forcesim::estimator
-  PRIVATE yaml-cpp PkgConfig::LIBAV csv)
+  PRIVATE yaml-cpp PkgConfig::LIBAV csv Boost::headers)
 
 add_executable(icub_forcesim_run main.cc)
 target_link_libraries(icub_forcesim_run PRIVATE forcesim::scenarios CLI11::CLI11)

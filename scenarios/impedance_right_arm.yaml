@@ -46,8 +46,8 @@ pushes:      # down on the hand, two levels per stiffness
   - {link: r_hand, force: [0, 0, -16], start: 7.0, duration: 2.5}
   - {link: r_hand, force: [0, 0, -4], start: 12.0, duration: 2.5}
   - {link: r_hand, force: [0, 0, -8], start: 16.0, duration: 2.5}
-  - {link: r_hand, force: [0, 0, -1.5], start: 21.0, duration: 2.5}
-  - {link: r_hand, force: [0, 0, -3], start: 25.0, duration: 2.5}
+  - {link: r_hand, force: [0, 0, -1.5], start: 21.0, duration: 3.5}
+  - {link: r_hand, force: [0, 0, -3], start: 25.0, duration: 3.5}
 
 output:
   video: {newtons_per_meter: 40, transparent_robot: true}

@@ -4,6 +4,9 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <cmath>
+#include <sstream>
+#include <iomanip>
 #include <stdexcept>
 
 #include "scenarios/run_recorder.h"
@@ -147,6 +150,75 @@ std::vector<std::string> WriteControlPlots(const std::string& run_dir, const std
   RunGnuplot(run_dir, "control_plots.gp");
   return {(fs::path(run_dir) / "plots" / "control_positions.png").string(),
           (fs::path(run_dir) / "plots" / "control_torques.png").string()};
+}
+
+std::vector<std::string> WriteStiffnessPlots(const std::string& run_dir, const std::vector<StiffnessPlotPhase>& phases) {
+  if (phases.empty()) return {};
+  constexpr double kDeg = 180.0 / M_PI;
+  fs::create_directories(fs::path(run_dir) / "plots");
+  // joints in order of appearance, and each phase's block index in the points file
+  std::vector<std::string> joints;
+  for (const auto& p : phases)
+    if (std::find(joints.begin(), joints.end(), p.joint) == joints.end()) joints.push_back(p.joint);
+  {
+    std::ofstream points(fs::path(run_dir) / "plots" / "stiffness_points.dat");
+    points << "# per phase (blocks in phase order): deflection [deg], external joint torque [N m]\n";
+    for (const auto& p : phases) {
+      points << "# " << p.joint << " " << p.start << "-" << p.end << " s\n";
+      for (size_t k = 0; k < p.deflection.size(); ++k) points << p.deflection[k] * kDeg << " " << p.external_torque[k] << "\n";
+      points << (p.deflection.empty() ? "NaN NaN\n" : "") << "\n\n";
+    }
+    std::ofstream fits(fs::path(run_dir) / "plots" / "stiffness_fits.dat");
+    fits << "# per joint (blocks in joint order): desired, measured stiffness, 95 % half interval [N m/rad]\n";
+    for (const std::string& j : joints) {
+      fits << "# " << j << "\n";
+      for (const auto& p : phases)
+        if (p.joint == j && p.fitted) fits << p.desired_stiffness << " " << p.slope << " " << p.slope_half_interval << "\n";
+      fits << "NaN NaN NaN\n\n\n";
+    }
+  }
+  std::ofstream gp(fs::path(run_dir) / "stiffness_plots.gp");
+  gp << "# gnuplot script written by icub_forcesim_run; run from the run folder: gnuplot stiffness_plots.gp\n"
+     << "set terminal pngcairo size 1400,1000 font ',10' noenhanced\nset grid\nset key top left font ',8'\n";
+  const char* colours[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b"};
+  const int rows = (static_cast<int>(joints.size()) + 1) / 2;
+  gp << "set output 'plots/stiffness_fit.png'\nset multiplot layout " << rows << ",2 title "
+     << Quoted("Impedance: external joint torque against deflection per phase: points, fit (solid), desired K_d (dashed)")
+     << "\nset xlabel 'deflection q - q_d [deg]'\nset ylabel 'external joint torque [N m]'\n";
+  for (const std::string& j : joints) {
+    gp << "set title " << Quoted(j) << "\nplot ";
+    bool first = true;
+    int colour = 0;
+    for (size_t b = 0; b < phases.size(); ++b) {
+      const auto& p = phases[b];
+      if (p.joint != j) continue;
+      const std::string c = colours[colour++ % 6];
+      std::ostringstream label;
+      label << std::fixed << std::setprecision(1) << "K_d " << p.desired_stiffness << " (" << p.start << "-" << p.end << " s)";
+      gp << (first ? "" : ", ") << "'plots/stiffness_points.dat' index " << b << " using 1:2 with points pt 7 ps 0.4 lc rgb '" << c
+         << "' title " << Quoted(label.str());
+      if (p.fitted) {
+        std::ostringstream fit;
+        fit << std::setprecision(4) << "fit " << p.slope << " +- " << p.slope_half_interval;
+        gp << ", " << p.slope / kDeg << " * x + " << p.intercept << " with lines lw 2 lc rgb '" << c << "' title " << Quoted(fit.str());
+      }
+      gp << ", " << p.desired_stiffness / kDeg << " * x with lines lw 1 dt 2 lc rgb '" << c << "' notitle";
+      first = false;
+    }
+    gp << "\n";
+  }
+  gp << "unset multiplot\n";
+  gp << "set output 'plots/stiffness_measured.png'\nset title "
+     << Quoted("Impedance: measured against desired stiffness, 95 % intervals (the line: measured = desired)")
+     << "\nset xlabel 'desired stiffness K_d [N m/rad]'\nset ylabel 'measured stiffness [N m/rad]'\nset key top left\nplot ";
+  for (size_t k = 0; k < joints.size(); ++k)
+    gp << (k ? ", " : "") << "'plots/stiffness_fits.dat' index " << k << " using 1:2:3 with yerrorlines lw 1.5 pt 7 lc rgb '"
+       << colours[k % 6] << "' title " << Quoted(joints[k]);
+  gp << ", x with lines lw 1 dt 2 lc rgb 'black' title 'desired'\n";
+  gp.close();
+  RunGnuplot(run_dir, "stiffness_plots.gp");
+  return {(fs::path(run_dir) / "plots" / "stiffness_fit.png").string(),
+          (fs::path(run_dir) / "plots" / "stiffness_measured.png").string()};
 }
 
 }  // namespace forcesim::scenarios

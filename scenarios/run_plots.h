@@ -30,4 +30,20 @@ std::vector<std::string> WriteRunPlots(const std::string& run_dir, const sim::Ro
 // tau_desired, tau_hat_seen, tau_true [N m]. Returns the PNG paths; throws like WriteRunPlots.
 std::vector<std::string> WriteControlPlots(const std::string& run_dir, const std::vector<std::string>& joints);
 
+// One phase of constant impedance gains of one joint, as the stiffness plots draw it.
+struct StiffnessPlotPhase {
+  std::string joint;
+  double start = 0, end = 0;       // [s]
+  double desired_stiffness = 0;    // [N m/rad]
+  bool fitted = false;
+  double slope = 0, intercept = 0, slope_half_interval = 0;  // the fit: tau_ext = slope delta + intercept
+  std::vector<double> deflection, external_torque;          // [rad], [N m]
+};
+
+// Writes <run_dir>/stiffness_plots.gp (data in plots/stiffness_*.dat) and runs gnuplot:
+// plots/stiffness_fit.png, per joint the points, their fits and the desired lines (Fig. 5.7), and
+// plots/stiffness_measured.png, measured against desired stiffness with the 95 % intervals
+// (Fig. 5.8). Returns the PNG paths; throws like WriteRunPlots.
+std::vector<std::string> WriteStiffnessPlots(const std::string& run_dir, const std::vector<StiffnessPlotPhase>& phases);
+
 }  // namespace forcesim::scenarios

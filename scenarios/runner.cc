@@ -13,6 +13,7 @@
 #include "scenarios/observers/plot_observer.h"
 #include "scenarios/observers/progress_observer.h"
 #include "scenarios/observers/sensor_statistics_observer.h"
+#include "scenarios/observers/stiffness_observer.h"
 #include "scenarios/observers/video_observer.h"
 
 namespace forcesim::scenarios {
@@ -57,6 +58,10 @@ RunSummary RunScenario(const Scenario& scenario, const RunOptions& options) {
   if (!scenario.controllers.empty())
     add(std::make_unique<ControlObserver>(session, csv ? output_dir : std::string(), scenario.output.csv_every_ticks,
                                           csv && options.plots));
+  {
+    auto stiffness = std::make_unique<StiffnessObserver>(session, csv ? output_dir : std::string(), csv && options.plots);
+    if (!stiffness->empty()) add(std::move(stiffness));
+  }
   if (video) add(std::make_unique<VideoObserver>(session, output_dir));
   if (options.progress) add(std::make_unique<ProgressObserver>(*options.progress));
   std::vector<RunObserver*> observers;

@@ -453,6 +453,8 @@ Scenario Parse(const YAML::Node& root, const std::string& file, const std::strin
       push.start_time = p.NonNegative("start", 0);
       push.duration = p.Positive("duration");
       push.sensed_by_skin = p.Boolean("sensed_by_skin", true);
+      push.ramp_time = p.NonNegative("ramp", 0);
+      if (push.ramp_time > push.duration / 2) p.Fail("ramp", "expected at most half the duration (" + NumberText(push.duration / 2) + " s)");
       p.RejectUnknown();
       s.pushes.push_back(push);
     }

@@ -124,6 +124,8 @@ void Simulator::AddPush(const Push& push) {
     throw SimError("push on '" + push.link + "': expected finite point, force and torque");
   if (!(push.duration >= 0) || !std::isfinite(push.start_time))
     throw SimError("push on '" + push.link + "': expected a finite start time and a duration >= 0");
+  if (!(push.ramp_time >= 0) || push.ramp_time > push.duration / 2)
+    throw SimError("push on '" + push.link + "': expected a ramp time from 0 to half the duration");
   pushes_.push_back({push, link});
   active_pushes_.reserve(pushes_.size());
 }
@@ -151,9 +153,13 @@ void Simulator::Tick() {
   // Pushes at t: force at the point, converted to MuJoCo's [force, torque about xipos].
   active_pushes_.clear();
   mju_zero(d->xfrc_applied, 6 * m->nbody);
-  for (const ResolvedPush& p : pushes_) {
-    if (!p.push.ActiveAt(t)) continue;
-    active_pushes_.push_back(p);
+  for (const ResolvedPush& resolved : pushes_) {
+    if (!resolved.push.ActiveAt(t)) continue;
+    active_pushes_.push_back(resolved);
+    ResolvedPush& p = active_pushes_.back();  // what acts at t (a ramp scales it)
+    const double scale = resolved.push.ScaleAt(t);
+    p.push.force_world *= scale;
+    p.push.torque_world *= scale;
     const int b = layout_.link_body[p.link];
     const Eigen::Vector3d point_world = BodyPosition(d, b) + BodyRotation(d, b) * p.push.point_in_link;
     const Eigen::Vector3d arm = point_world - Vec3(d->xipos + 3 * b);

@@ -120,6 +120,8 @@ TEST(Scenario, BadScenariosNameFileFieldAndExpectation) {
                       "estimator.outages", "the estimator is off");
   ExpectScenarioError(std::string(kMinimal) + "controllers:\n  - {law: joint_pd, groups: all, schedule: [{time: 0.05, gains: {velocity_filter_cutoff: 9}}]}\n",
                       "controllers[0].schedule[0].gains.velocity_filter_cutoff", "cannot change during a run");
+  ExpectScenarioError(std::string(kMinimal) + "pushes:\n  - {link: l_hand, force: [1, 0, 0], duration: 0.05, ramp: 0.03}\n",
+                      "pushes[0].ramp", "at most half the duration");
   ExpectScenarioError(std::string(kMinimal) + "decoupling: {coulomb_compensation: 1}\n", "decoupling",
                       "has no effect: no control law commands joint accelerations");
   ExpectScenarioError(std::string(kMinimal) + "controllers:\n  - {law: joint_pd, groups: all, joint_gains: {'': {kp: 3}}}\n",

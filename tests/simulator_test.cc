@@ -234,6 +234,33 @@ TEST(Simulator, PushAppearsInTruthAsTheAppliedWrench) {
   EXPECT_EQ(active_ticks, 10);
 }
 
+// A ramped push (a slowly varying force): a trapezoid in time, 0 -> full over the ramp, held,
+// full -> 0 over the last ramp; the truth carries the force that acts at each instant.
+TEST(Simulator, ARampedPushRisesAndFallsLinearly) {
+  Simulator sim(kRobotOnly);
+  Push push;
+  push.link = "l_hand";
+  push.force_world << 2, -4, 6;
+  push.start_time = 0.004;
+  push.duration = 0.020;
+  push.ramp_time = 0.008;
+  sim.AddPush(push);
+  const int hand = sim.layout().FindLink("l_hand");
+  for (int tick = 0; tick < 30; ++tick) {
+    sim.Tick();
+    const double t = sim.truth().time;
+    // by hand: 0 before 4 ms, (t - 4 ms) / 8 ms up to 12 ms, 1 up to 16 ms, (24 ms - t) / 8 ms to 24 ms
+    double expected = 0;
+    if (t >= 0.004 - 1e-12 && t < 0.024 - 1e-12)
+      expected = t < 0.012 ? (t - 0.004) / 0.008 : t < 0.016 ? 1.0 : (0.024 - t) / 0.008;
+    EXPECT_LT((sim.truth().external[hand].wrench_at_point_in_world.force - expected * push.force_world).norm(), 1e-9)
+        << "t = " << t;
+  }
+  Push bad = push;
+  bad.ramp_time = 0.011;  // more than half the duration
+  EXPECT_THROW(sim.AddPush(bad), SimError);
+}
+
 TEST(Simulator, StandingRobotContactForcesCarryItsWeight) {
   Simulator sim(kFloatingScene);
   const RobotLayout& layout = sim.layout();
