@@ -28,6 +28,10 @@ int main(int argc, char** argv) {
   app.add_option("scenario", scenario_file, "scenario YAML file (default: the built-in scenario)");
   app.add_option("-o,--output", output, "folder that receives <scenario name>/ (default: runs)");
   app.add_option("--duration", duration, "override the scenario duration [s]")->check(CLI::PositiveNumber);
+  std::vector<std::string> sets;
+  app.add_option("--set", sets,
+                 "override one scenario field before it is read, field=YAML value (repeatable), e.g. "
+                 "--set controllers[0].gains.stiffness=17.2 --set noise.seed=3 --set name=run_3");
   app.add_flag("--no-video", no_video, "skip the MP4 (faster)");
   app.add_flag("--no-csv", no_csv, "skip the CSV streams (and the plots)");
   app.add_flag("--no-plots", no_plots, "skip the PNG plots");
@@ -88,7 +92,10 @@ int main(int argc, char** argv) {
       std::cout << RunOfflineEstimation(offline).table;
       return 0;
     }
-    Scenario scenario = scenario_file.empty() ? DefaultScenario() : LoadScenarioFile(scenario_file);
+    std::vector<ScenarioOverride> overrides;
+    for (const std::string& assignment : sets) overrides.push_back(ParseScenarioOverride(assignment));
+    Scenario scenario = scenario_file.empty() ? DefaultScenario(overrides) : LoadScenarioFile(scenario_file, overrides);
+    scenario.overrides = overrides;
     if (duration > 0) scenario.duration = duration;
     RunOptions options;
     options.output_root = output;

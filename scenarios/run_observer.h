@@ -5,6 +5,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "scenarios/estimate_grading.h"
@@ -32,6 +33,9 @@ struct RunSummary {
   double render_wall_seconds = 0;
   int video_frames = 0;
   EstimateReport estimates;
+  // One number per line of metrics.csv (what a sweep collects): "<what>.<where>.<quantity>", e.g.
+  // control.r_elbow.q_rms_deg, stiffness.r_elbow.phase0.fit, estimator.joint_torque_rms.
+  std::vector<std::pair<std::string, double>> metrics;
   // The summary table as observers contribute to it: lines under the run's header, sections in
   // observer order, lines above the output folder.
   std::string header_lines, sections, footer_lines;

@@ -6,6 +6,7 @@
 #include <iomanip>
 #include <sstream>
 
+#include "scenarios/csv_writer.h"
 #include "scenarios/observers/contact_detection_observer.h"
 #include "scenarios/observers/control_observer.h"
 #include "scenarios/observers/csv_observer.h"
@@ -76,6 +77,7 @@ RunSummary RunScenario(const Scenario& scenario, const RunOptions& options) {
   table << "scenario        " << scenario.name << "  (" << scenario.source << ")\n";
   table << "scene           " << scenario.scene_file << "\n";
   table << "robot           " << scenario.robot.name << " (" << scenario.robot.source << ")\n";
+  for (const ScenarioOverride& o : scenario.overrides) table << "--set           " << o.path << " = " << o.value << "\n";
   table << "noise           " << scenario.noise_preset << " (seed " << scenario.noise.seed << ")\n";
   table << std::setprecision(3) << "simulated       " << summary.simulated_seconds << " s in " << summary.ticks
         << " ticks of " << session.timestep() * 1e3 << " ms\n";
@@ -95,6 +97,13 @@ RunSummary RunScenario(const Scenario& scenario, const RunOptions& options) {
   summary.table = table.str();
   std::ofstream(summary.output_dir + "/summary.txt") << summary.table;
   summary.files.push_back(summary.output_dir + "/summary.txt");
+  // What a sweep collects: the run's numbers.
+  summary.metrics.emplace_back("run.real_time_factor", summary.simulated_seconds / summary.simulation_wall_seconds);
+  {
+    CsvWriter metrics(summary.output_dir + "/metrics.csv", {"metric", "value"});
+    for (const auto& [name, value] : summary.metrics) metrics.Add(name).Add(value).EndRow();
+  }
+  summary.files.push_back(summary.output_dir + "/metrics.csv");
   return summary;
 }
 

@@ -577,7 +577,89 @@ Scenario Parse(const YAML::Node& root, const std::string& file, const std::strin
 
 }  // namespace
 
-Scenario LoadScenarioText(const std::string& text, const std::string& source, const std::string& base_dir) {
+namespace {
+
+// Applies one override to the document (see scenario.h).
+void ApplyOverride(YAML::Node& root, const ScenarioOverride& o, const std::string& source) {
+  const std::string where = source + ": --set " + o.path + ": ";
+  YAML::Node value;
+  try {
+    value = YAML::Load(o.value);
+  } catch (const YAML::Exception& e) {
+    throw ScenarioError(where + "the value '" + o.value + "' is not YAML: " + e.msg);
+  }
+  // tokens: keys and [index] parts, in order
+  struct Step {
+    std::string key;
+    long index = -1;  // >= 0: a sequence index
+  };
+  std::vector<Step> steps;
+  size_t i = 0;
+  while (i < o.path.size()) {
+    if (o.path[i] == '.') {
+      ++i;
+      continue;
+    }
+    if (o.path[i] == '[') {
+      const size_t close = o.path.find(']', i);
+      if (close == std::string::npos) throw ScenarioError(where + "expected ']' after '['");
+      const std::string digits = o.path.substr(i + 1, close - i - 1);
+      if (digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos)
+        throw ScenarioError(where + "expected a whole number in [" + digits + "]");
+      steps.push_back({"", std::stol(digits)});
+      i = close + 1;
+      continue;
+    }
+    const size_t end = o.path.find_first_of(".[", i);
+    steps.push_back({o.path.substr(i, end == std::string::npos ? std::string::npos : end - i), -1});
+    i = end == std::string::npos ? o.path.size() : end;
+  }
+  if (steps.empty()) throw ScenarioError(where + "expected a field path");
+  YAML::Node node;
+  node.reset(root);
+  std::string walked;
+  for (size_t k = 0; k < steps.size(); ++k) {
+    const Step& step = steps[k];
+    const bool last = k + 1 == steps.size();
+    if (step.index >= 0) {
+      if (!node.IsSequence())
+        throw ScenarioError(where + (walked.empty() ? "the document" : walked) + " is not a list; expected a field name, not [" +
+                            std::to_string(step.index) + "]");
+      if (static_cast<size_t>(step.index) >= node.size())
+        throw ScenarioError(where + walked + " has " + std::to_string(node.size()) + " entries; expected an index below that");
+      walked += "[" + std::to_string(step.index) + "]";
+      if (last) {
+        node[static_cast<size_t>(step.index)] = value;
+        return;
+      }
+      YAML::Node next = node[static_cast<size_t>(step.index)];
+      node.reset(next);
+    } else {
+      if (!node.IsMap() && !node.IsNull())
+        throw ScenarioError(where + walked + " is not a map; expected no field '" + step.key + "' below it");
+      walked += (walked.empty() ? "" : ".") + step.key;
+      if (last) {
+        node[step.key] = value;
+        return;
+      }
+      if (!node[step.key].IsDefined() || node[step.key].IsNull()) node[step.key] = YAML::Node(YAML::NodeType::Map);  // a new map
+      YAML::Node next = node[step.key];
+      node.reset(next);
+    }
+  }
+}
+
+}  // namespace
+
+ScenarioOverride ParseScenarioOverride(const std::string& assignment) {
+  const size_t equals = assignment.find('=');
+  if (equals == std::string::npos || equals == 0)
+    throw ScenarioError("--set " + assignment + ": expected field=value, e.g. controllers[0].gains.stiffness=30");
+  return {assignment.substr(0, equals), assignment.substr(equals + 1)};
+}
+
+Scenario LoadScenarioText(const std::string& text, const std::string& source, const std::string& base_dir,
+                          const std::vector<ScenarioOverride>& overrides) {
   YAML::Node root;
   try {
     root = YAML::Load(text);
@@ -585,6 +667,7 @@ Scenario LoadScenarioText(const std::string& text, const std::string& source, co
     throw ScenarioError(source + ": line " + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
   }
   if (!root || root.IsNull()) throw ScenarioError(source + ": document: empty; expected a scenario map");
+  for (const ScenarioOverride& o : overrides) ApplyOverride(root, o, source);
   try {
     return Parse(root, source, base_dir);
   } catch (const YAML::Exception& e) {
@@ -592,13 +675,13 @@ Scenario LoadScenarioText(const std::string& text, const std::string& source, co
   }
 }
 
-Scenario LoadScenarioFile(const std::string& path) {
+Scenario LoadScenarioFile(const std::string& path, const std::vector<ScenarioOverride>& overrides) {
   std::ifstream in(path);
   if (!in) throw ScenarioError(path + ": file: cannot be opened; expected a scenario YAML file");
   std::stringstream text;
   text << in.rdbuf();
   const fs::path folder = fs::path(path).parent_path();
-  return LoadScenarioText(text.str(), path, folder.empty() ? "." : folder.string());
+  return LoadScenarioText(text.str(), path, folder.empty() ? "." : folder.string(), overrides);
 }
 
 const std::string& DefaultScenarioText() {
@@ -606,6 +689,8 @@ const std::string& DefaultScenarioText() {
   return text;
 }
 
-Scenario DefaultScenario() { return LoadScenarioText(DefaultScenarioText(), "<built-in default scenario>", ""); }
+Scenario DefaultScenario(const std::vector<ScenarioOverride>& overrides) {
+  return LoadScenarioText(DefaultScenarioText(), "<built-in default scenario>", "", overrides);
+}
 
 }  // namespace forcesim::scenarios

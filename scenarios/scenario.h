@@ -85,6 +85,12 @@ struct OutputSettings {
   VideoSettings video;
 };
 
+// One field of a scenario replaced before it is parsed (the runner's --set; LoadScenarioText).
+struct ScenarioOverride {
+  std::string path;   // e.g. controllers[0].gains.stiffness
+  std::string value;  // YAML, e.g. 30 or [0, 0, -5]
+};
+
 struct Scenario {
   std::string source;       // file it was read from, or "<built-in default>"
   std::string name;         // also the output folder name
@@ -117,16 +123,26 @@ struct Scenario {
   std::vector<sim::Push> pushes;
   EstimatorScenarioSettings estimator;
   OutputSettings output;
+  std::vector<ScenarioOverride> overrides;  // the fields changed on the command line (listed in the summary)
 };
 
 // Parses and validates a scenario. Joint and link names are checked against the scene
 // (which is loaded for that); relative scene paths resolve against the scenario's folder,
 // then against the project's models folder. Throws ScenarioError.
-Scenario LoadScenarioFile(const std::string& path);
-Scenario LoadScenarioText(const std::string& yaml_text, const std::string& source, const std::string& base_dir);
+//
+// Overrides replace one field each before the scenario is parsed, as the runner's `--set` does:
+// a path of map keys and sequence indices (`controllers[0].gains.stiffness`, `noise.seed`,
+// `name`) and a YAML value (`30`, `[0, 0, -5]`, `{kp: 3}`). A missing map key is created; an index
+// past the end, a path through a scalar or a value that is not YAML is a ScenarioError naming
+// the override.
+// "path=value" -> override; ScenarioError when there is no '=' or the path is empty.
+ScenarioOverride ParseScenarioOverride(const std::string& assignment);
+Scenario LoadScenarioFile(const std::string& path, const std::vector<ScenarioOverride>& overrides = {});
+Scenario LoadScenarioText(const std::string& yaml_text, const std::string& source, const std::string& base_dir,
+                          const std::vector<ScenarioOverride>& overrides = {});
 
 // The built-in default: the fixed-base iCub moves its left arm while its left hand is pushed.
-Scenario DefaultScenario();
+Scenario DefaultScenario(const std::vector<ScenarioOverride>& overrides = {});
 const std::string& DefaultScenarioText();
 
 }  // namespace forcesim::scenarios

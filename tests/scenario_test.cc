@@ -289,6 +289,33 @@ TEST(Scenario, EveryLawHonoursItsRuntimeGains) {
   EXPECT_LT(((yb - ya) - 0.5 * (yc - ya)).cwiseAbs().maxCoeff(), 1e-9 * (yc - ya).cwiseAbs().maxCoeff());
 }
 
+// --set: one field replaced before parsing; bad paths are clear errors naming the override.
+TEST(Scenario, OverridesReplaceFieldsBeforeParsing) {
+  const Scenario s = LoadScenarioText(std::string(kMinimal) + "controllers:\n  - {law: joint_pd, groups: all, gains: {kp: 30}}\n",
+                                      "<test>", "",
+                                      {ParseScenarioOverride("controllers[0].gains.kp=45"), ParseScenarioOverride("noise.seed=9"),
+                                       ParseScenarioOverride("name=other"),
+                                       ParseScenarioOverride("pushes=[{link: l_hand, force: [0, 0, -3], duration: 0.05}]")});
+  EXPECT_EQ(s.controllers[0].setup.gains.at("kp")(0), 45);
+  EXPECT_EQ(s.noise.seed, 9u);
+  EXPECT_EQ(s.name, "other");
+  ASSERT_EQ(s.pushes.size(), 1u);
+  EXPECT_EQ(s.pushes[0].force_world.z(), -3);
+  auto error_of = [](const std::string& assignment) {
+    try {
+      LoadScenarioText(kMinimal, "<test>", "", {ParseScenarioOverride(assignment)});
+    } catch (const ScenarioError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(error_of("controllers[2].law=joint_pd").find("--set controllers[2].law"), std::string::npos);
+  EXPECT_NE(error_of("name.first=x").find("name is not a map"), std::string::npos);
+  EXPECT_NE(error_of("duration=[1, ").find("is not YAML"), std::string::npos);
+  EXPECT_NE(error_of("duration=-1").find("duration"), std::string::npos);  // then the loader's own check
+  EXPECT_THROW(ParseScenarioOverride("no_equals_sign"), ScenarioError);
+}
+
 TEST(Scenario, TrajectoryFollowsSineAndMinJerkWaypoints) {
   JointReference sine;
   sine.joint = "b";

@@ -79,6 +79,14 @@ void ContactDetectionObserver::Finish(const Session& session, RunSummary& summar
         << std::setw(12) << g.missed_seconds << "\n";
   }
   summary.sections += out.str();
+  for (size_t i = 0; i < grades_.size(); ++i) {
+    const std::string prefix = "contact." + session.estimator_model().ft_sensors()[i].name + ".";
+    summary.metrics.emplace_back(prefix + "threshold", detector->threshold()[i]);
+    summary.metrics.emplace_back(prefix + "onset_latency", grades_[i].worst_onset_latency);
+    summary.metrics.emplace_back(prefix + "offset_latency", grades_[i].worst_offset_latency);
+    summary.metrics.emplace_back(prefix + "false_positive_seconds", grades_[i].false_positive_seconds);
+    summary.metrics.emplace_back(prefix + "missed_seconds", grades_[i].missed_seconds);
+  }
 }
 
 }  // namespace forcesim::scenarios

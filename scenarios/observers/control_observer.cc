@@ -150,6 +150,14 @@ void ControlObserver::Finish(const Session& session, RunSummary& summary) {
     out << "\n";
   }
   summary.sections += out.str();
+  for (const JointGrade& g : grades_) {
+    const std::string prefix = "control." + names[g.joint] + ".";
+    summary.metrics.emplace_back(prefix + "q_rms_deg", g.PositionRms() * kDegrees);
+    summary.metrics.emplace_back(prefix + "q_max_deg", g.position_max * kDegrees);
+    if (g.torque_ticks > 0) summary.metrics.emplace_back(prefix + "tau_rms", g.TorqueRms());
+    if (g.seen_ticks > 0) summary.metrics.emplace_back(prefix + "tau_hat_seen_rms", g.SeenRms());
+    summary.metrics.emplace_back(prefix + "fallback_seconds", g.fallback_seconds);
+  }
   if (!csv_) return;
   csv_.reset();
   summary.files.push_back(output_dir_ + "/controllers.csv");

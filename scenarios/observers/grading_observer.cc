@@ -45,6 +45,13 @@ void GradingObserver::Finish(const Session& session, RunSummary& summary) {
   }
   r.joint_torque_rms = grader_.joint_torque_rms();
   r.joint_torque_max = grader_.joint_torque_max_abs_error();
+  summary.metrics.emplace_back("estimator.joint_torque_rms", r.joint_torque_rms);
+  summary.metrics.emplace_back("estimator.joint_torque_max", r.joint_torque_max);
+  const char* axes[] = {"fx", "fy", "fz", "mx", "my", "mz"};
+  for (size_t i = 0; i < r.ft_sensors.size(); ++i)
+    if (r.prediction_error[i].count() > 1)
+      for (int a = 0; a < 6; ++a)
+        summary.metrics.emplace_back("estimator." + r.ft_sensors[i] + ".prediction_sigma_" + axes[a], r.prediction_error[i].sigma()(a));
 }
 
 }  // namespace forcesim::scenarios

@@ -88,6 +88,14 @@ void StiffnessObserver::Finish(const Session& session, RunSummary& summary) {
     out << std::setw(6) << p.fit.n << "\n";
   }
   summary.sections += out.str();
+  std::map<int, int> phase_number;  // per joint, counting its phases
+  for (const Phase& p : phases_) {
+    const std::string prefix = "stiffness." + names[p.joint] + ".phase" + std::to_string(phase_number[p.joint]++) + ".";
+    summary.metrics.emplace_back(prefix + "desired", p.desired_stiffness);
+    if (!p.fit.valid) continue;
+    summary.metrics.emplace_back(prefix + "fit", p.fit.slope);
+    summary.metrics.emplace_back(prefix + "half_interval", p.fit.slope_half_interval);
+  }
   if (output_dir_.empty()) return;
 
   {
