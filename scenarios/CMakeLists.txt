@@ -18,6 +18,7 @@ add_library(forcesim_scenarios
   robot_config.cc
   session.cc
   line_fit.cc
+  sweep.cc
   observers/stiffness_observer.cc
   observers/contact_detection_observer.cc
   observers/control_observer.cc

@@ -4,6 +4,7 @@
 
 #include "scenarios/offline_estimation.h"
 #include "scenarios/runner.h"
+#include "scenarios/sweep.h"
 #include "scenarios/scenario.h"
 #include "sim/robot_layout.h"
 
@@ -28,6 +29,15 @@ int main(int argc, char** argv) {
   app.add_option("scenario", scenario_file, "scenario YAML file (default: the built-in scenario)");
   app.add_option("-o,--output", output, "folder that receives <scenario name>/ (default: runs)");
   app.add_option("--duration", duration, "override the scenario duration [s]")->check(CLI::PositiveNumber);
+  std::string sweep_file, collect_file;
+  app.add_option("--sweep", sweep_file,
+                 "print one runner command per point of a sweep file's grid (pipe them to bash, GNU parallel or a Slurm "
+                 "array; see README 'Sweeps')")
+      ->check(CLI::ExistingFile)
+      ->group("Sweeps");
+  app.add_option("--collect", collect_file, "collect the runs of a sweep file into <output>/sweep.csv and its plot")
+      ->check(CLI::ExistingFile)
+      ->group("Sweeps");
   std::vector<std::string> sets;
   app.add_option("--set", sets,
                  "override one scenario field before it is read, field=YAML value (repeatable), e.g. "
@@ -87,6 +97,18 @@ int main(int argc, char** argv) {
     return 0;
   }
   try {
+    if (!sweep_file.empty()) {
+      const Sweep sweep = LoadSweepFile(sweep_file);
+      for (const std::string& command : SweepCommands(sweep, argv[0])) std::cout << command << "\n";
+      return 0;
+    }
+    if (!collect_file.empty()) {
+      const SweepCollection c = CollectSweep(LoadSweepFile(collect_file));
+      std::cout << "sweep table     " << c.csv << "\n";
+      if (!c.plot.empty()) std::cout << "sweep plot      " << c.plot << "\n";
+      for (const std::string& m : c.missing) std::cout << "not run         " << m << " (no metrics.csv)\n";
+      return c.missing.empty() ? 0 : 4;
+    }
     if (!offline.sensors_csv.empty()) {
       offline.output_dir = output + "/offline";
       std::cout << RunOfflineEstimation(offline).table;

@@ -1,0 +1,219 @@
+#include "scenarios/sweep.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "scenarios/csv_reader.h"
+#include "scenarios/yaml_fields.h"
+
+namespace forcesim::scenarios {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string YamlText(const YAML::Node& node) {
+  YAML::Emitter out;
+  out << YAML::Flow << node;
+  return out.c_str();
+}
+
+// 'text' quoted for a POSIX shell.
+std::string ShellQuoted(const std::string& text) {
+  std::string quoted = "'";
+  for (char c : text) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return quoted + "'";
+}
+
+// A field written into a CSV header or gnuplot title: commas would split it.
+std::string Label(const std::string& text) {
+  std::string label = text;
+  std::replace(label.begin(), label.end(), ',', ';');
+  return label;
+}
+
+}  // namespace
+
+Sweep LoadSweepFile(const std::string& path) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    throw ScenarioError(path + ": file: cannot be opened; expected a sweep YAML file");
+  } catch (const YAML::Exception& e) {
+    throw ScenarioError(path + ": line " + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
+  }
+  if (!root || root.IsNull()) throw ScenarioError(path + ": document: empty; expected a sweep map");
+  Fields f(root, path, "");
+  Sweep sweep;
+  sweep.source = path;
+  sweep.name = f.String("name");
+  if (sweep.name.empty() || sweep.name.find_first_of("/\\ ") != std::string::npos)
+    f.Fail("name", "expected a name without spaces or slashes (it names the runs' folders)");
+  const fs::path scenario = f.String("scenario");
+  sweep.scenario = (scenario.is_absolute() ? scenario : fs::path(path).parent_path() / scenario).lexically_normal().string();
+  if (!fs::is_regular_file(sweep.scenario)) f.Fail("scenario", "file '" + sweep.scenario + "' not found");
+  sweep.output = f.String("output", "runs/" + sweep.name);
+  if (f.Has("set")) {
+    const YAML::Node set = f.Node("set");
+    if (!set.IsMap()) f.Fail("set", "expected a map field -> value");
+    for (const auto& kv : set) sweep.fixed.push_back({kv.first.as<std::string>(), YamlText(kv.second)});
+  }
+  const YAML::Node grid = f.Node("grid");
+  if (!grid || !grid.IsSequence() || grid.size() == 0) f.Fail("grid", "expected a list of {field, values}");
+  for (size_t i = 0; i < grid.size(); ++i) {
+    Fields g(grid[i], path, "grid[" + std::to_string(i) + "]");
+    Sweep::Parameter p;
+    p.field = g.String("field");
+    const YAML::Node values = g.Node("values");
+    if (!values || !values.IsSequence() || values.size() == 0) g.Fail("values", "expected a non-empty list of values");
+    for (const auto& v : values) p.values.push_back(YamlText(v));
+    g.RejectUnknown();
+    sweep.grid.push_back(p);
+  }
+  if (f.Has("flags")) sweep.flags = f.StringList("flags");
+  for (const std::string& flag : sweep.flags)
+    if (flag == "-o" || flag == "--output" || flag == "--set" || flag.rfind("--set=", 0) == 0)
+      f.Fail("flags", "'" + flag + "' is the sweep's own (output and grid); expected other runner options");
+  if (f.Has("plot")) {
+    Fields p(f.Node("plot"), path, "plot");
+    sweep.plot_x = p.String("x");
+    sweep.plot_y = p.StringList("y");
+    bool found = false;
+    for (const auto& g : sweep.grid) found |= g.field == sweep.plot_x;
+    if (!found) p.Fail("x", "'" + sweep.plot_x + "' is not a grid field");
+    if (sweep.plot_y.empty()) p.Fail("y", "expected at least one metric");
+    p.RejectUnknown();
+  }
+  f.RejectUnknown();
+  // every point must load: a bad field or value is reported now, not by one of the runs
+  for (const SweepPoint& point : ExpandSweep(sweep)) {
+    try {
+      LoadScenarioFile(sweep.scenario, point.overrides);
+    } catch (const ScenarioError& e) {
+      throw ScenarioError(path + ": point " + point.name + ": " + e.what());
+    }
+  }
+  return sweep;
+}
+
+std::vector<SweepPoint> ExpandSweep(const Sweep& sweep) {
+  size_t total = 1;
+  for (const auto& p : sweep.grid) total *= p.values.size();
+  std::vector<SweepPoint> points;
+  for (size_t k = 0; k < total; ++k) {
+    SweepPoint point;
+    char name[32];
+    std::snprintf(name, sizeof(name), "_%03zu", k);
+    point.name = sweep.name + name;
+    point.overrides = sweep.fixed;
+    size_t rest = k;
+    std::vector<size_t> index(sweep.grid.size());
+    for (size_t g = sweep.grid.size(); g-- > 0;) {  // the last field fastest
+      index[g] = rest % sweep.grid[g].values.size();
+      rest /= sweep.grid[g].values.size();
+    }
+    for (size_t g = 0; g < sweep.grid.size(); ++g) {
+      point.values.push_back(sweep.grid[g].values[index[g]]);
+      point.overrides.push_back({sweep.grid[g].field, point.values.back()});
+    }
+    point.overrides.push_back({"name", point.name});
+    points.push_back(point);
+  }
+  return points;
+}
+
+std::vector<std::string> SweepCommands(const Sweep& sweep, const std::string& program) {
+  std::vector<std::string> commands;
+  for (const SweepPoint& point : ExpandSweep(sweep)) {
+    std::string c = ShellQuoted(program) + " " + ShellQuoted(sweep.scenario);
+    for (const ScenarioOverride& o : point.overrides) c += " --set " + ShellQuoted(o.path + "=" + o.value);
+    c += " -o " + ShellQuoted(sweep.output) + " -q";
+    for (const std::string& flag : sweep.flags) c += " " + ShellQuoted(flag);
+    commands.push_back(c);
+  }
+  return commands;
+}
+
+SweepCollection CollectSweep(const Sweep& sweep) {
+  const std::vector<SweepPoint> points = ExpandSweep(sweep);
+  std::vector<std::map<std::string, std::string>> metrics(points.size());
+  std::vector<std::string> metric_names;
+  SweepCollection collection;
+  for (size_t k = 0; k < points.size(); ++k) {
+    const std::string file = (fs::path(sweep.output) / points[k].name / "metrics.csv").string();
+    if (!fs::is_regular_file(file)) {
+      collection.missing.push_back(points[k].name);
+      continue;
+    }
+    ReadCsvRows(file, [&](const std::vector<std::string>& fields, long line) {
+      if (line == 1) return;
+      if (fields.size() != 2) throw ScenarioError(file + ": line " + std::to_string(line) + ": expected metric,value");
+      if (std::find(metric_names.begin(), metric_names.end(), fields[0]) == metric_names.end()) metric_names.push_back(fields[0]);
+      metrics[k][fields[0]] = fields[1];
+    });
+  }
+  fs::create_directories(sweep.output);
+  collection.csv = (fs::path(sweep.output) / "sweep.csv").string();
+  {
+    std::ofstream csv(collection.csv);
+    if (!csv) throw ScenarioError(collection.csv + ": cannot be written");
+    csv << "run";
+    for (const auto& p : sweep.grid) csv << "," << Label(p.field);
+    for (const auto& m : metric_names) csv << "," << Label(m);
+    csv << "\n";
+    for (size_t k = 0; k < points.size(); ++k) {
+      csv << points[k].name;
+      for (const std::string& v : points[k].values) csv << "," << Label(v);
+      for (const auto& m : metric_names) {
+        const auto it = metrics[k].find(m);
+        csv << "," << (it == metrics[k].end() ? "" : it->second);
+      }
+      csv << "\n";
+    }
+  }
+  if (sweep.plot_x.empty() || collection.missing.size() == points.size()) return collection;  // nothing to draw
+  // the plot: each y metric against the x field, one point per run
+  auto column = [&](const std::string& name) -> int {
+    int c = 2;
+    for (const auto& p : sweep.grid) {
+      if (p.field == name) return c;
+      ++c;
+    }
+    for (const auto& m : metric_names) {
+      if (m == name) return c;
+      ++c;
+    }
+    return -1;
+  };
+  const std::string script = (fs::path(sweep.output) / "sweep.gp").string();
+  {
+    std::ofstream gp(script);
+    gp << "# gnuplot script written by icub_forcesim_run --collect; run from " << sweep.output << ": gnuplot sweep.gp\n"
+       << "set datafile separator ','\nset terminal pngcairo size 1200,800 font ',10' noenhanced\nset grid\n"
+       << "set output 'sweep.png'\nset key top left\nset title " << "'" << Label(sweep.name) << ": metrics against "
+       << Label(sweep.plot_x) << "'\nset xlabel '" << Label(sweep.plot_x) << "'\nplot ";
+    bool first = true;
+    for (const std::string& y : sweep.plot_y) {
+      const int c = column(y);
+      if (c < 0) throw ScenarioError(sweep.source + ": plot.y: no run wrote the metric '" + y + "'");
+      gp << (first ? "" : ", ") << "'sweep.csv' skip 1 using " << column(sweep.plot_x) << ":" << c
+         << " with points pt 7 ps 1.2 title '" << Label(y) << "'";
+      first = false;
+    }
+    gp << "\n";
+  }
+  const std::string command = "cd '" + sweep.output + "' && gnuplot sweep.gp 2> sweep_plot.log";
+  if (std::system(command.c_str()) != 0)
+    throw ScenarioError(script + ": gnuplot failed (see sweep_plot.log); install Debian's gnuplot-nox");
+  collection.plot = (fs::path(sweep.output) / "sweep.png").string();
+  return collection;
+}
+
+}  // namespace forcesim::scenarios

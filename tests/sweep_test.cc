@@ -1,0 +1,104 @@
+// Sweeps: a 2-point grid expands into two independent runner commands that the shell runs as
+// printed, and collecting reads each run's metrics.csv into one table whose numbers are the runs'
+// own; a bad grid value stops the expansion with the scenario's message; a missing run is named.
+#include "scenarios/sweep.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+
+#include "scenarios/csv_reader.h"
+#include "scenarios/runner.h"
+
+namespace forcesim::scenarios {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::map<std::string, std::string> MetricsOf(const std::string& file) {
+  std::map<std::string, std::string> m;
+  ReadCsvRows(file, [&](const std::vector<std::string>& f, long line) {
+    if (line > 1) m[f[0]] = f[1];
+  });
+  return m;
+}
+
+struct SweepFiles {
+  fs::path dir, sweep;
+};
+
+SweepFiles WriteSweep(const std::string& name, const std::string& grid) {
+  SweepFiles files;
+  files.dir = fs::temp_directory_path() / ("forcesim_sweep_test_" + name);
+  fs::remove_all(files.dir);
+  fs::create_directories(files.dir / "in");
+  std::ofstream(files.dir / "in" / "tiny.yaml") << "name: tiny\nscene: icub_mjcf/scene.xml\nduration: 1.0\n"
+                                                   "controllers:\n  - {law: joint_pd, groups: all, gains: {kp: 60}}\n"
+                                                   "trajectory:\n  - {joint: l_elbow, type: sine, amplitude: 0.3, frequency: 2}\n";
+  files.sweep = files.dir / "in" / "sweep.yaml";
+  std::ofstream(files.sweep) << "name: " << name << "\nscenario: tiny.yaml\noutput: " << (files.dir / "runs").string()
+                             << "\nset: {duration: 0.2}\ngrid:\n" << grid
+                             << "flags: [--no-video, --no-plots]\nplot: {x: \"controllers[0].gains.kp\", y: [control.l_elbow.q_rms_deg]}\n";
+  return files;
+}
+
+TEST(Sweep, ExpandsIntoCommandsAndCollectsTheRunsMetrics) {
+  const SweepFiles files = WriteSweep("kp", "  - {field: \"controllers[0].gains.kp\", values: [30, 90]}\n");
+  const Sweep sweep = LoadSweepFile(files.sweep.string());
+  const std::vector<SweepPoint> points = ExpandSweep(sweep);
+  ASSERT_EQ(points.size(), 2u);
+  EXPECT_EQ(points[0].name, "kp_000");
+  EXPECT_EQ(points[1].values[0], "90");
+  const std::vector<std::string> commands = SweepCommands(sweep, std::string(FORCESIM_BINARY_DIR) + "/scenarios/icub_forcesim_run");
+  ASSERT_EQ(commands.size(), 2u);
+  EXPECT_NE(commands[0].find("--set 'controllers[0].gains.kp=30'"), std::string::npos) << commands[0];
+  EXPECT_NE(commands[0].find("--set 'name=kp_000'"), std::string::npos) << commands[0];
+  // the shell runs the first command as printed; the second runs in this process
+  ASSERT_EQ(std::system((commands[0] + " > /dev/null").c_str()), 0) << commands[0];
+  RunOptions options;
+  options.output_root = sweep.output;
+  options.video = options.plots = false;
+  RunScenario(LoadScenarioFile(sweep.scenario, points[1].overrides), options);
+
+  const SweepCollection collection = CollectSweep(sweep);
+  EXPECT_TRUE(collection.missing.empty());
+  EXPECT_TRUE(fs::is_regular_file(collection.plot));
+  std::vector<std::vector<std::string>> rows;
+  ReadCsvRows(collection.csv, [&](const std::vector<std::string>& f, long) { rows.push_back(f); });
+  ASSERT_EQ(rows.size(), 3u);
+  const auto& header = rows[0];
+  const auto column = std::find(header.begin(), header.end(), "control.l_elbow.q_rms_deg") - header.begin();
+  ASSERT_LT(static_cast<size_t>(column), header.size());
+  EXPECT_EQ(header[1], "controllers[0].gains.kp");
+  for (size_t k = 0; k < 2; ++k) {
+    EXPECT_EQ(rows[k + 1][0], points[k].name);
+    EXPECT_EQ(rows[k + 1][1], points[k].values[0]);
+    const auto metrics = MetricsOf((fs::path(sweep.output) / points[k].name / "metrics.csv").string());
+    EXPECT_EQ(rows[k + 1][column], metrics.at("control.l_elbow.q_rms_deg"));
+  }
+  // the stiffer PD tracks the elbow's sine better: the grid value reached the run
+  EXPECT_LT(std::stod(rows[2][column]), std::stod(rows[1][column]));
+}
+
+TEST(Sweep, BadGridValuesAndMissingRunsAreNamed) {
+  const SweepFiles bad = WriteSweep("bad", "  - {field: \"controllers[0].gains.kp\", values: [30, -5]}\n");
+  try {
+    LoadSweepFile(bad.sweep.string());
+    FAIL() << "a negative kp was accepted";
+  } catch (const ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("point bad_001"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("kp of joint"), std::string::npos) << e.what();
+  }
+  const SweepFiles unrun = WriteSweep("unrun", "  - {field: \"controllers[0].gains.kp\", values: [30, 40]}\n");
+  const SweepCollection c = CollectSweep(LoadSweepFile(unrun.sweep.string()));
+  EXPECT_EQ(c.missing, (std::vector<std::string>{"unrun_000", "unrun_001"}));
+  EXPECT_TRUE(c.plot.empty());
+  for (const auto& entry : fs::directory_iterator(std::string(FORCESIM_SOURCE_DIR) + "/scenarios/sweeps"))
+    EXPECT_NO_THROW(LoadSweepFile(entry.path().string())) << entry.path();  // the shipped sweeps load
+}
+
+}  // namespace
+}  // namespace forcesim::scenarios
