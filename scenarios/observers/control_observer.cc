@@ -82,6 +82,7 @@ void ControlObserver::OnTick(const Session& session) {
     g.position_max = std::max(g.position_max, std::abs(e_q));
     g.q_min = std::min(g.q_min, truth.q(j));
     g.q_max = std::max(g.q_max, truth.q(j));
+    g.final_error = e_q;
     if (cmd.joint_fallback(j)) g.fallback_seconds += dt;
     const double tau_d = cmd.desired_torque(j);
     if (std::isfinite(tau_d)) {
@@ -154,6 +155,7 @@ void ControlObserver::Finish(const Session& session, RunSummary& summary) {
     const std::string prefix = "control." + names[g.joint] + ".";
     summary.metrics.emplace_back(prefix + "q_rms_deg", g.PositionRms() * kDegrees);
     summary.metrics.emplace_back(prefix + "q_max_deg", g.position_max * kDegrees);
+    summary.metrics.emplace_back(prefix + "q_final_error_deg", g.final_error * kDegrees);
     if (g.torque_ticks > 0) summary.metrics.emplace_back(prefix + "tau_rms", g.TorqueRms());
     if (g.seen_ticks > 0) summary.metrics.emplace_back(prefix + "tau_hat_seen_rms", g.SeenRms());
     summary.metrics.emplace_back(prefix + "fallback_seconds", g.fallback_seconds);

@@ -28,6 +28,7 @@ class ControlObserver : public RunObserver {
     double seen_sum_squares = 0;                        // tau_hat as seen - tau_true [N m]
     double fallback_seconds = 0;
     double q_min = 0, q_max = 0;                        // true position range [rad]
+    double final_error = 0;                             // q_ref - q_true at the last tick [rad]
     double PositionRms() const;                         // [rad]
     double TorqueRms() const;                           // [N m], NaN without desired torques
     double SeenRms() const;                             // [N m], NaN without virtual torques
