@@ -37,6 +37,7 @@ forcesim_add_test(impedance_law_test forcesim::scenarios)
 forcesim_add_test(control_observer_test forcesim::scenarios)
 forcesim_add_test(stiffness_test forcesim::scenarios)
 forcesim_add_test(sweep_test forcesim::scenarios)
+forcesim_add_test(experiments_test forcesim::scenarios)
 add_dependencies(sweep_test icub_forcesim_run)  # it runs a printed command
 forcesim_add_test(torque_law_test forcesim::scenarios)
 forcesim_add_test(gravity_compensator_test forcesim::scenarios)

@@ -47,6 +47,14 @@ void GradingObserver::Finish(const Session& session, RunSummary& summary) {
   r.joint_torque_max = grader_.joint_torque_max_abs_error();
   summary.metrics.emplace_back("estimator.joint_torque_rms", r.joint_torque_rms);
   summary.metrics.emplace_back("estimator.joint_torque_max", r.joint_torque_max);
+  for (size_t g = 0; g < r.subgraphs.size(); ++g) {
+    const SixAxisStatistics& e = r.external_error[g];
+    if (e.count() == 0) continue;
+    const Eigen::Matrix<double, 6, 1> rms = e.rms();
+    summary.metrics.emplace_back("estimator.external." + r.subgraphs[g] + ".force_rms", rms.head<3>().norm());
+    summary.metrics.emplace_back("estimator.external." + r.subgraphs[g] + ".torque_rms", rms.tail<3>().norm());
+    summary.metrics.emplace_back("estimator.external." + r.subgraphs[g] + ".ticks", static_cast<double>(e.count()));
+  }
   const char* axes[] = {"fx", "fy", "fz", "mx", "my", "mz"};
   for (size_t i = 0; i < r.ft_sensors.size(); ++i)
     if (r.prediction_error[i].count() > 1)

@@ -1,0 +1,63 @@
+// Shortened runs of the shipped experiments, asserting their physical result (not their numbers):
+// a push anywhere on the arm, located by the skin, is estimated from the proximal F/T sensor as
+// well on the upper arm as on the hand (scenarios/arm_pushes.yaml); the gravity compensator removes
+// most of an impedance-controlled arm's sag (scenarios/impedance_gravity.yaml, Fig. 6.12).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+
+#include "scenarios/observers/control_observer.h"
+#include "scenarios/observers/grading_observer.h"
+#include "scenarios/runner.h"
+#include "scenarios/scenario.h"
+#include "scenarios/session.h"
+
+namespace forcesim::scenarios {
+namespace {
+
+const std::string kScenarios = std::string(FORCESIM_SOURCE_DIR) + "/scenarios/";
+
+TEST(Experiments, APushOnTheUpperArmIsEstimatedAsWellAsOneOnTheHand) {
+  for (const char* link : {"l_upper_arm", "l_forearm", "l_hand"}) {
+    const Scenario s = LoadScenarioFile(kScenarios + "arm_pushes.yaml", {{"pushes[0].link", link}, {"duration", "2.0"}});
+    Session session(s);
+    GradingObserver grading(session);
+    RunSession(session, {&grading});
+    const estimator::EogModel& model = session.estimator_model();
+    const int arm = model.nodes()[model.link_frames()[model.FindLink(link)].node].subgraph;
+    const SixAxisStatistics& e = grading.grader().external_error(arm);
+    EXPECT_GT(e.count(), 900) << link;  // 1 s of one-contact ticks
+    const double push = s.pushes[0].force_world.norm();
+    // realistic sensors: about 0.3 N per F/T axis and the differentiated encoders; measured 0.71-0.81 N
+    EXPECT_LT(e.rms().head<3>().norm(), 0.2 * push) << link;
+    EXPECT_LT(e.rms().tail<3>().norm(), 0.2) << link;  // [N m]
+  }
+}
+
+TEST(Experiments, GravityCompensationRemovesMostOfTheImpedancesSag) {
+  auto final_errors = [](const char* gravity_compensation) {
+    const Scenario s = LoadScenarioFile(
+        kScenarios + "impedance_gravity.yaml",
+        {{"duration", "5.0"},
+         {"controllers[0].gains.gravity_compensation", gravity_compensation},
+         {"trajectory", "[{joint: r_shoulder_pitch, type: waypoints, points: [[1.5, -0.5236]]}, "
+                        "{joint: r_shoulder_roll, type: waypoints, points: [[1.5, 0.6458]]}, "
+                        "{joint: r_shoulder_yaw, type: waypoints, points: [[1.5, 0.1047]]}, "
+                        "{joint: r_elbow, type: waypoints, points: [[1.5, 1.2741]]}]"}});
+    Session session(s);
+    ControlObserver control(session, "", 1, false);
+    RunSession(session, {&control});
+    std::map<std::string, double> errors;
+    for (const auto& g : control.grades()) errors[session.layout().joint_names[g.joint]] = std::abs(g.final_error);
+    return errors;
+  };
+  const auto without = final_errors("0"), with = final_errors("1");
+  for (const char* joint : {"r_shoulder_pitch", "r_elbow"}) {
+    EXPECT_GT(without.at(joint), 0.02) << joint;                 // tau_g / K_d: degrees
+    EXPECT_LT(with.at(joint), 0.3 * without.at(joint)) << joint;  // down to the friction band
+  }
+}
+
+}  // namespace
+}  // namespace forcesim::scenarios
