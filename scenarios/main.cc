@@ -106,6 +106,7 @@ int main(int argc, char** argv) {
       const SweepCollection c = CollectSweep(LoadSweepFile(collect_file));
       std::cout << "sweep table     " << c.csv << "\n";
       if (!c.plot.empty()) std::cout << "sweep plot      " << c.plot << "\n";
+      if (!c.map.empty()) std::cout << "sweep map       " << c.map << "\n";
       for (const std::string& m : c.missing) std::cout << "not run         " << m << " (no metrics.csv)\n";
       return c.missing.empty() ? 0 : 4;
     }

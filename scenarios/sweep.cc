@@ -91,6 +91,18 @@ Sweep LoadSweepFile(const std::string& path) {
     if (sweep.plot_y.empty()) p.Fail("y", "expected at least one metric");
     p.RejectUnknown();
   }
+  if (f.Has("map")) {
+    Fields m(f.Node("map"), path, "map");
+    sweep.map_x = m.String("x");
+    sweep.map_y = m.String("y");
+    sweep.map_z = m.String("z");
+    for (const std::string* field : {&sweep.map_x, &sweep.map_y}) {
+      bool found = false;
+      for (const auto& g : sweep.grid) found |= g.field == *field;
+      if (!found) m.Fail(field == &sweep.map_x ? "x" : "y", "'" + *field + "' is not a grid field");
+    }
+    m.RejectUnknown();
+  }
   f.RejectUnknown();
   // every point must load: a bad field or value is reported now, not by one of the runs
   for (const SweepPoint& point : ExpandSweep(sweep)) {
@@ -178,9 +190,9 @@ SweepCollection CollectSweep(const Sweep& sweep) {
       csv << "\n";
     }
   }
-  if (sweep.plot_x.empty() || collection.missing.size() == points.size()) return collection;  // nothing to draw
-  // the plot: each y metric against the x field, one point per run
-  auto column = [&](const std::string& name) -> int {
+  if (collection.missing.size() == points.size()) return collection;  // nothing to draw
+  // gnuplot columns of sweep.csv
+  auto column = [&](const std::string& name, const std::string& key) -> int {
     int c = 2;
     for (const auto& p : sweep.grid) {
       if (p.field == name) return c;
@@ -190,29 +202,41 @@ SweepCollection CollectSweep(const Sweep& sweep) {
       if (m == name) return c;
       ++c;
     }
-    return -1;
+    throw ScenarioError(sweep.source + ": " + key + ": no run wrote the metric '" + name + "'");
   };
-  const std::string script = (fs::path(sweep.output) / "sweep.gp").string();
-  {
-    std::ofstream gp(script);
-    gp << "# gnuplot script written by icub_forcesim_run --collect; run from " << sweep.output << ": gnuplot sweep.gp\n"
-       << "set datafile separator ','\nset terminal pngcairo size 1200,800 font ',10' noenhanced\nset grid\n"
-       << "set output 'sweep.png'\nset key top left\nset title " << "'" << Label(sweep.name) << ": metrics against "
+  auto draw = [&](const std::string& script_name, const std::string& body) {
+    const std::string script = (fs::path(sweep.output) / script_name).string();
+    std::ofstream(script) << "# gnuplot script written by icub_forcesim_run --collect; run from " << sweep.output
+                          << ": gnuplot " << script_name << "\n"
+                          << "set datafile separator ','\nset terminal pngcairo size 1200,800 font ',10' noenhanced\nset grid\n"
+                          << body;
+    const std::string command = "cd '" + sweep.output + "' && gnuplot " + script_name + " 2> sweep_plot.log";
+    if (std::system(command.c_str()) != 0)
+      throw ScenarioError(script + ": gnuplot failed (see sweep_plot.log); install Debian's gnuplot-nox");
+  };
+  if (!sweep.plot_x.empty()) {  // each y metric against the x field, one point per run
+    std::ostringstream gp;
+    gp << "set output 'sweep.png'\nset key top left\nset title '" << Label(sweep.name) << ": metrics against "
        << Label(sweep.plot_x) << "'\nset xlabel '" << Label(sweep.plot_x) << "'\nplot ";
-    bool first = true;
-    for (const std::string& y : sweep.plot_y) {
-      const int c = column(y);
-      if (c < 0) throw ScenarioError(sweep.source + ": plot.y: no run wrote the metric '" + y + "'");
-      gp << (first ? "" : ", ") << "'sweep.csv' skip 1 using " << column(sweep.plot_x) << ":" << c
-         << " with points pt 7 ps 1.2 title '" << Label(y) << "'";
-      first = false;
-    }
+    for (size_t k = 0; k < sweep.plot_y.size(); ++k)
+      gp << (k ? ", " : "") << "'sweep.csv' skip 1 using " << column(sweep.plot_x, "plot.x") << ":"
+         << column(sweep.plot_y[k], "plot.y") << " with points pt 7 ps 1.2 title '" << Label(sweep.plot_y[k]) << "'";
     gp << "\n";
+    draw("sweep.gp", gp.str());
+    collection.plot = (fs::path(sweep.output) / "sweep.png").string();
   }
-  const std::string command = "cd '" + sweep.output + "' && gnuplot sweep.gp 2> sweep_plot.log";
-  if (std::system(command.c_str()) != 0)
-    throw ScenarioError(script + ": gnuplot failed (see sweep_plot.log); install Debian's gnuplot-nox");
-  collection.plot = (fs::path(sweep.output) / "sweep.png").string();
+  if (!sweep.map_x.empty()) {  // one metric coloured over two grid fields, one square per run
+    std::ostringstream gp;
+    gp << "set output 'sweep_map.png'\nset view map\nunset key\nset title '" << Label(sweep.name) << ": "
+       << Label(sweep.map_z) << "'\nset xlabel '" << Label(sweep.map_x) << "'\nset ylabel '" << Label(sweep.map_y)
+       << "'\nset cblabel '" << Label(sweep.map_z) << "'\nsplot 'sweep.csv' skip 1 using " << column(sweep.map_x, "map.x")
+       << ":" << column(sweep.map_y, "map.y") << ":" << column(sweep.map_z, "map.z")
+       << " with points pt 5 ps 7 palette, '' skip 1 using " << column(sweep.map_x, "map.x") << ":"
+       << column(sweep.map_y, "map.y") << ":" << column(sweep.map_z, "map.z") << ":(sprintf('%.2f', $"
+       << column(sweep.map_z, "map.z") << ")) with labels offset 0,2.2 font ',9'\n";
+    draw("sweep_map.gp", gp.str());
+    collection.map = (fs::path(sweep.output) / "sweep_map.png").string();
+  }
   return collection;
 }
 

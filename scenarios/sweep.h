@@ -15,6 +15,8 @@
 //     - {field: noise, values: [{preset: icub_2010, seed: 1}, {preset: icub_2010, seed: 2}]}
 //   flags: [--no-video]                   # extra runner options
 //   plot: {x: "controllers[0].gains.stiffness", y: [stiffness.r_elbow.phase0.fit]}
+//   map: {x: "decoupling.back_emf_compensation", y: "controllers[0].gains.damping", z: control.r_elbow.q_rms_deg}
+// (plot: metrics against one grid field; map: one metric coloured over two grid fields.)
 // (Fields with brackets are quoted: YAML's flow style reserves them.)
 #pragma once
 
@@ -39,6 +41,7 @@ struct Sweep {
   std::vector<std::string> flags;
   std::string plot_x;               // a grid field, or empty: no plot
   std::vector<std::string> plot_y;  // metrics
+  std::string map_x, map_y, map_z;  // two grid fields and a metric, or empty: no map
 };
 
 struct SweepPoint {
@@ -57,6 +60,7 @@ std::vector<std::string> SweepCommands(const Sweep& sweep, const std::string& pr
 struct SweepCollection {
   std::string csv;                  // <output>/sweep.csv
   std::string plot;                 // <output>/sweep.png, or empty
+  std::string map;                  // <output>/sweep_map.png, or empty
   std::vector<std::string> missing;  // points without a metrics.csv (not run, or failed)
 };
 // Writes <output>/sweep.csv: one row per point (name, the grid values, every metric any run

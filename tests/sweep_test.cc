@@ -46,7 +46,10 @@ SweepFiles WriteSweep(const std::string& name, const std::string& grid) {
 }
 
 TEST(Sweep, ExpandsIntoCommandsAndCollectsTheRunsMetrics) {
-  const SweepFiles files = WriteSweep("kp", "  - {field: \"controllers[0].gains.kp\", values: [30, 90]}\n");
+  const SweepFiles files = WriteSweep("kp", "  - {field: \"controllers[0].gains.kp\", values: [30, 90]}\n"
+                                           "  - {field: \"controllers[0].gains.kd\", values: [2]}\n"
+                                           "map: {x: \"controllers[0].gains.kp\", y: \"controllers[0].gains.kd\", "
+                                           "z: control.l_elbow.q_rms_deg}\n");
   const Sweep sweep = LoadSweepFile(files.sweep.string());
   const std::vector<SweepPoint> points = ExpandSweep(sweep);
   ASSERT_EQ(points.size(), 2u);
@@ -66,6 +69,7 @@ TEST(Sweep, ExpandsIntoCommandsAndCollectsTheRunsMetrics) {
   const SweepCollection collection = CollectSweep(sweep);
   EXPECT_TRUE(collection.missing.empty());
   EXPECT_TRUE(fs::is_regular_file(collection.plot));
+  EXPECT_TRUE(fs::is_regular_file(collection.map));
   std::vector<std::vector<std::string>> rows;
   ReadCsvRows(collection.csv, [&](const std::vector<std::string>& f, long) { rows.push_back(f); });
   ASSERT_EQ(rows.size(), 3u);
