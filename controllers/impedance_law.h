@@ -26,17 +26,16 @@
 #include <Eigen/Core>
 #include <memory>
 
-#include "controllers/board_derivative.h"
 #include "controllers/control_law.h"
-#include "controllers/torque_fallback.h"
+#include "controllers/torque_loop.h"
 
 namespace forcesim::controllers {
 
 class ImpedanceLaw : public ControlLaw {
  public:
-  // Gains per joint: inertia [kg m^2], damping [N m s/rad], stiffness [N m/rad], torque_offset
-  // [N m], gravity_compensation (scale of tau_g in tau_hat_d), watchdog [s], hold_kp [1/s^2],
-  // hold_kd [1/s], derivative_samples, ki [1/s], integral_limit [N m s].
+  // Gains per joint: damping [N m s/rad], stiffness [N m/rad], torque_offset [N m], and the torque
+  // loop's (TorqueLoop::Gains(): inertia, ki, integral_limit, derivative_samples,
+  // gravity_compensation, the fallback's).
   explicit ImpedanceLaw(const ControlLawSetup& setup);
 
   void Reset() override;
@@ -46,10 +45,8 @@ class ImpedanceLaw : public ControlLaw {
 
  private:
   std::vector<int> joints_;
-  double period_;
-  Eigen::VectorXd inertia_, damping_, stiffness_, torque_offset_, gravity_compensation_, ki_, integral_limit_, integral_;
-  std::unique_ptr<BoardDerivative> derivative_;
-  TorqueFallback fallback_;
+  Eigen::VectorXd damping_, stiffness_, torque_offset_;
+  TorqueLoop loop_;  // the torque loop tau_d feeds (eq. 5.37/5.38), with inertia, ki, tau_g scale
 };
 
 }  // namespace forcesim::controllers

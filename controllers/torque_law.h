@@ -11,16 +11,16 @@
 #include <Eigen/Core>
 #include <memory>
 
-#include "controllers/board_derivative.h"
 #include "controllers/control_law.h"
-#include "controllers/torque_fallback.h"
+#include "controllers/torque_loop.h"
 
 namespace forcesim::controllers {
 
 class TorqueLaw : public ControlLaw {
  public:
-  // Gains per joint: torque [N m] (tau_d), inertia [kg m^2], damping [N m s/rad], ki [1/s],
-  // integral_limit [N m s], watchdog [s], hold_kp [1/s^2], hold_kd [1/s], derivative_samples.
+  // Gains per joint: torque [N m] (tau_d), damping [N m s/rad], and the torque loop's
+  // (TorqueLoop::Gains(): inertia, ki, integral_limit, derivative_samples, gravity_compensation,
+  // the fallback's).
   explicit TorqueLaw(const ControlLawSetup& setup);
 
   void Reset() override;
@@ -30,11 +30,8 @@ class TorqueLaw : public ControlLaw {
 
  private:
   std::vector<int> joints_;
-  double period_;
-  Eigen::VectorXd torque_, inertia_, damping_, ki_, integral_limit_, gravity_compensation_;
-  std::unique_ptr<BoardDerivative> derivative_;
-  TorqueFallback fallback_;
-  Eigen::VectorXd integral_;
+  Eigen::VectorXd torque_, damping_;
+  TorqueLoop loop_;  // eq. 5.31/5.34, with inertia, ki, tau_g scale
 };
 
 }  // namespace forcesim::controllers
