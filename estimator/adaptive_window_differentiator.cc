@@ -21,6 +21,20 @@ bool FitsWithin(const Eigen::VectorXd& window, int m, double c0, double c1, doub
   return true;
 }
 
+// Running sums over a window of ages i = 0..m-1, s_p = sum i^p and y_p = sum i^p z_i (p = 0..2),
+// so that each longer window's normal equations cost O(1).
+struct PowerSums {
+  double s0 = 0, s1 = 0, s2 = 0, y0 = 0, y1 = 0, y2 = 0;
+  void Add(double i, double z) {
+    s0 += 1;
+    s1 += i;
+    s2 += i * i;
+    y0 += z;
+    y1 += i * z;
+    y2 += i * i * z;
+  }
+};
+
 }  // namespace
 
 AdaptiveWindowDifferentiator::AdaptiveWindowDifferentiator(int num_channels, const AdaptiveWindowSettings& settings)
@@ -114,22 +128,15 @@ void AdaptiveWindowDifferentiator::UpdateChannelIcub(int channel) {
   const int n = settings_.max_window;
   LoadWindow(channel, n);
   // Running sums of the normal equations for every length m (index m), as in the full search.
-  double s0 = 0, s1 = 0, s2 = 0, y0 = 0, y1 = 0, y2 = 0;
+  PowerSums p;
   for (int m = 1; m <= n; ++m) {
-    const double i = m - 1;
-    const double z = window_(m - 1);
-    s0 += 1;
-    s1 += i;
-    s2 += i * i;
-    y0 += z;
-    y1 += i * z;
-    y2 += i * i * z;
-    sums_(0, m) = s0;
-    sums_(1, m) = s1;
-    sums_(2, m) = s2;
-    sums_(3, m) = y0;
-    sums_(4, m) = y1;
-    sums_(5, m) = y2;
+    p.Add(m - 1, window_(m - 1));
+    sums_(0, m) = p.s0;
+    sums_(1, m) = p.s1;
+    sums_(2, m) = p.s2;
+    sums_(3, m) = p.y0;
+    sums_(4, m) = p.y1;
+    sums_(5, m) = p.y2;
   }
   if (settings_.fits != AdaptiveWindowSettings::Fits::kAccelerationOnly) {
     int& w = velocity_window_(channel);
@@ -170,24 +177,14 @@ void AdaptiveWindowDifferentiator::UpdateChannel(int channel) {
   int acceleration_window = 0;
   bool linear_growing = n >= 2 && settings_.fits != AdaptiveWindowSettings::Fits::kAccelerationOnly;
   bool quadratic_growing = n >= kMinWindow && settings_.fits != AdaptiveWindowSettings::Fits::kVelocityOnly;
-  // Running sums over the window of ages i = 0..m-1: s_p = sum i^p, y_p = sum i^p z_i, so each longer
-  // window's normal equations cost O(1).
-  double s0 = 0, s1 = 0, s2 = 0;
-  double y0 = 0, y1 = 0, y2 = 0;
+  PowerSums p;  // the window's running sums, one sample longer each m
   for (int m = 1; m <= n && (linear_growing || quadratic_growing); ++m) {
-    const double i = m - 1;
-    const double z = window_(m - 1);
-    s0 += 1;
-    s1 += i;
-    s2 += i * i;
-    y0 += z;
-    y1 += i * z;
-    y2 += i * i * z;
+    p.Add(m - 1, window_(m - 1));
     // Linear fit z = c0 + c1 i; time runs against age (t = -i dt), so dz/dt = -c1 / dt. A window of
     // 2 samples is interpolated exactly and always accepted.
     if (linear_growing && m >= 2) {
-      const double c1 = (s0 * y1 - s1 * y0) / (s0 * s2 - s1 * s1);
-      const double c0 = (y0 - c1 * s1) / s0;
+      const double c1 = (p.s0 * p.y1 - p.s1 * p.y0) / (p.s0 * p.s2 - p.s1 * p.s1);
+      const double c0 = (p.y0 - c1 * p.s1) / p.s0;
       if (m == 2 || FitsWithin(window_, m, c0, c1, 0, settings_.threshold)) {
         velocity = -c1 / settings_.sample_time;
         velocity_window = m;
@@ -197,7 +194,7 @@ void AdaptiveWindowDifferentiator::UpdateChannel(int channel) {
     }
     // Quadratic fit z = c0 + c1 i + c2 i^2, so d2z/dt2 = 2 c2 / dt^2; 3 samples are always accepted.
     if (quadratic_growing && m >= kMinWindow) {
-      const Eigen::Vector3d c = quadratic_inverse_[m] * Eigen::Vector3d(y0, y1, y2);
+      const Eigen::Vector3d c = quadratic_inverse_[m] * Eigen::Vector3d(p.y0, p.y1, p.y2);
       if (m == kMinWindow || FitsWithin(window_, m, c(0), c(1), c(2), settings_.threshold)) {
         acceleration = 2 * c(2) / (settings_.sample_time * settings_.sample_time);
         acceleration_window = m;
