@@ -103,7 +103,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (!collect_file.empty()) {
-      const SweepCollection c = CollectSweep(LoadSweepFile(collect_file));
+      const SweepCollection c = CollectSweep(LoadSweepFile(collect_file, /*check_points=*/false));  // the runs ran
       std::cout << "sweep table     " << c.csv << "\n";
       if (!c.plot.empty()) std::cout << "sweep plot      " << c.plot << "\n";
       if (!c.map.empty()) std::cout << "sweep map       " << c.map << "\n";

@@ -40,7 +40,7 @@ std::string Label(const std::string& text) {
 
 }  // namespace
 
-Sweep LoadSweepFile(const std::string& path) {
+Sweep LoadSweepFile(const std::string& path, bool check_points) {
   YAML::Node root;
   try {
     root = YAML::LoadFile(path);
@@ -105,6 +105,7 @@ Sweep LoadSweepFile(const std::string& path) {
   }
   f.RejectUnknown();
   // every point must load: a bad field or value is reported now, not by one of the runs
+  if (!check_points) return sweep;
   for (const SweepPoint& point : ExpandSweep(sweep)) {
     try {
       LoadScenarioFile(sweep.scenario, point.overrides);

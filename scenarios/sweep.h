@@ -50,9 +50,10 @@ struct SweepPoint {
   std::vector<ScenarioOverride> overrides;   // fixed, then the grid's, then name
 };
 
-// Reads and checks a sweep file: every grid point's scenario is loaded once, so that a bad field
-// or value stops here with the scenario's own message. Throws ScenarioError naming the file.
-Sweep LoadSweepFile(const std::string& path);
+// Reads and checks a sweep file. With check_points every grid point's scenario is loaded once, so
+// that a bad field or value stops here with the scenario's own message (expanding needs it;
+// collecting runs that already ran does not). Throws ScenarioError naming the file.
+Sweep LoadSweepFile(const std::string& path, bool check_points = true);
 std::vector<SweepPoint> ExpandSweep(const Sweep& sweep);
 // One shell command per point: `program scenario --set 'field=value'... -o output -q flags`.
 std::vector<std::string> SweepCommands(const Sweep& sweep, const std::string& program);

@@ -97,7 +97,7 @@ TEST(Sweep, BadGridValuesAndMissingRunsAreNamed) {
     EXPECT_NE(std::string(e.what()).find("kp of joint"), std::string::npos) << e.what();
   }
   const SweepFiles unrun = WriteSweep("unrun", "  - {field: \"controllers[0].gains.kp\", values: [30, 40]}\n");
-  const SweepCollection c = CollectSweep(LoadSweepFile(unrun.sweep.string()));
+  const SweepCollection c = CollectSweep(LoadSweepFile(unrun.sweep.string(), /*check_points=*/false));  // as --collect
   EXPECT_EQ(c.missing, (std::vector<std::string>{"unrun_000", "unrun_001"}));
   EXPECT_TRUE(c.plot.empty());
   for (const auto& entry : fs::directory_iterator(std::string(FORCESIM_SOURCE_DIR) + "/scenarios/sweeps"))

@@ -66,6 +66,8 @@ ControlObserver::ControlObserver(const Session& session, const std::string& outp
     }
   }
   if (!output_dir_.empty() && !grades_.empty()) csv_ = std::make_unique<CsvWriter>(output_dir_ + "/controllers.csv", Columns(session));
+  if (plots_ && csv_)  // the whole run's plot extract, allocated once
+    plot_rows_.reserve(static_cast<size_t>(session.num_ticks() / kPlotStrideTicks + 1) * (1 + 5 * grades_.size()));
 }
 
 void ControlObserver::OnTick(const Session& session) {
