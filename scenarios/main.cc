@@ -135,6 +135,7 @@ int main(int argc, char** argv) {
     }
     if (!offline.sensors_csv.empty()) {
       offline.output_dir = output + "/offline";
+      offline.plots = !no_plots;
       if (std::filesystem::is_directory(offline.sensors_csv)) {  // iCub's own logs: to sensors.csv first
         const auto log = forcesim::scenarios::ConvertYarpDumperLog(offline.sensors_csv, yarp_mapping,
                                                                    offline.output_dir + "/sensors.csv");

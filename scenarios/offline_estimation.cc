@@ -13,6 +13,8 @@
 #include "scenarios/estimate_grading.h"
 #include "scenarios/estimator_bridge.h"
 #include "scenarios/robot_config.h"
+#include "scenarios/plot_decimation.h"
+#include "scenarios/run_plots.h"
 #include "scenarios/run_recorder.h"
 
 namespace forcesim::scenarios {
@@ -121,6 +123,15 @@ OfflineSummary RunOfflineEstimation(const OfflineOptions& o) {
   size_t next_skin = 0;
   size_t expected_fields = 0;
 
+  // The plots' series (run_plots.h), without the truth: NaN where a run has it.
+  constexpr long kMaxPlotRows = 2000;
+  const long plot_ticks = MinMaxDecimator::TicksPerBucket(static_cast<long>(times.size()), kMaxPlotRows);
+  MinMaxDecimator plot_streams(static_cast<int>(RunPlotStreamColumns(model).size()), plot_ticks);
+  MinMaxDecimator plot_estimates(static_cast<int>(RunPlotEstimateColumns(model).size()), plot_ticks);
+  std::vector<double> stream_row(plot_streams.num_series()), estimate_row(plot_estimates.num_series());
+  std::vector<double> torque_min(model.num_joints(), 1e300), torque_max(model.num_joints(), -1e300);
+  std::vector<bool> subgraph_touched(model.subgraphs().size(), false);
+
   ReadCsvRows(o.sensors_csv, [&](const std::vector<std::string>& f, long line) {
     if (line == 1) {
       std::map<std::string, int> by_quantity;
@@ -175,6 +186,29 @@ OfflineSummary RunOfflineEstimation(const OfflineOptions& o) {
       throw std::runtime_error(o.sensors_csv + ": line " + std::to_string(line) + ": " + e.what());
     }
     recorder->Record(t, estimator.measurements(), estimator.data());
+    if (o.plots) {
+      const estimator::EogData& e = estimator.data();
+      size_t k = 0;
+      for (const auto& w : in.ft)
+        for (int a = 0; a < 3; ++a) stream_row[k++] = w.force(a);
+      for (int j = 0; j < model.num_joints(); ++j) stream_row[k++] = std::nan("");  // no truth
+      plot_streams.Add(summary.rows, t, stream_row.data());
+      k = 0;
+      for (const auto& w : e.predicted_ft)
+        for (int a = 0; a < 3; ++a) estimate_row[k++] = w.force(a);
+      for (int j = 0; j < model.num_joints(); ++j) {
+        estimate_row[k++] = e.joint_torques(j);
+        torque_min[j] = std::min(torque_min[j], e.joint_torques(j));
+        torque_max[j] = std::max(torque_max[j], e.joint_torques(j));
+      }
+      for (size_t g = 0; g < e.subgraphs.size(); ++g) {
+        const bool contact = e.subgraphs[g].num_contacts > 0;
+        subgraph_touched[g] = subgraph_touched[g] || contact;
+        for (int a = 0; a < 3; ++a) estimate_row[k++] = std::nan("");  // no truth
+        for (int a = 0; a < 3; ++a) estimate_row[k++] = contact ? e.subgraphs[g].wrench_at_point_in_link.force(a) : std::nan("");
+      }
+      plot_estimates.Add(summary.rows, t, estimate_row.data());
+    }
 
     // Table 4.1 from the log alone: predicted minus measured where the skin feels nothing.
     for (size_t i = 0; i < model.ft_sensors().size(); ++i) {
@@ -191,6 +225,24 @@ OfflineSummary RunOfflineEstimation(const OfflineOptions& o) {
   recorder.reset();
 
   summary.duration = last_time - first_time;
+  std::string plots_line;
+  if (o.plots && summary.rows > 0) {
+    // As a run's plots: the six joints whose (estimated) torque varies most, every touched sub-graph.
+    PlotSelection selection;
+    std::vector<int> order(model.num_joints());
+    for (int j = 0; j < model.num_joints(); ++j) order[j] = j;
+    std::sort(order.begin(), order.end(),
+              [&](int a, int b) { return torque_max[a] - torque_min[a] > torque_max[b] - torque_min[b]; });
+    selection.joints.assign(order.begin(), order.begin() + std::min<size_t>(6, order.size()));
+    for (size_t g = 0; g < subgraph_touched.size(); ++g)
+      if (subgraph_touched[g]) selection.subgraphs.push_back(static_cast<int>(g));
+    try {
+      summary.plots = WriteRunPlots(o.output_dir, model, selection, plot_streams, plot_estimates, /*with_truth=*/false);
+      plots_line = "plots: " + (fs::path(o.output_dir) / "plots").string() + "/ (gnuplot script plots.gp)\n";
+    } catch (const std::runtime_error& e) {
+      plots_line = std::string("plots: not drawn: ") + e.what() + "\n";
+    }
+  }
   summary.estimates_csv = (fs::path(o.output_dir) / "estimates.csv").string();
   std::vector<std::string> names;
   for (const auto& s : model.ft_sensors()) names.push_back(s.name);
@@ -198,7 +250,7 @@ OfflineSummary RunOfflineEstimation(const OfflineOptions& o) {
   table << "offline estimation of " << o.sensors_csv << "\n" << summary.rows << " rows over " << summary.duration
         << " s (every " << dt << " s); model " << urdf << "; kinematics from " << (o.fixed_base_kinematics ? "the fixed base" : "the IMU")
         << "; IMU angular acceleration " << (o.imu_has_angular_acceleration ? "from the log" : "differentiated from the gyro")
-        << "\n" << FormatPredictionErrorTable(robot, names, prediction) << "estimates: " << summary.estimates_csv << "\n";
+        << "\n" << FormatPredictionErrorTable(robot, names, prediction) << "estimates: " << summary.estimates_csv << "\n" << plots_line;
   summary.table = table.str();
   std::ofstream(fs::path(o.output_dir) / "summary.txt") << summary.table;
   return summary;

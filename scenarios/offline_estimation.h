@@ -20,12 +20,14 @@ struct OfflineOptions {
   double gyro_sigma = 0.0055;                             // [rad/s]
   bool icub_window_search = true;                         // the differentiators' search: iCub's, else full
   std::string output_dir;   // receives estimates.csv and summary.txt
+  bool plots = true;        // the run's PNG plots without the truth (plots/, gnuplot)
 };
 
 struct OfflineSummary {
   long rows = 0;
   double duration = 0;  // [s]
   std::string estimates_csv;
+  std::vector<std::string> plots;  // PNG paths
   std::string table;
 };
 

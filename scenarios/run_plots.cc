@@ -9,19 +9,11 @@
 #include <iomanip>
 #include <stdexcept>
 
-#include "scenarios/run_recorder.h"
 
 namespace forcesim::scenarios {
 namespace {
 
 namespace fs = std::filesystem;
-
-// 1-based gnuplot column of `name` in `columns`.
-int Column(const std::vector<std::string>& columns, const std::string& name) {
-  const auto it = std::find(columns.begin(), columns.end(), name);
-  if (it == columns.end()) throw std::logic_error("plot: no column '" + name + "'");
-  return static_cast<int>(it - columns.begin()) + 1;
-}
 
 // Index of the first column whose name starts with `prefix`.
 int ColumnStartingWith(const std::vector<std::string>& columns, const std::string& prefix) {
@@ -47,16 +39,45 @@ const char* kGnuplotPreamble =
 
 }  // namespace
 
-std::vector<std::string> WriteRunPlots(const std::string& run_dir, const sim::RobotLayout& layout,
-                                       const estimator::EogModel& model, const PlotSelection& selection) {
-  const auto sensors = SensorColumns(layout);
-  const auto truth = TruthColumns(layout);
-  const auto estimates = EstimateColumns(model);
-  const auto grading = GradingColumns(model);
+std::vector<std::string> RunPlotStreamColumns(const estimator::EogModel& model) {
+  std::vector<std::string> c;
+  const char* axes[] = {"x", "y", "z"};
+  for (const auto& s : model.ft_sensors())
+    for (const char* a : axes) c.push_back("ft." + s.name + ".force." + a + " [N] {sensor}");
+  for (const auto& j : model.joint_names()) c.push_back("tau." + j + " [N m]");
+  return c;
+}
+
+std::vector<std::string> RunPlotEstimateColumns(const estimator::EogModel& model) {
+  std::vector<std::string> c;
+  const char* axes[] = {"x", "y", "z"};
+  for (const auto& s : model.ft_sensors())
+    for (const char* a : axes) c.push_back("ft_predicted." + s.name + ".force." + a + " [N] {sensor}");
+  for (const auto& j : model.joint_names()) c.push_back("tau_hat." + j + " [N m]");
+  for (const auto& g : model.subgraphs()) {
+    for (const char* a : axes) c.push_back("external_true." + g.default_link + ".force." + a + " [N] {link}");
+    for (const char* a : axes) c.push_back("external_hat." + g.default_link + ".force." + a + " [N] {link}");
+  }
+  return c;
+}
+
+std::vector<std::string> WriteRunPlots(const std::string& run_dir, const estimator::EogModel& model,
+                                       const PlotSelection& selection, const MinMaxDecimator& streams,
+                                       const MinMaxDecimator& estimates, bool with_truth) {
+  const auto stream_columns = RunPlotStreamColumns(model);
+  const auto estimate_columns = RunPlotEstimateColumns(model);
   fs::create_directories(fs::path(run_dir) / "plots");
+  streams.Write((fs::path(run_dir) / "plots" / "plot_streams.csv").string(), stream_columns);
+  estimates.Write((fs::path(run_dir) / "plots" / "plot_estimates.csv").string(), estimate_columns);
+  // gnuplot columns: the time is column 1
+  auto stream = [&](const std::string& prefix) { return 1 + ColumnStartingWith(stream_columns, prefix); };
+  auto estimate = [&](const std::string& prefix) { return 1 + ColumnStartingWith(estimate_columns, prefix); };
   std::vector<std::string> pngs;
   std::ofstream gp(fs::path(run_dir) / "plots.gp");
-  gp << "# gnuplot script written by icub_forcesim_run; run from the run folder: gnuplot plots.gp\n" << kGnuplotPreamble;
+  gp << "# gnuplot script written by icub_forcesim_run; run from the run folder: gnuplot plots.gp\n"
+     << "# data: plots/plot_streams.csv (every tick) and plots/plot_estimates.csv (every estimator update), each\n"
+     << "# min/max-decimated to about 2000 rows (two rows per bucket of ticks: its minimum, then its maximum)\n"
+     << kGnuplotPreamble << "streams = 'plots/plot_streams.csv'\nestimates = 'plots/plot_estimates.csv'\n";
   const char* axes[] = {"x", "y", "z"};
   const char* colours[] = {"#d62728", "#2ca02c", "#1f77b4"};
 
@@ -67,10 +88,10 @@ std::vector<std::string> WriteRunPlots(const std::string& run_dir, const sim::Ro
     gp << "set title " << Quoted(s.name) << "\nset ylabel 'force [N]'\nplot ";
     for (int k = 0; k < 3; ++k) {
       const std::string axis = std::string(".force.") + axes[k];
-      gp << (k ? ", " : "") << "'sensors.csv' skip 1 using 1:" << ColumnStartingWith(sensors, "ft." + s.name + axis)
-         << " with lines lw 0.6 lc rgb '" << colours[k] << "' title 'f_" << axes[k] << " measured', "
-         << "'estimates.csv' skip 1 using 1:" << ColumnStartingWith(estimates, "ft_predicted." + s.name + axis)
-         << " with lines lw 2 lc rgb '" << colours[k] << "' dt 2 title 'f_" << axes[k] << " predicted'";
+      gp << (k ? ", " : "") << "streams skip 1 using 1:" << stream("ft." + s.name + axis) << " with lines lw 0.6 lc rgb '"
+         << colours[k] << "' title 'f_" << axes[k] << " measured', estimates skip 1 using 1:"
+         << estimate("ft_predicted." + s.name + axis) << " with lines lw 2 lc rgb '" << colours[k] << "' dt 2 title 'f_"
+         << axes[k] << " predicted'";
     }
     gp << "\n";
   }
@@ -80,13 +101,17 @@ std::vector<std::string> WriteRunPlots(const std::string& run_dir, const sim::Ro
   // Joint torques: true (thin) and estimated (thick, dashed).
   if (!selection.joints.empty()) {
     const int rows = (static_cast<int>(selection.joints.size()) + 1) / 2;
-    gp << "set output 'plots/joint_torques.png'\nset multiplot layout " << rows
-       << ",2 title 'Joint torques: true (thin) and estimated by the EOG (thick, dashed)'\nset ylabel 'torque [N m]'\n";
+    gp << "set output 'plots/joint_torques.png'\nset multiplot layout " << rows << ",2 title "
+       << Quoted(with_truth ? "Joint torques: true (thin) and estimated by the EOG (thick, dashed)"
+                            : "Joint torques estimated by the EOG")
+       << "\nset ylabel 'torque [N m]'\n";
     for (int j : selection.joints) {
       const std::string& name = model.joint_names()[j];
-      gp << "set title " << Quoted(name) << "\nplot 'truth.csv' skip 1 using 1:" << ColumnStartingWith(truth, "tau." + name + " ")
-         << " with lines lw 0.8 lc rgb 'black' title 'true', 'estimates.csv' skip 1 using 1:"
-         << ColumnStartingWith(estimates, "tau_hat." + name + " ") << " with lines lw 2 dt 2 lc rgb '#ff7f0e' title 'estimated'\n";
+      gp << "set title " << Quoted(name) << "\nplot ";
+      if (with_truth)
+        gp << "streams skip 1 using 1:" << stream("tau." + name + " ") << " with lines lw 0.8 lc rgb 'black' title 'true', ";
+      gp << "estimates skip 1 using 1:" << estimate("tau_hat." + name + " ")
+         << " with lines lw 2 dt 2 lc rgb '#ff7f0e' title 'estimated'\n";
     }
     gp << "unset multiplot\n";
     pngs.push_back((fs::path(run_dir) / "plots" / "joint_torques.png").string());
@@ -94,20 +119,21 @@ std::vector<std::string> WriteRunPlots(const std::string& run_dir, const sim::Ro
 
   // External forces where a contact was graded: true (thin) and estimated (thick, dashed).
   if (!selection.subgraphs.empty()) {
-    gp << "set output 'plots/external_wrench.png'\nset multiplot layout " << selection.subgraphs.size()
-       << ",1 title 'External force at the contact: true (thin) and estimated (thick, dashed), contact link frame'\n"
-       << "set ylabel 'force [N]'\n";
+    gp << "set output 'plots/external_wrench.png'\nset multiplot layout " << selection.subgraphs.size() << ",1 title "
+       << Quoted(with_truth ? "External force at the contact: true (thin) and estimated (thick, dashed), contact link frame"
+                            : "External force at the contact, estimated, contact link frame")
+       << "\nset ylabel 'force [N]'\n";
     for (int g : selection.subgraphs) {
       const std::string& sub = model.subgraphs()[g].default_link;
       gp << "set title " << Quoted("sub-graph of " + sub) << "\nplot ";
       for (int k = 0; k < 3; ++k) {
         const std::string axis = std::string(".force.") + axes[k];
-        gp << (k ? ", " : "") << "'grading.csv' skip 1 using 1:"
-           << ColumnStartingWith(grading, "external_true." + sub + ".wrench_on_link_at_point" + axis) << " with lines lw 0.8 lc rgb '"
-           << colours[k] << "' title 'f_" << axes[k] << " true', 'estimates.csv' skip 1 using 1:("
-           << "$" << Column(estimates, "external_hat." + sub + ".contacts") << " > 0 ? $"
-           << ColumnStartingWith(estimates, "external_hat." + sub + ".wrench_on_link_at_point" + axis)
-           << " : NaN) with lines lw 2 dt 2 lc rgb '" << colours[k] << "' title 'f_" << axes[k] << " estimated'";
+        gp << (k ? ", " : "");
+        if (with_truth)
+          gp << "estimates skip 1 using 1:" << estimate("external_true." + sub + axis) << " with lines lw 0.8 lc rgb '"
+             << colours[k] << "' title 'f_" << axes[k] << " true', ";
+        gp << "estimates skip 1 using 1:" << estimate("external_hat." + sub + axis) << " with lines lw 2 dt 2 lc rgb '"
+           << colours[k] << "' title 'f_" << axes[k] << " estimated'";
       }
       gp << "\n";
     }

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "estimator/eog_model.h"
-#include "sim/robot_layout.h"
+#include "scenarios/plot_decimation.h"
 
 namespace forcesim::scenarios {
 
@@ -17,11 +17,22 @@ struct PlotSelection {
   std::vector<int> subgraphs;  // sub-graphs whose external wrench was graded
 };
 
-// Writes <run_dir>/plots.gp and runs gnuplot on it, producing <run_dir>/plots/*.png. Returns the
-// PNG paths. Throws std::runtime_error with gnuplot's exit status (and the hint to install
-// gnuplot-nox) when it cannot run.
-std::vector<std::string> WriteRunPlots(const std::string& run_dir, const sim::RobotLayout& layout,
-                                       const estimator::EogModel& model, const PlotSelection& selection);
+// The series a run's plots draw, as the PlotObserver (and offline mode) gathers them into two
+// min/max decimators (scenarios/plot_decimation.h), estimator order. Every tick: per F/T sensor
+// the measured force x, y, z [N, sensor frame], then per joint the true torque [N m] (NaN
+// offline). Every estimator update: per F/T sensor the predicted force, per joint the estimated
+// torque, then per sub-graph the true external force (NaN where not defined or offline) and the
+// estimated one (NaN without a contact) [N, contact link frame].
+std::vector<std::string> RunPlotStreamColumns(const estimator::EogModel& model);
+std::vector<std::string> RunPlotEstimateColumns(const estimator::EogModel& model);
+
+// Writes plots/plot_streams.csv and plots/plot_estimates.csv from the decimators, <run_dir>/plots.gp,
+// and runs gnuplot on it, producing <run_dir>/plots/*.png; without truth (offline) only the
+// estimates and the measurements are drawn. Returns the PNG paths. Throws std::runtime_error
+// with gnuplot's exit status (and the hint to install gnuplot-nox) when it cannot run.
+std::vector<std::string> WriteRunPlots(const std::string& run_dir, const estimator::EogModel& model,
+                                       const PlotSelection& selection, const MinMaxDecimator& streams,
+                                       const MinMaxDecimator& estimates, bool with_truth = true);
 
 // Writes <run_dir>/control_plots.gp and runs gnuplot on it: per joint (names, a few) the reference
 // and the true position (plots/control_positions.png), the desired torque tau_d, the virtual

@@ -50,6 +50,46 @@ TEST_F(OfflineEstimation, ReproducesTheOnlineEstimatesExactly) {
   // the push of t >= 2 s reached the estimate through skin.csv
   EXPECT_NE(offline.find(",l_hand,1,"), std::string::npos);
   EXPECT_NE(summary.table.find("left arm mean"), std::string::npos);
+
+  // The same plots as the run's: its decimated series equal, field by field, except the truth
+  // (NaN offline).
+  for (const char* png : {"ft_prediction.png", "joint_torques.png", "external_wrench.png"})
+    EXPECT_TRUE(fs::exists(o.output_dir + "/plots/" + png)) << png;
+  EXPECT_EQ(summary.plots.size(), 3u);
+  for (const char* file : {"plot_streams.csv", "plot_estimates.csv"}) {
+    std::istringstream online_rows(ReadFile(run_dir_ + "/plots/" + file));
+    std::istringstream offline_rows(ReadFile(o.output_dir + "/plots/" + file));
+    std::string a, b;
+    std::vector<std::string> header;
+    long rows = 0, compared = 0, truth_fields = 0;
+    while (std::getline(online_rows, a)) {
+      ASSERT_TRUE(std::getline(offline_rows, b)) << file << " has fewer rows offline";
+      std::vector<std::string> fa, fb;
+      std::stringstream sa(a), sb(b);
+      for (std::string f; std::getline(sa, f, ',');) fa.push_back(f);
+      for (std::string f; std::getline(sb, f, ',');) fb.push_back(f);
+      ASSERT_EQ(fa.size(), fb.size()) << file << " row " << rows;
+      if (rows++ == 0) {
+        header = fa;
+        EXPECT_EQ(fa, fb) << file;
+        continue;
+      }
+      for (size_t c = 0; c < fa.size(); ++c) {
+        const bool truth = header[c].rfind("tau.", 0) == 0 || header[c].rfind("external_true.", 0) == 0;
+        if (truth) {
+          EXPECT_EQ(fb[c], "nan") << file << " row " << rows << " " << header[c];
+          ++truth_fields;
+        } else {
+          EXPECT_EQ(fa[c], fb[c]) << file << " row " << rows << " " << header[c];
+          ++compared;
+        }
+      }
+    }
+    EXPECT_FALSE(std::getline(offline_rows, b)) << file << " has more rows offline";
+    EXPECT_GT(rows, 1000) << file;
+    EXPECT_GE(compared, 12 * (rows - 1)) << file;  // at least the four sensors' forces per row
+    EXPECT_GE(truth_fields, 15 * (rows - 1)) << file;  // the joints' or the five sub-graphs' truth
+  }
 }
 
 TEST_F(OfflineEstimation, BadLogsNameFileLineAndColumn) {

@@ -1,11 +1,61 @@
 #include "scenarios/observers/plot_observer.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "scenarios/run_plots.h"
 
 namespace forcesim::scenarios {
+namespace {
+
+// Rows of each decimated file: about two per pixel column of a 1400-pixel-wide plot.
+constexpr long kMaxPlotRows = 2000;
+
+}  // namespace
+
+PlotObserver::PlotObserver(const Session& session, std::string output_dir, const GradingObserver& grading)
+    : output_dir_(std::move(output_dir)),
+      grading_(grading),
+      streams_(static_cast<int>(RunPlotStreamColumns(session.estimator_model()).size()),
+               MinMaxDecimator::TicksPerBucket(session.num_ticks(), kMaxPlotRows)),
+      estimates_(static_cast<int>(RunPlotEstimateColumns(session.estimator_model()).size()),
+                 MinMaxDecimator::TicksPerBucket(session.num_ticks() / std::max(1L, session.estimator_period_ticks()),
+                                                 kMaxPlotRows)),
+      stream_row_(streams_.num_series()),
+      estimate_row_(estimates_.num_series()) {}
+
+void PlotObserver::OnTick(const Session& session) {
+  const estimator::EogModel& model = session.estimator_model();
+  const SimEstimatorMap& map = session.estimator_map();
+  const double t = session.truth().time;
+  // RunPlotStreamColumns: measured F/T forces, then true joint torques, estimator order
+  size_t k = 0;
+  for (size_t i = 0; i < model.ft_sensors().size(); ++i) {
+    const Eigen::Vector3d& f = session.sensors().ft[map.sim_ft_of_estimator_ft[i]].force;
+    for (int a = 0; a < 3; ++a) stream_row_[k++] = f(a);
+  }
+  for (int j = 0; j < model.num_joints(); ++j)
+    stream_row_[k++] = session.truth().joint_torque(map.sim_joint_of_estimator_joint[j]);
+  streams_.Add(session.tick() - 1, t, stream_row_.data());
+
+  if (!session.estimated_this_tick()) return;
+  // RunPlotEstimateColumns: predicted F/T forces, estimated joint torques, then per sub-graph
+  // the true and the estimated external force (NaN where undefined or without a contact)
+  const estimator::EogData& e = session.estimator().data();
+  k = 0;
+  for (const Wrench& w : e.predicted_ft)
+    for (int a = 0; a < 3; ++a) estimate_row_[k++] = w.force(a);
+  for (int j = 0; j < model.num_joints(); ++j) estimate_row_[k++] = e.joint_torques(j);
+  const auto& valid = grading_.grader().last_truth_valid();
+  const auto& truth = grading_.grader().last_truth_in_estimate_frame();
+  for (size_t g = 0; g < e.subgraphs.size(); ++g) {
+    for (int a = 0; a < 3; ++a) estimate_row_[k++] = valid[g] ? truth[g].force(a) : std::nan("");
+    const bool contact = e.subgraphs[g].num_contacts > 0;
+    for (int a = 0; a < 3; ++a) estimate_row_[k++] = contact ? e.subgraphs[g].wrench_at_point_in_link.force(a) : std::nan("");
+  }
+  estimates_.Add(estimate_count_++, t, estimate_row_.data());
+}
 
 void PlotObserver::Finish(const Session& session, RunSummary& summary) {
   const EstimateGrader& grader = grading_.grader();
@@ -18,7 +68,7 @@ void PlotObserver::Finish(const Session& session, RunSummary& summary) {
   for (size_t g = 0; g < session.estimator_model().subgraphs().size(); ++g)
     if (grader.external_error(static_cast<int>(g)).count() > 0) selection.subgraphs.push_back(static_cast<int>(g));
   try {
-    for (const auto& png : WriteRunPlots(output_dir_, session.layout(), session.estimator_model(), selection))
+    for (const auto& png : WriteRunPlots(output_dir_, session.estimator_model(), selection, streams_, estimates_))
       summary.files.push_back(png);
     summary.footer_lines += "plots           " + output_dir_ + "/plots/ (gnuplot script plots.gp)\n";
   } catch (const std::runtime_error& e) {

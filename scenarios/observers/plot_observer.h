@@ -1,23 +1,31 @@
-// Draws a run's PNG plots (scenarios/run_plots.h) from its CSV files once the run is over: the
-// six joints whose true torque varies most and every sub-graph whose external wrench was graded.
+// Draws a run's PNG plots (scenarios/run_plots.h) once the run is over: the six joints whose
+// true torque varies most and every sub-graph whose external wrench was graded. While the run
+// goes, it keeps the plotted series min/max-decimated (scenarios/plot_decimation.h) to about
+// 2000 rows, so that gnuplot reads two small files instead of every CSV stream.
 #pragma once
 
+#include <vector>
+
 #include "scenarios/observers/grading_observer.h"
+#include "scenarios/plot_decimation.h"
 #include "scenarios/run_observer.h"
 
 namespace forcesim::scenarios {
 
 class PlotObserver : public RunObserver {
  public:
-  // Needs the CSV files of the run in output_dir (its CSV observer finishes first).
-  PlotObserver(std::string output_dir, const GradingObserver& grading)
-      : output_dir_(std::move(output_dir)), grading_(grading) {}
-  void OnTick(const Session&) override {}
+  // After the grading observer (it reads that tick's truth in the estimate's frame).
+  PlotObserver(const Session& session, std::string output_dir, const GradingObserver& grading);
+  void OnTick(const Session& session) override;
   void Finish(const Session& session, RunSummary& summary) override;
 
  private:
   std::string output_dir_;
   const GradingObserver& grading_;
+  MinMaxDecimator streams_;    // every tick: RunPlotStreamColumns
+  MinMaxDecimator estimates_;  // ticks the estimator published: RunPlotEstimateColumns
+  long estimate_count_ = 0;
+  std::vector<double> stream_row_, estimate_row_;
 };
 
 }  // namespace forcesim::scenarios

@@ -1,0 +1,133 @@
+// The plots' min/max decimation against a brute-force pass over the same samples, and a run's
+// decimated plot data against the CSV streams it summarises.
+#include "scenarios/plot_decimation.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <random>
+
+#include "scenarios/csv_reader.h"
+#include "scenarios/runner.h"
+#include "scenarios/scenario.h"
+#include "tests/support/files.h"
+
+namespace forcesim::scenarios {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Table {
+  std::vector<std::string> header;
+  std::vector<std::vector<double>> rows;
+  int Column(const std::string& quantity) const {
+    for (size_t c = 0; c < header.size(); ++c)
+      if (ColumnQuantity(header[c]) == quantity) return static_cast<int>(c);
+    ADD_FAILURE() << "no column " << quantity;
+    return 0;
+  }
+};
+
+Table Read(const std::string& path) {
+  Table t;
+  ReadCsvRows(path, [&](const std::vector<std::string>& fields, long line) {
+    if (line == 1) {
+      t.header = fields;
+      return;
+    }
+    std::vector<double> row;
+    for (const auto& f : fields) row.push_back(f == "nan" ? std::nan("") : std::strtod(f.c_str(), nullptr));
+    t.rows.push_back(row);
+  });
+  return t;
+}
+
+TEST(MinMaxDecimator, RowsHoldEachBucketsExtremesAndOneTickBucketsEverySample) {
+  std::mt19937 rng(7);
+  std::normal_distribution<double> normal;
+  constexpr long kTicks = 1003;
+  for (long per_bucket : {1L, 4L, 10L}) {
+    MinMaxDecimator d(2, per_bucket);
+    std::vector<std::vector<double>> samples(kTicks, std::vector<double>(2));
+    for (long k = 0; k < kTicks; ++k) {
+      samples[k][0] = normal(rng);
+      samples[k][1] = (k % 7 == 0 || (k >= 400 && k < 440)) ? std::nan("") : normal(rng);  // gaps
+      d.Add(k, 1e-3 * k, samples[k].data());
+    }
+    const std::string path = test_support::TestTempDir() + "decimated_" + std::to_string(per_bucket) + ".csv";
+    d.Write(path, {"a", "b"});
+    const Table t = Read(path);
+    const long buckets = (kTicks + per_bucket - 1) / per_bucket;
+    ASSERT_EQ(static_cast<long>(t.rows.size()), per_bucket == 1 ? kTicks : 2 * buckets);
+    EXPECT_EQ(d.num_rows(), static_cast<long>(t.rows.size()));
+    for (long b = 0; b < buckets; ++b) {
+      const long first = b * per_bucket, last = std::min(kTicks, first + per_bucket) - 1;
+      for (int s = 0; s < 2; ++s) {
+        double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+        for (long k = first; k <= last; ++k)
+          if (std::isfinite(samples[k][s])) lo = std::min(lo, samples[k][s]), hi = std::max(hi, samples[k][s]);
+        const auto& min_row = t.rows[per_bucket == 1 ? b : 2 * b];
+        const auto& max_row = t.rows[per_bucket == 1 ? b : 2 * b + 1];
+        EXPECT_DOUBLE_EQ(min_row[0], 1e-3 * first);
+        EXPECT_DOUBLE_EQ(max_row[0], 1e-3 * last);
+        if (std::isfinite(lo)) {
+          EXPECT_EQ(min_row[1 + s], lo) << "bucket " << b << " series " << s;  // shortest round trip: exact
+          EXPECT_EQ(max_row[1 + s], hi) << "bucket " << b << " series " << s;
+        } else {
+          EXPECT_TRUE(std::isnan(min_row[1 + s]) && std::isnan(max_row[1 + s])) << "bucket " << b;
+        }
+      }
+    }
+  }
+  EXPECT_EQ(MinMaxDecimator::TicksPerBucket(1500, 2000), 1);
+  EXPECT_EQ(MinMaxDecimator::TicksPerBucket(6000, 2000), 6);  // 1000 buckets, 2000 rows
+  for (long ticks : {2001L, 6001L, 60000L, 123457L}) {
+    const long per_bucket = MinMaxDecimator::TicksPerBucket(ticks, 2000);
+    EXPECT_LE(2 * ((ticks + per_bucket - 1) / per_bucket), 2000) << ticks;
+  }
+}
+
+// The series the plots draw carry the same extremes as the CSV streams of the run.
+TEST(MinMaxDecimator, RunPlotDataKeepsTheStreamsExtremes) {
+  Scenario s = DefaultScenario();
+  s.duration = 2.5;  // the push starts at 2 s
+  s.output.video.enabled = false;
+  RunOptions options;
+  options.output_root = test_support::TestTempDir() + "runs_plot_data";
+  const RunSummary summary = RunScenario(s, options);
+  const Table truth = Read(summary.output_dir + "/truth.csv");
+  const Table sensors = Read(summary.output_dir + "/sensors.csv");
+  const Table estimates = Read(summary.output_dir + "/estimates.csv");
+  const Table streams = Read(summary.output_dir + "/plots/plot_streams.csv");
+  const Table plotted_estimates = Read(summary.output_dir + "/plots/plot_estimates.csv");
+  EXPECT_LE(streams.rows.size(), 2001u);
+  EXPECT_GE(streams.rows.size(), 1000u);
+  auto extremes = [](const Table& t, int column) {
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (const auto& r : t.rows)
+      if (std::isfinite(r[column])) lo = std::min(lo, r[column]), hi = std::max(hi, r[column]);
+    return std::make_pair(lo, hi);
+  };
+  for (const std::string q : {"tau.l_elbow", "tau.l_shoulder_pitch", "tau.torso_pitch"})
+    EXPECT_EQ(extremes(streams, streams.Column(q)), extremes(truth, truth.Column(q))) << q;
+  for (const std::string q : {"ft.l_arm_ft.force.x", "ft.l_arm_ft.force.z", "ft.r_leg_ft.force.y"})
+    EXPECT_EQ(extremes(streams, streams.Column(q)), extremes(sensors, sensors.Column(q))) << q;
+  for (const std::string q : {"tau_hat.l_elbow", "ft_predicted.l_arm_ft.force.y"})
+    EXPECT_EQ(extremes(plotted_estimates, plotted_estimates.Column(q)), extremes(estimates, estimates.Column(q))) << q;
+  // the estimated external force only where the estimate had a contact
+  const int contacts = estimates.Column("external_hat.l_hand_dh_frame.contacts");
+  const int fx = estimates.Column("external_hat.l_hand_dh_frame.wrench_on_link_at_point.force.x");
+  Table touched = estimates;
+  for (auto& r : touched.rows)
+    if (r[contacts] == 0) r[fx] = std::nan("");
+  const auto plotted = extremes(plotted_estimates, plotted_estimates.Column("external_hat.l_hand_dh_frame.force.x"));
+  EXPECT_EQ(plotted, extremes(touched, fx));
+  EXPECT_GT(plotted.second - plotted.first, 1.0);  // the push was there
+  EXPECT_TRUE(fs::exists(summary.output_dir + "/plots/external_wrench.png"));
+}
+
+}  // namespace
+}  // namespace forcesim::scenarios
