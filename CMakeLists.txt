@@ -38,6 +38,8 @@ find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 # Boost.Math (header-only): Student's t quantiles for the stiffness fits' confidence intervals.
 find_package(Boost 1.74 REQUIRED)
+# std::thread: the video observer renders on a thread of its own.
+find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale)

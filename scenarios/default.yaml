@@ -32,4 +32,4 @@ pushes:                # on a link, at a point of its frame [m], world-frame for
 
 output:
   csv: true
-  video: {width: 640, height: 480, fps: 30, newtons_per_meter: 40}
+  video: {width: 640, height: 480, fps: 30, newtons_per_meter: 25}

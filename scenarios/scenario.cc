@@ -613,6 +613,9 @@ Scenario Parse(const YAML::Node& root, const std::string& file, const std::strin
         if (v.fps > 1000) vf.Fail("fps", "expected at most 1000 frames/s (one per simulation tick)");
         v.newtons_per_meter = vf.Positive("newtons_per_meter", v.newtons_per_meter);
         v.transparent_robot = vf.Boolean("transparent_robot", v.transparent_robot);
+        v.shadows = vf.Boolean("shadows", v.shadows);
+        v.scale_bar = vf.Boolean("scale_bar", v.scale_bar);
+        v.camera_follow_base = vf.Boolean("camera_follow_base", v.camera_follow_base);
         v.camera_azimuth = vf.Number("camera_azimuth", v.camera_azimuth);
         v.camera_elevation = vf.Number("camera_elevation", v.camera_elevation);
         v.camera_distance = vf.Positive("camera_distance", v.camera_distance);

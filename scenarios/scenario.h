@@ -55,8 +55,13 @@ struct VideoSettings {
   double fps = 30;
   double newtons_per_meter = 100;  // arrow length: force / this [m]
   bool transparent_robot = false;   // see-through bodies: arrows inside limbs show
-  double camera_azimuth = 150, camera_elevation = -20, camera_distance = 1.6;
-  Eigen::Vector3d camera_lookat{0.05, 0, 0.55};
+  bool shadows = false;             // cast shadows: about half the frame rate with software OpenGL
+  bool scale_bar = true;            // a grey arrow of a round number of newtons with its label
+  // Free camera; with camera_follow_base its lookat is camera_lookat plus the base's position at
+  // each frame, else camera_lookat in the world.
+  double camera_azimuth = 150, camera_elevation = -10, camera_distance = 1.8;
+  bool camera_follow_base = true;
+  Eigen::Vector3d camera_lookat{0, 0, -0.05};
 };
 
 // The estimator running beside the simulation (it sees the SensorFrame only).

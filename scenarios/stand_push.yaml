@@ -26,4 +26,4 @@ pushes:
 
 output:
   video: {width: 640, height: 480, fps: 30, newtons_per_meter: 150, transparent_robot: true, camera_azimuth: 100,
-          camera_elevation: -10, camera_distance: 2.2, camera_lookat: [0.0, 0.0, 0.45]}
+          camera_elevation: -10, camera_distance: 2.2, camera_lookat: [0.0, 0.0, -0.15]}

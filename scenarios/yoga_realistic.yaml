@@ -49,4 +49,4 @@ trajectory:
   - {joint: neck_pitch, type: sine, amplitude: 0.2, frequency: 0.3}
 
 output:
-  video: {width: 640, height: 480, fps: 30, camera_lookat: [0, 0, 0.45], camera_distance: 2.0}
+  video: {width: 640, height: 480, fps: 30, camera_lookat: [0, 0, -0.3], camera_distance: 2.0}

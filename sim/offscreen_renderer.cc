@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 
 #include "sim/robot_layout.h"
@@ -30,6 +31,15 @@ class ScopedThrowingMujocoErrors {
 
 }  // namespace
 
+SceneSnapshot::SceneSnapshot(const mjModel* m) {
+  mjv_defaultScene(&scene_);
+  mjv_makeScene(m, &scene_, kMaxSceneGeoms);
+}
+
+SceneSnapshot::SceneSnapshot(const Simulator& simulator) : SceneSnapshot(simulator.model()) {}
+
+SceneSnapshot::~SceneSnapshot() { mjv_freeScene(&scene_); }
+
 OffscreenRenderer::OffscreenRenderer(const mjModel* m, int width, int height, const CameraSettings& camera)
     : model_(m), width_(width), height_(height) {
   const std::string size = std::to_string(width) + "x" + std::to_string(height);
@@ -44,7 +54,6 @@ OffscreenRenderer::OffscreenRenderer(const mjModel* m, int width, int height, co
                    "\" offheight=\"" + std::to_string(std::max(height, off_height)) + "\"/> in the scene");
   }
 
-  mjv_defaultScene(&scene_);
   mjv_defaultOption(&option_);
   mjv_defaultCamera(&camera_);
   mjr_defaultContext(&context_);
@@ -62,8 +71,7 @@ OffscreenRenderer::OffscreenRenderer(const mjModel* m, int width, int height, co
     if (!OSMesaMakeCurrent(gl_context_, gl_buffer_.data(), GL_UNSIGNED_BYTE, width, height))
       throw SimError("OffscreenRenderer: OSMesaMakeCurrent failed for " + size);
 
-    mjv_makeScene(m, &scene_, kMaxSceneGeoms);
-    scene_made_ = true;
+    own_snapshot_ = std::make_unique<SceneSnapshot>(m);
     {
       ScopedThrowingMujocoErrors throwing;
       mjr_makeContext(m, &context_, mjFONTSCALE_150);
@@ -100,8 +108,7 @@ void OffscreenRenderer::Free() {
   if (gl_context_ && !MakeCurrent()) context_made_ = false;
   if (context_made_) mjr_freeContext(&context_);
   context_made_ = false;
-  if (scene_made_) mjv_freeScene(&scene_);
-  scene_made_ = false;
+  own_snapshot_.reset();
   if (gl_context_) OSMesaDestroyContext(gl_context_);
   gl_context_ = nullptr;
 }
@@ -123,52 +130,77 @@ void OffscreenRenderer::SetCamera(const CameraSettings& camera) {
 
 void OffscreenRenderer::SetTransparentBodies(bool transparent) { option_.flags[mjVIS_TRANSPARENT] = transparent; }
 
-void OffscreenRenderer::AddArrow(const ArrowOverlay& arrow) {
+void OffscreenRenderer::SetShadows(bool shadows) { shadows_ = shadows; }
+
+void OffscreenRenderer::AddArrow(mjvScene& scene, const ArrowOverlay& arrow) {
   if (!arrow.from_world.allFinite() || !arrow.vector_world.allFinite() || !std::isfinite(arrow.width)) return;
   // mjv_makeConnector normalises the direction; a zero-length arrow has none.
   if (arrow.vector_world.norm() < 1e-9) return;
   // MuJoCo draws an mjGEOM_ARROW over half of the connector's length (shaft to size/3, head
   // to size/2), so the connector goes twice as far for the tip to land on from + vector.
   const Eigen::Vector3d to = arrow.from_world + 2 * arrow.vector_world;
-  mjvGeom* geom = scene_.geoms + scene_.ngeom;
+  mjvGeom* geom = scene.geoms + scene.ngeom;
   mjv_initGeom(geom, mjGEOM_ARROW, nullptr, nullptr, nullptr, arrow.rgba);
   mjv_makeConnector(geom, mjGEOM_ARROW, arrow.width, arrow.from_world.x(), arrow.from_world.y(), arrow.from_world.z(),
                     to.x(), to.y(), to.z());
   geom->category = mjCAT_DECOR;
-  ++scene_.ngeom;
+  ++scene.ngeom;
+  if (arrow.label && arrow.label[0] && scene.ngeom < scene.maxgeom) {
+    // The text goes on an invisible point at the tip (MuJoCo draws a geom's label at its centre).
+    const Eigen::Vector3d tip = arrow.from_world + arrow.vector_world;
+    const mjtNum size[3] = {1e-4, 1e-4, 1e-4};
+    const mjtNum pos[3] = {tip.x(), tip.y(), tip.z()};
+    const float clear[4] = {arrow.rgba[0], arrow.rgba[1], arrow.rgba[2], 0};
+    mjvGeom* text = scene.geoms + scene.ngeom;
+    mjv_initGeom(text, mjGEOM_SPHERE, size, pos, nullptr, clear);
+    std::snprintf(text->label, sizeof(text->label), "%s", arrow.label);
+    text->category = mjCAT_DECOR;
+    ++scene.ngeom;
+  }
 }
 
-void OffscreenRenderer::AddPoint(const PointOverlay& point) {
+void OffscreenRenderer::AddPoint(mjvScene& scene, const PointOverlay& point) {
   if (!point.position_world.allFinite() || !std::isfinite(point.radius)) return;
   const mjtNum size[3] = {point.radius, point.radius, point.radius};
   const mjtNum pos[3] = {point.position_world.x(), point.position_world.y(), point.position_world.z()};
-  mjvGeom* geom = scene_.geoms + scene_.ngeom;
+  mjvGeom* geom = scene.geoms + scene.ngeom;
   mjv_initGeom(geom, mjGEOM_SPHERE, size, pos, nullptr, point.rgba);
   geom->category = mjCAT_DECOR;
-  ++scene_.ngeom;
+  ++scene.ngeom;
 }
 
-const std::vector<uint8_t>& OffscreenRenderer::Render(const mjData* d, const std::vector<ArrowOverlay>& arrows,
-                                                      const std::vector<PointOverlay>& points,
-                                                      const std::string& label) {
-  if (!MakeCurrent()) throw SimError("OffscreenRenderer: OSMesaMakeCurrent failed");
+void OffscreenRenderer::UpdateScene(const mjData* d, const std::vector<ArrowOverlay>& arrows,
+                                    const std::vector<PointOverlay>& points, SceneSnapshot& snapshot) {
+  mjvScene& scene = snapshot.scene_;
   // mjv_updateScene places infinite planes around the scene's camera before it updates that
   // camera; updating it first keeps the image from depending on the previous frame's camera.
   mjData* data = const_cast<mjData*>(d);
-  mjv_updateCamera(model_, data, &camera_, &scene_);
-  mjv_updateScene(model_, data, &option_, nullptr, &camera_, mjCAT_ALL, &scene_);
+  mjv_updateCamera(model_, data, &camera_, &scene);
+  mjv_updateScene(model_, data, &option_, nullptr, &camera_, mjCAT_ALL, &scene);
+  scene.flags[mjRND_SHADOW] = shadows_;
   for (const ArrowOverlay& arrow : arrows) {
-    if (scene_.ngeom >= scene_.maxgeom) break;
-    AddArrow(arrow);
+    if (scene.ngeom >= scene.maxgeom) break;
+    AddArrow(scene, arrow);
   }
   for (const PointOverlay& point : points) {
-    if (scene_.ngeom >= scene_.maxgeom) break;
-    AddPoint(point);
+    if (scene.ngeom >= scene.maxgeom) break;
+    AddPoint(scene, point);
   }
+}
 
+void OffscreenRenderer::UpdateScene(const Simulator& simulator, const std::vector<ArrowOverlay>& arrows,
+                                    const std::vector<PointOverlay>& points, SceneSnapshot& snapshot) {
+  UpdateScene(simulator.data(), arrows, points, snapshot);
+}
+
+const std::vector<uint8_t>& OffscreenRenderer::DrawScene(SceneSnapshot& snapshot) {
+  if (!MakeCurrent()) throw SimError("OffscreenRenderer: OSMesaMakeCurrent failed");
   const mjrRect viewport = {0, 0, width_, height_};
-  mjr_render(viewport, &scene_, &context_);
-  if (!label.empty()) mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, label.c_str(), nullptr, &context_);
+  mjr_render(viewport, &snapshot.scene_, &context_);
+  if (!snapshot.top_left.empty())
+    mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, snapshot.top_left.c_str(), nullptr, &context_);
+  if (!snapshot.bottom_left.empty())
+    mjr_overlay(mjFONT_NORMAL, mjGRID_BOTTOMLEFT, viewport, snapshot.bottom_left.c_str(), nullptr, &context_);
   // Tightly packed rows: 3 * width is not a multiple of 4 for every width.
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   mjr_readPixels(bottom_up_.data(), nullptr, viewport, &context_);
@@ -178,6 +210,15 @@ const std::vector<uint8_t>& OffscreenRenderer::Render(const mjData* d, const std
   for (int row = 0; row < height_; ++row)
     std::memcpy(image_.data() + row * row_bytes, bottom_up_.data() + (height_ - 1 - row) * row_bytes, row_bytes);
   return image_;
+}
+
+const std::vector<uint8_t>& OffscreenRenderer::Render(const mjData* d, const std::vector<ArrowOverlay>& arrows,
+                                                      const std::vector<PointOverlay>& points,
+                                                      const std::string& label) {
+  UpdateScene(d, arrows, points, *own_snapshot_);
+  own_snapshot_->top_left = label;
+  own_snapshot_->bottom_left.clear();
+  return DrawScene(*own_snapshot_);
 }
 
 }  // namespace forcesim::sim

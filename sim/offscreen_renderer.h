@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,7 @@ struct ArrowOverlay {
   Eigen::Vector3d vector_world = Eigen::Vector3d::Zero();  // direction and length [m] (the caller scales N -> m)
   float rgba[4] = {1, 0, 0, 1};
   double width = 0.008;  // shaft radius [m]
+  const char* label = nullptr;  // text drawn at the tip (e.g. "10 N"); must outlive the scene update
 };
 
 // A sphere drawn on top of the scene (e.g. a contact point).
@@ -38,6 +40,26 @@ struct CameraSettings {
   double elevation = -20;                 // [deg], negative looks down
   double distance = 1.6;                  // [m] from lookat
   Eigen::Vector3d lookat{0.05, 0, 0.55};  // [m]
+};
+
+// One frame's scene, ready to draw: MuJoCo's geoms of a state with the overlays (filled by
+// OffscreenRenderer::UpdateScene, no OpenGL) and the texts to put over it (drawn by DrawScene,
+// OpenGL), so that a simulation thread can fill one while a render thread draws another. Made for
+// one model; allocates only at construction. Not copyable.
+class SceneSnapshot {
+ public:
+  explicit SceneSnapshot(const mjModel* m);
+  explicit SceneSnapshot(const Simulator& simulator);  // the simulator's scene
+  ~SceneSnapshot();
+  SceneSnapshot(const SceneSnapshot&) = delete;
+  SceneSnapshot& operator=(const SceneSnapshot&) = delete;
+
+  std::string top_left;     // e.g. the scenario and the time
+  std::string bottom_left;  // e.g. the legend
+
+ private:
+  friend class OffscreenRenderer;
+  mjvScene scene_;
 };
 
 // Renders a model's state into an RGB image. Owns an OSMesa context, which Render() makes
@@ -62,6 +84,19 @@ class OffscreenRenderer {
   // See-through bodies (MuJoCo's mjVIS_TRANSPARENT), so that force arrows inside limbs show.
   void SetTransparentBodies(bool transparent);
 
+  // Cast shadows (MuJoCo's mjRND_SHADOW, on by default): with llvmpipe they halve the frame rate.
+  void SetShadows(bool shadows);
+
+  // The two halves of Render(), for a render thread: UpdateScene reads the state and the
+  // overlays into `snapshot` (MuJoCo's mjv_updateScene: no OpenGL, any thread, the renderer's
+  // camera and options); DrawScene draws a filled snapshot with its texts and returns the image
+  // like Render(), on the thread that created the renderer (its OpenGL context is current there).
+  void UpdateScene(const mjData* d, const std::vector<ArrowOverlay>& arrows, const std::vector<PointOverlay>& points,
+                   SceneSnapshot& snapshot);
+  void UpdateScene(const Simulator& simulator, const std::vector<ArrowOverlay>& arrows,
+                   const std::vector<PointOverlay>& points, SceneSnapshot& snapshot);
+  const std::vector<uint8_t>& DrawScene(SceneSnapshot& snapshot);
+
   // Renders the state in `d` (positions from mj_forward or a step) with the overlays and, when
   // not empty, `label` in the top-left corner. Arrows of zero or non-finite length and
   // non-finite points are skipped, as are overlays that no longer fit in the scene's geom
@@ -83,19 +118,19 @@ class OffscreenRenderer {
  private:
   bool MakeCurrent();  // false when OSMesa refuses
   void Free();
-  void AddArrow(const ArrowOverlay& arrow);
-  void AddPoint(const PointOverlay& point);
+  static void AddArrow(mjvScene& scene, const ArrowOverlay& arrow);
+  static void AddPoint(mjvScene& scene, const PointOverlay& point);
 
   const mjModel* model_;
   int width_;
   int height_;
   osmesa_context* gl_context_ = nullptr;
   std::vector<uint8_t> gl_buffer_;  // OSMesa's window buffer (RGBA); drawing goes to MuJoCo's FBO
-  mjvScene scene_;
+  std::unique_ptr<SceneSnapshot> own_snapshot_;  // Render()'s
   mjvOption option_;
+  bool shadows_ = true;
   mjvCamera camera_;
   mjrContext context_;
-  bool scene_made_ = false;
   bool context_made_ = false;
   std::vector<uint8_t> bottom_up_;  // what mjr_readPixels gives
   std::vector<uint8_t> image_;      // top-down

@@ -3,11 +3,6 @@
 #include <gtest/gtest.h>
 #include <png.h>
 
-extern "C" {
-#include <libavcodec/avcodec.h>
-#include <libavformat/avformat.h>
-#include <libswscale/swscale.h>
-}
 
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -23,6 +18,7 @@ extern "C" {
 #include "sim/video_writer.h"
 
 #include "tests/support/files.h"
+#include "tests/support/video.h"
 
 namespace forcesim::sim {
 namespace {
@@ -34,25 +30,15 @@ constexpr int kHeight = 480;
 constexpr int kPixelThreshold = 30;
 
 using Image = std::vector<uint8_t>;
+using test_support::DecodedVideo;
+using test_support::ReadVideo;
 
-struct Pixel {
-  double x, y;   // [pixels], x right, y down from the top-left corner
-  double depth;  // [m] along the camera's axis
-};
+using test_support::Pixel;
 
-// [pixels] per unit of tan(angle) off the camera axis; MuJoCo's fovy is vertical.
-double FocalLength(const mjModel* m) { return 0.5 * kHeight / std::tan(0.5 * m->vis.global.fovy * M_PI / 180); }
+double FocalLength(const mjModel* m) { return test_support::FocalLength(m, kHeight); }
 
-// Where MuJoCo's free camera puts a world point: the camera looks along
-// (cos el cos az, cos el sin az, sin el) from lookat - distance * forward, fovy vertical.
 Pixel Project(const mjModel* m, const CameraSettings& camera, const Eigen::Vector3d& p) {
-  const double az = camera.azimuth * M_PI / 180, el = camera.elevation * M_PI / 180;
-  const Eigen::Vector3d forward(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
-  const Eigen::Vector3d up(-std::sin(el) * std::cos(az), -std::sin(el) * std::sin(az), std::cos(el));
-  const Eigen::Vector3d right = forward.cross(up);
-  const Eigen::Vector3d q = p - (camera.lookat - camera.distance * forward);
-  const double depth = q.dot(forward), focal = FocalLength(m);
-  return {0.5 * kWidth + focal * q.dot(right) / depth, 0.5 * kHeight - focal * q.dot(up) / depth, depth};
+  return test_support::Project(m, camera, kWidth, kHeight, p);
 }
 
 bool Differs(const Image& a, const Image& b, int x, int y) {
@@ -114,6 +100,9 @@ class RenderTest : public ::testing::Test {
     mj_resetDataKeyframe(model_, data_, 0);
     mj_forward(model_, data_);
     renderer_ = new OffscreenRenderer(model_, kWidth, kHeight);
+    // Shadows fall on the floor far from what casts them; the projections below look for the
+    // overlays near their own image (shadows have a test of their own).
+    renderer_->SetShadows(false);
   }
   static void TearDownTestSuite() {
     delete renderer_;
@@ -163,35 +152,49 @@ TEST_F(RenderTest, ImageIsTopDownRgbWithTheRobotWhereTheCameraProjectsIt) {
     if (m()->body_rootid[m()->geom_bodyid[g]] == m()->body_rootid[root] && m()->geom_group[g] == 2)
       robot_geoms.push_back(g);
   ASSERT_GT(robot_geoms.size(), 20u);
+  // The robot painted magenta, so that no part is as dark as the floor's checkers or the sky
+  // behind it, with and without the robot: every part changes the image near its projection, and
+  // nothing far from the robot changes.
+  std::vector<int> materials;
+  std::vector<float> colours;
+  for (int g : robot_geoms) {
+    materials.push_back(m()->geom_matid[g]);
+    colours.insert(colours.end(), m()->geom_rgba + 4 * g, m()->geom_rgba + 4 * g + 4);
+    model_->geom_matid[g] = -1;
+    const float magenta[4] = {1, 0, 1, 1};
+    std::copy(magenta, magenta + 4, model_->geom_rgba + 4 * g);
+  }
+  const Image with_robot = renderer().Render(d());
+  for (size_t k = 0; k < robot_geoms.size(); ++k) {
+    model_->geom_matid[robot_geoms[k]] = materials[k];
+    std::copy(colours.begin() + 4 * k, colours.begin() + 4 * k + 4, model_->geom_rgba + 4 * robot_geoms[k]);
+  }
   for (int g : robot_geoms) model_->geom_group[g] = 5;
   const Image without_robot = renderer().Render(d());
   for (int g : robot_geoms) model_->geom_group[g] = 2;
-
-  // The upper body (geom centres above 0.7 m, higher than the table) is seen against the floor
-  // and the sky: every part changes the image near its projection, and nothing far from the
-  // robot changes.
+  EXPECT_EQ(Compare(renderer().Render(d()), scene, [](int, int) { return true; }).count, 0);  // restored
   double min_x = kWidth, max_x = 0, min_y = kHeight, max_y = 0;
-  int upper_body_geoms = 0, upper_body_geoms_seen = 0;
+  int geoms_checked = 0, geoms_seen = 0;
   for (int g : robot_geoms) {
     const Eigen::Vector3d center = Eigen::Map<const Eigen::Vector3d>(data_->geom_xpos + 3 * g);
     const Pixel p = Project(m(), {}, center);
     min_x = std::min(min_x, p.x), max_x = std::max(max_x, p.x);
     min_y = std::min(min_y, p.y), max_y = std::max(max_y, p.y);
-    if (center.z() < 0.7) continue;
-    ++upper_body_geoms;
+    ++geoms_checked;
     const int x = static_cast<int>(std::lround(p.x)), y = static_cast<int>(std::lround(p.y));
     ASSERT_TRUE(x >= 2 && x < kWidth - 2 && y >= 2 && y < kHeight - 2) << mj_id2name(m(), mjOBJ_GEOM, g);
     bool seen = false;
     for (int dy = -2; dy <= 2; ++dy)
-      for (int dx = -2; dx <= 2; ++dx) seen = seen || Differs(scene, without_robot, x + dx, y + dy);
-    upper_body_geoms_seen += seen;
+      for (int dx = -2; dx <= 2; ++dx) seen = seen || Differs(with_robot, without_robot, x + dx, y + dy);
+    geoms_seen += seen;
+    if (!seen) ADD_FAILURE() << "not seen: " << mj_id2name(m(), mjOBJ_GEOM, g) << " at " << x << ", " << y;
   }
-  ASSERT_GT(upper_body_geoms, 10);
-  EXPECT_EQ(upper_body_geoms_seen, upper_body_geoms);
+  ASSERT_GT(geoms_checked, 20);
+  EXPECT_EQ(geoms_seen, geoms_checked);
 
-  // 60 pixels of margin cover the geoms' extent around their centres and the robot's shadow.
+  // 60 pixels of margin cover the geoms' extent around their centres.
   constexpr double kMargin = 60;
-  const Difference diff = Compare(scene, without_robot, [&](int x, int y) {
+  const Difference diff = Compare(with_robot, without_robot, [&](int x, int y) {
     return x >= min_x - kMargin && x <= max_x + kMargin && y >= min_y - kMargin && y <= max_y + kMargin;
   });
   EXPECT_GT(diff.count, 10000);
@@ -250,6 +253,25 @@ TEST_F(RenderTest, ArrowAndPointOverlaysAppearAtTheirProjection) {
   EXPECT_EQ(CountDifferentBytes(renderer().Render(d(), {zero, nan}), plain), 0u);
 }
 
+TEST_F(RenderTest, ShadowsDarkenTheFloorBelowTheRobot) {
+  const Image flat = renderer().Render(d());
+  renderer().SetShadows(true);
+  const Image shadowed = renderer().Render(d());
+  renderer().SetShadows(false);
+  // Shadows only darken (on the floor and on the robot itself).
+  long darker = 0, lighter = 0;
+  for (int y = 0; y < kHeight; ++y)
+    for (int x = 0; x < kWidth; ++x) {
+      const size_t i = (static_cast<size_t>(y) * kWidth + x) * 3;
+      const int before = flat[i] + flat[i + 1] + flat[i + 2], after = shadowed[i] + shadowed[i + 1] + shadowed[i + 2];
+      if (after < before - 3 * kPixelThreshold) ++darker;
+      if (after > before + 3 * kPixelThreshold) ++lighter;
+    }
+  EXPECT_GT(darker, 500);
+  EXPECT_LT(lighter, darker / 20);
+  EXPECT_EQ(Compare(renderer().Render(d()), flat, [](int, int) { return true; }).count, 0);  // off again
+}
+
 TEST_F(RenderTest, LabelIsDrawnInTheTopLeftCorner) {
   const Image plain = renderer().Render(d());
   const Image labelled = renderer().Render(d(), {}, {}, "t = 1.234 s");
@@ -296,74 +318,6 @@ TEST_F(RenderTest, SizeBeyondTheOffscreenBufferThrowsNamingOffwidth) {
   EXPECT_THROW(OffscreenRenderer(m(), 0, 480), SimError);
 }
 
-// What FFmpeg finds in a video file: streams, the video stream's size, rate and duration, the
-// packets demuxed and frames decoded, and the first frame as RGB (top-down).
-struct DecodedVideo {
-  int streams = 0, video_streams = 0, width = 0, height = 0, packets = 0, frames = 0;
-  double frame_rate = 0, duration = 0;  // [frames/s], [s]
-  Image first_frame;
-};
-
-DecodedVideo ReadVideo(const std::string& path) {
-  DecodedVideo video;
-  AVFormatContext* format = nullptr;
-  if (avformat_open_input(&format, path.c_str(), nullptr, nullptr) < 0) return video;
-  if (avformat_find_stream_info(format, nullptr) < 0) {
-    avformat_close_input(&format);
-    return video;
-  }
-  video.streams = static_cast<int>(format->nb_streams);
-  int index = -1;
-  for (unsigned s = 0; s < format->nb_streams; ++s) {
-    if (format->streams[s]->codecpar->codec_type != AVMEDIA_TYPE_VIDEO) continue;
-    ++video.video_streams;
-    index = static_cast<int>(s);
-  }
-  if (index < 0) {
-    avformat_close_input(&format);
-    return video;
-  }
-  AVStream* stream = format->streams[index];
-  video.width = stream->codecpar->width;
-  video.height = stream->codecpar->height;
-  video.frame_rate = av_q2d(stream->avg_frame_rate);
-  video.duration = stream->duration * av_q2d(stream->time_base);
-
-  const AVCodec* decoder = avcodec_find_decoder(stream->codecpar->codec_id);
-  AVCodecContext* codec = avcodec_alloc_context3(decoder);
-  avcodec_parameters_to_context(codec, stream->codecpar);
-  const bool can_decode = decoder && avcodec_open2(codec, decoder, nullptr) >= 0;
-  AVPacket* packet = av_packet_alloc();
-  AVFrame* frame = av_frame_alloc();
-  auto receive = [&] {
-    while (avcodec_receive_frame(codec, frame) >= 0) {
-      if (video.frames++ == 0) {
-        video.first_frame.assign(static_cast<size_t>(frame->width) * frame->height * 3, 0);
-        SwsContext* sws =
-            sws_getContext(frame->width, frame->height, static_cast<AVPixelFormat>(frame->format), frame->width,
-                           frame->height, AV_PIX_FMT_RGB24, SWS_BILINEAR, nullptr, nullptr, nullptr);
-        uint8_t* dst[1] = {video.first_frame.data()};
-        const int dst_stride[1] = {3 * frame->width};
-        sws_scale(sws, frame->data, frame->linesize, 0, frame->height, dst, dst_stride);
-        sws_freeContext(sws);
-      }
-    }
-  };
-  while (av_read_frame(format, packet) >= 0) {
-    if (packet->stream_index == index) {
-      ++video.packets;
-      if (can_decode && avcodec_send_packet(codec, packet) >= 0) receive();
-    }
-    av_packet_unref(packet);
-  }
-  if (can_decode && avcodec_send_packet(codec, nullptr) >= 0) receive();
-  av_frame_free(&frame);
-  av_packet_free(&packet);
-  avcodec_free_context(&codec);
-  avformat_close_input(&format);
-  return video;
-}
-
 TEST_F(RenderTest, VideoWriterWritesAnMp4ThatReadsBack) {
   const std::string path = test_support::TestTempDir() + "render_test.mp4";
   std::remove(path.c_str());
@@ -395,9 +349,9 @@ TEST_F(RenderTest, VideoWriterWritesAnMp4ThatReadsBack) {
   EXPECT_NEAR(video.duration, 20 / 25.0, 0.001);  // [s]
   // Lossy yuv420p: the first frame matches its source within a few levels on average (1.5 with
   // libx264 at crf 20), so the colours survive the RGB -> BT.601 conversion and rows stay top-down.
-  ASSERT_EQ(video.first_frame.size(), first.size());
+  ASSERT_EQ(video.frame.size(), first.size());
   double error = 0;
-  for (size_t i = 0; i < first.size(); ++i) error += std::abs(video.first_frame[i] - first[i]);
+  for (size_t i = 0; i < first.size(); ++i) error += std::abs(video.frame[i] - first[i]);
   EXPECT_LT(error / first.size(), 3.0);
 }
 

@@ -10,11 +10,14 @@
 
 #include "scenarios/run_recorder.h"
 #include "scenarios/runner.h"
+#include "scenarios/session.h"
+#include "scenarios/video_overlays.h"
 #include "scenarios/trajectory.h"
 #include "sim/robot_layout.h"
 #include "sim/simulator.h"
 
 #include "tests/support/files.h"
+#include "tests/support/video.h"
 
 namespace forcesim::scenarios {
 namespace {
@@ -434,6 +437,75 @@ TEST(Runner, VideoHasOneFramePerPeriodOfSimulatedTime) {
   EXPECT_EQ(summary.video_frames, 5);  // t = 0, 0.04, ..., 0.16 s
   EXPECT_GT(fs::file_size(summary.output_dir + "/video.mp4"), 1000u);
   EXPECT_FALSE(fs::exists(summary.output_dir + "/sensors.csv"));
+}
+
+// The run's MP4, decoded: the true (green) and estimated (orange) arrows of the push are found
+// where the overlays project them, and neither colour is in a frame before the push.
+TEST(Runner, VideoShowsTheArrowsWhereTheOverlaysPutThem) {
+  Scenario s = DefaultScenario();
+  s.duration = 2.45;  // the push starts at 2 s
+  s.output.csv = false;
+  RunOptions options;
+  options.output_root = (fs::path(test_support::TestTempDir()) / "runs_video_arrows").string();
+  const RunSummary summary = RunScenario(s, options);
+  const VideoSettings& v = s.output.video;
+  constexpr int kPushFrame = 72, kQuietFrame = 30;  // t = 2.4 s, 1.0 s
+
+  // The state of the push frame, stepped again (the run is deterministic), and its overlays.
+  Session session(s);
+  double next_frame_time = 0;
+  for (int frame = 0; frame <= kPushFrame; ++frame) {
+    do session.Step();
+    while (session.truth().time + 1e-9 < next_frame_time);
+    next_frame_time += 1.0 / v.fps;
+  }
+  std::vector<sim::ArrowOverlay> arrows;
+  std::vector<sim::PointOverlay> points;
+  const Eigen::Vector3d view = CameraForward(v.camera_azimuth, v.camera_elevation);
+  BuildForceOverlays(session.truth(), session.layout(), &session.estimator().data(), &session.estimator_map(),
+                     v.newtons_per_meter, view, arrows, points);
+  ASSERT_EQ(arrows.size(), 2u);  // the push (no contact) and its estimate
+  sim::CameraSettings camera;
+  camera.azimuth = v.camera_azimuth;
+  camera.elevation = v.camera_elevation;
+  camera.distance = v.camera_distance;
+  camera.lookat = session.truth().base_position_world + v.camera_lookat;
+
+  const auto push = test_support::ReadVideo(summary.output_dir + "/video.mp4", kPushFrame);
+  const auto quiet = test_support::ReadVideo(summary.output_dir + "/video.mp4", kQuietFrame);
+  ASSERT_EQ(push.frames, 74);
+  ASSERT_EQ(push.frame.size(), static_cast<size_t>(v.width) * v.height * 3);
+  const auto is_green = [](const uint8_t* p) { return p[1] > 120 && p[1] > p[0] + 50 && p[1] > p[2] + 50; };
+  const auto is_orange = [](const uint8_t* p) { return p[0] > 170 && p[1] > 60 && p[1] < 170 && p[2] < 90; };
+  const auto count = [&](const std::vector<uint8_t>& image, const auto& colour) {
+    long n = 0;
+    for (size_t i = 0; i < image.size(); i += 3) n += colour(&image[i]);
+    return n;
+  };
+  for (const sim::ArrowOverlay& a : arrows) {
+    const bool green = a.rgba[1] > 0.8f;
+    // sample the shaft out of the hand (the tail is inside it, the head is the last third) and
+    // look within 3 pixels for the colour
+    int found = 0, samples = 0;
+    for (double f = 0.25; f < 0.62; f += 0.05, ++samples) {
+      const auto p = test_support::Project(session.simulator().model(), camera, v.width, v.height,
+                                           a.from_world + f * a.vector_world);
+      bool here = false;
+      for (int dy = -3; dy <= 3 && !here; ++dy)
+        for (int dx = -3; dx <= 3 && !here; ++dx) {
+          const int x = static_cast<int>(std::lround(p.x)) + dx, y = static_cast<int>(std::lround(p.y)) + dy;
+          if (x < 0 || y < 0 || x >= v.width || y >= v.height) continue;
+          const uint8_t* pixel = &push.frame[(static_cast<size_t>(y) * v.width + x) * 3];
+          here = green ? is_green(pixel) : is_orange(pixel);
+        }
+      found += here;
+    }
+    EXPECT_GE(found, samples - 1) << (green ? "green" : "orange") << " arrow";
+  }
+  EXPECT_GT(count(push.frame, is_green), 100);
+  EXPECT_GT(count(push.frame, is_orange), 100);
+  EXPECT_LT(count(quiet.frame, is_green), 5);  // no push, no arrows
+  EXPECT_LT(count(quiet.frame, is_orange), 5);
 }
 
 }  // namespace

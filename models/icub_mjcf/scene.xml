@@ -1,5 +1,6 @@
 <mujoco model="icub scene">
-  <!-- iCub on its pole (root_link welded to the world) in front of a table. -->
+  <!-- iCub on its pole (root_link welded to the world) above the floor; nothing else, so that
+       nothing hides its limbs in a video (a scene with furniture includes this one). -->
   <include file="icub.xml"/>
 
   <statistic center="0.1 0 0.55" extent="1.0"/>
@@ -15,15 +16,10 @@
     <texture type="2d" name="groundplane" builtin="checker" mark="edge" rgb1="0.2 0.3 0.4" rgb2="0.1 0.2 0.3"
       markrgb="0.8 0.8 0.8" width="300" height="300"/>
     <material name="groundplane" texture="groundplane" texuniform="true" texrepeat="5 5" reflectance="0"/>
-    <material name="table" rgba="0.55 0.4 0.25 1"/>
   </asset>
 
   <worldbody>
     <light pos="0 0 2.5" dir="0 0 -1" directional="true"/>
     <geom name="floor" size="0 0 0.05" type="plane" material="groundplane"/>
-    <!-- Table top 0.2 m below root_link: the hands reach it when the torso pitches forward. -->
-    <body name="table" pos="0.5 0 0.275">
-      <geom name="table_top" type="box" size="0.2 0.35 0.275" material="table"/>
-    </body>
   </worldbody>
 </mujoco>

@@ -1,5 +1,5 @@
 <mujoco model="icub floating scene">
-  <!-- Free-floating iCub standing on the floor, a table in front of it. -->
+  <!-- Free-floating iCub standing on the floor. -->
   <include file="icub_floating.xml"/>
 
   <statistic center="0 0 0.5" extent="1.2"/>
@@ -15,15 +15,10 @@
     <texture type="2d" name="groundplane" builtin="checker" mark="edge" rgb1="0.2 0.3 0.4" rgb2="0.1 0.2 0.3"
       markrgb="0.8 0.8 0.8" width="300" height="300"/>
     <material name="groundplane" texture="groundplane" texuniform="true" texrepeat="5 5" reflectance="0"/>
-    <material name="table" rgba="0.55 0.4 0.25 1"/>
   </asset>
 
   <worldbody>
     <light pos="0 0 2.5" dir="0 0 -1" directional="true"/>
     <geom name="floor" size="0 0 0.05" type="plane" material="groundplane"/>
-    <!-- A table at hip height, 0.45 m in front of the standing robot, to lean on or push. -->
-    <body name="table" pos="0.65 0 0.275">
-      <geom name="table_top" type="box" size="0.2 0.35 0.275" material="table"/>
-    </body>
   </worldbody>
 </mujoco>

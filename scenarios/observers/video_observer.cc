@@ -1,5 +1,6 @@
 #include "scenarios/observers/video_observer.h"
 
+#include <chrono>
 #include <iomanip>
 #include <sstream>
 
@@ -10,44 +11,151 @@ extern "C" {
 #include "scenarios/video_overlays.h"
 
 namespace forcesim::scenarios {
+namespace {
+
+sim::CameraSettings Camera(const VideoSettings& v, const Eigen::Vector3d& base_position) {
+  sim::CameraSettings camera;
+  camera.azimuth = v.camera_azimuth;
+  camera.elevation = v.camera_elevation;
+  camera.distance = v.camera_distance;
+  camera.lookat = v.camera_follow_base ? Eigen::Vector3d(base_position + v.camera_lookat) : v.camera_lookat;
+  return camera;
+}
+
+}  // namespace
 
 VideoObserver::VideoObserver(const Session& session, const std::string& output_dir)
-    : settings_(session.scenario().output.video), path_(output_dir + "/video.mp4") {
-  sim::CameraSettings camera;
-  camera.azimuth = settings_.camera_azimuth;
-  camera.elevation = settings_.camera_elevation;
-  camera.distance = settings_.camera_distance;
-  camera.lookat = settings_.camera_lookat;
+    : settings_(session.scenario().output.video),
+      path_(output_dir + "/video.mp4"),
+      view_direction_(CameraForward(settings_.camera_azimuth, settings_.camera_elevation)) {
   av_log_set_level(AV_LOG_ERROR);  // keep the encoder's statistics off the console
-  renderer_ = std::make_unique<sim::OffscreenRenderer>(session.simulator(), settings_.width, settings_.height, camera);
-  renderer_->SetTransparentBodies(settings_.transparent_robot);
-  writer_ = std::make_unique<sim::VideoWriter>(path_, settings_.width, settings_.height, settings_.fps);
+  for (auto& s : snapshots_) s = std::make_unique<sim::SceneSnapshot>(session.simulator());
+  thread_ = std::thread(&VideoObserver::RenderThread, this, &session.simulator());
+  std::unique_lock<std::mutex> lock(mutex_);
+  changed_.wait(lock, [&] { return started_ || failure_; });
+  if (failure_) {
+    lock.unlock();
+    thread_.join();
+    std::rethrow_exception(failure_);
+  }
+}
+
+VideoObserver::~VideoObserver() { StopRenderThread(); }
+
+void VideoObserver::StopRenderThread() {
+  if (!thread_.joinable()) return;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stopping_ = true;
+  }
+  changed_.notify_all();
+  thread_.join();
+}
+
+void VideoObserver::RenderThread(const sim::Simulator* simulator) {
+  // The OpenGL context and the encoder are made, used and freed on this thread.
+  std::unique_ptr<sim::OffscreenRenderer> renderer;
+  std::unique_ptr<sim::VideoWriter> writer;
+  try {
+    renderer = std::make_unique<sim::OffscreenRenderer>(*simulator, settings_.width, settings_.height);
+    renderer->SetTransparentBodies(settings_.transparent_robot);
+    renderer->SetShadows(settings_.shadows);
+    writer = std::make_unique<sim::VideoWriter>(path_, settings_.width, settings_.height, settings_.fps);
+  } catch (...) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    failure_ = std::current_exception();
+    changed_.notify_all();
+    return;
+  }
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    renderer_ = renderer.get();
+    started_ = true;
+  }
+  changed_.notify_all();
+  int next_draw = 0;
+  while (true) {
+    {
+      std::unique_lock<std::mutex> lock(mutex_);
+      changed_.wait(lock, [&] { return slots_[next_draw] == Slot::kFilled || stopping_; });
+      if (slots_[next_draw] != Slot::kFilled) break;  // stopping, nothing left to draw
+    }
+    const auto start = std::chrono::steady_clock::now();
+    try {
+      writer->AddFrame(renderer->DrawScene(*snapshots_[next_draw]).data());
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      failure_ = std::current_exception();
+      stopping_ = true;
+      slots_[next_draw] = Slot::kFree;
+      changed_.notify_all();
+      break;
+    }
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      slots_[next_draw] = Slot::kFree;
+      ++frames_written_;
+      render_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    }
+    changed_.notify_all();
+    next_draw = 1 - next_draw;
+  }
+  try {
+    if (!failure_) writer->Close();
+  } catch (...) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    failure_ = std::current_exception();
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  renderer_ = nullptr;
+  renderer.reset();  // its OpenGL context is current on this thread
 }
 
 void VideoObserver::OnTick(const Session& session) {
   const sim::TruthFrame& truth = session.truth();
   if (truth.time + 1e-9 < next_frame_time_) return;
   next_frame_time_ += 1.0 / settings_.fps;
-  const auto start = std::chrono::steady_clock::now();
   const bool estimates = session.has_estimator();
   BuildForceOverlays(truth, session.layout(), estimates ? &session.estimator().data() : nullptr,
-                     estimates ? &session.estimator_map() : nullptr, settings_.newtons_per_meter, arrows_, points_);
+                     estimates ? &session.estimator_map() : nullptr, settings_.newtons_per_meter, view_direction_,
+                     arrows_, points_);
+  const sim::CameraSettings camera = Camera(settings_, truth.base_position_world);
+  if (settings_.scale_bar) {
+    // low and to the left of the camera's target, a quarter of a metre long at most
+    const Eigen::Vector3d right = view_direction_.cross(Eigen::Vector3d::UnitZ()).normalized();
+    const Eigen::Vector3d tail = camera.lookat + Eigen::Vector3d(0, 0, -0.45) - 0.5 * right;
+    arrows_.push_back(ScaleArrow(settings_.newtons_per_meter, 0.25, tail, view_direction_, scale_label_));
+  }
+
+  std::unique_lock<std::mutex> lock(mutex_);
+  changed_.wait(lock, [&] { return slots_[next_fill_] == Slot::kFree || failure_; });
+  if (failure_) std::rethrow_exception(failure_);
+  sim::SceneSnapshot& snapshot = *snapshots_[next_fill_];
+  lock.unlock();  // the slot is this thread's until it is marked filled
+  renderer_->SetCamera(camera);  // the camera and options are read by UpdateScene only
+  renderer_->UpdateScene(session.simulator(), arrows_, points_, snapshot);
   std::ostringstream label;
-  label << session.scenario().name << "  t = " << std::fixed << std::setprecision(2) << truth.time
-        << " s  green: true force" << (estimates ? "  orange: estimated" : "");
-  writer_->AddFrame(renderer_->Render(session.simulator(), arrows_, points_, label.str()).data());
-  render_wall_ += std::chrono::steady_clock::now() - start;
+  label << session.scenario().name << "  t = " << std::fixed << std::setprecision(2) << truth.time << " s";
+  snapshot.top_left = label.str();
+  snapshot.bottom_left = std::string("green: true force   red: contact") + (estimates ? "   orange: estimated" : "") +
+                         (settings_.scale_bar ? std::string("   grey: ") + scale_label_ : std::string());
+  lock.lock();
+  slots_[next_fill_] = Slot::kFilled;
+  next_fill_ = 1 - next_fill_;
+  lock.unlock();
+  changed_.notify_all();
 }
 
 void VideoObserver::Finish(const Session&, RunSummary& summary) {
-  writer_->Close();
-  summary.video_frames = writer_->frames_written();
-  summary.render_wall_seconds = std::chrono::duration<double>(render_wall_).count();
+  StopRenderThread();  // draws what is filled, then closes the file
+  if (failure_) std::rethrow_exception(failure_);
+  summary.video_frames = frames_written_;
+  summary.render_wall_seconds = render_seconds_;
   summary.files.push_back(path_);
   std::ostringstream line;
   line << std::fixed << std::setprecision(1) << "video           " << summary.video_frames << " frames, "
-       << settings_.width << "x" << settings_.height << " at " << settings_.fps << " fps, rendered at "
-       << summary.video_frames / std::max(summary.render_wall_seconds, 1e-9) << " frames/s\n";
+       << settings_.width << "x" << settings_.height << " at " << settings_.fps << " fps, drawn and encoded at "
+       << summary.video_frames / std::max(summary.render_wall_seconds, 1e-9) << " frames/s on a render thread\n";
   summary.header_lines += line.str();
 }
 

@@ -1,10 +1,19 @@
 // Renders the run off-screen (OSMesa) into an MP4: one frame per 1/fps of simulated time, with
-// the true contact forces and pushes (green), the estimated external forces (orange) and the
-// contact points (red) drawn over the robot.
+// the true contact forces and pushes (green), the estimated external forces (orange, beside the
+// true ones), the contact points (red), a scale arrow and a legend drawn over the robot.
+//
+// Rendering runs on a thread of its own: at each frame time the simulation thread copies the
+// scene (MuJoCo's mjv_updateScene, no OpenGL) into one of two snapshots and goes on, while the
+// render thread draws the other with OpenGL and encodes it. The renderer and the encoder live
+// on the render thread; the frames come out in order, the same as drawn inline.
 #pragma once
 
+#include <condition_variable>
+#include <exception>
 #include <memory>
+#include <mutex>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "scenarios/run_observer.h"
@@ -15,19 +24,37 @@ namespace forcesim::scenarios {
 
 class VideoObserver : public RunObserver {
  public:
+  // Throws sim::SimError when the renderer or the encoder cannot be made (as they would inline).
   VideoObserver(const Session& session, const std::string& output_dir);
+  ~VideoObserver() override;
   void OnTick(const Session& session) override;
   void Finish(const Session& session, RunSummary& summary) override;
 
  private:
+  enum class Slot { kFree, kFilled };
+  void RenderThread(const sim::Simulator* simulator);  // reads only the model
+  void StopRenderThread();
+
   VideoSettings settings_;
   std::string path_;
-  std::unique_ptr<sim::OffscreenRenderer> renderer_;
-  std::unique_ptr<sim::VideoWriter> writer_;
+  Eigen::Vector3d view_direction_;
   double next_frame_time_ = 0;
-  std::chrono::steady_clock::duration render_wall_{};
   std::vector<sim::ArrowOverlay> arrows_;
   std::vector<sim::PointOverlay> points_;
+  char scale_label_[16] = {};
+
+  // Shared with the render thread, under mutex_.
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  sim::OffscreenRenderer* renderer_ = nullptr;  // owned by the render thread
+  std::unique_ptr<sim::SceneSnapshot> snapshots_[2];
+  Slot slots_[2] = {Slot::kFree, Slot::kFree};
+  int next_fill_ = 0;               // the slot the simulation thread fills next
+  bool started_ = false, stopping_ = false;
+  std::exception_ptr failure_;      // the render thread's
+  int frames_written_ = 0;
+  double render_seconds_ = 0;       // the render thread's drawing and encoding time
+  std::thread thread_;
 };
 
 }  // namespace forcesim::scenarios
