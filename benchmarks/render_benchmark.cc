@@ -45,9 +45,11 @@ Scene HomeScene() {
 }
 
 // range(0) = 0: the scene alone; 1: plus what a scenario video shows (4 arrows, 4 points, a label).
+// range(1) = 1: with shadows (off in the scenarios' videos by default).
 void BM_Render640x480(benchmark::State& state) {
   const Scene scene = HomeScene();
   OffscreenRenderer renderer(scene.model.get(), kWidth, kHeight);
+  renderer.SetShadows(state.range(1) != 0);
   std::vector<ArrowOverlay> arrows;
   std::vector<PointOverlay> points;
   std::string label;
@@ -63,7 +65,14 @@ void BM_Render640x480(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(renderer.Render(scene.data.get(), arrows, points, label).data());
   state.SetItemsProcessed(state.iterations());
 }
-BENCHMARK(BM_Render640x480)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Render640x480)
+    ->ArgNames({"overlays", "shadows"})
+    ->Args({0, 0})
+    ->Args({1, 0})
+    ->Args({0, 1})
+    ->Args({1, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 // Encoding only: 25 pre-rendered frames of a moving arm, cycled, so that the encoder sees
 // motion rather than a still image.

@@ -21,14 +21,14 @@ CsvWriter::~CsvWriter() {
 }
 
 void CsvWriter::Separator() {
-  if (fields_ > 0) std::fputc(',', file_);
+  if (fields_ > 0) putc_unlocked(',', file_);  // one writer per file: stdio's locking is not needed
   ++fields_;
 }
 
 CsvWriter& CsvWriter::Add(double value) {
   Separator();
   const auto result = std::to_chars(buffer_.data(), buffer_.data() + buffer_.size(), value);
-  std::fwrite(buffer_.data(), 1, result.ptr - buffer_.data(), file_);
+  fwrite_unlocked(buffer_.data(), 1, result.ptr - buffer_.data(), file_);
   return *this;
 }
 
@@ -41,7 +41,7 @@ CsvWriter& CsvWriter::Add(const std::string& text) {
 void CsvWriter::EndRow() {
   if (fields_ != columns_)
     throw std::logic_error(path_ + ": row with " + std::to_string(fields_) + " fields, expected " + std::to_string(columns_));
-  std::fputc('\n', file_);
+  putc_unlocked('\n', file_);
   fields_ = 0;
   ++rows_;
 }

@@ -4,11 +4,15 @@
   <include file="icub.xml"/>
 
   <statistic center="0.1 0 0.55" extent="1.0"/>
-  <size njmax="2000" nconmax="400"/>
+  <!-- Room for 700 constraint rows (the standing robot needs 73) and 200 contacts; MuJoCo sizes
+       its stack from njmax (about 5 njmax^2 numbers, zeroed whenever mjData is made). -->
+  <size njmax="700" nconmax="200"/>
   <visual>
     <global offwidth="1920" offheight="1080" azimuth="150" elevation="-20"/>
     <headlight diffuse="0.6 0.6 0.6" ambient="0.3 0.3 0.3" specular="0 0 0"/>
-    <quality shadowsize="1024" offsamples="0"/>
+    <!-- Software OpenGL (llvmpipe): no multisampling, 16 slices per round surface instead of 28
+         (about 1.3x the frame rate, no visible difference at 640 x 480). -->
+    <quality shadowsize="1024" offsamples="0" numslices="16" numstacks="8"/>
   </visual>
 
   <asset>
