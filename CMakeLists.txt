@@ -38,7 +38,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 # Boost.Math (header-only): Student's t quantiles for the stiffness fits' confidence intervals.
 find_package(Boost 1.74 REQUIRED)
-# std::thread: the video observer renders on a thread of its own.
+# std::thread: the video observer renders, and each CSV writer writes, on a thread of its own.
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)

@@ -37,7 +37,8 @@ add_library(forcesim::scenarios ALIAS forcesim_scenarios)
 target_include_directories(forcesim_scenarios PUBLIC ${PROJECT_SOURCE_DIR}
   PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(forcesim_scenarios PUBLIC forcesim::sim forcesim::controllers forcesim::estimator
-  PRIVATE yaml-cpp PkgConfig::LIBAV csv Boost::headers Threads::Threads)
+  PRIVATE yaml-cpp PkgConfig::LIBAV csv Boost::headers
+  PUBLIC Threads::Threads)
 
 add_executable(icub_forcesim_run main.cc)
 target_link_libraries(icub_forcesim_run PRIVATE forcesim::scenarios CLI11::CLI11)

@@ -1,49 +1,126 @@
 #include "scenarios/csv_writer.h"
 
 #include <charconv>
+#include <iostream>
 #include <stdexcept>
 
 namespace forcesim::scenarios {
+namespace {
+
+// Fields per block handed to the writer thread: about 100 rows of the widest streams.
+constexpr size_t kBlockFields = 1 << 14;
+
+}  // namespace
 
 CsvWriter::CsvWriter(const std::string& path, const std::vector<std::string>& columns)
-    : path_(path), columns_(columns.size()), buffer_(64) {
+    : path_(path), columns_(columns.size()) {
+  for (const std::string& c : columns)
+    if (c.find(',') != std::string::npos) throw std::logic_error("CSV column with a comma: " + c);
   file_ = std::fopen(path.c_str(), "w");
   if (!file_) throw std::runtime_error(path + ": file: cannot be created");
   for (size_t i = 0; i < columns.size(); ++i) {
-    if (columns[i].find(',') != std::string::npos) throw std::logic_error("CSV column with a comma: " + columns[i]);
     std::fputs(columns[i].c_str(), file_);
     std::fputc(i + 1 < columns.size() ? ',' : '\n', file_);
   }
+  for (Block* b : {&filling_, &writing_}) {
+    b->kinds.reserve(kBlockFields + columns.size() + 1);
+    b->numbers.reserve(kBlockFields + columns.size());
+  }
+  text_.reserve(32 * kBlockFields);
+  thread_ = std::thread(&CsvWriter::WriterThread, this);
 }
 
 CsvWriter::~CsvWriter() {
-  if (file_) std::fclose(file_);
-}
-
-void CsvWriter::Separator() {
-  if (fields_ > 0) putc_unlocked(',', file_);  // one writer per file: stdio's locking is not needed
-  ++fields_;
+  try {
+    Close();
+  } catch (const std::exception& e) {
+    std::cerr << e.what() << "\n";
+  }
 }
 
 CsvWriter& CsvWriter::Add(double value) {
-  Separator();
-  const auto result = std::to_chars(buffer_.data(), buffer_.data() + buffer_.size(), value);
-  fwrite_unlocked(buffer_.data(), 1, result.ptr - buffer_.data(), file_);
+  filling_.kinds.push_back('n');
+  filling_.numbers.push_back(value);
+  ++fields_;
   return *this;
 }
 
 CsvWriter& CsvWriter::Add(const std::string& text) {
-  Separator();
-  std::fputs(text.c_str(), file_);
+  filling_.kinds.push_back('t');
+  filling_.texts.push_back(text);
+  ++fields_;
   return *this;
 }
 
 void CsvWriter::EndRow() {
   if (fields_ != columns_)
     throw std::logic_error(path_ + ": row with " + std::to_string(fields_) + " fields, expected " + std::to_string(columns_));
-  putc_unlocked('\n', file_);
+  filling_.kinds.push_back('\n');
   fields_ = 0;
   ++rows_;
+  if (filling_.kinds.size() >= kBlockFields) HandOver();
+}
+
+void CsvWriter::HandOver() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  changed_.wait(lock, [&] { return !block_ready_; });
+  std::swap(filling_, writing_);  // the written block comes back cleared, its capacity kept
+  block_ready_ = true;
+  lock.unlock();
+  changed_.notify_all();
+}
+
+void CsvWriter::WriterThread() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  while (true) {
+    changed_.wait(lock, [&] { return block_ready_ || stopping_; });
+    if (!block_ready_) return;  // stopping, everything written
+    lock.unlock();
+    Write(writing_);  // writing_ is this thread's while block_ready_
+    writing_.clear();
+    lock.lock();
+    block_ready_ = false;
+    changed_.notify_all();
+  }
+}
+
+void CsvWriter::Write(const Block& block) {
+  text_.clear();
+  size_t number = 0, text = 0;
+  bool first = true;
+  char digits[32];
+  for (char kind : block.kinds) {
+    if (kind == '\n') {
+      text_.push_back('\n');
+      first = true;
+      continue;
+    }
+    if (!first) text_.push_back(',');
+    first = false;
+    if (kind == 'n') {
+      const auto result = std::to_chars(digits, digits + sizeof(digits), block.numbers[number++]);
+      text_.append(digits, result.ptr);
+    } else {
+      text_.append(block.texts[text++]);
+    }
+  }
+  fwrite_unlocked(text_.data(), 1, text_.size(), file_);  // only this thread writes rows
+}
+
+void CsvWriter::Close() {
+  if (closed_) return;
+  closed_ = true;
+  if (!filling_.kinds.empty()) HandOver();
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stopping_ = true;
+  }
+  changed_.notify_all();
+  thread_.join();
+  const bool failed = std::ferror(file_) != 0;
+  const bool close_failed = std::fclose(file_) != 0;
+  file_ = nullptr;
+  if (failed || close_failed) throw std::runtime_error(path_ + ": file: writing failed (is the disk full?)");
 }
 
 }  // namespace forcesim::scenarios

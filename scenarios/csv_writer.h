@@ -1,9 +1,17 @@
 // A plain CSV file: one header row naming quantity, unit and frame of each column, then
 // rows of numbers written with the shortest text that reads back to the same double.
+//
+// The caller's Add() and EndRow() only copy the fields into a block; a thread of the writer's
+// own turns full blocks into text and writes them (two blocks: one filling, one being written),
+// so that recording a run at 1 kHz costs the simulation thread a copy of its numbers, not their
+// formatting. The file is complete once Close() (or the destructor) returns.
 #pragma once
 
+#include <condition_variable>
 #include <cstdio>
+#include <mutex>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <Eigen/Core>
@@ -14,6 +22,7 @@ class CsvWriter {
  public:
   // Throws std::runtime_error naming the path when the file cannot be created.
   CsvWriter(const std::string& path, const std::vector<std::string>& columns);
+  // Closes the file if still open; a write error is printed on stderr (call Close() to see it).
   ~CsvWriter();
   CsvWriter(const CsvWriter&) = delete;
   CsvWriter& operator=(const CsvWriter&) = delete;
@@ -23,15 +32,43 @@ class CsvWriter {
   CsvWriter& Add(const Eigen::Vector3d& v) { return Add(v.x()).Add(v.y()).Add(v.z()); }
   // Ends the row; throws std::logic_error if it does not have one field per column.
   void EndRow();
+  // Writes what is left and closes the file; throws std::runtime_error naming the path when a
+  // write failed (e.g. a full disk). Later calls do nothing.
+  void Close();
+
   const std::string& path() const { return path_; }
   size_t rows() const { return rows_; }
 
  private:
-  void Separator();
+  // Fields in order: numbers and texts, each kind in its own array; kinds_ says which comes
+  // next ('n' number, 't' text, '\n' end of row).
+  struct Block {
+    std::vector<char> kinds;
+    std::vector<double> numbers;
+    std::vector<std::string> texts;
+    void clear() {
+      kinds.clear();
+      numbers.clear();
+      texts.clear();
+    }
+  };
+  void HandOver();  // gives filling_ to the writer thread once it has written the previous block
+  void WriterThread();
+  void Write(const Block& block);
+
   std::string path_;
   std::FILE* file_ = nullptr;
   size_t columns_ = 0, fields_ = 0, rows_ = 0;
-  std::vector<char> buffer_;
+  Block filling_;
+  bool closed_ = false;
+
+  // Shared with the writer thread, under mutex_.
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  Block writing_;
+  bool block_ready_ = false, stopping_ = false;
+  std::string text_;  // the writer thread's
+  std::thread thread_;
 };
 
 }  // namespace forcesim::scenarios

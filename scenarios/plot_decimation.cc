@@ -68,6 +68,7 @@ void MinMaxDecimator::Write(const std::string& path, const std::vector<std::stri
     for (int s = 0; s < num_series_; ++s) csv.Add(open.rows_[r * num_series_ + s]);
     csv.EndRow();
   }
+  csv.Close();
 }
 
 }  // namespace forcesim::scenarios

@@ -140,6 +140,15 @@ void RunRecorder::Record(const sim::SensorFrame& s, const sim::TruthFrame& t) {
   joint_wrenches_->EndRow();
 }
 
+void RunRecorder::Close() {
+  for (auto* w : {&sensors_, &skin_, &truth_, &contacts_, &external_, &joint_wrenches_, &motors_})
+    if (*w) (*w)->Close();
+}
+
+void EstimateRecorder::Close() {
+  for (auto* w : {&csv_, &joint_wrenches_, &contact_forces_}) (*w)->Close();
+}
+
 std::vector<std::string> EstimateColumns(const estimator::EogModel& model) {
   std::vector<std::string> c{"time [s]"};
   for (const auto& j : model.joint_names()) c.push_back("dq_hat." + j + " [rad/s]");

@@ -36,6 +36,8 @@ class EstimateRecorder {
  public:
   EstimateRecorder(const std::string& output_dir, const estimator::EogModel& model);
   void Record(double time, const estimator::EogMeasurements& input, const estimator::EogData& estimate);
+  // Completes the files; throws std::runtime_error naming a file that could not be written.
+  void Close();
 
  private:
   const estimator::EogModel& model_;
@@ -50,6 +52,7 @@ class GradingRecorder {
  public:
   GradingRecorder(const std::string& output_dir, const estimator::EogModel& model);
   void Record(double time, const std::vector<bool>& valid, const std::vector<Wrench>& truth_in_estimate_frame);
+  void Close() { csv_->Close(); }  // as EstimateRecorder::Close
 
  private:
   std::unique_ptr<CsvWriter> csv_;
@@ -60,6 +63,7 @@ class RunRecorder {
   // motors: the plant's motor names (empty with ideal joint torques: no motor columns).
   RunRecorder(const std::string& output_dir, const sim::RobotLayout& layout, const std::vector<std::string>& motors = {});
   void Record(const sim::SensorFrame& sensors, const sim::TruthFrame& truth);
+  void Close();  // as EstimateRecorder::Close
 
  private:
   const sim::RobotLayout& layout_;

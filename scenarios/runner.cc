@@ -133,6 +133,7 @@ RunSummary RunScenario(const Scenario& scenario, const RunOptions& options) {
   {
     CsvWriter metrics(summary.output_dir + "/metrics.csv", {"metric", "value"});
     for (const auto& [name, value] : summary.metrics) metrics.Add(name).Add(value).EndRow();
+    metrics.Close();
   }
   summary.files.push_back(summary.output_dir + "/metrics.csv");
   if (summary.failure) std::rethrow_exception(summary.failure);

@@ -23,6 +23,7 @@ forcesim_add_test(simulator_test forcesim::sim forcesim::controllers forcesim::e
 forcesim_add_test(noise_model_test forcesim::sim)
 forcesim_add_test(scenario_test forcesim::scenarios)
 forcesim_add_test(plot_decimation_test forcesim::scenarios)
+forcesim_add_test(csv_writer_test forcesim::scenarios)
 forcesim_add_test(adaptive_window_differentiator_test forcesim::estimator)
 forcesim_add_test(render_test forcesim::sim)
 forcesim_add_test(eog_exactness_test forcesim::scenarios)

@@ -163,6 +163,7 @@ void ControlObserver::Finish(const Session& session, RunSummary& summary) {
     summary.metrics.emplace_back(prefix + "fallback_seconds", g.fallback_seconds);
   }
   if (!csv_) return;
+  csv_->Close();  // complete before the plots read it; a failed write is the run's error
   csv_.reset();
   summary.files.push_back(output_dir_ + "/controllers.csv");
   if (!plots_) return;
@@ -197,6 +198,7 @@ void ControlObserver::Finish(const Session& session, RunSummary& summary) {
           for (size_t c = 0; c < 5; ++c) data.Add(plot_rows_[row + 1 + 5 * k + c]);
         data.EndRow();
       }
+      data.Close();
     }
     for (const auto& png : WriteControlPlots(output_dir_, joints)) summary.files.push_back(png);
   } catch (const std::runtime_error& e) {

@@ -26,17 +26,20 @@ void CsvObserver::OnTick(const Session& session) {
 }
 
 void CsvObserver::Finish(const Session&, RunSummary& summary) {
+  streams_->Close();  // a file that could not be written is the run's error
   streams_.reset();
   for (const char* f : {"sensors.csv", "skin.csv", "truth.csv", "truth_contacts.csv", "truth_external_wrenches.csv",
                         "truth_joint_wrenches.csv"})
     summary.files.push_back(output_dir_ + "/" + f);
   if (has_motors_) summary.files.push_back(output_dir_ + "/truth_motors.csv");
   if (estimates_) {
+    estimates_->Close();
     estimates_.reset();
     summary.files.push_back(output_dir_ + "/estimates.csv");
     summary.files.push_back(output_dir_ + "/estimates_joint_wrenches.csv");
   }
   if (grading_csv_) {
+    grading_csv_->Close();
     grading_csv_.reset();
     summary.files.push_back(output_dir_ + "/grading.csv");
   }

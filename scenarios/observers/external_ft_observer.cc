@@ -124,6 +124,7 @@ void ExternalFtObserver::Finish(const Session& session, RunSummary& summary) {
   summary.metrics.emplace_back("external_ft.samples", static_cast<double>(samples()));
   if (!csv_) return;
   summary.files.push_back(csv_->path());
+  csv_->Close();
   csv_.reset();
   if (!plots_) return;
   std::vector<std::string> joints;

@@ -1,0 +1,89 @@
+// The CSV writer (rows formatted on a thread of its own) against libcsv reading its files back:
+// every double to the bit, texts, rows across many blocks; and its errors.
+#include "scenarios/csv_writer.h"
+
+#include <gtest/gtest.h>
+
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <limits>
+#include <random>
+
+#include "scenarios/csv_reader.h"
+#include "tests/support/files.h"
+
+namespace forcesim::scenarios {
+namespace {
+
+uint64_t Bits(double x) {
+  uint64_t b;
+  std::memcpy(&b, &x, sizeof(b));
+  return b;
+}
+
+TEST(CsvWriter, RowsReadBackBitForBitAcrossBlocks) {
+  const std::string path = test_support::TestTempDir() + "numbers.csv";
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> uniform(-1e3, 1e3);
+  const std::vector<double> special = {0.0, -0.0, 1e-310, -4.9e-324, std::numeric_limits<double>::max(),
+                                       std::numeric_limits<double>::min(), 0.1, 1.0 / 3, 2.5e-7, -123456789.125};
+  constexpr int kRows = 20000;  // 100000 fields: several of the writer's blocks
+  std::vector<std::vector<double>> rows;
+  {
+    CsvWriter csv(path, {"time [s]", "label", "a", "b", "c"});
+    for (int r = 0; r < kRows; ++r) {
+      std::vector<double> row = {1e-3 * r, uniform(rng) * std::pow(10.0, static_cast<int>(rng() % 20) - 10),
+                                 special[r % special.size()], uniform(rng)};
+      csv.Add(row[0]).Add("link_" + std::to_string(r % 7)).Add(row[1]).Add(row[2]).Add(row[3]).EndRow();
+      rows.push_back(row);
+    }
+    EXPECT_EQ(csv.rows(), static_cast<size_t>(kRows));
+    csv.Close();
+    csv.Close();  // a second call does nothing
+  }
+  long read = 0;
+  ReadCsvRows(path, [&](const std::vector<std::string>& f, long line) {
+    ASSERT_EQ(f.size(), 5u) << "line " << line;
+    if (line == 1) {
+      EXPECT_EQ(f[0], "time [s]");
+      EXPECT_EQ(f[4], "c");
+      return;
+    }
+    const auto& expected = rows[line - 2];
+    EXPECT_EQ(f[1], "link_" + std::to_string((line - 2) % 7));
+    for (int c : {0, 2, 3, 4}) {
+      double value = 0;
+      const auto result = std::from_chars(f[c].data(), f[c].data() + f[c].size(), value);
+      ASSERT_TRUE(result.ec == std::errc() && result.ptr == f[c].data() + f[c].size()) << f[c];
+      const double want = expected[c == 0 ? 0 : c - 1];
+      EXPECT_EQ(Bits(value), Bits(want)) << "line " << line << " column " << c << ": " << f[c];
+    }
+    ++read;
+  });
+  EXPECT_EQ(read, kRows);
+}
+
+TEST(CsvWriter, ErrorsNameTheFile) {
+  EXPECT_THROW(CsvWriter("/nonexistent-forcesim-dir/x.csv", {"a"}), std::runtime_error);
+  EXPECT_THROW(CsvWriter(test_support::TestTempDir() + "comma.csv", {"a,b"}), std::logic_error);
+  {
+    CsvWriter csv(test_support::TestTempDir() + "short_row.csv", {"a", "b"});
+    csv.Add(1.0);
+    EXPECT_THROW(csv.EndRow(), std::logic_error);
+  }
+  if (!std::filesystem::exists("/dev/full")) GTEST_SKIP() << "no /dev/full to fill";
+  CsvWriter full("/dev/full", {"a", "b"});
+  for (int r = 0; r < 50000; ++r) full.Add(r * 0.5).Add(-r * 0.25).EndRow();
+  try {
+    full.Close();
+    ADD_FAILURE() << "expected a write error on /dev/full";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("/dev/full"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("writing failed"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace forcesim::scenarios
