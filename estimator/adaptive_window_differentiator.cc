@@ -126,10 +126,16 @@ void AdaptiveWindowDifferentiator::LoadWindow(int channel, int n) {
 
 void AdaptiveWindowDifferentiator::UpdateChannelIcub(int channel) {
   const int n = settings_.max_window;
-  LoadWindow(channel, n);
+  // Only the samples of the longest window tried (the last one plus one) are read: the search
+  // moves the window by one sample at most.
+  const bool linear = settings_.fits != AdaptiveWindowSettings::Fits::kAccelerationOnly;
+  const bool quadratic = settings_.fits != AdaptiveWindowSettings::Fits::kVelocityOnly;
+  const int longest = std::min(n, std::max(linear ? velocity_window_(channel) + 1 : 0,
+                                           quadratic ? acceleration_window_(channel) + 1 : 0));
+  LoadWindow(channel, longest);
   // Running sums of the normal equations for every length m (index m), as in the full search.
   PowerSums p;
-  for (int m = 1; m <= n; ++m) {
+  for (int m = 1; m <= longest; ++m) {
     p.Add(m - 1, window_(m - 1));
     sums_(0, m) = p.s0;
     sums_(1, m) = p.s1;
@@ -138,7 +144,7 @@ void AdaptiveWindowDifferentiator::UpdateChannelIcub(int channel) {
     sums_(4, m) = p.y1;
     sums_(5, m) = p.y2;
   }
-  if (settings_.fits != AdaptiveWindowSettings::Fits::kAccelerationOnly) {
+  if (linear) {
     int& w = velocity_window_(channel);
     const int first = std::max(w - 1, 2), last = std::min(w + 1, n);
     double c1 = 0;
@@ -153,7 +159,7 @@ void AdaptiveWindowDifferentiator::UpdateChannelIcub(int channel) {
     }
     velocity_(channel) = -c1 / settings_.sample_time;
   }
-  if (settings_.fits != AdaptiveWindowSettings::Fits::kVelocityOnly) {
+  if (quadratic) {
     int& w = acceleration_window_(channel);
     const int first = std::max(w - 1, kMinWindow), last = std::min(w + 1, n);
     Eigen::Vector3d c = Eigen::Vector3d::Zero();
