@@ -46,6 +46,11 @@ OfflineSummary RunOfflineEstimation(const OfflineOptions& o) {
   const RobotConfig robot = LoadRobotConfig(o.robot_config.empty() ? DefaultRobotConfigFile() : o.robot_config);
   const std::string urdf = o.urdf.empty() ? robot.estimator_urdf : o.urdf;
   const estimator::EogModel model(LoadRobotDescription(urdf), EstimatorOptions(robot, o.fixed_base_kinematics, o.gravity_in_base));
+  return RunOfflineEstimation(o, robot, model);
+}
+
+OfflineSummary RunOfflineEstimation(const OfflineOptions& o, const RobotConfig& robot, const estimator::EogModel& model) {
+  const std::string urdf = o.urdf.empty() ? robot.estimator_urdf : o.urdf;
 
   // The sample time, from the time column: the differentiators need uniform sampling.
   std::vector<double> times;

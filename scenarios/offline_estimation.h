@@ -5,6 +5,7 @@
 #include <string>
 
 #include "estimator/whole_body_estimator.h"
+#include "scenarios/robot_config.h"
 
 namespace forcesim::scenarios {
 
@@ -34,5 +35,9 @@ struct OfflineSummary {
 // Throws std::runtime_error with "<file>: line <n>: <column>: <expectation>" for a missing column,
 // a non-number or non-finite value, non-increasing time, or a skin row naming an unknown link.
 OfflineSummary RunOfflineEstimation(const OfflineOptions& options);
+// The same with the robot configuration and the estimator's model already loaded (many logs of
+// one robot; options.robot_config and options.urdf then only label the summary).
+OfflineSummary RunOfflineEstimation(const OfflineOptions& options, const RobotConfig& robot,
+                                    const estimator::EogModel& model);
 
 }  // namespace forcesim::scenarios

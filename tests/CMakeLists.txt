@@ -57,3 +57,5 @@ forcesim_add_test(offline_estimation_test forcesim::scenarios)
 forcesim_add_test(yarp_dumper_log_test forcesim::scenarios yaml-cpp)
 forcesim_add_test(whole_body_estimator_test forcesim::scenarios)
 forcesim_add_test(video_overlays_test forcesim::scenarios)
+
+add_subdirectory(fuzz)

@@ -1,0 +1,48 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer harnesses of tests/fuzz/ with clang, AddressSanitizer and
+# UndefinedBehaviorSanitizer (build-fuzz/), and runs each for RUNS executions (default 1000000)
+# from seeds: the shipped scenarios, URDFs, generator configuration and a short run's
+# sensors.csv, plus the regression corpus tests/fuzz/corpus/<name>/. A crash, a hang (10 s), a
+# leak or a sanitizer report stops that harness and its input is saved to
+# tests/fuzz/corpus/<name>/, where the default build's ctest replays it from then on.
+# Usage: scripts/fuzz.sh [harness ...]   (scenario sensor_log urdf mjcf_options; default: all)
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+runs="${RUNS:-1000000}"
+build="$root/build-fuzz"
+harnesses=("$@")
+[ ${#harnesses[@]} -gt 0 ] || harnesses=(scenario sensor_log urdf mjcf_options)
+
+"$root/scripts/install_deps.sh"
+if ! command -v clang++ >/dev/null; then
+  echo "fuzz.sh: needs clang (Debian package clang): sudo apt-get install clang" >&2
+  exit 1
+fi
+CC=clang CXX=clang++ cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFORCESIM_FUZZ=ON \
+  -DFORCESIM_BUILD_BENCHMARKS=OFF >/dev/null
+cmake --build "$build" -j "$(nproc)" --target $(printf 'fuzz_%s ' "${harnesses[@]}")
+
+# Seeds (not committed: some hold this machine's absolute paths).
+seeds="$build/seeds"
+rm -rf "$seeds" && mkdir -p "$seeds"/{scenario,sensor_log,urdf,mjcf_options}
+cp "$root"/scenarios/*.yaml "$root"/scenarios/sweeps/*.yaml "$seeds/scenario/"
+cp "$root"/models/icub_urdf/*.urdf "$root"/tests/data/*.urdf "$seeds/urdf/" 2>/dev/null || true
+sed -e "s|^\(urdf: *\)\(.*\)|\1$root/models/icub_mjcf/\2|" -e "s|^\(robot: *\)\(.*\)|\1$root/models/icub_mjcf/\2|" \
+  "$root/models/icub_mjcf/generate.yaml" > "$seeds/mjcf_options/generate.yaml"
+if [ -x "$root/build/scenarios/icub_forcesim_run" ]; then
+  "$root/build/scenarios/icub_forcesim_run" --duration 0.02 --no-video -q -o "$seeds/run" >/dev/null
+  cp "$seeds/run/left_arm_push/sensors.csv" "$seeds/sensor_log/"
+fi
+
+export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1"
+export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+for h in "${harnesses[@]}"; do
+  corpus="$root/tests/fuzz/corpus/$h"
+  work="$build/work/$h"
+  mkdir -p "$work"
+  echo "== fuzz_$h: $runs executions"
+  start=$(date +%s)
+  "$build/tests/fuzz/fuzz_$h" -runs="$runs" -timeout=10 -rss_limit_mb=4096 -max_len=65536 -print_final_stats=1 \
+    -artifact_prefix="$corpus/" "$work" "$seeds/$h" "$corpus" 2>&1 | grep -E "stat::number_of_executed_units|stat::peak_rss|Done|ERROR|SUMMARY|crash-|leak-|timeout-" || true
+  echo "   $(( $(date +%s) - start )) s"
+done

@@ -1,0 +1,3 @@
+urdf: /nonexistent.urdf
+model_name: m
+outputs: [{file: a.xml}]

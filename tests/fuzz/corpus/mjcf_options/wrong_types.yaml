@@ -1,0 +1,3 @@
+urdf: [1, 2]
+model_name: {a: b}
+outputs: 7

@@ -1,0 +1,3 @@
+name: x
+scene: icub_mjcf/scene.xml
+duration: 1e400

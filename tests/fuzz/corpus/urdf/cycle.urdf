@@ -1,0 +1,1 @@
+<robot name="r"><link name="a"/><link name="b"/><joint name="j1" type="revolute"><parent link="a"/><child link="b"/><axis xyz="0 0 0"/><limit effort="1" velocity="1"/></joint><joint name="j2" type="fixed"><parent link="b"/><child link="a"/></joint></robot>

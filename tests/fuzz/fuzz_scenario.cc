@@ -1,0 +1,17 @@
+// libFuzzer harness: the scenario loader (YAML text -> Scenario). Every rejected input must be a
+// ScenarioError (the file, the field and the expectation); anything else is a bug.
+#include <cstdint>
+#include <string>
+
+#include "scenarios/scenario.h"
+#include "scenarios/scenario_error.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  const std::string text(reinterpret_cast<const char*>(data), size);
+  try {
+    // relative paths resolve against the shipped scenarios, so that seeds find their scenes
+    forcesim::scenarios::LoadScenarioText(text, "fuzz.yaml", FORCESIM_SOURCE_DIR "/scenarios");
+  } catch (const forcesim::scenarios::ScenarioError&) {
+  }
+  return 0;
+}
