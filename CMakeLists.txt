@@ -17,9 +17,10 @@ endif()
 option(FORCESIM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(FORCESIM_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(FORCESIM_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
-# scripts/sanitize.sh: every target with AddressSanitizer and UndefinedBehaviorSanitizer.
+# Every target with AddressSanitizer and UndefinedBehaviorSanitizer (GCC or clang).
 option(FORCESIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
-# scripts/fuzz.sh: the libFuzzer harnesses of tests/fuzz/ (needs clang), sanitizers included.
+# The libFuzzer harnesses of tests/fuzz/ (clang only), the sanitizers included: scripts/fuzz.sh
+# runs them and scripts/sanitize.sh the test suite from the same build (build-fuzz/).
 option(FORCESIM_FUZZ "Build the libFuzzer harnesses (clang only)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
@@ -82,11 +83,11 @@ add_subdirectory(controllers)
 add_subdirectory(models/tools)
 add_subdirectory(scenarios)
 
-if(FORCESIM_FUZZ)
-  add_subdirectory(tests/fuzz)
-elseif(FORCESIM_BUILD_TESTS)
+if(FORCESIM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+elseif(FORCESIM_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 if(FORCESIM_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)

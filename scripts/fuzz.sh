@@ -19,7 +19,7 @@ if ! command -v clang++ >/dev/null; then
   exit 1
 fi
 CC=clang CXX=clang++ cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFORCESIM_FUZZ=ON \
-  -DFORCESIM_BUILD_BENCHMARKS=OFF >/dev/null
+  -DFORCESIM_BUILD_BENCHMARKS=OFF -DFORCESIM_BUILD_TESTS=ON >/dev/null
 cmake --build "$build" -j "$(nproc)" --target $(printf 'fuzz_%s ' "${harnesses[@]}")
 
 # Seeds (not committed: some hold this machine's absolute paths).
@@ -35,6 +35,7 @@ if [ -x "$root/build/scenarios/icub_forcesim_run" ]; then
 fi
 
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1"
+export LSAN_OPTIONS="suppressions=$root/tests/sanitizer/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 for h in "${harnesses[@]}"; do
   corpus="$root/tests/fuzz/corpus/$h"

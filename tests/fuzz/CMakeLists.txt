@@ -16,6 +16,8 @@ foreach(entry ${FORCESIM_FUZZ_HARNESSES})
     add_executable(fuzz_${name} fuzz_${name}.cc)
     target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
     set(target fuzz_${name})
+    # libFuzzer runs every input of the corpus once and stops
+    add_test(NAME FuzzCorpus.${name} COMMAND ${target} -runs=0 ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})
   else()
     add_executable(fuzz_${name}_replay fuzz_${name}.cc replay_main.cc)
     set(target fuzz_${name}_replay)
