@@ -1,7 +1,9 @@
 // Shortened runs of the shipped experiments, asserting their physical result (not their numbers):
 // a push anywhere on the arm, located by the skin, is estimated from the proximal F/T sensor as
 // well on the upper arm as on the hand (scenarios/arm_pushes.yaml); the gravity compensator removes
-// most of an impedance-controlled arm's sag (scenarios/impedance_gravity.yaml, Fig. 6.12).
+// most of an impedance-controlled arm's sag (scenarios/impedance_gravity.yaml, Fig. 6.12); tracking
+// improves with the stiffness and the torque integral (Figs. 5.9, 5.10) and with the back-EMF
+// compensation (Figs. 5.1, 5.2); the external palm sensor agrees with the estimate (Figs. 4.11, 4.12).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -57,6 +59,44 @@ TEST(Experiments, GravityCompensationRemovesMostOfTheImpedancesSag) {
   for (const char* joint : {"r_shoulder_pitch", "r_elbow"}) {
     EXPECT_GT(without.at(joint), 0.02) << joint;                 // tau_g / K_d: degrees
     EXPECT_LT(with.at(joint), 0.3 * without.at(joint)) << joint;  // down to the friction band
+  }
+}
+
+// RMS tracking error [deg] of the right arm's impedance-controlled joints over the movement of
+// scenarios/impedance_gravity.yaml (shortened to its 8 s of motion), with `overrides`.
+std::map<std::string, double> TrackingRms(const std::vector<ScenarioOverride>& overrides) {
+  std::vector<ScenarioOverride> all = {{"duration", "8.0"}};
+  all.insert(all.end(), overrides.begin(), overrides.end());
+  const Scenario s = LoadScenarioFile(kScenarios + "impedance_gravity.yaml", all);
+  Session session(s);
+  ControlObserver control(session, "", 1, false);
+  RunSession(session, {&control});
+  std::map<std::string, double> rms;
+  for (const auto& g : control.grades()) rms[session.layout().joint_names[g.joint]] = g.PositionRms() * 180 / M_PI;
+  return rms;
+}
+
+// Figs. 5.9 and 5.10 (scenarios/sweeps/tracking_stiffness.yaml, tracking_integral.yaml): a stiffer
+// impedance tracks better, and at the softest stiffness the torque integral makes up for it.
+TEST(Experiments, TrackingImprovesWithTheStiffnessAndWithTheIntegral) {
+  const auto soft = TrackingRms({{"controllers[0].gains.stiffness", "5.73"}, {"controllers[0].gains.ki", "0"}});
+  const auto stiff = TrackingRms({{"controllers[0].gains.stiffness", "34.4"}, {"controllers[0].gains.ki", "0"}});
+  const auto soft_integral = TrackingRms({{"controllers[0].gains.stiffness", "5.73"}, {"controllers[0].gains.ki", "5"}});
+  for (const char* joint : {"r_shoulder_pitch", "r_elbow"}) {  // the two that move
+    EXPECT_GT(soft.at(joint), 1.0) << joint;                    // degrees of lag at 0.1 N m/deg
+    EXPECT_LT(stiff.at(joint), 0.4 * soft.at(joint)) << joint;  // six times stiffer
+    EXPECT_LT(soft_integral.at(joint), 0.4 * soft.at(joint)) << joint;
+  }
+}
+
+// Figs. 5.1 and 5.2 (scenarios/sweeps/back_emf_damping.yaml): compensating the motors' back-EMF
+// in the decoupled input (eq. 5.25) lowers the tracking error.
+TEST(Experiments, BackEmfCompensationLowersTheTrackingError) {
+  const auto without = TrackingRms({{"decoupling.back_emf_compensation", "0"}});
+  const auto with = TrackingRms({{"decoupling.back_emf_compensation", "1"}});
+  for (const char* joint : {"r_shoulder_pitch", "r_elbow"}) {
+    EXPECT_LT(with.at(joint), 0.7 * without.at(joint)) << joint;
+    EXPECT_GT(with.at(joint), 0.05) << joint;  // still some lag: the law, not a replay
   }
 }
 
