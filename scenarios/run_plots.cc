@@ -212,6 +212,33 @@ std::vector<std::string> WriteExternalFtPlots(const std::string& run_dir, const 
   return pngs;
 }
 
+std::vector<std::string> WriteContactDetectionPlots(const std::string& run_dir, const std::vector<std::string>& sensors,
+                                                    bool wrench_residual) {
+  fs::create_directories(fs::path(run_dir) / "plots");
+  std::ofstream gp(fs::path(run_dir) / "contact_detection_plots.gp");
+  gp << "# gnuplot script written by icub_forcesim_run; run from the run folder: gnuplot contact_detection_plots.gp\n"
+     << kGnuplotPreamble << "data = 'contact_detection.csv'\n";
+  // contact_detection.csv: time, then per sensor residual, eta, xi, true contact; xi and the truth
+  // are drawn as steps at 1.3 and 1.15 x eta, so that they sit above the threshold line
+  gp << "set output 'plots/contact_detection.png'\nset multiplot layout 2,2 title "
+     << Quoted(std::string("Contact detection (thesis eq. 6.1, Fig. 6.4): ") +
+               (wrench_residual ? "wrench residual" : "|f_measured - f_predicted|") +
+               " (black), threshold eta (red, dashed), xi (blue) and the true contact (green) as steps")
+     << "\nset ylabel " << Quoted(wrench_residual ? "residual [-]" : "residual [N]") << "\n";
+  for (size_t k = 0; k < sensors.size(); ++k) {
+    const int first = 2 + 4 * static_cast<int>(k);
+    gp << "set title " << Quoted(sensors[k]) << "\nplot data skip 1 using 1:" << first
+       << " with lines lw 1 lc rgb 'black' title 'residual', data skip 1 using 1:" << first + 1
+       << " with lines lw 2 dt 2 lc rgb '#d62728' title 'eta', data skip 1 using 1:($" << first + 2 << " * 1.3 * $"
+       << first + 1 << ") with steps lw 2 lc rgb '#1f77b4' title 'xi', data skip 1 using 1:($" << first + 3
+       << " * 1.15 * $" << first + 1 << ") with steps lw 2 lc rgb '#2ca02c' title 'true contact'\n";
+  }
+  gp << "unset multiplot\n";
+  gp.close();
+  RunGnuplot(run_dir, "contact_detection_plots.gp");
+  return {(fs::path(run_dir) / "plots" / "contact_detection.png").string()};
+}
+
 std::vector<std::string> WriteStiffnessPlots(const std::string& run_dir, const std::vector<StiffnessPlotPhase>& phases) {
   if (phases.empty()) return {};
   constexpr double kDeg = 180.0 / M_PI;

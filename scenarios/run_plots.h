@@ -47,6 +47,14 @@ std::vector<std::string> WriteControlPlots(const std::string& run_dir, const std
 // (plots/external_ft_torques.png, Fig. 4.12). Returns the PNG paths; throws like WriteRunPlots.
 std::vector<std::string> WriteExternalFtPlots(const std::string& run_dir, const std::vector<std::string>& joints);
 
+// Writes <run_dir>/contact_detection_plots.gp and runs gnuplot on contact_detection.csv
+// (ContactDetectionObserver): per F/T sensor the residual |f_measured - f_predicted| (or the
+// wrench's, dimensionless), the threshold eta, the detector's xi and the true contact against
+// time, as the thesis' Fig. 6.4 (plots/contact_detection.png). Returns the PNG paths; throws like
+// WriteRunPlots.
+std::vector<std::string> WriteContactDetectionPlots(const std::string& run_dir, const std::vector<std::string>& sensors,
+                                                    bool wrench_residual);
+
 // One phase of constant impedance gains of one joint, as the stiffness plots draw it.
 struct StiffnessPlotPhase {
   std::string joint;

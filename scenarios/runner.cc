@@ -79,7 +79,8 @@ RunSummary RunScenario(const Scenario& scenario, const RunOptions& options) {
   add(std::make_unique<SensorStatisticsObserver>(session));
   GradingObserver* grading = nullptr;
   if (session.has_estimator()) grading = static_cast<GradingObserver*>(add(std::make_unique<GradingObserver>(session)));
-  if (session.contact_detector()) add(std::make_unique<ContactDetectionObserver>(session));
+  if (session.contact_detector())
+    add(std::make_unique<ContactDetectionObserver>(session, csv ? output_dir : std::string(), csv && options.plots));
   if (csv) add(std::make_unique<CsvObserver>(session, output_dir, scenario.output.csv_every_ticks, grading));
   if (grading && csv && options.plots) add(std::make_unique<PlotObserver>(session, output_dir, *grading));
   // after the CSV observer (its summary lines and files come after the streams')

@@ -3,12 +3,14 @@
 // well on the upper arm as on the hand (scenarios/arm_pushes.yaml); the gravity compensator removes
 // most of an impedance-controlled arm's sag (scenarios/impedance_gravity.yaml, Fig. 6.12); tracking
 // improves with the stiffness and the torque integral (Figs. 5.9, 5.10) and with the back-EMF
-// compensation (Figs. 5.1, 5.2); the external palm sensor agrees with the estimate (Figs. 4.11, 4.12).
+// compensation (Figs. 5.1, 5.2); the external palm sensor agrees with the estimate (Figs. 4.11, 4.12);
+// the hand's touch on a table is detected at the arm's F/T sensor (Fig. 6.4).
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <map>
 
+#include "scenarios/observers/contact_detection_observer.h"
 #include "scenarios/observers/control_observer.h"
 #include "scenarios/observers/external_ft_observer.h"
 #include "scenarios/observers/grading_observer.h"
@@ -97,6 +99,31 @@ TEST(Experiments, BackEmfCompensationLowersTheTrackingError) {
   for (const char* joint : {"r_shoulder_pitch", "r_elbow"}) {
     EXPECT_LT(with.at(joint), 0.7 * without.at(joint)) << joint;
     EXPECT_GT(with.at(joint), 0.05) << joint;  // still some lag: the law, not a replay
+  }
+}
+
+// Fig. 6.4 (scenarios/table_contact.yaml): the left hand comes down onto a table, rests on it and
+// lifts off; eq. 6.1 at the arm's proximal F/T sensor detects the touch and the lift-off within a
+// few estimator updates and the other limbs see nothing.
+TEST(Experiments, TheHandOnTheTableIsDetectedAtTheArmsSensorOnly) {
+  const Scenario s = LoadScenarioFile(kScenarios + "table_contact.yaml");
+  Session session(s);
+  ContactDetectionObserver detection(session);
+  RunSession(session, {&detection});
+  const auto& sensors = session.estimator_model().ft_sensors();
+  for (size_t i = 0; i < sensors.size(); ++i) {
+    const auto& g = detection.grades()[i];
+    if (sensors[i].name == "l_arm_ft") {
+      EXPECT_GE(g.onsets, 1);
+      EXPECT_EQ(g.detected_onsets, g.onsets);
+      EXPECT_LE(g.worst_onset_latency, 0.05);  // [s]: five updates of the 10 ms observer
+      EXPECT_LE(g.worst_offset_latency, 0.1);
+      EXPECT_LT(g.missed_seconds, 0.1);  // of about 2.7 s of contact
+      EXPECT_LT(g.false_positive_seconds, 0.5);  // the fast lift before the touch
+    } else {
+      EXPECT_EQ(g.onsets, 0) << sensors[i].name;
+      EXPECT_LT(g.false_positive_seconds, 0.1) << sensors[i].name;
+    }
   }
 }
 

@@ -1,12 +1,17 @@
 #include "scenarios/observers/contact_detection_observer.h"
 
 #include <algorithm>
+#include <cmath>
 #include <iomanip>
 #include <sstream>
+#include <stdexcept>
+
+#include "scenarios/run_plots.h"
 
 namespace forcesim::scenarios {
 
-ContactDetectionObserver::ContactDetectionObserver(const Session& session) {
+ContactDetectionObserver::ContactDetectionObserver(const Session& session, const std::string& output_dir, bool plots)
+    : output_dir_(output_dir), plots_(plots && !output_dir.empty()) {
   const estimator::EogModel& model = session.estimator_model();
   for (const auto& s : model.ft_sensors()) child_subgraph_.push_back(s.child_subgraph);
   for (int l = 0; l < session.layout().num_links(); ++l)
@@ -19,11 +24,23 @@ ContactDetectionObserver::ContactDetectionObserver(const Session& session) {
   onset_time_.assign(n, -1);
   offset_time_.assign(n, -1);
   grades_.assign(n, SensorGrade{});
+  if (!output_dir_.empty()) {
+    const bool wrench = session.scenario().contact_detector.residual == estimator::ContactDetectorSettings::Residual::kWrench;
+    const std::string unit = wrench ? " [-]" : " [N]";
+    std::vector<std::string> columns{"time [s]"};
+    for (const auto& s : model.ft_sensors()) {
+      columns.push_back("residual." + s.name + unit);
+      columns.push_back("eta." + s.name + unit);
+      columns.push_back("xi." + s.name);
+      columns.push_back("true_contact." + s.name);
+    }
+    csv_ = std::make_unique<CsvWriter>(output_dir_ + "/contact_detection.csv", columns);
+  }
 }
 
 void ContactDetectionObserver::OnTick(const Session& session) {
   const estimator::ContactDetector* detector = session.contact_detector();
-  if (!detector || !session.estimated_this_tick() || !detector->calibrated()) return;
+  if (!detector || !session.estimated_this_tick()) return;
   const sim::TruthFrame& truth = session.truth();
   const double t = truth.time, dt = session.estimator_period_ticks() * session.timestep();
   std::fill(truth_.begin(), truth_.end(), false);
@@ -31,6 +48,16 @@ void ContactDetectionObserver::OnTick(const Session& session) {
     if (!truth.external[l].active) continue;
     for (size_t i = 0; i < child_subgraph_.size(); ++i) truth_[i] = truth_[i] || subgraph_of_link_[l] == child_subgraph_[i];
   }
+  if (csv_) {  // eta (and so xi) only once the calibration window is over
+    csv_->Add(t);
+    for (size_t i = 0; i < truth_.size(); ++i) {
+      const bool calibrated = detector->calibrated();
+      csv_->Add(detector->residual()[i]).Add(calibrated ? detector->threshold()[i] : std::nan(""));
+      csv_->Add(calibrated ? (detector->contact()[i] ? 1.0 : 0.0) : std::nan("")).Add(truth_[i] ? 1.0 : 0.0);
+    }
+    csv_->EndRow();
+  }
+  if (!detector->calibrated()) return;
   for (size_t i = 0; i < truth_.size(); ++i) {
     SensorGrade& g = grades_[i];
     const bool xi = detector->contact()[i];
@@ -79,6 +106,20 @@ void ContactDetectionObserver::Finish(const Session& session, RunSummary& summar
         << std::setw(12) << g.missed_seconds << "\n";
   }
   summary.sections += out.str();
+  if (csv_) {
+    csv_->Close();
+    csv_.reset();
+    summary.files.push_back(output_dir_ + "/contact_detection.csv");
+    if (plots_) {
+      std::vector<std::string> sensors;
+      for (const auto& s : session.estimator_model().ft_sensors()) sensors.push_back(s.name);
+      try {
+        for (const auto& png : WriteContactDetectionPlots(output_dir_, sensors, wrench)) summary.files.push_back(png);
+      } catch (const std::runtime_error& e) {
+        summary.footer_lines += std::string("contact plots   not drawn: ") + e.what() + "\n";
+      }
+    }
+  }
   for (size_t i = 0; i < grades_.size(); ++i) {
     const std::string prefix = "contact." + session.estimator_model().ft_sensors()[i].name + ".";
     summary.metrics.emplace_back(prefix + "threshold", detector->threshold()[i]);
