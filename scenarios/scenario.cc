@@ -288,6 +288,45 @@ std::vector<ControllerSettings> ReadControllers(Fields& f, const sim::RobotLayou
   return out;
 }
 
+// The files a scenario names, loaded once per process when CacheScenarioFiles(true) (a fuzzer or
+// a sweep driver that loads thousands of scenarios of one robot): only successful loads are
+// kept, keyed by the path, the file's size and its modification time (a scene's included files
+// are not part of the key).
+bool cache_scenario_files = false;
+std::map<std::string, RobotConfig> cached_robots;
+std::map<std::string, sim::RobotLayout> cached_layouts;
+std::set<std::string> cached_valid_urdfs;
+
+std::string FileKey(const std::string& path) {
+  std::error_code ec;
+  const auto size = fs::file_size(path, ec);
+  const auto time = fs::last_write_time(path, ec);
+  return path + "|" + std::to_string(size) + "|" + std::to_string(time.time_since_epoch().count());
+}
+
+RobotConfig LoadRobotConfigOnce(const std::string& path) {
+  if (!cache_scenario_files) return LoadRobotConfig(path);
+  const std::string key = FileKey(path);
+  const auto it = cached_robots.find(key);
+  if (it != cached_robots.end()) return it->second;
+  return cached_robots.emplace(key, LoadRobotConfig(path)).first->second;
+}
+
+sim::RobotLayout LoadSceneLayoutOnce(const std::string& path) {
+  if (!cache_scenario_files) return sim::LoadSceneLayout(path);
+  const std::string key = FileKey(path);
+  const auto it = cached_layouts.find(key);
+  if (it != cached_layouts.end()) return it->second;
+  return cached_layouts.emplace(key, sim::LoadSceneLayout(path)).first->second;
+}
+
+void CheckUrdfOnce(const std::string& path) {
+  const std::string key = cache_scenario_files ? FileKey(path) : std::string();
+  if (cache_scenario_files && cached_valid_urdfs.count(key)) return;
+  LoadRobotDescription(path);
+  if (cache_scenario_files) cached_valid_urdfs.insert(key);
+}
+
 Scenario Parse(const YAML::Node& root, const std::string& file, const std::string& base_dir) {
   Fields f(root, file, "");
   Scenario s;
@@ -309,13 +348,13 @@ Scenario Parse(const YAML::Node& root, const std::string& file, const std::strin
     robot_file = ResolveFile(f.String("robot"), base_dir, f, "robot", "a robot configuration (robot.yaml)");
   }
   try {
-    s.robot = LoadRobotConfig(robot_file);
+    s.robot = LoadRobotConfigOnce(robot_file);
   } catch (const ScenarioError& e) {
     f.Fail("robot", e.what());
   }
   sim::RobotLayout layout;
   try {
-    layout = sim::LoadSceneLayout(s.scene_file);
+    layout = LoadSceneLayoutOnce(s.scene_file);
   } catch (const sim::SimError& e) {
     f.Fail("scene", e.what());
   }
@@ -511,7 +550,7 @@ Scenario Parse(const YAML::Node& root, const std::string& file, const std::strin
       if (!fs::is_regular_file(s.estimator.urdf)) e.Fail("urdf", "file '" + s.estimator.urdf + "' not found");
     }
     try {
-      LoadRobotDescription(s.estimator.urdf);
+      CheckUrdfOnce(s.estimator.urdf);
     } catch (const DescriptionError& error) {
       e.Fail("urdf", error.what());
     }
@@ -710,6 +749,14 @@ ScenarioOverride ParseScenarioOverride(const std::string& assignment) {
   if (equals == std::string::npos || equals == 0)
     throw ScenarioError("--set " + assignment + ": expected field=value, e.g. controllers[0].gains.stiffness=30");
   return {assignment.substr(0, equals), assignment.substr(equals + 1)};
+}
+
+void CacheScenarioFiles(bool cache) {
+  cache_scenario_files = cache;
+  if (cache) return;
+  cached_robots.clear();
+  cached_layouts.clear();
+  cached_valid_urdfs.clear();
 }
 
 Scenario LoadScenarioText(const std::string& text, const std::string& source, const std::string& base_dir,

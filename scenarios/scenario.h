@@ -166,6 +166,12 @@ Scenario LoadScenarioText(const std::string& yaml_text, const std::string& sourc
 
 // The built-in default: the fixed-base iCub moves its left arm while its left hand is pushed.
 Scenario DefaultScenario(const std::vector<ScenarioOverride>& overrides = {});
+
+// Off by default: every load reads the robot configuration, the scene and the estimator's URDF
+// again. On: each is read once per process (kept when it loaded, keyed by path, size and
+// modification time), for a program that loads many scenarios of one robot, e.g. the scenario
+// fuzzer. Turning it off empties the cache. Not thread-safe.
+void CacheScenarioFiles(bool cache);
 const std::string& DefaultScenarioText();
 
 }  // namespace forcesim::scenarios

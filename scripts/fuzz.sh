@@ -43,7 +43,9 @@ for h in "${harnesses[@]}"; do
   mkdir -p "$work"
   echo "== fuzz_$h: $runs executions"
   start=$(date +%s)
+  status=0
   "$build/tests/fuzz/fuzz_$h" -runs="$runs" -timeout=10 -rss_limit_mb=4096 -max_len=65536 -print_final_stats=1 \
-    -artifact_prefix="$corpus/" "$work" "$seeds/$h" "$corpus" 2>&1 | grep -E "stat::number_of_executed_units|stat::peak_rss|Done|ERROR|SUMMARY|crash-|leak-|timeout-" || true
-  echo "   $(( $(date +%s) - start )) s"
+    -artifact_prefix="$corpus/" "$work" "$seeds/$h" "$corpus" > "$build/work/$h.log" 2>&1 || status=$?
+  grep -E "stat::number_of_executed_units|stat::peak_rss_mb|ERROR|SUMMARY|Test unit written" "$build/work/$h.log" || true
+  echo "   exit status $status, $(( $(date +%s) - start )) s (log: $build/work/$h.log)"
 done

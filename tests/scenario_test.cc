@@ -439,6 +439,30 @@ TEST(Runner, VideoHasOneFramePerPeriodOfSimulatedTime) {
   EXPECT_FALSE(fs::exists(summary.output_dir + "/sensors.csv"));
 }
 
+// With the file cache on, a file that changed is read again: an edited scene that no longer loads
+// is an error, not the cached layout.
+TEST(Scenario, CachedFilesAreReadAgainWhenTheyChange) {
+  const std::string dir = test_support::TestTempDir();
+  const std::string models = std::string(FORCESIM_MODELS_DIR) + "/icub_mjcf/";
+  // a scene of our own, including the project's robot file (MuJoCo resolves includes from the
+  // scene's folder)
+  const std::string scene = dir + "scene.xml";
+  std::string xml = ReadFile(models + "scene.xml");
+  const std::string include = "<include file=\"icub.xml\"/>";
+  ASSERT_NE(xml.find(include), std::string::npos);
+  const std::string robot = std::filesystem::relative(models + "icub.xml", dir).string();
+  xml.replace(xml.find(include), include.size(), "<include file=\"" + robot + "\"/>");
+  std::ofstream(scene) << xml;
+  const std::string text = "name: x\nscene: " + scene + "\nduration: 1\n";
+  CacheScenarioFiles(true);
+  const Scenario first = LoadScenarioText(text, "a.yaml", dir);
+  const Scenario again = LoadScenarioText(text, "a.yaml", dir);
+  EXPECT_EQ(first.robot.name, again.robot.name);
+  std::ofstream(scene) << "<mujoco><worldbody><body name='only'/></worldbody></mujoco>\n";  // changed size
+  EXPECT_THROW(LoadScenarioText(text, "a.yaml", dir), ScenarioError);
+  CacheScenarioFiles(false);
+}
+
 // The run's MP4, decoded: the true (green) and estimated (orange) arrows of the push are found
 // where the overlays project them, and neither colour is in a frame before the push.
 TEST(Runner, VideoShowsTheArrowsWhereTheOverlaysPutThem) {
