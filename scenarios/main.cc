@@ -10,6 +10,7 @@
 #include "scenarios/sweep.h"
 #include "scenarios/yarp_dumper_log.h"
 #include "scenarios/scenario.h"
+#include "sim/files.h"
 #include "sim/robot_layout.h"
 
 namespace {
@@ -136,7 +137,7 @@ int main(int argc, char** argv) {
     if (!offline.sensors_csv.empty()) {
       offline.output_dir = output + "/offline";
       offline.plots = !no_plots;
-      if (std::filesystem::is_directory(offline.sensors_csv)) {  // iCub's own logs: to sensors.csv first
+      if (forcesim::IsDirectory(offline.sensors_csv)) {  // iCub's own logs: to sensors.csv first
         const auto log = forcesim::scenarios::ConvertYarpDumperLog(offline.sensors_csv, yarp_mapping,
                                                                    offline.output_dir + "/sensors.csv");
         std::cout << "yarp log        " << offline.sensors_csv << " -> " << log.sensors_csv << " (" << log.rows

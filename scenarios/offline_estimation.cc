@@ -16,6 +16,7 @@
 #include "scenarios/plot_decimation.h"
 #include "scenarios/run_plots.h"
 #include "scenarios/run_recorder.h"
+#include "sim/files.h"
 
 namespace forcesim::scenarios {
 namespace {
@@ -91,7 +92,7 @@ OfflineSummary RunOfflineEstimation(const OfflineOptions& o, const RobotConfig& 
   std::vector<SkinRow> skin;
   const std::string skin_csv =
       !o.skin_csv.empty() ? o.skin_csv : (fs::path(o.sensors_csv).parent_path() / "skin.csv").string();
-  if (!o.skin_csv.empty() || fs::exists(skin_csv)) {
+  if (!o.skin_csv.empty() || IsRegularFile(skin_csv)) {
     ReadCsvRows(skin_csv, [&](const std::vector<std::string>& f, long line) {
       if (line == 1) return;
       if (f.size() != 6) throw std::runtime_error(skin_csv + ": line " + std::to_string(line) + ": expected 6 fields (time, link, centroid x y z, points)");

@@ -13,6 +13,7 @@
 #include "scenarios/default_scenario_text.h"
 #include "scenarios/yaml_fields.h"
 #include "estimator/robot_description.h"
+#include "sim/files.h"
 #include "sim/robot_layout.h"
 
 namespace forcesim::scenarios {
@@ -107,13 +108,13 @@ std::string ResolveFile(const std::string& file, const std::string& base_dir, co
   const fs::path p(file);
   if (file.empty()) f.Fail(key, "expected the path of " + what);
   if (p.is_absolute()) {
-    if (!fs::is_regular_file(p)) f.Fail(key, "file '" + file + "' not found (or not a file)");
+    if (!IsRegularFile(p)) f.Fail(key, "file '" + file + "' not found (or not a file)");
     return p.string();
   }
   for (const fs::path& dir : {fs::path(base_dir), fs::path(FORCESIM_MODELS_DIR)}) {
     if (dir.empty()) continue;
     const fs::path candidate = (dir / p).lexically_normal();
-    if (fs::is_regular_file(candidate)) return candidate.string();
+    if (IsRegularFile(candidate)) return candidate.string();
   }
   f.Fail(key, "file '" + file + "' not found next to the scenario nor in " + std::string(FORCESIM_MODELS_DIR));
 }
@@ -547,7 +548,7 @@ Scenario Parse(const YAML::Node& root, const std::string& file, const std::strin
       const std::string urdf = e.String("urdf");
       const fs::path p(urdf);
       s.estimator.urdf = (p.is_absolute() || base_dir.empty() ? p : fs::path(base_dir) / p).lexically_normal().string();
-      if (!fs::is_regular_file(s.estimator.urdf)) e.Fail("urdf", "file '" + s.estimator.urdf + "' not found");
+      if (!IsRegularFile(s.estimator.urdf)) e.Fail("urdf", "file '" + s.estimator.urdf + "' not found");
     }
     try {
       CheckUrdfOnce(s.estimator.urdf);

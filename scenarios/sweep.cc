@@ -13,6 +13,7 @@
 #include "estimator/robot_description.h"
 #include "scenarios/csv_reader.h"
 #include "scenarios/yaml_fields.h"
+#include "sim/files.h"
 
 namespace forcesim::scenarios {
 namespace {
@@ -59,7 +60,7 @@ Sweep LoadSweepFile(const std::string& path, bool check_points) {
     f.Fail("name", "expected a name without spaces or slashes (it names the runs' folders)");
   const fs::path scenario = f.String("scenario");
   sweep.scenario = (scenario.is_absolute() ? scenario : fs::path(path).parent_path() / scenario).lexically_normal().string();
-  if (!fs::is_regular_file(sweep.scenario)) f.Fail("scenario", "file '" + sweep.scenario + "' not found");
+  if (!IsRegularFile(sweep.scenario)) f.Fail("scenario", "file '" + sweep.scenario + "' not found");
   sweep.output = f.String("output", "runs/" + sweep.name);
   if (f.Has("set")) {
     const YAML::Node set = f.Node("set");
@@ -181,7 +182,7 @@ SweepCollection CollectSweep(const Sweep& sweep) {
   SweepCollection collection;
   for (size_t k = 0; k < points.size(); ++k) {
     const std::string file = (fs::path(sweep.output) / points[k].name / "metrics.csv").string();
-    if (!fs::is_regular_file(file)) {
+    if (!IsRegularFile(file)) {
       collection.missing.push_back(points[k].name);
       continue;
     }

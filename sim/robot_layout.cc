@@ -5,6 +5,8 @@
 #include <fstream>
 #include <limits>
 
+#include "sim/files.h"
+
 namespace forcesim::sim {
 namespace {
 
@@ -20,7 +22,7 @@ bool EndsWith(const std::string& s, const std::string& suffix) {
 }  // namespace
 
 MjModelPtr LoadMujocoModel(const std::string& scene_file) {
-  if (scene_file.empty() || !std::filesystem::is_regular_file(scene_file) || !std::ifstream(scene_file))
+  if (scene_file.empty() || !IsRegularFile(scene_file) || !std::ifstream(scene_file))
     throw SimError(scene_file + ": file: cannot be opened; expected an MJCF scene file");
   char error[1024] = "";
   MjModelPtr m(mj_loadXML(scene_file.c_str(), nullptr, error, sizeof(error)));
