@@ -27,7 +27,12 @@ CsvWriter::CsvWriter(const std::string& path, const std::vector<std::string>& co
     b->numbers.reserve(kBlockFields + columns.size());
   }
   text_.reserve(32 * kBlockFields);
-  thread_ = std::thread(&CsvWriter::WriterThread, this);
+  try {
+    thread_ = std::thread(&CsvWriter::WriterThread, this);
+  } catch (...) {
+    std::fclose(file_);
+    throw;
+  }
 }
 
 CsvWriter::~CsvWriter() {
@@ -39,6 +44,7 @@ CsvWriter::~CsvWriter() {
 }
 
 CsvWriter& CsvWriter::Add(double value) {
+  if (closed_) throw std::logic_error(path_ + ": a field added after Close()");
   filling_.kinds.push_back('n');
   filling_.numbers.push_back(value);
   ++fields_;
@@ -46,6 +52,7 @@ CsvWriter& CsvWriter::Add(double value) {
 }
 
 CsvWriter& CsvWriter::Add(const std::string& text) {
+  if (closed_) throw std::logic_error(path_ + ": a field added after Close()");
   filling_.kinds.push_back('t');
   filling_.texts.push_back(text);
   ++fields_;
@@ -76,7 +83,11 @@ void CsvWriter::WriterThread() {
     changed_.wait(lock, [&] { return block_ready_ || stopping_; });
     if (!block_ready_) return;  // stopping, everything written
     lock.unlock();
-    Write(writing_);  // writing_ is this thread's while block_ready_
+    try {
+      Write(writing_);  // writing_ is this thread's while block_ready_
+    } catch (...) {     // e.g. out of memory: reported by Close()
+      write_failed_ = true;
+    }
     writing_.clear();
     lock.lock();
     block_ready_ = false;
@@ -117,7 +128,7 @@ void CsvWriter::Close() {
   }
   changed_.notify_all();
   thread_.join();
-  const bool failed = std::ferror(file_) != 0;
+  const bool failed = std::ferror(file_) != 0 || write_failed_;
   const bool close_failed = std::fclose(file_) != 0;
   file_ = nullptr;
   if (failed || close_failed) throw std::runtime_error(path_ + ": file: writing failed (is the disk full?)");

@@ -27,6 +27,7 @@ class CsvWriter {
   CsvWriter(const CsvWriter&) = delete;
   CsvWriter& operator=(const CsvWriter&) = delete;
 
+  // Fields after Close() are a std::logic_error.
   CsvWriter& Add(double value);
   CsvWriter& Add(const std::string& text);  // a label column (no commas allowed)
   CsvWriter& Add(const Eigen::Vector3d& v) { return Add(v.x()).Add(v.y()).Add(v.z()); }
@@ -67,6 +68,7 @@ class CsvWriter {
   std::condition_variable changed_;
   Block writing_;
   bool block_ready_ = false, stopping_ = false;
+  bool write_failed_ = false;  // the writer thread's; read by Close() after joining it
   std::string text_;  // the writer thread's
   std::thread thread_;
 };

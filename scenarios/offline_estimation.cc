@@ -228,6 +228,7 @@ OfflineSummary RunOfflineEstimation(const OfflineOptions& o, const RobotConfig& 
   if (next_skin < skin.size())
     throw std::runtime_error(skin_csv + ": line " + std::to_string(skin[next_skin].line) + ": time: " +
                              std::to_string(skin[next_skin].time) + " s is after the last row of " + o.sensors_csv);
+  recorder->Close();  // a file that could not be written is an error here
   recorder.reset();
 
   summary.duration = last_time - first_time;

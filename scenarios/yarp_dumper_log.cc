@@ -169,6 +169,7 @@ YarpLogConversion ConvertYarpDumperLog(const std::string& log_dir, const std::st
     ++out.rows;
   }
   if (out.rows < 2) throw std::runtime_error(mapping_file + ": fewer than two rows at which every stream has data");
+  csv.Close();
   return out;
 }
 

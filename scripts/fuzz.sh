@@ -37,6 +37,7 @@ fi
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1"
 export LSAN_OPTIONS="suppressions=$root/tests/sanitizer/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+failed=0
 for h in "${harnesses[@]}"; do
   corpus="$root/tests/fuzz/corpus/$h"
   work="$build/work/$h"
@@ -48,4 +49,6 @@ for h in "${harnesses[@]}"; do
     -artifact_prefix="$corpus/" "$work" "$seeds/$h" "$corpus" > "$build/work/$h.log" 2>&1 || status=$?
   grep -E "stat::number_of_executed_units|stat::peak_rss_mb|ERROR|SUMMARY|Test unit written" "$build/work/$h.log" || true
   echo "   exit status $status, $(( $(date +%s) - start )) s (log: $build/work/$h.log)"
+  [ "$status" -eq 0 ] || failed=1
 done
+[ "$failed" -eq 0 ] || { echo "fuzz.sh: a harness failed; its input is in tests/fuzz/corpus/<name>/" >&2; exit 1; }

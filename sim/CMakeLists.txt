@@ -10,6 +10,7 @@ add_library(forcesim_sim
   png_writer.cc
   motor_plant.cc
   external_ft_sensor.cc
+  joint_torque_sensor.cc
 )
 add_library(forcesim::sim ALIAS forcesim_sim)
 

@@ -73,6 +73,13 @@ TEST(CsvWriter, ErrorsNameTheFile) {
     csv.Add(1.0);
     EXPECT_THROW(csv.EndRow(), std::logic_error);
   }
+  {
+    CsvWriter csv(test_support::TestTempDir() + "closed.csv", {"a"});
+    csv.Add(1.0).EndRow();
+    csv.Close();
+    EXPECT_THROW(csv.Add(2.0), std::logic_error);  // not a hang waiting for the stopped writer
+    EXPECT_THROW(csv.Add("x"), std::logic_error);
+  }
   if (!std::filesystem::exists("/dev/full")) GTEST_SKIP() << "no /dev/full to fill";
   CsvWriter full("/dev/full", {"a", "b"});
   for (int r = 0; r < 50000; ++r) full.Add(r * 0.5).Add(-r * 0.25).EndRow();

@@ -90,6 +90,24 @@ TEST(MinMaxDecimator, RowsHoldEachBucketsExtremesAndOneTickBucketsEverySample) {
   }
 }
 
+// Ticks may be skipped (the estimator's series are sampled at its own period): a bucket that gets
+// one sample writes one row, unchanged.
+TEST(MinMaxDecimator, ABucketWithOneSampleWritesOneRow) {
+  MinMaxDecimator d(1, 4);
+  const std::vector<std::pair<long, double>> samples = {{0, 1.0}, {1, -2.0}, {2, 5.0}, {3, 0.5}, {6, 7.0}, {8, 3.0}, {9, 4.0}};
+  for (const auto& [tick, value] : samples) d.Add(tick, 0.1 * tick, &value);
+  EXPECT_EQ(d.num_rows(), 5);
+  const std::string path = test_support::TestTempDir() + "skipped.csv";
+  d.Write(path, {"v"});
+  const Table t = Read(path);
+  const std::vector<std::pair<double, double>> expected = {{0.0, -2.0}, {0.3, 5.0}, {0.6, 7.0}, {0.8, 3.0}, {0.9, 4.0}};
+  ASSERT_EQ(t.rows.size(), expected.size());
+  for (size_t r = 0; r < expected.size(); ++r) {
+    EXPECT_DOUBLE_EQ(t.rows[r][0], expected[r].first) << r;
+    EXPECT_EQ(t.rows[r][1], expected[r].second) << r;
+  }
+}
+
 // The series the plots draw carry the same extremes as the CSV streams of the run.
 TEST(MinMaxDecimator, RunPlotDataKeepsTheStreamsExtremes) {
   Scenario s = DefaultScenario();

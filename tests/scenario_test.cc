@@ -454,13 +454,15 @@ TEST(Scenario, CachedFilesAreReadAgainWhenTheyChange) {
   xml.replace(xml.find(include), include.size(), "<include file=\"" + robot + "\"/>");
   std::ofstream(scene) << xml;
   const std::string text = "name: x\nscene: " + scene + "\nduration: 1\n";
-  CacheScenarioFiles(true);
+  struct CacheOn {  // off again however the test ends
+    CacheOn() { CacheScenarioFiles(true); }
+    ~CacheOn() { CacheScenarioFiles(false); }
+  } cache_on;
   const Scenario first = LoadScenarioText(text, "a.yaml", dir);
   const Scenario again = LoadScenarioText(text, "a.yaml", dir);
   EXPECT_EQ(first.robot.name, again.robot.name);
   std::ofstream(scene) << "<mujoco><worldbody><body name='only'/></worldbody></mujoco>\n";  // changed size
   EXPECT_THROW(LoadScenarioText(text, "a.yaml", dir), ScenarioError);
-  CacheScenarioFiles(false);
 }
 
 // The run's MP4, decoded: the true (green) and estimated (orange) arrows of the push are found

@@ -105,6 +105,7 @@ void StiffnessObserver::Finish(const Session& session, RunSummary& summary) {
     for (const Phase& p : phases_)
       for (size_t k = 0; k < p.deflection.size(); ++k)
         csv.Add(names[p.joint]).Add(p.start).Add(p.end).Add(p.desired_stiffness).Add(p.deflection[k]).Add(p.external_torque[k]).EndRow();
+    csv.Close();
   }
   summary.files.push_back(output_dir_ + "/stiffness.csv");
   if (!plots_) return;

@@ -84,11 +84,13 @@ void VideoObserver::RenderThread(const sim::Simulator* simulator) {
     try {
       writer->AddFrame(renderer->DrawScene(*snapshots_[next_draw]).data());
     } catch (...) {
-      std::lock_guard<std::mutex> lock(mutex_);
+      std::unique_lock<std::mutex> lock(mutex_);
       failure_ = std::current_exception();
-      stopping_ = true;
       slots_[next_draw] = Slot::kFree;
       changed_.notify_all();
+      // The simulation thread may be filling a snapshot with the renderer's camera right now:
+      // the renderer lives until it has seen the failure and asked this thread to stop.
+      changed_.wait(lock, [&] { return stopping_; });
       break;
     }
     {
@@ -100,6 +102,7 @@ void VideoObserver::RenderThread(const sim::Simulator* simulator) {
     changed_.notify_all();
     next_draw = 1 - next_draw;
   }
+  // stopping_ is set: the simulation thread no longer touches the renderer
   try {
     if (!failure_) writer->Close();
   } catch (...) {

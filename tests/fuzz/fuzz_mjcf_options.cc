@@ -8,7 +8,8 @@
 #include "tests/fuzz/fuzz_support.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-  // next to the shipped configuration's files (icub_urdf/, icub/robot.yaml), so that seeds resolve
+  // in a scratch folder: relative paths resolve against it, so seeds name the URDF and the robot
+  // configuration by absolute paths (scripts/fuzz.sh rewrites the shipped generate.yaml so)
   const std::string path = forcesim::fuzz::WriteScratch(data, size, "generate.yaml");
   try {
     forcesim::models::LoadMjcfOptions(path);

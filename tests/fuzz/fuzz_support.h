@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 
@@ -15,8 +16,12 @@ inline std::string WriteScratch(const uint8_t* data, size_t size, const std::str
   static const std::string dir = [] {
     const std::filesystem::path shm("/dev/shm");
     const auto base = std::filesystem::exists(shm) ? shm : std::filesystem::temp_directory_path();
-    const auto d = base / ("forcesim_fuzz_" + std::to_string(getpid()));
+    static const auto d = base / ("forcesim_fuzz_" + std::to_string(getpid()));
     std::filesystem::create_directories(d);
+    std::atexit([] {
+      std::error_code ec;
+      std::filesystem::remove_all(d, ec);
+    });
     return d.string();
   }();
   const std::string path = dir + "/" + name;
