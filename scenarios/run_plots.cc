@@ -212,6 +212,49 @@ std::vector<std::string> WriteExternalFtPlots(const std::string& run_dir, const 
   return pngs;
 }
 
+std::vector<std::string> WriteJointTorqueSensorPlots(const std::string& run_dir, const std::vector<std::string>& chain,
+                                                     const std::vector<std::string>& sensed) {
+  fs::create_directories(fs::path(run_dir) / "plots");
+  std::ofstream gp(fs::path(run_dir) / "joint_torque_sensor_plots.gp");
+  gp << "# gnuplot script written by icub_forcesim_run; run from the run folder: gnuplot joint_torque_sensor_plots.gp\n"
+     << kGnuplotPreamble << "data = 'external_ft.csv'\n";
+  // external_ft.csv: time, w^E (6), estimate (6), truth (6), per chain joint tau^E and tau^E_hat,
+  // per sensed joint tau_s and tau_v, then w_tau (6)
+  const int chain_first = 20, sensed_first = chain_first + 2 * static_cast<int>(chain.size());
+  const int w_tau_first = sensed_first + 2 * static_cast<int>(sensed.size());
+  const int rows = (static_cast<int>(sensed.size()) + 1) / 2;
+  gp << "set output 'plots/joint_torque_sensors.png'\nset multiplot layout " << rows << ",2 title "
+     << Quoted("Joint torques in contact (thesis Fig. 6.8): tau_e = -J^T w^E of the external sensor (black), virtual "
+               "tau_v (orange), measured tau_s (blue); tau_v and tau_s also hold the weight of the arm, tau_e does not")
+     << "\nset ylabel 'torque [N m]'\n";
+  for (size_t k = 0; k < sensed.size(); ++k) {
+    const auto it = std::find(chain.begin(), chain.end(), sensed[k]);
+    if (it == chain.end()) throw std::logic_error("plot: sensed joint " + sensed[k] + " is not in the chain");
+    const int tau_e = chain_first + 2 * static_cast<int>(it - chain.begin());
+    const int tau_s = sensed_first + 2 * static_cast<int>(k);
+    gp << "set title " << Quoted(sensed[k]) << "\nplot data skip 1 using 1:" << tau_e
+       << " with points pt 7 ps 0.3 lc rgb 'black' title 'tau_e', data skip 1 using 1:" << tau_s + 1
+       << " with points pt 7 ps 0.3 lc rgb '#ff7f0e' title 'tau_v', data skip 1 using 1:" << tau_s
+       << " with points pt 7 ps 0.3 lc rgb '#1f77b4' title 'tau_s'\n";
+  }
+  gp << "unset multiplot\n";
+  const char* axes[] = {"f_x [N]", "f_y [N]", "f_z [N]", "mu_x [N m]", "mu_y [N m]", "mu_z [N m]"};
+  gp << "unset ylabel\nset output 'plots/joint_torque_wrench.png'\nset multiplot layout 3,2 title "
+     << Quoted("External wrench at the sensor (thesis Fig. 6.9): external sensor (black), estimate from the proximal F/T "
+               "(orange), w_tau from the joint torques (blue): J_m^T has rank < 6")
+     << "\n";
+  for (int a = 0; a < 6; ++a)
+    gp << "set title " << Quoted(axes[a]) << "\nplot data skip 1 using 1:" << 2 + a
+       << " with points pt 7 ps 0.3 lc rgb 'black' title 'external sensor', data skip 1 using 1:" << 8 + a
+       << " with points pt 7 ps 0.3 lc rgb '#ff7f0e' title 'estimate', data skip 1 using 1:" << w_tau_first + a
+       << " with points pt 7 ps 0.3 lc rgb '#1f77b4' title 'w_tau'\n";
+  gp << "unset multiplot\n";
+  gp.close();
+  RunGnuplot(run_dir, "joint_torque_sensor_plots.gp");
+  return {(fs::path(run_dir) / "plots" / "joint_torque_sensors.png").string(),
+          (fs::path(run_dir) / "plots" / "joint_torque_wrench.png").string()};
+}
+
 std::vector<std::string> WriteContactDetectionPlots(const std::string& run_dir, const std::vector<std::string>& sensors,
                                                     bool wrench_residual) {
   fs::create_directories(fs::path(run_dir) / "plots");

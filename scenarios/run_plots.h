@@ -47,6 +47,15 @@ std::vector<std::string> WriteControlPlots(const std::string& run_dir, const std
 // (plots/external_ft_torques.png, Fig. 4.12). Returns the PNG paths; throws like WriteRunPlots.
 std::vector<std::string> WriteExternalFtPlots(const std::string& run_dir, const std::vector<std::string>& joints);
 
+// Writes <run_dir>/joint_torque_sensor_plots.gp and runs gnuplot on external_ft.csv with the
+// joint torque sensors' columns (ExternalFtObserver, the v2.0 arm): per sensed joint tau_e =
+// -J^T w^E, tau_v and tau_s (plots/joint_torque_sensors.png, thesis Fig. 6.8), and per axis w^E,
+// the estimate from the proximal F/T and w_tau from the joint torques
+// (plots/joint_torque_wrench.png, Fig. 6.9). `chain`: the chain joints of external_ft.csv in its
+// order; `sensed`: the sensed joints in theirs. Returns the PNG paths; throws like WriteRunPlots.
+std::vector<std::string> WriteJointTorqueSensorPlots(const std::string& run_dir, const std::vector<std::string>& chain,
+                                                     const std::vector<std::string>& sensed);
+
 // Writes <run_dir>/contact_detection_plots.gp and runs gnuplot on contact_detection.csv
 // (ContactDetectionObserver): per F/T sensor the residual |f_measured - f_predicted| (or the
 // wrench's, dimensionless), the threshold eta, the detector's xi and the true contact against

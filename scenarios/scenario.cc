@@ -503,6 +503,26 @@ Scenario Parse(const YAML::Node& root, const std::string& file, const std::strin
     x.RejectUnknown();
     s.external_ft = e;
   }
+  if (f.Has("joint_torque_sensors")) {
+    Fields x(f.Node("joint_torque_sensors"), file, "joint_torque_sensors");
+    if (!s.external_ft) f.Fail("joint_torque_sensors", "needs external_ft (the wrench they are compared with)");
+    sim::JointTorqueSensorSettings j;
+    auto check_joints = [&](const std::vector<std::string>& names, const std::string& key) {
+      for (const std::string& n : names)
+        if (std::find(layout.joint_names.begin(), layout.joint_names.end(), n) == layout.joint_names.end())
+          x.Fail(key, "unknown joint '" + n + "' (known: " + known_joints() + ")");
+    };
+    j.joints = x.StringList("joints");
+    if (j.joints.empty()) x.Fail("joints", "expected at least one joint");
+    check_joints(j.joints, "joints");
+    s.joint_torque_virtual_joints = x.Has("virtual_joints") ? x.StringList("virtual_joints") : std::vector<std::string>{};
+    check_joints(s.joint_torque_virtual_joints, "virtual_joints");
+    j.sigma = x.NonNegative("sigma", 0);
+    j.offset_sigma = x.NonNegative("offset_sigma", 0);
+    j.seed = static_cast<uint64_t>(x.Integer("seed", 1));
+    x.RejectUnknown();
+    s.joint_torque_sensors = j;
+  }
   if (f.Has("pushes")) {
     const YAML::Node list = f.Node("pushes");
     if (!list.IsSequence()) f.Fail("pushes", "expected a list of pushes");
@@ -628,6 +648,8 @@ Scenario Parse(const YAML::Node& root, const std::string& file, const std::strin
 
   if (s.contact_detection && !s.estimator.enabled)
     f.Fail("contact_detection", "needs the estimator (estimator.enabled: true)");
+  if (s.joint_torque_sensors && !s.estimator.enabled)
+    f.Fail("joint_torque_sensors", "needs the estimator (estimator.enabled: true)");
   if (f.Has("output")) {
     Fields o(f.Node("output"), file, "output");
     s.output.csv = o.Boolean("csv", true);

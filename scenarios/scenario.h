@@ -15,6 +15,7 @@
 #include "estimator/contact_detector.h"
 #include "scenarios/robot_config.h"
 #include "sim/external_ft_sensor.h"
+#include "sim/joint_torque_sensor.h"
 #include "scenarios/scenario_error.h"
 #include "sim/noise_model.h"
 #include "sim/push.h"
@@ -144,6 +145,12 @@ struct Scenario {
   // An F/T sensor outside the robot between the pushes and a link (thesis Sect. 4.3.2.2, Figs.
   // 4.11-4.12: on the left palm), graded against the estimate; none when unset.
   std::optional<sim::ExternalForceTorqueSensorSettings> external_ft;
+  // Load-side joint torque sensors (the v2.0 arm of thesis Sect. 6.2.1, Figs. 6.8-6.9), compared
+  // with the external F/T and the virtual torques; needs external_ft. virtual_joints: joints whose
+  // "measured" torque is the estimator's virtual one, as the v2.0 shoulder yaw was read from the
+  // proximal F/T.
+  std::optional<sim::JointTorqueSensorSettings> joint_torque_sensors;
+  std::vector<std::string> joint_torque_virtual_joints;
   EstimatorScenarioSettings estimator;
   OutputSettings output;
   std::vector<ScenarioOverride> overrides;  // the fields changed on the command line (listed in the summary)

@@ -6,9 +6,13 @@
 # leak or a sanitizer report stops that harness and its input is saved to
 # tests/fuzz/corpus/<name>/, where the default build's ctest replays it from then on.
 # Usage: scripts/fuzz.sh [harness ...]   (scenario sensor_log urdf mjcf_options; default: all)
+# Environment: RUNS (executions per harness), MAX_TIME (seconds per harness, 0: no limit; the
+# harness stops at whichever comes first), JOBS (harnesses at once, default: the cores).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 runs="${RUNS:-1000000}"
+max_time="${MAX_TIME:-0}"
+jobs="${JOBS:-$(nproc)}"
 build="$root/build-fuzz"
 harnesses=("$@")
 [ ${#harnesses[@]} -gt 0 ] || harnesses=(scenario sensor_log urdf mjcf_options)
@@ -37,18 +41,33 @@ fi
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1"
 export LSAN_OPTIONS="suppressions=$root/tests/sanitizer/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+fuzz_one() {
+  local h="$1" corpus="$root/tests/fuzz/corpus/$1" work="$build/work/$1" start status=0
+  mkdir -p "$work"
+  start=$(date +%s)
+  "$build/tests/fuzz/fuzz_$h" -runs="$runs" -max_total_time="$max_time" -timeout=10 -rss_limit_mb=4096 \
+    -max_len=65536 -print_final_stats=1 -artifact_prefix="$corpus/" "$work" "$seeds/$h" "$corpus" \
+    > "$build/work/$h.log" 2>&1 || status=$?
+  {
+    echo "== fuzz_$h: exit status $status, $(( $(date +%s) - start )) s (log: $build/work/$h.log)"
+    grep -E "stat::number_of_executed_units|stat::average_exec_per_sec|stat::peak_rss_mb|ERROR|SUMMARY|Test unit written" \
+      "$build/work/$h.log" || true
+  } > "$build/work/$h.summary"
+  return "$status"
+}
+
+echo "fuzzing ${harnesses[*]}: $runs executions each$([ "$max_time" -gt 0 ] && echo " or $max_time s"), $jobs at once"
+pids=()
+names=()
 failed=0
 for h in "${harnesses[@]}"; do
-  corpus="$root/tests/fuzz/corpus/$h"
-  work="$build/work/$h"
-  mkdir -p "$work"
-  echo "== fuzz_$h: $runs executions"
-  start=$(date +%s)
-  status=0
-  "$build/tests/fuzz/fuzz_$h" -runs="$runs" -timeout=10 -rss_limit_mb=4096 -max_len=65536 -print_final_stats=1 \
-    -artifact_prefix="$corpus/" "$work" "$seeds/$h" "$corpus" > "$build/work/$h.log" 2>&1 || status=$?
-  grep -E "stat::number_of_executed_units|stat::peak_rss_mb|ERROR|SUMMARY|Test unit written" "$build/work/$h.log" || true
-  echo "   exit status $status, $(( $(date +%s) - start )) s (log: $build/work/$h.log)"
-  [ "$status" -eq 0 ] || failed=1
+  while [ "$(jobs -rp | wc -l)" -ge "$jobs" ]; do sleep 1; done
+  fuzz_one "$h" &
+  pids+=($!)
+  names+=("$h")
+done
+for i in "${!pids[@]}"; do
+  wait "${pids[$i]}" || failed=1
+  cat "$build/work/${names[$i]}.summary"
 done
 [ "$failed" -eq 0 ] || { echo "fuzz.sh: a harness failed; its input is in tests/fuzz/corpus/<name>/" >&2; exit 1; }

@@ -21,6 +21,7 @@ forcesim_add_test(independent_importers_test forcesim::mujoco forcesim::kdl Eige
 target_include_directories(independent_importers_test PRIVATE ${PROJECT_SOURCE_DIR})
 forcesim_add_test(simulator_test forcesim::sim forcesim::controllers forcesim::estimator)
 forcesim_add_test(noise_model_test forcesim::sim)
+forcesim_add_test(joint_torque_sensor_test forcesim::sim)
 forcesim_add_test(scenario_test forcesim::scenarios)
 forcesim_add_test(plot_decimation_test forcesim::scenarios)
 forcesim_add_test(csv_writer_test forcesim::scenarios)

@@ -4,7 +4,8 @@
 // most of an impedance-controlled arm's sag (scenarios/impedance_gravity.yaml, Fig. 6.12); tracking
 // improves with the stiffness and the torque integral (Figs. 5.9, 5.10) and with the back-EMF
 // compensation (Figs. 5.1, 5.2); the external palm sensor agrees with the estimate (Figs. 4.11, 4.12);
-// the hand's touch on a table is detected at the arm's F/T sensor (Fig. 6.4).
+// the hand's touch on a table is detected at the arm's F/T sensor (Fig. 6.4); four joint torques
+// cannot give the external wrench (Figs. 6.8, 6.9).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -100,6 +101,24 @@ TEST(Experiments, BackEmfCompensationLowersTheTrackingError) {
     EXPECT_LT(with.at(joint), 0.7 * without.at(joint)) << joint;
     EXPECT_GT(with.at(joint), 0.05) << joint;  // still some lag: the law, not a replay
   }
+}
+
+// Figs. 6.8 and 6.9 (scenarios/v2_arm.yaml, its first two stimuli): the v2.0 arm's joint torque
+// sensors follow -J^T w^E of the external forearm sensor as well as the virtual torques do, but
+// the external wrench from four joint torques (eq. 6.3) cannot be right: J_m^T has rank 4, and
+// its error is several times the EOG's from the proximal F/T.
+TEST(Experiments, FourJointTorquesCannotGiveTheExternalWrench) {
+  const Scenario s = LoadScenarioFile(kScenarios + "v2_arm.yaml", {{"duration", "3.8"}});
+  Session session(s);
+  ExternalFtObserver external(session, "", false);
+  RunSession(session, {&external});
+  EXPECT_GT(external.samples(), 150);
+  EXPECT_EQ(external.joint_torque_rank(), 4);
+  ASSERT_EQ(external.sensed_joints().size(), 4u);
+  const double eog = external.estimate_minus_sensor().rms().head<3>().norm();
+  const double from_joint_torques = external.joint_torque_wrench_minus_sensor().rms().head<3>().norm();
+  EXPECT_LT(eog, 1.5);                     // [N], against pushes of about 5 N
+  EXPECT_GT(from_joint_torques, 2 * eog);  // what lies in the null space of J_m^T is lost
 }
 
 // Fig. 6.4 (scenarios/table_contact.yaml): the left hand comes down onto a table, rests on it and

@@ -85,6 +85,13 @@ TEST(Scenario, BadScenariosNameFileFieldAndExpectation) {
   ExpectScenarioError("name: x\nscene: icub_mjcf/scene.xml\nduration: soon\n", "duration", "expected a number");
   ExpectScenarioError("name: x\nscene: icub_mjcf/nope.xml\nduration: 1\n", "scene", "not found");
   ExpectScenarioError(std::string(kMinimal) + "durtion: 3\n", "durtion", "unknown field");
+  ExpectScenarioError(std::string(kMinimal) + "joint_torque_sensors: {joints: [l_elbow]}\n", "joint_torque_sensors",
+                      "needs external_ft");
+  ExpectScenarioError(std::string(kMinimal) + "external_ft: {link: l_forearm}\njoint_torque_sensors: {joints: [l_elbw]}\n",
+                      "joint_torque_sensors.joints", "unknown joint 'l_elbw'");
+  ExpectScenarioError(std::string(kMinimal) +
+                          "external_ft: {link: l_forearm}\njoint_torque_sensors: {joints: [l_elbow], sigma: -1}\n",
+                      "joint_torque_sensors.sigma", "expected");
   ExpectScenarioError(std::string(kMinimal) + "estimator: {ft_offset_calibration: {samples: 0}}\n",
                       "estimator.ft_offset_calibration.samples", "at least 1 sample");
   ExpectScenarioError(std::string(kMinimal) + "estimator: {ft_offset_calibration: {start: 0.5}}\n",

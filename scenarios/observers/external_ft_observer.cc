@@ -1,5 +1,7 @@
 #include "scenarios/observers/external_ft_observer.h"
 
+#include <Eigen/SVD>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -25,9 +27,31 @@ ExternalFtObserver::ExternalFtObserver(const Session& session, const std::string
     if (e.joint >= 0) chain_.insert(chain_.begin(), e.joint);
     node = e.parent_node;
   }
-  jt_w_ = internal_sum_ = internal_ = Eigen::VectorXd::Zero(model.num_joints());
+  jt_w_ = internal_sum_ = internal_ = unit_jt_ = Eigen::VectorXd::Zero(model.num_joints());
   torque_sum_sq_.assign(chain_.size(), 0.0);
   torque_largest_.assign(chain_.size(), 0.0);
+  if (session.scenario().joint_torque_sensors) {
+    const auto& settings = *session.scenario().joint_torque_sensors;
+    torque_sensors_ = std::make_unique<sim::JointTorqueSensors>(settings, session.layout());
+    const auto& virtual_joints = session.scenario().joint_torque_virtual_joints;
+    for (int j : chain_) {
+      const std::string& name = model.joint_names()[j];
+      const auto sensor = std::find(settings.joints.begin(), settings.joints.end(), name);
+      const bool is_virtual = std::find(virtual_joints.begin(), virtual_joints.end(), name) != virtual_joints.end();
+      if (sensor == settings.joints.end() && !is_virtual) continue;
+      sensed_.push_back(j);
+      sensor_of_.push_back(sensor == settings.joints.end() ? -1 : static_cast<int>(sensor - settings.joints.begin()));
+    }
+    for (const auto& names : {settings.joints, virtual_joints})
+      for (const std::string& n : names)
+        if (std::none_of(sensed_.begin(), sensed_.end(), [&](int j) { return model.joint_names()[j] == n; }))
+          throw ScenarioError(session.scenario().source + ": joint_torque_sensors: '" + n +
+                              "' is not between the root and external_ft.link " + model.link_names()[link_]);
+    const auto n = static_cast<Eigen::Index>(sensed_.size());
+    tau_s_ = tau_s_sum_ = tau_s_internal_ = Eigen::VectorXd::Zero(n);
+    jt_sensed_ = Eigen::MatrixXd::Zero(n, 6);
+    tau_s_sum_sq_.assign(sensed_.size(), 0.0);
+  }
   if (output_dir_.empty()) return;
   std::vector<std::string> c{"time [s]"};
   const std::string frame = " {" + model.link_names()[link_] + " frame at the sensor}";
@@ -38,6 +62,14 @@ ExternalFtObserver::ExternalFtObserver(const Session& session, const std::string
     c.push_back("tau_E." + model.joint_names()[j] + " [N m] {-J^T w_external_sensor}");
     c.push_back("tau_E_hat." + model.joint_names()[j] + " [N m] {tau_hat - tau_hat_I}");
   }
+  for (size_t k = 0; k < sensed_.size(); ++k) {
+    const std::string& name = model.joint_names()[sensed_[k]];
+    c.push_back("tau_s." + name + (sensor_of_[k] < 0 ? " [N m] {virtual: tau_hat}" : " [N m] {joint torque sensor}"));
+    c.push_back("tau_v." + name + " [N m] {tau_hat}");
+  }
+  if (!sensed_.empty())
+    for (const char* q : {"force.x [N]", "force.y [N]", "force.z [N]", "torque.x [N m]", "torque.y [N m]", "torque.z [N m]"})
+      c.push_back(std::string("w_tau.") + q + frame + " {-(J_m^T)^+ (tau_s - tau_s_I)}");
   csv_ = std::make_unique<CsvWriter>(output_dir_ + "/external_ft.csv", c);
 }
 
@@ -47,6 +79,11 @@ void ExternalFtObserver::OnTick(const Session& session) {
   Wrench measured;
   const bool touched = sensor_.Read(truth, measured);
   const estimator::EogData& data = session.estimator().data();
+  if (torque_sensors_) {
+    torque_sensors_->Read(truth, sensor_reading_);
+    for (size_t k = 0; k < sensed_.size(); ++k)
+      tau_s_(k) = sensor_of_[k] >= 0 ? sensor_reading_(sensor_of_[k]) : data.joint_torques(sensed_[k]);
+  }
   const estimator::SubgraphEstimate& estimate = data.subgraphs[subgraph_];
   if (!touched) {
     // the still robot between contacts: tau_hat^I, the mean estimate from kSettleTime after the
@@ -55,17 +92,22 @@ void ExternalFtObserver::OnTick(const Session& session) {
       in_contact_ = false;
       last_contact_end_ = truth.time;
       internal_sum_.setZero();
+      tau_s_sum_.setZero();
       internal_count_ = 0;
     }
     if (truth.time >= last_contact_end_ + kSettleTime) {
       internal_sum_ += data.joint_torques;
+      if (torque_sensors_) tau_s_sum_ += tau_s_;
       ++internal_count_;
     }
     return;
   }
   if (!in_contact_) {
     in_contact_ = true;
-    if (internal_count_ > 0) internal_ = internal_sum_ / static_cast<double>(internal_count_);
+    if (internal_count_ > 0) {
+      internal_ = internal_sum_ / static_cast<double>(internal_count_);
+      if (torque_sensors_) tau_s_internal_ = tau_s_sum_ / static_cast<double>(internal_count_);
+    }
   }
   if (estimate.num_contacts != 1 || estimate.link != link_) return;
   const Eigen::Vector3d& sensor_point = sensor_.settings().point_in_link;
@@ -81,10 +123,32 @@ void ExternalFtObserver::OnTick(const Session& session) {
     torque_sum_sq_[k] += (tau_e_hat - tau_e) * (tau_e_hat - tau_e);
     torque_largest_[k] = std::max(torque_largest_[k], std::abs(tau_e));
   }
+  Vector6d w_tau = Vector6d::Zero();
+  if (torque_sensors_) {
+    // J_m^T column by column: the sensed joints' torques of a unit wrench at the sensor
+    for (int axis = 0; axis < 6; ++axis) {
+      Wrench unit;
+      (axis < 3 ? unit.force : unit.torque)(axis % 3) = 1;
+      estimator::JacobianTransposeWrench(session.estimator_model(), data, link_, sensor_point, unit, unit_jt_);
+      for (size_t k = 0; k < sensed_.size(); ++k) jt_sensed_(k, axis) = unit_jt_(sensed_[k]);
+    }
+    // eq. 6.3 with zeta = 0: the minimum-norm least-squares wrench; tau_s - tau_s^I = -J_m^T w
+    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(jt_sensed_, Eigen::ComputeThinU | Eigen::ComputeThinV);
+    w_tau = -svd.solve(tau_s_ - tau_s_internal_);
+    rank_ = std::max(rank_, static_cast<int>(svd.rank()));
+    w_tau_vs_sensor_.Add(w_tau - Stack(measured));
+    for (size_t k = 0; k < sensed_.size(); ++k) {
+      const double e = (tau_s_(k) - tau_s_internal_(k)) + jt_w_(sensed_[k]);
+      tau_s_sum_sq_[k] += e * e;
+    }
+  }
   if (!csv_) return;
   csv_->Add(truth.time).Add(measured.force).Add(measured.torque).Add(estimated.force).Add(estimated.torque);
   csv_->Add(truth_wrench.force).Add(truth_wrench.torque);
   for (int j : chain_) csv_->Add(-jt_w_(j)).Add(data.joint_torques(j) - internal_(j));
+  for (size_t k = 0; k < sensed_.size(); ++k) csv_->Add(tau_s_(k)).Add(data.joint_torques(sensed_[k]));
+  if (torque_sensors_)
+    for (int a = 0; a < 6; ++a) csv_->Add(w_tau(a));
   csv_->EndRow();
 }
 
@@ -118,6 +182,23 @@ void ExternalFtObserver::Finish(const Session& session, RunSummary& summary) {
     out << line;
     summary.metrics.emplace_back("external_ft." + joint + ".torque_rms", rms[k]);
   }
+  if (torque_sensors_) {
+    out << "joint torque sensors (the v2.0 arm, Figs. 6.8, 6.9): rank of J_m^T " << rank_ << " of 6 over "
+        << sensed_.size() << " sensed joints; w_tau = -(J_m^T)^+ (tau_s - tau_s^I)\n";
+    row("w_tau - external sensor", w_tau_vs_sensor_);
+    for (size_t k = 0; k < sensed_.size(); ++k) {
+      const std::string& joint = model.joint_names()[sensed_[k]];
+      const double r = samples() > 0 ? std::sqrt(tau_s_sum_sq_[k] / static_cast<double>(samples())) : 0;
+      std::snprintf(line, sizeof(line), "  %-20s %-7s (tau_s - tau_s^I) - tau^E rms %7.4f N m   offset %7.4f N m\n",
+                    joint.c_str(), sensor_of_[k] < 0 ? "virtual" : "sensor", r,
+                    sensor_of_[k] < 0 ? 0.0 : torque_sensors_->offsets()(sensor_of_[k]));
+      out << line;
+      summary.metrics.emplace_back("joint_torque_sensors." + joint + ".torque_rms", r);
+    }
+    summary.metrics.emplace_back("joint_torque_sensors.rank", rank_);
+    summary.metrics.emplace_back("joint_torque_sensors.force_rms", w_tau_vs_sensor_.rms().head<3>().norm());
+    summary.metrics.emplace_back("joint_torque_sensors.torque_rms", w_tau_vs_sensor_.rms().tail<3>().norm());
+  }
   summary.sections += out.str();
   summary.metrics.emplace_back("external_ft.force_rms", wrench_vs_sensor_.rms().head<3>().norm());
   summary.metrics.emplace_back("external_ft.torque_rms", wrench_vs_sensor_.rms().tail<3>().norm());
@@ -130,6 +211,11 @@ void ExternalFtObserver::Finish(const Session& session, RunSummary& summary) {
   std::vector<std::string> joints;
   for (int j : chain_) joints.push_back(model.joint_names()[j]);
   for (const std::string& png : WriteExternalFtPlots(output_dir_, joints)) summary.files.push_back(png);
+  if (torque_sensors_) {
+    std::vector<std::string> sensed;
+    for (int j : sensed_) sensed.push_back(model.joint_names()[j]);
+    for (const std::string& png : WriteJointTorqueSensorPlots(output_dir_, joints, sensed)) summary.files.push_back(png);
+  }
 }
 
 }  // namespace forcesim::scenarios

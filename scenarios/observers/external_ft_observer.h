@@ -7,6 +7,14 @@
 //    tau_hat^I the estimate of the still robot before the contact (the thesis' procedure).
 // Graded at the estimator's ticks with the sensor's link in contact and the estimate placed on it.
 // Writes external_ft.csv, a summary table, metrics and, with plots, the two figures.
+//
+// With the scenario's joint_torque_sensors (the v2.0 arm, thesis Sect. 6.2.1, Figs. 6.8 and 6.9),
+// also: the measured torques tau_s of the sensed joints (a sensor's reading, or the virtual
+// torque for the virtual_joints, as the v2.0 shoulder yaw), beside tau_v = tau_hat and
+// tau_e = -J^T w^E; and the external wrench from them, w_tau = -(J_m^T)^+ (tau_s - tau_s^I)
+// (eqs. 6.2, 6.3 with zeta = 0: the minimum-norm least squares, J_m^T the rows of the sensed
+// joints), against w^E and the estimate: with fewer sensed joints than 6, J_m^T has rank < 6 and
+// w_tau misses what lies in its null space.
 #pragma once
 
 #include <memory>
@@ -16,6 +24,7 @@
 #include "scenarios/csv_writer.h"
 #include "scenarios/run_observer.h"
 #include "sim/external_ft_sensor.h"
+#include "sim/joint_torque_sensor.h"
 
 namespace forcesim::scenarios {
 
@@ -36,6 +45,11 @@ class ExternalFtObserver : public RunObserver {
   std::vector<double> torque_rms() const;
   const std::vector<double>& torque_largest() const { return torque_largest_; }
   const std::vector<int>& chain_joints() const { return chain_; }  // estimator joints
+  // With joint torque sensors: w_tau - w^E, the rank of J_m^T (the largest seen) and the
+  // sensed joints (estimator indices).
+  const SixAxisStatistics& joint_torque_wrench_minus_sensor() const { return w_tau_vs_sensor_; }
+  int joint_torque_rank() const { return rank_; }
+  const std::vector<int>& sensed_joints() const { return sensed_; }
 
  private:
   std::string output_dir_;
@@ -50,6 +64,16 @@ class ExternalFtObserver : public RunObserver {
   SixAxisStatistics wrench_vs_sensor_, wrench_vs_truth_, sensor_vs_truth_;
   std::vector<double> torque_sum_sq_, torque_largest_;
   std::unique_ptr<CsvWriter> csv_;
+  // joint torque sensors
+  std::unique_ptr<sim::JointTorqueSensors> torque_sensors_;
+  std::vector<int> sensed_;         // estimator joints, chain order
+  std::vector<int> sensor_of_;      // per sensed joint: its sensor, or -1 for a virtual one
+  Eigen::VectorXd sensor_reading_, tau_s_, tau_s_sum_, tau_s_internal_;
+  Eigen::MatrixXd jt_sensed_;       // J_m^T: sensed joints x 6
+  Eigen::VectorXd unit_jt_;
+  SixAxisStatistics w_tau_vs_sensor_;
+  std::vector<double> tau_s_sum_sq_;  // per sensed joint: (tau_s - tau_s^I) - tau_e
+  int rank_ = 0;
 };
 
 }  // namespace forcesim::scenarios
