@@ -17,14 +17,7 @@ build="$root/build-fuzz"
 harnesses=("$@")
 [ ${#harnesses[@]} -gt 0 ] || harnesses=(scenario sensor_log urdf mjcf_options)
 
-"$root/scripts/install_deps.sh"
-if ! command -v clang++ >/dev/null; then
-  echo "fuzz.sh: needs clang (Debian package clang): sudo apt-get install clang" >&2
-  exit 1
-fi
-CC=clang CXX=clang++ cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFORCESIM_FUZZ=ON \
-  -DFORCESIM_BUILD_BENCHMARKS=OFF -DFORCESIM_BUILD_TESTS=ON >/dev/null
-cmake --build "$build" -j "$(nproc)" --target $(printf 'fuzz_%s ' "${harnesses[@]}")
+"$root/scripts/sanitized_build.sh" $(printf 'fuzz_%s ' "${harnesses[@]}")
 
 # Seeds (not committed: some hold this machine's absolute paths).
 seeds="$build/seeds"

@@ -9,14 +9,7 @@
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="$root/build-fuzz"
-"$root/scripts/install_deps.sh"
-if ! command -v clang++ >/dev/null; then
-  echo "sanitize.sh: needs clang (Debian package clang): sudo apt-get install clang" >&2
-  exit 1
-fi
-CC=clang CXX=clang++ cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFORCESIM_FUZZ=ON \
-  -DFORCESIM_BUILD_BENCHMARKS=OFF -DFORCESIM_BUILD_TESTS=ON >/dev/null
-cmake --build "$build" -j "$(nproc)"
+"$root/scripts/sanitized_build.sh"
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1:check_initialization_order=1"
 export LSAN_OPTIONS="suppressions=$root/tests/sanitizer/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
