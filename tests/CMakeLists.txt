@@ -30,7 +30,11 @@ forcesim_add_test(render_test forcesim::sim)
 forcesim_add_test(eog_exactness_test forcesim::scenarios)
 forcesim_add_test(eog_constraint_exactness_test forcesim::scenarios)
 forcesim_add_test(eog_model_test forcesim::scenarios)
-forcesim_add_test(allocation_test forcesim::scenarios)
+# It interposes malloc to count heap allocations, which AddressSanitizer's own malloc forbids: it
+# runs in the default build only.
+if(NOT FORCESIM_SANITIZE AND NOT FORCESIM_FUZZ)
+  forcesim_add_test(allocation_test forcesim::scenarios)
+endif()
 forcesim_add_test(robot_config_test forcesim::scenarios)
 forcesim_add_test(session_test forcesim::scenarios)
 forcesim_add_test(architecture_test forcesim::scenarios)
