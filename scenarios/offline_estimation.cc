@@ -199,20 +199,13 @@ OfflineSummary RunOfflineEstimation(const OfflineOptions& o, const RobotConfig& 
         for (int a = 0; a < 3; ++a) stream_row[k++] = w.force(a);
       for (int j = 0; j < model.num_joints(); ++j) stream_row[k++] = std::nan("");  // no truth
       plot_streams.Add(summary.rows, t, stream_row.data());
-      k = 0;
-      for (const auto& w : e.predicted_ft)
-        for (int a = 0; a < 3; ++a) estimate_row[k++] = w.force(a);
+      RunPlotEstimateRow(e, nullptr, nullptr, estimate_row);  // no truth
       for (int j = 0; j < model.num_joints(); ++j) {
-        estimate_row[k++] = e.joint_torques(j);
         torque_min[j] = std::min(torque_min[j], e.joint_torques(j));
         torque_max[j] = std::max(torque_max[j], e.joint_torques(j));
       }
-      for (size_t g = 0; g < e.subgraphs.size(); ++g) {
-        const bool contact = e.subgraphs[g].num_contacts > 0;
-        subgraph_touched[g] = subgraph_touched[g] || contact;
-        for (int a = 0; a < 3; ++a) estimate_row[k++] = std::nan("");  // no truth
-        for (int a = 0; a < 3; ++a) estimate_row[k++] = contact ? e.subgraphs[g].wrench_at_point_in_link.force(a) : std::nan("");
-      }
+      for (size_t g = 0; g < e.subgraphs.size(); ++g)
+        subgraph_touched[g] = subgraph_touched[g] || e.subgraphs[g].num_contacts > 0;
       plot_estimates.Add(summary.rows, t, estimate_row.data());
     }
 

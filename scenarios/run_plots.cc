@@ -61,6 +61,20 @@ std::vector<std::string> RunPlotEstimateColumns(const estimator::EogModel& model
   return c;
 }
 
+void RunPlotEstimateRow(const estimator::EogData& e, const std::vector<bool>* truth_valid,
+                        const std::vector<Wrench>* truth, std::vector<double>& row) {
+  size_t k = 0;
+  for (const Wrench& w : e.predicted_ft)
+    for (int a = 0; a < 3; ++a) row[k++] = w.force(a);
+  for (Eigen::Index j = 0; j < e.joint_torques.size(); ++j) row[k++] = e.joint_torques(j);
+  for (size_t g = 0; g < e.subgraphs.size(); ++g) {
+    const bool defined = truth_valid && (*truth_valid)[g];
+    for (int a = 0; a < 3; ++a) row[k++] = defined ? (*truth)[g].force(a) : std::nan("");
+    const bool contact = e.subgraphs[g].num_contacts > 0;
+    for (int a = 0; a < 3; ++a) row[k++] = contact ? e.subgraphs[g].wrench_at_point_in_link.force(a) : std::nan("");
+  }
+}
+
 std::vector<std::string> WriteRunPlots(const std::string& run_dir, const estimator::EogModel& model,
                                        const PlotSelection& selection, const MinMaxDecimator& streams,
                                        const MinMaxDecimator& estimates, bool with_truth) {

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "estimator/eog_data.h"
 #include "estimator/eog_model.h"
 #include "scenarios/plot_decimation.h"
 
@@ -25,6 +26,10 @@ struct PlotSelection {
 // estimated one (NaN without a contact) [N, contact link frame].
 std::vector<std::string> RunPlotStreamColumns(const estimator::EogModel& model);
 std::vector<std::string> RunPlotEstimateColumns(const estimator::EogModel& model);
+// One row of RunPlotEstimateColumns from an estimate (row sized to the columns). truth_valid and
+// truth (per sub-graph, the true external wrench in the estimate's frame) are null offline: NaN.
+void RunPlotEstimateRow(const estimator::EogData& estimate, const std::vector<bool>* truth_valid,
+                        const std::vector<Wrench>* truth, std::vector<double>& row);
 
 // Writes plots/plot_streams.csv and plots/plot_estimates.csv from the decimators, <run_dir>/plots.gp,
 // and runs gnuplot on it, producing <run_dir>/plots/*.png; without truth (offline) only the

@@ -1,6 +1,5 @@
 #include "scenarios/observers/external_ft_observer.h"
 
-#include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -133,9 +132,9 @@ void ExternalFtObserver::OnTick(const Session& session) {
       for (size_t k = 0; k < sensed_.size(); ++k) jt_sensed_(k, axis) = unit_jt_(sensed_[k]);
     }
     // eq. 6.3 with zeta = 0: the minimum-norm least-squares wrench; tau_s - tau_s^I = -J_m^T w
-    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(jt_sensed_, Eigen::ComputeThinU | Eigen::ComputeThinV);
-    w_tau = -svd.solve(tau_s_ - tau_s_internal_);
-    rank_ = std::max(rank_, static_cast<int>(svd.rank()));
+    svd_.compute(jt_sensed_, Eigen::ComputeThinU | Eigen::ComputeThinV);
+    w_tau = -svd_.solve(tau_s_ - tau_s_internal_);
+    rank_ = std::max(rank_, static_cast<int>(svd_.rank()));
     w_tau_vs_sensor_.Add(w_tau - Stack(measured));
     for (size_t k = 0; k < sensed_.size(); ++k) {
       const double e = (tau_s_(k) - tau_s_internal_(k)) + jt_w_(sensed_[k]);

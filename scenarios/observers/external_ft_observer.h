@@ -17,6 +17,7 @@
 // w_tau misses what lies in its null space.
 #pragma once
 
+#include <Eigen/SVD>
 #include <memory>
 #include <string>
 #include <vector>
@@ -71,6 +72,7 @@ class ExternalFtObserver : public RunObserver {
   Eigen::VectorXd sensor_reading_, tau_s_, tau_s_sum_, tau_s_internal_;
   Eigen::MatrixXd jt_sensed_;       // J_m^T: sensed joints x 6
   Eigen::VectorXd unit_jt_;
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd_;  // of jt_sensed_, its storage kept between ticks
   SixAxisStatistics w_tau_vs_sensor_;
   std::vector<double> tau_s_sum_sq_;  // per sensed joint: (tau_s - tau_s^I) - tau_e
   int rank_ = 0;

@@ -40,20 +40,8 @@ void PlotObserver::OnTick(const Session& session) {
   streams_.Add(session.tick() - 1, t, stream_row_.data());
 
   if (!session.estimated_this_tick()) return;
-  // RunPlotEstimateColumns: predicted F/T forces, estimated joint torques, then per sub-graph
-  // the true and the estimated external force (NaN where undefined or without a contact)
-  const estimator::EogData& e = session.estimator().data();
-  k = 0;
-  for (const Wrench& w : e.predicted_ft)
-    for (int a = 0; a < 3; ++a) estimate_row_[k++] = w.force(a);
-  for (int j = 0; j < model.num_joints(); ++j) estimate_row_[k++] = e.joint_torques(j);
-  const auto& valid = grading_.grader().last_truth_valid();
-  const auto& truth = grading_.grader().last_truth_in_estimate_frame();
-  for (size_t g = 0; g < e.subgraphs.size(); ++g) {
-    for (int a = 0; a < 3; ++a) estimate_row_[k++] = valid[g] ? truth[g].force(a) : std::nan("");
-    const bool contact = e.subgraphs[g].num_contacts > 0;
-    for (int a = 0; a < 3; ++a) estimate_row_[k++] = contact ? e.subgraphs[g].wrench_at_point_in_link.force(a) : std::nan("");
-  }
+  RunPlotEstimateRow(session.estimator().data(), &grading_.grader().last_truth_valid(),
+                     &grading_.grader().last_truth_in_estimate_frame(), estimate_row_);
   estimates_.Add(estimate_count_++, t, estimate_row_.data());
 }
 
