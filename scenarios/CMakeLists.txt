@@ -25,6 +25,7 @@ add_library(forcesim_scenarios
   observers/stiffness_observer.cc
   observers/external_ft_observer.cc
   observers/contact_detection_observer.cc
+  observers/limb_contact_observer.cc
   observers/control_observer.cc
   observers/csv_observer.cc
   observers/grading_observer.cc

@@ -296,6 +296,35 @@ std::vector<std::string> WriteContactDetectionPlots(const std::string& run_dir, 
   return {(fs::path(run_dir) / "plots" / "contact_detection.png").string()};
 }
 
+std::vector<std::string> WriteLimbContactPlots(const std::string& run_dir, const std::vector<std::string>& subgraphs,
+                                               const std::vector<int>& drawn) {
+  if (drawn.empty()) return {};
+  fs::create_directories(fs::path(run_dir) / "plots");
+  std::ofstream gp(fs::path(run_dir) / "limb_contact_plots.gp");
+  gp << "# gnuplot script written by icub_forcesim_run; run from the run folder: gnuplot limb_contact_plots.gp\n"
+     << kGnuplotPreamble << "data = 'limb_contacts.csv'\n";
+  // limb_contacts.csv: time, then per sub-graph the skin's and the truth's contact counts, the true
+  // force x, y, z and the estimated one [N, world]
+  const int rows = (static_cast<int>(drawn.size()) + 1) / 2;
+  gp << "set output 'plots/limb_contacts.png'\nset multiplot layout " << rows << ",2 title "
+     << Quoted("External force per sub-graph, world frame: vertical (solid) and horizontal (dashed), true (green) and "
+               "estimated (orange); grey steps: contacts the skin reports (right axis)")
+     << "\nset ylabel 'force [N]'\nset y2label 'contacts'\nset y2range [0:4]\nset y2tics 1\n";
+  for (const int k : drawn) {
+    const int c = 2 + 8 * k;
+    gp << "set title " << Quoted(subgraphs[k]) << "\nplot data skip 1 using 1:" << c + 4
+       << " with lines lw 2 lc rgb '#2ca02c' title 'f_z true', data skip 1 using 1:" << c + 7
+       << " with lines lw 1 lc rgb '#ff7f0e' title 'f_z estimated', data skip 1 using 1:(sqrt($" << c + 2 << "**2 + $"
+       << c + 3 << "**2)) with lines lw 2 dt 2 lc rgb '#2ca02c' title '|f_xy| true', data skip 1 using 1:(sqrt($" << c + 5
+       << "**2 + $" << c + 6 << "**2)) with lines lw 1 dt 2 lc rgb '#ff7f0e' title '|f_xy| estimated', data skip 1 using 1:"
+       << c << " axes x1y2 with steps lw 1 lc rgb '#888888' title 'contacts'\n";
+  }
+  gp << "unset multiplot\n";
+  gp.close();
+  RunGnuplot(run_dir, "limb_contact_plots.gp");
+  return {(fs::path(run_dir) / "plots" / "limb_contacts.png").string()};
+}
+
 std::vector<std::string> WriteStiffnessPlots(const std::string& run_dir, const std::vector<StiffnessPlotPhase>& phases) {
   if (phases.empty()) return {};
   constexpr double kDeg = 180.0 / M_PI;

@@ -69,6 +69,15 @@ std::vector<std::string> WriteJointTorqueSensorPlots(const std::string& run_dir,
 std::vector<std::string> WriteContactDetectionPlots(const std::string& run_dir, const std::vector<std::string>& sensors,
                                                     bool wrench_residual);
 
+// Writes <run_dir>/limb_contact_plots.gp and runs gnuplot on limb_contacts.csv
+// (LimbContactObserver): per sub-graph (names in its order) the true and the estimated external
+// force against time, vertical and horizontal parts in the world frame, with the skin's contact
+// count as steps (plots/limb_contacts.png, for thesis Fig. 4.5's crawling). `subgraphs`: every
+// sub-graph's name in the file's order; `drawn`: the indices of those to draw (a sub-graph never
+// touched has no force to draw). Returns the PNG paths; throws like WriteRunPlots.
+std::vector<std::string> WriteLimbContactPlots(const std::string& run_dir, const std::vector<std::string>& subgraphs,
+                                               const std::vector<int>& drawn);
+
 // One phase of constant impedance gains of one joint, as the stiffness plots draw it.
 struct StiffnessPlotPhase {
   std::string joint;

@@ -12,6 +12,7 @@
 #include "scenarios/observers/csv_observer.h"
 #include "scenarios/observers/external_ft_observer.h"
 #include "scenarios/observers/grading_observer.h"
+#include "scenarios/observers/limb_contact_observer.h"
 #include "scenarios/observers/plot_observer.h"
 #include "scenarios/observers/progress_observer.h"
 #include "scenarios/observers/sensor_statistics_observer.h"
@@ -93,6 +94,8 @@ RunSummary RunScenario(const Scenario& scenario, const RunOptions& options) {
   }
   if (scenario.external_ft && session.has_estimator())
     add(std::make_unique<ExternalFtObserver>(session, csv ? output_dir : std::string(), csv && options.plots));
+  if (scenario.output.limb_contacts && session.has_estimator())
+    add(std::make_unique<LimbContactObserver>(session, csv ? output_dir : std::string(), csv && options.plots));
   if (video) add(std::make_unique<VideoObserver>(session, output_dir));
   if (options.progress) add(std::make_unique<ProgressObserver>(*options.progress));
   std::vector<RunObserver*> observers;

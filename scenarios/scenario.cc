@@ -654,6 +654,8 @@ Scenario Parse(const YAML::Node& root, const std::string& file, const std::strin
     Fields o(f.Node("output"), file, "output");
     s.output.csv = o.Boolean("csv", true);
     s.output.csv_every_ticks = o.Integer("csv_every_ticks", 1);
+    s.output.limb_contacts = o.Boolean("limb_contacts", false);
+    if (s.output.limb_contacts && !s.estimator.enabled) o.Fail("limb_contacts", "needs the estimator (estimator.enabled: true)");
     if (s.output.csv_every_ticks < 1) o.Fail("csv_every_ticks", "expected an integer >= 1");
     if (o.Has("video")) {
       const YAML::Node vnode = o.Node("video");

@@ -100,6 +100,9 @@ struct EstimatorScenarioSettings {
 struct OutputSettings {
   bool csv = true;
   int csv_every_ticks = 1;  // 1: every 1 ms tick
+  // Per sub-graph external force against the truth by the skin's contact count
+  // (scenarios/observers/limb_contact_observer.h: limb_contacts.csv, a table, a plot).
+  bool limb_contacts = false;
   VideoSettings video;
 };
 

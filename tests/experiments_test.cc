@@ -5,7 +5,8 @@
 // improves with the stiffness and the torque integral (Figs. 5.9, 5.10) and with the back-EMF
 // compensation (Figs. 5.1, 5.2); the external palm sensor agrees with the estimate (Figs. 4.11, 4.12);
 // the hand's touch on a table is detected at the arm's F/T sensor (Fig. 6.4); four joint torques
-// cannot give the external wrench (Figs. 6.8, 6.9).
+// cannot give the external wrench (Figs. 6.8, 6.9); crawling makes and breaks contacts on every
+// limb, and the estimates follow them (Fig. 4.5).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -15,6 +16,7 @@
 #include "scenarios/observers/control_observer.h"
 #include "scenarios/observers/external_ft_observer.h"
 #include "scenarios/observers/grading_observer.h"
+#include "scenarios/observers/limb_contact_observer.h"
 #include "scenarios/runner.h"
 #include "scenarios/scenario.h"
 #include "scenarios/session.h"
@@ -170,6 +172,50 @@ TEST(Experiments, TheExternalPalmSensorAndTheEstimateAgree) {
     ++checked;
   }
   EXPECT_EQ(checked, 3);
+}
+
+// scenarios/crawl.yaml as shipped. With ideal sensors and exact derivatives the estimates follow
+// every contact exactly, and where the left leg touches at two places (knee and toes) the
+// resultant is exact while the split between the two is not determined; with the thesis' sensors
+// the estimates stay close to the truth.
+TEST(Experiments, CrawlingMakesAndBreaksContactsOnEveryLimbAndTheEstimatesFollow) {
+  auto run = [](const std::vector<ScenarioOverride>& overrides) {
+    Session session(LoadScenarioFile(kScenarios + "crawl.yaml", overrides));
+    LimbContactObserver limbs(session);
+    RunSession(session, {&limbs});
+    const estimator::EogModel& model = session.estimator_model();
+    std::map<std::string, LimbContactObserver::SubgraphGrade> grades;
+    for (size_t g = 0; g < model.subgraphs().size(); ++g) grades[model.subgraphs()[g].default_link] = limbs.grades()[g];
+    return grades;
+  };
+  const std::vector<std::string> limbs{"l_hand_dh_frame", "r_hand_dh_frame", "l_sole", "r_sole"};
+
+  auto exact = run({{"noise", "ideal"}, {"estimator.derivatives", "exact"}});
+  EXPECT_EQ(exact["root_link"].updates_by_contacts[1] + exact["root_link"].updates_by_contacts[2], 0);
+  for (const std::string& limb : limbs) {
+    const auto& g = exact[limb];
+    EXPECT_GE(g.onsets, 2) << limb;                     // lifted and put down twice
+    EXPECT_GE(g.updates_by_contacts[0], 20) << limb;    // at least 0.2 s off the floor
+    EXPECT_GE(g.updates_by_contacts[1], 400) << limb;   // [10 ms updates]
+    EXPECT_LT(g.skin_truth_mismatch, 10) << limb;
+    EXPECT_GT(g.TrueForceRms(), 30.0) << limb;          // [N]: the limb carries weight
+    EXPECT_LT(g.OneContactErrorRms(), 1e-6) << limb;    // [N]
+  }
+  const auto& leg = exact["l_sole"];
+  EXPECT_GE(leg.updates_by_contacts[2], 50);  // knee and toes together for 0.5 s or more
+  EXPECT_LT(leg.ResultantErrorRms(), 1e-6);
+  EXPECT_NEAR(leg.rank_sum / static_cast<double>(leg.updates_by_contacts[2]), 5.0, 1e-12);  // of 6 unknowns
+  EXPECT_GT(leg.PerContactErrorRms(), 0.3);  // [N]: each force is not the true one
+  for (const char* limb : {"r_sole", "l_hand_dh_frame", "r_hand_dh_frame"}) EXPECT_EQ(exact[limb].updates_by_contacts[2], 0);
+
+  auto realistic = run({});
+  for (const std::string& limb : limbs) {
+    const auto& g = realistic[limb];
+    EXPECT_GE(g.onsets, 2) << limb;
+    const double share = limb.find("hand") != std::string::npos ? 0.1 : 0.25;  // legs carry the impacts of the trot
+    EXPECT_LT(g.SettledErrorRms(), share * g.TrueForceRms()) << limb;
+  }
+  EXPECT_LT(realistic["l_sole"].ResultantErrorRms(), 0.05 * realistic["l_sole"].TrueForceRms());
 }
 
 }  // namespace
