@@ -1,8 +1,10 @@
-// Joint-space PD tracking from the encoders only, on ideal joint-torque actuation:
-//   tau = Kp (q_ref - q) + Kd (dq_ref - dq_hat),
+// Joint-space PID tracking from the encoders only, joint torques out:
+//   tau = Kp (q_ref - q) + Kd (dq_ref - dq_hat) + clamp(integral of Ki (q_ref - q) dt, +-integral_limit),
 // with dq_hat a first-order low-pass of the encoder backward difference over the law's period.
-// The placeholder until the thesis' position, torque and impedance laws arrive (registered as
-// `joint_pd`).
+// Through the motors' nominal static model (joint_torque_to_duty.h) it is the 2010 boards'
+// position PID on the joint encoders, PWM = (kp e + kd de + ki sum e) >> shift, once its gains are
+// converted to joint torque (scenarios/yoga_realistic.yaml shows the conversion). Registered as
+// `joint_pd`.
 #pragma once
 
 #include <Eigen/Core>
@@ -24,7 +26,8 @@ class JointPdLaw : public ControlLaw {
  private:
   std::vector<int> joints_;
   double period_;
-  Eigen::VectorXd kp_, kd_, filter_alpha_;
+  Eigen::VectorXd kp_, kd_, ki_, integral_limit_, filter_alpha_;
+  Eigen::VectorXd integral_;  // [N m], the integral term
   bool has_previous_ = false;
   Eigen::VectorXd q_previous_, dq_hat_;
 };

@@ -559,6 +559,20 @@ Scenario Parse(const YAML::Node& root, const std::string& file, const std::strin
     if (derivatives != "differentiate" && derivatives != "exact")
       e.Fail("derivatives", "expected differentiate (adaptive-window from the encoders) or exact (oracle from the truth)");
     s.estimator.exact_derivatives = derivatives == "exact";
+    const std::string positions = e.String("joint_positions", "joint_encoders");
+    if (positions == "joint_encoders") {
+      s.estimator.joint_positions = EstimatorScenarioSettings::JointPositions::kJointEncoders;
+    } else if (positions == "motor_encoders") {
+      s.estimator.joint_positions = EstimatorScenarioSettings::JointPositions::kMotorEncoders;
+    } else if (positions == "mean") {
+      s.estimator.joint_positions = EstimatorScenarioSettings::JointPositions::kMean;
+    } else {
+      e.Fail("joint_positions", "expected joint_encoders, motor_encoders (the hall encoders through the transmissions) or "
+                                "mean (of the two)");
+    }
+    if (s.estimator.joint_positions != EstimatorScenarioSettings::JointPositions::kJointEncoders &&
+        s.actuation != Scenario::Actuation::kMotors)
+      e.Fail("joint_positions", "the motor encoders need the motors in the loop (actuation: motors)");
     const std::string kinematics = e.String("kinematics", "imu");
     if (kinematics != "imu" && kinematics != "fixed_base") e.Fail("kinematics", "expected imu or fixed_base");
     s.estimator.fixed_base_kinematics = kinematics == "fixed_base";

@@ -69,6 +69,10 @@ struct VideoSettings {
 struct EstimatorScenarioSettings {
   bool enabled = true;
   bool exact_derivatives = false;       // oracle dq, ddq from the truth instead of differentiated encoders
+  // The joint angles the estimator reads (and differentiates): the joint encoders; the motors' hall
+  // encoders through the transmissions, q_j = G^-1 theta_m; or the mean of the two (two quantisers
+  // of about the same step, 2 pi/4096 and 2 pi/(48 N) at the joint, whose errors partly cancel).
+  enum class JointPositions { kJointEncoders, kMotorEncoders, kMean } joint_positions = JointPositions::kJointEncoders;
   bool fixed_base_kinematics = false;   // kinematics from the fixed base instead of the head IMU
   std::string urdf;                     // the estimator's model (default: the robot configuration's)
   double period = 1e-3;                 // [s] between updates, a multiple of the scene's timestep

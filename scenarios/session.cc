@@ -95,6 +95,7 @@ Session::Session(const Scenario& scenario)
         Eigen::VectorXi::Constant(n_m, scenario_.decoupling.shaft_speed_samples), simulator_.timestep());
     load_torque_ = Eigen::VectorXd::Zero(n);
     zero_speed_ = Eigen::VectorXd::Zero(n_m);
+    motor_encoder_joint_positions_ = Eigen::VectorXd::Zero(n);
   }
   controller_input_.joint_acceleration_reference = Eigen::VectorXd::Zero(n);
   controller_input_.gravity_torques = Eigen::VectorXd::Zero(n);
@@ -254,6 +255,17 @@ void Session::Step() {
   estimated_this_tick_ = estimator_ && tick_ % estimator_period_ticks_ == 0;
   if (estimated_this_tick_) {
     CopySensorFrame(simulator_.sensors(), *map_, estimator_->input());
+    if (scenario_.estimator.joint_positions != EstimatorScenarioSettings::JointPositions::kJointEncoders) {
+      // the joint angles the motors' hall encoders imply, alone or averaged with the joint encoders
+      const sim::SensorFrame& s = simulator_.sensors();
+      simulator_.motors().transmission().JointAnglesFromMotorAngles(s.motor_positions, motor_encoder_joint_positions_);
+      const bool mean = scenario_.estimator.joint_positions == EstimatorScenarioSettings::JointPositions::kMean;
+      for (size_t j = 0; j < map_->sim_joint_of_estimator_joint.size(); ++j) {
+        const int k = map_->sim_joint_of_estimator_joint[j];
+        const double from_motors = motor_encoder_joint_positions_(k);
+        estimator_->input().q(static_cast<Eigen::Index>(j)) = mean ? 0.5 * (from_motors + s.joint_positions(k)) : from_motors;
+      }
+    }
     const bool calibrating = ft_offset_calibration_ && !ft_offset_calibration_->done();
     if (ft_offset_calibration_ && !calibrating) ft_offset_calibration_->Subtract(estimator_->input().ft);
     if (scenario_.estimator.exact_derivatives) {

@@ -114,6 +114,7 @@ class Session {
   long gravity_period_ticks_ = 1, next_gravity_tick_ = 0;
   std::unique_ptr<controllers::BoardDerivative> shaft_speed_;  // from the hall encoders
   Eigen::VectorXd duty_from_torque_, duty_decoupled_, load_torque_, zero_speed_;
+  Eigen::VectorXd motor_encoder_joint_positions_;  // q_j = G^-1 theta_m of the halls, robot joint order
   std::unique_ptr<estimator::EogModel> eog_model_;
   std::unique_ptr<estimator::WholeBodyEstimator> estimator_;
   std::unique_ptr<SimEstimatorMap> map_;

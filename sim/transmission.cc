@@ -64,6 +64,15 @@ void Transmission::MotorAnglesFromJointAngles(const Eigen::VectorXd& q_j, Eigen:
     }
 }
 
+void Transmission::JointAnglesFromMotorAngles(const Eigen::VectorXd& theta_m, Eigen::VectorXd& q_j) const {
+  for (const Block& b : blocks_)
+    for (size_t c = 0; c < b.joints.size(); ++c) {
+      double sum = 0;  // (G^-1)(c, r) = (G^-T)(r, c)
+      for (size_t r = 0; r < b.joints.size(); ++r) sum += b.G_inverse_transpose(r, c) * theta_m(b.first_motor + r);
+      q_j(b.joints[c]) = sum;
+    }
+}
+
 void Transmission::JointTorquesFromMotorTorques(const Eigen::VectorXd& tau_m, Eigen::VectorXd& tau_j) const {
   for (const Block& b : blocks_)
     for (size_t c = 0; c < b.joints.size(); ++c) {

@@ -33,6 +33,8 @@ class Transmission {
 
   // theta_m = G q_j. Allocation-free.
   void MotorAnglesFromJointAngles(const Eigen::VectorXd& q_j, Eigen::VectorXd& theta_m) const;
+  // q_j = G^-1 theta_m (per block): the joint angles the motor encoders imply. Allocation-free.
+  void JointAnglesFromMotorAngles(const Eigen::VectorXd& theta_m, Eigen::VectorXd& q_j) const;
   // tau_j = G^T tau_m. Allocation-free.
   void JointTorquesFromMotorTorques(const Eigen::VectorXd& tau_m, Eigen::VectorXd& tau_j) const;
   // The shaft torques that give joint torques tau_j: tau_m = G^-T tau_j (per block). Allocation-free.

@@ -129,10 +129,10 @@ TEST(EogNoise, ThesisHardwareGivesTheReadmesTable41) {
   std::cout << r.table;
   // README, "The estimator": sigma fx fy fz mx my mz per sensor
   const std::map<std::string, Vector6d> readme = {
-      {"r_arm_ft", (Vector6d() << 0.661, 0.699, 0.496, 0.083, 0.085, 0.031).finished()},
-      {"l_arm_ft", (Vector6d() << 0.591, 0.702, 0.567, 0.084, 0.069, 0.033).finished()},
-      {"r_leg_ft", (Vector6d() << 1.496, 1.471, 0.568, 0.305, 0.341, 0.063).finished()},
-      {"l_leg_ft", (Vector6d() << 1.488, 1.510, 0.492, 0.314, 0.351, 0.062).finished()}};
+      {"r_arm_ft", (Vector6d() << 0.320, 0.368, 0.262, 0.0361, 0.0317, 0.0103).finished()},
+      {"l_arm_ft", (Vector6d() << 0.320, 0.359, 0.264, 0.0362, 0.0311, 0.0103).finished()},
+      {"r_leg_ft", (Vector6d() << 0.838, 0.911, 0.392, 0.207, 0.187, 0.0399).finished()},
+      {"l_leg_ft", (Vector6d() << 0.838, 0.911, 0.397, 0.207, 0.186, 0.0402).finished()}};
   ASSERT_EQ(r.estimates.ft_sensors.size(), 4u);
   for (size_t i = 0; i < r.estimates.ft_sensors.size(); ++i) {
     const std::string& name = r.estimates.ft_sensors[i];

@@ -6,7 +6,8 @@
 // compensation (Figs. 5.1, 5.2); the external palm sensor agrees with the estimate (Figs. 4.11, 4.12);
 // the hand's touch on a table is detected at the arm's F/T sensor (Fig. 6.4); four joint torques
 // cannot give the external wrench (Figs. 6.8, 6.9); crawling makes and breaks contacts on every
-// limb, and the estimates follow them (Fig. 4.5).
+// limb, and the estimates follow them (Fig. 4.5); the impedance's measured stiffness follows the
+// desired one, within the motors' friction (Figs. 5.7, 5.8).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -17,6 +18,7 @@
 #include "scenarios/observers/external_ft_observer.h"
 #include "scenarios/observers/grading_observer.h"
 #include "scenarios/observers/limb_contact_observer.h"
+#include "scenarios/observers/stiffness_observer.h"
 #include "scenarios/runner.h"
 #include "scenarios/scenario.h"
 #include "scenarios/session.h"
@@ -216,6 +218,40 @@ TEST(Experiments, CrawlingMakesAndBreaksContactsOnEveryLimbAndTheEstimatesFollow
     EXPECT_LT(g.SettledErrorRms(), share * g.TrueForceRms()) << limb;
   }
   EXPECT_LT(realistic["l_sole"].ResultantErrorRms(), 0.05 * realistic["l_sole"].TrueForceRms());
+}
+
+// scenarios/impedance_right_arm.yaml as shipped (Figs. 5.7, 5.8): the stiffness fitted from the
+// pushes follows the scheduled K_d. On the thesis' plant the two stiff phases come within 30 %
+// and keep their order on every joint, while the softest is lost in the motors' static friction
+// (1.5-3.9 N m at these joints); without that friction every phase comes within 15 %.
+TEST(Experiments, TheImpedancesMeasuredStiffnessFollowsTheDesiredOne) {
+  auto fit = [](const std::vector<ScenarioOverride>& overrides) {
+    Session session(LoadScenarioFile(kScenarios + "impedance_right_arm.yaml", overrides));
+    StiffnessObserver stiffness(session, "", false);
+    RunSession(session, {&stiffness});
+    std::map<std::string, std::vector<StiffnessObserver::Phase>> by_joint;  // phases in time order
+    for (const auto& p : stiffness.phases()) by_joint[session.layout().joint_names[p.joint]].push_back(p);
+    return by_joint;
+  };
+  const auto thesis_plant = fit({});
+  ASSERT_EQ(thesis_plant.size(), 4u);
+  for (const auto& [joint, phases] : thesis_plant) {
+    ASSERT_EQ(phases.size(), 3u) << joint;
+    for (int k = 0; k < 2; ++k) {
+      ASSERT_TRUE(phases[k].fit.valid) << joint;
+      EXPECT_NEAR(phases[k].fit.slope, phases[k].desired_stiffness, 0.3 * phases[k].desired_stiffness) << joint << " " << k;
+    }
+    EXPECT_GT(phases[0].fit.slope, phases[1].fit.slope) << joint;
+  }
+  const auto frictionless = fit({{"plant", "{static_friction: 0}"}});
+  for (const auto& [joint, phases] : frictionless) {
+    for (const auto& p : phases) {
+      ASSERT_TRUE(p.fit.valid) << joint;
+      EXPECT_NEAR(p.fit.slope, p.desired_stiffness, 0.15 * p.desired_stiffness) << joint << " " << p.start;
+    }
+    EXPECT_GT(phases[0].fit.slope, phases[1].fit.slope) << joint;
+    EXPECT_GT(phases[1].fit.slope, phases[2].fit.slope) << joint;
+  }
 }
 
 }  // namespace

@@ -173,6 +173,10 @@ TEST(Scenario, BadScenariosNameFileFieldAndExpectation) {
                       "trajectory[0].points[0]", ">= 0");
   ExpectScenarioError(std::string(kMinimal) + "estimator: {urdf: /tmp}\n", "estimator.urdf", "not found");
   ExpectScenarioError(std::string(kMinimal) + "estimator: {derivatives: magic}\n", "estimator.derivatives", "exact");
+  ExpectScenarioError(std::string(kMinimal) + "estimator: {joint_positions: both}\n", "estimator.joint_positions",
+                      "motor_encoders");
+  ExpectScenarioError(std::string(kMinimal) + "actuation: ideal_joint_torque\nestimator: {joint_positions: mean}\n",
+                      "estimator.joint_positions", "actuation: motors");
   {
     // a broken URDF for the estimator is reported while loading, with the scenario's file and field
     const std::string urdf = test_support::TestTempDir() + "broken_estimator.urdf";

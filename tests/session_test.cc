@@ -195,6 +195,36 @@ TEST(Session, EstimatesStayExactWithTheMotorsInTheLoop) {
   }
 }
 
+// estimator.joint_positions: the estimator reads the joint angles the motors' hall encoders imply
+// (q_j = G^-1 theta_m), or their mean with the joint encoders. Without quantisation (ideal
+// sensors) the rigid transmission makes both equal to the joint encoders; with the thesis' 48-tick
+// halls and 4096-tick joint encoders they differ by about a tick, and the mean lies halfway.
+TEST(Session, TheEstimatorCanReadTheMotorEncoders) {
+  auto largest_difference = [](const char* positions, bool realistic) {
+    Scenario scenario = ShortDefault(0.2, false);
+    if (realistic) scenario.noise = sim::SensorNoiseSettings::Realistic();
+    scenario.estimator.joint_positions = positions == std::string("mean")
+                                             ? EstimatorScenarioSettings::JointPositions::kMean
+                                             : EstimatorScenarioSettings::JointPositions::kMotorEncoders;
+    Session session(scenario);
+    const SimEstimatorMap& map = session.estimator_map();
+    double worst = 0;
+    for (int k = 0; k < 200; ++k) {
+      session.Step();
+      const Eigen::VectorXd& q_estimator = session.estimator().measurements().q;
+      for (size_t j = 0; j < map.sim_joint_of_estimator_joint.size(); ++j)
+        worst = std::max(worst, std::abs(q_estimator(j) - session.sensors().joint_positions(map.sim_joint_of_estimator_joint[j])));
+    }
+    return worst;
+  };
+  EXPECT_LT(largest_difference("motor_encoders", false), 1e-9);  // [rad]
+  const double tick = 2 * M_PI / 4096, hall_at_joint = 2 * M_PI / (48 * 100);
+  const double motors = largest_difference("motor_encoders", true), mean = largest_difference("mean", true);
+  EXPECT_GT(motors, 0.2 * hall_at_joint);  // two different quantisers
+  EXPECT_LT(motors, 2.5 * tick);           // a coupled shoulder sums the halls of three motors
+  EXPECT_NEAR(mean, 0.5 * motors, 1e-12);
+}
+
 // A law every 5 ms holds its joints' commands between its updates; a 1 ms law on the other
 // joints updates every tick; the simulator receives the held command.
 TEST(Session, EachControlLawRunsAtItsPeriodAndItsCommandIsHeld) {

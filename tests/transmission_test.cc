@@ -106,6 +106,23 @@ TEST(Transmission, PowerIsConservedAndReflectedInertiaIsTheRotorsKineticEnergy) 
   EXPECT_LT((I_r - I_r.transpose()).norm(), 1e-15);
 }
 
+// The joint angles the motor encoders imply: q_j = G^-1 theta_m inverts theta_m = G q_j, checked
+// against the dense G (an independent product) on random angles.
+TEST(Transmission, JointAnglesFromMotorAnglesInvertTheCoupling) {
+  const auto joints = IcubJoints();
+  const Transmission t(test_support::Icub().actuation, joints);
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> n(0, 1);
+  for (int trial = 0; trial < 20; ++trial) {
+    Eigen::VectorXd q(32), theta(32), q_back(32);
+    for (int k = 0; k < 32; ++k) q(k) = n(rng);
+    t.MotorAnglesFromJointAngles(q, theta);
+    EXPECT_LT((theta - t.joint_to_motor() * q).norm(), 1e-9 * theta.norm());
+    t.JointAnglesFromMotorAngles(theta, q_back);
+    EXPECT_LT((q_back - q).norm(), 1e-12 * q.norm()) << trial;
+  }
+}
+
 TEST(Transmission, BadTransmissionsAreNamedErrors) {
   const auto joints = IcubJoints();
   auto expect = [&](const ActuationParameters& a, const std::string& fragment) {

@@ -1,11 +1,11 @@
 # Model-error sensitivity (issue "Fidelity", no iCub tool reports it): the estimator's URDF with
-# every link's inertia about its centre of mass by -20 % and +20 %, one link per run, on the free "yoga" motion (../yoga_realistic.yaml) with ideal sensors
+# every link's inertia about its centre of mass by -20 % and +20 %, one link per run, on the fast free motion (../free_motion_fast.yaml) with ideal sensors
 # and exact derivatives, so that the F/T prediction error is the model error alone. sweep.csv
 # has, per run, the prediction mean and sigma per limb and axis (estimator.<sensor>.prediction_*).
 #   build/scenarios/icub_forcesim_run --sweep scenarios/sweeps/model_error_inertia.yaml | parallel -j2
 #   build/scenarios/icub_forcesim_run --collect scenarios/sweeps/model_error_inertia.yaml
 name: model_error_inertia
-scenario: ../yoga_realistic.yaml
+scenario: ../free_motion_fast.yaml
 output: runs/model_error_inertia
 set:
   duration: 4.5
