@@ -11,18 +11,19 @@
 # robot's: hip roll 35 -> 15 deg (the URDF stops it at 17 deg) and neck pitch 30.01 -> 29.5 deg (30).
 # The torso's entries are under half a degree. The eyes and fingers are rigid here.
 #
-# The position loops: the arms and the torso with iCubGenova01's position PIDs (robots-configuration
-# robots-icebox/iCubGenova01/hardware/motorControl/icub_left_arm.xml, icub_torso.xml: the
-# thesis-era robot), which the 2010 boards ran on the joint encoders in ticks,
+# The position loops: the arms, legs and torso with iCubGenova01's position PIDs (robots-configuration
+# robots-icebox/iCubGenova01/hardware/motorControl/icub_left_arm.xml, icub_left_leg.xml,
+# icub_torso.xml: the thesis-era robot), which the 2010 boards ran on the joint encoders in ticks,
 # PWM = (kp e + kd de + ki sum e) >> shift at 1 kHz. Converted to joint torque through the encoder
 # (11.375 ticks/deg = 651.9 ticks/rad) and the motor's stall torque per PWM unit, c = k_t N / (h R)
 # (0.1857 N m per unit for the shoulder-pitch motor, 0.1017 for the RBE-01210s; robot.yaml):
 #   kp [N m/rad] = kp / 2^shift x 651.9 x c;  ki [N m/(rad s)] = ki / 2^shift x 651.9 x 1000 x c;
 #   kd [N m s/rad] = kd / 2^shift x 0.6519 x c;  integral_limit = maxInt x c.
-# Shoulder pitch, roll, elbow, torso: kp 32000, ki 60, shift 13 (arms kd 50 -> 0.0007: left out;
-# torso kd 6000 -> 0.049), maxInt 800; shoulder yaw kp 10000, ki 10. The coupled shoulder and torso
-# are converted joint by joint with the motor each joint's board channel drives: an approximation.
-# Legs, neck and wrists: no thesis-era position gains found; the joint PD below (no source).
+# Shoulder pitch, roll, elbow, legs, torso: kp 32000, ki 60, shift 13 (arms kd 50 and legs kd 100
+# -> under 0.001: left out; torso kd 6000 -> 0.049), maxInt 800; shoulder yaw kp 10000, ki 10. The
+# coupled shoulder and torso are converted joint by joint with the motor each joint's board
+# channel drives: an approximation. Neck and wrists: brushed motors whose constants no source
+# gives (robot.yaml's stand-in), so their gains cannot be converted; the joint PD below (no source).
 name: yoga_realistic
 scene: icub_mjcf/icub.xml      # the robot alone: nothing to touch
 duration: 30.5
@@ -50,11 +51,13 @@ controllers:
       r_shoulder_yaw: {kp: 80.9, kd: 0, ki: 80.9, integral_limit: 81.4}
       l_elbow: {kp: 259.0, kd: 0, ki: 485.6, integral_limit: 81.4}
       r_elbow: {kp: 259.0, kd: 0, ki: 485.6, integral_limit: 81.4}
-      l_hip: {kp: 150, kd: 4}
-      r_hip: {kp: 150, kd: 4}
-      l_knee: {kp: 150, kd: 4}
-      r_knee: {kp: 150, kd: 4}
+      l_hip: {kp: 259.0, kd: 0, ki: 485.6, integral_limit: 81.4}
+      r_hip: {kp: 259.0, kd: 0, ki: 485.6, integral_limit: 81.4}
+      l_knee: {kp: 259.0, kd: 0, ki: 485.6, integral_limit: 81.4}
+      r_knee: {kp: 259.0, kd: 0, ki: 485.6, integral_limit: 81.4}
+      l_ankle: {kp: 259.0, kd: 0, ki: 485.6, integral_limit: 81.4}
       l_wrist: {kp: 5, kd: 0.05}
+      r_ankle: {kp: 259.0, kd: 0, ki: 485.6, integral_limit: 81.4}
       r_wrist: {kp: 5, kd: 0.05}
 
 # demoYoga's postures P0..P4 at 3, 6, 9, 12, 15 s after the start, then again (t in s from

@@ -131,8 +131,8 @@ TEST(EogNoise, ThesisHardwareGivesTheReadmesTable41) {
   const std::map<std::string, Vector6d> readme = {
       {"r_arm_ft", (Vector6d() << 0.320, 0.368, 0.262, 0.0361, 0.0317, 0.0103).finished()},
       {"l_arm_ft", (Vector6d() << 0.320, 0.359, 0.264, 0.0362, 0.0311, 0.0103).finished()},
-      {"r_leg_ft", (Vector6d() << 0.838, 0.911, 0.392, 0.207, 0.187, 0.0399).finished()},
-      {"l_leg_ft", (Vector6d() << 0.838, 0.911, 0.397, 0.207, 0.186, 0.0402).finished()}};
+      {"r_leg_ft", (Vector6d() << 0.504, 0.452, 0.333, 0.0867, 0.102, 0.0140).finished()},
+      {"l_leg_ft", (Vector6d() << 0.493, 0.448, 0.334, 0.0838, 0.101, 0.0154).finished()}};
   ASSERT_EQ(r.estimates.ft_sensors.size(), 4u);
   for (size_t i = 0; i < r.estimates.ft_sensors.size(); ++i) {
     const std::string& name = r.estimates.ft_sensors[i];
