@@ -12,8 +12,8 @@ constexpr size_t kBlockFields = 1 << 14;
 
 }  // namespace
 
-CsvWriter::CsvWriter(const std::string& path, const std::vector<std::string>& columns)
-    : path_(path), columns_(columns.size()) {
+CsvWriter::CsvWriter(const std::string& path, const std::vector<std::string>& columns, int significant_digits)
+    : path_(path), columns_(columns.size()), significant_digits_(significant_digits) {
   for (const std::string& c : columns)
     if (c.find(',') != std::string::npos) throw std::logic_error("CSV column with a comma: " + c);
   file_ = std::fopen(path.c_str(), "w");
@@ -109,7 +109,11 @@ void CsvWriter::Write(const Block& block) {
     if (!first) text_.push_back(',');
     first = false;
     if (kind == 'n') {
-      const auto result = std::to_chars(digits, digits + sizeof(digits), block.numbers[number++]);
+      const double value = block.numbers[number++];
+      const auto result = significant_digits_ > 0
+                              ? std::to_chars(digits, digits + sizeof(digits), value, std::chars_format::general,
+                                              significant_digits_)
+                              : std::to_chars(digits, digits + sizeof(digits), value);
       text_.append(digits, result.ptr);
     } else {
       text_.append(block.texts[text++]);

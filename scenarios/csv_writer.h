@@ -1,5 +1,6 @@
 // A plain CSV file: one header row naming quantity, unit and frame of each column, then
-// rows of numbers written with the shortest text that reads back to the same double.
+// rows of numbers written with the shortest text that reads back to the same double (or, for
+// files only drawn, with a given number of significant digits).
 //
 // The caller's Add() and EndRow() only copy the fields into a block; a thread of the writer's
 // own turns full blocks into text and writes them (two blocks: one filling, one being written),
@@ -18,10 +19,16 @@
 
 namespace forcesim::scenarios {
 
+// Significant digits of the files written only for the plots (a 1400-pixel-wide plot resolves
+// about 3; 7 keeps the time to 10 us over 99 s).
+constexpr int kPlotSignificantDigits = 7;
+
 class CsvWriter {
  public:
   // Throws std::runtime_error naming the path when the file cannot be created.
-  CsvWriter(const std::string& path, const std::vector<std::string>& columns);
+  // significant_digits: 0 writes each number exactly (the shortest round-trip text); n > 0 rounds
+  // it to n significant digits (plot data: smaller files that gnuplot parses faster).
+  CsvWriter(const std::string& path, const std::vector<std::string>& columns, int significant_digits = 0);
   // Closes the file if still open; a write error is printed on stderr (call Close() to see it).
   ~CsvWriter();
   CsvWriter(const CsvWriter&) = delete;
@@ -60,6 +67,7 @@ class CsvWriter {
   std::string path_;
   std::FILE* file_ = nullptr;
   size_t columns_ = 0, fields_ = 0, rows_ = 0;
+  int significant_digits_ = 0;
   Block filling_;
   bool closed_ = false;
 

@@ -60,7 +60,7 @@ void MinMaxDecimator::Write(const std::string& path, const std::vector<std::stri
                            std::to_string(num_series_) + " series");
   std::vector<std::string> header{"time [s]"};
   header.insert(header.end(), columns.begin(), columns.end());
-  CsvWriter csv(path, header);
+  CsvWriter csv(path, header, kPlotSignificantDigits);
   MinMaxDecimator open = *this;  // the open bucket is written without changing this one
   open.CloseBucket();
   for (size_t r = 0; r < open.times_.size(); ++r) {

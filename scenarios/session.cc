@@ -43,6 +43,10 @@ Session::Session(const Scenario& scenario)
     to_duty_ = std::make_unique<controllers::JointTorqueToDuty>(scenario_.robot.actuation, simulator_.layout().joint_names);
   }
   command_ = controllers::ActuatorCommand::Idle(n, to_duty_ ? to_duty_->num_motors() : 0);
+  // the loader checks this too; a scenario edited in code may not
+  if (scenario_.estimator.enabled && scenario_.estimator.joint_positions != EstimatorScenarioSettings::JointPositions::kJointEncoders &&
+      !to_duty_)
+    throw ScenarioError(scenario_.source + ": estimator.joint_positions: the motor encoders need the motors in the loop (actuation: motors)");
   num_ticks_ = std::max(1L, static_cast<long>(std::llround(scenario_.duration / simulator_.timestep())));
 
   // Control laws, each on its joints at its period; one command vector they all write into.

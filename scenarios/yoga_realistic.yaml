@@ -19,8 +19,9 @@
 # (0.1857 N m per unit for the shoulder-pitch motor, 0.1017 for the RBE-01210s; robot.yaml):
 #   kp [N m/rad] = kp / 2^shift x 651.9 x c;  ki [N m/(rad s)] = ki / 2^shift x 651.9 x 1000 x c;
 #   kd [N m s/rad] = kd / 2^shift x 0.6519 x c;  integral_limit = maxInt x c.
-# Shoulder pitch, roll, elbow, legs, torso: kp 32000, ki 60, shift 13 (arms kd 50 and legs kd 100
-# -> under 0.001: left out; torso kd 6000 -> 0.049), maxInt 800; shoulder yaw kp 10000, ki 10. The
+# Shoulder pitch, roll, elbow, legs, torso: kp 32000, ki 60, shift 13 (shoulders kd 50, elbow 20,
+# legs 100 -> under 0.001: left out; torso kd 6000 -> 0.049), maxInt 800 (torso 1333); shoulder yaw
+# kp 10000, ki 10. The firmware clamps the integral at maxInt after the shift, in PWM units. The
 # coupled shoulder and torso are converted joint by joint with the motor each joint's board
 # channel drives: an approximation. Neck and wrists: brushed motors whose constants no source
 # gives (robot.yaml's stand-in), so their gains cannot be converted; the joint PD below (no source).
@@ -42,7 +43,7 @@ controllers:
     groups: all
     gains: {kp: 60, kd: 2}
     joint_gains:
-      torso: {kp: 259.0, kd: 0.049, ki: 485.6, integral_limit: 81.4}
+      torso: {kp: 259.0, kd: 0.049, ki: 485.6, integral_limit: 135.6}
       l_shoulder_pitch: {kp: 472.9, kd: 0, ki: 886.6, integral_limit: 148.6}
       r_shoulder_pitch: {kp: 472.9, kd: 0, ki: 886.6, integral_limit: 148.6}
       l_shoulder_roll: {kp: 259.0, kd: 0, ki: 485.6, integral_limit: 81.4}

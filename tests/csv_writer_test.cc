@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <cstring>
@@ -63,6 +64,41 @@ TEST(CsvWriter, RowsReadBackBitForBitAcrossBlocks) {
     ++read;
   });
   EXPECT_EQ(read, kRows);
+}
+
+// The plot files' rounding: every number within half a unit of its 7th significant digit (checked
+// against the value written), with at most 7 significant digits printed; NaN stays NaN.
+TEST(CsvWriter, SignificantDigitsRoundEachNumber) {
+  const std::string path = test_support::TestTempDir() + "rounded.csv";
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> uniform(-1, 1);
+  std::vector<double> values;
+  {
+    CsvWriter csv(path, {"x"}, 7);
+    for (int r = 0; r < 5000; ++r) {
+      values.push_back(r == 17 ? std::nan("") : uniform(rng) * std::pow(10.0, static_cast<int>(rng() % 12) - 6));
+      csv.Add(values.back()).EndRow();
+    }
+  }
+  long read = 0;
+  ReadCsvRows(path, [&](const std::vector<std::string>& f, long line) {
+    if (line == 1) return;
+    const double want = values[line - 2];
+    double value = 0;
+    const auto result = std::from_chars(f[0].data(), f[0].data() + f[0].size(), value);
+    ASSERT_TRUE(result.ec == std::errc()) << f[0];
+    if (std::isnan(want)) {
+      EXPECT_TRUE(std::isnan(value)) << f[0];
+    } else {
+      EXPECT_LE(std::abs(value - want), 0.5e-6 * std::abs(want) * (1 + 1e-9)) << f[0];
+      std::string digits;  // the mantissa's digits without the leading zeros
+      for (char c : f[0].substr(0, f[0].find('e')))
+        if (std::isdigit(static_cast<unsigned char>(c)) && !(digits.empty() && c == '0')) digits.push_back(c);
+      EXPECT_LE(digits.size(), 7u) << f[0];
+    }
+    ++read;
+  });
+  EXPECT_EQ(read, 5000);
 }
 
 TEST(CsvWriter, ErrorsNameTheFile) {

@@ -193,31 +193,33 @@ TEST(Experiments, CrawlingMakesAndBreaksContactsOnEveryLimbAndTheEstimatesFollow
   const std::vector<std::string> limbs{"l_hand_dh_frame", "r_hand_dh_frame", "l_sole", "r_sole"};
 
   auto exact = run({{"noise", "ideal"}, {"estimator.derivatives", "exact"}});
-  EXPECT_EQ(exact["root_link"].updates_by_contacts[1] + exact["root_link"].updates_by_contacts[2], 0);
+  EXPECT_EQ(exact.at("root_link").updates_by_contacts[1] + exact.at("root_link").updates_by_contacts[2], 0);
   for (const std::string& limb : limbs) {
-    const auto& g = exact[limb];
+    const auto& g = exact.at(limb);
     EXPECT_GE(g.onsets, 2) << limb;                     // lifted and put down twice
+    EXPECT_LE(g.onsets, 6) << limb;                     // and a few bounces of 10-30 ms, no chatter
     EXPECT_GE(g.updates_by_contacts[0], 20) << limb;    // at least 0.2 s off the floor
     EXPECT_GE(g.updates_by_contacts[1], 400) << limb;   // [10 ms updates]
     EXPECT_LT(g.skin_truth_mismatch, 10) << limb;
     EXPECT_GT(g.TrueForceRms(), 30.0) << limb;          // [N]: the limb carries weight
     EXPECT_LT(g.OneContactErrorRms(), 1e-6) << limb;    // [N]
   }
-  const auto& leg = exact["l_sole"];
+  const auto& leg = exact.at("l_sole");
   EXPECT_GE(leg.updates_by_contacts[2], 50);  // knee and toes together for 0.5 s or more
   EXPECT_LT(leg.ResultantErrorRms(), 1e-6);
-  EXPECT_NEAR(leg.rank_sum / static_cast<double>(leg.updates_by_contacts[2]), 5.0, 1e-12);  // of 6 unknowns
+  EXPECT_EQ(leg.graded_several, leg.updates_by_contacts[2]);
+  EXPECT_NEAR(leg.rank_sum / static_cast<double>(leg.graded_several), 5.0, 1e-12);  // of 6 unknowns
   EXPECT_GT(leg.PerContactErrorRms(), 0.3);  // [N]: each force is not the true one
-  for (const char* limb : {"r_sole", "l_hand_dh_frame", "r_hand_dh_frame"}) EXPECT_EQ(exact[limb].updates_by_contacts[2], 0);
+  for (const char* limb : {"r_sole", "l_hand_dh_frame", "r_hand_dh_frame"}) EXPECT_EQ(exact.at(limb).updates_by_contacts[2], 0);
 
   auto realistic = run({});
   for (const std::string& limb : limbs) {
-    const auto& g = realistic[limb];
+    const auto& g = realistic.at(limb);
     EXPECT_GE(g.onsets, 2) << limb;
     const double share = limb.find("hand") != std::string::npos ? 0.1 : 0.25;  // legs carry the impacts of the trot
     EXPECT_LT(g.SettledErrorRms(), share * g.TrueForceRms()) << limb;
   }
-  EXPECT_LT(realistic["l_sole"].ResultantErrorRms(), 0.05 * realistic["l_sole"].TrueForceRms());
+  EXPECT_LT(realistic.at("l_sole").ResultantErrorRms(), 0.05 * realistic.at("l_sole").TrueForceRms());
 }
 
 // scenarios/impedance_right_arm.yaml as shipped (Figs. 5.7, 5.8): the stiffness fitted from the

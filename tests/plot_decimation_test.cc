@@ -11,6 +11,7 @@
 #include <random>
 
 #include "scenarios/csv_reader.h"
+#include "scenarios/csv_writer.h"
 #include "scenarios/runner.h"
 #include "scenarios/scenario.h"
 #include "tests/support/files.h"
@@ -19,6 +20,13 @@ namespace forcesim::scenarios {
 namespace {
 
 namespace fs = std::filesystem;
+
+// The plot files keep kPlotSignificantDigits: a number read back is the written one rounded there.
+double PlotTolerance(double x) { return 0.5 * std::pow(10.0, 1 - kPlotSignificantDigits) * std::abs(x) * (1 + 1e-9); }
+void ExpectPlotted(std::pair<double, double> plotted, std::pair<double, double> exact, const std::string& what) {
+  EXPECT_NEAR(plotted.first, exact.first, PlotTolerance(exact.first)) << what;
+  EXPECT_NEAR(plotted.second, exact.second, PlotTolerance(exact.second)) << what;
+}
 
 struct Table {
   std::vector<std::string> header;
@@ -71,11 +79,11 @@ TEST(MinMaxDecimator, RowsHoldEachBucketsExtremesAndOneTickBucketsEverySample) {
           if (std::isfinite(samples[k][s])) lo = std::min(lo, samples[k][s]), hi = std::max(hi, samples[k][s]);
         const auto& min_row = t.rows[per_bucket == 1 ? b : 2 * b];
         const auto& max_row = t.rows[per_bucket == 1 ? b : 2 * b + 1];
-        EXPECT_DOUBLE_EQ(min_row[0], 1e-3 * first);
-        EXPECT_DOUBLE_EQ(max_row[0], 1e-3 * last);
+        EXPECT_NEAR(min_row[0], 1e-3 * first, PlotTolerance(1e-3 * first));
+        EXPECT_NEAR(max_row[0], 1e-3 * last, PlotTolerance(1e-3 * last));
         if (std::isfinite(lo)) {
-          EXPECT_EQ(min_row[1 + s], lo) << "bucket " << b << " series " << s;  // shortest round trip: exact
-          EXPECT_EQ(max_row[1 + s], hi) << "bucket " << b << " series " << s;
+          EXPECT_NEAR(min_row[1 + s], lo, PlotTolerance(lo)) << "bucket " << b << " series " << s;
+          EXPECT_NEAR(max_row[1 + s], hi, PlotTolerance(hi)) << "bucket " << b << " series " << s;
         } else {
           EXPECT_TRUE(std::isnan(min_row[1 + s]) && std::isnan(max_row[1 + s])) << "bucket " << b;
         }
@@ -103,7 +111,7 @@ TEST(MinMaxDecimator, ABucketWithOneSampleWritesOneRow) {
   const std::vector<std::pair<double, double>> expected = {{0.0, -2.0}, {0.3, 5.0}, {0.6, 7.0}, {0.8, 3.0}, {0.9, 4.0}};
   ASSERT_EQ(t.rows.size(), expected.size());
   for (size_t r = 0; r < expected.size(); ++r) {
-    EXPECT_DOUBLE_EQ(t.rows[r][0], expected[r].first) << r;
+    EXPECT_NEAR(t.rows[r][0], expected[r].first, PlotTolerance(expected[r].first)) << r;
     EXPECT_EQ(t.rows[r][1], expected[r].second) << r;
   }
 }
@@ -130,11 +138,11 @@ TEST(MinMaxDecimator, RunPlotDataKeepsTheStreamsExtremes) {
     return std::make_pair(lo, hi);
   };
   for (const std::string q : {"tau.l_elbow", "tau.l_shoulder_pitch", "tau.torso_pitch"})
-    EXPECT_EQ(extremes(streams, streams.Column(q)), extremes(truth, truth.Column(q))) << q;
+    ExpectPlotted(extremes(streams, streams.Column(q)), extremes(truth, truth.Column(q)), q);
   for (const std::string q : {"ft.l_arm_ft.force.x", "ft.l_arm_ft.force.z", "ft.r_leg_ft.force.y"})
-    EXPECT_EQ(extremes(streams, streams.Column(q)), extremes(sensors, sensors.Column(q))) << q;
+    ExpectPlotted(extremes(streams, streams.Column(q)), extremes(sensors, sensors.Column(q)), q);
   for (const std::string q : {"tau_hat.l_elbow", "ft_predicted.l_arm_ft.force.y"})
-    EXPECT_EQ(extremes(plotted_estimates, plotted_estimates.Column(q)), extremes(estimates, estimates.Column(q))) << q;
+    ExpectPlotted(extremes(plotted_estimates, plotted_estimates.Column(q)), extremes(estimates, estimates.Column(q)), q);
   // the estimated external force only where the estimate had a contact
   const int contacts = estimates.Column("external_hat.l_hand_dh_frame.contacts");
   const int fx = estimates.Column("external_hat.l_hand_dh_frame.wrench_on_link_at_point.force.x");
@@ -142,7 +150,7 @@ TEST(MinMaxDecimator, RunPlotDataKeepsTheStreamsExtremes) {
   for (auto& r : touched.rows)
     if (r[contacts] == 0) r[fx] = std::nan("");
   const auto plotted = extremes(plotted_estimates, plotted_estimates.Column("external_hat.l_hand_dh_frame.force.x"));
-  EXPECT_EQ(plotted, extremes(touched, fx));
+  ExpectPlotted(plotted, extremes(touched, fx), "external force x");
   EXPECT_GT(plotted.second - plotted.first, 1.0);  // the push was there
   EXPECT_TRUE(fs::exists(summary.output_dir + "/plots/external_wrench.png"));
 }

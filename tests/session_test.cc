@@ -223,6 +223,12 @@ TEST(Session, TheEstimatorCanReadTheMotorEncoders) {
   EXPECT_GT(motors, 0.2 * hall_at_joint);  // two different quantisers
   EXPECT_LT(motors, 2.5 * tick);           // a coupled shoulder sums the halls of three motors
   EXPECT_NEAR(mean, 0.5 * motors, 1e-12);
+
+  // without the motors there are no hall encoders to read: an error, not a crash
+  Scenario ideal = ShortDefault(0.2, false);
+  ideal.actuation = Scenario::Actuation::kIdealJointTorque;
+  ideal.estimator.joint_positions = EstimatorScenarioSettings::JointPositions::kMean;
+  EXPECT_THROW(Session{ideal}, ScenarioError);
 }
 
 // A law every 5 ms holds its joints' commands between its updates; a 1 ms law on the other

@@ -190,7 +190,7 @@ void ControlObserver::Finish(const Session& session, RunSummary& summary) {
       for (size_t k : order)
         for (const char* q : {"q_ref", "q_true", "tau_desired", "tau_hat_seen", "tau_true"})
           columns.push_back(std::string(q) + "." + names[grades_[k].joint]);
-      CsvWriter data(output_dir_ + "/plots/control_plot_data.csv", columns);
+      CsvWriter data(output_dir_ + "/plots/control_plot_data.csv", columns, kPlotSignificantDigits);
       const size_t width = 1 + 5 * grades_.size();
       for (size_t row = 0; row + width <= plot_rows_.size(); row += width) {
         data.Add(plot_rows_[row]);

@@ -15,16 +15,16 @@ double RmsOrNan(double sum_sq, long n) { return n > 0 ? std::sqrt(sum_sq / stati
 }  // namespace
 
 double LimbContactObserver::SubgraphGrade::TrueForceRms() const {
-  return RmsOrNan(true_force_sum_sq, updates_by_contacts[1] + updates_by_contacts[2]);
+  return RmsOrNan(true_force_sum_sq, graded_one + graded_several);
 }
 double LimbContactObserver::SubgraphGrade::OneContactErrorRms() const {
-  return RmsOrNan(one_contact_error_sum_sq, updates_by_contacts[1]);
+  return RmsOrNan(one_contact_error_sum_sq, graded_one);
 }
 double LimbContactObserver::SubgraphGrade::SettledErrorRms() const {
   return RmsOrNan(settled_error_sum_sq, settled_count);
 }
 double LimbContactObserver::SubgraphGrade::ResultantErrorRms() const {
-  return RmsOrNan(resultant_error_sum_sq, updates_by_contacts[2]);
+  return RmsOrNan(resultant_error_sum_sq, graded_several);
 }
 double LimbContactObserver::SubgraphGrade::PerContactErrorRms() const {
   return RmsOrNan(per_contact_error_sum_sq, per_contact_count);
@@ -86,10 +86,11 @@ void LimbContactObserver::OnTick(const Session& session) {
       ++grade.skin_truth_mismatch;
       continue;
     }
-    grade.true_force_sum_sq += true_force_[g].squaredNorm();
     if (contacts == 1) {
       const int sim_link = map.sim_link_of_estimator_link[e.link];
       if (sim_link < 0) continue;
+      ++grade.graded_one;
+      grade.true_force_sum_sq += true_force_[g].squaredNorm();
       estimated_force_[g] = R_world_link[sim_link] * e.wrench_at_point_in_link.force;
       const double error_sq = (estimated_force_[g] - true_force_[g]).squaredNorm();
       grade.one_contact_error_sum_sq += error_sq;
@@ -100,20 +101,19 @@ void LimbContactObserver::OnTick(const Session& session) {
       continue;
     }
     // Several contacts: the resultant is what the six equations determine; each force is not.
-    Eigen::Vector3d resultant = Eigen::Vector3d::Zero();
     bool mapped = true;
+    for (const estimator::ContactForceEstimate& f : e.forces) mapped = mapped && map.sim_link_of_estimator_link[f.link] >= 0;
+    if (!mapped) continue;
+    Eigen::Vector3d resultant = Eigen::Vector3d::Zero();
     for (const estimator::ContactForceEstimate& f : e.forces) {
       const int sim_link = map.sim_link_of_estimator_link[f.link];
-      if (sim_link < 0) {
-        mapped = false;
-        break;
-      }
       const Eigen::Vector3d f_world = R_world_link[sim_link] * f.force_in_link;
       resultant += f_world;
       grade.per_contact_error_sum_sq += (f_world - truth.external[sim_link].wrench_at_point_in_world.force).squaredNorm();
       ++grade.per_contact_count;
     }
-    if (!mapped) continue;
+    ++grade.graded_several;
+    grade.true_force_sum_sq += true_force_[g].squaredNorm();
     estimated_force_[g] = resultant;
     grade.resultant_error_sum_sq += (resultant - true_force_[g]).squaredNorm();
     grade.rank_sum += e.rank;
@@ -144,13 +144,13 @@ void LimbContactObserver::Finish(const Session& session, RunSummary& summary) {
   out << line;
   for (size_t g = 0; g < grades_.size(); ++g) {
     const SubgraphGrade& s = grades_[g];
-    const long multi = s.updates_by_contacts[2];
+    const long multi = s.updates_by_contacts[2], graded_multi = s.graded_several;
     std::snprintf(line, sizeof(line), "%-18s %8ld %8ld %8ld %7ld %9.3f %11.3f %11.3f %11.3f %11.3f %6.2f %10.3f %9ld\n",
                   model.subgraphs()[g].default_link.c_str(), s.updates_by_contacts[0], s.updates_by_contacts[1], multi,
                   s.onsets, s.TrueForceRms(), s.OneContactErrorRms(), s.SettledErrorRms(), s.ResultantErrorRms(),
                   s.PerContactErrorRms(),
-                  multi > 0 ? s.rank_sum / static_cast<double>(multi) : std::nan(""),
-                  multi > 0 ? s.residual_sum / static_cast<double>(multi) : std::nan(""), s.skin_truth_mismatch);
+                  graded_multi > 0 ? s.rank_sum / static_cast<double>(graded_multi) : std::nan(""),
+                  graded_multi > 0 ? s.residual_sum / static_cast<double>(graded_multi) : std::nan(""), s.skin_truth_mismatch);
     out << line;
     const std::string prefix = "limb_contacts." + model.subgraphs()[g].default_link + ".";
     summary.metrics.emplace_back(prefix + "onsets", static_cast<double>(s.onsets));

@@ -29,7 +29,8 @@ class LimbContactObserver : public RunObserver {
     long updates_by_contacts[3] = {0, 0, 0};  // updates with 0, 1 and 2 or more skin contacts
     long onsets = 0;                          // updates where the skin found the sub-graph touched after none
     long skin_truth_mismatch = 0;             // updates where the skin's and the truth's touched links differ in number
-    double true_force_sum_sq = 0;             // |f_true|^2 over the touched updates (a scale for the errors)
+    long graded_one = 0, graded_several = 0;  // touched updates graded (skin and truth agree, links mapped)
+    double true_force_sum_sq = 0;             // |f_true|^2 over the graded updates (a scale for the errors)
     double one_contact_error_sum_sq = 0;      // |f_hat - f_true|^2, one contact
     double settled_error_sum_sq = 0;          // the same, kSettleTime or more after the contact count changed
     long settled_count = 0;
