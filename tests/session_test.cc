@@ -133,6 +133,14 @@ TEST(Session, EstimatorRunsAtItsPeriodAndItsOutputsAreHeld) {
   Session session(scenario);
   EXPECT_EQ(session.estimator_period_ticks(), 10);
   EXPECT_DOUBLE_EQ(session.estimator().settings().sample_time, 0.01);
+  // the differentiators' windows count samples of the estimator's own period (as the 2011 observer's
+  // 16 and 25 samples at 10 ms): 16 x 10 ms and 25 x 10 ms, full once 250 ms of updates are in
+  const estimator::EstimatorSettings& es = session.estimator().settings();
+  for (const estimator::AdaptiveWindowSettings* w : {&es.joint_velocity, &es.joint_acceleration, &es.imu_angular_acceleration})
+    EXPECT_DOUBLE_EQ(w->sample_time, 0.01);
+  EXPECT_EQ(es.joint_velocity.max_window, 16);
+  EXPECT_EQ(es.joint_acceleration.max_window, 25);
+  EXPECT_DOUBLE_EQ(session.differentiators_filled_time(), 0.25);
   // The laws of tick k see the torques of the estimator's last update before it (ticks 0, 10, ...),
   // delivered at the next tick as on the robot, and held between updates.
   Eigen::VectorXd newest, held = Eigen::VectorXd::Constant(session.layout().num_joints(), std::nan(""));
