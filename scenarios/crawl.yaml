@@ -50,5 +50,5 @@ trajectory:
 
 output:
   limb_contacts: true
-  video: {newtons_per_meter: 150, transparent_robot: true, camera_azimuth: 120, camera_elevation: -15,
+  video: {newtons_per_meter: 150, transparent_robot: true, camera_azimuth: 120, camera_elevation: -15, inset: l_upper_leg,
           camera_distance: 1.6, camera_lookat: [0.0, 0.0, -0.1]}

@@ -698,6 +698,11 @@ Scenario Parse(const YAML::Node& root, const std::string& file, const std::strin
         v.camera_elevation = vf.Number("camera_elevation", v.camera_elevation);
         v.camera_distance = vf.Positive("camera_distance", v.camera_distance);
         v.camera_lookat = vf.Vector3("camera_lookat", v.camera_lookat);
+        if (vf.Has("inset")) {
+          v.inset_link = vf.String("inset");
+          if (layout.FindLink(v.inset_link) < 0) vf.Fail("inset", "unknown link '" + v.inset_link + "'");
+          if (!s.estimator.enabled) vf.Fail("inset", "needs the estimator (estimator.enabled: true)");
+        }
         vf.RejectUnknown();
       }
     }

@@ -62,6 +62,9 @@ struct VideoSettings {
   // each frame, else camera_lookat in the world.
   double camera_azimuth = 150, camera_elevation = -10, camera_distance = 1.8;
   bool camera_follow_base = true;
+  // A robot link whose sub-graph's external force, estimated and true, a small plot in the
+  // top-right corner shows against time (empty: none; needs the estimator).
+  std::string inset_link;
   Eigen::Vector3d camera_lookat{0, 0, -0.05};
 };
 

@@ -91,6 +91,18 @@ OffscreenRenderer::OffscreenRenderer(const mjModel* m, int width, int height, co
 
   bottom_up_.assign(static_cast<size_t>(width) * height * 3, 0);
   image_.assign(bottom_up_.size(), 0);
+  // the insets' figure: a translucent pane, no legend of its own (the frame's legend names the
+  // colours), axes set from the data by DrawInset
+  figure_ = std::make_unique<mjvFigure>();
+  mjv_defaultFigure(figure_.get());
+  figure_->flg_legend = 0;
+  figure_->flg_extend = 0;  // DrawInset sets the ranges
+  figure_->linewidth = 2;
+  figure_->gridsize[0] = figure_->gridsize[1] = 3;
+  const float pane[4] = {0.1f, 0.1f, 0.1f, 0.75f};
+  for (int k = 0; k < 4; ++k) figure_->figurergba[k] = pane[k];
+  figure_->xlabel[0] = '\0';  // time: the frame's label says it
+  std::snprintf(figure_->yformat, sizeof(figure_->yformat), "%s", "%.3g");  // 250, not 2.5e+02
 }
 
 OffscreenRenderer::OffscreenRenderer(const Simulator& simulator, int width, int height, const CameraSettings& camera)
@@ -193,6 +205,37 @@ void OffscreenRenderer::UpdateScene(const Simulator& simulator, const std::vecto
   UpdateScene(simulator.data(), arrows, points, snapshot);
 }
 
+void OffscreenRenderer::DrawInset(const InsetPlot& inset) {
+  mjvFigure& f = *figure_;
+  std::snprintf(f.title, sizeof(f.title), "%s", inset.title.c_str());
+  const int n = std::min(inset.num_points, InsetPlot::kMaxPoints);
+  float y_max = 0;
+  for (int line = 0; line < 2; ++line)
+    for (int i = 0; i < n; ++i)
+      if (std::isfinite(inset.y[line][i])) y_max = std::max(y_max, inset.y[line][i]);
+  // y from 0 with a little room above the lines; x over the points
+  f.range[0][0] = inset.x[0];
+  f.range[0][1] = std::max(inset.x[n - 1], inset.x[0] + 1e-3f);
+  f.range[1][0] = 0;
+  f.range[1][1] = y_max > 0 ? 1.2f * y_max : 1.0f;
+  for (int line = 0; line < 2; ++line) {
+    std::snprintf(f.linename[line], sizeof(f.linename[line]), "%s", inset.line_names[line].c_str());
+    for (int k = 0; k < 3; ++k) f.linergb[line][k] = inset.line_rgb[line][k];
+    int points = 0;
+    for (int i = 0; i < n; ++i) {
+      if (!std::isfinite(inset.y[line][i]) || !std::isfinite(inset.x[i])) continue;
+      f.linedata[line][2 * points] = inset.x[i];
+      f.linedata[line][2 * points + 1] = inset.y[line][i];
+      ++points;
+    }
+    f.linepnt[line] = points;
+  }
+  // the top-right corner, mostly over the sky: 0.45 of the width, 0.42 of the height (the
+  // context's fonts are MuJoCo's 150 % scale: smaller leaves the plot no room)
+  const int w = static_cast<int>(0.45 * width_), h = static_cast<int>(0.42 * height_);
+  mjr_figure({width_ - w - 4, height_ - h - 4, w, h}, &f, &context_);
+}
+
 const std::vector<uint8_t>& OffscreenRenderer::DrawScene(SceneSnapshot& snapshot) {
   if (!MakeCurrent()) throw SimError("OffscreenRenderer: OSMesaMakeCurrent failed");
   const mjrRect viewport = {0, 0, width_, height_};
@@ -201,6 +244,7 @@ const std::vector<uint8_t>& OffscreenRenderer::DrawScene(SceneSnapshot& snapshot
     mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, snapshot.top_left.c_str(), nullptr, &context_);
   if (!snapshot.bottom_left.empty())
     mjr_overlay(mjFONT_NORMAL, mjGRID_BOTTOMLEFT, viewport, snapshot.bottom_left.c_str(), nullptr, &context_);
+  if (snapshot.inset.enabled && snapshot.inset.num_points > 1) DrawInset(snapshot.inset);
   // Tightly packed rows: 3 * width is not a multiple of 4 for every width.
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   mjr_readPixels(bottom_up_.data(), nullptr, viewport, &context_);

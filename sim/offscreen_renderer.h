@@ -42,6 +42,19 @@ struct CameraSettings {
   Eigen::Vector3d lookat{0.05, 0, 0.55};  // [m]
 };
 
+// A small plot drawn in the top-right corner of a frame: up to two lines over the same x
+// (e.g. an estimate and the truth against time). Fixed arrays, so that filling it allocates
+// nothing; points past kMaxPoints are not drawn. NaN values are left out of a line.
+struct InsetPlot {
+  static constexpr int kMaxPoints = 300;
+  bool enabled = false;
+  std::string title;  // set once, before the run
+  std::string line_names[2];
+  float line_rgb[2][3] = {{0, 0, 0}, {0, 0, 0}};
+  int num_points = 0;
+  float x[kMaxPoints] = {}, y[2][kMaxPoints] = {};
+};
+
 // One frame's scene, ready to draw: MuJoCo's geoms of a state with the overlays (filled by
 // OffscreenRenderer::UpdateScene, no OpenGL) and the texts to put over it (drawn by DrawScene,
 // OpenGL), so that a simulation thread can fill one while a render thread draws another. Made for
@@ -56,6 +69,7 @@ class SceneSnapshot {
 
   std::string top_left;     // e.g. the scenario and the time
   std::string bottom_left;  // e.g. the legend
+  InsetPlot inset;          // drawn when enabled, in the top-right corner
 
  private:
   friend class OffscreenRenderer;
@@ -120,6 +134,7 @@ class OffscreenRenderer {
   void Free();
   static void AddArrow(mjvScene& scene, const ArrowOverlay& arrow);
   static void AddPoint(mjvScene& scene, const PointOverlay& point);
+  void DrawInset(const InsetPlot& inset);
 
   const mjModel* model_;
   int width_;
@@ -132,6 +147,7 @@ class OffscreenRenderer {
   mjvCamera camera_;
   mjrContext context_;
   bool context_made_ = false;
+  std::unique_ptr<mjvFigure> figure_;  // the insets' (0.8 MB: MuJoCo's fixed line buffers)
   std::vector<uint8_t> bottom_up_;  // what mjr_readPixels gives
   std::vector<uint8_t> image_;      // top-down
 };

@@ -173,6 +173,9 @@ TEST(Scenario, BadScenariosNameFileFieldAndExpectation) {
                       "trajectory[0].points[0]", ">= 0");
   ExpectScenarioError(std::string(kMinimal) + "estimator: {urdf: /tmp}\n", "estimator.urdf", "not found");
   ExpectScenarioError(std::string(kMinimal) + "estimator: {derivatives: magic}\n", "estimator.derivatives", "exact");
+  ExpectScenarioError(std::string(kMinimal) + "output: {video: {inset: l_nose}}\n", "output.video.inset", "unknown link");
+  ExpectScenarioError(std::string(kMinimal) + "estimator: {enabled: false}\noutput: {video: {inset: l_hand}}\n",
+                      "output.video.inset", "needs the estimator");
   ExpectScenarioError(std::string(kMinimal) + "estimator: {joint_positions: both}\n", "estimator.joint_positions",
                       "motor_encoders");
   ExpectScenarioError(std::string(kMinimal) + "actuation: ideal_joint_torque\nestimator: {joint_positions: mean}\n",
@@ -543,6 +546,47 @@ TEST(Runner, VideoShowsTheArrowsWhereTheOverlaysPutThem) {
   EXPECT_GT(count(push.frame, is_orange), 100);
   EXPECT_LT(count(quiet.frame, is_green), 5);  // no push, no arrows
   EXPECT_LT(count(quiet.frame, is_orange), 5);
+}
+
+// output.video.inset: the top-right plot of the hand's external force. Before the push it draws
+// the truth (green, at zero) and no estimate (there is no contact to place it at); during the push
+// both lines, the truth's step reaching the plot's upper half. Without the inset that corner is
+// the sky.
+TEST(Runner, VideoInsetPlotsTheEstimateAndTheTruth) {
+  Scenario s = DefaultScenario({{"output.video.inset", "l_hand"}});
+  ASSERT_EQ(s.output.video.inset_link, "l_hand");
+  s.duration = 2.45;  // the push starts at 2 s
+  s.output.csv = false;
+  RunOptions options;
+  options.output_root = (fs::path(test_support::TestTempDir()) / "runs_video_inset").string();
+  const RunSummary summary = RunScenario(s, options);
+  const VideoSettings& v = s.output.video;
+  const auto push = test_support::ReadVideo(summary.output_dir + "/video.mp4", 72);   // t = 2.4 s
+  const auto quiet = test_support::ReadVideo(summary.output_dir + "/video.mp4", 30);  // t = 1.0 s
+  ASSERT_EQ(push.frame.size(), static_cast<size_t>(v.width) * v.height * 3);
+  // the inset's corner: 0.45 of the width, 0.42 of the height, 4 pixels from the edges
+  const int x0 = v.width - static_cast<int>(0.45 * v.width) - 4, y1 = 4 + static_cast<int>(0.42 * v.height);
+  const auto is_green = [](const uint8_t* p) { return p[1] > 120 && p[1] > p[0] + 50 && p[1] > p[2] + 50; };
+  const auto is_orange = [](const uint8_t* p) { return p[0] > 170 && p[1] > 60 && p[1] < 170 && p[2] < 90; };
+  const auto count = [&](const std::vector<uint8_t>& image, const auto& colour, int top, int bottom) {
+    long n = 0;
+    for (int y = top; y < bottom; ++y)
+      for (int x = x0; x < v.width - 4; ++x) n += colour(&image[(static_cast<size_t>(y) * v.width + x) * 3]);
+    return n;
+  };
+  const int middle = (4 + y1) / 2;
+  EXPECT_GT(count(quiet.frame, is_green, 4, y1), 50);   // the truth at zero
+  EXPECT_LT(count(quiet.frame, is_orange, 4, y1), 5);   // no estimate yet
+  EXPECT_GT(count(push.frame, is_orange, 4, y1), 30);   // the estimate of the push
+  EXPECT_GT(count(push.frame, is_green, 4, middle), 20);  // the truth's step, in the upper half
+
+  Scenario plain = DefaultScenario();
+  plain.duration = 1.05;
+  plain.output.csv = false;
+  options.output_root = (fs::path(test_support::TestTempDir()) / "runs_video_no_inset").string();
+  const RunSummary without = RunScenario(plain, options);
+  const auto sky = test_support::ReadVideo(without.output_dir + "/video.mp4", 30);
+  EXPECT_LT(count(sky.frame, is_green, 4, y1), 5);
 }
 
 }  // namespace

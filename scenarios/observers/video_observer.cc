@@ -1,6 +1,8 @@
 #include "scenarios/observers/video_observer.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <iomanip>
 #include <sstream>
 
@@ -30,6 +32,23 @@ VideoObserver::VideoObserver(const Session& session, const std::string& output_d
       view_direction_(CameraForward(settings_.camera_azimuth, settings_.camera_elevation)) {
   av_log_set_level(AV_LOG_ERROR);  // keep the encoder's statistics off the console
   for (auto& s : snapshots_) s = std::make_unique<sim::SceneSnapshot>(session.simulator());
+  if (!settings_.inset_link.empty() && session.has_estimator()) {
+    const estimator::EogModel& model = session.estimator_model();
+    for (int l = 0; l < session.layout().num_links(); ++l)
+      subgraph_of_sim_link_.push_back(
+          model.nodes()[model.link_frames()[session.estimator_map().estimator_link_of_sim_link[l]].node].subgraph);
+    inset_subgraph_ = subgraph_of_sim_link_[session.layout().FindLink(settings_.inset_link)];
+    for (auto& s : snapshots_) {
+      sim::InsetPlot& inset = s->inset;
+      inset.enabled = true;
+      inset.title = "|f| at " + settings_.inset_link + " [N]";
+      inset.line_names[0] = "estimated";
+      inset.line_names[1] = "true";
+      const float orange[3] = {1.0f, 0.5f, 0.0f}, green[3] = {0.1f, 0.85f, 0.2f};  // the arrows' colours
+      std::copy(orange, orange + 3, inset.line_rgb[0]);
+      std::copy(green, green + 3, inset.line_rgb[1]);
+    }
+  }
   thread_ = std::thread(&VideoObserver::RenderThread, this, &session.simulator());
   std::unique_lock<std::mutex> lock(mutex_);
   changed_.wait(lock, [&] { return started_ || failure_; });
@@ -123,6 +142,40 @@ void VideoObserver::OnTick(const Session& session) {
                      estimates ? &session.estimator_map() : nullptr, settings_.newtons_per_meter, view_direction_,
                      arrows_, points_);
   const sim::CameraSettings camera = Camera(settings_, truth.base_position_world);
+  if (inset_subgraph_ >= 0) {
+    // the sub-graph's external force: the truth summed over its touched links; the estimate where
+    // the skin reported a contact (its contacts' resultant, turned with the truth's poses: display)
+    Eigen::Vector3d f_true = Eigen::Vector3d::Zero();
+    bool touched = false;
+    for (size_t l = 0; l < truth.external.size(); ++l)
+      if (truth.external[l].active && subgraph_of_sim_link_[l] == inset_subgraph_) {
+        f_true += truth.external[l].wrench_at_point_in_world.force;
+        touched = true;
+      }
+    const estimator::SubgraphEstimate& e = session.estimator().data().subgraphs[inset_subgraph_];
+    const SimEstimatorMap& map = session.estimator_map();
+    double f_hat = std::nan("");
+    if (e.contact && e.num_contacts == 1) {
+      f_hat = e.wrench_at_point_in_link.force.norm();
+    } else if (e.contact) {
+      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+      for (const estimator::ContactForceEstimate& f : e.forces) {
+        const int link = map.sim_link_of_estimator_link[f.link];
+        if (link >= 0) sum += truth.link_rotation_world[link] * f.force_in_link;
+      }
+      f_hat = sum.norm();
+    }
+    if (inset_points_ == sim::InsetPlot::kMaxPoints) {  // drop the oldest
+      std::copy(inset_time_ + 1, inset_time_ + inset_points_, inset_time_);
+      std::copy(inset_estimate_ + 1, inset_estimate_ + inset_points_, inset_estimate_);
+      std::copy(inset_truth_ + 1, inset_truth_ + inset_points_, inset_truth_);
+      --inset_points_;
+    }
+    inset_time_[inset_points_] = static_cast<float>(truth.time);
+    inset_estimate_[inset_points_] = static_cast<float>(f_hat);
+    inset_truth_[inset_points_] = static_cast<float>(touched ? f_true.norm() : 0.0);
+    ++inset_points_;
+  }
   if (settings_.scale_bar) {
     // low and to the left of the camera's target, a quarter of a metre long at most
     const Eigen::Vector3d right = view_direction_.cross(Eigen::Vector3d::UnitZ()).normalized();
@@ -142,6 +195,13 @@ void VideoObserver::OnTick(const Session& session) {
   snapshot.top_left = label.str();
   snapshot.bottom_left = std::string("green: true force   red: contact") + (estimates ? "   orange: estimated" : "") +
                          (settings_.scale_bar ? std::string("   grey: ") + scale_label_ : std::string());
+  if (inset_subgraph_ >= 0) {
+    sim::InsetPlot& inset = snapshot.inset;
+    inset.num_points = inset_points_;
+    std::copy(inset_time_, inset_time_ + inset_points_, inset.x);
+    std::copy(inset_estimate_, inset_estimate_ + inset_points_, inset.y[0]);
+    std::copy(inset_truth_, inset_truth_ + inset_points_, inset.y[1]);
+  }
   lock.lock();
   slots_[next_fill_] = Slot::kFilled;
   next_fill_ = 1 - next_fill_;

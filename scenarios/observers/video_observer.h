@@ -1,6 +1,8 @@
 // Renders the run off-screen (OSMesa) into an MP4: one frame per 1/fps of simulated time, with
 // the true contact forces and pushes (green), the estimated external forces (orange, beside the
-// true ones), the contact points (red), a scale arrow and a legend drawn over the robot.
+// true ones), the contact points (red), a scale arrow and a legend drawn over the robot; with
+// output.video.inset, a small plot (top right) of one sub-graph's external force, estimate and truth, over
+// the last InsetPlot::kMaxPoints frames.
 //
 // Rendering runs on a thread of its own: at each frame time the simulation thread copies the
 // scene (MuJoCo's mjv_updateScene, no OpenGL) into one of two snapshots and goes on, while the
@@ -42,6 +44,12 @@ class VideoObserver : public RunObserver {
   std::vector<sim::ArrowOverlay> arrows_;
   std::vector<sim::PointOverlay> points_;
   char scale_label_[16] = {};
+  // The inset's sub-graph (-1: no inset) and its history, one entry per frame, oldest first.
+  int inset_subgraph_ = -1;
+  int inset_points_ = 0;
+  float inset_time_[sim::InsetPlot::kMaxPoints] = {}, inset_estimate_[sim::InsetPlot::kMaxPoints] = {},
+        inset_truth_[sim::InsetPlot::kMaxPoints] = {};
+  std::vector<int> subgraph_of_sim_link_;
 
   // Shared with the render thread, under mutex_.
   std::mutex mutex_;
