@@ -13,9 +13,8 @@ JointPdLaw::JointPdLaw(const ControlLawSetup& setup) : joints_(setup.joints), pe
   if (!(period_ > 0)) throw std::invalid_argument("joint_pd: expected a positive period");
   kp_ = gain("kp");
   kd_ = gain("kd");
-  // the integral's gains may be left out by setups written before it (no integral, as then)
-  ki_ = setup.gains.count("ki") ? gain("ki") : Eigen::VectorXd::Zero(n);
-  integral_limit_ = setup.gains.count("integral_limit") ? gain("integral_limit") : Eigen::VectorXd::Constant(n, 1000.0);
+  ki_ = gain("ki");
+  integral_limit_ = gain("integral_limit");
   BindGain("kp", &kp_);
   BindGain("kd", &kd_);
   BindGain("ki", &ki_);

@@ -92,7 +92,7 @@ void EstimateGrader::Add(const estimator::EogMeasurements& in, const estimator::
   std::fill(touched.begin(), touched.end(), -1);
   for (int l = 0; l < layout_.num_links(); ++l) {
     if (!truth.external[l].active) continue;
-    const int g = model_.nodes()[model_.link_frames()[map_.estimator_link_of_sim_link[l]].node].subgraph;
+    const int g = map_.subgraph_of_sim_link[l];
     ++touched_links[g];
     touched[g] = l;
   }

@@ -29,6 +29,26 @@ SimEstimatorMap::SimEstimatorMap(const estimator::EogModel& model, const sim::Ro
   sim_link_of_estimator_link.assign(model.link_names().size(), -1);
   for (size_t k = 0; k < estimator_link_of_sim_link.size(); ++k)
     sim_link_of_estimator_link[estimator_link_of_sim_link[k]] = static_cast<int>(k);
+  for (const int l : estimator_link_of_sim_link) subgraph_of_sim_link.push_back(model.nodes()[model.link_frames()[l].node].subgraph);
+}
+
+bool EstimatedExternalForceInWorld(const estimator::SubgraphEstimate& e, const SimEstimatorMap& map,
+                                   const std::vector<Eigen::Matrix3d>& R_world_link, Eigen::Vector3d& f) {
+  if (!e.contact) return false;
+  if (e.num_contacts == 1) {
+    const int link = map.sim_link_of_estimator_link[e.link];
+    if (link < 0) return false;
+    f = R_world_link[link] * e.wrench_at_point_in_link.force;
+    return true;
+  }
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (const estimator::ContactForceEstimate& c : e.forces) {
+    const int link = map.sim_link_of_estimator_link[c.link];
+    if (link < 0) return false;
+    sum += R_world_link[link] * c.force_in_link;
+  }
+  f = sum;
+  return true;
 }
 
 void CopySensorFrame(const sim::SensorFrame& s, const SimEstimatorMap& map, estimator::EogMeasurements& out) {

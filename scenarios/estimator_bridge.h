@@ -22,7 +22,15 @@ struct SimEstimatorMap {
   std::vector<int> sim_ft_of_estimator_ft;
   std::vector<int> estimator_link_of_sim_link;
   std::vector<int> sim_link_of_estimator_link;  // -1 for links fused into sites in MuJoCo
+  std::vector<int> subgraph_of_sim_link;        // the estimator's sub-graph each simulator link is in
 };
+
+// The external force on a sub-graph as the estimate has it, in the world frame with the given link
+// orientations (the truth's, for grading and display only): its one contact's force, or its
+// contacts' resultant. False, and f untouched, without a contact or when a contact link has no
+// simulator body.
+bool EstimatedExternalForceInWorld(const estimator::SubgraphEstimate& estimate, const SimEstimatorMap& map,
+                                   const std::vector<Eigen::Matrix3d>& R_world_link, Eigen::Vector3d& f);
 
 // Copies encoders, IMU, F/T readings and skin contacts (not dq, ddq). When the IMU reports no
 // angular acceleration, the estimator's is left as is (the estimator differentiates the gyro).

@@ -50,9 +50,9 @@ struct HoldController {
     const int n = layout.num_joints();
     controllers::ControlLawSetup setup;
     setup.period = sim.timestep();
-    setup.gains["kp"] = Eigen::VectorXd::Constant(n, 60);
-    setup.gains["kd"] = Eigen::VectorXd::Constant(n, 2);
-    setup.gains["velocity_filter_cutoff"] = Eigen::VectorXd::Constant(n, 50);
+    for (const auto& g : controllers::JointPdLaw::Info().gains) setup.gains[g.name] = Eigen::VectorXd::Constant(n, g.default_value);
+    setup.gains["kp"].setConstant(60);
+    setup.gains["kd"].setConstant(2);
     for (int k = 0; k < n; ++k) {
       setup.joints.push_back(k);
       setup.joint_names.push_back(layout.joint_names[k]);

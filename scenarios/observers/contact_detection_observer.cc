@@ -14,9 +14,6 @@ ContactDetectionObserver::ContactDetectionObserver(const Session& session, const
     : output_dir_(output_dir), plots_(plots && !output_dir.empty()) {
   const estimator::EogModel& model = session.estimator_model();
   for (const auto& s : model.ft_sensors()) child_subgraph_.push_back(s.child_subgraph);
-  for (int l = 0; l < session.layout().num_links(); ++l)
-    subgraph_of_link_.push_back(
-        model.nodes()[model.link_frames()[session.estimator_map().estimator_link_of_sim_link[l]].node].subgraph);
   const size_t n = child_subgraph_.size();
   truth_.assign(n, false);
   previous_truth_.assign(n, false);
@@ -46,7 +43,7 @@ void ContactDetectionObserver::OnTick(const Session& session) {
   std::fill(truth_.begin(), truth_.end(), false);
   for (size_t l = 0; l < truth.external.size(); ++l) {
     if (!truth.external[l].active) continue;
-    for (size_t i = 0; i < child_subgraph_.size(); ++i) truth_[i] = truth_[i] || subgraph_of_link_[l] == child_subgraph_[i];
+    for (size_t i = 0; i < child_subgraph_.size(); ++i) truth_[i] = truth_[i] || session.estimator_map().subgraph_of_sim_link[l] == child_subgraph_[i];
   }
   if (csv_) {  // eta (and so xi) only once the calibration window is over
     csv_->Add(t);

@@ -31,7 +31,6 @@ class ContactDetectionObserver : public RunObserver {
 
  private:
   std::vector<int> child_subgraph_;   // per sensor
-  std::vector<int> subgraph_of_link_;  // per simulator link
   std::vector<bool> truth_, previous_truth_, detected_;
   std::vector<double> onset_time_, offset_time_;  // of the pending transition, -1 when none
   std::vector<SensorGrade> grades_;

@@ -33,9 +33,6 @@ double LimbContactObserver::SubgraphGrade::PerContactErrorRms() const {
 LimbContactObserver::LimbContactObserver(const Session& session, const std::string& output_dir, bool plots)
     : output_dir_(output_dir), plots_(plots && !output_dir.empty()) {
   const estimator::EogModel& model = session.estimator_model();
-  for (int l = 0; l < session.layout().num_links(); ++l)
-    subgraph_of_sim_link_.push_back(
-        model.nodes()[model.link_frames()[session.estimator_map().estimator_link_of_sim_link[l]].node].subgraph);
   const size_t n = model.subgraphs().size();
   true_touched_.assign(n, 0);
   previous_contacts_.assign(n, -1);
@@ -68,8 +65,8 @@ void LimbContactObserver::OnTick(const Session& session) {
   for (auto& f : true_force_) f.setZero();
   for (size_t l = 0; l < truth.external.size(); ++l) {
     if (!truth.external[l].active) continue;
-    ++true_touched_[subgraph_of_sim_link_[l]];
-    true_force_[subgraph_of_sim_link_[l]] += truth.external[l].wrench_at_point_in_world.force;
+    ++true_touched_[map.subgraph_of_sim_link[l]];
+    true_force_[map.subgraph_of_sim_link[l]] += truth.external[l].wrench_at_point_in_world.force;
   }
 
   for (size_t g = 0; g < grades_.size(); ++g) {
@@ -86,12 +83,12 @@ void LimbContactObserver::OnTick(const Session& session) {
       ++grade.skin_truth_mismatch;
       continue;
     }
+    Eigen::Vector3d f_hat;
+    if (!EstimatedExternalForceInWorld(e, map, R_world_link, f_hat)) continue;  // a contact link without a body
+    grade.true_force_sum_sq += true_force_[g].squaredNorm();
+    estimated_force_[g] = f_hat;
     if (contacts == 1) {
-      const int sim_link = map.sim_link_of_estimator_link[e.link];
-      if (sim_link < 0) continue;
       ++grade.graded_one;
-      grade.true_force_sum_sq += true_force_[g].squaredNorm();
-      estimated_force_[g] = R_world_link[sim_link] * e.wrench_at_point_in_link.force;
       const double error_sq = (estimated_force_[g] - true_force_[g]).squaredNorm();
       grade.one_contact_error_sum_sq += error_sq;
       if (truth.time - last_change_time_[g] >= kSettleTime - 1e-9) {
@@ -101,21 +98,14 @@ void LimbContactObserver::OnTick(const Session& session) {
       continue;
     }
     // Several contacts: the resultant is what the six equations determine; each force is not.
-    bool mapped = true;
-    for (const estimator::ContactForceEstimate& f : e.forces) mapped = mapped && map.sim_link_of_estimator_link[f.link] >= 0;
-    if (!mapped) continue;
-    Eigen::Vector3d resultant = Eigen::Vector3d::Zero();
     for (const estimator::ContactForceEstimate& f : e.forces) {
       const int sim_link = map.sim_link_of_estimator_link[f.link];
-      const Eigen::Vector3d f_world = R_world_link[sim_link] * f.force_in_link;
-      resultant += f_world;
-      grade.per_contact_error_sum_sq += (f_world - truth.external[sim_link].wrench_at_point_in_world.force).squaredNorm();
+      grade.per_contact_error_sum_sq +=
+          (R_world_link[sim_link] * f.force_in_link - truth.external[sim_link].wrench_at_point_in_world.force).squaredNorm();
       ++grade.per_contact_count;
     }
     ++grade.graded_several;
-    grade.true_force_sum_sq += true_force_[g].squaredNorm();
-    estimated_force_[g] = resultant;
-    grade.resultant_error_sum_sq += (resultant - true_force_[g]).squaredNorm();
+    grade.resultant_error_sum_sq += (f_hat - true_force_[g]).squaredNorm();
     grade.rank_sum += e.rank;
     grade.residual_sum += e.residual_norm;
   }

@@ -52,7 +52,6 @@ class LimbContactObserver : public RunObserver {
   const std::vector<SubgraphGrade>& grades() const { return grades_; }  // estimator sub-graph order
 
  private:
-  std::vector<int> subgraph_of_sim_link_;
   std::vector<int> true_touched_;     // per sub-graph, scratch
   std::vector<int> previous_contacts_;     // per sub-graph, at the previous graded update (-1 before the first)
   std::vector<double> last_change_time_;  // per sub-graph, when its contact count last changed [s]

@@ -33,11 +33,7 @@ VideoObserver::VideoObserver(const Session& session, const std::string& output_d
   av_log_set_level(AV_LOG_ERROR);  // keep the encoder's statistics off the console
   for (auto& s : snapshots_) s = std::make_unique<sim::SceneSnapshot>(session.simulator());
   if (!settings_.inset_link.empty() && session.has_estimator()) {
-    const estimator::EogModel& model = session.estimator_model();
-    for (int l = 0; l < session.layout().num_links(); ++l)
-      subgraph_of_sim_link_.push_back(
-          model.nodes()[model.link_frames()[session.estimator_map().estimator_link_of_sim_link[l]].node].subgraph);
-    inset_subgraph_ = subgraph_of_sim_link_[session.layout().FindLink(settings_.inset_link)];
+    inset_subgraph_ = session.estimator_map().subgraph_of_sim_link[session.layout().FindLink(settings_.inset_link)];
     for (auto& s : snapshots_) {
       sim::InsetPlot& inset = s->inset;
       inset.enabled = true;
@@ -148,23 +144,13 @@ void VideoObserver::OnTick(const Session& session) {
     Eigen::Vector3d f_true = Eigen::Vector3d::Zero();
     bool touched = false;
     for (size_t l = 0; l < truth.external.size(); ++l)
-      if (truth.external[l].active && subgraph_of_sim_link_[l] == inset_subgraph_) {
+      if (truth.external[l].active && session.estimator_map().subgraph_of_sim_link[l] == inset_subgraph_) {
         f_true += truth.external[l].wrench_at_point_in_world.force;
         touched = true;
       }
-    const estimator::SubgraphEstimate& e = session.estimator().data().subgraphs[inset_subgraph_];
-    const SimEstimatorMap& map = session.estimator_map();
-    double f_hat = std::nan("");
-    if (e.contact && e.num_contacts == 1) {
-      f_hat = e.wrench_at_point_in_link.force.norm();
-    } else if (e.contact) {
-      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-      for (const estimator::ContactForceEstimate& f : e.forces) {
-        const int link = map.sim_link_of_estimator_link[f.link];
-        if (link >= 0) sum += truth.link_rotation_world[link] * f.force_in_link;
-      }
-      f_hat = sum.norm();
-    }
+    Eigen::Vector3d f_hat;
+    const bool estimated = EstimatedExternalForceInWorld(session.estimator().data().subgraphs[inset_subgraph_],
+                                                         session.estimator_map(), truth.link_rotation_world, f_hat);
     if (inset_points_ == sim::InsetPlot::kMaxPoints) {  // drop the oldest
       std::copy(inset_time_ + 1, inset_time_ + inset_points_, inset_time_);
       std::copy(inset_estimate_ + 1, inset_estimate_ + inset_points_, inset_estimate_);
@@ -172,7 +158,7 @@ void VideoObserver::OnTick(const Session& session) {
       --inset_points_;
     }
     inset_time_[inset_points_] = static_cast<float>(truth.time);
-    inset_estimate_[inset_points_] = static_cast<float>(f_hat);
+    inset_estimate_[inset_points_] = estimated ? static_cast<float>(f_hat.norm()) : std::nanf("");
     inset_truth_[inset_points_] = static_cast<float>(touched ? f_true.norm() : 0.0);
     ++inset_points_;
   }

@@ -49,7 +49,7 @@ class VideoObserver : public RunObserver {
   int inset_points_ = 0;
   float inset_time_[sim::InsetPlot::kMaxPoints] = {}, inset_estimate_[sim::InsetPlot::kMaxPoints] = {},
         inset_truth_[sim::InsetPlot::kMaxPoints] = {};
-  std::vector<int> subgraph_of_sim_link_;
+
 
   // Shared with the render thread, under mutex_.
   std::mutex mutex_;
