@@ -120,6 +120,34 @@ Eigen::Vector3d ParseTriple(const std::string& file, const std::string& element,
   return v;
 }
 
+// urdfdom 3.0.1 passes some attribute values to printf as the format of its error messages when
+// they fail to parse (urdf_parser/src/pose.cpp:102,114: <origin xyz rpy>; link.cpp:93,126,150,
+// 173,182,299: <material name>, <color rgba>, <sphere radius>, <box size>, <cylinder length
+// radius>, <mass value>): a '%' there makes it read arguments that do not exist (a crash, or a
+// gigabyte of output for "%.900000000e"). Those values are numbers, or a material's name, so a '%'
+// is never valid: the file is refused before urdfdom reads it.
+void RejectPrintfDirectivesUrdfdomWouldFormat(const std::string& file) {
+  tinyxml2::XMLDocument doc;
+  if (doc.LoadFile(file.c_str()) != tinyxml2::XML_SUCCESS) return;  // urdfdom reports it (a fixed text)
+  static const char* const kFormatted[] = {"origin", "material", "color", "sphere", "box", "cylinder", "mass"};
+  std::vector<const tinyxml2::XMLElement*> stack;
+  for (const tinyxml2::XMLElement* e = doc.FirstChildElement(); e; e = e->NextSiblingElement()) stack.push_back(e);
+  while (!stack.empty()) {
+    const tinyxml2::XMLElement* e = stack.back();
+    stack.pop_back();
+    const std::string name = e->Name();
+    if (std::find(std::begin(kFormatted), std::end(kFormatted), name) != std::end(kFormatted)) {
+      for (const tinyxml2::XMLAttribute* a = e->FirstAttribute(); a; a = a->Next()) {
+        if (std::string(a->Value()).find('%') == std::string::npos) continue;
+        Fail(file, "<" + name + "> (line " + std::to_string(e->GetLineNum()) + ") attribute '" + a->Name() + "'",
+             std::string("expected ") + (name == "material" ? "a name" : "numbers") + " without '%', got '" +
+                 a->Value() + "'");
+      }
+    }
+    for (const tinyxml2::XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) stack.push_back(c);
+  }
+}
+
 void ParseForceTorqueSensors(const std::string& file, RobotDescription& robot) {
   tinyxml2::XMLDocument doc;
   if (doc.LoadFile(file.c_str()) != tinyxml2::XML_SUCCESS) Fail(file, "<robot>", std::string("XML error: ") + doc.ErrorStr());
@@ -233,6 +261,7 @@ RobotDescription LoadRobotDescription(const std::string& file, MassPropertyCheck
     std::ifstream probe(file);
     if (!probe) Fail(file, "file", "cannot be opened; expected a readable URDF file");
   }
+  RejectPrintfDirectivesUrdfdomWouldFormat(file);
   CapturingOutputHandler handler;
   console_bridge::useOutputHandler(&handler);
   const urdf::ModelInterfaceSharedPtr model = urdf::parseURDFFile(file);

@@ -124,6 +124,23 @@ TEST_F(BrokenUrdf, RealRobotFilesLoadForTheEquations) {
   EXPECT_THROW(LoadRobotDescription(Write(body), MassPropertyCheck::kSimulation), DescriptionError);
 }
 
+// urdfdom 3.0.1 uses the text of a malformed <origin> as a printf format: the loader refuses a '%'
+// there with its own message before urdfdom reads the file (the fuzzer found "%.864905312e-05",
+// which made printf allocate 3.4 GB; "%s" would read an argument that is not there).
+TEST_F(BrokenUrdf, PercentSignsUrdfdomWouldFormatAreRefused) {
+  const std::string joint = "<joint name=\"j\" type=\"fixed\"><origin xyz=\"0 %s %.864905312e-05\"/><parent "
+                            "link=\"a\"/><child link=\"b\"/></joint>";
+  ExpectError(Link("a", Inertial(1, 1, 1, 1)) + Link("b", Inertial(1, 1, 1, 1)) + joint,
+              {"<origin> (line 1) attribute 'xyz'", "expected numbers without '%'", "%.864905312e-05"});
+  ExpectError("<link name=\"a\"><inertial><mass value=\"%n\"/></inertial></link>", {"<mass>", "'value'", "'%n'"});
+  ExpectError("<material name=\"50% grey\"><color rgba=\"x\"/></material>" + Link("a", Inertial(1, 1, 1, 1)),
+              {"<material>", "expected a name without '%'"});
+  // A '%' elsewhere (a mesh file name) is urdfdom's %s argument, not its format: it loads.
+  const RobotDescription robot = LoadRobotDescription(Write(
+      "<link name=\"a\"><visual><geometry><mesh filename=\"meshes/100%25.stl\"/></geometry></visual></link>"));
+  EXPECT_EQ(robot.links[0].visuals[0].mesh_filename, "meshes/100%25.stl");
+}
+
 TEST_F(BrokenUrdf, UnsupportedJointType) {
   ExpectError(Link("a", Inertial(1, 1, 1, 1)) + Link("b", Inertial(1, 1, 1, 1)) + Joint("j", "prismatic", "a", "b"),
               {"joint 'j'", "unsupported joint type"});
