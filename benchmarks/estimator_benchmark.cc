@@ -367,5 +367,7 @@ int main(int argc, char** argv) {
               1e6 * reporter.Seconds("BM_EstimatorFullUpdate/1"));
   for (const auto& [label, name] : peers) std::printf("time %s %.3f us\n", label, 1e6 * reporter.Seconds(name));
   for (const auto& [label, name] : peers) std::printf("ratio %s %.4f\n", label, estimator / reporter.Seconds(name));
+  // The whole per-tick pipeline against the passes alone (issue 11's target: <= 3).
+  std::printf("ratio full_update_icub_search_over_passes %.3f\n", reporter.Seconds("BM_EstimatorFullUpdate/1") / estimator);
   return 0;
 }

@@ -9,6 +9,7 @@ add_library(forcesim_estimator
   robot_description.cc
   eog_model.cc
   eog_data.cc
+  joint_trigonometry.cc
   kinematic_pass.cc
   wrench_pass.cc
   contact_least_squares.cc
@@ -24,3 +25,8 @@ add_library(forcesim::estimator ALIAS forcesim_estimator)
 target_include_directories(forcesim_estimator PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(forcesim_estimator PRIVATE ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(forcesim_estimator PUBLIC Eigen3::Eigen PRIVATE ${urdfdom_LIBRARIES} tinyxml2::tinyxml2)
+# glibc's vector sin and cos for the joint transforms (estimator/joint_trigonometry.h): its
+# <math.h> declares them only under -ffast-math, given to that one loop.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_SYSTEM_NAME STREQUAL "Linux" AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  set_source_files_properties(joint_trigonometry.cc PROPERTIES COMPILE_OPTIONS "-ffast-math")
+endif()

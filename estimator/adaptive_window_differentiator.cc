@@ -1,4 +1,5 @@
 #include "estimator/adaptive_window_differentiator.h"
+#include "estimator/tick_clones.h"
 
 #include <Eigen/LU>
 #include <algorithm>
@@ -13,12 +14,16 @@ constexpr int kMinWindow = 3;
 
 // True when every sample of the window's newest m lies within +-threshold of the polynomial
 // c0 + c1 i + c2 i^2, i being the sample's age in samples (the acceptance test of the paper).
-bool FitsWithin(const Eigen::VectorXd& window, int m, double c0, double c1, double c2, double threshold) {
+// Branch-free, so that the compiler tests 2 or 4 samples per instruction (AVX2 clone).
+inline bool FitsWithin(const Eigen::VectorXd& window, int m, double c0, double c1, double c2, double threshold) {
+  const double* z = window.data();
+  int outside = 0;  // an int: GCC does not vectorise a bool reduction
   for (int i = 0; i < m; ++i) {
-    const double residual = window(i) - (c0 + (c1 + c2 * i) * i);
-    if (std::abs(residual) > threshold) return false;
+    const double age = i;
+    const double residual = z[i] - (c0 + (c1 + c2 * age) * age);
+    outside |= std::abs(residual) > threshold ? 1 : 0;
   }
-  return true;
+  return outside == 0;
 }
 
 // Running sums over a window of ages i = 0..m-1, s_p = sum i^p and y_p = sum i^p z_i (p = 0..2),
@@ -57,9 +62,11 @@ AdaptiveWindowDifferentiator::AdaptiveWindowDifferentiator(int num_channels, con
                                 std::to_string(settings.sample_time));
   }
   const int n = settings.max_window;
-  history_ = Eigen::MatrixXd::Zero(n, num_channels);
+  history_ = Eigen::MatrixXd::Zero(2 * n, num_channels);
   window_ = Eigen::VectorXd::Zero(n);
   sums_ = Eigen::Matrix<double, 6, Eigen::Dynamic>::Zero(6, n + 1);
+  age_ = Eigen::VectorXd::LinSpaced(n, 0, n - 1);
+  age_squared_ = age_.cwiseProduct(age_);
   // Normal matrix of the quadratic fit over ages i = 0..m-1: entry (r, c) = sum of i^(r + c), integers
   // that double holds exactly up to m of about 2000 (sum i^4 < 2^53).
   quadratic_inverse_.assign(n + 1, Eigen::Matrix3d::Zero());
@@ -71,6 +78,9 @@ AdaptiveWindowDifferentiator::AdaptiveWindowDifferentiator(int num_channels, con
       sum += power;
       power *= i;
     }
+    sums_(0, m) = s[0];  // the data's sums, rows 3-5, are filled by UpdateChannelIcub
+    sums_(1, m) = s[1];
+    sums_(2, m) = s[2];
     if (m < kMinWindow) continue;
     Eigen::Matrix3d normal;
     normal << s[0], s[1], s[2], s[1], s[2], s[3], s[2], s[3], s[4];
@@ -101,8 +111,12 @@ void AdaptiveWindowDifferentiator::Update(const Eigen::Ref<const Eigen::VectorXd
   if (!sample.allFinite()) {
     throw std::invalid_argument("AdaptiveWindowDifferentiator::Update: sample has a non-finite value");
   }
-  newest_row_ = (newest_row_ + 1) % settings_.max_window;
+  // The ring runs toward lower rows and is mirrored N rows below, so that the newest N samples,
+  // newest first, are always the N contiguous rows from newest_row_.
+  const int n = settings_.max_window;
+  newest_row_ = newest_row_ == 0 ? n - 1 : newest_row_ - 1;
   history_.row(newest_row_) = sample.transpose();
+  history_.row(newest_row_ + n) = sample.transpose();
   if (num_samples_ < settings_.max_window) ++num_samples_;
   if (settings_.search == AdaptiveWindowSettings::Search::kIcub && num_samples_ == settings_.max_window) {
     if (!icub_windows_started_) {  // iCub's windows start at N when its buffer first fills
@@ -117,14 +131,13 @@ void AdaptiveWindowDifferentiator::Update(const Eigen::Ref<const Eigen::VectorXd
 }
 
 void AdaptiveWindowDifferentiator::LoadWindow(int channel, int n) {
-  const int rows = settings_.max_window;
-  const double newest = history_(newest_row_, channel);
-  for (int i = 0, row = newest_row_; i < n; ++i, row = (row == 0 ? rows - 1 : row - 1)) {
-    window_(i) = history_(row, channel) - newest;
-  }
+  const double* newest_first = history_.col(channel).data() + newest_row_;
+  const double newest = newest_first[0];
+  double* z = window_.data();
+  for (int i = 0; i < n; ++i) z[i] = newest_first[i] - newest;
 }
 
-void AdaptiveWindowDifferentiator::UpdateChannelIcub(int channel) {
+FORCESIM_TICK_CLONES void AdaptiveWindowDifferentiator::UpdateChannelIcub(int channel) {
   const int n = settings_.max_window;
   // Only the samples of the longest window tried (the last one plus one) are read: the search
   // moves the window by one sample at most.
@@ -133,16 +146,21 @@ void AdaptiveWindowDifferentiator::UpdateChannelIcub(int channel) {
   const int longest = std::min(n, std::max(linear ? velocity_window_(channel) + 1 : 0,
                                            quadratic ? acceleration_window_(channel) + 1 : 0));
   LoadWindow(channel, longest);
-  // Running sums of the normal equations for every length m (index m), as in the full search.
-  PowerSums p;
-  for (int m = 1; m <= longest; ++m) {
-    p.Add(m - 1, window_(m - 1));
-    sums_(0, m) = p.s0;
-    sums_(1, m) = p.s1;
-    sums_(2, m) = p.s2;
-    sums_(3, m) = p.y0;
-    sums_(4, m) = p.y1;
-    sums_(5, m) = p.y2;
+  // The data's sums y_p = sum i^p z_i of the normal equations, for the lengths the search tries
+  // (from the shortest first length on): the common head at once, then one sample at a time.
+  const int shortest = std::min(linear ? std::max(velocity_window_(channel) - 1, 2) : n,
+                                quadratic ? std::max(acceleration_window_(channel) - 1, kMinWindow) : n);
+  const auto head = window_.head(shortest);
+  double y0 = head.sum(), y1 = head.dot(age_.head(shortest)), y2 = head.dot(age_squared_.head(shortest));
+  for (int m = shortest;; ++m) {
+    sums_(3, m) = y0;
+    sums_(4, m) = y1;
+    sums_(5, m) = y2;
+    if (m == longest) break;
+    const double z = window_(m);
+    y0 += z;
+    y1 += age_(m) * z;
+    y2 += age_squared_(m) * z;
   }
   if (linear) {
     int& w = velocity_window_(channel);
@@ -174,7 +192,7 @@ void AdaptiveWindowDifferentiator::UpdateChannelIcub(int channel) {
   }
 }
 
-void AdaptiveWindowDifferentiator::UpdateChannel(int channel) {
+FORCESIM_TICK_CLONES void AdaptiveWindowDifferentiator::UpdateChannel(int channel) {
   const int n = num_samples_;
   LoadWindow(channel, n);
   double velocity = 0;

@@ -87,15 +87,19 @@ class AdaptiveWindowDifferentiator {
 
   int num_channels_;
   AdaptiveWindowSettings settings_;
-  // Ring buffer, one column per channel: row newest_row_ holds the newest sample.
+  // Ring buffer, one column per channel, of 2 N rows: rows newest_row_ .. newest_row_ + N - 1 hold
+  // the newest N samples, newest first (each sample is written twice, N rows apart).
   Eigen::MatrixXd history_;
   int newest_row_ = 0;
   int num_samples_ = 0;  // samples in history_, saturates at max_window
   bool icub_windows_started_ = false;  // Search::kIcub: the windows have been set to N
   // One channel's window, newest first, relative to the newest sample (conditioning).
   Eigen::VectorXd window_;
-  // Running sums s0, s1, s2, y0, y1, y2 of the normal equations for each window length (column m).
+  // Sums s0, s1, s2 (constant) and y0, y1, y2 (UpdateChannelIcub) of the normal equations for each
+  // window length (column m).
   Eigen::Matrix<double, 6, Eigen::Dynamic> sums_;
+  // Ages 0 .. N-1 in samples and their squares, for the sums of UpdateChannelIcub.
+  Eigen::VectorXd age_, age_squared_;
   // Inverse of the quadratic fit's normal matrix for a window of m samples, at index m.
   std::vector<Eigen::Matrix3d> quadratic_inverse_;
   Eigen::VectorXd velocity_;

@@ -13,6 +13,8 @@ EogMeasurements::EogMeasurements(const EogModel& model)
 EogData::EogData(const EogModel& model) {
   const size_t num_edges = model.edges().size();
   const size_t num_nodes = model.nodes().size();
+  sin_q = Eigen::VectorXd::Zero(model.num_joints());
+  cos_q = Eigen::VectorXd::Ones(model.num_joints());
   R_parent_child.assign(num_edges, Eigen::Matrix3d::Identity());
   p_parent_child.assign(num_edges, Eigen::Vector3d::Zero());
   omega.assign(num_nodes, Eigen::Vector3d::Zero());

@@ -64,6 +64,8 @@ struct SubgraphEstimate {
 struct EogData {
   explicit EogData(const EogModel& model);
 
+  // Per joint: sin and cos of q (the kinematic pass's joint transforms).
+  Eigen::VectorXd sin_q, cos_q;
   // Per edge, at the current q: orientation and origin of the child node in the parent node.
   std::vector<Eigen::Matrix3d> R_parent_child;
   std::vector<Eigen::Vector3d> p_parent_child;

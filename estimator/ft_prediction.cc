@@ -1,8 +1,9 @@
 #include "estimator/ft_prediction.h"
+#include "estimator/tick_clones.h"
 
 namespace forcesim::estimator {
 
-void PredictForceTorque(const EogModel& model, EogData& data) {
+FORCESIM_TICK_CLONES void PredictForceTorque(const EogModel& model, EogData& data) {
   // Backward pass (eq. 3.6 on the tree): parent on node = own momentum rate + what the
   // children need. Nodes are numbered so that children come after their parents.
   for (int v = model.num_nodes() - 1; v >= 0; --v) {

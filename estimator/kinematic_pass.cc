@@ -1,12 +1,74 @@
 #include "estimator/kinematic_pass.h"
+#include "estimator/joint_trigonometry.h"
+#include "estimator/tick_clones.h"
 
 #include <Eigen/Geometry>
 #include <cmath>
 
 namespace forcesim::estimator {
 
-void ComputeKinematics(const EogModel& model, const EogMeasurements& m, EogData& data) {
+namespace {
+
+// z_e scaled by a joint rate: along the coordinate axis A (0, 1, 2) of the child frame when
+// A >= 0 (the sign folded into the rate), else the edge's own axis; zero for an F/T cut.
+template <int A>
+inline Eigen::Vector3d AlongAxis(const EogEdge& edge, double rate) {
+  if constexpr (A >= 0) {
+    Eigen::Vector3d v = Eigen::Vector3d::Zero();
+    v[A] = edge.axis_sign * rate;
+    return v;
+  } else {
+    return rate * edge.axis_in_child;
+  }
+}
+// v x (rate z_e), with the zeros of a coordinate axis left out when A >= 0.
+template <int A>
+inline Eigen::Vector3d CrossAxis(const EogEdge& edge, const Eigen::Vector3d& v, double rate) {
+  if constexpr (A >= 0) {
+    constexpr int B = (A + 1) % 3, C = (A + 2) % 3;
+    const double k = edge.axis_sign * rate;
+    Eigen::Vector3d out;
+    out[A] = 0;
+    out[B] = k * v[C];  // (v x e_A)_B = v_C
+    out[C] = -k * v[B];  // (v x e_A)_C = -v_B
+    return out;
+  } else {
+    return rate * v.cross(edge.axis_in_child);
+  }
+}
+
+// One step of the pre-order visit, with the axis of its edge known at compile time (A >= 0).
+template <int A>
+inline void VisitNode(const EogModel& model, const EogMeasurements& m, const EogModel::KinematicStep& step,
+                      EogData& data) {
+  const EogEdge& edge = model.edges()[step.edge];
+  const Eigen::Matrix3d& R = data.R_parent_child[step.edge];
+  const Eigen::Vector3d& r = data.p_parent_child[step.edge];
+  const bool moves = A >= 0 || edge.joint >= 0;
+  const double dq = moves ? m.dq(edge.joint) : 0.0;
+  const double ddq = moves ? m.ddq(edge.joint) : 0.0;
+  if (step.along_edge) {
+    const int p = edge.parent_node, c = step.node;
+    // eq. 3.8: from the parent (edge enters c) to the child
+    const Eigen::Vector3d omega_p_in_c = R.transpose() * data.omega[p];
+    data.omega[c] = omega_p_in_c + AlongAxis<A>(edge, dq);
+    data.omega_dot[c] = R.transpose() * data.omega_dot[p] + AlongAxis<A>(edge, ddq) + CrossAxis<A>(edge, omega_p_in_c, dq);
+    data.p_ddot[c] = R.transpose() * (data.p_ddot[p] + data.omega_dot[p].cross(r) +
+                                      data.omega[p].cross(data.omega[p].cross(r)));
+  } else {
+    const int c = edge.child_node, p = step.node;
+    // eq. 3.9: from the child back to the parent (edge leaves p)
+    data.omega[p] = R * (data.omega[c] - AlongAxis<A>(edge, dq));
+    data.omega_dot[p] = R * (data.omega_dot[c] - AlongAxis<A>(edge, ddq) - CrossAxis<A>(edge, data.omega[c], dq));
+    data.p_ddot[p] = R * data.p_ddot[c] - data.omega_dot[p].cross(r) - data.omega[p].cross(data.omega[p].cross(r));
+  }
+}
+
+}  // namespace
+
+FORCESIM_TICK_CLONES void ComputeKinematics(const EogModel& model, const EogMeasurements& m, EogData& data) {
   // Joint transforms: the child frame turns by q about z_e (the URDF joint is at the child origin).
+  SinCosOfJointAngles(m.q, data.sin_q, data.cos_q);
   for (size_t e = 0; e < model.edges().size(); ++e) {
     const EogEdge& edge = model.edges()[e];
     const Eigen::Matrix3d& R0 = edge.X_parent_child_zero.linear();
@@ -16,8 +78,7 @@ void ComputeKinematics(const EogModel& model, const EogMeasurements& m, EogData&
     } else if (edge.axis_index >= 0) {
       // rotation about a coordinate axis a: columns b, c = a+1, a+2 turn, column a stays
       const int a = edge.axis_index, b = (a + 1) % 3, c = (a + 2) % 3;
-      const double angle = edge.axis_sign * m.q(edge.joint);
-      const double cs = std::cos(angle), sn = std::sin(angle);
+      const double cs = data.cos_q(edge.joint), sn = edge.axis_sign * data.sin_q(edge.joint);
       R.col(a) = R0.col(a);
       R.col(b) = cs * R0.col(b) + sn * R0.col(c);
       R.col(c) = cs * R0.col(c) - sn * R0.col(b);
@@ -48,25 +109,11 @@ void ComputeKinematics(const EogModel& model, const EogMeasurements& m, EogData&
   for (size_t i = 1; i < order.size(); ++i) {
     const EogModel::KinematicStep& step = order[i];
     const EogEdge& edge = model.edges()[step.edge];
-    const Eigen::Matrix3d& R = data.R_parent_child[step.edge];
-    const Eigen::Vector3d& r = data.p_parent_child[step.edge];
-    const Eigen::Vector3d& z = edge.axis_in_child;
-    const double dq = edge.joint >= 0 ? m.dq(edge.joint) : 0.0;
-    const double ddq = edge.joint >= 0 ? m.ddq(edge.joint) : 0.0;
-    if (step.along_edge) {
-      const int p = edge.parent_node, c = step.node;
-      // eq. 3.8: from the parent (edge enters c) to the child
-      const Eigen::Vector3d omega_p_in_c = R.transpose() * data.omega[p];
-      data.omega[c] = omega_p_in_c + dq * z;
-      data.omega_dot[c] = R.transpose() * data.omega_dot[p] + ddq * z + dq * omega_p_in_c.cross(z);
-      data.p_ddot[c] = R.transpose() * (data.p_ddot[p] + data.omega_dot[p].cross(r) +
-                                        data.omega[p].cross(data.omega[p].cross(r)));
-    } else {
-      const int c = edge.child_node, p = step.node;
-      // eq. 3.9: from the child back to the parent (edge leaves p)
-      data.omega[p] = R * (data.omega[c] - dq * z);
-      data.omega_dot[p] = R * (data.omega_dot[c] - ddq * z - dq * data.omega[c].cross(z));
-      data.p_ddot[p] = R * data.p_ddot[c] - data.omega_dot[p].cross(r) - data.omega[p].cross(data.omega[p].cross(r));
+    switch (edge.joint < 0 ? -1 : edge.axis_index) {
+      case 0: VisitNode<0>(model, m, step, data); break;
+      case 1: VisitNode<1>(model, m, step, data); break;
+      case 2: VisitNode<2>(model, m, step, data); break;
+      default: VisitNode<-1>(model, m, step, data); break;
     }
   }
 }

@@ -1,4 +1,5 @@
 #include "estimator/wrench_pass.h"
+#include "estimator/tick_clones.h"
 
 #include <limits>
 #include <stdexcept>
@@ -9,13 +10,6 @@
 
 namespace forcesim::estimator {
 namespace {
-
-// The wrench `w` on node `from` (its frame, about its origin), seen on node `to` across `edge`.
-Wrench AcrossEdge(const EogModel& model, const EogData& data, int edge, int from, const Wrench& w) {
-  if (model.edges()[edge].child_node == from)
-    return TransportToParent(data.R_parent_child[edge], data.p_parent_child[edge], w);
-  return TransportToChild(data.R_parent_child[edge], data.p_parent_child[edge], w);
-}
 
 // With several contacts, the wrench through an edge that separates some of them from the first
 // (the root of the re-rooted tree) depends on how the resultant is split: NaN there.
@@ -35,7 +29,7 @@ void MarkUndeterminedEdges(const EogModel& model, const EogMeasurements& m, cons
 
 }  // namespace
 
-Wrench SolveSubgraph(const EogModel& model, int unknown_node, EogData& data) {
+FORCESIM_TICK_CLONES Wrench SolveSubgraph(const EogModel& model, int unknown_node, EogData& data) {
   // The sub-graph re-arranged as a tree rooted at the unknown (Algorithm 4.2, line 5).
   const EogRerootedTree& tree = model.rerooted_tree(unknown_node);
   const int n = static_cast<int>(tree.order.size());
@@ -47,18 +41,22 @@ Wrench SolveSubgraph(const EogModel& model, int unknown_node, EogData& data) {
   for (int i = n - 1; i > 0; --i) {  // children before parents; the root (i = 0) last
     const int v = tree.order[i], parent = tree.parent_node[i], edge = tree.parent_edge[i];
     const Wrench& T_v = data.wrench_from_rerooted_parent[v];
-    data.wrench_from_rerooted_parent[parent] = data.wrench_from_rerooted_parent[parent] + AcrossEdge(model, data, edge, v, T_v);
-    // The internal wrench of this edge in the URDF orientation (parent on child, child frame).
-    data.edge_wrench_parent_on_child[edge] =
-        model.edges()[edge].child_node == v
-            ? T_v
-            : TransportToChild(data.R_parent_child[edge], data.p_parent_child[edge], Reaction(T_v));
+    Wrench& T_parent = data.wrench_from_rerooted_parent[parent];
+    // The internal wrench of this edge is kept in the URDF orientation (parent on child, child frame).
+    if (model.edges()[edge].child_node == v) {  // the edge is walked against its orientation
+      data.edge_wrench_parent_on_child[edge] = T_v;
+      T_parent = T_parent + TransportToParent(data.R_parent_child[edge], data.p_parent_child[edge], T_v);
+    } else {  // along it: v is the URDF parent, and T_v seen from the child is minus the edge's wrench
+      const Wrench T_v_in_child = TransportToChild(data.R_parent_child[edge], data.p_parent_child[edge], T_v);
+      T_parent = T_parent + T_v_in_child;
+      data.edge_wrench_parent_on_child[edge] = Reaction(T_v_in_child);
+    }
   }
   // At the root the balance leaves the unknown: the external wrench on the unknown's node.
   return data.wrench_from_rerooted_parent[unknown_node];
 }
 
-void ComputeWrenches(const EogModel& model, const EogMeasurements& m, EogData& data) {
+FORCESIM_TICK_CLONES void ComputeWrenches(const EogModel& model, const EogMeasurements& m, EogData& data) {
   // Momentum rate of every node about its origin, node frame (right-hand sides of eq. 3.11):
   // f = m p_ddot_C (eq. 3.12), mu_C = I omega_dot + omega x I omega, moved to the origin.
   for (int v = 0; v < model.num_nodes(); ++v) {

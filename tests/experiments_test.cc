@@ -225,7 +225,11 @@ TEST(Experiments, CrawlingMakesAndBreaksContactsOnEveryLimbAndTheEstimatesFollow
 // scenarios/impedance_right_arm.yaml as shipped (Figs. 5.7, 5.8): the stiffness fitted from the
 // pushes follows the scheduled K_d. On the thesis' plant the two stiff phases come within 30 %
 // and keep their order on every joint, while the softest is lost in the motors' static friction
-// (1.5-3.9 N m at these joints); without that friction every phase comes within 15 %.
+// (1.5-3.9 N m at these joints). Without that friction the two stiff phases come within 15 % and
+// the softest within 50 %: its fit is noise-limited (r^2 0.1-0.7). Over the noise seeds 2, 3, 4
+// and the shipped 7 it ranged from 3.5 to 7.3 N m/rad on the shoulder's roll and yaw (K_d = 5.73),
+// while the stiff phases stayed within 13.3 %; summing the differentiators' normal equations in
+// another order alone moved it from 5.6 to 3.3.
 TEST(Experiments, TheImpedancesMeasuredStiffnessFollowsTheDesiredOne) {
   auto fit = [](const std::vector<ScenarioOverride>& overrides) {
     Session session(LoadScenarioFile(kScenarios + "impedance_right_arm.yaml", overrides));
@@ -249,7 +253,8 @@ TEST(Experiments, TheImpedancesMeasuredStiffnessFollowsTheDesiredOne) {
   for (const auto& [joint, phases] : frictionless) {
     for (const auto& p : phases) {
       ASSERT_TRUE(p.fit.valid) << joint;
-      EXPECT_NEAR(p.fit.slope, p.desired_stiffness, 0.15 * p.desired_stiffness) << joint << " " << p.start;
+      const double share = &p == &phases.back() ? 0.5 : 0.15;
+      EXPECT_NEAR(p.fit.slope, p.desired_stiffness, share * p.desired_stiffness) << joint << " " << p.start;
     }
     EXPECT_GT(phases[0].fit.slope, phases[1].fit.slope) << joint;
     EXPECT_GT(phases[1].fit.slope, phases[2].fit.slope) << joint;

@@ -1,0 +1,13 @@
+// FORCESIM_TICK_CLONES marks a function the estimator runs every tick. GCC on x86-64 Linux then
+// compiles it twice, for the x86-64 baseline and for x86-64-v3 (AVX2, FMA), and the loader picks
+// the one the processor runs (function multi-versioning: GCC manual, "Common Function Attributes",
+// target_clones). Eigen's own vectorisation and the data layout stay the baseline's in both, so
+// the clones share one ABI. With FMA the results differ from the baseline's in the last bits
+// (fused multiply-adds round once instead of twice).
+#pragma once
+
+#if defined(__x86_64__) && defined(__linux__) && defined(__GNUC__) && !defined(__clang__)
+#define FORCESIM_TICK_CLONES __attribute__((target_clones("arch=x86-64-v3", "default")))
+#else
+#define FORCESIM_TICK_CLONES
+#endif
