@@ -70,6 +70,7 @@ AdaptiveWindowDifferentiator::AdaptiveWindowDifferentiator(int num_channels, con
   // Normal matrix of the quadratic fit over ages i = 0..m-1: entry (r, c) = sum of i^(r + c), integers
   // that double holds exactly up to m of about 2000 (sum i^4 < 2^53).
   quadratic_inverse_.assign(n + 1, Eigen::Matrix3d::Zero());
+  linear_inverse_.assign(n + 1, Eigen::Matrix2d::Zero());
   double s[5] = {0, 0, 0, 0, 0};
   for (int m = 1; m <= n; ++m) {
     const double i = m - 1;
@@ -81,6 +82,7 @@ AdaptiveWindowDifferentiator::AdaptiveWindowDifferentiator(int num_channels, con
     sums_(0, m) = s[0];  // the data's sums, rows 3-5, are filled by UpdateChannelIcub
     sums_(1, m) = s[1];
     sums_(2, m) = s[2];
+    if (m >= 2) linear_inverse_[m] = (Eigen::Matrix2d() << s[0], s[1], s[1], s[2]).finished().inverse();
     if (m < kMinWindow) continue;
     Eigen::Matrix3d normal;
     normal << s[0], s[1], s[2], s[1], s[2], s[3], s[2], s[3], s[4];
@@ -167,10 +169,9 @@ FORCESIM_TICK_CLONES void AdaptiveWindowDifferentiator::UpdateChannelIcub(int ch
     const int first = std::max(w - 1, 2), last = std::min(w + 1, n);
     double c1 = 0;
     for (int m = first; m <= last; ++m) {
-      const double S0 = sums_(0, m), S1 = sums_(1, m), S2 = sums_(2, m), Y0 = sums_(3, m), Y1 = sums_(4, m);
-      c1 = (S0 * Y1 - S1 * Y0) / (S0 * S2 - S1 * S1);
-      const double c0 = (Y0 - c1 * S1) / S0;
-      if (m > 2 && !FitsWithin(window_, m, c0, c1, 0, settings_.threshold)) {
+      const Eigen::Vector2d c = linear_inverse_[m] * Eigen::Vector2d(sums_(3, m), sums_(4, m));
+      c1 = c(1);
+      if (m > 2 && !FitsWithin(window_, m, c(0), c(1), 0, settings_.threshold)) {
         w = m;
         break;
       }
@@ -207,10 +208,9 @@ FORCESIM_TICK_CLONES void AdaptiveWindowDifferentiator::UpdateChannel(int channe
     // Linear fit z = c0 + c1 i; time runs against age (t = -i dt), so dz/dt = -c1 / dt. A window of
     // 2 samples is interpolated exactly and always accepted.
     if (linear_growing && m >= 2) {
-      const double c1 = (p.s0 * p.y1 - p.s1 * p.y0) / (p.s0 * p.s2 - p.s1 * p.s1);
-      const double c0 = (p.y0 - c1 * p.s1) / p.s0;
-      if (m == 2 || FitsWithin(window_, m, c0, c1, 0, settings_.threshold)) {
-        velocity = -c1 / settings_.sample_time;
+      const Eigen::Vector2d c = linear_inverse_[m] * Eigen::Vector2d(p.y0, p.y1);
+      if (m == 2 || FitsWithin(window_, m, c(0), c(1), 0, settings_.threshold)) {
+        velocity = -c(1) / settings_.sample_time;
         velocity_window = m;
       } else {
         linear_growing = false;

@@ -100,6 +100,8 @@ class AdaptiveWindowDifferentiator {
   Eigen::Matrix<double, 6, Eigen::Dynamic> sums_;
   // Ages 0 .. N-1 in samples and their squares, for the sums of UpdateChannelIcub.
   Eigen::VectorXd age_, age_squared_;
+  // Inverse of the linear fit's normal matrix for a window of m samples, at index m (m >= 2).
+  std::vector<Eigen::Matrix2d> linear_inverse_;
   // Inverse of the quadratic fit's normal matrix for a window of m samples, at index m.
   std::vector<Eigen::Matrix3d> quadratic_inverse_;
   Eigen::VectorXd velocity_;
