@@ -128,7 +128,9 @@ Eigen::Vector3d ParseTriple(const std::string& file, const std::string& element,
 // is never valid: the file is refused before urdfdom reads it.
 void RejectPrintfDirectivesUrdfdomWouldFormat(const std::string& file) {
   tinyxml2::XMLDocument doc;
-  if (doc.LoadFile(file.c_str()) != tinyxml2::XML_SUCCESS) return;  // urdfdom reports it (a fixed text)
+  // (urdfdom's older TinyXML accepts some files tinyxml2 refuses; the sensors need tinyxml2 anyway)
+  if (doc.LoadFile(file.c_str()) != tinyxml2::XML_SUCCESS)
+    Fail(file, "<robot>", std::string("not a valid URDF (XML error: ") + doc.ErrorStr() + ")");
   static const char* const kFormatted[] = {"origin", "material", "color", "sphere", "box", "cylinder", "mass"};
   std::vector<const tinyxml2::XMLElement*> stack;
   for (const tinyxml2::XMLElement* e = doc.FirstChildElement(); e; e = e->NextSiblingElement()) stack.push_back(e);
