@@ -60,6 +60,8 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale)
 pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
+# TinyXML 1, the parser urdfdom reads a URDF with: the URDF loader checks the tree urdfdom sees.
+pkg_check_modules(TINYXML REQUIRED IMPORTED_TARGET tinyxml)
 # Orocos KDL and kdl_parser: an independent reader and solver of the URDF, for the tests that
 # check the generated MJCF and for the estimator benchmark's peer. Debian's
 # kdl_parserConfig.cmake (catkin) pulls in ROS urdf -> pluginlib -> ament_cmake_core, which fails

@@ -24,9 +24,15 @@ add_library(forcesim_estimator
 add_library(forcesim::estimator ALIAS forcesim_estimator)
 target_include_directories(forcesim_estimator PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(forcesim_estimator PRIVATE ${urdfdom_INCLUDE_DIRS})
-target_link_libraries(forcesim_estimator PUBLIC Eigen3::Eigen PRIVATE ${urdfdom_LIBRARIES} tinyxml2::tinyxml2)
+target_link_libraries(forcesim_estimator PUBLIC Eigen3::Eigen PRIVATE ${urdfdom_LIBRARIES} tinyxml2::tinyxml2 PkgConfig::TINYXML)
 # glibc's vector sin and cos for the joint transforms (estimator/joint_trigonometry.h): its
 # <math.h> declares them only under -ffast-math, given to that one loop.
-if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_SYSTEM_NAME STREQUAL "Linux" AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+# FORCESIM_PORTABLE_MATH=ON turns this and the x86-64-v3 clones (estimator/tick_clones.h) off:
+# scalar sin and cos, baseline code, so that estimates do not depend on the processor's
+# instruction set in their last bits (a slower tick: see README, Benchmarks).
+option(FORCESIM_PORTABLE_MATH "Estimator without libmvec sin/cos and x86-64-v3 clones" OFF)
+if(FORCESIM_PORTABLE_MATH)
+  target_compile_definitions(forcesim_estimator PUBLIC FORCESIM_PORTABLE_MATH)
+elseif(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_SYSTEM_NAME STREQUAL "Linux" AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   set_source_files_properties(joint_trigonometry.cc PROPERTIES COMPILE_OPTIONS "-ffast-math")
 endif()

@@ -1,12 +1,14 @@
 #include "estimator/robot_description.h"
 
 #include <console_bridge/console.h>
+#include <tinyxml.h>
 #include <tinyxml2.h>
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <sstream>
 #include <urdf_parser/urdf_parser.h>
@@ -127,27 +129,42 @@ Eigen::Vector3d ParseTriple(const std::string& file, const std::string& element,
 // gigabyte of output for "%.900000000e"). Those values are numbers, or a material's name, so a '%'
 // is never valid: the file is refused before urdfdom reads it.
 void RejectPrintfDirectivesUrdfdomWouldFormat(const std::string& file) {
-  tinyxml2::XMLDocument doc;
-  // (urdfdom's older TinyXML accepts some files tinyxml2 refuses; the sensors need tinyxml2 anyway)
-  if (doc.LoadFile(file.c_str()) != tinyxml2::XML_SUCCESS)
-    Fail(file, "<robot>", std::string("not a valid URDF (XML error: ") + doc.ErrorStr() + ")");
+  // The tree urdfdom formats from is TinyXML 1's (urdf_parser/src/model.cpp: the file read whole,
+  // then TiXmlDocument::Parse of its c_str()), which differs from tinyxml2's: it folds a decimal
+  // character reference modulo 256 ("&#4294967333;" is '%'). So the guard parses it the same way.
+  std::ifstream stream(file, std::ios::binary);
+  if (!stream) Fail(file, "<robot>", "cannot open the file");
+  const std::string text((std::istreambuf_iterator<char>(stream)), std::istreambuf_iterator<char>());
+  TiXmlDocument doc;
+  doc.Parse(text.c_str());
+  if (doc.Error())
+    Fail(file, "<robot>", "not a valid URDF (XML error at line " + std::to_string(doc.ErrorRow()) + ": " +
+                              doc.ErrorDesc() + ")");
   static const char* const kFormatted[] = {"origin", "material", "color", "sphere", "box", "cylinder", "mass"};
-  std::vector<const tinyxml2::XMLElement*> stack;
-  for (const tinyxml2::XMLElement* e = doc.FirstChildElement(); e; e = e->NextSiblingElement()) stack.push_back(e);
+  std::vector<const TiXmlElement*> stack;
+  for (const TiXmlElement* e = doc.FirstChildElement(); e; e = e->NextSiblingElement()) stack.push_back(e);
   while (!stack.empty()) {
-    const tinyxml2::XMLElement* e = stack.back();
+    const TiXmlElement* e = stack.back();
     stack.pop_back();
-    const std::string name = e->Name();
+    const std::string name = e->Value();
     if (std::find(std::begin(kFormatted), std::end(kFormatted), name) != std::end(kFormatted)) {
-      for (const tinyxml2::XMLAttribute* a = e->FirstAttribute(); a; a = a->Next()) {
+      for (const TiXmlAttribute* a = e->FirstAttribute(); a; a = a->Next()) {
         if (std::string(a->Value()).find('%') == std::string::npos) continue;
-        Fail(file, "<" + name + "> (line " + std::to_string(e->GetLineNum()) + ") attribute '" + a->Name() + "'",
+        Fail(file, "<" + name + "> (line " + std::to_string(e->Row()) + ") attribute '" + a->Name() + "'",
              std::string("expected ") + (name == "material" ? "a name" : "numbers") + " without '%', got '" +
                  a->Value() + "'");
       }
     }
-    for (const tinyxml2::XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) stack.push_back(c);
+    for (const TiXmlElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) stack.push_back(c);
   }
+}
+
+// The F/T sensors are read with tinyxml2, which refuses some files TinyXML 1 accepts (control
+// characters, for one): such a file is an error before urdfdom reads it, not a model half-read.
+void RequireXmlTinyxml2Accepts(const std::string& file) {
+  tinyxml2::XMLDocument doc;
+  if (doc.LoadFile(file.c_str()) != tinyxml2::XML_SUCCESS)
+    Fail(file, "<robot>", std::string("not a valid URDF (XML error: ") + doc.ErrorStr() + ")");
 }
 
 void ParseForceTorqueSensors(const std::string& file, RobotDescription& robot) {
@@ -264,6 +281,7 @@ RobotDescription LoadRobotDescription(const std::string& file, MassPropertyCheck
     if (!probe) Fail(file, "file", "cannot be opened; expected a readable URDF file");
   }
   RejectPrintfDirectivesUrdfdomWouldFormat(file);
+  RequireXmlTinyxml2Accepts(file);
   CapturingOutputHandler handler;
   console_bridge::useOutputHandler(&handler);
   const urdf::ModelInterfaceSharedPtr model = urdf::parseURDFFile(file);

@@ -6,7 +6,9 @@
 // (fused multiply-adds round once instead of twice).
 #pragma once
 
-#if defined(__x86_64__) && defined(__linux__) && defined(__GNUC__) && !defined(__clang__)
+// Off with -DFORCESIM_PORTABLE_MATH=ON (CMake), for results that do not depend on the processor.
+#if defined(__x86_64__) && defined(__linux__) && defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 11 && \
+    !defined(FORCESIM_PORTABLE_MATH)
 #define FORCESIM_TICK_CLONES __attribute__((target_clones("arch=x86-64-v3", "default")))
 #else
 #define FORCESIM_TICK_CLONES

@@ -43,10 +43,10 @@ FORCESIM_TICK_CLONES Wrench SolveSubgraph(const EogModel& model, int unknown_nod
     const Wrench& T_v = data.wrench_from_rerooted_parent[v];
     Wrench& T_parent = data.wrench_from_rerooted_parent[parent];
     // The internal wrench of this edge is kept in the URDF orientation (parent on child, child frame).
-    if (model.edges()[edge].child_node == v) {  // the edge is walked against its orientation
+    if (model.edges()[edge].child_node == v) {  // rerooted parent = the URDF parent: T_v is the edge's wrench
       data.edge_wrench_parent_on_child[edge] = T_v;
       T_parent = T_parent + TransportToParent(data.R_parent_child[edge], data.p_parent_child[edge], T_v);
-    } else {  // along it: v is the URDF parent, and T_v seen from the child is minus the edge's wrench
+    } else {  // reversed edge, rerooted parent = the URDF child: T_v seen from it is minus the edge's wrench
       const Wrench T_v_in_child = TransportToChild(data.R_parent_child[edge], data.p_parent_child[edge], T_v);
       T_parent = T_parent + T_v_in_child;
       data.edge_wrench_parent_on_child[edge] = Reaction(T_v_in_child);

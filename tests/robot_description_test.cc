@@ -135,6 +135,12 @@ TEST_F(BrokenUrdf, PercentSignsUrdfdomWouldFormatAreRefused) {
   ExpectError("<link name=\"a\"><inertial><mass value=\"%n\"/></inertial></link>", {"<mass>", "'value'", "'%n'"});
   ExpectError("<material name=\"50% grey\"><color rgba=\"x\"/></material>" + Link("a", Inertial(1, 1, 1, 1)),
               {"<material>", "expected a name without '%'"});
+  // urdfdom's TinyXML folds a decimal character reference modulo 256: "&#4294967333;" is a '%'
+  // to it (tinyxml2 refuses the reference), so the guard must see that tree, not tinyxml2's.
+  ExpectError(Link("a", Inertial(1, 1, 1, 1)) + Link("b", Inertial(1, 1, 1, 1)) +
+                  "<joint name=\"j\" type=\"fixed\"><origin xyz=\"0 0 &#4294967333;x.&#4294967333;x\"/><parent "
+                  "link=\"a\"/><child link=\"b\"/></joint>",
+              {"<origin> (line 1) attribute 'xyz'", "expected numbers without '%'", "'0 0 %x.%x'"});
   // A '%' elsewhere (a mesh file name) is urdfdom's %s argument, not its format: it loads.
   const RobotDescription robot = LoadRobotDescription(Write(
       "<link name=\"a\"><visual><geometry><mesh filename=\"meshes/100%25.stl\"/></geometry></visual></link>"));
