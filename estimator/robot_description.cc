@@ -7,8 +7,9 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <filesystem>
 #include <fstream>
-#include <iterator>
 #include <map>
 #include <sstream>
 #include <urdf_parser/urdf_parser.h>
@@ -128,13 +129,11 @@ Eigen::Vector3d ParseTriple(const std::string& file, const std::string& element,
 // radius>, <mass value>): a '%' there makes it read arguments that do not exist (a crash, or a
 // gigabyte of output for "%.900000000e"). Those values are numbers, or a material's name, so a '%'
 // is never valid: the file is refused before urdfdom reads it.
-void RejectPrintfDirectivesUrdfdomWouldFormat(const std::string& file) {
-  // The tree urdfdom formats from is TinyXML 1's (urdf_parser/src/model.cpp: the file read whole,
-  // then TiXmlDocument::Parse of its c_str()), which differs from tinyxml2's: it folds a decimal
-  // character reference modulo 256 ("&#4294967333;" is '%'). So the guard parses it the same way.
-  std::ifstream stream(file, std::ios::binary);
-  if (!stream) Fail(file, "<robot>", "cannot open the file");
-  const std::string text((std::istreambuf_iterator<char>(stream)), std::istreambuf_iterator<char>());
+void RejectPrintfDirectivesUrdfdomWouldFormat(const std::string& file, const std::string& text) {
+  // urdfdom parses with TinyXML 1 (urdf_parser/src/model.cpp: TiXmlDocument::Parse of the text's
+  // c_str()), whose tree can differ from tinyxml2's: outside its UTF-8 mode (a file without an
+  // XML declaration, or declaring another encoding) it keeps only the low byte of a character
+  // reference, so "&#4294967333;" or "&#x125;" is a '%' to it. So the guard reads the same tree.
   TiXmlDocument doc;
   doc.Parse(text.c_str());
   if (doc.Error())
@@ -159,17 +158,27 @@ void RejectPrintfDirectivesUrdfdomWouldFormat(const std::string& file) {
   }
 }
 
-// The F/T sensors are read with tinyxml2, which refuses some files TinyXML 1 accepts (control
-// characters, for one): such a file is an error before urdfdom reads it, not a model half-read.
-void RequireXmlTinyxml2Accepts(const std::string& file) {
-  tinyxml2::XMLDocument doc;
-  if (doc.LoadFile(file.c_str()) != tinyxml2::XML_SUCCESS)
-    Fail(file, "<robot>", std::string("not a valid URDF (XML error: ") + doc.ErrorStr() + ")");
+// The whole file, read once: the XML parsers and urdfdom all see these bytes. A URDF is text of
+// some kilobytes (iCub's: 30 KB); a device, a directory or a file over 64 MB is refused.
+std::string ReadUrdfText(const std::string& file) {
+  namespace fs = std::filesystem;
+  std::error_code error;
+  const fs::file_status status = fs::status(file, error);
+  if (error || !fs::exists(status)) Fail(file, "file", "cannot be opened; expected a readable URDF file");
+  if (!fs::is_regular_file(status)) Fail(file, "file", "is not a regular file; expected a URDF file");
+  constexpr std::uintmax_t kMaxBytes = 64u << 20;
+  const std::uintmax_t size = fs::file_size(file, error);
+  if (error) Fail(file, "file", "cannot be read (" + error.message() + "); expected a readable URDF file");
+  if (size > kMaxBytes) Fail(file, "file", "is " + std::to_string(size) + " bytes; expected a URDF of at most 64 MB");
+  std::ifstream stream(file, std::ios::binary);
+  if (!stream) Fail(file, "file", "cannot be opened; expected a readable URDF file");
+  std::string text(static_cast<size_t>(size), '\0');
+  stream.read(text.data(), static_cast<std::streamsize>(size));
+  if (!stream) Fail(file, "file", "could not be read whole");
+  return text;
 }
 
-void ParseForceTorqueSensors(const std::string& file, RobotDescription& robot) {
-  tinyxml2::XMLDocument doc;
-  if (doc.LoadFile(file.c_str()) != tinyxml2::XML_SUCCESS) Fail(file, "<robot>", std::string("XML error: ") + doc.ErrorStr());
+void ParseForceTorqueSensors(const std::string& file, const tinyxml2::XMLDocument& doc, RobotDescription& robot) {
   const tinyxml2::XMLElement* root = doc.FirstChildElement("robot");
   if (!root) Fail(file, "document", "expected a <robot> root element");
   for (const tinyxml2::XMLElement* s = root->FirstChildElement("sensor"); s; s = s->NextSiblingElement("sensor")) {
@@ -276,15 +285,17 @@ double RobotDescription::MassBeyond(int joint) const {
 }
 
 RobotDescription LoadRobotDescription(const std::string& file, MassPropertyCheck check) {
-  {
-    std::ifstream probe(file);
-    if (!probe) Fail(file, "file", "cannot be opened; expected a readable URDF file");
-  }
-  RejectPrintfDirectivesUrdfdomWouldFormat(file);
-  RequireXmlTinyxml2Accepts(file);
+  const std::string text = ReadUrdfText(file);
+  // tinyxml2 first: it refuses what TinyXML 1 would recurse into without bound (elements nested
+  // over 100 deep) and files that TinyXML 1 accepts with control characters; the F/T sensors are
+  // read from its tree.
+  tinyxml2::XMLDocument xml;
+  if (xml.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS)
+    Fail(file, "<robot>", std::string("not a valid URDF (XML error: ") + xml.ErrorStr() + ")");
+  RejectPrintfDirectivesUrdfdomWouldFormat(file, text);
   CapturingOutputHandler handler;
   console_bridge::useOutputHandler(&handler);
-  const urdf::ModelInterfaceSharedPtr model = urdf::parseURDFFile(file);
+  const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(text);
   console_bridge::restorePreviousOutputHandler();
   if (!model) Fail(file, "<robot>", "not a valid URDF (urdfdom: " + handler.messages() + ")");
 
@@ -368,7 +379,7 @@ RobotDescription LoadRobotDescription(const std::string& file, MassPropertyCheck
     robot.links[joint.parent_link].child_joints.push_back(static_cast<int>(robot.joints.size()) - 1);
   }
 
-  ParseForceTorqueSensors(file, robot);
+  ParseForceTorqueSensors(file, xml, robot);
   return robot;
 }
 

@@ -141,10 +141,40 @@ TEST_F(BrokenUrdf, PercentSignsUrdfdomWouldFormatAreRefused) {
                   "<joint name=\"j\" type=\"fixed\"><origin xyz=\"0 0 &#4294967333;x.&#4294967333;x\"/><parent "
                   "link=\"a\"/><child link=\"b\"/></joint>",
               {"<origin> (line 1) attribute 'xyz'", "expected numbers without '%'", "'0 0 %x.%x'"});
+  // The same with a hexadecimal reference (0x125), in a mass.
+  ExpectError("<link name=\"a\"><inertial><mass value=\"&#x125;.900000000e\"/></inertial></link>",
+              {"<mass>", "'value'", "'%.900000000e'"});
   // A '%' elsewhere (a mesh file name) is urdfdom's %s argument, not its format: it loads.
   const RobotDescription robot = LoadRobotDescription(Write(
       "<link name=\"a\"><visual><geometry><mesh filename=\"meshes/100%25.stl\"/></geometry></visual></link>"));
   EXPECT_EQ(robot.links[0].visuals[0].mesh_filename, "meshes/100%25.stl");
+}
+
+// What the loader refuses before any XML parser recurses into it or reads it without end.
+TEST_F(BrokenUrdf, DeepNestingIsRefusedByTheDepthLimitedParser) {
+  // TinyXML 1 (urdfdom's parser) recurses once per level: 50 000 levels overflowed the stack.
+  std::string deep;
+  for (int i = 0; i < 50000; ++i) deep += "<a>";
+  for (int i = 0; i < 50000; ++i) deep += "</a>";
+  ExpectError(Link("a", Inertial(1, 1, 1, 1)) + deep, {"not a valid URDF (XML error", "nesting is too deep"});
+}
+
+TEST(RobotDescriptionFile, DirectoriesAndDevicesAreRefused) {
+  for (const std::string& path : std::vector<std::string>{test_support::TestTempDir(), "/dev/zero"}) {
+    try {
+      LoadRobotDescription(path);
+      ADD_FAILURE() << "expected DescriptionError for " << path;
+    } catch (const DescriptionError& e) {
+      const std::string what = e.what();
+      EXPECT_EQ(what, path + ": file: is not a regular file; expected a URDF file");
+    }
+  }
+  try {
+    LoadRobotDescription("/nonexistent/robot.urdf");
+    ADD_FAILURE() << "expected DescriptionError";
+  } catch (const DescriptionError& e) {
+    EXPECT_EQ(std::string(e.what()), "/nonexistent/robot.urdf: file: cannot be opened; expected a readable URDF file");
+  }
 }
 
 TEST_F(BrokenUrdf, UnsupportedJointType) {
