@@ -225,11 +225,12 @@ TEST(Experiments, CrawlingMakesAndBreaksContactsOnEveryLimbAndTheEstimatesFollow
 // scenarios/impedance_right_arm.yaml as shipped (Figs. 5.7, 5.8): the stiffness fitted from the
 // pushes follows the scheduled K_d. On the thesis' plant the two stiff phases come within 30 %
 // and keep their order on every joint, while the softest is lost in the motors' static friction
-// (1.5-3.9 N m at these joints). Without that friction the two stiff phases come within 15 % and
-// the softest within 50 %: its fit is noise-limited (r^2 0.1-0.7). Over the noise seeds 2, 3, 4
-// and the shipped 7 it ranged from 3.5 to 7.3 N m/rad on the shoulder's roll and yaw (K_d = 5.73),
-// while the stiff phases stayed within 13.3 %; summing the differentiators' normal equations in
-// another order alone moved it from 5.6 to 3.3.
+// (1.5-3.9 N m at these joints). Without that friction and with ideal sensors every phase comes
+// within 2 % (r^2 0.93-0.98): the impedance law delivers K_d. With the thesis-era sensors again,
+// the stiff phases come within 15 %, but the softest is noise-limited (r^2 0.2-0.7): its fit moved
+// from 3.3 to 8.7 N m/rad (K_d = 5.73) over noise seeds and over changes of the floating-point
+// order alone (another compiler, another summation), far outside its own 95 % interval (the
+// samples are correlated), so only its order and its lower r^2 are asserted.
 TEST(Experiments, TheImpedancesMeasuredStiffnessFollowsTheDesiredOne) {
   auto fit = [](const std::vector<ScenarioOverride>& overrides) {
     Session session(LoadScenarioFile(kScenarios + "impedance_right_arm.yaml", overrides));
@@ -249,15 +250,26 @@ TEST(Experiments, TheImpedancesMeasuredStiffnessFollowsTheDesiredOne) {
     }
     EXPECT_GT(phases[0].fit.slope, phases[1].fit.slope) << joint;
   }
-  const auto frictionless = fit({{"plant", "{static_friction: 0}"}});
-  for (const auto& [joint, phases] : frictionless) {
+  const auto ideal = fit({{"plant", "{static_friction: 0}"}, {"noise", "ideal"}});
+  ASSERT_EQ(ideal.size(), 4u);
+  for (const auto& [joint, phases] : ideal) {
+    ASSERT_EQ(phases.size(), 3u) << joint;
     for (const auto& p : phases) {
       ASSERT_TRUE(p.fit.valid) << joint;
-      const double share = &p == &phases.back() ? 0.5 : 0.15;
-      EXPECT_NEAR(p.fit.slope, p.desired_stiffness, share * p.desired_stiffness) << joint << " " << p.start;
+      EXPECT_NEAR(p.fit.slope, p.desired_stiffness, 0.05 * p.desired_stiffness) << joint << " " << p.start;
+      EXPECT_GT(p.fit.r_squared, 0.9) << joint << " " << p.start;
+    }
+  }
+  const auto frictionless = fit({{"plant", "{static_friction: 0}"}});
+  for (const auto& [joint, phases] : frictionless) {
+    ASSERT_EQ(phases.size(), 3u) << joint;
+    for (int k = 0; k < 2; ++k) {
+      ASSERT_TRUE(phases[k].fit.valid) << joint;
+      EXPECT_NEAR(phases[k].fit.slope, phases[k].desired_stiffness, 0.15 * phases[k].desired_stiffness) << joint << " " << k;
     }
     EXPECT_GT(phases[0].fit.slope, phases[1].fit.slope) << joint;
     EXPECT_GT(phases[1].fit.slope, phases[2].fit.slope) << joint;
+    EXPECT_LT(phases[2].fit.r_squared, ideal.at(joint)[2].fit.r_squared) << joint;  // the noise, not the law
   }
 }
 
