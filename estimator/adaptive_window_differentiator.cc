@@ -15,12 +15,14 @@ constexpr int kMinWindow = 3;
 // True when every sample of the window's newest m lies within +-threshold of the polynomial
 // c0 + c1 i + c2 i^2, i being the sample's age in samples (the acceptance test of the paper).
 // Branch-free, so that the compiler tests 2 or 4 samples per instruction (AVX2 clone).
+// kQuadratic false: the straight line c0 + c1 i (c2 ignored), one multiply-add less per sample.
+template <bool kQuadratic>
 inline bool FitsWithin(const Eigen::VectorXd& window, int m, double c0, double c1, double c2, double threshold) {
   const double* z = window.data();
   int outside = 0;  // an int: GCC does not vectorise a bool reduction
   for (int i = 0; i < m; ++i) {
     const double age = i;
-    const double residual = z[i] - (c0 + (c1 + c2 * age) * age);
+    const double residual = z[i] - (kQuadratic ? c0 + (c1 + c2 * age) * age : c0 + c1 * age);
     outside |= std::abs(residual) > threshold ? 1 : 0;
   }
   return outside == 0;
@@ -153,7 +155,9 @@ FORCESIM_TICK_CLONES void AdaptiveWindowDifferentiator::UpdateChannelIcub(int ch
   const int shortest = std::min(linear ? std::max(velocity_window_(channel) - 1, 2) : n,
                                 quadratic ? std::max(acceleration_window_(channel) - 1, kMinWindow) : n);
   const auto head = window_.head(shortest);
-  double y0 = head.sum(), y1 = head.dot(age_.head(shortest)), y2 = head.dot(age_squared_.head(shortest));
+  // (y2 only for the quadratic fit: a velocity-only differentiator skips it.)
+  double y0 = head.sum(), y1 = head.dot(age_.head(shortest));
+  double y2 = quadratic ? head.dot(age_squared_.head(shortest)) : 0.0;
   for (int m = shortest;; ++m) {
     sums_(3, m) = y0;
     sums_(4, m) = y1;
@@ -162,7 +166,7 @@ FORCESIM_TICK_CLONES void AdaptiveWindowDifferentiator::UpdateChannelIcub(int ch
     const double z = window_(m);
     y0 += z;
     y1 += age_(m) * z;
-    y2 += age_squared_(m) * z;
+    if (quadratic) y2 += age_squared_(m) * z;
   }
   if (linear) {
     int& w = velocity_window_(channel);
@@ -171,7 +175,7 @@ FORCESIM_TICK_CLONES void AdaptiveWindowDifferentiator::UpdateChannelIcub(int ch
     for (int m = first; m <= last; ++m) {
       const Eigen::Vector2d c = linear_inverse_[m] * Eigen::Vector2d(sums_(3, m), sums_(4, m));
       c1 = c(1);
-      if (m > 2 && !FitsWithin(window_, m, c(0), c(1), 0, settings_.threshold)) {
+      if (m > 2 && !FitsWithin<false>(window_, m, c(0), c(1), 0, settings_.threshold)) {
         w = m;
         break;
       }
@@ -184,7 +188,7 @@ FORCESIM_TICK_CLONES void AdaptiveWindowDifferentiator::UpdateChannelIcub(int ch
     Eigen::Vector3d c = Eigen::Vector3d::Zero();
     for (int m = first; m <= last; ++m) {
       c = quadratic_inverse_[m] * Eigen::Vector3d(sums_(3, m), sums_(4, m), sums_(5, m));
-      if (m > kMinWindow && !FitsWithin(window_, m, c(0), c(1), c(2), settings_.threshold)) {
+      if (m > kMinWindow && !FitsWithin<true>(window_, m, c(0), c(1), c(2), settings_.threshold)) {
         w = m;
         break;
       }
@@ -209,7 +213,7 @@ FORCESIM_TICK_CLONES void AdaptiveWindowDifferentiator::UpdateChannel(int channe
     // 2 samples is interpolated exactly and always accepted.
     if (linear_growing && m >= 2) {
       const Eigen::Vector2d c = linear_inverse_[m] * Eigen::Vector2d(p.y0, p.y1);
-      if (m == 2 || FitsWithin(window_, m, c(0), c(1), 0, settings_.threshold)) {
+      if (m == 2 || FitsWithin<false>(window_, m, c(0), c(1), 0, settings_.threshold)) {
         velocity = -c(1) / settings_.sample_time;
         velocity_window = m;
       } else {
@@ -219,7 +223,7 @@ FORCESIM_TICK_CLONES void AdaptiveWindowDifferentiator::UpdateChannel(int channe
     // Quadratic fit z = c0 + c1 i + c2 i^2, so d2z/dt2 = 2 c2 / dt^2; 3 samples are always accepted.
     if (quadratic_growing && m >= kMinWindow) {
       const Eigen::Vector3d c = quadratic_inverse_[m] * Eigen::Vector3d(p.y0, p.y1, p.y2);
-      if (m == kMinWindow || FitsWithin(window_, m, c(0), c(1), c(2), settings_.threshold)) {
+      if (m == kMinWindow || FitsWithin<true>(window_, m, c(0), c(1), c(2), settings_.threshold)) {
         acceleration = 2 * c(2) / (settings_.sample_time * settings_.sample_time);
         acceleration_window = m;
       } else {
