@@ -28,14 +28,11 @@ inline bool FitsWithin(const Eigen::VectorXd& window, int m, double c0, double c
   return outside == 0;
 }
 
-// Running sums over a window of ages i = 0..m-1, s_p = sum i^p and y_p = sum i^p z_i (p = 0..2),
-// so that each longer window's normal equations cost O(1).
-struct PowerSums {
-  double s0 = 0, s1 = 0, s2 = 0, y0 = 0, y1 = 0, y2 = 0;
+// Running sums y_p = sum i^p z_i (p = 0..2) over a window of ages i = 0..m-1, so that each
+// longer window's normal equations cost O(1) (the ages' sums are in the precomputed inverses).
+struct DataSums {
+  double y0 = 0, y1 = 0, y2 = 0;
   void Add(double i, double z) {
-    s0 += 1;
-    s1 += i;
-    s2 += i * i;
     y0 += z;
     y1 += i * z;
     y2 += i * i * z;
@@ -66,7 +63,7 @@ AdaptiveWindowDifferentiator::AdaptiveWindowDifferentiator(int num_channels, con
   const int n = settings.max_window;
   history_ = Eigen::MatrixXd::Zero(2 * n, num_channels);
   window_ = Eigen::VectorXd::Zero(n);
-  sums_ = Eigen::Matrix<double, 6, Eigen::Dynamic>::Zero(6, n + 1);
+  data_sums_ = Eigen::Matrix<double, 3, Eigen::Dynamic>::Zero(3, n + 1);
   age_ = Eigen::VectorXd::LinSpaced(n, 0, n - 1);
   age_squared_ = age_.cwiseProduct(age_);
   // Normal matrix of the quadratic fit over ages i = 0..m-1: entry (r, c) = sum of i^(r + c), integers
@@ -81,9 +78,6 @@ AdaptiveWindowDifferentiator::AdaptiveWindowDifferentiator(int num_channels, con
       sum += power;
       power *= i;
     }
-    sums_(0, m) = s[0];  // the data's sums, rows 3-5, are filled by UpdateChannelIcub
-    sums_(1, m) = s[1];
-    sums_(2, m) = s[2];
     if (m >= 2) linear_inverse_[m] = (Eigen::Matrix2d() << s[0], s[1], s[1], s[2]).finished().inverse();
     if (m < kMinWindow) continue;
     Eigen::Matrix3d normal;
@@ -159,9 +153,9 @@ FORCESIM_TICK_CLONES void AdaptiveWindowDifferentiator::UpdateChannelIcub(int ch
   double y0 = head.sum(), y1 = head.dot(age_.head(shortest));
   double y2 = quadratic ? head.dot(age_squared_.head(shortest)) : 0.0;
   for (int m = shortest;; ++m) {
-    sums_(3, m) = y0;
-    sums_(4, m) = y1;
-    sums_(5, m) = y2;
+    data_sums_(0, m) = y0;
+    data_sums_(1, m) = y1;
+    data_sums_(2, m) = y2;
     if (m == longest) break;
     const double z = window_(m);
     y0 += z;
@@ -173,7 +167,7 @@ FORCESIM_TICK_CLONES void AdaptiveWindowDifferentiator::UpdateChannelIcub(int ch
     const int first = std::max(w - 1, 2), last = std::min(w + 1, n);
     double c1 = 0;
     for (int m = first; m <= last; ++m) {
-      const Eigen::Vector2d c = linear_inverse_[m] * Eigen::Vector2d(sums_(3, m), sums_(4, m));
+      const Eigen::Vector2d c = linear_inverse_[m] * Eigen::Vector2d(data_sums_(0, m), data_sums_(1, m));
       c1 = c(1);
       if (m > 2 && !FitsWithin<false>(window_, m, c(0), c(1), 0, settings_.threshold)) {
         w = m;
@@ -187,7 +181,7 @@ FORCESIM_TICK_CLONES void AdaptiveWindowDifferentiator::UpdateChannelIcub(int ch
     const int first = std::max(w - 1, kMinWindow), last = std::min(w + 1, n);
     Eigen::Vector3d c = Eigen::Vector3d::Zero();
     for (int m = first; m <= last; ++m) {
-      c = quadratic_inverse_[m] * Eigen::Vector3d(sums_(3, m), sums_(4, m), sums_(5, m));
+      c = quadratic_inverse_[m] * Eigen::Vector3d(data_sums_(0, m), data_sums_(1, m), data_sums_(2, m));
       if (m > kMinWindow && !FitsWithin<true>(window_, m, c(0), c(1), c(2), settings_.threshold)) {
         w = m;
         break;
@@ -206,7 +200,7 @@ FORCESIM_TICK_CLONES void AdaptiveWindowDifferentiator::UpdateChannel(int channe
   int acceleration_window = 0;
   bool linear_growing = n >= 2 && settings_.fits != AdaptiveWindowSettings::Fits::kAccelerationOnly;
   bool quadratic_growing = n >= kMinWindow && settings_.fits != AdaptiveWindowSettings::Fits::kVelocityOnly;
-  PowerSums p;  // the window's running sums, one sample longer each m
+  DataSums p;  // the window's running sums, one sample longer each m
   for (int m = 1; m <= n && (linear_growing || quadratic_growing); ++m) {
     p.Add(m - 1, window_(m - 1));
     // Linear fit z = c0 + c1 i; time runs against age (t = -i dt), so dz/dt = -c1 / dt. A window of

@@ -95,9 +95,9 @@ class AdaptiveWindowDifferentiator {
   bool icub_windows_started_ = false;  // Search::kIcub: the windows have been set to N
   // One channel's window, newest first, relative to the newest sample (conditioning).
   Eigen::VectorXd window_;
-  // Sums s0, s1, s2 (constant) and y0, y1, y2 (UpdateChannelIcub) of the normal equations for each
-  // window length (column m).
-  Eigen::Matrix<double, 6, Eigen::Dynamic> sums_;
+  // The data's sums y_p = sum i^p z_i (row p = 0..2) of the normal equations for each window
+  // length (column m), as UpdateChannelIcub tries them (the ages' sums are in the inverses below).
+  Eigen::Matrix<double, 3, Eigen::Dynamic> data_sums_;
   // Ages 0 .. N-1 in samples and their squares, for the sums of UpdateChannelIcub.
   Eigen::VectorXd age_, age_squared_;
   // Inverse of the linear fit's normal matrix for a window of m samples, at index m (m >= 2).

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -148,7 +149,7 @@ void RejectPrintfDirectivesUrdfdomWouldFormat(const std::string& file, const std
     const std::string name = e->Value();
     if (std::find(std::begin(kFormatted), std::end(kFormatted), name) != std::end(kFormatted)) {
       for (const TiXmlAttribute* a = e->FirstAttribute(); a; a = a->Next()) {
-        if (std::string(a->Value()).find('%') == std::string::npos) continue;
+        if (!std::strchr(a->Value(), '%')) continue;
         Fail(file, "<" + name + "> (line " + std::to_string(e->Row()) + ") attribute '" + a->Name() + "'",
              std::string("expected ") + (name == "material" ? "a name" : "numbers") + " without '%', got '" +
                  a->Value() + "'");

@@ -135,8 +135,9 @@ TEST_F(BrokenUrdf, PercentSignsUrdfdomWouldFormatAreRefused) {
   ExpectError("<link name=\"a\"><inertial><mass value=\"%n\"/></inertial></link>", {"<mass>", "'value'", "'%n'"});
   ExpectError("<material name=\"50% grey\"><color rgba=\"x\"/></material>" + Link("a", Inertial(1, 1, 1, 1)),
               {"<material>", "expected a name without '%'"});
-  // urdfdom's TinyXML folds a decimal character reference modulo 256: "&#4294967333;" is a '%'
-  // to it (tinyxml2 refuses the reference), so the guard must see that tree, not tinyxml2's.
+  // Outside its UTF-8 mode (no XML declaration here) urdfdom's TinyXML keeps a character
+  // reference's low byte: "&#4294967333;" is a '%' to it, while tinyxml2 drops the reference, so
+  // the guard must see TinyXML's tree, not tinyxml2's.
   ExpectError(Link("a", Inertial(1, 1, 1, 1)) + Link("b", Inertial(1, 1, 1, 1)) +
                   "<joint name=\"j\" type=\"fixed\"><origin xyz=\"0 0 &#4294967333;x.&#4294967333;x\"/><parent "
                   "link=\"a\"/><child link=\"b\"/></joint>",

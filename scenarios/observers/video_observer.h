@@ -50,7 +50,6 @@ class VideoObserver : public RunObserver {
   float inset_time_[sim::InsetPlot::kMaxPoints] = {}, inset_estimate_[sim::InsetPlot::kMaxPoints] = {},
         inset_truth_[sim::InsetPlot::kMaxPoints] = {};
 
-
   // Shared with the render thread, under mutex_.
   std::mutex mutex_;
   std::condition_variable changed_;
