@@ -14,6 +14,7 @@ add_library(forcesim_scenarios
   csv_reader.cc
   offline_estimation.cc
   run_plots.cc
+  gnuplot_jobs.cc
   plot_decimation.cc
   video_overlays.cc
   robot_config.cc

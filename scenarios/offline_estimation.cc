@@ -237,7 +237,9 @@ OfflineSummary RunOfflineEstimation(const OfflineOptions& o, const RobotConfig& 
     for (size_t g = 0; g < subgraph_touched.size(); ++g)
       if (subgraph_touched[g]) selection.subgraphs.push_back(static_cast<int>(g));
     try {
-      summary.plots = WriteRunPlots(o.output_dir, model, selection, plot_streams, plot_estimates, /*with_truth=*/false);
+      const PlotScript plots = WriteRunPlots(o.output_dir, model, selection, plot_streams, plot_estimates, /*with_truth=*/false);
+      DrawPlots(plots);
+      summary.plots = plots.pngs;
       plots_line = "plots: " + (fs::path(o.output_dir) / "plots").string() + "/ (gnuplot script plots.gp)\n";
     } catch (const std::runtime_error& e) {
       plots_line = std::string("plots: not drawn: ") + e.what() + "\n";

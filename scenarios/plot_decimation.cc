@@ -55,17 +55,28 @@ long MinMaxDecimator::num_rows() const {
 }
 
 void MinMaxDecimator::Write(const std::string& path, const std::vector<std::string>& columns) const {
+  std::vector<int> all(num_series_);
+  for (int s = 0; s < num_series_; ++s) all[s] = s;
+  Write(path, columns, all);
+}
+
+void MinMaxDecimator::Write(const std::string& path, const std::vector<std::string>& columns,
+                            const std::vector<int>& series) const {
   if (static_cast<int>(columns.size()) != num_series_)
     throw std::logic_error(path + ": " + std::to_string(columns.size()) + " column names for " +
                            std::to_string(num_series_) + " series");
   std::vector<std::string> header{"time [s]"};
-  header.insert(header.end(), columns.begin(), columns.end());
+  for (int s : series) {
+    if (s < 0 || s >= num_series_) throw std::logic_error(path + ": no series " + std::to_string(s));
+    header.push_back(columns[s]);
+  }
   CsvWriter csv(path, header, kPlotSignificantDigits);
   MinMaxDecimator open = *this;  // the open bucket is written without changing this one
   open.CloseBucket();
   for (size_t r = 0; r < open.times_.size(); ++r) {
     csv.Add(open.times_[r]);
-    for (int s = 0; s < num_series_; ++s) csv.Add(open.rows_[r * num_series_ + s]);
+    const double* row = &open.rows_[r * num_series_];
+    for (int s : series) csv.Add(row[s]);
     csv.EndRow();
   }
   csv.Close();

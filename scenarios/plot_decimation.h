@@ -25,6 +25,9 @@ class MinMaxDecimator {
   // Writes "time,<columns>" and the rows; throws std::runtime_error naming the path when it
   // cannot be written, std::logic_error when columns.size() != num_series().
   void Write(const std::string& path, const std::vector<std::string>& columns) const;
+  // The same with only the given series (indices, in the file's order): a plot's own small file,
+  // which gnuplot reads once per curve. columns: every series' name.
+  void Write(const std::string& path, const std::vector<std::string>& columns, const std::vector<int>& series) const;
 
   int num_series() const { return num_series_; }
   long num_rows() const;  // rows Write() would write

@@ -24,15 +24,6 @@ int ColumnStartingWith(const std::vector<std::string>& columns, const std::strin
 
 std::string Quoted(const std::string& s) { return "'" + s + "'"; }
 
-void RunGnuplot(const std::string& run_dir, const std::string& script) {
-  const std::string log = script.substr(0, script.size() - 3) + ".log";
-  const std::string command = "cd '" + run_dir + "' && gnuplot " + script + " 2> " + log;
-  const int status = std::system(command.c_str());
-  if (status != 0)
-    throw std::runtime_error(run_dir + "/" + script + ": gnuplot failed (exit status " + std::to_string(status) + ", see " +
-                             log + "); install Debian's gnuplot-nox");
-}
-
 const char* kGnuplotPreamble =
     "set datafile separator ','\nset terminal pngcairo size 1400,1000 font ',10' noenhanced\nset grid\n"
     "set key top right font ',8'\nset xlabel 'time [s]'\n";
@@ -75,124 +66,154 @@ void RunPlotEstimateRow(const estimator::EogData& e, const std::vector<bool>* tr
   }
 }
 
-std::vector<std::string> WriteRunPlots(const std::string& run_dir, const estimator::EogModel& model,
-                                       const PlotSelection& selection, const MinMaxDecimator& streams,
-                                       const MinMaxDecimator& estimates, bool with_truth) {
+PlotScript WriteRunPlots(const std::string& run_dir, const estimator::EogModel& model, const PlotSelection& selection,
+                         const MinMaxDecimator& streams, const MinMaxDecimator& estimates, bool with_truth) {
   const auto stream_columns = RunPlotStreamColumns(model);
   const auto estimate_columns = RunPlotEstimateColumns(model);
-  fs::create_directories(fs::path(run_dir) / "plots");
-  streams.Write((fs::path(run_dir) / "plots" / "plot_streams.csv").string(), stream_columns);
-  estimates.Write((fs::path(run_dir) / "plots" / "plot_estimates.csv").string(), estimate_columns);
-  // gnuplot columns: the time is column 1
-  auto stream = [&](const std::string& prefix) { return 1 + ColumnStartingWith(stream_columns, prefix); };
-  auto estimate = [&](const std::string& prefix) { return 1 + ColumnStartingWith(estimate_columns, prefix); };
-  std::vector<std::string> pngs;
-  std::ofstream gp(fs::path(run_dir) / "plots.gp");
+  const fs::path plots = fs::path(run_dir) / "plots";
+  fs::create_directories(plots);
+  PlotScript script{run_dir, "plots.gp", {}};
+  // Each figure reads files of its own with only the series it draws (gnuplot parses every field
+  // of a row for every curve): `series` are indices into the decimator's columns, the file's
+  // gnuplot column of series k is k + 2.
+  auto write = [&](const MinMaxDecimator& d, const std::vector<std::string>& columns, const std::string& file,
+                   const std::vector<int>& series) {
+    d.Write((plots / file).string(), columns, series);
+    return "'plots/" + file + "'";
+  };
+  auto find = [](const std::vector<std::string>& columns, const std::string& prefix) {
+    return ColumnStartingWith(columns, prefix) - 1;
+  };
+  std::ofstream gp(fs::path(run_dir) / script.script);
   gp << "# gnuplot script written by icub_forcesim_run; run from the run folder: gnuplot plots.gp\n"
-     << "# data: plots/plot_streams.csv (every tick) and plots/plot_estimates.csv (every estimator update), each\n"
-     << "# min/max-decimated to about 2000 rows (two rows per bucket of ticks: its minimum, then its maximum)\n"
-     << kGnuplotPreamble << "streams = 'plots/plot_streams.csv'\nestimates = 'plots/plot_estimates.csv'\n";
+     << "# data: plots/*.csv, the run's streams (every tick) and estimates (every estimator update) min/max-decimated\n"
+     << "# to about 2000 rows (two rows per bucket of ticks: its minimum, then its maximum), one pair of files per figure\n"
+     << kGnuplotPreamble;
   const char* axes[] = {"x", "y", "z"};
   const char* colours[] = {"#d62728", "#2ca02c", "#1f77b4"};
 
   // F/T: measured (thin) and predicted with nothing touching (thick), per sensor.
-  gp << "set output 'plots/ft_prediction.png'\nset multiplot layout 2,2 title "
-        "'F/T sensors: measured (thin) and predicted by the model with no contact (thick), sensor frame'\n";
-  for (const auto& s : model.ft_sensors()) {
-    gp << "set title " << Quoted(s.name) << "\nset ylabel 'force [N]'\nplot ";
-    for (int k = 0; k < 3; ++k) {
-      const std::string axis = std::string(".force.") + axes[k];
-      gp << (k ? ", " : "") << "streams skip 1 using 1:" << stream("ft." + s.name + axis) << " with lines lw 0.6 lc rgb '"
-         << colours[k] << "' title 'f_" << axes[k] << " measured', estimates skip 1 using 1:"
-         << estimate("ft_predicted." + s.name + axis) << " with lines lw 2 lc rgb '" << colours[k] << "' dt 2 title 'f_"
-         << axes[k] << " predicted'";
+  {
+    std::vector<int> measured, predicted;
+    for (const auto& s : model.ft_sensors())
+      for (const char* a : axes) {
+        const std::string axis = std::string(".force.") + a;
+        measured.push_back(find(stream_columns, "ft." + s.name + axis));
+        predicted.push_back(find(estimate_columns, "ft_predicted." + s.name + axis));
+      }
+    const std::string measured_file = write(streams, stream_columns, "ft_measured.csv", measured);
+    const std::string predicted_file = write(estimates, estimate_columns, "ft_predicted.csv", predicted);
+    gp << "set output 'plots/ft_prediction.png'\nset multiplot layout 2,2 title "
+          "'F/T sensors: measured (thin) and predicted by the model with no contact (thick), sensor frame'\n";
+    for (size_t i = 0; i < model.ft_sensors().size(); ++i) {
+      gp << "set title " << Quoted(model.ft_sensors()[i].name) << "\nset ylabel 'force [N]'\nplot ";
+      for (int k = 0; k < 3; ++k) {
+        const size_t column = 2 + 3 * i + k;
+        gp << (k ? ", " : "") << measured_file << " skip 1 using 1:" << column << " with lines lw 0.6 lc rgb '"
+           << colours[k] << "' title 'f_" << axes[k] << " measured', " << predicted_file << " skip 1 using 1:" << column
+           << " with lines lw 2 lc rgb '" << colours[k] << "' dt 2 title 'f_" << axes[k] << " predicted'";
+      }
+      gp << "\n";
     }
-    gp << "\n";
+    gp << "unset multiplot\n";
+    script.pngs.push_back((plots / "ft_prediction.png").string());
   }
-  gp << "unset multiplot\n";
-  pngs.push_back((fs::path(run_dir) / "plots" / "ft_prediction.png").string());
 
   // Joint torques: true (thin) and estimated (thick, dashed).
   if (!selection.joints.empty()) {
+    std::vector<int> truth, estimated;
+    for (int j : selection.joints) {
+      const std::string& name = model.joint_names()[j];
+      truth.push_back(find(stream_columns, "tau." + name + " "));
+      estimated.push_back(find(estimate_columns, "tau_hat." + name + " "));
+    }
+    const std::string truth_file = with_truth ? write(streams, stream_columns, "joint_torques_true.csv", truth) : "";
+    const std::string estimated_file = write(estimates, estimate_columns, "joint_torques_estimated.csv", estimated);
     const int rows = (static_cast<int>(selection.joints.size()) + 1) / 2;
     gp << "set output 'plots/joint_torques.png'\nset multiplot layout " << rows << ",2 title "
        << Quoted(with_truth ? "Joint torques: true (thin) and estimated by the EOG (thick, dashed)"
                             : "Joint torques estimated by the EOG")
        << "\nset ylabel 'torque [N m]'\n";
-    for (int j : selection.joints) {
-      const std::string& name = model.joint_names()[j];
-      gp << "set title " << Quoted(name) << "\nplot ";
-      if (with_truth)
-        gp << "streams skip 1 using 1:" << stream("tau." + name + " ") << " with lines lw 0.8 lc rgb 'black' title 'true', ";
-      gp << "estimates skip 1 using 1:" << estimate("tau_hat." + name + " ")
-         << " with lines lw 2 dt 2 lc rgb '#ff7f0e' title 'estimated'\n";
+    for (size_t k = 0; k < selection.joints.size(); ++k) {
+      gp << "set title " << Quoted(model.joint_names()[selection.joints[k]]) << "\nplot ";
+      if (with_truth) gp << truth_file << " skip 1 using 1:" << 2 + k << " with lines lw 0.8 lc rgb 'black' title 'true', ";
+      gp << estimated_file << " skip 1 using 1:" << 2 + k << " with lines lw 2 dt 2 lc rgb '#ff7f0e' title 'estimated'\n";
     }
     gp << "unset multiplot\n";
-    pngs.push_back((fs::path(run_dir) / "plots" / "joint_torques.png").string());
+    script.pngs.push_back((plots / "joint_torques.png").string());
   }
 
-  // External forces where a contact was graded: true (thin) and estimated (thick, dashed).
+  // External forces where a contact was graded: true (thin) and estimated (thick, dashed); the
+  // file holds per sub-graph the true force x, y, z, then the estimated one.
   if (!selection.subgraphs.empty()) {
+    std::vector<int> series;
+    for (int g : selection.subgraphs) {
+      const std::string& sub = model.subgraphs()[g].default_link;
+      for (const char* kind : {"external_true.", "external_hat."})
+        for (const char* a : axes) series.push_back(find(estimate_columns, kind + sub + ".force." + a));
+    }
+    const std::string file = write(estimates, estimate_columns, "external_forces.csv", series);
     gp << "set output 'plots/external_wrench.png'\nset multiplot layout " << selection.subgraphs.size() << ",1 title "
        << Quoted(with_truth ? "External force at the contact: true (thin) and estimated (thick, dashed), contact link frame"
                             : "External force at the contact, estimated, contact link frame")
        << "\nset ylabel 'force [N]'\n";
-    for (int g : selection.subgraphs) {
-      const std::string& sub = model.subgraphs()[g].default_link;
-      gp << "set title " << Quoted("sub-graph of " + sub) << "\nplot ";
+    for (size_t i = 0; i < selection.subgraphs.size(); ++i) {
+      gp << "set title " << Quoted("sub-graph of " + model.subgraphs()[selection.subgraphs[i]].default_link) << "\nplot ";
       for (int k = 0; k < 3; ++k) {
-        const std::string axis = std::string(".force.") + axes[k];
+        const size_t true_column = 2 + 6 * i + k;
         gp << (k ? ", " : "");
         if (with_truth)
-          gp << "estimates skip 1 using 1:" << estimate("external_true." + sub + axis) << " with lines lw 0.8 lc rgb '"
-             << colours[k] << "' title 'f_" << axes[k] << " true', ";
-        gp << "estimates skip 1 using 1:" << estimate("external_hat." + sub + axis) << " with lines lw 2 dt 2 lc rgb '"
-           << colours[k] << "' title 'f_" << axes[k] << " estimated'";
+          gp << file << " skip 1 using 1:" << true_column << " with lines lw 0.8 lc rgb '" << colours[k] << "' title 'f_"
+             << axes[k] << " true', ";
+        gp << file << " skip 1 using 1:" << true_column + 3 << " with lines lw 2 dt 2 lc rgb '" << colours[k]
+           << "' title 'f_" << axes[k] << " estimated'";
       }
       gp << "\n";
     }
     gp << "unset multiplot\n";
-    pngs.push_back((fs::path(run_dir) / "plots" / "external_wrench.png").string());
+    script.pngs.push_back((plots / "external_wrench.png").string());
   }
   gp.close();
-  RunGnuplot(run_dir, "plots.gp");
-  return pngs;
+  if (!gp) throw std::runtime_error(run_dir + "/plots.gp: file: cannot be written");
+  return script;
 }
 
-std::vector<std::string> WriteControlPlots(const std::string& run_dir, const std::vector<std::string>& joints) {
+std::string ControlPlotDataFile(const std::string& joint) { return "plots/control_" + joint + ".csv"; }
+
+PlotScript WriteControlPlots(const std::string& run_dir, const std::vector<std::string>& joints) {
   if (joints.empty()) return {};
   fs::create_directories(fs::path(run_dir) / "plots");
   std::ofstream gp(fs::path(run_dir) / "control_plots.gp");
   gp << "# gnuplot script written by icub_forcesim_run; run from the run folder: gnuplot control_plots.gp\n"
-     << kGnuplotPreamble << "data = 'plots/control_plot_data.csv'\n";
+     << "# data: plots/control_<joint>.csv: time, q_ref, q_true [deg], tau_desired, tau_hat_seen, tau_true [N m]\n"
+     << kGnuplotPreamble;
   const int rows = (static_cast<int>(joints.size()) + 1) / 2;
   gp << "set output 'plots/control_positions.png'\nset multiplot layout " << rows
      << ",2 title 'Controlled joints: reference (dashed) and true position (solid)'\nset ylabel 'position [deg]'\n";
-  for (size_t k = 0; k < joints.size(); ++k) {
-    const int first = 2 + 5 * static_cast<int>(k);  // q_ref of joint k
-    gp << "set title " << Quoted(joints[k]) << "\nplot data skip 1 using 1:($" << first
-       << "*180/pi) with lines lw 2 dt 2 lc rgb 'black' title 'reference', data skip 1 using 1:($" << first + 1
-       << "*180/pi) with lines lw 1 lc rgb '#d62728' title 'true'\n";
+  for (const std::string& joint : joints) {
+    const std::string data = Quoted(ControlPlotDataFile(joint));
+    gp << "set title " << Quoted(joint) << "\nplot " << data
+       << " skip 1 using 1:2 with lines lw 2 dt 2 lc rgb 'black' title 'reference', " << data
+       << " skip 1 using 1:3 with lines lw 1 lc rgb '#d62728' title 'true'\n";
   }
   gp << "unset multiplot\n";
   gp << "set output 'plots/control_torques.png'\nset multiplot layout " << rows
      << ",2 title 'Controlled joints: desired torque tau_d (dashed), virtual torque as the law saw it (orange), true "
         "torque (black)'\nset ylabel 'torque [N m]'\n";
-  for (size_t k = 0; k < joints.size(); ++k) {
-    const int first = 2 + 5 * static_cast<int>(k);
-    gp << "set title " << Quoted(joints[k]) << "\nplot data skip 1 using 1:" << first + 4
-       << " with lines lw 0.8 lc rgb 'black' title 'true', data skip 1 using 1:" << first + 3
-       << " with lines lw 1 lc rgb '#ff7f0e' title 'virtual (seen)', data skip 1 using 1:" << first + 2
-       << " with lines lw 2 dt 2 lc rgb '#1f77b4' title 'desired'\n";
+  for (const std::string& joint : joints) {
+    const std::string data = Quoted(ControlPlotDataFile(joint));
+    gp << "set title " << Quoted(joint) << "\nplot " << data
+       << " skip 1 using 1:6 with lines lw 0.8 lc rgb 'black' title 'true', " << data
+       << " skip 1 using 1:5 with lines lw 1 lc rgb '#ff7f0e' title 'virtual (seen)', " << data
+       << " skip 1 using 1:4 with lines lw 2 dt 2 lc rgb '#1f77b4' title 'desired'\n";
   }
   gp << "unset multiplot\n";
   gp.close();
-  RunGnuplot(run_dir, "control_plots.gp");
-  return {(fs::path(run_dir) / "plots" / "control_positions.png").string(),
-          (fs::path(run_dir) / "plots" / "control_torques.png").string()};
+  return {run_dir, "control_plots.gp", {(fs::path(run_dir) / "plots" / "control_positions.png").string(),
+          (fs::path(run_dir) / "plots" / "control_torques.png").string()}};
 }
 
-std::vector<std::string> WriteExternalFtPlots(const std::string& run_dir, const std::vector<std::string>& joints) {
+PlotScript WriteExternalFtPlots(const std::string& run_dir, const std::vector<std::string>& joints) {
   fs::create_directories(fs::path(run_dir) / "plots");
   std::ofstream gp(fs::path(run_dir) / "external_ft_plots.gp");
   gp << "# gnuplot script written by icub_forcesim_run; run from the run folder: gnuplot external_ft_plots.gp\n"
@@ -220,13 +241,12 @@ std::vector<std::string> WriteExternalFtPlots(const std::string& run_dir, const 
     gp << "unset multiplot\n";
   }
   gp.close();
-  RunGnuplot(run_dir, "external_ft_plots.gp");
-  std::vector<std::string> pngs{(fs::path(run_dir) / "plots" / "external_ft_wrench.png").string()};
-  if (!joints.empty()) pngs.push_back((fs::path(run_dir) / "plots" / "external_ft_torques.png").string());
-  return pngs;
+  PlotScript script{run_dir, "external_ft_plots.gp", {(fs::path(run_dir) / "plots" / "external_ft_wrench.png").string()}};
+  if (!joints.empty()) script.pngs.push_back((fs::path(run_dir) / "plots" / "external_ft_torques.png").string());
+  return script;
 }
 
-std::vector<std::string> WriteJointTorqueSensorPlots(const std::string& run_dir, const std::vector<std::string>& chain,
+PlotScript WriteJointTorqueSensorPlots(const std::string& run_dir, const std::vector<std::string>& chain,
                                                      const std::vector<std::string>& sensed) {
   fs::create_directories(fs::path(run_dir) / "plots");
   std::ofstream gp(fs::path(run_dir) / "joint_torque_sensor_plots.gp");
@@ -264,12 +284,11 @@ std::vector<std::string> WriteJointTorqueSensorPlots(const std::string& run_dir,
        << " with points pt 7 ps 0.3 lc rgb '#1f77b4' title 'w_tau'\n";
   gp << "unset multiplot\n";
   gp.close();
-  RunGnuplot(run_dir, "joint_torque_sensor_plots.gp");
-  return {(fs::path(run_dir) / "plots" / "joint_torque_sensors.png").string(),
-          (fs::path(run_dir) / "plots" / "joint_torque_wrench.png").string()};
+  return {run_dir, "joint_torque_sensor_plots.gp", {(fs::path(run_dir) / "plots" / "joint_torque_sensors.png").string(),
+          (fs::path(run_dir) / "plots" / "joint_torque_wrench.png").string()}};
 }
 
-std::vector<std::string> WriteContactDetectionPlots(const std::string& run_dir, const std::vector<std::string>& sensors,
+PlotScript WriteContactDetectionPlots(const std::string& run_dir, const std::vector<std::string>& sensors,
                                                     bool wrench_residual) {
   fs::create_directories(fs::path(run_dir) / "plots");
   std::ofstream gp(fs::path(run_dir) / "contact_detection_plots.gp");
@@ -292,11 +311,10 @@ std::vector<std::string> WriteContactDetectionPlots(const std::string& run_dir, 
   }
   gp << "unset multiplot\n";
   gp.close();
-  RunGnuplot(run_dir, "contact_detection_plots.gp");
-  return {(fs::path(run_dir) / "plots" / "contact_detection.png").string()};
+  return {run_dir, "contact_detection_plots.gp", {(fs::path(run_dir) / "plots" / "contact_detection.png").string()}};
 }
 
-std::vector<std::string> WriteLimbContactPlots(const std::string& run_dir, const std::vector<std::string>& subgraphs,
+PlotScript WriteLimbContactPlots(const std::string& run_dir, const std::vector<std::string>& subgraphs,
                                                const std::vector<int>& drawn) {
   if (drawn.empty()) return {};
   fs::create_directories(fs::path(run_dir) / "plots");
@@ -321,11 +339,10 @@ std::vector<std::string> WriteLimbContactPlots(const std::string& run_dir, const
   }
   gp << "unset multiplot\n";
   gp.close();
-  RunGnuplot(run_dir, "limb_contact_plots.gp");
-  return {(fs::path(run_dir) / "plots" / "limb_contacts.png").string()};
+  return {run_dir, "limb_contact_plots.gp", {(fs::path(run_dir) / "plots" / "limb_contacts.png").string()}};
 }
 
-std::vector<std::string> WriteStiffnessPlots(const std::string& run_dir, const std::vector<StiffnessPlotPhase>& phases) {
+PlotScript WriteStiffnessPlots(const std::string& run_dir, const std::vector<StiffnessPlotPhase>& phases) {
   if (phases.empty()) return {};
   constexpr double kDeg = 180.0 / M_PI;
   fs::create_directories(fs::path(run_dir) / "plots");
@@ -389,9 +406,8 @@ std::vector<std::string> WriteStiffnessPlots(const std::string& run_dir, const s
        << colours[k % 6] << "' title " << Quoted(joints[k]);
   gp << ", x with lines lw 1 dt 2 lc rgb 'black' title 'desired'\n";
   gp.close();
-  RunGnuplot(run_dir, "stiffness_plots.gp");
-  return {(fs::path(run_dir) / "plots" / "stiffness_fit.png").string(),
-          (fs::path(run_dir) / "plots" / "stiffness_measured.png").string()};
+  return {run_dir, "stiffness_plots.gp", {(fs::path(run_dir) / "plots" / "stiffness_fit.png").string(),
+          (fs::path(run_dir) / "plots" / "stiffness_measured.png").string()}};
 }
 
 }  // namespace forcesim::scenarios

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "scenarios/csv_writer.h"
+#include "scenarios/gnuplot_jobs.h"
 #include "scenarios/observers/contact_detection_observer.h"
 #include "scenarios/observers/control_observer.h"
 #include "scenarios/observers/csv_observer.h"
@@ -70,8 +71,11 @@ RunSummary RunScenario(const Scenario& scenario, const RunOptions& options) {
   Session session(scenario);
   const bool csv = options.csv && scenario.output.csv;
   const bool video = options.video && scenario.output.video.enabled;
-  // Observer order matters: grading before the CSV files that record its truth, the CSV files
-  // closed before the plots read them.
+  // Observer order matters: grading before the files that record its truth; the observers that
+  // draw plots before the CSV files, so that gnuplot draws (on `plot_jobs`, in the background)
+  // while the CSV writers finish.
+  GnuplotJobs plot_jobs;
+  const bool plots = csv && options.plots;
   std::vector<std::unique_ptr<RunObserver>> owned;
   auto add = [&](std::unique_ptr<RunObserver> o) {
     owned.push_back(std::move(o));
@@ -81,27 +85,27 @@ RunSummary RunScenario(const Scenario& scenario, const RunOptions& options) {
   GradingObserver* grading = nullptr;
   if (session.has_estimator()) grading = static_cast<GradingObserver*>(add(std::make_unique<GradingObserver>(session)));
   if (session.contact_detector())
-    add(std::make_unique<ContactDetectionObserver>(session, csv ? output_dir : std::string(), csv && options.plots));
-  if (csv) add(std::make_unique<CsvObserver>(session, output_dir, scenario.output.csv_every_ticks, grading));
-  if (grading && csv && options.plots) add(std::make_unique<PlotObserver>(session, output_dir, *grading));
-  // after the CSV observer (its summary lines and files come after the streams')
+    add(std::make_unique<ContactDetectionObserver>(session, csv ? output_dir : std::string(), plots, &plot_jobs));
+  if (grading && plots) add(std::make_unique<PlotObserver>(session, output_dir, *grading, &plot_jobs));
   if (!scenario.controllers.empty())
     add(std::make_unique<ControlObserver>(session, csv ? output_dir : std::string(), scenario.output.csv_every_ticks,
-                                          csv && options.plots));
+                                          plots, &plot_jobs));
   {
-    auto stiffness = std::make_unique<StiffnessObserver>(session, csv ? output_dir : std::string(), csv && options.plots);
+    auto stiffness = std::make_unique<StiffnessObserver>(session, csv ? output_dir : std::string(), plots, &plot_jobs);
     if (!stiffness->empty()) add(std::move(stiffness));
   }
   if (scenario.external_ft && session.has_estimator())
-    add(std::make_unique<ExternalFtObserver>(session, csv ? output_dir : std::string(), csv && options.plots));
+    add(std::make_unique<ExternalFtObserver>(session, csv ? output_dir : std::string(), plots, &plot_jobs));
   if (scenario.output.limb_contacts && session.has_estimator())
-    add(std::make_unique<LimbContactObserver>(session, csv ? output_dir : std::string(), csv && options.plots));
+    add(std::make_unique<LimbContactObserver>(session, csv ? output_dir : std::string(), plots, &plot_jobs));
+  if (csv) add(std::make_unique<CsvObserver>(session, output_dir, scenario.output.csv_every_ticks, grading));
   if (video) add(std::make_unique<VideoObserver>(session, output_dir));
   if (options.progress) add(std::make_unique<ProgressObserver>(*options.progress));
   std::vector<RunObserver*> observers;
   for (const auto& o : owned) observers.push_back(o.get());
 
   RunSummary summary = RunSession(session, observers, options.stop);
+  plot_jobs.Finish(summary);
   summary.output_dir = output_dir;
   summary.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
 

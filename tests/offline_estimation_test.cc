@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -56,40 +57,52 @@ TEST_F(OfflineEstimation, ReproducesTheOnlineEstimatesExactly) {
   for (const char* png : {"ft_prediction.png", "joint_torques.png", "external_wrench.png"})
     EXPECT_TRUE(fs::exists(o.output_dir + "/plots/" + png)) << png;
   EXPECT_EQ(summary.plots.size(), 3u);
-  for (const char* file : {"plot_streams.csv", "plot_estimates.csv"}) {
-    std::istringstream online_rows(ReadFile(run_dir_ + "/plots/" + file));
-    std::istringstream offline_rows(ReadFile(o.output_dir + "/plots/" + file));
-    std::string a, b;
-    std::vector<std::string> header;
-    long rows = 0, compared = 0, truth_fields = 0;
-    while (std::getline(online_rows, a)) {
-      ASSERT_TRUE(std::getline(offline_rows, b)) << file << " has fewer rows offline";
-      std::vector<std::string> fa, fb;
-      std::stringstream sa(a), sb(b);
-      for (std::string f; std::getline(sa, f, ',');) fa.push_back(f);
-      for (std::string f; std::getline(sb, f, ',');) fb.push_back(f);
-      ASSERT_EQ(fa.size(), fb.size()) << file << " row " << rows;
-      if (rows++ == 0) {
-        header = fa;
-        EXPECT_EQ(fa, fb) << file;
-        continue;
-      }
-      for (size_t c = 0; c < fa.size(); ++c) {
-        const bool truth = header[c].rfind("tau.", 0) == 0 || header[c].rfind("external_true.", 0) == 0;
+  // Each figure's data file: the columns both hold equal field by field, the truth NaN offline.
+  // The joints drawn are chosen by the true torque online and by the estimated one offline, so
+  // only the F/T files must have the same columns.
+  auto read_fields = [](const std::string& path) {
+    std::vector<std::vector<std::string>> rows;
+    std::istringstream text(ReadFile(path));
+    for (std::string line; std::getline(text, line);) {
+      std::vector<std::string> fields;
+      std::stringstream s(line);
+      for (std::string f; std::getline(s, f, ',');) fields.push_back(f);
+      rows.push_back(fields);
+    }
+    return rows;
+  };
+  for (const char* file : {"ft_measured.csv", "ft_predicted.csv", "joint_torques_estimated.csv", "external_forces.csv"}) {
+    const auto online = read_fields(run_dir_ + "/plots/" + file);
+    const auto offline = read_fields(o.output_dir + "/plots/" + file);
+    ASSERT_GT(online.size(), 1000u) << file;
+    ASSERT_EQ(online.size(), offline.size()) << file;
+    if (std::string(file).rfind("ft_", 0) == 0) {
+      EXPECT_EQ(online[0], offline[0]) << file;
+    }
+    long compared = 0, truth_fields = 0;
+    for (size_t c = 0; c < offline[0].size(); ++c) {
+      const auto in_online = std::find(online[0].begin(), online[0].end(), offline[0][c]);
+      if (in_online == online[0].end()) continue;
+      const size_t oc = in_online - online[0].begin();
+      const bool truth = offline[0][c].rfind("external_true.", 0) == 0;
+      for (size_t r = 1; r < offline.size(); ++r) {
+        ASSERT_EQ(offline[r].size(), offline[0].size()) << file << " row " << r;
         if (truth) {
-          EXPECT_EQ(fb[c], "nan") << file << " row " << rows << " " << header[c];
+          EXPECT_EQ(offline[r][c], "nan") << file << " row " << r << " " << offline[0][c];
           ++truth_fields;
         } else {
-          EXPECT_EQ(fa[c], fb[c]) << file << " row " << rows << " " << header[c];
+          EXPECT_EQ(online[r][oc], offline[r][c]) << file << " row " << r << " " << offline[0][c];
           ++compared;
         }
       }
     }
-    EXPECT_FALSE(std::getline(offline_rows, b)) << file << " has more rows offline";
-    EXPECT_GT(rows, 1000) << file;
-    EXPECT_GE(compared, 12 * (rows - 1)) << file;  // at least the four sensors' forces per row
-    EXPECT_GE(truth_fields, 15 * (rows - 1)) << file;  // the joints' or the five sub-graphs' truth
+    const long rows = static_cast<long>(offline.size()) - 1;
+    EXPECT_GE(compared, 4 * rows) << file;  // the time and at least three series
+    if (std::string(file) == "external_forces.csv") {
+      EXPECT_EQ(truth_fields, 3 * rows);
+    }
   }
+  EXPECT_FALSE(fs::exists(o.output_dir + "/plots/joint_torques_true.csv"));  // no truth offline
 }
 
 TEST_F(OfflineEstimation, BadLogsNameFileLineAndColumn) {

@@ -127,22 +127,36 @@ TEST(MinMaxDecimator, RunPlotDataKeepsTheStreamsExtremes) {
   const Table truth = Read(summary.output_dir + "/truth.csv");
   const Table sensors = Read(summary.output_dir + "/sensors.csv");
   const Table estimates = Read(summary.output_dir + "/estimates.csv");
-  const Table streams = Read(summary.output_dir + "/plots/plot_streams.csv");
-  const Table plotted_estimates = Read(summary.output_dir + "/plots/plot_estimates.csv");
-  EXPECT_LE(streams.rows.size(), 2001u);
-  EXPECT_GE(streams.rows.size(), 1000u);
   auto extremes = [](const Table& t, int column) {
     double lo = std::numeric_limits<double>::infinity(), hi = -lo;
     for (const auto& r : t.rows)
       if (std::isfinite(r[column])) lo = std::min(lo, r[column]), hi = std::max(hi, r[column]);
     return std::make_pair(lo, hi);
   };
+  // Every column of each figure's file against the same quantity in the run's CSV stream.
+  auto expect_file = [&](const std::string& file, const Table& source, size_t expected_columns) {
+    const Table plotted = Read(summary.output_dir + "/plots/" + file);
+    EXPECT_EQ(plotted.header.size(), expected_columns) << file;
+    EXPECT_LE(plotted.rows.size(), 2001u) << file;
+    EXPECT_GE(plotted.rows.size(), 1000u) << file;
+    for (size_t c = 1; c < plotted.header.size(); ++c) {
+      const std::string q = ColumnQuantity(plotted.header[c]);
+      ExpectPlotted(extremes(plotted, static_cast<int>(c)), extremes(source, source.Column(q)), file + ": " + q);
+    }
+    return plotted;
+  };
+  expect_file("ft_measured.csv", sensors, 1 + 12);
+  expect_file("ft_predicted.csv", estimates, 1 + 12);
+  const Table torques = expect_file("joint_torques_true.csv", truth, 1 + 6);
+  expect_file("joint_torques_estimated.csv", estimates, 1 + 6);
+  // the six joints whose true torque varies most: the pushed arm's and the torso's
   for (const std::string q : {"tau.l_elbow", "tau.l_shoulder_pitch", "tau.torso_pitch"})
-    ExpectPlotted(extremes(streams, streams.Column(q)), extremes(truth, truth.Column(q)), q);
-  for (const std::string q : {"ft.l_arm_ft.force.x", "ft.l_arm_ft.force.z", "ft.r_leg_ft.force.y"})
-    ExpectPlotted(extremes(streams, streams.Column(q)), extremes(sensors, sensors.Column(q)), q);
-  for (const std::string q : {"tau_hat.l_elbow", "ft_predicted.l_arm_ft.force.y"})
-    ExpectPlotted(extremes(plotted_estimates, plotted_estimates.Column(q)), extremes(estimates, estimates.Column(q)), q);
+    EXPECT_NE(std::find_if(torques.header.begin(), torques.header.end(),
+                           [&](const std::string& h) { return ColumnQuantity(h) == q; }),
+              torques.header.end())
+        << q;
+  const Table plotted_estimates = Read(summary.output_dir + "/plots/external_forces.csv");
+  ASSERT_EQ(plotted_estimates.header.size(), 1u + 6u);  // one graded sub-graph: true and estimated force
   // the estimated external force only where the estimate had a contact
   const int contacts = estimates.Column("external_hat.l_hand_dh_frame.contacts");
   const int fx = estimates.Column("external_hat.l_hand_dh_frame.wrench_on_link_at_point.force.x");

@@ -10,8 +10,9 @@
 
 namespace forcesim::scenarios {
 
-ContactDetectionObserver::ContactDetectionObserver(const Session& session, const std::string& output_dir, bool plots)
-    : output_dir_(output_dir), plots_(plots && !output_dir.empty()) {
+ContactDetectionObserver::ContactDetectionObserver(const Session& session, const std::string& output_dir, bool plots,
+                                                   GnuplotJobs* jobs)
+    : output_dir_(output_dir), plots_(plots && !output_dir.empty()), jobs_(jobs) {
   const estimator::EogModel& model = session.estimator_model();
   for (const auto& s : model.ft_sensors()) child_subgraph_.push_back(s.child_subgraph);
   const size_t n = child_subgraph_.size();
@@ -111,7 +112,7 @@ void ContactDetectionObserver::Finish(const Session& session, RunSummary& summar
       std::vector<std::string> sensors;
       for (const auto& s : session.estimator_model().ft_sensors()) sensors.push_back(s.name);
       try {
-        for (const auto& png : WriteContactDetectionPlots(output_dir_, sensors, wrench)) summary.files.push_back(png);
+        DrawOrStart(jobs_, WriteContactDetectionPlots(output_dir_, sensors, wrench), "contact plots   ", summary);
       } catch (const std::runtime_error& e) {
         summary.footer_lines += std::string("contact plots   not drawn: ") + e.what() + "\n";
       }

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "scenarios/csv_writer.h"
+#include "scenarios/gnuplot_jobs.h"
 #include "scenarios/run_observer.h"
 
 namespace forcesim::scenarios {
@@ -24,7 +25,8 @@ class ContactDetectionObserver : public RunObserver {
   };
 
   // output_dir empty: the grades only.
-  ContactDetectionObserver(const Session& session, const std::string& output_dir = "", bool plots = false);
+  ContactDetectionObserver(const Session& session, const std::string& output_dir = "", bool plots = false,
+                           GnuplotJobs* jobs = nullptr);
   void OnTick(const Session& session) override;
   void Finish(const Session& session, RunSummary& summary) override;
   const std::vector<SensorGrade>& grades() const { return grades_; }  // estimator F/T order
@@ -36,6 +38,7 @@ class ContactDetectionObserver : public RunObserver {
   std::vector<SensorGrade> grades_;
   std::string output_dir_;
   bool plots_ = false;
+  GnuplotJobs* jobs_ = nullptr;  // null: the plots are drawn in Finish()
   std::unique_ptr<CsvWriter> csv_;
 };
 

@@ -51,8 +51,9 @@ std::vector<std::string> ControlObserver::Columns(const Session& session) {
   return c;
 }
 
-ControlObserver::ControlObserver(const Session& session, const std::string& output_dir, int every_ticks, bool plots)
-    : output_dir_(output_dir), every_ticks_(every_ticks), plots_(plots) {
+ControlObserver::ControlObserver(const Session& session, const std::string& output_dir, int every_ticks, bool plots,
+                                 GnuplotJobs* jobs)
+    : output_dir_(output_dir), every_ticks_(every_ticks), plots_(plots), jobs_(jobs) {
   for (const ControllerSettings& s : session.scenario().controllers) {
     const controllers::ControlLawInfo* info = controllers::FindControlLaw(s.law);
     for (int j : s.setup.joints) {
@@ -185,22 +186,23 @@ void ControlObserver::Finish(const Session& session, RunSummary& summary) {
   for (size_t k : order) joints.push_back(names[grades_[k].joint]);
   try {
     std::filesystem::create_directories(output_dir_ + "/plots");
-    {
-      std::vector<std::string> columns = {"time [s]"};
-      for (size_t k : order)
-        for (const char* q : {"q_ref", "q_true", "tau_desired", "tau_hat_seen", "tau_true"})
-          columns.push_back(std::string(q) + "." + names[grades_[k].joint]);
-      CsvWriter data(output_dir_ + "/plots/control_plot_data.csv", columns, kPlotSignificantDigits);
-      const size_t width = 1 + 5 * grades_.size();
+    // one file per joint, positions in degrees: gnuplot reads a file once per curve and
+    // parses every field of it, and an expression in `using` costs it a signal mask per point
+    const size_t width = 1 + 5 * grades_.size();
+    for (size_t k : order) {
+      const std::string& joint = names[grades_[k].joint];
+      CsvWriter data(output_dir_ + "/" + ControlPlotDataFile(joint),
+                     {"time [s]", "q_ref [deg]", "q_true [deg]", "tau_desired [N m]", "tau_hat_seen [N m]", "tau_true [N m]"},
+                     kPlotSignificantDigits);
       for (size_t row = 0; row + width <= plot_rows_.size(); row += width) {
-        data.Add(plot_rows_[row]);
-        for (size_t k : order)
-          for (size_t c = 0; c < 5; ++c) data.Add(plot_rows_[row + 1 + 5 * k + c]);
+        const double* joint_row = &plot_rows_[row + 1 + 5 * k];
+        data.Add(plot_rows_[row]).Add(joint_row[0] * kDegrees).Add(joint_row[1] * kDegrees);
+        for (size_t c = 2; c < 5; ++c) data.Add(joint_row[c]);
         data.EndRow();
       }
       data.Close();
     }
-    for (const auto& png : WriteControlPlots(output_dir_, joints)) summary.files.push_back(png);
+    DrawOrStart(jobs_, WriteControlPlots(output_dir_, joints), "control plots   ", summary);
   } catch (const std::runtime_error& e) {
     summary.footer_lines += std::string("control plots   not drawn: ") + e.what() + "\n";
   }

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "scenarios/csv_writer.h"
+#include "scenarios/gnuplot_jobs.h"
 #include "scenarios/run_observer.h"
 
 namespace forcesim::scenarios {
@@ -36,7 +37,8 @@ class ControlObserver : public RunObserver {
 
   // output_dir empty: no CSV and no plots, the grades only. every_ticks: CSV rows every so many
   // ticks (as the other streams).
-  ControlObserver(const Session& session, const std::string& output_dir, int every_ticks, bool plots);
+  ControlObserver(const Session& session, const std::string& output_dir, int every_ticks, bool plots,
+                  GnuplotJobs* jobs = nullptr);
   void OnTick(const Session& session) override;
   void Finish(const Session& session, RunSummary& summary) override;
   const std::vector<JointGrade>& grades() const { return grades_; }  // controlled joints, scenario order
@@ -48,11 +50,12 @@ class ControlObserver : public RunObserver {
   std::string output_dir_;
   int every_ticks_ = 1;
   bool plots_ = false;
+  GnuplotJobs* jobs_ = nullptr;  // null: the plots are drawn in Finish()
   std::vector<JointGrade> grades_;
   std::vector<bool> acceleration_output_;  // per graded joint: its law writes y
   std::unique_ptr<CsvWriter> csv_;
   // For the plots, every kPlotStrideTicks ticks: time, then per graded joint q_ref, q_true, tau_d,
-  // tau_hat as seen, tau_true (a small file gnuplot reads quickly, plots/control_plot_data.csv).
+  // tau_hat as seen, tau_true (written per plotted joint to ControlPlotDataFile, small files gnuplot reads quickly).
   static constexpr int kPlotStrideTicks = 5;
   std::vector<double> plot_rows_;
 };

@@ -13,8 +13,9 @@ namespace {
 using Vector6d = Eigen::Matrix<double, 6, 1>;
 }  // namespace
 
-ExternalFtObserver::ExternalFtObserver(const Session& session, const std::string& output_dir, bool plots)
-    : output_dir_(output_dir), plots_(plots), sensor_(*session.scenario().external_ft, session.layout()) {
+ExternalFtObserver::ExternalFtObserver(const Session& session, const std::string& output_dir, bool plots,
+                                       GnuplotJobs* jobs)
+    : output_dir_(output_dir), plots_(plots), jobs_(jobs), sensor_(*session.scenario().external_ft, session.layout()) {
   const estimator::EogModel& model = session.estimator_model();
   link_ = model.FindLink(session.scenario().external_ft->link);
   if (link_ < 0)
@@ -209,11 +210,15 @@ void ExternalFtObserver::Finish(const Session& session, RunSummary& summary) {
   if (!plots_) return;
   std::vector<std::string> joints;
   for (int j : chain_) joints.push_back(model.joint_names()[j]);
-  for (const std::string& png : WriteExternalFtPlots(output_dir_, joints)) summary.files.push_back(png);
-  if (torque_sensors_) {
-    std::vector<std::string> sensed;
-    for (int j : sensed_) sensed.push_back(model.joint_names()[j]);
-    for (const std::string& png : WriteJointTorqueSensorPlots(output_dir_, joints, sensed)) summary.files.push_back(png);
+  try {
+    DrawOrStart(jobs_, WriteExternalFtPlots(output_dir_, joints), "ext. F/T plots  ", summary);
+    if (torque_sensors_) {
+      std::vector<std::string> sensed;
+      for (int j : sensed_) sensed.push_back(model.joint_names()[j]);
+      DrawOrStart(jobs_, WriteJointTorqueSensorPlots(output_dir_, joints, sensed), "joint torque plots ", summary);
+    }
+  } catch (const std::runtime_error& e) {
+    summary.footer_lines += std::string("ext. F/T plots  not drawn: ") + e.what() + "\n";
   }
 }
 

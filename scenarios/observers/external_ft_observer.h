@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "scenarios/csv_writer.h"
+#include "scenarios/gnuplot_jobs.h"
 #include "scenarios/run_observer.h"
 #include "sim/external_ft_sensor.h"
 #include "sim/joint_torque_sensor.h"
@@ -35,7 +36,7 @@ class ExternalFtObserver : public RunObserver {
   // contact (or the start) until the next one begins
   static constexpr double kSettleTime = 0.2;
   // output_dir empty: no files. Needs the scenario's external_ft and the estimator.
-  ExternalFtObserver(const Session& session, const std::string& output_dir, bool plots);
+  ExternalFtObserver(const Session& session, const std::string& output_dir, bool plots, GnuplotJobs* jobs = nullptr);
   void OnTick(const Session& session) override;
   void Finish(const Session& session, RunSummary& summary) override;
 
@@ -55,6 +56,7 @@ class ExternalFtObserver : public RunObserver {
  private:
   std::string output_dir_;
   bool plots_ = false;
+  GnuplotJobs* jobs_ = nullptr;  // null: the plots are drawn in Finish()
   sim::ExternalForceTorqueSensor sensor_;
   int link_ = -1, subgraph_ = -1;  // estimator link and its sub-graph
   std::vector<int> chain_;         // estimator joints between the root and the link

@@ -30,8 +30,9 @@ double LimbContactObserver::SubgraphGrade::PerContactErrorRms() const {
   return RmsOrNan(per_contact_error_sum_sq, per_contact_count);
 }
 
-LimbContactObserver::LimbContactObserver(const Session& session, const std::string& output_dir, bool plots)
-    : output_dir_(output_dir), plots_(plots && !output_dir.empty()) {
+LimbContactObserver::LimbContactObserver(const Session& session, const std::string& output_dir, bool plots,
+                                         GnuplotJobs* jobs)
+    : output_dir_(output_dir), plots_(plots && !output_dir.empty()), jobs_(jobs) {
   const estimator::EogModel& model = session.estimator_model();
   const size_t n = model.subgraphs().size();
   true_touched_.assign(n, 0);
@@ -168,7 +169,7 @@ void LimbContactObserver::Finish(const Session& session, RunSummary& summary) {
         if (grades_[g].updates_by_contacts[1] + grades_[g].updates_by_contacts[2] > 0) touched.push_back(static_cast<int>(g));
       }
       try {
-        for (const auto& png : WriteLimbContactPlots(output_dir_, names, touched)) summary.files.push_back(png);
+        DrawOrStart(jobs_, WriteLimbContactPlots(output_dir_, names, touched), "limb plots      ", summary);
       } catch (const std::runtime_error& e) {
         summary.footer_lines += std::string("limb plots      not drawn: ") + e.what() + "\n";
       }

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "scenarios/csv_writer.h"
+#include "scenarios/gnuplot_jobs.h"
 #include "scenarios/run_observer.h"
 
 namespace forcesim::scenarios {
@@ -46,7 +47,8 @@ class LimbContactObserver : public RunObserver {
   };
 
   // Graded from GradingStart(session) on, like the estimate tables; output_dir empty: grades only.
-  explicit LimbContactObserver(const Session& session, const std::string& output_dir = "", bool plots = false);
+  explicit LimbContactObserver(const Session& session, const std::string& output_dir = "", bool plots = false,
+                               GnuplotJobs* jobs = nullptr);
   void OnTick(const Session& session) override;
   void Finish(const Session& session, RunSummary& summary) override;
   const std::vector<SubgraphGrade>& grades() const { return grades_; }  // estimator sub-graph order
@@ -59,6 +61,7 @@ class LimbContactObserver : public RunObserver {
   std::vector<SubgraphGrade> grades_;
   std::string output_dir_;
   bool plots_ = false;
+  GnuplotJobs* jobs_ = nullptr;  // null: the plots are drawn in Finish()
   std::unique_ptr<CsvWriter> csv_;
 };
 

@@ -14,9 +14,11 @@ constexpr long kMaxPlotRows = 2000;
 
 }  // namespace
 
-PlotObserver::PlotObserver(const Session& session, std::string output_dir, const GradingObserver& grading)
+PlotObserver::PlotObserver(const Session& session, std::string output_dir, const GradingObserver& grading,
+                           GnuplotJobs* jobs)
     : output_dir_(std::move(output_dir)),
       grading_(grading),
+      jobs_(jobs),
       streams_(static_cast<int>(RunPlotStreamColumns(session.estimator_model()).size()),
                MinMaxDecimator::TicksPerBucket(session.num_ticks(), kMaxPlotRows)),
       estimates_(static_cast<int>(RunPlotEstimateColumns(session.estimator_model()).size()),
@@ -56,9 +58,8 @@ void PlotObserver::Finish(const Session& session, RunSummary& summary) {
   for (size_t g = 0; g < session.estimator_model().subgraphs().size(); ++g)
     if (grader.external_error(static_cast<int>(g)).count() > 0) selection.subgraphs.push_back(static_cast<int>(g));
   try {
-    for (const auto& png : WriteRunPlots(output_dir_, session.estimator_model(), selection, streams_, estimates_))
-      summary.files.push_back(png);
-    summary.footer_lines += "plots           " + output_dir_ + "/plots/ (gnuplot script plots.gp)\n";
+    DrawOrStart(jobs_, WriteRunPlots(output_dir_, session.estimator_model(), selection, streams_, estimates_),
+                "plots           ", summary, "plots           " + output_dir_ + "/plots/ (gnuplot script plots.gp)\n");
   } catch (const std::runtime_error& e) {
     summary.footer_lines += std::string("plots           not drawn: ") + e.what() + "\n";
   }

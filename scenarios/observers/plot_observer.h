@@ -8,6 +8,7 @@
 
 #include "scenarios/observers/grading_observer.h"
 #include "scenarios/plot_decimation.h"
+#include "scenarios/gnuplot_jobs.h"
 #include "scenarios/run_observer.h"
 
 namespace forcesim::scenarios {
@@ -15,13 +16,15 @@ namespace forcesim::scenarios {
 class PlotObserver : public RunObserver {
  public:
   // After the grading observer (it reads that tick's truth in the estimate's frame).
-  PlotObserver(const Session& session, std::string output_dir, const GradingObserver& grading);
+  PlotObserver(const Session& session, std::string output_dir, const GradingObserver& grading,
+               GnuplotJobs* jobs = nullptr);
   void OnTick(const Session& session) override;
   void Finish(const Session& session, RunSummary& summary) override;
 
  private:
   std::string output_dir_;
   const GradingObserver& grading_;
+  GnuplotJobs* jobs_ = nullptr;  // null: the plots are drawn in Finish()
   MinMaxDecimator streams_;    // every tick: RunPlotStreamColumns
   MinMaxDecimator estimates_;  // ticks the estimator published: RunPlotEstimateColumns
   long estimate_count_ = 0;

@@ -18,8 +18,9 @@ constexpr double kDegrees = 180.0 / M_PI;
 
 }  // namespace
 
-StiffnessObserver::StiffnessObserver(const Session& session, const std::string& output_dir, bool plots)
-    : output_dir_(output_dir), plots_(plots) {
+StiffnessObserver::StiffnessObserver(const Session& session, const std::string& output_dir, bool plots,
+                                     GnuplotJobs* jobs)
+    : output_dir_(output_dir), plots_(plots), jobs_(jobs) {
   const double duration = session.num_ticks() * session.timestep();
   for (const ControllerSettings& c : session.scenario().controllers) {
     if (c.law != "impedance") continue;
@@ -114,7 +115,7 @@ void StiffnessObserver::Finish(const Session& session, RunSummary& summary) {
     plot.push_back({names[p.joint], p.start, p.end, p.desired_stiffness, p.fit.valid, p.fit.slope, p.fit.intercept,
                     p.fit.slope_half_interval, p.deflection, p.external_torque});
   try {
-    for (const auto& png : WriteStiffnessPlots(output_dir_, plot)) summary.files.push_back(png);
+    DrawOrStart(jobs_, WriteStiffnessPlots(output_dir_, plot), "stiffness plots ", summary);
   } catch (const std::runtime_error& e) {
     summary.footer_lines += std::string("stiffness plots not drawn: ") + e.what() + "\n";
   }

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "scenarios/line_fit.h"
+#include "scenarios/gnuplot_jobs.h"
 #include "scenarios/run_observer.h"
 
 namespace forcesim::scenarios {
@@ -33,7 +34,7 @@ class StiffnessObserver : public RunObserver {
   };
 
   // output_dir empty: no files, the fits only. Watches every `impedance` law of the scenario.
-  StiffnessObserver(const Session& session, const std::string& output_dir, bool plots);
+  StiffnessObserver(const Session& session, const std::string& output_dir, bool plots, GnuplotJobs* jobs = nullptr);
   void OnTick(const Session& session) override;
   void Finish(const Session& session, RunSummary& summary) override;
   const std::vector<Phase>& phases() const { return phases_; }  // law, joint, phase order
@@ -42,6 +43,7 @@ class StiffnessObserver : public RunObserver {
  private:
   std::string output_dir_;
   bool plots_ = false;
+  GnuplotJobs* jobs_ = nullptr;  // null: the plots are drawn in Finish()
   std::vector<Phase> phases_;
   // per phase: the law's torque offset and gravity-compensation scale for that joint
   std::vector<double> torque_offset_, gravity_scale_;

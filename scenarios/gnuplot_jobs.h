@@ -1,0 +1,59 @@
+// Running gnuplot on the scripts a run writes. A run's figures are drawn by gnuplot processes
+// started as soon as their script and data are written (posix_spawn, no shell), so that they draw
+// on the second core while the CSV writers finish; the runner waits for all of them before it
+// prints the summary. Offline mode and a caller without jobs draw synchronously (DrawPlots).
+#pragma once
+
+#include <sys/types.h>
+
+#include <string>
+#include <vector>
+
+namespace forcesim::scenarios {
+
+struct RunSummary;
+
+// A written gnuplot script: `gnuplot <script>` run in `run_dir` draws `pngs`; gnuplot's messages
+// go to the script's name with ".log" for ".gp".
+struct PlotScript {
+  std::string run_dir;
+  std::string script;  // file name in run_dir, e.g. "plots.gp"
+  std::vector<std::string> pngs;
+};
+
+// Runs the script and waits; throws std::runtime_error naming the script, gnuplot's exit status
+// and its log (or, when gnuplot cannot be started, the hint to install Debian's gnuplot-nox).
+void DrawPlots(const PlotScript& plot);
+
+class GnuplotJobs {
+ public:
+  GnuplotJobs() = default;
+  ~GnuplotJobs();  // waits for the jobs still running (their results are dropped)
+  GnuplotJobs(const GnuplotJobs&) = delete;
+  GnuplotJobs& operator=(const GnuplotJobs&) = delete;
+
+  // Starts gnuplot on the script. `label`: the summary's name of the figures, padded to the
+  // summary's column ("plots           "); `done_line`: a footer line for when they are drawn
+  // (empty: none). A process that cannot be started is reported by Finish(), like a failed one.
+  void Start(PlotScript plot, std::string label, std::string done_line = "");  // nothing for an empty script
+  // Waits for every job, in start order: a drawn one adds its PNGs to summary.files and its
+  // done_line to the footer; a failed one adds "<label>not drawn: <why>".
+  void Finish(RunSummary& summary);
+  size_t running() const { return jobs_.size(); }
+
+ private:
+  struct Job {
+    PlotScript plot;
+    std::string label, done_line;
+    pid_t pid = -1;
+    std::string start_error;  // set when posix_spawn failed
+  };
+  std::vector<Job> jobs_;
+};
+
+// With jobs, starts the script on them; without, draws it now and reports it to the summary as
+// Finish() would. A script with no figure (empty `script`) does nothing.
+void DrawOrStart(GnuplotJobs* jobs, PlotScript plot, const std::string& label, RunSummary& summary,
+                 const std::string& done_line = "");
+
+}  // namespace forcesim::scenarios

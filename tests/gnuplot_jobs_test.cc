@@ -1,0 +1,113 @@
+// gnuplot in the background: jobs started together all draw, a failed script and a missing
+// gnuplot are reported in the summary (not thrown, not silent), and the results come in start
+// order whatever order the processes end in.
+#include "scenarios/gnuplot_jobs.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include "scenarios/run_observer.h"
+#include "tests/support/files.h"
+
+namespace forcesim::scenarios {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A script drawing one 200 x 150 PNG from a data file of its own, in `dir`.
+PlotScript OnePlot(const std::string& dir, const std::string& name, const std::string& body) {
+  fs::create_directories(dir);
+  std::ofstream(dir + "/" + name + ".csv") << "t,v\n0,1\n1,3\n2,2\n";
+  std::ofstream(dir + "/" + name + ".gp") << "set datafile separator ','\nset terminal pngcairo size 200,150\n"
+                                          << "set output '" << name << ".png'\n" << body << "\n";
+  return {dir, name + ".gp", {dir + "/" + name + ".png"}};
+}
+
+bool IsPng(const std::string& path) { return test_support::ReadFile(path).substr(1, 3) == "PNG"; }
+
+TEST(GnuplotJobs, JobsStartedTogetherAllDrawAndReportInStartOrder) {
+  const std::string dir = test_support::TestTempDir() + "together";
+  GnuplotJobs jobs;
+  // the first job takes longest (gnuplot samples a function 60 000 times), so it ends last
+  jobs.Start(OnePlot(dir, "slow", "set samples 60000\nplot sin(x) * cos(3 * x)"), "slow plots      ", "slow drawn\n");
+  jobs.Start(OnePlot(dir, "a", "plot 'a.csv' skip 1 using 1:2 with lines"), "a plots         ", "a drawn\n");
+  jobs.Start(OnePlot(dir, "b", "plot 'b.csv' skip 1 using 1:2 with lines"), "b plots         ");
+  EXPECT_EQ(jobs.running(), 3u);
+  RunSummary summary;
+  jobs.Finish(summary);
+  EXPECT_EQ(jobs.running(), 0u);
+  ASSERT_EQ(summary.files.size(), 3u);
+  EXPECT_EQ(summary.files[0], dir + "/slow.png");
+  EXPECT_EQ(summary.files[1], dir + "/a.png");
+  EXPECT_EQ(summary.files[2], dir + "/b.png");
+  for (const std::string& png : summary.files) EXPECT_TRUE(IsPng(png)) << png;
+  EXPECT_EQ(summary.footer_lines, "slow drawn\na drawn\n");
+}
+
+TEST(GnuplotJobs, AFailedScriptIsReportedWithItsLogAndTheOthersStillDraw) {
+  const std::string dir = test_support::TestTempDir() + "failed";
+  GnuplotJobs jobs;
+  jobs.Start(OnePlot(dir, "broken", "plot 'no_such_file.csv' using 1:2"), "broken plots    ", "never\n");
+  jobs.Start(OnePlot(dir, "fine", "plot 'fine.csv' skip 1 using 1:2 with lines"), "fine plots      ");
+  RunSummary summary;
+  jobs.Finish(summary);
+  ASSERT_EQ(summary.files.size(), 1u);
+  EXPECT_TRUE(IsPng(summary.files[0]));
+  EXPECT_EQ(summary.footer_lines.rfind("broken plots    not drawn: " + dir + "/broken.gp: gnuplot failed (exit status 1, see " +
+                                           dir + "/broken.log)",
+                                       0),
+            0u)
+      << summary.footer_lines;
+  EXPECT_NE(test_support::ReadFile(dir + "/broken.log").find("no_such_file.csv"), std::string::npos);
+  EXPECT_EQ(summary.footer_lines.find("never"), std::string::npos);
+}
+
+TEST(GnuplotJobs, WithoutGnuplotTheSummarySaysWhatToInstall) {
+  const std::string dir = test_support::TestTempDir() + "missing";
+  const PlotScript plot = OnePlot(dir, "p", "plot x");
+  const std::string path = std::getenv("PATH") ? std::getenv("PATH") : "";
+  setenv("PATH", (dir + "/empty_bin").c_str(), 1);
+  RunSummary summary;
+  DrawOrStart(nullptr, plot, "plots           ", summary, "drawn\n");
+  std::string thrown;
+  try {
+    DrawPlots(plot);
+  } catch (const std::runtime_error& e) {
+    thrown = e.what();
+  }
+  setenv("PATH", path.c_str(), 1);
+  EXPECT_TRUE(summary.files.empty());
+  EXPECT_EQ(summary.footer_lines, "plots           not drawn: " + dir + "/p.gp: gnuplot not found on the PATH; install "
+                                  "Debian's gnuplot-nox\n");
+  EXPECT_EQ(thrown, dir + "/p.gp: gnuplot not found on the PATH; install Debian's gnuplot-nox");
+  EXPECT_FALSE(fs::exists(dir + "/p.png"));
+}
+
+TEST(GnuplotJobs, DrawOrStartWithoutJobsDrawsBeforeReturning) {
+  const std::string dir = test_support::TestTempDir() + "now";
+  RunSummary summary;
+  DrawOrStart(nullptr, OnePlot(dir, "now", "plot 'now.csv' skip 1 using 1:2 with lines"), "plots           ", summary,
+              "drawn\n");
+  ASSERT_EQ(summary.files.size(), 1u);
+  EXPECT_TRUE(IsPng(summary.files[0]));
+  EXPECT_EQ(summary.footer_lines, "drawn\n");
+  DrawOrStart(nullptr, PlotScript{}, "nothing         ", summary);  // no figure: nothing to do
+  EXPECT_EQ(summary.files.size(), 1u);
+}
+
+// Jobs a caller never finishes (an exception between Start and Finish) are waited for by the
+// destructor: their PNGs are complete once it returns.
+TEST(GnuplotJobs, TheDestructorWaitsForUnfinishedJobs) {
+  const std::string dir = test_support::TestTempDir() + "destructor";
+  {
+    GnuplotJobs jobs;
+    jobs.Start(OnePlot(dir, "left", "set samples 30000\nplot sin(x)"), "plots           ");
+  }
+  EXPECT_TRUE(IsPng(dir + "/left.png"));
+}
+
+}  // namespace
+}  // namespace forcesim::scenarios
