@@ -4,6 +4,7 @@
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 
@@ -19,7 +20,9 @@ constexpr int kMinWindow = 3;
 template <bool kQuadratic>
 inline bool FitsWithin(const Eigen::VectorXd& window, int m, double c0, double c1, double c2, double threshold) {
   const double* z = window.data();
-  int outside = 0;  // an int: GCC does not vectorise a bool reduction
+  // A 64-bit integer, as wide as a double: GCC does not vectorise a bool reduction, and an int
+  // one costs a shuffle per vector to narrow the comparison's 64-bit lanes.
+  std::int64_t outside = 0;
   for (int i = 0; i < m; ++i) {
     const double age = i;
     const double residual = z[i] - (kQuadratic ? c0 + (c1 + c2 * age) * age : c0 + c1 * age);

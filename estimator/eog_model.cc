@@ -184,6 +184,15 @@ EogModel::EogModel(const RobotDescription& robot, const EogOptions& options)
     if (n.parent_edge >= 0 && !visited[edges_[n.parent_edge].parent_node])
       stack.push_back({edges_[n.parent_edge].parent_node, n.parent_edge, false});
   }
+
+  // Nodes on the child side of an F/T cut, children first (nodes are numbered parents first).
+  std::vector<bool> distal(nodes_.size(), false);
+  for (int v = 0; v < num_nodes(); ++v) {
+    const int e = nodes_[v].parent_edge;
+    distal[v] = e >= 0 && (edges_[e].ft_sensor >= 0 || distal[edges_[e].parent_node]);
+  }
+  for (int v = num_nodes() - 1; v >= 0; --v)
+    if (distal[v]) ft_distal_nodes_.push_back(v);
 }
 
 int EogModel::FindLink(const std::string& name) const {

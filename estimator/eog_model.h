@@ -139,6 +139,9 @@ class EogModel {
   };
   const std::vector<KinematicStep>& kinematic_order() const { return kinematic_order_; }
   int root_node() const { return 0; }
+  // Nodes on the child side of an F/T sensor (in the URDF tree), children before parents: what
+  // the no-contact prediction of the sensors' readings needs (ft_prediction.h).
+  const std::vector<int>& ft_distal_nodes() const { return ft_distal_nodes_; }
 
  private:
   std::string source_file_;
@@ -154,6 +157,7 @@ class EogModel {
   int source_node_ = -1;
   Eigen::Isometry3d X_node_source_ = Eigen::Isometry3d::Identity();
   std::vector<KinematicStep> kinematic_order_;
+  std::vector<int> ft_distal_nodes_;
 };
 
 }  // namespace forcesim::estimator

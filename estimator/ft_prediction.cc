@@ -3,15 +3,26 @@
 
 namespace forcesim::estimator {
 
-FORCESIM_TICK_CLONES void PredictForceTorque(const EogModel& model, EogData& data) {
-  // Backward pass (eq. 3.6 on the tree): parent on node = own momentum rate + what the
-  // children need. Nodes are numbered so that children come after their parents.
-  for (int v = model.num_nodes() - 1; v >= 0; --v) {
-    Wrench w = data.inertial_wrench[v];
-    for (int e : model.nodes()[v].child_edges)
-      w = w + TransportToParent(data.R_parent_child[e], data.p_parent_child[e],
-                                data.predicted_wrench_parent_on_node[model.edges()[e].child_node]);
-    data.predicted_wrench_parent_on_node[v] = w;
+namespace {
+
+// Backward pass (eq. 3.6 on the tree) at node v: parent on node = own momentum rate + what the
+// children need.
+inline void VisitBackward(const EogModel& model, int v, EogData& data) {
+  Wrench w = data.inertial_wrench[v];
+  for (int e : model.nodes()[v].child_edges)
+    w = w + TransportToParent(data.R_parent_child[e], data.p_parent_child[e],
+                              data.predicted_wrench_parent_on_node[model.edges()[e].child_node]);
+  data.predicted_wrench_parent_on_node[v] = w;
+}
+
+}  // namespace
+
+FORCESIM_TICK_CLONES void PredictForceTorque(const EogModel& model, EogData& data, PredictionNodes nodes) {
+  // Children before parents: nodes are numbered so that children come after their parents.
+  if (nodes == PredictionNodes::kWholeTree) {
+    for (int v = model.num_nodes() - 1; v >= 0; --v) VisitBackward(model, v, data);
+  } else {
+    for (int v : model.ft_distal_nodes()) VisitBackward(model, v, data);
   }
   for (size_t i = 0; i < model.ft_sensors().size(); ++i) {
     const EogForceTorqueSensor& s = model.ft_sensors()[i];

@@ -83,7 +83,7 @@ void WholeBodyEstimator::DifferentiateGyro() {
 void WholeBodyEstimator::Estimate() {
   ComputeKinematics(model_, measurements_, data_);
   ComputeWrenches(model_, measurements_, data_);
-  PredictForceTorque(model_, data_);
+  PredictForceTorque(model_, data_, PredictionNodes::kDistalToSensors);
 }
 
 }  // namespace forcesim::estimator

@@ -86,7 +86,14 @@ TEST_P(EogExactness, TorquesAndWrenchesEqualSimulatorTruth) {
     scenarios::CopyExactDerivatives(sim.truth(), maps, measurements);
     estimator::ComputeKinematics(model, measurements, data);
     estimator::ComputeWrenches(model, measurements, data);
+    // the estimator's pass over the sensors' distal nodes only: the same bits as the whole tree's
+    estimator::PredictForceTorque(model, data, estimator::PredictionNodes::kDistalToSensors);
+    const std::vector<Wrench> distal_only = data.predicted_ft;
     estimator::PredictForceTorque(model, data);
+    for (size_t i = 0; i < model.ft_sensors().size(); ++i) {
+      ASSERT_EQ(distal_only[i].force, data.predicted_ft[i].force) << model.ft_sensors()[i].name;
+      ASSERT_EQ(distal_only[i].torque, data.predicted_ft[i].torque) << model.ft_sensors()[i].name;
+    }
     const sim::TruthFrame& truth = sim.truth();
 
     // Where nothing touches a limb, the no-contact prediction is its F/T reading (Sect. 4.3.2.1).

@@ -4,9 +4,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 
 #include "estimator/eog_data.h"
 #include "estimator/kinematic_pass.h"
@@ -46,6 +48,19 @@ TEST(EogModel, IcubGraphHasFiveSubgraphsCutAtTheProximalSensors) {
     EXPECT_EQ(s.direction, FtMeasureDirection::kChildToParent);
     // each sensor separates the central sub-graph from a limb's
     EXPECT_EQ(model.nodes()[model.link_frames()[model.FindLink("root_link")].node].subgraph, s.parent_subgraph);
+  }
+  // The no-contact prediction's nodes: the four limbs' sub-graphs (found by the sub-graph cut),
+  // each node before its parent.
+  std::set<int> limb_nodes;
+  for (const auto& s : model.ft_sensors())
+    for (int v : model.subgraphs()[s.child_subgraph].nodes) limb_nodes.insert(v);
+  const std::vector<int>& distal = model.ft_distal_nodes();
+  EXPECT_EQ(std::set<int>(distal.begin(), distal.end()), limb_nodes);
+  EXPECT_EQ(distal.size(), limb_nodes.size());
+  for (size_t k = 0; k < distal.size(); ++k) {
+    const int parent_edge = model.nodes()[distal[k]].parent_edge;
+    const auto parent = std::find(distal.begin(), distal.end(), model.edges()[parent_edge].parent_node);
+    EXPECT_TRUE(parent == distal.end() || parent > distal.begin() + k) << model.nodes()[distal[k]].name;
   }
   // The IMU is fused into the head node; the source is the head.
   EXPECT_EQ(model.nodes()[model.source_node()].name, "head");
