@@ -5,13 +5,22 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
+#include <limits>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 namespace forcesim::estimator {
 namespace {
 
 constexpr int kMinWindow = 3;
+using Lanes = AdaptiveWindowDifferentiator::Lanes;
+using LaneMask = AdaptiveWindowDifferentiator::LaneMask;
+
+// Out-parameters, not return values: a 32-byte vector returned by value changes the baseline ABI.
+inline void LoadLanes(const double* p, Lanes& v) { std::memcpy(&v, p, sizeof v); }
+inline void StoreLanes(double* p, const Lanes& v) { std::memcpy(p, &v, sizeof v); }
 
 // True when every sample of the window's newest m lies within +-threshold of the polynomial
 // c0 + c1 i + c2 i^2, i being the sample's age in samples (the acceptance test of the paper).
@@ -64,11 +73,11 @@ AdaptiveWindowDifferentiator::AdaptiveWindowDifferentiator(int num_channels, con
                                 std::to_string(settings.sample_time));
   }
   const int n = settings.max_window;
-  history_ = Eigen::MatrixXd::Zero(2 * n, num_channels);
+  padded_channels_ = (num_channels + kLanes - 1) / kLanes * kLanes;
+  history_ = Eigen::MatrixXd::Zero(padded_channels_, 2 * n);
   window_ = Eigen::VectorXd::Zero(n);
-  data_sums_ = Eigen::Matrix<double, 3, Eigen::Dynamic>::Zero(3, n + 1);
-  age_ = Eigen::VectorXd::LinSpaced(n, 0, n - 1);
-  age_squared_ = age_.cwiseProduct(age_);
+  lane_window_.assign(static_cast<size_t>(n) * kLanes, 0.0);
+  lane_sums_.assign(static_cast<size_t>(n + 1) * 3 * kLanes, 0.0);
   // Normal matrix of the quadratic fit over ages i = 0..m-1: entry (r, c) = sum of i^(r + c), integers
   // that double holds exactly up to m of about 2000 (sum i^4 < 2^53).
   quadratic_inverse_.assign(n + 1, Eigen::Matrix3d::Zero());
@@ -112,12 +121,12 @@ void AdaptiveWindowDifferentiator::Update(const Eigen::Ref<const Eigen::VectorXd
   if (!sample.allFinite()) {
     throw std::invalid_argument("AdaptiveWindowDifferentiator::Update: sample has a non-finite value");
   }
-  // The ring runs toward lower rows and is mirrored N rows below, so that the newest N samples,
-  // newest first, are always the N contiguous rows from newest_row_.
+  // The ring runs toward lower columns and is mirrored N columns on, so that the newest N samples,
+  // newest first, are always the N consecutive columns from newest_row_.
   const int n = settings_.max_window;
   newest_row_ = newest_row_ == 0 ? n - 1 : newest_row_ - 1;
-  history_.row(newest_row_) = sample.transpose();
-  history_.row(newest_row_ + n) = sample.transpose();
+  history_.col(newest_row_).head(num_channels_) = sample;
+  history_.col(newest_row_ + n).head(num_channels_) = sample;
   if (num_samples_ < settings_.max_window) ++num_samples_;
   if (settings_.search == AdaptiveWindowSettings::Search::kIcub && num_samples_ == settings_.max_window) {
     if (!icub_windows_started_) {  // iCub's windows start at N when its buffer first fills
@@ -125,72 +134,140 @@ void AdaptiveWindowDifferentiator::Update(const Eigen::Ref<const Eigen::VectorXd
       acceleration_window_.setConstant(settings_.max_window);
       icub_windows_started_ = true;
     }
-    for (int channel = 0; channel < num_channels_; ++channel) UpdateChannelIcub(channel);
+    for (int first = 0; first < num_channels_; first += kLanes) UpdateLanesIcub(first);
   } else {
     for (int channel = 0; channel < num_channels_; ++channel) UpdateChannel(channel);
   }
 }
 
 void AdaptiveWindowDifferentiator::LoadWindow(int channel, int n) {
-  const double* newest_first = history_.col(channel).data() + newest_row_;
+  const double* newest_first = history_.data() + static_cast<size_t>(newest_row_) * padded_channels_ + channel;
   const double newest = newest_first[0];
   double* z = window_.data();
-  for (int i = 0; i < n; ++i) z[i] = newest_first[i] - newest;
+  for (int i = 0; i < n; ++i) z[i] = newest_first[static_cast<size_t>(i) * padded_channels_] - newest;
 }
 
-FORCESIM_TICK_CLONES void AdaptiveWindowDifferentiator::UpdateChannelIcub(int channel) {
+FORCESIM_TICK_CLONES void AdaptiveWindowDifferentiator::UpdateLanesIcub(int first_channel) {
   const int n = settings_.max_window;
-  // Only the samples of the longest window tried (the last one plus one) are read: the search
-  // moves the window by one sample at most.
   const bool linear = settings_.fits != AdaptiveWindowSettings::Fits::kAccelerationOnly;
   const bool quadratic = settings_.fits != AdaptiveWindowSettings::Fits::kVelocityOnly;
-  const int longest = std::min(n, std::max(linear ? velocity_window_(channel) + 1 : 0,
-                                           quadratic ? acceleration_window_(channel) + 1 : 0));
-  LoadWindow(channel, longest);
-  // The data's sums y_p = sum i^p z_i of the normal equations, for the lengths the search tries
-  // (from the shortest first length on): the common head at once, then one sample at a time.
-  const int shortest = std::min(linear ? std::max(velocity_window_(channel) - 1, 2) : n,
-                                quadratic ? std::max(acceleration_window_(channel) - 1, kMinWindow) : n);
-  const auto head = window_.head(shortest);
-  // (y2 only for the quadratic fit: a velocity-only differentiator skips it.)
-  double y0 = head.sum(), y1 = head.dot(age_.head(shortest));
-  double y2 = quadratic ? head.dot(age_squared_.head(shortest)) : 0.0;
-  for (int m = shortest;; ++m) {
-    data_sums_(0, m) = y0;
-    data_sums_(1, m) = y1;
-    data_sums_(2, m) = y2;
-    if (m == longest) break;
-    const double z = window_(m);
-    y0 += z;
-    y1 += age_(m) * z;
-    if (quadratic) y2 += age_squared_(m) * z;
+  // Each lane's windows; a padding lane (past the last channel) has only zeros, fits them at N
+  // and is never read.
+  int velocity_window[kLanes], acceleration_window[kLanes];
+  int longest = 0;  // the longest length any lane tries: the last window plus one
+  for (int l = 0; l < kLanes; ++l) {
+    const int channel = first_channel + l;
+    const bool real = channel < num_channels_;
+    velocity_window[l] = real ? velocity_window_(channel) : n;
+    acceleration_window[l] = real ? acceleration_window_(channel) : n;
+    if (linear) longest = std::max(longest, std::min(n, velocity_window[l] + 1));
+    if (quadratic) longest = std::max(longest, std::min(n, acceleration_window[l] + 1));
   }
-  if (linear) {
-    int& w = velocity_window_(channel);
-    const int first = std::max(w - 1, 2), last = std::min(w + 1, n);
-    double c1 = 0;
-    for (int m = first; m <= last; ++m) {
-      const Eigen::Vector2d c = linear_inverse_[m] * Eigen::Vector2d(data_sums_(0, m), data_sums_(1, m));
-      c1 = c(1);
-      if (m > 2 && !FitsWithin<false>(window_, m, c(0), c(1), 0, settings_.threshold)) {
-        w = m;
-        break;
+  // The window relative to the newest sample, and the data's sums y_p = sum i^p z_i for every
+  // length m <= longest (DataSums' order and arithmetic, as the full search's).
+  const double* newest_first = history_.data() + static_cast<size_t>(newest_row_) * padded_channels_ + first_channel;
+  Lanes newest;
+  LoadLanes(newest_first, newest);
+  Lanes y0 = {}, y1 = {}, y2 = {};
+  double* z = lane_window_.data();
+  double* sums = lane_sums_.data();  // length m: y0, y1, y2 at (3 m + p) * kLanes
+  for (int i = 0; i < longest; ++i) {
+    Lanes zi;
+    LoadLanes(newest_first + static_cast<size_t>(i) * padded_channels_, zi);
+    zi -= newest;
+    StoreLanes(z + i * kLanes, zi);
+    const double age = i;
+    y0 += zi;
+    y1 += age * zi;
+    if (quadratic) y2 += age * age * zi;
+    StoreLanes(sums + (3 * (i + 1) + 0) * kLanes, y0);
+    StoreLanes(sums + (3 * (i + 1) + 1) * kLanes, y1);
+    StoreLanes(sums + (3 * (i + 1) + 2) * kLanes, y2);
+  }
+  auto sum = [&](int m, int p, int l) __attribute__((always_inline)) { return sums[(3 * m + p) * kLanes + l]; };
+
+  // Per lane the lengths w - 1, w, w + 1 (within the fit's minimum and N) as candidates k = 0..2,
+  // each fitted, then every candidate's residuals tested in all lanes at once; per lane the first
+  // rejected one becomes the window, with its fit; with none rejected the window stays and the
+  // estimate is the longest's (iCub's AWPolyEstimator).
+  // Its lambdas are always_inline, so that they are compiled into each clone of this function.
+  auto search = [&](const int* window, int minimum, auto degree_constant, const auto& fit,
+                    const auto& estimate) __attribute__((always_inline)) {
+    constexpr int degree = decltype(degree_constant)::value;
+    int first[kLanes], count[kLanes], candidates = 0;
+    double c[3][3][kLanes];          // [candidate][coefficient][lane]; 0 where a lane has no such candidate
+    std::int64_t tested[3][kLanes];  // the candidate's length; 0: never rejected (or no candidate)
+    for (int l = 0; l < kLanes; ++l) {
+      first[l] = std::max(window[l] - 1, minimum);
+      count[l] = std::min(window[l] + 1, n) - first[l] + 1;
+      candidates = std::max(candidates, count[l]);
+      for (int k = 0; k < 3; ++k) {
+        const int m = first[l] + k;
+        const Eigen::Vector3d coefficients = k < count[l] ? fit(m, l) : Eigen::Vector3d::Zero();
+        for (int p = 0; p < 3; ++p) c[k][p][l] = coefficients(p);
+        tested[k][l] = k < count[l] && m > minimum ? m : 0;  // the interpolating window is always accepted
       }
     }
-    velocity_(channel) = -c1 / settings_.sample_time;
+    LaneMask outside[3] = {};
+    for (int k = 0; k < candidates; ++k) {
+      Lanes c0, c1, c2;
+      LoadLanes(c[k][0], c0);
+      LoadLanes(c[k][1], c1);
+      LoadLanes(c[k][2], c2);
+      LaneMask length;
+      std::memcpy(&length, tested[k], sizeof length);
+      std::int64_t every = tested[k][0], any = tested[k][0];  // samples every lane tests, and some lane
+      for (int l = 1; l < kLanes; ++l) every = std::min(every, tested[k][l]), any = std::max(any, tested[k][l]);
+      LaneMask out = {};
+      // (No vector crosses a call: a 32-byte vector argument or result would change the baseline ABI.)
+      auto test_sample = [&](int i, bool some_lanes) __attribute__((always_inline)) {
+        const double age = i;
+        Lanes zi;
+        LoadLanes(z + i * kLanes, zi);
+        // FitsWithin's residual, to the bit; |r| > threshold by clearing the sign bit
+        const Lanes residual = zi - (degree == 2 ? c0 + (c1 + c2 * age) * age : c0 + c1 * age);
+        const Lanes magnitude = (Lanes)((LaneMask)residual & std::numeric_limits<std::int64_t>::max());
+        const LaneMask beyond = magnitude > settings_.threshold;
+        out |= some_lanes ? beyond & ((LaneMask{} + i) < length) : beyond;
+      };
+      int i = 0;
+      for (; i < every; ++i) test_sample(i, false);
+      for (; i < any; ++i) test_sample(i, true);  // the lanes whose candidate is longer
+      outside[k] = out;
+    }
+    for (int l = 0; l < kLanes && first_channel + l < num_channels_; ++l) {
+      int chosen = count[l] - 1;
+      for (int k = 0; k < count[l]; ++k)
+        if (outside[k][l]) {
+          chosen = k;
+          break;
+        }
+      const bool rejected = outside[chosen][l] != 0;
+      estimate(first_channel + l, rejected ? first[l] + chosen : window[l], c[chosen][degree][l]);
+    }
+  };
+  if (linear) {
+    search(
+        velocity_window, 2, std::integral_constant<int, 1>{},
+        [&](int m, int l) __attribute__((always_inline)) {
+          const Eigen::Vector2d c = linear_inverse_[m] * Eigen::Vector2d(sum(m, 0, l), sum(m, 1, l));
+          return Eigen::Vector3d(c(0), c(1), 0);
+        },
+        [&](int channel, int window, double slope) __attribute__((always_inline)) {
+          velocity_window_(channel) = window;
+          velocity_(channel) = -slope / settings_.sample_time;
+        });
   }
   if (quadratic) {
-    int& w = acceleration_window_(channel);
-    const int first = std::max(w - 1, kMinWindow), last = std::min(w + 1, n);
-    Eigen::Vector3d c = Eigen::Vector3d::Zero();
-    for (int m = first; m <= last; ++m) {
-      c = quadratic_inverse_[m] * Eigen::Vector3d(data_sums_(0, m), data_sums_(1, m), data_sums_(2, m));
-      if (m > kMinWindow && !FitsWithin<true>(window_, m, c(0), c(1), c(2), settings_.threshold)) {
-        w = m;
-        break;
-      }
-    }
-    acceleration_(channel) = 2 * c(2) / (settings_.sample_time * settings_.sample_time);
+    search(
+        acceleration_window, kMinWindow, std::integral_constant<int, 2>{},
+        [&](int m, int l) __attribute__((always_inline)) {
+          return Eigen::Vector3d(quadratic_inverse_[m] * Eigen::Vector3d(sum(m, 0, l), sum(m, 1, l), sum(m, 2, l)));
+        },
+        [&](int channel, int window, double curvature) __attribute__((always_inline)) {
+          acceleration_window_(channel) = window;
+          acceleration_(channel) = 2 * curvature / (settings_.sample_time * settings_.sample_time);
+        });
   }
 }
 

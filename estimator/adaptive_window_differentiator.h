@@ -21,6 +21,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <vector>
 
 namespace forcesim::estimator {
@@ -49,7 +50,9 @@ struct AdaptiveWindowSettings {
 };
 
 // Estimates the first and second time derivative of num_channels channels from uniformly sampled
-// values. Channels are independent: each has its own windows. Update costs O(N) for the fits (the
+// values. Channels are independent: each has its own windows (Search::kIcub updates four at once,
+// one per vector lane, each with its own windows; the sums of the fits run in the same order as
+// the full search's, so a fit over the same window gives the same bits). Update costs O(N) for the fits (the
 // normal equations come from running sums) plus O(m) per tried window for the acceptance test, so
 // at most O(N^2) per channel; it allocates nothing.
 class AdaptiveWindowDifferentiator {
@@ -79,27 +82,35 @@ class AdaptiveWindowDifferentiator {
   int num_channels() const { return num_channels_; }
   const AdaptiveWindowSettings& settings() const { return settings_; }
 
+  // Search::kIcub updates kLanes channels at once, one per lane of a vector of doubles (GCC's
+  // vector extension: two SSE2 registers, or one AVX2 register in the x86-64-v3 clone).
+  static constexpr int kLanes = 4;
+  typedef double Lanes __attribute__((vector_size(kLanes * sizeof(double))));
+  typedef std::int64_t LaneMask __attribute__((vector_size(kLanes * sizeof(double))));
+
  private:
   void UpdateChannel(int channel);
-  void UpdateChannelIcub(int channel);
+  // Search::kIcub for channels first_channel .. first_channel + kLanes - 1 (past the last channel:
+  // padding lanes of zeros).
+  void UpdateLanesIcub(int first_channel);
   // window_(i) = channel's sample of age i minus the newest, for the newest n samples.
   void LoadWindow(int channel, int n);
 
   int num_channels_;
   AdaptiveWindowSettings settings_;
-  // Ring buffer, one column per channel, of 2 N rows: rows newest_row_ .. newest_row_ + N - 1 hold
-  // the newest N samples, newest first (each sample is written twice, N rows apart).
+  // Ring buffer of 2 N columns, one sample of every channel per column (the channels rounded up
+  // to whole lanes, the padding zero): columns newest_row_ .. newest_row_ + N - 1 hold the newest
+  // N samples, newest first (each sample is written twice, N columns apart).
+  int padded_channels_ = 0;
   Eigen::MatrixXd history_;
   int newest_row_ = 0;
   int num_samples_ = 0;  // samples in history_, saturates at max_window
   bool icub_windows_started_ = false;  // Search::kIcub: the windows have been set to N
   // One channel's window, newest first, relative to the newest sample (conditioning).
   Eigen::VectorXd window_;
-  // The data's sums y_p = sum i^p z_i (row p = 0..2) of the normal equations for each window
-  // length (column m), as UpdateChannelIcub tries them (the ages' sums are in the inverses below).
-  Eigen::Matrix<double, 3, Eigen::Dynamic> data_sums_;
-  // Ages 0 .. N-1 in samples and their squares, for the sums of UpdateChannelIcub.
-  Eigen::VectorXd age_, age_squared_;
+  // UpdateLanesIcub's scratch: the lanes' window (N rows of kLanes) and the data's sums
+  // y_p = sum i^p z_i of the normal equations for every length m (at (3 m + p) kLanes).
+  std::vector<double> lane_window_, lane_sums_;
   // Inverse of the linear fit's normal matrix for a window of m samples, at index m (m >= 2).
   std::vector<Eigen::Matrix2d> linear_inverse_;
   // Inverse of the quadratic fit's normal matrix for a window of m samples, at index m.

@@ -418,39 +418,56 @@ struct IcubReference {
   }
 };
 
+// Six channels with signals of their own: the search runs kLanes channels per vector, so the
+// channels' windows differ within a vector, and the second vector has two padding lanes.
 TEST(AdaptiveWindowDifferentiator, IcubSearchIsIcubsAwPolyEstimator) {
+  constexpr int kChannels = 6;
+  static_assert(kChannels % AdaptiveWindowDifferentiator::kLanes != 0, "a vector with padding lanes");
   for (const int order : {1, 2}) {
     AdaptiveWindowSettings settings;
     settings.max_window = order == 1 ? 16 : 25;
     settings.threshold = 2.2937e-3;  // no simple fraction of the quantum: no residual sits exactly on it
     settings.fits = order == 1 ? AdaptiveWindowSettings::Fits::kVelocityOnly : AdaptiveWindowSettings::Fits::kAccelerationOnly;
     settings.search = AdaptiveWindowSettings::Search::kIcub;
-    AdaptiveWindowDifferentiator awd(1, settings);
-    IcubReference reference{order, settings.max_window, settings.threshold, settings.sample_time, settings.max_window, {}};
-    // a quantised signal whose curvature changes: the window shrinks and regrows
+    AdaptiveWindowDifferentiator awd(kChannels, settings);
+    std::vector<IcubReference> reference(
+        kChannels, IcubReference{order, settings.max_window, settings.threshold, settings.sample_time, settings.max_window, {}});
+    // quantised signals whose curvature changes, each channel at its own frequencies: the
+    // windows shrink and regrow, at different times in different channels
     std::mt19937_64 rng(11);
     std::normal_distribution<double> noise(0, 2e-4);
-    int compared = 0, window_changes = 0, previous_window = settings.max_window;
+    int compared = 0, window_changes = 0, lanes_apart = 0;
+    std::vector<int> previous_window(kChannels, settings.max_window);
+    Eigen::VectorXd x(kChannels);
     for (int k = 0; k < 3000; ++k) {
       const double t = k * 1e-3;
-      const double x = std::round((0.4 * std::sin(2 * M_PI * 3.0 * t) + 0.2 * std::sin(2 * M_PI * 7.3 * t) + noise(rng)) / 1e-3) * 1e-3;
-      awd.Update(Eigen::VectorXd::Constant(1, x));
-      const double expected = k + 1 >= settings.max_window ? reference.Update(x) : (reference.buffer.push_back(x), 0.0);
-      if (k + 1 <= settings.max_window) {  // before the buffer is full the full search runs
-        previous_window = order == 1 ? awd.velocity_window()(0) : awd.acceleration_window()(0);
-        continue;
+      for (int c = 0; c < kChannels; ++c)
+        x(c) = std::round((0.4 * std::sin(2 * M_PI * (3.0 + 0.7 * c) * t) + 0.2 * std::sin(2 * M_PI * (7.3 - 0.9 * c) * t + c) +
+                           noise(rng)) /
+                          1e-3) *
+               1e-3;
+      awd.Update(x);
+      const Eigen::VectorXd& estimate = order == 1 ? awd.velocity() : awd.acceleration();
+      const Eigen::VectorXi& windows = order == 1 ? awd.velocity_window() : awd.acceleration_window();
+      for (int c = 0; c < kChannels; ++c) {
+        const double expected = k + 1 >= settings.max_window ? reference[c].Update(x(c)) : (reference[c].buffer.push_back(x(c)), 0.0);
+        if (k + 1 <= settings.max_window) {  // before the buffer is full the full search runs
+          previous_window[c] = windows(c);
+          continue;
+        }
+        EXPECT_NEAR(estimate(c), expected, 1e-6 * (1 + std::abs(expected))) << "order " << order << " sample " << k << " channel " << c;
+        EXPECT_EQ(windows(c), reference[c].w) << "order " << order << " sample " << k << " channel " << c;
+        EXPECT_LE(std::abs(windows(c) - previous_window[c]), 1);  // +-1 sample per tick
+        window_changes += windows(c) != previous_window[c];
+        previous_window[c] = windows(c);
+        ++compared;
       }
-      const double got = order == 1 ? awd.velocity()(0) : awd.acceleration()(0);
-      const int window = order == 1 ? awd.velocity_window()(0) : awd.acceleration_window()(0);
-      EXPECT_NEAR(got, expected, 1e-6 * (1 + std::abs(expected))) << "order " << order << " sample " << k;
-      EXPECT_EQ(window, reference.w) << "order " << order << " sample " << k;
-      EXPECT_LE(std::abs(window - previous_window), 1);  // +-1 sample per tick
-      window_changes += window != previous_window;
-      previous_window = window;
-      ++compared;
+      // (measured: 780 of 2985 ticks for the accelerations, more for the velocities)
+      if (k + 1 > settings.max_window) lanes_apart += windows.head(4).minCoeff() != windows.head(4).maxCoeff();
     }
-    EXPECT_GT(compared, 2900);
-    EXPECT_GT(window_changes, 20) << "order " << order << ": the windows must move for the comparison to mean much";
+    EXPECT_GT(compared, 2900 * kChannels);
+    EXPECT_GT(window_changes, 20 * kChannels) << "order " << order << ": the windows must move for the comparison to mean much";
+    EXPECT_GT(lanes_apart, 500) << "order " << order << ": the first vector's lanes must often have different windows";
   }
 }
 
