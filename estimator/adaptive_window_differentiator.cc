@@ -15,12 +15,18 @@ namespace forcesim::estimator {
 namespace {
 
 constexpr int kMinWindow = 3;
-using Lanes = AdaptiveWindowDifferentiator::Lanes;
-using LaneMask = AdaptiveWindowDifferentiator::LaneMask;
+// kWidth doubles, and as many 64-bit integers, in one vector (GCC's vector extensions).
+template <int kWidth>
+struct LaneTypes {
+  typedef double Lanes __attribute__((vector_size(kWidth * sizeof(double))));
+  typedef std::int64_t Mask __attribute__((vector_size(kWidth * sizeof(double))));
+};
 
 // Out-parameters, not return values: a 32-byte vector returned by value changes the baseline ABI.
-inline void LoadLanes(const double* p, Lanes& v) { std::memcpy(&v, p, sizeof v); }
-inline void StoreLanes(double* p, const Lanes& v) { std::memcpy(p, &v, sizeof v); }
+template <typename V>
+inline void LoadLanes(const double* p, V& v) { std::memcpy(&v, p, sizeof v); }
+template <typename V>
+inline void StoreLanes(double* p, const V& v) { std::memcpy(p, &v, sizeof v); }
 
 // True when every sample of the window's newest m lies within +-threshold of the polynomial
 // c0 + c1 i + c2 i^2, i being the sample's age in samples (the acceptance test of the paper).
@@ -96,6 +102,7 @@ AdaptiveWindowDifferentiator::AdaptiveWindowDifferentiator(int num_channels, con
     normal << s[0], s[1], s[2], s[1], s[2], s[3], s[2], s[3], s[4];
     quadratic_inverse_[m] = normal.inverse();
   }
+  x86_64_v3_ = TickRunsX86_64V3() && !settings.two_lanes_only;
   velocity_ = Eigen::VectorXd::Zero(num_channels);
   acceleration_ = Eigen::VectorXd::Zero(num_channels);
   velocity_window_ = Eigen::VectorXi::Zero(num_channels);
@@ -104,7 +111,7 @@ AdaptiveWindowDifferentiator::AdaptiveWindowDifferentiator(int num_channels, con
 
 void AdaptiveWindowDifferentiator::Reset() {
   history_.setZero();
-  newest_row_ = 0;
+  newest_column_ = 0;
   num_samples_ = 0;
   velocity_.setZero();
   acceleration_.setZero();
@@ -122,11 +129,11 @@ void AdaptiveWindowDifferentiator::Update(const Eigen::Ref<const Eigen::VectorXd
     throw std::invalid_argument("AdaptiveWindowDifferentiator::Update: sample has a non-finite value");
   }
   // The ring runs toward lower columns and is mirrored N columns on, so that the newest N samples,
-  // newest first, are always the N consecutive columns from newest_row_.
+  // newest first, are always the N consecutive columns from newest_column_.
   const int n = settings_.max_window;
-  newest_row_ = newest_row_ == 0 ? n - 1 : newest_row_ - 1;
-  history_.col(newest_row_).head(num_channels_) = sample;
-  history_.col(newest_row_ + n).head(num_channels_) = sample;
+  newest_column_ = newest_column_ == 0 ? n - 1 : newest_column_ - 1;
+  history_.col(newest_column_).head(num_channels_) = sample;
+  history_.col(newest_column_ + n).head(num_channels_) = sample;
   if (num_samples_ < settings_.max_window) ++num_samples_;
   if (settings_.search == AdaptiveWindowSettings::Search::kIcub && num_samples_ == settings_.max_window) {
     if (!icub_windows_started_) {  // iCub's windows start at N when its buffer first fills
@@ -134,38 +141,46 @@ void AdaptiveWindowDifferentiator::Update(const Eigen::Ref<const Eigen::VectorXd
       acceleration_window_.setConstant(settings_.max_window);
       icub_windows_started_ = true;
     }
-    for (int first = 0; first < num_channels_; first += kLanes) UpdateLanesIcub(first);
+    if (x86_64_v3_)
+      UpdateIcubX86_64V3();
+    else
+      UpdateIcubBaseline();
   } else {
     for (int channel = 0; channel < num_channels_; ++channel) UpdateChannel(channel);
   }
 }
 
 void AdaptiveWindowDifferentiator::LoadWindow(int channel, int n) {
-  const double* newest_first = history_.data() + static_cast<size_t>(newest_row_) * padded_channels_ + channel;
+  const double* newest_first = history_.data() + static_cast<size_t>(newest_column_) * padded_channels_ + channel;
   const double newest = newest_first[0];
   double* z = window_.data();
   for (int i = 0; i < n; ++i) z[i] = newest_first[static_cast<size_t>(i) * padded_channels_] - newest;
 }
 
-FORCESIM_TICK_CLONES void AdaptiveWindowDifferentiator::UpdateLanesIcub(int first_channel) {
+// Inlined into the two loops below, so that each compiles it for its own processor: a 32-byte
+// vector on SSE2 alone would be split into 64-bit integer pieces.
+template <int kWidth>
+__attribute__((always_inline)) inline void AdaptiveWindowDifferentiator::UpdateLanesIcub(int first_channel) {
+  constexpr int kLanes = kWidth;
+  using Lanes = typename LaneTypes<kWidth>::Lanes;
+  using LaneMask = typename LaneTypes<kWidth>::Mask;
   const int n = settings_.max_window;
   const bool linear = settings_.fits != AdaptiveWindowSettings::Fits::kAccelerationOnly;
   const bool quadratic = settings_.fits != AdaptiveWindowSettings::Fits::kVelocityOnly;
-  // Each lane's windows; a padding lane (past the last channel) has only zeros, fits them at N
-  // and is never read.
+  // Each lane's windows; a padding lane (past the last channel) has only zeros, which fit any
+  // window: it takes the first lane's, so as to read no more samples, and is never written back.
   int velocity_window[kLanes], acceleration_window[kLanes];
   int longest = 0;  // the longest length any lane tries: the last window plus one
   for (int l = 0; l < kLanes; ++l) {
-    const int channel = first_channel + l;
-    const bool real = channel < num_channels_;
-    velocity_window[l] = real ? velocity_window_(channel) : n;
-    acceleration_window[l] = real ? acceleration_window_(channel) : n;
+    const int channel = first_channel + l < num_channels_ ? first_channel + l : first_channel;
+    velocity_window[l] = velocity_window_(channel);
+    acceleration_window[l] = acceleration_window_(channel);
     if (linear) longest = std::max(longest, std::min(n, velocity_window[l] + 1));
     if (quadratic) longest = std::max(longest, std::min(n, acceleration_window[l] + 1));
   }
   // The window relative to the newest sample, and the data's sums y_p = sum i^p z_i for every
   // length m <= longest (DataSums' order and arithmetic, as the full search's).
-  const double* newest_first = history_.data() + static_cast<size_t>(newest_row_) * padded_channels_ + first_channel;
+  const double* newest_first = history_.data() + static_cast<size_t>(newest_column_) * padded_channels_ + first_channel;
   Lanes newest;
   LoadLanes(newest_first, newest);
   Lanes y0 = {}, y1 = {}, y2 = {};
@@ -214,26 +229,31 @@ FORCESIM_TICK_CLONES void AdaptiveWindowDifferentiator::UpdateLanesIcub(int firs
       LoadLanes(c[k][0], c0);
       LoadLanes(c[k][1], c1);
       LoadLanes(c[k][2], c2);
-      LaneMask length;
-      std::memcpy(&length, tested[k], sizeof length);
+      Lanes length;  // as doubles, exact
+      for (int l = 0; l < kLanes; ++l) length[l] = static_cast<double>(tested[k][l]);
       std::int64_t every = tested[k][0], any = tested[k][0];  // samples every lane tests, and some lane
       for (int l = 1; l < kLanes; ++l) every = std::min(every, tested[k][l]), any = std::max(any, tested[k][l]);
+      // Comparisons by sign bits, in arithmetic the baseline's SSE2 does in whole vectors (it has no
+      // 32-byte compare, and GCC would split one into scalar ones): a lane's sample lies outside
+      // when threshold - |r| < 0, and in the lane's window when age - length < 0 (the sign of a
+      // difference survives its rounding; equal values give +0, "not outside"). `out` collects
+      // the sign bits; the other bits mean nothing. No vector crosses a call: a 32-byte argument or
+      // result would change the baseline ABI.
       LaneMask out = {};
-      // (No vector crosses a call: a 32-byte vector argument or result would change the baseline ABI.)
       auto test_sample = [&](int i, bool some_lanes) __attribute__((always_inline)) {
         const double age = i;
         Lanes zi;
         LoadLanes(z + i * kLanes, zi);
-        // FitsWithin's residual, to the bit; |r| > threshold by clearing the sign bit
+        // FitsWithin's residual, to the bit; |r| by clearing the sign bit
         const Lanes residual = zi - (degree == 2 ? c0 + (c1 + c2 * age) * age : c0 + c1 * age);
         const Lanes magnitude = (Lanes)((LaneMask)residual & std::numeric_limits<std::int64_t>::max());
-        const LaneMask beyond = magnitude > settings_.threshold;
-        out |= some_lanes ? beyond & ((LaneMask{} + i) < length) : beyond;
+        const LaneMask beyond = (LaneMask)(settings_.threshold - magnitude);
+        out |= some_lanes ? beyond & (LaneMask)((Lanes{} + age) - length) : beyond;
       };
       int i = 0;
       for (; i < every; ++i) test_sample(i, false);
       for (; i < any; ++i) test_sample(i, true);  // the lanes whose candidate is longer
-      outside[k] = out;
+      outside[k] = out < 0;  // -1 where the sign bit is set
     }
     for (int l = 0; l < kLanes && first_channel + l < num_channels_; ++l) {
       int chosen = count[l] - 1;
@@ -269,6 +289,14 @@ FORCESIM_TICK_CLONES void AdaptiveWindowDifferentiator::UpdateLanesIcub(int firs
           acceleration_(channel) = 2 * curvature / (settings_.sample_time * settings_.sample_time);
         });
   }
+}
+
+FORCESIM_TICK_X86_64_V3 void AdaptiveWindowDifferentiator::UpdateIcubX86_64V3() {
+  for (int first = 0; first < num_channels_; first += kLanes) UpdateLanesIcub<kLanes>(first);
+}
+
+void AdaptiveWindowDifferentiator::UpdateIcubBaseline() {
+  for (int first = 0; first < num_channels_; first += 2) UpdateLanesIcub<2>(first);
 }
 
 FORCESIM_TICK_CLONES void AdaptiveWindowDifferentiator::UpdateChannel(int channel) {

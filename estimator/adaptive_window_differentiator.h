@@ -21,7 +21,6 @@
 #pragma once
 
 #include <Eigen/Core>
-#include <cstdint>
 #include <vector>
 
 namespace forcesim::estimator {
@@ -47,6 +46,10 @@ struct AdaptiveWindowSettings {
   //    N samples, the full search.
   enum class Search { kFull, kIcub };
   Search search = Search::kFull;
+  // Search::kIcub on SSE2's two lanes even where the processor runs AVX2's four (for tests of the
+  // baseline code; results then differ from the AVX2 ones in their last bits, fused multiply-adds
+  // rounding once).
+  bool two_lanes_only = false;
 };
 
 // Estimates the first and second time derivative of num_channels channels from uniformly sampled
@@ -82,30 +85,32 @@ class AdaptiveWindowDifferentiator {
   int num_channels() const { return num_channels_; }
   const AdaptiveWindowSettings& settings() const { return settings_; }
 
-  // Search::kIcub updates kLanes channels at once, one per lane of a vector of doubles (GCC's
-  // vector extension: two SSE2 registers, or one AVX2 register in the x86-64-v3 clone).
+  // Search::kIcub updates several channels at once, one per lane of a vector of doubles: kLanes
+  // (an AVX2 register) on a processor with x86-64-v3, 2 (an SSE2 register) otherwise. The
+  // channels are padded to a whole number of kLanes.
   static constexpr int kLanes = 4;
-  typedef double Lanes __attribute__((vector_size(kLanes * sizeof(double))));
-  typedef std::int64_t LaneMask __attribute__((vector_size(kLanes * sizeof(double))));
 
  private:
   void UpdateChannel(int channel);
-  // Search::kIcub for channels first_channel .. first_channel + kLanes - 1 (past the last channel:
-  // padding lanes of zeros).
-  void UpdateLanesIcub(int first_channel);
+  // Search::kIcub for every channel, kWidth (2 or kLanes) channels at a time.
+  void UpdateIcubBaseline();
+  void UpdateIcubX86_64V3();
+  template <int kWidth>
+  void UpdateLanesIcub(int first_channel);  // channels first_channel .. + kWidth - 1, padding past the last
   // window_(i) = channel's sample of age i minus the newest, for the newest n samples.
   void LoadWindow(int channel, int n);
 
   int num_channels_;
   AdaptiveWindowSettings settings_;
   // Ring buffer of 2 N columns, one sample of every channel per column (the channels rounded up
-  // to whole lanes, the padding zero): columns newest_row_ .. newest_row_ + N - 1 hold the newest
-  // N samples, newest first (each sample is written twice, N columns apart).
+  // to whole lanes, the padding zero): columns newest_column_ .. newest_column_ + N - 1 hold the
+  // newest N samples, newest first (each sample is written twice, N columns apart).
   int padded_channels_ = 0;
   Eigen::MatrixXd history_;
-  int newest_row_ = 0;
+  int newest_column_ = 0;
   int num_samples_ = 0;  // samples in history_, saturates at max_window
   bool icub_windows_started_ = false;  // Search::kIcub: the windows have been set to N
+  bool x86_64_v3_ = false;             // the processor runs UpdateIcubX86_64V3
   // One channel's window, newest first, relative to the newest sample (conditioning).
   Eigen::VectorXd window_;
   // UpdateLanesIcub's scratch: the lanes' window (N rows of kLanes) and the data's sums

@@ -10,6 +10,12 @@
 #if defined(__x86_64__) && defined(__linux__) && defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 11 && \
     !defined(FORCESIM_PORTABLE_MATH)
 #define FORCESIM_TICK_CLONES __attribute__((target_clones("arch=x86-64-v3", "default")))
+// A function compiled for x86-64-v3 only, for code that picks its vector width itself: call it
+// only when TickRunsX86_64V3().
+#define FORCESIM_TICK_X86_64_V3 __attribute__((target("arch=x86-64-v3")))
+inline bool TickRunsX86_64V3() { return __builtin_cpu_supports("x86-64-v3"); }
 #else
 #define FORCESIM_TICK_CLONES
+#define FORCESIM_TICK_X86_64_V3
+inline bool TickRunsX86_64V3() { return false; }
 #endif

@@ -6,6 +6,8 @@
 
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
+#include <system_error>
 #include <stdexcept>
 
 #include "scenarios/run_observer.h"
@@ -25,10 +27,14 @@ std::string Where(const PlotScript& plot) { return plot.run_dir + "/" + plot.scr
 // Starts `gnuplot <script>` in run_dir with stdin and stdout on /dev/null and stderr in the log.
 // Returns the error text, empty when started.
 std::string Spawn(const PlotScript& plot, pid_t* pid) {
+  // posix_spawn reports a failed chdir with the same errno as a missing program
+  std::error_code error;
+  if (!std::filesystem::is_directory(plot.run_dir, error)) return "the run folder does not exist";
   const std::string log = LogName(plot.script);
   posix_spawn_file_actions_t actions;
   if (posix_spawn_file_actions_init(&actions) != 0) return "cannot start gnuplot (out of memory)";
-  int rc = posix_spawn_file_actions_addchdir_np(&actions, plot.run_dir.c_str());  // before the relative open
+  // (addchdir_np: glibc 2.29 and later; Debian 12 has 2.36) before the relative open of the log
+  int rc = posix_spawn_file_actions_addchdir_np(&actions, plot.run_dir.c_str());
   if (rc == 0) rc = posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
   if (rc == 0) rc = posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
   if (rc == 0) rc = posix_spawn_file_actions_addopen(&actions, 2, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
@@ -93,7 +99,10 @@ void GnuplotJobs::Finish(RunSummary& summary) {
 
 void DrawOrStart(GnuplotJobs* jobs, PlotScript plot, const std::string& label, RunSummary& summary,
                  const std::string& done_line) {
-  if (jobs) return jobs->Start(std::move(plot), label, done_line);
+  if (jobs) {
+    jobs->Start(std::move(plot), label, done_line);
+    return;
+  }
   GnuplotJobs now;
   now.Start(std::move(plot), label, done_line);
   now.Finish(summary);

@@ -39,7 +39,7 @@ class GnuplotJobs {
   // Waits for every job, in start order: a drawn one adds its PNGs to summary.files and its
   // done_line to the footer; a failed one adds "<label>not drawn: <why>".
   void Finish(RunSummary& summary);
-  size_t running() const { return jobs_.size(); }
+  size_t running() const { return jobs_.size(); }  // started and not yet finished (or failed to start)
 
  private:
   struct Job {

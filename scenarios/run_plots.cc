@@ -1,7 +1,6 @@
 #include "scenarios/run_plots.h"
 
 #include <algorithm>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <cmath>
@@ -247,7 +246,7 @@ PlotScript WriteExternalFtPlots(const std::string& run_dir, const std::vector<st
 }
 
 PlotScript WriteJointTorqueSensorPlots(const std::string& run_dir, const std::vector<std::string>& chain,
-                                                     const std::vector<std::string>& sensed) {
+                                       const std::vector<std::string>& sensed) {
   fs::create_directories(fs::path(run_dir) / "plots");
   std::ofstream gp(fs::path(run_dir) / "joint_torque_sensor_plots.gp");
   gp << "# gnuplot script written by icub_forcesim_run; run from the run folder: gnuplot joint_torque_sensor_plots.gp\n"
@@ -289,7 +288,7 @@ PlotScript WriteJointTorqueSensorPlots(const std::string& run_dir, const std::ve
 }
 
 PlotScript WriteContactDetectionPlots(const std::string& run_dir, const std::vector<std::string>& sensors,
-                                                    bool wrench_residual) {
+                                      bool wrench_residual) {
   fs::create_directories(fs::path(run_dir) / "plots");
   std::ofstream gp(fs::path(run_dir) / "contact_detection_plots.gp");
   gp << "# gnuplot script written by icub_forcesim_run; run from the run folder: gnuplot contact_detection_plots.gp\n"
@@ -315,7 +314,7 @@ PlotScript WriteContactDetectionPlots(const std::string& run_dir, const std::vec
 }
 
 PlotScript WriteLimbContactPlots(const std::string& run_dir, const std::vector<std::string>& subgraphs,
-                                               const std::vector<int>& drawn) {
+                                 const std::vector<int>& drawn) {
   if (drawn.empty()) return {};
   fs::create_directories(fs::path(run_dir) / "plots");
   std::ofstream gp(fs::path(run_dir) / "limb_contact_plots.gp");

@@ -43,9 +43,8 @@ void RunPlotEstimateRow(const estimator::EogData& estimate, const std::vector<bo
 // sub-graph the true force x, y, z, then the estimated one). Without truth (offline) only the
 // estimates and the measurements are drawn. Throws std::runtime_error naming a file that cannot
 // be written.
-PlotScript WriteRunPlots(const std::string& run_dir, const estimator::EogModel& model,
-                                       const PlotSelection& selection, const MinMaxDecimator& streams,
-                                       const MinMaxDecimator& estimates, bool with_truth = true);
+PlotScript WriteRunPlots(const std::string& run_dir, const estimator::EogModel& model, const PlotSelection& selection,
+                         const MinMaxDecimator& streams, const MinMaxDecimator& estimates, bool with_truth = true);
 
 // Writes <run_dir>/control_plots.gp: per joint (names, a few) the reference and the true position
 // (plots/control_positions.png), the desired torque tau_d, the virtual torque as the law saw it
@@ -68,14 +67,14 @@ PlotScript WriteExternalFtPlots(const std::string& run_dir, const std::vector<st
 // (plots/joint_torque_wrench.png, Fig. 6.9). `chain`: the chain joints of external_ft.csv in its
 // order; `sensed`: the sensed joints in theirs.
 PlotScript WriteJointTorqueSensorPlots(const std::string& run_dir, const std::vector<std::string>& chain,
-                                                     const std::vector<std::string>& sensed);
+                                       const std::vector<std::string>& sensed);
 
 // Writes <run_dir>/contact_detection_plots.gp for contact_detection.csv
 // (ContactDetectionObserver): per F/T sensor the residual |f_measured - f_predicted| (or the
 // wrench's, dimensionless), the threshold eta, the detector's xi and the true contact against
-// time, as the thesis' Fig. 6.4 (plots/contact_detection.png). 
+// time, as the thesis' Fig. 6.4 (plots/contact_detection.png).
 PlotScript WriteContactDetectionPlots(const std::string& run_dir, const std::vector<std::string>& sensors,
-                                                    bool wrench_residual);
+                                      bool wrench_residual);
 
 // Writes <run_dir>/limb_contact_plots.gp for limb_contacts.csv
 // (LimbContactObserver): per sub-graph (names in its order) the true and the estimated external
@@ -84,7 +83,7 @@ PlotScript WriteContactDetectionPlots(const std::string& run_dir, const std::vec
 // sub-graph's name in the file's order; `drawn`: the indices of those to draw (a sub-graph never
 // touched has no force to draw).
 PlotScript WriteLimbContactPlots(const std::string& run_dir, const std::vector<std::string>& subgraphs,
-                                               const std::vector<int>& drawn);
+                                 const std::vector<int>& drawn);
 
 // One phase of constant impedance gains of one joint, as the stiffness plots draw it.
 struct StiffnessPlotPhase {

@@ -73,7 +73,8 @@ RunSummary RunScenario(const Scenario& scenario, const RunOptions& options) {
   const bool video = options.video && scenario.output.video.enabled;
   // Observer order matters: grading before the files that record its truth; the observers that
   // draw plots before the CSV files, so that gnuplot draws (on `plot_jobs`, in the background)
-  // while the CSV writers finish.
+  // while the CSV writers finish (the plots read files of their own). The PNGs and the plots'
+  // lines therefore come last in the summary's files and footer.
   GnuplotJobs plot_jobs;
   const bool plots = csv && options.plots;
   std::vector<std::unique_ptr<RunObserver>> owned;

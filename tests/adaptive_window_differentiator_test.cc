@@ -316,21 +316,37 @@ TEST(AdaptiveWindowDifferentiator, ChannelsAreIndependent) {
   EXPECT_LT(both.velocity_window()(1), 16);
 }
 
+// Both searches, both fits, and for iCub's search six channels (a vector with padding lanes).
 TEST(AdaptiveWindowDifferentiator, ResetForgetsEverySample) {
-  AdaptiveWindowDifferentiator d(2, Settings(8, 1e-4));
-  AdaptiveWindowDifferentiator fresh(2, Settings(8, 1e-4));
-  for (int k = 0; k < 20; ++k) d.Update(Eigen::Vector2d(std::sin(0.1 * k), 5.0 - k * 1e-3));
-  d.Reset();
-  EXPECT_TRUE(d.velocity().isZero(0));
-  EXPECT_TRUE(d.acceleration().isZero(0));
-  EXPECT_TRUE(d.velocity_window().isZero(0));
-  for (int k = 0; k < 20; ++k) {
-    const Eigen::Vector2d sample(std::cos(0.05 * k), 0.01 * k * k * kDt);
-    d.Update(sample);
-    fresh.Update(sample);
-    EXPECT_EQ(d.velocity(), fresh.velocity());
-    EXPECT_EQ(d.acceleration(), fresh.acceleration());
-    EXPECT_EQ(d.velocity_window(), fresh.velocity_window());
+  for (const auto search : {AdaptiveWindowSettings::Search::kFull, AdaptiveWindowSettings::Search::kIcub}) {
+    const int channels = search == AdaptiveWindowSettings::Search::kFull ? 2 : 6;
+    AdaptiveWindowSettings settings = Settings(8, 1e-4);
+    settings.search = search;
+    AdaptiveWindowDifferentiator d(channels, settings);
+    AdaptiveWindowDifferentiator fresh(channels, settings);
+    auto sample = [&](int k, bool first_run) {
+      Eigen::VectorXd x(channels);
+      for (int c = 0; c < channels; ++c)
+        x(c) = first_run ? std::sin(0.1 * k + c) + 5.0 - k * 1e-3 * c : std::cos(0.05 * k * (c + 1)) + 0.01 * k * k * kDt * c;
+      return x;
+    };
+    for (int k = 0; k < 30; ++k) d.Update(sample(k, true));
+    d.Reset();
+    EXPECT_TRUE(d.velocity().isZero(0));
+    EXPECT_TRUE(d.acceleration().isZero(0));
+    EXPECT_TRUE(d.velocity_window().isZero(0));
+    EXPECT_TRUE(d.acceleration_window().isZero(0));
+    int moved = 0;
+    for (int k = 0; k < 30; ++k) {
+      d.Update(sample(k, false));
+      fresh.Update(sample(k, false));
+      EXPECT_EQ(d.velocity(), fresh.velocity()) << k;
+      EXPECT_EQ(d.acceleration(), fresh.acceleration()) << k;
+      EXPECT_EQ(d.velocity_window(), fresh.velocity_window()) << k;
+      EXPECT_EQ(d.acceleration_window(), fresh.acceleration_window()) << k;
+      moved += !fresh.velocity().isZero(0) && !fresh.acceleration().isZero(0);
+    }
+    EXPECT_GT(moved, 20);  // derivatives that say something
   }
 }
 
@@ -423,12 +439,15 @@ struct IcubReference {
 TEST(AdaptiveWindowDifferentiator, IcubSearchIsIcubsAwPolyEstimator) {
   constexpr int kChannels = 6;
   static_assert(kChannels % AdaptiveWindowDifferentiator::kLanes != 0, "a vector with padding lanes");
+  for (const bool two_lanes : {false, true})  // the processor's widest vectors, then SSE2's
   for (const int order : {1, 2}) {
+    SCOPED_TRACE(two_lanes ? "two lanes" : "widest lanes");
     AdaptiveWindowSettings settings;
     settings.max_window = order == 1 ? 16 : 25;
     settings.threshold = 2.2937e-3;  // no simple fraction of the quantum: no residual sits exactly on it
     settings.fits = order == 1 ? AdaptiveWindowSettings::Fits::kVelocityOnly : AdaptiveWindowSettings::Fits::kAccelerationOnly;
     settings.search = AdaptiveWindowSettings::Search::kIcub;
+    settings.two_lanes_only = two_lanes;
     AdaptiveWindowDifferentiator awd(kChannels, settings);
     std::vector<IcubReference> reference(
         kChannels, IcubReference{order, settings.max_window, settings.threshold, settings.sample_time, settings.max_window, {}});
@@ -463,7 +482,9 @@ TEST(AdaptiveWindowDifferentiator, IcubSearchIsIcubsAwPolyEstimator) {
         ++compared;
       }
       // (measured: 780 of 2985 ticks for the accelerations, more for the velocities)
-      if (k + 1 > settings.max_window) lanes_apart += windows.head(4).minCoeff() != windows.head(4).maxCoeff();
+      constexpr int kFirstVector = AdaptiveWindowDifferentiator::kLanes;
+      if (k + 1 > settings.max_window)
+        lanes_apart += windows.head(kFirstVector).minCoeff() != windows.head(kFirstVector).maxCoeff();
     }
     EXPECT_GT(compared, 2900 * kChannels);
     EXPECT_GT(window_changes, 20 * kChannels) << "order " << order << ": the windows must move for the comparison to mean much";

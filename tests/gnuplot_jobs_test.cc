@@ -86,6 +86,23 @@ TEST(GnuplotJobs, WithoutGnuplotTheSummarySaysWhatToInstall) {
   EXPECT_FALSE(fs::exists(dir + "/p.png"));
 }
 
+// posix_spawn reports a failed chdir like a missing program: the folder is checked first.
+TEST(GnuplotJobs, AMissingRunFolderIsNamedAsSuch) {
+  const std::string dir = test_support::TestTempDir() + "no such folder";
+  RunSummary summary;
+  DrawOrStart(nullptr, PlotScript{dir, "p.gp", {dir + "/p.png"}}, "plots           ", summary);
+  EXPECT_EQ(summary.footer_lines, "plots           not drawn: " + dir + "/p.gp: the run folder does not exist\n");
+}
+
+// No shell between the runner and gnuplot: a run folder with a space and a quote is drawn in.
+TEST(GnuplotJobs, ARunFolderWithASpaceAndAQuoteIsDrawnIn) {
+  const std::string dir = test_support::TestTempDir() + "it's a run";
+  RunSummary summary;
+  DrawOrStart(nullptr, OnePlot(dir, "q", "plot 'q.csv' skip 1 using 1:2 with lines"), "plots           ", summary);
+  ASSERT_EQ(summary.files.size(), 1u) << summary.footer_lines;
+  EXPECT_TRUE(IsPng(dir + "/q.png"));
+}
+
 TEST(GnuplotJobs, DrawOrStartWithoutJobsDrawsBeforeReturning) {
   const std::string dir = test_support::TestTempDir() + "now";
   RunSummary summary;

@@ -4,10 +4,12 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
+#include "scenarios/csv_reader.h"
 #include "scenarios/run_recorder.h"
 #include "scenarios/runner.h"
 #include "scenarios/session.h"
@@ -436,6 +438,47 @@ TEST(Runner, PlotsAreDrawnFromTheRunsFiles) {
     EXPECT_EQ(ReadFile(path).substr(1, 3), "PNG") << path;
   }
   EXPECT_NE(summary.table.find("/plots/"), std::string::npos);
+
+  // The control plots' files, one per drawn joint: the reference and the true position in
+  // degrees, the torques in N m, each against the run's own streams at the same tick.
+  auto read = [](const std::string& path) {
+    std::vector<std::vector<std::string>> rows;
+    ReadCsvRows(path, [&](const std::vector<std::string>& fields, long) { rows.push_back(fields); });
+    return rows;
+  };
+  auto column = [](const std::vector<std::string>& header, const std::string& quantity) {
+    for (size_t c = 0; c < header.size(); ++c)
+      if (ColumnQuantity(header[c]) == quantity) return c;
+    ADD_FAILURE() << "no column " << quantity;
+    return size_t{0};
+  };
+  const auto controllers = read(summary.output_dir + "/controllers.csv");
+  const auto truth = read(summary.output_dir + "/truth.csv");
+  ASSERT_EQ(controllers.size(), truth.size());
+  int files = 0;
+  for (const auto& entry : fs::directory_iterator(summary.output_dir + "/plots")) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind("control_", 0) != 0 || entry.path().extension() != ".csv") continue;
+    const std::string joint = name.substr(8, name.size() - 8 - 4);
+    ++files;
+    const auto plotted = read(entry.path().string());
+    ASSERT_GT(plotted.size(), 400u) << name;  // 2.3 s at 200 Hz
+    ASSERT_EQ(plotted[0].size(), 6u) << name;
+    const size_t q_ref = column(controllers[0], "q_ref." + joint), q = column(truth[0], "q." + joint);
+    const size_t tau = column(truth[0], "tau." + joint);
+    for (size_t r = 1; r < plotted.size(); r += 50) {
+      const double t = std::stod(plotted[r][0]);
+      const size_t row = static_cast<size_t>(std::llround(t / 1e-3)) + 1;  // one CSV row per 1 ms tick
+      ASSERT_LT(row, truth.size()) << name;
+      ASSERT_NEAR(std::stod(truth[row][0]), t, 1e-9) << name;
+      auto near = [](double plotted_value, double exact) { return std::abs(plotted_value - exact) <= 1e-6 * (std::abs(exact) + 1e-9); };
+      EXPECT_TRUE(near(std::stod(plotted[r][1]), std::stod(controllers[row][q_ref]) * 180 / M_PI)) << name << " q_ref t " << t;
+      EXPECT_TRUE(near(std::stod(plotted[r][2]), std::stod(truth[row][q]) * 180 / M_PI)) << name << " q t " << t;
+      EXPECT_TRUE(near(std::stod(plotted[r][5]), std::stod(truth[row][tau]))) << name << " tau t " << t;
+    }
+  }
+  EXPECT_GE(files, 1);
+  EXPECT_LE(files, 6);
 }
 
 TEST(Runner, VideoHasOneFramePerPeriodOfSimulatedTime) {

@@ -212,13 +212,16 @@ void ExternalFtObserver::Finish(const Session& session, RunSummary& summary) {
   for (int j : chain_) joints.push_back(model.joint_names()[j]);
   try {
     DrawOrStart(jobs_, WriteExternalFtPlots(output_dir_, joints), "ext. F/T plots  ", summary);
-    if (torque_sensors_) {
-      std::vector<std::string> sensed;
-      for (int j : sensed_) sensed.push_back(model.joint_names()[j]);
-      DrawOrStart(jobs_, WriteJointTorqueSensorPlots(output_dir_, joints, sensed), "joint torque plots ", summary);
-    }
   } catch (const std::runtime_error& e) {
     summary.footer_lines += std::string("ext. F/T plots  not drawn: ") + e.what() + "\n";
+  }
+  if (!torque_sensors_) return;
+  std::vector<std::string> sensed;
+  for (int j : sensed_) sensed.push_back(model.joint_names()[j]);
+  try {
+    DrawOrStart(jobs_, WriteJointTorqueSensorPlots(output_dir_, joints, sensed), "torque plots    ", summary);
+  } catch (const std::runtime_error& e) {
+    summary.footer_lines += std::string("torque plots    not drawn: ") + e.what() + "\n";
   }
 }
 

@@ -6,9 +6,9 @@
 
 #include <vector>
 
+#include "scenarios/gnuplot_jobs.h"
 #include "scenarios/observers/grading_observer.h"
 #include "scenarios/plot_decimation.h"
-#include "scenarios/gnuplot_jobs.h"
 #include "scenarios/run_observer.h"
 
 namespace forcesim::scenarios {

@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "scenarios/line_fit.h"
 #include "scenarios/gnuplot_jobs.h"
+#include "scenarios/line_fit.h"
 #include "scenarios/run_observer.h"
 
 namespace forcesim::scenarios {
