@@ -13,3 +13,7 @@ target_compile_definitions(simulation_benchmark PRIVATE FORCESIM_SCENARIOS_DIR="
 add_executable(estimator_benchmark estimator_benchmark.cc)
 target_link_libraries(estimator_benchmark PRIVATE forcesim::scenarios forcesim::kdl benchmark::benchmark)
 target_compile_definitions(estimator_benchmark PRIVATE FORCESIM_MODELS_DIR="${FORCESIM_MODELS_DIR}")
+
+# A run's CSV writer per number against std::to_chars alone.
+add_executable(csv_benchmark csv_benchmark.cc)
+target_link_libraries(csv_benchmark PRIVATE forcesim::scenarios benchmark::benchmark)

@@ -1,5 +1,6 @@
 #include "scenarios/csv_writer.h"
 
+#include <algorithm>
 #include <charconv>
 #include <iostream>
 #include <stdexcept>
@@ -9,6 +10,9 @@ namespace {
 
 // Fields per block handed to the writer thread: about 100 rows of the widest streams.
 constexpr size_t kBlockFields = 1 << 14;
+// The longest text of a double, shortest round trip or rounded to at most 17 significant digits:
+// "-2.2250738585072014e-308".
+constexpr size_t kMaxNumberChars = 24;
 
 }  // namespace
 
@@ -22,11 +26,9 @@ CsvWriter::CsvWriter(const std::string& path, const std::vector<std::string>& co
     std::fputs(columns[i].c_str(), file_);
     std::fputc(i + 1 < columns.size() ? ',' : '\n', file_);
   }
-  for (Block* b : {&filling_, &writing_}) {
-    b->kinds.reserve(kBlockFields + columns.size() + 1);
-    b->numbers.reserve(kBlockFields + columns.size());
-  }
-  text_.reserve(32 * kBlockFields);
+  if (significant_digits_ > 17) throw std::logic_error(path + ": more than 17 significant digits asked");
+  for (Block* b : {&filling_, &writing_}) b->numbers.reserve(kBlockFields + columns.size());
+  text_.resize((kMaxNumberChars + 1) * (kBlockFields + columns.size()));
   try {
     thread_ = std::thread(&CsvWriter::WriterThread, this);
   } catch (...) {
@@ -45,16 +47,18 @@ CsvWriter::~CsvWriter() {
 
 CsvWriter& CsvWriter::Add(double value) {
   if (closed_) throw std::logic_error(path_ + ": a field added after Close()");
-  filling_.kinds.push_back('n');
   filling_.numbers.push_back(value);
+  ++filling_.fields;
   ++fields_;
   return *this;
 }
 
 CsvWriter& CsvWriter::Add(const std::string& text) {
   if (closed_) throw std::logic_error(path_ + ": a field added after Close()");
-  filling_.kinds.push_back('t');
+  filling_.text_fields.push_back(filling_.fields);
   filling_.texts.push_back(text);
+  filling_.text_chars += text.size();
+  ++filling_.fields;
   ++fields_;
   return *this;
 }
@@ -62,10 +66,9 @@ CsvWriter& CsvWriter::Add(const std::string& text) {
 void CsvWriter::EndRow() {
   if (fields_ != columns_)
     throw std::logic_error(path_ + ": row with " + std::to_string(fields_) + " fields, expected " + std::to_string(columns_));
-  filling_.kinds.push_back('\n');
   fields_ = 0;
   ++rows_;
-  if (filling_.kinds.size() >= kBlockFields) HandOver();
+  if (filling_.fields >= kBlockFields) HandOver();
 }
 
 void CsvWriter::HandOver() {
@@ -96,36 +99,43 @@ void CsvWriter::WriterThread() {
 }
 
 void CsvWriter::Write(const Block& block) {
-  text_.clear();
-  size_t number = 0, text = 0;
-  bool first = true;
-  char digits[32];
-  for (char kind : block.kinds) {
-    if (kind == '\n') {
-      text_.push_back('\n');
-      first = true;
-      continue;
-    }
-    if (!first) text_.push_back(',');
-    first = false;
-    if (kind == 'n') {
-      const double value = block.numbers[number++];
-      const auto result = significant_digits_ > 0
-                              ? std::to_chars(digits, digits + sizeof(digits), value, std::chars_format::general,
-                                              significant_digits_)
-                              : std::to_chars(digits, digits + sizeof(digits), value);
-      text_.append(digits, result.ptr);
+  // every field but a text fits kMaxNumberChars, and is followed by a ',' or a '\n'
+  const size_t most = (kMaxNumberChars + 1) * block.fields + block.text_chars;
+  if (text_.size() < most) text_.resize(most);
+  // locals, not members, in the loop: the stores through `out` (a char*) could alias any member,
+  // and the compiler would load them again at every field
+  const size_t fields = block.fields, columns = columns_, texts = block.text_fields.size();
+  const int digits = significant_digits_;
+  const double* number = block.numbers.data();
+  const size_t* text_field = block.text_fields.data();
+  const std::string* text = block.texts.data();
+  char* const begin = text_.data();
+  char* out = begin;
+  size_t text_index = 0, column = 0;
+  for (size_t field = 0; field < fields; ++field) {
+    if (text_index < texts && text_field[text_index] == field) {
+      const std::string& t = text[text_index++];
+      out = std::copy(t.begin(), t.end(), out);
     } else {
-      text_.append(block.texts[text++]);
+      const double value = *number++;
+      out = (digits > 0 ? std::to_chars(out, out + kMaxNumberChars, value, std::chars_format::general, digits)
+                        : std::to_chars(out, out + kMaxNumberChars, value))
+                .ptr;
+    }
+    if (++column == columns) {
+      *out++ = '\n';
+      column = 0;
+    } else if (field + 1 < fields) {
+      *out++ = ',';
     }
   }
-  fwrite_unlocked(text_.data(), 1, text_.size(), file_);  // only this thread writes rows
+  fwrite_unlocked(begin, 1, static_cast<size_t>(out - begin), file_);  // only this thread writes rows
 }
 
 void CsvWriter::Close() {
   if (closed_) return;
   closed_ = true;
-  if (!filling_.kinds.empty()) HandOver();
+  if (filling_.fields > 0) HandOver();
   {
     std::lock_guard<std::mutex> lock(mutex_);
     stopping_ = true;

@@ -48,36 +48,44 @@ class CsvWriter {
   size_t rows() const { return rows_; }
 
  private:
-  // Fields in order: numbers and texts, each kind in its own array; kinds_ says which comes
-  // next ('n' number, 't' text, '\n' end of row).
+  // Fields in order, row after row (a new row every columns_ fields): the numbers, and the texts
+  // with the index of their field in the block (a label column is rare: most rows are numbers only).
   struct Block {
-    std::vector<char> kinds;
     std::vector<double> numbers;
     std::vector<std::string> texts;
+    std::vector<size_t> text_fields;  // ascending
+    size_t fields = 0;
+    size_t text_chars = 0;
     void clear() {
-      kinds.clear();
       numbers.clear();
       texts.clear();
+      text_fields.clear();
+      fields = text_chars = 0;
     }
   };
   void HandOver();  // gives filling_ to the writer thread once it has written the previous block
   void WriterThread();
   void Write(const Block& block);
 
+  // Set by the constructor, then only read (by both threads).
   std::string path_;
   std::FILE* file_ = nullptr;
-  size_t columns_ = 0, fields_ = 0, rows_ = 0;
+  size_t columns_ = 0;
   int significant_digits_ = 0;
-  Block filling_;
+
+  // The caller's, on cache lines of their own: the writer thread reading its block beside them
+  // would otherwise take the line away at every Add() (false sharing; it doubled the cost of Add).
+  alignas(64) Block filling_;
+  size_t fields_ = 0, rows_ = 0;
   bool closed_ = false;
 
   // Shared with the writer thread, under mutex_.
-  std::mutex mutex_;
+  alignas(64) std::mutex mutex_;
   std::condition_variable changed_;
   Block writing_;
   bool block_ready_ = false, stopping_ = false;
   bool write_failed_ = false;  // the writer thread's; read by Close() after joining it
-  std::string text_;  // the writer thread's
+  std::vector<char> text_;  // the writer thread's
   std::thread thread_;
 };
 

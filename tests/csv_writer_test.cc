@@ -66,6 +66,29 @@ TEST(CsvWriter, RowsReadBackBitForBitAcrossBlocks) {
   EXPECT_EQ(read, kRows);
 }
 
+// Texts in the first and the last column (and an empty one), rows across blocks: the writer finds
+// each text by its field's index and ends every row where the columns end.
+TEST(CsvWriter, TextsAtTheEdgesOfRowsAcrossBlocks) {
+  const std::string path = test_support::TestTempDir() + "texts.csv";
+  constexpr int kRows = 9000;  // 27000 fields: two of the writer's blocks
+  {
+    CsvWriter csv(path, {"link", "x", "other"});
+    for (int r = 0; r < kRows; ++r)
+      csv.Add("l" + std::to_string(r)).Add(r * 0.25).Add(r % 3 == 0 ? std::string() : "o" + std::to_string(r)).EndRow();
+  }
+  long read = 0;
+  ReadCsvRows(path, [&](const std::vector<std::string>& f, long line) {
+    ASSERT_EQ(f.size(), 3u) << "line " << line;
+    if (line == 1) return;
+    const int r = static_cast<int>(line - 2);
+    EXPECT_EQ(f[0], "l" + std::to_string(r));
+    EXPECT_EQ(std::stod(f[1]), r * 0.25) << "line " << line;
+    EXPECT_EQ(f[2], r % 3 == 0 ? std::string() : "o" + std::to_string(r));
+    ++read;
+  });
+  EXPECT_EQ(read, kRows);
+}
+
 // The plot files' rounding: every number within half a unit of its 7th significant digit (checked
 // against the value written), with at most 7 significant digits printed; NaN stays NaN.
 TEST(CsvWriter, SignificantDigitsRoundEachNumber) {
