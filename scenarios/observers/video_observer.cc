@@ -31,19 +31,11 @@ VideoObserver::VideoObserver(const Session& session, const std::string& output_d
       path_(output_dir + "/video.mp4"),
       view_direction_(CameraForward(settings_.camera_azimuth, settings_.camera_elevation)) {
   av_log_set_level(AV_LOG_ERROR);  // keep the encoder's statistics off the console
-  for (auto& s : snapshots_) s = std::make_unique<sim::SceneSnapshot>(session.simulator());
-  if (!settings_.inset_link.empty() && session.has_estimator()) {
+  if (!settings_.inset_link.empty() && session.has_estimator())
     inset_subgraph_ = session.estimator_map().subgraph_of_sim_link[session.layout().FindLink(settings_.inset_link)];
-    for (auto& s : snapshots_) {
-      sim::InsetPlot& inset = s->inset;
-      inset.enabled = true;
-      inset.title = "|f| at " + settings_.inset_link + " [N]";
-      inset.line_names[0] = "estimated";
-      inset.line_names[1] = "true";
-      const float orange[3] = {1.0f, 0.5f, 0.0f}, green[3] = {0.1f, 0.85f, 0.2f};  // the arrows' colours
-      std::copy(orange, orange + 3, inset.line_rgb[0]);
-      std::copy(green, green + 3, inset.line_rgb[1]);
-    }
+  for (int k = 0; k < 2; ++k) {
+    snapshots_.push_back(MakeSnapshot(session));
+    free_.push_back(snapshots_.back().get());
   }
   thread_ = std::thread(&VideoObserver::RenderThread, this, &session.simulator());
   std::unique_lock<std::mutex> lock(mutex_);
@@ -56,6 +48,21 @@ VideoObserver::VideoObserver(const Session& session, const std::string& output_d
 }
 
 VideoObserver::~VideoObserver() { StopRenderThread(); }
+
+std::unique_ptr<sim::SceneSnapshot> VideoObserver::MakeSnapshot(const Session& session) const {
+  auto snapshot = std::make_unique<sim::SceneSnapshot>(session.simulator());
+  if (inset_subgraph_ >= 0) {
+    sim::InsetPlot& inset = snapshot->inset;
+    inset.enabled = true;
+    inset.title = "|f| at " + settings_.inset_link + " [N]";
+    inset.line_names[0] = "estimated";
+    inset.line_names[1] = "true";
+    const float orange[3] = {1.0f, 0.5f, 0.0f}, green[3] = {0.1f, 0.85f, 0.2f};  // the arrows' colours
+    std::copy(orange, orange + 3, inset.line_rgb[0]);
+    std::copy(green, green + 3, inset.line_rgb[1]);
+  }
+  return snapshot;
+}
 
 void VideoObserver::StopRenderThread() {
   if (!thread_.joinable()) return;
@@ -88,20 +95,22 @@ void VideoObserver::RenderThread(const sim::Simulator* simulator) {
     started_ = true;
   }
   changed_.notify_all();
-  int next_draw = 0;
   while (true) {
+    sim::SceneSnapshot* snapshot = nullptr;
     {
       std::unique_lock<std::mutex> lock(mutex_);
-      changed_.wait(lock, [&] { return slots_[next_draw] == Slot::kFilled || stopping_; });
-      if (slots_[next_draw] != Slot::kFilled) break;  // stopping, nothing left to draw
+      changed_.wait(lock, [&] { return !queued_.empty() || stopping_; });
+      if (queued_.empty()) break;  // stopping, nothing left to draw
+      snapshot = queued_.front();
+      queued_.pop_front();
     }
     const auto start = std::chrono::steady_clock::now();
     try {
-      writer->AddFrame(renderer->DrawScene(*snapshots_[next_draw]).data());
+      writer->AddFrame(renderer->DrawScene(*snapshot).data());
     } catch (...) {
       std::unique_lock<std::mutex> lock(mutex_);
       failure_ = std::current_exception();
-      slots_[next_draw] = Slot::kFree;
+      free_.push_back(snapshot);
       changed_.notify_all();
       // The simulation thread may be filling a snapshot with the renderer's camera right now:
       // the renderer lives until it has seen the failure and asked this thread to stop.
@@ -110,12 +119,11 @@ void VideoObserver::RenderThread(const sim::Simulator* simulator) {
     }
     {
       std::lock_guard<std::mutex> lock(mutex_);
-      slots_[next_draw] = Slot::kFree;
+      free_.push_back(snapshot);
       ++frames_written_;
       render_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     }
     changed_.notify_all();
-    next_draw = 1 - next_draw;
   }
   // stopping_ is set: the simulation thread no longer touches the renderer
   try {
@@ -170,10 +178,17 @@ void VideoObserver::OnTick(const Session& session) {
   }
 
   std::unique_lock<std::mutex> lock(mutex_);
-  changed_.wait(lock, [&] { return slots_[next_fill_] == Slot::kFree || failure_; });
+  if (free_.empty() && static_cast<int>(snapshots_.size()) < kMaxQueuedFrames) {
+    lock.unlock();  // the render thread reads the snapshots it was given, never the vector
+    snapshots_.push_back(MakeSnapshot(session));
+    lock.lock();
+    free_.push_back(snapshots_.back().get());
+  }
+  changed_.wait(lock, [&] { return !free_.empty() || failure_; });
   if (failure_) std::rethrow_exception(failure_);
-  sim::SceneSnapshot& snapshot = *snapshots_[next_fill_];
-  lock.unlock();  // the slot is this thread's until it is marked filled
+  sim::SceneSnapshot& snapshot = *free_.back();
+  free_.pop_back();
+  lock.unlock();  // the snapshot is this thread's until it is queued
   renderer_->SetCamera(camera);  // the camera and options are read by UpdateScene only
   renderer_->UpdateScene(session.simulator(), arrows_, points_, snapshot);
   std::ostringstream label;
@@ -189,8 +204,7 @@ void VideoObserver::OnTick(const Session& session) {
     std::copy(inset_truth_, inset_truth_ + inset_points_, inset.y[1]);
   }
   lock.lock();
-  slots_[next_fill_] = Slot::kFilled;
-  next_fill_ = 1 - next_fill_;
+  queued_.push_back(&snapshot);
   lock.unlock();
   changed_.notify_all();
 }

@@ -5,12 +5,16 @@
 // the last InsetPlot::kMaxPoints frames.
 //
 // Rendering runs on a thread of its own: at each frame time the simulation thread copies the
-// scene (MuJoCo's mjv_updateScene, no OpenGL) into one of two snapshots and goes on, while the
-// render thread draws the other with OpenGL and encodes it. The renderer and the encoder live
-// on the render thread; the frames come out in order, the same as drawn inline.
+// scene (MuJoCo's mjv_updateScene, no OpenGL) into a free snapshot, queues it and goes on, while
+// the render thread draws the queued ones in order with OpenGL and encodes them. The queue holds
+// up to kMaxQueuedFrames (about a second of drawing): the simulation runs that far ahead of the
+// video, so that its plots and CSV files are finished while the last frames are drawn, instead of
+// after them. The renderer and the encoder live on the render thread; the frames come out in
+// order, the same as drawn inline.
 #pragma once
 
 #include <condition_variable>
+#include <deque>
 #include <exception>
 #include <memory>
 #include <mutex>
@@ -26,6 +30,9 @@ namespace forcesim::scenarios {
 
 class VideoObserver : public RunObserver {
  public:
+  // Snapshots made at most (about 1 MB each: MuJoCo's scene with room for 4000 geoms).
+  static constexpr int kMaxQueuedFrames = 64;
+
   // Throws sim::SimError when the renderer or the encoder cannot be made (as they would inline).
   VideoObserver(const Session& session, const std::string& output_dir);
   ~VideoObserver() override;
@@ -33,7 +40,7 @@ class VideoObserver : public RunObserver {
   void Finish(const Session& session, RunSummary& summary) override;
 
  private:
-  enum class Slot { kFree, kFilled };
+  std::unique_ptr<sim::SceneSnapshot> MakeSnapshot(const Session& session) const;
   void RenderThread(const sim::Simulator* simulator);  // reads only the model
   void StopRenderThread();
 
@@ -54,9 +61,9 @@ class VideoObserver : public RunObserver {
   std::mutex mutex_;
   std::condition_variable changed_;
   sim::OffscreenRenderer* renderer_ = nullptr;  // owned by the render thread
-  std::unique_ptr<sim::SceneSnapshot> snapshots_[2];
-  Slot slots_[2] = {Slot::kFree, Slot::kFree};
-  int next_fill_ = 0;               // the slot the simulation thread fills next
+  std::vector<std::unique_ptr<sim::SceneSnapshot>> snapshots_;  // made by the simulation thread, as needed
+  std::vector<sim::SceneSnapshot*> free_;      // neither queued nor being filled or drawn
+  std::deque<sim::SceneSnapshot*> queued_;     // filled, oldest first
   bool started_ = false, stopping_ = false;
   std::exception_ptr failure_;      // the render thread's
   int frames_written_ = 0;
