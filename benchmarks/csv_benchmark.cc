@@ -1,8 +1,9 @@
-// What a run's CSV files cost per number, against the floor: std::to_chars alone (the shortest text
-// that reads back to the same double) on the same numbers. BM_CsvWriter is the whole path a run
-// takes: the caller's Add()/EndRow(), the writer thread's formatting and the kernel's write into a
-// file in $TMPDIR (or into /dev/null), timed by the processor time of every thread. Rows of 200 numbers, as wide as
-// truth.csv; the numbers carry full mantissas and magnitudes from 1e-4 to 1e2, like a run's.
+// What a run's CSV files cost per number, against the floor: std::to_chars alone (the shortest
+// text that reads back to the same double) on the same numbers. BM_CsvWriter is the whole path a
+// run takes: the caller's Add()/EndRow(), the writer thread's formatting and the kernel's write
+// into a file in $TMPDIR (or into /dev/null), timed by the processor time of every thread. Rows
+// of 200 numbers, as wide as truth.csv; the numbers carry full mantissas and magnitudes from
+// 1e-4 to 1e2, like a run's.
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 

@@ -20,15 +20,16 @@ CsvWriter::CsvWriter(const std::string& path, const std::vector<std::string>& co
     : path_(path), columns_(columns.size()), significant_digits_(significant_digits) {
   for (const std::string& c : columns)
     if (c.find(',') != std::string::npos) throw std::logic_error("CSV column with a comma: " + c);
+  if (significant_digits_ > 17) throw std::logic_error(path + ": more than 17 significant digits asked");
+  // the buffers before the file, so that nothing but the thread can fail with the file open
+  for (Block* b : {&filling_, &writing_}) b->numbers.reserve(kBlockFields + columns.size());
+  text_.resize((kMaxNumberChars + 1) * (kBlockFields + columns.size()));
   file_ = std::fopen(path.c_str(), "w");
   if (!file_) throw std::runtime_error(path + ": file: cannot be created");
   for (size_t i = 0; i < columns.size(); ++i) {
     std::fputs(columns[i].c_str(), file_);
     std::fputc(i + 1 < columns.size() ? ',' : '\n', file_);
   }
-  if (significant_digits_ > 17) throw std::logic_error(path + ": more than 17 significant digits asked");
-  for (Block* b : {&filling_, &writing_}) b->numbers.reserve(kBlockFields + columns.size());
-  text_.resize((kMaxNumberChars + 1) * (kBlockFields + columns.size()));
   try {
     thread_ = std::thread(&CsvWriter::WriterThread, this);
   } catch (...) {

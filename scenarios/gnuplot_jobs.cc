@@ -97,8 +97,15 @@ void GnuplotJobs::Finish(RunSummary& summary) {
   jobs_.clear();
 }
 
-void DrawOrStart(GnuplotJobs* jobs, PlotScript plot, const std::string& label, RunSummary& summary,
-                 const std::string& done_line) {
+void WriteAndDraw(GnuplotJobs* jobs, const std::string& label, RunSummary& summary,
+                  const std::function<PlotScript()>& write_script, const std::string& done_line) {
+  PlotScript plot;
+  try {
+    plot = write_script();
+  } catch (const std::runtime_error& e) {
+    summary.footer_lines += label + "not drawn: " + e.what() + "\n";
+    return;
+  }
   if (jobs) {
     jobs->Start(std::move(plot), label, done_line);
     return;

@@ -6,6 +6,7 @@
 
 #include <sys/types.h>
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -51,9 +52,11 @@ class GnuplotJobs {
   std::vector<Job> jobs_;
 };
 
-// With jobs, starts the script on them; without, draws it now and reports it to the summary as
-// Finish() would. A script with no figure (empty `script`) does nothing.
-void DrawOrStart(GnuplotJobs* jobs, PlotScript plot, const std::string& label, RunSummary& summary,
-                 const std::string& done_line = "");
+// Writes a figure's script (and its data) with `write_script`, then with jobs starts it on them;
+// without, draws it now and reports it to the summary as Finish() would. A script that cannot be
+// written (std::runtime_error) is reported like one that fails to draw: "<label>not drawn: <why>".
+// A script with no figure (empty `script`) does nothing.
+void WriteAndDraw(GnuplotJobs* jobs, const std::string& label, RunSummary& summary,
+                  const std::function<PlotScript()>& write_script, const std::string& done_line = "");
 
 }  // namespace forcesim::scenarios

@@ -127,6 +127,9 @@ TEST(CsvWriter, SignificantDigitsRoundEachNumber) {
 TEST(CsvWriter, ErrorsNameTheFile) {
   EXPECT_THROW(CsvWriter("/nonexistent-forcesim-dir/x.csv", {"a"}), std::runtime_error);
   EXPECT_THROW(CsvWriter(test_support::TestTempDir() + "comma.csv", {"a,b"}), std::logic_error);
+  // more digits than a double has: refused before the file is made
+  EXPECT_THROW(CsvWriter(test_support::TestTempDir() + "digits.csv", {"a"}, 18), std::logic_error);
+  EXPECT_FALSE(std::filesystem::exists(test_support::TestTempDir() + "digits.csv"));
   {
     CsvWriter csv(test_support::TestTempDir() + "short_row.csv", {"a", "b"});
     csv.Add(1.0);

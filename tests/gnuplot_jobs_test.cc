@@ -71,7 +71,7 @@ TEST(GnuplotJobs, WithoutGnuplotTheSummarySaysWhatToInstall) {
   const std::string path = std::getenv("PATH") ? std::getenv("PATH") : "";
   setenv("PATH", (dir + "/empty_bin").c_str(), 1);
   RunSummary summary;
-  DrawOrStart(nullptr, plot, "plots           ", summary, "drawn\n");
+  WriteAndDraw(nullptr, "plots           ", summary, [&] { return plot; }, "drawn\n");
   std::string thrown;
   try {
     DrawPlots(plot);
@@ -90,7 +90,7 @@ TEST(GnuplotJobs, WithoutGnuplotTheSummarySaysWhatToInstall) {
 TEST(GnuplotJobs, AMissingRunFolderIsNamedAsSuch) {
   const std::string dir = test_support::TestTempDir() + "no such folder";
   RunSummary summary;
-  DrawOrStart(nullptr, PlotScript{dir, "p.gp", {dir + "/p.png"}}, "plots           ", summary);
+  WriteAndDraw(nullptr, "plots           ", summary, [&] { return PlotScript{dir, "p.gp", {dir + "/p.png"}}; });
   EXPECT_EQ(summary.footer_lines, "plots           not drawn: " + dir + "/p.gp: the run folder does not exist\n");
 }
 
@@ -98,21 +98,42 @@ TEST(GnuplotJobs, AMissingRunFolderIsNamedAsSuch) {
 TEST(GnuplotJobs, ARunFolderWithASpaceAndAQuoteIsDrawnIn) {
   const std::string dir = test_support::TestTempDir() + "it's a run";
   RunSummary summary;
-  DrawOrStart(nullptr, OnePlot(dir, "q", "plot 'q.csv' skip 1 using 1:2 with lines"), "plots           ", summary);
+  WriteAndDraw(nullptr, "plots           ", summary,
+               [&] { return OnePlot(dir, "q", "plot 'q.csv' skip 1 using 1:2 with lines"); });
   ASSERT_EQ(summary.files.size(), 1u) << summary.footer_lines;
   EXPECT_TRUE(IsPng(dir + "/q.png"));
 }
 
-TEST(GnuplotJobs, DrawOrStartWithoutJobsDrawsBeforeReturning) {
+TEST(GnuplotJobs, WriteAndDrawWithoutJobsDrawsBeforeReturning) {
   const std::string dir = test_support::TestTempDir() + "now";
   RunSummary summary;
-  DrawOrStart(nullptr, OnePlot(dir, "now", "plot 'now.csv' skip 1 using 1:2 with lines"), "plots           ", summary,
-              "drawn\n");
+  WriteAndDraw(
+      nullptr, "plots           ", summary, [&] { return OnePlot(dir, "now", "plot 'now.csv' skip 1 using 1:2 with lines"); },
+      "drawn\n");
   ASSERT_EQ(summary.files.size(), 1u);
   EXPECT_TRUE(IsPng(summary.files[0]));
   EXPECT_EQ(summary.footer_lines, "drawn\n");
-  DrawOrStart(nullptr, PlotScript{}, "nothing         ", summary);  // no figure: nothing to do
+  WriteAndDraw(nullptr, "nothing         ", summary, [] { return PlotScript{}; });  // no figure: nothing to do
   EXPECT_EQ(summary.files.size(), 1u);
+  EXPECT_EQ(summary.footer_lines, "drawn\n");
+}
+
+// A script that cannot be written is a "not drawn" line, like one gnuplot fails on, and the
+// jobs go on with the next figure: nothing is started for it.
+TEST(GnuplotJobs, AScriptThatCannotBeWrittenIsReportedAndNothingStarts) {
+  const std::string dir = test_support::TestTempDir() + "unwritten";
+  GnuplotJobs jobs;
+  RunSummary summary;
+  WriteAndDraw(&jobs, "broken plots    ", summary,
+               []() -> PlotScript { throw std::runtime_error("/x/plots.gp: file: cannot be written"); }, "never\n");
+  EXPECT_EQ(jobs.running(), 0u);
+  WriteAndDraw(&jobs, "fine plots      ", summary, [&] { return OnePlot(dir, "fine", "plot 'fine.csv' skip 1 using 1:2 with lines"); },
+               "fine drawn\n");
+  EXPECT_EQ(jobs.running(), 1u);
+  jobs.Finish(summary);
+  EXPECT_EQ(summary.footer_lines, "broken plots    not drawn: /x/plots.gp: file: cannot be written\nfine drawn\n");
+  ASSERT_EQ(summary.files.size(), 1u);
+  EXPECT_TRUE(IsPng(summary.files[0]));
 }
 
 // Jobs a caller never finishes (an exception between Start and Finish) are waited for by the

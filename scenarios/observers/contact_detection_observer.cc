@@ -111,11 +111,7 @@ void ContactDetectionObserver::Finish(const Session& session, RunSummary& summar
     if (plots_) {
       std::vector<std::string> sensors;
       for (const auto& s : session.estimator_model().ft_sensors()) sensors.push_back(s.name);
-      try {
-        DrawOrStart(jobs_, WriteContactDetectionPlots(output_dir_, sensors, wrench), "contact plots   ", summary);
-      } catch (const std::runtime_error& e) {
-        summary.footer_lines += std::string("contact plots   not drawn: ") + e.what() + "\n";
-      }
+      WriteAndDraw(jobs_, "contact plots   ", summary, [&] { return WriteContactDetectionPlots(output_dir_, sensors, wrench); });
     }
   }
   for (size_t i = 0; i < grades_.size(); ++i) {

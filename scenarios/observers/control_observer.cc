@@ -184,7 +184,7 @@ void ControlObserver::Finish(const Session& session, RunSummary& summary) {
   std::sort(order.begin(), order.end());
   std::vector<std::string> joints;
   for (size_t k : order) joints.push_back(names[grades_[k].joint]);
-  try {
+  WriteAndDraw(jobs_, "control plots   ", summary, [&] {
     std::filesystem::create_directories(output_dir_ + "/plots");
     // one file per joint, positions in degrees: gnuplot reads a file once per curve and
     // parses every field of it, and an expression in `using` costs it a signal mask per point
@@ -202,10 +202,8 @@ void ControlObserver::Finish(const Session& session, RunSummary& summary) {
       }
       data.Close();
     }
-    DrawOrStart(jobs_, WriteControlPlots(output_dir_, joints), "control plots   ", summary);
-  } catch (const std::runtime_error& e) {
-    summary.footer_lines += std::string("control plots   not drawn: ") + e.what() + "\n";
-  }
+    return WriteControlPlots(output_dir_, joints);
+  });
 }
 
 }  // namespace forcesim::scenarios

@@ -210,19 +210,11 @@ void ExternalFtObserver::Finish(const Session& session, RunSummary& summary) {
   if (!plots_) return;
   std::vector<std::string> joints;
   for (int j : chain_) joints.push_back(model.joint_names()[j]);
-  try {
-    DrawOrStart(jobs_, WriteExternalFtPlots(output_dir_, joints), "ext. F/T plots  ", summary);
-  } catch (const std::runtime_error& e) {
-    summary.footer_lines += std::string("ext. F/T plots  not drawn: ") + e.what() + "\n";
-  }
+  WriteAndDraw(jobs_, "ext. F/T plots  ", summary, [&] { return WriteExternalFtPlots(output_dir_, joints); });
   if (!torque_sensors_) return;
   std::vector<std::string> sensed;
   for (int j : sensed_) sensed.push_back(model.joint_names()[j]);
-  try {
-    DrawOrStart(jobs_, WriteJointTorqueSensorPlots(output_dir_, joints, sensed), "torque plots    ", summary);
-  } catch (const std::runtime_error& e) {
-    summary.footer_lines += std::string("torque plots    not drawn: ") + e.what() + "\n";
-  }
+  WriteAndDraw(jobs_, "torque plots    ", summary, [&] { return WriteJointTorqueSensorPlots(output_dir_, joints, sensed); });
 }
 
 }  // namespace forcesim::scenarios

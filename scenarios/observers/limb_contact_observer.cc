@@ -168,11 +168,7 @@ void LimbContactObserver::Finish(const Session& session, RunSummary& summary) {
         names.push_back(model.subgraphs()[g].default_link);
         if (grades_[g].updates_by_contacts[1] + grades_[g].updates_by_contacts[2] > 0) touched.push_back(static_cast<int>(g));
       }
-      try {
-        DrawOrStart(jobs_, WriteLimbContactPlots(output_dir_, names, touched), "limb plots      ", summary);
-      } catch (const std::runtime_error& e) {
-        summary.footer_lines += std::string("limb plots      not drawn: ") + e.what() + "\n";
-      }
+      WriteAndDraw(jobs_, "limb plots      ", summary, [&] { return WriteLimbContactPlots(output_dir_, names, touched); });
     }
   }
 }

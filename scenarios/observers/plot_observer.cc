@@ -57,12 +57,10 @@ void PlotObserver::Finish(const Session& session, RunSummary& summary) {
   selection.joints.assign(order.begin(), order.begin() + std::min<size_t>(6, order.size()));
   for (size_t g = 0; g < session.estimator_model().subgraphs().size(); ++g)
     if (grader.external_error(static_cast<int>(g)).count() > 0) selection.subgraphs.push_back(static_cast<int>(g));
-  try {
-    DrawOrStart(jobs_, WriteRunPlots(output_dir_, session.estimator_model(), selection, streams_, estimates_),
-                "plots           ", summary, "plots           " + output_dir_ + "/plots/ (gnuplot script plots.gp)\n");
-  } catch (const std::runtime_error& e) {
-    summary.footer_lines += std::string("plots           not drawn: ") + e.what() + "\n";
-  }
+  WriteAndDraw(
+      jobs_, "plots           ", summary,
+      [&] { return WriteRunPlots(output_dir_, session.estimator_model(), selection, streams_, estimates_); },
+      "plots           " + output_dir_ + "/plots/ (gnuplot script plots.gp)\n");
 }
 
 }  // namespace forcesim::scenarios

@@ -114,11 +114,7 @@ void StiffnessObserver::Finish(const Session& session, RunSummary& summary) {
   for (const Phase& p : phases_)
     plot.push_back({names[p.joint], p.start, p.end, p.desired_stiffness, p.fit.valid, p.fit.slope, p.fit.intercept,
                     p.fit.slope_half_interval, p.deflection, p.external_torque});
-  try {
-    DrawOrStart(jobs_, WriteStiffnessPlots(output_dir_, plot), "stiffness plots ", summary);
-  } catch (const std::runtime_error& e) {
-    summary.footer_lines += std::string("stiffness plots not drawn: ") + e.what() + "\n";
-  }
+  WriteAndDraw(jobs_, "stiffness plots ", summary, [&] { return WriteStiffnessPlots(output_dir_, plot); });
 }
 
 }  // namespace forcesim::scenarios

@@ -57,11 +57,14 @@ class VideoObserver : public RunObserver {
   float inset_time_[sim::InsetPlot::kMaxPoints] = {}, inset_estimate_[sim::InsetPlot::kMaxPoints] = {},
         inset_truth_[sim::InsetPlot::kMaxPoints] = {};
 
+  // Every snapshot made, up to kMaxQueuedFrames: the simulation thread's (the render thread
+  // sees only the pointers in free_ and queued_).
+  std::vector<std::unique_ptr<sim::SceneSnapshot>> snapshots_;
+
   // Shared with the render thread, under mutex_.
   std::mutex mutex_;
   std::condition_variable changed_;
   sim::OffscreenRenderer* renderer_ = nullptr;  // owned by the render thread
-  std::vector<std::unique_ptr<sim::SceneSnapshot>> snapshots_;  // made by the simulation thread, as needed
   std::vector<sim::SceneSnapshot*> free_;      // neither queued nor being filled or drawn
   std::deque<sim::SceneSnapshot*> queued_;     // filled, oldest first
   bool started_ = false, stopping_ = false;
