@@ -13,6 +13,7 @@ add_library(forcesim_scenarios
   estimate_grading.cc
   csv_reader.cc
   offline_estimation.cc
+  sensor_log_description.cc
   run_plots.cc
   gnuplot_jobs.cc
   plot_decimation.cc

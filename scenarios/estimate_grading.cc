@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
+#include <limits>
 #include <sstream>
 
 namespace forcesim::scenarios {
@@ -122,7 +123,8 @@ void EstimateGrader::Add(const estimator::EogMeasurements& in, const estimator::
 
 // Over the ticks each torque was determined (undetermined ones are not graded, nor counted).
 double EstimateGrader::joint_torque_rms(int joint) const {
-  return torque_count_[joint] > 0 ? std::sqrt(torque_sum_sq_[joint] / static_cast<double>(torque_count_[joint])) : 0;
+  return torque_count_[joint] > 0 ? std::sqrt(torque_sum_sq_[joint] / static_cast<double>(torque_count_[joint]))
+                                  : std::numeric_limits<double>::quiet_NaN();  // not a perfect 0
 }
 
 std::vector<double> EstimateGrader::joint_torque_range() const {
@@ -139,7 +141,7 @@ double EstimateGrader::joint_torque_rms() const {
     sum_sq += torque_sum_sq_[j];
     count += torque_count_[j];
   }
-  return count > 0 ? std::sqrt(sum_sq / static_cast<double>(count)) : 0;
+  return count > 0 ? std::sqrt(sum_sq / static_cast<double>(count)) : std::numeric_limits<double>::quiet_NaN();
 }
 
 const ThesisTable41Row* FindThesisTable41Row(const std::string& limb) {
@@ -163,11 +165,16 @@ std::string FormatPredictionErrorTable(const RobotConfig& robot, const std::vect
     const auto it = std::find(ft_names.begin(), ft_names.end(), label.sensor);
     if (it == ft_names.end()) continue;
     const SixAxisStatistics& s = errors[it - ft_names.begin()];
-    const Vector6d mean = s.mean(), sigma = s.sigma();
-    row(label.limb + " mean", mean.data(), 6);
-    out << "   " << s.count() << "\n";
-    row(label.limb + " sigma", sigma.data(), 6);
-    out << "\n";
+    if (s.count() == 0) {  // statistics over no sample are not a perfect 0
+      out << std::setw(24) << std::left << (label.limb + " mean") << std::right << std::setw(54)
+          << "not graded (touched at every graded tick, or none)" << "   0\n";
+    } else {
+      const Vector6d mean = s.mean(), sigma = s.sigma();
+      row(label.limb + " mean", mean.data(), 6);
+      out << "   " << s.count() << "\n";
+      row(label.limb + " sigma", sigma.data(), 6);
+      out << "\n";
+    }
     const ThesisTable41Row* t = FindThesisTable41Row(label.limb);
     if (!t) continue;
     row("  thesis mean (5 of 6)", t->mean, 5);
@@ -188,19 +195,24 @@ std::string EstimateGrader::PredictionErrorTable(const RobotConfig& robot) const
 std::string EstimateGrader::EstimateErrorTable() const {
   std::ostringstream out;
   out << std::fixed << std::setprecision(4);
-  int worst = 0;
+  int worst = -1;  // of the joints with graded ticks
   for (int j = 0; j < model_.num_joints(); ++j)
-    if (joint_torque_rms(j) > joint_torque_rms(worst)) worst = j;
-  const double overall = joint_torque_rms();
-  out << "joint torque error [N m]   rms over joints " << overall << ", max " << torque_max_abs_ << ", worst joint "
-      << model_.joint_names()[worst] << " (rms " << joint_torque_rms(worst) << ")";
-  if (undetermined_torques_ > 0) out << "; " << undetermined_torques_ << " joint-ticks undetermined (several contacts)";
-  out << "\n";
-  const double n_joint_ticks = std::max(1.0, static_cast<double>(ticks_) * model_.num_joints());
-  out << "internal wrench error      rms |f| " << std::sqrt(internal_force_sum_sq_ / std::max(1L, internal_count_))
-      << " N, rms |mu| " << std::sqrt(internal_torque_sum_sq_ / std::max(1L, internal_count_)) << " N m (every joint, child frame)\n";
-  out << "joint derivative error     rms dq " << std::sqrt(dq_sum_sq_ / n_joint_ticks) << " rad/s, rms ddq "
-      << std::sqrt(ddq_sum_sq_ / n_joint_ticks) << " rad/s^2\n";
+    if (torque_count_[j] > 0 && (worst < 0 || joint_torque_rms(j) > joint_torque_rms(worst))) worst = j;
+  if (worst < 0) {  // statistics over no sample are not a perfect 0
+    out << "joint torque error [N m]   not graded: no estimate was determined after the grading start\n";
+  } else {
+    out << "joint torque error [N m]   rms over joints " << joint_torque_rms() << ", max " << torque_max_abs_
+        << ", worst joint " << model_.joint_names()[worst] << " (rms " << joint_torque_rms(worst) << ")";
+    if (undetermined_torques_ > 0) out << "; " << undetermined_torques_ << " joint-ticks undetermined (several contacts)";
+    out << "\n";
+  }
+  if (ticks_ > 0 && internal_count_ > 0) {
+    const double n_joint_ticks = static_cast<double>(ticks_) * model_.num_joints();
+    out << "internal wrench error      rms |f| " << std::sqrt(internal_force_sum_sq_ / internal_count_) << " N, rms |mu| "
+        << std::sqrt(internal_torque_sum_sq_ / internal_count_) << " N m (every joint, child frame)\n";
+    out << "joint derivative error     rms dq " << std::sqrt(dq_sum_sq_ / n_joint_ticks) << " rad/s, rms ddq "
+        << std::sqrt(ddq_sum_sq_ / n_joint_ticks) << " rad/s^2\n";
+  }
   out << "external wrench error, estimate minus truth, contact link frame, f [N], mu [N m]\n";
   out << std::setw(24) << std::left << "sub-graph" << std::right << std::setw(9) << "e_f0" << std::setw(9) << "e_f1"
       << std::setw(9) << "e_f2" << std::setw(9) << "e_mu0" << std::setw(9) << "e_mu1" << std::setw(9) << "e_mu2"

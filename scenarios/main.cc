@@ -1,6 +1,8 @@
 // icub_forcesim_run: runs a scenario headless and writes its streams, summary and video.
 #include <CLI/CLI.hpp>
 #include <atomic>
+#include <charconv>
+#include <cmath>
 #include <csignal>
 #include <filesystem>
 #include <iostream>
@@ -41,22 +43,35 @@ int main(int argc, char** argv) {
   std::string output = "runs";
   bool no_video = false, no_csv = false, no_plots = false, quiet = false, print_default = false;
   double duration = 0;
-  app.add_option("scenario", scenario_file, "scenario YAML file (default: the built-in scenario)");
-  app.add_option("-o,--output", output, "folder that receives <scenario name>/ (default: runs)");
-  app.add_option("--duration", duration, "override the scenario duration [s]")->check(CLI::PositiveNumber);
+  auto* scenario_option = app.add_option("scenario", scenario_file, "scenario YAML file (default: the built-in scenario)");
+  auto* output_option = app.add_option(
+      "-o,--output", output,
+      "folder that receives <scenario name>/ (default: runs; with --sweep or --collect: the sweep file's output)");
+  // CLI11's PositiveNumber lets NaN through (every comparison with it is false) and names DBL_MAX in full
+  const CLI::Validator positive_seconds(
+      [](std::string& text) -> std::string {
+        double value = 0;
+        const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+        if (ec != std::errc() || end != text.data() + text.size() || !std::isfinite(value) || !(value > 0))
+          return "expected a positive, finite number of seconds, got '" + text + "'";
+        return "";
+      },
+      "SECONDS > 0");
+  auto* duration_option =
+      app.add_option("--duration", duration, "override the scenario duration [s]")->check(positive_seconds);
   std::string sweep_file, collect_file;
-  app.add_option("--sweep", sweep_file,
+  auto* sweep_option = app.add_option("--sweep", sweep_file,
                  "print one runner command per point of a sweep file's grid (pipe them to bash, GNU parallel or a Slurm "
                  "array; see README 'Sweeps')")
       ->check(CLI::ExistingFile)
       ->group("Sweeps");
-  app.add_option("--collect", collect_file, "collect the runs of a sweep file into <output>/sweep.csv and its plot")
+  auto* collect_option = app.add_option("--collect", collect_file, "collect the runs of a sweep file into <output>/sweep.csv and its plot")
       ->check(CLI::ExistingFile)
       ->group("Sweeps");
   std::vector<std::string> sets;
-  app.add_option("--set", sets,
+  auto* set_option = app.add_option("--set", sets,
                  "override one scenario field before it is read, field=YAML value (repeatable), e.g. "
-                 "--set controllers[0].gains.stiffness=17.2 --set noise.seed=3 --set name=run_3");
+                 "--set controllers[0].gains.stiffness=17.2 --set 'noise={preset: realistic, seed: 3}' --set name=run_3");
   app.add_flag("--no-video", no_video, "skip the MP4 (faster)");
   app.add_flag("--no-csv", no_csv, "skip the CSV streams (and the plots)");
   app.add_flag("--no-plots", no_plots, "skip the PNG plots");
@@ -68,6 +83,8 @@ int main(int argc, char** argv) {
                      "estimate from this sensor log: a sensors.csv file, or a folder of yarpdatadumper port folders "
                      "(iCub's own logs, read through --yarp-mapping)")
           ->check(CLI::ExistingPath)
+          ->excludes(scenario_option)
+          ->excludes(duration_option)
           ->group("Offline estimation");
   std::string yarp_mapping = forcesim::scenarios::DefaultYarpMappingFile();
   app.add_option("--yarp-mapping", yarp_mapping,
@@ -89,32 +106,65 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile)
       ->needs(offline_option)
       ->group("Offline estimation");
-  app.add_flag("--fixed-base", offline.fixed_base_kinematics,
-               "kinematics from a fixed base with gravity -z in the configuration's base link")
+  // Sensor settings: each given one overrides the log's sensors.yaml (written by a run beside its
+  // sensors.csv); without either, the defaults below.
+  std::string sensor_description;
+  auto* description_option =
+      app.add_option("--sensors-yaml", sensor_description,
+                     "what stands behind the log: sensors, the run's estimator settings (default: sensors.yaml beside "
+                     "the log, as a run writes it; the options below override it)")
+          ->check(CLI::ExistingFile)
+          ->needs(offline_option)
+          ->group("Offline estimation");
+  bool no_description = false;
+  app.add_flag("--no-sensors-yaml", no_description, "ignore a sensors.yaml beside the log")
+      ->excludes(description_option)
       ->needs(offline_option)
       ->group("Offline estimation");
-  app.add_flag("--imu-angular-acceleration", offline.imu_has_angular_acceleration,
-               "use the log's IMU angular acceleration (default: differentiate the gyro)")
-      ->needs(offline_option)
-      ->group("Offline estimation");
-  app.add_option("--encoder-ticks", offline.encoder_ticks_per_revolution,
-                 "encoder ticks per joint revolution, sets the differentiators' threshold (default 200000)")
-      ->check(CLI::NonNegativeNumber)
-      ->needs(offline_option)
-      ->group("Offline estimation");
-  app.add_option("--gyro-sigma", offline.gyro_sigma, "gyro noise [rad/s] (default 0.0055)")
-      ->check(CLI::NonNegativeNumber)
-      ->needs(offline_option)
-      ->group("Offline estimation");
+  bool fixed_base = false, imu_angular_acceleration = false;
+  int encoder_ticks = 0;
+  double gyro_sigma = 0;
+  auto* fixed_base_option = app.add_flag("--fixed-base{true}", fixed_base,
+                                         "kinematics from a fixed base with gravity -z in the configuration's base link "
+                                         "(default: from the IMU; =false to override sensors.yaml)")
+                                ->needs(offline_option)
+                                ->group("Offline estimation");
+  auto* imu_option = app.add_flag("--imu-angular-acceleration{true}", imu_angular_acceleration,
+                                  "use the log's IMU angular acceleration (default: differentiate the gyro; =false to "
+                                  "override sensors.yaml)")
+                         ->needs(offline_option)
+                         ->group("Offline estimation");
+  auto* ticks_option = app.add_option("--encoder-ticks", encoder_ticks,
+                                      "encoder ticks per joint revolution, sets the differentiators' threshold (0: "
+                                      "unquantised; default 200000)")
+                           ->check(CLI::NonNegativeNumber)
+                           ->needs(offline_option)
+                           ->group("Offline estimation");
+  auto* gyro_option = app.add_option("--gyro-sigma", gyro_sigma, "gyro noise [rad/s] (default 0.0055)")
+                          ->check(CLI::NonNegativeNumber)
+                          ->needs(offline_option)
+                          ->group("Offline estimation");
   std::string window_search = "icub";
-  app.add_option("--window-search", window_search,
-                 "the differentiators' window search: full (every window each sample) or icub (iCub's ctrlLib, "
-                 "+-1 sample per sample; default, as the robot)")
-      ->check(CLI::IsMember({"full", "icub"}))
-      ->needs(offline_option)
-      ->group("Offline estimation");
+  auto* search_option = app.add_option("--window-search", window_search,
+                                       "the differentiators' window search: full (every window each sample) or icub "
+                                       "(iCub's ctrlLib, +-1 sample per sample; default, as the robot)")
+                            ->check(CLI::IsMember({"full", "icub"}))
+                            ->needs(offline_option)
+                            ->group("Offline estimation");
+  // one job per call: a sweep's commands, its collection, an offline estimation or a run
+  sweep_option->excludes(collect_option)->excludes(offline_option)->excludes(scenario_option)->excludes(duration_option)->excludes(set_option);
+  collect_option->excludes(offline_option)->excludes(scenario_option)->excludes(duration_option)->excludes(set_option);
+  offline_option->excludes(set_option);
   CLI11_PARSE(app, argc, argv);
-  offline.icub_window_search = window_search == "icub";
+  offline.sensor_description = sensor_description;
+  offline.use_sensor_description = !no_description;
+  if (fixed_base_option->count()) offline.fixed_base_kinematics = fixed_base;
+  if (imu_option->count()) offline.imu_has_angular_acceleration = imu_angular_acceleration;
+  if (ticks_option->count()) offline.encoder_ticks_per_revolution = encoder_ticks;
+  if (gyro_option->count()) offline.gyro_sigma = gyro_sigma;
+  if (search_option->count())
+    offline.window_search = window_search == "icub" ? forcesim::estimator::AdaptiveWindowSettings::Search::kIcub
+                                                    : forcesim::estimator::AdaptiveWindowSettings::Search::kFull;
 
   if (print_default) {
     std::cout << DefaultScenarioText();
@@ -122,12 +172,15 @@ int main(int argc, char** argv) {
   }
   try {
     if (!sweep_file.empty()) {
-      const Sweep sweep = LoadSweepFile(sweep_file);
+      Sweep sweep = LoadSweepFile(sweep_file);
+      if (output_option->count()) sweep.output = output;
       for (const std::string& command : SweepCommands(sweep, argv[0])) std::cout << command << "\n";
       return 0;
     }
     if (!collect_file.empty()) {
-      const SweepCollection c = CollectSweep(LoadSweepFile(collect_file, /*check_points=*/false));  // the runs ran
+      Sweep sweep = LoadSweepFile(collect_file, /*check_points=*/false);  // the runs ran
+      if (output_option->count()) sweep.output = output;
+      const SweepCollection c = CollectSweep(sweep);
       std::cout << "sweep table     " << c.csv << "\n";
       if (!c.plot.empty()) std::cout << "sweep plot      " << c.plot << "\n";
       if (!c.map.empty()) std::cout << "sweep map       " << c.map << "\n";
@@ -144,14 +197,16 @@ int main(int argc, char** argv) {
                   << " rows, mapping " << yarp_mapping << ")\n";
         offline.sensors_csv = log.sensors_csv;
       }
-      std::cout << RunOfflineEstimation(offline).table;
-      return 0;
+      offline.stop = &stop_requested;
+      const forcesim::scenarios::OfflineSummary summary = RunOfflineEstimation(offline);
+      std::cout << summary.table;
+      return summary.stopped.empty() ? 0 : 130;
     }
     std::vector<ScenarioOverride> overrides;
     for (const std::string& assignment : sets) overrides.push_back(ParseScenarioOverride(assignment));
     Scenario scenario = scenario_file.empty() ? DefaultScenario(overrides) : LoadScenarioFile(scenario_file, overrides);
     scenario.overrides = overrides;
-    if (duration > 0) scenario.duration = duration;
+    if (duration_option->count()) scenario.duration = duration;
     RunOptions options;
     options.output_root = output;
     options.video = !no_video;

@@ -20,7 +20,7 @@ struct EstimateReport {
   std::vector<SixAxisStatistics> prediction_error;    // predicted minus measured, untouched limbs
   std::vector<std::string> subgraphs;                 // named after their default link
   std::vector<SixAxisStatistics> external_error;      // estimate minus truth, one-contact ticks
-  double joint_torque_rms = 0;                        // over joints and graded ticks [N m]
+  double joint_torque_rms = 0;                        // over joints and graded ticks [N m]; NaN: none graded
   double joint_torque_max = 0;                        // [N m]
 };
 

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
 #include <iomanip>
 #include <sstream>
 
@@ -63,12 +64,37 @@ RunSummary RunSession(Session& session, const std::vector<RunObserver*>& observe
   return summary;
 }
 
+namespace {
+
+// The files an earlier run of the same name left in `dir` (its CSV streams, sensors.yaml, gnuplot
+// scripts and logs, summary, video and plots/), removed so that a run with fewer outputs (--no-video,
+// --no-csv, no motors) leaves none of them beside its own. Other files are left alone.
+void RemoveEarlierRunOutputs(const std::filesystem::path& dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  auto remove_in = [&](const fs::path& folder, std::initializer_list<const char*> extensions) {
+    if (!fs::is_directory(folder, ec)) return;
+    std::vector<fs::path> old;
+    for (const auto& entry : fs::directory_iterator(folder, ec)) {
+      if (!entry.is_regular_file(ec)) continue;
+      for (const char* ext : extensions)
+        if (entry.path().extension() == ext) old.push_back(entry.path());
+    }
+    for (const fs::path& p : old) fs::remove(p, ec);
+  };
+  remove_in(dir, {".csv", ".gp", ".log"});
+  remove_in(dir / "plots", {".csv", ".png"});
+  for (const char* name : {"summary.txt", "video.mp4", "sensors.yaml"}) fs::remove(dir / name, ec);
+}
+
+}  // namespace
+
 RunSummary RunScenario(const Scenario& scenario, const RunOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
   const std::string output_dir = (std::filesystem::path(options.output_root) / scenario.name).string();
+  Session session(scenario);  // first: a scenario its models reject leaves no folder behind
   std::filesystem::create_directories(output_dir);
-
-  Session session(scenario);
+  RemoveEarlierRunOutputs(output_dir);
   const bool csv = options.csv && scenario.output.csv;
   const bool video = options.video && scenario.output.video.enabled;
   // Observer order matters: grading before the files that record its truth; the observers that
@@ -107,6 +133,11 @@ RunSummary RunScenario(const Scenario& scenario, const RunOptions& options) {
 
   RunSummary summary = RunSession(session, observers, options.stop);
   plot_jobs.Finish(summary);
+  // A signal after the last tick, while the files and plots were finished (a terminal's Ctrl-C
+  // also reaches gnuplot, which is in its process group), is a stop as well.
+  if (summary.stopped.empty() && options.stop && options.stop->load())
+    summary.stopped = "stopped by a signal after the simulation's last tick, while its outputs were finished (the CSV "
+                      "files are complete; see the plots' lines for what was not drawn)";
   summary.output_dir = output_dir;
   summary.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
 

@@ -773,7 +773,10 @@ void ApplyOverride(YAML::Node& root, const ScenarioOverride& o, const std::strin
       node.reset(next);
     } else {
       if (!node.IsMap() && !node.IsNull())
-        throw ScenarioError(where + walked + " is not a map; expected no field '" + step.key + "' below it");
+        throw ScenarioError(where + walked + " is " +
+                            (node.IsScalar() ? "'" + node.Scalar() + "', not a map" : std::string("not a map")) +
+                            "; expected no field '" + step.key + "' below it (set the whole field instead, e.g. " +
+                            walked + "={..., " + step.key + ": ...})");
       walked += (walked.empty() ? "" : ".") + step.key;
       if (last) {
         node[step.key] = value;

@@ -1,6 +1,7 @@
 #include "scenarios/session.h"
 
 #include "scenarios/model_errors.h"
+#include "scenarios/scenario_error.h"
 
 #include <algorithm>
 #include <cmath>
@@ -19,8 +20,13 @@ std::unique_ptr<estimator::EogModel> MakeEstimatorModel(const Scenario& s, const
   if (!es.enabled) return nullptr;
   RobotDescription description = LoadRobotDescription(es.urdf);
   ApplyModelErrors(es, s.source, description);
-  return std::make_unique<estimator::EogModel>(
-      description, EstimatorOptions(s.robot, es.fixed_base_kinematics, simulator.gravity_in_root_link()));
+  try {
+    return std::make_unique<estimator::EogModel>(
+        description, EstimatorOptions(s.robot, es.fixed_base_kinematics, simulator.gravity_in_root_link()));
+  } catch (const std::exception& e) {  // a URDF that loads but lacks the robot's frames
+    throw ScenarioError(s.source + ": estimator.urdf: " + e.what() + "; expected a model with the frames that " +
+                        s.robot.source + " names (F/T sensors, IMU, default contacts)");
+  }
 }
 
 }  // namespace

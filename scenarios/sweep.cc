@@ -193,6 +193,11 @@ SweepCollection CollectSweep(const Sweep& sweep) {
       metrics[k][fields[0]] = fields[1];
     });
   }
+  if (collection.missing.size() == points.size())  // an empty table would look like a result
+    throw ScenarioError(sweep.source + ": output: none of the " + std::to_string(points.size()) + " runs is in '" +
+                        (fs::path(sweep.output) / (points.front().name + "/metrics.csv")).string() +
+                        "' and alike (relative to the working folder " + fs::current_path().string() +
+                        "); expected the runs of --sweep, run with the same output (-o)");
   fs::create_directories(sweep.output);
   collection.csv = (fs::path(sweep.output) / "sweep.csv").string();
   {

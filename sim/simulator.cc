@@ -98,7 +98,7 @@ void Simulator::Reset(const std::string& keyframe) {
     motors_->Reset();
     for (int k = 0; k < layout_.num_joints(); ++k) data_->ctrl[layout_.joint_actuator[k]] = 0;  // no keyframe ctrl
   }
-  CheckWarnings();
+  CheckWarnings(data_->time);
 }
 
 void Simulator::SetMotorDutyCommand(const Eigen::VectorXd& duty) {
@@ -181,7 +181,7 @@ void Simulator::Tick() {
   // Acceleration stage at t (force and acceleration sensors, cfrc_*), then integration.
   mj_step2(m, d);
   d->time = static_cast<double>(++tick_) * m->opt.timestep;
-  CheckWarnings();
+  CheckWarnings(t);
 
   ReadIdealSensors(d, layout_, qpos_at_t_.data(), sensors_);
   ReadTactileSkin(m, d, layout_, active_pushes_, sensors_.skin);
@@ -233,13 +233,13 @@ void Simulator::MoveJointDampingOutOfTheModel() {
   }
 }
 
-void Simulator::CheckWarnings() {
+void Simulator::CheckWarnings(double step_start_time) {
   for (int w = 0; w < mjNWARNING; ++w) {
     if (data_->warning[w].number == warning_counts_[w]) continue;
     warning_counts_[w] = data_->warning[w].number;
     if (w == mjWARN_VGEOMFULL) continue;  // a rendering limit, not a simulation problem
     std::ostringstream msg;
-    msg << scene_file_ << ": simulation stopped at t = " << data_->time << " s: " << WarningName(w);
+    msg << scene_file_ << ": simulation stopped in the step from t = " << step_start_time << " s: " << WarningName(w);
     if (!last_mujoco_warning.empty()) msg << " (MuJoCo: " << last_mujoco_warning << ")";
     throw SimError(msg.str());
   }

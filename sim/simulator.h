@@ -80,7 +80,8 @@ class Simulator {
   mjModel* mutable_model() { return model_.get(); }
 
  private:
-  void CheckWarnings();
+  // Throws SimError for a new MuJoCo warning, naming the time of the step it came from.
+  void CheckWarnings(double step_start_time);
   void Step1WithCoupledRotorInertia();
   // Takes any non-zero dof_damping (also one set through mutable_model() later) out of the model,
   // to apply it explicitly in Tick(); the model then reads 0. A moved damping stays until a new

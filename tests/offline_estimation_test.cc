@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -36,12 +37,11 @@ class OfflineEstimation : public ::testing::Test {
 std::string OfflineEstimation::run_dir_;
 
 TEST_F(OfflineEstimation, ReproducesTheOnlineEstimatesExactly) {
-  OfflineOptions o;
+  OfflineOptions o;  // no option: the run's sensors.yaml says what its sensors and estimator were
   o.sensors_csv = run_dir_ + "/sensors.csv";
-  o.imu_has_angular_acceleration = true;  // the default scenario's IMU is ideal
-  o.encoder_ticks_per_revolution = 0;     // ideal encoders, as online
   o.output_dir = (fs::path(test_support::TestTempDir()) / "offline_out").string();
   const OfflineSummary summary = RunOfflineEstimation(o);
+  EXPECT_EQ(summary.sensor_description, run_dir_ + "/sensors.yaml");
   EXPECT_EQ(summary.rows, 2500);
   EXPECT_NEAR(summary.duration, 2.499, 1e-12);
   const std::string online = ReadFile(run_dir_ + "/estimates.csv");
@@ -141,10 +141,116 @@ TEST_F(OfflineEstimation, BadLogsNameFileLineAndColumn) {
   expect(header + "\n" + row + "\n" + row + "\n", {"line 3", "time", "increasing"});
   // a short row
   expect(header + "\n" + row + "\n1,2,3\n", {"line 3", "fields"});
+  // a quantity given twice: which one to read is not known
+  const std::string x = header.substr(header.find(",ft.l_leg_ft.force.x"), header.find(',', header.find(",ft.l_leg_ft.force.x") + 1) - header.find(",ft.l_leg_ft.force.x"));
+  expect(header + x + "\n" + row + ",999\n" + row2 + ",999\n",
+         {"sensors.csv", "header", "column 'ft.l_leg_ft.force.x' appears twice", "columns 2 and"});
   // samples that are not uniform
   std::string late = row2;
   late.replace(0, late.find(','), "0.0025");
   expect(header + "\n" + row + "\n" + row2 + "\n" + late + "\n", {"line 3", "uniform sampling"});
+}
+
+// Without sensors.yaml (a log from elsewhere) the defaults hold, and the summary says so; the
+// options alone give the run's estimates back.
+TEST_F(OfflineEstimation, WithoutTheRunsDescriptionTheOptionsDecide) {
+  OfflineOptions o;
+  o.sensors_csv = run_dir_ + "/sensors.csv";
+  o.use_sensor_description = false;
+  o.plots = false;
+  o.output_dir = (fs::path(test_support::TestTempDir()) / "offline_defaults").string();
+  const OfflineSummary defaults = RunOfflineEstimation(o);
+  EXPECT_TRUE(defaults.sensor_description.empty());
+  EXPECT_NE(defaults.table.find("offline mode's defaults (no sensors.yaml beside the log)"), std::string::npos) << defaults.table;
+  EXPECT_NE(defaults.table.find("encoders 200000 ticks/rev"), std::string::npos) << defaults.table;
+  const std::string online = ReadFile(run_dir_ + "/estimates.csv");
+  EXPECT_NE(ReadFile(defaults.estimates_csv), online);  // the real robot's defaults differentiate otherwise
+  o.imu_has_angular_acceleration = true;  // the default scenario's IMU is ideal
+  o.encoder_ticks_per_revolution = 0;     // ideal encoders, as online
+  o.output_dir = (fs::path(test_support::TestTempDir()) / "offline_options").string();
+  EXPECT_EQ(ReadFile(RunOfflineEstimation(o).estimates_csv), online);
+}
+
+// A run of the thesis-era robot: estimator every 10 ms on 1 ms rows, F/T offsets calibrated at
+// start-up, 4096-tick encoders, a gyro-differentiated IMU: its sensors.yaml alone makes offline
+// mode estimate as the run did, to the bit, and grade Table 4.1 over the same ticks.
+TEST(OfflineEstimationOfTheThesisRobot, FollowsTheRunsPeriodAndOffsetCalibration) {
+  Scenario s = LoadScenarioFile(std::string(FORCESIM_SOURCE_DIR) + "/scenarios/yoga_realistic.yaml", {{"duration", "1.2"}});
+  s.output.video.enabled = false;
+  RunOptions options;
+  options.output_root = (fs::path(test_support::TestTempDir()) / "thesis_robot").string();
+  options.plots = false;
+  const RunSummary run = RunScenario(s, options);
+  const std::string yaml = ReadFile(run.output_dir + "/sensors.yaml");
+  ASSERT_NE(yaml.find("period: 0.01"), std::string::npos) << yaml;
+  ASSERT_NE(yaml.find("ft_offset_calibration_samples: 10"), std::string::npos) << yaml;
+  ASSERT_NE(yaml.find("ticks_per_revolution: 4096"), std::string::npos) << yaml;
+  OfflineOptions o;
+  o.sensors_csv = run.output_dir + "/sensors.csv";
+  o.plots = false;
+  o.output_dir = run.output_dir + "_offline";
+  const OfflineSummary offline = RunOfflineEstimation(o);
+  const std::string online = ReadFile(run.output_dir + "/estimates.csv");
+  ASSERT_GT(online.size(), 1000u);
+  EXPECT_TRUE(ReadFile(offline.estimates_csv) == online) << "offline estimates differ from the online ones";
+  // the same Table 4.1: every limb's rows as the run printed them
+  for (const char* limb : {"right arm mean", "left arm sigma", "right leg mean", "left leg sigma"}) {
+    auto row = [&](const std::string& table) {
+      const size_t at = table.find(limb);
+      return at == std::string::npos ? std::string("missing") : table.substr(at, table.find('\n', at) - at);
+    };
+    EXPECT_EQ(row(offline.table), row(run.table)) << limb;
+  }
+}
+
+// Stopped by a signal, or by a bad row part-way: the estimates hold every row before it, the
+// summary says why, and nothing of an earlier estimation into the same folder stays beside them.
+TEST_F(OfflineEstimation, AStopOrABadRowLeavesCompleteFilesAndASummarySayingWhy) {
+  const std::string dir = (fs::path(test_support::TestTempDir()) / "offline_stop").string();
+  OfflineOptions o;
+  o.sensors_csv = run_dir_ + "/sensors.csv";
+  o.output_dir = dir + "/out";
+  o.plots = false;
+  fs::create_directories(o.output_dir + "/plots");
+  std::ofstream(o.output_dir + "/plots/joint_torques.png") << "an earlier estimation's";
+  std::ofstream(o.output_dir + "/summary.txt") << "an earlier estimation's";
+  std::ofstream(o.output_dir + "/notes.txt") << "the user's";
+  std::atomic<bool> stop{true};  // set before the first row: nothing estimated
+  o.stop = &stop;
+  const OfflineSummary stopped = RunOfflineEstimation(o);
+  EXPECT_EQ(stopped.rows, 0);
+  EXPECT_NE(stopped.stopped.find("stopped by a signal"), std::string::npos) << stopped.stopped;
+  EXPECT_NE(ReadFile(o.output_dir + "/summary.txt").find("STOPPED: stopped by a signal"), std::string::npos);
+  EXPECT_FALSE(fs::exists(o.output_dir + "/plots/joint_torques.png"));
+  EXPECT_EQ(ReadFile(o.output_dir + "/notes.txt"), "the user's");
+
+  // a NaN in row 201 of 2500: 200 rows estimated, the error rethrown after the summary
+  std::ifstream source(run_dir_ + "/sensors.csv");
+  std::ostringstream log;
+  std::string line;
+  for (int k = 0; k <= 202 && std::getline(source, line); ++k) {
+    if (k == 201) line.replace(line.find(',') + 1, line.find(',', line.find(',') + 1) - line.find(',') - 1, "nan");
+    log << line << "\n";
+  }
+  fs::create_directories(dir + "/log");
+  std::ofstream(dir + "/log/sensors.csv") << log.str();
+  o.sensors_csv = dir + "/log/sensors.csv";
+  o.sensor_description = run_dir_ + "/sensors.yaml";
+  o.skin_csv = "";
+  o.stop = nullptr;
+  try {
+    RunOfflineEstimation(o);
+    FAIL() << "a NaN was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("line 202"), std::string::npos) << e.what();
+  }
+  const std::string summary = ReadFile(o.output_dir + "/summary.txt");
+  EXPECT_NE(summary.find("STOPPED: stopped by an error after line 201: "), std::string::npos) << summary;
+  EXPECT_NE(summary.find("(200 rows estimated, up to t = 0.199 s)"), std::string::npos) << summary;
+  long rows = -1;  // the header, then one row per estimate
+  std::ifstream estimates(o.output_dir + "/estimates.csv");
+  for (std::string l; std::getline(estimates, l);) ++rows;
+  EXPECT_EQ(rows, 200);
 }
 
 }  // namespace

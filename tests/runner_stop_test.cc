@@ -3,8 +3,12 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <atomic>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <ostream>
+#include <streambuf>
 #include <string>
 
 #include "scenarios/csv_reader.h"
@@ -72,6 +76,67 @@ TEST(RunnerStop, ASignalEndsTheRunAfterTheCurrentTick) {
   const auto [rows, last] = RowsAndLastTime(dir + "/sensors.csv");
   EXPECT_EQ(rows, ticks);
   EXPECT_NEAR(last, (ticks - 1) * 1e-3, 1e-9);
+}
+
+// A signal after the last tick, while the files and plots are finished (a terminal's Ctrl-C also
+// kills gnuplot), is still a stop: the summary says so and the CSV files are complete. The
+// progress stream raises the flag on the run's last progress line ("[100%]"), printed after the
+// last tick's step.
+TEST(RunnerStop, ASignalWhileTheOutputsAreFinishedIsAStop) {
+  struct RaiseAtTheEnd : std::streambuf {
+    std::atomic<bool>* stop;
+    std::string text;
+    int overflow(int c) override {
+      text.push_back(static_cast<char>(c));
+      if (text.find("[100%]") != std::string::npos) *stop = true;
+      return c;
+    }
+  };
+  std::atomic<bool> stop{false};
+  RaiseAtTheEnd progress_buffer;
+  progress_buffer.stop = &stop;
+  std::ostream progress(&progress_buffer);
+  Scenario s = DefaultScenario({{"duration", "2.0"}});
+  s.output.video.enabled = false;
+  RunOptions options;
+  options.output_root = test_support::TestTempDir() + "late_signal";
+  options.plots = false;
+  options.progress = &progress;
+  options.stop = &stop;
+  const RunSummary summary = RunScenario(s, options);
+  EXPECT_TRUE(stop.load());
+  EXPECT_EQ(summary.ticks, 2000);  // the simulation ran to its end
+  EXPECT_NE(summary.stopped.find("after the simulation's last tick"), std::string::npos) << summary.stopped;
+  const std::string dir = options.output_root + "/" + s.name;
+  EXPECT_NE(test_support::ReadFile(dir + "/summary.txt").find("STOPPED         stopped by a signal after"), std::string::npos);
+  EXPECT_NE(test_support::ReadFile(dir + "/metrics.csv").find("run.completed,0"), std::string::npos);
+  const auto [rows, last] = RowsAndLastTime(dir + "/sensors.csv");
+  EXPECT_EQ(rows, 2000);
+  EXPECT_NEAR(last, 1.999, 1e-9);
+}
+
+// A run replaces what an earlier run of the same name left in its folder: with --no-csv nothing
+// of the earlier CSV files, video or plots stays beside the new summary; other files stay.
+TEST(RunnerStop, ARunReplacesTheOutputsOfAnEarlierOne) {
+  const std::string root = test_support::TestTempDir() + "rerun";
+  Scenario s = DefaultScenario({{"duration", "0.1"}});
+  const std::string dir = root + "/" + s.name;
+  fs::create_directories(dir + "/plots");
+  for (const char* f : {"sensors.csv", "truth_motors.csv", "plots.gp", "plots.log", "video.mp4", "sensors.yaml",
+                        "plots/joint_torques.png", "plots/ft_measured.csv"})
+    std::ofstream(dir + "/" + f) << "an earlier run's";
+  std::ofstream(dir + "/my_notes.txt") << "the user's";
+  s.output.video.enabled = false;
+  s.output.csv = false;
+  RunOptions options;
+  options.output_root = root;
+  RunScenario(s, options);
+  for (const char* f : {"sensors.csv", "truth_motors.csv", "plots.gp", "plots.log", "video.mp4", "sensors.yaml",
+                        "plots/joint_torques.png", "plots/ft_measured.csv"})
+    EXPECT_FALSE(fs::exists(dir + "/" + f)) << f;
+  EXPECT_EQ(test_support::ReadFile(dir + "/my_notes.txt"), "the user's");
+  EXPECT_TRUE(fs::exists(dir + "/summary.txt"));
+  EXPECT_TRUE(fs::exists(dir + "/metrics.csv"));
 }
 
 }  // namespace

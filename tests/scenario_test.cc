@@ -339,7 +339,10 @@ TEST(Scenario, OverridesReplaceFieldsBeforeParsing) {
     return std::string("no error");
   };
   EXPECT_NE(error_of("controllers[2].law=joint_pd").find("--set controllers[2].law"), std::string::npos);
-  EXPECT_NE(error_of("name.first=x").find("name is not a map"), std::string::npos);
+  const std::string below_a_text = error_of("name.first=x");  // kMinimal's name is a text
+  EXPECT_NE(below_a_text.find("name is '"), std::string::npos) << below_a_text;
+  EXPECT_NE(below_a_text.find("not a map; expected no field 'first' below it"), std::string::npos) << below_a_text;
+  EXPECT_NE(below_a_text.find("name={..., first: ...}"), std::string::npos) << below_a_text;
   EXPECT_NE(error_of("duration=[1, ").find("is not YAML"), std::string::npos);
   EXPECT_NE(error_of("duration=-1").find("duration"), std::string::npos);  // then the loader's own check
   EXPECT_THROW(ParseScenarioOverride("no_equals_sign"), ScenarioError);

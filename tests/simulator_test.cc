@@ -556,7 +556,7 @@ TEST(Simulator, BadInputIsAClearError) {
       [&] {
         for (int i = 0; i < 10; ++i) sim.Tick();
       },
-      {"simulation stopped at t ="});
+      {"simulation stopped in the step from t ="});
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -124,10 +125,31 @@ TEST(Sweep, BadGridValuesAndMissingRunsAreNamed) {
     EXPECT_NE(std::string(e.what()).find("point bad_001"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("kp of joint"), std::string::npos) << e.what();
   }
-  const SweepFiles unrun = WriteSweep("unrun", "  - {field: \"controllers[0].gains.kp\", values: [30, 40]}\n");
-  const SweepCollection c = CollectSweep(LoadSweepFile(unrun.sweep.string(), /*check_points=*/false));  // as --collect
-  EXPECT_EQ(c.missing, (std::vector<std::string>{"unrun_000", "unrun_001"}));
-  EXPECT_TRUE(c.plot.empty());
+  const SweepFiles unrun = WriteSweep("unrun", "  - {field: \"controllers[0].gains.kp\", values: [30, 40, 50]}\n");
+  const Sweep unrun_sweep = LoadSweepFile(unrun.sweep.string(), /*check_points=*/false);  // as --collect
+  // none ran (or the output is looked for from another folder): an error, not an empty table
+  try {
+    CollectSweep(unrun_sweep);
+    FAIL() << "a sweep with no run was collected";
+  } catch (const ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("none of the 3 runs"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find((unrun.dir / "runs" / "unrun_000" / "metrics.csv").string()), std::string::npos)
+        << e.what();
+  }
+  EXPECT_FALSE(fs::exists(unrun.dir / "runs" / "sweep.csv"));
+  // one of three ran: the other two are named
+  fs::create_directories(unrun.dir / "runs" / "unrun_001");
+  std::ofstream(unrun.dir / "runs" / "unrun_001" / "metrics.csv") << "metric,value\ncontrol.l_elbow.q_rms_deg,1.5\n";
+  const SweepCollection c = CollectSweep(unrun_sweep);
+  EXPECT_EQ(c.missing, (std::vector<std::string>{"unrun_000", "unrun_002"}));
+  std::vector<std::vector<std::string>> rows;
+  ReadCsvRows(c.csv, [&](const std::vector<std::string>& f, long) { rows.push_back(f); });
+  ASSERT_EQ(rows.size(), 4u);  // the header and one row per point
+  const auto column = std::find(rows[0].begin(), rows[0].end(), "control.l_elbow.q_rms_deg") - rows[0].begin();
+  ASSERT_LT(static_cast<size_t>(column), rows[0].size());
+  EXPECT_EQ(rows[2][0], "unrun_001");
+  EXPECT_EQ(rows[2][column], "1.5");
+  EXPECT_EQ(rows[1][column], "");  // not run
   for (const auto& entry : fs::directory_iterator(std::string(FORCESIM_SOURCE_DIR) + "/scenarios/sweeps"))
     EXPECT_NO_THROW(LoadSweepFile(entry.path().string())) << entry.path();  // the shipped sweeps load
 }

@@ -126,6 +126,8 @@ TEST(YarpDumperLog, TheRunsPortsReadBackGiveTheRunsEstimates) {
     OfflineOptions o;
     o.sensors_csv = sensors_csv;
     o.skin_csv = run + "/skin.csv";  // no contacts in this run; the same (empty) skin for both
+    o.sensor_description = run + "/sensors.yaml";  // and the same sensors: the run's,
+    o.imu_has_angular_acceleration = false;         // but iCub's inertial port has no angular acceleration
     o.output_dir = test_support::TestTempDir() + out;
     return Read(RunOfflineEstimation(o).estimates_csv);
   };

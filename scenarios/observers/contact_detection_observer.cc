@@ -103,6 +103,10 @@ void ContactDetectionObserver::Finish(const Session& session, RunSummary& summar
         << g.worst_onset_latency << std::setw(15) << g.worst_offset_latency << std::setw(12) << g.false_positive_seconds
         << std::setw(12) << g.missed_seconds << "\n";
   }
+  const bool calibrated = detector->calibrated();
+  if (!calibrated)  // its thresholds are from less than the calibration window: not the detector's
+    out << "not calibrated: the run ended within the calibration time (" << detector->settings().calibration_time
+        << " s of contact-free start-up); no threshold was set and no contact detected\n";
   summary.sections += out.str();
   if (csv_) {
     csv_->Close();
@@ -114,6 +118,7 @@ void ContactDetectionObserver::Finish(const Session& session, RunSummary& summar
       WriteAndDraw(jobs_, "contact plots   ", summary, [&] { return WriteContactDetectionPlots(output_dir_, sensors, wrench); });
     }
   }
+  if (!calibrated) return;
   for (size_t i = 0; i < grades_.size(); ++i) {
     const std::string prefix = "contact." + session.estimator_model().ft_sensors()[i].name + ".";
     summary.metrics.emplace_back(prefix + "threshold", detector->threshold()[i]);

@@ -170,38 +170,45 @@ void ExternalFtObserver::Finish(const Session& session, RunSummary& summary) {
                   rms.tail<3>().norm());
     out << line;
   };
-  row("estimate - external sensor", wrench_vs_sensor_);
-  row("estimate - truth", wrench_vs_truth_);
-  row("external sensor - truth (its noise)", sensor_vs_truth_);
-  out << "external joint torques: -J^T w^E of the sensor against tau_hat - tau_hat^I (before the contact)\n";
-  const std::vector<double> rms = torque_rms();
-  for (size_t k = 0; k < chain_.size(); ++k) {
-    const std::string& joint = model.joint_names()[chain_[k]];
-    std::snprintf(line, sizeof(line), "  %-20s rms error %7.4f N m   largest |tau^E| %7.4f N m\n", joint.c_str(), rms[k],
-                  torque_largest_[k]);
-    out << line;
-    summary.metrics.emplace_back("external_ft." + joint + ".torque_rms", rms[k]);
-  }
-  if (torque_sensors_) {
-    out << "joint torque sensors (the v2.0 arm, Figs. 6.8, 6.9): rank of J_m^T " << rank_ << " of 6 over "
-        << sensed_.size() << " sensed joints; w_tau = -(J_m^T)^+ (tau_s - tau_s^I)\n";
-    row("w_tau - external sensor", w_tau_vs_sensor_);
-    for (size_t k = 0; k < sensed_.size(); ++k) {
-      const std::string& joint = model.joint_names()[sensed_[k]];
-      const double r = samples() > 0 ? std::sqrt(tau_s_sum_sq_[k] / static_cast<double>(samples())) : 0;
-      std::snprintf(line, sizeof(line), "  %-20s %-7s (tau_s - tau_s^I) - tau^E rms %7.4f N m   offset %7.4f N m\n",
-                    joint.c_str(), sensor_of_[k] < 0 ? "virtual" : "sensor", r,
-                    sensor_of_[k] < 0 ? 0.0 : torque_sensors_->offsets()(sensor_of_[k]));
+  const bool graded = samples() > 0;  // statistics over no sample are not a perfect 0
+  if (!graded) {
+    out << "  not graded: no estimate in contact\n";
+  } else {
+    row("estimate - external sensor", wrench_vs_sensor_);
+    row("estimate - truth", wrench_vs_truth_);
+    row("external sensor - truth (its noise)", sensor_vs_truth_);
+    out << "external joint torques: -J^T w^E of the sensor against tau_hat - tau_hat^I (before the contact)\n";
+    const std::vector<double> rms = torque_rms();
+    for (size_t k = 0; k < chain_.size(); ++k) {
+      const std::string& joint = model.joint_names()[chain_[k]];
+      std::snprintf(line, sizeof(line), "  %-20s rms error %7.4f N m   largest |tau^E| %7.4f N m\n", joint.c_str(), rms[k],
+                    torque_largest_[k]);
       out << line;
-      summary.metrics.emplace_back("joint_torque_sensors." + joint + ".torque_rms", r);
+      summary.metrics.emplace_back("external_ft." + joint + ".torque_rms", rms[k]);
     }
-    summary.metrics.emplace_back("joint_torque_sensors.rank", rank_);
-    summary.metrics.emplace_back("joint_torque_sensors.force_rms", w_tau_vs_sensor_.rms().head<3>().norm());
-    summary.metrics.emplace_back("joint_torque_sensors.torque_rms", w_tau_vs_sensor_.rms().tail<3>().norm());
+    if (torque_sensors_) {
+      out << "joint torque sensors (the v2.0 arm, Figs. 6.8, 6.9): rank of J_m^T " << rank_ << " of 6 over "
+          << sensed_.size() << " sensed joints; w_tau = -(J_m^T)^+ (tau_s - tau_s^I)\n";
+      row("w_tau - external sensor", w_tau_vs_sensor_);
+      for (size_t k = 0; k < sensed_.size(); ++k) {
+        const std::string& joint = model.joint_names()[sensed_[k]];
+        const double r = samples() > 0 ? std::sqrt(tau_s_sum_sq_[k] / static_cast<double>(samples())) : 0;
+        std::snprintf(line, sizeof(line), "  %-20s %-7s (tau_s - tau_s^I) - tau^E rms %7.4f N m   offset %7.4f N m\n",
+                      joint.c_str(), sensor_of_[k] < 0 ? "virtual" : "sensor", r,
+                      sensor_of_[k] < 0 ? 0.0 : torque_sensors_->offsets()(sensor_of_[k]));
+        out << line;
+        summary.metrics.emplace_back("joint_torque_sensors." + joint + ".torque_rms", r);
+      }
+      summary.metrics.emplace_back("joint_torque_sensors.rank", rank_);
+      summary.metrics.emplace_back("joint_torque_sensors.force_rms", w_tau_vs_sensor_.rms().head<3>().norm());
+      summary.metrics.emplace_back("joint_torque_sensors.torque_rms", w_tau_vs_sensor_.rms().tail<3>().norm());
+    }
   }
   summary.sections += out.str();
-  summary.metrics.emplace_back("external_ft.force_rms", wrench_vs_sensor_.rms().head<3>().norm());
-  summary.metrics.emplace_back("external_ft.torque_rms", wrench_vs_sensor_.rms().tail<3>().norm());
+  if (graded) {
+    summary.metrics.emplace_back("external_ft.force_rms", wrench_vs_sensor_.rms().head<3>().norm());
+    summary.metrics.emplace_back("external_ft.torque_rms", wrench_vs_sensor_.rms().tail<3>().norm());
+  }
   summary.metrics.emplace_back("external_ft.samples", static_cast<double>(samples()));
   if (!csv_) return;
   summary.files.push_back(csv_->path());

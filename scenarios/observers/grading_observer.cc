@@ -1,6 +1,7 @@
 #include "scenarios/observers/grading_observer.h"
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 
 namespace forcesim::scenarios {
@@ -76,8 +77,10 @@ void GradingObserver::Finish(const Session& session, RunSummary& summary) {
   }
   r.joint_torque_rms = grader_.joint_torque_rms();
   r.joint_torque_max = grader_.joint_torque_max_abs_error();
-  summary.metrics.emplace_back("estimator.joint_torque_rms", r.joint_torque_rms);
-  summary.metrics.emplace_back("estimator.joint_torque_max", r.joint_torque_max);
+  if (std::isfinite(r.joint_torque_rms)) {  // none over no graded tick: a sweep shows it as missing, not as 0
+    summary.metrics.emplace_back("estimator.joint_torque_rms", r.joint_torque_rms);
+    summary.metrics.emplace_back("estimator.joint_torque_max", r.joint_torque_max);
+  }
   for (size_t g = 0; g < r.subgraphs.size(); ++g) {
     const SixAxisStatistics& e = r.external_error[g];
     if (e.count() == 0) continue;

@@ -30,7 +30,11 @@ void SensorStatisticsObserver::Finish(const Session& session, RunSummary& summar
         << ft_force_norm_[i].mean() << std::setw(14) << ft_force_norm_[i].max_abs << "\n";
   out << "\ncontacts        in " << contact_ticks_ << " of " << session.tick() << " ticks";
   if (contact_force_.n) out << ", max point force " << std::setprecision(2) << contact_force_.max_abs << " N";
-  out << "\npushes          " << session.scenario().pushes.size() << "\n";
+  out << "\npushes          " << session.scenario().pushes.size();
+  long after_the_end = 0;  // a run shortened with --duration keeps its scenario's later pushes
+  for (const sim::Push& p : session.scenario().pushes) after_the_end += p.start_time >= session.scenario().duration;
+  if (after_the_end > 0) out << " (" << after_the_end << " starting after the end of the run: not applied)";
+  out << "\n";
   summary.sections += out.str();
 }
 
