@@ -128,6 +128,7 @@ class EogModel {
 
   // Kinematic source: node and pose of the source frame in it (identity for a fixed base).
   bool fixed_base() const { return options_.fixed_base; }
+  const std::string& imu_frame() const { return options_.imu_frame; }  // the IMU's link (may be empty on a fixed base)
   int source_node() const { return source_node_; }
   const Eigen::Isometry3d& X_node_source() const { return X_node_source_; }
   const Eigen::Vector3d& gravity_in_base() const { return options_.gravity_in_base; }

@@ -383,12 +383,12 @@ PlotScript WriteStiffnessPlots(const std::string& run_dir, const std::vector<Sti
       if (p.joint != j) continue;
       const std::string c = colours[colour++ % 6];
       std::ostringstream label;
-      label << std::fixed << std::setprecision(1) << "K_d " << p.desired_stiffness << " (" << p.start << "-" << p.end << " s)";
+      label << std::fixed << std::setprecision(1) << "K_d " << p.desired_stiffness << " N m/rad (" << p.start << "-" << p.end << " s)";
       gp << (first ? "" : ", ") << "'plots/stiffness_points.dat' index " << b << " using 1:2 with points pt 7 ps 0.4 lc rgb '" << c
          << "' title " << Quoted(label.str());
       if (p.fitted) {
         std::ostringstream fit;
-        fit << std::setprecision(4) << "fit " << p.slope << " +- " << p.slope_half_interval;
+        fit << std::setprecision(4) << "fit " << p.slope << " +- " << p.slope_half_interval << " N m/rad";
         gp << ", " << p.slope / kDeg << " * x + " << p.intercept << " with lines lw 2 lc rgb '" << c << "' title " << Quoted(fit.str());
       }
       gp << ", " << p.desired_stiffness / kDeg << " * x with lines lw 1 dt 2 lc rgb '" << c << "' notitle";

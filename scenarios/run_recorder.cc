@@ -153,7 +153,8 @@ std::vector<std::string> EstimateColumns(const estimator::EogModel& model) {
   std::vector<std::string> c{"time [s]"};
   for (const auto& j : model.joint_names()) c.push_back("dq_hat." + j + " [rad/s]");
   for (const auto& j : model.joint_names()) c.push_back("ddq_hat." + j + " [rad/s^2]");
-  AddXyz(c, "imu.angular_acceleration_hat", "[rad/s^2] {IMU frame}");
+  // in the frame sensors.csv names the IMU's (the URDF link and the MJCF site share the name)
+  AddXyz(c, "imu.angular_acceleration_hat", "[rad/s^2] {" + (model.imu_frame().empty() ? std::string("IMU frame") : model.imu_frame()) + "}");
   for (const auto& j : model.joint_names()) c.push_back("tau_hat." + j + " [N m]");
   for (const auto& g : model.subgraphs()) {
     const std::string prefix = "external_hat." + g.default_link;

@@ -61,7 +61,7 @@ sim::SensorNoiseSettings ReadNoise(const YAML::Node& node, const std::string& fi
       if (text.empty() || text[0] == '-') throw YAML::BadConversion(seed.Mark());
       s.seed = seed.as<uint64_t>();
     } catch (const YAML::BadConversion&) {
-      f.Fail("seed", "expected an integer >= 0");
+      f.Fail("seed", "expected an integer from 0 to 18446744073709551615 (2^64 - 1), got " + DescribeYamlValue(seed));
     }
   }
   if (f.Has("ft")) {

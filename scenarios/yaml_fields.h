@@ -25,6 +25,14 @@ inline std::string NumberText(double v) {
   return s.str();
 }
 
+// A value as an error message quotes it: a scalar's text, else what kind of node it is.
+inline std::string DescribeYamlValue(const YAML::Node& n) {
+  if (n.IsScalar()) return "'" + n.Scalar() + "'";
+  if (n.IsMap()) return "a map";
+  if (n.IsSequence()) return "a list";
+  return "nothing";
+}
+
 // A YAML map whose fields are read with their full path for error messages; fields that
 // were never read are typos and are rejected.
 class Fields {
@@ -57,7 +65,7 @@ class Fields {
       if (!std::isfinite(v)) Fail(key, "expected a finite number");
       return v;
     } catch (const YAML::BadConversion&) {
-      Fail(key, "expected a number, got '" + n.as<std::string>("?") + "'");
+      Fail(key, "expected a number, got " + DescribeYamlValue(n));
     }
   }
   double Number(const std::string& key, double fallback) { return Has(key) ? Number(key) : (used_.insert(key), fallback); }
@@ -77,7 +85,7 @@ class Fields {
     try {
       return n.as<int>();
     } catch (const YAML::BadConversion&) {
-      Fail(key, "expected an integer, got '" + n.as<std::string>("?") + "'");
+      Fail(key, "expected an integer, got " + DescribeYamlValue(n));
     }
   }
   bool Boolean(const std::string& key, bool fallback) {
@@ -86,7 +94,7 @@ class Fields {
     try {
       return n.as<bool>();
     } catch (const YAML::BadConversion&) {
-      Fail(key, "expected true or false, got '" + n.as<std::string>("?") + "'");
+      Fail(key, "expected true or false, got " + DescribeYamlValue(n));
     }
   }
   std::string String(const std::string& key) {

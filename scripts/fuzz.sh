@@ -5,7 +5,8 @@
 # sensors.csv, plus the regression corpus tests/fuzz/corpus/<name>/. A crash, a hang (10 s), a
 # leak or a sanitizer report stops that harness and its input is saved to
 # tests/fuzz/corpus/<name>/, where the default build's ctest replays it from then on.
-# Usage: scripts/fuzz.sh [harness ...]   (scenario sensor_log urdf mjcf_options; default: all)
+# Usage: scripts/fuzz.sh [harness ...]   (scenario sensor_log sensor_description urdf mjcf_options;
+# default: all)
 # Environment: RUNS (executions per harness), MAX_TIME (seconds per harness, 0: no limit; the
 # harness stops at whichever comes first), JOBS (harnesses at once, default: the cores).
 set -euo pipefail
@@ -15,13 +16,13 @@ max_time="${MAX_TIME:-0}"
 jobs="${JOBS:-$(nproc)}"
 build="$root/build-fuzz"
 harnesses=("$@")
-[ ${#harnesses[@]} -gt 0 ] || harnesses=(scenario sensor_log urdf mjcf_options)
+[ ${#harnesses[@]} -gt 0 ] || harnesses=(scenario sensor_log sensor_description urdf mjcf_options)
 
 "$root/scripts/sanitized_build.sh" $(printf 'fuzz_%s ' "${harnesses[@]}")
 
 # Seeds (not committed: some hold this machine's absolute paths).
 seeds="$build/seeds"
-rm -rf "$seeds" && mkdir -p "$seeds"/{scenario,sensor_log,urdf,mjcf_options}
+rm -rf "$seeds" && mkdir -p "$seeds"/{scenario,sensor_log,sensor_description,urdf,mjcf_options}
 cp "$root"/scenarios/*.yaml "$root"/scenarios/sweeps/*.yaml "$seeds/scenario/"
 cp "$root"/models/icub_urdf/*.urdf "$root"/tests/data/*.urdf "$seeds/urdf/" 2>/dev/null || true
 sed -e "s|^\(urdf: *\)\(.*\)|\1$root/models/icub_mjcf/\2|" -e "s|^\(robot: *\)\(.*\)|\1$root/models/icub_mjcf/\2|" \
@@ -29,6 +30,9 @@ sed -e "s|^\(urdf: *\)\(.*\)|\1$root/models/icub_mjcf/\2|" -e "s|^\(robot: *\)\(
 if [ -x "$root/build/scenarios/icub_forcesim_run" ]; then
   "$root/build/scenarios/icub_forcesim_run" --duration 0.02 --no-video -q -o "$seeds/run" >/dev/null
   cp "$seeds/run/left_arm_push/sensors.csv" "$seeds/sensor_log/"
+  cp "$seeds/run/left_arm_push/sensors.yaml" "$seeds/sensor_description/"
+  "$root/build/scenarios/icub_forcesim_run" "$root/scenarios/yoga_realistic.yaml" --duration 0.02 --no-video -q -o "$seeds/run" >/dev/null
+  cp "$seeds/run/yoga_realistic/sensors.yaml" "$seeds/sensor_description/yoga.yaml"
 fi
 
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1"

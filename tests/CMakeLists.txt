@@ -54,6 +54,9 @@ forcesim_add_test(experiments_test forcesim::scenarios)
 add_dependencies(sweep_test icub_forcesim_run)  # it runs a printed command
 forcesim_add_test(runner_stop_test forcesim::scenarios)
 add_dependencies(runner_stop_test icub_forcesim_run)  # it signals the program
+forcesim_add_test(command_line_test)
+target_include_directories(command_line_test PRIVATE ${PROJECT_SOURCE_DIR})
+add_dependencies(command_line_test icub_forcesim_run)  # it runs the program
 forcesim_add_test(torque_law_test forcesim::scenarios)
 forcesim_add_test(gravity_compensator_test forcesim::scenarios)
 forcesim_add_test(contact_detection_test forcesim::scenarios)

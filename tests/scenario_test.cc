@@ -170,7 +170,10 @@ TEST(Scenario, BadScenariosNameFileFieldAndExpectation) {
   ExpectScenarioError("name: ..\nscene: icub_mjcf/scene.xml\nduration: 1\n", "name", "not . or ..");
   ExpectScenarioError("name: x\nscene: \"\"\nduration: 1\n", "scene", "expected the path");
   ExpectScenarioError("name: x\nscene: /tmp\nduration: 1\n", "scene", "not a file");
-  ExpectScenarioError(std::string(kMinimal) + "noise: {seed: -5}\n", "noise.seed", "integer >= 0");
+  ExpectScenarioError(std::string(kMinimal) + "noise: {seed: -5}\n", "noise.seed", "integer from 0 to 18446744073709551615");
+  ExpectScenarioError(std::string(kMinimal) + "noise: {seed: 99999999999999999999}\n", "noise.seed", "(2^64 - 1), got '99999999999999999999'");
+  ExpectScenarioError(std::string(kMinimal) + "noise: {seed: {a: 1}}\n", "noise.seed", "got a map");
+  ExpectScenarioError("name: x\nscene: icub_mjcf/scene.xml\nduration: [1]\n", "duration", "expected a number, got a list");
   ExpectScenarioError(std::string(kMinimal) + "trajectory:\n  - {joint: l_elbow, type: waypoints, points: [[-1, 0.2]]}\n",
                       "trajectory[0].points[0]", ">= 0");
   ExpectScenarioError(std::string(kMinimal) + "estimator: {urdf: /tmp}\n", "estimator.urdf", "not found");

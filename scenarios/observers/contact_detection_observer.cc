@@ -96,14 +96,14 @@ void ContactDetectionObserver::Finish(const Session& session, RunSummary& summar
       << std::setw(9) << "onsets"
       << std::setw(10) << "detected" << std::setw(15) << "onset lag [s]" << std::setw(15) << "offset lag [s]"
       << std::setw(12) << "false + [s]" << std::setw(12) << "missed [s]\n";
-  for (size_t i = 0; i < grades_.size(); ++i) {
+  const bool calibrated = detector->calibrated();
+  for (size_t i = 0; i < grades_.size() && calibrated; ++i) {  // none over a window never calibrated
     const SensorGrade& g = grades_[i];
     out << std::left << std::setw(18) << session.estimator_model().ft_sensors()[i].name << std::right << std::setw(10)
         << detector->threshold()[i] << std::setw(9) << g.onsets << std::setw(10) << g.detected_onsets << std::setw(15)
         << g.worst_onset_latency << std::setw(15) << g.worst_offset_latency << std::setw(12) << g.false_positive_seconds
         << std::setw(12) << g.missed_seconds << "\n";
   }
-  const bool calibrated = detector->calibrated();
   if (!calibrated)  // its thresholds are from less than the calibration window: not the detector's
     out << "not calibrated: the run ended within the calibration time (" << detector->settings().calibration_time
         << " s of contact-free start-up); no threshold was set and no contact detected\n";

@@ -12,7 +12,7 @@ void ProgressObserver::OnTick(const Session& session) {
   const double t = session.simulator().time();
   out_ << "[" << std::setw(3) << static_cast<int>(std::round(100.0 * session.tick() / session.num_ticks()))
        << "%] t = " << std::fixed << std::setprecision(2) << t << " / " << session.scenario().duration << " s, "
-       << std::setprecision(1) << t / std::max(elapsed, 1e-9) << "x real time" << std::endl;
+       << std::setprecision(1) << t / std::max(elapsed, 1e-9) << "x real time so far" << std::endl;
   next_fraction_ += 0.1;
 }
 

@@ -1,11 +1,12 @@
 # Fuzz harnesses of the loaders that read what a user writes: the scenario YAML, the sensor log of
-# offline mode, the URDF and the MJCF generator's configuration. Each harness is one
+# offline mode and the sensors.yaml beside it, the URDF and the MJCF generator's configuration. Each harness is one
 # LLVMFuzzerTestOneInput; the default build links it with replay_main.cc and ctest replays the
 # inputs of corpus/<name>/ (inputs that once failed); FORCESIM_FUZZ=ON links it with libFuzzer
 # (scripts/fuzz.sh runs them).
 set(FORCESIM_FUZZ_HARNESSES
   "scenario=forcesim::scenarios"
   "sensor_log=forcesim::scenarios"
+  "sensor_description=forcesim::scenarios"
   "urdf=forcesim::estimator"
   "mjcf_options=forcesim::models_tools")
 foreach(entry ${FORCESIM_FUZZ_HARNESSES})

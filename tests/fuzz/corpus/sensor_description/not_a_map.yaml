@@ -1,0 +1,2 @@
+- sample_time: 0.001
+- encoders
