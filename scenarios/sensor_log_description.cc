@@ -42,14 +42,7 @@ void WriteSensorLogDescription(const std::string& path, const SensorLogDescripti
 }
 
 SensorLogDescription LoadSensorLogDescription(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw ScenarioError(path + ": file: cannot be read; expected a sensors.yaml");
-  } catch (const YAML::Exception& e) {
-    throw ScenarioError(path + ": line " + std::to_string(e.mark.line + 1) + ": not valid YAML (" + e.msg + ")");
-  }
+  const YAML::Node root = LoadYamlFile(path, "a sensors.yaml as a run writes it (a map)");
   SensorLogDescription d;
   d.source = path;
   Fields f(root, path, "");

@@ -43,15 +43,7 @@ std::string Label(const std::string& text) {
 }  // namespace
 
 Sweep LoadSweepFile(const std::string& path, bool check_points) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw ScenarioError(path + ": file: cannot be opened; expected a sweep YAML file");
-  } catch (const YAML::Exception& e) {
-    throw ScenarioError(path + ": line " + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
-  }
-  if (!root || root.IsNull()) throw ScenarioError(path + ": document: empty; expected a sweep map");
+  const YAML::Node root = LoadYamlFile(path, "a sweep YAML file (a map)");
   Fields f(root, path, "");
   Sweep sweep;
   sweep.source = path;

@@ -25,6 +25,21 @@ inline std::string NumberText(double v) {
   return s.str();
 }
 
+// The document of a YAML file; throws ScenarioError naming the file and, for a syntax error, the
+// line. `expected` says what the file should be ("a sweep YAML file").
+inline YAML::Node LoadYamlFile(const std::string& path, const std::string& expected) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    throw ScenarioError(path + ": file: cannot be opened; expected " + expected);
+  } catch (const YAML::Exception& e) {
+    throw ScenarioError(path + ": line " + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
+  }
+  if (!root || root.IsNull()) throw ScenarioError(path + ": document: empty; expected " + expected);
+  return root;
+}
+
 // A value as an error message quotes it: a scalar's text, else what kind of node it is.
 inline std::string DescribeYamlValue(const YAML::Node& n) {
   if (n.IsScalar()) return "'" + n.Scalar() + "'";

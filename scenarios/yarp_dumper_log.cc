@@ -71,12 +71,7 @@ std::string DefaultYarpMappingFile() { return std::string(FORCESIM_MODELS_DIR) +
 
 YarpLogConversion ConvertYarpDumperLog(const std::string& log_dir, const std::string& mapping_file,
                                        const std::string& output_csv) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(mapping_file);
-  } catch (const YAML::Exception& e) {
-    throw ScenarioError(mapping_file + ": not valid YAML: " + e.what());
-  }
+  const YAML::Node root = LoadYamlFile(mapping_file, "a yarpdatadumper mapping (models/icub/yarp_dumper.yaml)");
   Fields f(root, mapping_file, "");
   // the rows: a uniform grid (period), or one stream's own stamps (clock)
   const double period = f.Has("period") ? f.Positive("period") : 0;
