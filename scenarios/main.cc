@@ -51,7 +51,8 @@ int main(int argc, char** argv) {
   const CLI::Validator positive_seconds(
       [](std::string& text) -> std::string {
         double value = 0;
-        const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+        const char* begin = text.data() + (!text.empty() && text[0] == '+');  // from_chars takes no '+'
+        const auto [end, ec] = std::from_chars(begin, text.data() + text.size(), value);
         if (ec != std::errc() || end != text.data() + text.size() || !std::isfinite(value) || !(value > 0))
           return "expected a positive, finite number of seconds, got '" + text + "'";
         return "";
@@ -124,12 +125,12 @@ int main(int argc, char** argv) {
   bool fixed_base = false, imu_angular_acceleration = false;
   int encoder_ticks = 0;
   double gyro_sigma = 0;
-  auto* fixed_base_option = app.add_flag("--fixed-base{true}", fixed_base,
+  auto* fixed_base_option = app.add_flag("--fixed-base", fixed_base,
                                          "kinematics from a fixed base with gravity -z in the configuration's base link "
                                          "(default: from the IMU; =false to override sensors.yaml)")
                                 ->needs(offline_option)
                                 ->group("Offline estimation");
-  auto* imu_option = app.add_flag("--imu-angular-acceleration{true}", imu_angular_acceleration,
+  auto* imu_option = app.add_flag("--imu-angular-acceleration", imu_angular_acceleration,
                                   "use the log's IMU angular acceleration (default: differentiate the gyro; =false to "
                                   "override sensors.yaml)")
                          ->needs(offline_option)

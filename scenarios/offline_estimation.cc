@@ -85,25 +85,37 @@ struct SkinRow {
   long line;
 };
 
+// The estimation itself, with the log's description (if any) already read.
+OfflineSummary Estimate(const OfflineOptions& o, const RobotConfig& robot, const estimator::EogModel& model,
+                        const std::optional<SensorLogDescription>& described);
+
 }  // namespace
 
 OfflineSummary RunOfflineEstimation(const OfflineOptions& o) {
   const RobotConfig robot = LoadRobotConfig(o.robot_config.empty() ? DefaultRobotConfigFile() : o.robot_config);
   const std::string urdf = o.urdf.empty() ? robot.estimator_urdf : o.urdf;
+  const std::optional<SensorLogDescription> described = FindSensorLogDescription(o);  // its own errors
   const RobotDescription description = LoadRobotDescription(urdf);
   std::unique_ptr<estimator::EogModel> model;
   try {
-    model = std::make_unique<estimator::EogModel>(
-        description, EstimatorOptions(robot, FixedBaseKinematics(o, FindSensorLogDescription(o)), o.gravity_in_base));
+    model = std::make_unique<estimator::EogModel>(description,
+                                                  EstimatorOptions(robot, FixedBaseKinematics(o, described), o.gravity_in_base));
   } catch (const std::exception& e) {  // a URDF that loads but lacks the robot's frames
     throw std::runtime_error((o.urdf.empty() ? "estimator_urdf " : "--urdf ") + urdf + ": " + e.what() +
                              "; expected a model with the frames that " + robot.source +
                              " names (F/T sensors, IMU, default contacts)");
   }
-  return RunOfflineEstimation(o, robot, *model);
+  return Estimate(o, robot, *model, described);
 }
 
 OfflineSummary RunOfflineEstimation(const OfflineOptions& o, const RobotConfig& robot, const estimator::EogModel& model) {
+  return Estimate(o, robot, model, FindSensorLogDescription(o));
+}
+
+namespace {
+
+OfflineSummary Estimate(const OfflineOptions& o, const RobotConfig& robot, const estimator::EogModel& model,
+                        const std::optional<SensorLogDescription>& described) {
   const std::string urdf = o.urdf.empty() ? robot.estimator_urdf : o.urdf;
   RemoveEarlierOutputs(o.output_dir, {o.sensors_csv, o.skin_csv});
 
@@ -138,7 +150,6 @@ OfflineSummary RunOfflineEstimation(const OfflineOptions& o, const RobotConfig& 
                                std::to_string(steps[i]) + " s; resample the log");
   // The estimator's settings: each from the options, else the log's description, else the
   // default; what the run's estimator did and this one cannot is listed in the summary.
-  const std::optional<SensorLogDescription> described = FindSensorLogDescription(o);
   const SensorLogDescription::Estimator* run = described && described->estimator ? &*described->estimator : nullptr;
   const int encoder_ticks = o.encoder_ticks_per_revolution.value_or(described ? described->encoder_ticks_per_revolution : 200000);
   const bool imu_has_angular_acceleration = o.imu_has_angular_acceleration.value_or(described && described->imu_angular_acceleration);
@@ -225,7 +236,7 @@ OfflineSummary RunOfflineEstimation(const OfflineOptions& o, const RobotConfig& 
   std::vector<SixAxisStatistics> prediction(model.ft_sensors().size());
   OfflineSummary summary;
   double first_time = 0, last_time = -1e300;
-  long log_rows = 0;  // data rows read
+  long log_rows = 0;  // data rows begun (the index of the next one)
   size_t next_skin = 0;
   size_t expected_fields = 0;
 
@@ -239,8 +250,9 @@ OfflineSummary RunOfflineEstimation(const OfflineOptions& o, const RobotConfig& 
   std::vector<double> torque_min(model.num_joints(), 1e300), torque_max(model.num_joints(), -1e300);
   std::vector<bool> subgraph_touched(model.subgraphs().size(), false);
 
-  long last_line = 0;                 // of the last row estimated
-  double last_estimated_time = 0;     // its time
+  long last_line = 0;                 // of the last row read whole (estimated or not)
+  double last_read_time = 0;          // its time
+  long rows_read = 0;                 // rows read whole
   std::string stopped;                // why the log was not read to its end
   std::exception_ptr failure;         // rethrown once the files and summary are written
   try {
@@ -300,6 +312,9 @@ OfflineSummary RunOfflineEstimation(const OfflineOptions& o, const RobotConfig& 
                                    " s matches no row of " + o.sensors_csv + " (within half a sample)");
         in.contacts.push_back({c.link, c.centroid});
       }
+      last_line = line;
+      last_read_time = t;
+      ++rows_read;
       if (row % rows_per_estimate != 0) return;  // between the run's estimator updates
       // F/T offsets as the run calibrated them (session.cc): nothing is published meanwhile
       const bool calibrating = offset_calibration && !offset_calibration->done();
@@ -343,8 +358,6 @@ OfflineSummary RunOfflineEstimation(const OfflineOptions& o, const RobotConfig& 
         prediction[i].Add(e);
       }
       ++summary.rows;
-      last_line = line;
-      last_estimated_time = last_time;
     });
     if (next_skin < skin.size())
       throw std::runtime_error(skin_csv + ": line " + std::to_string(skin[next_skin].line) + ": time: " +
@@ -358,9 +371,12 @@ OfflineSummary RunOfflineEstimation(const OfflineOptions& o, const RobotConfig& 
   }
   if (!stopped.empty()) {
     std::ostringstream at;
-    at << " (" << summary.rows << " rows estimated, up to t = " << last_estimated_time << " s)";
+    at << " (" << rows_read << " rows read, " << summary.rows << " estimated";
+    if (rows_read > 0) at << ", up to t = " << last_read_time << " s";
+    at << ")";
     stopped += at.str();
   }
+  const bool wrote_estimates = recorder != nullptr;
   if (recorder) {
     try {
       recorder->Close();  // a file that could not be written is an error here
@@ -372,7 +388,7 @@ OfflineSummary RunOfflineEstimation(const OfflineOptions& o, const RobotConfig& 
   }
   summary.stopped = stopped;
 
-  summary.duration = summary.rows ? last_estimated_time - first_time : 0;
+  summary.duration = rows_read ? last_read_time - first_time : 0;
   std::string plots_line;
   if (o.plots && summary.rows > 0) {
     // As a run's plots: the six joints whose (estimated) torque varies most, every touched sub-graph.
@@ -393,20 +409,24 @@ OfflineSummary RunOfflineEstimation(const OfflineOptions& o, const RobotConfig& 
       plots_line = std::string("plots: not drawn: ") + e.what() + "\n";
     }
   }
-  summary.estimates_csv = (fs::path(o.output_dir) / "estimates.csv").string();
+  if (wrote_estimates) summary.estimates_csv = (fs::path(o.output_dir) / "estimates.csv").string();
   std::vector<std::string> names;
   for (const auto& s : model.ft_sensors()) names.push_back(s.name);
   std::ostringstream table;
   const bool fixed_base = FixedBaseKinematics(o, described);
-  table << "offline estimation of " << o.sensors_csv << "\n" << log_rows << " rows, " << summary.rows << " estimates over " << summary.duration
-        << " s (rows every " << dt << " s, estimated every " << estimator_period << " s"
+  table << "offline estimation of " << o.sensors_csv << "\n"
+        << rows_read << " rows over " << summary.duration << " s (every " << dt << " s), " << summary.rows
+        << " estimates (every " << estimator_period << " s"
         << (offset_calibration ? ", F/T offsets calibrated over " + std::to_string(run->ft_offset_calibration_samples) +
                                      " samples from t = " + NumberText(first_time + run->ft_offset_calibration_start) + " s"
                                : std::string())
         << "); model " << urdf << "; kinematics from " << (fixed_base ? "the fixed base" : "the IMU")
         << "; IMU angular acceleration " << (imu_has_angular_acceleration ? "from the log" : "differentiated from the gyro")
         << "\n";
-  table << "sensors: " << (described ? "as " + described->source + " describes them" : std::string("offline mode's defaults (no sensors.yaml beside the log)"))
+  table << "sensors: "
+        << (described ? "as " + described->source + " describes them"
+            : o.use_sensor_description ? std::string("offline mode's defaults (no sensors.yaml beside the log)")
+                                       : std::string("offline mode's defaults (--no-sensors-yaml)"))
         << (o.encoder_ticks_per_revolution || o.gyro_sigma || o.imu_has_angular_acceleration || o.window_search || o.fixed_base_kinematics
                 ? ", with the options given" : "")
         << ": encoders " << encoder_ticks << " ticks/rev (0: unquantised), gyro sigma " << gyro_sigma
@@ -417,7 +437,9 @@ OfflineSummary RunOfflineEstimation(const OfflineOptions& o, const RobotConfig& 
         << first_time + grading_start << " s\n";
   for (const std::string& u : unlike_the_run) table << "unlike the run's estimator: " << u << "\n";
   if (!stopped.empty()) table << "STOPPED: " << stopped << "\n";
-  table << FormatPredictionErrorTable(robot, names, prediction) << "estimates: " << summary.estimates_csv << "\n" << plots_line;
+  table << FormatPredictionErrorTable(robot, names, prediction);
+  if (wrote_estimates) table << "estimates: " << summary.estimates_csv << "\n";
+  table << plots_line;
   summary.table = table.str();
   if (described) summary.sensor_description = described->source;
   std::ofstream(fs::path(o.output_dir) / "summary.txt") << summary.table;
@@ -425,4 +447,5 @@ OfflineSummary RunOfflineEstimation(const OfflineOptions& o, const RobotConfig& 
   return summary;
 }
 
+}  // namespace
 }  // namespace forcesim::scenarios

@@ -3,7 +3,6 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
-#include <initializer_list>
 #include <iomanip>
 #include <sstream>
 
@@ -66,28 +65,42 @@ RunSummary RunSession(Session& session, const std::vector<RunObserver*>& observe
 
 namespace {
 
-// The files an earlier run of the same name left in `dir` (its CSV streams, sensors.yaml, gnuplot
-// scripts and logs, summary, video and plots/), removed so that a run with fewer outputs (--no-video,
-// --no-csv, no motors) leaves none of them beside its own. Other files are left alone.
+// What an earlier run of the same name left in `dir`, removed so that a run with fewer outputs
+// (--no-video, --no-csv, no motors) leaves none of them beside its own: the files a run writes, by
+// name (RunOutputFileNames), and the PNG and data files of plots/. Other files are left alone.
 void RemoveEarlierRunOutputs(const std::filesystem::path& dir) {
   namespace fs = std::filesystem;
   std::error_code ec;
-  auto remove_in = [&](const fs::path& folder, std::initializer_list<const char*> extensions) {
-    if (!fs::is_directory(folder, ec)) return;
-    std::vector<fs::path> old;
-    for (const auto& entry : fs::directory_iterator(folder, ec)) {
-      if (!entry.is_regular_file(ec)) continue;
-      for (const char* ext : extensions)
-        if (entry.path().extension() == ext) old.push_back(entry.path());
-    }
-    for (const fs::path& p : old) fs::remove(p, ec);
-  };
-  remove_in(dir, {".csv", ".gp", ".log"});
-  remove_in(dir / "plots", {".csv", ".png"});
-  for (const char* name : {"summary.txt", "video.mp4", "sensors.yaml"}) fs::remove(dir / name, ec);
+  for (const std::string& name : RunOutputFileNames()) fs::remove(dir / name, ec);
+  const fs::path plots = dir / "plots";
+  if (!fs::is_directory(plots, ec)) return;
+  std::vector<fs::path> old;
+  for (const auto& entry : fs::directory_iterator(plots, ec)) {
+    const fs::path ext = entry.path().extension();
+    if (entry.is_regular_file(ec) && (ext == ".png" || ext == ".csv" || ext == ".dat")) old.push_back(entry.path());
+  }
+  for (const fs::path& p : old) fs::remove(p, ec);
 }
 
 }  // namespace
+
+const std::vector<std::string>& RunOutputFileNames() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n = {
+        // streams (observers/csv_observer.cc, run_recorder.cc) and the optional observers' files
+        "sensors.csv", "sensors.yaml", "skin.csv", "truth.csv", "truth_contacts.csv", "truth_external_wrenches.csv",
+        "truth_joint_wrenches.csv", "truth_motors.csv", "estimates.csv", "estimates_joint_wrenches.csv",
+        "estimates_contact_forces.csv", "grading.csv", "controllers.csv", "external_ft.csv", "contact_detection.csv",
+        "limb_contacts.csv", "stiffness.csv", "metrics.csv", "summary.txt", "video.mp4"};
+    for (const char* script : {"plots", "control_plots", "external_ft_plots", "joint_torque_sensor_plots",
+                               "contact_detection_plots", "limb_contact_plots", "stiffness_plots"}) {
+      n.push_back(std::string(script) + ".gp");  // gnuplot's scripts and their logs (gnuplot_jobs.h)
+      n.push_back(std::string(script) + ".log");
+    }
+    return n;
+  }();
+  return names;
+}
 
 RunSummary RunScenario(const Scenario& scenario, const RunOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
@@ -136,8 +149,8 @@ RunSummary RunScenario(const Scenario& scenario, const RunOptions& options) {
   // A signal after the last tick, while the files and plots were finished (a terminal's Ctrl-C
   // also reaches gnuplot, which is in its process group), is a stop as well.
   if (summary.stopped.empty() && options.stop && options.stop->load())
-    summary.stopped = "stopped by a signal after the simulation's last tick, while its outputs were finished (the CSV "
-                      "files are complete; see the plots' lines for what was not drawn)";
+    summary.stopped = std::string("stopped by a signal after the simulation's last tick, while its outputs were finished") +
+                      (csv ? " (the CSV files are complete; see the plots' lines for what was not drawn)" : "");
   summary.output_dir = output_dir;
   summary.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
 

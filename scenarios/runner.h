@@ -33,6 +33,10 @@ struct RunOptions {
 RunSummary RunSession(Session& session, const std::vector<RunObserver*>& observers,
                       const std::atomic<bool>* stop = nullptr);
 
+// The names of the files a run writes into its folder (beside plots/): what a new run of the
+// same name removes first, so that nothing of an earlier run stays beside its outputs.
+const std::vector<std::string>& RunOutputFileNames();
+
 // Throws ScenarioError / sim::SimError with a clear message. A run that fails or is stopped
 // part-way still writes its files up to the last tick and a summary.txt that says why it stopped,
 // then rethrows the failure (a stop returns, with summary.stopped set).

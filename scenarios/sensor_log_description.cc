@@ -75,13 +75,12 @@ SensorLogDescription LoadSensorLogDescription(const std::string& path) {
     for (auto [key, window] : {std::pair<const char*, int*>{"velocity_window", &est.velocity_window},
                                {"acceleration_window", &est.acceleration_window}, {"imu_window", &est.imu_window}}) {
       *window = e.Integer(key, *window);
-      if (*window < 3) e.Fail(key, "expected a window of at least 3 samples");
+      if (*window < 3 || *window > 200) e.Fail(key, "expected a window of 3 to 200 samples, as a scenario's");
     }
     est.velocity_threshold = e.Positive("velocity_threshold");
     est.acceleration_threshold = e.Positive("acceleration_threshold");
     est.imu_threshold = e.Positive("imu_threshold");
     est.period = e.Positive("period", d.sample_time);
-    if (est.period < d.sample_time - 1e-12) e.Fail("period", "expected at least the sample time (" + NumberText(d.sample_time) + " s)");
     est.joint_positions = e.String("joint_positions", "joint_encoders");
     est.ft_offset_calibration_samples = e.Integer("ft_offset_calibration_samples", 0);
     if (est.ft_offset_calibration_samples < 0) e.Fail("ft_offset_calibration_samples", "expected an integer >= 0");

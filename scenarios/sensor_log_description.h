@@ -17,11 +17,11 @@ struct SensorLogDescription {
   std::string source;           // the file it was read from
   double sample_time = 1e-3;    // [s] between rows of sensors.csv
   // Sensors (sim/noise_model.h): encoder quantisation and noise, whether the IMU measures its
-  // angular acceleration, and the gyro's output noise at the sample time.
+  // angular acceleration, and the gyro's output noise.
   int encoder_ticks_per_revolution = 0;  // 0: no quantisation
   double encoder_sigma = 0;              // [rad]
   bool imu_angular_acceleration = false;
-  double gyro_sigma = 0;                 // [rad/s]
+  double gyro_sigma = 0;                 // [rad/s] at the simulator's step (the noise of each row's sample)
   // The run's estimator, when it had one.
   struct Estimator {
     bool fixed_base_kinematics = false;

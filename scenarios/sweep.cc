@@ -73,6 +73,7 @@ Sweep LoadSweepFile(const std::string& path, bool check_points) {
       std::vector<std::string> links;
       if (g.Has("links")) {
         links = g.StringList("links");
+        if (links.empty()) g.Fail("links", "expected a non-empty list of link names (or no links: every link with mass)");
         for (const std::string& l : links)
           if (robot.FindLink(l) < 0) g.Fail("links", "unknown link '" + l + "' in the scenario's estimator URDF");
       } else {
@@ -185,6 +186,7 @@ SweepCollection CollectSweep(const Sweep& sweep) {
       metrics[k][fields[0]] = fields[1];
     });
   }
+  if (points.empty()) throw ScenarioError(sweep.source + ": grid: no point to collect");
   if (collection.missing.size() == points.size())  // an empty table would look like a result
     throw ScenarioError(sweep.source + ": output: none of the " + std::to_string(points.size()) + " runs is in '" +
                         (fs::path(sweep.output) / (points.front().name + "/metrics.csv")).string() +

@@ -56,8 +56,10 @@ class Fields {
       : node_(node), file_(std::move(file)), path_(std::move(path)) {
     if (!node_.IsMap()) Fail("", "expected a map of fields");
     std::set<std::string> seen;
-    for (const auto& kv : node_)
-      if (!seen.insert(kv.first.as<std::string>()).second) Fail(kv.first.as<std::string>(), "given twice; expected once");
+    for (const auto& kv : node_) {
+      if (!kv.first.IsScalar()) Fail("", "a field's name is " + DescribeYamlValue(kv.first) + "; expected names");
+      if (!seen.insert(kv.first.Scalar()).second) Fail(kv.first.Scalar(), "given twice; expected once");
+    }
   }
 
   [[noreturn]] void Fail(const std::string& key, const std::string& what) const {

@@ -161,7 +161,7 @@ TEST_F(OfflineEstimation, WithoutTheRunsDescriptionTheOptionsDecide) {
   o.output_dir = (fs::path(test_support::TestTempDir()) / "offline_defaults").string();
   const OfflineSummary defaults = RunOfflineEstimation(o);
   EXPECT_TRUE(defaults.sensor_description.empty());
-  EXPECT_NE(defaults.table.find("offline mode's defaults (no sensors.yaml beside the log)"), std::string::npos) << defaults.table;
+  EXPECT_NE(defaults.table.find("offline mode's defaults (--no-sensors-yaml)"), std::string::npos) << defaults.table;
   EXPECT_NE(defaults.table.find("encoders 200000 ticks/rev"), std::string::npos) << defaults.table;
   const std::string online = ReadFile(run_dir_ + "/estimates.csv");
   EXPECT_NE(ReadFile(defaults.estimates_csv), online);  // the real robot's defaults differentiate otherwise
@@ -195,11 +195,40 @@ TEST(OfflineEstimationOfTheThesisRobot, FollowsTheRunsPeriodAndOffsetCalibration
   EXPECT_TRUE(ReadFile(offline.estimates_csv) == online) << "offline estimates differ from the online ones";
   // the same Table 4.1: every limb's rows as the run printed them
   for (const char* limb : {"right arm mean", "left arm sigma", "right leg mean", "left leg sigma"}) {
-    auto row = [&](const std::string& table) {
-      const size_t at = table.find(limb);
-      return at == std::string::npos ? std::string("missing") : table.substr(at, table.find('\n', at) - at);
-    };
-    EXPECT_EQ(row(offline.table), row(run.table)) << limb;
+    const size_t in_offline = offline.table.find(limb), in_run = run.table.find(limb);
+    ASSERT_NE(in_offline, std::string::npos) << limb << " not in:\n" << offline.table;
+    ASSERT_NE(in_run, std::string::npos) << limb << " not in:\n" << run.table;
+    EXPECT_EQ(offline.table.substr(in_offline, offline.table.find('\n', in_offline) - in_offline),
+              run.table.substr(in_run, run.table.find('\n', in_run) - in_run));
+  }
+}
+
+// A run that records every second tick (output.csv_every_ticks: 2): with the estimator every 4 ms,
+// offline mode estimates every second row and gives the run's estimates; with the estimator every
+// 3 ms, not a multiple of the rows' 2 ms, it estimates every row and says why they differ.
+TEST(OfflineEstimationOfTheThesisRobot, LogsRecordedEverySecondTick) {
+  for (const char* period : {"0.004", "0.003"}) {
+    Scenario s = DefaultScenario({{"duration", "0.6"}, {"output.csv_every_ticks", "2"}, {"estimator.period", period},
+                                  {"name", std::string("every_second_tick_") + period}});
+    s.output.video.enabled = false;
+    RunOptions options;
+    options.output_root = (fs::path(test_support::TestTempDir()) / "decimated").string();
+    options.plots = false;
+    const RunSummary run = RunScenario(s, options);
+    OfflineOptions o;
+    o.sensors_csv = run.output_dir + "/sensors.csv";
+    o.plots = false;
+    o.output_dir = run.output_dir + "_offline";
+    const OfflineSummary offline = RunOfflineEstimation(o);
+    EXPECT_EQ(offline.rows, std::string(period) == "0.004" ? 150 : 300) << period;
+    const size_t unlike = offline.table.find("unlike the run's estimator: it ran every 0.003 s, not a multiple");
+    if (std::string(period) == "0.004") {
+      EXPECT_EQ(unlike, std::string::npos) << offline.table;
+      EXPECT_TRUE(ReadFile(offline.estimates_csv) == ReadFile(run.output_dir + "/estimates.csv"))
+          << "offline estimates differ from the online ones";
+    } else {
+      EXPECT_NE(unlike, std::string::npos) << offline.table;
+    }
   }
 }
 
@@ -246,7 +275,7 @@ TEST_F(OfflineEstimation, AStopOrABadRowLeavesCompleteFilesAndASummarySayingWhy)
   }
   const std::string summary = ReadFile(o.output_dir + "/summary.txt");
   EXPECT_NE(summary.find("STOPPED: stopped by an error after line 201: "), std::string::npos) << summary;
-  EXPECT_NE(summary.find("(200 rows estimated, up to t = 0.199 s)"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("(200 rows read, 200 estimated, up to t = 0.199 s)"), std::string::npos) << summary;
   long rows = -1;  // the header, then one row per estimate
   std::ifstream estimates(o.output_dir + "/estimates.csv");
   for (std::string l; std::getline(estimates, l);) ++rows;

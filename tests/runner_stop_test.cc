@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cstdlib>
 #include <filesystem>
@@ -126,6 +127,7 @@ TEST(RunnerStop, ARunReplacesTheOutputsOfAnEarlierOne) {
                         "plots/joint_torques.png", "plots/ft_measured.csv"})
     std::ofstream(dir + "/" + f) << "an earlier run's";
   std::ofstream(dir + "/my_notes.txt") << "the user's";
+  std::ofstream(dir + "/my_log.csv") << "the user's";  // a CSV the run does not write stays too
   s.output.video.enabled = false;
   s.output.csv = false;
   RunOptions options;
@@ -135,8 +137,34 @@ TEST(RunnerStop, ARunReplacesTheOutputsOfAnEarlierOne) {
                         "plots/joint_torques.png", "plots/ft_measured.csv"})
     EXPECT_FALSE(fs::exists(dir + "/" + f)) << f;
   EXPECT_EQ(test_support::ReadFile(dir + "/my_notes.txt"), "the user's");
+  EXPECT_EQ(test_support::ReadFile(dir + "/my_log.csv"), "the user's");
   EXPECT_TRUE(fs::exists(dir + "/summary.txt"));
   EXPECT_TRUE(fs::exists(dir + "/metrics.csv"));
+}
+
+// The list a rerun removes names every file a run writes: those of three runs with different
+// observers (the default with its video, the palm push's external F/T sensor, the table's contact
+// detection), so that a file added to a run without adding it to the list fails here.
+TEST(RunnerStop, EveryFileARunWritesIsOneARerunRemoves) {
+  const std::string root = test_support::TestTempDir() + "outputs";
+  const std::vector<std::string>& names = RunOutputFileNames();
+  for (const std::string& scenario : {std::string(""), std::string(FORCESIM_SOURCE_DIR) + "/scenarios/palm_push.yaml",
+                                      std::string(FORCESIM_SOURCE_DIR) + "/scenarios/table_contact.yaml"}) {
+    Scenario s = scenario.empty() ? DefaultScenario({{"duration", "0.2"}}) : LoadScenarioFile(scenario);
+    s.duration = 0.6;  // as --duration does: past the palm's F/T offset calibration, short of its pushes
+    s.output.video.enabled = scenario.empty();  // the video once
+    RunOptions options;
+    options.output_root = root;
+    const std::string dir = RunScenario(s, options).output_dir;
+    long files = 0;
+    for (const auto& entry : fs::directory_iterator(dir)) {
+      if (!entry.is_regular_file()) continue;
+      ++files;
+      const std::string name = entry.path().filename().string();
+      EXPECT_NE(std::find(names.begin(), names.end(), name), names.end()) << name << " of " << s.name;
+    }
+    EXPECT_GT(files, 10) << s.name;
+  }
 }
 
 }  // namespace
