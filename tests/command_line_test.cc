@@ -39,6 +39,9 @@ TEST(CommandLine, ADurationMustBeAPositiveFiniteNumber) {
               std::string::npos)
         << r.output;
   }
+  const Result plus = RunProgram("--duration +0.01 --no-video -q -o '" + test_support::TestTempDir() + "'");
+  EXPECT_EQ(plus.status, 0) << plus.output;
+  EXPECT_NE(plus.output.find("simulated       0.010 s in 10 ticks"), std::string::npos) << plus.output;
 }
 
 TEST(CommandLine, OneJobPerCall) {
