@@ -23,11 +23,14 @@ void SixAxisStatistics::Add(const Vector6d& x) {
 }
 
 Vector6d SixAxisStatistics::sigma() const {
-  return n_ > 1 ? Vector6d((m2_ / static_cast<double>(n_ - 1)).cwiseSqrt()) : Vector6d::Zero();
+  // the sample standard deviation of fewer than two samples is not defined: NaN, not a perfect 0
+  return n_ > 1 ? Vector6d((m2_ / static_cast<double>(n_ - 1)).cwiseSqrt())
+                : Vector6d::Constant(std::numeric_limits<double>::quiet_NaN());
 }
 
 Vector6d SixAxisStatistics::rms() const {
-  return n_ > 0 ? Vector6d((sum_sq_ / static_cast<double>(n_)).cwiseSqrt()) : Vector6d::Zero();
+  return n_ > 0 ? Vector6d((sum_sq_ / static_cast<double>(n_)).cwiseSqrt())
+                : Vector6d::Constant(std::numeric_limits<double>::quiet_NaN());
 }
 
 const std::vector<ThesisTable41Row>& ThesisTable41() {

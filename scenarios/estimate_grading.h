@@ -24,8 +24,8 @@ class SixAxisStatistics {
   void Add(const Eigen::Matrix<double, 6, 1>& x);
   long count() const { return n_; }
   Eigen::Matrix<double, 6, 1> mean() const { return mean_; }
-  Eigen::Matrix<double, 6, 1> sigma() const;  // sample standard deviation
-  Eigen::Matrix<double, 6, 1> rms() const;
+  Eigen::Matrix<double, 6, 1> sigma() const;  // sample standard deviation; NaN below two samples
+  Eigen::Matrix<double, 6, 1> rms() const;    // NaN without a sample
   Eigen::Matrix<double, 6, 1> max_abs() const { return max_abs_; }
 
  private:

@@ -88,5 +88,24 @@ pushes:
   for (const auto& [time, rows] : rows_per_tick) EXPECT_EQ(rows, 2) << time;
 }
 
+// Statistics over too few samples are not defined (NaN), never a perfect 0: no RMS without a
+// sample, no sample standard deviation below two; two samples a and b give |a - b| / sqrt(2).
+TEST(SixAxisStatistics, TooFewSamplesGiveNoStatistic) {
+  SixAxisStatistics s;
+  EXPECT_TRUE(s.rms().array().isNaN().all());
+  EXPECT_TRUE(s.sigma().array().isNaN().all());
+  Eigen::Matrix<double, 6, 1> a, b;
+  a << 1, -2, 3, 0, 0.5, -0.25;
+  b << 3, -2, -1, 4, 0.5, 0.75;
+  s.Add(a);
+  EXPECT_TRUE(s.sigma().array().isNaN().all());
+  for (int k = 0; k < 6; ++k) EXPECT_DOUBLE_EQ(s.rms()(k), std::abs(a(k)));
+  s.Add(b);
+  for (int k = 0; k < 6; ++k) {
+    EXPECT_NEAR(s.sigma()(k), std::abs(a(k) - b(k)) / std::sqrt(2.0), 1e-15) << k;
+    EXPECT_NEAR(s.rms()(k), std::sqrt((a(k) * a(k) + b(k) * b(k)) / 2), 1e-15) << k;
+  }
+}
+
 }  // namespace
 }  // namespace forcesim::scenarios
