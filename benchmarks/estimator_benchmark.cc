@@ -7,23 +7,22 @@
 // torques, one push per sub-graph, one Simulator::Tick() for consistent sensor and truth
 // frames at t. Only the solver calls are timed.
 #include <benchmark/benchmark.h>
-#include <kdl/jntarray.hpp>
-#include <kdl/tree.hpp>
-#include <kdl/treeidsolver_recursive_newton_euler.hpp>
-#include <kdl_parser/kdl_parser.hpp>
+#include <unistd.h>  // isatty
 #include <urdf_parser/urdf_parser.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <kdl/jntarray.hpp>
+#include <kdl/tree.hpp>
+#include <kdl/treeidsolver_recursive_newton_euler.hpp>
+#include <kdl_parser/kdl_parser.hpp>
 #include <map>
 #include <memory>
 #include <random>
 #include <string>
 #include <vector>
-
-#include <unistd.h>  // isatty
 
 #include "estimator/eog_data.h"
 #include "estimator/eog_model.h"
@@ -75,11 +74,12 @@ struct Testbed {
   forcesim::estimator::WholeBodyEstimator pipeline{
       model, forcesim::estimator::EstimatorSettings::ForSensors(200000, 0, false, 0.0055)};
   // The same with iCub's window search (+-1 sample per tick), the scenarios' default.
-  forcesim::estimator::WholeBodyEstimator pipeline_icub{model, [] {
-    auto s = forcesim::estimator::EstimatorSettings::ForSensors(200000, 0, false, 0.0055);
-    s.SetWindowSearch(forcesim::estimator::AdaptiveWindowSettings::Search::kIcub);
-    return s;
-  }()};
+  forcesim::estimator::WholeBodyEstimator pipeline_icub{
+      model, [] {
+        auto s = forcesim::estimator::EstimatorSettings::ForSensors(200000, 0, false, 0.0055);
+        s.SetWindowSearch(forcesim::estimator::AdaptiveWindowSettings::Search::kIcub);
+        return s;
+      }()};
 
   // MuJoCo: own mjData at the state of time t (qpos, qvel, qacc).
   forcesim::sim::MjDataPtr mj;
@@ -312,8 +312,7 @@ class RecordingReporter : public benchmark::ConsoleReporter {
   void ReportRuns(const std::vector<Run>& runs) override {
     for (const Run& run : runs) {
       if (run.error_occurred || run.iterations == 0) continue;
-      const std::string name =
-          run.run_name.function_name + (run.run_name.args.empty() ? "" : "/" + run.run_name.args);
+      const std::string name = run.run_name.function_name + (run.run_name.args.empty() ? "" : "/" + run.run_name.args);
       const double seconds = run.GetAdjustedRealTime() / benchmark::GetTimeUnitMultiplier(run.time_unit);
       // With --benchmark_repetitions, the median; otherwise the single run.
       if (run.run_type == Run::RT_Aggregate) {
@@ -360,14 +359,16 @@ int main(int argc, char** argv) {
   const std::pair<const char*, const char*> peers[] = {
       {"mujoco_rne", "BM_MujocoRne"}, {"mujoco_inverse", "BM_MujocoInverse"}, {"kdl", "BM_KdlTreeRne"}};
   std::printf("time estimator %.3f us\n", 1e6 * estimator);
-  std::printf("time estimator_full_update %.3f us (differentiators with the full window search + passes + torques + F/T "
-              "prediction)\n",
-              1e6 * reporter.Seconds("BM_EstimatorFullUpdate/0"));
+  std::printf(
+      "time estimator_full_update %.3f us (differentiators with the full window search + passes + torques + F/T "
+      "prediction)\n",
+      1e6 * reporter.Seconds("BM_EstimatorFullUpdate/0"));
   std::printf("time estimator_full_update_icub_search %.3f us (the same with iCub's window search)\n",
               1e6 * reporter.Seconds("BM_EstimatorFullUpdate/1"));
   for (const auto& [label, name] : peers) std::printf("time %s %.3f us\n", label, 1e6 * reporter.Seconds(name));
   for (const auto& [label, name] : peers) std::printf("ratio %s %.4f\n", label, estimator / reporter.Seconds(name));
   // The whole per-tick pipeline against the passes alone (issue 11's target: <= 3).
-  std::printf("ratio full_update_icub_search_over_passes %.3f\n", reporter.Seconds("BM_EstimatorFullUpdate/1") / estimator);
+  std::printf("ratio full_update_icub_search_over_passes %.3f\n",
+              reporter.Seconds("BM_EstimatorFullUpdate/1") / estimator);
   return 0;
 }

@@ -56,7 +56,8 @@ BENCHMARK(BM_ClosedLoopWithMotorsAndEstimator)->Arg(1)->Arg(10)->Unit(benchmark:
 // compensation every 10 ms, the position law with its integral on the other 28 joints) with the
 // estimator every Arg ms (10 as the shipped scenario, 1 for the fastest feedback).
 void BM_ImpedanceWithGravityCompensation(benchmark::State& state) {
-  auto scenario = forcesim::scenarios::LoadScenarioFile(std::string(FORCESIM_SCENARIOS_DIR) + "/impedance_right_arm.yaml");
+  auto scenario =
+      forcesim::scenarios::LoadScenarioFile(std::string(FORCESIM_SCENARIOS_DIR) + "/impedance_right_arm.yaml");
   scenario.estimator.period = 1e-3 * state.range(0);
   Session session(scenario);
   StepToTheEnd(state, session);

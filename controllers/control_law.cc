@@ -19,8 +19,8 @@ std::map<std::string, ControlLawInfo>& Registry() {
 Eigen::VectorXd GainOf(const ControlLawSetup& setup, const char* name, const std::string& law) {
   const auto it = setup.gains.find(name);
   if (it == setup.gains.end() || it->second.size() != static_cast<Eigen::Index>(setup.joints.size()))
-    throw std::invalid_argument(law + ": expected gain " + name + " for each of " + std::to_string(setup.joints.size()) +
-                                " joints");
+    throw std::invalid_argument(law + ": expected gain " + name + " for each of " +
+                                std::to_string(setup.joints.size()) + " joints");
   return it->second;
 }
 
@@ -41,7 +41,8 @@ Eigen::VectorXi DerivativeSamples(const Eigen::VectorXd& gain, const std::string
   for (Eigen::Index k = 0; k < gain.size(); ++k) {
     samples(k) = static_cast<int>(std::lround(gain(k)));
     if (samples(k) < 1 || std::abs(gain(k) - samples(k)) > 1e-9)
-      throw std::invalid_argument(law + ": derivative_samples: expected a whole number >= 1, got " + std::to_string(gain(k)));
+      throw std::invalid_argument(law + ": derivative_samples: expected a whole number >= 1, got " +
+                                  std::to_string(gain(k)));
   }
   return samples;
 }

@@ -49,7 +49,7 @@ struct ActuatorCommand {
   // y [rad/s^2] per joint: the decoupled input of thesis eq. 5.24, turned into duty by the
   // decoupling of eq. 5.25 (motor_decoupling.h); needs the motors
   Eigen::VectorXd joint_acceleration;
-  Eigen::VectorXd motor_duty;    // PWM duty per motor in the boards' units: motor-side actuation
+  Eigen::VectorXd motor_duty;  // PWM duty per motor in the boards' units: motor-side actuation
   // Per joint, 1 while its law has fallen back (e.g. to holding position without torques).
   Eigen::VectorXi joint_fallback;
   // Per joint, the torque tau_d [N m] its law wants the joint to transmit (the torque and
@@ -71,8 +71,8 @@ struct ActuatorCommand {
 // A gain a law takes, with its default: a scenario may give it for all the law's joints and
 // override it per joint name prefix.
 struct GainSpec {
-  std::string name;     // e.g. "kp"
-  std::string unit;     // e.g. "N m/rad"
+  std::string name;  // e.g. "kp"
+  std::string unit;  // e.g. "N m/rad"
   double default_value = 0;
   double minimum = 0;   // smallest accepted value
   std::string meaning;  // one line for --help and errors
@@ -81,9 +81,9 @@ struct GainSpec {
 
 // How a law instance is set up: its joints, its period and one value of each gain per joint.
 struct ControlLawSetup {
-  std::vector<int> joints;               // indices in the robot's joint order
-  std::vector<std::string> joint_names;  // the same joints' names
-  double period = 1e-3;                  // [s], a multiple of the simulation step
+  std::vector<int> joints;                       // indices in the robot's joint order
+  std::vector<std::string> joint_names;          // the same joints' names
+  double period = 1e-3;                          // [s], a multiple of the simulation step
   std::map<std::string, Eigen::VectorXd> gains;  // GainSpec::name -> one value per entry of joints
 };
 
@@ -133,10 +133,10 @@ std::vector<std::string> ControlLawNames();                     // sorted
 
 #define FORCESIM_CONTROL_LAW_CAT2(a, b) a##b
 #define FORCESIM_CONTROL_LAW_CAT(a, b) FORCESIM_CONTROL_LAW_CAT2(a, b)
-#define FORCESIM_REGISTER_CONTROL_LAW(info_expression)                                      \
-  namespace {                                                                               \
-  const bool FORCESIM_CONTROL_LAW_CAT(registered_control_law_, __LINE__) =                  \
-      ::forcesim::controllers::RegisterControlLaw(info_expression);                         \
+#define FORCESIM_REGISTER_CONTROL_LAW(info_expression)                                                          \
+  namespace {                                                                                                   \
+  const bool FORCESIM_CONTROL_LAW_CAT(registered_control_law_,                                                  \
+                                      __LINE__) = ::forcesim::controllers::RegisterControlLaw(info_expression); \
   }
 
 }  // namespace forcesim::controllers

@@ -13,7 +13,8 @@ GravityCompensator::GravityCompensator(std::unique_ptr<estimator::EogModel> mode
     : model_(std::move(model)), measurements_(*model_), data_(*model_) {
   for (const std::string& name : joint_names) {
     const int j = model_->FindJoint(name);
-    if (j < 0) throw std::invalid_argument("GravityCompensator: joint '" + name + "' is not in " + model_->source_file());
+    if (j < 0)
+      throw std::invalid_argument("GravityCompensator: joint '" + name + "' is not in " + model_->source_file());
     model_joint_.push_back(j);
   }
   torques_ = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(joint_names.size()));
@@ -23,7 +24,8 @@ GravityCompensator::GravityCompensator(std::unique_ptr<estimator::EogModel> mode
   measurements_.contacts.clear();
 }
 
-const Eigen::VectorXd& GravityCompensator::Compute(const Eigen::VectorXd& q, const Eigen::Vector3d& imu_linear_acceleration) {
+const Eigen::VectorXd& GravityCompensator::Compute(const Eigen::VectorXd& q,
+                                                   const Eigen::Vector3d& imu_linear_acceleration) {
   for (size_t k = 0; k < model_joint_.size(); ++k) measurements_.q(model_joint_[k]) = q(k);
   measurements_.imu_angular_velocity.setZero();
   measurements_.imu_angular_acceleration.setZero();

@@ -53,12 +53,14 @@ ControlLawInfo JointPdLaw::Info() {
   ControlLawInfo info;
   info.name = "joint_pd";
   info.description =
-      "joint PID on the encoders, joint torques out: tau = kp (q_ref - q) + kd (dq_ref - dq_hat) + integral of ki (q_ref - q)";
-  info.gains = {{"kp", "N m/rad", 60, 0, "stiffness"},
-                {"kd", "N m s/rad", 2, 0, "damping on the filtered encoder velocity"},
-                {"ki", "N m/(rad s)", 0, 0, "integral gain"},
-                {"integral_limit", "N m", 1000, 0, "bound of the integral term", false},
-                {"velocity_filter_cutoff", "Hz", 50, 1e-6, "cut-off of the first-order filter on the encoder velocity", false}};
+      "joint PID on the encoders, joint torques out: tau = kp (q_ref - q) + kd (dq_ref - dq_hat) + integral of ki "
+      "(q_ref - q)";
+  info.gains = {
+      {"kp", "N m/rad", 60, 0, "stiffness"},
+      {"kd", "N m s/rad", 2, 0, "damping on the filtered encoder velocity"},
+      {"ki", "N m/(rad s)", 0, 0, "integral gain"},
+      {"integral_limit", "N m", 1000, 0, "bound of the integral term", false},
+      {"velocity_filter_cutoff", "Hz", 50, 1e-6, "cut-off of the first-order filter on the encoder velocity", false}};
   info.output = ActuatorCommand::Kind::kJointTorque;
   info.make = [](const ControlLawSetup& setup) { return std::make_unique<JointPdLaw>(setup); };
   return info;

@@ -2,7 +2,8 @@
 
 namespace forcesim::controllers {
 
-JointTorqueToDuty::JointTorqueToDuty(const sim::ActuationParameters& nominal, const std::vector<std::string>& joint_names)
+JointTorqueToDuty::JointTorqueToDuty(const sim::ActuationParameters& nominal,
+                                     const std::vector<std::string>& joint_names)
     : transmission_(nominal, joint_names) {
   duty_per_shaft_torque_.resize(transmission_.num_motors());
   for (int k = 0; k < transmission_.num_motors(); ++k) {

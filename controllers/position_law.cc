@@ -37,19 +37,22 @@ void PositionLaw::Update(const ControllerInput& input, ActuatorCommand& command)
     if (ki_(k) > 0) integral_(k) = std::clamp(integral_(k) + e * period_, -integral_limit_(k), integral_limit_(k));
     // eq. 5.26 (5.29 with the integral)
     command.joint_acceleration(j) = input.joint_acceleration_reference(j) +
-                                    kd_(k) * (input.joint_velocity_reference(j) - dq) + kp_(k) * e + ki_(k) * integral_(k);
+                                    kd_(k) * (input.joint_velocity_reference(j) - dq) + kp_(k) * e +
+                                    ki_(k) * integral_(k);
   }
 }
 
 ControlLawInfo PositionLaw::Info() {
   ControlLawInfo info;
   info.name = "position";
-  info.description = "position control through the decoupled motor input (thesis eq. 5.26, 5.29): y = q_d'' + kd e' + kp e + ki int e";
-  info.gains = {{"kp", "1/s^2", 100, 0, "stiffness of the error dynamics e'' + kd e' + kp e = 0"},
-                {"kd", "1/s", 20, 0, "damping of the error dynamics"},
-                {"ki", "1/s^3", 0, 0, "integral of the position error (eq. 5.29)"},
-                {"integral_limit", "rad s", 0.1, 0, "clamp of the error integral", false},
-                {"derivative_samples", "samples", 10, 1, "the boards' derivative: mean of the last N differences", false}};
+  info.description =
+      "position control through the decoupled motor input (thesis eq. 5.26, 5.29): y = q_d'' + kd e' + kp e + ki int e";
+  info.gains = {
+      {"kp", "1/s^2", 100, 0, "stiffness of the error dynamics e'' + kd e' + kp e = 0"},
+      {"kd", "1/s", 20, 0, "damping of the error dynamics"},
+      {"ki", "1/s^3", 0, 0, "integral of the position error (eq. 5.29)"},
+      {"integral_limit", "rad s", 0.1, 0, "clamp of the error integral", false},
+      {"derivative_samples", "samples", 10, 1, "the boards' derivative: mean of the last N differences", false}};
   info.output = ActuatorCommand::Kind::kJointAcceleration;
   info.make = [](const ControlLawSetup& setup) { return std::make_unique<PositionLaw>(setup); };
   return info;

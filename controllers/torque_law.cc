@@ -29,7 +29,8 @@ void TorqueLaw::Update(const ControllerInput& input, ActuatorCommand& command) {
 ControlLawInfo TorqueLaw::Info() {
   ControlLawInfo info;
   info.name = "torque";
-  info.description = "torque control on the virtual joint torques through the decoupled motor input (thesis eq. 5.31, 5.34)";
+  info.description =
+      "torque control on the virtual joint torques through the decoupled motor input (thesis eq. 5.31, 5.34)";
   info.gains = {{"torque", "N m", 0, -1e9, "desired joint torque tau_d"},
                 {"damping", "N m s/rad", 1.0, 0, "desired damping D_d"}};
   for (const GainSpec& g : TorqueLoop::Gains()) info.gains.push_back(g);

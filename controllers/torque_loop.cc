@@ -12,7 +12,8 @@ TorqueLoop::TorqueLoop(const ControlLawSetup& setup, const std::string& law)
   gravity_compensation = GainOf(setup, "gravity_compensation", law);
   integral_limit_ = GainOf(setup, "integral_limit", law);
   integral_ = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(joints_.size()));
-  derivative_ = std::make_unique<BoardDerivative>(DerivativeSamples(GainOf(setup, "derivative_samples", law), law), period_);
+  derivative_ =
+      std::make_unique<BoardDerivative>(DerivativeSamples(GainOf(setup, "derivative_samples", law), law), period_);
 }
 
 std::vector<GainSpec> TorqueLoop::Gains() {
@@ -37,7 +38,8 @@ const Eigen::VectorXd& TorqueLoop::UpdateVelocities(const ControllerInput& input
   return *velocities_;
 }
 
-void TorqueLoop::Apply(int k, const ControllerInput& input, double tau_d, double velocity_damping, ActuatorCommand& command) {
+void TorqueLoop::Apply(int k, const ControllerInput& input, double tau_d, double velocity_damping,
+                       ActuatorCommand& command) {
   const int j = joints_[k];
   const double dq = (*velocities_)(k);
   const bool holding = fallback_.Hold(k, j, input, dq, command.joint_acceleration(j));

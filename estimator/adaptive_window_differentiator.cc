@@ -1,5 +1,4 @@
 #include "estimator/adaptive_window_differentiator.h"
-#include "estimator/tick_clones.h"
 
 #include <Eigen/LU>
 #include <algorithm>
@@ -10,6 +9,8 @@
 #include <stdexcept>
 #include <string>
 #include <type_traits>
+
+#include "estimator/tick_clones.h"
 
 namespace forcesim::estimator {
 namespace {
@@ -24,9 +25,13 @@ struct LaneTypes {
 
 // Out-parameters, not return values: a 32-byte vector returned by value changes the baseline ABI.
 template <typename V>
-inline void LoadLanes(const double* p, V& v) { std::memcpy(&v, p, sizeof v); }
+inline void LoadLanes(const double* p, V& v) {
+  std::memcpy(&v, p, sizeof v);
+}
 template <typename V>
-inline void StoreLanes(double* p, const V& v) { std::memcpy(p, &v, sizeof v); }
+inline void StoreLanes(double* p, const V& v) {
+  std::memcpy(p, &v, sizeof v);
+}
 
 // True when every sample of the window's newest m lies within +-threshold of the polynomial
 // c0 + c1 i + c2 i^2, i being the sample's age in samples (the acceptance test of the paper).
@@ -66,9 +71,10 @@ AdaptiveWindowDifferentiator::AdaptiveWindowDifferentiator(int num_channels, con
                                 std::to_string(num_channels));
   }
   if (settings.max_window < kMinWindow) {
-    throw std::invalid_argument("AdaptiveWindowDifferentiator: max_window must be >= 3 (the quadratic fit needs 3 "
-                                "samples), got " +
-                                std::to_string(settings.max_window));
+    throw std::invalid_argument(
+        "AdaptiveWindowDifferentiator: max_window must be >= 3 (the quadratic fit needs 3 "
+        "samples), got " +
+        std::to_string(settings.max_window));
   }
   if (!std::isfinite(settings.threshold) || settings.threshold <= 0) {
     throw std::invalid_argument("AdaptiveWindowDifferentiator: threshold must be finite and > 0, got " +
@@ -206,8 +212,8 @@ __attribute__((always_inline)) inline void AdaptiveWindowDifferentiator::UpdateL
   // rejected one becomes the window, with its fit; with none rejected the window stays and the
   // estimate is the longest's (iCub's AWPolyEstimator).
   // Its lambdas are always_inline, so that they are compiled into each clone of this function.
-  auto search = [&](const int* window, int minimum, auto degree_constant, const auto& fit,
-                    const auto& estimate) __attribute__((always_inline)) {
+  auto search = [&](const int* window, int minimum, auto degree_constant, const auto& fit, const auto& estimate)
+      __attribute__((always_inline)) {
     constexpr int degree = decltype(degree_constant)::value;
     int first[kLanes], count[kLanes], candidates = 0;
     double c[3][3][kLanes];          // [candidate][coefficient][lane]; 0 where a lane has no such candidate
@@ -253,7 +259,7 @@ __attribute__((always_inline)) inline void AdaptiveWindowDifferentiator::UpdateL
       int i = 0;
       for (; i < every; ++i) test_sample(i, false);
       for (; i < any; ++i) test_sample(i, true);  // the lanes whose candidate is longer
-      outside[k] = out < 0;  // -1 where the sign bit is set
+      outside[k] = out < 0;                       // -1 where the sign bit is set
     }
     for (int l = 0; l < kLanes && first_channel + l < num_channels_; ++l) {
       int chosen = count[l] - 1;

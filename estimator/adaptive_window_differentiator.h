@@ -108,7 +108,7 @@ class AdaptiveWindowDifferentiator {
   int padded_channels_ = 0;
   Eigen::MatrixXd history_;
   int newest_column_ = 0;
-  int num_samples_ = 0;  // samples in history_, saturates at max_window
+  int num_samples_ = 0;                // samples in history_, saturates at max_window
   bool icub_windows_started_ = false;  // Search::kIcub: the windows have been set to N
   bool x86_64_v3_ = false;             // the processor runs UpdateIcubX86_64V3
   // One channel's window, newest first, relative to the newest sample (conditioning).

@@ -12,7 +12,8 @@ ContactDetector::ContactDetector(int num_sensors, const ContactDetectorSettings&
   if (num_sensors < 1) throw std::invalid_argument("ContactDetector: expected at least one F/T sensor");
   if (!(settings.calibration_time > 0) || !(settings.k > 0) || !(settings.release_ratio > 0) ||
       !(settings.release_ratio <= 1) || !(sample_time > 0))
-    throw std::invalid_argument("ContactDetector: expected calibration_time, k, sample_time > 0 and 0 < release_ratio <= 1");
+    throw std::invalid_argument(
+        "ContactDetector: expected calibration_time, k, sample_time > 0 and 0 < release_ratio <= 1");
   sum_squares_.assign(num_sensors, 0.0);
   torque_sum_squares_.assign(num_sensors, 0.0);
   threshold_.assign(num_sensors, 0.0);

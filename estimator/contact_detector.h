@@ -39,7 +39,7 @@ class ContactDetector {
   void Update(const std::vector<Wrench>& measured, const std::vector<Wrench>& predicted);
 
   bool calibrated() const { return samples_ * sample_time_ >= settings_.calibration_time; }
-  const std::vector<bool>& contact() const { return contact_; }            // xi per sensor
+  const std::vector<bool>& contact() const { return contact_; }  // xi per sensor
   // eta, once calibrated: [N] for the force residual, dimensionless for the wrench's
   const std::vector<double>& threshold() const { return threshold_; }
   const std::vector<double>& residual() const { return residual_; }  // || f_m - f_p || [N], or the wrench's

@@ -22,7 +22,8 @@ void SolveContactForces(const EogModel& model, const EogMeasurements& m, int sub
   auto block = [&](int i) {
     const ContactLocation& c = m.contacts[contacts[i]];
     const EogLinkFrame& f = model.link_frames()[c.link];
-    const Eigen::Vector3d p_in_root = data.p_root_node[f.node] + data.R_root_node[f.node] * (f.X_node_link * c.point_in_link);
+    const Eigen::Vector3d p_in_root =
+        data.p_root_node[f.node] + data.R_root_node[f.node] * (f.X_node_link * c.point_in_link);
     const Eigen::Vector3d r = (R_root_u.transpose() * (p_in_root - p_root_u) - point_in_node) / kMomentScale;
     Matrix63d A_i;
     A_i.topRows<3>().setIdentity();

@@ -16,7 +16,6 @@ struct ContactLocation {
   Eigen::Vector3d point_in_link = Eigen::Vector3d::Zero();  // contact centroid [m]
 };
 
-
 struct EogMeasurements {
   // Joint positions [rad], velocities [rad/s], accelerations [rad/s^2], EogModel joint order.
   Eigen::VectorXd q, dq, ddq;

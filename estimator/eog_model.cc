@@ -167,7 +167,8 @@ EogModel::EogModel(const RobotDescription& robot, const EogOptions& options)
   const std::string& source_link = options_.fixed_base ? options_.base_link : options_.imu_frame;
   const int link = FindLink(source_link);
   if (link < 0)
-    Fail(source_file_, std::string(options_.fixed_base ? "base link" : "IMU frame") + ": unknown link '" + source_link + "'");
+    Fail(source_file_,
+         std::string(options_.fixed_base ? "base link" : "IMU frame") + ": unknown link '" + source_link + "'");
   source_node_ = link_frames_[link].node;
   X_node_source_ = link_frames_[link].X_node_link;
   if (options_.fixed_base) options_.gravity_in_base = X_node_source_.linear() * options_.gravity_in_base;

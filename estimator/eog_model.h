@@ -26,11 +26,11 @@
 namespace forcesim::estimator {
 
 struct EogNode {
-  std::string name;  // name of its first URDF link
-  double mass = 0;                                             // [kg]
-  Eigen::Vector3d com = Eigen::Vector3d::Zero();               // C_v in the node frame [m]
+  std::string name;                                             // name of its first URDF link
+  double mass = 0;                                              // [kg]
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();                // C_v in the node frame [m]
   Eigen::Matrix3d inertia_about_com = Eigen::Matrix3d::Zero();  // I_v about C_v, node frame axes
-  int parent_edge = -1;           // -1 for the root node
+  int parent_edge = -1;                                         // -1 for the root node
   std::vector<int> child_edges;
   int subgraph = -1;
 };
@@ -39,7 +39,7 @@ struct EogEdge {
   std::string name;  // URDF joint name
   int parent_node = -1, child_node = -1;
   Eigen::Isometry3d X_parent_child_zero = Eigen::Isometry3d::Identity();  // at q = 0
-  Eigen::Vector3d axis_in_child = Eigen::Vector3d::UnitZ();  // z_e, for joints
+  Eigen::Vector3d axis_in_child = Eigen::Vector3d::UnitZ();               // z_e, for joints
   // When z_e is +-x, +-y or +-z of the child frame: its index (0, 1, 2) and sign, so that the
   // joint rotation needs two columns of R0 (c col_b + s col_c) instead of a Rodrigues product.
   int axis_index = -1;
@@ -65,7 +65,7 @@ struct EogLinkFrame {
 };
 
 struct EogSubgraph {
-  std::vector<int> nodes;  // in pre-order from the sub-graph's top node
+  std::vector<int> nodes;       // in pre-order from the sub-graph's top node
   std::vector<int> ft_sensors;  // sensors on its boundary
   int default_node = -1;
   Eigen::Vector3d default_point_in_node = Eigen::Vector3d::Zero();
@@ -77,9 +77,9 @@ struct EogSubgraph {
 // A sub-graph re-arranged as a tree rooted at one of its nodes (Algorithm 4.2, line 5), built
 // once per node so that moving the unknown costs nothing at run time.
 struct EogRerootedTree {
-  std::vector<int> order;         // breadth-first from the root: parents before children
-  std::vector<int> parent_node;   // per entry of `order`, -1 for the root
-  std::vector<int> parent_edge;   // per entry of `order`, -1 for the root
+  std::vector<int> order;        // breadth-first from the root: parents before children
+  std::vector<int> parent_node;  // per entry of `order`, -1 for the root
+  std::vector<int> parent_edge;  // per entry of `order`, -1 for the root
 };
 
 // A point where the unknown wrench of a sub-graph sits when the skin reports no contact there.
@@ -92,9 +92,9 @@ struct EogOptions {
   // Kinematic source (the black triangle of Sect. 3.3.2): the IMU frame (a URDF link), or a
   // fixed base with a known gravity.
   bool fixed_base = false;
-  std::string imu_frame;                                     // floating base: the IMU link
-  std::string base_link;                                     // fixed base: the grounded link
-  Eigen::Vector3d gravity_in_base{0, 0, -9.81};              // fixed base: g in the base link frame
+  std::string imu_frame;                         // floating base: the IMU link
+  std::string base_link;                         // fixed base: the grounded link
+  Eigen::Vector3d gravity_in_base{0, 0, -9.81};  // fixed base: g in the base link frame
   // One per sub-graph at most; a sub-graph without an entry uses its top node's origin.
   std::vector<DefaultContact> default_contacts;
 };

@@ -1,4 +1,5 @@
 #include "estimator/ft_prediction.h"
+
 #include "estimator/tick_clones.h"
 
 namespace forcesim::estimator {

@@ -52,7 +52,8 @@ JointSpaceInertia::JointSpaceInertia(const RobotDescription& robot) {
 
 void JointSpaceInertia::Compute(const Eigen::VectorXd& q, Eigen::MatrixXd& M) {
   const int n = num_joints();
-  if (q.size() != n) throw std::invalid_argument("JointSpaceInertia: expected " + std::to_string(n) + " joint positions");
+  if (q.size() != n)
+    throw std::invalid_argument("JointSpaceInertia: expected " + std::to_string(n) + " joint positions");
   if (M.rows() != n || M.cols() != n) M.resize(n, n);
   // Link poses in their parents, as motion transforms parent -> link: [E, 0; -E r~, E] with E the
   // rotation from parent to link coordinates and r the link origin in the parent.

@@ -30,8 +30,8 @@ class JointSpaceInertia {
   using Matrix6d = Eigen::Matrix<double, 6, 6>;
   using Vector6d = Eigen::Matrix<double, 6, 1>;
   struct Link {
-    int parent = -1;                 // index into links_ (tree order: parents first)
-    int joint = -1;                  // movable joint index (into q), -1 for a fixed joint or the root
+    int parent = -1;  // index into links_ (tree order: parents first)
+    int joint = -1;   // movable joint index (into q), -1 for a fixed joint or the root
     Eigen::Isometry3d X_parent_zero = Eigen::Isometry3d::Identity();  // pose in the parent at q = 0
     Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();                  // in this link's frame
     Matrix6d inertia = Matrix6d::Zero();  // spatial inertia about the link origin, link frame

@@ -9,7 +9,8 @@
 
 namespace forcesim::estimator {
 
-FORCESIM_TICK_CLONES void SinCosOfJointAngles(const Eigen::VectorXd& q, Eigen::VectorXd& sin_q, Eigen::VectorXd& cos_q) {
+FORCESIM_TICK_CLONES void SinCosOfJointAngles(const Eigen::VectorXd& q, Eigen::VectorXd& sin_q,
+                                              Eigen::VectorXd& cos_q) {
   eigen_assert(sin_q.size() == q.size() && cos_q.size() == q.size());
   const double* angle = q.data();
   double* s = sin_q.data();

@@ -1,9 +1,10 @@
 #include "estimator/kinematic_pass.h"
-#include "estimator/joint_trigonometry.h"
-#include "estimator/tick_clones.h"
 
 #include <Eigen/Geometry>
 #include <cmath>
+
+#include "estimator/joint_trigonometry.h"
+#include "estimator/tick_clones.h"
 
 namespace forcesim::estimator {
 
@@ -29,7 +30,7 @@ inline Eigen::Vector3d CrossAxis(const EogEdge& edge, const Eigen::Vector3d& v, 
     const double k = edge.axis_sign * rate;
     Eigen::Vector3d out;
     out[A] = 0;
-    out[B] = k * v[C];  // (v x e_A)_B = v_C
+    out[B] = k * v[C];   // (v x e_A)_B = v_C
     out[C] = -k * v[B];  // (v x e_A)_C = -v_B
     return out;
   } else {
@@ -52,9 +53,10 @@ inline void VisitNode(const EogModel& model, const EogMeasurements& m, const Eog
     // eq. 3.8: from the parent (edge enters c) to the child
     const Eigen::Vector3d omega_p_in_c = R.transpose() * data.omega[p];
     data.omega[c] = omega_p_in_c + AlongAxis<A>(edge, dq);
-    data.omega_dot[c] = R.transpose() * data.omega_dot[p] + AlongAxis<A>(edge, ddq) + CrossAxis<A>(edge, omega_p_in_c, dq);
-    data.p_ddot[c] = R.transpose() * (data.p_ddot[p] + data.omega_dot[p].cross(r) +
-                                      data.omega[p].cross(data.omega[p].cross(r)));
+    data.omega_dot[c] =
+        R.transpose() * data.omega_dot[p] + AlongAxis<A>(edge, ddq) + CrossAxis<A>(edge, omega_p_in_c, dq);
+    data.p_ddot[c] =
+        R.transpose() * (data.p_ddot[p] + data.omega_dot[p].cross(r) + data.omega[p].cross(data.omega[p].cross(r)));
   } else {
     const int c = edge.child_node, p = step.node;
     // eq. 3.9: from the child back to the parent (edge leaves p)
@@ -110,10 +112,18 @@ FORCESIM_TICK_CLONES void ComputeKinematics(const EogModel& model, const EogMeas
     const EogModel::KinematicStep& step = order[i];
     const EogEdge& edge = model.edges()[step.edge];
     switch (edge.joint < 0 ? -1 : edge.axis_index) {
-      case 0: VisitNode<0>(model, m, step, data); break;
-      case 1: VisitNode<1>(model, m, step, data); break;
-      case 2: VisitNode<2>(model, m, step, data); break;
-      default: VisitNode<-1>(model, m, step, data); break;
+      case 0:
+        VisitNode<0>(model, m, step, data);
+        break;
+      case 1:
+        VisitNode<1>(model, m, step, data);
+        break;
+      case 2:
+        VisitNode<2>(model, m, step, data);
+        break;
+      default:
+        VisitNode<-1>(model, m, step, data);
+        break;
     }
   }
 }

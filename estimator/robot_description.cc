@@ -3,6 +3,7 @@
 #include <console_bridge/console.h>
 #include <tinyxml.h>
 #include <tinyxml2.h>
+#include <urdf_parser/urdf_parser.h>
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
@@ -13,7 +14,6 @@
 #include <fstream>
 #include <map>
 #include <sstream>
-#include <urdf_parser/urdf_parser.h>
 
 namespace forcesim {
 namespace {
@@ -88,7 +88,8 @@ void CheckMassProperties(const std::string& file, const LinkDescription& link, M
   const std::string element = "link '" + link.name + "' <inertial>";
   if (!std::isfinite(link.mass) || link.mass < 0) Fail(file, element, "expected a finite mass >= 0");
   const Eigen::Matrix3d& I = link.inertia_about_com_in_link;
-  if (!I.allFinite() || !link.com_in_link.allFinite()) Fail(file, element, "expected finite centre of mass and inertia");
+  if (!I.allFinite() || !link.com_in_link.allFinite())
+    Fail(file, element, "expected finite centre of mass and inertia");
   if (check == MassPropertyCheck::kEquations) {
     const Eigen::Vector3d moments = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(I).eigenvalues();
     if (moments.minCoeff() < -1e-12 * std::max(1.0, moments.cwiseAbs().maxCoeff()))
@@ -138,8 +139,8 @@ void RejectPrintfDirectivesUrdfdomWouldFormat(const std::string& file, const std
   TiXmlDocument doc;
   doc.Parse(text.c_str());
   if (doc.Error())
-    Fail(file, "<robot>", "not a valid URDF (XML error at line " + std::to_string(doc.ErrorRow()) + ": " +
-                              doc.ErrorDesc() + ")");
+    Fail(file, "<robot>",
+         "not a valid URDF (XML error at line " + std::to_string(doc.ErrorRow()) + ": " + doc.ErrorDesc() + ")");
   static const char* const kFormatted[] = {"origin", "material", "color", "sphere", "box", "cylinder", "mass"};
   std::vector<const TiXmlElement*> stack;
   for (const TiXmlElement* e = doc.FirstChildElement(); e; e = e->NextSiblingElement()) stack.push_back(e);
@@ -192,11 +193,13 @@ void ParseForceTorqueSensors(const std::string& file, const tinyxml2::XMLDocumen
     if (robot.FindForceTorqueSensor(ft.name) >= 0) Fail(file, element, "duplicate sensor name");
     const tinyxml2::XMLElement* parent = s->FirstChildElement("parent");
     const char* joint_name = parent ? parent->Attribute("joint") : nullptr;
-    if (!joint_name) Fail(file, element, "expected <parent joint=\"...\"/> naming the fixed joint that holds the sensor");
+    if (!joint_name)
+      Fail(file, element, "expected <parent joint=\"...\"/> naming the fixed joint that holds the sensor");
     ft.joint = robot.FindJoint(joint_name);
     if (ft.joint < 0) Fail(file, element + " <parent joint>", std::string("unknown joint '") + joint_name + "'");
     if (robot.joints[ft.joint].movable())
-      Fail(file, element + " <parent joint>", std::string("joint '") + joint_name + "' is movable; expected a fixed joint");
+      Fail(file, element + " <parent joint>",
+           std::string("joint '") + joint_name + "' is movable; expected a fixed joint");
     if (robot.ForceTorqueSensorOnJoint(ft.joint) >= 0)
       Fail(file, element, std::string("joint '") + joint_name + "' already holds another F/T sensor");
     const tinyxml2::XMLElement* body = s->FirstChildElement("force_torque");
@@ -214,15 +217,16 @@ void ParseForceTorqueSensors(const std::string& file, const tinyxml2::XMLDocumen
       const Eigen::Vector3d xyz = ParseTriple(file, element + " <origin xyz>", origin->Attribute("xyz"));
       const Eigen::Vector3d rpy = ParseTriple(file, element + " <origin rpy>", origin->Attribute("rpy"));
       ft.X_child_sensor.translation() = xyz;
-      ft.X_child_sensor.linear() = (Eigen::AngleAxisd(rpy(2), Eigen::Vector3d::UnitZ()) *
-                                    Eigen::AngleAxisd(rpy(1), Eigen::Vector3d::UnitY()) *
-                                    Eigen::AngleAxisd(rpy(0), Eigen::Vector3d::UnitX()))
-                                       .toRotationMatrix();
+      ft.X_child_sensor.linear() =
+          (Eigen::AngleAxisd(rpy(2), Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(rpy(1), Eigen::Vector3d::UnitY()) *
+           Eigen::AngleAxisd(rpy(0), Eigen::Vector3d::UnitX()))
+              .toRotationMatrix();
     } else {
       Fail(file, element + " <frame>", "expected child, parent or sensor, got '" + frame + "'");
     }
     if (!ParseFtMeasureDirection(direction, ft.direction))
-      Fail(file, element + " <measure_direction>", "expected child_to_parent or parent_to_child, got '" + direction + "'");
+      Fail(file, element + " <measure_direction>",
+           "expected child_to_parent or parent_to_child, got '" + direction + "'");
     robot.ft_sensors.push_back(ft);
   }
 }
@@ -347,10 +351,17 @@ RobotDescription LoadRobotDescription(const std::string& file, MassPropertyCheck
     joint.name = uj->name;
     const std::string element = "joint '" + joint.name + "'";
     switch (uj->type) {
-      case urdf::Joint::REVOLUTE: joint.type = JointDescription::Type::kRevolute; break;
-      case urdf::Joint::CONTINUOUS: joint.type = JointDescription::Type::kContinuous; break;
-      case urdf::Joint::FIXED: joint.type = JointDescription::Type::kFixed; break;
-      default: Fail(file, element, "unsupported joint type; expected revolute, continuous or fixed");
+      case urdf::Joint::REVOLUTE:
+        joint.type = JointDescription::Type::kRevolute;
+        break;
+      case urdf::Joint::CONTINUOUS:
+        joint.type = JointDescription::Type::kContinuous;
+        break;
+      case urdf::Joint::FIXED:
+        joint.type = JointDescription::Type::kFixed;
+        break;
+      default:
+        Fail(file, element, "unsupported joint type; expected revolute, continuous or fixed");
     }
     joint.parent_link = robot.FindLink(uj->parent_link_name);
     joint.child_link = robot.FindLink(uj->child_link_name);

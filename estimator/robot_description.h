@@ -35,8 +35,8 @@ struct GeometryDescription {
 
 struct LinkDescription {
   std::string name;
-  double mass = 0;                                          // [kg]
-  Eigen::Vector3d com_in_link = Eigen::Vector3d::Zero();    // centre of mass [m]
+  double mass = 0;                                                      // [kg]
+  Eigen::Vector3d com_in_link = Eigen::Vector3d::Zero();                // centre of mass [m]
   Eigen::Matrix3d inertia_about_com_in_link = Eigen::Matrix3d::Zero();  // [kg m^2]
   std::vector<GeometryDescription> visuals;
   std::vector<GeometryDescription> collisions;

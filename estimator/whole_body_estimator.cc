@@ -23,7 +23,8 @@ EstimatorSettings EstimatorSettings::ForSensors(int ticks_per_revolution, double
   s.joint_velocity = {16, joint_threshold, sample_time, AdaptiveWindowSettings::Fits::kVelocityOnly};
   s.joint_acceleration = {25, joint_threshold, sample_time, AdaptiveWindowSettings::Fits::kAccelerationOnly};
   s.differentiate_imu_angular_velocity = !imu_has_angular_acceleration;
-  s.imu_angular_acceleration = {16, std::max(1e-6, 5 * gyro_sigma), sample_time, AdaptiveWindowSettings::Fits::kVelocityOnly};
+  s.imu_angular_acceleration = {16, std::max(1e-6, 5 * gyro_sigma), sample_time,
+                                AdaptiveWindowSettings::Fits::kVelocityOnly};
   return s;
 }
 
@@ -44,14 +45,17 @@ void WholeBodyEstimator::Reset() {
 
 void WholeBodyEstimator::CheckFinite() const {
   const EogMeasurements& m = measurements_;
-  auto fail = [](const std::string& what) { throw std::invalid_argument("estimator input: " + what + " is not finite"); };
+  auto fail = [](const std::string& what) {
+    throw std::invalid_argument("estimator input: " + what + " is not finite");
+  };
   for (int j = 0; j < model_.num_joints(); ++j)
     if (!std::isfinite(m.q(j))) fail("encoder of joint '" + model_.joint_names()[j] + "'");
   if (!m.imu_angular_velocity.allFinite()) fail("IMU angular velocity");
   if (!m.imu_linear_acceleration.allFinite()) fail("IMU linear acceleration");
   if (!m.imu_angular_acceleration.allFinite()) fail("IMU angular acceleration");
   for (size_t i = 0; i < m.ft.size(); ++i)
-    if (!m.ft[i].force.allFinite() || !m.ft[i].torque.allFinite()) fail("F/T sensor '" + model_.ft_sensors()[i].name + "'");
+    if (!m.ft[i].force.allFinite() || !m.ft[i].torque.allFinite())
+      fail("F/T sensor '" + model_.ft_sensors()[i].name + "'");
   for (const ContactLocation& c : m.contacts)
     if (!c.point_in_link.allFinite()) fail("skin contact point");
 }

@@ -1,5 +1,4 @@
 #include "estimator/wrench_pass.h"
-#include "estimator/tick_clones.h"
 
 #include <limits>
 #include <stdexcept>
@@ -7,6 +6,7 @@
 
 #include "estimator/contact_least_squares.h"
 #include "estimator/kinematic_pass.h"
+#include "estimator/tick_clones.h"
 
 namespace forcesim::estimator {
 namespace {
@@ -23,7 +23,8 @@ void MarkUndeterminedEdges(const EogModel& model, const EogMeasurements& m, cons
     const int v = tree.order[i];
     data.contacts_beyond_node[tree.parent_node[i]] += data.contacts_beyond_node[v];
     if (data.contacts_beyond_node[v] > 0)
-      data.edge_wrench_parent_on_child[tree.parent_edge[i]] = {Eigen::Vector3d::Constant(nan), Eigen::Vector3d::Constant(nan)};
+      data.edge_wrench_parent_on_child[tree.parent_edge[i]] = {Eigen::Vector3d::Constant(nan),
+                                                               Eigen::Vector3d::Constant(nan)};
   }
 }
 

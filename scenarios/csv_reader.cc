@@ -34,7 +34,8 @@ void ReadCsvRows(const std::string& path,
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"), std::fclose);
   if (!file) throw std::runtime_error(path + ": file: cannot be opened; expected a CSV file");
   csv_parser parser;
-  if (csv_init(&parser, CSV_STRICT | CSV_STRICT_FINI) != 0) throw std::runtime_error(path + ": cannot start the CSV parser");
+  if (csv_init(&parser, CSV_STRICT | CSV_STRICT_FINI) != 0)
+    throw std::runtime_error(path + ": cannot start the CSV parser");
   std::unique_ptr<csv_parser, void (*)(csv_parser*)> guard(&parser, csv_free);
   RowCollector collector;
   collector.on_row = &on_row;
@@ -42,8 +43,8 @@ void ReadCsvRows(const std::string& path,
   size_t read = 0;
   while ((read = std::fread(buffer, 1, sizeof(buffer), file.get())) > 0) {
     if (csv_parse(&parser, buffer, read, OnField, OnRowEnd, &collector) != read)
-      throw std::runtime_error(path + ": line " + std::to_string(collector.line + 1) +
-                               ": not valid CSV (" + csv_strerror(csv_error(&parser)) + ")");
+      throw std::runtime_error(path + ": line " + std::to_string(collector.line + 1) + ": not valid CSV (" +
+                               csv_strerror(csv_error(&parser)) + ")");
   }
   if (csv_fini(&parser, OnField, OnRowEnd, &collector) != 0)
     throw std::runtime_error(path + ": line " + std::to_string(collector.line + 1) + ": not valid CSV (" +

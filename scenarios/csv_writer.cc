@@ -66,7 +66,8 @@ CsvWriter& CsvWriter::Add(const std::string& text) {
 
 void CsvWriter::EndRow() {
   if (fields_ != columns_)
-    throw std::logic_error(path_ + ": row with " + std::to_string(fields_) + " fields, expected " + std::to_string(columns_));
+    throw std::logic_error(path_ + ": row with " + std::to_string(fields_) + " fields, expected " +
+                           std::to_string(columns_));
   fields_ = 0;
   ++rows_;
   if (filling_.fields >= kBlockFields) HandOver();

@@ -8,14 +8,13 @@
 // formatting. The file is complete once Close() (or the destructor) returns.
 #pragma once
 
+#include <Eigen/Core>
 #include <condition_variable>
 #include <cstdio>
 #include <mutex>
 #include <string>
 #include <thread>
 #include <vector>
-
-#include <Eigen/Core>
 
 namespace forcesim::scenarios {
 
@@ -85,7 +84,7 @@ class CsvWriter {
   Block writing_;
   bool block_ready_ = false, stopping_ = false;
   bool write_failed_ = false;  // the writer thread's; read by Close() after joining it
-  std::vector<char> text_;  // the writer thread's
+  std::vector<char> text_;     // the writer thread's
   std::thread thread_;
 };
 

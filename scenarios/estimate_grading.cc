@@ -60,8 +60,8 @@ EstimateGrader::EstimateGrader(const estimator::EogModel& model, const sim::Robo
       touched_links_(model.subgraphs().size(), 0),
       touched_link_(model.subgraphs().size(), -1) {}
 
-void EstimateGrader::Add(const estimator::EogMeasurements& in, const estimator::EogData& est, const sim::TruthFrame& truth,
-                         const std::vector<Eigen::Matrix3d>& R_world_link) {
+void EstimateGrader::Add(const estimator::EogMeasurements& in, const estimator::EogData& est,
+                         const sim::TruthFrame& truth, const std::vector<Eigen::Matrix3d>& R_world_link) {
   ++ticks_;
   // Joint velocities and accelerations as the estimator had them; internal wrenches per joint.
   for (int j = 0; j < model_.num_joints(); ++j) {
@@ -116,8 +116,8 @@ void EstimateGrader::Add(const estimator::EogMeasurements& in, const estimator::
     const int sim_link = touched[g];
     if (map_.estimator_link_of_sim_link[sim_link] != e.link) continue;
     const sim::ExternalWrenchTruth& t = truth.external[sim_link];
-    const Wrench in_link = ShiftWrench(ExpressIn(R_world_link[sim_link], t.wrench_at_point_in_world), t.point_in_link,
-                                       e.point_in_link);
+    const Wrench in_link =
+        ShiftWrench(ExpressIn(R_world_link[sim_link], t.wrench_at_point_in_world), t.point_in_link, e.point_in_link);
     external_error_[g].Add(Stack(e.wrench_at_point_in_link) - Stack(in_link));
     last_truth_valid_[g] = true;
     last_truth_[g] = in_link;
@@ -159,7 +159,8 @@ std::string FormatPredictionErrorTable(const RobotConfig& robot, const std::vect
   out << std::fixed << std::setprecision(4);
   out << "F/T prediction error, predicted minus measured (thesis Table 4.1 layout), f [N], mu [N m]\n";
   out << std::setw(24) << "" << std::setw(9) << "e_f0" << std::setw(9) << "e_f1" << std::setw(9) << "e_f2"
-      << std::setw(9) << "e_mu0" << std::setw(9) << "e_mu1" << std::setw(9) << "e_mu2" << "   ticks\n";
+      << std::setw(9) << "e_mu0" << std::setw(9) << "e_mu1" << std::setw(9) << "e_mu2"
+      << "   ticks\n";
   auto row = [&](const std::string& label, const double* v, int n) {
     out << std::setw(24) << std::left << label << std::right;
     for (int k = 0; k < n; ++k) out << std::setw(9) << v[k];
@@ -170,7 +171,8 @@ std::string FormatPredictionErrorTable(const RobotConfig& robot, const std::vect
     const SixAxisStatistics& s = errors[it - ft_names.begin()];
     if (s.count() == 0) {  // statistics over no sample are not a perfect 0
       out << std::setw(24) << std::left << (label.limb + " mean") << std::right << std::setw(54)
-          << "not graded (touched at every graded tick, or none)" << "   0\n";
+          << "not graded (touched at every graded tick, or none)"
+          << "   0\n";
     } else {
       const Vector6d mean = s.mean(), sigma = s.sigma();
       row(label.limb + " mean", mean.data(), 6);
@@ -206,13 +208,15 @@ std::string EstimateGrader::EstimateErrorTable() const {
   } else {
     out << "joint torque error [N m]   rms over joints " << joint_torque_rms() << ", max " << torque_max_abs_
         << ", worst joint " << model_.joint_names()[worst] << " (rms " << joint_torque_rms(worst) << ")";
-    if (undetermined_torques_ > 0) out << "; " << undetermined_torques_ << " joint-ticks undetermined (several contacts)";
+    if (undetermined_torques_ > 0)
+      out << "; " << undetermined_torques_ << " joint-ticks undetermined (several contacts)";
     out << "\n";
   }
   if (ticks_ > 0 && internal_count_ > 0) {
     const double n_joint_ticks = static_cast<double>(ticks_) * model_.num_joints();
-    out << "internal wrench error      rms |f| " << std::sqrt(internal_force_sum_sq_ / internal_count_) << " N, rms |mu| "
-        << std::sqrt(internal_torque_sum_sq_ / internal_count_) << " N m (every joint, child frame)\n";
+    out << "internal wrench error      rms |f| " << std::sqrt(internal_force_sum_sq_ / internal_count_)
+        << " N, rms |mu| " << std::sqrt(internal_torque_sum_sq_ / internal_count_)
+        << " N m (every joint, child frame)\n";
     out << "joint derivative error     rms dq " << std::sqrt(dq_sum_sq_ / n_joint_ticks) << " rad/s, rms ddq "
         << std::sqrt(ddq_sum_sq_ / n_joint_ticks) << " rad/s^2\n";
   }
@@ -226,8 +230,8 @@ std::string EstimateGrader::EstimateErrorTable() const {
     const Vector6d mean = s.mean(), sigma = s.sigma();
     out << std::setw(24) << std::left << (model_.subgraphs()[g].default_link + " mean") << std::right;
     for (int k = 0; k < 6; ++k) out << std::setw(9) << mean(k);
-    out << "   " << s.count() << "\n" << std::setw(24) << std::left << (model_.subgraphs()[g].default_link + " sigma")
-        << std::right;
+    out << "   " << s.count() << "\n"
+        << std::setw(24) << std::left << (model_.subgraphs()[g].default_link + " sigma") << std::right;
     for (int k = 0; k < 6; ++k) out << std::setw(9) << sigma(k);
     out << "\n";
   }

@@ -16,7 +16,9 @@
 namespace forcesim::scenarios {
 
 // A wrench as one 6-vector [force; torque], the layout of the statistics below.
-inline Eigen::Matrix<double, 6, 1> Stack(const Wrench& w) { return (Eigen::Matrix<double, 6, 1>() << w.force, w.torque).finished(); }
+inline Eigen::Matrix<double, 6, 1> Stack(const Wrench& w) {
+  return (Eigen::Matrix<double, 6, 1>() << w.force, w.torque).finished();
+}
 
 // Mean, standard deviation, RMS and largest magnitude per component of a 6-vector stream (Welford).
 class SixAxisStatistics {

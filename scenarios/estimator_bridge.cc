@@ -29,7 +29,8 @@ SimEstimatorMap::SimEstimatorMap(const estimator::EogModel& model, const sim::Ro
   sim_link_of_estimator_link.assign(model.link_names().size(), -1);
   for (size_t k = 0; k < estimator_link_of_sim_link.size(); ++k)
     sim_link_of_estimator_link[estimator_link_of_sim_link[k]] = static_cast<int>(k);
-  for (const int l : estimator_link_of_sim_link) subgraph_of_sim_link.push_back(model.nodes()[model.link_frames()[l].node].subgraph);
+  for (const int l : estimator_link_of_sim_link)
+    subgraph_of_sim_link.push_back(model.nodes()[model.link_frames()[l].node].subgraph);
 }
 
 bool EstimatedExternalForceInWorld(const estimator::SubgraphEstimate& e, const SimEstimatorMap& map,

@@ -7,8 +7,8 @@
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
-#include <system_error>
 #include <stdexcept>
+#include <system_error>
 
 #include "scenarios/run_observer.h"
 
@@ -53,7 +53,7 @@ std::string Wait(const PlotScript& plot, pid_t pid) {
   while (waitpid(pid, &status, 0) < 0)
     if (errno != EINTR) return std::string("waiting for gnuplot: ") + std::strerror(errno);
   if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return "";
-  const std::string how = WIFEXITED(status) ? "exit status " + std::to_string(WEXITSTATUS(status))
+  const std::string how = WIFEXITED(status)     ? "exit status " + std::to_string(WEXITSTATUS(status))
                           : WIFSIGNALED(status) ? "killed by signal " + std::to_string(WTERMSIG(status))
                                                 : "wait status " + std::to_string(status);
   return "gnuplot failed (" + how + ", see " + plot.run_dir + "/" + LogName(plot.script) + ")";

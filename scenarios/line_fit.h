@@ -11,10 +11,10 @@ namespace forcesim::scenarios {
 struct LineFit {
   long n = 0;
   double slope = 0, intercept = 0;
-  double slope_standard_error = 0;   // sqrt(s^2 / Sxx), s^2 = residual sum of squares / (n - 2)
-  double slope_half_interval = 0;    // t_{(1+confidence)/2, n-2} x standard error
+  double slope_standard_error = 0;  // sqrt(s^2 / Sxx), s^2 = residual sum of squares / (n - 2)
+  double slope_half_interval = 0;   // t_{(1+confidence)/2, n-2} x standard error
   double r_squared = 0;
-  bool valid = false;                // n >= 3 and x not constant
+  bool valid = false;  // n >= 3 and x not constant
 };
 
 LineFit FitLine(const std::vector<double>& x, const std::vector<double>& y, double confidence = 0.95);

@@ -9,9 +9,9 @@
 
 #include "scenarios/offline_estimation.h"
 #include "scenarios/runner.h"
+#include "scenarios/scenario.h"
 #include "scenarios/sweep.h"
 #include "scenarios/yarp_dumper_log.h"
-#include "scenarios/scenario.h"
 #include "sim/files.h"
 #include "sim/robot_layout.h"
 
@@ -43,7 +43,8 @@ int main(int argc, char** argv) {
   std::string output = "runs";
   bool no_video = false, no_csv = false, no_plots = false, quiet = false, print_default = false;
   double duration = 0;
-  auto* scenario_option = app.add_option("scenario", scenario_file, "scenario YAML file (default: the built-in scenario)");
+  auto* scenario_option =
+      app.add_option("scenario", scenario_file, "scenario YAML file (default: the built-in scenario)");
   auto* output_option = app.add_option(
       "-o,--output", output,
       "folder that receives <scenario name>/ (default: runs; with --sweep or --collect: the sweep file's output)");
@@ -61,18 +62,22 @@ int main(int argc, char** argv) {
   auto* duration_option =
       app.add_option("--duration", duration, "override the scenario duration [s]")->check(positive_seconds);
   std::string sweep_file, collect_file;
-  auto* sweep_option = app.add_option("--sweep", sweep_file,
-                 "print one runner command per point of a sweep file's grid (pipe them to bash, GNU parallel or a Slurm "
-                 "array; see README 'Sweeps')")
-      ->check(CLI::ExistingFile)
-      ->group("Sweeps");
-  auto* collect_option = app.add_option("--collect", collect_file, "collect the runs of a sweep file into <output>/sweep.csv and its plot")
-      ->check(CLI::ExistingFile)
-      ->group("Sweeps");
+  auto* sweep_option =
+      app.add_option(
+             "--sweep", sweep_file,
+             "print one runner command per point of a sweep file's grid (pipe them to bash, GNU parallel or a Slurm "
+             "array; see README 'Sweeps')")
+          ->check(CLI::ExistingFile)
+          ->group("Sweeps");
+  auto* collect_option =
+      app.add_option("--collect", collect_file, "collect the runs of a sweep file into <output>/sweep.csv and its plot")
+          ->check(CLI::ExistingFile)
+          ->group("Sweeps");
   std::vector<std::string> sets;
-  auto* set_option = app.add_option("--set", sets,
-                 "override one scenario field before it is read, field=YAML value (repeatable), e.g. "
-                 "--set controllers[0].gains.stiffness=17.2 --set 'noise={preset: realistic, seed: 3}' --set name=run_3");
+  auto* set_option = app.add_option(
+      "--set", sets,
+      "override one scenario field before it is read, field=YAML value (repeatable), e.g. "
+      "--set controllers[0].gains.stiffness=17.2 --set 'noise={preset: realistic, seed: 3}' --set name=run_3");
   app.add_flag("--no-video", no_video, "skip the MP4 (faster)");
   app.add_flag("--no-csv", no_csv, "skip the CSV streams (and the plots)");
   app.add_flag("--no-plots", no_plots, "skip the PNG plots");
@@ -125,11 +130,12 @@ int main(int argc, char** argv) {
   bool fixed_base = false, imu_angular_acceleration = false;
   int encoder_ticks = 0;
   double gyro_sigma = 0;
-  auto* fixed_base_option = app.add_flag("--fixed-base", fixed_base,
-                                         "kinematics from a fixed base with gravity -z in the configuration's base link "
-                                         "(default: from the IMU; =false to override sensors.yaml)")
-                                ->needs(offline_option)
-                                ->group("Offline estimation");
+  auto* fixed_base_option =
+      app.add_flag("--fixed-base", fixed_base,
+                   "kinematics from a fixed base with gravity -z in the configuration's base link "
+                   "(default: from the IMU; =false to override sensors.yaml)")
+          ->needs(offline_option)
+          ->group("Offline estimation");
   auto* imu_option = app.add_flag("--imu-angular-acceleration", imu_angular_acceleration,
                                   "use the log's IMU angular acceleration (default: differentiate the gyro; =false to "
                                   "override sensors.yaml)")
@@ -153,7 +159,11 @@ int main(int argc, char** argv) {
                             ->needs(offline_option)
                             ->group("Offline estimation");
   // one job per call: a sweep's commands, its collection, an offline estimation or a run
-  sweep_option->excludes(collect_option)->excludes(offline_option)->excludes(scenario_option)->excludes(duration_option)->excludes(set_option);
+  sweep_option->excludes(collect_option)
+      ->excludes(offline_option)
+      ->excludes(scenario_option)
+      ->excludes(duration_option)
+      ->excludes(set_option);
   collect_option->excludes(offline_option)->excludes(scenario_option)->excludes(duration_option)->excludes(set_option);
   offline_option->excludes(set_option);
   CLI11_PARSE(app, argc, argv);

@@ -14,6 +14,7 @@ namespace forcesim::scenarios {
 // centre of mass in the link frame, the inertia about it unchanged; inertia_scale multiplies its
 // inertia about the centre of mass. Throws ScenarioError naming `source` and the field for a link
 // the description lacks.
-void ApplyModelErrors(const EstimatorScenarioSettings& settings, const std::string& source, RobotDescription& description);
+void ApplyModelErrors(const EstimatorScenarioSettings& settings, const std::string& source,
+                      RobotDescription& description);
 
 }  // namespace forcesim::scenarios

@@ -14,8 +14,8 @@
 #include "scenarios/estimate_grading.h"
 #include "scenarios/estimator_bridge.h"
 #include "scenarios/observers/grading_observer.h"
-#include "scenarios/robot_config.h"
 #include "scenarios/plot_decimation.h"
+#include "scenarios/robot_config.h"
 #include "scenarios/run_plots.h"
 #include "scenarios/run_recorder.h"
 #include "scenarios/sensor_log_description.h"
@@ -98,8 +98,8 @@ OfflineSummary RunOfflineEstimation(const OfflineOptions& o) {
   const RobotDescription description = LoadRobotDescription(urdf);
   std::unique_ptr<estimator::EogModel> model;
   try {
-    model = std::make_unique<estimator::EogModel>(description,
-                                                  EstimatorOptions(robot, FixedBaseKinematics(o, described), o.gravity_in_base));
+    model = std::make_unique<estimator::EogModel>(
+        description, EstimatorOptions(robot, FixedBaseKinematics(o, described), o.gravity_in_base));
   } catch (const std::exception& e) {  // a URDF that loads but lacks the robot's frames
     throw std::runtime_error((o.urdf.empty() ? "estimator_urdf " : "--urdf ") + urdf + ": " + e.what() +
                              "; expected a model with the frames that " + robot.source +
@@ -108,7 +108,8 @@ OfflineSummary RunOfflineEstimation(const OfflineOptions& o) {
   return Estimate(o, robot, *model, described);
 }
 
-OfflineSummary RunOfflineEstimation(const OfflineOptions& o, const RobotConfig& robot, const estimator::EogModel& model) {
+OfflineSummary RunOfflineEstimation(const OfflineOptions& o, const RobotConfig& robot,
+                                    const estimator::EogModel& model) {
   return Estimate(o, robot, model, FindSensorLogDescription(o));
 }
 
@@ -145,14 +146,17 @@ OfflineSummary Estimate(const OfflineOptions& o, const RobotConfig& robot, const
   const double dt = std::round(sorted[sorted.size() / 2] * 1e9) / 1e9;
   for (size_t i = 0; i < steps.size(); ++i)
     if (std::abs(steps[i] - dt) > 0.1 * dt)
-      throw std::runtime_error(o.sensors_csv + ": line " + std::to_string(i + 3) + ": time: expected uniform sampling every " +
-                               std::to_string(dt) + " s (the differentiators need it), got a step of " +
-                               std::to_string(steps[i]) + " s; resample the log");
+      throw std::runtime_error(o.sensors_csv + ": line " + std::to_string(i + 3) +
+                               ": time: expected uniform sampling every " + std::to_string(dt) +
+                               " s (the differentiators need it), got a step of " + std::to_string(steps[i]) +
+                               " s; resample the log");
   // The estimator's settings: each from the options, else the log's description, else the
   // default; what the run's estimator did and this one cannot is listed in the summary.
   const SensorLogDescription::Estimator* run = described && described->estimator ? &*described->estimator : nullptr;
-  const int encoder_ticks = o.encoder_ticks_per_revolution.value_or(described ? described->encoder_ticks_per_revolution : 200000);
-  const bool imu_has_angular_acceleration = o.imu_has_angular_acceleration.value_or(described && described->imu_angular_acceleration);
+  const int encoder_ticks =
+      o.encoder_ticks_per_revolution.value_or(described ? described->encoder_ticks_per_revolution : 200000);
+  const bool imu_has_angular_acceleration =
+      o.imu_has_angular_acceleration.value_or(described && described->imu_angular_acceleration);
   const double gyro_sigma = o.gyro_sigma.value_or(described ? described->gyro_sigma : 0.0055);
   std::vector<std::string> unlike_the_run;  // what the run's estimator did that this one does not
   // The run's estimator period, in rows of the log: the estimate of every k-th row from the first.
@@ -166,8 +170,9 @@ OfflineSummary Estimate(const OfflineOptions& o, const RobotConfig& robot, const
     }
   }
   const double estimator_period = rows_per_estimate * dt;
-  estimator::EstimatorSettings settings = estimator::EstimatorSettings::ForSensors(
-      encoder_ticks, described ? described->encoder_sigma : 0, imu_has_angular_acceleration, gyro_sigma, estimator_period);
+  estimator::EstimatorSettings settings =
+      estimator::EstimatorSettings::ForSensors(encoder_ticks, described ? described->encoder_sigma : 0,
+                                               imu_has_angular_acceleration, gyro_sigma, estimator_period);
   std::unique_ptr<estimator::FtOffsetCalibration> offset_calibration;  // as the run's, when it had one
   if (run) {
     settings.joint_velocity.max_window = run->velocity_window;
@@ -180,9 +185,10 @@ OfflineSummary Estimate(const OfflineOptions& o, const RobotConfig& robot, const
     if (!o.gyro_sigma) settings.imu_angular_acceleration.threshold = run->imu_threshold;
     if (run->ft_offset_calibration_samples > 0)
       offset_calibration = std::make_unique<estimator::FtOffsetCalibration>(static_cast<int>(model.ft_sensors().size()),
-                                                                             run->ft_offset_calibration_samples);
+                                                                            run->ft_offset_calibration_samples);
     if (run->joint_positions != "joint_encoders")
-      unlike_the_run.push_back("it read the joint angles from " + run->joint_positions + ", the log has the joint encoders'");
+      unlike_the_run.push_back("it read the joint angles from " + run->joint_positions +
+                               ", the log has the joint encoders'");
     if (run->exact_derivatives) unlike_the_run.push_back("it had the simulator's exact dq and ddq");
   }
   if (described && std::abs(described->sample_time - dt) > 1e-9)
@@ -205,15 +211,21 @@ OfflineSummary Estimate(const OfflineOptions& o, const RobotConfig& robot, const
   if (!o.skin_csv.empty() || IsRegularFile(skin_csv)) {
     ReadCsvRows(skin_csv, [&](const std::vector<std::string>& f, long line) {
       if (line == 1) return;
-      if (f.size() != 6) throw std::runtime_error(skin_csv + ": line " + std::to_string(line) + ": expected 6 fields (time, link, centroid x y z, points)");
+      if (f.size() != 6)
+        throw std::runtime_error(skin_csv + ": line " + std::to_string(line) +
+                                 ": expected 6 fields (time, link, centroid x y z, points)");
       const int link = model.FindLink(f[1]);
-      if (link < 0) throw std::runtime_error(skin_csv + ": line " + std::to_string(line) + ": link: unknown link '" + f[1] + "' in " + urdf);
+      if (link < 0)
+        throw std::runtime_error(skin_csv + ": line " + std::to_string(line) + ": link: unknown link '" + f[1] +
+                                 "' in " + urdf);
       const double t = ParseNumber(f[0], skin_csv, line, "time");
       if (!skin.empty() && t < skin.back().time)
         throw std::runtime_error(skin_csv + ": line " + std::to_string(line) + ": time: expected non-decreasing times");
-      skin.push_back({link, {ParseNumber(f[2], skin_csv, line, "centroid.x"), ParseNumber(f[3], skin_csv, line, "centroid.y"),
-                             ParseNumber(f[4], skin_csv, line, "centroid.z")},
-                      t, line});
+      skin.push_back({link,
+                      {ParseNumber(f[2], skin_csv, line, "centroid.x"), ParseNumber(f[3], skin_csv, line, "centroid.y"),
+                       ParseNumber(f[4], skin_csv, line, "centroid.z")},
+                      t,
+                      line});
     });
   }
 
@@ -250,11 +262,11 @@ OfflineSummary Estimate(const OfflineOptions& o, const RobotConfig& robot, const
   std::vector<double> torque_min(model.num_joints(), 1e300), torque_max(model.num_joints(), -1e300);
   std::vector<bool> subgraph_touched(model.subgraphs().size(), false);
 
-  long last_line = 0;                 // of the last row read whole (estimated or not)
-  double last_read_time = 0;          // its time
-  long rows_read = 0;                 // rows read whole
-  std::string stopped;                // why the log was not read to its end
-  std::exception_ptr failure;         // rethrown once the files and summary are written
+  long last_line = 0;          // of the last row read whole (estimated or not)
+  double last_read_time = 0;   // its time
+  long rows_read = 0;          // rows read whole
+  std::string stopped;         // why the log was not read to its end
+  std::exception_ptr failure;  // rethrown once the files and summary are written
   try {
     ReadCsvRows(o.sensors_csv, [&](const std::vector<std::string>& f, long line) {
       if (o.stop && o.stop->load()) throw StopReading{};
@@ -286,10 +298,13 @@ OfflineSummary Estimate(const OfflineOptions& o, const RobotConfig& robot, const
       }
       if (f.size() != expected_fields)
         throw std::runtime_error(o.sensors_csv + ": line " + std::to_string(line) + ": expected " +
-                                 std::to_string(expected_fields) + " fields like the header, got " + std::to_string(f.size()));
+                                 std::to_string(expected_fields) + " fields like the header, got " +
+                                 std::to_string(f.size()));
       auto value = [&](const Column& c) { return ParseNumber(f[c.index], o.sensors_csv, line, c.quantity); };
       const double t = ParseNumber(f[time_column], o.sensors_csv, line, "time");
-      if (!(t > last_time)) throw std::runtime_error(o.sensors_csv + ": line " + std::to_string(line) + ": time: expected increasing times");
+      if (!(t > last_time))
+        throw std::runtime_error(o.sensors_csv + ": line " + std::to_string(line) +
+                                 ": time: expected increasing times");
       const long row = log_rows++;
       if (row == 0) first_time = t;
       last_time = t;
@@ -354,7 +369,8 @@ OfflineSummary Estimate(const OfflineOptions& o, const RobotConfig& robot, const
       for (size_t i = 0; i < model.ft_sensors().size() && t - first_time >= grading_start - 1e-9; ++i) {
         if (estimator.data().subgraphs[model.ft_sensors()[i].child_subgraph].contact) continue;
         Eigen::Matrix<double, 6, 1> e;
-        e << estimator.data().predicted_ft[i].force - in.ft[i].force, estimator.data().predicted_ft[i].torque - in.ft[i].torque;
+        e << estimator.data().predicted_ft[i].force - in.ft[i].force,
+            estimator.data().predicted_ft[i].torque - in.ft[i].torque;
         prediction[i].Add(e);
       }
       ++summary.rows;
@@ -401,7 +417,8 @@ OfflineSummary Estimate(const OfflineOptions& o, const RobotConfig& robot, const
     for (size_t g = 0; g < subgraph_touched.size(); ++g)
       if (subgraph_touched[g]) selection.subgraphs.push_back(static_cast<int>(g));
     try {
-      const PlotScript plots = WriteRunPlots(o.output_dir, model, selection, plot_streams, plot_estimates, /*with_truth=*/false);
+      const PlotScript plots =
+          WriteRunPlots(o.output_dir, model, selection, plot_streams, plot_estimates, /*with_truth=*/false);
       DrawPlots(plots);
       summary.plots = plots.pngs;
       plots_line = "plots: " + (fs::path(o.output_dir) / "plots").string() + "/ (gnuplot script plots.gp)\n";
@@ -417,24 +434,28 @@ OfflineSummary Estimate(const OfflineOptions& o, const RobotConfig& robot, const
   table << "offline estimation of " << o.sensors_csv << "\n"
         << rows_read << " rows over " << summary.duration << " s (every " << dt << " s), " << summary.rows
         << " estimates (every " << estimator_period << " s"
-        << (offset_calibration ? ", F/T offsets calibrated over " + std::to_string(run->ft_offset_calibration_samples) +
-                                     " samples from t = " + NumberText(first_time + run->ft_offset_calibration_start) + " s"
-                               : std::string())
+        << (offset_calibration
+                ? ", F/T offsets calibrated over " + std::to_string(run->ft_offset_calibration_samples) +
+                      " samples from t = " + NumberText(first_time + run->ft_offset_calibration_start) + " s"
+                : std::string())
         << "); model " << urdf << "; kinematics from " << (fixed_base ? "the fixed base" : "the IMU")
-        << "; IMU angular acceleration " << (imu_has_angular_acceleration ? "from the log" : "differentiated from the gyro")
-        << "\n";
+        << "; IMU angular acceleration "
+        << (imu_has_angular_acceleration ? "from the log" : "differentiated from the gyro") << "\n";
   table << "sensors: "
-        << (described ? "as " + described->source + " describes them"
+        << (described                  ? "as " + described->source + " describes them"
             : o.use_sensor_description ? std::string("offline mode's defaults (no sensors.yaml beside the log)")
                                        : std::string("offline mode's defaults (--no-sensors-yaml)"))
-        << (o.encoder_ticks_per_revolution || o.gyro_sigma || o.imu_has_angular_acceleration || o.window_search || o.fixed_base_kinematics
-                ? ", with the options given" : "")
+        << (o.encoder_ticks_per_revolution || o.gyro_sigma || o.imu_has_angular_acceleration || o.window_search ||
+                    o.fixed_base_kinematics
+                ? ", with the options given"
+                : "")
         << ": encoders " << encoder_ticks << " ticks/rev (0: unquantised), gyro sigma " << gyro_sigma
-        << " rad/s; differentiator windows " << settings.joint_velocity.max_window << "/" << settings.joint_acceleration.max_window
-        << "/" << settings.imu_angular_acceleration.max_window << " samples, thresholds " << settings.joint_velocity.threshold
-        << "/" << settings.joint_acceleration.threshold << " rad, " << settings.imu_angular_acceleration.threshold << " rad/s, "
-        << (search == estimator::AdaptiveWindowSettings::Search::kIcub ? "iCub's" : "the full") << " window search; Table 4.1 graded from t = "
-        << first_time + grading_start << " s\n";
+        << " rad/s; differentiator windows " << settings.joint_velocity.max_window << "/"
+        << settings.joint_acceleration.max_window << "/" << settings.imu_angular_acceleration.max_window
+        << " samples, thresholds " << settings.joint_velocity.threshold << "/" << settings.joint_acceleration.threshold
+        << " rad, " << settings.imu_angular_acceleration.threshold << " rad/s, "
+        << (search == estimator::AdaptiveWindowSettings::Search::kIcub ? "iCub's" : "the full")
+        << " window search; Table 4.1 graded from t = " << first_time + grading_start << " s\n";
   for (const std::string& u : unlike_the_run) table << "unlike the run's estimator: " << u << "\n";
   if (!stopped.empty()) table << "STOPPED: " << stopped << "\n";
   table << FormatPredictionErrorTable(robot, names, prediction);

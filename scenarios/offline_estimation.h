@@ -12,36 +12,36 @@
 namespace forcesim::scenarios {
 
 struct OfflineOptions {
-  std::string sensors_csv;  // required
-  std::string skin_csv;     // optional; empty: skin.csv next to sensors_csv if present
+  std::string sensors_csv;   // required
+  std::string skin_csv;      // optional; empty: skin.csv next to sensors_csv if present
   std::string robot_config;  // robot.yaml; empty: the project iCub (models/icub/robot.yaml)
-  std::string urdf;         // the estimator's model; empty: the robot configuration's estimator_urdf
+  std::string urdf;          // the estimator's model; empty: the robot configuration's estimator_urdf
   // What stands behind the log (sensor_log_description.h): empty: sensors.yaml next to
   // sensors_csv if present; use_sensor_description = false: none.
   std::string sensor_description;
   bool use_sensor_description = true;
   // Each set one overrides the description; unset ones without a description take the default
   // in brackets (offline mode's defaults).
-  std::optional<bool> fixed_base_kinematics;              // [false: from the IMU]
-  Eigen::Vector3d gravity_in_base{0, 0, -9.81};            // fixed base only
-  std::optional<bool> imu_has_angular_acceleration;       // [false: differentiated from the gyro]
-  std::optional<int> encoder_ticks_per_revolution;        // sets the differentiators' thresholds [200000]
-  std::optional<double> gyro_sigma;                       // [rad/s] [0.0055]
+  std::optional<bool> fixed_base_kinematics;         // [false: from the IMU]
+  Eigen::Vector3d gravity_in_base{0, 0, -9.81};      // fixed base only
+  std::optional<bool> imu_has_angular_acceleration;  // [false: differentiated from the gyro]
+  std::optional<int> encoder_ticks_per_revolution;   // sets the differentiators' thresholds [200000]
+  std::optional<double> gyro_sigma;                  // [rad/s] [0.0055]
   std::optional<estimator::AdaptiveWindowSettings::Search> window_search;  // [iCub's]
-  std::string output_dir;   // receives estimates.csv and summary.txt
-  bool plots = true;        // the run's PNG plots without the truth (plots/, gnuplot)
+  std::string output_dir;                                                  // receives estimates.csv and summary.txt
+  bool plots = true;  // the run's PNG plots without the truth (plots/, gnuplot)
   // Set from outside (main's SIGINT/SIGTERM handler): the estimation ends after the current row,
   // its files complete to that row and its summary saying why (nullptr: to the end of the log).
   const std::atomic<bool>* stop = nullptr;
 };
 
 struct OfflineSummary {
-  long rows = 0;  // estimated (every row, or every k-th as the run's estimator period)
+  long rows = 0;        // estimated (every row, or every k-th as the run's estimator period)
   double duration = 0;  // [s]
   std::string estimates_csv;
   std::vector<std::string> plots;  // PNG paths
   std::string table;
-  std::string stopped;  // why the log was not read to its end (a signal); empty: it was
+  std::string stopped;             // why the log was not read to its end (a signal); empty: it was
   std::string sensor_description;  // the sensors.yaml read, or empty
 };
 

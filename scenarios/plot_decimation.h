@@ -36,12 +36,12 @@ class MinMaxDecimator {
   void CloseBucket();
   int num_series_;
   long ticks_per_bucket_;
-  long bucket_ = -1;                     // bucket of the samples being gathered
+  long bucket_ = -1;  // bucket of the samples being gathered
   double first_time_ = 0, last_time_ = 0;
-  bool single_sample_ = true;            // the open bucket holds one sample so far
-  std::vector<double> min_, max_;        // the open bucket's
-  std::vector<double> times_;            // per written row
-  std::vector<double> rows_;             // num_series_ per written row
+  bool single_sample_ = true;      // the open bucket holds one sample so far
+  std::vector<double> min_, max_;  // the open bucket's
+  std::vector<double> times_;      // per written row
+  std::vector<double> rows_;       // num_series_ per written row
 };
 
 }  // namespace forcesim::scenarios

@@ -30,7 +30,8 @@ namespace {
 
 Eigen::MatrixXd Matrix(Fields& f, const std::string& key, int n) {
   const YAML::Node node = f.Node(key);
-  const std::string expected = "expected a " + std::to_string(n) + "x" + std::to_string(n) + " matrix [[...], ...] of numbers";
+  const std::string expected =
+      "expected a " + std::to_string(n) + "x" + std::to_string(n) + " matrix [[...], ...] of numbers";
   if (!node || !node.IsSequence() || static_cast<int>(node.size()) != n) f.Fail(key, expected);
   Eigen::MatrixXd m(n, n);
   for (int r = 0; r < n; ++r) {
@@ -102,7 +103,8 @@ void ReadActuation(Fields& f, const std::string& path, const RobotDescription& d
     tr.gear_ratio.resize(n);
     for (int k = 0; k < n; ++k) {
       tr.gear_ratio(k) = gears[k].as<double>();
-      if (!std::isfinite(tr.gear_ratio(k)) || !(tr.gear_ratio(k) > 0)) t.Fail("gear_ratio", "expected finite ratios > 0");
+      if (!std::isfinite(tr.gear_ratio(k)) || !(tr.gear_ratio(k) > 0))
+        t.Fail("gear_ratio", "expected finite ratios > 0");
     }
     tr.source = t.String("source");
     t.RejectUnknown();
@@ -110,7 +112,8 @@ void ReadActuation(Fields& f, const std::string& path, const RobotDescription& d
   }
   // One motor per joint: a list of {joints, motor_type, gear_ratio, source}.
   const YAML::Node single = f.Node("single_joint_transmissions");
-  if (single && !single.IsSequence()) f.Fail("single_joint_transmissions", "expected a list of {joints, motor_type, gear_ratio, source}");
+  if (single && !single.IsSequence())
+    f.Fail("single_joint_transmissions", "expected a list of {joints, motor_type, gear_ratio, source}");
   for (size_t i = 0; single && i < single.size(); ++i) {
     Fields t(single[i], path, "single_joint_transmissions[" + std::to_string(i) + "]");
     const std::vector<std::string> joints = t.StringList("joints");
@@ -214,14 +217,17 @@ RobotConfig LoadRobotConfig(const std::string& path) {
         const std::string& joint = group.joints[k];
         const std::string field = group.name + "[" + std::to_string(k) + "]";
         const int j = description.FindJoint(joint);
-        if (j < 0 || !description.joints[j].movable()) g.Fail(field, "unknown movable joint '" + joint + "' in " + r.estimator_urdf);
+        if (j < 0 || !description.joints[j].movable())
+          g.Fail(field, "unknown movable joint '" + joint + "' in " + r.estimator_urdf);
         if (!group_of_joint.emplace(joint, group.name).second)
-          g.Fail(field, "joint '" + joint + "' is already in group " + group_of_joint[joint] + "; expected one group per joint");
+          g.Fail(field, "joint '" + joint + "' is already in group " + group_of_joint[joint] +
+                            "; expected one group per joint");
       }
       r.joint_groups.push_back(group);
     }
     for (const JointDescription& j : description.joints)
-      if (j.movable() && !group_of_joint.count(j.name)) g.Fail("", "joint '" + j.name + "' is in no group; expected every movable joint in one");
+      if (j.movable() && !group_of_joint.count(j.name))
+        g.Fail("", "joint '" + j.name + "' is in no group; expected every movable joint in one");
     ReadActuation(f, path, description, r.actuation);
     f.RejectUnknown();
   } catch (const YAML::Exception& e) {

@@ -24,11 +24,11 @@ struct RobotConfig {
     std::vector<std::string> joints;  // URDF joint names
   };
 
-  std::string source;          // the file it was read from
+  std::string source;  // the file it was read from
   std::string name;
-  std::string estimator_urdf;  // resolved path
-  std::string imu_frame;       // floating base: the IMU link
-  std::string base_link;       // fixed base: the grounded link
+  std::string estimator_urdf;                      // resolved path
+  std::string imu_frame;                           // floating base: the IMU link
+  std::string base_link;                           // fixed base: the grounded link
   std::vector<ForceTorqueSensorLabel> ft_sensors;  // Table 4.1 row order
   std::vector<estimator::DefaultContact> default_contacts;
   std::vector<JointGroup> joint_groups;  // every movable URDF joint in exactly one

@@ -16,12 +16,12 @@ namespace forcesim::scenarios {
 
 // The estimator's grades of a run (empty when the estimator was off).
 struct EstimateReport {
-  std::vector<std::string> ft_sensors;                // estimator F/T order
-  std::vector<SixAxisStatistics> prediction_error;    // predicted minus measured, untouched limbs
-  std::vector<std::string> subgraphs;                 // named after their default link
-  std::vector<SixAxisStatistics> external_error;      // estimate minus truth, one-contact ticks
-  double joint_torque_rms = 0;                        // over joints and graded ticks [N m]; NaN: none graded
-  double joint_torque_max = 0;                        // [N m]
+  std::vector<std::string> ft_sensors;              // estimator F/T order
+  std::vector<SixAxisStatistics> prediction_error;  // predicted minus measured, untouched limbs
+  std::vector<std::string> subgraphs;               // named after their default link
+  std::vector<SixAxisStatistics> external_error;    // estimate minus truth, one-contact ticks
+  double joint_torque_rms = 0;                      // over joints and graded ticks [N m]; NaN: none graded
+  double joint_torque_max = 0;                      // [N m]
 };
 
 struct RunSummary {

@@ -1,13 +1,12 @@
 #include "scenarios/run_plots.h"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <cmath>
-#include <sstream>
 #include <iomanip>
+#include <sstream>
 #include <stdexcept>
-
 
 namespace forcesim::scenarios {
 namespace {
@@ -86,7 +85,8 @@ PlotScript WriteRunPlots(const std::string& run_dir, const estimator::EogModel& 
   std::ofstream gp(fs::path(run_dir) / script.script);
   gp << "# gnuplot script written by icub_forcesim_run; run from the run folder: gnuplot plots.gp\n"
      << "# data: plots/*.csv, the run's streams (every tick) and estimates (every estimator update) min/max-decimated\n"
-     << "# to about 2000 rows (two rows per bucket of ticks: its minimum, then its maximum), one pair of files per figure\n"
+     << "# to about 2000 rows (two rows per bucket of ticks: its minimum, then its maximum), one pair of files per "
+        "figure\n"
      << kGnuplotPreamble;
   const char* axes[] = {"x", "y", "z"};
   const char* colours[] = {"#d62728", "#2ca02c", "#1f77b4"};
@@ -135,8 +135,10 @@ PlotScript WriteRunPlots(const std::string& run_dir, const estimator::EogModel& 
        << "\nset ylabel 'torque [N m]'\n";
     for (size_t k = 0; k < selection.joints.size(); ++k) {
       gp << "set title " << Quoted(model.joint_names()[selection.joints[k]]) << "\nplot ";
-      if (with_truth) gp << truth_file << " skip 1 using 1:" << 2 + k << " with lines lw 0.8 lc rgb 'black' title 'true', ";
-      gp << estimated_file << " skip 1 using 1:" << 2 + k << " with lines lw 2 dt 2 lc rgb '#ff7f0e' title 'estimated'\n";
+      if (with_truth)
+        gp << truth_file << " skip 1 using 1:" << 2 + k << " with lines lw 0.8 lc rgb 'black' title 'true', ";
+      gp << estimated_file << " skip 1 using 1:" << 2 + k
+         << " with lines lw 2 dt 2 lc rgb '#ff7f0e' title 'estimated'\n";
     }
     gp << "unset multiplot\n";
     script.pngs.push_back((plots / "joint_torques.png").string());
@@ -153,17 +155,19 @@ PlotScript WriteRunPlots(const std::string& run_dir, const estimator::EogModel& 
     }
     const std::string file = write(estimates, estimate_columns, "external_forces.csv", series);
     gp << "set output 'plots/external_wrench.png'\nset multiplot layout " << selection.subgraphs.size() << ",1 title "
-       << Quoted(with_truth ? "External force at the contact: true (thin) and estimated (thick, dashed), contact link frame"
-                            : "External force at the contact, estimated, contact link frame")
+       << Quoted(with_truth
+                     ? "External force at the contact: true (thin) and estimated (thick, dashed), contact link frame"
+                     : "External force at the contact, estimated, contact link frame")
        << "\nset ylabel 'force [N]'\n";
     for (size_t i = 0; i < selection.subgraphs.size(); ++i) {
-      gp << "set title " << Quoted("sub-graph of " + model.subgraphs()[selection.subgraphs[i]].default_link) << "\nplot ";
+      gp << "set title " << Quoted("sub-graph of " + model.subgraphs()[selection.subgraphs[i]].default_link)
+         << "\nplot ";
       for (int k = 0; k < 3; ++k) {
         const size_t true_column = 2 + 6 * i + k;
         gp << (k ? ", " : "");
         if (with_truth)
-          gp << file << " skip 1 using 1:" << true_column << " with lines lw 0.8 lc rgb '" << colours[k] << "' title 'f_"
-             << axes[k] << " true', ";
+          gp << file << " skip 1 using 1:" << true_column << " with lines lw 0.8 lc rgb '" << colours[k]
+             << "' title 'f_" << axes[k] << " true', ";
         gp << file << " skip 1 using 1:" << true_column + 3 << " with lines lw 2 dt 2 lc rgb '" << colours[k]
            << "' title 'f_" << axes[k] << " estimated'";
       }
@@ -208,8 +212,10 @@ PlotScript WriteControlPlots(const std::string& run_dir, const std::vector<std::
   }
   gp << "unset multiplot\n";
   gp.close();
-  return {run_dir, "control_plots.gp", {(fs::path(run_dir) / "plots" / "control_positions.png").string(),
-          (fs::path(run_dir) / "plots" / "control_torques.png").string()}};
+  return {run_dir,
+          "control_plots.gp",
+          {(fs::path(run_dir) / "plots" / "control_positions.png").string(),
+           (fs::path(run_dir) / "plots" / "control_torques.png").string()}};
 }
 
 PlotScript WriteExternalFtPlots(const std::string& run_dir, const std::vector<std::string>& joints) {
@@ -229,7 +235,8 @@ PlotScript WriteExternalFtPlots(const std::string& run_dir, const std::vector<st
   if (!joints.empty()) {
     const int rows = (static_cast<int>(joints.size()) + 1) / 2;
     gp << "set output 'plots/external_ft_torques.png'\nset multiplot layout " << rows
-       << ",2 title 'External joint torques: -J^T w^E of the external sensor (black) and tau_hat - tau_hat^I (orange)'\n"
+       << ",2 title 'External joint torques: -J^T w^E of the external sensor (black) and tau_hat - tau_hat^I "
+          "(orange)'\n"
           "set ylabel 'torque [N m]'\n";
     for (size_t k = 0; k < joints.size(); ++k) {
       const int first = 20 + 2 * static_cast<int>(k);
@@ -240,7 +247,8 @@ PlotScript WriteExternalFtPlots(const std::string& run_dir, const std::vector<st
     gp << "unset multiplot\n";
   }
   gp.close();
-  PlotScript script{run_dir, "external_ft_plots.gp", {(fs::path(run_dir) / "plots" / "external_ft_wrench.png").string()}};
+  PlotScript script{
+      run_dir, "external_ft_plots.gp", {(fs::path(run_dir) / "plots" / "external_ft_wrench.png").string()}};
   if (!joints.empty()) script.pngs.push_back((fs::path(run_dir) / "plots" / "external_ft_torques.png").string());
   return script;
 }
@@ -257,8 +265,9 @@ PlotScript WriteJointTorqueSensorPlots(const std::string& run_dir, const std::ve
   const int w_tau_first = sensed_first + 2 * static_cast<int>(sensed.size());
   const int rows = (static_cast<int>(sensed.size()) + 1) / 2;
   gp << "set output 'plots/joint_torque_sensors.png'\nset multiplot layout " << rows << ",2 title "
-     << Quoted("Joint torques in contact (thesis Fig. 6.8): tau_e = -J^T w^E of the external sensor (black), virtual "
-               "tau_v (orange), measured tau_s (blue); tau_v and tau_s also hold the weight of the arm, tau_e does not")
+     << Quoted(
+            "Joint torques in contact (thesis Fig. 6.8): tau_e = -J^T w^E of the external sensor (black), virtual "
+            "tau_v (orange), measured tau_s (blue); tau_v and tau_s also hold the weight of the arm, tau_e does not")
      << "\nset ylabel 'torque [N m]'\n";
   for (size_t k = 0; k < sensed.size(); ++k) {
     const auto it = std::find(chain.begin(), chain.end(), sensed[k]);
@@ -273,8 +282,9 @@ PlotScript WriteJointTorqueSensorPlots(const std::string& run_dir, const std::ve
   gp << "unset multiplot\n";
   const char* axes[] = {"f_x [N]", "f_y [N]", "f_z [N]", "mu_x [N m]", "mu_y [N m]", "mu_z [N m]"};
   gp << "unset ylabel\nset output 'plots/joint_torque_wrench.png'\nset multiplot layout 3,2 title "
-     << Quoted("External wrench at the sensor (thesis Fig. 6.9): external sensor (black), estimate from the proximal F/T "
-               "(orange), w_tau from the joint torques (blue): J_m^T has rank < 6")
+     << Quoted(
+            "External wrench at the sensor (thesis Fig. 6.9): external sensor (black), estimate from the proximal F/T "
+            "(orange), w_tau from the joint torques (blue): J_m^T has rank < 6")
      << "\n";
   for (int a = 0; a < 6; ++a)
     gp << "set title " << Quoted(axes[a]) << "\nplot data skip 1 using 1:" << 2 + a
@@ -283,8 +293,10 @@ PlotScript WriteJointTorqueSensorPlots(const std::string& run_dir, const std::ve
        << " with points pt 7 ps 0.3 lc rgb '#1f77b4' title 'w_tau'\n";
   gp << "unset multiplot\n";
   gp.close();
-  return {run_dir, "joint_torque_sensor_plots.gp", {(fs::path(run_dir) / "plots" / "joint_torque_sensors.png").string(),
-          (fs::path(run_dir) / "plots" / "joint_torque_wrench.png").string()}};
+  return {run_dir,
+          "joint_torque_sensor_plots.gp",
+          {(fs::path(run_dir) / "plots" / "joint_torque_sensors.png").string(),
+           (fs::path(run_dir) / "plots" / "joint_torque_wrench.png").string()}};
 }
 
 PlotScript WriteContactDetectionPlots(const std::string& run_dir, const std::vector<std::string>& sensors,
@@ -324,17 +336,19 @@ PlotScript WriteLimbContactPlots(const std::string& run_dir, const std::vector<s
   // force x, y, z and the estimated one [N, world]
   const int rows = (static_cast<int>(drawn.size()) + 1) / 2;
   gp << "set output 'plots/limb_contacts.png'\nset multiplot layout " << rows << ",2 title "
-     << Quoted("External force per sub-graph, world frame: vertical (solid) and horizontal (dashed), true (green) and "
-               "estimated (orange); grey steps: contacts the skin reports (right axis)")
+     << Quoted(
+            "External force per sub-graph, world frame: vertical (solid) and horizontal (dashed), true (green) and "
+            "estimated (orange); grey steps: contacts the skin reports (right axis)")
      << "\nset ylabel 'force [N]'\nset y2label 'contacts'\nset y2range [0:4]\nset y2tics 1\n";
   for (const int k : drawn) {
     const int c = 2 + 8 * k;
     gp << "set title " << Quoted(subgraphs[k]) << "\nplot data skip 1 using 1:" << c + 4
        << " with lines lw 2 lc rgb '#2ca02c' title 'f_z true', data skip 1 using 1:" << c + 7
        << " with lines lw 1 lc rgb '#ff7f0e' title 'f_z estimated', data skip 1 using 1:(sqrt($" << c + 2 << "**2 + $"
-       << c + 3 << "**2)) with lines lw 2 dt 2 lc rgb '#2ca02c' title '|f_xy| true', data skip 1 using 1:(sqrt($" << c + 5
-       << "**2 + $" << c + 6 << "**2)) with lines lw 1 dt 2 lc rgb '#ff7f0e' title '|f_xy| estimated', data skip 1 using 1:"
-       << c << " axes x1y2 with steps lw 1 lc rgb '#888888' title 'contacts'\n";
+       << c + 3 << "**2)) with lines lw 2 dt 2 lc rgb '#2ca02c' title '|f_xy| true', data skip 1 using 1:(sqrt($"
+       << c + 5 << "**2 + $" << c + 6
+       << "**2)) with lines lw 1 dt 2 lc rgb '#ff7f0e' title '|f_xy| estimated', data skip 1 using 1:" << c
+       << " axes x1y2 with steps lw 1 lc rgb '#888888' title 'contacts'\n";
   }
   gp << "unset multiplot\n";
   gp.close();
@@ -354,7 +368,8 @@ PlotScript WriteStiffnessPlots(const std::string& run_dir, const std::vector<Sti
     points << "# per phase (blocks in phase order): deflection [deg], external joint torque [N m]\n";
     for (const auto& p : phases) {
       points << "# " << p.joint << " " << p.start << "-" << p.end << " s\n";
-      for (size_t k = 0; k < p.deflection.size(); ++k) points << p.deflection[k] * kDeg << " " << p.external_torque[k] << "\n";
+      for (size_t k = 0; k < p.deflection.size(); ++k)
+        points << p.deflection[k] * kDeg << " " << p.external_torque[k] << "\n";
       points << (p.deflection.empty() ? "NaN NaN\n" : "") << "\n\n";
     }
     std::ofstream fits(fs::path(run_dir) / "plots" / "stiffness_fits.dat");
@@ -362,7 +377,8 @@ PlotScript WriteStiffnessPlots(const std::string& run_dir, const std::vector<Sti
     for (const std::string& j : joints) {
       fits << "# " << j << "\n";
       for (const auto& p : phases)
-        if (p.joint == j && p.fitted) fits << p.desired_stiffness << " " << p.slope << " " << p.slope_half_interval << "\n";
+        if (p.joint == j && p.fitted)
+          fits << p.desired_stiffness << " " << p.slope << " " << p.slope_half_interval << "\n";
       fits << "NaN NaN NaN\n\n\n";
     }
   }
@@ -372,7 +388,8 @@ PlotScript WriteStiffnessPlots(const std::string& run_dir, const std::vector<Sti
   const char* colours[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b"};
   const int rows = (static_cast<int>(joints.size()) + 1) / 2;
   gp << "set output 'plots/stiffness_fit.png'\nset multiplot layout " << rows << ",2 title "
-     << Quoted("Impedance: external joint torque against deflection per phase: points, fit (solid), desired K_d (dashed)")
+     << Quoted(
+            "Impedance: external joint torque against deflection per phase: points, fit (solid), desired K_d (dashed)")
      << "\nset xlabel 'deflection q - q_d [deg]'\nset ylabel 'external joint torque [N m]'\n";
   for (const std::string& j : joints) {
     gp << "set title " << Quoted(j) << "\nplot ";
@@ -383,13 +400,15 @@ PlotScript WriteStiffnessPlots(const std::string& run_dir, const std::vector<Sti
       if (p.joint != j) continue;
       const std::string c = colours[colour++ % 6];
       std::ostringstream label;
-      label << std::fixed << std::setprecision(1) << "K_d " << p.desired_stiffness << " N m/rad (" << p.start << "-" << p.end << " s)";
-      gp << (first ? "" : ", ") << "'plots/stiffness_points.dat' index " << b << " using 1:2 with points pt 7 ps 0.4 lc rgb '" << c
-         << "' title " << Quoted(label.str());
+      label << std::fixed << std::setprecision(1) << "K_d " << p.desired_stiffness << " N m/rad (" << p.start << "-"
+            << p.end << " s)";
+      gp << (first ? "" : ", ") << "'plots/stiffness_points.dat' index " << b
+         << " using 1:2 with points pt 7 ps 0.4 lc rgb '" << c << "' title " << Quoted(label.str());
       if (p.fitted) {
         std::ostringstream fit;
         fit << std::setprecision(4) << "fit " << p.slope << " +- " << p.slope_half_interval << " N m/rad";
-        gp << ", " << p.slope / kDeg << " * x + " << p.intercept << " with lines lw 2 lc rgb '" << c << "' title " << Quoted(fit.str());
+        gp << ", " << p.slope / kDeg << " * x + " << p.intercept << " with lines lw 2 lc rgb '" << c << "' title "
+           << Quoted(fit.str());
       }
       gp << ", " << p.desired_stiffness / kDeg << " * x with lines lw 1 dt 2 lc rgb '" << c << "' notitle";
       first = false;
@@ -399,14 +418,17 @@ PlotScript WriteStiffnessPlots(const std::string& run_dir, const std::vector<Sti
   gp << "unset multiplot\n";
   gp << "set output 'plots/stiffness_measured.png'\nset title "
      << Quoted("Impedance: measured against desired stiffness, 95 % intervals (the line: measured = desired)")
-     << "\nset xlabel 'desired stiffness K_d [N m/rad]'\nset ylabel 'measured stiffness [N m/rad]'\nset key top left\nplot ";
+     << "\nset xlabel 'desired stiffness K_d [N m/rad]'\nset ylabel 'measured stiffness [N m/rad]'\nset key top "
+        "left\nplot ";
   for (size_t k = 0; k < joints.size(); ++k)
-    gp << (k ? ", " : "") << "'plots/stiffness_fits.dat' index " << k << " using 1:2:3 with yerrorlines lw 1.5 pt 7 lc rgb '"
-       << colours[k % 6] << "' title " << Quoted(joints[k]);
+    gp << (k ? ", " : "") << "'plots/stiffness_fits.dat' index " << k
+       << " using 1:2:3 with yerrorlines lw 1.5 pt 7 lc rgb '" << colours[k % 6] << "' title " << Quoted(joints[k]);
   gp << ", x with lines lw 1 dt 2 lc rgb 'black' title 'desired'\n";
   gp.close();
-  return {run_dir, "stiffness_plots.gp", {(fs::path(run_dir) / "plots" / "stiffness_fit.png").string(),
-          (fs::path(run_dir) / "plots" / "stiffness_measured.png").string()}};
+  return {run_dir,
+          "stiffness_plots.gp",
+          {(fs::path(run_dir) / "plots" / "stiffness_fit.png").string(),
+           (fs::path(run_dir) / "plots" / "stiffness_measured.png").string()}};
 }
 
 }  // namespace forcesim::scenarios

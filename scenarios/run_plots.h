@@ -88,11 +88,11 @@ PlotScript WriteLimbContactPlots(const std::string& run_dir, const std::vector<s
 // One phase of constant impedance gains of one joint, as the stiffness plots draw it.
 struct StiffnessPlotPhase {
   std::string joint;
-  double start = 0, end = 0;       // [s]
-  double desired_stiffness = 0;    // [N m/rad]
+  double start = 0, end = 0;     // [s]
+  double desired_stiffness = 0;  // [N m/rad]
   bool fitted = false;
   double slope = 0, intercept = 0, slope_half_interval = 0;  // the fit: tau_ext = slope delta + intercept
-  std::vector<double> deflection, external_torque;          // [rad], [N m]
+  std::vector<double> deflection, external_torque;           // [rad], [N m]
 };
 
 // Writes <run_dir>/stiffness_plots.gp (data in plots/stiffness_*.dat) for

@@ -30,12 +30,16 @@ std::vector<std::string> SensorColumns(const sim::RobotLayout& layout, const std
 
 std::vector<std::string> MotorTruthColumns(const std::vector<std::string>& motors) {
   std::vector<std::string> c{"time [s]"};
-  const std::pair<const char*, const char*> quantities[] = {
-      {"shaft_angle", "[rad] {motor shaft}"},  {"shaft_speed", "[rad/s] {motor shaft}"},
-      {"duty", "[duty]"},                      {"voltage", "[V]"},
-      {"back_emf_voltage", "[V]"},             {"current", "[A]"},
-      {"mean_current", "[A] {over the step}"}, {"shaft_torque", "[N m] {motor shaft}"},
-      {"electrical_power", "[W]"},             {"mechanical_power", "[W]"}};
+  const std::pair<const char*, const char*> quantities[] = {{"shaft_angle", "[rad] {motor shaft}"},
+                                                            {"shaft_speed", "[rad/s] {motor shaft}"},
+                                                            {"duty", "[duty]"},
+                                                            {"voltage", "[V]"},
+                                                            {"back_emf_voltage", "[V]"},
+                                                            {"current", "[A]"},
+                                                            {"mean_current", "[A] {over the step}"},
+                                                            {"shaft_torque", "[N m] {motor shaft}"},
+                                                            {"electrical_power", "[W]"},
+                                                            {"mechanical_power", "[W]"}};
   for (const auto& [quantity, unit] : quantities)
     for (const auto& m : motors) c.push_back("motor." + m + "." + quantity + " " + unit);
   return c;
@@ -98,9 +102,9 @@ void RunRecorder::Record(const sim::SensorFrame& s, const sim::TruthFrame& t) {
   if (motors_) {
     const sim::MotorTruth& m = t.motors;
     motors_->Add(t.time);
-    for (const Eigen::VectorXd* v : {&m.shaft_angle, &m.shaft_speed, &m.duty, &m.voltage, &m.back_emf_voltage,
-                                     &m.current, &m.mean_current, &m.shaft_torque, &m.electrical_power,
-                                     &m.mechanical_power})
+    for (const Eigen::VectorXd* v :
+         {&m.shaft_angle, &m.shaft_speed, &m.duty, &m.voltage, &m.back_emf_voltage, &m.current, &m.mean_current,
+          &m.shaft_torque, &m.electrical_power, &m.mechanical_power})
       for (Eigen::Index k = 0; k < v->size(); ++k) motors_->Add((*v)(k));
     motors_->EndRow();
   }
@@ -122,7 +126,9 @@ void RunRecorder::Record(const sim::SensorFrame& s, const sim::TruthFrame& t) {
   truth_->EndRow();
 
   for (const auto& c : t.contacts) {
-    contacts_->Add(t.time).Add(layout_.link_names[c.link]).Add(c.other_link >= 0 ? layout_.link_names[c.other_link] : "environment");
+    contacts_->Add(t.time)
+        .Add(layout_.link_names[c.link])
+        .Add(c.other_link >= 0 ? layout_.link_names[c.other_link] : "environment");
     contacts_->Add(c.position_world).Add(c.normal_world).Add(c.force_on_link_world);
     contacts_->EndRow();
   }
@@ -154,7 +160,8 @@ std::vector<std::string> EstimateColumns(const estimator::EogModel& model) {
   for (const auto& j : model.joint_names()) c.push_back("dq_hat." + j + " [rad/s]");
   for (const auto& j : model.joint_names()) c.push_back("ddq_hat." + j + " [rad/s^2]");
   // in the frame sensors.csv names the IMU's (the URDF link and the MJCF site share the name)
-  AddXyz(c, "imu.angular_acceleration_hat", "[rad/s^2] {" + (model.imu_frame().empty() ? std::string("IMU frame") : model.imu_frame()) + "}");
+  AddXyz(c, "imu.angular_acceleration_hat",
+         "[rad/s^2] {" + (model.imu_frame().empty() ? std::string("IMU frame") : model.imu_frame()) + "}");
   for (const auto& j : model.joint_names()) c.push_back("tau_hat." + j + " [N m]");
   for (const auto& g : model.subgraphs()) {
     const std::string prefix = "external_hat." + g.default_link;

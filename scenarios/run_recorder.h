@@ -61,7 +61,8 @@ class GradingRecorder {
 class RunRecorder {
  public:
   // motors: the plant's motor names (empty with ideal joint torques: no motor columns).
-  RunRecorder(const std::string& output_dir, const sim::RobotLayout& layout, const std::vector<std::string>& motors = {});
+  RunRecorder(const std::string& output_dir, const sim::RobotLayout& layout,
+              const std::vector<std::string>& motors = {});
   void Record(const sim::SensorFrame& sensors, const sim::TruthFrame& truth);
   void Close();  // as EstimateRecorder::Close
 

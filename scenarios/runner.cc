@@ -88,10 +88,26 @@ const std::vector<std::string>& RunOutputFileNames() {
   static const std::vector<std::string> names = [] {
     std::vector<std::string> n = {
         // streams (observers/csv_observer.cc, run_recorder.cc) and the optional observers' files
-        "sensors.csv", "sensors.yaml", "skin.csv", "truth.csv", "truth_contacts.csv", "truth_external_wrenches.csv",
-        "truth_joint_wrenches.csv", "truth_motors.csv", "estimates.csv", "estimates_joint_wrenches.csv",
-        "estimates_contact_forces.csv", "grading.csv", "controllers.csv", "external_ft.csv", "contact_detection.csv",
-        "limb_contacts.csv", "stiffness.csv", "metrics.csv", "summary.txt", "video.mp4"};
+        "sensors.csv",
+        "sensors.yaml",
+        "skin.csv",
+        "truth.csv",
+        "truth_contacts.csv",
+        "truth_external_wrenches.csv",
+        "truth_joint_wrenches.csv",
+        "truth_motors.csv",
+        "estimates.csv",
+        "estimates_joint_wrenches.csv",
+        "estimates_contact_forces.csv",
+        "grading.csv",
+        "controllers.csv",
+        "external_ft.csv",
+        "contact_detection.csv",
+        "limb_contacts.csv",
+        "stiffness.csv",
+        "metrics.csv",
+        "summary.txt",
+        "video.mp4"};
     for (const char* script : {"plots", "control_plots", "external_ft_plots", "joint_torque_sensor_plots",
                                "contact_detection_plots", "limb_contact_plots", "stiffness_plots"}) {
       n.push_back(std::string(script) + ".gp");  // gnuplot's scripts and their logs (gnuplot_jobs.h)
@@ -149,8 +165,9 @@ RunSummary RunScenario(const Scenario& scenario, const RunOptions& options) {
   // A signal after the last tick, while the files and plots were finished (a terminal's Ctrl-C
   // also reaches gnuplot, which is in its process group), is a stop as well.
   if (summary.stopped.empty() && options.stop && options.stop->load())
-    summary.stopped = std::string("stopped by a signal after the simulation's last tick, while its outputs were finished") +
-                      (csv ? " (the CSV files are complete; see the plots' lines for what was not drawn)" : "");
+    summary.stopped =
+        std::string("stopped by a signal after the simulation's last tick, while its outputs were finished") +
+        (csv ? " (the CSV files are complete; see the plots' lines for what was not drawn)" : "");
   summary.output_dir = output_dir;
   summary.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
 
@@ -159,7 +176,8 @@ RunSummary RunScenario(const Scenario& scenario, const RunOptions& options) {
   table << "scenario        " << scenario.name << "  (" << scenario.source << ")\n";
   table << "scene           " << scenario.scene_file << "\n";
   table << "robot           " << scenario.robot.name << " (" << scenario.robot.source << ")\n";
-  for (const ScenarioOverride& o : scenario.overrides) table << "--set           " << o.path << " = " << o.value << "\n";
+  for (const ScenarioOverride& o : scenario.overrides)
+    table << "--set           " << o.path << " = " << o.value << "\n";
   table << "noise           " << scenario.noise_preset << " (seed " << scenario.noise.seed << ")\n";
   table << std::setprecision(3) << "simulated       " << summary.simulated_seconds << " s in " << summary.ticks
         << " ticks of " << session.timestep() * 1e3 << " ms\n";

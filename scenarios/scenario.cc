@@ -10,9 +10,9 @@
 #include <set>
 #include <sstream>
 
+#include "estimator/robot_description.h"
 #include "scenarios/default_scenario_text.h"
 #include "scenarios/yaml_fields.h"
-#include "estimator/robot_description.h"
 #include "sim/files.h"
 #include "sim/robot_layout.h"
 
@@ -81,14 +81,15 @@ sim::SensorNoiseSettings ReadNoise(const YAML::Node& node, const std::string& fi
     ReadVectorNoise(imu, "gyro", s.imu.angular_velocity);
     ReadVectorNoise(imu, "accelerometer", s.imu.linear_acceleration);
     ReadVectorNoise(imu, "angular_acceleration", s.imu.angular_acceleration);
-    s.imu.provides_angular_acceleration = imu.Boolean("provides_angular_acceleration", s.imu.provides_angular_acceleration);
+    s.imu.provides_angular_acceleration =
+        imu.Boolean("provides_angular_acceleration", s.imu.provides_angular_acceleration);
     s.imu.gyro_bandwidth = imu.NonNegative("gyro_bandwidth", s.imu.gyro_bandwidth);
     s.imu.accelerometer_bandwidth = imu.NonNegative("accelerometer_bandwidth", s.imu.accelerometer_bandwidth);
     s.imu.output_rate = imu.NonNegative("output_rate", s.imu.output_rate);
     imu.RejectUnknown();
   }
   for (const auto& [key, encoder] : {std::pair<const char*, sim::EncoderNoise*>{"encoders", &s.encoders},
-                                      std::pair<const char*, sim::EncoderNoise*>{"motor_encoders", &s.motor_encoders}}) {
+                                     std::pair<const char*, sim::EncoderNoise*>{"motor_encoders", &s.motor_encoders}}) {
     if (!f.Has(key)) continue;
     Fields enc(f.Node(key), file, std::string("noise.") + key);
     encoder->sigma = enc.NonNegative("sigma", encoder->sigma);
@@ -130,7 +131,8 @@ double Period(Fields& f, const std::string& key, double timestep, double fallbac
   const double period = f.Positive(key, fallback);
   const double steps = period / timestep;
   if (std::abs(steps - std::round(steps)) > 1e-9 * steps || std::round(steps) < 1)
-    f.Fail(key, "expected a multiple of the scene's timestep (" + NumberText(timestep) + " s), got " + NumberText(period));
+    f.Fail(key,
+           "expected a multiple of the scene's timestep (" + NumberText(timestep) + " s), got " + NumberText(period));
   return std::round(steps) * timestep;
 }
 
@@ -138,13 +140,15 @@ double Period(Fields& f, const std::string& key, double timestep, double fallbac
 // prefix winning) of node `c` to `values` (one vector per gain), and checks each against its
 // minimum. runtime_only: only gains a law can change during a run are accepted.
 void ResolveGains(Fields& c, const std::string& path, const controllers::ControlLawInfo& info,
-                  const ControllerSettings& settings, bool runtime_only, std::map<std::string, Eigen::VectorXd>& values) {
+                  const ControllerSettings& settings, bool runtime_only,
+                  std::map<std::string, Eigen::VectorXd>& values) {
   const int n = static_cast<int>(settings.setup.joints.size());
   std::string accepted;
   for (const controllers::GainSpec& spec : info.gains)
     if (spec.runtime || !runtime_only) accepted += (accepted.empty() ? "" : ", ") + spec.name + " [" + spec.unit + "]";
-  const std::string expected = runtime_only ? "expected a gain of " + settings.law + " that can change during a run (" + accepted + ")"
-                                            : "expected a gain of " + settings.law + " (" + accepted + ")";
+  const std::string expected =
+      runtime_only ? "expected a gain of " + settings.law + " that can change during a run (" + accepted + ")"
+                   : "expected a gain of " + settings.law + " (" + accepted + ")";
   auto read = [&](Fields& g, const std::vector<bool>& applies) {
     for (const controllers::GainSpec& spec : info.gains) {
       if (!g.Has(spec.name)) continue;
@@ -183,15 +187,16 @@ void ResolveGains(Fields& c, const std::string& path, const controllers::Control
         matches |= match;
         applies[k] = match && prefix.size() == longest[k];
       }
-      if (!matches) g.Fail("", "'" + prefix + "' matches none of this law's joints (groups " + Join(settings.groups) + ")");
+      if (!matches)
+        g.Fail("", "'" + prefix + "' matches none of this law's joints (groups " + Join(settings.groups) + ")");
       read(g, applies);
     }
   }
   for (const controllers::GainSpec& spec : info.gains)
     for (int k = 0; k < n; ++k)
       if (!(values[spec.name](k) >= spec.minimum))
-        c.Fail("gains", spec.name + " of joint " + settings.setup.joint_names[k] + ": expected >= " + NumberText(spec.minimum) +
-                            " [" + spec.unit + "], got " + NumberText(values[spec.name](k)));
+        c.Fail("gains", spec.name + " of joint " + settings.setup.joint_names[k] + ": expected >= " +
+                            NumberText(spec.minimum) + " [" + spec.unit + "], got " + NumberText(values[spec.name](k)));
 }
 
 // controllers: a list of {law, groups, period, gains, joints}; every joint in exactly one. Without
@@ -213,11 +218,16 @@ std::vector<ControllerSettings> ReadControllers(Fields& f, const sim::RobotLayou
       c.Fail("law", "unknown control law '" + settings.law + "'; laws are: " + Join(controllers::ControlLawNames()));
     }
     const YAML::Node groups = c.Node("groups");
-    if (!groups) c.Fail("groups", "missing; expected a joint group, a list of them, or all (groups: " + robot.JointGroupNames() + ")");
-    if (groups.IsScalar()) settings.groups = {groups.as<std::string>()};
-    else settings.groups = c.StringList("groups");
+    if (!groups)
+      c.Fail("groups",
+             "missing; expected a joint group, a list of them, or all (groups: " + robot.JointGroupNames() + ")");
+    if (groups.IsScalar())
+      settings.groups = {groups.as<std::string>()};
+    else
+      settings.groups = c.StringList("groups");
     if (settings.groups.empty()) c.Fail("groups", "expected at least one joint group (or all)");
-    if (settings.groups.size() > 1 && std::find(settings.groups.begin(), settings.groups.end(), "all") != settings.groups.end())
+    if (settings.groups.size() > 1 &&
+        std::find(settings.groups.begin(), settings.groups.end(), "all") != settings.groups.end())
       c.Fail("groups", "'all' already means every joint; expected it alone");
     std::vector<std::string> joint_names;
     for (const std::string& g : settings.groups) {
@@ -231,13 +241,14 @@ std::vector<ControllerSettings> ReadControllers(Fields& f, const sim::RobotLayou
       } else if (layout.FindJoint(g) >= 0) {
         joint_names.push_back(g);  // one joint by its name
       } else {
-        c.Fail("groups", "'" + g + "' is neither a joint group of " + robot.source + " nor a joint of the scene; groups are: all, " +
-                             robot.JointGroupNames());
+        c.Fail("groups", "'" + g + "' is neither a joint group of " + robot.source +
+                             " nor a joint of the scene; groups are: all, " + robot.JointGroupNames());
       }
     }
     for (const std::string& name : joint_names) {
       const int k = layout.FindJoint(name);
-      if (k < 0) c.Fail("groups", "joint '" + name + "' of the robot configuration is not in the scene " + layout.scene_file);
+      if (k < 0)
+        c.Fail("groups", "joint '" + name + "' of the robot configuration is not in the scene " + layout.scene_file);
       if (law_of_joint[k] >= 0)
         c.Fail("groups", "joint '" + name + "' is already driven by controllers[" + std::to_string(law_of_joint[k]) +
                              "]; expected each joint in one law");
@@ -267,7 +278,8 @@ std::vector<ControllerSettings> ReadControllers(Fields& f, const sim::RobotLayou
         change.time = e.Number("time");
         if (change.time < 0) e.Fail("time", "expected a time >= 0 [s]");
         if (change.time <= previous) e.Fail("time", "expected times in increasing order");
-        if (change.time >= duration) e.Fail("time", "expected a time before the end of the run (duration " + NumberText(duration) + " s)");
+        if (change.time >= duration)
+          e.Fail("time", "expected a time before the end of the run (duration " + NumberText(duration) + " s)");
         previous = change.time;
         if (!e.Has("gains") && !e.Has("joint_gains")) e.Fail("", "expected gains or joint_gains to change");
         std::map<std::string, Eigen::VectorXd> next = current;
@@ -285,7 +297,9 @@ std::vector<ControllerSettings> ReadControllers(Fields& f, const sim::RobotLayou
   std::string missing;
   for (int k = 0; k < layout.num_joints(); ++k)
     if (law_of_joint[k] < 0) missing += (missing.empty() ? "" : ", ") + layout.joint_names[k];
-  if (!missing.empty()) f.Fail("controllers", "joints without a control law: " + missing + "; expected every joint in one (groups: all, " + robot.JointGroupNames() + ")");
+  if (!missing.empty())
+    f.Fail("controllers", "joints without a control law: " + missing + "; expected every joint in one (groups: all, " +
+                              robot.JointGroupNames() + ")");
   return out;
 }
 
@@ -397,7 +411,9 @@ Scenario Parse(const YAML::Node& root, const std::string& file, const std::strin
     if (s.contact_detector.release_ratio > 1) c.Fail("release_ratio", "expected a ratio in (0, 1]");
     const std::string residual = c.String("residual", "force");
     if (residual != "force" && residual != "wrench")
-      c.Fail("residual", "expected force (|f_measured - f_predicted|, eq. 6.1) or wrench (force and torque, each over its no-contact RMS)");
+      c.Fail("residual",
+             "expected force (|f_measured - f_predicted|, eq. 6.1) or wrench (force and torque, each over its "
+             "no-contact RMS)");
     s.contact_detector.residual = residual == "wrench" ? estimator::ContactDetectorSettings::Residual::kWrench
                                                        : estimator::ContactDetectorSettings::Residual::kForce;
     c.RejectUnknown();
@@ -437,7 +453,8 @@ Scenario Parse(const YAML::Node& root, const std::string& file, const std::strin
     const controllers::ActuatorCommand::Kind output = controllers::FindControlLaw(s.controllers[i].law)->output;
     const std::string field = "controllers[" + std::to_string(i) + "].law";
     if (output == controllers::ActuatorCommand::Kind::kMotorDuty)
-      f.Fail(field, "'" + s.controllers[i].law + "' commands motor duty directly; expected a law of joint torques or accelerations");
+      f.Fail(field, "'" + s.controllers[i].law +
+                        "' commands motor duty directly; expected a law of joint torques or accelerations");
     if (output == controllers::ActuatorCommand::Kind::kJointAcceleration && s.actuation != Scenario::Actuation::kMotors)
       f.Fail(field, "'" + s.controllers[i].law +
                         "' commands joint accelerations through the decoupled motor input; expected actuation: motors");
@@ -453,7 +470,8 @@ Scenario Parse(const YAML::Node& root, const std::string& file, const std::strin
       Fields r(list[i], file, "trajectory[" + std::to_string(i) + "]");
       JointReference ref;
       ref.joint = r.String("joint");
-      if (layout.FindJoint(ref.joint) < 0) r.Fail("joint", "unknown joint '" + ref.joint + "'; joints are: " + known_joints());
+      if (layout.FindJoint(ref.joint) < 0)
+        r.Fail("joint", "unknown joint '" + ref.joint + "'; joints are: " + known_joints());
       const std::string kind = r.String("type");
       if (kind == "sine") {
         ref.kind = JointReference::Kind::kSine;
@@ -515,7 +533,8 @@ Scenario Parse(const YAML::Node& root, const std::string& file, const std::strin
     j.joints = x.StringList("joints");
     if (j.joints.empty()) x.Fail("joints", "expected at least one joint");
     check_joints(j.joints, "joints");
-    s.joint_torque_virtual_joints = x.Has("virtual_joints") ? x.StringList("virtual_joints") : std::vector<std::string>{};
+    s.joint_torque_virtual_joints =
+        x.Has("virtual_joints") ? x.StringList("virtual_joints") : std::vector<std::string>{};
     check_joints(s.joint_torque_virtual_joints, "virtual_joints");
     j.sigma = x.NonNegative("sigma", 0);
     j.offset_sigma = x.NonNegative("offset_sigma", 0);
@@ -542,7 +561,8 @@ Scenario Parse(const YAML::Node& root, const std::string& file, const std::strin
       push.duration = p.Positive("duration");
       push.sensed_by_skin = p.Boolean("sensed_by_skin", true);
       push.ramp_time = p.NonNegative("ramp", 0);
-      if (push.ramp_time > push.duration / 2) p.Fail("ramp", "expected at most half the duration (" + NumberText(push.duration / 2) + " s)");
+      if (push.ramp_time > push.duration / 2)
+        p.Fail("ramp", "expected at most half the duration (" + NumberText(push.duration / 2) + " s)");
       p.RejectUnknown();
       s.pushes.push_back(push);
     }
@@ -557,7 +577,8 @@ Scenario Parse(const YAML::Node& root, const std::string& file, const std::strin
     s.estimator.period = Period(e, "period", layout.timestep, s.estimator.period);
     const std::string derivatives = e.String("derivatives", "differentiate");
     if (derivatives != "differentiate" && derivatives != "exact")
-      e.Fail("derivatives", "expected differentiate (adaptive-window from the encoders) or exact (oracle from the truth)");
+      e.Fail("derivatives",
+             "expected differentiate (adaptive-window from the encoders) or exact (oracle from the truth)");
     s.estimator.exact_derivatives = derivatives == "exact";
     const std::string positions = e.String("joint_positions", "joint_encoders");
     if (positions == "joint_encoders") {
@@ -567,8 +588,9 @@ Scenario Parse(const YAML::Node& root, const std::string& file, const std::strin
     } else if (positions == "mean") {
       s.estimator.joint_positions = EstimatorScenarioSettings::JointPositions::kMean;
     } else {
-      e.Fail("joint_positions", "expected joint_encoders, motor_encoders (the hall encoders through the transmissions) or "
-                                "mean (of the two)");
+      e.Fail("joint_positions",
+             "expected joint_encoders, motor_encoders (the hall encoders through the transmissions) or "
+             "mean (of the two)");
     }
     if (s.estimator.joint_positions != EstimatorScenarioSettings::JointPositions::kJointEncoders &&
         s.actuation != Scenario::Actuation::kMotors)
@@ -603,7 +625,8 @@ Scenario Parse(const YAML::Node& root, const std::string& file, const std::strin
         Fields o(list[k], file, "estimator.outages[" + std::to_string(k) + "]");
         const double start = o.Number("start"), duration = o.Positive("duration");
         if (start < 0) o.Fail("start", "expected a time >= 0 [s]");
-        if (start >= s.duration) o.Fail("start", "expected a time before the end of the run (duration " + NumberText(s.duration) + " s)");
+        if (start >= s.duration)
+          o.Fail("start", "expected a time before the end of the run (duration " + NumberText(s.duration) + " s)");
         if (start < previous_end) o.Fail("start", "expected outages in time order, not overlapping");
         previous_end = start + duration;
         s.estimator.outages.emplace_back(start, duration);
@@ -632,7 +655,8 @@ Scenario Parse(const YAML::Node& root, const std::string& file, const std::strin
     s.estimator.imu_window = window("imu_window", s.estimator.imu_window);
     const std::string search = e.String("window_search", "icub");
     if (search != "full" && search != "icub")
-      e.Fail("window_search", "expected full (every window each sample) or icub (iCub's ctrlLib: +-1 sample per sample)");
+      e.Fail("window_search",
+             "expected full (every window each sample) or icub (iCub's ctrlLib: +-1 sample per sample)");
     s.estimator.window_search = search == "icub" ? estimator::AdaptiveWindowSettings::Search::kIcub
                                                  : estimator::AdaptiveWindowSettings::Search::kFull;
     if (e.Has("encoder_threshold")) s.estimator.encoder_threshold = e.Positive("encoder_threshold");
@@ -649,14 +673,19 @@ Scenario Parse(const YAML::Node& root, const std::string& file, const std::strin
         read(links, link);
       }
     };
-    per_link("mass_scale", [&](Fields& l, const std::string& link) { s.estimator.mass_scale.emplace_back(link, l.Positive(link)); });
-    per_link("inertia_scale", [&](Fields& l, const std::string& link) { s.estimator.inertia_scale.emplace_back(link, l.Positive(link)); });
-    per_link("com_shift", [&](Fields& l, const std::string& link) { s.estimator.com_shift.emplace_back(link, l.Vector3(link)); });
+    per_link("mass_scale",
+             [&](Fields& l, const std::string& link) { s.estimator.mass_scale.emplace_back(link, l.Positive(link)); });
+    per_link("inertia_scale", [&](Fields& l, const std::string& link) {
+      s.estimator.inertia_scale.emplace_back(link, l.Positive(link));
+    });
+    per_link("com_shift",
+             [&](Fields& l, const std::string& link) { s.estimator.com_shift.emplace_back(link, l.Vector3(link)); });
     e.RejectUnknown();
   }
   if (!offset_calibration_given) {
     const sim::VectorChannelNoise &force = s.noise.ft.force, &torque = s.noise.ft.torque;
-    const bool offsets = force.random_offsets() || torque.random_offsets() || !force.offset.isZero() || !torque.offset.isZero();
+    const bool offsets =
+        force.random_offsets() || torque.random_offsets() || !force.offset.isZero() || !torque.offset.isZero();
     s.estimator.ft_offset_calibration_samples = offsets ? kIcubOffsetSamples : 0;
   }
 
@@ -669,7 +698,8 @@ Scenario Parse(const YAML::Node& root, const std::string& file, const std::strin
     s.output.csv = o.Boolean("csv", true);
     s.output.csv_every_ticks = o.Integer("csv_every_ticks", 1);
     s.output.limb_contacts = o.Boolean("limb_contacts", false);
-    if (s.output.limb_contacts && !s.estimator.enabled) o.Fail("limb_contacts", "needs the estimator (estimator.enabled: true)");
+    if (s.output.limb_contacts && !s.estimator.enabled)
+      o.Fail("limb_contacts", "needs the estimator (estimator.enabled: true)");
     if (s.output.csv_every_ticks < 1) o.Fail("csv_every_ticks", "expected an integer >= 1");
     if (o.Has("video")) {
       const YAML::Node vnode = o.Node("video");
@@ -760,10 +790,11 @@ void ApplyOverride(YAML::Node& root, const ScenarioOverride& o, const std::strin
     const bool last = k + 1 == steps.size();
     if (step.index >= 0) {
       if (!node.IsSequence())
-        throw ScenarioError(where + (walked.empty() ? "the document" : walked) + " is not a list; expected a field name, not [" +
-                            std::to_string(step.index) + "]");
+        throw ScenarioError(where + (walked.empty() ? "the document" : walked) +
+                            " is not a list; expected a field name, not [" + std::to_string(step.index) + "]");
       if (static_cast<size_t>(step.index) >= node.size())
-        throw ScenarioError(where + walked + " has " + std::to_string(node.size()) + " entries; expected an index below that");
+        throw ScenarioError(where + walked + " has " + std::to_string(node.size()) +
+                            " entries; expected an index below that");
       walked += "[" + std::to_string(step.index) + "]";
       if (last) {
         node[static_cast<size_t>(step.index)] = value;
@@ -782,7 +813,8 @@ void ApplyOverride(YAML::Node& root, const ScenarioOverride& o, const std::strin
         node[step.key] = value;
         return;
       }
-      if (!node[step.key].IsDefined() || node[step.key].IsNull()) node[step.key] = YAML::Node(YAML::NodeType::Map);  // a new map
+      if (!node[step.key].IsDefined() || node[step.key].IsNull())
+        node[step.key] = YAML::Node(YAML::NodeType::Map);  // a new map
       YAML::Node next = node[step.key];
       node.reset(next);
     }

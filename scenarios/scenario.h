@@ -14,14 +14,13 @@
 #include "estimator/adaptive_window_differentiator.h"
 #include "estimator/contact_detector.h"
 #include "scenarios/robot_config.h"
+#include "scenarios/scenario_error.h"
 #include "sim/external_ft_sensor.h"
 #include "sim/joint_torque_sensor.h"
-#include "scenarios/scenario_error.h"
 #include "sim/noise_model.h"
 #include "sim/push.h"
 
 namespace forcesim::scenarios {
-
 
 // Reference of one joint: offset + amplitude sin(2 pi f t + phase), or min-jerk segments
 // through waypoints (time [s], position [rad]); the offset defaults to the keyframe value.
@@ -55,9 +54,9 @@ struct VideoSettings {
   int width = 640, height = 480;
   double fps = 30;
   double newtons_per_meter = 100;  // arrow length: force / this [m]
-  bool transparent_robot = false;   // see-through bodies: arrows inside limbs show
-  bool shadows = false;             // cast shadows: about half the frame rate with software OpenGL
-  bool scale_bar = true;            // a grey arrow of a round number of newtons with its label
+  bool transparent_robot = false;  // see-through bodies: arrows inside limbs show
+  bool shadows = false;            // cast shadows: about half the frame rate with software OpenGL
+  bool scale_bar = true;           // a grey arrow of a round number of newtons with its label
   // Free camera; with camera_follow_base its lookat is camera_lookat plus the base's position at
   // each frame, else camera_lookat in the world.
   double camera_azimuth = 150, camera_elevation = -10, camera_distance = 1.8;
@@ -71,14 +70,14 @@ struct VideoSettings {
 // The estimator running beside the simulation (it sees the SensorFrame only).
 struct EstimatorScenarioSettings {
   bool enabled = true;
-  bool exact_derivatives = false;       // oracle dq, ddq from the truth instead of differentiated encoders
+  bool exact_derivatives = false;  // oracle dq, ddq from the truth instead of differentiated encoders
   // The joint angles the estimator reads (and differentiates): the joint encoders; the motors' hall
   // encoders through the transmissions, q_j = G^-1 theta_m; or the mean of the two (two quantisers
   // of about the same step, 2 pi/4096 and 2 pi/(48 N) at the joint, whose errors partly cancel).
   enum class JointPositions { kJointEncoders, kMotorEncoders, kMean } joint_positions = JointPositions::kJointEncoders;
-  bool fixed_base_kinematics = false;   // kinematics from the fixed base instead of the head IMU
-  std::string urdf;                     // the estimator's model (default: the robot configuration's)
-  double period = 1e-3;                 // [s] between updates, a multiple of the scene's timestep
+  bool fixed_base_kinematics = false;  // kinematics from the fixed base instead of the head IMU
+  std::string urdf;                    // the estimator's model (default: the robot configuration's)
+  double period = 1e-3;                // [s] between updates, a multiple of the scene's timestep
   // Model errors of the estimator's URDF (scenarios/model_errors.h): link -> factor on its mass
   // (and inertia), link -> shift of its COM in the link frame [m], link -> factor on its inertia.
   std::vector<std::pair<std::string, double>> mass_scale;
@@ -120,15 +119,15 @@ struct ScenarioOverride {
 };
 
 struct Scenario {
-  std::string source;       // file it was read from, or "<built-in default>"
-  std::string name;         // also the output folder name
+  std::string source;  // file it was read from, or "<built-in default>"
+  std::string name;    // also the output folder name
   std::string description;
-  std::string scene_file;   // resolved path
-  double duration = 0;      // [s]
+  std::string scene_file;  // resolved path
+  double duration = 0;     // [s]
   std::string keyframe = "home";
   std::string noise_preset = "ideal";
   sim::SensorNoiseSettings noise;
-  RobotConfig robot;         // models/<robot>/robot.yaml (default: the project iCub)
+  RobotConfig robot;  // models/<robot>/robot.yaml (default: the project iCub)
   // motors: the brushless motors and transmissions of the robot configuration in the loop
   // (commands in duty); ideal_joint_torque: a perfect torque source at every joint.
   enum class Actuation { kMotors, kIdealJointTorque } actuation = Actuation::kMotors;
@@ -142,8 +141,8 @@ struct Scenario {
   // The gravity compensator (thesis Sect. 6.3): its period and kinematic source.
   struct GravityCompensation {
     bool enabled = false;
-    double period = 0.01;       // [s] (icub-main's gravityCompensator: 10-20 ms)
-    bool fixed_base = false;    // gravity from the fixed base instead of the head IMU
+    double period = 0.01;     // [s] (icub-main's gravityCompensator: 10-20 ms)
+    bool fixed_base = false;  // gravity from the fixed base instead of the head IMU
   } gravity_compensation;
   // How laws that command joint accelerations (eq. 5.24) become duty (eq. 5.25).
   controllers::DecouplingOptions decoupling;

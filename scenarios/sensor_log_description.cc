@@ -23,8 +23,8 @@ void WriteSensorLogDescription(const std::string& path, const SensorLogDescripti
     const SensorLogDescription::Estimator& e = *d.estimator;
     out << "estimator:   # the run's\n"
         << "  kinematics: " << (e.fixed_base_kinematics ? "fixed_base" : "imu") << "\n"
-        << "  window_search: " << (e.window_search == estimator::AdaptiveWindowSettings::Search::kIcub ? "icub" : "full")
-        << "\n"
+        << "  window_search: "
+        << (e.window_search == estimator::AdaptiveWindowSettings::Search::kIcub ? "icub" : "full") << "\n"
         << "  velocity_window: " << e.velocity_window << "   # [samples]\n"
         << "  acceleration_window: " << e.acceleration_window << "\n"
         << "  imu_window: " << e.imu_window << "\n"
@@ -57,7 +57,8 @@ SensorLogDescription LoadSensorLogDescription(const std::string& path) {
   {
     Fields i(f.Node("imu"), path, "imu");
     const std::string a = i.String("angular_acceleration");
-    if (a != "measured" && a != "from_gyro") i.Fail("angular_acceleration", "expected measured or from_gyro, got '" + a + "'");
+    if (a != "measured" && a != "from_gyro")
+      i.Fail("angular_acceleration", "expected measured or from_gyro, got '" + a + "'");
     d.imu_angular_acceleration = a == "measured";
     d.gyro_sigma = i.NonNegative("gyro_sigma", 0);
     i.RejectUnknown();
@@ -73,7 +74,8 @@ SensorLogDescription LoadSensorLogDescription(const std::string& path) {
     est.window_search = search == "icub" ? estimator::AdaptiveWindowSettings::Search::kIcub
                                          : estimator::AdaptiveWindowSettings::Search::kFull;
     for (auto [key, window] : {std::pair<const char*, int*>{"velocity_window", &est.velocity_window},
-                               {"acceleration_window", &est.acceleration_window}, {"imu_window", &est.imu_window}}) {
+                               {"acceleration_window", &est.acceleration_window},
+                               {"imu_window", &est.imu_window}}) {
       *window = e.Integer(key, *window);
       if (*window < 3 || *window > 200) e.Fail(key, "expected a window of 3 to 200 samples, as a scenario's");
     }

@@ -1,11 +1,11 @@
 #include "scenarios/session.h"
 
-#include "scenarios/model_errors.h"
-#include "scenarios/scenario_error.h"
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
+
+#include "scenarios/model_errors.h"
+#include "scenarios/scenario_error.h"
 
 namespace forcesim::scenarios {
 namespace {
@@ -46,13 +46,16 @@ Session::Session(const Scenario& scenario)
     for (sim::BrushlessMotorParameters& m : plant.motors)
       for (const auto& [parameter, factor] : scenario_.plant_scale) m.*parameter *= factor;
     simulator_.UseMotors(plant);
-    to_duty_ = std::make_unique<controllers::JointTorqueToDuty>(scenario_.robot.actuation, simulator_.layout().joint_names);
+    to_duty_ =
+        std::make_unique<controllers::JointTorqueToDuty>(scenario_.robot.actuation, simulator_.layout().joint_names);
   }
   command_ = controllers::ActuatorCommand::Idle(n, to_duty_ ? to_duty_->num_motors() : 0);
   // the loader checks this too; a scenario edited in code may not
-  if (scenario_.estimator.enabled && scenario_.estimator.joint_positions != EstimatorScenarioSettings::JointPositions::kJointEncoders &&
-      !to_duty_)
-    throw ScenarioError(scenario_.source + ": estimator.joint_positions: the motor encoders need the motors in the loop (actuation: motors)");
+  if (scenario_.estimator.enabled &&
+      scenario_.estimator.joint_positions != EstimatorScenarioSettings::JointPositions::kJointEncoders && !to_duty_)
+    throw ScenarioError(
+        scenario_.source +
+        ": estimator.joint_positions: the motor encoders need the motors in the loop (actuation: motors)");
   num_ticks_ = std::max(1L, static_cast<long>(std::llround(scenario_.duration / simulator_.timestep())));
 
   // Control laws, each on its joints at its period; one command vector they all write into.
@@ -62,7 +65,8 @@ Session::Session(const Scenario& scenario)
     // the loader checks that its output suits the actuation; a scenario edited in code may not
     if (info->output == controllers::ActuatorCommand::Kind::kMotorDuty ||
         (info->output == controllers::ActuatorCommand::Kind::kJointAcceleration && !to_duty_))
-      throw ScenarioError(scenario_.source + ": controllers: law '" + c.law + "' does not suit the scenario's actuation");
+      throw ScenarioError(scenario_.source + ": controllers: law '" + c.law +
+                          "' does not suit the scenario's actuation");
     laws_.push_back({info->make(c.setup), PeriodTicks(c.setup.period, simulator_.timestep()), info->output, &c, 0});
     // the loader has checked the scheduled gains against the law's spec; a law must honour them
     for (const ControllerSettings::GainChange& change : c.schedule)
@@ -86,18 +90,18 @@ Session::Session(const Scenario& scenario)
       const auto kind = kind_of_joint[b.joints[0]];
       for (int j : b.joints)
         if (kind_of_joint[j] != kind)
-          throw ScenarioError(scenario_.source + ": controllers: joints '" + simulator_.layout().joint_names[b.joints[0]] +
-                              "' and '" + simulator_.layout().joint_names[j] +
-                              "' share motors through a coupling; expected one kind of law (torque or acceleration) on both");
+          throw ScenarioError(
+              scenario_.source + ": controllers: joints '" + simulator_.layout().joint_names[b.joints[0]] + "' and '" +
+              simulator_.layout().joint_names[j] +
+              "' share motors through a coupling; expected one kind of law (torque or acceleration) on both");
       for (size_t r = 0; r < b.joints.size(); ++r)
         motor_decoupled_[b.first_motor + r] = kind == controllers::ActuatorCommand::Kind::kJointAcceleration;
       any |= kind == controllers::ActuatorCommand::Kind::kJointAcceleration;
     }
     if (any) {
-      decoupling_ = std::make_unique<controllers::MotorDecoupling>(scenario_.robot.actuation, simulator_.layout().joint_names,
-                                                                   scenario_.decoupling,
-                                                                   scenario_.decoupling.reflected_link_inertia ? &NominalUrdf() : nullptr,
-                                                                   simulator_.timestep());
+      decoupling_ = std::make_unique<controllers::MotorDecoupling>(
+          scenario_.robot.actuation, simulator_.layout().joint_names, scenario_.decoupling,
+          scenario_.decoupling.reflected_link_inertia ? &NominalUrdf() : nullptr, simulator_.timestep());
     }
     const int n_m = t.num_motors();
     duty_from_torque_ = duty_decoupled_ = Eigen::VectorXd::Zero(n_m);
@@ -113,8 +117,8 @@ Session::Session(const Scenario& scenario)
     gravity_period_ticks_ = PeriodTicks(scenario_.gravity_compensation.period, simulator_.timestep());
     gravity_compensator_ = std::make_unique<controllers::GravityCompensator>(
         std::make_unique<estimator::EogModel>(
-            NominalUrdf(),
-            EstimatorOptions(scenario_.robot, scenario_.gravity_compensation.fixed_base, simulator_.gravity_in_root_link())),
+            NominalUrdf(), EstimatorOptions(scenario_.robot, scenario_.gravity_compensation.fixed_base,
+                                            simulator_.gravity_in_root_link())),
         simulator_.layout().joint_names);
   }
   controller_input_.joint_position_reference = Eigen::VectorXd::Zero(n);
@@ -137,7 +141,8 @@ Session::Session(const Scenario& scenario)
     settings.joint_velocity.max_window = es.velocity_window;
     settings.joint_acceleration.max_window = es.acceleration_window;
     settings.imu_angular_acceleration.max_window = es.imu_window;
-    if (es.encoder_threshold) settings.joint_velocity.threshold = settings.joint_acceleration.threshold = *es.encoder_threshold;
+    if (es.encoder_threshold)
+      settings.joint_velocity.threshold = settings.joint_acceleration.threshold = *es.encoder_threshold;
     if (es.gyro_threshold) settings.imu_angular_acceleration.threshold = *es.gyro_threshold;
     estimator_ = std::make_unique<estimator::WholeBodyEstimator>(*eog_model_, settings);
     map_ = std::make_unique<SimEstimatorMap>(*eog_model_, simulator_.layout());
@@ -157,7 +162,8 @@ Session::Session(const Scenario& scenario)
 }
 
 const RobotDescription& Session::NominalUrdf() {
-  if (!nominal_urdf_) nominal_urdf_ = std::make_unique<RobotDescription>(LoadRobotDescription(scenario_.robot.estimator_urdf));
+  if (!nominal_urdf_)
+    nominal_urdf_ = std::make_unique<RobotDescription>(LoadRobotDescription(scenario_.robot.estimator_urdf));
   return *nominal_urdf_;
 }
 
@@ -214,8 +220,8 @@ void Session::Step() {
   }
   // 0. The gravity compensator at its period, from the latest frame (eq. 6.5).
   if (gravity_compensator_ && tick_ >= next_gravity_tick_ && controller_input_.sensors != &start_frame_) {
-    controller_input_.gravity_torques = gravity_compensator_->Compute(controller_input_.sensors->joint_positions,
-                                                                      controller_input_.sensors->imu.linear_acceleration);
+    controller_input_.gravity_torques = gravity_compensator_->Compute(
+        controller_input_.sensors->joint_positions, controller_input_.sensors->imu.linear_acceleration);
     next_gravity_tick_ = tick_ + gravity_period_ticks_;  // from the first real frame on, every period
   }
 
@@ -273,7 +279,8 @@ void Session::Step() {
       for (size_t j = 0; j < map_->sim_joint_of_estimator_joint.size(); ++j) {
         const int k = map_->sim_joint_of_estimator_joint[j];
         const double from_motors = motor_encoder_joint_positions_(k);
-        estimator_->input().q(static_cast<Eigen::Index>(j)) = mean ? 0.5 * (from_motors + s.joint_positions(k)) : from_motors;
+        estimator_->input().q(static_cast<Eigen::Index>(j)) =
+            mean ? 0.5 * (from_motors + s.joint_positions(k)) : from_motors;
       }
     }
     const bool calibrating = ft_offset_calibration_ && !ft_offset_calibration_->done();

@@ -103,13 +103,13 @@ class Session {
   sim::Simulator simulator_;
   JointTrajectory trajectory_;
   std::vector<LawInstance> laws_;
-  std::unique_ptr<controllers::JointTorqueToDuty> to_duty_;  // with the motors: the nominal model
+  std::unique_ptr<controllers::JointTorqueToDuty> to_duty_;   // with the motors: the nominal model
   std::unique_ptr<controllers::MotorDecoupling> decoupling_;  // with joint-acceleration laws
   // The controllers' own model of the links (the robot configuration's URDF, loaded once, never
   // the estimator's possibly mass-scaled copy).
   const RobotDescription& NominalUrdf();
   std::unique_ptr<RobotDescription> nominal_urdf_;
-  std::vector<bool> motor_decoupled_;     // per motor: its law commands joint accelerations
+  std::vector<bool> motor_decoupled_;  // per motor: its law commands joint accelerations
   std::unique_ptr<controllers::GravityCompensator> gravity_compensator_;
   long gravity_period_ticks_ = 1, next_gravity_tick_ = 0;
   std::unique_ptr<controllers::BoardDerivative> shaft_speed_;  // from the hall encoders
@@ -121,13 +121,13 @@ class Session {
   std::unique_ptr<estimator::ContactDetector> contact_detector_;
   std::unique_ptr<estimator::FtOffsetCalibration> ft_offset_calibration_;
   double ft_offset_calibration_start_ = 0;  // [s]
-  std::vector<bool> ft_touched_;  // per F/T sensor: its distal side touched, in this calibration sample
+  std::vector<bool> ft_touched_;            // per F/T sensor: its distal side touched, in this calibration sample
   double differentiators_filled_time_ = 0;  // [s]
   long estimator_period_ticks_ = 1;
   long num_ticks_ = 0;
   long tick_ = 0;
   bool estimated_this_tick_ = false;
-  sim::SensorFrame start_frame_;  // the controllers' "latest measurements" before the first tick
+  sim::SensorFrame start_frame_;         // the controllers' "latest measurements" before the first tick
   Eigen::VectorXd law_joint_positions_;  // the encoders the laws used in the last Step()
   // The estimator's newest torques, delivered to the laws at the next Step().
   Eigen::VectorXd delivered_torques_;

@@ -51,7 +51,8 @@ Sweep LoadSweepFile(const std::string& path, bool check_points) {
   if (sweep.name.empty() || sweep.name.find_first_of("/\\ ") != std::string::npos)
     f.Fail("name", "expected a name without spaces or slashes (it names the runs' folders)");
   const fs::path scenario = f.String("scenario");
-  sweep.scenario = (scenario.is_absolute() ? scenario : fs::path(path).parent_path() / scenario).lexically_normal().string();
+  sweep.scenario =
+      (scenario.is_absolute() ? scenario : fs::path(path).parent_path() / scenario).lexically_normal().string();
   if (!IsRegularFile(sweep.scenario)) f.Fail("scenario", "file '" + sweep.scenario + "' not found");
   sweep.output = f.String("output", "runs/" + sweep.name);
   if (f.Has("set")) {
@@ -73,7 +74,8 @@ Sweep LoadSweepFile(const std::string& path, bool check_points) {
       std::vector<std::string> links;
       if (g.Has("links")) {
         links = g.StringList("links");
-        if (links.empty()) g.Fail("links", "expected a non-empty list of link names (or no links: every link with mass)");
+        if (links.empty())
+          g.Fail("links", "expected a non-empty list of link names (or no links: every link with mass)");
         for (const std::string& l : links)
           if (robot.FindLink(l) < 0) g.Fail("links", "unknown link '" + l + "' in the scenario's estimator URDF");
       } else {
@@ -182,7 +184,8 @@ SweepCollection CollectSweep(const Sweep& sweep) {
     ReadCsvRows(file, [&](const std::vector<std::string>& fields, long line) {
       if (line == 1) return;
       if (fields.size() != 2) throw ScenarioError(file + ": line " + std::to_string(line) + ": expected metric,value");
-      if (std::find(metric_names.begin(), metric_names.end(), fields[0]) == metric_names.end()) metric_names.push_back(fields[0]);
+      if (std::find(metric_names.begin(), metric_names.end(), fields[0]) == metric_names.end())
+        metric_names.push_back(fields[0]);
       metrics[k][fields[0]] = fields[1];
     });
   }
@@ -227,10 +230,11 @@ SweepCollection CollectSweep(const Sweep& sweep) {
   };
   auto draw = [&](const std::string& script_name, const std::string& body) {
     const std::string script = (fs::path(sweep.output) / script_name).string();
-    std::ofstream(script) << "# gnuplot script written by icub_forcesim_run --collect; run from " << sweep.output
-                          << ": gnuplot " << script_name << "\n"
-                          << "set datafile separator ','\nset terminal pngcairo size 1200,800 font ',10' noenhanced\nset grid\n"
-                          << body;
+    std::ofstream(script)
+        << "# gnuplot script written by icub_forcesim_run --collect; run from " << sweep.output << ": gnuplot "
+        << script_name << "\n"
+        << "set datafile separator ','\nset terminal pngcairo size 1200,800 font ',10' noenhanced\nset grid\n"
+        << body;
     const std::string command = "cd '" + sweep.output + "' && gnuplot " + script_name + " 2> sweep_plot.log";
     if (std::system(command.c_str()) != 0)
       throw ScenarioError(script + ": gnuplot failed (see sweep_plot.log); install Debian's gnuplot-nox");
@@ -250,8 +254,8 @@ SweepCollection CollectSweep(const Sweep& sweep) {
     std::ostringstream gp;
     gp << "set output 'sweep_map.png'\nset view map\nunset key\nset title '" << Label(sweep.name) << ": "
        << Label(sweep.map_z) << "'\nset xlabel '" << Label(sweep.map_x) << "'\nset ylabel '" << Label(sweep.map_y)
-       << "'\nset cblabel '" << Label(sweep.map_z) << "'\nsplot 'sweep.csv' skip 1 using " << column(sweep.map_x, "map.x")
-       << ":" << column(sweep.map_y, "map.y") << ":" << column(sweep.map_z, "map.z")
+       << "'\nset cblabel '" << Label(sweep.map_z) << "'\nsplot 'sweep.csv' skip 1 using "
+       << column(sweep.map_x, "map.x") << ":" << column(sweep.map_y, "map.y") << ":" << column(sweep.map_z, "map.z")
        << " with points pt 5 ps 7 palette, '' skip 1 using " << column(sweep.map_x, "map.x") << ":"
        << column(sweep.map_y, "map.y") << ":" << column(sweep.map_z, "map.z") << ":(sprintf('%.2f', $"
        << column(sweep.map_z, "map.z") << ")) with labels offset 0,2.2 font ',9'\n";

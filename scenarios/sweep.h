@@ -31,10 +31,10 @@
 namespace forcesim::scenarios {
 
 struct Sweep {
-  std::string source;    // the sweep file
+  std::string source;  // the sweep file
   std::string name;
-  std::string scenario;  // resolved path
-  std::string output;    // folder that receives the runs
+  std::string scenario;                 // resolved path
+  std::string output;                   // folder that receives the runs
   std::vector<ScenarioOverride> fixed;  // `set`
   struct Parameter {
     std::string field;
@@ -48,9 +48,9 @@ struct Sweep {
 };
 
 struct SweepPoint {
-  std::string name;                          // <sweep name>_<index, 3 digits>
-  std::vector<std::string> values;           // one per grid parameter
-  std::vector<ScenarioOverride> overrides;   // fixed, then the grid's, then name
+  std::string name;                         // <sweep name>_<index, 3 digits>
+  std::vector<std::string> values;          // one per grid parameter
+  std::vector<ScenarioOverride> overrides;  // fixed, then the grid's, then name
 };
 
 // Reads and checks a sweep file. With check_points every grid point's scenario is loaded once, so
@@ -62,9 +62,9 @@ std::vector<SweepPoint> ExpandSweep(const Sweep& sweep);
 std::vector<std::string> SweepCommands(const Sweep& sweep, const std::string& program);
 
 struct SweepCollection {
-  std::string csv;                  // <output>/sweep.csv
-  std::string plot;                 // <output>/sweep.png, or empty
-  std::string map;                  // <output>/sweep_map.png, or empty
+  std::string csv;                   // <output>/sweep.csv
+  std::string plot;                  // <output>/sweep.png, or empty
+  std::string map;                   // <output>/sweep_map.png, or empty
   std::vector<std::string> missing;  // points without a metrics.csv (not run, or failed)
 };
 // Writes <output>/sweep.csv: one row per point (name, the grid values, every metric any run

@@ -20,7 +20,8 @@ void JointTrajectory::Evaluate(double t, Eigen::VectorXd& q_ref, Eigen::VectorXd
   Evaluate(t, q_ref, dq_ref, ddq_scratch_);
 }
 
-void JointTrajectory::Evaluate(double t, Eigen::VectorXd& q_ref, Eigen::VectorXd& dq_ref, Eigen::VectorXd& ddq_ref) const {
+void JointTrajectory::Evaluate(double t, Eigen::VectorXd& q_ref, Eigen::VectorXd& dq_ref,
+                               Eigen::VectorXd& ddq_ref) const {
   q_ref = home_;
   dq_ref.setZero(home_.size());
   ddq_ref.setZero(home_.size());

@@ -29,7 +29,7 @@ void BuildForceOverlays(const sim::TruthFrame& truth, const sim::RobotLayout& la
                         std::vector<sim::PointOverlay>& points) {
   arrows.clear();
   points.clear();
-  auto add_arrow = [&](const Eigen::Vector3d& from, const Eigen::Vector3d& force, const float (&rgba)[4]) {
+  auto add_arrow = [&](const Eigen::Vector3d& from, const Eigen::Vector3d& force, const float(&rgba)[4]) {
     sim::ArrowOverlay a;
     a.from_world = from;
     a.vector_world = force / newtons_per_meter;
@@ -54,8 +54,9 @@ void BuildForceOverlays(const sim::TruthFrame& truth, const sim::RobotLayout& la
       if (!e.contact || sim_link < 0) continue;
       const Eigen::Matrix3d& R = truth.link_rotation_world[sim_link];
       const Eigen::Vector3d force = R * e.wrench_at_point_in_link.force;
-      add_arrow(truth.link_position_world[sim_link] + R * e.point_in_link + kEstimateBeside * Across(force, view_direction),
-                force, orange);
+      add_arrow(
+          truth.link_position_world[sim_link] + R * e.point_in_link + kEstimateBeside * Across(force, view_direction),
+          force, orange);
     }
   }
   for (const sim::ContactTruth& c : truth.contacts) {
@@ -82,7 +83,8 @@ sim::ArrowOverlay ScaleArrow(double newtons_per_meter, double max_length, const 
   sim::ArrowOverlay a;
   a.from_world = tail;
   Eigen::Vector3d horizontal(view_direction.x(), view_direction.y(), 0);
-  const Eigen::Vector3d across = Across(horizontal.norm() > 1e-6 ? horizontal : Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitZ());
+  const Eigen::Vector3d across =
+      Across(horizontal.norm() > 1e-6 ? horizontal : Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitZ());
   a.vector_world = across * force / newtons_per_meter;  // left to right on the screen
   a.width = 0.6 * kArrowWidth;
   const float grey[4] = {0.85f, 0.85f, 0.85f, 1.0f};

@@ -16,7 +16,7 @@ namespace forcesim::scenarios {
 // How far beside the true arrow the estimated one is drawn [m]: their tails are this far apart,
 // perpendicular to the force and to the camera's line of sight, so neither hides the other.
 constexpr double kEstimateBeside = 0.03;
-constexpr double kArrowWidth = 0.01;     // shaft radius [m]
+constexpr double kArrowWidth = 0.01;      // shaft radius [m]
 constexpr double kContactRadius = 0.012;  // [m]
 
 // The camera's line of sight (unit, world) for MuJoCo's free camera at azimuth, elevation [deg].

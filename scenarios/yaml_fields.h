@@ -85,7 +85,9 @@ class Fields {
       Fail(key, "expected a number, got " + DescribeYamlValue(n));
     }
   }
-  double Number(const std::string& key, double fallback) { return Has(key) ? Number(key) : (used_.insert(key), fallback); }
+  double Number(const std::string& key, double fallback) {
+    return Has(key) ? Number(key) : (used_.insert(key), fallback);
+  }
   double Positive(const std::string& key, std::optional<double> fallback = std::nullopt) {
     const double v = fallback && !Has(key) ? Number(key, *fallback) : Number(key);
     if (!(v > 0)) Fail(key, "expected a positive number, got " + Text(v));
@@ -177,6 +179,5 @@ class Fields {
   std::string file_, path_;
   std::set<std::string> used_;
 };
-
 
 }  // namespace forcesim::scenarios

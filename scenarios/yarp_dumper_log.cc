@@ -43,15 +43,18 @@ Stream ReadDataLog(const std::string& log_dir, const std::string& folder, size_t
       char* end = nullptr;
       const double x = std::strtod(token.c_str(), &end);
       if (end == token.c_str() || *end != '\0' || !std::isfinite(x))
-        throw std::runtime_error(s.file + ": line " + std::to_string(number) + ": expected finite numbers, got '" + token + "'");
+        throw std::runtime_error(s.file + ": line " + std::to_string(number) + ": expected finite numbers, got '" +
+                                 token + "'");
       v.push_back(x);
     }
     if (v.empty()) continue;
     if (v.size() < 2 + min_values)
-      throw std::runtime_error(s.file + ": line " + std::to_string(number) + ": expected a packet id, a time stamp and " +
-                               std::to_string(min_values) + " values, got " + std::to_string(v.size()) + " numbers");
+      throw std::runtime_error(s.file + ": line " + std::to_string(number) +
+                               ": expected a packet id, a time stamp and " + std::to_string(min_values) +
+                               " values, got " + std::to_string(v.size()) + " numbers");
     if (!s.time.empty() && !(v[1] > s.time.back()))
-      throw std::runtime_error(s.file + ": line " + std::to_string(number) + ": time stamp: expected increasing time stamps");
+      throw std::runtime_error(s.file + ": line " + std::to_string(number) +
+                               ": time stamp: expected increasing time stamps");
     s.time.push_back(v[1]);
     s.values.emplace_back(v.begin() + 2, v.end());
   }
@@ -76,7 +79,8 @@ YarpLogConversion ConvertYarpDumperLog(const std::string& log_dir, const std::st
   // the rows: a uniform grid (period), or one stream's own stamps (clock)
   const double period = f.Has("period") ? f.Positive("period") : 0;
   const std::string clock = f.String("clock", "");
-  if ((period > 0) == !clock.empty()) f.Fail("period", "expected either period [s] (a uniform grid) or clock (a stream's stamps)");
+  if ((period > 0) == !clock.empty())
+    f.Fail("period", "expected either period [s] (a uniform grid) or clock (a stream's stamps)");
   std::vector<std::string> columns{"time [s]"};
   struct Joints {
     Stream stream;
@@ -104,7 +108,8 @@ YarpLogConversion ConvertYarpDumperLog(const std::string& log_dir, const std::st
   Fields inertial(f.Node("inertial"), mapping_file, "inertial");
   Stream imu = ReadDataLog(log_dir, inertial.String("folder"), 9);
   const std::string gyro_unit = inertial.String("gyro_unit");
-  if (gyro_unit != "deg/s" && gyro_unit != "rad/s") inertial.Fail("gyro_unit", "expected deg/s (icub-main from August 2011) or rad/s (before)");
+  if (gyro_unit != "deg/s" && gyro_unit != "rad/s")
+    inertial.Fail("gyro_unit", "expected deg/s (icub-main from August 2011) or rad/s (before)");
   const double gyro_scale = gyro_unit == "deg/s" ? M_PI / 180 : 1.0;
   inertial.RejectUnknown();
   for (const char* q : {"angular_velocity", "linear_acceleration"})
@@ -127,7 +132,8 @@ YarpLogConversion ConvertYarpDumperLog(const std::string& log_dir, const std::st
   if (period > 0) {  // from when every stream has data to when the first one ends
     double first = imu.time.front(), last = imu.time.back();
     for (const Ft& s : fts) first = std::max(first, s.stream.time.front()), last = std::min(last, s.stream.time.back());
-    for (const Joints& j : joints) first = std::max(first, j.stream.time.front()), last = std::min(last, j.stream.time.back());
+    for (const Joints& j : joints)
+      first = std::max(first, j.stream.time.front()), last = std::min(last, j.stream.time.back());
     for (long k = 0; first + k * period <= last + 1e-9; ++k) stamps.push_back(first + k * period);
   } else {
     const Stream* clock_stream = nullptr;

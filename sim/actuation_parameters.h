@@ -24,17 +24,17 @@ namespace forcesim::sim {
 // One brushless motor and its power stage (thesis eq. 5.1-5.3, Table 5.1).
 struct BrushlessMotorParameters {
   std::string name;
-  double resistance = 0;             // R [ohm]
-  double inductance = 0;             // L [H]
-  double torque_constant = 0;        // k_t [N m/A]
-  double back_emf_constant = 0;      // k_omega [V s/rad]
-  double rotor_inertia = 0;          // I_m [kg m^2]
-  double viscous_friction = 0;       // D_m [N m s/rad], shaft side
-  double static_friction = 0;        // Coulomb friction [N m], shaft side
-  double supply_voltage = 0;         // [V], the largest |V| the bridge can apply
-  double duty_per_volt = 0;          // h [duty/V]: the boards' PWM units per volt
-  double duty_full_scale = 0;        // largest |duty| the board accepts
-  std::string source;                // where each value comes from (thesis table, robotology file)
+  double resistance = 0;         // R [ohm]
+  double inductance = 0;         // L [H]
+  double torque_constant = 0;    // k_t [N m/A]
+  double back_emf_constant = 0;  // k_omega [V s/rad]
+  double rotor_inertia = 0;      // I_m [kg m^2]
+  double viscous_friction = 0;   // D_m [N m s/rad], shaft side
+  double static_friction = 0;    // Coulomb friction [N m], shaft side
+  double supply_voltage = 0;     // [V], the largest |V| the bridge can apply
+  double duty_per_volt = 0;      // h [duty/V]: the boards' PWM units per volt
+  double duty_full_scale = 0;    // largest |duty| the board accepts
+  std::string source;            // where each value comes from (thesis table, robotology file)
 };
 
 // The motor parameters a scenario may scale on the plant (model error on purpose), by name.
@@ -53,10 +53,10 @@ inline const std::vector<std::pair<std::string, double BrushlessMotorParameters:
 // Motors coupled to joints by one coupling matrix (one joint group of a board, or one joint).
 struct TransmissionParameters {
   std::string name;
-  std::vector<std::string> joints;   // q_j order of the matrix rows
-  std::vector<std::string> motors;   // q_m order of its columns (BrushlessMotorParameters::name)
-  Eigen::MatrixXd motor_to_joint;    // M2J (joints x motors), square and invertible
-  Eigen::VectorXd gear_ratio;        // N per motor
+  std::vector<std::string> joints;  // q_j order of the matrix rows
+  std::vector<std::string> motors;  // q_m order of its columns (BrushlessMotorParameters::name)
+  Eigen::MatrixXd motor_to_joint;   // M2J (joints x motors), square and invertible
+  Eigen::VectorXd gear_ratio;       // N per motor
   std::string source;
 };
 

@@ -15,9 +15,9 @@
 namespace forcesim::sim {
 
 struct ExternalForceTorqueSensorSettings {
-  std::string link;                                          // the link the object pushes
-  Eigen::Vector3d point_in_link = Eigen::Vector3d::Zero();   // the sensor's point [m]
-  double force_sigma = 0, torque_sigma = 0;                  // white noise per axis [N], [N m]
+  std::string link;                                         // the link the object pushes
+  Eigen::Vector3d point_in_link = Eigen::Vector3d::Zero();  // the sensor's point [m]
+  double force_sigma = 0, torque_sigma = 0;                 // white noise per axis [N], [N m]
   uint64_t seed = 1;
 };
 

@@ -25,7 +25,6 @@ Wrench ComBasedToWrenchAt(const mjModel* m, const mjData* d, int b, const mjtNum
 void ExtractGroundTruth(const mjModel* m, const mjData* d, const RobotLayout& layout,
                         const std::vector<ResolvedPush>& active_pushes, const mjtNum* qpos_at_t,
                         const mjtNum* qvel_at_t, TruthFrame& truth) {
-
   // Link poses at t (mj_step1's kinematics; mj_step2 integrates without recomputing them).
   for (int l = 0; l < layout.num_links(); ++l) {
     truth.link_position_world[l] = BodyPosition(d, layout.link_body[l]);
@@ -43,8 +42,8 @@ void ExtractGroundTruth(const mjModel* m, const mjData* d, const RobotLayout& la
   // and the angular velocity in the body frame.
   const int root = layout.root_body;
   truth.base_position_world = BodyPosition(d, root);
-  truth.base_orientation_world = Eigen::Quaterniond(d->xquat[4 * root], d->xquat[4 * root + 1],
-                                                    d->xquat[4 * root + 2], d->xquat[4 * root + 3]);
+  truth.base_orientation_world =
+      Eigen::Quaterniond(d->xquat[4 * root], d->xquat[4 * root + 1], d->xquat[4 * root + 2], d->xquat[4 * root + 3]);
   if (layout.floating_base) {
     truth.base_linear_velocity_world = Vec3(qvel_at_t + layout.free_joint_dof_adr);
     truth.base_angular_velocity_world = BodyRotation(d, root) * Vec3(qvel_at_t + layout.free_joint_dof_adr + 3);
@@ -119,7 +118,8 @@ void ExtractGroundTruth(const mjModel* m, const mjData* d, const RobotLayout& la
     const ForceTorqueSensorLayout& ft = layout.ft[i];
     const Eigen::Vector3d site = Vec3(d->site_xpos + 3 * ft.site);
     const Wrench parent_on_child_at_site_in_world = ComBasedToWrenchAt(m, d, ft.body, d->cfrc_int + 6 * ft.body, site);
-    const Wrench parent_on_child_in_site = ExpressIn(Mat3(d->site_xmat + 9 * ft.site), parent_on_child_at_site_in_world);
+    const Wrench parent_on_child_in_site =
+        ExpressIn(Mat3(d->site_xmat + 9 * ft.site), parent_on_child_at_site_in_world);
     truth.ft[i] = FtReadingFromParentOnChild(parent_on_child_in_site, ft.direction);
   }
 }

@@ -8,7 +8,8 @@ JointTorqueSensors::JointTorqueSensors(const JointTorqueSensorSettings& settings
     : settings_(settings) {
   for (const std::string& name : settings.joints) {
     const auto it = std::find(layout.joint_names.begin(), layout.joint_names.end(), name);
-    if (it == layout.joint_names.end()) throw SimError("joint torque sensors: joints: unknown robot joint '" + name + "'");
+    if (it == layout.joint_names.end())
+      throw SimError("joint torque sensors: joints: unknown robot joint '" + name + "'");
     joints_.push_back(static_cast<int>(it - layout.joint_names.begin()));
   }
   offsets_ = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(joints_.size()));

@@ -31,7 +31,7 @@ class JointTorqueSensors {
   void Reset();
   // One reading per sensor, settings().joints order [N m].
   void Read(const TruthFrame& truth, Eigen::VectorXd& torques);
-  const std::vector<int>& joints() const { return joints_; }  // robot joint indices
+  const std::vector<int>& joints() const { return joints_; }   // robot joint indices
   const Eigen::VectorXd& offsets() const { return offsets_; }  // [N m]
   const JointTorqueSensorSettings& settings() const { return settings_; }
 

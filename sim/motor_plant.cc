@@ -85,7 +85,8 @@ MotorPlant::MotorPlant(mjModel* m, const RobotLayout& layout, const ActuationPar
     }
   }
 
-  duty_ = voltage_ = back_emf_ = current_ = current_start_ = current_mean_ = shaft_torque_ = Eigen::VectorXd::Zero(n_motors);
+  duty_ = voltage_ = back_emf_ = current_ = current_start_ = current_mean_ = shaft_torque_ =
+      Eigen::VectorXd::Zero(n_motors);
   shaft_angle_ = shaft_speed_ = Eigen::VectorXd::Zero(n_motors);
   q_ = dq_ = Eigen::VectorXd::Zero(n_joints);
 }
@@ -105,7 +106,8 @@ void MotorPlant::SetDuty(const Eigen::VectorXd& duty) {
     throw SimError("motor duty command: expected " + std::to_string(num_motors()) + " values, got " +
                    std::to_string(duty.size()));
   for (int k = 0; k < num_motors(); ++k)
-    if (!std::isfinite(duty(k))) throw SimError("motor duty command: motor '" + motor_names_[k] + "': expected a finite number");
+    if (!std::isfinite(duty(k)))
+      throw SimError("motor duty command: motor '" + motor_names_[k] + "': expected a finite number");
   duty_ = duty;
 }
 

@@ -69,7 +69,7 @@ class MotorPlant {
   Transmission transmission_;
   std::vector<BrushlessMotorParameters> motors_;
   std::vector<std::string> motor_names_;
-  std::vector<int> actuator_;      // MuJoCo actuator per motor
+  std::vector<int> actuator_;                // MuJoCo actuator per motor
   std::vector<int> joint_qpos_, joint_dof_;  // layout joints
   std::vector<OffDiagonal> off_diagonal_;
   Eigen::VectorXd duty_, voltage_, back_emf_, current_, current_start_, current_mean_, shaft_torque_;

@@ -28,7 +28,7 @@ SensorNoiseSettings SensorNoiseSettings::Realistic() {
   s.ft.torque.sigma << 0.005, 0.005, 0.004;
   s.ft.force.offset_sigma.setConstant(5.0);
   s.ft.torque.offset_sigma.setConstant(0.2);
-  s.ft.force.drift_rate_sigma.setConstant(4e-4);   // 0.71 N over a ~30 min warm-up
+  s.ft.force.drift_rate_sigma.setConstant(4e-4);  // 0.71 N over a ~30 min warm-up
   s.ft.torque.drift_rate_sigma.setConstant(8e-6);
   // Xsens MTx-28A33G25 (thesis Sect. 2.1, Table 6.1): gyro 0.1 deg/s/sqrt(Hz) at its default
   // +-1200 deg/s range, 40 Hz bandwidth; accelerometer 0.002 m/s^2/sqrt(Hz), 30 Hz; output

@@ -13,8 +13,8 @@ namespace forcesim::sim {
 
 // One three-axis channel. Every field is per axis, in the channel's unit (u).
 struct VectorChannelNoise {
-  Eigen::Vector3d sigma = Eigen::Vector3d::Zero();    // white noise, per sample [u]
-  Eigen::Vector3d offset = Eigen::Vector3d::Zero();   // constant bias [u]
+  Eigen::Vector3d sigma = Eigen::Vector3d::Zero();   // white noise, per sample [u]
+  Eigen::Vector3d offset = Eigen::Vector3d::Zero();  // constant bias [u]
   // Random per sensor, drawn once at every Reset (a separate seeded stream, so the sample noise
   // is the same with or without them): a start-up offset of standard deviation offset_sigma
   // [u], and a drift whose rate has standard deviation drift_rate_sigma [u/s] (the offset
@@ -35,9 +35,9 @@ struct ForceTorqueNoise {
 };
 
 struct ImuNoise {
-  VectorChannelNoise angular_velocity;      // [rad/s]
-  VectorChannelNoise linear_acceleration;   // [m/s^2]
-  VectorChannelNoise angular_acceleration;  // [rad/s^2]
+  VectorChannelNoise angular_velocity;        // [rad/s]
+  VectorChannelNoise linear_acceleration;     // [m/s^2]
+  VectorChannelNoise angular_acceleration;    // [rad/s^2]
   bool provides_angular_acceleration = true;  // an Xsens MTx does not; then it reads 0
   // The device's own signal chain, applied to signal plus noise: a first-order low-pass of
   // this bandwidth [Hz] (0: none), then a new output every 1 / output_rate s, held between
@@ -60,8 +60,8 @@ struct EncoderNoise {
 struct SensorNoiseSettings {
   ForceTorqueNoise ft;
   ImuNoise imu;
-  EncoderNoise encoders;        // joint encoders [rad at the joint]
-  EncoderNoise motor_encoders;  // motor hall encoders [rad at the shaft] (iCub: 48 ticks per motor turn)
+  EncoderNoise encoders;           // joint encoders [rad at the joint]
+  EncoderNoise motor_encoders;     // motor hall encoders [rad at the shaft] (iCub: 48 ticks per motor turn)
   double motor_current_sigma = 0;  // [A]
   uint64_t seed = 1;
 

@@ -101,15 +101,17 @@ OffscreenRenderer::OffscreenRenderer(const mjModel* m, int width, int height, co
   figure_->gridsize[0] = figure_->gridsize[1] = 3;
   const float pane[4] = {0.1f, 0.1f, 0.1f, 0.75f};
   for (int k = 0; k < 4; ++k) figure_->figurergba[k] = pane[k];
-  figure_->xlabel[0] = '\0';  // time: the frame's label says it
+  figure_->xlabel[0] = '\0';                                                // time: the frame's label says it
   std::snprintf(figure_->yformat, sizeof(figure_->yformat), "%s", "%.3g");  // 250, not 2.5e+02
 }
 
 OffscreenRenderer::OffscreenRenderer(const Simulator& simulator, int width, int height, const CameraSettings& camera)
     : OffscreenRenderer(simulator.model(), width, height, camera) {}
 
-const std::vector<uint8_t>& OffscreenRenderer::Render(const Simulator& simulator, const std::vector<ArrowOverlay>& arrows,
-                                                      const std::vector<PointOverlay>& points, const std::string& label) {
+const std::vector<uint8_t>& OffscreenRenderer::Render(const Simulator& simulator,
+                                                      const std::vector<ArrowOverlay>& arrows,
+                                                      const std::vector<PointOverlay>& points,
+                                                      const std::string& label) {
   return Render(simulator.data(), arrows, points, label);
 }
 

@@ -23,7 +23,7 @@ struct ArrowOverlay {
   Eigen::Vector3d from_world = Eigen::Vector3d::Zero();    // tail [m]
   Eigen::Vector3d vector_world = Eigen::Vector3d::Zero();  // direction and length [m] (the caller scales N -> m)
   float rgba[4] = {1, 0, 0, 1};
-  double width = 0.008;  // shaft radius [m]
+  double width = 0.008;         // shaft radius [m]
   const char* label = nullptr;  // text drawn at the tip (e.g. "10 N"); must outlive the scene update
 };
 
@@ -140,7 +140,7 @@ class OffscreenRenderer {
   int width_;
   int height_;
   osmesa_context* gl_context_ = nullptr;
-  std::vector<uint8_t> gl_buffer_;  // OSMesa's window buffer (RGBA); drawing goes to MuJoCo's FBO
+  std::vector<uint8_t> gl_buffer_;               // OSMesa's window buffer (RGBA); drawing goes to MuJoCo's FBO
   std::unique_ptr<SceneSnapshot> own_snapshot_;  // Render()'s
   mjvOption option_;
   bool shadows_ = true;
@@ -148,8 +148,8 @@ class OffscreenRenderer {
   mjrContext context_;
   bool context_made_ = false;
   std::unique_ptr<mjvFigure> figure_;  // the insets' (0.8 MB: MuJoCo's fixed line buffers)
-  std::vector<uint8_t> bottom_up_;  // what mjr_readPixels gives
-  std::vector<uint8_t> image_;      // top-down
+  std::vector<uint8_t> bottom_up_;     // what mjr_readPixels gives
+  std::vector<uint8_t> image_;         // top-down
 };
 
 }  // namespace forcesim::sim

@@ -13,7 +13,7 @@ struct Push {
   Eigen::Vector3d torque_world = Eigen::Vector3d::Zero();   // pure couple on the link, world frame [N m]
   double start_time = 0;                                    // [s]
   double duration = 0;                                      // [s]; active on [start, start + duration)
-  bool sensed_by_skin = true;  // the skin reports the push point like a contact
+  bool sensed_by_skin = true;                               // the skin reports the push point like a contact
   // [s], <= duration / 2: the force and couple rise linearly from zero over the first ramp_time
   // and fall back over the last (a slowly varying push); 0: a step.
   double ramp_time = 0;

@@ -126,7 +126,8 @@ RobotLayout DiscoverRobotLayout(const mjModel* m, const std::string& scene_file)
       if (layout.joint_actuator[k] >= 0) fail("<actuator>: joint '" + layout.joint_names[k] + "' has two motors");
       layout.joint_actuator[k] = a;
       if (m->actuator_ctrllimited[a])
-        layout.joint_effort_limit[k] = std::min(std::abs(m->actuator_ctrlrange[2 * a]), std::abs(m->actuator_ctrlrange[2 * a + 1]));
+        layout.joint_effort_limit[k] =
+            std::min(std::abs(m->actuator_ctrlrange[2 * a]), std::abs(m->actuator_ctrlrange[2 * a + 1]));
     }
   }
   for (int k = 0; k < layout.num_joints(); ++k)
@@ -147,11 +148,14 @@ RobotLayout DiscoverRobotLayout(const mjModel* m, const std::string& scene_file)
       fail("<sensor>: expected <torque name=\"" + ft.name + "_torque\"> on the site of " + force_name);
     ft.torque_adr = m->sensor_adr[torque];
     const int text = mj_name2id(m, mjOBJ_TEXT, ("ft_measure_direction:" + ft.name).c_str());
-    if (text < 0) fail("<custom>: expected <text name=\"ft_measure_direction:" + ft.name + "\"> (child_to_parent or parent_to_child)");
+    if (text < 0)
+      fail("<custom>: expected <text name=\"ft_measure_direction:" + ft.name +
+           "\"> (child_to_parent or parent_to_child)");
     std::string direction(m->text_data + m->text_adr[text], m->text_size[text]);
     direction = direction.c_str();  // drop the terminating zero MuJoCo may count
     if (!ParseFtMeasureDirection(direction, ft.direction))
-      fail("<text name=\"ft_measure_direction:" + ft.name + "\">: expected child_to_parent or parent_to_child, got '" + direction + "'");
+      fail("<text name=\"ft_measure_direction:" + ft.name + "\">: expected child_to_parent or parent_to_child, got '" +
+           direction + "'");
     if (layout.body_to_link[ft.body] < 0) fail("F/T sensor '" + ft.name + "': its site is not on the robot");
     layout.ft.push_back(ft);
   }

@@ -55,9 +55,9 @@ struct ImuLayout {
 
 struct RobotLayout {
   std::string scene_file;
-  double timestep = 0;                     // [s]
+  double timestep = 0;                      // [s]
   std::vector<std::string> keyframe_names;  // the scene's <key> names
-  int root_body = -1;        // the robot's root link
+  int root_body = -1;                       // the robot's root link
   bool floating_base = false;
   int free_joint_qpos_adr = -1;
   int free_joint_dof_adr = -1;

@@ -12,9 +12,9 @@ namespace forcesim::sim {
 
 // One tactile-skin report: where a link is touched, never how hard.
 struct SkinContact {
-  int link = -1;                                              // RobotLayout::link_names index
+  int link = -1;                                               // RobotLayout::link_names index
   Eigen::Vector3d centroid_in_link = Eigen::Vector3d::Zero();  // contact centroid in the link frame [m]
-  int num_points = 0;                                         // contact points in the patch
+  int num_points = 0;                                          // contact points in the patch
 };
 
 struct ImuMeasurement {

@@ -29,15 +29,24 @@ void InstallMujocoHandlers() {
 
 const char* WarningName(int w) {
   switch (w) {
-    case mjWARN_INERTIA: return "singular inertia matrix";
-    case mjWARN_CONTACTFULL: return "contact buffer full (raise <size nconmax>)";
-    case mjWARN_CNSTRFULL: return "constraint buffer full (raise <size njmax>)";
-    case mjWARN_VGEOMFULL: return "visual geom buffer full";
-    case mjWARN_BADQPOS: return "bad number in qpos";
-    case mjWARN_BADQVEL: return "bad number in qvel";
-    case mjWARN_BADQACC: return "bad number in qacc (the simulation is unstable)";
-    case mjWARN_BADCTRL: return "bad number in ctrl";
-    default: return "warning";
+    case mjWARN_INERTIA:
+      return "singular inertia matrix";
+    case mjWARN_CONTACTFULL:
+      return "contact buffer full (raise <size nconmax>)";
+    case mjWARN_CNSTRFULL:
+      return "constraint buffer full (raise <size njmax>)";
+    case mjWARN_VGEOMFULL:
+      return "visual geom buffer full";
+    case mjWARN_BADQPOS:
+      return "bad number in qpos";
+    case mjWARN_BADQVEL:
+      return "bad number in qvel";
+    case mjWARN_BADQACC:
+      return "bad number in qacc (the simulation is unstable)";
+    case mjWARN_BADCTRL:
+      return "bad number in ctrl";
+    default:
+      return "warning";
   }
 }
 
@@ -64,7 +73,8 @@ Simulator::Simulator(const std::string& scene_file, const SensorNoiseSettings& n
     const int t = model_->actuator_trnid[2 * a];
     const char* tendon = mj_id2name(model_.get(), mjOBJ_TENDON, t);
     const char* actuator = mj_id2name(model_.get(), mjOBJ_ACTUATOR, a);
-    if (tendon && actuator && std::string(tendon) == actuator) model_->tendon_damping[t] = model_->tendon_frictionloss[t] = 0;
+    if (tendon && actuator && std::string(tendon) == actuator)
+      model_->tendon_damping[t] = model_->tendon_frictionloss[t] = 0;
   }
   Reset();
 }

@@ -10,10 +10,9 @@
 #include <mujoco/mujoco.h>
 
 #include <Eigen/Core>
+#include <memory>
 #include <string>
 #include <vector>
-
-#include <memory>
 
 #include "sim/actuation_parameters.h"
 #include "sim/motor_plant.h"
@@ -61,7 +60,7 @@ class Simulator {
 
   const SensorFrame& sensors() const { return sensors_; }
   const TruthFrame& truth() const { return truth_; }
-  double time() const { return data_->time; }      // t of the next tick
+  double time() const { return data_->time; }  // t of the next tick
   double timestep() const { return model_->opt.timestep; }
   const RobotLayout& layout() const { return layout_; }
   const std::string& scene_file() const { return scene_file_; }

@@ -12,9 +12,7 @@ Transmission::Transmission(const ActuationParameters& parameters, const std::vec
   std::vector<std::string> owner(joint_names.size());
   std::vector<std::string> motor_owner(parameters.motors.size());
   for (const TransmissionParameters& t : parameters.transmissions) {
-    auto fail = [&](const std::string& what) {
-      throw std::invalid_argument("transmission '" + t.name + "': " + what);
-    };
+    auto fail = [&](const std::string& what) { throw std::invalid_argument("transmission '" + t.name + "': " + what); };
     const int n = static_cast<int>(t.joints.size());
     if (n == 0) fail("expected at least one joint");
     if (static_cast<int>(t.motors.size()) != n)
@@ -24,7 +22,8 @@ Transmission::Transmission(const ActuationParameters& parameters, const std::vec
            std::to_string(t.motor_to_joint.rows()) + "x" + std::to_string(t.motor_to_joint.cols()));
     if (!t.motor_to_joint.allFinite()) fail("coupling matrix: expected finite numbers");
     const double det = t.motor_to_joint.determinant();
-    if (!(std::abs(det) > 1e-9)) fail("coupling matrix is singular (det " + std::to_string(det) + "); expected invertible");
+    if (!(std::abs(det) > 1e-9))
+      fail("coupling matrix is singular (det " + std::to_string(det) + "); expected invertible");
     if (t.gear_ratio.size() != n) fail("expected one gear ratio per motor");
     Block block;
     block.first_motor = static_cast<int>(motor_of_column_.size());
@@ -37,7 +36,8 @@ Transmission::Transmission(const ActuationParameters& parameters, const std::vec
       block.joints.push_back(j);
       const int m = parameters.FindMotor(t.motors[k]);
       if (m < 0) fail("motor '" + t.motors[k] + "' has no parameters");
-      if (!motor_owner[m].empty()) fail("motor '" + t.motors[k] + "' is already in transmission '" + motor_owner[m] + "'");
+      if (!motor_owner[m].empty())
+        fail("motor '" + t.motors[k] + "' is already in transmission '" + motor_owner[m] + "'");
       motor_owner[m] = t.name;
       motor_of_column_.push_back(m);
       if (!(t.gear_ratio(k) > 0)) fail("gear ratio of motor '" + t.motors[k] + "': expected > 0");

@@ -43,9 +43,9 @@ class Transmission {
   Eigen::MatrixXd ReflectedDiagonal(const Eigen::VectorXd& per_motor) const;
 
   struct Block {
-    std::vector<int> joints;  // indices into q_j
-    int first_motor = 0;      // its motors are first_motor .. first_motor + joints.size() - 1
-    Eigen::MatrixXd G;        // N J2M of this block
+    std::vector<int> joints;              // indices into q_j
+    int first_motor = 0;                  // its motors are first_motor .. first_motor + joints.size() - 1
+    Eigen::MatrixXd G;                    // N J2M of this block
     Eigen::MatrixXd G_inverse_transpose;  // G^-T = N^-1 M2J^T
   };
   const std::vector<Block>& blocks() const { return blocks_; }

@@ -48,16 +48,16 @@ struct ExternalWrenchTruth {
 // order (empty with ideal joint-torque actuation). Shaft quantities are on the motor side of the
 // gears; the power balance is V i = R i^2 + L i di/dt + k_omega dtheta_m i (eq. 5.2).
 struct MotorTruth {
-  Eigen::VectorXd shaft_angle;        // theta_m = G q_j [rad]
-  Eigen::VectorXd shaft_speed;        // [rad/s]
-  Eigen::VectorXd duty;               // PWM command, boards' units
-  Eigen::VectorXd voltage;            // bridge voltage after saturation [V]
-  Eigen::VectorXd back_emf_voltage;   // k_omega dtheta_m [V]
-  Eigen::VectorXd current;            // at this instant [A]
-  Eigen::VectorXd mean_current;       // over the step [A]
-  Eigen::VectorXd shaft_torque;       // k_t i_mean, what the tendon applies [N m]
-  Eigen::VectorXd electrical_power;   // V i_mean [W]
-  Eigen::VectorXd mechanical_power;   // shaft torque * dtheta_m [W]
+  Eigen::VectorXd shaft_angle;       // theta_m = G q_j [rad]
+  Eigen::VectorXd shaft_speed;       // [rad/s]
+  Eigen::VectorXd duty;              // PWM command, boards' units
+  Eigen::VectorXd voltage;           // bridge voltage after saturation [V]
+  Eigen::VectorXd back_emf_voltage;  // k_omega dtheta_m [V]
+  Eigen::VectorXd current;           // at this instant [A]
+  Eigen::VectorXd mean_current;      // over the step [A]
+  Eigen::VectorXd shaft_torque;      // k_t i_mean, what the tendon applies [N m]
+  Eigen::VectorXd electrical_power;  // V i_mean [W]
+  Eigen::VectorXd mechanical_power;  // shaft torque * dtheta_m [W]
 };
 
 struct TruthFrame {
@@ -68,12 +68,12 @@ struct TruthFrame {
   Eigen::Quaterniond base_orientation_world = Eigen::Quaterniond::Identity();
   Eigen::Vector3d base_linear_velocity_world = Eigen::Vector3d::Zero();
   Eigen::Vector3d base_angular_velocity_world = Eigen::Vector3d::Zero();
-  ImuMeasurement imu;                             // exact IMU kinematics in the IMU frame
-  std::vector<ContactTruth> contacts;             // every contact that touches the robot
-  std::vector<ExternalWrenchTruth> external;      // one per link (RobotLayout::link_names)
+  ImuMeasurement imu;                                                  // exact IMU kinematics in the IMU frame
+  std::vector<ContactTruth> contacts;                                  // every contact that touches the robot
+  std::vector<ExternalWrenchTruth> external;                           // one per link (RobotLayout::link_names)
   std::vector<Wrench> joint_wrench_parent_on_child_at_joint_in_child;  // one per joint
-  std::vector<Wrench> ft;                         // one per F/T sensor, noise-free, sensor convention
-  Eigen::VectorXd joint_torque;                   // [N m], transmitted torque per joint
+  std::vector<Wrench> ft;        // one per F/T sensor, noise-free, sensor convention
+  Eigen::VectorXd joint_torque;  // [N m], transmitted torque per joint
   // Pose of every link frame in W (RobotLayout::link_names order): for drawing and for
   // expressing the true external wrenches in link frames.
   std::vector<Eigen::Vector3d> link_position_world;

@@ -6,7 +6,6 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/QR>
-
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -21,11 +20,11 @@ namespace forcesim::estimator {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr double kDt = 1e-3;                    // 1 kHz [s]
-constexpr double kQuantum = 2 * kPi / 4096;     // 4096 ticks/rev [rad]
-constexpr double kSigma = 2e-4;                 // additive encoder noise [rad]
+constexpr double kDt = 1e-3;                           // 1 kHz [s]
+constexpr double kQuantum = 2 * kPi / 4096;            // 4096 ticks/rev [rad]
+constexpr double kSigma = 2e-4;                        // additive encoder noise [rad]
 constexpr double kNoiseBound = kQuantum + 3 * kSigma;  // the threshold D [rad]
-constexpr double kAmplitude = 0.5;              // [rad]
+constexpr double kAmplitude = 0.5;                     // [rad]
 constexpr uint64_t kSeed = 20240607;
 
 AdaptiveWindowSettings Settings(int max_window, double threshold) {
@@ -89,9 +88,7 @@ SineFigures RunSine(double frequency) {
   std::normal_distribution<double> noise(0, kSigma);
   SineFigures f;
   f.velocity.truth = f.backward_difference.truth = [=](double t) { return kAmplitude * w * std::cos(w * t); };
-  f.acceleration.truth = f.second_difference.truth = [=](double t) {
-    return -kAmplitude * w * w * std::sin(w * t);
-  };
+  f.acceleration.truth = f.second_difference.truth = [=](double t) { return -kAmplitude * w * w * std::sin(w * t); };
   f.min_velocity_window = 16;
   double previous = 0, before_previous = 0;
   for (int k = 0; k < kSamples; ++k) {
@@ -124,8 +121,8 @@ void Print(double frequency, const SineFigures& f) {
   std::cout << frequency << " Hz: velocity RMS " << f.velocity.RmsError(0) << " rad/s, lag " << v_lag * 1e3
             << " ms, RMS at that lag " << f.velocity.RmsError(v_lag) << "; backward difference RMS "
             << f.backward_difference.RmsError(0) << ", lag " << bd_lag * 1e3 << " ms, RMS at that lag "
-            << f.backward_difference.RmsError(bd_lag) << "; velocity window mean " << f.mean_velocity_window
-            << ", min " << f.min_velocity_window << "\n"
+            << f.backward_difference.RmsError(bd_lag) << "; velocity window mean " << f.mean_velocity_window << ", min "
+            << f.min_velocity_window << "\n"
             << frequency << " Hz: acceleration RMS " << f.acceleration.RmsError(0) << " rad/s^2, lag " << a_lag * 1e3
             << " ms, RMS at that lag " << f.acceleration.RmsError(a_lag) << "; second difference RMS "
             << f.second_difference.RmsError(0) << "; acceleration window mean " << f.mean_acceleration_window
@@ -283,8 +280,8 @@ TEST(AdaptiveWindowDifferentiator, NoisyKinkShrinksTheWindowAndRecovers) {
     EXPECT_EQ(fixed.velocity_window()(0), kWindow);
   }
   std::cout << "noisy kink: smallest window within 3 samples " << smallest_window << "; error below " << kTolerance
-            << " rad/s after " << adaptive_recovered << " samples (fixed 16-sample window: " << fixed_recovered
-            << ")" << std::endl;
+            << " rad/s after " << adaptive_recovered << " samples (fixed 16-sample window: " << fixed_recovered << ")"
+            << std::endl;
   EXPECT_LE(smallest_window, 8);
   EXPECT_LE(adaptive_recovered, 6);
   EXPECT_GE(fixed_recovered, 10);
@@ -327,7 +324,8 @@ TEST(AdaptiveWindowDifferentiator, ResetForgetsEverySample) {
     auto sample = [&](int k, bool first_run) {
       Eigen::VectorXd x(channels);
       for (int c = 0; c < channels; ++c)
-        x(c) = first_run ? std::sin(0.1 * k + c) + 5.0 - k * 1e-3 * c : std::cos(0.05 * k * (c + 1)) + 0.01 * k * k * kDt * c;
+        x(c) = first_run ? std::sin(0.1 * k + c) + 5.0 - k * 1e-3 * c
+                         : std::cos(0.05 * k * (c + 1)) + 0.01 * k * k * kDt * c;
       return x;
     };
     for (int k = 0; k < 30; ++k) d.Update(sample(k, true));
@@ -440,56 +438,62 @@ TEST(AdaptiveWindowDifferentiator, IcubSearchIsIcubsAwPolyEstimator) {
   constexpr int kChannels = 6;
   static_assert(kChannels % AdaptiveWindowDifferentiator::kLanes != 0, "a vector with padding lanes");
   for (const bool two_lanes : {false, true})  // the processor's widest vectors, then SSE2's
-  for (const int order : {1, 2}) {
-    SCOPED_TRACE(two_lanes ? "two lanes" : "widest lanes");
-    AdaptiveWindowSettings settings;
-    settings.max_window = order == 1 ? 16 : 25;
-    settings.threshold = 2.2937e-3;  // no simple fraction of the quantum: no residual sits exactly on it
-    settings.fits = order == 1 ? AdaptiveWindowSettings::Fits::kVelocityOnly : AdaptiveWindowSettings::Fits::kAccelerationOnly;
-    settings.search = AdaptiveWindowSettings::Search::kIcub;
-    settings.two_lanes_only = two_lanes;
-    AdaptiveWindowDifferentiator awd(kChannels, settings);
-    std::vector<IcubReference> reference(
-        kChannels, IcubReference{order, settings.max_window, settings.threshold, settings.sample_time, settings.max_window, {}});
-    // quantised signals whose curvature changes, each channel at its own frequencies: the
-    // windows shrink and regrow, at different times in different channels
-    std::mt19937_64 rng(11);
-    std::normal_distribution<double> noise(0, 2e-4);
-    int compared = 0, window_changes = 0, lanes_apart = 0;
-    std::vector<int> previous_window(kChannels, settings.max_window);
-    Eigen::VectorXd x(kChannels);
-    for (int k = 0; k < 3000; ++k) {
-      const double t = k * 1e-3;
-      for (int c = 0; c < kChannels; ++c)
-        x(c) = std::round((0.4 * std::sin(2 * M_PI * (3.0 + 0.7 * c) * t) + 0.2 * std::sin(2 * M_PI * (7.3 - 0.9 * c) * t + c) +
-                           noise(rng)) /
-                          1e-3) *
-               1e-3;
-      awd.Update(x);
-      const Eigen::VectorXd& estimate = order == 1 ? awd.velocity() : awd.acceleration();
-      const Eigen::VectorXi& windows = order == 1 ? awd.velocity_window() : awd.acceleration_window();
-      for (int c = 0; c < kChannels; ++c) {
-        const double expected = k + 1 >= settings.max_window ? reference[c].Update(x(c)) : (reference[c].buffer.push_back(x(c)), 0.0);
-        if (k + 1 <= settings.max_window) {  // before the buffer is full the full search runs
+    for (const int order : {1, 2}) {
+      SCOPED_TRACE(two_lanes ? "two lanes" : "widest lanes");
+      AdaptiveWindowSettings settings;
+      settings.max_window = order == 1 ? 16 : 25;
+      settings.threshold = 2.2937e-3;  // no simple fraction of the quantum: no residual sits exactly on it
+      settings.fits =
+          order == 1 ? AdaptiveWindowSettings::Fits::kVelocityOnly : AdaptiveWindowSettings::Fits::kAccelerationOnly;
+      settings.search = AdaptiveWindowSettings::Search::kIcub;
+      settings.two_lanes_only = two_lanes;
+      AdaptiveWindowDifferentiator awd(kChannels, settings);
+      std::vector<IcubReference> reference(
+          kChannels,
+          IcubReference{order, settings.max_window, settings.threshold, settings.sample_time, settings.max_window, {}});
+      // quantised signals whose curvature changes, each channel at its own frequencies: the
+      // windows shrink and regrow, at different times in different channels
+      std::mt19937_64 rng(11);
+      std::normal_distribution<double> noise(0, 2e-4);
+      int compared = 0, window_changes = 0, lanes_apart = 0;
+      std::vector<int> previous_window(kChannels, settings.max_window);
+      Eigen::VectorXd x(kChannels);
+      for (int k = 0; k < 3000; ++k) {
+        const double t = k * 1e-3;
+        for (int c = 0; c < kChannels; ++c)
+          x(c) = std::round((0.4 * std::sin(2 * M_PI * (3.0 + 0.7 * c) * t) +
+                             0.2 * std::sin(2 * M_PI * (7.3 - 0.9 * c) * t + c) + noise(rng)) /
+                            1e-3) *
+                 1e-3;
+        awd.Update(x);
+        const Eigen::VectorXd& estimate = order == 1 ? awd.velocity() : awd.acceleration();
+        const Eigen::VectorXi& windows = order == 1 ? awd.velocity_window() : awd.acceleration_window();
+        for (int c = 0; c < kChannels; ++c) {
+          const double expected =
+              k + 1 >= settings.max_window ? reference[c].Update(x(c)) : (reference[c].buffer.push_back(x(c)), 0.0);
+          if (k + 1 <= settings.max_window) {  // before the buffer is full the full search runs
+            previous_window[c] = windows(c);
+            continue;
+          }
+          EXPECT_NEAR(estimate(c), expected, 1e-6 * (1 + std::abs(expected)))
+              << "order " << order << " sample " << k << " channel " << c;
+          EXPECT_EQ(windows(c), reference[c].w) << "order " << order << " sample " << k << " channel " << c;
+          EXPECT_LE(std::abs(windows(c) - previous_window[c]), 1);  // +-1 sample per tick
+          window_changes += windows(c) != previous_window[c];
           previous_window[c] = windows(c);
-          continue;
+          ++compared;
         }
-        EXPECT_NEAR(estimate(c), expected, 1e-6 * (1 + std::abs(expected))) << "order " << order << " sample " << k << " channel " << c;
-        EXPECT_EQ(windows(c), reference[c].w) << "order " << order << " sample " << k << " channel " << c;
-        EXPECT_LE(std::abs(windows(c) - previous_window[c]), 1);  // +-1 sample per tick
-        window_changes += windows(c) != previous_window[c];
-        previous_window[c] = windows(c);
-        ++compared;
+        // (measured: 780 of 2985 ticks for the accelerations, more for the velocities)
+        constexpr int kFirstVector = AdaptiveWindowDifferentiator::kLanes;
+        if (k + 1 > settings.max_window)
+          lanes_apart += windows.head(kFirstVector).minCoeff() != windows.head(kFirstVector).maxCoeff();
       }
-      // (measured: 780 of 2985 ticks for the accelerations, more for the velocities)
-      constexpr int kFirstVector = AdaptiveWindowDifferentiator::kLanes;
-      if (k + 1 > settings.max_window)
-        lanes_apart += windows.head(kFirstVector).minCoeff() != windows.head(kFirstVector).maxCoeff();
+      EXPECT_GT(compared, 2900 * kChannels);
+      EXPECT_GT(window_changes, 20 * kChannels)
+          << "order " << order << ": the windows must move for the comparison to mean much";
+      EXPECT_GT(lanes_apart, 500) << "order " << order
+                                  << ": the first vector's lanes must often have different windows";
     }
-    EXPECT_GT(compared, 2900 * kChannels);
-    EXPECT_GT(window_changes, 20 * kChannels) << "order " << order << ": the windows must move for the comparison to mean much";
-    EXPECT_GT(lanes_apart, 500) << "order " << order << ": the first vector's lanes must often have different windows";
-  }
 }
 
 TEST(AdaptiveWindowDifferentiator, IcubSearchIsExactOnRampAndParabola) {

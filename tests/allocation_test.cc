@@ -5,13 +5,12 @@
 // operator new are both counted.
 #include <gtest/gtest.h>
 
-#include <cmath>
-
 #include <atomic>
+#include <cmath>
 #include <cstdlib>
 
-#include "estimator/whole_body_estimator.h"
 #include "controllers/joint_pd.h"
+#include "estimator/whole_body_estimator.h"
 #include "scenarios/estimator_bridge.h"
 #include "scenarios/scenario.h"
 #include "scenarios/session.h"
@@ -142,7 +141,8 @@ controllers:
   - {law: joint_pd, groups: [torso, head, left_leg, right_leg]}
 trajectory:
   - {joint: l_elbow, type: sine, amplitude: 0.3, frequency: 1}
-)", "<test>", "");
+)",
+                                                                   "<test>", "");
   scenarios::Session session(scenario);
   EXPECT_EQ(WorstAllocationsPerStep(session, 60), 0) << "heap allocations in one step with the decoupled position law";
   EXPECT_NE(session.command().joint_acceleration.norm(), 0.0);
@@ -169,7 +169,8 @@ controllers:
   - {law: position, groups: [torso, head, left_leg, right_leg]}
 pushes:
   - {link: r_hand, force: [0, 0, -5], start: 0.02, duration: 1}
-)", "<test>", "");
+)",
+                                                                   "<test>", "");
   scenarios::Session session(scenario);
   EXPECT_EQ(WorstAllocationsPerStep(session, 60), 0) << "heap allocations in one step of the impedance loop";
   EXPECT_TRUE(std::isfinite(session.command().desired_torque(session.layout().FindJoint("r_elbow"))));

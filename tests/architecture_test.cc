@@ -51,17 +51,19 @@ TEST(Architecture, ControllersSeeNeitherMujocoNorTheTruth) {
 
 TEST(Architecture, ScenariosNeverReadMujocosState) {
   int files = 0;
-  ExpectNone(Find("scenarios", {"mujoco", "mjData", "mjModel", "simulator().data()", "simulator().model()", "simulator.data()",
-                                   "simulator_.data()", "simulator.model()", "mutable_data"}, &files),
+  ExpectNone(Find("scenarios",
+                  {"mujoco", "mjData", "mjModel", "simulator().data()", "simulator().model()", "simulator.data()",
+                   "simulator_.data()", "simulator.model()", "mutable_data"},
+                  &files),
              "scenarios/ get what they need from the sensor and truth frames");
   EXPECT_GE(files, 20);
 }
 
 TEST(Architecture, IcubNamesLiveInItsConfigurationNotInTheLibraries) {
   // names only iCub has: its sensors, links and model paths
-  const std::vector<std::string> icub = {"l_arm_ft", "r_arm_ft", "l_leg_ft\"", "r_leg_ft\"", "l_hand_dh_frame",
-                                         "r_hand_dh_frame", "\"l_sole\"", "\"r_sole\"", "\"root_link\"",
-                                         "\"imu_frame\"", "icub_urdf", "icub.urdf", "robot.yaml\""};
+  const std::vector<std::string> icub = {
+      "l_arm_ft",   "r_arm_ft",      "l_leg_ft\"",    "r_leg_ft\"", "l_hand_dh_frame", "r_hand_dh_frame", "\"l_sole\"",
+      "\"r_sole\"", "\"root_link\"", "\"imu_frame\"", "icub_urdf",  "icub.urdf",       "robot.yaml\""};
   for (const char* folder : {"estimator", "sim", "controllers"}) ExpectNone(Find(folder, icub), "no iCub names");
   std::vector<Hit> hits;
   for (const Hit& h : Find("scenarios", icub))

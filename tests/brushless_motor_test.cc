@@ -63,18 +63,19 @@ TEST(BrushlessMotor, NoLoadSpeedIsTheBackEmfBalance) {
     i = s.current_end;
     w += dt * (m.torque_constant * s.current_mean - m.viscous_friction * w) / m.rotor_inertia;
   }
-  const double w_free = m.torque_constant * V / (m.torque_constant * m.back_emf_constant + m.resistance * m.viscous_friction);
+  const double w_free =
+      m.torque_constant * V / (m.torque_constant * m.back_emf_constant + m.resistance * m.viscous_friction);
   EXPECT_NEAR(w, w_free, 1e-6 * w_free);
   EXPECT_NEAR(w, V / m.back_emf_constant, 1e-3 * V / m.back_emf_constant);  // R D_m << k_t k_omega
 }
 
 TEST(BrushlessMotor, DutyAndSupplySaturate) {
   BrushlessMotorParameters m = ShoulderMotor1();
-  EXPECT_DOUBLE_EQ(MotorVoltageFromDuty(m, 332.5), 10.0);          // h = 33.25 duty/V
-  EXPECT_DOUBLE_EQ(MotorVoltageFromDuty(m, 5000), 800 / 33.25);    // the board's full scale binds first
+  EXPECT_DOUBLE_EQ(MotorVoltageFromDuty(m, 332.5), 10.0);        // h = 33.25 duty/V
+  EXPECT_DOUBLE_EQ(MotorVoltageFromDuty(m, 5000), 800 / 33.25);  // the board's full scale binds first
   EXPECT_DOUBLE_EQ(MotorVoltageFromDuty(m, -5000), -800 / 33.25);
   m.supply_voltage = 12;
-  EXPECT_DOUBLE_EQ(MotorVoltageFromDuty(m, 600), 12.0);            // then the supply
+  EXPECT_DOUBLE_EQ(MotorVoltageFromDuty(m, 600), 12.0);  // then the supply
 }
 
 }  // namespace

@@ -18,9 +18,8 @@ struct Result {
 };
 
 Result RunProgram(const std::string& arguments) {
-  const std::string command =
-      "cd '" + std::string(FORCESIM_SOURCE_DIR) + "' && '" + std::string(FORCESIM_BINARY_DIR) + "/scenarios/icub_forcesim_run' " +
-      arguments + " 2>&1";
+  const std::string command = "cd '" + std::string(FORCESIM_SOURCE_DIR) + "' && '" + std::string(FORCESIM_BINARY_DIR) +
+                              "/scenarios/icub_forcesim_run' " + arguments + " 2>&1";
   Result r;
   FILE* pipe = popen(command.c_str(), "r");
   if (!pipe) return r;
@@ -33,10 +32,12 @@ Result RunProgram(const std::string& arguments) {
 
 TEST(CommandLine, ADurationMustBeAPositiveFiniteNumber) {
   for (const char* value : {"nan", "inf", "-1", "0", "soon"}) {
-    const Result r = RunProgram(std::string("--duration ") + value + " --no-video -q -o '" + test_support::TestTempDir() + "'");
+    const Result r =
+        RunProgram(std::string("--duration ") + value + " --no-video -q -o '" + test_support::TestTempDir() + "'");
     EXPECT_NE(r.status, 0) << value;
-    EXPECT_NE(r.output.find(std::string("--duration: expected a positive, finite number of seconds, got '") + value + "'"),
-              std::string::npos)
+    EXPECT_NE(
+        r.output.find(std::string("--duration: expected a positive, finite number of seconds, got '") + value + "'"),
+        std::string::npos)
         << r.output;
   }
   const Result plus = RunProgram("--duration +0.01 --no-video -q -o '" + test_support::TestTempDir() + "'");
@@ -48,7 +49,8 @@ TEST(CommandLine, OneJobPerCall) {
   const std::string log = std::string(FORCESIM_SOURCE_DIR) + "/tests/fuzz/corpus/sensor_log/header_only.csv";
   for (const std::string& arguments :
        {"--offline '" + log + "' scenarios/default.yaml", "--offline '" + log + "' --set duration=1",
-        std::string("--sweep scenarios/sweeps/impedance_stiffness.yaml --collect scenarios/sweeps/impedance_stiffness.yaml"),
+        std::string(
+            "--sweep scenarios/sweeps/impedance_stiffness.yaml --collect scenarios/sweeps/impedance_stiffness.yaml"),
         std::string("--sweep scenarios/sweeps/impedance_stiffness.yaml scenarios/default.yaml")}) {
     const Result r = RunProgram(arguments);
     EXPECT_NE(r.status, 0) << arguments;
@@ -71,10 +73,11 @@ TEST(CommandLine, TheHelpsExampleRunsAndSettingBelowATextExplains) {
   ASSERT_EQ(help.status, 0);
   ASSERT_NE(help.output.find("--set 'noise={preset: realistic, seed: 3}'"), std::string::npos) << help.output;
   const Result run = RunProgram("--set 'noise={preset: realistic, seed: 3}' --duration 0.01 --no-video -q -o '" +
-                         test_support::TestTempDir() + "'");
+                                test_support::TestTempDir() + "'");
   EXPECT_EQ(run.status, 0) << run.output;
   EXPECT_NE(run.output.find("noise           realistic (seed 3)"), std::string::npos) << run.output;
-  const Result below = RunProgram("--set noise.seed=3 --duration 0.01 --no-video -q -o '" + test_support::TestTempDir() + "'");
+  const Result below =
+      RunProgram("--set noise.seed=3 --duration 0.01 --no-video -q -o '" + test_support::TestTempDir() + "'");
   EXPECT_EQ(below.status, 2) << below.output;
   EXPECT_NE(below.output.find("noise is 'ideal', not a map; expected no field 'seed' below it (set the whole field "
                               "instead, e.g. noise={..., seed: ...})"),
@@ -88,7 +91,8 @@ TEST(CommandLine, AShortenedRunSaysWhatItCutOff) {
   const std::string out = test_support::TestTempDir() + "short";
   const Result r = RunProgram("--duration 0.05 --no-video -q -o '" + out + "'");
   ASSERT_EQ(r.status, 0) << r.output;
-  EXPECT_NE(r.output.find("pushes          1 (1 starting after the end of the run: not applied)"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("pushes          1 (1 starting after the end of the run: not applied)"), std::string::npos)
+      << r.output;
   EXPECT_NE(r.output.find("joint torque error [N m]   not graded"), std::string::npos) << r.output;
   const size_t limb = r.output.find("left arm mean");
   ASSERT_NE(limb, std::string::npos) << r.output;
@@ -97,12 +101,14 @@ TEST(CommandLine, AShortenedRunSaysWhatItCutOff) {
   EXPECT_NE(metrics.find("run.completed,1"), std::string::npos) << metrics;
   EXPECT_EQ(metrics.find("estimator.joint_torque_rms"), std::string::npos) << metrics;  // not a perfect 0
   // a contact detector whose calibration window (1 s) the run does not reach: no threshold, no grade
-  const Result table = RunProgram("scenarios/table_contact.yaml --duration 0.2 --no-video --no-plots -q -o '" + out + "'");
+  const Result table =
+      RunProgram("scenarios/table_contact.yaml --duration 0.2 --no-video --no-plots -q -o '" + out + "'");
   ASSERT_EQ(table.status, 0) << table.output;
   EXPECT_NE(table.output.find("not calibrated: the run ended within the calibration time (1.000 s"), std::string::npos)
       << table.output;
   EXPECT_EQ(table.output.find("l_arm_ft               0.000"), std::string::npos) << table.output;
-  EXPECT_EQ(test_support::ReadFile(out + "/table_contact/metrics.csv").find("contact.l_arm_ft.threshold"), std::string::npos);
+  EXPECT_EQ(test_support::ReadFile(out + "/table_contact/metrics.csv").find("contact.l_arm_ft.threshold"),
+            std::string::npos);
 }
 
 }  // namespace

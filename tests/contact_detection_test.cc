@@ -2,14 +2,13 @@
 // free motion no false positive at eta = 6 x the no-contact RMS of the start-up second; a 7.2 N push
 // on the hand is detected within 20 ms and released within 50 ms; a pure couple is seen only by the
 // full-wrench residual.
-#include "estimator/contact_detector.h"
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <random>
 
+#include "estimator/contact_detector.h"
 #include "scenarios/observers/contact_detection_observer.h"
 #include "scenarios/runner.h"
 #include "scenarios/scenario.h"
@@ -27,10 +26,13 @@ Scenario DefaultWithDetection(double duration, bool push) {
   return s;
 }
 
-int Sensor(const Session& session, const std::string& name) { return session.estimator_model().FindForceTorqueSensor(name); }
+int Sensor(const Session& session, const std::string& name) {
+  return session.estimator_model().FindForceTorqueSensor(name);
+}
 
 TEST(ContactDetection, NoFalsePositiveOverTenSecondsOfFreeMotion) {
-  for (const auto residual : {estimator::ContactDetectorSettings::Residual::kForce, estimator::ContactDetectorSettings::Residual::kWrench}) {
+  for (const auto residual :
+       {estimator::ContactDetectorSettings::Residual::kForce, estimator::ContactDetectorSettings::Residual::kWrench}) {
     Scenario s = DefaultWithDetection(10.0, false);
     s.contact_detector.residual = residual;
     Session session(s);
@@ -71,7 +73,8 @@ TEST(ContactDetection, TheWrenchResidualSeesACoupleTheForceResidualMisses) {
   auto grade_couple = [](estimator::ContactDetectorSettings::Residual residual) {
     Scenario s = DefaultWithDetection(5.0, true);
     s.pushes[0].force_world = Eigen::Vector3d::Zero();
-    s.pushes[0].torque_world = Eigen::Vector3d(0.0, 1.5, 0.0);  // [N m], world frame: a twist of the hand (0.8 N m stays below eta: residual 4.7)
+    s.pushes[0].torque_world = Eigen::Vector3d(
+        0.0, 1.5, 0.0);  // [N m], world frame: a twist of the hand (0.8 N m stays below eta: residual 4.7)
     s.contact_detector.residual = residual;
     Session session(s);
     ContactDetectionObserver grading(session);
@@ -113,7 +116,7 @@ TEST(ContactDetection, TheWrenchResidualIsStationaryOnStationaryNoise) {
     ASSERT_FALSE(detector.contact()[0]) << k;
   }
   EXPECT_NEAR(std::sqrt(sum_squares / late), 1.0, 0.05);  // 50 to 100 s after the start
-  EXPECT_LT(worst, 3.5);  // sqrt(chi^2_6 / 6) beyond 3.5 has a probability of 1e-15
+  EXPECT_LT(worst, 3.5);                                  // sqrt(chi^2_6 / 6) beyond 3.5 has a probability of 1e-15
 }
 
 TEST(ContactDetection, BadSettingsAreRejected) {

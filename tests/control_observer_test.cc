@@ -55,7 +55,8 @@ trajectory:
   - {joint: torso_yaw, type: sine, amplitude: 0.2, frequency: 0.5}
 pushes:
   - {link: l_hand, point: [0.06, 0.0, -0.01], force: [0.0, 4.0, -6.0], start: 0.5, duration: 10}
-)", "<test>", ""));
+)",
+                                   "<test>", ""));
   ControlObserver observer(session, dir, 1, false);
   RunSession(session, {&observer});
 
@@ -116,7 +117,8 @@ pushes:
     }
   }
   // The impedance at rest: tau_d equals the virtual torque it saw; the position law tracks no torque.
-  EXPECT_NEAR(control.at("tau_desired.l_shoulder_pitch").back(), control.at("tau_hat_seen.l_shoulder_pitch").back(), 0.05);
+  EXPECT_NEAR(control.at("tau_desired.l_shoulder_pitch").back(), control.at("tau_hat_seen.l_shoulder_pitch").back(),
+              0.05);
   EXPECT_TRUE(std::isfinite(control.at("tau_desired.l_shoulder_pitch").back()));
   EXPECT_TRUE(std::isnan(control.at("tau_desired.torso_pitch").back()));
   EXPECT_EQ(control.at("fallback.l_elbow").back(), 0.0);
@@ -130,7 +132,8 @@ pushes:
     }
   EXPECT_EQ(xi.back(), 1.0);
   // The duty per motor is what the session commanded last.
-  EXPECT_EQ(control.at("duty." + session.simulator().motors().motor_names()[0]).back(), session.command().motor_duty(0));
+  EXPECT_EQ(control.at("duty." + session.simulator().motors().motor_names()[0]).back(),
+            session.command().motor_duty(0));
 }
 
 }  // namespace

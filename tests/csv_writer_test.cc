@@ -28,8 +28,9 @@ TEST(CsvWriter, RowsReadBackBitForBitAcrossBlocks) {
   const std::string path = test_support::TestTempDir() + "numbers.csv";
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> uniform(-1e3, 1e3);
-  const std::vector<double> special = {0.0, -0.0, 1e-310, -4.9e-324, std::numeric_limits<double>::max(),
-                                       std::numeric_limits<double>::min(), 0.1, 1.0 / 3, 2.5e-7, -123456789.125};
+  const std::vector<double> special = {
+      0.0, -0.0,    1e-310, -4.9e-324,     std::numeric_limits<double>::max(), std::numeric_limits<double>::min(),
+      0.1, 1.0 / 3, 2.5e-7, -123456789.125};
   constexpr int kRows = 20000;  // 100000 fields: several of the writer's blocks
   std::vector<std::vector<double>> rows;
   {

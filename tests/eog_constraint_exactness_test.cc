@@ -8,7 +8,6 @@
 //  - the robot on its pole with its left leg swung across into the right one: a contact between
 //    two sub-graphs (the lower legs), felt by the skin on both links.
 #include <gtest/gtest.h>
-
 #include <mujoco/mujoco.h>
 
 #include <algorithm>
@@ -58,7 +57,8 @@ ConstraintCounts RunCounting(Session& session, GradingObserver& grading, const s
   return counts;
 }
 
-void ExpectExact(const Session& session, const GradingObserver& grading, const std::vector<std::string>& contact_subgraphs) {
+void ExpectExact(const Session& session, const GradingObserver& grading,
+                 const std::vector<std::string>& contact_subgraphs) {
   const EstimateGrader& grader = grading.grader();
   EXPECT_LT(grader.joint_torque_max_abs_error(), kExact) << "N m";
   std::cout << "worst joint-torque error " << grader.joint_torque_max_abs_error() << " N m\n";
@@ -71,7 +71,8 @@ void ExpectExact(const Session& session, const GradingObserver& grading, const s
     const SixAxisStatistics& e = grader.external_error(g);
     EXPECT_GT(e.count(), 100) << name << ": too few ticks with exactly one contact";
     EXPECT_LT(e.max_abs().maxCoeff(), kExact) << name;
-    std::cout << name << ": worst external-wrench error " << e.max_abs().maxCoeff() << " over " << e.count() << " ticks\n";
+    std::cout << name << ": worst external-wrench error " << e.max_abs().maxCoeff() << " over " << e.count()
+              << " ticks\n";
   }
 }
 
@@ -93,13 +94,14 @@ TEST(EogConstraintExactness, StandingOnBothFeetWithAnElbowAtItsLimit) {
 
 TEST(EogConstraintExactness, ASelfContactBetweenTheLegs) {
   // l_hip_roll toward -0.8 rad swings the left leg across: the lower legs press on each other
-  const Scenario s = LoadScenarioFile(kScenarios + "yoga_realistic.yaml",
-                                      {{"noise", "ideal"},
-                                       {"estimator.derivatives", "exact"},
-                                       {"estimator.ft_offset_calibration", "false"},
-                                       {"duration", "2.0"},
-                                       {"trajectory_start", "0"},
-                                       {"trajectory", "[{joint: l_hip_roll, type: waypoints, points: [[1.0, -0.8]]}]"}});
+  const Scenario s =
+      LoadScenarioFile(kScenarios + "yoga_realistic.yaml",
+                       {{"noise", "ideal"},
+                        {"estimator.derivatives", "exact"},
+                        {"estimator.ft_offset_calibration", "false"},
+                        {"duration", "2.0"},
+                        {"trajectory_start", "0"},
+                        {"trajectory", "[{joint: l_hip_roll, type: waypoints, points: [[1.0, -0.8]]}]"}});
   Session session(s);
   GradingObserver grading(session);
   const ConstraintCounts counts = RunCounting(session, grading, "");
@@ -109,7 +111,7 @@ TEST(EogConstraintExactness, ASelfContactBetweenTheLegs) {
   const int l = session.layout().FindLink("l_lower_leg"), r = session.layout().FindLink("r_lower_leg");
   EXPECT_TRUE(truth.external[l].active && truth.external[r].active);
   EXPECT_GT(truth.external[l].wrench_at_point_in_world.force.norm(), 1.0);  // they press [N]
-  ExpectExact(session, grading, {"l_sole", "r_sole"});  // the legs' sub-graphs
+  ExpectExact(session, grading, {"l_sole", "r_sole"});                      // the legs' sub-graphs
 }
 
 }  // namespace

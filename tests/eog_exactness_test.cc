@@ -15,8 +15,8 @@
 #include "sim/ground_truth.h"
 #include "sim/mujoco_eigen.h"
 #include "sim/simulator.h"
-#include "tests/support/random_state.h"
 #include "tests/support/icub.h"
+#include "tests/support/random_state.h"
 
 namespace forcesim {
 namespace {
@@ -54,7 +54,8 @@ TEST_P(EogExactness, TorquesAndWrenchesEqualSimulatorTruth) {
   // Links of each sub-graph, as candidates for the random push.
   std::vector<std::vector<int>> links_of_subgraph(model.subgraphs().size());
   for (int l = 0; l < layout.num_links(); ++l)
-    links_of_subgraph[model.nodes()[model.link_frames()[maps.estimator_link_of_sim_link[l]].node].subgraph].push_back(l);
+    links_of_subgraph[model.nodes()[model.link_frames()[maps.estimator_link_of_sim_link[l]].node].subgraph].push_back(
+        l);
   const int central = model.nodes()[model.link_frames()[model.FindLink("root_link")].node].subgraph;
 
   std::mt19937_64 rng(fixed_base ? 101 : 202);
@@ -100,8 +101,10 @@ TEST_P(EogExactness, TorquesAndWrenchesEqualSimulatorTruth) {
     for (size_t i = 0; i < model.ft_sensors().size(); ++i) {
       if (pushed_link[model.ft_sensors()[i].child_subgraph] >= 0) continue;
       ++predictions_checked;
-      ASSERT_LT((data.predicted_ft[i].force - measurements.ft[i].force).norm(), kTolerance) << model.ft_sensors()[i].name;
-      ASSERT_LT((data.predicted_ft[i].torque - measurements.ft[i].torque).norm(), kTolerance) << model.ft_sensors()[i].name;
+      ASSERT_LT((data.predicted_ft[i].force - measurements.ft[i].force).norm(), kTolerance)
+          << model.ft_sensors()[i].name;
+      ASSERT_LT((data.predicted_ft[i].torque - measurements.ft[i].torque).norm(), kTolerance)
+          << model.ft_sensors()[i].name;
     }
 
     // Virtual joint torques and internal wrenches at every joint.
@@ -132,8 +135,8 @@ TEST_P(EogExactness, TorquesAndWrenchesEqualSimulatorTruth) {
         // fixed base, central: the unknown at root_link's origin is the pole's wrench on the robot
         ASSERT_FALSE(est.contact);
         const int root = layout.root_body;
-        const Wrench pole_world =
-            sim::ComBasedToWrenchAt(m, sim.data(), root, sim.data()->cfrc_int + 6 * root, sim::BodyPosition(sim.data(), root));
+        const Wrench pole_world = sim::ComBasedToWrenchAt(m, sim.data(), root, sim.data()->cfrc_int + 6 * root,
+                                                          sim::BodyPosition(sim.data(), root));
         const Wrench pole = ExpressIn(sim::BodyRotation(sim.data(), root), pole_world);
         ASSERT_LT((est.wrench_at_point_in_link.force - pole.force).norm(), kTolerance);
         ASSERT_LT((est.wrench_at_point_in_link.torque - pole.torque).norm(), kTolerance);

@@ -3,19 +3,18 @@
 // squares, and two negative controls: a wrong mass and a contact on the wrong link.
 #include <gtest/gtest.h>
 
-#include "estimator/contact_least_squares.h"
-#include "estimator/jacobian_transpose.h"
-#include "scenarios/model_errors.h"
-
 #include <cmath>
 #include <random>
 
+#include "estimator/contact_least_squares.h"
+#include "estimator/jacobian_transpose.h"
 #include "estimator/whole_body_estimator.h"
 #include "scenarios/estimator_bridge.h"
+#include "scenarios/model_errors.h"
 #include "sim/mujoco_eigen.h"
 #include "sim/simulator.h"
-#include "tests/support/random_state.h"
 #include "tests/support/icub.h"
+#include "tests/support/random_state.h"
 
 namespace forcesim {
 namespace {
@@ -25,9 +24,10 @@ const std::string kModels = FORCESIM_MODELS_DIR;
 struct Rig {
   explicit Rig(const std::string& scene, bool fixed_base_kinematics, const RobotDescription& description)
       : sim(kModels + scene),
-        model(description, test_support::IcubEstimatorOptions(
-                               fixed_base_kinematics,
-                               sim::BodyRotation(sim.data(), sim.layout().root_body).transpose() * Eigen::Vector3d(0, 0, -9.81))),
+        model(description,
+              test_support::IcubEstimatorOptions(
+                  fixed_base_kinematics,
+                  sim::BodyRotation(sim.data(), sim.layout().root_body).transpose() * Eigen::Vector3d(0, 0, -9.81))),
         map(model, sim.layout()),
         estimator(model, estimator::EstimatorSettings{}) {}
   explicit Rig(const std::string& scene, bool fixed_base_kinematics)
@@ -103,7 +103,8 @@ TEST(EogIdentities, TorquesUnderAPushAreTorquesWithoutItMinusJacobianTransposeWr
     const Eigen::Matrix3d R_world_link = sim::BodyRotation(d.get(), body);
     Eigen::VectorXd jt_w_model;
     estimator::JacobianTransposeWrench(rig.model, rig.estimator.data(), rig.model.FindLink(link), point,
-                                       {R_world_link.transpose() * force, R_world_link.transpose() * torque}, jt_w_model);
+                                       {R_world_link.transpose() * force, R_world_link.transpose() * torque},
+                                       jt_w_model);
     for (int k = 0; k < layout.num_joints(); ++k) {
       const int dof = layout.joint_dof_adr[k];
       const double tau_0 = d->qfrc_inverse[dof] + d->qfrc_passive[dof] - m->dof_armature[dof] * d->qacc[dof];
@@ -183,7 +184,8 @@ TEST(EogIdentities, ACoupleAboutTheLineBetweenTwoContactsIsTheResidualInNewtons)
     const double couple = 0.5 + trial * 0.1;  // [N m] about the line
     rig.sim.ClearPushes();
     rig.sim.AddPush(MakePush("l_forearm", p1, {2, -3, 4}, Eigen::Vector3d::Zero(), rig.sim.time()));
-    rig.sim.AddPush(MakePush("l_hand", p2, {-1, 5, 2}, couple * line + Eigen::Vector3d(0.3, 0, 0).cross(line), rig.sim.time()));
+    rig.sim.AddPush(
+        MakePush("l_hand", p2, {-1, 5, 2}, couple * line + Eigen::Vector3d(0.3, 0, 0).cross(line), rig.sim.time()));
     rig.sim.Tick();
     rig.Estimate();
     const estimator::SubgraphEstimate& e = rig.estimator.data().subgraphs[rig.SubgraphOf("l_hand")];
@@ -204,7 +206,8 @@ TEST(EogIdentities, ContactOnTheWrongLinkChangesTheEstimate) {
   const auto& truth = rig.sim.truth();
   auto torque_error = [&](const std::string& joint) {
     const int j = rig.model.FindJoint(joint);
-    return std::abs(rig.estimator.data().joint_torques(j) - truth.joint_torque(rig.map.sim_joint_of_estimator_joint[j]));
+    return std::abs(rig.estimator.data().joint_torques(j) -
+                    truth.joint_torque(rig.map.sim_joint_of_estimator_joint[j]));
   };
   for (const char* j : {"l_shoulder_pitch", "l_elbow", "l_wrist_prosup", "l_wrist_pitch", "l_wrist_yaw"})
     EXPECT_LT(torque_error(j), 1e-8) << j;
@@ -290,7 +293,8 @@ TEST(EogIdentities, ModelErrorsOfAScenarioShowInThePredictionAsStatics) {
       Eigen::Vector3d force_error = Eigen::Vector3d::Zero(), torque_error = Eigen::Vector3d::Zero();
       if (name == "l_arm_ft") {
         const Eigen::Matrix3d R_sensor = sim::Mat3(rig.sim.data()->site_xmat + 9 * layout.ft[sim_ft].site);
-        const Eigen::Matrix3d R_forearm = sim::BodyRotation(rig.sim.data(), layout.link_body[layout.FindLink("l_forearm")]);
+        const Eigen::Matrix3d R_forearm =
+            sim::BodyRotation(rig.sim.data(), layout.link_body[layout.FindLink("l_forearm")]);
         const Eigen::Vector3d weight(0, 0, -forearm_mass * 9.81);
         if (settings == &com) torque_error = R_sensor.transpose() * (R_forearm * shift).cross(weight);
         if (settings == &mass) force_error = R_sensor.transpose() * (0.1 * weight);

@@ -13,7 +13,6 @@
 #include "estimator/eog_data.h"
 #include "estimator/kinematic_pass.h"
 #include "estimator/wrench_pass.h"
-
 #include "tests/support/files.h"
 #include "tests/support/icub.h"
 
@@ -67,10 +66,8 @@ TEST(EogModel, IcubGraphHasFiveSubgraphsCutAtTheProximalSensors) {
   EXPECT_EQ(model.kinematic_order().size(), 37u);
   EXPECT_EQ(model.kinematic_order()[0].node, model.source_node());
   // Default unknowns: hands and soles on the limbs, root_link for the centre.
-  const std::map<std::string, std::string> default_of_sensor = {{"l_arm_ft", "l_hand_dh_frame"},
-                                                                {"r_arm_ft", "r_hand_dh_frame"},
-                                                                {"l_leg_ft", "l_sole"},
-                                                                {"r_leg_ft", "r_sole"}};
+  const std::map<std::string, std::string> default_of_sensor = {
+      {"l_arm_ft", "l_hand_dh_frame"}, {"r_arm_ft", "r_hand_dh_frame"}, {"l_leg_ft", "l_sole"}, {"r_leg_ft", "r_sole"}};
   for (const auto& s : model.ft_sensors()) {
     const EogSubgraph& limb = model.subgraphs()[s.child_subgraph];
     EXPECT_EQ(limb.default_link, default_of_sensor.at(s.name)) << s.name;
@@ -78,7 +75,8 @@ TEST(EogModel, IcubGraphHasFiveSubgraphsCutAtTheProximalSensors) {
     EXPECT_EQ(model.subgraphs()[s.parent_subgraph].default_link, "root_link");
   }
   // The hand frame sits 0.0625 m along the hand's x axis (iKin's end-effector), in the hand node.
-  const EogSubgraph& left_arm = model.subgraphs()[model.ft_sensors()[model.FindForceTorqueSensor("l_arm_ft")].child_subgraph];
+  const EogSubgraph& left_arm =
+      model.subgraphs()[model.ft_sensors()[model.FindForceTorqueSensor("l_arm_ft")].child_subgraph];
   EXPECT_EQ(model.nodes()[left_arm.default_node].name, "l_hand");
   EXPECT_NEAR(left_arm.default_point_in_node.x(), 0.0625, 1e-12);
 }
@@ -96,7 +94,8 @@ std::string SmallRobot(const std::string& extra = "") {
   <joint name="j2" type="revolute"><parent link="b"/><child link="c"/><origin xyz="0 0 0.2"/><axis xyz="0 1 0"/><limit lower="-3" upper="3" effort="10" velocity="1"/></joint>
   <joint name="tipj" type="fixed"><parent link="c"/><child link="tip"/><origin xyz="0.4 0 0"/></joint>
   <sensor name="ft" type="force_torque"><parent joint="ft"/><force_torque><frame>child</frame><measure_direction>child_to_parent</measure_direction></force_torque></sensor>
-)" + extra + "</robot>";
+)" + extra +
+         "</robot>";
 }
 
 std::string Write(const std::string& text, const std::string& name = "small.urdf") {
@@ -201,8 +200,10 @@ TEST(EogModel, SensorFramesAndDirectionsAreHonoured) {
   o.base_link = "base";
   o.default_contacts = {{"tip", {0, 0, 0}}};
   const EogModel reference(LoadRobotDescription(Write(SmallRobot(), "ft_child.urdf")), o);
-  const EogModel parent_frame(LoadRobotDescription(Write(small_with_sensor("parent", "parent_to_child"), "ft_parent.urdf")), o);
-  ASSERT_NEAR((parent_frame.ft_sensors()[0].X_child_sensor.translation() - Eigen::Vector3d(0, 0, -0.2)).norm(), 0, 1e-15);
+  const EogModel parent_frame(
+      LoadRobotDescription(Write(small_with_sensor("parent", "parent_to_child"), "ft_parent.urdf")), o);
+  ASSERT_NEAR((parent_frame.ft_sensors()[0].X_child_sensor.translation() - Eigen::Vector3d(0, 0, -0.2)).norm(), 0,
+              1e-15);
   EXPECT_EQ(parent_frame.ft_sensors()[0].direction, FtMeasureDirection::kParentToChild);
   EogMeasurements m_ref(reference), m_par(parent_frame);
   m_ref.q << 0.3, -0.7;
@@ -223,11 +224,16 @@ TEST(EogModel, SensorFramesAndDirectionsAreHonoured) {
   ComputeWrenches(parent_frame, m_par, d_par);
   for (int j = 0; j < 2; ++j) EXPECT_NEAR(d_par.joint_torques(j), d_ref.joint_torques(j), 1e-12);
   for (size_t g = 0; g < 2; ++g) {
-    EXPECT_LT((d_par.subgraphs[g].wrench_at_point_in_link.force - d_ref.subgraphs[g].wrench_at_point_in_link.force).norm(), 1e-12);
-    EXPECT_LT((d_par.subgraphs[g].wrench_at_point_in_link.torque - d_ref.subgraphs[g].wrench_at_point_in_link.torque).norm(), 1e-12);
+    EXPECT_LT(
+        (d_par.subgraphs[g].wrench_at_point_in_link.force - d_ref.subgraphs[g].wrench_at_point_in_link.force).norm(),
+        1e-12);
+    EXPECT_LT(
+        (d_par.subgraphs[g].wrench_at_point_in_link.torque - d_ref.subgraphs[g].wrench_at_point_in_link.torque).norm(),
+        1e-12);
   }
   // and a child_to_parent reading must not give the same numbers if declared parent_to_child
-  const EogModel flipped(LoadRobotDescription(Write(small_with_sensor("child", "parent_to_child"), "ft_flipped.urdf")), o);
+  const EogModel flipped(LoadRobotDescription(Write(small_with_sensor("child", "parent_to_child"), "ft_flipped.urdf")),
+                         o);
   EogMeasurements m_flip(flipped);
   m_flip.q = m_ref.q;
   m_flip.dq = m_ref.dq;

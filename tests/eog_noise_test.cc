@@ -12,7 +12,6 @@
 #include "scenarios/runner.h"
 #include "scenarios/scenario.h"
 #include "scenarios/session.h"
-
 #include "tests/support/files.h"
 
 namespace forcesim::scenarios {
@@ -195,7 +194,8 @@ controllers:
 // soles touched through the whole calibration, so the legs' sensors are left uncalibrated (their
 // ground reaction is no offset) while the arms' offsets are found.
 TEST(EogNoise, SensorsWhoseLimbTouchesSomethingAreNotCalibrated) {
-  const Scenario s = LoadScenarioFile(std::string(FORCESIM_SOURCE_DIR) + "/scenarios/stand_push.yaml", {{"duration", "0.3"}});
+  const Scenario s =
+      LoadScenarioFile(std::string(FORCESIM_SOURCE_DIR) + "/scenarios/stand_push.yaml", {{"duration", "0.3"}});
   ASSERT_EQ(s.estimator.ft_offset_calibration_samples, 10);
   Session session(s);
   session.Reset();
@@ -208,7 +208,8 @@ TEST(EogNoise, SensorsWhoseLimbTouchesSomethingAreNotCalibrated) {
     const std::string& name = model.ft_sensors()[i].name;
     const bool leg = name.find("leg") != std::string::npos;
     EXPECT_EQ(calibration->samples_used(static_cast<int>(i)), leg ? 0 : 10) << name;
-    const sim::Wrench truth = session.simulator().noise().ForceTorqueOffset(session.estimator_map().sim_ft_of_estimator_ft[i], 0.03);
+    const sim::Wrench truth =
+        session.simulator().noise().ForceTorqueOffset(session.estimator_map().sim_ft_of_estimator_ft[i], 0.03);
     const double error = (calibration->offsets()[i].force - truth.force).norm();
     if (leg) {
       EXPECT_EQ(calibration->offsets()[i].force.norm(), 0.0) << name;

@@ -1,19 +1,19 @@
 // What a run writes and grades of its estimates: the grader's arithmetic on crafted estimates
 // (torque errors are averaged over the ticks in which each torque was determined; several contacts
 // leave some undetermined, NaN), and the least squares of two contacts in the CSV files.
+#include "scenarios/estimate_grading.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
 #include <map>
 
-#include "tests/support/files.h"
-
 #include "scenarios/csv_reader.h"
-#include "scenarios/estimate_grading.h"
 #include "scenarios/runner.h"
 #include "scenarios/scenario.h"
 #include "scenarios/session.h"
+#include "tests/support/files.h"
 
 namespace forcesim::scenarios {
 namespace {

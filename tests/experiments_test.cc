@@ -30,7 +30,8 @@ const std::string kScenarios = std::string(FORCESIM_SOURCE_DIR) + "/scenarios/";
 
 TEST(Experiments, APushOnTheUpperArmIsEstimatedAsWellAsOneOnTheHand) {
   for (const char* link : {"l_upper_arm", "l_forearm", "l_hand"}) {
-    const Scenario s = LoadScenarioFile(kScenarios + "arm_pushes.yaml", {{"pushes[0].link", link}, {"duration", "2.0"}});
+    const Scenario s =
+        LoadScenarioFile(kScenarios + "arm_pushes.yaml", {{"pushes[0].link", link}, {"duration", "2.0"}});
     Session session(s);
     GradingObserver grading(session);
     RunSession(session, {&grading});
@@ -47,14 +48,14 @@ TEST(Experiments, APushOnTheUpperArmIsEstimatedAsWellAsOneOnTheHand) {
 
 TEST(Experiments, GravityCompensationRemovesMostOfTheImpedancesSag) {
   auto final_errors = [](const char* gravity_compensation) {
-    const Scenario s = LoadScenarioFile(
-        kScenarios + "impedance_gravity.yaml",
-        {{"duration", "5.0"},
-         {"controllers[0].gains.gravity_compensation", gravity_compensation},
-         {"trajectory", "[{joint: r_shoulder_pitch, type: waypoints, points: [[1.5, -0.5236]]}, "
-                        "{joint: r_shoulder_roll, type: waypoints, points: [[1.5, 0.6458]]}, "
-                        "{joint: r_shoulder_yaw, type: waypoints, points: [[1.5, 0.1047]]}, "
-                        "{joint: r_elbow, type: waypoints, points: [[1.5, 1.2741]]}]"}});
+    const Scenario s = LoadScenarioFile(kScenarios + "impedance_gravity.yaml",
+                                        {{"duration", "5.0"},
+                                         {"controllers[0].gains.gravity_compensation", gravity_compensation},
+                                         {"trajectory",
+                                          "[{joint: r_shoulder_pitch, type: waypoints, points: [[1.5, -0.5236]]}, "
+                                          "{joint: r_shoulder_roll, type: waypoints, points: [[1.5, 0.6458]]}, "
+                                          "{joint: r_shoulder_yaw, type: waypoints, points: [[1.5, 0.1047]]}, "
+                                          "{joint: r_elbow, type: waypoints, points: [[1.5, 1.2741]]}]"}});
     Session session(s);
     ControlObserver control(session, "", 1, false);
     RunSession(session, {&control});
@@ -64,7 +65,7 @@ TEST(Experiments, GravityCompensationRemovesMostOfTheImpedancesSag) {
   };
   const auto without = final_errors("0"), with = final_errors("1");
   for (const char* joint : {"r_shoulder_pitch", "r_elbow"}) {
-    EXPECT_GT(without.at(joint), 0.02) << joint;                 // tau_g / K_d: degrees
+    EXPECT_GT(without.at(joint), 0.02) << joint;                  // tau_g / K_d: degrees
     EXPECT_LT(with.at(joint), 0.3 * without.at(joint)) << joint;  // down to the friction band
   }
 }
@@ -88,8 +89,9 @@ std::map<std::string, double> TrackingRms(const std::vector<ScenarioOverride>& o
 TEST(Experiments, TrackingImprovesWithTheStiffnessAndWithTheIntegral) {
   const auto soft = TrackingRms({{"controllers[0].gains.stiffness", "5.73"}, {"controllers[0].gains.ki", "0"}});
   const auto stiff = TrackingRms({{"controllers[0].gains.stiffness", "34.4"}, {"controllers[0].gains.ki", "0"}});
-  const auto soft_integral = TrackingRms({{"controllers[0].gains.stiffness", "5.73"}, {"controllers[0].gains.ki", "5"}});
-  for (const char* joint : {"r_shoulder_pitch", "r_elbow"}) {  // the two that move
+  const auto soft_integral =
+      TrackingRms({{"controllers[0].gains.stiffness", "5.73"}, {"controllers[0].gains.ki", "5"}});
+  for (const char* joint : {"r_shoulder_pitch", "r_elbow"}) {   // the two that move
     EXPECT_GT(soft.at(joint), 1.0) << joint;                    // degrees of lag at 0.1 N m/deg
     EXPECT_LT(stiff.at(joint), 0.4 * soft.at(joint)) << joint;  // six times stiffer
     EXPECT_LT(soft_integral.at(joint), 0.4 * soft.at(joint)) << joint;
@@ -141,7 +143,7 @@ TEST(Experiments, TheHandOnTheTableIsDetectedAtTheArmsSensorOnly) {
       EXPECT_EQ(g.detected_onsets, g.onsets);
       EXPECT_LE(g.worst_onset_latency, 0.05);  // [s]: five updates of the 10 ms observer
       EXPECT_LE(g.worst_offset_latency, 0.1);
-      EXPECT_LT(g.missed_seconds, 0.1);  // of about 2.7 s of contact
+      EXPECT_LT(g.missed_seconds, 0.1);          // of about 2.7 s of contact
       EXPECT_LT(g.false_positive_seconds, 0.5);  // the fast lift before the touch
     } else {
       EXPECT_EQ(g.onsets, 0) << sensors[i].name;
@@ -169,7 +171,7 @@ TEST(Experiments, TheExternalPalmSensorAndTheEstimateAgree) {
   for (size_t k = 0; k < palm.chain_joints().size(); ++k) {
     const std::string& joint = model.joint_names()[palm.chain_joints()[k]];
     if (joint != "l_shoulder_pitch" && joint != "l_shoulder_roll" && joint != "l_elbow") continue;
-    EXPECT_GT(palm.torque_largest()[k], 0.3) << joint;  // the stimuli load it
+    EXPECT_GT(palm.torque_largest()[k], 0.3) << joint;           // the stimuli load it
     EXPECT_LT(rms[k], 0.3 * palm.torque_largest()[k]) << joint;  // measured 7-9 %
     ++checked;
   }
@@ -196,13 +198,13 @@ TEST(Experiments, CrawlingMakesAndBreaksContactsOnEveryLimbAndTheEstimatesFollow
   EXPECT_EQ(exact.at("root_link").updates_by_contacts[1] + exact.at("root_link").updates_by_contacts[2], 0);
   for (const std::string& limb : limbs) {
     const auto& g = exact.at(limb);
-    EXPECT_GE(g.onsets, 2) << limb;                     // lifted and put down twice
-    EXPECT_LE(g.onsets, 6) << limb;                     // and a few bounces of 10-30 ms, no chatter
-    EXPECT_GE(g.updates_by_contacts[0], 20) << limb;    // at least 0.2 s off the floor
-    EXPECT_GE(g.updates_by_contacts[1], 400) << limb;   // [10 ms updates]
+    EXPECT_GE(g.onsets, 2) << limb;                    // lifted and put down twice
+    EXPECT_LE(g.onsets, 6) << limb;                    // and a few bounces of 10-30 ms, no chatter
+    EXPECT_GE(g.updates_by_contacts[0], 20) << limb;   // at least 0.2 s off the floor
+    EXPECT_GE(g.updates_by_contacts[1], 400) << limb;  // [10 ms updates]
     EXPECT_LT(g.skin_truth_mismatch, 10) << limb;
-    EXPECT_GT(g.TrueForceRms(), 30.0) << limb;          // [N]: the limb carries weight
-    EXPECT_LT(g.OneContactErrorRms(), 1e-6) << limb;    // [N]
+    EXPECT_GT(g.TrueForceRms(), 30.0) << limb;        // [N]: the limb carries weight
+    EXPECT_LT(g.OneContactErrorRms(), 1e-6) << limb;  // [N]
   }
   const auto& leg = exact.at("l_sole");
   EXPECT_GE(leg.updates_by_contacts[2], 50);  // knee and toes together for 0.5 s or more
@@ -210,7 +212,8 @@ TEST(Experiments, CrawlingMakesAndBreaksContactsOnEveryLimbAndTheEstimatesFollow
   EXPECT_EQ(leg.graded_several, leg.updates_by_contacts[2]);
   EXPECT_NEAR(leg.rank_sum / static_cast<double>(leg.graded_several), 5.0, 1e-12);  // of 6 unknowns
   EXPECT_GT(leg.PerContactErrorRms(), 0.3);  // [N]: each force is not the true one
-  for (const char* limb : {"r_sole", "l_hand_dh_frame", "r_hand_dh_frame"}) EXPECT_EQ(exact.at(limb).updates_by_contacts[2], 0);
+  for (const char* limb : {"r_sole", "l_hand_dh_frame", "r_hand_dh_frame"})
+    EXPECT_EQ(exact.at(limb).updates_by_contacts[2], 0);
 
   auto realistic = run({});
   for (const std::string& limb : limbs) {
@@ -246,7 +249,8 @@ TEST(Experiments, TheImpedancesMeasuredStiffnessFollowsTheDesiredOne) {
     ASSERT_EQ(phases.size(), 3u) << joint;
     for (int k = 0; k < 2; ++k) {
       ASSERT_TRUE(phases[k].fit.valid) << joint;
-      EXPECT_NEAR(phases[k].fit.slope, phases[k].desired_stiffness, 0.3 * phases[k].desired_stiffness) << joint << " " << k;
+      EXPECT_NEAR(phases[k].fit.slope, phases[k].desired_stiffness, 0.3 * phases[k].desired_stiffness)
+          << joint << " " << k;
     }
     EXPECT_GT(phases[0].fit.slope, phases[1].fit.slope) << joint;
   }
@@ -265,7 +269,8 @@ TEST(Experiments, TheImpedancesMeasuredStiffnessFollowsTheDesiredOne) {
     ASSERT_EQ(phases.size(), 3u) << joint;
     for (int k = 0; k < 2; ++k) {
       ASSERT_TRUE(phases[k].fit.valid) << joint;
-      EXPECT_NEAR(phases[k].fit.slope, phases[k].desired_stiffness, 0.15 * phases[k].desired_stiffness) << joint << " " << k;
+      EXPECT_NEAR(phases[k].fit.slope, phases[k].desired_stiffness, 0.15 * phases[k].desired_stiffness)
+          << joint << " " << k;
     }
     EXPECT_GT(phases[0].fit.slope, phases[1].fit.slope) << joint;
     EXPECT_GT(phases[1].fit.slope, phases[2].fit.slope) << joint;

@@ -22,7 +22,8 @@ PlotScript OnePlot(const std::string& dir, const std::string& name, const std::s
   fs::create_directories(dir);
   std::ofstream(dir + "/" + name + ".csv") << "t,v\n0,1\n1,3\n2,2\n";
   std::ofstream(dir + "/" + name + ".gp") << "set datafile separator ','\nset terminal pngcairo size 200,150\n"
-                                          << "set output '" << name << ".png'\n" << body << "\n";
+                                          << "set output '" << name << ".png'\n"
+                                          << body << "\n";
   return {dir, name + ".gp", {dir + "/" + name + ".png"}};
 }
 
@@ -56,8 +57,8 @@ TEST(GnuplotJobs, AFailedScriptIsReportedWithItsLogAndTheOthersStillDraw) {
   jobs.Finish(summary);
   ASSERT_EQ(summary.files.size(), 1u);
   EXPECT_TRUE(IsPng(summary.files[0]));
-  EXPECT_EQ(summary.footer_lines.rfind("broken plots    not drawn: " + dir + "/broken.gp: gnuplot failed (exit status 1, see " +
-                                           dir + "/broken.log)",
+  EXPECT_EQ(summary.footer_lines.rfind("broken plots    not drawn: " + dir +
+                                           "/broken.gp: gnuplot failed (exit status 1, see " + dir + "/broken.log)",
                                        0),
             0u)
       << summary.footer_lines;
@@ -71,7 +72,8 @@ TEST(GnuplotJobs, WithoutGnuplotTheSummarySaysWhatToInstall) {
   const std::string path = std::getenv("PATH") ? std::getenv("PATH") : "";
   setenv("PATH", (dir + "/empty_bin").c_str(), 1);
   RunSummary summary;
-  WriteAndDraw(nullptr, "plots           ", summary, [&] { return plot; }, "drawn\n");
+  WriteAndDraw(
+      nullptr, "plots           ", summary, [&] { return plot; }, "drawn\n");
   std::string thrown;
   try {
     DrawPlots(plot);
@@ -80,8 +82,9 @@ TEST(GnuplotJobs, WithoutGnuplotTheSummarySaysWhatToInstall) {
   }
   setenv("PATH", path.c_str(), 1);
   EXPECT_TRUE(summary.files.empty());
-  EXPECT_EQ(summary.footer_lines, "plots           not drawn: " + dir + "/p.gp: gnuplot not found on the PATH; install "
-                                  "Debian's gnuplot-nox\n");
+  EXPECT_EQ(summary.footer_lines, "plots           not drawn: " + dir +
+                                      "/p.gp: gnuplot not found on the PATH; install "
+                                      "Debian's gnuplot-nox\n");
   EXPECT_EQ(thrown, dir + "/p.gp: gnuplot not found on the PATH; install Debian's gnuplot-nox");
   EXPECT_FALSE(fs::exists(dir + "/p.png"));
 }
@@ -108,8 +111,8 @@ TEST(GnuplotJobs, WriteAndDrawWithoutJobsDrawsBeforeReturning) {
   const std::string dir = test_support::TestTempDir() + "now";
   RunSummary summary;
   WriteAndDraw(
-      nullptr, "plots           ", summary, [&] { return OnePlot(dir, "now", "plot 'now.csv' skip 1 using 1:2 with lines"); },
-      "drawn\n");
+      nullptr, "plots           ", summary,
+      [&] { return OnePlot(dir, "now", "plot 'now.csv' skip 1 using 1:2 with lines"); }, "drawn\n");
   ASSERT_EQ(summary.files.size(), 1u);
   EXPECT_TRUE(IsPng(summary.files[0]));
   EXPECT_EQ(summary.footer_lines, "drawn\n");
@@ -124,11 +127,13 @@ TEST(GnuplotJobs, AScriptThatCannotBeWrittenIsReportedAndNothingStarts) {
   const std::string dir = test_support::TestTempDir() + "unwritten";
   GnuplotJobs jobs;
   RunSummary summary;
-  WriteAndDraw(&jobs, "broken plots    ", summary,
-               []() -> PlotScript { throw std::runtime_error("/x/plots.gp: file: cannot be written"); }, "never\n");
+  WriteAndDraw(
+      &jobs, "broken plots    ", summary,
+      []() -> PlotScript { throw std::runtime_error("/x/plots.gp: file: cannot be written"); }, "never\n");
   EXPECT_EQ(jobs.running(), 0u);
-  WriteAndDraw(&jobs, "fine plots      ", summary, [&] { return OnePlot(dir, "fine", "plot 'fine.csv' skip 1 using 1:2 with lines"); },
-               "fine drawn\n");
+  WriteAndDraw(
+      &jobs, "fine plots      ", summary,
+      [&] { return OnePlot(dir, "fine", "plot 'fine.csv' skip 1 using 1:2 with lines"); }, "fine drawn\n");
   EXPECT_EQ(jobs.running(), 1u);
   jobs.Finish(summary);
   EXPECT_EQ(summary.footer_lines, "broken plots    not drawn: /x/plots.gp: file: cannot be written\nfine drawn\n");

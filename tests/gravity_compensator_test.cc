@@ -41,7 +41,7 @@ TEST(GravityCompensator, EqualsMujocosInverseDynamicsOfTheStillRobot) {
       }
     }
     EXPECT_LT(worst, 1e-9) << (fixed_base ? "fixed base" : "IMU");  // round-off of both recursions
-    EXPECT_GT(largest, 5.0);  // the legs and torso carry real weight
+    EXPECT_GT(largest, 5.0);                                        // the legs and torso carry real weight
   }
 }
 

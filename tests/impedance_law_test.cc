@@ -24,25 +24,32 @@ const std::string kZeroGravity = std::string(FORCESIM_TEST_DATA_DIR) + "/icub_ze
 // extra_gains goes into the law's gains, law_extra below the law (e.g. a schedule).
 Scenario PushedLeftArm(double duration, const std::string& decoupling, const std::string& extra_gains = "",
                        const std::string& law_extra = "") {
-  return LoadScenarioText("name: pushed_left_arm\nscene: " + kZeroGravity + "\nduration: " + std::to_string(duration) + R"(
+  return LoadScenarioText("name: pushed_left_arm\nscene: " + kZeroGravity + "\nduration: " + std::to_string(duration) +
+                              R"(
 estimator: {derivatives: exact, kinematics: fixed_base}
 plant: {inductance: 0, static_friction: 0}
 decoupling: )" + decoupling + R"(
 controllers:
   - law: impedance
     groups: left_arm
-    gains: {stiffness: 20, damping: 4, inertia: 0.5, derivative_samples: 1)" + extra_gains + R"(}
+    gains: {stiffness: 20, damping: 4, inertia: 0.5, derivative_samples: 1)" +
+                              extra_gains + R"(}
     joint_gains: {l_elbow: {inertia: 0.2}, l_wrist: {inertia: 0.05, stiffness: 5, damping: 0.5}}
 )" + law_extra + R"(  - {law: position, groups: [torso, head, right_arm, left_leg, right_leg]}
 pushes:
   - {link: l_hand, point: [0.06, 0.0, -0.01], force: [0.0, 4.0, -6.0], start: 0.3, duration: 10}
-)", "<test>", "");
+)",
+                          "<test>", "");
 }
 
 // At rest the joint transmits -tau_ext (it holds the push): the deflection tau_ext / K_d predicted
 // from the truth, and the actual one.
-double PredictedDeflection(const Session& session, int j, double stiffness) { return -session.truth().joint_torque(j) / stiffness; }
-double ActualDeflection(const Session& session, int j) { return session.truth().q(j) - session.simulator().home_joint_positions()(j); }
+double PredictedDeflection(const Session& session, int j, double stiffness) {
+  return -session.truth().joint_torque(j) / stiffness;
+}
+double ActualDeflection(const Session& session, int j) {
+  return session.truth().q(j) - session.simulator().home_joint_positions()(j);
+}
 
 TEST(ImpedanceLaw, APushDeflectsEachJointByTheExternalTorqueOverTheStiffness) {
   Session session(PushedLeftArm(4.0, "{load_torque: true, shaft_speed_samples: 1}"));
@@ -59,7 +66,7 @@ TEST(ImpedanceLaw, APushDeflectsEachJointByTheExternalTorqueOverTheStiffness) {
     EXPECT_EQ(session.command().joint_fallback(j), 0) << name;
     checked += std::abs(predicted) > 0.02;
   }
-  EXPECT_GE(checked, 3);  // the push really loads several joints
+  EXPECT_GE(checked, 3);                                      // the push really loads several joints
   EXPECT_LT(session.truth().dq.cwiseAbs().maxCoeff(), 1e-3);  // at rest
 }
 
@@ -81,7 +88,8 @@ Deflection PushedArmWithoutTheLoadTerm(double ki) {
     const double stiffness = name.rfind("l_wrist", 0) == 0 ? 5 : 20;
     const double predicted = PredictedDeflection(session, j, stiffness);
     if (std::abs(predicted) < 0.02) continue;
-    d.worst_relative_error = std::max(d.worst_relative_error, std::abs(ActualDeflection(session, j) - predicted) / std::abs(predicted));
+    d.worst_relative_error =
+        std::max(d.worst_relative_error, std::abs(ActualDeflection(session, j) - predicted) / std::abs(predicted));
   }
   d.speed = session.truth().dq.cwiseAbs().maxCoeff();
   return d;
@@ -91,16 +99,16 @@ TEST(ImpedanceLaw, TheTorqueIntegralRemovesTheErrorOfANeglectedLoadTerm) {
   const Deflection proportional = PushedArmWithoutTheLoadTerm(0);
   const Deflection integral = PushedArmWithoutTheLoadTerm(5);
   EXPECT_GT(proportional.worst_relative_error, 0.1);  // the mismatch shows
-  EXPECT_LT(integral.worst_relative_error, 0.02);    // and the integral removes it
+  EXPECT_LT(integral.worst_relative_error, 0.02);     // and the integral removes it
   EXPECT_LT(integral.speed, 1e-3);
 }
 
 // Stiffness changed during the run (the scenario's schedule, as iCub's high-level commands did,
 // thesis Fig. 5.8): under the same push the deflection follows tau_ext / K_d before and after.
 TEST(ImpedanceLaw, AScheduledStiffnessChangesTheDeflectionDuringTheRun) {
-  Session session(PushedLeftArm(
-      6.0, "{load_torque: true, shaft_speed_samples: 1}", "",
-      "    schedule:\n      - {time: 3.0, gains: {stiffness: 40, damping: 6}, joint_gains: {l_wrist: {stiffness: 10, damping: 0.7}}}\n"));
+  Session session(PushedLeftArm(6.0, "{load_torque: true, shaft_speed_samples: 1}", "",
+                                "    schedule:\n      - {time: 3.0, gains: {stiffness: 40, damping: 6}, joint_gains: "
+                                "{l_wrist: {stiffness: 10, damping: 0.7}}}\n"));
   const sim::RobotLayout& layout = session.layout();
   const int elbow = layout.FindJoint("l_elbow"), wrist = layout.FindJoint("l_wrist_pitch");
   auto deflection_error = [&](int j, double stiffness) {
@@ -130,7 +138,8 @@ duration: 0.5
 estimator: {enabled: false}
 controllers:
   - {law: impedance, groups: all}
-)", "<test>", ""));
+)",
+                                   "<test>", ""));
   while (!session.finished()) session.Step();
   EXPECT_EQ(session.command().joint_fallback.sum(), session.layout().num_joints());
   EXPECT_LT((session.truth().q - session.simulator().home_joint_positions()).cwiseAbs().maxCoeff(), 0.05);
@@ -150,7 +159,8 @@ controllers:
   - {law: position, groups: [torso, head, right_arm, left_leg, right_leg]}
 pushes:
   - {link: l_hand, point: [0.06, 0.0, -0.01], force: [0.0, 4.0, -6.0], start: 0.3, duration: 10}
-)", "<test>", ""));
+)",
+                                   "<test>", ""));
   const int elbow = session.layout().FindJoint("l_elbow");
   const double law_period = 1e-3, estimator_period = 0.01;
   double fallback_on = -1, fallback_off = -1, q_at_fallback = 0, worst_hold_motion = 0;
@@ -170,8 +180,8 @@ pushes:
     if (!holding && fallback_on > 0 && fallback_off < 0) fallback_off = t;
   }
   ASSERT_GT(fallback_on, 0);
-  EXPECT_GT(fallback_on - 1.0, 0.2 - estimator_period);        // the last torques came at most one period before the cut
-  EXPECT_LE(fallback_on - 1.0, 0.2 + law_period + 1e-9);       // within 200 ms + one period
+  EXPECT_GT(fallback_on - 1.0, 0.2 - estimator_period);   // the last torques came at most one period before the cut
+  EXPECT_LE(fallback_on - 1.0, 0.2 + law_period + 1e-9);  // within 200 ms + one period
   ASSERT_GT(fallback_off, 0);
   EXPECT_GE(fallback_off, 1.5 - 1e-9);
   EXPECT_LE(fallback_off - 1.5, estimator_period + law_period + 1e-9);
@@ -194,7 +204,8 @@ controllers:
 pushes:
   - {link: l_forearm, point: [0.0, 0.0, 0.0], force: [0.0, 0.0, -3.0], start: 0.3, duration: 10}
   - {link: l_hand, point: [0.06, 0.0, -0.01], force: [0.0, 4.0, -6.0], start: 0.3, duration: 10}
-)", "<test>", ""));
+)",
+                                   "<test>", ""));
   while (!session.finished()) {
     session.Step();
     ASSERT_TRUE(session.command().joint_acceleration.allFinite()) << session.truth().time;
@@ -207,8 +218,8 @@ pushes:
     EXPECT_EQ(session.command().joint_fallback(j), nan ? 1 : 0) << name;
     (nan ? unobservable : observable)++;
   }
-  EXPECT_GE(unobservable, 2);  // between the contacts: the wrist's pitch and yaw
-  EXPECT_GE(observable, 3);    // the shoulder, measured through the F/T sensor
+  EXPECT_GE(unobservable, 2);                                 // between the contacts: the wrist's pitch and yaw
+  EXPECT_GE(observable, 3);                                   // the shoulder, measured through the F/T sensor
   EXPECT_LT(session.truth().dq.cwiseAbs().maxCoeff(), 0.02);  // and nothing runs away (settling: 0.009 rad/s)
 }
 
@@ -216,7 +227,8 @@ TEST(ImpedanceLaw, TheWatchdogTripsWhenTheTorquesAreOlderThan200ms) {
   controllers::ControlLawSetup setup;
   setup.joints = {0};
   setup.joint_names = {"j"};
-  for (const auto& g : controllers::ImpedanceLaw::Info().gains) setup.gains[g.name] = Eigen::VectorXd::Constant(1, g.default_value);
+  for (const auto& g : controllers::ImpedanceLaw::Info().gains)
+    setup.gains[g.name] = Eigen::VectorXd::Constant(1, g.default_value);
   controllers::ImpedanceLaw law(setup);
   sim::SensorFrame sensors;
   sensors.joint_positions = Eigen::VectorXd::Constant(1, 0.3);
@@ -234,7 +246,7 @@ TEST(ImpedanceLaw, TheWatchdogTripsWhenTheTorquesAreOlderThan200ms) {
   law.Update(input, command);
   EXPECT_EQ(command.joint_fallback(0), 0);
   EXPECT_NEAR(command.joint_acceleration(0), (5.0 * (0 - 0.3) - 0.1) / 0.2, 1e-12);  // eq. 5.37 by hand
-  input.time = 1.201;  // one tick later: stale
+  input.time = 1.201;                                                                // one tick later: stale
   law.Update(input, command);
   EXPECT_EQ(command.joint_fallback(0), 1);
   EXPECT_NEAR(command.joint_acceleration(0), 0.0, 1e-9);  // holding where it is, at rest
@@ -259,7 +271,8 @@ controllers:
                                          (compensate ? "1" : "0") + R"(}
     joint_gains: {l_elbow: {inertia: 0.2}, l_wrist: {inertia: 0.05, stiffness: 5, damping: 0.5}}
   - {law: position, groups: [torso, head, right_arm, left_leg, right_leg]}
-)", "<test>", ""));
+)",
+                                     "<test>", ""));
     while (!session.finished()) session.Step();
     const int j = session.layout().FindJoint("l_shoulder_pitch");
     return std::abs(session.truth().q(j) - session.simulator().home_joint_positions()(j));

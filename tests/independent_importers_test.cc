@@ -5,6 +5,7 @@
 // agree with itself everywhere else; here it meets independent readings of the same file.
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
+#include <urdf_parser/urdf_parser.h>
 
 #include <Eigen/Geometry>
 #include <fstream>
@@ -16,7 +17,6 @@
 #include <memory>
 #include <random>
 #include <string>
-#include <urdf_parser/urdf_parser.h>
 
 #include "tests/support/files.h"
 
@@ -172,8 +172,10 @@ TEST_F(IndependentImporters, MujocosUrdfImportHasTheSameJointAxesAnchorsAndLimit
       ASSERT_GE(i, 0) << name;
       EXPECT_EQ(u->jnt_type[i], mjJNT_HINGE) << name;
       EXPECT_STREQ(mj_id2name(u, mjOBJ_BODY, u->jnt_bodyid[i]), mj_id2name(g, mjOBJ_BODY, g->jnt_bodyid[j])) << name;
-      const Eigen::Vector3d axis_g = Xg.linear() * Eigen::Vector3d(Eigen::Map<const Eigen::Vector3d>(gd_->xaxis + 3 * j));
-      const Eigen::Vector3d axis_u = Xu.linear() * Eigen::Vector3d(Eigen::Map<const Eigen::Vector3d>(id_->xaxis + 3 * i));
+      const Eigen::Vector3d axis_g =
+          Xg.linear() * Eigen::Vector3d(Eigen::Map<const Eigen::Vector3d>(gd_->xaxis + 3 * j));
+      const Eigen::Vector3d axis_u =
+          Xu.linear() * Eigen::Vector3d(Eigen::Map<const Eigen::Vector3d>(id_->xaxis + 3 * i));
       EXPECT_LT((axis_g - axis_u).norm(), kFrameTol) << name;
       const Eigen::Vector3d anchor_g = Xg * Eigen::Vector3d(Eigen::Map<const Eigen::Vector3d>(gd_->xanchor + 3 * j));
       const Eigen::Vector3d anchor_u = Xu * Eigen::Vector3d(Eigen::Map<const Eigen::Vector3d>(id_->xanchor + 3 * i));
@@ -216,7 +218,8 @@ TEST_F(IndependentImporters, KdlTreeOfTheUrdfMatchesTheGeneratedMjcf) {
     KDL::JntArray q(32), dq(32), ddq(32), tau(32);
     for (int j = 0; j < g->njnt; ++j) {
       const int k = qnr.at(mj_id2name(g, mjOBJ_JOINT, j));
-      q(k) = d->qpos[g->jnt_qposadr[j]] = g->jnt_range[2 * j] + (u(rng) + 1) / 2 * (g->jnt_range[2 * j + 1] - g->jnt_range[2 * j]);
+      q(k) = d->qpos[g->jnt_qposadr[j]] =
+          g->jnt_range[2 * j] + (u(rng) + 1) / 2 * (g->jnt_range[2 * j + 1] - g->jnt_range[2 * j]);
       dq(k) = d->qvel[g->jnt_dofadr[j]] = 2 * u(rng);
       ddq(k) = d->qacc[g->jnt_dofadr[j]] = 20 * u(rng);
     }
@@ -240,7 +243,8 @@ TEST_F(IndependentImporters, KdlTreeOfTheUrdfMatchesTheGeneratedMjcf) {
     EXPECT_EQ(segments, 46);
     std::vector<mjtNum> rne(g->nv);
     mj_rne(g, d, 1, rne.data());
-    const Eigen::Vector3d gravity = X_root_world.linear() * Eigen::Vector3d(Eigen::Map<const Eigen::Vector3d>(g->opt.gravity));
+    const Eigen::Vector3d gravity =
+        X_root_world.linear() * Eigen::Vector3d(Eigen::Map<const Eigen::Vector3d>(g->opt.gravity));
     KDL::TreeIdSolver_RNE id(tree, KDL::Vector(gravity.x(), gravity.y(), gravity.z()));
     ASSERT_EQ(id.CartToJnt(q, dq, ddq, KDL::WrenchMap(), tau), 0);
     for (int j = 0; j < g->njnt; ++j) {

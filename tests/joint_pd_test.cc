@@ -26,7 +26,8 @@ duration: 4.0
 estimator: {enabled: false}
 actuation: ideal_joint_torque
 controllers:
-  - {law: joint_pd, groups: all, gains: )" + gains + "}\n",
+  - {law: joint_pd, groups: all, gains: )" +
+                                       gains + "}\n",
                                    "<test>", ""));
   while (!session.finished()) session.Step();
   const int j = session.layout().FindJoint("l_shoulder_pitch");
@@ -43,8 +44,8 @@ TEST(JointPd, TheIntegralRemovesTheSteadyErrorTheProportionalTermLeaves) {
   EXPECT_LT(std::abs(pid.error), 0.02 * std::abs(pd.error));
 
   const double limit = 0.1 * std::abs(pd.joint_torque);  // [N m]
-  const Held clamped = HoldShoulderPitch("{kp: 60, kd: 2}, joint_gains: {l_shoulder_pitch: {ki: 100, integral_limit: " +
-                                        std::to_string(limit) + "}}");
+  const Held clamped = HoldShoulderPitch(
+      "{kp: 60, kd: 2}, joint_gains: {l_shoulder_pitch: {ki: 100, integral_limit: " + std::to_string(limit) + "}}");
   // at rest kp e + the clamped integral carry the joint's torque
   EXPECT_NEAR(60 * clamped.error + std::copysign(limit, clamped.joint_torque), clamped.joint_torque,
               0.02 * std::abs(clamped.joint_torque));

@@ -31,7 +31,8 @@ TEST(JointSpaceInertia, EqualsMujocosMassMatrixOfTheFixedBaseIcub) {
     mj_forward(m, sim.mutable_data());
     mj_fullM(m, M_mujoco.data(), sim.data()->qM);
     Eigen::VectorXd q(32);
-    for (int k = 0; k < 32; ++k) q(k) = sim.data()->qpos[layout.joint_qpos_adr[layout.FindJoint(crba.joint_names()[k])]];
+    for (int k = 0; k < 32; ++k)
+      q(k) = sim.data()->qpos[layout.joint_qpos_adr[layout.FindJoint(crba.joint_names()[k])]];
     crba.Compute(q, M);
     for (int a = 0; a < 32; ++a)
       for (int b = 0; b < 32; ++b) {

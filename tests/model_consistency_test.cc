@@ -13,7 +13,6 @@
 #include "models/tools/urdf_to_mjcf.h"
 #include "sim/mujoco_eigen.h"
 #include "sim/robot_layout.h"
-
 #include "tests/support/files.h"
 #include "tests/support/icub.h"
 
@@ -203,9 +202,9 @@ TEST(GeneratedMjcf, CommittedFilesAreUpToDate) {
 
 TEST(GeneratedMjcf, CollisionGeometryCoversTheBody) {
   const sim::MjModelPtr m = sim::LoadMujocoModel(kModels + "/icub_mjcf/icub.xml");
-  for (const char* link : {"l_hand", "r_hand", "l_forearm", "r_forearm", "l_upper_arm", "r_upper_arm", "l_upper_leg",
-                           "r_upper_leg", "l_lower_leg", "r_lower_leg", "l_foot", "r_foot", "chest", "head",
-                           "root_link"}) {
+  for (const char* link :
+       {"l_hand", "r_hand", "l_forearm", "r_forearm", "l_upper_arm", "r_upper_arm", "l_upper_leg", "r_upper_leg",
+        "l_lower_leg", "r_lower_leg", "l_foot", "r_foot", "chest", "head", "root_link"}) {
     const int b = mj_name2id(m.get(), mjOBJ_BODY, link);
     ASSERT_GE(b, 0) << link;
     int colliding = 0;

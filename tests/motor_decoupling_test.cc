@@ -124,10 +124,12 @@ TEST(MotorDecoupling, TheCommandFilterAndTheCoulombCompensationFollowTheirClosed
   // at rest a small command gets its own size again (up to the friction), a large one the friction
   const double shaft_torque_per_y = m.rotor_inertia * t.joint_to_motor()(0, 0);
   for (double torque_fraction : {0.25, 3.0}) {
-    const Eigen::VectorXd y_rest = Eigen::VectorXd::Constant(1, torque_fraction * m.static_friction / shaft_torque_per_y);
+    const Eigen::VectorXd y_rest =
+        Eigen::VectorXd::Constant(1, torque_fraction * m.static_friction / shaft_torque_per_y);
     reference.Compute(y_rest, q, zero, zero, base);
     coulomb.Compute(y_rest, q, zero, zero, duty);
-    EXPECT_NEAR(duty(0) - base(0), std::min(torque_fraction, 1.0) * friction_duty, 1e-9 * friction_duty) << torque_fraction;
+    EXPECT_NEAR(duty(0) - base(0), std::min(torque_fraction, 1.0) * friction_duty, 1e-9 * friction_duty)
+        << torque_fraction;
   }
 }
 

@@ -57,8 +57,8 @@ TEST(MotorPlant, KnownMotorTorquesGiveTheAccelerationsOfTheReflectedInertia) {
   Eigen::MatrixXd M_links(m->nv, m->nv);
   mj_fullM(bare, M_links.data(), d->qM);  // symmetric: row/column order does not matter
   Eigen::MatrixXd M_rotors = Eigen::MatrixXd::Zero(m->nv, m->nv);
-  Eigen::MatrixXd J = Eigen::Map<Eigen::Matrix<mjtNum, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
-      d->ten_J, m->ntendon, m->nv);
+  Eigen::MatrixXd J =
+      Eigen::Map<Eigen::Matrix<mjtNum, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(d->ten_J, m->ntendon, m->nv);
   Eigen::VectorXd generalized = Eigen::VectorXd::Zero(m->nv);
   for (int k = 0; k < n_m; ++k) {
     const int t = mj_name2id(m, mjOBJ_TENDON, plant.motor_names()[k].c_str());

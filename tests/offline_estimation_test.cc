@@ -12,7 +12,6 @@
 
 #include "scenarios/runner.h"
 #include "scenarios/scenario.h"
-
 #include "tests/support/files.h"
 
 namespace forcesim::scenarios {
@@ -71,7 +70,8 @@ TEST_F(OfflineEstimation, ReproducesTheOnlineEstimatesExactly) {
     }
     return rows;
   };
-  for (const char* file : {"ft_measured.csv", "ft_predicted.csv", "joint_torques_estimated.csv", "external_forces.csv"}) {
+  for (const char* file :
+       {"ft_measured.csv", "ft_predicted.csv", "joint_torques_estimated.csv", "external_forces.csv"}) {
     const auto online = read_fields(run_dir_ + "/plots/" + file);
     const auto offline = read_fields(o.output_dir + "/plots/" + file);
     ASSERT_GT(online.size(), 1000u) << file;
@@ -124,12 +124,13 @@ TEST_F(OfflineEstimation, BadLogsNameFileLineAndColumn) {
       RunOfflineEstimation(o);
       ADD_FAILURE() << "expected an error";
     } catch (const std::runtime_error& e) {
-      for (const auto& f : fragments) EXPECT_NE(std::string(e.what()).find(f), std::string::npos) << f << " not in: " << e.what();
+      for (const auto& f : fragments)
+        EXPECT_NE(std::string(e.what()).find(f), std::string::npos) << f << " not in: " << e.what();
     }
   };
   // a missing column
-  const std::string no_elbow = header.substr(0, header.find(",q.l_elbow")) +
-                               header.substr(header.find(',', header.find(",q.l_elbow") + 1));
+  const std::string no_elbow =
+      header.substr(0, header.find(",q.l_elbow")) + header.substr(header.find(',', header.find(",q.l_elbow") + 1));
   expect(no_elbow + "\n" + row + "\n" + row2 + "\n", {"sensors.csv", "header", "missing column 'q.l_elbow'"});
   // a NaN in a stream
   std::string nan_row = row;
@@ -142,7 +143,9 @@ TEST_F(OfflineEstimation, BadLogsNameFileLineAndColumn) {
   // a short row
   expect(header + "\n" + row + "\n1,2,3\n", {"line 3", "fields"});
   // a quantity given twice: which one to read is not known
-  const std::string x = header.substr(header.find(",ft.l_leg_ft.force.x"), header.find(',', header.find(",ft.l_leg_ft.force.x") + 1) - header.find(",ft.l_leg_ft.force.x"));
+  const std::string x =
+      header.substr(header.find(",ft.l_leg_ft.force.x"),
+                    header.find(',', header.find(",ft.l_leg_ft.force.x") + 1) - header.find(",ft.l_leg_ft.force.x"));
   expect(header + x + "\n" + row + ",999\n" + row2 + ",999\n",
          {"sensors.csv", "header", "column 'ft.l_leg_ft.force.x' appears twice", "columns 2 and"});
   // samples that are not uniform
@@ -165,8 +168,8 @@ TEST_F(OfflineEstimation, WithoutTheRunsDescriptionTheOptionsDecide) {
   EXPECT_NE(defaults.table.find("encoders 200000 ticks/rev"), std::string::npos) << defaults.table;
   const std::string online = ReadFile(run_dir_ + "/estimates.csv");
   EXPECT_NE(ReadFile(defaults.estimates_csv), online);  // the real robot's defaults differentiate otherwise
-  o.imu_has_angular_acceleration = true;  // the default scenario's IMU is ideal
-  o.encoder_ticks_per_revolution = 0;     // ideal encoders, as online
+  o.imu_has_angular_acceleration = true;                // the default scenario's IMU is ideal
+  o.encoder_ticks_per_revolution = 0;                   // ideal encoders, as online
   o.output_dir = (fs::path(test_support::TestTempDir()) / "offline_options").string();
   EXPECT_EQ(ReadFile(RunOfflineEstimation(o).estimates_csv), online);
 }
@@ -175,7 +178,8 @@ TEST_F(OfflineEstimation, WithoutTheRunsDescriptionTheOptionsDecide) {
 // start-up, 4096-tick encoders, a gyro-differentiated IMU: its sensors.yaml alone makes offline
 // mode estimate as the run did, to the bit, and grade Table 4.1 over the same ticks.
 TEST(OfflineEstimationOfTheThesisRobot, FollowsTheRunsPeriodAndOffsetCalibration) {
-  Scenario s = LoadScenarioFile(std::string(FORCESIM_SOURCE_DIR) + "/scenarios/yoga_realistic.yaml", {{"duration", "1.2"}});
+  Scenario s =
+      LoadScenarioFile(std::string(FORCESIM_SOURCE_DIR) + "/scenarios/yoga_realistic.yaml", {{"duration", "1.2"}});
   s.output.video.enabled = false;
   RunOptions options;
   options.output_root = (fs::path(test_support::TestTempDir()) / "thesis_robot").string();
@@ -208,7 +212,9 @@ TEST(OfflineEstimationOfTheThesisRobot, FollowsTheRunsPeriodAndOffsetCalibration
 // 3 ms, not a multiple of the rows' 2 ms, it estimates every row and says why they differ.
 TEST(OfflineEstimationOfTheThesisRobot, LogsRecordedEverySecondTick) {
   for (const char* period : {"0.004", "0.003"}) {
-    Scenario s = DefaultScenario({{"duration", "0.6"}, {"output.csv_every_ticks", "2"}, {"estimator.period", period},
+    Scenario s = DefaultScenario({{"duration", "0.6"},
+                                  {"output.csv_every_ticks", "2"},
+                                  {"estimator.period", period},
                                   {"name", std::string("every_second_tick_") + period}});
     s.output.video.enabled = false;
     RunOptions options;

@@ -102,7 +102,8 @@ TEST(MinMaxDecimator, RowsHoldEachBucketsExtremesAndOneTickBucketsEverySample) {
 // one sample writes one row, unchanged.
 TEST(MinMaxDecimator, ABucketWithOneSampleWritesOneRow) {
   MinMaxDecimator d(1, 4);
-  const std::vector<std::pair<long, double>> samples = {{0, 1.0}, {1, -2.0}, {2, 5.0}, {3, 0.5}, {6, 7.0}, {8, 3.0}, {9, 4.0}};
+  const std::vector<std::pair<long, double>> samples = {{0, 1.0}, {1, -2.0}, {2, 5.0}, {3, 0.5},
+                                                        {6, 7.0}, {8, 3.0},  {9, 4.0}};
   for (const auto& [tick, value] : samples) d.Add(tick, 0.1 * tick, &value);
   EXPECT_EQ(d.num_rows(), 5);
   const std::string path = test_support::TestTempDir() + "skipped.csv";

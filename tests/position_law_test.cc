@@ -23,7 +23,8 @@ actuation: motors
 controllers:
   - {law: position, groups: all, gains: {kp: 100, kd: 20, derivative_samples: 1}}
 trajectory:
-  - {joint: )" + joint + ", type: waypoints, points: [[0.0, " + std::to_string(target) + "]]}\n" + extra,
+  - {joint: )" + joint + ", type: waypoints, points: [[0.0, " +
+                              std::to_string(target) + "]]}\n" + extra,
                           "<test>", "");
 }
 
@@ -42,7 +43,8 @@ std::pair<double, double> StepError(Session& session, const std::string& joint, 
     worst = std::max(worst, std::abs(session.truth().q(j) - (target - e)));
     for (const auto& o : others) {
       const int k = layout.FindJoint(o);
-      others_moved = std::max(others_moved, std::abs(session.truth().q(k) - session.simulator().home_joint_positions()(k)));
+      others_moved =
+          std::max(others_moved, std::abs(session.truth().q(k) - session.simulator().home_joint_positions()(k)));
     }
   }
   return {worst, others_moved};
@@ -54,7 +56,8 @@ const std::string kExactPlant =
     "decoupling: {back_emf_compensation: 1, reflected_link_inertia: true, shaft_speed_samples: 1}\n";
 
 TEST(PositionLaw, StepResponseIsTheClosedFormOfEq527) {
-  for (const auto& [joint, target] : std::vector<std::pair<std::string, double>>{{"l_elbow", 0.9}, {"l_shoulder_roll", 0.5}}) {
+  for (const auto& [joint, target] :
+       std::vector<std::pair<std::string, double>>{{"l_elbow", 0.9}, {"l_shoulder_roll", 0.5}}) {
     Session session(StepScenario(kZeroGravity, joint, target, kExactPlant));
     const auto [worst, others] = StepError(session, joint, target, {"l_shoulder_pitch", "l_shoulder_yaw"});
     // 2 % of the 0.1 rad step: what the loop's one-sample delay and the backward-difference
@@ -97,7 +100,8 @@ TEST(PositionLaw, CoulombCompensationShrinksTheStaticFrictionBand) {
     return std::abs(session.truth().q(session.layout().FindJoint("l_shoulder_roll")) - 0.5);
   };
   const double without = final_error("decoupling: {back_emf_compensation: 1}\n");
-  const double with = final_error("decoupling: {back_emf_compensation: 1, coulomb_compensation: 1, coulomb_at_rest: true}\n");
+  const double with =
+      final_error("decoupling: {back_emf_compensation: 1, coulomb_compensation: 1, coulomb_at_rest: true}\n");
   // the firmware's own (the sign of the speed above a threshold, nothing below) cannot free a
   // joint that friction has stopped
   const double firmware = final_error("decoupling: {back_emf_compensation: 1, coulomb_compensation: 1}\n");
@@ -116,14 +120,16 @@ estimator: {enabled: false}
 plant: {inductance: 0, static_friction: 0}
 decoupling: {reflected_link_inertia: true}
 controllers:
-  - {law: position, groups: all, gains: )" + gains + "}\n", "<test>", ""));
+  - {law: position, groups: all, gains: )" +
+                                         gains + "}\n",
+                                     "<test>", ""));
     while (!session.finished()) session.Step();
     const int j = session.layout().FindJoint("l_shoulder_pitch");
     return std::abs(session.truth().q(j) - session.simulator().home_joint_positions()(j));
   };
   const double without = steady_error("{kp: 100, kd: 20}");
   const double with = steady_error("{kp: 100, kd: 20, ki: 300, integral_limit: 1}");
-  EXPECT_GT(without, 5e-3);        // gravity / (kp I): a few mrad
+  EXPECT_GT(without, 5e-3);         // gravity / (kp I): a few mrad
   EXPECT_LT(with, 0.05 * without);  // the integral removes it
 }
 
@@ -148,7 +154,8 @@ noise: icub_2010
 estimator: {enabled: false}
 controllers:
   - {law: position, groups: all, gains: {kp: 400, kd: 40, ki: 2000, integral_limit: 1, derivative_samples: )" +
-                                       std::to_string(derivative_samples) + "}}\n", "<test>", ""));
+                                       std::to_string(derivative_samples) + "}}\n",
+                                   "<test>", ""));
   const double ticks_per_rad = 4096 / (2 * M_PI);
   const int n = session.layout().num_joints();
   Eigen::VectorXd q_min = Eigen::VectorXd::Constant(n, 1e9), q_max = -q_min;
@@ -162,7 +169,8 @@ controllers:
     const Eigen::VectorXd& q = session.truth().q;
     q_min = q_min.cwiseMin(q);
     q_max = q_max.cwiseMax(q);
-    worst_error = std::max(worst_error, (q - session.controller_input().joint_position_reference).cwiseAbs().maxCoeff());
+    worst_error =
+        std::max(worst_error, (q - session.controller_input().joint_position_reference).cwiseAbs().maxCoeff());
     for (int i = 0; i < n_ft; ++i) {
       sum[i] += session.truth().ft[i].force;
       sum_squares[i] += session.truth().ft[i].force.cwiseAbs2();
@@ -182,8 +190,8 @@ controllers:
 
 TEST(PositionLaw, AHeldPostureOnTheThesisHardwareStaysWithinAFewEncoderTicks) {
   const Hold boards = HoldPosture(10);
-  EXPECT_LT(boards.worst_error_ticks, 4.0);   // within 4 ticks of the reference (measured 2.5)
-  EXPECT_LT(boards.worst_motion_ticks, 5.0);  // moving by at most 5 (measured 3.5)
+  EXPECT_LT(boards.worst_error_ticks, 4.0);      // within 4 ticks of the reference (measured 2.5)
+  EXPECT_LT(boards.worst_motion_ticks, 5.0);     // moving by at most 5 (measured 3.5)
   EXPECT_LT(boards.worst_ft_force_sigma, 0.15);  // measured 0.08 N
   EXPECT_GT(boards.worst_ft_force_sigma, 1e-4);  // the quantised loop does move the limbs a little
   const Hold one_sample = HoldPosture(1);

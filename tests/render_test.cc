@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 #include <png.h>
 
-
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
@@ -16,7 +15,6 @@
 #include "sim/png_writer.h"
 #include "sim/robot_layout.h"
 #include "sim/video_writer.h"
-
 #include "tests/support/files.h"
 #include "tests/support/video.h"
 

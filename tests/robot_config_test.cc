@@ -82,19 +82,22 @@ void ExpectConfigError(const std::string& from, const std::string& to, const std
 TEST(RobotConfig, BadConfigurationsNameFileFieldAndExpectation) {
   ExpectConfigError("l_elbow, l_wrist_prosup", "l_elbw, l_wrist_prosup", "joint_groups.left_arm[3]",
                     "unknown movable joint 'l_elbw'");
-  ExpectConfigError("torso: [torso_pitch, torso_roll, torso_yaw]", "torso: [torso_pitch, torso_roll, torso_yaw, l_knee]",
-                    "joint_groups.left_leg[3]", "already in group torso");
+  ExpectConfigError("torso: [torso_pitch, torso_roll, torso_yaw]",
+                    "torso: [torso_pitch, torso_roll, torso_yaw, l_knee]", "joint_groups.left_leg[3]",
+                    "already in group torso");
   ExpectConfigError("head: [neck_pitch, neck_roll, neck_yaw]", "head: [neck_pitch, neck_roll]", "joint_groups",
                     "joint 'neck_yaw' is in no group");
-  ExpectConfigError("{sensor: r_arm_ft", "{sensor: r_arm_fts", "ft_sensors[0].sensor", "unknown F/T sensor 'r_arm_fts'");
+  ExpectConfigError("{sensor: r_arm_ft", "{sensor: r_arm_fts", "ft_sensors[0].sensor",
+                    "unknown F/T sensor 'r_arm_fts'");
   ExpectConfigError("{link: l_sole", "{link: l_sol", "default_contacts[2].link", "unknown link 'l_sol'");
   ExpectConfigError("imu_frame: imu_frame", "imu_frame: imu", "imu_frame", "unknown link 'imu'");
   ExpectConfigError("head: [", "all: [", "joint_groups.all", "reserved");
   ExpectConfigError("name: icub", "name: icub\ncolour: blue", "colour", "unknown field");
   ExpectConfigError("name: icub", "nam: icub", "name", "missing");
   // actuation: a singular coupling, a motor type without parameters, a joint in two transmissions
-  ExpectConfigError("[[0.5, 0.5, 0], [-0.5, 0.5, 0], [0.275, 0.275, 0.55]]", "[[0.5, 0.5, 0], [0.5, 0.5, 0], [0.275, 0.275, 0.55]]",
-                    "transmissions", "transmission 'torso': coupling matrix is singular");
+  ExpectConfigError("[[0.5, 0.5, 0], [-0.5, 0.5, 0], [0.275, 0.275, 0.55]]",
+                    "[[0.5, 0.5, 0], [0.5, 0.5, 0], [0.275, 0.275, 0.55]]", "transmissions",
+                    "transmission 'torso': coupling matrix is singular");
   ExpectConfigError("motor_types: [rbe_01210, rbe_01210, rbe_01210]", "motor_types: [rbe_01210, rbe_9999, rbe_01210]",
                     "transmissions[2].motor_types", "motor type 'rbe_9999' has no parameters");
   ExpectConfigError("joints: [l_elbow, r_elbow,", "joints: [l_knee, l_elbow, r_elbow,", "transmissions",

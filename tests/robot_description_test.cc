@@ -51,7 +51,8 @@ class BrokenUrdf : public ::testing::Test {
     } catch (const DescriptionError& e) {
       const std::string what = e.what();
       EXPECT_NE(what.find("broken.urdf"), std::string::npos) << what;
-      for (const auto& f : fragments) EXPECT_NE(what.find(f), std::string::npos) << "missing '" << f << "' in: " << what;
+      for (const auto& f : fragments)
+        EXPECT_NE(what.find(f), std::string::npos) << "missing '" << f << "' in: " << what;
     }
   }
   static std::string Link(const std::string& name, const std::string& inertial = "") {
@@ -69,9 +70,7 @@ class BrokenUrdf : public ::testing::Test {
   }
 };
 
-TEST_F(BrokenUrdf, MissingFile) {
-  EXPECT_THROW(LoadRobotDescription("/nonexistent/robot.urdf"), DescriptionError);
-}
+TEST_F(BrokenUrdf, MissingFile) { EXPECT_THROW(LoadRobotDescription("/nonexistent/robot.urdf"), DescriptionError); }
 
 TEST_F(BrokenUrdf, NotXml) { ExpectError("<link name=\"a\">", {"not a valid URDF"}); }
 
@@ -97,7 +96,8 @@ TEST_F(BrokenUrdf, UnknownMeasureDirection) {
 }
 
 TEST_F(BrokenUrdf, InertiaBreakingTriangleInequalityIsNotSimulatable) {
-  ExpectError(Link("a", Inertial(1, 0.1, 0.1, 1.0)), {"link 'a'", "triangle inequality"}, MassPropertyCheck::kSimulation);
+  ExpectError(Link("a", Inertial(1, 0.1, 0.1, 1.0)), {"link 'a'", "triangle inequality"},
+              MassPropertyCheck::kSimulation);
   EXPECT_NO_THROW(LoadRobotDescription(Write(Link("a", Inertial(1, 0.1, 0.1, 1.0)))));  // the equations do not mind
 }
 
@@ -114,7 +114,8 @@ TEST_F(BrokenUrdf, NegativeInertiaIsMeaningless) {
 TEST_F(BrokenUrdf, RealRobotFilesLoadForTheEquations) {
   const std::string body =
       "<link name=\"a\"><inertial><mass value=\"4.72\"/><inertia ixx=\"0\" ixy=\"0\" ixz=\"0\" iyy=\"0\" iyz=\"0\" "
-      "izz=\"0\"/></inertial><visual><geometry><mesh filename=\"package://iCub/meshes/a.dae\"/></geometry></visual></link>" +
+      "izz=\"0\"/></inertial><visual><geometry><mesh "
+      "filename=\"package://iCub/meshes/a.dae\"/></geometry></visual></link>" +
       Link("b", Inertial(0, 0.0004, 0.001, 0.001)) + Joint("j", "revolute", "a", "b");
   const RobotDescription robot = LoadRobotDescription(Write(body));
   ASSERT_EQ(robot.links.size(), 2u);
@@ -128,8 +129,9 @@ TEST_F(BrokenUrdf, RealRobotFilesLoadForTheEquations) {
 // there with its own message before urdfdom reads the file (the fuzzer found "%.864905312e-05",
 // which made printf allocate 3.4 GB; "%s" would read an argument that is not there).
 TEST_F(BrokenUrdf, PercentSignsUrdfdomWouldFormatAreRefused) {
-  const std::string joint = "<joint name=\"j\" type=\"fixed\"><origin xyz=\"0 %s %.864905312e-05\"/><parent "
-                            "link=\"a\"/><child link=\"b\"/></joint>";
+  const std::string joint =
+      "<joint name=\"j\" type=\"fixed\"><origin xyz=\"0 %s %.864905312e-05\"/><parent "
+      "link=\"a\"/><child link=\"b\"/></joint>";
   ExpectError(Link("a", Inertial(1, 1, 1, 1)) + Link("b", Inertial(1, 1, 1, 1)) + joint,
               {"<origin> (line 1) attribute 'xyz'", "expected numbers without '%'", "%.864905312e-05"});
   ExpectError("<link name=\"a\"><inertial><mass value=\"%n\"/></inertial></link>", {"<mass>", "'value'", "'%n'"});
@@ -146,8 +148,8 @@ TEST_F(BrokenUrdf, PercentSignsUrdfdomWouldFormatAreRefused) {
   ExpectError("<link name=\"a\"><inertial><mass value=\"&#x125;.900000000e\"/></inertial></link>",
               {"<mass>", "'value'", "'%.900000000e'"});
   // A '%' elsewhere (a mesh file name) is urdfdom's %s argument, not its format: it loads.
-  const RobotDescription robot = LoadRobotDescription(Write(
-      "<link name=\"a\"><visual><geometry><mesh filename=\"meshes/100%25.stl\"/></geometry></visual></link>"));
+  const RobotDescription robot = LoadRobotDescription(
+      Write("<link name=\"a\"><visual><geometry><mesh filename=\"meshes/100%25.stl\"/></geometry></visual></link>"));
   EXPECT_EQ(robot.links[0].visuals[0].mesh_filename, "meshes/100%25.stl");
 }
 

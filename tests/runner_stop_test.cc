@@ -36,8 +36,8 @@ std::pair<long, double> RowsAndLastTime(const std::string& csv) {
 }
 
 TEST(RunnerStop, ADivergenceLeavesTheFilesCompleteAndASummarySayingWhy) {
-  Scenario s = DefaultScenario({{"duration", "0.5"},
-                                {"pushes", "[{link: l_hand, force: [0, 0, 1e12], start: 0.1, duration: 1}]"}});
+  Scenario s = DefaultScenario(
+      {{"duration", "0.5"}, {"pushes", "[{link: l_hand, force: [0, 0, 1e12], start: 0.1, duration: 1}]"}});
   s.output.video.enabled = false;
   RunOptions options;
   options.output_root = test_support::TestTempDir();
@@ -45,7 +45,8 @@ TEST(RunnerStop, ADivergenceLeavesTheFilesCompleteAndASummarySayingWhy) {
   EXPECT_THROW(RunScenario(s, options), sim::SimError);
   const std::string dir = options.output_root + "/" + s.name;
   const std::string summary = test_support::ReadFile(dir + "/summary.txt");
-  EXPECT_NE(summary.find("STOPPED         stopped by an error at t = 0.1 s (100 of 500 ticks)"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("STOPPED         stopped by an error at t = 0.1 s (100 of 500 ticks)"), std::string::npos)
+      << summary;
   EXPECT_NE(summary.find("bad number in qacc"), std::string::npos) << summary;
   // the tick at 0.1 s diverged: every tick before it is in the files, that one is not
   for (const char* file : {"sensors.csv", "truth.csv", "estimates.csv"}) {
@@ -109,7 +110,8 @@ TEST(RunnerStop, ASignalWhileTheOutputsAreFinishedIsAStop) {
   EXPECT_EQ(summary.ticks, 2000);  // the simulation ran to its end
   EXPECT_NE(summary.stopped.find("after the simulation's last tick"), std::string::npos) << summary.stopped;
   const std::string dir = options.output_root + "/" + s.name;
-  EXPECT_NE(test_support::ReadFile(dir + "/summary.txt").find("STOPPED         stopped by a signal after"), std::string::npos);
+  EXPECT_NE(test_support::ReadFile(dir + "/summary.txt").find("STOPPED         stopped by a signal after"),
+            std::string::npos);
   EXPECT_NE(test_support::ReadFile(dir + "/metrics.csv").find("run.completed,0"), std::string::npos);
   const auto [rows, last] = RowsAndLastTime(dir + "/sensors.csv");
   EXPECT_EQ(rows, 2000);

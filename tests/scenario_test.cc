@@ -13,11 +13,10 @@
 #include "scenarios/run_recorder.h"
 #include "scenarios/runner.h"
 #include "scenarios/session.h"
-#include "scenarios/video_overlays.h"
 #include "scenarios/trajectory.h"
+#include "scenarios/video_overlays.h"
 #include "sim/robot_layout.h"
 #include "sim/simulator.h"
-
 #include "tests/support/files.h"
 #include "tests/support/video.h"
 
@@ -89,19 +88,24 @@ TEST(Scenario, BadScenariosNameFileFieldAndExpectation) {
   ExpectScenarioError(std::string(kMinimal) + "durtion: 3\n", "durtion", "unknown field");
   ExpectScenarioError(std::string(kMinimal) + "joint_torque_sensors: {joints: [l_elbow]}\n", "joint_torque_sensors",
                       "needs external_ft");
-  ExpectScenarioError(std::string(kMinimal) + "external_ft: {link: l_forearm}\njoint_torque_sensors: {joints: [l_elbw]}\n",
-                      "joint_torque_sensors.joints", "unknown joint 'l_elbw'");
-  ExpectScenarioError(std::string(kMinimal) +
-                          "external_ft: {link: l_forearm}\njoint_torque_sensors: {joints: [l_elbow], sigma: -1}\n",
-                      "joint_torque_sensors.sigma", "expected");
+  ExpectScenarioError(
+      std::string(kMinimal) + "external_ft: {link: l_forearm}\njoint_torque_sensors: {joints: [l_elbw]}\n",
+      "joint_torque_sensors.joints", "unknown joint 'l_elbw'");
+  ExpectScenarioError(
+      std::string(kMinimal) + "external_ft: {link: l_forearm}\njoint_torque_sensors: {joints: [l_elbow], sigma: -1}\n",
+      "joint_torque_sensors.sigma", "expected");
   ExpectScenarioError(std::string(kMinimal) + "estimator: {ft_offset_calibration: {samples: 0}}\n",
                       "estimator.ft_offset_calibration.samples", "at least 1 sample");
   ExpectScenarioError(std::string(kMinimal) + "estimator: {ft_offset_calibration: {start: 0.5}}\n",
                       "estimator.ft_offset_calibration.start", "before the end of the run");
-  ExpectScenarioError(std::string(kMinimal) + "trajectory_start: 0.2\n", "trajectory_start", "before the end of the run");
-  ExpectScenarioError(std::string(kMinimal) + "estimator: {mass_scale: {l_paw: 1.1}}\n", "estimator.mass_scale.l_paw", "unknown link");
-  ExpectScenarioError(std::string(kMinimal) + "estimator: {inertia_scale: {l_hand: -2}}\n", "estimator.inertia_scale.l_hand", "positive");
-  ExpectScenarioError(std::string(kMinimal) + "estimator: {com_shift: {l_hand: [0.005, 0]}}\n", "estimator.com_shift.l_hand", "three numbers");
+  ExpectScenarioError(std::string(kMinimal) + "trajectory_start: 0.2\n", "trajectory_start",
+                      "before the end of the run");
+  ExpectScenarioError(std::string(kMinimal) + "estimator: {mass_scale: {l_paw: 1.1}}\n", "estimator.mass_scale.l_paw",
+                      "unknown link");
+  ExpectScenarioError(std::string(kMinimal) + "estimator: {inertia_scale: {l_hand: -2}}\n",
+                      "estimator.inertia_scale.l_hand", "positive");
+  ExpectScenarioError(std::string(kMinimal) + "estimator: {com_shift: {l_hand: [0.005, 0]}}\n",
+                      "estimator.com_shift.l_hand", "three numbers");
   ExpectScenarioError(std::string(kMinimal) + "noise: {preset: fine, ft: {force_sigma: [0.1, -1, 0.1]}}\n",
                       "noise.ft.force_sigma", ">= 0");
   ExpectScenarioError(std::string(kMinimal) + "keyframe: crouch\n", "keyframe", "unknown keyframe 'crouch'");
@@ -109,20 +113,23 @@ TEST(Scenario, BadScenariosNameFileFieldAndExpectation) {
                       "trajectory[0].joint", "unknown joint 'l_elbw'");
   ExpectScenarioError(std::string(kMinimal) + "trajectory:\n  - {joint: l_elbow, type: square, amplitude: 0.1}\n",
                       "trajectory[0].type", "expected sine or waypoints");
-  ExpectScenarioError(std::string(kMinimal) + "trajectory:\n  - {joint: l_elbow, type: waypoints, points: [[1, 0.2], [0.5, 0.1]]}\n",
-                      "trajectory[0].points[1]", "increase");
+  ExpectScenarioError(
+      std::string(kMinimal) + "trajectory:\n  - {joint: l_elbow, type: waypoints, points: [[1, 0.2], [0.5, 0.1]]}\n",
+      "trajectory[0].points[1]", "increase");
   ExpectScenarioError(std::string(kMinimal) + "pushes:\n  - {link: l_hnd, force: [1, 0, 0], duration: 1}\n",
                       "pushes[0].link", "unknown link 'l_hnd'");
   ExpectScenarioError(std::string(kMinimal) + "pushes:\n  - {link: l_hand, force: [1, 0], duration: 1}\n",
                       "pushes[0].force", "three numbers");
-  ExpectScenarioError(std::string(kMinimal) + "pushes:\n  - {link: l_hand, force: [1, 0, 0]}\n",
-                      "pushes[0].duration", "missing");
-  ExpectScenarioError(std::string(kMinimal) + "noise: loud\n", "noise", "expected ideal, realistic (= icub_2010) or fine");
+  ExpectScenarioError(std::string(kMinimal) + "pushes:\n  - {link: l_hand, force: [1, 0, 0]}\n", "pushes[0].duration",
+                      "missing");
+  ExpectScenarioError(std::string(kMinimal) + "noise: loud\n", "noise",
+                      "expected ideal, realistic (= icub_2010) or fine");
   ExpectScenarioError(std::string(kMinimal) + "noise: {preset: realistic, ft: {force_sigma: -1}}\n",
                       "noise.ft.force_sigma", ">= 0");
   ExpectScenarioError(std::string(kMinimal) + "controller: {kp: 1}\n", "controller", "unknown field");
-  ExpectScenarioError(std::string(kMinimal) + "controllers:\n  - {law: joint_pd, groups: all, joint_gains: {q_elbow: {kp: 1}}}\n",
-                      "controllers[0].joint_gains.q_elbow", "matches none of this law's joints");
+  ExpectScenarioError(
+      std::string(kMinimal) + "controllers:\n  - {law: joint_pd, groups: all, joint_gains: {q_elbow: {kp: 1}}}\n",
+      "controllers[0].joint_gains.q_elbow", "matches none of this law's joints");
   ExpectScenarioError(std::string(kMinimal) + "controllers:\n  - {law: pid, groups: all}\n", "controllers[0].law",
                       "unknown control law 'pid'; laws are: impedance, joint_pd, position, torque");
   ExpectScenarioError(std::string(kMinimal) + "controllers:\n  - {law: joint_pd, groups: all, gains: {kq: 1}}\n",
@@ -131,34 +138,49 @@ TEST(Scenario, BadScenariosNameFileFieldAndExpectation) {
                       "controllers[0].gains", "kp of joint l_hip_pitch: expected >= 0 [N m/rad], got -1");
   ExpectScenarioError(std::string(kMinimal) + "controllers:\n  - {law: joint_pd, groups: [left_hand]}\n",
                       "controllers[0].groups", "'left_hand' is neither a joint group");
-  ExpectScenarioError(std::string(kMinimal) + "controllers:\n  - {law: joint_pd}\n", "controllers[0].groups", "missing");
-  ExpectScenarioError(std::string(kMinimal) + "estimator: {outages: [{start: 0.05, duration: 0.02}, {start: 0.06, duration: 0.01}]}\n",
-                      "estimator.outages[1].start", "in time order, not overlapping");
-  ExpectScenarioError(std::string(kMinimal) + "estimator: {outages: [{start: 0.05}]}\n", "estimator.outages[0].duration", "missing");
-  ExpectScenarioError(std::string(kMinimal) + "estimator: {outages: [{duration: 0.05}]}\n", "estimator.outages[0].start", "missing");
-  ExpectScenarioError(std::string(kMinimal) + "estimator: {outages: [{start: 0.1, duration: 0.05}]}\n", "estimator.outages[0].start",
-                      "before the end of the run");
+  ExpectScenarioError(std::string(kMinimal) + "controllers:\n  - {law: joint_pd}\n", "controllers[0].groups",
+                      "missing");
+  ExpectScenarioError(
+      std::string(kMinimal) + "estimator: {outages: [{start: 0.05, duration: 0.02}, {start: 0.06, duration: 0.01}]}\n",
+      "estimator.outages[1].start", "in time order, not overlapping");
+  ExpectScenarioError(std::string(kMinimal) + "estimator: {outages: [{start: 0.05}]}\n",
+                      "estimator.outages[0].duration", "missing");
+  ExpectScenarioError(std::string(kMinimal) + "estimator: {outages: [{duration: 0.05}]}\n",
+                      "estimator.outages[0].start", "missing");
+  ExpectScenarioError(std::string(kMinimal) + "estimator: {outages: [{start: 0.1, duration: 0.05}]}\n",
+                      "estimator.outages[0].start", "before the end of the run");
   ExpectScenarioError(std::string(kMinimal) + "estimator: {enabled: false, outages: [{start: 0.01, duration: 0.05}]}\n",
                       "estimator.outages", "the estimator is off");
-  ExpectScenarioError(std::string(kMinimal) + "controllers:\n  - {law: joint_pd, groups: all, schedule: [{time: 0.05, gains: {velocity_filter_cutoff: 9}}]}\n",
+  ExpectScenarioError(std::string(kMinimal) +
+                          "controllers:\n  - {law: joint_pd, groups: all, schedule: [{time: 0.05, gains: "
+                          "{velocity_filter_cutoff: 9}}]}\n",
                       "controllers[0].schedule[0].gains.velocity_filter_cutoff", "cannot change during a run");
-  ExpectScenarioError(std::string(kMinimal) + "pushes:\n  - {link: l_hand, force: [1, 0, 0], duration: 0.05, ramp: 0.03}\n",
-                      "pushes[0].ramp", "at most half the duration");
+  ExpectScenarioError(
+      std::string(kMinimal) + "pushes:\n  - {link: l_hand, force: [1, 0, 0], duration: 0.05, ramp: 0.03}\n",
+      "pushes[0].ramp", "at most half the duration");
   ExpectScenarioError(std::string(kMinimal) + "decoupling: {coulomb_compensation: 1}\n", "decoupling",
                       "has no effect: no control law commands joint accelerations");
-  ExpectScenarioError(std::string(kMinimal) + "controllers:\n  - {law: joint_pd, groups: all, joint_gains: {'': {kp: 3}}}\n",
-                      "controllers[0].joint_gains", "an empty one");
-  ExpectScenarioError(std::string(kMinimal) + "controllers:\n  - {law: joint_pd, groups: all, schedule: [{time: 0.05, gains: {kp: 1}}, {time: 0.02, gains: {kp: 2}}]}\n",
+  ExpectScenarioError(
+      std::string(kMinimal) + "controllers:\n  - {law: joint_pd, groups: all, joint_gains: {'': {kp: 3}}}\n",
+      "controllers[0].joint_gains", "an empty one");
+  ExpectScenarioError(std::string(kMinimal) +
+                          "controllers:\n  - {law: joint_pd, groups: all, schedule: [{time: 0.05, gains: {kp: 1}}, "
+                          "{time: 0.02, gains: {kp: 2}}]}\n",
                       "controllers[0].schedule[1].time", "increasing order");
-  ExpectScenarioError(std::string(kMinimal) + "controllers:\n  - {law: joint_pd, groups: all, schedule: [{time: 0.1, gains: {kp: 1}}]}\n",
+  ExpectScenarioError(std::string(kMinimal) +
+                          "controllers:\n  - {law: joint_pd, groups: all, schedule: [{time: 0.1, gains: {kp: 1}}]}\n",
                       "controllers[0].schedule[0].time", "before the end of the run (duration 0.1 s)");
-  ExpectScenarioError(std::string(kMinimal) + "controllers:\n  - {law: joint_pd, groups: all, schedule: [{time: 0.05}]}\n",
-                      "controllers[0].schedule[0]", "expected gains or joint_gains");
-  ExpectScenarioError(std::string(kMinimal) + "controllers:\n  - {law: joint_pd, groups: all, schedule: [{time: 0.05, gains: {kp: -3}}]}\n",
+  ExpectScenarioError(
+      std::string(kMinimal) + "controllers:\n  - {law: joint_pd, groups: all, schedule: [{time: 0.05}]}\n",
+      "controllers[0].schedule[0]", "expected gains or joint_gains");
+  ExpectScenarioError(std::string(kMinimal) +
+                          "controllers:\n  - {law: joint_pd, groups: all, schedule: [{time: 0.05, gains: {kp: -3}}]}\n",
                       "controllers[0].schedule[0].gains", "kp of joint l_hip_pitch: expected >= 0");
-  ExpectScenarioError(std::string(kMinimal) + "controllers:\n  - {law: joint_pd, groups: all}\n  - {law: joint_pd, groups: left_arm}\n",
-                      "controllers[1].groups", "joint 'l_shoulder_pitch' is already driven by controllers[0]");
-  ExpectScenarioError(std::string(kMinimal) + "controllers:\n  - {law: joint_pd, groups: [left_arm, right_arm, torso, head, left_leg]}\n",
+  ExpectScenarioError(
+      std::string(kMinimal) + "controllers:\n  - {law: joint_pd, groups: all}\n  - {law: joint_pd, groups: left_arm}\n",
+      "controllers[1].groups", "joint 'l_shoulder_pitch' is already driven by controllers[0]");
+  ExpectScenarioError(std::string(kMinimal) +
+                          "controllers:\n  - {law: joint_pd, groups: [left_arm, right_arm, torso, head, left_leg]}\n",
                       "controllers", "joints without a control law: r_hip_pitch");
   ExpectScenarioError(std::string(kMinimal) + "controllers:\n  - {law: joint_pd, groups: all, period: 0.0015}\n",
                       "controllers[0].period", "multiple of the scene's timestep (0.001 s), got 0.0015");
@@ -170,15 +192,20 @@ TEST(Scenario, BadScenariosNameFileFieldAndExpectation) {
   ExpectScenarioError("name: ..\nscene: icub_mjcf/scene.xml\nduration: 1\n", "name", "not . or ..");
   ExpectScenarioError("name: x\nscene: \"\"\nduration: 1\n", "scene", "expected the path");
   ExpectScenarioError("name: x\nscene: /tmp\nduration: 1\n", "scene", "not a file");
-  ExpectScenarioError(std::string(kMinimal) + "noise: {seed: -5}\n", "noise.seed", "integer from 0 to 18446744073709551615");
-  ExpectScenarioError(std::string(kMinimal) + "noise: {seed: 99999999999999999999}\n", "noise.seed", "(2^64 - 1), got '99999999999999999999'");
+  ExpectScenarioError(std::string(kMinimal) + "noise: {seed: -5}\n", "noise.seed",
+                      "integer from 0 to 18446744073709551615");
+  ExpectScenarioError(std::string(kMinimal) + "noise: {seed: 99999999999999999999}\n", "noise.seed",
+                      "(2^64 - 1), got '99999999999999999999'");
   ExpectScenarioError(std::string(kMinimal) + "noise: {seed: {a: 1}}\n", "noise.seed", "got a map");
-  ExpectScenarioError("name: x\nscene: icub_mjcf/scene.xml\nduration: [1]\n", "duration", "expected a number, got a list");
-  ExpectScenarioError(std::string(kMinimal) + "trajectory:\n  - {joint: l_elbow, type: waypoints, points: [[-1, 0.2]]}\n",
-                      "trajectory[0].points[0]", ">= 0");
+  ExpectScenarioError("name: x\nscene: icub_mjcf/scene.xml\nduration: [1]\n", "duration",
+                      "expected a number, got a list");
+  ExpectScenarioError(
+      std::string(kMinimal) + "trajectory:\n  - {joint: l_elbow, type: waypoints, points: [[-1, 0.2]]}\n",
+      "trajectory[0].points[0]", ">= 0");
   ExpectScenarioError(std::string(kMinimal) + "estimator: {urdf: /tmp}\n", "estimator.urdf", "not found");
   ExpectScenarioError(std::string(kMinimal) + "estimator: {derivatives: magic}\n", "estimator.derivatives", "exact");
-  ExpectScenarioError(std::string(kMinimal) + "output: {video: {inset: l_nose}}\n", "output.video.inset", "unknown link");
+  ExpectScenarioError(std::string(kMinimal) + "output: {video: {inset: l_nose}}\n", "output.video.inset",
+                      "unknown link");
   ExpectScenarioError(std::string(kMinimal) + "estimator: {enabled: false}\noutput: {video: {inset: l_hand}}\n",
                       "output.video.inset", "needs the estimator");
   ExpectScenarioError(std::string(kMinimal) + "estimator: {joint_positions: both}\n", "estimator.joint_positions",
@@ -189,7 +216,8 @@ TEST(Scenario, BadScenariosNameFileFieldAndExpectation) {
     // a broken URDF for the estimator is reported while loading, with the scenario's file and field
     const std::string urdf = test_support::TestTempDir() + "broken_estimator.urdf";
     std::ofstream(urdf) << "<robot name=\"r\"><link name=\"a\">";
-    ExpectScenarioError(std::string(kMinimal) + "estimator: {urdf: " + urdf + "}\n", "estimator.urdf", "not a valid URDF");
+    ExpectScenarioError(std::string(kMinimal) + "estimator: {urdf: " + urdf + "}\n", "estimator.urdf",
+                        "not a valid URDF");
   }
   {
     // MuJoCo's multi-line compile errors become one line
@@ -210,7 +238,8 @@ TEST(Scenario, ControllersResolveGroupsGainsAndPeriods) {
     gains: {kp: 30}
     joint_gains: {l_wrist: {kp: 5, kd: 0.05}, l_wrist_pitch: {kd: 0.5}}
   - {law: joint_pd, groups: [torso, head, left_leg, right_leg]}
-)", "<test>", "");
+)",
+                                      "<test>", "");
   ASSERT_EQ(s.controllers.size(), 2u);
   const controllers::ControlLawSetup& arms = s.controllers[0].setup;
   EXPECT_EQ(arms.joints.size(), 14u);
@@ -237,7 +266,8 @@ TEST(Scenario, ControllersResolveGroupsGainsAndPeriods) {
     schedule:
       - {time: 0.02, gains: {kp: 40}, joint_gains: {l_wrist: {kd: 0.1}}}
       - {time: 0.05, joint_gains: {l_elbow: {kp: 7}}}
-)", "<test>", "");
+)",
+                                              "<test>", "");
   const ControllerSettings& all = scheduled.controllers[0];
   ASSERT_EQ(all.schedule.size(), 2u);
   EXPECT_EQ(all.schedule[0].time, 0.02);
@@ -284,7 +314,8 @@ Eigen::VectorXd CommandAfterThreeUpdates(controllers::ControlLaw& law, const con
     sensors.joint_positions.array() += 1e-3 * (k + 1);
     law.Update(input, command);
   }
-  return info.output == controllers::ActuatorCommand::Kind::kJointTorque ? command.joint_torque : command.joint_acceleration;
+  return info.output == controllers::ActuatorCommand::Kind::kJointTorque ? command.joint_torque
+                                                                         : command.joint_acceleration;
 }
 
 TEST(Scenario, EveryLawHonoursItsRuntimeGains) {
@@ -302,7 +333,9 @@ TEST(Scenario, EveryLawHonoursItsRuntimeGains) {
       ASSERT_NO_THROW(law->SetGain(g.name, changed)) << name << "." << g.name;
       EXPECT_GT((CommandAfterThreeUpdates(*law, info) - before).cwiseAbs().maxCoeff(), 1e-9) << name << "." << g.name;
     }
-    EXPECT_THROW(info.make(setup)->SetGain(info.gains[0].name, Eigen::VectorXd::Constant(3, 2.0)), std::invalid_argument) << name;
+    EXPECT_THROW(info.make(setup)->SetGain(info.gains[0].name, Eigen::VectorXd::Constant(3, 2.0)),
+                 std::invalid_argument)
+        << name;
   }
   // impedance without damping (its torque error then does not depend on the derivative): A keeps
   // ki = 0, B switches to 5 after three updates, C has 5 from the start. After three more, B's
@@ -323,11 +356,11 @@ TEST(Scenario, EveryLawHonoursItsRuntimeGains) {
 
 // --set: one field replaced before parsing; bad paths are clear errors naming the override.
 TEST(Scenario, OverridesReplaceFieldsBeforeParsing) {
-  const Scenario s = LoadScenarioText(std::string(kMinimal) + "controllers:\n  - {law: joint_pd, groups: all, gains: {kp: 30}}\n",
-                                      "<test>", "",
-                                      {ParseScenarioOverride("controllers[0].gains.kp=45"), ParseScenarioOverride("noise.seed=9"),
-                                       ParseScenarioOverride("name=other"),
-                                       ParseScenarioOverride("pushes=[{link: l_hand, force: [0, 0, -3], duration: 0.05}]")});
+  const Scenario s = LoadScenarioText(
+      std::string(kMinimal) + "controllers:\n  - {law: joint_pd, groups: all, gains: {kp: 30}}\n", "<test>", "",
+      {ParseScenarioOverride("controllers[0].gains.kp=45"), ParseScenarioOverride("noise.seed=9"),
+       ParseScenarioOverride("name=other"),
+       ParseScenarioOverride("pushes=[{link: l_hand, force: [0, 0, -3], duration: 0.05}]")});
   EXPECT_EQ(s.controllers[0].setup.gains.at("kp")(0), 45);
   EXPECT_EQ(s.noise.seed, 9u);
   EXPECT_EQ(s.name, "other");
@@ -477,8 +510,11 @@ TEST(Runner, PlotsAreDrawnFromTheRunsFiles) {
       const size_t row = static_cast<size_t>(std::llround(t / 1e-3)) + 1;  // one CSV row per 1 ms tick
       ASSERT_LT(row, truth.size()) << name;
       ASSERT_NEAR(std::stod(truth[row][0]), t, 1e-9) << name;
-      auto near = [](double plotted_value, double exact) { return std::abs(plotted_value - exact) <= 1e-6 * (std::abs(exact) + 1e-9); };
-      EXPECT_TRUE(near(std::stod(plotted[r][1]), std::stod(controllers[row][q_ref]) * 180 / M_PI)) << name << " q_ref t " << t;
+      auto near = [](double plotted_value, double exact) {
+        return std::abs(plotted_value - exact) <= 1e-6 * (std::abs(exact) + 1e-9);
+      };
+      EXPECT_TRUE(near(std::stod(plotted[r][1]), std::stod(controllers[row][q_ref]) * 180 / M_PI))
+          << name << " q_ref t " << t;
       EXPECT_TRUE(near(std::stod(plotted[r][2]), std::stod(truth[row][q]) * 180 / M_PI)) << name << " q t " << t;
       EXPECT_TRUE(near(std::stod(plotted[r][5]), std::stod(truth[row][tau]))) << name << " tau t " << t;
     }
@@ -624,9 +660,9 @@ TEST(Runner, VideoInsetPlotsTheEstimateAndTheTruth) {
     return n;
   };
   const int middle = (4 + y1) / 2;
-  EXPECT_GT(count(quiet.frame, is_green, 4, y1), 50);   // the truth at zero
-  EXPECT_LT(count(quiet.frame, is_orange, 4, y1), 5);   // no estimate yet
-  EXPECT_GT(count(push.frame, is_orange, 4, y1), 30);   // the estimate of the push
+  EXPECT_GT(count(quiet.frame, is_green, 4, y1), 50);     // the truth at zero
+  EXPECT_LT(count(quiet.frame, is_orange, 4, y1), 5);     // no estimate yet
+  EXPECT_GT(count(push.frame, is_orange, 4, y1), 30);     // the estimate of the push
   EXPECT_GT(count(push.frame, is_green, 4, middle), 20);  // the truth's step, in the upper half
 
   Scenario plain = DefaultScenario();
@@ -648,18 +684,21 @@ namespace {
 TEST(Scenario, OffsetCalibrationIsOnWhenTheSensorsHaveOffsets) {
   const std::string dir = std::string(FORCESIM_SOURCE_DIR) + "/scenarios";
   auto samples = [&](const std::string& noise) {
-    return LoadScenarioText(std::string(kMinimal) + "noise: " + noise + "\n", "t.yaml", dir).estimator.ft_offset_calibration_samples;
+    return LoadScenarioText(std::string(kMinimal) + "noise: " + noise + "\n", "t.yaml", dir)
+        .estimator.ft_offset_calibration_samples;
   };
   EXPECT_EQ(samples("realistic"), 10);
   EXPECT_EQ(samples("icub_2010"), 10);
   EXPECT_EQ(samples("ideal"), 0);
   EXPECT_EQ(samples("fine"), 0);
   EXPECT_EQ(samples("{preset: fine, ft: {torque_offset: [0, 0, 0.1]}}"), 10);
-  EXPECT_EQ(LoadScenarioText(std::string(kMinimal) + "noise: realistic\nestimator: {ft_offset_calibration: false}\n", "t.yaml", dir)
+  EXPECT_EQ(LoadScenarioText(std::string(kMinimal) + "noise: realistic\nestimator: {ft_offset_calibration: false}\n",
+                             "t.yaml", dir)
                 .estimator.ft_offset_calibration_samples,
             0);
   // per-axis figures: one number for all axes, or three
-  const Scenario s = LoadScenarioText(std::string(kMinimal) + "noise: {ft: {force_sigma: [0.1, 0.2, 0.3], torque_sigma: 0.01}}\n", "t.yaml", dir);
+  const Scenario s = LoadScenarioText(
+      std::string(kMinimal) + "noise: {ft: {force_sigma: [0.1, 0.2, 0.3], torque_sigma: 0.01}}\n", "t.yaml", dir);
   EXPECT_EQ(s.noise.ft.force.sigma, Eigen::Vector3d(0.1, 0.2, 0.3));
   EXPECT_EQ(s.noise.ft.torque.sigma, Eigen::Vector3d::Constant(0.01));
 }

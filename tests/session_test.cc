@@ -7,8 +7,6 @@
 #include <cmath>
 #include <limits>
 
-#include <cmath>
-
 #include "controllers/joint_pd.h"
 #include "controllers/joint_torque_to_duty.h"
 #include "estimator/robot_description.h"
@@ -86,7 +84,8 @@ TEST(Session, EqualsTheLoopWiredByHand) {
   simulator.Reset(scenario.keyframe);
   for (const sim::Push& p : scenario.pushes) simulator.AddPush(p);
   const int n = simulator.layout().num_joints();
-  const JointTrajectory trajectory(scenario.references, simulator.layout().joint_names, simulator.home_joint_positions());
+  const JointTrajectory trajectory(scenario.references, simulator.layout().joint_names,
+                                   simulator.home_joint_positions());
   controllers::JointPdLaw pd(scenario.controllers[0].setup);
   const estimator::EogModel model(LoadRobotDescription(test_support::IcubUrdf()),
                                   test_support::IcubEstimatorOptions(false, simulator.gravity_in_root_link()));
@@ -136,7 +135,8 @@ TEST(Session, EstimatorRunsAtItsPeriodAndItsOutputsAreHeld) {
   // the differentiators' windows count samples of the estimator's own period (as the 2011 observer's
   // 16 and 25 samples at 10 ms): 16 x 10 ms and 25 x 10 ms, full once 250 ms of updates are in
   const estimator::EstimatorSettings& es = session.estimator().settings();
-  for (const estimator::AdaptiveWindowSettings* w : {&es.joint_velocity, &es.joint_acceleration, &es.imu_angular_acceleration})
+  for (const estimator::AdaptiveWindowSettings* w :
+       {&es.joint_velocity, &es.joint_acceleration, &es.imu_angular_acceleration})
     EXPECT_DOUBLE_EQ(w->sample_time, 0.01);
   EXPECT_EQ(es.joint_velocity.max_window, 16);
   EXPECT_EQ(es.joint_acceleration.max_window, 25);
@@ -187,7 +187,9 @@ TEST(Session, EstimatesStayExactWithTheMotorsInTheLoop) {
       const estimator::EogData& e = session.estimator().data();
       const SimEstimatorMap& map = session.estimator_map();
       for (size_t j = 0; j < map.sim_joint_of_estimator_joint.size(); ++j)
-        worst_torque = std::max(worst_torque, std::abs(e.joint_torques(j) - session.truth().joint_torque(map.sim_joint_of_estimator_joint[j])));
+        worst_torque =
+            std::max(worst_torque,
+                     std::abs(e.joint_torques(j) - session.truth().joint_torque(map.sim_joint_of_estimator_joint[j])));
       for (const auto& g : e.subgraphs) {
         if (!g.contact) continue;
         const int link = map.sim_link_of_estimator_link[g.link];
@@ -221,7 +223,8 @@ TEST(Session, TheEstimatorCanReadTheMotorEncoders) {
       session.Step();
       const Eigen::VectorXd& q_estimator = session.estimator().measurements().q;
       for (size_t j = 0; j < map.sim_joint_of_estimator_joint.size(); ++j)
-        worst = std::max(worst, std::abs(q_estimator(j) - session.sensors().joint_positions(map.sim_joint_of_estimator_joint[j])));
+        worst = std::max(
+            worst, std::abs(q_estimator(j) - session.sensors().joint_positions(map.sim_joint_of_estimator_joint[j])));
     }
     return worst;
   };
@@ -253,7 +256,8 @@ trajectory:
   - {joint: r_elbow, type: sine, amplitude: 0.3, frequency: 2}
 estimator: {enabled: false}
 actuation: ideal_joint_torque
-)", "<test>", "");
+)",
+                                       "<test>", "");
   Session session(scenario);
   const sim::RobotLayout& layout = session.layout();
   const int l_elbow = layout.FindJoint("l_elbow"), r_elbow = layout.FindJoint("r_elbow");

@@ -4,9 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <cstdio>
 #include <iostream>
 #include <random>
 
@@ -14,15 +14,14 @@
 #include "estimator/robot_description.h"
 #include "sim/ground_truth.h"
 #include "sim/mujoco_eigen.h"
-#include "tests/support/random_state.h"
-
 #include "tests/support/files.h"
+#include "tests/support/random_state.h"
 
 namespace forcesim::sim {
 namespace {
 
 const std::string kModels = FORCESIM_MODELS_DIR;
-const std::string kRobotOnly = kModels + "/icub_mjcf/icub.xml";           // fixed base, nothing to touch
+const std::string kRobotOnly = kModels + "/icub_mjcf/icub.xml";  // fixed base, nothing to touch
 const std::string kFloatingScene = kModels + "/icub_mjcf/scene_floating.xml";
 
 // Identities that hold exactly in MuJoCo's arithmetic: round-off only.
@@ -50,7 +49,8 @@ struct HoldController {
     const int n = layout.num_joints();
     controllers::ControlLawSetup setup;
     setup.period = sim.timestep();
-    for (const auto& g : controllers::JointPdLaw::Info().gains) setup.gains[g.name] = Eigen::VectorXd::Constant(n, g.default_value);
+    for (const auto& g : controllers::JointPdLaw::Info().gains)
+      setup.gains[g.name] = Eigen::VectorXd::Constant(n, g.default_value);
     setup.gains["kp"].setConstant(60);
     setup.gains["kd"].setConstant(2);
     for (int k = 0; k < n; ++k) {
@@ -194,8 +194,8 @@ TEST(Simulator, ImuAndForceTorqueTruthsEqualFiniteDifferencesOfThePoses) {
     TruthFrame truth;
     SensorFrame sensors;
   };
-  const std::vector<std::string> moving = {"torso_pitch", "torso_yaw", "neck_pitch", "neck_yaw", "l_shoulder_pitch",
-                                           "l_shoulder_roll", "l_elbow", "l_wrist_prosup"};
+  const std::vector<std::string> moving = {"torso_pitch",      "torso_yaw",       "neck_pitch", "neck_yaw",
+                                           "l_shoulder_pitch", "l_shoulder_roll", "l_elbow",    "l_wrist_prosup"};
   std::vector<Sample> samples;
   for (int tick = 0; tick < 400; ++tick) {
     const double t = sim.time();
@@ -208,21 +208,26 @@ TEST(Simulator, ImuAndForceTorqueTruthsEqualFiniteDifferencesOfThePoses) {
     sim.SetJointTorqueCommand(pd.Update(sim));
     sim.Tick();
     const mjData* d = sim.data();  // kinematics of t, the instant of the frames
-    Sample sample{{Vec3(d->site_xpos + 3 * layout.imu.site), Mat3(d->site_xmat + 9 * layout.imu.site)}, {}, {},
-                  sim.truth(), sim.sensors()};
+    Sample sample{{Vec3(d->site_xpos + 3 * layout.imu.site), Mat3(d->site_xmat + 9 * layout.imu.site)},
+                  {},
+                  {},
+                  sim.truth(),
+                  sim.sensors()};
     for (int b = 0; b < m->nbody; ++b) sample.com.push_back({Vec3(d->xipos + 3 * b), Mat3(d->ximat + 9 * b)});
     for (const ForceTorqueSensorLayout& ft : layout.ft)
       sample.ft_site.push_back({Vec3(d->site_xpos + 3 * ft.site), Mat3(d->site_xmat + 9 * ft.site)});
     samples.push_back(std::move(sample));
   }
-  auto vee = [](const Eigen::Matrix3d& S) -> Eigen::Vector3d { return Eigen::Vector3d(S(2, 1) - S(1, 2), S(0, 2) - S(2, 0), S(1, 0) - S(0, 1)) / 2; };
+  auto vee = [](const Eigen::Matrix3d& S) -> Eigen::Vector3d {
+    return Eigen::Vector3d(S(2, 1) - S(1, 2), S(0, 2) - S(2, 0), S(1, 0) - S(0, 1)) / 2;
+  };
   // angular velocity in the world from the rotations around tick k (central difference)
   auto omega_world = [&](const Pose& before, const Pose& now, const Pose& after) -> Eigen::Vector3d {
     return vee((after.R - before.R) / (2 * h) * now.R.transpose());
   };
   double worst_gyro = 0, worst_accelerometer = 0, worst_force = 0, worst_torque = 0;
   double largest_omega = 0, largest_motion_acceleration = 0;  // the motion is no small test
-  for (size_t k = 100; k + 2 < samples.size(); ++k) {  // after the PD's start-up transient
+  for (size_t k = 100; k + 2 < samples.size(); ++k) {         // after the PD's start-up transient
     const Sample &a = samples[k - 1], &s = samples[k], &b = samples[k + 1];
     // IMU, in its frame
     const Eigen::Vector3d w_fd = s.imu.R.transpose() * omega_world(a.imu, s.imu, b.imu);
@@ -230,7 +235,8 @@ TEST(Simulator, ImuAndForceTorqueTruthsEqualFiniteDifferencesOfThePoses) {
     largest_omega = std::max(largest_omega, s.truth.imu.angular_velocity.norm());
     largest_motion_acceleration = std::max(largest_motion_acceleration, (a_fd + s.imu.R.transpose() * g).norm());
     for (const ImuMeasurement* imu : {&s.truth.imu, &s.sensors.imu}) {
-      worst_gyro = std::max(worst_gyro, (w_fd - (imu->angular_velocity + h / 2 * s.truth.imu.angular_acceleration)).norm());
+      worst_gyro =
+          std::max(worst_gyro, (w_fd - (imu->angular_velocity + h / 2 * s.truth.imu.angular_acceleration)).norm());
       worst_accelerometer = std::max(worst_accelerometer, (a_fd - imu->linear_acceleration).norm());
     }
     // F/T: the distal subtree's momentum rate minus its weight, by finite differences
@@ -414,16 +420,18 @@ TEST(Simulator, TheTruthsAccelerationMovesTheStateWithDampingLimitsAndContacts) 
     sim.SetJointTorqueCommand(pd.Update(sim));
     sim.Tick();
     const mjData* d = sim.data();
-    for (int c = 0; c < d->nefc; ++c) ticks_at_limit += d->efc_type[c] == mjCNSTR_LIMIT_JOINT && d->efc_id[c] == elbow_joint;
+    for (int c = 0; c < d->nefc; ++c)
+      ticks_at_limit += d->efc_type[c] == mjCNSTR_LIMIT_JOINT && d->efc_id[c] == elbow_joint;
     ticks_with_contacts += d->ncon > 0;
-    if (tick > 0) worst = std::max(worst, ((sim.truth().dq - previous_dq) / sim.timestep() - previous_ddq).cwiseAbs().maxCoeff());
+    if (tick > 0)
+      worst = std::max(worst, ((sim.truth().dq - previous_dq) / sim.timestep() - previous_ddq).cwiseAbs().maxCoeff());
     previous_dq = sim.truth().dq;
     previous_ddq = sim.truth().ddq;
   }
   EXPECT_LT(worst, 1e-9) << "rad/s^2";
   EXPECT_GT(ticks_at_limit, 500);
-  EXPECT_GT(ticks_with_contacts, 1400);  // from the first touch of the feet on
-  EXPECT_GT(previous_dq.cwiseAbs().maxCoeff(), 1e-3);  // still moving
+  EXPECT_GT(ticks_with_contacts, 1400);                               // from the first touch of the feet on
+  EXPECT_GT(previous_dq.cwiseAbs().maxCoeff(), 1e-3);                 // still moving
   EXPECT_EQ(m->dof_damping[sim.layout().joint_dof_adr[elbow]], 0.0);  // moved out of the model
   {  // ... and still applied: the same run without it ends elsewhere
     Simulator undamped(kFloatingScene);
@@ -447,7 +455,8 @@ TEST(Simulator, TheTruthsAccelerationMovesTheStateWithDampingLimitsAndContacts) 
   const Eigen::VectorXd qvel = Eigen::Map<Eigen::VectorXd>(d->qvel, plain->nv);
   const Eigen::VectorXd qacc = Eigen::Map<Eigen::VectorXd>(d->qacc, plain->nv);
   mj_step(plain, d);
-  const double implicit_gap = ((Eigen::Map<Eigen::VectorXd>(d->qvel, plain->nv) - qvel) / plain->opt.timestep - qacc).cwiseAbs().maxCoeff();
+  const double implicit_gap =
+      ((Eigen::Map<Eigen::VectorXd>(d->qvel, plain->nv) - qvel) / plain->opt.timestep - qacc).cwiseAbs().maxCoeff();
   EXPECT_GT(implicit_gap, 1e-3) << "rad/s^2";
   mj_deleteData(d);
   mj_deleteModel(plain);

@@ -3,12 +3,11 @@
 // three scheduled stiffnesses: with the motors' friction off and ideal sensors the fitted stiffness
 // of every joint is its K_d within 5 %; with the thesis-era plant and sensors it still rises with
 // K_d (the physical result), only blurred.
-#include "scenarios/observers/stiffness_observer.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 
+#include "scenarios/observers/stiffness_observer.h"
 #include "scenarios/runner.h"
 #include "scenarios/scenario.h"
 #include "scenarios/session.h"

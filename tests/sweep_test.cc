@@ -36,27 +36,32 @@ SweepFiles WriteSweep(const std::string& name, const std::string& grid) {
   files.dir = fs::temp_directory_path() / ("forcesim_sweep_test_" + name);
   fs::remove_all(files.dir);
   fs::create_directories(files.dir / "in");
-  std::ofstream(files.dir / "in" / "tiny.yaml") << "name: tiny\nscene: icub_mjcf/scene.xml\nduration: 1.0\n"
-                                                   "controllers:\n  - {law: joint_pd, groups: all, gains: {kp: 60}}\n"
-                                                   "trajectory:\n  - {joint: l_elbow, type: sine, amplitude: 0.3, frequency: 2}\n";
+  std::ofstream(files.dir / "in" / "tiny.yaml")
+      << "name: tiny\nscene: icub_mjcf/scene.xml\nduration: 1.0\n"
+         "controllers:\n  - {law: joint_pd, groups: all, gains: {kp: 60}}\n"
+         "trajectory:\n  - {joint: l_elbow, type: sine, amplitude: 0.3, frequency: 2}\n";
   files.sweep = files.dir / "in" / "sweep.yaml";
-  std::ofstream(files.sweep) << "name: " << name << "\nscenario: tiny.yaml\noutput: " << (files.dir / "runs").string()
-                             << "\nset: {duration: 0.2}\ngrid:\n" << grid
-                             << "flags: [--no-video, --no-plots]\nplot: {x: \"controllers[0].gains.kp\", y: [control.l_elbow.q_rms_deg]}\n";
+  std::ofstream(files.sweep)
+      << "name: " << name << "\nscenario: tiny.yaml\noutput: " << (files.dir / "runs").string()
+      << "\nset: {duration: 0.2}\ngrid:\n"
+      << grid
+      << "flags: [--no-video, --no-plots]\nplot: {x: \"controllers[0].gains.kp\", y: [control.l_elbow.q_rms_deg]}\n";
   return files;
 }
 
 TEST(Sweep, ExpandsIntoCommandsAndCollectsTheRunsMetrics) {
-  const SweepFiles files = WriteSweep("kp", "  - {field: \"controllers[0].gains.kp\", values: [30, 90]}\n"
-                                           "  - {field: \"controllers[0].gains.kd\", values: [2]}\n"
-                                           "map: {x: \"controllers[0].gains.kp\", y: \"controllers[0].gains.kd\", "
-                                           "z: control.l_elbow.q_rms_deg}\n");
+  const SweepFiles files = WriteSweep("kp",
+                                      "  - {field: \"controllers[0].gains.kp\", values: [30, 90]}\n"
+                                      "  - {field: \"controllers[0].gains.kd\", values: [2]}\n"
+                                      "map: {x: \"controllers[0].gains.kp\", y: \"controllers[0].gains.kd\", "
+                                      "z: control.l_elbow.q_rms_deg}\n");
   const Sweep sweep = LoadSweepFile(files.sweep.string());
   const std::vector<SweepPoint> points = ExpandSweep(sweep);
   ASSERT_EQ(points.size(), 2u);
   EXPECT_EQ(points[0].name, "kp_000");
   EXPECT_EQ(points[1].values[0], "90");
-  const std::vector<std::string> commands = SweepCommands(sweep, std::string(FORCESIM_BINARY_DIR) + "/scenarios/icub_forcesim_run");
+  const std::vector<std::string> commands =
+      SweepCommands(sweep, std::string(FORCESIM_BINARY_DIR) + "/scenarios/icub_forcesim_run");
   ASSERT_EQ(commands.size(), 2u);
   EXPECT_NE(commands[0].find("--set 'controllers[0].gains.kp=30'"), std::string::npos) << commands[0];
   EXPECT_NE(commands[0].find("--set 'name=kp_000'"), std::string::npos) << commands[0];
@@ -91,22 +96,26 @@ TEST(Sweep, ExpandsIntoCommandsAndCollectsTheRunsMetrics) {
 // per_link: one value per link and value, {link: value}, for the model-error sweeps; every link
 // with mass of the estimator's URDF when none are listed; an unknown link is named.
 TEST(Sweep, PerLinkValuesExpandOverTheEstimatorsLinks) {
-  const SweepFiles listed = WriteSweep("listed", "  - {field: \"controllers[0].gains.kp\", values: [60]}\n"
-                                             "  - {field: estimator.mass_scale, per_link: [0.9, 1.1], links: [l_hand, l_forearm]}\n");
+  const SweepFiles listed =
+      WriteSweep("listed",
+                 "  - {field: \"controllers[0].gains.kp\", values: [60]}\n"
+                 "  - {field: estimator.mass_scale, per_link: [0.9, 1.1], links: [l_hand, l_forearm]}\n");
   const std::vector<SweepPoint> points = ExpandSweep(LoadSweepFile(listed.sweep.string()));
   ASSERT_EQ(points.size(), 4u);
   EXPECT_EQ(points[0].values[1], "{l_hand: 0.9}");
   EXPECT_EQ(points[1].values[1], "{l_hand: 1.1}");
   EXPECT_EQ(points[3].values[1], "{l_forearm: 1.1}");
-  const SweepFiles all = WriteSweep("all", "  - {field: \"controllers[0].gains.kp\", values: [60]}\n"
-                                             "  - {field: estimator.com_shift, per_link: [[0.005, 0, 0]]}\n");
+  const SweepFiles all = WriteSweep("all",
+                                    "  - {field: \"controllers[0].gains.kp\", values: [60]}\n"
+                                    "  - {field: estimator.com_shift, per_link: [[0.005, 0, 0]]}\n");
   const RobotDescription robot = LoadRobotDescription(std::string(FORCESIM_MODELS_DIR) + "/icub_urdf/icub.urdf");
   size_t with_mass = 0;
   for (const LinkDescription& l : robot.links) with_mass += l.mass > 0;
   EXPECT_EQ(ExpandSweep(LoadSweepFile(all.sweep.string(), /*check_points=*/false)).size(), with_mass);
   EXPECT_GT(with_mass, 30u);
-  const SweepFiles bad = WriteSweep("badlink", "  - {field: \"controllers[0].gains.kp\", values: [60]}\n"
-                                             "  - {field: estimator.mass_scale, per_link: [0.9], links: [l_paw]}\n");
+  const SweepFiles bad = WriteSweep("badlink",
+                                    "  - {field: \"controllers[0].gains.kp\", values: [60]}\n"
+                                    "  - {field: estimator.mass_scale, per_link: [0.9], links: [l_paw]}\n");
   try {
     LoadSweepFile(bad.sweep.string());
     FAIL() << "expected an error";
@@ -133,7 +142,8 @@ TEST(Sweep, BadGridValuesAndMissingRunsAreNamed) {
     FAIL() << "a sweep with no run was collected";
   } catch (const ScenarioError& e) {
     EXPECT_NE(std::string(e.what()).find("none of the 3 runs"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find((unrun.dir / "runs" / "unrun_000" / "metrics.csv").string()), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find((unrun.dir / "runs" / "unrun_000" / "metrics.csv").string()),
+              std::string::npos)
         << e.what();
   }
   EXPECT_FALSE(fs::exists(unrun.dir / "runs" / "sweep.csv"));

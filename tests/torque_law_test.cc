@@ -19,16 +19,18 @@ namespace {
 // The left arm in torque control in zero gravity (tau_d 0, I_d 0.5, D_d 5 unless joint_gains say
 // otherwise), the plant equal to the nominal model but for the motors' inductance and friction.
 Scenario FreeLeftArm(double duration, const std::string& joint_gains) {
-  return LoadScenarioText("name: torque\nscene: " + std::string(FORCESIM_TEST_DATA_DIR) + "/icub_zero_gravity.xml\nduration: " +
-                              std::to_string(duration) + R"(
+  return LoadScenarioText("name: torque\nscene: " + std::string(FORCESIM_TEST_DATA_DIR) +
+                              "/icub_zero_gravity.xml\nduration: " + std::to_string(duration) + R"(
 estimator: {derivatives: exact, kinematics: fixed_base}
 plant: {inductance: 0, static_friction: 0}
 decoupling: {load_torque: true, shaft_speed_samples: 1}
 controllers:
   - {law: torque, groups: [left_arm], gains: {torque: 0, inertia: 0.5, damping: 5, derivative_samples: 1},
-     joint_gains: )" + joint_gains + R"(}
+     joint_gains: )" + joint_gains +
+                              R"(}
   - {law: position, groups: [torso, head, right_arm, left_leg, right_leg]}
-)", "<test>", "");
+)",
+                          "<test>", "");
 }
 
 TEST(TorqueLaw, AFreeJointSettlesAtTheTorqueErrorOverTheDamping) {
@@ -45,13 +47,15 @@ TEST(TorqueLaw, AFreeJointSettlesAtTheTorqueErrorOverTheDamping) {
 // The same on the coupled shoulder (three motors through the differential, eq. 5.42): each joint
 // settles at its own (tau_d - tau_hat) / D_d, the decoupling keeping them apart.
 TEST(TorqueLaw, TheCoupledShoulderSettlesAtTheTorqueErrorsOverTheDamping) {
-  Session session(FreeLeftArm(1.0, "{l_shoulder_pitch: {torque: 0.2, inertia: 0.1, damping: 1}, "
-                                   "l_shoulder_roll: {torque: -0.15, inertia: 0.1, damping: 1}, "
-                                   "l_shoulder_yaw: {torque: 0.1, inertia: 0.05, damping: 0.5}}"));
+  Session session(FreeLeftArm(1.0,
+                              "{l_shoulder_pitch: {torque: 0.2, inertia: 0.1, damping: 1}, "
+                              "l_shoulder_roll: {torque: -0.15, inertia: 0.1, damping: 1}, "
+                              "l_shoulder_yaw: {torque: 0.1, inertia: 0.05, damping: 0.5}}"));
   while (!session.finished()) session.Step();
   // I_d / D_d = 0.1 s: after 1 s the transient is e^-10 of the way
-  for (const auto& [name, tau_d, damping] : {std::tuple{"l_shoulder_pitch", 0.2, 1.0}, std::tuple{"l_shoulder_roll", -0.15, 1.0},
-                                             std::tuple{"l_shoulder_yaw", 0.1, 0.5}}) {
+  for (const auto& [name, tau_d, damping] :
+       {std::tuple{"l_shoulder_pitch", 0.2, 1.0}, std::tuple{"l_shoulder_roll", -0.15, 1.0},
+        std::tuple{"l_shoulder_yaw", 0.1, 0.5}}) {
     const int j = session.layout().FindJoint(name);
     const double tau_hat = session.controller_input().virtual_joint_torques(j);
     const double expected = (tau_d - tau_hat) / damping;
@@ -82,10 +86,12 @@ controllers:
                                        std::to_string(ki) + R"(}}
   - {law: position, groups: [torso, head, right_arm, left_leg, right_leg, l_shoulder_pitch, l_shoulder_roll, l_shoulder_yaw,
                              l_wrist_prosup, l_wrist_pitch, l_wrist_yaw]}
-)", "<test>", ""));
+)",
+                                   "<test>", ""));
   while (!session.finished()) session.Step();
   const int elbow = session.layout().FindJoint("l_elbow");
-  return {session.command().desired_torque(elbow) - session.truth().joint_torque(elbow), std::abs(session.truth().dq(elbow))};
+  return {session.command().desired_torque(elbow) - session.truth().joint_torque(elbow),
+          std::abs(session.truth().dq(elbow))};
 }
 
 TEST(TorqueLaw, TheTorqueIntegralRemovesTheErrorOfANeglectedLoadTerm) {

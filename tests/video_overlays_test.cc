@@ -50,7 +50,8 @@ TEST(VideoOverlays, EstimatedArrowsCoincideWithTrueOnesForIdealSensors) {
   // the push: the true arrow starts at the push point, the estimated one kEstimateBeside beside it,
   // across the force and the line of sight; both have the push's length
   const int b = sim.layout().link_body[sim.layout().FindLink("l_forearm")];
-  const Eigen::Vector3d point = sim::BodyPosition(sim.data(), b) + sim::BodyRotation(sim.data(), b) * push.point_in_link;
+  const Eigen::Vector3d point =
+      sim::BodyPosition(sim.data(), b) + sim::BodyRotation(sim.data(), b) * push.point_in_link;
   int at_push = 0, beside_push = 0;
   for (const auto& a : arrows) {
     const Eigen::Vector3d offset = a.from_world - point;
@@ -65,7 +66,8 @@ TEST(VideoOverlays, EstimatedArrowsCoincideWithTrueOnesForIdealSensors) {
     } else {
       continue;
     }
-    EXPECT_LT((a.vector_world - push.force_world / kNewtonsPerMeter).norm(), 1e-9) << (is_green(a) ? "true" : "estimated");
+    EXPECT_LT((a.vector_world - push.force_world / kNewtonsPerMeter).norm(), 1e-9)
+        << (is_green(a) ? "true" : "estimated");
   }
   EXPECT_EQ(at_push, 1);
   EXPECT_EQ(beside_push, 1);
@@ -78,13 +80,17 @@ TEST(VideoOverlays, ScaleArrowIsTheLargestRoundForceThatFits) {
   char label[16];
   const Eigen::Vector3d view = CameraForward(150, -10);
   for (const auto& [newtons_per_meter, force, text] :
-       std::vector<std::tuple<double, double, std::string>>{{40, 10, "10 N"}, {100, 20, "20 N"}, {150, 20, "20 N"},
-                                                             {10, 2, "2 N"}, {2000, 500, "500 N"}, {4, 1, "1 N"}}) {
+       std::vector<std::tuple<double, double, std::string>>{{40, 10, "10 N"},
+                                                            {100, 20, "20 N"},
+                                                            {150, 20, "20 N"},
+                                                            {10, 2, "2 N"},
+                                                            {2000, 500, "500 N"},
+                                                            {4, 1, "1 N"}}) {
     const sim::ArrowOverlay a = ScaleArrow(newtons_per_meter, 0.25, Eigen::Vector3d(1, 2, 3), view, label);
     EXPECT_NEAR(a.vector_world.norm() * newtons_per_meter, force, 1e-9) << newtons_per_meter;
     EXPECT_LE(a.vector_world.norm(), 0.25 + 1e-12);
     EXPECT_EQ(std::string(a.label), text);
-    EXPECT_NEAR(a.vector_world.z(), 0, 1e-12);      // horizontal
+    EXPECT_NEAR(a.vector_world.z(), 0, 1e-12);        // horizontal
     EXPECT_NEAR(a.vector_world.dot(view), 0, 1e-12);  // across the line of sight
     // pointing to the screen's right: along forward x up
     EXPECT_GT(a.vector_world.dot(view.cross(Eigen::Vector3d::UnitZ())), 0);

@@ -120,14 +120,15 @@ TEST(YarpDumperLog, TheRunsPortsReadBackGiveTheRunsEstimates) {
   const std::string mapping_file = test_support::TestTempDir() + "mapping.yaml";
   std::ofstream(mapping_file) << mapping;
 
-  const YarpLogConversion log = ConvertYarpDumperLog(log_dir, mapping_file, test_support::TestTempDir() + "converted/sensors.csv");
+  const YarpLogConversion log =
+      ConvertYarpDumperLog(log_dir, mapping_file, test_support::TestTempDir() + "converted/sensors.csv");
   EXPECT_EQ(log.rows, 1500);
   auto estimate = [&](const std::string& sensors_csv, const std::string& out) {
     OfflineOptions o;
     o.sensors_csv = sensors_csv;
-    o.skin_csv = run + "/skin.csv";  // no contacts in this run; the same (empty) skin for both
+    o.skin_csv = run + "/skin.csv";                // no contacts in this run; the same (empty) skin for both
     o.sensor_description = run + "/sensors.yaml";  // and the same sensors: the run's,
-    o.imu_has_angular_acceleration = false;         // but iCub's inertial port has no angular acceleration
+    o.imu_has_angular_acceleration = false;        // but iCub's inertial port has no angular acceleration
     o.output_dir = test_support::TestTempDir() + out;
     return Read(RunOfflineEstimation(o).estimates_csv);
   };

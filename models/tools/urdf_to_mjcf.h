@@ -26,8 +26,8 @@
 namespace forcesim::models {
 
 struct MjcfOutputSpec {
-  std::string file;         // output file name, relative to the options file
-  bool floating = false;    // free joint on the root, or the root welded to the world
+  std::string file;       // output file name, relative to the options file
+  bool floating = false;  // free joint on the root, or the root welded to the world
   double base_position[3] = {0, 0, 0};
   double base_quaternion[4] = {1, 0, 0, 0};  // w x y z
 };
@@ -39,8 +39,8 @@ struct MjcfOptions {
   double timestep = 0.001;
   std::string imu_frame;
   std::string imu_name;
-  std::string robot_config;  // the robot configuration (motors, transmissions), resolved
-  double joint_damping = 0;  // [N m s/rad] on every hinge
+  std::string robot_config;         // the robot configuration (motors, transmissions), resolved
+  double joint_damping = 0;         // [N m s/rad] on every hinge
   double exclusion_margin = 0.005;  // [m]
   double friction[3] = {1, 0.005, 0.0001};
   std::vector<std::pair<std::string, double>> home;  // joint name -> position [rad]

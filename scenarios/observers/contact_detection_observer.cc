@@ -23,7 +23,8 @@ ContactDetectionObserver::ContactDetectionObserver(const Session& session, const
   offset_time_.assign(n, -1);
   grades_.assign(n, SensorGrade{});
   if (!output_dir_.empty()) {
-    const bool wrench = session.scenario().contact_detector.residual == estimator::ContactDetectorSettings::Residual::kWrench;
+    const bool wrench =
+        session.scenario().contact_detector.residual == estimator::ContactDetectorSettings::Residual::kWrench;
     const std::string unit = wrench ? " [-]" : " [N]";
     std::vector<std::string> columns{"time [s]"};
     for (const auto& s : model.ft_sensors()) {
@@ -44,7 +45,8 @@ void ContactDetectionObserver::OnTick(const Session& session) {
   std::fill(truth_.begin(), truth_.end(), false);
   for (size_t l = 0; l < truth.external.size(); ++l) {
     if (!truth.external[l].active) continue;
-    for (size_t i = 0; i < child_subgraph_.size(); ++i) truth_[i] = truth_[i] || session.estimator_map().subgraph_of_sim_link[l] == child_subgraph_[i];
+    for (size_t i = 0; i < child_subgraph_.size(); ++i)
+      truth_[i] = truth_[i] || session.estimator_map().subgraph_of_sim_link[l] == child_subgraph_[i];
   }
   if (csv_) {  // eta (and so xi) only once the calibration window is over
     csv_->Add(t);
@@ -90,12 +92,12 @@ void ContactDetectionObserver::Finish(const Session& session, RunSummary& summar
   const bool wrench = detector->settings().residual == estimator::ContactDetectorSettings::Residual::kWrench;
   std::ostringstream out;
   out << std::fixed << std::setprecision(3)
-      << (wrench ? "\ncontact detection (thesis eq. 6.1 on the wrench: force and torque parts over their no-contact RMS > eta = k)\n"
+      << (wrench ? "\ncontact detection (thesis eq. 6.1 on the wrench: force and torque parts over their no-contact "
+                   "RMS > eta = k)\n"
                  : "\ncontact detection (thesis eq. 6.1: |f_measured - f_predicted| > eta = k x no-contact RMS)\n")
       << std::left << std::setw(18) << "F/T sensor" << std::right << std::setw(10) << (wrench ? "eta [-]" : "eta [N]")
-      << std::setw(9) << "onsets"
-      << std::setw(10) << "detected" << std::setw(15) << "onset lag [s]" << std::setw(15) << "offset lag [s]"
-      << std::setw(12) << "false + [s]" << std::setw(12) << "missed [s]\n";
+      << std::setw(9) << "onsets" << std::setw(10) << "detected" << std::setw(15) << "onset lag [s]" << std::setw(15)
+      << "offset lag [s]" << std::setw(12) << "false + [s]" << std::setw(12) << "missed [s]\n";
   const bool calibrated = detector->calibrated();
   for (size_t i = 0; i < grades_.size() && calibrated; ++i) {  // none over a window never calibrated
     const SensorGrade& g = grades_[i];
@@ -115,7 +117,8 @@ void ContactDetectionObserver::Finish(const Session& session, RunSummary& summar
     if (plots_) {
       std::vector<std::string> sensors;
       for (const auto& s : session.estimator_model().ft_sensors()) sensors.push_back(s.name);
-      WriteAndDraw(jobs_, "contact plots   ", summary, [&] { return WriteContactDetectionPlots(output_dir_, sensors, wrench); });
+      WriteAndDraw(jobs_, "contact plots   ", summary,
+                   [&] { return WriteContactDetectionPlots(output_dir_, sensors, wrench); });
     }
   }
   if (!calibrated) return;

@@ -18,11 +18,15 @@ constexpr double kDegrees = 180.0 / M_PI;
 
 }  // namespace
 
-double ControlObserver::JointGrade::PositionRms() const { return ticks ? std::sqrt(position_sum_squares / ticks) : kNaN; }
+double ControlObserver::JointGrade::PositionRms() const {
+  return ticks ? std::sqrt(position_sum_squares / ticks) : kNaN;
+}
 double ControlObserver::JointGrade::TorqueRms() const {
   return torque_ticks ? std::sqrt(torque_sum_squares / torque_ticks) : kNaN;
 }
-double ControlObserver::JointGrade::SeenRms() const { return seen_ticks ? std::sqrt(seen_sum_squares / seen_ticks) : kNaN; }
+double ControlObserver::JointGrade::SeenRms() const {
+  return seen_ticks ? std::sqrt(seen_sum_squares / seen_ticks) : kNaN;
+}
 
 std::vector<std::string> ControlObserver::Columns(const Session& session) {
   std::vector<std::string> c = {"time [s]"};
@@ -42,7 +46,8 @@ std::vector<std::string> ControlObserver::Columns(const Session& session) {
     }
   }
   if (session.simulator().has_motors())
-    for (const std::string& m : session.simulator().motors().motor_names()) c.push_back("duty." + m + " {boards' PWM units}");
+    for (const std::string& m : session.simulator().motors().motor_names())
+      c.push_back("duty." + m + " {boards' PWM units}");
   if (session.contact_detector())
     for (const auto& s : session.estimator_model().ft_sensors()) {
       c.push_back("xi." + s.name + " {1: contact detected; eq. 6.1}");
@@ -66,7 +71,8 @@ ControlObserver::ControlObserver(const Session& session, const std::string& outp
       acceleration_output_.push_back(info && info->output == controllers::ActuatorCommand::Kind::kJointAcceleration);
     }
   }
-  if (!output_dir_.empty() && !grades_.empty()) csv_ = std::make_unique<CsvWriter>(output_dir_ + "/controllers.csv", Columns(session));
+  if (!output_dir_.empty() && !grades_.empty())
+    csv_ = std::make_unique<CsvWriter>(output_dir_ + "/controllers.csv", Columns(session));
   if (plots_ && csv_)  // the whole run's plot extract, allocated once
     plot_rows_.reserve(static_cast<size_t>(session.num_ticks() / kPlotStrideTicks + 1) * (1 + 5 * grades_.size()));
 }
@@ -133,10 +139,13 @@ void ControlObserver::Finish(const Session& session, RunSummary& summary) {
   if (grades_.empty()) return;
   const auto& names = session.layout().joint_names;
   std::ostringstream out;
-  out << std::fixed << "\ncontrol: tracking against the truth over the whole run (q_ref - q; tau_d - tau; tau^ as the law saw it - tau)\n"
+  out << std::fixed
+      << "\ncontrol: tracking against the truth over the whole run (q_ref - q; tau_d - tau; tau^ as the law saw it - "
+         "tau)\n"
       << std::left << std::setw(24) << "joint" << std::setw(11) << "law" << std::right << std::setw(11) << "q RMS[deg]"
-      << std::setw(11) << "q max[deg]" << std::setw(12) << "tau RMS[Nm]" << std::setw(12) << "tau max[Nm]" << std::setw(14)
-      << "tau^ err [Nm]" << std::setw(14) << "fallback [s]" << "\n";
+      << std::setw(11) << "q max[deg]" << std::setw(12) << "tau RMS[Nm]" << std::setw(12) << "tau max[Nm]"
+      << std::setw(14) << "tau^ err [Nm]" << std::setw(14) << "fallback [s]"
+      << "\n";
   auto cell = [&](double v, int width, int precision) {
     if (std::isfinite(v))
       out << std::setw(width) << std::setprecision(precision) << v;
@@ -191,9 +200,10 @@ void ControlObserver::Finish(const Session& session, RunSummary& summary) {
     const size_t width = 1 + 5 * grades_.size();
     for (size_t k : order) {
       const std::string& joint = names[grades_[k].joint];
-      CsvWriter data(output_dir_ + "/" + ControlPlotDataFile(joint),
-                     {"time [s]", "q_ref [deg]", "q_true [deg]", "tau_desired [N m]", "tau_hat_seen [N m]", "tau_true [N m]"},
-                     kPlotSignificantDigits);
+      CsvWriter data(
+          output_dir_ + "/" + ControlPlotDataFile(joint),
+          {"time [s]", "q_ref [deg]", "q_true [deg]", "tau_desired [N m]", "tau_hat_seen [N m]", "tau_true [N m]"},
+          kPlotSignificantDigits);
       for (size_t row = 0; row + width <= plot_rows_.size(); row += width) {
         const double* joint_row = &plot_rows_[row + 1 + 5 * k];
         data.Add(plot_rows_[row]).Add(joint_row[0] * kDegrees).Add(joint_row[1] * kDegrees);

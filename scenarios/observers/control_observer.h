@@ -19,20 +19,20 @@ namespace forcesim::scenarios {
 class ControlObserver : public RunObserver {
  public:
   struct JointGrade {
-    int joint = 0;            // robot joint index
-    std::string law;          // the law that drives it
-    long ticks = 0;           // graded ticks
+    int joint = 0;                                      // robot joint index
+    std::string law;                                    // the law that drives it
+    long ticks = 0;                                     // graded ticks
     double position_sum_squares = 0, position_max = 0;  // q_ref - q_true [rad]
-    long torque_ticks = 0;    // ticks with a desired torque (not in fallback)
+    long torque_ticks = 0;                              // ticks with a desired torque (not in fallback)
     double torque_sum_squares = 0, torque_max = 0;      // tau_d - tau_true [N m]
-    long seen_ticks = 0;      // ticks with a finite virtual torque
+    long seen_ticks = 0;                                // ticks with a finite virtual torque
     double seen_sum_squares = 0;                        // tau_hat as seen - tau_true [N m]
     double fallback_seconds = 0;
-    double q_min = 0, q_max = 0;                        // true position range [rad]
-    double final_error = 0;                             // q_ref - q_true at the last tick [rad]
-    double PositionRms() const;                         // [rad]
-    double TorqueRms() const;                           // [N m], NaN without desired torques
-    double SeenRms() const;                             // [N m], NaN without virtual torques
+    double q_min = 0, q_max = 0;  // true position range [rad]
+    double final_error = 0;       // q_ref - q_true at the last tick [rad]
+    double PositionRms() const;   // [rad]
+    double TorqueRms() const;     // [N m], NaN without desired torques
+    double SeenRms() const;       // [N m], NaN without virtual torques
   };
 
   // output_dir empty: no CSV and no plots, the grades only. every_ticks: CSV rows every so many

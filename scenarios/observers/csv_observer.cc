@@ -28,8 +28,9 @@ SensorLogDescription DescribeSensorLog(const Session& session, int every_ticks) 
   e.imu_threshold = settings.imu_angular_acceleration.threshold;
   e.period = session.estimator_period_ticks() * session.timestep();
   using JP = EstimatorScenarioSettings::JointPositions;
-  e.joint_positions = es.joint_positions == JP::kJointEncoders ? "joint_encoders"
-                      : es.joint_positions == JP::kMotorEncoders ? "motor_encoders" : "mean";
+  e.joint_positions = es.joint_positions == JP::kJointEncoders   ? "joint_encoders"
+                      : es.joint_positions == JP::kMotorEncoders ? "motor_encoders"
+                                                                 : "mean";
   e.ft_offset_calibration_samples = es.ft_offset_calibration_samples;
   e.ft_offset_calibration_start = session.ft_offset_calibration_start();
   e.exact_derivatives = es.exact_derivatives;
@@ -44,7 +45,8 @@ CsvObserver::CsvObserver(const Session& session, const std::string& output_dir, 
     : output_dir_(output_dir), every_ticks_(every_ticks), grading_(grading) {
   const std::vector<std::string> no_motors;
   streams_ = std::make_unique<RunRecorder>(
-      output_dir, session.layout(), session.simulator().has_motors() ? session.simulator().motors().motor_names() : no_motors);
+      output_dir, session.layout(),
+      session.simulator().has_motors() ? session.simulator().motors().motor_names() : no_motors);
   has_motors_ = session.simulator().has_motors();
   WriteSensorLogDescription(output_dir + "/sensors.yaml", DescribeSensorLog(session, every_ticks));
   if (session.has_estimator()) {
@@ -66,8 +68,8 @@ void CsvObserver::OnTick(const Session& session) {
 void CsvObserver::Finish(const Session&, RunSummary& summary) {
   streams_->Close();  // a file that could not be written is the run's error
   streams_.reset();
-  for (const char* f : {"sensors.csv", "sensors.yaml", "skin.csv", "truth.csv", "truth_contacts.csv", "truth_external_wrenches.csv",
-                        "truth_joint_wrenches.csv"})
+  for (const char* f : {"sensors.csv", "sensors.yaml", "skin.csv", "truth.csv", "truth_contacts.csv",
+                        "truth_external_wrenches.csv", "truth_joint_wrenches.csv"})
     summary.files.push_back(output_dir_ + "/" + f);
   if (has_motors_) summary.files.push_back(output_dir_ + "/truth_motors.csv");
   if (estimates_) {

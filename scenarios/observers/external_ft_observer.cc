@@ -56,7 +56,8 @@ ExternalFtObserver::ExternalFtObserver(const Session& session, const std::string
   std::vector<std::string> c{"time [s]"};
   const std::string frame = " {" + model.link_names()[link_] + " frame at the sensor}";
   for (const char* who : {"w_external_sensor", "w_estimate", "w_true"})
-    for (const char* q : {"force.x [N]", "force.y [N]", "force.z [N]", "torque.x [N m]", "torque.y [N m]", "torque.z [N m]"})
+    for (const char* q :
+         {"force.x [N]", "force.y [N]", "force.z [N]", "torque.x [N m]", "torque.y [N m]", "torque.z [N m]"})
       c.push_back(std::string(who) + "." + q + frame);
   for (int j : chain_) {
     c.push_back("tau_E." + model.joint_names()[j] + " [N m] {-J^T w_external_sensor}");
@@ -68,7 +69,8 @@ ExternalFtObserver::ExternalFtObserver(const Session& session, const std::string
     c.push_back("tau_v." + name + " [N m] {tau_hat}");
   }
   if (!sensed_.empty())
-    for (const char* q : {"force.x [N]", "force.y [N]", "force.z [N]", "torque.x [N m]", "torque.y [N m]", "torque.z [N m]"})
+    for (const char* q :
+         {"force.x [N]", "force.y [N]", "force.z [N]", "torque.x [N m]", "torque.y [N m]", "torque.z [N m]"})
       c.push_back(std::string("w_tau.") + q + frame + " {-(J_m^T)^+ (tau_s - tau_s_I)}");
   csv_ = std::make_unique<CsvWriter>(output_dir_ + "/external_ft.csv", c);
 }
@@ -181,8 +183,8 @@ void ExternalFtObserver::Finish(const Session& session, RunSummary& summary) {
     const std::vector<double> rms = torque_rms();
     for (size_t k = 0; k < chain_.size(); ++k) {
       const std::string& joint = model.joint_names()[chain_[k]];
-      std::snprintf(line, sizeof(line), "  %-20s rms error %7.4f N m   largest |tau^E| %7.4f N m\n", joint.c_str(), rms[k],
-                    torque_largest_[k]);
+      std::snprintf(line, sizeof(line), "  %-20s rms error %7.4f N m   largest |tau^E| %7.4f N m\n", joint.c_str(),
+                    rms[k], torque_largest_[k]);
       out << line;
       summary.metrics.emplace_back("external_ft." + joint + ".torque_rms", rms[k]);
     }
@@ -221,7 +223,8 @@ void ExternalFtObserver::Finish(const Session& session, RunSummary& summary) {
   if (!torque_sensors_) return;
   std::vector<std::string> sensed;
   for (int j : sensed_) sensed.push_back(model.joint_names()[j]);
-  WriteAndDraw(jobs_, "torque plots    ", summary, [&] { return WriteJointTorqueSensorPlots(output_dir_, joints, sensed); });
+  WriteAndDraw(jobs_, "torque plots    ", summary,
+               [&] { return WriteJointTorqueSensorPlots(output_dir_, joints, sensed); });
 }
 
 }  // namespace forcesim::scenarios

@@ -69,10 +69,10 @@ class ExternalFtObserver : public RunObserver {
   std::unique_ptr<CsvWriter> csv_;
   // joint torque sensors
   std::unique_ptr<sim::JointTorqueSensors> torque_sensors_;
-  std::vector<int> sensed_;         // estimator joints, chain order
-  std::vector<int> sensor_of_;      // per sensed joint: its sensor, or -1 for a virtual one
+  std::vector<int> sensed_;     // estimator joints, chain order
+  std::vector<int> sensor_of_;  // per sensed joint: its sensor, or -1 for a virtual one
   Eigen::VectorXd sensor_reading_, tau_s_, tau_s_sum_, tau_s_internal_;
-  Eigen::MatrixXd jt_sensed_;       // J_m^T: sensed joints x 6
+  Eigen::MatrixXd jt_sensed_;  // J_m^T: sensed joints x 6
   Eigen::VectorXd unit_jt_;
   Eigen::JacobiSVD<Eigen::MatrixXd> svd_;  // of jt_sensed_, its storage kept between ticks
   SixAxisStatistics w_tau_vs_sensor_;

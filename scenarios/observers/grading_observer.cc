@@ -24,8 +24,9 @@ void GradingObserver::OffsetTable(const Session& session, const estimator::FtOff
   const estimator::EogModel& model = session.estimator_model();
   const double middle = session.ft_offset_calibration_start() +
                         (calibration.samples() - 1) * session.estimator_period_ticks() * session.timestep() / 2;
-  out << "\nF/T offsets     estimated over " << calibration.samples() << " samples from t = "
-      << session.ft_offset_calibration_start() << " s (measured minus predicted) against the truth, sensor frame [N | N m]\n";
+  out << "\nF/T offsets     estimated over " << calibration.samples()
+      << " samples from t = " << session.ft_offset_calibration_start()
+      << " s (measured minus predicted) against the truth, sensor frame [N | N m]\n";
   char line[256];
   std::snprintf(line, sizeof(line), "%-16s %26s %26s %22s %22s\n", "sensor", "estimated force", "true force",
                 "estimated moment", "true moment");
@@ -38,8 +39,10 @@ void GradingObserver::OffsetTable(const Session& session, const estimator::FtOff
       continue;
     }
     const Wrench& estimated = calibration.offsets()[i];
-    const Wrench truth = session.simulator().noise().ForceTorqueOffset(session.estimator_map().sim_ft_of_estimator_ft[i], middle);
-    std::snprintf(line, sizeof(line), "%-16s %8.3f %8.3f %8.3f  %8.3f %8.3f %8.3f  %6.3f %6.3f %6.3f  %6.3f %6.3f %6.3f\n",
+    const Wrench truth =
+        session.simulator().noise().ForceTorqueOffset(session.estimator_map().sim_ft_of_estimator_ft[i], middle);
+    std::snprintf(line, sizeof(line),
+                  "%-16s %8.3f %8.3f %8.3f  %8.3f %8.3f %8.3f  %6.3f %6.3f %6.3f  %6.3f %6.3f %6.3f\n",
                   model.ft_sensors()[i].name.c_str(), estimated.force.x(), estimated.force.y(), estimated.force.z(),
                   truth.force.x(), truth.force.y(), truth.force.z(), estimated.torque.x(), estimated.torque.y(),
                   estimated.torque.z(), truth.torque.x(), truth.torque.y(), truth.torque.z());
@@ -58,11 +61,12 @@ void GradingObserver::Finish(const Session& session, RunSummary& summary) {
   out << "\nestimator       EOG from " << es.urdf << "\n                kinematics from "
       << (es.fixed_base_kinematics ? "the fixed base" : "the head IMU") << ", joint derivatives "
       << (es.exact_derivatives ? "exact (oracle)" : "by adaptive-window least squares")
-      << (es.mass_scale.empty() && es.com_shift.empty() && es.inertia_scale.empty() ? "" : ", with model errors") << "; every "
-      << session.estimator_period_ticks() * session.timestep() * 1e3 << " ms; graded from t = " << GradingStart(session)
-      << " s\n";
+      << (es.mass_scale.empty() && es.com_shift.empty() && es.inertia_scale.empty() ? "" : ", with model errors")
+      << "; every " << session.estimator_period_ticks() * session.timestep() * 1e3
+      << " ms; graded from t = " << GradingStart(session) << " s\n";
   out << grader_.EstimateErrorTable() << grader_.PredictionErrorTable(session.robot());
-  if (const estimator::FtOffsetCalibration* calibration = session.ft_offset_calibration()) OffsetTable(session, *calibration, out, summary);
+  if (const estimator::FtOffsetCalibration* calibration = session.ft_offset_calibration())
+    OffsetTable(session, *calibration, out, summary);
   summary.sections += out.str();
 
   const estimator::EogModel& model = session.estimator_model();
@@ -93,11 +97,13 @@ void GradingObserver::Finish(const Session& session, RunSummary& summary) {
   for (size_t i = 0; i < r.ft_sensors.size(); ++i)
     if (r.prediction_error[i].count() > 1)
       for (int a = 0; a < 6; ++a)
-        summary.metrics.emplace_back("estimator." + r.ft_sensors[i] + ".prediction_sigma_" + axes[a], r.prediction_error[i].sigma()(a));
+        summary.metrics.emplace_back("estimator." + r.ft_sensors[i] + ".prediction_sigma_" + axes[a],
+                                     r.prediction_error[i].sigma()(a));
   for (size_t i = 0; i < r.ft_sensors.size(); ++i)
     if (r.prediction_error[i].count() > 0)
       for (int a = 0; a < 6; ++a)
-        summary.metrics.emplace_back("estimator." + r.ft_sensors[i] + ".prediction_mean_" + axes[a], r.prediction_error[i].mean()(a));
+        summary.metrics.emplace_back("estimator." + r.ft_sensors[i] + ".prediction_mean_" + axes[a],
+                                     r.prediction_error[i].mean()(a));
 }
 
 }  // namespace forcesim::scenarios

@@ -102,7 +102,8 @@ void LimbContactObserver::OnTick(const Session& session) {
     for (const estimator::ContactForceEstimate& f : e.forces) {
       const int sim_link = map.sim_link_of_estimator_link[f.link];
       grade.per_contact_error_sum_sq +=
-          (R_world_link[sim_link] * f.force_in_link - truth.external[sim_link].wrench_at_point_in_world.force).squaredNorm();
+          (R_world_link[sim_link] * f.force_in_link - truth.external[sim_link].wrench_at_point_in_world.force)
+              .squaredNorm();
       ++grade.per_contact_count;
     }
     ++grade.graded_several;
@@ -127,21 +128,22 @@ void LimbContactObserver::Finish(const Session& session, RunSummary& summary) {
   const estimator::EogModel& model = session.estimator_model();
   std::ostringstream out;
   out << "\nexternal force per sub-graph by the skin's contact count, estimate against the truth, world frame [N]\n"
-         "(several contacts: the resultant, which the sub-graph's equations fix, and each contact's force, which they do not)\n";
+         "(several contacts: the resultant, which the sub-graph's equations fix, and each contact's force, which they "
+         "do not)\n";
   char line[320];
   std::snprintf(line, sizeof(line), "%-18s %8s %8s %8s %7s %9s %11s %11s %11s %11s %6s %10s %9s\n", "sub-graph",
-                "0 [upd]", "1 [upd]", "2+ [upd]", "onsets", "|f| RMS", "1: err RMS", "1: settled", "2+: result", "2+: each",
-                "rank", "residual", "mismatch");
+                "0 [upd]", "1 [upd]", "2+ [upd]", "onsets", "|f| RMS", "1: err RMS", "1: settled", "2+: result",
+                "2+: each", "rank", "residual", "mismatch");
   out << line;
   for (size_t g = 0; g < grades_.size(); ++g) {
     const SubgraphGrade& s = grades_[g];
     const long multi = s.updates_by_contacts[2], graded_multi = s.graded_several;
-    std::snprintf(line, sizeof(line), "%-18s %8ld %8ld %8ld %7ld %9.3f %11.3f %11.3f %11.3f %11.3f %6.2f %10.3f %9ld\n",
-                  model.subgraphs()[g].default_link.c_str(), s.updates_by_contacts[0], s.updates_by_contacts[1], multi,
-                  s.onsets, s.TrueForceRms(), s.OneContactErrorRms(), s.SettledErrorRms(), s.ResultantErrorRms(),
-                  s.PerContactErrorRms(),
-                  graded_multi > 0 ? s.rank_sum / static_cast<double>(graded_multi) : std::nan(""),
-                  graded_multi > 0 ? s.residual_sum / static_cast<double>(graded_multi) : std::nan(""), s.skin_truth_mismatch);
+    std::snprintf(
+        line, sizeof(line), "%-18s %8ld %8ld %8ld %7ld %9.3f %11.3f %11.3f %11.3f %11.3f %6.2f %10.3f %9ld\n",
+        model.subgraphs()[g].default_link.c_str(), s.updates_by_contacts[0], s.updates_by_contacts[1], multi, s.onsets,
+        s.TrueForceRms(), s.OneContactErrorRms(), s.SettledErrorRms(), s.ResultantErrorRms(), s.PerContactErrorRms(),
+        graded_multi > 0 ? s.rank_sum / static_cast<double>(graded_multi) : std::nan(""),
+        graded_multi > 0 ? s.residual_sum / static_cast<double>(graded_multi) : std::nan(""), s.skin_truth_mismatch);
     out << line;
     const std::string prefix = "limb_contacts." + model.subgraphs()[g].default_link + ".";
     summary.metrics.emplace_back(prefix + "onsets", static_cast<double>(s.onsets));
@@ -166,9 +168,11 @@ void LimbContactObserver::Finish(const Session& session, RunSummary& summary) {
       std::vector<int> touched;
       for (size_t g = 0; g < grades_.size(); ++g) {
         names.push_back(model.subgraphs()[g].default_link);
-        if (grades_[g].updates_by_contacts[1] + grades_[g].updates_by_contacts[2] > 0) touched.push_back(static_cast<int>(g));
+        if (grades_[g].updates_by_contacts[1] + grades_[g].updates_by_contacts[2] > 0)
+          touched.push_back(static_cast<int>(g));
       }
-      WriteAndDraw(jobs_, "limb plots      ", summary, [&] { return WriteLimbContactPlots(output_dir_, names, touched); });
+      WriteAndDraw(jobs_, "limb plots      ", summary,
+                   [&] { return WriteLimbContactPlots(output_dir_, names, touched); });
     }
   }
 }

@@ -35,15 +35,15 @@ class LimbContactObserver : public RunObserver {
     double one_contact_error_sum_sq = 0;      // |f_hat - f_true|^2, one contact
     double settled_error_sum_sq = 0;          // the same, kSettleTime or more after the contact count changed
     long settled_count = 0;
-    double resultant_error_sum_sq = 0;        // |sum f_hat - sum f_true|^2, several contacts
-    double per_contact_error_sum_sq = 0;      // sum over contacts of |f_hat_i - f_true_i|^2, several
-    long per_contact_count = 0;               // contacts behind per_contact_error_sum_sq
-    double rank_sum = 0, residual_sum = 0;    // several contacts: the system's rank and residual [N]
+    double resultant_error_sum_sq = 0;      // |sum f_hat - sum f_true|^2, several contacts
+    double per_contact_error_sum_sq = 0;    // sum over contacts of |f_hat_i - f_true_i|^2, several
+    long per_contact_count = 0;             // contacts behind per_contact_error_sum_sq
+    double rank_sum = 0, residual_sum = 0;  // several contacts: the system's rank and residual [N]
     double TrueForceRms() const;
-    double OneContactErrorRms() const;        // [N]; NaN without such updates
-    double SettledErrorRms() const;           // [N]; NaN without such updates
-    double ResultantErrorRms() const;         // [N]; NaN without such updates
-    double PerContactErrorRms() const;        // [N]; NaN without such updates
+    double OneContactErrorRms() const;  // [N]; NaN without such updates
+    double SettledErrorRms() const;     // [N]; NaN without such updates
+    double ResultantErrorRms() const;   // [N]; NaN without such updates
+    double PerContactErrorRms() const;  // [N]; NaN without such updates
   };
 
   // Graded from GradingStart(session) on, like the estimate tables; output_dir empty: grades only.
@@ -54,8 +54,8 @@ class LimbContactObserver : public RunObserver {
   const std::vector<SubgraphGrade>& grades() const { return grades_; }  // estimator sub-graph order
 
  private:
-  std::vector<int> true_touched_;     // per sub-graph, scratch
-  std::vector<int> previous_contacts_;     // per sub-graph, at the previous graded update (-1 before the first)
+  std::vector<int> true_touched_;         // per sub-graph, scratch
+  std::vector<int> previous_contacts_;    // per sub-graph, at the previous graded update (-1 before the first)
   std::vector<double> last_change_time_;  // per sub-graph, when its contact count last changed [s]
   std::vector<Eigen::Vector3d> true_force_, estimated_force_;  // per sub-graph, world, scratch
   std::vector<SubgraphGrade> grades_;

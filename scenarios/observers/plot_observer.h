@@ -25,8 +25,8 @@ class PlotObserver : public RunObserver {
   std::string output_dir_;
   const GradingObserver& grading_;
   GnuplotJobs* jobs_ = nullptr;  // null: the plots are drawn in Finish()
-  MinMaxDecimator streams_;    // every tick: RunPlotStreamColumns
-  MinMaxDecimator estimates_;  // ticks the estimator published: RunPlotEstimateColumns
+  MinMaxDecimator streams_;      // every tick: RunPlotStreamColumns
+  MinMaxDecimator estimates_;    // ticks the estimator published: RunPlotEstimateColumns
   long estimate_count_ = 0;
   std::vector<double> stream_row_, estimate_row_;
 };

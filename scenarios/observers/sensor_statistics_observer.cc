@@ -23,8 +23,10 @@ void SensorStatisticsObserver::OnTick(const Session& session) {
 void SensorStatisticsObserver::Finish(const Session& session, RunSummary& summary) {
   const sim::RobotLayout& layout = session.layout();
   std::ostringstream out;
-  out << std::fixed << "\n" << std::left << std::setw(18) << "F/T sensor" << std::right << std::setw(14)
-      << "mean |F| [N]" << std::setw(14) << "max |F| [N]" << "\n";
+  out << std::fixed << "\n"
+      << std::left << std::setw(18) << "F/T sensor" << std::right << std::setw(14) << "mean |F| [N]" << std::setw(14)
+      << "max |F| [N]"
+      << "\n";
   for (size_t i = 0; i < layout.ft.size(); ++i)
     out << std::left << std::setw(18) << layout.ft[i].name << std::right << std::setprecision(3) << std::setw(14)
         << ft_force_norm_[i].mean() << std::setw(14) << ft_force_norm_[i].max_abs << "\n";

@@ -69,23 +69,25 @@ void StiffnessObserver::Finish(const Session& session, RunSummary& summary) {
   for (Phase& p : phases_) p.fit = FitLine(p.deflection, p.external_torque);
   const auto& names = session.layout().joint_names;
   std::ostringstream out;
-  out << std::fixed << "\nimpedance stiffness (thesis Figs. 5.7, 5.8): tau_ext = tau_hat_d - tau against q - q_d, quasi-static "
-                       "samples every 20 ms, least squares with the 95 % interval\n"
+  out << std::fixed
+      << "\nimpedance stiffness (thesis Figs. 5.7, 5.8): tau_ext = tau_hat_d - tau against q - q_d, quasi-static "
+         "samples every 20 ms, least squares with the 95 % interval\n"
       << std::left << std::setw(20) << "joint" << std::right << std::setw(14) << "phase [s]" << std::setw(15)
       << "K_d [Nm/rad]" << std::setw(17) << "K fit [Nm/rad]" << std::setw(12) << "95 % +-" << std::setw(14)
-      << "K_d [Nm/deg]" << std::setw(16) << "K fit [Nm/deg]" << std::setw(7) << "r^2" << std::setw(6) << "n" << "\n";
+      << "K_d [Nm/deg]" << std::setw(16) << "K fit [Nm/deg]" << std::setw(7) << "r^2" << std::setw(6) << "n"
+      << "\n";
   for (const Phase& p : phases_) {
     std::ostringstream phase;
     phase << std::fixed << std::setprecision(1) << p.start << "-" << p.end;
-    out << std::left << std::setw(20) << names[p.joint] << std::right << std::setw(14) << phase.str() << std::setprecision(2)
-        << std::setw(15) << p.desired_stiffness;
+    out << std::left << std::setw(20) << names[p.joint] << std::right << std::setw(14) << phase.str()
+        << std::setprecision(2) << std::setw(15) << p.desired_stiffness;
     if (p.fit.valid)
-      out << std::setw(17) << p.fit.slope << std::setw(12) << p.fit.slope_half_interval << std::setprecision(3) << std::setw(14)
-          << p.desired_stiffness / kDegrees << std::setw(16) << p.fit.slope / kDegrees << std::setprecision(2) << std::setw(7)
-          << p.fit.r_squared;
+      out << std::setw(17) << p.fit.slope << std::setw(12) << p.fit.slope_half_interval << std::setprecision(3)
+          << std::setw(14) << p.desired_stiffness / kDegrees << std::setw(16) << p.fit.slope / kDegrees
+          << std::setprecision(2) << std::setw(7) << p.fit.r_squared;
     else
-      out << std::setw(17) << "-" << std::setw(12) << "-" << std::setprecision(3) << std::setw(14) << p.desired_stiffness / kDegrees
-          << std::setw(16) << "-" << std::setw(7) << "-";
+      out << std::setw(17) << "-" << std::setw(12) << "-" << std::setprecision(3) << std::setw(14)
+          << p.desired_stiffness / kDegrees << std::setw(16) << "-" << std::setw(7) << "-";
     out << std::setw(6) << p.fit.n << "\n";
   }
   summary.sections += out.str();
@@ -101,11 +103,17 @@ void StiffnessObserver::Finish(const Session& session, RunSummary& summary) {
 
   {
     CsvWriter csv(output_dir_ + "/stiffness.csv",
-                  {"joint", "phase_start [s]", "phase_end [s]", "desired_stiffness [N m/rad]", "deflection [rad] {q - q_d}",
-                   "external_torque [N m] {tau_hat_d - tau}"});
+                  {"joint", "phase_start [s]", "phase_end [s]", "desired_stiffness [N m/rad]",
+                   "deflection [rad] {q - q_d}", "external_torque [N m] {tau_hat_d - tau}"});
     for (const Phase& p : phases_)
       for (size_t k = 0; k < p.deflection.size(); ++k)
-        csv.Add(names[p.joint]).Add(p.start).Add(p.end).Add(p.desired_stiffness).Add(p.deflection[k]).Add(p.external_torque[k]).EndRow();
+        csv.Add(names[p.joint])
+            .Add(p.start)
+            .Add(p.end)
+            .Add(p.desired_stiffness)
+            .Add(p.deflection[k])
+            .Add(p.external_torque[k])
+            .EndRow();
     csv.Close();
   }
   summary.files.push_back(output_dir_ + "/stiffness.csv");

@@ -21,16 +21,16 @@ namespace forcesim::scenarios {
 
 class StiffnessObserver : public RunObserver {
  public:
-  static constexpr double kSamplePeriod = 0.02;     // [s]
-  static constexpr double kSettleTime = 0.5;        // [s] after a phase starts
+  static constexpr double kSamplePeriod = 0.02;      // [s]
+  static constexpr double kSettleTime = 0.5;         // [s] after a phase starts
   static constexpr double kQuasiStaticSpeed = 0.02;  // [rad/s]
 
   struct Phase {
-    int joint = 0;                  // robot joint index
-    double start = 0, end = 0;      // [s]
-    double desired_stiffness = 0;   // K_d [N m/rad]
+    int joint = 0;                                    // robot joint index
+    double start = 0, end = 0;                        // [s]
+    double desired_stiffness = 0;                     // K_d [N m/rad]
     std::vector<double> deflection, external_torque;  // [rad], [N m]
-    LineFit fit;                    // external_torque against deflection: slope = measured stiffness
+    LineFit fit;                                      // external_torque against deflection: slope = measured stiffness
   };
 
   // output_dir empty: no files, the fits only. Watches every `impedance` law of the scenario.

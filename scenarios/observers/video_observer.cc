@@ -188,7 +188,7 @@ void VideoObserver::OnTick(const Session& session) {
   if (failure_) std::rethrow_exception(failure_);
   sim::SceneSnapshot& snapshot = *free_.back();
   free_.pop_back();
-  lock.unlock();  // the snapshot is this thread's until it is queued
+  lock.unlock();                 // the snapshot is this thread's until it is queued
   renderer_->SetCamera(camera);  // the camera and options are read by UpdateScene only
   renderer_->UpdateScene(session.simulator(), arrows_, points_, snapshot);
   std::ostringstream label;

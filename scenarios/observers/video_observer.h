@@ -65,12 +65,12 @@ class VideoObserver : public RunObserver {
   std::mutex mutex_;
   std::condition_variable changed_;
   sim::OffscreenRenderer* renderer_ = nullptr;  // owned by the render thread
-  std::vector<sim::SceneSnapshot*> free_;      // neither queued nor being filled or drawn
-  std::deque<sim::SceneSnapshot*> queued_;     // filled, oldest first
+  std::vector<sim::SceneSnapshot*> free_;       // neither queued nor being filled or drawn
+  std::deque<sim::SceneSnapshot*> queued_;      // filled, oldest first
   bool started_ = false, stopping_ = false;
-  std::exception_ptr failure_;      // the render thread's
+  std::exception_ptr failure_;  // the render thread's
   int frames_written_ = 0;
-  double render_seconds_ = 0;       // the render thread's drawing and encoding time
+  double render_seconds_ = 0;  // the render thread's drawing and encoding time
   std::thread thread_;
 };
 

@@ -15,7 +15,8 @@
 namespace {
 
 struct Robot {
-  forcesim::scenarios::RobotConfig config = forcesim::scenarios::LoadRobotConfig(forcesim::scenarios::DefaultRobotConfigFile());
+  forcesim::scenarios::RobotConfig config =
+      forcesim::scenarios::LoadRobotConfig(forcesim::scenarios::DefaultRobotConfigFile());
   forcesim::estimator::EogModel model{forcesim::LoadRobotDescription(config.estimator_urdf),
                                       forcesim::scenarios::EstimatorOptions(config, false, {0, 0, -9.81})};
 };

@@ -24,8 +24,8 @@ inline std::string ReadFile(const std::string& path) {
 inline std::string TestTempDir() {
   const ::testing::TestInfo* test = ::testing::UnitTest::GetInstance()->current_test_info();
   const ::testing::TestSuite* suite = ::testing::UnitTest::GetInstance()->current_test_suite();
-  std::string name = test ? std::string(test->test_suite_name()) + "." + test->name()
-                          : std::string(suite ? suite->name() : "suite");
+  std::string name =
+      test ? std::string(test->test_suite_name()) + "." + test->name() : std::string(suite ? suite->name() : "suite");
   for (char& c : name)
     if (c == '/') c = '_';
   const std::string dir = ::testing::TempDir() + "forcesim_" + std::to_string(getpid()) + "_" + name + "/";

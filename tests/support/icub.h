@@ -17,7 +17,8 @@ inline const std::string& IcubUrdf() { return Icub().estimator_urdf; }
 
 // Kinematics from the head IMU, or from the fixed base with gravity in the root link frame.
 inline estimator::EogOptions IcubEstimatorOptions(bool fixed_base = false,
-                                                  const Eigen::Vector3d& gravity_in_base = Eigen::Vector3d(0, 0, -9.81)) {
+                                                  const Eigen::Vector3d& gravity_in_base = Eigen::Vector3d(0, 0,
+                                                                                                           -9.81)) {
   return scenarios::EstimatorOptions(Icub(), fixed_base, gravity_in_base);
 }
 

@@ -48,7 +48,7 @@ inline Pixel Project(const mjModel* m, const sim::CameraSettings& camera, int wi
 struct DecodedVideo {
   int streams = 0, video_streams = 0, width = 0, height = 0, packets = 0, frames = 0;
   double frame_rate = 0, duration = 0;  // [frames/s], [s]
-  std::vector<uint8_t> frame;  // the frame numbered keep_frame (from 0), empty if there is none
+  std::vector<uint8_t> frame;           // the frame numbered keep_frame (from 0), empty if there is none
 };
 
 inline DecodedVideo ReadVideo(const std::string& path, int keep_frame = 0) {
