@@ -3,8 +3,9 @@ project(icub_forcesim VERSION 0.1.0 LANGUAGES C CXX)
 
 # The reference simulation testbed for whole-body force perception on iCub.
 # Data flow, one folder per stage:
-#   models/ (URDF -> MJCF) -> sim/ (MuJoCo, sensor + truth frames) -> estimator/ (EOG)
-#   -> controllers/ -> scenarios/ (runner), with tests/ and benchmarks/ on the side.
+#   models/ (URDF -> MJCF, robot.yaml) -> sim/ (MuJoCo, sensor + truth frames) -> estimator/ (EOG)
+#   -> controllers/ -> actuation (controllers/board, sim/) ; scenarios/ wires them, with its
+#   observers (grading, recording, plots, video) on the side; tests/ and benchmarks/ beside.
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -52,9 +53,7 @@ find_package(urdfdom REQUIRED)
 find_package(tinyxml2 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
-# Boost.Math (header-only): Student's t quantiles for the stiffness fits' confidence intervals.
 find_package(Boost 1.74 REQUIRED)
-# std::thread: the video observer renders, and each CSV writer writes, on a thread of its own.
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
@@ -76,14 +75,23 @@ add_library(forcesim::kdl ALIAS forcesim_kdl)
 target_include_directories(forcesim_kdl INTERFACE ${orocos_kdl_INCLUDE_DIRS} ${KDL_PARSER_INCLUDE_DIR} ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(forcesim_kdl INTERFACE ${KDL_PARSER_LIBRARY} ${orocos_kdl_LIBRARIES} ${urdfdom_LIBRARIES})
 
-# Model files are found through compile definitions, never through guessed relative paths.
+# The source's models folder, for the build rules and the tests only: the libraries and programs
+# find their data at run time (models/robot_config/data_files.h), in the build tree through
+# share/icub_forcesim/ below, which links the source's models/ and scenarios/ as an installation
+# has them.
 set(FORCESIM_MODELS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/models")
+file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/share/icub_forcesim)
+foreach(data models scenarios)
+  file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${data} ${PROJECT_BINARY_DIR}/share/icub_forcesim/${data} SYMBOLIC)
+endforeach()
 
-add_subdirectory(estimator)
-add_subdirectory(sim)
-add_subdirectory(controllers)
-add_subdirectory(models/tools)
-add_subdirectory(scenarios)
+# One folder per layer, in the order of the data flow (each links only the ones above it here):
+add_subdirectory(estimator)        # the EOG estimator: URDF model, per-tick passes (no MuJoCo)
+add_subdirectory(sim)              # MuJoCo: plant, sensor frame, truth; sim/render: pictures
+add_subdirectory(models/robot_config)  # robot.yaml, the YAML reader, where the data are
+add_subdirectory(controllers)      # control laws; controllers/board: the motor boards' pieces
+add_subdirectory(scenarios)        # scenario config -> session -> observers, offline, the app
+add_subdirectory(models/tools)     # the MJCF generator and the model picture
 
 if(FORCESIM_BUILD_TESTS)
   enable_testing()

@@ -2,18 +2,18 @@
 find_package(benchmark REQUIRED)
 
 add_executable(render_benchmark render_benchmark.cc)
-target_link_libraries(render_benchmark PRIVATE forcesim::sim benchmark::benchmark benchmark::benchmark_main)
+target_link_libraries(render_benchmark PRIVATE forcesim::render benchmark::benchmark benchmark::benchmark_main)
 target_compile_definitions(render_benchmark PRIVATE FORCESIM_MODELS_DIR="${FORCESIM_MODELS_DIR}")
 
 add_executable(simulation_benchmark simulation_benchmark.cc)
-target_link_libraries(simulation_benchmark PRIVATE forcesim::scenarios benchmark::benchmark)
+target_link_libraries(simulation_benchmark PRIVATE forcesim::session benchmark::benchmark)
 target_compile_definitions(simulation_benchmark PRIVATE FORCESIM_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/scenarios")
 
 # The EOG estimator tick against MuJoCo's and Orocos KDL's inverse dynamics on the same iCub.
 add_executable(estimator_benchmark estimator_benchmark.cc)
-target_link_libraries(estimator_benchmark PRIVATE forcesim::scenarios forcesim::kdl benchmark::benchmark)
+target_link_libraries(estimator_benchmark PRIVATE forcesim::session forcesim::kdl benchmark::benchmark)
 target_compile_definitions(estimator_benchmark PRIVATE FORCESIM_MODELS_DIR="${FORCESIM_MODELS_DIR}")
 
 # A run's CSV writer per number against std::to_chars alone.
 add_executable(csv_benchmark csv_benchmark.cc)
-target_link_libraries(csv_benchmark PRIVATE forcesim::scenarios benchmark::benchmark)
+target_link_libraries(csv_benchmark PRIVATE forcesim::recording benchmark::benchmark)

@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "scenarios/csv_writer.h"
+#include "scenarios/observers/recording/csv_writer.h"
 
 namespace {
 

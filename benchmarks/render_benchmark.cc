@@ -13,9 +13,9 @@ extern "C" {
 #include <string>
 #include <vector>
 
-#include "sim/offscreen_renderer.h"
+#include "sim/render/offscreen_renderer.h"
+#include "sim/render/video_writer.h"
 #include "sim/robot_layout.h"
-#include "sim/video_writer.h"
 
 namespace {
 

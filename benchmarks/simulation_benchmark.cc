@@ -4,8 +4,8 @@
 // sim_seconds is a rate: simulated seconds per wall second = real-time factor.
 #include <benchmark/benchmark.h>
 
-#include "scenarios/scenario.h"
-#include "scenarios/session.h"
+#include "scenarios/config/scenario.h"
+#include "scenarios/session/session.h"
 
 namespace {
 

@@ -12,7 +12,7 @@
 #include <Eigen/Core>
 #include <memory>
 
-#include "controllers/board_derivative.h"
+#include "controllers/board/board_derivative.h"
 #include "controllers/control_law.h"
 
 namespace forcesim::controllers {

@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "controllers/board_derivative.h"
+#include "controllers/board/board_derivative.h"
 #include "controllers/control_law.h"
 #include "controllers/torque_fallback.h"
 

@@ -1,18 +1,9 @@
-# The MuJoCo side: scenes, sensor streams, ground truth, off-screen rendering and video.
-add_library(forcesim_sim
-  robot_layout.cc
-  noise_model.cc
-  sensor_readout.cc
-  ground_truth.cc
-  simulator.cc
-  offscreen_renderer.cc
-  video_writer.cc
-  png_writer.cc
-  motor_plant.cc
-  external_ft_sensor.cc
-  joint_torque_sensor.cc
-)
-add_library(forcesim::sim ALIAS forcesim_sim)
+# The robot's measurements as the robot's software receives them: one frame per tick (header-only,
+# no MuJoCo), what the simulator produces and the controllers read.
+add_library(forcesim_sensor_frame INTERFACE)
+add_library(forcesim::sensor_frame ALIAS forcesim_sensor_frame)
+target_include_directories(forcesim_sensor_frame INTERFACE ${PROJECT_SOURCE_DIR})
+target_link_libraries(forcesim_sensor_frame INTERFACE forcesim::spatial Eigen3::Eigen)
 
 # The actuation's parameters and algebra without MuJoCo (transmissions, motor electrics): the
 # plant is built from them here and the controllers' nominal models in controllers/.
@@ -20,7 +11,21 @@ add_library(forcesim_actuation transmission.cc brushless_motor.cc)
 add_library(forcesim::actuation ALIAS forcesim_actuation)
 target_include_directories(forcesim_actuation PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(forcesim_actuation PUBLIC Eigen3::Eigen)
+
+# The MuJoCo side: scenes, the motor plant, sensor streams and ground truth (physics only; the
+# off-screen renderer and the video writer are sim/render/).
+add_library(forcesim_sim
+  robot_layout.cc
+  noise_model.cc
+  sensor_readout.cc
+  ground_truth.cc
+  simulator.cc
+  motor_plant.cc
+  external_ft_sensor.cc
+  joint_torque_sensor.cc
+)
+add_library(forcesim::sim ALIAS forcesim_sim)
 target_include_directories(forcesim_sim PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(forcesim_sim PUBLIC forcesim::mujoco forcesim::spatial forcesim::actuation Eigen3::Eigen)
-target_link_libraries(forcesim_sim PRIVATE PkgConfig::OSMESA PkgConfig::LIBAV PkgConfig::PNG)
-target_compile_definitions(forcesim_sim PUBLIC FORCESIM_MODELS_DIR="${FORCESIM_MODELS_DIR}")
+target_link_libraries(forcesim_sim PUBLIC forcesim::mujoco forcesim::sensor_frame forcesim::actuation Eigen3::Eigen)
+
+add_subdirectory(render)

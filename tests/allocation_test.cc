@@ -11,9 +11,9 @@
 
 #include "controllers/joint_pd.h"
 #include "estimator/whole_body_estimator.h"
-#include "scenarios/estimator_bridge.h"
-#include "scenarios/scenario.h"
-#include "scenarios/session.h"
+#include "scenarios/config/scenario.h"
+#include "scenarios/session/estimator_bridge.h"
+#include "scenarios/session/session.h"
 #include "sim/simulator.h"
 #include "tests/support/icub.h"
 

@@ -9,10 +9,10 @@
 #include <random>
 
 #include "estimator/contact_detector.h"
-#include "scenarios/observers/contact_detection_observer.h"
-#include "scenarios/runner.h"
-#include "scenarios/scenario.h"
-#include "scenarios/session.h"
+#include "scenarios/app/runner.h"
+#include "scenarios/config/scenario.h"
+#include "scenarios/observers/experiments/contact_detection_observer.h"
+#include "scenarios/session/session.h"
 
 namespace forcesim::scenarios {
 namespace {

@@ -5,7 +5,7 @@
 // what the laws saw and commanded: an impedance at rest has
 // tau_d equal to the virtual torque it saw (y = (tau_d - tau_hat) / I_d = 0), a position law
 // tracks no torque (NaN), and the contact flag xi is up while the hand is pushed.
-#include "scenarios/observers/control_observer.h"
+#include "scenarios/observers/experiments/control_observer.h"
 
 #include <gtest/gtest.h>
 
@@ -13,10 +13,10 @@
 #include <filesystem>
 #include <map>
 
-#include "scenarios/csv_reader.h"
-#include "scenarios/runner.h"
-#include "scenarios/scenario.h"
-#include "scenarios/session.h"
+#include "scenarios/app/runner.h"
+#include "scenarios/config/scenario.h"
+#include "scenarios/observers/recording/csv_reader.h"
+#include "scenarios/session/session.h"
 
 namespace forcesim::scenarios {
 namespace {

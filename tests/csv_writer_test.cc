@@ -1,6 +1,6 @@
 // The CSV writer (rows formatted on a thread of its own) against libcsv reading its files back:
 // every double to the bit, texts, rows across many blocks; and its errors.
-#include "scenarios/csv_writer.h"
+#include "scenarios/observers/recording/csv_writer.h"
 
 #include <gtest/gtest.h>
 
@@ -12,7 +12,7 @@
 #include <limits>
 #include <random>
 
-#include "scenarios/csv_reader.h"
+#include "scenarios/observers/recording/csv_reader.h"
 #include "tests/support/files.h"
 
 namespace forcesim::scenarios {

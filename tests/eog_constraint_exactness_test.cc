@@ -15,10 +15,10 @@
 #include <string>
 #include <vector>
 
-#include "scenarios/observers/grading_observer.h"
-#include "scenarios/runner.h"
-#include "scenarios/scenario.h"
-#include "scenarios/session.h"
+#include "scenarios/app/runner.h"
+#include "scenarios/config/scenario.h"
+#include "scenarios/observers/grading/grading_observer.h"
+#include "scenarios/session/session.h"
 
 namespace forcesim::scenarios {
 namespace {

@@ -11,7 +11,7 @@
 #include "estimator/ft_prediction.h"
 #include "estimator/kinematic_pass.h"
 #include "estimator/wrench_pass.h"
-#include "scenarios/estimator_bridge.h"
+#include "scenarios/session/estimator_bridge.h"
 #include "sim/ground_truth.h"
 #include "sim/mujoco_eigen.h"
 #include "sim/simulator.h"

@@ -9,9 +9,9 @@
 #include <iostream>
 #include <map>
 
-#include "scenarios/runner.h"
-#include "scenarios/scenario.h"
-#include "scenarios/session.h"
+#include "scenarios/app/runner.h"
+#include "scenarios/config/scenario.h"
+#include "scenarios/session/session.h"
 #include "tests/support/files.h"
 
 namespace forcesim::scenarios {

@@ -1,7 +1,7 @@
 // What a run writes and grades of its estimates: the grader's arithmetic on crafted estimates
 // (torque errors are averaged over the ticks in which each torque was determined; several contacts
 // leave some undetermined, NaN), and the least squares of two contacts in the CSV files.
-#include "scenarios/estimate_grading.h"
+#include "scenarios/observers/grading/estimate_grading.h"
 
 #include <gtest/gtest.h>
 
@@ -9,10 +9,10 @@
 #include <limits>
 #include <map>
 
-#include "scenarios/csv_reader.h"
-#include "scenarios/runner.h"
-#include "scenarios/scenario.h"
-#include "scenarios/session.h"
+#include "scenarios/app/runner.h"
+#include "scenarios/config/scenario.h"
+#include "scenarios/observers/recording/csv_reader.h"
+#include "scenarios/session/session.h"
 #include "tests/support/files.h"
 
 namespace forcesim::scenarios {

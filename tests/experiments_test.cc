@@ -13,15 +13,15 @@
 #include <cmath>
 #include <map>
 
-#include "scenarios/observers/contact_detection_observer.h"
-#include "scenarios/observers/control_observer.h"
-#include "scenarios/observers/external_ft_observer.h"
-#include "scenarios/observers/grading_observer.h"
-#include "scenarios/observers/limb_contact_observer.h"
-#include "scenarios/observers/stiffness_observer.h"
-#include "scenarios/runner.h"
-#include "scenarios/scenario.h"
-#include "scenarios/session.h"
+#include "scenarios/app/runner.h"
+#include "scenarios/config/scenario.h"
+#include "scenarios/observers/experiments/contact_detection_observer.h"
+#include "scenarios/observers/experiments/control_observer.h"
+#include "scenarios/observers/experiments/external_ft_observer.h"
+#include "scenarios/observers/experiments/limb_contact_observer.h"
+#include "scenarios/observers/experiments/stiffness_observer.h"
+#include "scenarios/observers/grading/grading_observer.h"
+#include "scenarios/session/session.h"
 
 namespace forcesim::scenarios {
 namespace {

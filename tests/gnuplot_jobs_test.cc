@@ -1,7 +1,7 @@
 // gnuplot in the background: jobs started together all draw, a failed script and a missing
 // gnuplot are reported in the summary (not thrown, not silent), and the results come in start
 // order whatever order the processes end in.
-#include "scenarios/gnuplot_jobs.h"
+#include "scenarios/observers/plots/gnuplot_jobs.h"
 
 #include <gtest/gtest.h>
 
@@ -9,7 +9,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "scenarios/run_observer.h"
+#include "scenarios/observers/run_observer.h"
 #include "tests/support/files.h"
 
 namespace forcesim::scenarios {

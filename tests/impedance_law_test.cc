@@ -11,8 +11,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "scenarios/scenario.h"
-#include "scenarios/session.h"
+#include "scenarios/config/scenario.h"
+#include "scenarios/session/session.h"
 
 namespace forcesim::scenarios {
 namespace {
@@ -55,7 +55,7 @@ TEST(ImpedanceLaw, APushDeflectsEachJointByTheExternalTorqueOverTheStiffness) {
   Session session(PushedLeftArm(4.0, "{load_torque: true, shaft_speed_samples: 1}"));
   while (!session.finished()) session.Step();
   const sim::RobotLayout& layout = session.layout();
-  const RobotConfig::JointGroup& arm = *session.robot().FindJointGroup("left_arm");
+  const robot::RobotConfig::JointGroup& arm = *session.robot().FindJointGroup("left_arm");
   int checked = 0;
   for (const std::string& name : arm.joints) {
     const int j = layout.FindJoint(name);

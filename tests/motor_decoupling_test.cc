@@ -3,7 +3,7 @@
 // included) the joints accelerate as y (eq. 5.24) through every coupling, at any pose and speed;
 // without the back-EMF compensation, or with the links' inertia neglected as on the robot, they do
 // not.
-#include "controllers/motor_decoupling.h"
+#include "controllers/board/motor_decoupling.h"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // The offline estimator reads a recorded sensor log and reproduces, bit for bit, what the
 // estimator computed online from the same streams; bad logs are clear errors.
-#include "scenarios/offline_estimation.h"
+#include "scenarios/offline/offline_estimation.h"
 
 #include <gtest/gtest.h>
 
@@ -10,8 +10,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "scenarios/runner.h"
-#include "scenarios/scenario.h"
+#include "scenarios/app/runner.h"
+#include "scenarios/config/scenario.h"
 #include "tests/support/files.h"
 
 namespace forcesim::scenarios {

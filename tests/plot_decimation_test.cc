@@ -1,6 +1,6 @@
 // The plots' min/max decimation against a brute-force pass over the same samples, and a run's
 // decimated plot data against the CSV streams it summarises.
-#include "scenarios/plot_decimation.h"
+#include "scenarios/observers/plots/plot_decimation.h"
 
 #include <gtest/gtest.h>
 
@@ -10,10 +10,10 @@
 #include <limits>
 #include <random>
 
-#include "scenarios/csv_reader.h"
-#include "scenarios/csv_writer.h"
-#include "scenarios/runner.h"
-#include "scenarios/scenario.h"
+#include "scenarios/app/runner.h"
+#include "scenarios/config/scenario.h"
+#include "scenarios/observers/recording/csv_reader.h"
+#include "scenarios/observers/recording/csv_writer.h"
 #include "tests/support/files.h"
 
 namespace forcesim::scenarios {

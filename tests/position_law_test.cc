@@ -9,8 +9,8 @@
 
 #include <cmath>
 
-#include "scenarios/scenario.h"
-#include "scenarios/session.h"
+#include "scenarios/config/scenario.h"
+#include "scenarios/session/session.h"
 
 namespace forcesim::scenarios {
 namespace {

@@ -11,10 +11,10 @@
 #include <string>
 #include <vector>
 
-#include "sim/offscreen_renderer.h"
-#include "sim/png_writer.h"
+#include "sim/render/offscreen_renderer.h"
+#include "sim/render/png_writer.h"
+#include "sim/render/video_writer.h"
 #include "sim/robot_layout.h"
-#include "sim/video_writer.h"
 #include "tests/support/files.h"
 #include "tests/support/video.h"
 

@@ -1,4 +1,4 @@
-#include "scenarios/robot_config.h"
+#include "models/robot_config/robot_config.h"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 
 #include "estimator/eog_model.h"
 #include "estimator/robot_description.h"
-#include "scenarios/estimate_grading.h"
+#include "scenarios/observers/grading/estimate_grading.h"
 #include "tests/support/files.h"
 #include "tests/support/icub.h"
 
@@ -18,7 +18,7 @@ namespace {
 namespace fs = std::filesystem;
 
 TEST(RobotConfig, IcubGroupsPartitionItsJointsAsItsControlBoardsDo) {
-  const RobotConfig& icub = test_support::Icub();
+  const robot::RobotConfig& icub = test_support::Icub();
   EXPECT_EQ(icub.name, "icub");
   EXPECT_TRUE(fs::is_regular_file(icub.estimator_urdf));
   const RobotDescription urdf = LoadRobotDescription(icub.estimator_urdf);
@@ -43,12 +43,12 @@ TEST(RobotConfig, IcubGroupsPartitionItsJointsAsItsControlBoardsDo) {
 }
 
 TEST(RobotConfig, IcubSensorsAreTheThesisRowsAndEverySubgraphHasItsDefault) {
-  const RobotConfig& icub = test_support::Icub();
+  const robot::RobotConfig& icub = test_support::Icub();
   ASSERT_EQ(icub.ft_sensors.size(), 4u);
   for (const auto& label : icub.ft_sensors) EXPECT_NE(FindThesisTable41Row(label.limb), nullptr) << label.limb;
   // The Table 4.1 rows as the thesis orders them: right arm, left arm, right leg, left leg.
-  EXPECT_EQ(Table41Limbs(icub), (std::vector<std::string>{"right arm", "left arm", "right leg", "left leg"}));
-  const estimator::EogModel model(LoadRobotDescription(icub.estimator_urdf), EstimatorOptions(icub, false));
+  EXPECT_EQ(robot::Table41Limbs(icub), (std::vector<std::string>{"right arm", "left arm", "right leg", "left leg"}));
+  const estimator::EogModel model(LoadRobotDescription(icub.estimator_urdf), robot::EstimatorOptions(icub, false));
   ASSERT_EQ(model.subgraphs().size(), 5u);
   std::set<std::string> defaults;
   for (const auto& g : model.subgraphs()) defaults.insert(g.default_link);
@@ -59,7 +59,7 @@ TEST(RobotConfig, IcubSensorsAreTheThesisRowsAndEverySubgraphHasItsDefault) {
 // A broken copy of the iCub configuration fails with file, field and expectation.
 void ExpectConfigError(const std::string& from, const std::string& to, const std::string& field,
                        const std::string& expectation) {
-  std::string text = test_support::ReadFile(DefaultRobotConfigFile());
+  std::string text = test_support::ReadFile(robot::DefaultRobotConfigFile());
   const size_t at = text.find(from);
   ASSERT_NE(at, std::string::npos) << from;
   text.replace(at, from.size(), to);
@@ -69,9 +69,9 @@ void ExpectConfigError(const std::string& from, const std::string& to, const std
   if (u != std::string::npos) text.replace(u, std::string("estimator_urdf: ../icub_urdf/icub.urdf").size(), urdf_line);
   std::ofstream(path) << text;
   try {
-    LoadRobotConfig(path);
+    robot::LoadRobotConfig(path);
     ADD_FAILURE() << "no error for " << field;
-  } catch (const ScenarioError& e) {
+  } catch (const InputError& e) {
     const std::string what = e.what();
     EXPECT_NE(what.find(path), std::string::npos) << what;
     EXPECT_NE(what.find(field), std::string::npos) << "field '" << field << "' not named in: " << what;

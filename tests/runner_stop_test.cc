@@ -12,9 +12,9 @@
 #include <streambuf>
 #include <string>
 
-#include "scenarios/csv_reader.h"
-#include "scenarios/runner.h"
-#include "scenarios/scenario.h"
+#include "scenarios/app/runner.h"
+#include "scenarios/config/scenario.h"
+#include "scenarios/observers/recording/csv_reader.h"
 #include "sim/robot_layout.h"
 #include "tests/support/files.h"
 

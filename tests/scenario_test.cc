@@ -1,6 +1,6 @@
 // Scenario files: the built-in default, the clear errors for bad ones, and a short run
 // whose files are read back and compared with the simulator's own frames.
-#include "scenarios/scenario.h"
+#include "scenarios/config/scenario.h"
 
 #include <gtest/gtest.h>
 
@@ -9,12 +9,12 @@
 #include <fstream>
 #include <sstream>
 
-#include "scenarios/csv_reader.h"
-#include "scenarios/run_recorder.h"
-#include "scenarios/runner.h"
-#include "scenarios/session.h"
-#include "scenarios/trajectory.h"
-#include "scenarios/video_overlays.h"
+#include "scenarios/app/runner.h"
+#include "scenarios/observers/recording/csv_reader.h"
+#include "scenarios/observers/recording/run_recorder.h"
+#include "scenarios/observers/video/video_overlays.h"
+#include "scenarios/session/session.h"
+#include "scenarios/session/trajectory.h"
 #include "sim/robot_layout.h"
 #include "sim/simulator.h"
 #include "tests/support/files.h"
@@ -41,14 +41,14 @@ scene: icub_mjcf/scene.xml
 duration: 0.1
 )";
 
-// Writes `text` to a scenario file and expects one ScenarioError naming file and field.
+// Writes `text` to a scenario file and expects one InputError naming file and field.
 void ExpectScenarioError(const std::string& text, const std::string& field, const std::string& expectation) {
   const std::string path = (fs::path(test_support::TestTempDir()) / "bad_scenario.yaml").string();
   std::ofstream(path) << text;
   try {
     LoadScenarioFile(path);
-    ADD_FAILURE() << "expected ScenarioError for field " << field;
-  } catch (const ScenarioError& e) {
+    ADD_FAILURE() << "expected InputError for field " << field;
+  } catch (const InputError& e) {
     const std::string what = e.what();
     EXPECT_EQ(what.rfind(path + ": ", 0), 0u) << what;
     EXPECT_NE(what.find(field), std::string::npos) << "field '" << field << "' not named in: " << what;
@@ -369,7 +369,7 @@ TEST(Scenario, OverridesReplaceFieldsBeforeParsing) {
   auto error_of = [](const std::string& assignment) {
     try {
       LoadScenarioText(kMinimal, "<test>", "", {ParseScenarioOverride(assignment)});
-    } catch (const ScenarioError& e) {
+    } catch (const InputError& e) {
       return std::string(e.what());
     }
     return std::string("no error");
@@ -381,7 +381,7 @@ TEST(Scenario, OverridesReplaceFieldsBeforeParsing) {
   EXPECT_NE(below_a_text.find("name={..., first: ...}"), std::string::npos) << below_a_text;
   EXPECT_NE(error_of("duration=[1, ").find("is not YAML"), std::string::npos);
   EXPECT_NE(error_of("duration=-1").find("duration"), std::string::npos);  // then the loader's own check
-  EXPECT_THROW(ParseScenarioOverride("no_equals_sign"), ScenarioError);
+  EXPECT_THROW(ParseScenarioOverride("no_equals_sign"), InputError);
 }
 
 TEST(Scenario, TrajectoryFollowsSineAndMinJerkWaypoints) {
@@ -561,7 +561,7 @@ TEST(Scenario, CachedFilesAreReadAgainWhenTheyChange) {
   const Scenario again = LoadScenarioText(text, "a.yaml", dir);
   EXPECT_EQ(first.robot.name, again.robot.name);
   std::ofstream(scene) << "<mujoco><worldbody><body name='only'/></worldbody></mujoco>\n";  // changed size
-  EXPECT_THROW(LoadScenarioText(text, "a.yaml", dir), ScenarioError);
+  EXPECT_THROW(LoadScenarioText(text, "a.yaml", dir), InputError);
 }
 
 // The run's MP4, decoded: the true (green) and estimated (orange) arrows of the push are found

@@ -1,18 +1,18 @@
 // The Session: the one loop, compared with the same loop wired by hand, reset and run again,
 // and at its rates (estimator and control laws with their own periods, outputs held between).
-#include "scenarios/session.h"
+#include "scenarios/session/session.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
 
+#include "controllers/board/joint_torque_to_duty.h"
 #include "controllers/joint_pd.h"
-#include "controllers/joint_torque_to_duty.h"
 #include "estimator/robot_description.h"
-#include "scenarios/estimator_bridge.h"
-#include "scenarios/scenario.h"
-#include "scenarios/trajectory.h"
+#include "scenarios/config/scenario.h"
+#include "scenarios/session/estimator_bridge.h"
+#include "scenarios/session/trajectory.h"
 #include "sim/simulator.h"
 #include "tests/support/icub.h"
 
@@ -239,7 +239,7 @@ TEST(Session, TheEstimatorCanReadTheMotorEncoders) {
   Scenario ideal = ShortDefault(0.2, false);
   ideal.actuation = Scenario::Actuation::kIdealJointTorque;
   ideal.estimator.joint_positions = EstimatorScenarioSettings::JointPositions::kMean;
-  EXPECT_THROW(Session{ideal}, ScenarioError);
+  EXPECT_THROW(Session{ideal}, InputError);
 }
 
 // A law every 5 ms holds its joints' commands between its updates; a 1 ms law on the other

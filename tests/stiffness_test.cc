@@ -7,10 +7,10 @@
 
 #include <cmath>
 
-#include "scenarios/observers/stiffness_observer.h"
-#include "scenarios/runner.h"
-#include "scenarios/scenario.h"
-#include "scenarios/session.h"
+#include "scenarios/app/runner.h"
+#include "scenarios/config/scenario.h"
+#include "scenarios/observers/experiments/stiffness_observer.h"
+#include "scenarios/session/session.h"
 
 namespace forcesim::scenarios {
 namespace {

@@ -1,7 +1,7 @@
 // Sweeps: a 2-point grid expands into two independent runner commands that the shell runs as
 // printed, and collecting reads each run's metrics.csv into one table whose numbers are the runs'
 // own; a bad grid value stops the expansion with the scenario's message; a missing run is named.
-#include "scenarios/sweep.h"
+#include "scenarios/app/sweep.h"
 
 #include <gtest/gtest.h>
 
@@ -11,8 +11,8 @@
 #include <fstream>
 #include <map>
 
-#include "scenarios/csv_reader.h"
-#include "scenarios/runner.h"
+#include "scenarios/app/runner.h"
+#include "scenarios/observers/recording/csv_reader.h"
 
 namespace forcesim::scenarios {
 namespace {
@@ -119,7 +119,7 @@ TEST(Sweep, PerLinkValuesExpandOverTheEstimatorsLinks) {
   try {
     LoadSweepFile(bad.sweep.string());
     FAIL() << "expected an error";
-  } catch (const ScenarioError& e) {
+  } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("l_paw"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("links"), std::string::npos) << e.what();
   }
@@ -130,7 +130,7 @@ TEST(Sweep, BadGridValuesAndMissingRunsAreNamed) {
   try {
     LoadSweepFile(bad.sweep.string());
     FAIL() << "a negative kp was accepted";
-  } catch (const ScenarioError& e) {
+  } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("point bad_001"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("kp of joint"), std::string::npos) << e.what();
   }
@@ -140,7 +140,7 @@ TEST(Sweep, BadGridValuesAndMissingRunsAreNamed) {
   try {
     CollectSweep(unrun_sweep);
     FAIL() << "a sweep with no run was collected";
-  } catch (const ScenarioError& e) {
+  } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("none of the 3 runs"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find((unrun.dir / "runs" / "unrun_000" / "metrics.csv").string()),
               std::string::npos)

@@ -10,8 +10,8 @@
 #include <cstdio>
 #include <tuple>
 
-#include "scenarios/scenario.h"
-#include "scenarios/session.h"
+#include "scenarios/config/scenario.h"
+#include "scenarios/session/session.h"
 
 namespace forcesim::scenarios {
 namespace {

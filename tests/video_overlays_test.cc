@@ -1,6 +1,6 @@
 // The video's arrows: a true arrow per contact point or push, an estimated arrow where the skin
 // reports the contact; with ideal sensors the two coincide.
-#include "scenarios/video_overlays.h"
+#include "scenarios/observers/video/video_overlays.h"
 
 #include <gtest/gtest.h>
 

@@ -9,7 +9,7 @@
 #include <iostream>
 #include <random>
 
-#include "scenarios/estimator_bridge.h"
+#include "scenarios/session/estimator_bridge.h"
 #include "tests/support/icub.h"
 
 namespace forcesim::estimator {

@@ -3,7 +3,7 @@
 // the boards' order, the gyro in deg/s, Euler angles and magnetometer around it) and read back
 // through the shipped mapping gives the estimates of the run's own sensors.csv; a short line is
 // a clear error.
-#include "scenarios/yarp_dumper_log.h"
+#include "scenarios/offline/yarp_dumper_log.h"
 
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
@@ -14,10 +14,10 @@
 #include <map>
 #include <random>
 
-#include "scenarios/csv_reader.h"
-#include "scenarios/offline_estimation.h"
-#include "scenarios/runner.h"
-#include "scenarios/scenario.h"
+#include "scenarios/app/runner.h"
+#include "scenarios/config/scenario.h"
+#include "scenarios/observers/recording/csv_reader.h"
+#include "scenarios/offline/offline_estimation.h"
 #include "tests/support/files.h"
 
 namespace forcesim::scenarios {

@@ -2,7 +2,8 @@
 add_library(forcesim_models_tools urdf_to_mjcf.cc)
 add_library(forcesim::models_tools ALIAS forcesim_models_tools)
 target_include_directories(forcesim_models_tools PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(forcesim_models_tools PUBLIC forcesim::estimator PRIVATE forcesim::scenarios forcesim::mujoco tinyxml2::tinyxml2 yaml-cpp)
+target_link_libraries(forcesim_models_tools PUBLIC forcesim::estimator PRIVATE forcesim::robot forcesim::mujoco
+  tinyxml2::tinyxml2 yaml-cpp)
 
 add_executable(forcesim_urdf_to_mjcf urdf_to_mjcf_main.cc)
 target_link_libraries(forcesim_urdf_to_mjcf PRIVATE forcesim::models_tools CLI11::CLI11)
@@ -15,4 +16,4 @@ add_custom_target(regenerate_mjcf
 
 # Renders models/icub_mjcf/icub.png: forcesim_render_picture models/icub_mjcf/scene.xml icub.png
 add_executable(forcesim_render_picture render_picture_main.cc)
-target_link_libraries(forcesim_render_picture PRIVATE forcesim::sim CLI11::CLI11)
+target_link_libraries(forcesim_render_picture PRIVATE forcesim::render CLI11::CLI11)

@@ -2,8 +2,8 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
-#include "sim/offscreen_renderer.h"
-#include "sim/png_writer.h"
+#include "sim/render/offscreen_renderer.h"
+#include "sim/render/png_writer.h"
 #include "sim/robot_layout.h"
 
 int main(int argc, char** argv) {

@@ -19,7 +19,7 @@
 #include <stdexcept>
 
 #include "estimator/robot_description.h"
-#include "scenarios/robot_config.h"
+#include "models/robot_config/robot_config.h"
 #include "sim/transmission.h"
 
 namespace forcesim::models {
@@ -78,7 +78,7 @@ class MjcfBuilder {
   MjcfBuilder(const MjcfOptions& options, const MjcfOutputSpec& output)
       : options_(options), output_(output), robot_(LoadRobotDescription(options.urdf, MassPropertyCheck::kSimulation)) {
     try {
-      actuation_ = scenarios::LoadRobotConfig(options.robot_config).actuation;
+      actuation_ = robot::LoadRobotConfig(options.robot_config).actuation;
     } catch (const std::exception& e) {
       Fail(options.options_file, "robot", e.what());
     }

@@ -4,15 +4,16 @@
 # inputs of corpus/<name>/ (inputs that once failed); FORCESIM_FUZZ=ON links it with libFuzzer
 # (scripts/fuzz.sh runs them).
 set(FORCESIM_FUZZ_HARNESSES
-  "scenario=forcesim::scenarios"
-  "sensor_log=forcesim::scenarios"
-  "sensor_description=forcesim::scenarios"
+  "scenario=forcesim::scenario_config"
+  "sensor_log=forcesim::offline,forcesim::session"
+  "sensor_description=forcesim::recording"
   "urdf=forcesim::estimator"
   "mjcf_options=forcesim::models_tools")
 foreach(entry ${FORCESIM_FUZZ_HARNESSES})
   string(REPLACE "=" ";" parts ${entry})
   list(GET parts 0 name)
   list(GET parts 1 library)
+  string(REPLACE "," ";" library "${library}")
   if(FORCESIM_FUZZ)
     add_executable(fuzz_${name} fuzz_${name}.cc)
     target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)

@@ -1,10 +1,10 @@
 // libFuzzer harness: the scenario loader (YAML text -> Scenario). Every rejected input must be a
-// ScenarioError (the file, the field and the expectation); anything else is a bug.
+// InputError (the file, the field and the expectation); anything else is a bug.
 #include <cstdint>
 #include <string>
 
-#include "scenarios/scenario.h"
-#include "scenarios/scenario_error.h"
+#include "models/robot_config/input_error.h"
+#include "scenarios/config/scenario.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   // the robot configuration, scenes and URDFs that inputs name are read once (they are not what
@@ -15,7 +15,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   try {
     // relative paths resolve against the shipped scenarios, so that seeds find their scenes
     forcesim::scenarios::LoadScenarioText(text, "fuzz.yaml", FORCESIM_SOURCE_DIR "/scenarios");
-  } catch (const forcesim::scenarios::ScenarioError&) {
+  } catch (const forcesim::InputError&) {
   }
   return 0;
 }

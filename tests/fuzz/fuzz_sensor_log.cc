@@ -7,18 +7,17 @@
 #include <string>
 
 #include "estimator/robot_description.h"
-#include "scenarios/estimator_bridge.h"
-#include "scenarios/offline_estimation.h"
-#include "scenarios/robot_config.h"
+#include "models/robot_config/robot_config.h"
+#include "scenarios/offline/offline_estimation.h"
+#include "scenarios/session/estimator_bridge.h"
 #include "tests/fuzz/fuzz_support.h"
 
 namespace {
 
 struct Robot {
-  forcesim::scenarios::RobotConfig config =
-      forcesim::scenarios::LoadRobotConfig(forcesim::scenarios::DefaultRobotConfigFile());
+  forcesim::robot::RobotConfig config = forcesim::robot::LoadRobotConfig(forcesim::robot::DefaultRobotConfigFile());
   forcesim::estimator::EogModel model{forcesim::LoadRobotDescription(config.estimator_urdf),
-                                      forcesim::scenarios::EstimatorOptions(config, false, {0, 0, -9.81})};
+                                      forcesim::robot::EstimatorOptions(config, false, {0, 0, -9.81})};
 };
 
 }  // namespace

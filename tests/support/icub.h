@@ -4,12 +4,12 @@
 
 #include <string>
 
-#include "scenarios/robot_config.h"
+#include "models/robot_config/robot_config.h"
 
 namespace forcesim::test_support {
 
-inline const scenarios::RobotConfig& Icub() {
-  static const scenarios::RobotConfig config = scenarios::LoadRobotConfig(scenarios::DefaultRobotConfigFile());
+inline const robot::RobotConfig& Icub() {
+  static const robot::RobotConfig config = robot::LoadRobotConfig(robot::DefaultRobotConfigFile());
   return config;
 }
 
@@ -19,7 +19,7 @@ inline const std::string& IcubUrdf() { return Icub().estimator_urdf; }
 inline estimator::EogOptions IcubEstimatorOptions(bool fixed_base = false,
                                                   const Eigen::Vector3d& gravity_in_base = Eigen::Vector3d(0, 0,
                                                                                                            -9.81)) {
-  return scenarios::EstimatorOptions(Icub(), fixed_base, gravity_in_base);
+  return robot::EstimatorOptions(Icub(), fixed_base, gravity_in_base);
 }
 
 }  // namespace forcesim::test_support

@@ -16,7 +16,7 @@ extern "C" {
 #include <string>
 #include <vector>
 
-#include "sim/offscreen_renderer.h"
+#include "sim/render/offscreen_renderer.h"
 
 namespace forcesim::test_support {
 

@@ -1,0 +1,214 @@
+#include "scenarios/app/runner.h"
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+
+#include "scenarios/observers/experiments/contact_detection_observer.h"
+#include "scenarios/observers/experiments/control_observer.h"
+#include "scenarios/observers/experiments/external_ft_observer.h"
+#include "scenarios/observers/experiments/limb_contact_observer.h"
+#include "scenarios/observers/experiments/stiffness_observer.h"
+#include "scenarios/observers/grading/grading_observer.h"
+#include "scenarios/observers/grading/sensor_statistics_observer.h"
+#include "scenarios/observers/plots/gnuplot_jobs.h"
+#include "scenarios/observers/plots/plot_observer.h"
+#include "scenarios/observers/recording/csv_observer.h"
+#include "scenarios/observers/recording/csv_writer.h"
+#include "scenarios/observers/recording/progress_observer.h"
+#include "scenarios/observers/video/video_observer.h"
+
+namespace forcesim::scenarios {
+
+RunSummary RunSession(Session& session, const std::vector<RunObserver*>& observers, const std::atomic<bool>* stop) {
+  const auto start = std::chrono::steady_clock::now();
+  RunSummary summary;
+  auto at = [&] {
+    std::ostringstream t;
+    t << "at t = " << session.tick() * session.timestep() << " s (" << session.tick() << " of " << session.num_ticks()
+      << " ticks)";
+    return t.str();
+  };
+  while (!session.finished()) {
+    if (stop && stop->load()) {
+      summary.stopped = "stopped by a signal " + at();
+      break;
+    }
+    try {
+      session.Step();
+    } catch (const std::exception& e) {
+      summary.stopped = "stopped by an error " + at() + ": " + e.what();
+      summary.failure = std::current_exception();
+      break;
+    }
+    for (RunObserver* o : observers) o->OnTick(session);
+  }
+  for (RunObserver* o : observers) {
+    if (summary.stopped.empty()) {
+      o->Finish(session, summary);
+      continue;
+    }
+    try {  // a short run may leave an observer nothing to draw: the stop's reason comes first
+      o->Finish(session, summary);
+    } catch (const std::exception& e) {
+      summary.stopped += std::string("; an output could not be finished: ") + e.what();
+    }
+  }
+  summary.ticks = session.tick();
+  summary.simulated_seconds = session.tick() * session.timestep();
+  summary.simulation_wall_seconds = session.physics_wall_seconds();
+  summary.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return summary;
+}
+
+namespace {
+
+// What an earlier run of the same name left in `dir`, removed so that a run with fewer outputs
+// (--no-video, --no-csv, no motors) leaves none of them beside its own: the files a run writes, by
+// name (RunOutputFileNames), and the PNG and data files of plots/. Other files are left alone.
+void RemoveEarlierRunOutputs(const std::filesystem::path& dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  for (const std::string& name : RunOutputFileNames()) fs::remove(dir / name, ec);
+  const fs::path plots = dir / "plots";
+  if (!fs::is_directory(plots, ec)) return;
+  std::vector<fs::path> old;
+  for (const auto& entry : fs::directory_iterator(plots, ec)) {
+    const fs::path ext = entry.path().extension();
+    if (entry.is_regular_file(ec) && (ext == ".png" || ext == ".csv" || ext == ".dat")) old.push_back(entry.path());
+  }
+  for (const fs::path& p : old) fs::remove(p, ec);
+}
+
+}  // namespace
+
+const std::vector<std::string>& RunOutputFileNames() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n = {
+        // streams (observers/csv_observer.cc, run_recorder.cc) and the optional observers' files
+        "sensors.csv",
+        "sensors.yaml",
+        "skin.csv",
+        "truth.csv",
+        "truth_contacts.csv",
+        "truth_external_wrenches.csv",
+        "truth_joint_wrenches.csv",
+        "truth_motors.csv",
+        "estimates.csv",
+        "estimates_joint_wrenches.csv",
+        "estimates_contact_forces.csv",
+        "grading.csv",
+        "controllers.csv",
+        "external_ft.csv",
+        "contact_detection.csv",
+        "limb_contacts.csv",
+        "stiffness.csv",
+        "metrics.csv",
+        "summary.txt",
+        "video.mp4"};
+    for (const char* script : {"plots", "control_plots", "external_ft_plots", "joint_torque_sensor_plots",
+                               "contact_detection_plots", "limb_contact_plots", "stiffness_plots"}) {
+      n.push_back(std::string(script) + ".gp");  // gnuplot's scripts and their logs (gnuplot_jobs.h)
+      n.push_back(std::string(script) + ".log");
+    }
+    return n;
+  }();
+  return names;
+}
+
+RunSummary RunScenario(const Scenario& scenario, const RunOptions& options) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  const std::string output_dir = (std::filesystem::path(options.output_root) / scenario.name).string();
+  Session session(scenario);  // first: a scenario its models reject leaves no folder behind
+  std::filesystem::create_directories(output_dir);
+  RemoveEarlierRunOutputs(output_dir);
+  const bool csv = options.csv && scenario.output.csv;
+  const bool video = options.video && scenario.output.video.enabled;
+  // Observer order matters: grading before the files that record its truth; the observers that
+  // draw plots before the CSV files, so that gnuplot draws (on `plot_jobs`, in the background)
+  // while the CSV writers finish (the plots read files of their own). The PNGs and the plots'
+  // lines therefore come last in the summary's files and footer.
+  GnuplotJobs plot_jobs;
+  const bool plots = csv && options.plots;
+  std::vector<std::unique_ptr<RunObserver>> owned;
+  auto add = [&](std::unique_ptr<RunObserver> o) {
+    owned.push_back(std::move(o));
+    return owned.back().get();
+  };
+  add(std::make_unique<SensorStatisticsObserver>(session));
+  GradingObserver* grading = nullptr;
+  if (session.has_estimator()) grading = static_cast<GradingObserver*>(add(std::make_unique<GradingObserver>(session)));
+  if (session.contact_detector())
+    add(std::make_unique<ContactDetectionObserver>(session, csv ? output_dir : std::string(), plots, &plot_jobs));
+  if (grading && plots) add(std::make_unique<PlotObserver>(session, output_dir, *grading, &plot_jobs));
+  if (!scenario.controllers.empty())
+    add(std::make_unique<ControlObserver>(session, csv ? output_dir : std::string(), scenario.output.csv_every_ticks,
+                                          plots, &plot_jobs));
+  {
+    auto stiffness = std::make_unique<StiffnessObserver>(session, csv ? output_dir : std::string(), plots, &plot_jobs);
+    if (!stiffness->empty()) add(std::move(stiffness));
+  }
+  if (scenario.external_ft && session.has_estimator())
+    add(std::make_unique<ExternalFtObserver>(session, csv ? output_dir : std::string(), plots, &plot_jobs));
+  if (scenario.output.limb_contacts && session.has_estimator())
+    add(std::make_unique<LimbContactObserver>(session, csv ? output_dir : std::string(), plots, &plot_jobs));
+  if (csv) add(std::make_unique<CsvObserver>(session, output_dir, scenario.output.csv_every_ticks, grading));
+  if (video) add(std::make_unique<VideoObserver>(session, output_dir));
+  if (options.progress) add(std::make_unique<ProgressObserver>(*options.progress));
+  std::vector<RunObserver*> observers;
+  for (const auto& o : owned) observers.push_back(o.get());
+
+  RunSummary summary = RunSession(session, observers, options.stop);
+  plot_jobs.Finish(summary);
+  // A signal after the last tick, while the files and plots were finished (a terminal's Ctrl-C
+  // also reaches gnuplot, which is in its process group), is a stop as well.
+  if (summary.stopped.empty() && options.stop && options.stop->load())
+    summary.stopped =
+        std::string("stopped by a signal after the simulation's last tick, while its outputs were finished") +
+        (csv ? " (the CSV files are complete; see the plots' lines for what was not drawn)" : "");
+  summary.output_dir = output_dir;
+  summary.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+
+  std::ostringstream table;
+  table << std::fixed;
+  table << "scenario        " << scenario.name << "  (" << scenario.source << ")\n";
+  table << "scene           " << scenario.scene_file << "\n";
+  table << "robot           " << scenario.robot.name << " (" << scenario.robot.source << ")\n";
+  for (const ScenarioOverride& o : scenario.overrides)
+    table << "--set           " << o.path << " = " << o.value << "\n";
+  table << "noise           " << scenario.noise_preset << " (seed " << scenario.noise.seed << ")\n";
+  table << std::setprecision(3) << "simulated       " << summary.simulated_seconds << " s in " << summary.ticks
+        << " ticks of " << session.timestep() * 1e3 << " ms\n";
+  table << "controllers    ";
+  for (size_t i = 0; i < scenario.controllers.size(); ++i) {
+    const ControllerSettings& c = scenario.controllers[i];
+    table << (i ? "; " : " ") << c.law << " (";
+    for (size_t g = 0; g < c.groups.size(); ++g) table << (g ? ", " : "") << c.groups[g];
+    table << ") every " << std::setprecision(0) << c.setup.period * 1e3 << " ms";
+  }
+  table << "\n";
+  table << std::setprecision(1) << "real-time factor " << summary.simulated_seconds / summary.simulation_wall_seconds
+        << "x (simulation + sensors + truth), " << summary.simulated_seconds / summary.wall_seconds << "x (whole run"
+        << (session.has_estimator() ? ", estimator" : "") << (csv ? ", CSV" : "") << (video ? ", video" : "") << ")\n";
+  if (!summary.stopped.empty()) table << "STOPPED         " << summary.stopped << "\n";
+  table << summary.header_lines << summary.sections << "\n"
+        << summary.footer_lines << "output          " << summary.output_dir << "\n";
+  summary.table = table.str();
+  std::ofstream(summary.output_dir + "/summary.txt") << summary.table;
+  summary.files.push_back(summary.output_dir + "/summary.txt");
+  // What a sweep collects: the run's numbers.
+  summary.metrics.emplace_back("run.real_time_factor", summary.simulated_seconds / summary.simulation_wall_seconds);
+  summary.metrics.emplace_back("run.completed", summary.stopped.empty() ? 1.0 : 0.0);
+  {
+    CsvWriter metrics(summary.output_dir + "/metrics.csv", {"metric", "value"});
+    for (const auto& [name, value] : summary.metrics) metrics.Add(name).Add(value).EndRow();
+    metrics.Close();
+  }
+  summary.files.push_back(summary.output_dir + "/metrics.csv");
+  if (summary.failure) std::rethrow_exception(summary.failure);
+  return summary;
+}
+
+}  // namespace forcesim::scenarios

@@ -1,0 +1,109 @@
+#include "scenarios/observers/grading/grading_observer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace forcesim::scenarios {
+
+double GradingStart(const Session& session) { return std::max(kGradingStart, session.differentiators_filled_time()); }
+
+GradingObserver::GradingObserver(const Session& session)
+    : grader_(session.estimator_model(), session.layout(), session.estimator_map()) {}
+
+void GradingObserver::OnTick(const Session& session) {
+  const sim::TruthFrame& truth = session.truth();
+  if (!session.estimated_this_tick() || truth.time < GradingStart(session)) return;
+  grader_.Add(session.estimator().measurements(), session.estimator().data(), truth, truth.link_rotation_world);
+}
+
+// The start-up F/T offsets the estimator found against those the sensors really had (the truth,
+// at the middle of the calibration window), per sensor in its frame.
+void GradingObserver::OffsetTable(const Session& session, const estimator::FtOffsetCalibration& calibration,
+                                  std::ostream& out, RunSummary& summary) {
+  const estimator::EogModel& model = session.estimator_model();
+  const double middle = session.ft_offset_calibration_start() +
+                        (calibration.samples() - 1) * session.estimator_period_ticks() * session.timestep() / 2;
+  out << "\nF/T offsets     estimated over " << calibration.samples()
+      << " samples from t = " << session.ft_offset_calibration_start()
+      << " s (measured minus predicted) against the truth, sensor frame [N | N m]\n";
+  char line[256];
+  std::snprintf(line, sizeof(line), "%-16s %26s %26s %22s %22s\n", "sensor", "estimated force", "true force",
+                "estimated moment", "true moment");
+  out << line;
+  for (size_t i = 0; i < model.ft_sensors().size(); ++i) {
+    if (calibration.samples_used(static_cast<int>(i)) == 0) {
+      std::snprintf(line, sizeof(line), "%-16s not calibrated: the skin reported its distal side touched throughout\n",
+                    model.ft_sensors()[i].name.c_str());
+      out << line;
+      continue;
+    }
+    const Wrench& estimated = calibration.offsets()[i];
+    const Wrench truth =
+        session.simulator().noise().ForceTorqueOffset(session.estimator_map().sim_ft_of_estimator_ft[i], middle);
+    std::snprintf(line, sizeof(line),
+                  "%-16s %8.3f %8.3f %8.3f  %8.3f %8.3f %8.3f  %6.3f %6.3f %6.3f  %6.3f %6.3f %6.3f\n",
+                  model.ft_sensors()[i].name.c_str(), estimated.force.x(), estimated.force.y(), estimated.force.z(),
+                  truth.force.x(), truth.force.y(), truth.force.z(), estimated.torque.x(), estimated.torque.y(),
+                  estimated.torque.z(), truth.torque.x(), truth.torque.y(), truth.torque.z());
+    out << line;
+    const std::string name = "estimator." + model.ft_sensors()[i].name;
+    summary.metrics.emplace_back(name + ".offset_force_error", (estimated.force - truth.force).norm());
+    summary.metrics.emplace_back(name + ".offset_torque_error", (estimated.torque - truth.torque).norm());
+    summary.metrics.emplace_back(name + ".true_offset_force", truth.force.norm());
+  }
+  if (!calibration.done()) out << "(the run ended before the calibration did)\n";
+}
+
+void GradingObserver::Finish(const Session& session, RunSummary& summary) {
+  const EstimatorScenarioSettings& es = session.scenario().estimator;
+  std::ostringstream out;
+  out << "\nestimator       EOG from " << es.urdf << "\n                kinematics from "
+      << (es.fixed_base_kinematics ? "the fixed base" : "the head IMU") << ", joint derivatives "
+      << (es.exact_derivatives ? "exact (oracle)" : "by adaptive-window least squares")
+      << (es.mass_scale.empty() && es.com_shift.empty() && es.inertia_scale.empty() ? "" : ", with model errors")
+      << "; every " << session.estimator_period_ticks() * session.timestep() * 1e3
+      << " ms; graded from t = " << GradingStart(session) << " s\n";
+  out << grader_.EstimateErrorTable() << grader_.PredictionErrorTable(session.robot());
+  if (const estimator::FtOffsetCalibration* calibration = session.ft_offset_calibration())
+    OffsetTable(session, *calibration, out, summary);
+  summary.sections += out.str();
+
+  const estimator::EogModel& model = session.estimator_model();
+  EstimateReport& r = summary.estimates;
+  for (size_t i = 0; i < model.ft_sensors().size(); ++i) {
+    r.ft_sensors.push_back(model.ft_sensors()[i].name);
+    r.prediction_error.push_back(grader_.prediction_error(static_cast<int>(i)));
+  }
+  for (size_t g = 0; g < model.subgraphs().size(); ++g) {
+    r.subgraphs.push_back(model.subgraphs()[g].default_link);
+    r.external_error.push_back(grader_.external_error(static_cast<int>(g)));
+  }
+  r.joint_torque_rms = grader_.joint_torque_rms();
+  r.joint_torque_max = grader_.joint_torque_max_abs_error();
+  if (std::isfinite(r.joint_torque_rms)) {  // none over no graded tick: a sweep shows it as missing, not as 0
+    summary.metrics.emplace_back("estimator.joint_torque_rms", r.joint_torque_rms);
+    summary.metrics.emplace_back("estimator.joint_torque_max", r.joint_torque_max);
+  }
+  for (size_t g = 0; g < r.subgraphs.size(); ++g) {
+    const SixAxisStatistics& e = r.external_error[g];
+    if (e.count() == 0) continue;
+    const Eigen::Matrix<double, 6, 1> rms = e.rms();
+    summary.metrics.emplace_back("estimator.external." + r.subgraphs[g] + ".force_rms", rms.head<3>().norm());
+    summary.metrics.emplace_back("estimator.external." + r.subgraphs[g] + ".torque_rms", rms.tail<3>().norm());
+    summary.metrics.emplace_back("estimator.external." + r.subgraphs[g] + ".ticks", static_cast<double>(e.count()));
+  }
+  const char* axes[] = {"fx", "fy", "fz", "mx", "my", "mz"};
+  for (size_t i = 0; i < r.ft_sensors.size(); ++i)
+    if (r.prediction_error[i].count() > 1)
+      for (int a = 0; a < 6; ++a)
+        summary.metrics.emplace_back("estimator." + r.ft_sensors[i] + ".prediction_sigma_" + axes[a],
+                                     r.prediction_error[i].sigma()(a));
+  for (size_t i = 0; i < r.ft_sensors.size(); ++i)
+    if (r.prediction_error[i].count() > 0)
+      for (int a = 0; a < 6; ++a)
+        summary.metrics.emplace_back("estimator." + r.ft_sensors[i] + ".prediction_mean_" + axes[a],
+                                     r.prediction_error[i].mean()(a));
+}
+
+}  // namespace forcesim::scenarios

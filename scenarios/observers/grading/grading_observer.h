@@ -1,0 +1,32 @@
+// Grades the estimator against the simulator's truth at every tick the estimator updates
+// (from kGradingStart on, when the differentiators' windows are full) and adds the estimate
+// error tables, in the thesis' Table 4.1 layout, to the summary.
+#pragma once
+
+#include <memory>
+#include <ostream>
+
+#include "scenarios/observers/grading/estimate_grading.h"
+#include "scenarios/observers/run_observer.h"
+
+namespace forcesim::scenarios {
+
+// Grading starts once the adaptive windows are full: their longest window times the estimator's
+// period, and not before kGradingStart [s].
+constexpr double kGradingStart = 0.05;
+double GradingStart(const Session& session);
+
+class GradingObserver : public RunObserver {
+ public:
+  explicit GradingObserver(const Session& session);
+  void OnTick(const Session& session) override;
+  void Finish(const Session& session, RunSummary& summary) override;
+  const EstimateGrader& grader() const { return grader_; }
+
+ private:
+  static void OffsetTable(const Session& session, const estimator::FtOffsetCalibration& calibration, std::ostream& out,
+                          RunSummary& summary);
+  EstimateGrader grader_;
+};
+
+}  // namespace forcesim::scenarios

@@ -1,0 +1,31 @@
+// Writes a run's CSV streams: sensors, skin and truth every `every_ticks` ticks; with the
+// estimator, its estimates and the matching truth (grading.csv) at the ticks it updated.
+#pragma once
+
+#include <memory>
+
+#include "scenarios/observers/grading/grading_observer.h"
+#include "scenarios/observers/recording/run_recorder.h"
+#include "scenarios/observers/run_observer.h"
+
+namespace forcesim::scenarios {
+
+class CsvObserver : public RunObserver {
+ public:
+  // grading: the run's grading observer (for grading.csv), or nullptr without the estimator;
+  // it must see each tick before this observer.
+  CsvObserver(const Session& session, const std::string& output_dir, int every_ticks, const GradingObserver* grading);
+  void OnTick(const Session& session) override;
+  void Finish(const Session& session, RunSummary& summary) override;
+
+ private:
+  std::string output_dir_;
+  int every_ticks_;
+  bool has_motors_ = false;
+  const GradingObserver* grading_;
+  std::unique_ptr<RunRecorder> streams_;
+  std::unique_ptr<EstimateRecorder> estimates_;
+  std::unique_ptr<GradingRecorder> grading_csv_;
+};
+
+}  // namespace forcesim::scenarios

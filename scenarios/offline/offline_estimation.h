@@ -1,0 +1,59 @@
+// The estimator on a recorded sensor log: the runner's sensors.csv (and skin.csv) format, from
+// the simulator or from any other source, the real robot included. See README "Sensor log format".
+#pragma once
+
+#include <atomic>
+#include <optional>
+#include <string>
+
+#include "estimator/whole_body_estimator.h"
+#include "models/robot_config/robot_config.h"
+
+namespace forcesim::scenarios {
+
+struct OfflineOptions {
+  std::string sensors_csv;   // required
+  std::string skin_csv;      // optional; empty: skin.csv next to sensors_csv if present
+  std::string robot_config;  // robot.yaml; empty: the project iCub (models/icub/robot.yaml)
+  std::string urdf;          // the estimator's model; empty: the robot configuration's estimator_urdf
+  // What stands behind the log (sensor_log_description.h): empty: sensors.yaml next to
+  // sensors_csv if present; use_sensor_description = false: none.
+  std::string sensor_description;
+  bool use_sensor_description = true;
+  // Each set one overrides the description; unset ones without a description take the default
+  // in brackets (offline mode's defaults).
+  std::optional<bool> fixed_base_kinematics;         // [false: from the IMU]
+  Eigen::Vector3d gravity_in_base{0, 0, -9.81};      // fixed base only
+  std::optional<bool> imu_has_angular_acceleration;  // [false: differentiated from the gyro]
+  std::optional<int> encoder_ticks_per_revolution;   // sets the differentiators' thresholds [200000]
+  std::optional<double> gyro_sigma;                  // [rad/s] [0.0055]
+  std::optional<estimator::AdaptiveWindowSettings::Search> window_search;  // [iCub's]
+  std::string output_dir;                                                  // receives estimates.csv and summary.txt
+  bool plots = true;  // the run's PNG plots without the truth (plots/, gnuplot)
+  // Set from outside (main's SIGINT/SIGTERM handler): the estimation ends after the current row,
+  // its files complete to that row and its summary saying why (nullptr: to the end of the log).
+  const std::atomic<bool>* stop = nullptr;
+};
+
+struct OfflineSummary {
+  long rows = 0;        // estimated (every row, or every k-th as the run's estimator period)
+  double duration = 0;  // [s]
+  std::string estimates_csv;
+  std::vector<std::string> plots;  // PNG paths
+  std::string table;
+  std::string stopped;             // why the log was not read to its end (a signal); empty: it was
+  std::string sensor_description;  // the sensors.yaml read, or empty
+};
+
+// Throws std::runtime_error with "<file>: line <n>: <column>: <expectation>" for a missing column,
+// a non-number or non-finite value, non-increasing time, or a skin row naming an unknown link.
+// The outputs of an earlier estimation in output_dir are removed first; a log that fails part-way
+// (or a stop) leaves estimates*.csv complete to the last good row and a summary.txt whose
+// STOPPED line says why, before the error is rethrown (a stop returns, with `stopped` set).
+OfflineSummary RunOfflineEstimation(const OfflineOptions& options);
+// The same with the robot configuration and the estimator's model already loaded (many logs of
+// one robot; options.robot_config and options.urdf then only label the summary).
+OfflineSummary RunOfflineEstimation(const OfflineOptions& options, const robot::RobotConfig& robot,
+                                    const estimator::EogModel& model);
+
+}  // namespace forcesim::scenarios

@@ -1,0 +1,321 @@
+#include "scenarios/session/session.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "models/robot_config/input_error.h"
+#include "scenarios/session/model_errors.h"
+
+namespace forcesim::scenarios {
+namespace {
+
+sim::Simulator& ResetTo(sim::Simulator& simulator, const std::string& keyframe) {
+  simulator.Reset(keyframe);
+  return simulator;
+}
+
+std::unique_ptr<estimator::EogModel> MakeEstimatorModel(const Scenario& s, const sim::Simulator& simulator) {
+  const EstimatorScenarioSettings& es = s.estimator;
+  if (!es.enabled) return nullptr;
+  RobotDescription description = LoadRobotDescription(es.urdf);
+  ApplyModelErrors(es, s.source, description);
+  try {
+    return std::make_unique<estimator::EogModel>(
+        description, robot::EstimatorOptions(s.robot, es.fixed_base_kinematics, simulator.gravity_in_root_link()));
+  } catch (const std::exception& e) {  // a URDF that loads but lacks the robot's frames
+    throw InputError(s.source + ": estimator.urdf: " + e.what() + "; expected a model with the frames that " +
+                     s.robot.source + " names (F/T sensors, IMU, default contacts)");
+  }
+}
+
+}  // namespace
+
+long PeriodTicks(double period, double timestep) { return std::max(1L, std::lround(period / timestep)); }
+
+Session::Session(const Scenario& scenario)
+    : scenario_(scenario),
+      simulator_(scenario.scene_file, scenario.noise),
+      trajectory_(scenario.references, simulator_.layout().joint_names,
+                  ResetTo(simulator_, scenario.keyframe).home_joint_positions()) {
+  for (const sim::Push& p : scenario_.pushes) simulator_.AddPush(p);
+  const int n = simulator_.layout().num_joints();
+  if (scenario_.actuation == Scenario::Actuation::kMotors) {
+    // The plant's copy (scaled where the scenario says) and the controllers' nominal copy.
+    sim::ActuationParameters plant = scenario_.robot.actuation;
+    for (sim::BrushlessMotorParameters& m : plant.motors)
+      for (const auto& [parameter, factor] : scenario_.plant_scale) m.*parameter *= factor;
+    simulator_.UseMotors(plant);
+    to_duty_ =
+        std::make_unique<controllers::JointTorqueToDuty>(scenario_.robot.actuation, simulator_.layout().joint_names);
+  }
+  command_ = controllers::ActuatorCommand::Idle(n, to_duty_ ? to_duty_->num_motors() : 0);
+  // the loader checks this too; a scenario edited in code may not
+  if (scenario_.estimator.enabled &&
+      scenario_.estimator.joint_positions != EstimatorScenarioSettings::JointPositions::kJointEncoders && !to_duty_)
+    throw InputError(scenario_.source +
+                     ": estimator.joint_positions: the motor encoders need the motors in the loop (actuation: motors)");
+  num_ticks_ = std::max(1L, static_cast<long>(std::llround(scenario_.duration / simulator_.timestep())));
+
+  // Control laws, each on its joints at its period; one command vector they all write into.
+  for (const ControllerSettings& c : scenario_.controllers) {
+    const controllers::ControlLawInfo* info = controllers::FindControlLaw(c.law);
+    if (!info) throw InputError(scenario_.source + ": controllers: unknown control law '" + c.law + "'");
+    // the loader checks that its output suits the actuation; a scenario edited in code may not
+    if (info->output == controllers::ActuatorCommand::Kind::kMotorDuty ||
+        (info->output == controllers::ActuatorCommand::Kind::kJointAcceleration && !to_duty_))
+      throw InputError(scenario_.source + ": controllers: law '" + c.law + "' does not suit the scenario's actuation");
+    laws_.push_back({info->make(c.setup), PeriodTicks(c.setup.period, simulator_.timestep()), info->output, &c, 0});
+    // the loader has checked the scheduled gains against the law's spec; a law must honour them
+    for (const ControllerSettings::GainChange& change : c.schedule)
+      for (const auto& [name, values] : change.gains) {
+        try {
+          laws_.back().law->SetGain(name, c.setup.gains.at(name));  // a dry run with the initial values
+        } catch (const std::invalid_argument& e) {
+          throw InputError(scenario_.source + ": controllers: law '" + c.law + "': " + e.what());
+        }
+      }
+  }
+  // Per motor, how its law's command becomes duty; a transmission's joints share one kind.
+  if (to_duty_) {
+    std::vector<controllers::ActuatorCommand::Kind> kind_of_joint(n, controllers::ActuatorCommand::Kind::kJointTorque);
+    for (size_t i = 0; i < laws_.size(); ++i)
+      for (int j : scenario_.controllers[i].setup.joints) kind_of_joint[j] = laws_[i].output;
+    const sim::Transmission& t = simulator_.motors().transmission();
+    motor_decoupled_.assign(t.num_motors(), false);
+    bool any = false;
+    for (const sim::Transmission::Block& b : t.blocks()) {
+      const auto kind = kind_of_joint[b.joints[0]];
+      for (int j : b.joints)
+        if (kind_of_joint[j] != kind)
+          throw InputError(
+              scenario_.source + ": controllers: joints '" + simulator_.layout().joint_names[b.joints[0]] + "' and '" +
+              simulator_.layout().joint_names[j] +
+              "' share motors through a coupling; expected one kind of law (torque or acceleration) on both");
+      for (size_t r = 0; r < b.joints.size(); ++r)
+        motor_decoupled_[b.first_motor + r] = kind == controllers::ActuatorCommand::Kind::kJointAcceleration;
+      any |= kind == controllers::ActuatorCommand::Kind::kJointAcceleration;
+    }
+    if (any) {
+      decoupling_ = std::make_unique<controllers::MotorDecoupling>(
+          scenario_.robot.actuation, simulator_.layout().joint_names, scenario_.decoupling,
+          scenario_.decoupling.reflected_link_inertia ? &NominalUrdf() : nullptr, simulator_.timestep());
+    }
+    const int n_m = t.num_motors();
+    duty_from_torque_ = duty_decoupled_ = Eigen::VectorXd::Zero(n_m);
+    shaft_speed_ = std::make_unique<controllers::BoardDerivative>(
+        Eigen::VectorXi::Constant(n_m, scenario_.decoupling.shaft_speed_samples), simulator_.timestep());
+    load_torque_ = Eigen::VectorXd::Zero(n);
+    zero_speed_ = Eigen::VectorXd::Zero(n_m);
+    motor_encoder_joint_positions_ = Eigen::VectorXd::Zero(n);
+  }
+  controller_input_.joint_acceleration_reference = Eigen::VectorXd::Zero(n);
+  controller_input_.gravity_torques = Eigen::VectorXd::Zero(n);
+  if (scenario_.gravity_compensation.enabled) {
+    gravity_period_ticks_ = PeriodTicks(scenario_.gravity_compensation.period, simulator_.timestep());
+    gravity_compensator_ = std::make_unique<controllers::GravityCompensator>(
+        std::make_unique<estimator::EogModel>(
+            NominalUrdf(), robot::EstimatorOptions(scenario_.robot, scenario_.gravity_compensation.fixed_base,
+                                                   simulator_.gravity_in_root_link())),
+        simulator_.layout().joint_names);
+  }
+  controller_input_.joint_position_reference = Eigen::VectorXd::Zero(n);
+  controller_input_.joint_velocity_reference = Eigen::VectorXd::Zero(n);
+  controller_input_.virtual_joint_torques = Eigen::VectorXd::Constant(n, std::numeric_limits<double>::quiet_NaN());
+  delivered_torques_ = controller_input_.virtual_joint_torques;
+  law_joint_positions_ = Eigen::VectorXd::Zero(n);
+  start_frame_ = simulator_.sensors();
+
+  // The estimator: its own URDF model, fed with the sensor frame only, at its own period.
+  eog_model_ = MakeEstimatorModel(scenario_, simulator_);
+  if (eog_model_) {
+    const EstimatorScenarioSettings& es = scenario_.estimator;
+    estimator_period_ticks_ = PeriodTicks(es.period, simulator_.timestep());
+    const sim::SensorNoiseSettings& noise = scenario_.noise;
+    estimator::EstimatorSettings settings = estimator::EstimatorSettings::ForSensors(
+        noise.encoders.ticks_per_revolution, noise.encoders.sigma, noise.imu.provides_angular_acceleration,
+        noise.imu.GyroOutputSigma(simulator_.timestep()), estimator_period_ticks_ * simulator_.timestep());
+    settings.SetWindowSearch(es.window_search);
+    settings.joint_velocity.max_window = es.velocity_window;
+    settings.joint_acceleration.max_window = es.acceleration_window;
+    settings.imu_angular_acceleration.max_window = es.imu_window;
+    if (es.encoder_threshold)
+      settings.joint_velocity.threshold = settings.joint_acceleration.threshold = *es.encoder_threshold;
+    if (es.gyro_threshold) settings.imu_angular_acceleration.threshold = *es.gyro_threshold;
+    estimator_ = std::make_unique<estimator::WholeBodyEstimator>(*eog_model_, settings);
+    map_ = std::make_unique<SimEstimatorMap>(*eog_model_, simulator_.layout());
+    const int longest_window = std::max({es.velocity_window, es.acceleration_window, es.imu_window});
+    differentiators_filled_time_ = longest_window * estimator_period_ticks_ * simulator_.timestep();
+    ft_offset_calibration_start_ = es.ft_offset_calibration_start.value_or(differentiators_filled_time_);
+    if (es.ft_offset_calibration_samples > 0)
+      ft_offset_calibration_ = std::make_unique<estimator::FtOffsetCalibration>(
+          static_cast<int>(eog_model_->ft_sensors().size()), es.ft_offset_calibration_samples);
+    ft_touched_.assign(eog_model_->ft_sensors().size(), false);
+    if (scenario_.contact_detection)
+      contact_detector_ = std::make_unique<estimator::ContactDetector>(
+          static_cast<int>(eog_model_->ft_sensors().size()), scenario_.contact_detector,
+          estimator_period_ticks_ * simulator_.timestep());
+  }
+  Reset();
+}
+
+const RobotDescription& Session::NominalUrdf() {
+  if (!nominal_urdf_)
+    nominal_urdf_ = std::make_unique<RobotDescription>(LoadRobotDescription(scenario_.robot.estimator_urdf));
+  return *nominal_urdf_;
+}
+
+void Session::Reset() {
+  simulator_.Reset(scenario_.keyframe);
+  for (LawInstance& l : laws_) {
+    l.law->Reset();
+    // back to the initial gains of the changed ones
+    for (const ControllerSettings::GainChange& change : l.settings->schedule)
+      for (const auto& [name, values] : change.gains) l.law->SetGain(name, l.settings->setup.gains.at(name));
+    l.next_change = 0;
+  }
+  if (estimator_) estimator_->Reset();
+  if (contact_detector_) contact_detector_->Reset();
+  if (ft_offset_calibration_) ft_offset_calibration_->Reset();
+  start_frame_.joint_positions = simulator_.home_joint_positions();
+  controller_input_.sensors = &start_frame_;
+  controller_input_.virtual_joint_torques.setConstant(std::numeric_limits<double>::quiet_NaN());
+  controller_input_.gravity_torques.setZero();
+  next_gravity_tick_ = 0;
+  controller_input_.virtual_torques_time = -std::numeric_limits<double>::infinity();
+  delivery_pending_ = false;
+  delivered_torques_.setConstant(std::numeric_limits<double>::quiet_NaN());
+  law_joint_positions_ = start_frame_.joint_positions;
+  command_.joint_torque.setZero();
+  command_.motor_duty.setZero();
+  command_.joint_acceleration.setZero();
+  command_.joint_fallback.setZero();
+  command_.desired_torque.setConstant(std::numeric_limits<double>::quiet_NaN());
+  if (shaft_speed_) shaft_speed_->Reset();
+  if (decoupling_) decoupling_->Reset();
+  tick_ = 0;
+  estimated_this_tick_ = false;
+  physics_wall_ = {};
+}
+
+void Session::ApplyGainChanges(double time) {
+  // a change at `time` acts from the first tick at or after it (1e-9 s for the round-off of t)
+  for (LawInstance& l : laws_) {
+    const auto& schedule = l.settings->schedule;
+    while (l.next_change < schedule.size() && schedule[l.next_change].time <= time + 1e-9) {
+      for (const auto& [name, values] : schedule[l.next_change].gains) l.law->SetGain(name, values);
+      ++l.next_change;
+    }
+  }
+}
+
+void Session::Step() {
+  // The estimator's torques of the last tick reach the boards.
+  if (delivery_pending_) {
+    controller_input_.virtual_joint_torques = delivered_torques_;  // same size: no allocation
+    controller_input_.virtual_torques_time = delivered_time_;
+    delivery_pending_ = false;
+  }
+  // 0. The gravity compensator at its period, from the latest frame (eq. 6.5).
+  if (gravity_compensator_ && tick_ >= next_gravity_tick_ && controller_input_.sensors != &start_frame_) {
+    controller_input_.gravity_torques = gravity_compensator_->Compute(
+        controller_input_.sensors->joint_positions, controller_input_.sensors->imu.linear_acceleration);
+    next_gravity_tick_ = tick_ + gravity_period_ticks_;  // from the first real frame on, every period
+  }
+
+  // 1. Controllers: the latest measurements and estimates -> the command of this tick.
+  const double t = simulator_.time();
+  controller_input_.time = t;
+  trajectory_.Evaluate(std::max(0.0, t - scenario_.trajectory_start), controller_input_.joint_position_reference,
+                       controller_input_.joint_velocity_reference, controller_input_.joint_acceleration_reference);
+  if (t < scenario_.trajectory_start) {  // held at the start values
+    controller_input_.joint_velocity_reference.setZero();
+    controller_input_.joint_acceleration_reference.setZero();
+  }
+  ApplyGainChanges(t);
+  for (LawInstance& l : laws_)
+    if (tick_ % l.period_ticks == 0) l.law->Update(controller_input_, command_);
+  law_joint_positions_ = controller_input_.sensors->joint_positions;  // for the outputs
+
+  // 2. Actuation (held between the laws' updates).
+  if (to_duty_) {
+    to_duty_->Convert(command_.joint_torque, duty_from_torque_);
+    if (decoupling_) {
+      // shaft speeds from the motor hall encoders (the boards' derivative), from the first real frame on
+      const sim::SensorFrame& s = *controller_input_.sensors;
+      const Eigen::VectorXd* speed = &zero_speed_;
+      if (&s != &start_frame_) speed = &shaft_speed_->Update(s.motor_positions);
+      // the load term uses the estimator's held virtual torques where they are known
+      for (Eigen::Index j = 0; j < load_torque_.size(); ++j) {
+        const double tau = controller_input_.virtual_joint_torques(j);
+        load_torque_(j) = std::isfinite(tau) ? tau : 0.0;
+      }
+      decoupling_->Compute(command_.joint_acceleration, s.joint_positions, *speed, load_torque_, duty_decoupled_);
+    }
+    for (Eigen::Index k = 0; k < command_.motor_duty.size(); ++k)
+      command_.motor_duty(k) = motor_decoupled_[k] ? duty_decoupled_(k) : duty_from_torque_(k);
+    simulator_.SetMotorDutyCommand(command_.motor_duty);
+  } else {
+    simulator_.SetJointTorqueCommand(command_.joint_torque);
+  }
+
+  // 3. Physics: the sensor and truth frames of t.
+  const auto physics_start = std::chrono::steady_clock::now();
+  simulator_.Tick();
+  physics_wall_ += std::chrono::steady_clock::now() - physics_start;
+  controller_input_.sensors = &simulator_.sensors();
+
+  // 4. The estimator at its own rate, from the sensor frame only (the truth only on the oracle path).
+  estimated_this_tick_ = estimator_ && tick_ % estimator_period_ticks_ == 0;
+  if (estimated_this_tick_) {
+    CopySensorFrame(simulator_.sensors(), *map_, estimator_->input());
+    if (scenario_.estimator.joint_positions != EstimatorScenarioSettings::JointPositions::kJointEncoders) {
+      // the joint angles the motors' hall encoders imply, alone or averaged with the joint encoders
+      const sim::SensorFrame& s = simulator_.sensors();
+      simulator_.motors().transmission().JointAnglesFromMotorAngles(s.motor_positions, motor_encoder_joint_positions_);
+      const bool mean = scenario_.estimator.joint_positions == EstimatorScenarioSettings::JointPositions::kMean;
+      for (size_t j = 0; j < map_->sim_joint_of_estimator_joint.size(); ++j) {
+        const int k = map_->sim_joint_of_estimator_joint[j];
+        const double from_motors = motor_encoder_joint_positions_(k);
+        estimator_->input().q(static_cast<Eigen::Index>(j)) =
+            mean ? 0.5 * (from_motors + s.joint_positions(k)) : from_motors;
+      }
+    }
+    const bool calibrating = ft_offset_calibration_ && !ft_offset_calibration_->done();
+    if (ft_offset_calibration_ && !calibrating) ft_offset_calibration_->Subtract(estimator_->input().ft);
+    if (scenario_.estimator.exact_derivatives) {
+      CopyExactDerivatives(simulator_.truth(), *map_, estimator_->input());
+      estimator_->UpdateWithExactDerivatives();
+    } else {
+      estimator_->Update();
+    }
+    if (calibrating) {
+      // raw readings against the no-contact prediction; nothing is published meanwhile
+      if (simulator_.sensors().time >= ft_offset_calibration_start_ - 1e-12) {
+        const auto& sensors = eog_model_->ft_sensors();
+        for (size_t i = 0; i < sensors.size(); ++i)  // the skin's word, as the robot has it
+          ft_touched_[i] = estimator_->data().subgraphs[sensors[i].child_subgraph].contact;
+        ft_offset_calibration_->Add(estimator_->measurements().ft, estimator_->data().predicted_ft, ft_touched_);
+      }
+      estimated_this_tick_ = false;
+    }
+  }
+  if (estimated_this_tick_) {
+    // the torques reach the controllers unless the scenario has cut the link
+    const double now = simulator_.sensors().time;
+    bool delivered = true;
+    for (const auto& [start, duration] : scenario_.estimator.outages)
+      delivered = delivered && !(now >= start - 1e-12 && now < start + duration - 1e-12);
+    if (delivered) {
+      const Eigen::VectorXd& tau = estimator_->data().joint_torques;
+      for (size_t j = 0; j < map_->sim_joint_of_estimator_joint.size(); ++j)
+        delivered_torques_(map_->sim_joint_of_estimator_joint[j]) = tau(j);
+      delivered_time_ = now;
+      delivery_pending_ = true;
+    }
+    if (contact_detector_) contact_detector_->Update(estimator_->measurements().ft, estimator_->data().predicted_ft);
+  }
+  ++tick_;
+}
+
+}  // namespace forcesim::scenarios
