@@ -20,6 +20,7 @@ add_library(forcesim_estimator
   contact_detector.cc
   jacobian_transpose.cc
   ft_offset_calibration.cc
+  estimation_loop.cc
 )
 add_library(forcesim::estimator ALIAS forcesim_estimator)
 target_include_directories(forcesim_estimator PUBLIC ${PROJECT_SOURCE_DIR})

@@ -9,7 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "estimator/ft_offset_calibration.h"
+#include "estimator/estimation_loop.h"
 #include "models/robot_config/robot_config.h"
 #include "models/robot_config/yaml_fields.h"
 #include "scenarios/observers/grading/estimate_grading.h"
@@ -174,7 +174,8 @@ OfflineSummary Estimate(const OfflineOptions& o, const robot::RobotConfig& robot
   estimator::EstimatorSettings settings =
       estimator::EstimatorSettings::ForSensors(encoder_ticks, described ? described->encoder_sigma : 0,
                                                imu_has_angular_acceleration, gyro_sigma, estimator_period);
-  std::unique_ptr<estimator::FtOffsetCalibration> offset_calibration;  // as the run's, when it had one
+  estimator::EstimationSchedule schedule;  // the run's period and F/T offset calibration, when it had them
+  schedule.period_samples = rows_per_estimate;
   if (run) {
     settings.joint_velocity.max_window = run->velocity_window;
     settings.joint_acceleration.max_window = run->acceleration_window;
@@ -184,9 +185,8 @@ OfflineSummary Estimate(const OfflineOptions& o, const robot::RobotConfig& robot
       settings.joint_acceleration.threshold = run->acceleration_threshold;
     }
     if (!o.gyro_sigma) settings.imu_angular_acceleration.threshold = run->imu_threshold;
-    if (run->ft_offset_calibration_samples > 0)
-      offset_calibration = std::make_unique<estimator::FtOffsetCalibration>(static_cast<int>(model.ft_sensors().size()),
-                                                                            run->ft_offset_calibration_samples);
+    schedule.ft_offset_calibration_samples = run->ft_offset_calibration_samples;
+    schedule.ft_offset_calibration_start = run->ft_offset_calibration_start;
     if (run->joint_positions != "joint_encoders")
       unlike_the_run.push_back("it read the joint angles from " + run->joint_positions +
                                ", the log has the joint encoders'");
@@ -198,12 +198,12 @@ OfflineSummary Estimate(const OfflineOptions& o, const robot::RobotConfig& robot
   const estimator::AdaptiveWindowSettings::Search search =
       o.window_search.value_or(run ? run->window_search : estimator::AdaptiveWindowSettings::Search::kIcub);
   settings.SetWindowSearch(search);
-  estimator::WholeBodyEstimator estimator(model, settings);
+  estimator::EstimationLoop loop(model, settings, schedule);
+  const estimator::WholeBodyEstimator& estimator = loop.estimator();
   // Table 4.1 from when the longest window has filled, as a run grades (observers/grading_observer.h)
   const int longest_window = std::max({settings.joint_velocity.max_window, settings.joint_acceleration.max_window,
                                        settings.imu_angular_acceleration.max_window});
   const double grading_start = std::max(kGradingStart, longest_window * estimator_period);
-  std::vector<bool> ft_touched(model.ft_sensors().size(), false);  // the skin's word, for the calibration
 
   // Skin contacts in time order; each row joins the sensor row within half a sample of it.
   std::vector<SkinRow> skin;
@@ -310,7 +310,7 @@ OfflineSummary Estimate(const OfflineOptions& o, const robot::RobotConfig& robot
       if (row == 0) first_time = t;
       last_time = t;
 
-      estimator::EogMeasurements& in = estimator.input();
+      estimator::EogMeasurements& in = loop.input();
       for (size_t j = 0; j < q_columns.size(); ++j) in.q(j) = value(q_columns[j]);
       for (size_t i = 0; i < model.ft_sensors().size(); ++i) {
         in.ft[i].force << value(ft_columns[6 * i]), value(ft_columns[6 * i + 1]), value(ft_columns[6 * i + 2]);
@@ -331,23 +331,14 @@ OfflineSummary Estimate(const OfflineOptions& o, const robot::RobotConfig& robot
       last_line = line;
       last_read_time = t;
       ++rows_read;
-      if (row % rows_per_estimate != 0) return;  // between the run's estimator updates
-      // F/T offsets as the run calibrated them (session.cc): nothing is published meanwhile
-      const bool calibrating = offset_calibration && !offset_calibration->done();
-      if (offset_calibration && !calibrating) offset_calibration->Subtract(in.ft);
+      if (!loop.IsDue(row)) return;  // between the run's estimator updates
+      bool published = false;  // not while the F/T offsets are calibrated, as in the run
       try {
-        estimator.Update();
+        published = loop.Update(t - first_time);
       } catch (const std::invalid_argument& e) {
         throw std::runtime_error(o.sensors_csv + ": line " + std::to_string(line) + ": " + e.what());
       }
-      if (calibrating) {
-        if (t - first_time >= run->ft_offset_calibration_start - 1e-12) {
-          for (size_t i = 0; i < ft_touched.size(); ++i)
-            ft_touched[i] = estimator.data().subgraphs[model.ft_sensors()[i].child_subgraph].contact;
-          offset_calibration->Add(estimator.measurements().ft, estimator.data().predicted_ft, ft_touched);
-        }
-        return;
-      }
+      if (!published) return;
       recorder->Record(t, estimator.measurements(), estimator.data());
       if (o.plots) {
         const estimator::EogData& e = estimator.data();
@@ -435,7 +426,7 @@ OfflineSummary Estimate(const OfflineOptions& o, const robot::RobotConfig& robot
   table << "offline estimation of " << o.sensors_csv << "\n"
         << rows_read << " rows over " << summary.duration << " s (every " << dt << " s), " << summary.rows
         << " estimates (every " << estimator_period << " s"
-        << (offset_calibration
+        << (loop.ft_offset_calibration()
                 ? ", F/T offsets calibrated over " + std::to_string(run->ft_offset_calibration_samples) +
                       " samples from t = " + NumberText(first_time + run->ft_offset_calibration_start) + " s"
                 : std::string())

@@ -130,11 +130,11 @@ Session::Session(const Scenario& scenario)
   eog_model_ = MakeEstimatorModel(scenario_, simulator_);
   if (eog_model_) {
     const EstimatorScenarioSettings& es = scenario_.estimator;
-    estimator_period_ticks_ = PeriodTicks(es.period, simulator_.timestep());
+    const long period_ticks = PeriodTicks(es.period, simulator_.timestep());
     const sim::SensorNoiseSettings& noise = scenario_.noise;
     estimator::EstimatorSettings settings = estimator::EstimatorSettings::ForSensors(
         noise.encoders.ticks_per_revolution, noise.encoders.sigma, noise.imu.provides_angular_acceleration,
-        noise.imu.GyroOutputSigma(simulator_.timestep()), estimator_period_ticks_ * simulator_.timestep());
+        noise.imu.GyroOutputSigma(simulator_.timestep()), period_ticks * simulator_.timestep());
     settings.SetWindowSearch(es.window_search);
     settings.joint_velocity.max_window = es.velocity_window;
     settings.joint_acceleration.max_window = es.acceleration_window;
@@ -142,19 +142,18 @@ Session::Session(const Scenario& scenario)
     if (es.encoder_threshold)
       settings.joint_velocity.threshold = settings.joint_acceleration.threshold = *es.encoder_threshold;
     if (es.gyro_threshold) settings.imu_angular_acceleration.threshold = *es.gyro_threshold;
-    estimator_ = std::make_unique<estimator::WholeBodyEstimator>(*eog_model_, settings);
-    map_ = std::make_unique<SimEstimatorMap>(*eog_model_, simulator_.layout());
     const int longest_window = std::max({es.velocity_window, es.acceleration_window, es.imu_window});
-    differentiators_filled_time_ = longest_window * estimator_period_ticks_ * simulator_.timestep();
-    ft_offset_calibration_start_ = es.ft_offset_calibration_start.value_or(differentiators_filled_time_);
-    if (es.ft_offset_calibration_samples > 0)
-      ft_offset_calibration_ = std::make_unique<estimator::FtOffsetCalibration>(
-          static_cast<int>(eog_model_->ft_sensors().size()), es.ft_offset_calibration_samples);
-    ft_touched_.assign(eog_model_->ft_sensors().size(), false);
+    differentiators_filled_time_ = longest_window * period_ticks * simulator_.timestep();
+    estimator::EstimationSchedule schedule;
+    schedule.period_samples = period_ticks;
+    schedule.ft_offset_calibration_samples = es.ft_offset_calibration_samples;
+    schedule.ft_offset_calibration_start = es.ft_offset_calibration_start.value_or(differentiators_filled_time_);
+    estimation_ = std::make_unique<estimator::EstimationLoop>(*eog_model_, settings, schedule);
+    map_ = std::make_unique<SimEstimatorMap>(*eog_model_, simulator_.layout());
     if (scenario_.contact_detection)
       contact_detector_ = std::make_unique<estimator::ContactDetector>(
           static_cast<int>(eog_model_->ft_sensors().size()), scenario_.contact_detector,
-          estimator_period_ticks_ * simulator_.timestep());
+          period_ticks * simulator_.timestep());
   }
   Reset();
 }
@@ -174,9 +173,8 @@ void Session::Reset() {
       for (const auto& [name, values] : change.gains) l.law->SetGain(name, l.settings->setup.gains.at(name));
     l.next_change = 0;
   }
-  if (estimator_) estimator_->Reset();
+  if (estimation_) estimation_->Reset();
   if (contact_detector_) contact_detector_->Reset();
-  if (ft_offset_calibration_) ft_offset_calibration_->Reset();
   start_frame_.joint_positions = simulator_.home_joint_positions();
   controller_input_.sensors = &start_frame_;
   controller_input_.virtual_joint_torques.setConstant(std::numeric_limits<double>::quiet_NaN());
@@ -266,9 +264,10 @@ void Session::Step() {
   controller_input_.sensors = &simulator_.sensors();
 
   // 4. The estimator at its own rate, from the sensor frame only (the truth only on the oracle path).
-  estimated_this_tick_ = estimator_ && tick_ % estimator_period_ticks_ == 0;
+  estimated_this_tick_ = estimation_ && estimation_->IsDue(tick_);
   if (estimated_this_tick_) {
-    CopySensorFrame(simulator_.sensors(), *map_, estimator_->input());
+    estimator::EogMeasurements& in = estimation_->input();
+    CopySensorFrame(simulator_.sensors(), *map_, in);
     if (scenario_.estimator.joint_positions != EstimatorScenarioSettings::JointPositions::kJointEncoders) {
       // the joint angles the motors' hall encoders imply, alone or averaged with the joint encoders
       const sim::SensorFrame& s = simulator_.sensors();
@@ -277,28 +276,14 @@ void Session::Step() {
       for (size_t j = 0; j < map_->sim_joint_of_estimator_joint.size(); ++j) {
         const int k = map_->sim_joint_of_estimator_joint[j];
         const double from_motors = motor_encoder_joint_positions_(k);
-        estimator_->input().q(static_cast<Eigen::Index>(j)) =
-            mean ? 0.5 * (from_motors + s.joint_positions(k)) : from_motors;
+        in.q(static_cast<Eigen::Index>(j)) = mean ? 0.5 * (from_motors + s.joint_positions(k)) : from_motors;
       }
     }
-    const bool calibrating = ft_offset_calibration_ && !ft_offset_calibration_->done();
-    if (ft_offset_calibration_ && !calibrating) ft_offset_calibration_->Subtract(estimator_->input().ft);
-    if (scenario_.estimator.exact_derivatives) {
-      CopyExactDerivatives(simulator_.truth(), *map_, estimator_->input());
-      estimator_->UpdateWithExactDerivatives();
-    } else {
-      estimator_->Update();
-    }
-    if (calibrating) {
-      // raw readings against the no-contact prediction; nothing is published meanwhile
-      if (simulator_.sensors().time >= ft_offset_calibration_start_ - 1e-12) {
-        const auto& sensors = eog_model_->ft_sensors();
-        for (size_t i = 0; i < sensors.size(); ++i)  // the skin's word, as the robot has it
-          ft_touched_[i] = estimator_->data().subgraphs[sensors[i].child_subgraph].contact;
-        ft_offset_calibration_->Add(estimator_->measurements().ft, estimator_->data().predicted_ft, ft_touched_);
-      }
-      estimated_this_tick_ = false;
-    }
+    const bool exact = scenario_.estimator.exact_derivatives;
+    if (exact) CopyExactDerivatives(simulator_.truth(), *map_, in);
+    estimated_this_tick_ = estimation_->Update(
+        simulator_.sensors().time, exact ? estimator::EstimationLoop::Derivatives::kExact
+                                         : estimator::EstimationLoop::Derivatives::kDifferentiated);
   }
   if (estimated_this_tick_) {
     // the torques reach the controllers unless the scenario has cut the link
@@ -307,13 +292,15 @@ void Session::Step() {
     for (const auto& [start, duration] : scenario_.estimator.outages)
       delivered = delivered && !(now >= start - 1e-12 && now < start + duration - 1e-12);
     if (delivered) {
-      const Eigen::VectorXd& tau = estimator_->data().joint_torques;
+      const Eigen::VectorXd& tau = estimation_->estimator().data().joint_torques;
       for (size_t j = 0; j < map_->sim_joint_of_estimator_joint.size(); ++j)
         delivered_torques_(map_->sim_joint_of_estimator_joint[j]) = tau(j);
       delivered_time_ = now;
       delivery_pending_ = true;
     }
-    if (contact_detector_) contact_detector_->Update(estimator_->measurements().ft, estimator_->data().predicted_ft);
+    if (contact_detector_)
+      contact_detector_->Update(estimation_->estimator().measurements().ft,
+                                estimation_->estimator().data().predicted_ft);
   }
   ++tick_;
 }

@@ -25,8 +25,7 @@
 #include "controllers/control_law.h"
 #include "controllers/gravity_compensator.h"
 #include "estimator/contact_detector.h"
-#include "estimator/ft_offset_calibration.h"
-#include "estimator/whole_body_estimator.h"
+#include "estimator/estimation_loop.h"
 #include "scenarios/config/scenario.h"
 #include "scenarios/session/estimator_bridge.h"
 #include "scenarios/session/trajectory.h"
@@ -66,21 +65,25 @@ class Session {
   const Eigen::VectorXd& law_joint_positions() const { return law_joint_positions_; }
   const controllers::ActuatorCommand& command() const { return command_; }
 
-  bool has_estimator() const { return estimator_ != nullptr; }
+  bool has_estimator() const { return estimation_ != nullptr; }
   // Only with has_estimator(): the estimator, its model and the index maps to the simulator.
   const estimator::EogModel& estimator_model() const { return *eog_model_; }
-  const estimator::WholeBodyEstimator& estimator() const { return *estimator_; }
+  const estimator::WholeBodyEstimator& estimator() const { return estimation_->estimator(); }
   const SimEstimatorMap& estimator_map() const { return *map_; }
   // The estimator published in the last Step() (its outputs are that tick's, not held ones): it
   // updated, and its start-up F/T offset calibration, if any, is over.
   bool estimated_this_tick() const { return estimated_this_tick_; }
   // The start-up F/T offset calibration (estimator order); null when the scenario runs none.
-  const estimator::FtOffsetCalibration* ft_offset_calibration() const { return ft_offset_calibration_.get(); }
-  double ft_offset_calibration_start() const { return ft_offset_calibration_start_; }
+  const estimator::FtOffsetCalibration* ft_offset_calibration() const {
+    return estimation_ ? estimation_->ft_offset_calibration() : nullptr;
+  }
+  double ft_offset_calibration_start() const {
+    return estimation_ ? estimation_->schedule().ft_offset_calibration_start : 0.0;
+  }
   // When the longest differentiator window has filled [s]: the estimator's derivatives are its
   // own from then on.
   double differentiators_filled_time() const { return differentiators_filled_time_; }
-  long estimator_period_ticks() const { return estimator_period_ticks_; }
+  long estimator_period_ticks() const { return estimation_ ? estimation_->schedule().period_samples : 1; }
 
   // Contact detection at the F/T sensors (estimator order), updated with the estimator; null
   // when the scenario runs none.
@@ -116,14 +119,11 @@ class Session {
   Eigen::VectorXd duty_from_torque_, duty_decoupled_, load_torque_, zero_speed_;
   Eigen::VectorXd motor_encoder_joint_positions_;  // q_j = G^-1 theta_m of the halls, robot joint order
   std::unique_ptr<estimator::EogModel> eog_model_;
-  std::unique_ptr<estimator::WholeBodyEstimator> estimator_;
+  // the estimator at its period, with its start-up F/T offset calibration (estimation_loop.h)
+  std::unique_ptr<estimator::EstimationLoop> estimation_;
   std::unique_ptr<SimEstimatorMap> map_;
   std::unique_ptr<estimator::ContactDetector> contact_detector_;
-  std::unique_ptr<estimator::FtOffsetCalibration> ft_offset_calibration_;
-  double ft_offset_calibration_start_ = 0;  // [s]
-  std::vector<bool> ft_touched_;            // per F/T sensor: its distal side touched, in this calibration sample
   double differentiators_filled_time_ = 0;  // [s]
-  long estimator_period_ticks_ = 1;
   long num_ticks_ = 0;
   long tick_ = 0;
   bool estimated_this_tick_ = false;
