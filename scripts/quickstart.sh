@@ -4,4 +4,4 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$root/scripts/install_deps.sh"
 "$root/scripts/build.sh"
-"$root/build/scenarios/icub_forcesim_run" --output "$root/runs" "$@"
+"$root/build/scenarios/icub_forcesim_run" run --output "$root/runs" "$@"

@@ -6,6 +6,7 @@
 
 #include <cstdio>
 #include <string>
+#include <utility>
 
 #include "tests/support/files.h"
 
@@ -45,17 +46,46 @@ TEST(CommandLine, ADurationMustBeAPositiveFiniteNumber) {
   EXPECT_NE(plus.output.find("simulated       0.010 s in 10 ticks"), std::string::npos) << plus.output;
 }
 
+// One job per call: a second job or a run's argument given to another job is named as unexpected,
+// in the subcommand form and in the earlier one-flag form alike.
 TEST(CommandLine, OneJobPerCall) {
   const std::string log = std::string(FORCESIM_SOURCE_DIR) + "/tests/fuzz/corpus/sensor_log/header_only.csv";
-  for (const std::string& arguments :
-       {"--offline '" + log + "' scenarios/default.yaml", "--offline '" + log + "' --set duration=1",
-        std::string(
-            "--sweep scenarios/sweeps/impedance_stiffness.yaml --collect scenarios/sweeps/impedance_stiffness.yaml"),
-        std::string("--sweep scenarios/sweeps/impedance_stiffness.yaml scenarios/default.yaml")}) {
+  const std::string sweep = "scenarios/sweeps/impedance_stiffness.yaml";
+  const std::pair<std::string, std::string> cases[] = {
+      {"--offline '" + log + "' scenarios/default.yaml", "scenarios/default.yaml"},
+      {"offline '" + log + "' scenarios/default.yaml", "scenarios/default.yaml"},
+      {"--offline '" + log + "' --set duration=1", "--set"},
+      {"--sweep " + sweep + " --collect " + sweep, "--collect"},
+      {"sweep " + sweep + " scenarios/default.yaml", "scenarios/default.yaml"},
+      {"run scenarios/default.yaml scenarios/crawl.yaml", "scenarios/crawl.yaml"}};
+  for (const auto& [arguments, unexpected] : cases) {
     const Result r = RunProgram(arguments);
     EXPECT_NE(r.status, 0) << arguments;
-    EXPECT_NE(r.output.find("excludes"), std::string::npos) << arguments << ": " << r.output;
+    const size_t at = r.output.find("not expected: ");
+    ASSERT_NE(at, std::string::npos) << arguments << ": " << r.output;
+    EXPECT_NE(r.output.find(unexpected, at), std::string::npos) << arguments << ": " << r.output;
   }
+}
+
+// The subcommand form and the one-flag form of each job do the same.
+TEST(CommandLine, SubcommandsAndTheEarlierFormsAgree) {
+  const std::string sweep = "scenarios/sweeps/impedance_stiffness.yaml";
+  const Result by_flag = RunProgram("--sweep " + sweep);
+  const Result by_subcommand = RunProgram("sweep " + sweep);
+  ASSERT_EQ(by_flag.status, 0) << by_flag.output;
+  EXPECT_EQ(by_flag.output, by_subcommand.output);
+  EXPECT_NE(by_subcommand.output.find("icub_forcesim_run' run '"), std::string::npos) << by_subcommand.output;
+  const std::string out = test_support::TestTempDir() + "forms";
+  const Result run = RunProgram("run --duration 0.01 --no-video --no-plots -q -o '" + out + "/a'");
+  const Result bare = RunProgram("--duration 0.01 --no-video --no-plots -q -o '" + out + "/b'");
+  ASSERT_EQ(run.status, 0) << run.output;
+  ASSERT_EQ(bare.status, 0) << bare.output;
+  EXPECT_EQ(test_support::ReadFile(out + "/a/left_arm_push/sensors.csv"),
+            test_support::ReadFile(out + "/b/left_arm_push/sensors.csv"));
+  const Result top = RunProgram("--help");
+  EXPECT_EQ(top.status, 0);
+  for (const char* subcommand : {"run", "offline", "sweep", "collect"})
+    EXPECT_NE(top.output.find(std::string("\n  ") + subcommand + " "), std::string::npos) << subcommand;
 }
 
 TEST(CommandLine, TheSweepsCommandsWriteWhereOutputSays) {
@@ -69,7 +99,7 @@ TEST(CommandLine, TheSweepsCommandsWriteWhereOutputSays) {
 // The help's own example of --set works on the built-in scenario; a field set below a text says
 // how to set the whole field instead.
 TEST(CommandLine, TheHelpsExampleRunsAndSettingBelowATextExplains) {
-  const Result help = RunProgram("--help");
+  const Result help = RunProgram("run --help");
   ASSERT_EQ(help.status, 0);
   ASSERT_NE(help.output.find("--set 'noise={preset: realistic, seed: 3}'"), std::string::npos) << help.output;
   const Result run = RunProgram("--set 'noise={preset: realistic, seed: 3}' --duration 0.01 --no-video -q -o '" +

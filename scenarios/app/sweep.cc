@@ -161,7 +161,7 @@ std::vector<SweepPoint> ExpandSweep(const Sweep& sweep) {
 std::vector<std::string> SweepCommands(const Sweep& sweep, const std::string& program) {
   std::vector<std::string> commands;
   for (const SweepPoint& point : ExpandSweep(sweep)) {
-    std::string c = ShellQuoted(program) + " " + ShellQuoted(sweep.scenario);
+    std::string c = ShellQuoted(program) + " run " + ShellQuoted(sweep.scenario);
     for (const ScenarioOverride& o : point.overrides) c += " --set " + ShellQuoted(o.path + "=" + o.value);
     c += " -o " + ShellQuoted(sweep.output) + " -q";
     for (const std::string& flag : sweep.flags) c += " " + ShellQuoted(flag);

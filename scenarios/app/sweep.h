@@ -58,7 +58,7 @@ struct SweepPoint {
 // collecting runs that already ran does not). Throws InputError naming the file.
 Sweep LoadSweepFile(const std::string& path, bool check_points = true);
 std::vector<SweepPoint> ExpandSweep(const Sweep& sweep);
-// One shell command per point: `program scenario --set 'field=value'... -o output -q flags`.
+// One shell command per point: `program run scenario --set 'field=value'... -o output -q flags`.
 std::vector<std::string> SweepCommands(const Sweep& sweep, const std::string& program);
 
 struct SweepCollection {
