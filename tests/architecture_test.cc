@@ -1,10 +1,15 @@
 // The folders are the architecture: the estimator and the controllers see only what the robot's
 // software sees (no MuJoCo, no truth); the scenarios wire things together without reading
-// MuJoCo's state; iCub's names live in its configuration files, not in the libraries' C++.
+// MuJoCo's state; iCub's names live in its configuration files, not in the libraries' C++. The
+// targets are the layers: each links only layers below it (the target graph as CMake built it,
+// build/architecture/target_links.txt), and only what draws links the renderer.
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -73,6 +78,123 @@ TEST(Architecture, IcubNamesLiveInItsConfigurationNotInTheLibraries) {
   for (const Hit& h : hits)
     if (h.file.find("robot_config.cc") == std::string::npos) unexpected.push_back(h);
   ExpectNone(unexpected, "iCub names outside robot_config.cc's default path");
+}
+
+// The project's targets as the build generated them: its type, folder and direct links.
+struct Target {
+  std::string type, folder;
+  std::vector<std::string> links;
+};
+
+std::map<std::string, Target> ReadTargetGraph() {
+  std::map<std::string, Target> graph;
+  std::ifstream in(std::string(FORCESIM_BINARY_DIR) + "/architecture/target_links.txt");
+  std::string line;
+  while (std::getline(in, line)) {
+    const size_t colon = line.find(':');
+    std::istringstream head(line.substr(0, colon));
+    std::string name;
+    Target t;
+    head >> name >> t.type >> t.folder;
+    std::istringstream links(line.substr(colon + 1));
+    for (std::string link; std::getline(links, link, ';');) {
+      link.erase(0, link.find_first_not_of(' '));
+      if (link.rfind("forcesim::", 0) == 0) link = "forcesim_" + link.substr(10);  // the alias's target
+      if (!link.empty()) t.links.push_back(link);
+    }
+    graph[name] = t;
+  }
+  return graph;
+}
+
+// Everything `target` links, directly or through what it links.
+std::set<std::string> LinkClosure(const std::map<std::string, Target>& graph, const std::string& target) {
+  std::set<std::string> seen;
+  std::vector<std::string> todo = {target};
+  while (!todo.empty()) {
+    const std::string t = todo.back();
+    todo.pop_back();
+    const auto it = graph.find(t);
+    if (it == graph.end()) continue;
+    for (const std::string& l : it->second.links)
+      if (seen.insert(l).second) todo.push_back(l);
+  }
+  return seen;
+}
+
+// The layers, bottom up: a library links only libraries of lower layers.
+const std::vector<std::vector<std::string>>& Layers() {
+  static const std::vector<std::vector<std::string>> layers = {
+      {"forcesim_spatial", "forcesim_actuation", "forcesim_mujoco", "forcesim_kdl"},
+      {"forcesim_estimator", "forcesim_sensor_frame"},       // the robot's software; its sensor frame
+      {"forcesim_sim", "forcesim_robot", "forcesim_board"},  // the physics; robot.yaml; the motor boards
+      {"forcesim_render", "forcesim_controllers", "forcesim_models_tools"},
+      {"forcesim_scenario_config"},
+      {"forcesim_session"},
+      {"forcesim_observer"},
+      {"forcesim_grading"},
+      {"forcesim_recording"},
+      {"forcesim_plots"},
+      {"forcesim_experiment_observers", "forcesim_video", "forcesim_offline"},
+      {"forcesim_app"}};
+  return layers;
+}
+
+TEST(Architecture, EachLibraryLinksOnlyLayersBelowIt) {
+  const auto graph = ReadTargetGraph();
+  ASSERT_GE(graph.size(), 20u) << "build/architecture/target_links.txt missing or short";
+  std::map<std::string, int> layer_of;
+  for (size_t k = 0; k < Layers().size(); ++k)
+    for (const std::string& t : Layers()[k]) layer_of[t] = static_cast<int>(k);
+  for (const auto& [name, target] : graph) {
+    // forcesim_controllers_whole: the controllers linked whole (their laws register themselves)
+    if (target.type == "EXECUTABLE" || name == "forcesim_controllers_whole") continue;
+    const auto layer = layer_of.find(name);
+    if (layer == layer_of.end()) {
+      if (name.rfind("forcesim_", 0) == 0 && target.folder.rfind("tests", 0) != 0)
+        ADD_FAILURE() << name << " (" << target.folder << ") is in no layer of this test";
+      continue;
+    }
+    for (const std::string& link : target.links) {
+      const auto below = layer_of.find(link);
+      if (below == layer_of.end()) continue;  // not the project's
+      EXPECT_LT(below->second, layer->second) << name << " links " << link << ", a layer not below its own";
+    }
+  }
+}
+
+TEST(Architecture, TheRobotsSoftwareLinksNoSimulatorAndPhysicsNoRenderer) {
+  const auto graph = ReadTargetGraph();
+  for (const char* target : {"forcesim_estimator", "forcesim_sensor_frame", "forcesim_actuation", "forcesim_robot",
+                             "forcesim_board", "forcesim_controllers"}) {
+    ASSERT_TRUE(graph.count(target)) << target;
+    const auto closure = LinkClosure(graph, target);
+    for (const char* forbidden : {"forcesim_mujoco", "forcesim_sim", "forcesim_render"})
+      EXPECT_FALSE(closure.count(forbidden)) << target << " links " << forbidden;
+  }
+  // only what draws links OSMesa, libav and libpng
+  const std::set<std::string> drawing = {"forcesim_render", "forcesim_video", "forcesim_app"};
+  for (const auto& [name, target] : graph) {
+    if (target.type == "EXECUTABLE" || drawing.count(name)) continue;
+    const auto closure = LinkClosure(graph, name);
+    for (const char* library : {"PkgConfig::OSMESA", "PkgConfig::LIBAV", "PkgConfig::PNG", "forcesim_render"})
+      EXPECT_FALSE(closure.count(library)) << name << " links " << library;
+  }
+  // the MJCF generator reads robot.yaml, not scenarios
+  const auto generator = LinkClosure(graph, "forcesim_models_tools");
+  EXPECT_TRUE(generator.count("forcesim_robot"));
+  for (const char* forbidden : {"forcesim_sim", "forcesim_scenario_config", "forcesim_session"})
+    EXPECT_FALSE(generator.count(forbidden)) << forbidden;
+}
+
+TEST(Architecture, OnlyTheRendererAndTheVideoObserverIncludeOsmesaOrLibav) {
+  std::vector<Hit> hits;
+  for (const char* folder : {"estimator", "sim", "controllers", "models", "scenarios"})
+    for (const Hit& h : Find(folder, {"#include <GL/", "#include <libav", "#include <png.h>"}))
+      if (h.file.find("/sim/render/") == std::string::npos &&
+          h.file.find("/scenarios/observers/video/") == std::string::npos)
+        hits.push_back(h);
+  ExpectNone(hits, "drawing stays in sim/render and scenarios/observers/video");
 }
 
 }  // namespace
