@@ -1,71 +1,117 @@
-# GoogleTest suite: `ctest --test-dir build` runs everything.
+# GoogleTest suite, one folder per source folder (tests/<folder>/<name>.cc tests <folder>/), and
+# integration/ for what crosses the layers: exactness against MuJoCo, the thesis' experiments,
+# the architecture. `ctest --test-dir build` runs everything; `-L <label>` one kind:
+#   unit          one component, no whole run (all of them in well under a minute)
+#   system        whole runs, the program, offline mode, sweeps
+#   exactness     the estimator against the simulator's truth and independent solvers
+#   experiment    the thesis' experiments and the noise tables
+#   architecture  the layers, the function lengths, allocation-free ticks
+#   fuzz          the fuzz corpora replayed
+#   docs          the generated references are up to date
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# forcesim_add_test(<name> <libraries...>): tests/<name>.cc -> one executable, discovered tests.
-function(forcesim_add_test name)
-  add_executable(${name} ${name}.cc)
-  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
+# Sanitized builds run several times slower: their timeouts grow with them.
+set(FORCESIM_TEST_TIMEOUT_SCALE 1)
+if(FORCESIM_SANITIZE OR FORCESIM_FUZZ)
+  set(FORCESIM_TEST_TIMEOUT_SCALE 10)
+endif()
+
+# forcesim_add_test(<folder>/<name> LABEL <label> TIMEOUT <s> LINKS <targets...>): one executable
+# from tests/<folder>/<name>.cc, its tests discovered, each given the label and a timeout of
+# about ten times its slowest test here (seconds, scaled for sanitized builds).
+function(forcesim_add_test path)
+  cmake_parse_arguments(T "" "LABEL;TIMEOUT" "LINKS" ${ARGN})
+  get_filename_component(name ${path} NAME)
+  add_executable(${name} ${path}.cc)
+  target_link_libraries(${name} PRIVATE ${T_LINKS} GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     FORCESIM_MODELS_DIR="${FORCESIM_MODELS_DIR}"
     FORCESIM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
     FORCESIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     FORCESIM_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  math(EXPR timeout "${T_TIMEOUT} * ${FORCESIM_TEST_TIMEOUT_SCALE}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${T_LABEL} TIMEOUT ${timeout})
 endfunction()
 
-forcesim_add_test(robot_description_test forcesim::estimator)
-forcesim_add_test(model_consistency_test forcesim::models_tools forcesim::robot forcesim::sim)
+# estimator/
+forcesim_add_test(estimator/adaptive_window_differentiator_test LABEL unit TIMEOUT 20 LINKS forcesim::estimator)
+forcesim_add_test(estimator/robot_description_test LABEL unit TIMEOUT 20 LINKS forcesim::estimator)
+forcesim_add_test(estimator/eog_model_test LABEL unit TIMEOUT 20 LINKS forcesim::estimator forcesim::robot)
+forcesim_add_test(estimator/joint_space_inertia_test LABEL unit TIMEOUT 20
+  LINKS forcesim::estimator forcesim::sim forcesim::robot)
+forcesim_add_test(estimator/whole_body_estimator_test LABEL unit TIMEOUT 20 LINKS forcesim::session)
+forcesim_add_test(estimator/estimation_loop_test LABEL unit TIMEOUT 20 LINKS forcesim::estimator forcesim::robot)
+
+# sim/
+forcesim_add_test(sim/simulator_test LABEL unit TIMEOUT 20 LINKS forcesim::sim forcesim::controllers)
+forcesim_add_test(sim/noise_model_test LABEL unit TIMEOUT 20 LINKS forcesim::sim)
+forcesim_add_test(sim/joint_torque_sensor_test LABEL unit TIMEOUT 20 LINKS forcesim::sim)
+forcesim_add_test(sim/motor_plant_test LABEL unit TIMEOUT 20 LINKS forcesim::sim forcesim::robot)
+forcesim_add_test(sim/transmission_test LABEL unit TIMEOUT 20 LINKS forcesim::actuation forcesim::robot)
+forcesim_add_test(sim/brushless_motor_test LABEL unit TIMEOUT 20 LINKS forcesim::actuation forcesim::robot)
+forcesim_add_test(sim/render/render_test LABEL unit TIMEOUT 30 LINKS forcesim::render)
+
+# controllers/
+forcesim_add_test(controllers/joint_pd_test LABEL unit TIMEOUT 20 LINKS forcesim::session)
+forcesim_add_test(controllers/position_law_test LABEL unit TIMEOUT 20 LINKS forcesim::session)
+forcesim_add_test(controllers/impedance_law_test LABEL unit TIMEOUT 20 LINKS forcesim::session)
+forcesim_add_test(controllers/torque_law_test LABEL unit TIMEOUT 20 LINKS forcesim::session)
+forcesim_add_test(controllers/gravity_compensator_test LABEL unit TIMEOUT 20
+  LINKS forcesim::controllers forcesim::sim forcesim::robot)
+forcesim_add_test(controllers/board/motor_decoupling_test LABEL unit TIMEOUT 20
+  LINKS forcesim::board forcesim::sim forcesim::robot)
+
+# models/
+forcesim_add_test(models/robot_config/robot_config_test LABEL unit TIMEOUT 20 LINKS forcesim::robot forcesim::grading)
+forcesim_add_test(models/tools/model_consistency_test LABEL system TIMEOUT 20
+  LINKS forcesim::models_tools forcesim::robot forcesim::sim)
+
+# scenarios/
+forcesim_add_test(scenarios/config/scenario_test LABEL unit TIMEOUT 60 LINKS forcesim::app forcesim::video)
+forcesim_add_test(scenarios/session/session_test LABEL unit TIMEOUT 20 LINKS forcesim::session)
+forcesim_add_test(scenarios/observers/grading/estimate_grading_test LABEL system TIMEOUT 20
+  LINKS forcesim::grading forcesim::app forcesim::recording)
+forcesim_add_test(scenarios/observers/recording/csv_writer_test LABEL unit TIMEOUT 20 LINKS forcesim::recording)
+forcesim_add_test(scenarios/observers/plots/plot_decimation_test LABEL unit TIMEOUT 20
+  LINKS forcesim::plots forcesim::app)
+forcesim_add_test(scenarios/observers/plots/gnuplot_jobs_test LABEL unit TIMEOUT 20 LINKS forcesim::plots)
+forcesim_add_test(scenarios/observers/experiments/control_observer_test LABEL system TIMEOUT 20
+  LINKS forcesim::experiment_observers forcesim::app)
+forcesim_add_test(scenarios/observers/experiments/stiffness_test LABEL system TIMEOUT 20
+  LINKS forcesim::experiment_observers forcesim::app)
+forcesim_add_test(scenarios/observers/experiments/contact_detection_test LABEL system TIMEOUT 20
+  LINKS forcesim::experiment_observers forcesim::app)
+forcesim_add_test(scenarios/observers/video/video_overlays_test LABEL unit TIMEOUT 20
+  LINKS forcesim::video forcesim::robot)
+forcesim_add_test(scenarios/offline/offline_estimation_test LABEL system TIMEOUT 30 LINKS forcesim::offline forcesim::app)
+forcesim_add_test(scenarios/offline/yarp_dumper_log_test LABEL system TIMEOUT 30
+  LINKS forcesim::offline forcesim::app forcesim::recording yaml-cpp)
+# these run the program: built first
+forcesim_add_test(scenarios/app/command_line_test LABEL system TIMEOUT 30)
+forcesim_add_test(scenarios/app/runner_stop_test LABEL system TIMEOUT 60 LINKS forcesim::app forcesim::recording)
+forcesim_add_test(scenarios/app/sweep_test LABEL system TIMEOUT 60 LINKS forcesim::app forcesim::recording)
+add_dependencies(command_line_test icub_forcesim_run)
+add_dependencies(runner_stop_test icub_forcesim_run)
+add_dependencies(sweep_test icub_forcesim_run)
+
+# integration/: across the layers
+forcesim_add_test(integration/eog_exactness_test LABEL exactness TIMEOUT 20 LINKS forcesim::session forcesim::robot)
+forcesim_add_test(integration/eog_constraint_exactness_test LABEL exactness TIMEOUT 20
+  LINKS forcesim::app forcesim::grading)
+forcesim_add_test(integration/eog_identities_test LABEL exactness TIMEOUT 20 LINKS forcesim::session)
 # MuJoCo's URDF importer and KDL only: no project code reads the files there
-forcesim_add_test(independent_importers_test forcesim::mujoco forcesim::kdl Eigen3::Eigen)
-target_include_directories(independent_importers_test PRIVATE ${PROJECT_SOURCE_DIR})
-forcesim_add_test(simulator_test forcesim::sim forcesim::controllers forcesim::estimator)
-forcesim_add_test(noise_model_test forcesim::sim)
-forcesim_add_test(joint_torque_sensor_test forcesim::sim)
-forcesim_add_test(scenario_test forcesim::app forcesim::video)
-forcesim_add_test(plot_decimation_test forcesim::plots forcesim::app)
-forcesim_add_test(gnuplot_jobs_test forcesim::plots)
-forcesim_add_test(csv_writer_test forcesim::recording)
-forcesim_add_test(adaptive_window_differentiator_test forcesim::estimator)
-forcesim_add_test(render_test forcesim::render)
-forcesim_add_test(eog_exactness_test forcesim::session forcesim::robot)
-forcesim_add_test(eog_constraint_exactness_test forcesim::app forcesim::grading)
-forcesim_add_test(eog_model_test forcesim::estimator forcesim::robot)
+forcesim_add_test(integration/independent_importers_test LABEL exactness TIMEOUT 20
+  LINKS forcesim::mujoco forcesim::kdl Eigen3::Eigen)
+forcesim_add_test(integration/experiments_test LABEL experiment TIMEOUT 60
+  LINKS forcesim::experiment_observers forcesim::app)
+forcesim_add_test(integration/eog_noise_test LABEL experiment TIMEOUT 30 LINKS forcesim::app)
+forcesim_add_test(integration/architecture_test LABEL architecture TIMEOUT 20)
 # It interposes malloc to count heap allocations, which AddressSanitizer's own malloc forbids: it
 # runs in the default build only.
 if(NOT FORCESIM_SANITIZE AND NOT FORCESIM_FUZZ)
-  forcesim_add_test(allocation_test forcesim::session)
+  forcesim_add_test(integration/allocation_test LABEL architecture TIMEOUT 20 LINKS forcesim::session)
 endif()
-forcesim_add_test(robot_config_test forcesim::robot forcesim::grading)
-forcesim_add_test(session_test forcesim::session)
-forcesim_add_test(architecture_test)
-forcesim_add_test(transmission_test forcesim::actuation forcesim::robot)
-forcesim_add_test(brushless_motor_test forcesim::actuation forcesim::robot)
-forcesim_add_test(motor_plant_test forcesim::sim forcesim::robot)
-forcesim_add_test(joint_space_inertia_test forcesim::estimator forcesim::sim forcesim::robot)
-forcesim_add_test(motor_decoupling_test forcesim::board forcesim::sim forcesim::robot)
-forcesim_add_test(position_law_test forcesim::session)
-forcesim_add_test(joint_pd_test forcesim::session)
-forcesim_add_test(impedance_law_test forcesim::session)
-forcesim_add_test(control_observer_test forcesim::experiment_observers forcesim::app)
-forcesim_add_test(stiffness_test forcesim::experiment_observers forcesim::app)
-forcesim_add_test(sweep_test forcesim::app forcesim::recording)
-forcesim_add_test(experiments_test forcesim::experiment_observers forcesim::app)
-add_dependencies(sweep_test icub_forcesim_run)  # it runs a printed command
-forcesim_add_test(runner_stop_test forcesim::app forcesim::recording)
-add_dependencies(runner_stop_test icub_forcesim_run)  # it signals the program
-forcesim_add_test(command_line_test)
-target_include_directories(command_line_test PRIVATE ${PROJECT_SOURCE_DIR})
-add_dependencies(command_line_test icub_forcesim_run)  # it runs the program
-forcesim_add_test(torque_law_test forcesim::session)
-forcesim_add_test(gravity_compensator_test forcesim::controllers forcesim::sim forcesim::robot)
-forcesim_add_test(contact_detection_test forcesim::experiment_observers forcesim::app)
-forcesim_add_test(eog_identities_test forcesim::session)
-forcesim_add_test(eog_noise_test forcesim::app)
-forcesim_add_test(estimate_grading_test forcesim::grading forcesim::app forcesim::recording)
-forcesim_add_test(offline_estimation_test forcesim::offline forcesim::app)
-forcesim_add_test(yarp_dumper_log_test forcesim::offline forcesim::app forcesim::recording yaml-cpp)
-forcesim_add_test(whole_body_estimator_test forcesim::session)
-forcesim_add_test(video_overlays_test forcesim::video forcesim::robot)
 
 add_subdirectory(fuzz)

@@ -1,0 +1,116 @@
+// The estimator's schedule: updates on every k-th sample, the start-up F/T offset calibration
+// that publishes nothing until it is over, leaves out samples before its start time and sensors
+// the skin reports touched, and then subtracts the offsets it found. Checked against a second,
+// plain estimator on the same pose (the offsets are known by construction).
+#include "estimator/estimation_loop.h"
+
+#include <gtest/gtest.h>
+
+#include "tests/support/icub.h"
+
+namespace forcesim::estimator {
+namespace {
+
+EogModel FixedBaseIcub() {
+  return EogModel(LoadRobotDescription(test_support::IcubUrdf()), test_support::IcubEstimatorOptions(true));
+}
+
+// The no-contact F/T readings of the still robot at q = 0 (the oracle path, dq = ddq = 0).
+std::vector<Wrench> NoContactReadings(const EogModel& model) {
+  WholeBodyEstimator plain(model, EstimatorSettings::ForSensors(0, 0, false, 0));
+  plain.input().q.setZero();
+  plain.input().dq.setZero();
+  plain.input().ddq.setZero();
+  plain.UpdateWithExactDerivatives();
+  return plain.data().predicted_ft;
+}
+
+// Sensor i reads the no-contact wrench plus an offset of (i + 1) x (1, -2, 3) N, (0.1, 0.2, -0.1) N m.
+Wrench Offset(size_t i) {
+  Wrench w;
+  w.force = (i + 1.0) * Eigen::Vector3d(1, -2, 3);
+  w.torque = (i + 1.0) * Eigen::Vector3d(0.1, 0.2, -0.1);
+  return w;
+}
+
+void FillStillSample(const EogModel& model, const std::vector<Wrench>& readings, EstimationLoop& loop) {
+  EogMeasurements& in = loop.input();
+  in.q.setZero();
+  in.dq.setZero();
+  in.ddq.setZero();
+  for (size_t i = 0; i < model.ft_sensors().size(); ++i) {
+    in.ft[i].force = readings[i].force + Offset(i).force;
+    in.ft[i].torque = readings[i].torque + Offset(i).torque;
+  }
+}
+
+TEST(EstimationLoop, UpdatesOnEveryKthSample) {
+  const EogModel model = FixedBaseIcub();
+  EstimationSchedule schedule;
+  schedule.period_samples = 3;
+  const EstimationLoop loop(model, EstimatorSettings::ForSensors(0, 0, false, 0), schedule);
+  for (long sample = 0; sample < 10; ++sample) EXPECT_EQ(loop.IsDue(sample), sample % 3 == 0) << sample;
+}
+
+TEST(EstimationLoop, CalibratesTheOffsetsFromItsStartThenSubtractsThem) {
+  const EogModel model = FixedBaseIcub();
+  const std::vector<Wrench> readings = NoContactReadings(model);
+  EstimationSchedule schedule;
+  schedule.ft_offset_calibration_samples = 4;
+  schedule.ft_offset_calibration_start = 0.005;  // samples at t < 5 ms are not calibration samples
+  EstimationLoop loop(model, EstimatorSettings::ForSensors(0, 0, false, 0), schedule);
+  ASSERT_NE(loop.ft_offset_calibration(), nullptr);
+  int published_at = -1;
+  for (int k = 0; k < 20 && published_at < 0; ++k) {
+    FillStillSample(model, readings, loop);
+    if (loop.Update(1e-3 * k, EstimationLoop::Derivatives::kExact)) published_at = k;
+  }
+  // samples 0-4 before the start, 5-8 calibrate, 9 is the first published
+  EXPECT_EQ(published_at, 9);
+  const FtOffsetCalibration& calibration = *loop.ft_offset_calibration();
+  // the offsets within round-off of the sums of four samples (1e-9 N against readings of 100 N)
+  for (size_t i = 0; i < model.ft_sensors().size(); ++i) {
+    EXPECT_EQ(calibration.samples_used(static_cast<int>(i)), 4) << model.ft_sensors()[i].name;
+    EXPECT_LT((calibration.offsets()[i].force - Offset(i).force).norm(), 1e-9) << model.ft_sensors()[i].name;
+    EXPECT_LT((calibration.offsets()[i].torque - Offset(i).torque).norm(), 1e-9) << model.ft_sensors()[i].name;
+    // what the estimator saw in the published update: the readings without their offsets
+    EXPECT_LT((loop.estimator().measurements().ft[i].force - readings[i].force).norm(), 1e-9);
+  }
+}
+
+// A sensor whose distal side the skin reports touched in every sample is left uncalibrated
+// (offset zero, as iCub's legs on the ground); the others calibrate as usual.
+TEST(EstimationLoop, ASensorTouchedThroughoutIsNotCalibrated) {
+  const EogModel model = FixedBaseIcub();
+  const std::vector<Wrench> readings = NoContactReadings(model);
+  const int touched_sensor = 0;
+  const int subgraph = model.ft_sensors()[touched_sensor].child_subgraph;
+  const int node = model.subgraphs()[subgraph].nodes.back();
+  int link = -1;
+  for (size_t l = 0; l < model.link_frames().size() && link < 0; ++l)
+    if (model.link_frames()[l].node == node) link = static_cast<int>(l);
+  ASSERT_GE(link, 0);
+  EstimationSchedule schedule;
+  schedule.ft_offset_calibration_samples = 3;
+  EstimationLoop loop(model, EstimatorSettings::ForSensors(0, 0, false, 0), schedule);
+  for (int k = 0; k < 4; ++k) {
+    FillStillSample(model, readings, loop);
+    loop.input().contacts = {{link, Eigen::Vector3d::Zero()}};
+    EXPECT_EQ(loop.Update(1e-3 * k, EstimationLoop::Derivatives::kExact), k == 3) << k;
+  }
+  const FtOffsetCalibration& calibration = *loop.ft_offset_calibration();
+  EXPECT_EQ(calibration.samples_used(touched_sensor), 0);
+  EXPECT_EQ(calibration.offsets()[touched_sensor].force.norm(), 0.0);
+  EXPECT_EQ(calibration.samples_used(1), 3) << model.ft_sensors()[1].name;
+}
+
+TEST(EstimationLoop, WithoutACalibrationEveryUpdatePublishes) {
+  const EogModel model = FixedBaseIcub();
+  EstimationLoop loop(model, EstimatorSettings::ForSensors(0, 0, false, 0), EstimationSchedule{});
+  EXPECT_EQ(loop.ft_offset_calibration(), nullptr);
+  FillStillSample(model, NoContactReadings(model), loop);
+  EXPECT_TRUE(loop.Update(0.0, EstimationLoop::Derivatives::kExact));
+}
+
+}  // namespace
+}  // namespace forcesim::estimator
