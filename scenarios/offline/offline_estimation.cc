@@ -116,29 +116,31 @@ OfflineSummary RunOfflineEstimation(const OfflineOptions& o, const robot::RobotC
 
 namespace {
 
-OfflineSummary Estimate(const OfflineOptions& o, const robot::RobotConfig& robot, const estimator::EogModel& model,
-                        const std::optional<SensorLogDescription>& described) {
-  const std::string urdf = o.urdf.empty() ? robot.estimator_urdf : o.urdf;
-  RemoveEarlierOutputs(o.output_dir, {o.sensors_csv, o.skin_csv});
+// The sample time of a log, from its time column: the differentiators need uniform sampling.
+struct LogSampling {
+  std::vector<double> times;  // [s], one per row
+  double dt = 0;              // [s], on a nanosecond grid
+};
 
-  // The sample time, from the time column: the differentiators need uniform sampling.
-  std::vector<double> times;
+LogSampling ReadLogSampling(const std::string& csv) {
+  LogSampling sampling;
   int time_index = -1;
-  ReadCsvRows(o.sensors_csv, [&](const std::vector<std::string>& f, long line) {
+  ReadCsvRows(csv, [&](const std::vector<std::string>& f, long line) {
     if (line == 1) {
       for (size_t i = 0; i < f.size(); ++i)
         if (ColumnQuantity(f[i]) == "time") time_index = static_cast<int>(i);
-      if (time_index < 0) throw std::runtime_error(o.sensors_csv + ": header: missing column 'time'");
+      if (time_index < 0) throw std::runtime_error(csv + ": header: missing column 'time'");
       return;
     }
     if (time_index >= static_cast<int>(f.size())) return;  // reported with the row in the main pass
-    times.push_back(ParseNumber(f[time_index], o.sensors_csv, line, "time"));
+    sampling.times.push_back(ParseNumber(f[time_index], csv, line, "time"));
   });
-  if (times.size() < 2) throw std::runtime_error(o.sensors_csv + ": document: expected a header and at least two rows");
+  const std::vector<double>& times = sampling.times;
+  if (times.size() < 2) throw std::runtime_error(csv + ": document: expected a header and at least two rows");
   std::vector<double> steps;
   for (size_t i = 1; i < times.size(); ++i) {
     if (!(times[i] > times[i - 1]))
-      throw std::runtime_error(o.sensors_csv + ": line " + std::to_string(i + 2) + ": time: expected increasing times");
+      throw std::runtime_error(csv + ": line " + std::to_string(i + 2) + ": time: expected increasing times");
     steps.push_back(times[i] - times[i - 1]);
   }
   std::vector<double> sorted = steps;
@@ -147,317 +149,449 @@ OfflineSummary Estimate(const OfflineOptions& o, const robot::RobotConfig& robot
   const double dt = std::round(sorted[sorted.size() / 2] * 1e9) / 1e9;
   for (size_t i = 0; i < steps.size(); ++i)
     if (std::abs(steps[i] - dt) > 0.1 * dt)
-      throw std::runtime_error(o.sensors_csv + ": line " + std::to_string(i + 3) +
-                               ": time: expected uniform sampling every " + std::to_string(dt) +
-                               " s (the differentiators need it), got a step of " + std::to_string(steps[i]) +
-                               " s; resample the log");
-  // The estimator's settings: each from the options, else the log's description, else the
-  // default; what the run's estimator did and this one cannot is listed in the summary.
-  const SensorLogDescription::Estimator* run = described && described->estimator ? &*described->estimator : nullptr;
-  const int encoder_ticks =
-      o.encoder_ticks_per_revolution.value_or(described ? described->encoder_ticks_per_revolution : 200000);
-  const bool imu_has_angular_acceleration =
-      o.imu_has_angular_acceleration.value_or(described && described->imu_angular_acceleration);
-  const double gyro_sigma = o.gyro_sigma.value_or(described ? described->gyro_sigma : 0.0055);
+      throw std::runtime_error(csv + ": line " + std::to_string(i + 3) + ": time: expected uniform sampling every " +
+                               std::to_string(dt) + " s (the differentiators need it), got a step of " +
+                               std::to_string(steps[i]) + " s; resample the log");
+  sampling.dt = dt;
+  return sampling;
+}
+
+// The estimator's settings: each from the options, else the log's description, else offline
+// mode's default; what the run's estimator did and this one cannot is listed in the summary.
+struct OfflineEstimatorSetup {
+  int encoder_ticks = 200000;
+  bool imu_has_angular_acceleration = false;
+  double gyro_sigma = 0.0055;
+  double period = 0;  // [s]
+  estimator::AdaptiveWindowSettings::Search search = estimator::AdaptiveWindowSettings::Search::kIcub;
+  estimator::EstimatorSettings settings;
+  estimator::EstimationSchedule schedule;   // the run's period and F/T offset calibration, when it had them
   std::vector<std::string> unlike_the_run;  // what the run's estimator did that this one does not
-  // The run's estimator period, in rows of the log: the estimate of every k-th row from the first.
-  long rows_per_estimate = 1;
+};
+
+// The run's estimator period, in rows of the log: the estimate of every k-th row from the first.
+long RowsPerEstimate(const SensorLogDescription::Estimator* run, double dt, std::vector<std::string>& unlike_the_run) {
+  if (!run) return 1;
+  const long rows = std::max(1L, std::lround(run->period / dt));
+  if (std::abs(rows * dt - run->period) <= 1e-9) return rows;
+  unlike_the_run.push_back("it ran every " + NumberText(run->period) + " s, not a multiple of the log's " +
+                           NumberText(dt) + " s: this one estimates every row");
+  return 1;
+}
+
+OfflineEstimatorSetup SetUpEstimator(const OfflineOptions& o, const std::optional<SensorLogDescription>& described,
+                                     double dt) {
+  OfflineEstimatorSetup e;
+  const SensorLogDescription::Estimator* run = described && described->estimator ? &*described->estimator : nullptr;
+  e.encoder_ticks =
+      o.encoder_ticks_per_revolution.value_or(described ? described->encoder_ticks_per_revolution : 200000);
+  e.imu_has_angular_acceleration =
+      o.imu_has_angular_acceleration.value_or(described && described->imu_angular_acceleration);
+  e.gyro_sigma = o.gyro_sigma.value_or(described ? described->gyro_sigma : 0.0055);
+  e.schedule.period_samples = RowsPerEstimate(run, dt, e.unlike_the_run);
+  e.period = e.schedule.period_samples * dt;
+  e.settings = estimator::EstimatorSettings::ForSensors(e.encoder_ticks, described ? described->encoder_sigma : 0,
+                                                        e.imu_has_angular_acceleration, e.gyro_sigma, e.period);
   if (run) {
-    rows_per_estimate = std::max(1L, std::lround(run->period / dt));
-    if (std::abs(rows_per_estimate * dt - run->period) > 1e-9) {
-      unlike_the_run.push_back("it ran every " + NumberText(run->period) + " s, not a multiple of the log's " +
-                               NumberText(dt) + " s: this one estimates every row");
-      rows_per_estimate = 1;
-    }
-  }
-  const double estimator_period = rows_per_estimate * dt;
-  estimator::EstimatorSettings settings =
-      estimator::EstimatorSettings::ForSensors(encoder_ticks, described ? described->encoder_sigma : 0,
-                                               imu_has_angular_acceleration, gyro_sigma, estimator_period);
-  estimator::EstimationSchedule schedule;  // the run's period and F/T offset calibration, when it had them
-  schedule.period_samples = rows_per_estimate;
-  if (run) {
-    settings.joint_velocity.max_window = run->velocity_window;
-    settings.joint_acceleration.max_window = run->acceleration_window;
-    settings.imu_angular_acceleration.max_window = run->imu_window;
+    e.settings.joint_velocity.max_window = run->velocity_window;
+    e.settings.joint_acceleration.max_window = run->acceleration_window;
+    e.settings.imu_angular_acceleration.max_window = run->imu_window;
     if (!o.encoder_ticks_per_revolution) {  // as the run set them (a scenario may have chosen them)
-      settings.joint_velocity.threshold = run->velocity_threshold;
-      settings.joint_acceleration.threshold = run->acceleration_threshold;
+      e.settings.joint_velocity.threshold = run->velocity_threshold;
+      e.settings.joint_acceleration.threshold = run->acceleration_threshold;
     }
-    if (!o.gyro_sigma) settings.imu_angular_acceleration.threshold = run->imu_threshold;
-    schedule.ft_offset_calibration_samples = run->ft_offset_calibration_samples;
-    schedule.ft_offset_calibration_start = run->ft_offset_calibration_start;
+    if (!o.gyro_sigma) e.settings.imu_angular_acceleration.threshold = run->imu_threshold;
+    e.schedule.ft_offset_calibration_samples = run->ft_offset_calibration_samples;
+    e.schedule.ft_offset_calibration_start = run->ft_offset_calibration_start;
     if (run->joint_positions != "joint_encoders")
-      unlike_the_run.push_back("it read the joint angles from " + run->joint_positions +
-                               ", the log has the joint encoders'");
-    if (run->exact_derivatives) unlike_the_run.push_back("it had the simulator's exact dq and ddq");
+      e.unlike_the_run.push_back("it read the joint angles from " + run->joint_positions +
+                                 ", the log has the joint encoders'");
+    if (run->exact_derivatives) e.unlike_the_run.push_back("it had the simulator's exact dq and ddq");
   }
   if (described && std::abs(described->sample_time - dt) > 1e-9)
-    unlike_the_run.push_back(described->source + " gives a sample time of " + NumberText(described->sample_time) +
-                             " s, the log's rows are " + NumberText(dt) + " s apart");
-  const estimator::AdaptiveWindowSettings::Search search =
-      o.window_search.value_or(run ? run->window_search : estimator::AdaptiveWindowSettings::Search::kIcub);
-  settings.SetWindowSearch(search);
-  estimator::EstimationLoop loop(model, settings, schedule);
-  const estimator::WholeBodyEstimator& estimator = loop.estimator();
-  // Table 4.1 from when the longest window has filled, as a run grades (observers/grading_observer.h)
-  const int longest_window = std::max({settings.joint_velocity.max_window, settings.joint_acceleration.max_window,
-                                       settings.imu_angular_acceleration.max_window});
-  const double grading_start = std::max(kGradingStart, longest_window * estimator_period);
+    e.unlike_the_run.push_back(described->source + " gives a sample time of " + NumberText(described->sample_time) +
+                               " s, the log's rows are " + NumberText(dt) + " s apart");
+  e.search = o.window_search.value_or(run ? run->window_search : estimator::AdaptiveWindowSettings::Search::kIcub);
+  e.settings.SetWindowSearch(e.search);
+  return e;
+}
 
-  // Skin contacts in time order; each row joins the sensor row within half a sample of it.
+// Skin contacts in time order (skin.csv format); empty without a skin log.
+std::vector<SkinRow> ReadSkinLog(const std::string& skin_csv, const estimator::EogModel& model,
+                                 const std::string& urdf) {
   std::vector<SkinRow> skin;
-  const std::string skin_csv =
-      !o.skin_csv.empty() ? o.skin_csv : (fs::path(o.sensors_csv).parent_path() / "skin.csv").string();
-  if (!o.skin_csv.empty() || IsRegularFile(skin_csv)) {
-    ReadCsvRows(skin_csv, [&](const std::vector<std::string>& f, long line) {
-      if (line == 1) return;
-      if (f.size() != 6)
-        throw std::runtime_error(skin_csv + ": line " + std::to_string(line) +
-                                 ": expected 6 fields (time, link, centroid x y z, points)");
-      const int link = model.FindLink(f[1]);
-      if (link < 0)
-        throw std::runtime_error(skin_csv + ": line " + std::to_string(line) + ": link: unknown link '" + f[1] +
-                                 "' in " + urdf);
-      const double t = ParseNumber(f[0], skin_csv, line, "time");
-      if (!skin.empty() && t < skin.back().time)
-        throw std::runtime_error(skin_csv + ": line " + std::to_string(line) + ": time: expected non-decreasing times");
-      skin.push_back({link,
-                      {ParseNumber(f[2], skin_csv, line, "centroid.x"), ParseNumber(f[3], skin_csv, line, "centroid.y"),
-                       ParseNumber(f[4], skin_csv, line, "centroid.z")},
-                      t,
-                      line});
-    });
-  }
+  ReadCsvRows(skin_csv, [&](const std::vector<std::string>& f, long line) {
+    if (line == 1) return;
+    if (f.size() != 6)
+      throw std::runtime_error(skin_csv + ": line " + std::to_string(line) +
+                               ": expected 6 fields (time, link, centroid x y z, points)");
+    const int link = model.FindLink(f[1]);
+    if (link < 0)
+      throw std::runtime_error(skin_csv + ": line " + std::to_string(line) + ": link: unknown link '" + f[1] + "' in " +
+                               urdf);
+    const double t = ParseNumber(f[0], skin_csv, line, "time");
+    if (!skin.empty() && t < skin.back().time)
+      throw std::runtime_error(skin_csv + ": line " + std::to_string(line) + ": time: expected non-decreasing times");
+    skin.push_back({link,
+                    {ParseNumber(f[2], skin_csv, line, "centroid.x"), ParseNumber(f[3], skin_csv, line, "centroid.y"),
+                     ParseNumber(f[4], skin_csv, line, "centroid.z")},
+                    t,
+                    line});
+  });
+  return skin;
+}
 
-  // Column of every quantity the estimator needs, found by name in the header.
+// The column of every quantity the estimator reads, found by name in the log's header.
+struct LogColumns {
   struct Column {
     std::string quantity;
     int index = -1;
   };
-  std::vector<Column> q_columns, ft_columns, imu_columns;
-  for (const auto& j : model.joint_names()) q_columns.push_back({"q." + j});
-  for (const auto& s : model.ft_sensors())
-    for (const char* part : {"force", "torque"})
-      for (const char* axis : {"x", "y", "z"}) ft_columns.push_back({"ft." + s.name + "." + part + "." + axis});
-  for (const char* part : {"angular_velocity", "linear_acceleration", "angular_acceleration"})
-    for (const char* axis : {"x", "y", "z"}) imu_columns.push_back({std::string("imu.") + part + "." + axis});
-  int time_column = -1;
+  std::vector<Column> q, ft, imu;
+  int time = -1;
+  size_t fields = 0;  // in the header, and so in every row
 
-  fs::create_directories(o.output_dir);
-  std::unique_ptr<EstimateRecorder> recorder;
-  std::vector<SixAxisStatistics> prediction(model.ft_sensors().size());
-  OfflineSummary summary;
-  double first_time = 0, last_time = -1e300;
-  long log_rows = 0;  // data rows begun (the index of the next one)
-  size_t next_skin = 0;
-  size_t expected_fields = 0;
-
-  // The plots' series (run_plots.h), without the truth: NaN where a run has it.
-  constexpr long kMaxPlotRows = 2000;
-  const long plot_ticks = MinMaxDecimator::TicksPerBucket(
-      (static_cast<long>(times.size()) + rows_per_estimate - 1) / rows_per_estimate, kMaxPlotRows);
-  MinMaxDecimator plot_streams(static_cast<int>(RunPlotStreamColumns(model).size()), plot_ticks);
-  MinMaxDecimator plot_estimates(static_cast<int>(RunPlotEstimateColumns(model).size()), plot_ticks);
-  std::vector<double> stream_row(plot_streams.num_series()), estimate_row(plot_estimates.num_series());
-  std::vector<double> torque_min(model.num_joints(), 1e300), torque_max(model.num_joints(), -1e300);
-  std::vector<bool> subgraph_touched(model.subgraphs().size(), false);
-
-  long last_line = 0;          // of the last row read whole (estimated or not)
-  double last_read_time = 0;   // its time
-  long rows_read = 0;          // rows read whole
-  std::string stopped;         // why the log was not read to its end
-  std::exception_ptr failure;  // rethrown once the files and summary are written
-  try {
-    ReadCsvRows(o.sensors_csv, [&](const std::vector<std::string>& f, long line) {
-      if (o.stop && o.stop->load()) throw StopReading{};
-      if (line == 1) {
-        std::map<std::string, int> by_quantity;
-        for (size_t i = 0; i < f.size(); ++i) {
-          const auto [it, added] = by_quantity.emplace(ColumnQuantity(f[i]), static_cast<int>(i));
-          if (!added)  // which one the estimator should read is not known
-            throw std::runtime_error(o.sensors_csv + ": header: column '" + it->first + "' appears twice (columns " +
-                                     std::to_string(it->second + 1) + " and " + std::to_string(i + 1) +
-                                     "); expected each quantity once");
-        }
-        auto find = [&](Column& c, bool required) {
-          const auto it = by_quantity.find(c.quantity);
-          if (it != by_quantity.end()) c.index = it->second;
-          if (c.index < 0 && required)
-            throw std::runtime_error(o.sensors_csv + ": header: missing column '" + c.quantity +
-                                     "' (expected the columns of the runner's sensors.csv)");
-        };
-        Column time{"time"};
-        find(time, true);
-        time_column = time.index;
-        for (auto& c : q_columns) find(c, true);
-        for (auto& c : ft_columns) find(c, true);
-        for (size_t k = 0; k < imu_columns.size(); ++k) find(imu_columns[k], k < 6 || imu_has_angular_acceleration);
-        expected_fields = f.size();
-        recorder = std::make_unique<EstimateRecorder>(o.output_dir, model);
-        return;
-      }
-      if (f.size() != expected_fields)
-        throw std::runtime_error(o.sensors_csv + ": line " + std::to_string(line) + ": expected " +
-                                 std::to_string(expected_fields) + " fields like the header, got " +
-                                 std::to_string(f.size()));
-      auto value = [&](const Column& c) { return ParseNumber(f[c.index], o.sensors_csv, line, c.quantity); };
-      const double t = ParseNumber(f[time_column], o.sensors_csv, line, "time");
-      if (!(t > last_time))
-        throw std::runtime_error(o.sensors_csv + ": line " + std::to_string(line) +
-                                 ": time: expected increasing times");
-      const long row = log_rows++;
-      if (row == 0) first_time = t;
-      last_time = t;
-
-      estimator::EogMeasurements& in = loop.input();
-      for (size_t j = 0; j < q_columns.size(); ++j) in.q(j) = value(q_columns[j]);
-      for (size_t i = 0; i < model.ft_sensors().size(); ++i) {
-        in.ft[i].force << value(ft_columns[6 * i]), value(ft_columns[6 * i + 1]), value(ft_columns[6 * i + 2]);
-        in.ft[i].torque << value(ft_columns[6 * i + 3]), value(ft_columns[6 * i + 4]), value(ft_columns[6 * i + 5]);
-      }
-      in.imu_angular_velocity << value(imu_columns[0]), value(imu_columns[1]), value(imu_columns[2]);
-      in.imu_linear_acceleration << value(imu_columns[3]), value(imu_columns[4]), value(imu_columns[5]);
-      if (imu_has_angular_acceleration)
-        in.imu_angular_acceleration << value(imu_columns[6]), value(imu_columns[7]), value(imu_columns[8]);
-      in.contacts.clear();
-      for (; next_skin < skin.size() && skin[next_skin].time <= t + dt / 2; ++next_skin) {
-        const SkinRow& c = skin[next_skin];
-        if (c.time < t - dt / 2)
-          throw std::runtime_error(skin_csv + ": line " + std::to_string(c.line) + ": time: " + std::to_string(c.time) +
-                                   " s matches no row of " + o.sensors_csv + " (within half a sample)");
-        in.contacts.push_back({c.link, c.centroid});
-      }
-      last_line = line;
-      last_read_time = t;
-      ++rows_read;
-      if (!loop.IsDue(row)) return;  // between the run's estimator updates
-      bool published = false;  // not while the F/T offsets are calibrated, as in the run
-      try {
-        published = loop.Update(t - first_time);
-      } catch (const std::invalid_argument& e) {
-        throw std::runtime_error(o.sensors_csv + ": line " + std::to_string(line) + ": " + e.what());
-      }
-      if (!published) return;
-      recorder->Record(t, estimator.measurements(), estimator.data());
-      if (o.plots) {
-        const estimator::EogData& e = estimator.data();
-        size_t k = 0;
-        for (const auto& w : in.ft)
-          for (int a = 0; a < 3; ++a) stream_row[k++] = w.force(a);
-        for (int j = 0; j < model.num_joints(); ++j) stream_row[k++] = std::nan("");  // no truth
-        plot_streams.Add(summary.rows, t, stream_row.data());
-        RunPlotEstimateRow(e, nullptr, nullptr, estimate_row);  // no truth
-        for (int j = 0; j < model.num_joints(); ++j) {
-          torque_min[j] = std::min(torque_min[j], e.joint_torques(j));
-          torque_max[j] = std::max(torque_max[j], e.joint_torques(j));
-        }
-        for (size_t g = 0; g < e.subgraphs.size(); ++g)
-          subgraph_touched[g] = subgraph_touched[g] || e.subgraphs[g].num_contacts > 0;
-        plot_estimates.Add(summary.rows, t, estimate_row.data());
-      }
-
-      // Table 4.1 from the log alone: predicted minus measured where the skin feels nothing.
-      for (size_t i = 0; i < model.ft_sensors().size() && t - first_time >= grading_start - 1e-9; ++i) {
-        if (estimator.data().subgraphs[model.ft_sensors()[i].child_subgraph].contact) continue;
-        Eigen::Matrix<double, 6, 1> e;
-        e << estimator.data().predicted_ft[i].force - in.ft[i].force,
-            estimator.data().predicted_ft[i].torque - in.ft[i].torque;
-        prediction[i].Add(e);
-      }
-      ++summary.rows;
-    });
-    if (next_skin < skin.size())
-      throw std::runtime_error(skin_csv + ": line " + std::to_string(skin[next_skin].line) + ": time: " +
-                               std::to_string(skin[next_skin].time) + " s is after the last row of " + o.sensors_csv);
-  } catch (const StopReading&) {
-    stopped = "stopped by a signal after line " + std::to_string(last_line) + " of " + o.sensors_csv;
-  } catch (const std::exception& e) {
-    if (!recorder) throw;  // nothing written yet: the error alone
-    stopped = std::string("stopped by an error after line ") + std::to_string(last_line) + ": " + e.what();
-    failure = std::current_exception();
+  explicit LogColumns(const estimator::EogModel& model) {
+    for (const auto& j : model.joint_names()) q.push_back({"q." + j});
+    for (const auto& s : model.ft_sensors())
+      for (const char* part : {"force", "torque"})
+        for (const char* axis : {"x", "y", "z"}) ft.push_back({"ft." + s.name + "." + part + "." + axis});
+    for (const char* part : {"angular_velocity", "linear_acceleration", "angular_acceleration"})
+      for (const char* axis : {"x", "y", "z"}) imu.push_back({std::string("imu.") + part + "." + axis});
   }
-  if (!stopped.empty()) {
-    std::ostringstream at;
-    at << " (" << rows_read << " rows read, " << summary.rows << " estimated";
-    if (rows_read > 0) at << ", up to t = " << last_read_time << " s";
-    at << ")";
-    stopped += at.str();
-  }
-  const bool wrote_estimates = recorder != nullptr;
-  if (recorder) {
-    try {
-      recorder->Close();  // a file that could not be written is an error here
-    } catch (const std::exception& e) {
-      if (!failure) throw;
-      stopped += std::string("; ") + e.what();
+
+  // Finds every column in the header; throws naming a missing or repeated one.
+  void Find(const std::vector<std::string>& header, const std::string& csv, bool imu_has_angular_acceleration) {
+    std::map<std::string, int> by_quantity;
+    for (size_t i = 0; i < header.size(); ++i) {
+      const auto [it, added] = by_quantity.emplace(ColumnQuantity(header[i]), static_cast<int>(i));
+      if (!added)  // which one the estimator should read is not known
+        throw std::runtime_error(csv + ": header: column '" + it->first + "' appears twice (columns " +
+                                 std::to_string(it->second + 1) + " and " + std::to_string(i + 1) +
+                                 "); expected each quantity once");
     }
-    recorder.reset();
+    auto find = [&](Column& c, bool required) {
+      const auto it = by_quantity.find(c.quantity);
+      if (it != by_quantity.end()) c.index = it->second;
+      if (c.index < 0 && required)
+        throw std::runtime_error(csv + ": header: missing column '" + c.quantity +
+                                 "' (expected the columns of the runner's sensors.csv)");
+    };
+    Column t{"time"};
+    find(t, true);
+    time = t.index;
+    for (auto& c : q) find(c, true);
+    for (auto& c : ft) find(c, true);
+    for (size_t k = 0; k < imu.size(); ++k) find(imu[k], k < 6 || imu_has_angular_acceleration);
+    fields = header.size();
   }
-  summary.stopped = stopped;
+};
 
-  summary.duration = rows_read ? last_read_time - first_time : 0;
-  std::string plots_line;
-  if (o.plots && summary.rows > 0) {
-    // As a run's plots: the six joints whose (estimated) torque varies most, every touched sub-graph.
+// The plots' series (run_plots.h), without the truth: NaN where a run has it; and what picks
+// the joints and sub-graphs they show.
+struct OfflinePlotSeries {
+  static constexpr long kMaxPlotRows = 2000;
+  MinMaxDecimator streams, estimates;
+  std::vector<double> stream_row, estimate_row;
+  std::vector<double> torque_min, torque_max;
+  std::vector<bool> subgraph_touched;
+
+  OfflinePlotSeries(const estimator::EogModel& model, long rows)
+      : streams(static_cast<int>(RunPlotStreamColumns(model).size()),
+                MinMaxDecimator::TicksPerBucket(rows, kMaxPlotRows)),
+        estimates(static_cast<int>(RunPlotEstimateColumns(model).size()),
+                  MinMaxDecimator::TicksPerBucket(rows, kMaxPlotRows)),
+        stream_row(streams.num_series()),
+        estimate_row(estimates.num_series()),
+        torque_min(model.num_joints(), 1e300),
+        torque_max(model.num_joints(), -1e300),
+        subgraph_touched(model.subgraphs().size(), false) {}
+
+  void Add(long row, double t, const estimator::EogMeasurements& in, const estimator::EogData& e) {
+    size_t k = 0;
+    for (const auto& w : in.ft)
+      for (int a = 0; a < 3; ++a) stream_row[k++] = w.force(a);
+    for (size_t j = 0; j < torque_min.size(); ++j) stream_row[k++] = std::nan("");  // no truth
+    streams.Add(row, t, stream_row.data());
+    RunPlotEstimateRow(e, nullptr, nullptr, estimate_row);  // no truth
+    for (size_t j = 0; j < torque_min.size(); ++j) {
+      torque_min[j] = std::min(torque_min[j], e.joint_torques(j));
+      torque_max[j] = std::max(torque_max[j], e.joint_torques(j));
+    }
+    for (size_t g = 0; g < e.subgraphs.size(); ++g)
+      subgraph_touched[g] = subgraph_touched[g] || e.subgraphs[g].num_contacts > 0;
+    estimates.Add(row, t, estimate_row.data());
+  }
+
+  // As a run's plots: the six joints whose (estimated) torque varies most, every touched sub-graph.
+  PlotSelection Selection() const {
     PlotSelection selection;
-    std::vector<int> order(model.num_joints());
-    for (int j = 0; j < model.num_joints(); ++j) order[j] = j;
+    std::vector<int> order(torque_min.size());
+    for (size_t j = 0; j < order.size(); ++j) order[j] = static_cast<int>(j);
     std::sort(order.begin(), order.end(),
               [&](int a, int b) { return torque_max[a] - torque_min[a] > torque_max[b] - torque_min[b]; });
     selection.joints.assign(order.begin(), order.begin() + std::min<size_t>(6, order.size()));
     for (size_t g = 0; g < subgraph_touched.size(); ++g)
       if (subgraph_touched[g]) selection.subgraphs.push_back(static_cast<int>(g));
-    try {
-      const PlotScript plots =
-          WriteRunPlots(o.output_dir, model, selection, plot_streams, plot_estimates, /*with_truth=*/false);
-      DrawPlots(plots);
-      summary.plots = plots.pngs;
-      plots_line = "plots: " + (fs::path(o.output_dir) / "plots").string() + "/ (gnuplot script plots.gp)\n";
-    } catch (const std::runtime_error& e) {
-      plots_line = std::string("plots: not drawn: ") + e.what() + "\n";
-    }
+    return selection;
   }
-  if (wrote_estimates) summary.estimates_csv = (fs::path(o.output_dir) / "estimates.csv").string();
+};
+
+// One offline estimation: the log read row by row into the estimation loop (as the run's
+// estimator scheduled it), its estimates recorded, plotted and graded as Table 4.1.
+class OfflineEstimation {
+ public:
+  OfflineEstimation(const OfflineOptions& o, const robot::RobotConfig& robot, const estimator::EogModel& model,
+                    const std::optional<SensorLogDescription>& described)
+      : o_(o),
+        robot_(robot),
+        model_(model),
+        described_(described),
+        urdf_(o.urdf.empty() ? robot.estimator_urdf : o.urdf),
+        columns_(model) {}
+
+  OfflineSummary Run();
+
+ private:
+  void ReadLog();
+  void ReadRow(const std::vector<std::string>& f, long line);
+  void FillMeasurements(const std::vector<std::string>& f, long line, double t);
+  void GradeFtPrediction(double t);
+  void NoteStop();
+  bool CloseEstimates();
+  std::string DrawOfflinePlots();
+  std::string SummaryTable(bool wrote_estimates, const std::string& plots_line) const;
+
+  const OfflineOptions& o_;
+  const robot::RobotConfig& robot_;
+  const estimator::EogModel& model_;
+  const std::optional<SensorLogDescription>& described_;
+  const std::string urdf_;
+  LogSampling sampling_;
+  OfflineEstimatorSetup setup_;
+  std::unique_ptr<estimator::EstimationLoop> loop_;
+  double grading_start_ = 0;  // [s] from the first row
+  std::string skin_csv_;
+  std::vector<SkinRow> skin_;
+  size_t next_skin_ = 0;
+  LogColumns columns_;
+  std::unique_ptr<EstimateRecorder> recorder_;
+  std::unique_ptr<OfflinePlotSeries> plots_;
+  std::vector<SixAxisStatistics> prediction_;
+  OfflineSummary summary_;
+  double first_time_ = 0, last_time_ = -1e300;
+  long log_rows_ = 0;           // data rows begun (the index of the next one)
+  long last_line_ = 0;          // of the last row read whole (estimated or not)
+  double last_read_time_ = 0;   // its time
+  long rows_read_ = 0;          // rows read whole
+  std::string stopped_;         // why the log was not read to its end
+  std::exception_ptr failure_;  // rethrown once the files and summary are written
+};
+
+OfflineSummary OfflineEstimation::Run() {
+  RemoveEarlierOutputs(o_.output_dir, {o_.sensors_csv, o_.skin_csv});
+  sampling_ = ReadLogSampling(o_.sensors_csv);
+  setup_ = SetUpEstimator(o_, described_, sampling_.dt);
+  loop_ = std::make_unique<estimator::EstimationLoop>(model_, setup_.settings, setup_.schedule);
+  // Table 4.1 from when the longest window has filled, as a run grades (observers/grading_observer.h)
+  const estimator::EstimatorSettings& settings = setup_.settings;
+  const int longest_window = std::max({settings.joint_velocity.max_window, settings.joint_acceleration.max_window,
+                                       settings.imu_angular_acceleration.max_window});
+  grading_start_ = std::max(kGradingStart, longest_window * setup_.period);
+  // Skin contacts in time order; each row joins the sensor row within half a sample of it.
+  skin_csv_ = !o_.skin_csv.empty() ? o_.skin_csv : (fs::path(o_.sensors_csv).parent_path() / "skin.csv").string();
+  if (!o_.skin_csv.empty() || IsRegularFile(skin_csv_)) skin_ = ReadSkinLog(skin_csv_, model_, urdf_);
+  fs::create_directories(o_.output_dir);
+  prediction_.resize(model_.ft_sensors().size());
+  const long rows_per_estimate = setup_.schedule.period_samples;
+  plots_ = std::make_unique<OfflinePlotSeries>(
+      model_, (static_cast<long>(sampling_.times.size()) + rows_per_estimate - 1) / rows_per_estimate);
+  ReadLog();
+  NoteStop();
+  const bool wrote_estimates = CloseEstimates();
+  summary_.stopped = stopped_;
+  summary_.duration = rows_read_ ? last_read_time_ - first_time_ : 0;
+  const std::string plots_line = o_.plots && summary_.rows > 0 ? DrawOfflinePlots() : "";
+  if (wrote_estimates) summary_.estimates_csv = (fs::path(o_.output_dir) / "estimates.csv").string();
+  summary_.table = SummaryTable(wrote_estimates, plots_line);
+  if (described_) summary_.sensor_description = described_->source;
+  std::ofstream(fs::path(o_.output_dir) / "summary.txt") << summary_.table;
+  if (failure_) std::rethrow_exception(failure_);
+  return summary_;
+}
+
+// The main pass; a stop or an error after the header leaves the files complete to the last row.
+void OfflineEstimation::ReadLog() {
+  try {
+    ReadCsvRows(o_.sensors_csv, [&](const std::vector<std::string>& f, long line) {
+      if (o_.stop && o_.stop->load()) throw StopReading{};
+      if (line == 1) {
+        columns_.Find(f, o_.sensors_csv, setup_.imu_has_angular_acceleration);
+        recorder_ = std::make_unique<EstimateRecorder>(o_.output_dir, model_);
+        return;
+      }
+      ReadRow(f, line);
+    });
+    if (next_skin_ < skin_.size())
+      throw std::runtime_error(skin_csv_ + ": line " + std::to_string(skin_[next_skin_].line) +
+                               ": time: " + std::to_string(skin_[next_skin_].time) + " s is after the last row of " +
+                               o_.sensors_csv);
+  } catch (const StopReading&) {
+    stopped_ = "stopped by a signal after line " + std::to_string(last_line_) + " of " + o_.sensors_csv;
+  } catch (const std::exception& e) {
+    if (!recorder_) throw;  // nothing written yet: the error alone
+    stopped_ = std::string("stopped by an error after line ") + std::to_string(last_line_) + ": " + e.what();
+    failure_ = std::current_exception();
+  }
+}
+
+void OfflineEstimation::ReadRow(const std::vector<std::string>& f, long line) {
+  if (f.size() != columns_.fields)
+    throw std::runtime_error(o_.sensors_csv + ": line " + std::to_string(line) + ": expected " +
+                             std::to_string(columns_.fields) + " fields like the header, got " +
+                             std::to_string(f.size()));
+  const double t = ParseNumber(f[columns_.time], o_.sensors_csv, line, "time");
+  if (!(t > last_time_))
+    throw std::runtime_error(o_.sensors_csv + ": line " + std::to_string(line) + ": time: expected increasing times");
+  const long row = log_rows_++;
+  if (row == 0) first_time_ = t;
+  last_time_ = t;
+  FillMeasurements(f, line, t);
+  last_line_ = line;
+  last_read_time_ = t;
+  ++rows_read_;
+  if (!loop_->IsDue(row)) return;  // between the run's estimator updates
+  bool published = false;          // not while the F/T offsets are calibrated, as in the run
+  try {
+    published = loop_->Update(t - first_time_);
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error(o_.sensors_csv + ": line " + std::to_string(line) + ": " + e.what());
+  }
+  if (!published) return;
+  const estimator::WholeBodyEstimator& estimator = loop_->estimator();
+  recorder_->Record(t, estimator.measurements(), estimator.data());
+  if (o_.plots) plots_->Add(summary_.rows, t, estimator.measurements(), estimator.data());
+  GradeFtPrediction(t);
+  ++summary_.rows;
+}
+
+// The row's encoders, F/T readings, IMU and the skin contacts within half a sample of it.
+void OfflineEstimation::FillMeasurements(const std::vector<std::string>& f, long line, double t) {
+  auto value = [&](const LogColumns::Column& c) { return ParseNumber(f[c.index], o_.sensors_csv, line, c.quantity); };
+  estimator::EogMeasurements& in = loop_->input();
+  for (size_t j = 0; j < columns_.q.size(); ++j) in.q(j) = value(columns_.q[j]);
+  const auto& ft = columns_.ft;
+  for (size_t i = 0; i < model_.ft_sensors().size(); ++i) {
+    in.ft[i].force << value(ft[6 * i]), value(ft[6 * i + 1]), value(ft[6 * i + 2]);
+    in.ft[i].torque << value(ft[6 * i + 3]), value(ft[6 * i + 4]), value(ft[6 * i + 5]);
+  }
+  const auto& imu = columns_.imu;
+  in.imu_angular_velocity << value(imu[0]), value(imu[1]), value(imu[2]);
+  in.imu_linear_acceleration << value(imu[3]), value(imu[4]), value(imu[5]);
+  if (setup_.imu_has_angular_acceleration) in.imu_angular_acceleration << value(imu[6]), value(imu[7]), value(imu[8]);
+  in.contacts.clear();
+  const double dt = sampling_.dt;
+  for (; next_skin_ < skin_.size() && skin_[next_skin_].time <= t + dt / 2; ++next_skin_) {
+    const SkinRow& c = skin_[next_skin_];
+    if (c.time < t - dt / 2)
+      throw std::runtime_error(skin_csv_ + ": line " + std::to_string(c.line) + ": time: " + std::to_string(c.time) +
+                               " s matches no row of " + o_.sensors_csv + " (within half a sample)");
+    in.contacts.push_back({c.link, c.centroid});
+  }
+}
+
+// Table 4.1 from the log alone: predicted minus measured where the skin feels nothing.
+void OfflineEstimation::GradeFtPrediction(double t) {
+  const estimator::WholeBodyEstimator& estimator = loop_->estimator();
+  const estimator::EogMeasurements& in = estimator.measurements();
+  for (size_t i = 0; i < model_.ft_sensors().size() && t - first_time_ >= grading_start_ - 1e-9; ++i) {
+    if (estimator.data().subgraphs[model_.ft_sensors()[i].child_subgraph].contact) continue;
+    Eigen::Matrix<double, 6, 1> e;
+    e << estimator.data().predicted_ft[i].force - in.ft[i].force,
+        estimator.data().predicted_ft[i].torque - in.ft[i].torque;
+    prediction_[i].Add(e);
+  }
+}
+
+void OfflineEstimation::NoteStop() {
+  if (stopped_.empty()) return;
+  std::ostringstream at;
+  at << " (" << rows_read_ << " rows read, " << summary_.rows << " estimated";
+  if (rows_read_ > 0) at << ", up to t = " << last_read_time_ << " s";
+  at << ")";
+  stopped_ += at.str();
+}
+
+// Completes estimates*.csv; false when none was begun. A file that cannot be written is an error
+// here, unless the log has failed already (then it joins the STOPPED line).
+bool OfflineEstimation::CloseEstimates() {
+  if (!recorder_) return false;
+  try {
+    recorder_->Close();
+  } catch (const std::exception& e) {
+    if (!failure_) throw;
+    stopped_ += std::string("; ") + e.what();
+  }
+  recorder_.reset();
+  return true;
+}
+
+// The plots, and the summary's line about them.
+std::string OfflineEstimation::DrawOfflinePlots() {
+  try {
+    const PlotScript plots = WriteRunPlots(o_.output_dir, model_, plots_->Selection(), plots_->streams,
+                                           plots_->estimates, /*with_truth=*/false);
+    DrawPlots(plots);
+    summary_.plots = plots.pngs;
+    return "plots: " + (fs::path(o_.output_dir) / "plots").string() + "/ (gnuplot script plots.gp)\n";
+  } catch (const std::runtime_error& e) {
+    return std::string("plots: not drawn: ") + e.what() + "\n";
+  }
+}
+
+std::string OfflineEstimation::SummaryTable(bool wrote_estimates, const std::string& plots_line) const {
+  const estimator::EstimatorSettings& settings = setup_.settings;
+  const estimator::EstimationSchedule& schedule = setup_.schedule;
   std::vector<std::string> names;
-  for (const auto& s : model.ft_sensors()) names.push_back(s.name);
+  for (const auto& s : model_.ft_sensors()) names.push_back(s.name);
   std::ostringstream table;
-  const bool fixed_base = FixedBaseKinematics(o, described);
-  table << "offline estimation of " << o.sensors_csv << "\n"
-        << rows_read << " rows over " << summary.duration << " s (every " << dt << " s), " << summary.rows
-        << " estimates (every " << estimator_period << " s"
-        << (loop.ft_offset_calibration()
-                ? ", F/T offsets calibrated over " + std::to_string(run->ft_offset_calibration_samples) +
-                      " samples from t = " + NumberText(first_time + run->ft_offset_calibration_start) + " s"
+  const bool fixed_base = FixedBaseKinematics(o_, described_);
+  table << "offline estimation of " << o_.sensors_csv << "\n"
+        << rows_read_ << " rows over " << summary_.duration << " s (every " << sampling_.dt << " s), " << summary_.rows
+        << " estimates (every " << setup_.period << " s"
+        << (loop_->ft_offset_calibration()
+                ? ", F/T offsets calibrated over " + std::to_string(schedule.ft_offset_calibration_samples) +
+                      " samples from t = " + NumberText(first_time_ + schedule.ft_offset_calibration_start) + " s"
                 : std::string())
-        << "); model " << urdf << "; kinematics from " << (fixed_base ? "the fixed base" : "the IMU")
+        << "); model " << urdf_ << "; kinematics from " << (fixed_base ? "the fixed base" : "the IMU")
         << "; IMU angular acceleration "
-        << (imu_has_angular_acceleration ? "from the log" : "differentiated from the gyro") << "\n";
+        << (setup_.imu_has_angular_acceleration ? "from the log" : "differentiated from the gyro") << "\n";
   table << "sensors: "
-        << (described                  ? "as " + described->source + " describes them"
-            : o.use_sensor_description ? std::string("offline mode's defaults (no sensors.yaml beside the log)")
-                                       : std::string("offline mode's defaults (--no-sensors-yaml)"))
-        << (o.encoder_ticks_per_revolution || o.gyro_sigma || o.imu_has_angular_acceleration || o.window_search ||
-                    o.fixed_base_kinematics
+        << (described_                  ? "as " + described_->source + " describes them"
+            : o_.use_sensor_description ? std::string("offline mode's defaults (no sensors.yaml beside the log)")
+                                        : std::string("offline mode's defaults (--no-sensors-yaml)"))
+        << (o_.encoder_ticks_per_revolution || o_.gyro_sigma || o_.imu_has_angular_acceleration || o_.window_search ||
+                    o_.fixed_base_kinematics
                 ? ", with the options given"
                 : "")
-        << ": encoders " << encoder_ticks << " ticks/rev (0: unquantised), gyro sigma " << gyro_sigma
+        << ": encoders " << setup_.encoder_ticks << " ticks/rev (0: unquantised), gyro sigma " << setup_.gyro_sigma
         << " rad/s; differentiator windows " << settings.joint_velocity.max_window << "/"
         << settings.joint_acceleration.max_window << "/" << settings.imu_angular_acceleration.max_window
         << " samples, thresholds " << settings.joint_velocity.threshold << "/" << settings.joint_acceleration.threshold
         << " rad, " << settings.imu_angular_acceleration.threshold << " rad/s, "
-        << (search == estimator::AdaptiveWindowSettings::Search::kIcub ? "iCub's" : "the full")
-        << " window search; Table 4.1 graded from t = " << first_time + grading_start << " s\n";
-  for (const std::string& u : unlike_the_run) table << "unlike the run's estimator: " << u << "\n";
-  if (!stopped.empty()) table << "STOPPED: " << stopped << "\n";
-  table << FormatPredictionErrorTable(robot, names, prediction);
-  if (wrote_estimates) table << "estimates: " << summary.estimates_csv << "\n";
+        << (setup_.search == estimator::AdaptiveWindowSettings::Search::kIcub ? "iCub's" : "the full")
+        << " window search; Table 4.1 graded from t = " << first_time_ + grading_start_ << " s\n";
+  for (const std::string& u : setup_.unlike_the_run) table << "unlike the run's estimator: " << u << "\n";
+  if (!stopped_.empty()) table << "STOPPED: " << stopped_ << "\n";
+  table << FormatPredictionErrorTable(robot_, names, prediction_);
+  if (wrote_estimates) table << "estimates: " << summary_.estimates_csv << "\n";
   table << plots_line;
-  summary.table = table.str();
-  if (described) summary.sensor_description = described->source;
-  std::ofstream(fs::path(o.output_dir) / "summary.txt") << summary.table;
-  if (failure) std::rethrow_exception(failure);
-  return summary;
+  return table.str();
+}
+
+OfflineSummary Estimate(const OfflineOptions& o, const robot::RobotConfig& robot, const estimator::EogModel& model,
+                        const std::optional<SensorLogDescription>& described) {
+  return OfflineEstimation(o, robot, model, described).Run();
 }
 
 }  // namespace

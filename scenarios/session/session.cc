@@ -39,9 +39,20 @@ Session::Session(const Scenario& scenario)
       trajectory_(scenario.references, simulator_.layout().joint_names,
                   ResetTo(simulator_, scenario.keyframe).home_joint_positions()) {
   for (const sim::Push& p : scenario_.pushes) simulator_.AddPush(p);
+  SetUpMotors();
+  num_ticks_ = std::max(1L, static_cast<long>(std::llround(scenario_.duration / simulator_.timestep())));
+  SetUpControlLaws();
+  if (to_duty_) SetUpMotorCommands();
+  SetUpControllerInput();
+  SetUpEstimator();
+  Reset();
+}
+
+// With the motors, the plant's copy (scaled where the scenario says) and the controllers'
+// nominal copy.
+void Session::SetUpMotors() {
   const int n = simulator_.layout().num_joints();
   if (scenario_.actuation == Scenario::Actuation::kMotors) {
-    // The plant's copy (scaled where the scenario says) and the controllers' nominal copy.
     sim::ActuationParameters plant = scenario_.robot.actuation;
     for (sim::BrushlessMotorParameters& m : plant.motors)
       for (const auto& [parameter, factor] : scenario_.plant_scale) m.*parameter *= factor;
@@ -55,9 +66,10 @@ Session::Session(const Scenario& scenario)
       scenario_.estimator.joint_positions != EstimatorScenarioSettings::JointPositions::kJointEncoders && !to_duty_)
     throw InputError(scenario_.source +
                      ": estimator.joint_positions: the motor encoders need the motors in the loop (actuation: motors)");
-  num_ticks_ = std::max(1L, static_cast<long>(std::llround(scenario_.duration / simulator_.timestep())));
+}
 
-  // Control laws, each on its joints at its period; one command vector they all write into.
+// Control laws, each on its joints at its period; one command vector they all write into.
+void Session::SetUpControlLaws() {
   for (const ControllerSettings& c : scenario_.controllers) {
     const controllers::ControlLawInfo* info = controllers::FindControlLaw(c.law);
     if (!info) throw InputError(scenario_.source + ": controllers: unknown control law '" + c.law + "'");
@@ -76,39 +88,48 @@ Session::Session(const Scenario& scenario)
         }
       }
   }
-  // Per motor, how its law's command becomes duty; a transmission's joints share one kind.
-  if (to_duty_) {
-    std::vector<controllers::ActuatorCommand::Kind> kind_of_joint(n, controllers::ActuatorCommand::Kind::kJointTorque);
-    for (size_t i = 0; i < laws_.size(); ++i)
-      for (int j : scenario_.controllers[i].setup.joints) kind_of_joint[j] = laws_[i].output;
-    const sim::Transmission& t = simulator_.motors().transmission();
-    motor_decoupled_.assign(t.num_motors(), false);
-    bool any = false;
-    for (const sim::Transmission::Block& b : t.blocks()) {
-      const auto kind = kind_of_joint[b.joints[0]];
-      for (int j : b.joints)
-        if (kind_of_joint[j] != kind)
-          throw InputError(
-              scenario_.source + ": controllers: joints '" + simulator_.layout().joint_names[b.joints[0]] + "' and '" +
-              simulator_.layout().joint_names[j] +
-              "' share motors through a coupling; expected one kind of law (torque or acceleration) on both");
-      for (size_t r = 0; r < b.joints.size(); ++r)
-        motor_decoupled_[b.first_motor + r] = kind == controllers::ActuatorCommand::Kind::kJointAcceleration;
-      any |= kind == controllers::ActuatorCommand::Kind::kJointAcceleration;
-    }
-    if (any) {
-      decoupling_ = std::make_unique<controllers::MotorDecoupling>(
-          scenario_.robot.actuation, simulator_.layout().joint_names, scenario_.decoupling,
-          scenario_.decoupling.reflected_link_inertia ? &NominalUrdf() : nullptr, simulator_.timestep());
-    }
-    const int n_m = t.num_motors();
-    duty_from_torque_ = duty_decoupled_ = Eigen::VectorXd::Zero(n_m);
-    shaft_speed_ = std::make_unique<controllers::BoardDerivative>(
-        Eigen::VectorXi::Constant(n_m, scenario_.decoupling.shaft_speed_samples), simulator_.timestep());
-    load_torque_ = Eigen::VectorXd::Zero(n);
-    zero_speed_ = Eigen::VectorXd::Zero(n_m);
-    motor_encoder_joint_positions_ = Eigen::VectorXd::Zero(n);
+}
+
+// Per motor, how its law's command becomes duty (joint torques through the nominal motor model,
+// joint accelerations through the decoupling of eq. 5.25); a transmission's joints share one kind.
+void Session::SetUpMotorCommands() {
+  const int n = simulator_.layout().num_joints();
+  std::vector<controllers::ActuatorCommand::Kind> kind_of_joint(n, controllers::ActuatorCommand::Kind::kJointTorque);
+  for (size_t i = 0; i < laws_.size(); ++i)
+    for (int j : scenario_.controllers[i].setup.joints) kind_of_joint[j] = laws_[i].output;
+  const sim::Transmission& t = simulator_.motors().transmission();
+  motor_decoupled_.assign(t.num_motors(), false);
+  bool any = false;
+  for (const sim::Transmission::Block& b : t.blocks()) {
+    const auto kind = kind_of_joint[b.joints[0]];
+    for (int j : b.joints)
+      if (kind_of_joint[j] != kind)
+        throw InputError(
+            scenario_.source + ": controllers: joints '" + simulator_.layout().joint_names[b.joints[0]] + "' and '" +
+            simulator_.layout().joint_names[j] +
+            "' share motors through a coupling; expected one kind of law (torque or acceleration) on both");
+    for (size_t r = 0; r < b.joints.size(); ++r)
+      motor_decoupled_[b.first_motor + r] = kind == controllers::ActuatorCommand::Kind::kJointAcceleration;
+    any |= kind == controllers::ActuatorCommand::Kind::kJointAcceleration;
   }
+  if (any) {
+    decoupling_ = std::make_unique<controllers::MotorDecoupling>(
+        scenario_.robot.actuation, simulator_.layout().joint_names, scenario_.decoupling,
+        scenario_.decoupling.reflected_link_inertia ? &NominalUrdf() : nullptr, simulator_.timestep());
+  }
+  const int n_m = t.num_motors();
+  duty_from_torque_ = duty_decoupled_ = Eigen::VectorXd::Zero(n_m);
+  shaft_speed_ = std::make_unique<controllers::BoardDerivative>(
+      Eigen::VectorXi::Constant(n_m, scenario_.decoupling.shaft_speed_samples), simulator_.timestep());
+  load_torque_ = Eigen::VectorXd::Zero(n);
+  zero_speed_ = Eigen::VectorXd::Zero(n_m);
+  motor_encoder_joint_positions_ = Eigen::VectorXd::Zero(n);
+}
+
+// What the laws read besides the sensors: references, tau_g (with the gravity compensator) and
+// the estimator's virtual torques (NaN until its first delivery).
+void Session::SetUpControllerInput() {
+  const int n = simulator_.layout().num_joints();
   controller_input_.joint_acceleration_reference = Eigen::VectorXd::Zero(n);
   controller_input_.gravity_torques = Eigen::VectorXd::Zero(n);
   if (scenario_.gravity_compensation.enabled) {
@@ -125,8 +146,10 @@ Session::Session(const Scenario& scenario)
   delivered_torques_ = controller_input_.virtual_joint_torques;
   law_joint_positions_ = Eigen::VectorXd::Zero(n);
   start_frame_ = simulator_.sensors();
+}
 
-  // The estimator: its own URDF model, fed with the sensor frame only, at its own period.
+// The estimator: its own URDF model, fed with the sensor frame only, at its own period.
+void Session::SetUpEstimator() {
   eog_model_ = MakeEstimatorModel(scenario_, simulator_);
   if (eog_model_) {
     const EstimatorScenarioSettings& es = scenario_.estimator;
@@ -155,7 +178,6 @@ Session::Session(const Scenario& scenario)
           static_cast<int>(eog_model_->ft_sensors().size()), scenario_.contact_detector,
           period_ticks * simulator_.timestep());
   }
-  Reset();
 }
 
 const RobotDescription& Session::NominalUrdf() {
@@ -208,20 +230,38 @@ void Session::ApplyGainChanges(double time) {
 }
 
 void Session::Step() {
-  // The estimator's torques of the last tick reach the boards.
-  if (delivery_pending_) {
-    controller_input_.virtual_joint_torques = delivered_torques_;  // same size: no allocation
-    controller_input_.virtual_torques_time = delivered_time_;
-    delivery_pending_ = false;
-  }
-  // 0. The gravity compensator at its period, from the latest frame (eq. 6.5).
-  if (gravity_compensator_ && tick_ >= next_gravity_tick_ && controller_input_.sensors != &start_frame_) {
-    controller_input_.gravity_torques = gravity_compensator_->Compute(
-        controller_input_.sensors->joint_positions, controller_input_.sensors->imu.linear_acceleration);
-    next_gravity_tick_ = tick_ + gravity_period_ticks_;  // from the first real frame on, every period
-  }
+  DeliverEstimates();
+  UpdateGravityCompensation();
+  UpdateControlLaws();
+  Actuate();
+  // 3. Physics: the sensor and truth frames of t.
+  const auto physics_start = std::chrono::steady_clock::now();
+  simulator_.Tick();
+  physics_wall_ += std::chrono::steady_clock::now() - physics_start;
+  controller_input_.sensors = &simulator_.sensors();
+  UpdateEstimator();
+  if (estimated_this_tick_) PublishEstimates();
+  ++tick_;
+}
 
-  // 1. Controllers: the latest measurements and estimates -> the command of this tick.
+// The estimator's torques of the last tick reach the boards.
+void Session::DeliverEstimates() {
+  if (!delivery_pending_) return;
+  controller_input_.virtual_joint_torques = delivered_torques_;  // same size: no allocation
+  controller_input_.virtual_torques_time = delivered_time_;
+  delivery_pending_ = false;
+}
+
+// 0. The gravity compensator at its period, from the latest frame (eq. 6.5).
+void Session::UpdateGravityCompensation() {
+  if (!gravity_compensator_ || tick_ < next_gravity_tick_ || controller_input_.sensors == &start_frame_) return;
+  controller_input_.gravity_torques = gravity_compensator_->Compute(controller_input_.sensors->joint_positions,
+                                                                    controller_input_.sensors->imu.linear_acceleration);
+  next_gravity_tick_ = tick_ + gravity_period_ticks_;  // from the first real frame on, every period
+}
+
+// 1. Controllers: the latest measurements and estimates -> the command of this tick.
+void Session::UpdateControlLaws() {
   const double t = simulator_.time();
   controller_input_.time = t;
   trajectory_.Evaluate(std::max(0.0, t - scenario_.trajectory_start), controller_input_.joint_position_reference,
@@ -234,75 +274,72 @@ void Session::Step() {
   for (LawInstance& l : laws_)
     if (tick_ % l.period_ticks == 0) l.law->Update(controller_input_, command_);
   law_joint_positions_ = controller_input_.sensors->joint_positions;  // for the outputs
+}
 
-  // 2. Actuation (held between the laws' updates).
-  if (to_duty_) {
-    to_duty_->Convert(command_.joint_torque, duty_from_torque_);
-    if (decoupling_) {
-      // shaft speeds from the motor hall encoders (the boards' derivative), from the first real frame on
-      const sim::SensorFrame& s = *controller_input_.sensors;
-      const Eigen::VectorXd* speed = &zero_speed_;
-      if (&s != &start_frame_) speed = &shaft_speed_->Update(s.motor_positions);
-      // the load term uses the estimator's held virtual torques where they are known
-      for (Eigen::Index j = 0; j < load_torque_.size(); ++j) {
-        const double tau = controller_input_.virtual_joint_torques(j);
-        load_torque_(j) = std::isfinite(tau) ? tau : 0.0;
-      }
-      decoupling_->Compute(command_.joint_acceleration, s.joint_positions, *speed, load_torque_, duty_decoupled_);
-    }
-    for (Eigen::Index k = 0; k < command_.motor_duty.size(); ++k)
-      command_.motor_duty(k) = motor_decoupled_[k] ? duty_decoupled_(k) : duty_from_torque_(k);
-    simulator_.SetMotorDutyCommand(command_.motor_duty);
-  } else {
+// 2. Actuation (held between the laws' updates): duty per motor, or the ideal joint torques.
+void Session::Actuate() {
+  if (!to_duty_) {
     simulator_.SetJointTorqueCommand(command_.joint_torque);
+    return;
   }
+  to_duty_->Convert(command_.joint_torque, duty_from_torque_);
+  if (decoupling_) {
+    // shaft speeds from the motor hall encoders (the boards' derivative), from the first real frame on
+    const sim::SensorFrame& s = *controller_input_.sensors;
+    const Eigen::VectorXd* speed = &zero_speed_;
+    if (&s != &start_frame_) speed = &shaft_speed_->Update(s.motor_positions);
+    // the load term uses the estimator's held virtual torques where they are known
+    for (Eigen::Index j = 0; j < load_torque_.size(); ++j) {
+      const double tau = controller_input_.virtual_joint_torques(j);
+      load_torque_(j) = std::isfinite(tau) ? tau : 0.0;
+    }
+    decoupling_->Compute(command_.joint_acceleration, s.joint_positions, *speed, load_torque_, duty_decoupled_);
+  }
+  for (Eigen::Index k = 0; k < command_.motor_duty.size(); ++k)
+    command_.motor_duty(k) = motor_decoupled_[k] ? duty_decoupled_(k) : duty_from_torque_(k);
+  simulator_.SetMotorDutyCommand(command_.motor_duty);
+}
 
-  // 3. Physics: the sensor and truth frames of t.
-  const auto physics_start = std::chrono::steady_clock::now();
-  simulator_.Tick();
-  physics_wall_ += std::chrono::steady_clock::now() - physics_start;
-  controller_input_.sensors = &simulator_.sensors();
-
-  // 4. The estimator at its own rate, from the sensor frame only (the truth only on the oracle path).
+// 4. The estimator at its own rate, from the sensor frame only (the truth only on the oracle path).
+void Session::UpdateEstimator() {
   estimated_this_tick_ = estimation_ && estimation_->IsDue(tick_);
-  if (estimated_this_tick_) {
-    estimator::EogMeasurements& in = estimation_->input();
-    CopySensorFrame(simulator_.sensors(), *map_, in);
-    if (scenario_.estimator.joint_positions != EstimatorScenarioSettings::JointPositions::kJointEncoders) {
-      // the joint angles the motors' hall encoders imply, alone or averaged with the joint encoders
-      const sim::SensorFrame& s = simulator_.sensors();
-      simulator_.motors().transmission().JointAnglesFromMotorAngles(s.motor_positions, motor_encoder_joint_positions_);
-      const bool mean = scenario_.estimator.joint_positions == EstimatorScenarioSettings::JointPositions::kMean;
-      for (size_t j = 0; j < map_->sim_joint_of_estimator_joint.size(); ++j) {
-        const int k = map_->sim_joint_of_estimator_joint[j];
-        const double from_motors = motor_encoder_joint_positions_(k);
-        in.q(static_cast<Eigen::Index>(j)) = mean ? 0.5 * (from_motors + s.joint_positions(k)) : from_motors;
-      }
+  if (!estimated_this_tick_) return;
+  estimator::EogMeasurements& in = estimation_->input();
+  CopySensorFrame(simulator_.sensors(), *map_, in);
+  if (scenario_.estimator.joint_positions != EstimatorScenarioSettings::JointPositions::kJointEncoders) {
+    // the joint angles the motors' hall encoders imply, alone or averaged with the joint encoders
+    const sim::SensorFrame& s = simulator_.sensors();
+    simulator_.motors().transmission().JointAnglesFromMotorAngles(s.motor_positions, motor_encoder_joint_positions_);
+    const bool mean = scenario_.estimator.joint_positions == EstimatorScenarioSettings::JointPositions::kMean;
+    for (size_t j = 0; j < map_->sim_joint_of_estimator_joint.size(); ++j) {
+      const int k = map_->sim_joint_of_estimator_joint[j];
+      const double from_motors = motor_encoder_joint_positions_(k);
+      in.q(static_cast<Eigen::Index>(j)) = mean ? 0.5 * (from_motors + s.joint_positions(k)) : from_motors;
     }
-    const bool exact = scenario_.estimator.exact_derivatives;
-    if (exact) CopyExactDerivatives(simulator_.truth(), *map_, in);
-    estimated_this_tick_ = estimation_->Update(
-        simulator_.sensors().time, exact ? estimator::EstimationLoop::Derivatives::kExact
-                                         : estimator::EstimationLoop::Derivatives::kDifferentiated);
   }
-  if (estimated_this_tick_) {
-    // the torques reach the controllers unless the scenario has cut the link
-    const double now = simulator_.sensors().time;
-    bool delivered = true;
-    for (const auto& [start, duration] : scenario_.estimator.outages)
-      delivered = delivered && !(now >= start - 1e-12 && now < start + duration - 1e-12);
-    if (delivered) {
-      const Eigen::VectorXd& tau = estimation_->estimator().data().joint_torques;
-      for (size_t j = 0; j < map_->sim_joint_of_estimator_joint.size(); ++j)
-        delivered_torques_(map_->sim_joint_of_estimator_joint[j]) = tau(j);
-      delivered_time_ = now;
-      delivery_pending_ = true;
-    }
-    if (contact_detector_)
-      contact_detector_->Update(estimation_->estimator().measurements().ft,
-                                estimation_->estimator().data().predicted_ft);
+  const bool exact = scenario_.estimator.exact_derivatives;
+  if (exact) CopyExactDerivatives(simulator_.truth(), *map_, in);
+  estimated_this_tick_ =
+      estimation_->Update(simulator_.sensors().time, exact ? estimator::EstimationLoop::Derivatives::kExact
+                                                           : estimator::EstimationLoop::Derivatives::kDifferentiated);
+}
+
+// The torques reach the controllers at the next tick unless the scenario has cut the link; the
+// contact detector sees this update's residuals.
+void Session::PublishEstimates() {
+  const double now = simulator_.sensors().time;
+  bool delivered = true;
+  for (const auto& [start, duration] : scenario_.estimator.outages)
+    delivered = delivered && !(now >= start - 1e-12 && now < start + duration - 1e-12);
+  if (delivered) {
+    const Eigen::VectorXd& tau = estimation_->estimator().data().joint_torques;
+    for (size_t j = 0; j < map_->sim_joint_of_estimator_joint.size(); ++j)
+      delivered_torques_(map_->sim_joint_of_estimator_joint[j]) = tau(j);
+    delivered_time_ = now;
+    delivery_pending_ = true;
   }
-  ++tick_;
+  if (contact_detector_)
+    contact_detector_->Update(estimation_->estimator().measurements().ft, estimation_->estimator().data().predicted_ft);
 }
 
 }  // namespace forcesim::scenarios

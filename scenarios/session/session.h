@@ -100,7 +100,20 @@ class Session {
     const ControllerSettings* settings = nullptr;  // in scenario_
     size_t next_change = 0;                        // of settings->schedule
   };
+  // Construction, in order.
+  void SetUpMotors();
+  void SetUpControlLaws();
+  void SetUpMotorCommands();
+  void SetUpControllerInput();
+  void SetUpEstimator();
+  // Step(), in order.
+  void DeliverEstimates();
+  void UpdateGravityCompensation();
+  void UpdateControlLaws();
   void ApplyGainChanges(double time);
+  void Actuate();
+  void UpdateEstimator();
+  void PublishEstimates();
 
   Scenario scenario_;
   sim::Simulator simulator_;
