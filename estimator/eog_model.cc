@@ -29,11 +29,19 @@ void AddMass(EogNode& node, const LinkDescription& link, const Eigen::Isometry3d
 
 EogModel::EogModel(const RobotDescription& robot, const EogOptions& options)
     : source_file_(robot.source_file), options_(options) {
+  BuildNodesAndEdges(robot);
+  BuildSubgraphs();
+  PlaceDefaultContacts();
+  BuildRerootedTrees();
+  BuildKinematicOrder();
+  FindFtDistalNodes();
+}
+
+// Nodes and edges: links fixed together form one node, except across an F/T sensor.
+void EogModel::BuildNodesAndEdges(const RobotDescription& robot) {
   const int num_links = static_cast<int>(robot.links.size());
   link_frames_.assign(num_links, EogLinkFrame{});
   for (const auto& link : robot.links) link_names_.push_back(link.name);
-
-  // Nodes and edges: links fixed together form one node, except across an F/T sensor.
   nodes_.push_back(EogNode{});
   nodes_[0].name = robot.links[robot.root_link].name;
   link_frames_[robot.root_link] = {0, Eigen::Isometry3d::Identity()};
@@ -54,35 +62,7 @@ EogModel::EogModel(const RobotDescription& robot, const EogOptions& options)
     link_frames_[joint.child_link] = {node, Eigen::Isometry3d::Identity()};
     AddMass(nodes_[node], robot.links[joint.child_link], Eigen::Isometry3d::Identity());
 
-    EogEdge edge;
-    edge.name = joint.name;
-    edge.parent_node = parent.node;
-    edge.child_node = node;
-    edge.X_parent_child_zero = X_parent_child;
-    edge.axis_in_child = joint.axis_in_child;
-    for (int a = 0; a < 3; ++a)
-      if (std::abs(std::abs(joint.axis_in_child(a)) - 1) < 1e-15) {
-        edge.axis_index = a;
-        edge.axis_sign = joint.axis_in_child(a) > 0 ? 1 : -1;
-      }
-    const int e = static_cast<int>(edges_.size());
-    if (joint.movable()) {
-      edge.joint = static_cast<int>(joint_edges_.size());
-      joint_edges_.push_back(e);
-      joint_names_.push_back(joint.name);
-    } else {
-      const ForceTorqueSensorDescription& d = robot.ft_sensors[ft];
-      edge.ft_sensor = static_cast<int>(ft_sensors_.size());
-      EogForceTorqueSensor s;
-      s.name = d.name;
-      s.edge = e;
-      s.X_child_sensor = d.X_child_sensor;
-      s.direction = d.direction;
-      ft_sensors_.push_back(s);
-    }
-    edges_.push_back(edge);
-    nodes_[node].parent_edge = e;
-    nodes_[parent.node].child_edges.push_back(e);
+    AddEdge(robot, static_cast<int>(j), parent.node, node, X_parent_child);
   }
   // F/T sensors keep the URDF's sensor order.
   std::vector<EogForceTorqueSensor> ordered;
@@ -91,8 +71,46 @@ EogModel::EogModel(const RobotDescription& robot, const EogOptions& options)
       if (s.name == d.name) ordered.push_back(s);
   ft_sensors_ = ordered;
   for (size_t i = 0; i < ft_sensors_.size(); ++i) edges_[ft_sensors_[i].edge].ft_sensor = static_cast<int>(i);
+}
 
-  // Sub-graphs: cut at every F/T edge (Sect. 4.1, step 1 of the dynamic EOG).
+// The edge of joint j (movable, or fixed with an F/T sensor) from the parent node to the child's.
+void EogModel::AddEdge(const RobotDescription& robot, int j, int parent_node, int node,
+                       const Eigen::Isometry3d& X_parent_child) {
+  const JointDescription& joint = robot.joints[j];
+  const int ft = robot.ForceTorqueSensorOnJoint(j);
+  EogEdge edge;
+  edge.name = joint.name;
+  edge.parent_node = parent_node;
+  edge.child_node = node;
+  edge.X_parent_child_zero = X_parent_child;
+  edge.axis_in_child = joint.axis_in_child;
+  for (int a = 0; a < 3; ++a)
+    if (std::abs(std::abs(joint.axis_in_child(a)) - 1) < 1e-15) {
+      edge.axis_index = a;
+      edge.axis_sign = joint.axis_in_child(a) > 0 ? 1 : -1;
+    }
+  const int e = static_cast<int>(edges_.size());
+  if (joint.movable()) {
+    edge.joint = static_cast<int>(joint_edges_.size());
+    joint_edges_.push_back(e);
+    joint_names_.push_back(joint.name);
+  } else {
+    const ForceTorqueSensorDescription& d = robot.ft_sensors[ft];
+    edge.ft_sensor = static_cast<int>(ft_sensors_.size());
+    EogForceTorqueSensor s;
+    s.name = d.name;
+    s.edge = e;
+    s.X_child_sensor = d.X_child_sensor;
+    s.direction = d.direction;
+    ft_sensors_.push_back(s);
+  }
+  edges_.push_back(edge);
+  nodes_[node].parent_edge = e;
+  nodes_[parent_node].child_edges.push_back(e);
+}
+
+// Sub-graphs: cut at every F/T edge (Sect. 4.1, step 1 of the dynamic EOG).
+void EogModel::BuildSubgraphs() {
   for (int top = 0; top < num_nodes(); ++top) {
     if (nodes_[top].subgraph >= 0) continue;
     const int g = static_cast<int>(subgraphs_.size());
@@ -122,8 +140,10 @@ EogModel::EogModel(const RobotDescription& robot, const EogOptions& options)
       Fail(source_file_, "sub-graph of link '" + nodes_[subgraphs_[g].nodes[0]].name +
                              "' has no mass; its Newton-Euler equations carry no information");
   }
+}
 
-  // Default unknowns (Algorithm 4.2, line 4: a fictitious rhombus where nothing is touched).
+// Default unknowns (Algorithm 4.2, line 4: a fictitious rhombus where nothing is touched).
+void EogModel::PlaceDefaultContacts() {
   std::vector<bool> has_default(subgraphs_.size(), false);
   for (const DefaultContact& d : options_.default_contacts) {
     const int link = FindLink(d.link);
@@ -142,8 +162,10 @@ EogModel::EogModel(const RobotDescription& robot, const EogOptions& options)
     sub.default_link_index = FindLink(sub.default_link);
     sub.default_point_in_link = link_frames_[sub.default_link_index].X_node_link.inverse() * sub.default_point_in_node;
   }
+}
 
-  // Every sub-graph re-rooted at each of its nodes (F/T edges are the cuts).
+// Every sub-graph re-rooted at each of its nodes (F/T edges are the cuts).
+void EogModel::BuildRerootedTrees() {
   rerooted_trees_.assign(nodes_.size(), EogRerootedTree{});
   for (int root = 0; root < num_nodes(); ++root) {
     EogRerootedTree& tree = rerooted_trees_[root];
@@ -162,8 +184,10 @@ EogModel::EogModel(const RobotDescription& robot, const EogOptions& options)
       for (int e : nodes_[v].child_edges) visit(e, edges_[e].child_node);
     }
   }
+}
 
-  // Kinematic source (Sect. 3.3.2) and the pre-order visit from it (Algorithm 4.1).
+// Kinematic source (Sect. 3.3.2) and the pre-order visit from it (Algorithm 4.1).
+void EogModel::BuildKinematicOrder() {
   const std::string& source_link = options_.fixed_base ? options_.base_link : options_.imu_frame;
   const int link = FindLink(source_link);
   if (link < 0)
@@ -185,8 +209,10 @@ EogModel::EogModel(const RobotDescription& robot, const EogOptions& options)
     if (n.parent_edge >= 0 && !visited[edges_[n.parent_edge].parent_node])
       stack.push_back({edges_[n.parent_edge].parent_node, n.parent_edge, false});
   }
+}
 
-  // Nodes on the child side of an F/T cut, children first (nodes are numbered parents first).
+// Nodes on the child side of an F/T cut, children first (nodes are numbered parents first).
+void EogModel::FindFtDistalNodes() {
   std::vector<bool> distal(nodes_.size(), false);
   for (int v = 0; v < num_nodes(); ++v) {
     const int e = nodes_[v].parent_edge;

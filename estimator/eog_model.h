@@ -145,6 +145,16 @@ class EogModel {
   const std::vector<int>& ft_distal_nodes() const { return ft_distal_nodes_; }
 
  private:
+  // Construction, in order.
+  void BuildNodesAndEdges(const RobotDescription& robot);
+  void AddEdge(const RobotDescription& robot, int joint, int parent_node, int node,
+               const Eigen::Isometry3d& X_parent_child);
+  void BuildSubgraphs();
+  void PlaceDefaultContacts();
+  void BuildRerootedTrees();
+  void BuildKinematicOrder();
+  void FindFtDistalNodes();
+
   std::string source_file_;
   EogOptions options_;
   std::vector<EogNode> nodes_;

@@ -19,3 +19,11 @@ inline bool TickRunsX86_64V3() { return __builtin_cpu_supports("x86-64-v3"); }
 #define FORCESIM_TICK_X86_64_V3
 inline bool TickRunsX86_64V3() { return false; }
 #endif
+
+// A step of a FORCESIM_TICK_CLONES function, written apart to be read apart: inlined into each
+// clone, so that every clone compiles it for its own instruction set (as the function's own code).
+#if defined(__GNUC__)
+#define FORCESIM_TICK_STEP inline __attribute__((always_inline))
+#else
+#define FORCESIM_TICK_STEP inline
+#endif

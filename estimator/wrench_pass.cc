@@ -57,9 +57,11 @@ FORCESIM_TICK_CLONES Wrench SolveSubgraph(const EogModel& model, int unknown_nod
   return data.wrench_from_rerooted_parent[unknown_node];
 }
 
-FORCESIM_TICK_CLONES void ComputeWrenches(const EogModel& model, const EogMeasurements& m, EogData& data) {
-  // Momentum rate of every node about its origin, node frame (right-hand sides of eq. 3.11):
-  // f = m p_ddot_C (eq. 3.12), mu_C = I omega_dot + omega x I omega, moved to the origin.
+namespace {
+
+// Momentum rate of every node about its origin, node frame (right-hand sides of eq. 3.11):
+// f = m p_ddot_C (eq. 3.12), mu_C = I omega_dot + omega x I omega, moved to the origin.
+FORCESIM_TICK_STEP void ComputeMomentumRates(const EogModel& model, EogData& data) {
   for (int v = 0; v < model.num_nodes(); ++v) {
     const EogNode& node = model.nodes()[v];
     const Eigen::Vector3d& w = data.omega[v];
@@ -70,8 +72,10 @@ FORCESIM_TICK_CLONES void ComputeWrenches(const EogModel& model, const EogMeasur
     data.inertial_wrench[v] = {f, mu_com + node.com.cross(f)};
     data.known_wrench_on_node[v] = Wrench{};
   }
+}
 
-  // Known wrenches (black rhombi): each F/T reading acts on both sub-links, oppositely.
+// Known wrenches (black rhombi): each F/T reading acts on both sub-links, oppositely.
+FORCESIM_TICK_STEP void AddForceTorqueReadings(const EogModel& model, const EogMeasurements& m, EogData& data) {
   for (size_t i = 0; i < model.ft_sensors().size(); ++i) {
     const EogForceTorqueSensor& s = model.ft_sensors()[i];
     const EogEdge& edge = model.edges()[s.edge];
@@ -85,8 +89,11 @@ FORCESIM_TICK_CLONES void ComputeWrenches(const EogModel& model, const EogMeasur
         TransportToParent(data.R_parent_child[s.edge], data.p_parent_child[s.edge], child_on_parent_in_child);
     data.edge_wrench_parent_on_child[s.edge] = parent_on_child_in_child;
   }
+}
 
-  // Group this tick's skin contacts by sub-graph.
+// This tick's skin contacts grouped by sub-graph; throws std::invalid_argument for too many or
+// an unknown link.
+FORCESIM_TICK_STEP void GroupContactsBySubgraph(const EogModel& model, const EogMeasurements& m, EogData& data) {
   for (auto& c : data.contacts_of_subgraph) c.clear();
   if (static_cast<int>(m.contacts.size()) > model.max_contacts())
     throw std::invalid_argument("EOG measurements: " + std::to_string(m.contacts.size()) +
@@ -99,64 +106,81 @@ FORCESIM_TICK_CLONES void ComputeWrenches(const EogModel& model, const EogMeasur
     const int g = model.nodes()[model.link_frames()[link].node].subgraph;
     data.contacts_of_subgraph[g].push_back(static_cast<int>(i));
   }
+}
 
+// Several contacts on sub-graph g: pure forces by least squares, then the internal wrenches again
+// with every contact but the first known.
+FORCESIM_TICK_STEP void SolveSeveralContacts(const EogModel& model, const EogMeasurements& m, int g, int node,
+                                             const Eigen::Vector3d& point_in_node, const Wrench& at_point,
+                                             bool& poses_ready, EogData& data, SubgraphEstimate& out) {
+  const auto& contacts = data.contacts_of_subgraph[g];
+  if (!poses_ready) ComputeNodePoses(model, data);
+  poses_ready = true;
+  SolveContactForces(model, m, g, node, point_in_node, at_point, data, out);
+  for (size_t k = 1; k < contacts.size(); ++k) {
+    const ContactForceEstimate& c = out.forces[k];
+    const EogLinkFrame& f = model.link_frames()[c.link];
+    const Eigen::Vector3d force_in_node = f.X_node_link.linear() * c.force_in_link;
+    const Eigen::Vector3d point = f.X_node_link * c.point_in_link;
+    data.known_wrench_on_node[f.node] =
+        data.known_wrench_on_node[f.node] + Wrench{force_in_node, point.cross(force_in_node)};
+  }
+  SolveSubgraph(model, node, data);
+  MarkUndeterminedEdges(model, m, contacts, node, data);
+}
+
+// Sub-graph g's unknown (Algorithm 4.2, lines 4-8): at its first skin contact, or at its default
+// point where nothing touches it.
+FORCESIM_TICK_STEP void EstimateSubgraph(const EogModel& model, const EogMeasurements& m, int g, bool& poses_ready,
+                                         EogData& data) {
+  const EogSubgraph& sub = model.subgraphs()[g];
+  const auto& contacts = data.contacts_of_subgraph[g];
+  SubgraphEstimate& out = data.subgraphs[g];
+  out.contact = !contacts.empty();
+  out.num_contacts = static_cast<int>(contacts.size());
+  out.rank = 0;
+  out.determined = false;
+  out.residual_norm = 0;
+  out.forces.clear();
+  int node = sub.default_node;
+  Eigen::Vector3d point_in_node = sub.default_point_in_node;
+  if (out.contact) {
+    const ContactLocation& first = m.contacts[contacts[0]];
+    const EogLinkFrame& f = model.link_frames()[first.link];
+    node = f.node;
+    point_in_node = f.X_node_link * first.point_in_link;
+    out.link = first.link;
+    out.point_in_link = first.point_in_link;
+  } else {
+    out.link = sub.default_link_index;
+    out.point_in_link = sub.default_point_in_link;
+  }
+  const Wrench at_origin = SolveSubgraph(model, node, data);
+  const Wrench at_point = ShiftWrench(at_origin, Eigen::Vector3d::Zero(), point_in_node);
+  const Eigen::Matrix3d R_node_link = model.link_frames()[out.link].X_node_link.linear();
+  out.wrench_at_point_in_link = ExpressIn(R_node_link, at_point);
+  if (contacts.size() >= 2) {
+    SolveSeveralContacts(model, m, g, node, point_in_node, at_point, poses_ready, data, out);
+  } else if (contacts.size() == 1) {
+    out.rank = 6;
+    out.determined = true;
+  }
+}
+
+}  // namespace
+
+FORCESIM_TICK_CLONES void ComputeWrenches(const EogModel& model, const EogMeasurements& m, EogData& data) {
+  ComputeMomentumRates(model, data);
+  AddForceTorqueReadings(model, m, data);
+  GroupContactsBySubgraph(model, m, data);
   // One unknown per sub-graph (Algorithm 4.2, lines 4-8).
   bool poses_ready = false;
-  for (size_t g = 0; g < model.subgraphs().size(); ++g) {
-    const EogSubgraph& sub = model.subgraphs()[g];
-    const auto& contacts = data.contacts_of_subgraph[g];
-    SubgraphEstimate& out = data.subgraphs[g];
-    out.contact = !contacts.empty();
-    out.num_contacts = static_cast<int>(contacts.size());
-    out.rank = 0;
-    out.determined = false;
-    out.residual_norm = 0;
-    out.forces.clear();
-    int node = sub.default_node;
-    Eigen::Vector3d point_in_node = sub.default_point_in_node;
-    if (out.contact) {
-      const ContactLocation& first = m.contacts[contacts[0]];
-      const EogLinkFrame& f = model.link_frames()[first.link];
-      node = f.node;
-      point_in_node = f.X_node_link * first.point_in_link;
-      out.link = first.link;
-      out.point_in_link = first.point_in_link;
-    } else {
-      out.link = sub.default_link_index;
-      out.point_in_link = sub.default_point_in_link;
-    }
-    const Wrench at_origin = SolveSubgraph(model, node, data);
-    const Wrench at_point = ShiftWrench(at_origin, Eigen::Vector3d::Zero(), point_in_node);
-    const Eigen::Matrix3d R_node_link = model.link_frames()[out.link].X_node_link.linear();
-    out.wrench_at_point_in_link = ExpressIn(R_node_link, at_point);
-
-    // Several contacts: pure forces by least squares, then the internal wrenches again with
-    // every contact but the first known.
-    if (contacts.size() >= 2) {
-      if (!poses_ready) ComputeNodePoses(model, data);
-      poses_ready = true;
-      SolveContactForces(model, m, static_cast<int>(g), node, point_in_node, at_point, data, out);
-      for (size_t k = 1; k < contacts.size(); ++k) {
-        const ContactForceEstimate& c = out.forces[k];
-        const EogLinkFrame& f = model.link_frames()[c.link];
-        const Eigen::Vector3d force_in_node = f.X_node_link.linear() * c.force_in_link;
-        const Eigen::Vector3d point = f.X_node_link * c.point_in_link;
-        data.known_wrench_on_node[f.node] =
-            data.known_wrench_on_node[f.node] + Wrench{force_in_node, point.cross(force_in_node)};
-      }
-      SolveSubgraph(model, node, data);
-      MarkUndeterminedEdges(model, m, contacts, node, data);
-    } else if (contacts.size() == 1) {
-      out.rank = 6;
-      out.determined = true;
-    }
-  }
-
+  for (size_t g = 0; g < model.subgraphs().size(); ++g)
+    EstimateSubgraph(model, m, static_cast<int>(g), poses_ready, data);
   // Virtual joint torque sensors (eq. 4.1): the moment along the joint axis.
   for (int j = 0; j < model.num_joints(); ++j) {
     const int e = model.joint_edges()[j];
     data.joint_torques(j) = model.edges()[e].axis_in_child.dot(data.edge_wrench_parent_on_child[e].torque);
   }
 }
-
 }  // namespace forcesim::estimator

@@ -22,24 +22,23 @@ Wrench ComBasedToWrenchAt(const mjModel* m, const mjData* d, int b, const mjtNum
   return ShiftWrench({Vec3(com_based + 3), Vec3(com_based)}, c, p);
 }
 
-void ExtractGroundTruth(const mjModel* m, const mjData* d, const RobotLayout& layout,
-                        const std::vector<ResolvedPush>& active_pushes, const mjtNum* qpos_at_t,
-                        const mjtNum* qvel_at_t, TruthFrame& truth) {
-  // Link poses at t (mj_step1's kinematics; mj_step2 integrates without recomputing them).
+namespace {
+
+// Link poses, joint and base state at t (mj_step1's kinematics; mj_step2 integrates without
+// recomputing them; qacc is the forward-dynamics acceleration at t).
+void ExtractState(const mjData* d, const RobotLayout& layout, const mjtNum* qpos_at_t, const mjtNum* qvel_at_t,
+                  TruthFrame& truth) {
   for (int l = 0; l < layout.num_links(); ++l) {
     truth.link_position_world[l] = BodyPosition(d, layout.link_body[l]);
     truth.link_rotation_world[l] = BodyRotation(d, layout.link_body[l]);
   }
-
-  // Joint space state at t (qacc is the forward-dynamics acceleration at t).
   for (int k = 0; k < layout.num_joints(); ++k) {
     truth.q(k) = qpos_at_t[layout.joint_qpos_adr[k]];
     truth.dq(k) = qvel_at_t[layout.joint_dof_adr[k]];
     truth.ddq(k) = d->qacc[layout.joint_dof_adr[k]];
   }
-
-  // Base pose and twist. A free joint's qvel holds the linear velocity in the world frame
-  // and the angular velocity in the body frame.
+  // A free joint's qvel holds the linear velocity in the world frame and the angular velocity in
+  // the body frame.
   const int root = layout.root_body;
   truth.base_position_world = BodyPosition(d, root);
   truth.base_orientation_world =
@@ -48,9 +47,11 @@ void ExtractGroundTruth(const mjModel* m, const mjData* d, const RobotLayout& la
     truth.base_linear_velocity_world = Vec3(qvel_at_t + layout.free_joint_dof_adr);
     truth.base_angular_velocity_world = BodyRotation(d, root) * Vec3(qvel_at_t + layout.free_joint_dof_adr + 3);
   }
+}
 
-  // Exact IMU kinematics in the IMU frame (accelerations include gravity, as MuJoCo's
-  // cacc starts from -gravity at the world body).
+// Exact IMU kinematics in the IMU frame (accelerations include gravity, as MuJoCo's cacc starts
+// from -gravity at the world body).
+void ExtractImu(const mjModel* m, const mjData* d, const RobotLayout& layout, TruthFrame& truth) {
   mjtNum velocity[6], acceleration[6];
   mj_objectVelocity(m, d, mjOBJ_SITE, layout.imu.site, velocity, 1);
   mj_objectAcceleration(m, d, mjOBJ_SITE, layout.imu.site, acceleration, 1);
@@ -58,8 +59,10 @@ void ExtractGroundTruth(const mjModel* m, const mjData* d, const RobotLayout& la
   truth.imu.angular_acceleration = Vec3(acceleration);
   truth.imu.linear_acceleration = Vec3(acceleration + 3);
   truth.imu.has_angular_acceleration = true;
+}
 
-  // Contacts touching the robot, force on the robot link.
+// Contacts touching the robot, force on the robot link.
+void ExtractContacts(const mjModel* m, const mjData* d, const RobotLayout& layout, TruthFrame& truth) {
   truth.contacts.clear();
   for (int i = 0; i < d->ncon; ++i) {
     const mjContact& c = d->contact[i];
@@ -75,9 +78,12 @@ void ExtractGroundTruth(const mjModel* m, const mjData* d, const RobotLayout& la
     if (link2 >= 0) truth.contacts.push_back({link2, link1, Vec3(c.pos), normal_1_to_2, force_on_2});
     if (link1 >= 0) truth.contacts.push_back({link1, link2, Vec3(c.pos), -normal_1_to_2, -force_on_2});
   }
+}
 
-  // External wrench per link from MuJoCo's cfrc_ext (contacts + xfrc_applied), about the
-  // centroid of the link's contact and push points.
+// External wrench per link from MuJoCo's cfrc_ext (contacts + xfrc_applied), about the centroid
+// of the link's contact and push points.
+void ExtractExternalWrenches(const mjModel* m, const mjData* d, const RobotLayout& layout,
+                             const std::vector<ResolvedPush>& active_pushes, TruthFrame& truth) {
   for (ExternalWrenchTruth& e : truth.external) {
     e.active = false;
     e.num_points = 0;
@@ -101,9 +107,12 @@ void ExtractGroundTruth(const mjModel* m, const mjData* d, const RobotLayout& la
     e.point_in_link = BodyRotation(d, b).transpose() * (e.point_world - BodyPosition(d, b));
     e.wrench_at_point_in_world = ComBasedToWrenchAt(m, d, b, d->cfrc_ext + 6 * b, e.point_world);
   }
+}
 
-  // Internal wrench at every joint (parent on child, about the joint origin, child frame)
-  // and the torque the joint transmits.
+// Internal wrench at every joint (parent on child, about the joint origin, child frame) and the
+// torque the joint transmits; at every F/T sensor the same internal wrench at its site, in the
+// sensor convention.
+void ExtractInternalWrenches(const mjModel* m, const mjData* d, const RobotLayout& layout, TruthFrame& truth) {
   for (int k = 0; k < layout.num_joints(); ++k) {
     const int b = layout.joint_body[k];
     const int j = layout.joint_id[k];
@@ -112,8 +121,6 @@ void ExtractGroundTruth(const mjModel* m, const mjData* d, const RobotLayout& la
     truth.joint_wrench_parent_on_child_at_joint_in_child[k] = ExpressIn(BodyRotation(d, b), w_world);
     truth.joint_torque(k) = Vec3(d->xaxis + 3 * j).dot(w_world.torque);
   }
-
-  // F/T sensors: the same internal wrench at the sensor site, in the sensor convention.
   for (size_t i = 0; i < layout.ft.size(); ++i) {
     const ForceTorqueSensorLayout& ft = layout.ft[i];
     const Eigen::Vector3d site = Vec3(d->site_xpos + 3 * ft.site);
@@ -122,6 +129,18 @@ void ExtractGroundTruth(const mjModel* m, const mjData* d, const RobotLayout& la
         ExpressIn(Mat3(d->site_xmat + 9 * ft.site), parent_on_child_at_site_in_world);
     truth.ft[i] = FtReadingFromParentOnChild(parent_on_child_in_site, ft.direction);
   }
+}
+
+}  // namespace
+
+void ExtractGroundTruth(const mjModel* m, const mjData* d, const RobotLayout& layout,
+                        const std::vector<ResolvedPush>& active_pushes, const mjtNum* qpos_at_t,
+                        const mjtNum* qvel_at_t, TruthFrame& truth) {
+  ExtractState(d, layout, qpos_at_t, qvel_at_t, truth);
+  ExtractImu(m, d, layout, truth);
+  ExtractContacts(m, d, layout, truth);
+  ExtractExternalWrenches(m, d, layout, active_pushes, truth);
+  ExtractInternalWrenches(m, d, layout, truth);
 }
 
 }  // namespace forcesim::sim

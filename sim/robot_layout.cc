@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <limits>
 
 #include "sim/files.h"
@@ -55,14 +56,12 @@ int RobotLayout::FindForceTorqueSensor(const std::string& name) const {
   return -1;
 }
 
-RobotLayout DiscoverRobotLayout(const mjModel* m, const std::string& scene_file) {
-  RobotLayout layout;
-  layout.scene_file = scene_file;
-  layout.timestep = m->opt.timestep;
-  for (int k = 0; k < m->nkey; ++k) layout.keyframe_names.push_back(Name(m, mjOBJ_KEY, k));
-  auto fail = [&](const std::string& what) -> void { throw SimError(scene_file + ": " + what); };
+namespace {
 
-  // The IMU: the one gyro, with an accelerometer on the same site.
+using Fail = std::function<void(const std::string&)>;
+
+// The IMU: the one gyro, with an accelerometer on the same site.
+void FindImu(const mjModel* m, const Fail& fail, RobotLayout& layout) {
   for (int s = 0; s < m->nsensor; ++s) {
     if (m->sensor_type[s] != mjSENS_GYRO) continue;
     if (layout.imu.site >= 0) fail("<sensor>: expected exactly one <gyro> (the head IMU), found several");
@@ -83,8 +82,10 @@ RobotLayout DiscoverRobotLayout(const mjModel* m, const std::string& scene_file)
     fail("<sensor>: expected an <accelerometer> on IMU site '" + layout.imu.site_name + "'");
   if (layout.imu.angular_acceleration_world_adr < 0)
     fail("<sensor>: expected a <frameangacc objtype=\"site\" objname=\"" + layout.imu.site_name + "\">");
+}
 
-  // The robot's tree: bodies below the top-level ancestor of the IMU body.
+// The robot's tree: bodies below the top-level ancestor of the IMU body.
+void FindLinks(const mjModel* m, RobotLayout& layout) {
   layout.root_body = m->body_rootid[layout.imu.body];
   layout.body_to_link.assign(m->nbody, -1);
   for (int b = 1; b < m->nbody; ++b) {
@@ -93,8 +94,10 @@ RobotLayout DiscoverRobotLayout(const mjModel* m, const std::string& scene_file)
     layout.link_names.push_back(Name(m, mjOBJ_BODY, b));
     layout.link_body.push_back(b);
   }
+}
 
-  // Joints: an optional free joint on the root, then hinges.
+// Joints: an optional free joint on the root, then hinges.
+void FindJoints(const mjModel* m, const Fail& fail, RobotLayout& layout) {
   for (int j = 0; j < m->njnt; ++j) {
     const int body = m->jnt_bodyid[j];
     if (layout.body_to_link[body] < 0) continue;
@@ -116,8 +119,10 @@ RobotLayout DiscoverRobotLayout(const mjModel* m, const std::string& scene_file)
     layout.joint_effort_limit.push_back(std::numeric_limits<double>::infinity());
   }
   if (layout.joint_names.empty()) fail("expected hinge joints on the robot, found none");
+}
 
-  // One motor per joint, acting on the joint directly.
+// One motor per joint, acting on the joint directly.
+void FindMotors(const mjModel* m, const Fail& fail, RobotLayout& layout) {
   for (int a = 0; a < m->nu; ++a) {
     if (m->actuator_trntype[a] != mjTRN_JOINT) continue;
     const int j = m->actuator_trnid[2 * a];
@@ -132,8 +137,10 @@ RobotLayout DiscoverRobotLayout(const mjModel* m, const std::string& scene_file)
   }
   for (int k = 0; k < layout.num_joints(); ++k)
     if (layout.joint_actuator[k] < 0) fail("<actuator>: expected a <motor joint=\"" + layout.joint_names[k] + "\">");
+}
 
-  // F/T sensors: <ft>_force and <ft>_torque on one site, direction in custom text.
+// F/T sensors: <ft>_force and <ft>_torque on one site, direction in custom text.
+void FindForceTorqueSensors(const mjModel* m, const Fail& fail, RobotLayout& layout) {
   for (int s = 0; s < m->nsensor; ++s) {
     if (m->sensor_type[s] != mjSENS_FORCE) continue;
     const std::string force_name = Name(m, mjOBJ_SENSOR, s);
@@ -159,6 +166,21 @@ RobotLayout DiscoverRobotLayout(const mjModel* m, const std::string& scene_file)
     if (layout.body_to_link[ft.body] < 0) fail("F/T sensor '" + ft.name + "': its site is not on the robot");
     layout.ft.push_back(ft);
   }
+}
+
+}  // namespace
+
+RobotLayout DiscoverRobotLayout(const mjModel* m, const std::string& scene_file) {
+  RobotLayout layout;
+  layout.scene_file = scene_file;
+  layout.timestep = m->opt.timestep;
+  for (int k = 0; k < m->nkey; ++k) layout.keyframe_names.push_back(Name(m, mjOBJ_KEY, k));
+  const Fail fail = [&](const std::string& what) { throw SimError(scene_file + ": " + what); };
+  FindImu(m, fail, layout);
+  FindLinks(m, layout);
+  FindJoints(m, fail, layout);
+  FindMotors(m, fail, layout);
+  FindForceTorqueSensors(m, fail, layout);
   return layout;
 }
 
