@@ -30,7 +30,7 @@ target_link_libraries(forcesim_estimator PUBLIC Eigen3::Eigen PRIVATE ${urdfdom_
 # <math.h> declares them only under -ffast-math, given to that one loop.
 # FORCESIM_PORTABLE_MATH=ON turns this and the x86-64-v3 clones (estimator/tick_clones.h) off:
 # scalar sin and cos, baseline code, so that estimates do not depend on the processor's
-# instruction set in their last bits (a slower tick: see README, Benchmarks).
+# instruction set in their last bits (a slower tick: see benchmarks/README.md).
 option(FORCESIM_PORTABLE_MATH "Estimator without libmvec sin/cos and x86-64-v3 clones" OFF)
 if(FORCESIM_PORTABLE_MATH)
   target_compile_definitions(forcesim_estimator PUBLIC FORCESIM_PORTABLE_MATH)

@@ -20,7 +20,7 @@ SensorNoiseSettings SensorNoiseSettings::Realistic() {
   // Strain-board F/T: AD7685 16-bit at 1 kHz (thesis Sect. 2.1.2); full scale per axis
   // (IIT's F/T sensor documentation: 1500 1500 2000 N, 35 35 25 N m); noise = the stated
   // effective resolution (0.25 N, 0.005 0.005 0.004 N m). Start-up offsets and drift: no
-  // figure exists for the 2010 sensors (assumed, README).
+  // figure exists for the 2010 sensors (assumed, scenarios/README.md).
   s.ft.bits = 16;
   s.ft.force_full_scale << 1500, 1500, 2000;
   s.ft.torque_full_scale << 35, 35, 25;

@@ -1,7 +1,7 @@
 // The simulator's ground truth for one instant, kept apart from the SensorFrame: it grades
 // estimates and is never an estimator input.
 //
-// Conventions (the one place they are written down; README "Frames and signs" repeats them):
+// Conventions (the one place they are written down; sim/README.md "Frames and signs" repeats them):
 //  - World frame W: z up, gravity (0, 0, -9.81). Units SI.
 //  - Internal wrench at a joint: exerted by the parent (proximal) link on the child (distal)
 //    link and everything beyond it, torque about the joint origin, expressed in the child

@@ -1,6 +1,6 @@
 # iCub's configuration as data: everything the estimator, the controllers, the runner and the
 # benchmarks need to know about this robot beyond its URDF and MJCF. Read by
-# scenarios/robot_config.cc; names are checked against the estimator's URDF when it loads.
+# models/robot_config/robot_config.cc; names are checked against the estimator's URDF when it loads.
 # Paths are relative to this file.
 name: icub
 
@@ -44,7 +44,7 @@ joint_groups:
 # Actuation (thesis Sect. 5.1): brushless motors and their transmissions to the joints.
 # Conventions (robots-configuration's *-mec.xml): q_j = M2J q_m with q_m the motor angles after
 # the gearbox; motor shaft angle = gear_ratio * q_m. Every movable joint is in one transmission.
-# Where a value has no source for that joint it says so; the README lists the same gaps.
+# Where a value has no source for that joint it says so; sim/README.md lists the same gaps.
 motor_types:
   # Shoulder motor 1 (shoulder pitch side): thesis Table 5.1, column M1. The thesis gives no
   # inductance or static friction: L and the static friction are iCubGenova01's shoulder motor

@@ -1,4 +1,4 @@
-# iCub's own logs -> the offline sensor log (scenarios/yarp_dumper_log.h): what each
+# iCub's own logs -> the offline sensor log (scenarios/offline/yarp_dumper_log.h): what each
 # yarpdatadumper folder under the log holds, for iCub's ports of 2011. Folder names are the ones
 # `yarpdatadumper --name /dump/<folder>` gives; rename them to match your dump.
 # Sources: icub-main dataDumper (data.log: packet id, time stamp, values), the iCub wiki's standard

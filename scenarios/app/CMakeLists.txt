@@ -10,5 +10,5 @@ target_link_libraries(forcesim_app
 
 add_executable(icub_forcesim_run main.cc)
 target_link_libraries(icub_forcesim_run PRIVATE forcesim::app)
-# where the README and the scripts run it from: build/scenarios/icub_forcesim_run
+# where the manuals and the scripts run it from: build/scenarios/icub_forcesim_run
 set_target_properties(icub_forcesim_run PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/scenarios)

@@ -161,7 +161,7 @@ void AddOfflineCommand(CLI::App& app, OfflineArguments& a) {
 
 void AddSweepCommand(CLI::App& app, const std::string& name, const std::string& description, SweepArguments& a) {
   CLI::App* sweep = app.add_subcommand(name, description);
-  sweep->add_option("sweep", a.file, "sweep YAML file (see scenarios/README.md, 'Sweeps')")
+  sweep->add_option("sweep", a.file, "sweep YAML file (its format: scenarios/EXPERIMENTS.md, 'Sweeps')")
       ->required()
       ->check(CLI::ExistingFile);
   sweep->add_option("-o,--output", a.output, "folder of the sweep's runs (default: the sweep file's output)");

@@ -78,7 +78,7 @@ struct EstimatorScenarioSettings {
   bool fixed_base_kinematics = false;  // kinematics from the fixed base instead of the head IMU
   std::string urdf;                    // the estimator's model (default: the robot configuration's)
   double period = 1e-3;                // [s] between updates, a multiple of the scene's timestep
-  // Model errors of the estimator's URDF (scenarios/model_errors.h): link -> factor on its mass
+  // Model errors of the estimator's URDF (scenarios/session/model_errors.h): link -> factor on its mass
   // (and inertia), link -> shift of its COM in the link frame [m], link -> factor on its inertia.
   std::vector<std::pair<std::string, double>> mass_scale;
   std::vector<std::pair<std::string, Eigen::Vector3d>> com_shift;
@@ -107,7 +107,7 @@ struct OutputSettings {
   bool csv = true;
   int csv_every_ticks = 1;  // 1: every 1 ms tick
   // Per sub-graph external force against the truth by the skin's contact count
-  // (scenarios/observers/limb_contact_observer.h: limb_contacts.csv, a table, a plot).
+  // (scenarios/observers/experiments/limb_contact_observer.h: limb_contacts.csv, a table, a plot).
   bool limb_contacts = false;
   VideoSettings video;
 };

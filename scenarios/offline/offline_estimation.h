@@ -1,5 +1,5 @@
 // The estimator on a recorded sensor log: the runner's sensors.csv (and skin.csv) format, from
-// the simulator or from any other source, the real robot included. See README "Sensor log format".
+// the simulator or from any other source, the real robot included. See scenarios/offline/README.md.
 #pragma once
 
 #include <atomic>

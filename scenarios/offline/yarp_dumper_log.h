@@ -30,7 +30,7 @@ struct YarpLogConversion {
 std::string DefaultYarpMappingFile();
 
 // Reads the folders under log_dir named by mapping_file and writes output_csv in the format of
-// sensors.csv (README "Sensor log format"). Throws std::runtime_error naming the file, line and
+// sensors.csv (scenarios/offline/README.md). Throws std::runtime_error naming the file, line and
 // field: a missing folder or data.log, a line with too few values, a non-number or non-finite value,
 // time stamps that do not increase, an unknown unit.
 YarpLogConversion ConvertYarpDumperLog(const std::string& log_dir, const std::string& mapping_file,

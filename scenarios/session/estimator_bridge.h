@@ -1,6 +1,6 @@
 // Wires the simulator's streams to the estimator by name: the SensorFrame (what the robot has)
 // becomes the estimator's EogMeasurements; the TruthFrame is only used to grade. The robot's
-// estimator options come from its configuration (scenarios/robot_config.h).
+// estimator options come from its configuration (models/robot_config/robot_config.h).
 #pragma once
 
 #include <string>

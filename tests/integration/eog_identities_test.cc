@@ -259,7 +259,7 @@ TEST(EogIdentities, MassErrorBeyondASensorShowsInThatLimbsPrediction) {
   }
 }
 
-// A scenario's model errors (scenarios/model_errors.h) in a static pose: the forearm's COM moved
+// A scenario's model errors (scenarios/session/model_errors.h) in a static pose: the forearm's COM moved
 // 5 mm leaves every predicted force exact and turns the left arm's predicted moment by exactly
 // the shift times the forearm's weight, R_sensor^T ((R_forearm dc) x m g); its inertia scaled
 // changes nothing (nothing rotates); its mass scaled by 1.1 adds 10 % of its weight.

@@ -121,12 +121,12 @@ TEST(EogNoise, PushAtTheHandIsRecoveredWithThePredictionsAccuracy) {
 
 // Table 4.1 on the thesis' hardware, as shipped (scenarios/yoga_realistic.yaml: noise realistic,
 // the observer every 10 ms, its start-up offset calibration): the seeded run's force and moment
-// sigma per limb within 5 % of the figures the README reports (measured 2026-12-17), the means
+// sigma per limb within 5 % of the figures scenarios/EXPERIMENTS.md reports (measured 2026-12-17), the means
 // near zero once the offsets are removed, and the offsets found to the noise of a 10-sample mean.
-TEST(EogNoise, ThesisHardwareGivesTheReadmesTable41) {
+TEST(EogNoise, ThesisHardwareGivesTheDocumentedTable41) {
   const RunSummary r = RunNamed(Yoga(), "yoga_realistic");
   std::cout << r.table;
-  // README, "The estimator": sigma fx fy fz mx my mz per sensor
+  // scenarios/EXPERIMENTS.md, "Table 4.1": sigma fx fy fz mx my mz per sensor
   const std::map<std::string, Vector6d> readme = {
       {"r_arm_ft", (Vector6d() << 0.320, 0.368, 0.262, 0.0361, 0.0317, 0.0103).finished()},
       {"l_arm_ft", (Vector6d() << 0.320, 0.359, 0.264, 0.0362, 0.0311, 0.0103).finished()},

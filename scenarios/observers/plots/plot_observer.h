@@ -1,6 +1,6 @@
-// Draws a run's PNG plots (scenarios/run_plots.h) once the run is over: the six joints whose
+// Draws a run's PNG plots (scenarios/observers/plots/run_plots.h) once the run is over: the six joints whose
 // true torque varies most and every sub-graph whose external wrench was graded. While the run
-// goes, it keeps the plotted series min/max-decimated (scenarios/plot_decimation.h) to about
+// goes, it keeps the plotted series min/max-decimated (scenarios/observers/plots/plot_decimation.h) to about
 // 2000 rows, so that gnuplot reads two small files instead of every CSV stream.
 #pragma once
 

@@ -4,7 +4,7 @@
 // measured position and torque (Fig. 5.6).
 //
 // Each Write*Plots() writes a gnuplot script (and the small data files it reads) and returns it
-// undrawn: DrawPlots() draws it at once, GnuplotJobs in the background (scenarios/gnuplot_jobs.h).
+// undrawn: DrawPlots() draws it at once, GnuplotJobs in the background (scenarios/observers/plots/gnuplot_jobs.h).
 // A script with no figure to draw has an empty `script`.
 #pragma once
 
@@ -24,7 +24,7 @@ struct PlotSelection {
 };
 
 // The series a run's plots draw, as the PlotObserver (and offline mode) gathers them into two
-// min/max decimators (scenarios/plot_decimation.h), estimator order. Every tick: per F/T sensor
+// min/max decimators (scenarios/observers/plots/plot_decimation.h), estimator order. Every tick: per F/T sensor
 // the measured force x, y, z [N, sensor frame], then per joint the true torque [N m] (NaN
 // offline). Every estimator update: per F/T sensor the predicted force, per joint the estimated
 // torque, then per sub-graph the true external force (NaN where not defined or offline) and the

@@ -1,4 +1,4 @@
-// Writes the sensor and truth streams of a run as CSV (see README "Run output" for every
+// Writes the sensor and truth streams of a run as CSV (see scenarios/OUTPUTS.md for every
 // column's quantity, unit, frame and direction).
 #pragma once
 
