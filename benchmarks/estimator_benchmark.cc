@@ -94,6 +94,13 @@ struct Testbed {
   Eigen::Vector3d gravity_in_root = Eigen::Vector3d::Zero();
 
   Testbed();
+
+ private:
+  void CheckTheModelsAgree();
+  void SetRandomStateWithPushes();
+  void FillEstimatorInput();
+  void SetUpMujoco(const std::vector<mjtNum>& qpos_at_t, const std::vector<mjtNum>& qvel_at_t);
+  void SetUpKdl();
 };
 
 // Joint name -> KDL q index, for the movable joints of `tree`.
@@ -107,16 +114,24 @@ std::map<std::string, int> KdlJointIndices(const KDL::Tree& tree) {
 }
 
 Testbed::Testbed() {
-  const forcesim::sim::RobotLayout& layout = sim.layout();
+  CheckTheModelsAgree();
   const mjModel* m = sim.model();
+  const mjData* d = sim.data();
+  SetRandomStateWithPushes();
+  const std::vector<mjtNum> qpos_at_t(d->qpos, d->qpos + m->nq), qvel_at_t(d->qvel, d->qvel + m->nv);
+  sim.Tick();  // the frames describe t; d now holds qpos, qvel of t + h and qacc of t
+  if (sim.data()->ncon != 0) Fail("the random state has contacts");
+  FillEstimatorInput();
+  SetUpMujoco(qpos_at_t, qvel_at_t);
+  SetUpKdl();
+}
+
+// The same robot in both models; the pushed links cover the five sub-graphs.
+void Testbed::CheckTheModelsAgree() {
+  const forcesim::sim::RobotLayout& layout = sim.layout();
   if (model.num_joints() != kNumJoints || layout.num_joints() != kNumJoints || model.subgraphs().size() != 5)
     Fail("expected 32 joints and 5 sub-graphs in both models");
   for (const auto& j : model.joint_names()) sim_joint_of.push_back(layout.FindJoint(j));
-  std::vector<int> sim_ft_of, est_link_of;
-  for (const auto& s : model.ft_sensors()) sim_ft_of.push_back(layout.FindForceTorqueSensor(s.name));
-  for (const auto& l : layout.link_names) est_link_of.push_back(model.FindLink(l));
-
-  // The pushed links must cover the five sub-graphs.
   std::vector<bool> covered(model.subgraphs().size(), false);
   for (const auto& name : kPushedLinks) {
     const int l = model.FindLink(name);
@@ -124,20 +139,24 @@ Testbed::Testbed() {
     covered[model.nodes()[model.link_frames()[l].node].subgraph] = true;
   }
   if (std::count(covered.begin(), covered.end(), true) != 5) Fail("the pushed links do not cover the 5 sub-graphs");
+}
 
-  // Random state without self-contact (as the exactness tests).
+// Random state without self-contact (as the exactness tests), one push per sub-graph.
+void Testbed::SetRandomStateWithPushes() {
   std::mt19937_64 rng(2024);
   std::uniform_real_distribution<double> u(-1, 1);
   forcesim::test_support::SetRandomState(sim, rng);
   forcesim::test_support::CommandRandomTorques(sim, rng);
   sim.ClearPushes();
   for (const auto& name : kPushedLinks) sim.AddPush(forcesim::test_support::RandomPush(name, rng, sim.time()));
-  const mjData* d = sim.data();
-  const std::vector<mjtNum> qpos_at_t(d->qpos, d->qpos + m->nq), qvel_at_t(d->qvel, d->qvel + m->nv);
-  sim.Tick();  // the frames describe t; d now holds qpos, qvel of t + h and qacc of t
-  if (sim.data()->ncon != 0) Fail("the random state has contacts");
+}
 
-  // Estimator inputs, once (oracle dq, ddq from the truth).
+// Estimator inputs, once (oracle dq, ddq from the truth).
+void Testbed::FillEstimatorInput() {
+  const forcesim::sim::RobotLayout& layout = sim.layout();
+  std::vector<int> sim_ft_of, est_link_of;
+  for (const auto& s : model.ft_sensors()) sim_ft_of.push_back(layout.FindForceTorqueSensor(s.name));
+  for (const auto& l : layout.link_names) est_link_of.push_back(model.FindLink(l));
   const forcesim::sim::SensorFrame& s = sim.sensors();
   const forcesim::sim::TruthFrame& t = sim.truth();
   for (int j = 0; j < kNumJoints; ++j) {
@@ -152,15 +171,23 @@ Testbed::Testbed() {
   measurements.contacts.clear();
   for (const auto& c : s.skin) measurements.contacts.push_back({est_link_of[c.link], c.centroid_in_link});
   if (measurements.contacts.size() != kPushedLinks.size()) Fail("the skin does not report the 5 pushes");
+}
 
-  // MuJoCo state at t: a copy of the simulator's data with qpos, qvel of t (qacc is of t).
+// MuJoCo state at t: a copy of the simulator's data with qpos, qvel of t (qacc is of t).
+void Testbed::SetUpMujoco(const std::vector<mjtNum>& qpos_at_t, const std::vector<mjtNum>& qvel_at_t) {
+  const mjModel* m = sim.model();
   mj.reset(mj_copyData(nullptr, m, sim.data()));
   std::copy(qpos_at_t.begin(), qpos_at_t.end(), mj->qpos);
   std::copy(qvel_at_t.begin(), qvel_at_t.end(), mj->qvel);
   mj_kinematics(m, mj.get());
   rne_result.assign(m->nv, 0);
+}
 
-  // KDL tree from the same URDF through urdfdom and kdl_parser.
+// KDL tree from the same URDF through urdfdom and kdl_parser, at the state and pushes of t.
+void Testbed::SetUpKdl() {
+  const forcesim::sim::RobotLayout& layout = sim.layout();
+  const mjModel* m = sim.model();
+  const forcesim::sim::TruthFrame& t = sim.truth();
   const urdf::ModelInterfaceSharedPtr urdf_model = urdf::parseURDFFile(kUrdf);
   if (!urdf_model) Fail("urdfdom cannot parse " + kUrdf);
   if (!kdl_parser::treeFromUrdfModel(*urdf_model, tree)) Fail("kdl_parser cannot build a tree from " + kUrdf);

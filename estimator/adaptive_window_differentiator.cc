@@ -165,6 +165,8 @@ void AdaptiveWindowDifferentiator::LoadWindow(int channel, int n) {
 
 // Inlined into the two loops below, so that each compiles it for its own processor: a 32-byte
 // vector on SSE2 alone would be split into 64-bit integer pieces.
+// Kept whole: its lane vectors may not cross a call (a 32-byte argument or result changes the
+// baseline ABI), so the sums, the search and its lambdas stay in one always-inline body.
 template <int kWidth>
 __attribute__((always_inline)) inline void AdaptiveWindowDifferentiator::UpdateLanesIcub(int first_channel) {
   constexpr int kLanes = kWidth;

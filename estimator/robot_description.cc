@@ -289,12 +289,12 @@ double RobotDescription::MassBeyond(int joint) const {
   return mass;
 }
 
-RobotDescription LoadRobotDescription(const std::string& file, MassPropertyCheck check) {
-  const std::string text = ReadUrdfText(file);
-  // tinyxml2 first: it refuses what TinyXML 1 would recurse into without bound (elements nested
-  // over 100 deep) and files that TinyXML 1 accepts with control characters; the F/T sensors are
-  // read from its tree.
-  tinyxml2::XMLDocument xml;
+namespace {
+
+// urdfdom's model of the text, after tinyxml2 has checked it (tinyxml2 first: it refuses what
+// TinyXML 1 would recurse into without bound, elements nested over 100 deep, and files that
+// TinyXML 1 accepts with control characters; the F/T sensors are read from its tree).
+urdf::ModelInterfaceSharedPtr ParseUrdf(const std::string& file, const std::string& text, tinyxml2::XMLDocument& xml) {
   if (xml.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS)
     Fail(file, "<robot>", std::string("not a valid URDF (XML error: ") + xml.ErrorStr() + ")");
   RejectPrintfDirectivesUrdfdomWouldFormat(file, text);
@@ -303,13 +303,12 @@ RobotDescription LoadRobotDescription(const std::string& file, MassPropertyCheck
   const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(text);
   console_bridge::restorePreviousOutputHandler();
   if (!model) Fail(file, "<robot>", "not a valid URDF (urdfdom: " + handler.messages() + ")");
+  return model;
+}
 
-  RobotDescription robot;
-  robot.source_file = file;
-  robot.name = model->getName();
-
-  // Links, in a depth-first order from the root so that parents precede children.
-  const urdf::LinkConstSharedPtr root = model->getRoot();
+// Links, in a depth-first order from the root so that parents precede children.
+std::vector<urdf::LinkConstSharedPtr> LinksParentsFirst(const std::string& file, const urdf::ModelInterface& model) {
+  const urdf::LinkConstSharedPtr root = model.getRoot();
   if (!root) Fail(file, "<robot>", "expected exactly one root link");
   std::vector<urdf::LinkConstSharedPtr> order{root};
   for (size_t i = 0; i < order.size(); ++i) {
@@ -317,80 +316,99 @@ RobotDescription LoadRobotDescription(const std::string& file, MassPropertyCheck
     std::sort(children.begin(), children.end(), [](const auto& a, const auto& b) { return a->name < b->name; });
     order.insert(order.begin() + static_cast<long>(i) + 1, children.begin(), children.end());
   }
-  std::map<std::string, urdf::LinkSharedPtr> all_links = model->links_;
-  if (order.size() != all_links.size()) Fail(file, "<robot>", "expected one connected tree of links");
+  if (order.size() != model.links_.size()) Fail(file, "<robot>", "expected one connected tree of links");
+  return order;
+}
 
-  for (const auto& urdf_link : order) {
-    LinkDescription link;
-    link.name = urdf_link->name;
-    if (urdf_link->inertial) {
-      const urdf::Inertial& in = *urdf_link->inertial;
-      const Eigen::Isometry3d X_link_inertial = ToIsometry(in.origin);
-      Eigen::Matrix3d I_inertial;
-      I_inertial << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
-      link.mass = in.mass;
-      link.com_in_link = X_link_inertial.translation();
-      link.inertia_about_com_in_link = X_link_inertial.linear() * I_inertial * X_link_inertial.linear().transpose();
-    }
-    CheckMassProperties(file, link, check);
-    for (const auto& v : urdf_link->visual_array) {
-      GeometryDescription g = ToGeometry(file, "link '" + link.name + "' <visual>", v->origin, v->geometry);
-      if (v->material) g.rgba << v->material->color.r, v->material->color.g, v->material->color.b, v->material->color.a;
-      link.visuals.push_back(g);
-    }
-    for (const auto& c : urdf_link->collision_array)
-      link.collisions.push_back(ToGeometry(file, "link '" + link.name + "' <collision>", c->origin, c->geometry));
-    robot.links.push_back(link);
+LinkDescription ToLink(const std::string& file, const urdf::Link& urdf_link, MassPropertyCheck check) {
+  LinkDescription link;
+  link.name = urdf_link.name;
+  if (urdf_link.inertial) {
+    const urdf::Inertial& in = *urdf_link.inertial;
+    const Eigen::Isometry3d X_link_inertial = ToIsometry(in.origin);
+    Eigen::Matrix3d I_inertial;
+    I_inertial << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+    link.mass = in.mass;
+    link.com_in_link = X_link_inertial.translation();
+    link.inertia_about_com_in_link = X_link_inertial.linear() * I_inertial * X_link_inertial.linear().transpose();
   }
-  robot.root_link = 0;
+  CheckMassProperties(file, link, check);
+  for (const auto& v : urdf_link.visual_array) {
+    GeometryDescription g = ToGeometry(file, "link '" + link.name + "' <visual>", v->origin, v->geometry);
+    if (v->material) g.rgba << v->material->color.r, v->material->color.g, v->material->color.b, v->material->color.a;
+    link.visuals.push_back(g);
+  }
+  for (const auto& c : urdf_link.collision_array)
+    link.collisions.push_back(ToGeometry(file, "link '" + link.name + "' <collision>", c->origin, c->geometry));
+  return link;
+}
 
+// The joint's axis, damping, friction and limits (movable joints only).
+void ReadJointAxisAndLimits(const std::string& file, const std::string& element, const urdf::Joint& uj,
+                            JointDescription& joint) {
+  joint.axis_in_child << uj.axis.x, uj.axis.y, uj.axis.z;
+  if (!joint.axis_in_child.allFinite() || joint.axis_in_child.norm() < 1e-9)
+    Fail(file, element + " <axis>", "expected a non-zero axis");
+  joint.axis_in_child.normalize();
+  if (uj.dynamics) {
+    joint.damping = uj.dynamics->damping;
+    joint.friction = uj.dynamics->friction;
+  }
+  if (uj.limits) {
+    joint.effort = uj.limits->effort;
+    joint.velocity = uj.limits->velocity;
+    if (joint.type == JointDescription::Type::kRevolute) {
+      joint.has_position_limits = true;
+      joint.lower = uj.limits->lower;
+      joint.upper = uj.limits->upper;
+      if (!(joint.lower <= joint.upper)) Fail(file, element + " <limit>", "expected lower <= upper");
+    }
+  }
+}
+
+JointDescription ToJoint(const std::string& file, const urdf::Joint& uj, const RobotDescription& robot) {
+  JointDescription joint;
+  joint.name = uj.name;
+  const std::string element = "joint '" + joint.name + "'";
+  switch (uj.type) {
+    case urdf::Joint::REVOLUTE:
+      joint.type = JointDescription::Type::kRevolute;
+      break;
+    case urdf::Joint::CONTINUOUS:
+      joint.type = JointDescription::Type::kContinuous;
+      break;
+    case urdf::Joint::FIXED:
+      joint.type = JointDescription::Type::kFixed;
+      break;
+    default:
+      Fail(file, element, "unsupported joint type; expected revolute, continuous or fixed");
+  }
+  joint.parent_link = robot.FindLink(uj.parent_link_name);
+  joint.child_link = robot.FindLink(uj.child_link_name);
+  joint.X_parent_child = ToIsometry(uj.parent_to_joint_origin_transform);
+  if (joint.movable()) ReadJointAxisAndLimits(file, element, uj, joint);
+  return joint;
+}
+
+}  // namespace
+
+RobotDescription LoadRobotDescription(const std::string& file, MassPropertyCheck check) {
+  const std::string text = ReadUrdfText(file);
+  tinyxml2::XMLDocument xml;
+  const urdf::ModelInterfaceSharedPtr model = ParseUrdf(file, text, xml);
+  RobotDescription robot;
+  robot.source_file = file;
+  robot.name = model->getName();
+  const std::vector<urdf::LinkConstSharedPtr> order = LinksParentsFirst(file, *model);
+  for (const auto& urdf_link : order) robot.links.push_back(ToLink(file, *urdf_link, check));
+  robot.root_link = 0;
   // Joints, in the order of their child links.
   for (size_t i = 1; i < order.size(); ++i) {
-    const urdf::JointConstSharedPtr& uj = order[i]->parent_joint;
-    JointDescription joint;
-    joint.name = uj->name;
-    const std::string element = "joint '" + joint.name + "'";
-    switch (uj->type) {
-      case urdf::Joint::REVOLUTE:
-        joint.type = JointDescription::Type::kRevolute;
-        break;
-      case urdf::Joint::CONTINUOUS:
-        joint.type = JointDescription::Type::kContinuous;
-        break;
-      case urdf::Joint::FIXED:
-        joint.type = JointDescription::Type::kFixed;
-        break;
-      default:
-        Fail(file, element, "unsupported joint type; expected revolute, continuous or fixed");
-    }
-    joint.parent_link = robot.FindLink(uj->parent_link_name);
-    joint.child_link = robot.FindLink(uj->child_link_name);
-    joint.X_parent_child = ToIsometry(uj->parent_to_joint_origin_transform);
-    if (joint.movable()) {
-      joint.axis_in_child << uj->axis.x, uj->axis.y, uj->axis.z;
-      if (!joint.axis_in_child.allFinite() || joint.axis_in_child.norm() < 1e-9)
-        Fail(file, element + " <axis>", "expected a non-zero axis");
-      joint.axis_in_child.normalize();
-      if (uj->dynamics) {
-        joint.damping = uj->dynamics->damping;
-        joint.friction = uj->dynamics->friction;
-      }
-      if (uj->limits) {
-        joint.effort = uj->limits->effort;
-        joint.velocity = uj->limits->velocity;
-        if (joint.type == JointDescription::Type::kRevolute) {
-          joint.has_position_limits = true;
-          joint.lower = uj->limits->lower;
-          joint.upper = uj->limits->upper;
-          if (!(joint.lower <= joint.upper)) Fail(file, element + " <limit>", "expected lower <= upper");
-        }
-      }
-    }
-    robot.joints.push_back(joint);
+    robot.joints.push_back(ToJoint(file, *order[i]->parent_joint, robot));
+    const JointDescription& joint = robot.joints.back();
     robot.links[joint.child_link].parent_joint = static_cast<int>(robot.joints.size()) - 1;
     robot.links[joint.parent_link].child_joints.push_back(static_cast<int>(robot.joints.size()) - 1);
   }
-
   ParseForceTorqueSensors(file, xml, robot);
   return robot;
 }

@@ -17,47 +17,58 @@ MotorPlant::MotorPlant(mjModel* m, const RobotLayout& layout, const ActuationPar
       }()) {
   const int n_motors = transmission_.num_motors();
   const int n_joints = layout.num_joints();
-  auto fail = [&](const std::string& what) { throw SimError(layout.scene_file + ": motors: " + what); };
+  const Fail fail = [&](const std::string& what) { throw SimError(layout.scene_file + ": motors: " + what); };
   for (int k = 0; k < n_motors; ++k) {
     motors_.push_back(parameters.motors[transmission_.motor_parameters_index()[k]]);
     motor_names_.push_back(motors_.back().name);
   }
   joint_qpos_ = layout.joint_qpos_adr;
   joint_dof_ = layout.joint_dof_adr;
+  for (int k = 0; k < n_motors; ++k) actuator_.push_back(BindMotorTendon(m, layout, k, fail));
+  AddReflectedRotorInertia(m, layout, fail);
+  duty_ = voltage_ = back_emf_ = current_ = current_start_ = current_mean_ = shaft_torque_ =
+      Eigen::VectorXd::Zero(n_motors);
+  shaft_angle_ = shaft_speed_ = Eigen::VectorXd::Zero(n_motors);
+  q_ = dq_ = Eigen::VectorXd::Zero(n_joints);
+}
 
-  // One tendon and one motor on it per motor, with G's coefficients.
+// Motor k's tendon and the motor on it: G's coefficients checked, the plant's own friction set.
+int MotorPlant::BindMotorTendon(mjModel* m, const RobotLayout& layout, int k, const Fail& fail) {
+  const int n_joints = layout.num_joints();
   const Eigen::MatrixXd& G = transmission_.joint_to_motor();
-  for (int k = 0; k < n_motors; ++k) {
-    const std::string& name = motor_names_[k];
-    const int tendon = mj_name2id(m, mjOBJ_TENDON, name.c_str());
-    if (tendon < 0) fail("no <fixed name=\"" + name + "\"> tendon for motor '" + name + "' (regenerate the MJCF)");
-    const int actuator = mj_name2id(m, mjOBJ_ACTUATOR, name.c_str());
-    if (actuator < 0 || m->actuator_trntype[actuator] != mjTRN_TENDON || m->actuator_trnid[2 * actuator] != tendon)
-      fail("no <motor name=\"" + name + "\" tendon=\"" + name + "\"> actuator");
-    // the actuator must pass the shaft torque through unchanged: a plain motor, gear 1, no limits
-    if (m->actuator_gear[6 * actuator] != 1 || m->actuator_gainprm[mjNGAIN * actuator] != 1 ||
-        m->actuator_biasprm[mjNBIAS * actuator] != 0 || m->actuator_biasprm[mjNBIAS * actuator + 1] != 0 ||
-        m->actuator_biasprm[mjNBIAS * actuator + 2] != 0 || m->actuator_ctrllimited[actuator] ||
-        m->actuator_forcelimited[actuator] || m->actuator_dyntype[actuator] != mjDYN_NONE)
-      fail("motor '" + name + "': expected a plain <motor> with gear 1 and no control or force limits");
-    Eigen::VectorXd coefficients = Eigen::VectorXd::Zero(n_joints);
-    for (int w = m->tendon_adr[tendon]; w < m->tendon_adr[tendon] + m->tendon_num[tendon]; ++w) {
-      if (m->wrap_type[w] != mjWRAP_JOINT) fail("tendon '" + name + "': expected a fixed tendon of joints");
-      int k_joint = -1;
-      for (int j = 0; j < n_joints; ++j)
-        if (layout.joint_id[j] == m->wrap_objid[w]) k_joint = j;
-      if (k_joint < 0) fail("tendon '" + name + "' spans a joint that is not the robot's");
-      coefficients(k_joint) = m->wrap_prm[w];
-    }
-    if ((coefficients.transpose() - G.row(k)).cwiseAbs().maxCoeff() > 1e-9 * (1 + G.row(k).cwiseAbs().maxCoeff()))
-      fail("tendon '" + name + "': its coefficients are not the robot configuration's G row (regenerate the MJCF)");
-    // the plant's own friction
-    m->tendon_damping[tendon] = motors_[k].viscous_friction;
-    m->tendon_frictionloss[tendon] = motors_[k].static_friction;
-    actuator_.push_back(actuator);
+  const std::string& name = motor_names_[k];
+  const int tendon = mj_name2id(m, mjOBJ_TENDON, name.c_str());
+  if (tendon < 0) fail("no <fixed name=\"" + name + "\"> tendon for motor '" + name + "' (regenerate the MJCF)");
+  const int actuator = mj_name2id(m, mjOBJ_ACTUATOR, name.c_str());
+  if (actuator < 0 || m->actuator_trntype[actuator] != mjTRN_TENDON || m->actuator_trnid[2 * actuator] != tendon)
+    fail("no <motor name=\"" + name + "\" tendon=\"" + name + "\"> actuator");
+  // the actuator must pass the shaft torque through unchanged: a plain motor, gear 1, no limits
+  if (m->actuator_gear[6 * actuator] != 1 || m->actuator_gainprm[mjNGAIN * actuator] != 1 ||
+      m->actuator_biasprm[mjNBIAS * actuator] != 0 || m->actuator_biasprm[mjNBIAS * actuator + 1] != 0 ||
+      m->actuator_biasprm[mjNBIAS * actuator + 2] != 0 || m->actuator_ctrllimited[actuator] ||
+      m->actuator_forcelimited[actuator] || m->actuator_dyntype[actuator] != mjDYN_NONE)
+    fail("motor '" + name + "': expected a plain <motor> with gear 1 and no control or force limits");
+  Eigen::VectorXd coefficients = Eigen::VectorXd::Zero(n_joints);
+  for (int w = m->tendon_adr[tendon]; w < m->tendon_adr[tendon] + m->tendon_num[tendon]; ++w) {
+    if (m->wrap_type[w] != mjWRAP_JOINT) fail("tendon '" + name + "': expected a fixed tendon of joints");
+    int k_joint = -1;
+    for (int j = 0; j < n_joints; ++j)
+      if (layout.joint_id[j] == m->wrap_objid[w]) k_joint = j;
+    if (k_joint < 0) fail("tendon '" + name + "' spans a joint that is not the robot's");
+    coefficients(k_joint) = m->wrap_prm[w];
   }
+  if ((coefficients.transpose() - G.row(k)).cwiseAbs().maxCoeff() > 1e-9 * (1 + G.row(k).cwiseAbs().maxCoeff()))
+    fail("tendon '" + name + "': its coefficients are not the robot configuration's G row (regenerate the MJCF)");
+  // the plant's own friction
+  m->tendon_damping[tendon] = motors_[k].viscous_friction;
+  m->tendon_frictionloss[tendon] = motors_[k].static_friction;
+  return actuator;
+}
 
-  // Reflected rotor inertia: the diagonal as armature, the off-diagonal into qM each step.
+// Reflected rotor inertia: the diagonal as armature, the off-diagonal into qM each step.
+void MotorPlant::AddReflectedRotorInertia(mjModel* m, const RobotLayout& layout, const Fail& fail) {
+  const int n_motors = transmission_.num_motors();
+  const int n_joints = layout.num_joints();
   Eigen::VectorXd rotor_inertia(n_motors);
   for (int k = 0; k < n_motors; ++k) rotor_inertia(k) = motors_[k].rotor_inertia;
   const Eigen::MatrixXd I_r = transmission_.ReflectedDiagonal(rotor_inertia);
@@ -84,11 +95,6 @@ MotorPlant::MotorPlant(mjModel* m, const RobotLayout& layout, const ActuationPar
       off_diagonal_.push_back({address, I_r(a, b)});
     }
   }
-
-  duty_ = voltage_ = back_emf_ = current_ = current_start_ = current_mean_ = shaft_torque_ =
-      Eigen::VectorXd::Zero(n_motors);
-  shaft_angle_ = shaft_speed_ = Eigen::VectorXd::Zero(n_motors);
-  q_ = dq_ = Eigen::VectorXd::Zero(n_joints);
 }
 
 void MotorPlant::Reset() {

@@ -15,6 +15,8 @@
 #include <mujoco/mujoco.h>
 
 #include <Eigen/Core>
+#include <functional>
+#include <string>
 #include <vector>
 
 #include "sim/actuation_parameters.h"
@@ -62,6 +64,9 @@ class MotorPlant {
   const Eigen::VectorXd& shaft_speed() const { return shaft_speed_; }
 
  private:
+  using Fail = std::function<void(const std::string&)>;  // throws SimError naming the scene
+  int BindMotorTendon(mjModel* m, const RobotLayout& layout, int motor, const Fail& fail);
+  void AddReflectedRotorInertia(mjModel* m, const RobotLayout& layout, const Fail& fail);
   struct OffDiagonal {
     int address;  // into qM
     double value;

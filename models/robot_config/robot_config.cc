@@ -49,12 +49,13 @@ Eigen::MatrixXd Matrix(Fields& f, const std::string& key, int n) {
   return m;
 }
 
-void ReadActuation(Fields& f, const std::string& path, const RobotDescription& description,
-                   sim::ActuationParameters& actuation) {
-  // Motor types: named parameter sets, each with its source.
+using MotorTypes = std::map<std::string, sim::BrushlessMotorParameters>;
+
+// Motor types: named parameter sets, each with its source.
+MotorTypes ReadMotorTypes(Fields& f, const std::string& path) {
   const YAML::Node types = f.Node("motor_types");
   if (!types || !types.IsMap()) f.Fail("motor_types", "expected a map: motor type -> parameters");
-  std::map<std::string, sim::BrushlessMotorParameters> type_of;
+  MotorTypes type_of;
   for (const auto& kv : types) {
     sim::BrushlessMotorParameters m;
     m.name = kv.first.as<std::string>();
@@ -73,15 +74,22 @@ void ReadActuation(Fields& f, const std::string& path, const RobotDescription& d
     p.RejectUnknown();
     type_of[m.name] = m;
   }
-  auto motor_of_type = [&](Fields& t, const std::string& key, const std::string& type, const std::string& name) {
-    const auto it = type_of.find(type);
-    if (it == type_of.end()) t.Fail(key, "motor type '" + type + "' has no parameters in motor_types");
-    sim::BrushlessMotorParameters m = it->second;
-    m.name = name;
-    actuation.motors.push_back(m);
-  };
+  return type_of;
+}
 
-  // Coupled transmissions: joints, one motor type per motor, M2J, gear ratios.
+// A motor named `name` with the parameters of `type`.
+void AddMotorOfType(const MotorTypes& type_of, Fields& t, const std::string& key, const std::string& type,
+                    const std::string& name, sim::ActuationParameters& actuation) {
+  const auto it = type_of.find(type);
+  if (it == type_of.end()) t.Fail(key, "motor type '" + type + "' has no parameters in motor_types");
+  sim::BrushlessMotorParameters m = it->second;
+  m.name = name;
+  actuation.motors.push_back(m);
+}
+
+// Coupled transmissions: joints, one motor type per motor, M2J, gear ratios.
+void ReadCoupledTransmissions(Fields& f, const std::string& path, const MotorTypes& type_of,
+                              sim::ActuationParameters& actuation) {
   const YAML::Node coupled = f.Node("transmissions");
   if (coupled && !coupled.IsSequence()) f.Fail("transmissions", "expected a list of transmissions");
   for (size_t i = 0; coupled && i < coupled.size(); ++i) {
@@ -95,7 +103,7 @@ void ReadActuation(Fields& f, const std::string& path, const RobotDescription& d
       t.Fail("motor_types", "expected one motor type per joint (" + std::to_string(n) + ")");
     for (int k = 0; k < n; ++k) {
       tr.motors.push_back(tr.name + "_m" + std::to_string(k));
-      motor_of_type(t, "motor_types", motor_types[k], tr.motors.back());
+      AddMotorOfType(type_of, t, "motor_types", motor_types[k], tr.motors.back(), actuation);
     }
     tr.motor_to_joint = Matrix(t, "motor_to_joint", n);
     const YAML::Node gears = t.Node("gear_ratio");
@@ -111,7 +119,11 @@ void ReadActuation(Fields& f, const std::string& path, const RobotDescription& d
     t.RejectUnknown();
     actuation.transmissions.push_back(tr);
   }
-  // One motor per joint: a list of {joints, motor_type, gear_ratio, source}.
+}
+
+// One motor per joint: a list of {joints, motor_type, gear_ratio, source}.
+void ReadSingleJointTransmissions(Fields& f, const std::string& path, const MotorTypes& type_of,
+                                  sim::ActuationParameters& actuation) {
   const YAML::Node single = f.Node("single_joint_transmissions");
   if (single && !single.IsSequence())
     f.Fail("single_joint_transmissions", "expected a list of {joints, motor_type, gear_ratio, source}");
@@ -127,13 +139,20 @@ void ReadActuation(Fields& f, const std::string& path, const RobotDescription& d
       tr.name = joint;
       tr.joints = {joint};
       tr.motors = {joint + "_motor"};
-      motor_of_type(t, "motor_type", type, tr.motors[0]);
+      AddMotorOfType(type_of, t, "motor_type", type, tr.motors[0], actuation);
       tr.motor_to_joint = Eigen::MatrixXd::Identity(1, 1);
       tr.gear_ratio = Eigen::VectorXd::Constant(1, gear);
       tr.source = source;
       actuation.transmissions.push_back(tr);
     }
   }
+}
+
+void ReadActuation(Fields& f, const std::string& path, const RobotDescription& description,
+                   sim::ActuationParameters& actuation) {
+  const MotorTypes type_of = ReadMotorTypes(f, path);
+  ReadCoupledTransmissions(f, path, type_of, actuation);
+  ReadSingleJointTransmissions(f, path, type_of, actuation);
   // The whole map must be valid on the URDF's joints: invertible couplings, each joint and
   // motor in one transmission.
   std::vector<std::string> joints;
@@ -146,9 +165,7 @@ void ReadActuation(Fields& f, const std::string& path, const RobotDescription& d
   }
 }
 
-}  // namespace
-
-RobotConfig LoadRobotConfig(const std::string& path) {
+YAML::Node ReadRobotYaml(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw InputError(path + ": file: cannot be opened; expected a robot configuration YAML file");
   std::stringstream text;
@@ -160,7 +177,73 @@ RobotConfig LoadRobotConfig(const std::string& path) {
     throw InputError(path + ": line " + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
   }
   if (!root || root.IsNull()) throw InputError(path + ": document: empty; expected a robot configuration map");
+  return root;
+}
 
+void NeedLink(const RobotDescription& description, const RobotConfig& r, Fields& fields, const std::string& key,
+              const std::string& link) {
+  if (description.FindLink(link) < 0) fields.Fail(key, "unknown link '" + link + "' in " + r.estimator_urdf);
+}
+
+void ReadFtSensorLabels(Fields& f, const std::string& path, const RobotDescription& description, RobotConfig& r) {
+  const YAML::Node sensors = f.Node("ft_sensors");
+  if (!sensors || !sensors.IsSequence()) f.Fail("ft_sensors", "expected a list of {sensor, limb}");
+  for (size_t i = 0; i < sensors.size(); ++i) {
+    Fields s(sensors[i], path, "ft_sensors[" + std::to_string(i) + "]");
+    RobotConfig::ForceTorqueSensorLabel label{s.String("sensor"), s.String("limb")};
+    if (description.FindForceTorqueSensor(label.sensor) < 0)
+      s.Fail("sensor", "unknown F/T sensor '" + label.sensor + "' in " + r.estimator_urdf);
+    s.RejectUnknown();
+    r.ft_sensors.push_back(label);
+  }
+}
+
+void ReadDefaultContacts(Fields& f, const std::string& path, const RobotDescription& description, RobotConfig& r) {
+  const YAML::Node contacts = f.Node("default_contacts");
+  if (!contacts || !contacts.IsSequence()) f.Fail("default_contacts", "expected a list of {link, point}");
+  for (size_t i = 0; i < contacts.size(); ++i) {
+    Fields c(contacts[i], path, "default_contacts[" + std::to_string(i) + "]");
+    estimator::DefaultContact d;
+    d.link = c.String("link");
+    NeedLink(description, r, c, "link", d.link);
+    d.point_in_link = c.Vector3("point", Eigen::Vector3d::Zero());
+    c.RejectUnknown();
+    r.default_contacts.push_back(d);
+  }
+}
+
+// Every movable joint in exactly one group.
+void ReadJointGroups(Fields& f, const std::string& path, const RobotDescription& description, RobotConfig& r) {
+  const YAML::Node groups = f.Node("joint_groups");
+  if (!groups || !groups.IsMap()) f.Fail("joint_groups", "expected a map: group name -> [joints]");
+  Fields g(groups, path, "joint_groups");
+  std::map<std::string, std::string> group_of_joint;
+  for (const auto& kv : groups) {
+    RobotConfig::JointGroup group;
+    group.name = kv.first.as<std::string>();
+    if (group.name == "all") g.Fail(group.name, "'all' is reserved (it means every joint)");
+    group.joints = g.StringList(group.name);
+    for (size_t k = 0; k < group.joints.size(); ++k) {
+      const std::string& joint = group.joints[k];
+      const std::string field = group.name + "[" + std::to_string(k) + "]";
+      const int j = description.FindJoint(joint);
+      if (j < 0 || !description.joints[j].movable())
+        g.Fail(field, "unknown movable joint '" + joint + "' in " + r.estimator_urdf);
+      if (!group_of_joint.emplace(joint, group.name).second)
+        g.Fail(field,
+               "joint '" + joint + "' is already in group " + group_of_joint[joint] + "; expected one group per joint");
+    }
+    r.joint_groups.push_back(group);
+  }
+  for (const JointDescription& j : description.joints)
+    if (j.movable() && !group_of_joint.count(j.name))
+      g.Fail("", "joint '" + j.name + "' is in no group; expected every movable joint in one");
+}
+
+}  // namespace
+
+RobotConfig LoadRobotConfig(const std::string& path) {
+  const YAML::Node root = ReadRobotYaml(path);
   RobotConfig r;
   r.source = path;
   try {
@@ -174,61 +257,13 @@ RobotConfig LoadRobotConfig(const std::string& path) {
     } catch (const DescriptionError& e) {
       f.Fail("estimator_urdf", e.what());
     }
-    auto need_link = [&](Fields& fields, const std::string& key, const std::string& link) {
-      if (description.FindLink(link) < 0) fields.Fail(key, "unknown link '" + link + "' in " + r.estimator_urdf);
-    };
     r.imu_frame = f.String("imu_frame");
-    need_link(f, "imu_frame", r.imu_frame);
+    NeedLink(description, r, f, "imu_frame", r.imu_frame);
     r.base_link = f.String("base_link");
-    need_link(f, "base_link", r.base_link);
-
-    const YAML::Node sensors = f.Node("ft_sensors");
-    if (!sensors || !sensors.IsSequence()) f.Fail("ft_sensors", "expected a list of {sensor, limb}");
-    for (size_t i = 0; i < sensors.size(); ++i) {
-      Fields s(sensors[i], path, "ft_sensors[" + std::to_string(i) + "]");
-      RobotConfig::ForceTorqueSensorLabel label{s.String("sensor"), s.String("limb")};
-      if (description.FindForceTorqueSensor(label.sensor) < 0)
-        s.Fail("sensor", "unknown F/T sensor '" + label.sensor + "' in " + r.estimator_urdf);
-      s.RejectUnknown();
-      r.ft_sensors.push_back(label);
-    }
-
-    const YAML::Node contacts = f.Node("default_contacts");
-    if (!contacts || !contacts.IsSequence()) f.Fail("default_contacts", "expected a list of {link, point}");
-    for (size_t i = 0; i < contacts.size(); ++i) {
-      Fields c(contacts[i], path, "default_contacts[" + std::to_string(i) + "]");
-      estimator::DefaultContact d;
-      d.link = c.String("link");
-      need_link(c, "link", d.link);
-      d.point_in_link = c.Vector3("point", Eigen::Vector3d::Zero());
-      c.RejectUnknown();
-      r.default_contacts.push_back(d);
-    }
-
-    const YAML::Node groups = f.Node("joint_groups");
-    if (!groups || !groups.IsMap()) f.Fail("joint_groups", "expected a map: group name -> [joints]");
-    Fields g(groups, path, "joint_groups");
-    std::map<std::string, std::string> group_of_joint;
-    for (const auto& kv : groups) {
-      RobotConfig::JointGroup group;
-      group.name = kv.first.as<std::string>();
-      if (group.name == "all") g.Fail(group.name, "'all' is reserved (it means every joint)");
-      group.joints = g.StringList(group.name);
-      for (size_t k = 0; k < group.joints.size(); ++k) {
-        const std::string& joint = group.joints[k];
-        const std::string field = group.name + "[" + std::to_string(k) + "]";
-        const int j = description.FindJoint(joint);
-        if (j < 0 || !description.joints[j].movable())
-          g.Fail(field, "unknown movable joint '" + joint + "' in " + r.estimator_urdf);
-        if (!group_of_joint.emplace(joint, group.name).second)
-          g.Fail(field, "joint '" + joint + "' is already in group " + group_of_joint[joint] +
-                            "; expected one group per joint");
-      }
-      r.joint_groups.push_back(group);
-    }
-    for (const JointDescription& j : description.joints)
-      if (j.movable() && !group_of_joint.count(j.name))
-        g.Fail("", "joint '" + j.name + "' is in no group; expected every movable joint in one");
+    NeedLink(description, r, f, "base_link", r.base_link);
+    ReadFtSensorLabels(f, path, description, r);
+    ReadDefaultContacts(f, path, description, r);
+    ReadJointGroups(f, path, description, r);
     ReadActuation(f, path, description, r.actuation);
     f.RejectUnknown();
   } catch (const YAML::Exception& e) {

@@ -118,20 +118,18 @@ const std::vector<std::string>& RunOutputFileNames() {
   return names;
 }
 
-RunSummary RunScenario(const Scenario& scenario, const RunOptions& options) {
-  const auto wall_start = std::chrono::steady_clock::now();
-  const std::string output_dir = (std::filesystem::path(options.output_root) / scenario.name).string();
-  Session session(scenario);  // first: a scenario its models reject leaves no folder behind
-  std::filesystem::create_directories(output_dir);
-  RemoveEarlierRunOutputs(output_dir);
+namespace {
+
+// The observers a run asks for, in the order they must see each tick: grading before the files
+// that record its truth; the observers that draw plots before the CSV files, so that gnuplot
+// draws (on `plot_jobs`, in the background) while the CSV writers finish (the plots read files of
+// their own). The PNGs and the plots' lines therefore come last in the summary's files and footer.
+std::vector<std::unique_ptr<RunObserver>> MakeObservers(const Session& session, const RunOptions& options,
+                                                        const std::string& output_dir, GnuplotJobs& plot_jobs) {
+  const Scenario& scenario = session.scenario();
   const bool csv = options.csv && scenario.output.csv;
-  const bool video = options.video && scenario.output.video.enabled;
-  // Observer order matters: grading before the files that record its truth; the observers that
-  // draw plots before the CSV files, so that gnuplot draws (on `plot_jobs`, in the background)
-  // while the CSV writers finish (the plots read files of their own). The PNGs and the plots'
-  // lines therefore come last in the summary's files and footer.
-  GnuplotJobs plot_jobs;
   const bool plots = csv && options.plots;
+  const std::string csv_dir = csv ? output_dir : std::string();
   std::vector<std::unique_ptr<RunObserver>> owned;
   auto add = [&](std::unique_ptr<RunObserver> o) {
     owned.push_back(std::move(o));
@@ -140,37 +138,25 @@ RunSummary RunScenario(const Scenario& scenario, const RunOptions& options) {
   add(std::make_unique<SensorStatisticsObserver>(session));
   GradingObserver* grading = nullptr;
   if (session.has_estimator()) grading = static_cast<GradingObserver*>(add(std::make_unique<GradingObserver>(session)));
-  if (session.contact_detector())
-    add(std::make_unique<ContactDetectionObserver>(session, csv ? output_dir : std::string(), plots, &plot_jobs));
+  if (session.contact_detector()) add(std::make_unique<ContactDetectionObserver>(session, csv_dir, plots, &plot_jobs));
   if (grading && plots) add(std::make_unique<PlotObserver>(session, output_dir, *grading, &plot_jobs));
   if (!scenario.controllers.empty())
-    add(std::make_unique<ControlObserver>(session, csv ? output_dir : std::string(), scenario.output.csv_every_ticks,
-                                          plots, &plot_jobs));
-  {
-    auto stiffness = std::make_unique<StiffnessObserver>(session, csv ? output_dir : std::string(), plots, &plot_jobs);
-    if (!stiffness->empty()) add(std::move(stiffness));
-  }
+    add(std::make_unique<ControlObserver>(session, csv_dir, scenario.output.csv_every_ticks, plots, &plot_jobs));
+  auto stiffness = std::make_unique<StiffnessObserver>(session, csv_dir, plots, &plot_jobs);
+  if (!stiffness->empty()) add(std::move(stiffness));
   if (scenario.external_ft && session.has_estimator())
-    add(std::make_unique<ExternalFtObserver>(session, csv ? output_dir : std::string(), plots, &plot_jobs));
+    add(std::make_unique<ExternalFtObserver>(session, csv_dir, plots, &plot_jobs));
   if (scenario.output.limb_contacts && session.has_estimator())
-    add(std::make_unique<LimbContactObserver>(session, csv ? output_dir : std::string(), plots, &plot_jobs));
+    add(std::make_unique<LimbContactObserver>(session, csv_dir, plots, &plot_jobs));
   if (csv) add(std::make_unique<CsvObserver>(session, output_dir, scenario.output.csv_every_ticks, grading));
-  if (video) add(std::make_unique<VideoObserver>(session, output_dir));
+  if (options.video && scenario.output.video.enabled) add(std::make_unique<VideoObserver>(session, output_dir));
   if (options.progress) add(std::make_unique<ProgressObserver>(*options.progress));
-  std::vector<RunObserver*> observers;
-  for (const auto& o : owned) observers.push_back(o.get());
+  return owned;
+}
 
-  RunSummary summary = RunSession(session, observers, options.stop);
-  plot_jobs.Finish(summary);
-  // A signal after the last tick, while the files and plots were finished (a terminal's Ctrl-C
-  // also reaches gnuplot, which is in its process group), is a stop as well.
-  if (summary.stopped.empty() && options.stop && options.stop->load())
-    summary.stopped =
-        std::string("stopped by a signal after the simulation's last tick, while its outputs were finished") +
-        (csv ? " (the CSV files are complete; see the plots' lines for what was not drawn)" : "");
-  summary.output_dir = output_dir;
-  summary.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-
+// The summary's table: the run's header lines, then what the observers added.
+std::string SummaryTable(const Session& session, const RunSummary& summary, bool csv, bool video) {
+  const Scenario& scenario = session.scenario();
   std::ostringstream table;
   table << std::fixed;
   table << "scenario        " << scenario.name << "  (" << scenario.source << ")\n";
@@ -195,18 +181,48 @@ RunSummary RunScenario(const Scenario& scenario, const RunOptions& options) {
   if (!summary.stopped.empty()) table << "STOPPED         " << summary.stopped << "\n";
   table << summary.header_lines << summary.sections << "\n"
         << summary.footer_lines << "output          " << summary.output_dir << "\n";
-  summary.table = table.str();
+  return table.str();
+}
+
+// summary.txt and metrics.csv (what a sweep collects: the observers' numbers and the run's own).
+void WriteSummaryFiles(RunSummary& summary) {
   std::ofstream(summary.output_dir + "/summary.txt") << summary.table;
   summary.files.push_back(summary.output_dir + "/summary.txt");
-  // What a sweep collects: the run's numbers.
   summary.metrics.emplace_back("run.real_time_factor", summary.simulated_seconds / summary.simulation_wall_seconds);
   summary.metrics.emplace_back("run.completed", summary.stopped.empty() ? 1.0 : 0.0);
-  {
-    CsvWriter metrics(summary.output_dir + "/metrics.csv", {"metric", "value"});
-    for (const auto& [name, value] : summary.metrics) metrics.Add(name).Add(value).EndRow();
-    metrics.Close();
-  }
+  CsvWriter metrics(summary.output_dir + "/metrics.csv", {"metric", "value"});
+  for (const auto& [name, value] : summary.metrics) metrics.Add(name).Add(value).EndRow();
+  metrics.Close();
   summary.files.push_back(summary.output_dir + "/metrics.csv");
+}
+
+}  // namespace
+
+RunSummary RunScenario(const Scenario& scenario, const RunOptions& options) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  const std::string output_dir = (std::filesystem::path(options.output_root) / scenario.name).string();
+  Session session(scenario);  // first: a scenario its models reject leaves no folder behind
+  std::filesystem::create_directories(output_dir);
+  RemoveEarlierRunOutputs(output_dir);
+  const bool csv = options.csv && scenario.output.csv;
+  const bool video = options.video && scenario.output.video.enabled;
+  GnuplotJobs plot_jobs;
+  const std::vector<std::unique_ptr<RunObserver>> owned = MakeObservers(session, options, output_dir, plot_jobs);
+  std::vector<RunObserver*> observers;
+  for (const auto& o : owned) observers.push_back(o.get());
+
+  RunSummary summary = RunSession(session, observers, options.stop);
+  plot_jobs.Finish(summary);
+  // A signal after the last tick, while the files and plots were finished (a terminal's Ctrl-C
+  // also reaches gnuplot, which is in its process group), is a stop as well.
+  if (summary.stopped.empty() && options.stop && options.stop->load())
+    summary.stopped =
+        std::string("stopped by a signal after the simulation's last tick, while its outputs were finished") +
+        (csv ? " (the CSV files are complete; see the plots' lines for what was not drawn)" : "");
+  summary.output_dir = output_dir;
+  summary.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  summary.table = SummaryTable(session, summary, csv, video);
+  WriteSummaryFiles(summary);
   if (summary.failure) std::rethrow_exception(summary.failure);
   return summary;
 }

@@ -42,6 +42,77 @@ std::string Label(const std::string& text) {
 
 }  // namespace
 
+namespace {
+
+// {link: value} for each link with mass of the scenario's estimator URDF (or those listed).
+void ReadPerLinkValues(Fields& g, const Sweep& sweep, Sweep::Parameter& p) {
+  const YAML::Node values = g.Node("per_link");
+  if (!values.IsSequence() || values.size() == 0) g.Fail("per_link", "expected a non-empty list of values");
+  const RobotDescription robot = LoadRobotDescription(LoadScenarioFile(sweep.scenario, sweep.fixed).estimator.urdf);
+  std::vector<std::string> links;
+  if (g.Has("links")) {
+    links = g.StringList("links");
+    if (links.empty()) g.Fail("links", "expected a non-empty list of link names (or no links: every link with mass)");
+    for (const std::string& l : links)
+      if (robot.FindLink(l) < 0) g.Fail("links", "unknown link '" + l + "' in the scenario's estimator URDF");
+  } else {
+    for (const LinkDescription& l : robot.links)
+      if (l.mass > 0) links.push_back(l.name);
+  }
+  for (const std::string& l : links)
+    for (const auto& v : values) p.values.push_back("{" + l + ": " + YamlText(v) + "}");
+}
+
+void ReadGrid(Fields& f, const std::string& path, Sweep& sweep) {
+  const YAML::Node grid = f.Node("grid");
+  if (!grid || !grid.IsSequence() || grid.size() == 0) f.Fail("grid", "expected a list of {field, values}");
+  for (size_t i = 0; i < grid.size(); ++i) {
+    Fields g(grid[i], path, "grid[" + std::to_string(i) + "]");
+    Sweep::Parameter p;
+    p.field = g.String("field");
+    if (g.Has("per_link")) {
+      ReadPerLinkValues(g, sweep, p);
+    } else {
+      const YAML::Node values = g.Node("values");
+      if (!values || !values.IsSequence() || values.size() == 0)
+        g.Fail("values", "expected a non-empty list of values (or per_link: [...])");
+      for (const auto& v : values) p.values.push_back(YamlText(v));
+    }
+    g.RejectUnknown();
+    sweep.grid.push_back(p);
+  }
+}
+
+bool IsGridField(const Sweep& sweep, const std::string& field) {
+  for (const auto& g : sweep.grid)
+    if (g.field == field) return true;
+  return false;
+}
+
+// plot: metrics against one grid field; map: one metric coloured over two grid fields.
+void ReadSweepFigures(Fields& f, const std::string& path, Sweep& sweep) {
+  if (f.Has("plot")) {
+    Fields p(f.Node("plot"), path, "plot");
+    sweep.plot_x = p.String("x");
+    sweep.plot_y = p.StringList("y");
+    if (!IsGridField(sweep, sweep.plot_x)) p.Fail("x", "'" + sweep.plot_x + "' is not a grid field");
+    if (sweep.plot_y.empty()) p.Fail("y", "expected at least one metric");
+    p.RejectUnknown();
+  }
+  if (f.Has("map")) {
+    Fields m(f.Node("map"), path, "map");
+    sweep.map_x = m.String("x");
+    sweep.map_y = m.String("y");
+    sweep.map_z = m.String("z");
+    for (const std::string* field : {&sweep.map_x, &sweep.map_y})
+      if (!IsGridField(sweep, *field))
+        m.Fail(field == &sweep.map_x ? "x" : "y", "'" + *field + "' is not a grid field");
+    m.RejectUnknown();
+  }
+}
+
+}  // namespace
+
 Sweep LoadSweepFile(const std::string& path, bool check_points) {
   const YAML::Node root = LoadYamlFile(path, "a sweep YAML file (a map)");
   Fields f(root, path, "");
@@ -60,65 +131,12 @@ Sweep LoadSweepFile(const std::string& path, bool check_points) {
     if (!set.IsMap()) f.Fail("set", "expected a map field -> value");
     for (const auto& kv : set) sweep.fixed.push_back({kv.first.as<std::string>(), YamlText(kv.second)});
   }
-  const YAML::Node grid = f.Node("grid");
-  if (!grid || !grid.IsSequence() || grid.size() == 0) f.Fail("grid", "expected a list of {field, values}");
-  for (size_t i = 0; i < grid.size(); ++i) {
-    Fields g(grid[i], path, "grid[" + std::to_string(i) + "]");
-    Sweep::Parameter p;
-    p.field = g.String("field");
-    if (g.Has("per_link")) {
-      // {link: value} for each link with mass of the scenario's estimator URDF (or those listed)
-      const YAML::Node values = g.Node("per_link");
-      if (!values.IsSequence() || values.size() == 0) g.Fail("per_link", "expected a non-empty list of values");
-      const RobotDescription robot = LoadRobotDescription(LoadScenarioFile(sweep.scenario, sweep.fixed).estimator.urdf);
-      std::vector<std::string> links;
-      if (g.Has("links")) {
-        links = g.StringList("links");
-        if (links.empty())
-          g.Fail("links", "expected a non-empty list of link names (or no links: every link with mass)");
-        for (const std::string& l : links)
-          if (robot.FindLink(l) < 0) g.Fail("links", "unknown link '" + l + "' in the scenario's estimator URDF");
-      } else {
-        for (const LinkDescription& l : robot.links)
-          if (l.mass > 0) links.push_back(l.name);
-      }
-      for (const std::string& l : links)
-        for (const auto& v : values) p.values.push_back("{" + l + ": " + YamlText(v) + "}");
-    } else {
-      const YAML::Node values = g.Node("values");
-      if (!values || !values.IsSequence() || values.size() == 0)
-        g.Fail("values", "expected a non-empty list of values (or per_link: [...])");
-      for (const auto& v : values) p.values.push_back(YamlText(v));
-    }
-    g.RejectUnknown();
-    sweep.grid.push_back(p);
-  }
+  ReadGrid(f, path, sweep);
   if (f.Has("flags")) sweep.flags = f.StringList("flags");
   for (const std::string& flag : sweep.flags)
     if (flag == "-o" || flag == "--output" || flag == "--set" || flag.rfind("--set=", 0) == 0)
       f.Fail("flags", "'" + flag + "' is the sweep's own (output and grid); expected other runner options");
-  if (f.Has("plot")) {
-    Fields p(f.Node("plot"), path, "plot");
-    sweep.plot_x = p.String("x");
-    sweep.plot_y = p.StringList("y");
-    bool found = false;
-    for (const auto& g : sweep.grid) found |= g.field == sweep.plot_x;
-    if (!found) p.Fail("x", "'" + sweep.plot_x + "' is not a grid field");
-    if (sweep.plot_y.empty()) p.Fail("y", "expected at least one metric");
-    p.RejectUnknown();
-  }
-  if (f.Has("map")) {
-    Fields m(f.Node("map"), path, "map");
-    sweep.map_x = m.String("x");
-    sweep.map_y = m.String("y");
-    sweep.map_z = m.String("z");
-    for (const std::string* field : {&sweep.map_x, &sweep.map_y}) {
-      bool found = false;
-      for (const auto& g : sweep.grid) found |= g.field == *field;
-      if (!found) m.Fail(field == &sweep.map_x ? "x" : "y", "'" + *field + "' is not a grid field");
-    }
-    m.RejectUnknown();
-  }
+  ReadSweepFigures(f, path, sweep);
   f.RejectUnknown();
   // every point must load: a bad field or value is reported now, not by one of the runs
   if (!check_points) return sweep;
@@ -170,11 +188,17 @@ std::vector<std::string> SweepCommands(const Sweep& sweep, const std::string& pr
   return commands;
 }
 
-SweepCollection CollectSweep(const Sweep& sweep) {
-  const std::vector<SweepPoint> points = ExpandSweep(sweep);
-  std::vector<std::map<std::string, std::string>> metrics(points.size());
-  std::vector<std::string> metric_names;
-  SweepCollection collection;
+namespace {
+
+// Each run's metrics.csv: per point its metric -> value, and every metric's name in first-seen order.
+struct SweepMetrics {
+  std::vector<std::map<std::string, std::string>> of_point;
+  std::vector<std::string> names;
+};
+
+SweepMetrics ReadSweepMetrics(const Sweep& sweep, const std::vector<SweepPoint>& points, SweepCollection& collection) {
+  SweepMetrics metrics;
+  metrics.of_point.resize(points.size());
   for (size_t k = 0; k < points.size(); ++k) {
     const std::string file = (fs::path(sweep.output) / points[k].name / "metrics.csv").string();
     if (!IsRegularFile(file)) {
@@ -184,11 +208,94 @@ SweepCollection CollectSweep(const Sweep& sweep) {
     ReadCsvRows(file, [&](const std::vector<std::string>& fields, long line) {
       if (line == 1) return;
       if (fields.size() != 2) throw InputError(file + ": line " + std::to_string(line) + ": expected metric,value");
-      if (std::find(metric_names.begin(), metric_names.end(), fields[0]) == metric_names.end())
-        metric_names.push_back(fields[0]);
-      metrics[k][fields[0]] = fields[1];
+      if (std::find(metrics.names.begin(), metrics.names.end(), fields[0]) == metrics.names.end())
+        metrics.names.push_back(fields[0]);
+      metrics.of_point[k][fields[0]] = fields[1];
     });
   }
+  return metrics;
+}
+
+void WriteSweepTable(const Sweep& sweep, const std::vector<SweepPoint>& points, const SweepMetrics& metrics,
+                     const std::string& file) {
+  std::ofstream csv(file);
+  if (!csv) throw InputError(file + ": cannot be written");
+  csv << "run";
+  for (const auto& p : sweep.grid) csv << "," << Label(p.field);
+  for (const auto& m : metrics.names) csv << "," << Label(m);
+  csv << "\n";
+  for (size_t k = 0; k < points.size(); ++k) {
+    csv << points[k].name;
+    for (const std::string& v : points[k].values) csv << "," << Label(v);
+    for (const auto& m : metrics.names) {
+      const auto it = metrics.of_point[k].find(m);
+      csv << "," << (it == metrics.of_point[k].end() ? "" : it->second);
+    }
+    csv << "\n";
+  }
+}
+
+// The gnuplot column of a grid field or metric in sweep.csv.
+int SweepColumn(const Sweep& sweep, const SweepMetrics& metrics, const std::string& name, const std::string& key) {
+  int c = 2;
+  for (const auto& p : sweep.grid) {
+    if (p.field == name) return c;
+    ++c;
+  }
+  for (const auto& m : metrics.names) {
+    if (m == name) return c;
+    ++c;
+  }
+  throw InputError(sweep.source + ": " + key + ": no run wrote the metric '" + name + "'");
+}
+
+void DrawSweepFigure(const Sweep& sweep, const std::string& script_name, const std::string& body) {
+  const std::string script = (fs::path(sweep.output) / script_name).string();
+  std::ofstream(script) << "# gnuplot script written by icub_forcesim_run --collect; run from " << sweep.output
+                        << ": gnuplot " << script_name << "\n"
+                        << "set datafile separator ','\nset terminal pngcairo size 1200,800 font ',10' noenhanced\n"
+                           "set grid\n"
+                        << body;
+  const std::string command = "cd '" + sweep.output + "' && gnuplot " + script_name + " 2> sweep_plot.log";
+  if (std::system(command.c_str()) != 0)
+    throw InputError(script + ": gnuplot failed (see sweep_plot.log); install Debian's gnuplot-nox");
+}
+
+// Each y metric against the x field, one point per run.
+void DrawSweepPlot(const Sweep& sweep, const SweepMetrics& metrics, SweepCollection& collection) {
+  auto column = [&](const std::string& name, const std::string& key) { return SweepColumn(sweep, metrics, name, key); };
+  std::ostringstream gp;
+  gp << "set output 'sweep.png'\nset key top left\nset title '" << Label(sweep.name) << ": metrics against "
+     << Label(sweep.plot_x) << "'\nset xlabel '" << Label(sweep.plot_x) << "'\nplot ";
+  for (size_t k = 0; k < sweep.plot_y.size(); ++k)
+    gp << (k ? ", " : "") << "'sweep.csv' skip 1 using " << column(sweep.plot_x, "plot.x") << ":"
+       << column(sweep.plot_y[k], "plot.y") << " with points pt 7 ps 1.2 title '" << Label(sweep.plot_y[k]) << "'";
+  gp << "\n";
+  DrawSweepFigure(sweep, "sweep.gp", gp.str());
+  collection.plot = (fs::path(sweep.output) / "sweep.png").string();
+}
+
+// One metric coloured over two grid fields, one square per run.
+void DrawSweepMap(const Sweep& sweep, const SweepMetrics& metrics, SweepCollection& collection) {
+  auto column = [&](const std::string& name, const std::string& key) { return SweepColumn(sweep, metrics, name, key); };
+  std::ostringstream gp;
+  gp << "set output 'sweep_map.png'\nset view map\nunset key\nset title '" << Label(sweep.name) << ": "
+     << Label(sweep.map_z) << "'\nset xlabel '" << Label(sweep.map_x) << "'\nset ylabel '" << Label(sweep.map_y)
+     << "'\nset cblabel '" << Label(sweep.map_z) << "'\nsplot 'sweep.csv' skip 1 using " << column(sweep.map_x, "map.x")
+     << ":" << column(sweep.map_y, "map.y") << ":" << column(sweep.map_z, "map.z")
+     << " with points pt 5 ps 7 palette, '' skip 1 using " << column(sweep.map_x, "map.x") << ":"
+     << column(sweep.map_y, "map.y") << ":" << column(sweep.map_z, "map.z") << ":(sprintf('%.2f', $"
+     << column(sweep.map_z, "map.z") << ")) with labels offset 0,2.2 font ',9'\n";
+  DrawSweepFigure(sweep, "sweep_map.gp", gp.str());
+  collection.map = (fs::path(sweep.output) / "sweep_map.png").string();
+}
+
+}  // namespace
+
+SweepCollection CollectSweep(const Sweep& sweep) {
+  const std::vector<SweepPoint> points = ExpandSweep(sweep);
+  SweepCollection collection;
+  const SweepMetrics metrics = ReadSweepMetrics(sweep, points, collection);
   if (points.empty()) throw InputError(sweep.source + ": grid: no point to collect");
   if (collection.missing.size() == points.size())  // an empty table would look like a result
     throw InputError(sweep.source + ": output: none of the " + std::to_string(points.size()) + " runs is in '" +
@@ -197,71 +304,9 @@ SweepCollection CollectSweep(const Sweep& sweep) {
                      "); expected the runs of --sweep, run with the same output (-o)");
   fs::create_directories(sweep.output);
   collection.csv = (fs::path(sweep.output) / "sweep.csv").string();
-  {
-    std::ofstream csv(collection.csv);
-    if (!csv) throw InputError(collection.csv + ": cannot be written");
-    csv << "run";
-    for (const auto& p : sweep.grid) csv << "," << Label(p.field);
-    for (const auto& m : metric_names) csv << "," << Label(m);
-    csv << "\n";
-    for (size_t k = 0; k < points.size(); ++k) {
-      csv << points[k].name;
-      for (const std::string& v : points[k].values) csv << "," << Label(v);
-      for (const auto& m : metric_names) {
-        const auto it = metrics[k].find(m);
-        csv << "," << (it == metrics[k].end() ? "" : it->second);
-      }
-      csv << "\n";
-    }
-  }
-  if (collection.missing.size() == points.size()) return collection;  // nothing to draw
-  // gnuplot columns of sweep.csv
-  auto column = [&](const std::string& name, const std::string& key) -> int {
-    int c = 2;
-    for (const auto& p : sweep.grid) {
-      if (p.field == name) return c;
-      ++c;
-    }
-    for (const auto& m : metric_names) {
-      if (m == name) return c;
-      ++c;
-    }
-    throw InputError(sweep.source + ": " + key + ": no run wrote the metric '" + name + "'");
-  };
-  auto draw = [&](const std::string& script_name, const std::string& body) {
-    const std::string script = (fs::path(sweep.output) / script_name).string();
-    std::ofstream(script)
-        << "# gnuplot script written by icub_forcesim_run --collect; run from " << sweep.output << ": gnuplot "
-        << script_name << "\n"
-        << "set datafile separator ','\nset terminal pngcairo size 1200,800 font ',10' noenhanced\nset grid\n"
-        << body;
-    const std::string command = "cd '" + sweep.output + "' && gnuplot " + script_name + " 2> sweep_plot.log";
-    if (std::system(command.c_str()) != 0)
-      throw InputError(script + ": gnuplot failed (see sweep_plot.log); install Debian's gnuplot-nox");
-  };
-  if (!sweep.plot_x.empty()) {  // each y metric against the x field, one point per run
-    std::ostringstream gp;
-    gp << "set output 'sweep.png'\nset key top left\nset title '" << Label(sweep.name) << ": metrics against "
-       << Label(sweep.plot_x) << "'\nset xlabel '" << Label(sweep.plot_x) << "'\nplot ";
-    for (size_t k = 0; k < sweep.plot_y.size(); ++k)
-      gp << (k ? ", " : "") << "'sweep.csv' skip 1 using " << column(sweep.plot_x, "plot.x") << ":"
-         << column(sweep.plot_y[k], "plot.y") << " with points pt 7 ps 1.2 title '" << Label(sweep.plot_y[k]) << "'";
-    gp << "\n";
-    draw("sweep.gp", gp.str());
-    collection.plot = (fs::path(sweep.output) / "sweep.png").string();
-  }
-  if (!sweep.map_x.empty()) {  // one metric coloured over two grid fields, one square per run
-    std::ostringstream gp;
-    gp << "set output 'sweep_map.png'\nset view map\nunset key\nset title '" << Label(sweep.name) << ": "
-       << Label(sweep.map_z) << "'\nset xlabel '" << Label(sweep.map_x) << "'\nset ylabel '" << Label(sweep.map_y)
-       << "'\nset cblabel '" << Label(sweep.map_z) << "'\nsplot 'sweep.csv' skip 1 using "
-       << column(sweep.map_x, "map.x") << ":" << column(sweep.map_y, "map.y") << ":" << column(sweep.map_z, "map.z")
-       << " with points pt 5 ps 7 palette, '' skip 1 using " << column(sweep.map_x, "map.x") << ":"
-       << column(sweep.map_y, "map.y") << ":" << column(sweep.map_z, "map.z") << ":(sprintf('%.2f', $"
-       << column(sweep.map_z, "map.z") << ")) with labels offset 0,2.2 font ',9'\n";
-    draw("sweep_map.gp", gp.str());
-    collection.map = (fs::path(sweep.output) / "sweep_map.png").string();
-  }
+  WriteSweepTable(sweep, points, metrics, collection.csv);
+  if (!sweep.plot_x.empty()) DrawSweepPlot(sweep, metrics, collection);
+  if (!sweep.map_x.empty()) DrawSweepMap(sweep, metrics, collection);
   return collection;
 }
 

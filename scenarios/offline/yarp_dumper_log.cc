@@ -73,16 +73,10 @@ const std::vector<double>* Held(Stream& s, double t) {
 
 std::string DefaultYarpMappingFile() { return ModelsDirectory() + "/icub/yarp_dumper.yaml"; }
 
-YarpLogConversion ConvertYarpDumperLog(const std::string& log_dir, const std::string& mapping_file,
-                                       const std::string& output_csv) {
-  const YAML::Node root = LoadYamlFile(mapping_file, "a yarpdatadumper mapping (models/icub/yarp_dumper.yaml)");
-  Fields f(root, mapping_file, "");
-  // the rows: a uniform grid (period), or one stream's own stamps (clock)
-  const double period = f.Has("period") ? f.Positive("period") : 0;
-  const std::string clock = f.String("clock", "");
-  if ((period > 0) == !clock.empty())
-    f.Fail("period", "expected either period [s] (a uniform grid) or clock (a stream's stamps)");
-  std::vector<std::string> columns{"time [s]"};
+namespace {
+
+// The streams a mapping names, read, and the columns of the sensors.csv they become.
+struct YarpLog {
   struct Joints {
     Stream stream;
     std::vector<std::string> names;  // per value, "-" skipped
@@ -91,85 +85,129 @@ YarpLogConversion ConvertYarpDumperLog(const std::string& log_dir, const std::st
     Stream stream;
     std::string sensor;
   };
-  std::vector<Joints> joints;
+  double period = 0;  // [s], or 0: the rows are the clock stream's stamps
+  std::string clock;
   std::vector<Ft> fts;
+  Stream imu;
+  double gyro_scale = 1;  // to rad/s
+  std::vector<Joints> joints;
+  std::vector<std::string> folders;  // of fts, then joints
+  std::vector<std::string> columns{"time [s]"};
+};
+
+void ReadFtStreams(Fields& f, const std::string& mapping_file, const std::string& log_dir, YarpLog& log) {
   const YAML::Node ft_list = f.Node("ft");
   if (!ft_list || !ft_list.IsSequence()) f.Fail("ft", "expected a list of {folder, sensor}");
-  std::vector<std::string> folders;
   for (size_t i = 0; i < ft_list.size(); ++i) {
     Fields e(ft_list[i], mapping_file, "ft[" + std::to_string(i) + "]");
     const std::string folder = e.String("folder");
-    fts.push_back({ReadDataLog(log_dir, folder, 6), e.String("sensor")});
-    folders.push_back(folder);
+    log.fts.push_back({ReadDataLog(log_dir, folder, 6), e.String("sensor")});
+    log.folders.push_back(folder);
     e.RejectUnknown();
     for (const char* part : {"force", "torque"})
       for (const char* axis : {"x", "y", "z"})
-        columns.push_back("ft." + fts.back().sensor + "." + part + "." + axis + (part[0] == 'f' ? " [N]" : " [N m]"));
+        log.columns.push_back("ft." + log.fts.back().sensor + "." + part + "." + axis +
+                              (part[0] == 'f' ? " [N]" : " [N m]"));
   }
+}
+
+void ReadImuStream(Fields& f, const std::string& mapping_file, const std::string& log_dir, YarpLog& log) {
   Fields inertial(f.Node("inertial"), mapping_file, "inertial");
-  Stream imu = ReadDataLog(log_dir, inertial.String("folder"), 9);
+  log.imu = ReadDataLog(log_dir, inertial.String("folder"), 9);
   const std::string gyro_unit = inertial.String("gyro_unit");
   if (gyro_unit != "deg/s" && gyro_unit != "rad/s")
     inertial.Fail("gyro_unit", "expected deg/s (icub-main from August 2011) or rad/s (before)");
-  const double gyro_scale = gyro_unit == "deg/s" ? M_PI / 180 : 1.0;
+  log.gyro_scale = gyro_unit == "deg/s" ? M_PI / 180 : 1.0;
   inertial.RejectUnknown();
   for (const char* q : {"angular_velocity", "linear_acceleration"})
-    for (const char* axis : {"x", "y", "z"}) columns.push_back(std::string("imu.") + q + "." + axis);
+    for (const char* axis : {"x", "y", "z"}) log.columns.push_back(std::string("imu.") + q + "." + axis);
+}
+
+void ReadJointStreams(Fields& f, const std::string& mapping_file, const std::string& log_dir, YarpLog& log) {
   const YAML::Node joint_list = f.Node("joints");
   if (!joint_list || !joint_list.IsSequence()) f.Fail("joints", "expected a list of {folder, values}");
   for (size_t i = 0; i < joint_list.size(); ++i) {
     Fields e(joint_list[i], mapping_file, "joints[" + std::to_string(i) + "]");
     const std::string folder = e.String("folder");
     std::vector<std::string> names = e.StringList("values");
-    joints.push_back({ReadDataLog(log_dir, folder, names.size()), names});
-    folders.push_back(folder);
+    log.joints.push_back({ReadDataLog(log_dir, folder, names.size()), names});
+    log.folders.push_back(folder);
     e.RejectUnknown();
     for (const std::string& n : names)
-      if (n != "-") columns.push_back("q." + n + " [rad]");
+      if (n != "-") log.columns.push_back("q." + n + " [rad]");
   }
-  f.RejectUnknown();
+}
 
+// The rows' times: a uniform grid from when every stream has data to when the first one ends, or
+// the clock stream's own stamps.
+std::vector<double> RowTimes(const YarpLog& log, Fields& f) {
   std::vector<double> stamps;
-  if (period > 0) {  // from when every stream has data to when the first one ends
-    double first = imu.time.front(), last = imu.time.back();
-    for (const Ft& s : fts) first = std::max(first, s.stream.time.front()), last = std::min(last, s.stream.time.back());
-    for (const Joints& j : joints)
+  if (log.period > 0) {
+    double first = log.imu.time.front(), last = log.imu.time.back();
+    for (const YarpLog::Ft& s : log.fts)
+      first = std::max(first, s.stream.time.front()), last = std::min(last, s.stream.time.back());
+    for (const YarpLog::Joints& j : log.joints)
       first = std::max(first, j.stream.time.front()), last = std::min(last, j.stream.time.back());
-    for (long k = 0; first + k * period <= last + 1e-9; ++k) stamps.push_back(first + k * period);
-  } else {
-    const Stream* clock_stream = nullptr;
-    for (size_t i = 0; i < fts.size(); ++i)
-      if (folders[i] == clock) clock_stream = &fts[i].stream;
-    for (size_t i = 0; i < joints.size(); ++i)
-      if (folders[fts.size() + i] == clock) clock_stream = &joints[i].stream;
-    if (!clock_stream) f.Fail("clock", "expected the folder of one of the ft or joints streams, got '" + clock + "'");
-    stamps = clock_stream->time;
+    for (long k = 0; first + k * log.period <= last + 1e-9; ++k) stamps.push_back(first + k * log.period);
+    return stamps;
   }
+  const Stream* clock_stream = nullptr;
+  for (size_t i = 0; i < log.fts.size(); ++i)
+    if (log.folders[i] == log.clock) clock_stream = &log.fts[i].stream;
+  for (size_t i = 0; i < log.joints.size(); ++i)
+    if (log.folders[log.fts.size() + i] == log.clock) clock_stream = &log.joints[i].stream;
+  if (!clock_stream) f.Fail("clock", "expected the folder of one of the ft or joints streams, got '" + log.clock + "'");
+  return clock_stream->time;
+}
 
-  YarpLogConversion out;
-  out.sensors_csv = output_csv;
-  fs::create_directories(fs::path(output_csv).parent_path());
-  CsvWriter csv(output_csv, columns);
+// One row per time at which every stream has data, time counted from the first; returns the rows.
+long WriteRows(YarpLog& log, const std::vector<double>& stamps, CsvWriter& csv) {
+  long rows = 0;
   double start = 0;
   for (double t : stamps) {
     std::vector<const std::vector<double>*> ft_values, joint_values;
     bool all = true;
-    for (Ft& s : fts) all &= (ft_values.emplace_back(Held(s.stream, t)) != nullptr);
-    const std::vector<double>* imu_values = Held(imu, t);
-    for (Joints& j : joints) all &= (joint_values.emplace_back(Held(j.stream, t)) != nullptr);
+    for (YarpLog::Ft& s : log.fts) all &= (ft_values.emplace_back(Held(s.stream, t)) != nullptr);
+    const std::vector<double>* imu_values = Held(log.imu, t);
+    for (YarpLog::Joints& j : log.joints) all &= (joint_values.emplace_back(Held(j.stream, t)) != nullptr);
     if (!all || !imu_values) continue;
-    if (out.rows == 0) start = t;
+    if (rows == 0) start = t;
     csv.Add(t - start);
     for (const auto* v : ft_values)
       for (int k = 0; k < 6; ++k) csv.Add((*v)[k]);
-    for (int k = 0; k < 3; ++k) csv.Add(gyro_scale * (*imu_values)[6 + k]);
+    for (int k = 0; k < 3; ++k) csv.Add(log.gyro_scale * (*imu_values)[6 + k]);
     for (int k = 0; k < 3; ++k) csv.Add((*imu_values)[3 + k]);
-    for (size_t j = 0; j < joints.size(); ++j)
-      for (size_t k = 0; k < joints[j].names.size(); ++k)
-        if (joints[j].names[k] != "-") csv.Add((*joint_values[j])[k] * M_PI / 180);
+    for (size_t j = 0; j < log.joints.size(); ++j)
+      for (size_t k = 0; k < log.joints[j].names.size(); ++k)
+        if (log.joints[j].names[k] != "-") csv.Add((*joint_values[j])[k] * M_PI / 180);
     csv.EndRow();
-    ++out.rows;
+    ++rows;
   }
+  return rows;
+}
+
+}  // namespace
+
+YarpLogConversion ConvertYarpDumperLog(const std::string& log_dir, const std::string& mapping_file,
+                                       const std::string& output_csv) {
+  const YAML::Node root = LoadYamlFile(mapping_file, "a yarpdatadumper mapping (models/icub/yarp_dumper.yaml)");
+  Fields f(root, mapping_file, "");
+  YarpLog log;
+  // the rows: a uniform grid (period), or one stream's own stamps (clock)
+  log.period = f.Has("period") ? f.Positive("period") : 0;
+  log.clock = f.String("clock", "");
+  if ((log.period > 0) == !log.clock.empty())
+    f.Fail("period", "expected either period [s] (a uniform grid) or clock (a stream's stamps)");
+  ReadFtStreams(f, mapping_file, log_dir, log);
+  ReadImuStream(f, mapping_file, log_dir, log);
+  ReadJointStreams(f, mapping_file, log_dir, log);
+  f.RejectUnknown();
+  const std::vector<double> stamps = RowTimes(log, f);
+  YarpLogConversion out;
+  out.sensors_csv = output_csv;
+  fs::create_directories(fs::path(output_csv).parent_path());
+  CsvWriter csv(output_csv, log.columns);
+  out.rows = WriteRows(log, stamps, csv);
   if (out.rows < 2) throw std::runtime_error(mapping_file + ": fewer than two rows at which every stream has data");
   csv.Close();
   return out;

@@ -52,44 +52,8 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, double 
       file_open_ = true;
     }
 
-    // The first candidate encoder that accepts yuv420p at this size and rate.
     const AVRational frame_rate = av_d2q(fps, 1001000);
-    std::string refused;
-    for (const AVCodec* codec : CandidateEncoders()) {
-      codec_ = avcodec_alloc_context3(codec);
-      if (!codec_) Fail("cannot allocate an encoder context", 0);
-      codec_->width = width;
-      codec_->height = height;
-      codec_->pix_fmt = AV_PIX_FMT_YUV420P;
-      codec_->framerate = frame_rate;
-      codec_->time_base = av_inv_q(frame_rate);
-      codec_->gop_size = std::max(1, static_cast<int>(std::lround(2 * fps)));  // a key frame every 2 s
-      // libswscale converts RGB with the BT.601 matrix into the limited range.
-      codec_->colorspace = AVCOL_SPC_SMPTE170M;
-      codec_->color_range = AVCOL_RANGE_MPEG;
-      if (format_->oformat->flags & AVFMT_GLOBALHEADER) codec_->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
-      if (std::string(codec->name) == "libx264") {
-        // Constant quality; 0 bit rate keeps x264 from switching to average-bit-rate mode.
-        codec_->bit_rate = 0;
-        av_opt_set(codec_->priv_data, "preset", "veryfast", 0);
-        av_opt_set(codec_->priv_data, "crf", "20", 0);
-      } else {
-        codec_->bit_rate = static_cast<int64_t>(0.25 * width * height * fps);  // [bit/s], ~0.25 bit per pixel
-      }
-      ret = avcodec_open2(codec_, codec, nullptr);
-      if (ret >= 0) {
-        encoder_name_ = codec->name;
-        break;
-      }
-      refused += std::string(refused.empty() ? "" : ", ") + codec->name + " (" + AvErrorString(ret) + ")";
-      avcodec_free_context(&codec_);
-    }
-    if (!codec_) {
-      Fail("no usable encoder among libx264, H.264 and MPEG-4 Part 2" +
-               (refused.empty() ? std::string(": none is built into libavcodec") : "; refused: " + refused),
-           0);
-    }
-
+    OpenEncoder(frame_rate, fps);
     stream_ = avformat_new_stream(format_, nullptr);
     if (!stream_) Fail("cannot add a video stream", 0);
     stream_->time_base = codec_->time_base;
@@ -115,6 +79,47 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, double 
     Free();
     closed_ = true;
     throw;
+  }
+}
+
+// The first candidate encoder that accepts yuv420p at this size and rate.
+void VideoWriter::OpenEncoder(AVRational frame_rate, double fps) {
+  const int width = width_, height = height_;
+  int ret = 0;
+  std::string refused;
+  for (const AVCodec* codec : CandidateEncoders()) {
+    codec_ = avcodec_alloc_context3(codec);
+    if (!codec_) Fail("cannot allocate an encoder context", 0);
+    codec_->width = width;
+    codec_->height = height;
+    codec_->pix_fmt = AV_PIX_FMT_YUV420P;
+    codec_->framerate = frame_rate;
+    codec_->time_base = av_inv_q(frame_rate);
+    codec_->gop_size = std::max(1, static_cast<int>(std::lround(2 * fps)));  // a key frame every 2 s
+    // libswscale converts RGB with the BT.601 matrix into the limited range.
+    codec_->colorspace = AVCOL_SPC_SMPTE170M;
+    codec_->color_range = AVCOL_RANGE_MPEG;
+    if (format_->oformat->flags & AVFMT_GLOBALHEADER) codec_->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
+    if (std::string(codec->name) == "libx264") {
+      // Constant quality; 0 bit rate keeps x264 from switching to average-bit-rate mode.
+      codec_->bit_rate = 0;
+      av_opt_set(codec_->priv_data, "preset", "veryfast", 0);
+      av_opt_set(codec_->priv_data, "crf", "20", 0);
+    } else {
+      codec_->bit_rate = static_cast<int64_t>(0.25 * width * height * fps);  // [bit/s], ~0.25 bit per pixel
+    }
+    ret = avcodec_open2(codec_, codec, nullptr);
+    if (ret >= 0) {
+      encoder_name_ = codec->name;
+      break;
+    }
+    refused += std::string(refused.empty() ? "" : ", ") + codec->name + " (" + AvErrorString(ret) + ")";
+    avcodec_free_context(&codec_);
+  }
+  if (!codec_) {
+    Fail("no usable encoder among libx264, H.264 and MPEG-4 Part 2" +
+             (refused.empty() ? std::string(": none is built into libavcodec") : "; refused: " + refused),
+         0);
   }
 }
 

@@ -10,6 +10,7 @@ struct AVCodecContext;
 struct AVFormatContext;
 struct AVFrame;
 struct AVPacket;
+struct AVRational;
 struct AVStream;
 struct SwsContext;
 
@@ -42,7 +43,8 @@ class VideoWriter {
   const std::string& encoder_name() const { return encoder_name_; }
 
  private:
-  void Encode(const AVFrame* frame);  // nullptr flushes
+  void OpenEncoder(AVRational frame_rate, double fps);  // sets codec_ and encoder_name_
+  void Encode(const AVFrame* frame);                    // nullptr flushes
   void Free();
   [[noreturn]] void Fail(const std::string& what, int av_error) const;
 

@@ -64,118 +64,138 @@ void RunPlotEstimateRow(const estimator::EogData& e, const std::vector<bool>* tr
   }
 }
 
-PlotScript WriteRunPlots(const std::string& run_dir, const estimator::EogModel& model, const PlotSelection& selection,
-                         const MinMaxDecimator& streams, const MinMaxDecimator& estimates, bool with_truth) {
-  const auto stream_columns = RunPlotStreamColumns(model);
-  const auto estimate_columns = RunPlotEstimateColumns(model);
-  const fs::path plots = fs::path(run_dir) / "plots";
-  fs::create_directories(plots);
-  PlotScript script{run_dir, "plots.gp", {}};
+namespace {
+
+// What the run's three figures share while plots.gp is written.
+struct RunPlotFigures {
+  const estimator::EogModel& model;
+  const MinMaxDecimator &streams, &estimates;
+  std::vector<std::string> stream_columns, estimate_columns;
+  fs::path plots;
+  std::ofstream& gp;
+  PlotScript& script;
+  bool with_truth;
+  const char* axes[3] = {"x", "y", "z"};
+  const char* colours[3] = {"#d62728", "#2ca02c", "#1f77b4"};
+
   // Each figure reads files of its own with only the series it draws (gnuplot parses every field
   // of a row for every curve): `series` are indices into the decimator's columns, the file's
   // gnuplot column of series k is k + 2.
-  auto write = [&](const MinMaxDecimator& d, const std::vector<std::string>& columns, const std::string& file,
-                   const std::vector<int>& series) {
+  std::string Write(const MinMaxDecimator& d, const std::vector<std::string>& columns, const std::string& file,
+                    const std::vector<int>& series) const {
     d.Write((plots / file).string(), columns, series);
     return "'plots/" + file + "'";
-  };
-  auto find = [](const std::vector<std::string>& columns, const std::string& prefix) {
+  }
+  static int Find(const std::vector<std::string>& columns, const std::string& prefix) {
     return ColumnStartingWith(columns, prefix) - 1;
-  };
+  }
+};
+
+// F/T: measured (thin) and predicted with nothing touching (thick), per sensor.
+void WriteFtPredictionFigure(RunPlotFigures& f) {
+  std::vector<int> measured, predicted;
+  for (const auto& s : f.model.ft_sensors())
+    for (const char* a : f.axes) {
+      const std::string axis = std::string(".force.") + a;
+      measured.push_back(f.Find(f.stream_columns, "ft." + s.name + axis));
+      predicted.push_back(f.Find(f.estimate_columns, "ft_predicted." + s.name + axis));
+    }
+  const std::string measured_file = f.Write(f.streams, f.stream_columns, "ft_measured.csv", measured);
+  const std::string predicted_file = f.Write(f.estimates, f.estimate_columns, "ft_predicted.csv", predicted);
+  f.gp << "set output 'plots/ft_prediction.png'\nset multiplot layout 2,2 title "
+          "'F/T sensors: measured (thin) and predicted by the model with no contact (thick), sensor frame'\n";
+  for (size_t i = 0; i < f.model.ft_sensors().size(); ++i) {
+    f.gp << "set title " << Quoted(f.model.ft_sensors()[i].name) << "\nset ylabel 'force [N]'\nplot ";
+    for (int k = 0; k < 3; ++k) {
+      const size_t column = 2 + 3 * i + k;
+      f.gp << (k ? ", " : "") << measured_file << " skip 1 using 1:" << column << " with lines lw 0.6 lc rgb '"
+           << f.colours[k] << "' title 'f_" << f.axes[k] << " measured', " << predicted_file
+           << " skip 1 using 1:" << column << " with lines lw 2 lc rgb '" << f.colours[k] << "' dt 2 title 'f_"
+           << f.axes[k] << " predicted'";
+    }
+    f.gp << "\n";
+  }
+  f.gp << "unset multiplot\n";
+  f.script.pngs.push_back((f.plots / "ft_prediction.png").string());
+}
+
+// Joint torques: true (thin) and estimated (thick, dashed).
+void WriteJointTorqueFigure(RunPlotFigures& f, const std::vector<int>& joints) {
+  std::vector<int> truth, estimated;
+  for (int j : joints) {
+    const std::string& name = f.model.joint_names()[j];
+    truth.push_back(f.Find(f.stream_columns, "tau." + name + " "));
+    estimated.push_back(f.Find(f.estimate_columns, "tau_hat." + name + " "));
+  }
+  const std::string truth_file =
+      f.with_truth ? f.Write(f.streams, f.stream_columns, "joint_torques_true.csv", truth) : "";
+  const std::string estimated_file = f.Write(f.estimates, f.estimate_columns, "joint_torques_estimated.csv", estimated);
+  const int rows = (static_cast<int>(joints.size()) + 1) / 2;
+  f.gp << "set output 'plots/joint_torques.png'\nset multiplot layout " << rows << ",2 title "
+       << Quoted(f.with_truth ? "Joint torques: true (thin) and estimated by the EOG (thick, dashed)"
+                              : "Joint torques estimated by the EOG")
+       << "\nset ylabel 'torque [N m]'\n";
+  for (size_t k = 0; k < joints.size(); ++k) {
+    f.gp << "set title " << Quoted(f.model.joint_names()[joints[k]]) << "\nplot ";
+    if (f.with_truth)
+      f.gp << truth_file << " skip 1 using 1:" << 2 + k << " with lines lw 0.8 lc rgb 'black' title 'true', ";
+    f.gp << estimated_file << " skip 1 using 1:" << 2 + k
+         << " with lines lw 2 dt 2 lc rgb '#ff7f0e' title 'estimated'\n";
+  }
+  f.gp << "unset multiplot\n";
+  f.script.pngs.push_back((f.plots / "joint_torques.png").string());
+}
+
+// External forces where a contact was graded: true (thin) and estimated (thick, dashed); the
+// file holds per sub-graph the true force x, y, z, then the estimated one.
+void WriteExternalForceFigure(RunPlotFigures& f, const std::vector<int>& subgraphs) {
+  std::vector<int> series;
+  for (int g : subgraphs) {
+    const std::string& sub = f.model.subgraphs()[g].default_link;
+    for (const char* kind : {"external_true.", "external_hat."})
+      for (const char* a : f.axes) series.push_back(f.Find(f.estimate_columns, kind + sub + ".force." + a));
+  }
+  const std::string file = f.Write(f.estimates, f.estimate_columns, "external_forces.csv", series);
+  f.gp << "set output 'plots/external_wrench.png'\nset multiplot layout " << subgraphs.size() << ",1 title "
+       << Quoted(f.with_truth
+                     ? "External force at the contact: true (thin) and estimated (thick, dashed), contact link frame"
+                     : "External force at the contact, estimated, contact link frame")
+       << "\nset ylabel 'force [N]'\n";
+  for (size_t i = 0; i < subgraphs.size(); ++i) {
+    f.gp << "set title " << Quoted("sub-graph of " + f.model.subgraphs()[subgraphs[i]].default_link) << "\nplot ";
+    for (int k = 0; k < 3; ++k) {
+      const size_t true_column = 2 + 6 * i + k;
+      f.gp << (k ? ", " : "");
+      if (f.with_truth)
+        f.gp << file << " skip 1 using 1:" << true_column << " with lines lw 0.8 lc rgb '" << f.colours[k]
+             << "' title 'f_" << f.axes[k] << " true', ";
+      f.gp << file << " skip 1 using 1:" << true_column + 3 << " with lines lw 2 dt 2 lc rgb '" << f.colours[k]
+           << "' title 'f_" << f.axes[k] << " estimated'";
+    }
+    f.gp << "\n";
+  }
+  f.gp << "unset multiplot\n";
+  f.script.pngs.push_back((f.plots / "external_wrench.png").string());
+}
+
+}  // namespace
+
+PlotScript WriteRunPlots(const std::string& run_dir, const estimator::EogModel& model, const PlotSelection& selection,
+                         const MinMaxDecimator& streams, const MinMaxDecimator& estimates, bool with_truth) {
+  const fs::path plots = fs::path(run_dir) / "plots";
+  fs::create_directories(plots);
+  PlotScript script{run_dir, "plots.gp", {}};
   std::ofstream gp(fs::path(run_dir) / script.script);
   gp << "# gnuplot script written by icub_forcesim_run; run from the run folder: gnuplot plots.gp\n"
      << "# data: plots/*.csv, the run's streams (every tick) and estimates (every estimator update) min/max-decimated\n"
      << "# to about 2000 rows (two rows per bucket of ticks: its minimum, then its maximum), one pair of files per "
         "figure\n"
      << kGnuplotPreamble;
-  const char* axes[] = {"x", "y", "z"};
-  const char* colours[] = {"#d62728", "#2ca02c", "#1f77b4"};
-
-  // F/T: measured (thin) and predicted with nothing touching (thick), per sensor.
-  {
-    std::vector<int> measured, predicted;
-    for (const auto& s : model.ft_sensors())
-      for (const char* a : axes) {
-        const std::string axis = std::string(".force.") + a;
-        measured.push_back(find(stream_columns, "ft." + s.name + axis));
-        predicted.push_back(find(estimate_columns, "ft_predicted." + s.name + axis));
-      }
-    const std::string measured_file = write(streams, stream_columns, "ft_measured.csv", measured);
-    const std::string predicted_file = write(estimates, estimate_columns, "ft_predicted.csv", predicted);
-    gp << "set output 'plots/ft_prediction.png'\nset multiplot layout 2,2 title "
-          "'F/T sensors: measured (thin) and predicted by the model with no contact (thick), sensor frame'\n";
-    for (size_t i = 0; i < model.ft_sensors().size(); ++i) {
-      gp << "set title " << Quoted(model.ft_sensors()[i].name) << "\nset ylabel 'force [N]'\nplot ";
-      for (int k = 0; k < 3; ++k) {
-        const size_t column = 2 + 3 * i + k;
-        gp << (k ? ", " : "") << measured_file << " skip 1 using 1:" << column << " with lines lw 0.6 lc rgb '"
-           << colours[k] << "' title 'f_" << axes[k] << " measured', " << predicted_file << " skip 1 using 1:" << column
-           << " with lines lw 2 lc rgb '" << colours[k] << "' dt 2 title 'f_" << axes[k] << " predicted'";
-      }
-      gp << "\n";
-    }
-    gp << "unset multiplot\n";
-    script.pngs.push_back((plots / "ft_prediction.png").string());
-  }
-
-  // Joint torques: true (thin) and estimated (thick, dashed).
-  if (!selection.joints.empty()) {
-    std::vector<int> truth, estimated;
-    for (int j : selection.joints) {
-      const std::string& name = model.joint_names()[j];
-      truth.push_back(find(stream_columns, "tau." + name + " "));
-      estimated.push_back(find(estimate_columns, "tau_hat." + name + " "));
-    }
-    const std::string truth_file = with_truth ? write(streams, stream_columns, "joint_torques_true.csv", truth) : "";
-    const std::string estimated_file = write(estimates, estimate_columns, "joint_torques_estimated.csv", estimated);
-    const int rows = (static_cast<int>(selection.joints.size()) + 1) / 2;
-    gp << "set output 'plots/joint_torques.png'\nset multiplot layout " << rows << ",2 title "
-       << Quoted(with_truth ? "Joint torques: true (thin) and estimated by the EOG (thick, dashed)"
-                            : "Joint torques estimated by the EOG")
-       << "\nset ylabel 'torque [N m]'\n";
-    for (size_t k = 0; k < selection.joints.size(); ++k) {
-      gp << "set title " << Quoted(model.joint_names()[selection.joints[k]]) << "\nplot ";
-      if (with_truth)
-        gp << truth_file << " skip 1 using 1:" << 2 + k << " with lines lw 0.8 lc rgb 'black' title 'true', ";
-      gp << estimated_file << " skip 1 using 1:" << 2 + k
-         << " with lines lw 2 dt 2 lc rgb '#ff7f0e' title 'estimated'\n";
-    }
-    gp << "unset multiplot\n";
-    script.pngs.push_back((plots / "joint_torques.png").string());
-  }
-
-  // External forces where a contact was graded: true (thin) and estimated (thick, dashed); the
-  // file holds per sub-graph the true force x, y, z, then the estimated one.
-  if (!selection.subgraphs.empty()) {
-    std::vector<int> series;
-    for (int g : selection.subgraphs) {
-      const std::string& sub = model.subgraphs()[g].default_link;
-      for (const char* kind : {"external_true.", "external_hat."})
-        for (const char* a : axes) series.push_back(find(estimate_columns, kind + sub + ".force." + a));
-    }
-    const std::string file = write(estimates, estimate_columns, "external_forces.csv", series);
-    gp << "set output 'plots/external_wrench.png'\nset multiplot layout " << selection.subgraphs.size() << ",1 title "
-       << Quoted(with_truth
-                     ? "External force at the contact: true (thin) and estimated (thick, dashed), contact link frame"
-                     : "External force at the contact, estimated, contact link frame")
-       << "\nset ylabel 'force [N]'\n";
-    for (size_t i = 0; i < selection.subgraphs.size(); ++i) {
-      gp << "set title " << Quoted("sub-graph of " + model.subgraphs()[selection.subgraphs[i]].default_link)
-         << "\nplot ";
-      for (int k = 0; k < 3; ++k) {
-        const size_t true_column = 2 + 6 * i + k;
-        gp << (k ? ", " : "");
-        if (with_truth)
-          gp << file << " skip 1 using 1:" << true_column << " with lines lw 0.8 lc rgb '" << colours[k]
-             << "' title 'f_" << axes[k] << " true', ";
-        gp << file << " skip 1 using 1:" << true_column + 3 << " with lines lw 2 dt 2 lc rgb '" << colours[k]
-           << "' title 'f_" << axes[k] << " estimated'";
-      }
-      gp << "\n";
-    }
-    gp << "unset multiplot\n";
-    script.pngs.push_back((plots / "external_wrench.png").string());
-  }
+  RunPlotFigures figures{model, streams, estimates, RunPlotStreamColumns(model), RunPlotEstimateColumns(model), plots,
+                         gp,    script,  with_truth};
+  WriteFtPredictionFigure(figures);
+  if (!selection.joints.empty()) WriteJointTorqueFigure(figures, selection.joints);
+  if (!selection.subgraphs.empty()) WriteExternalForceFigure(figures, selection.subgraphs);
   gp.close();
   if (!gp) throw std::runtime_error(run_dir + "/plots.gp: file: cannot be written");
   return script;
