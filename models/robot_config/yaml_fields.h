@@ -1,20 +1,25 @@
 // Reading YAML maps field by field with the full path of every field in error messages
 // ("<file>: controllers[0].gains.kp: expected a number >= 0, got -1"), and rejecting fields that
 // were never read (a typo never silently becomes a default). Shared by the scenario and the
-// robot configuration loaders.
+// robot configuration loaders. Given the format's schema table (yaml_schema.h), every read is
+// checked against it: a field the table lacks, a type other than the table's or a default other
+// than the table's is a programming error (std::logic_error), found by the tests that load files.
 #pragma once
 
 #include <yaml-cpp/yaml.h>
 
 #include <Eigen/Core>
 #include <cmath>
+#include <initializer_list>
 #include <optional>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "models/robot_config/input_error.h"
+#include "models/robot_config/yaml_schema.h"
 
 namespace forcesim {
 
@@ -52,8 +57,8 @@ inline std::string DescribeYamlValue(const YAML::Node& n) {
 // were never read are typos and are rejected.
 class Fields {
  public:
-  Fields(const YAML::Node& node, std::string file, std::string path)
-      : node_(node), file_(std::move(file)), path_(std::move(path)) {
+  Fields(const YAML::Node& node, std::string file, std::string path, const YamlSchema* schema = nullptr)
+      : node_(node), file_(std::move(file)), path_(std::move(path)), schema_(schema) {
     if (!node_.IsMap()) Fail("", "expected a map of fields");
     std::set<std::string> seen;
     for (const auto& kv : node_) {
@@ -61,6 +66,10 @@ class Fields {
       if (!seen.insert(kv.first.Scalar()).second) Fail(kv.first.Scalar(), "given twice; expected once");
     }
   }
+
+  // The map at `path` below a parent's file, with the parent's schema.
+  Fields(const Fields& parent, const YAML::Node& node, std::string path)
+      : Fields(node, parent.file_, std::move(path), parent.schema_) {}
 
   [[noreturn]] void Fail(const std::string& key, const std::string& what) const {
     const std::string field = path_.empty() ? key : (key.empty() ? path_ : path_ + "." + key);
@@ -71,11 +80,13 @@ class Fields {
 
   bool Has(const std::string& key) const { return static_cast<bool>(node_[key]); }
   YAML::Node Node(const std::string& key) {
+    Check(key, {});
     used_.insert(key);
     return node_[key];
   }
 
   double Number(const std::string& key) {
+    Check(key, {YamlType::kNumber, YamlType::kNumberOrVector3});
     const YAML::Node n = Required(key);
     try {
       const double v = n.as<double>();
@@ -86,6 +97,7 @@ class Fields {
     }
   }
   double Number(const std::string& key, double fallback) {
+    CheckDefault(key, fallback);
     return Has(key) ? Number(key) : (used_.insert(key), fallback);
   }
   double Positive(const std::string& key, std::optional<double> fallback = std::nullopt) {
@@ -99,6 +111,8 @@ class Fields {
     return v;
   }
   int Integer(const std::string& key, int fallback) {
+    Check(key, {YamlType::kInteger, YamlType::kUnsigned64});
+    CheckDefault(key, fallback);
     if (!Has(key)) return used_.insert(key), fallback;
     const YAML::Node n = Node(key);
     try {
@@ -108,6 +122,8 @@ class Fields {
     }
   }
   bool Boolean(const std::string& key, bool fallback) {
+    Check(key, {YamlType::kBoolean, YamlType::kBooleanOrMap});
+    CheckDefault(key, fallback);
     if (!Has(key)) return used_.insert(key), fallback;
     const YAML::Node n = Node(key);
     try {
@@ -117,14 +133,17 @@ class Fields {
     }
   }
   std::string String(const std::string& key) {
+    Check(key, {YamlType::kString, YamlType::kStringOrMap});
     const YAML::Node n = Required(key);
     if (!n.IsScalar()) Fail(key, "expected a string");
     return n.as<std::string>();
   }
   std::string String(const std::string& key, const std::string& fallback) {
+    CheckDefault(key, fallback);
     return Has(key) ? String(key) : (used_.insert(key), fallback);
   }
   Eigen::Vector3d Vector3(const std::string& key) {
+    Check(key, {YamlType::kVector3, YamlType::kNumberOrVector3, YamlType::kMapOfVector3});
     const YAML::Node n = Required(key);
     if (!n.IsSequence() || n.size() != 3) Fail(key, "expected a list of three numbers [x, y, z]");
     Eigen::Vector3d v;
@@ -139,11 +158,13 @@ class Fields {
     return v;
   }
   Eigen::Vector3d Vector3(const std::string& key, const Eigen::Vector3d& fallback) {
+    CheckDefault(key, fallback);
     return Has(key) ? Vector3(key) : (used_.insert(key), fallback);
   }
 
   // A list of strings, e.g. [a, b, c].
   std::vector<std::string> StringList(const std::string& key) {
+    Check(key, {YamlType::kStringList, YamlType::kStringOrList});
     const YAML::Node n = Required(key);
     if (!n.IsSequence()) Fail(key, "expected a list of names [a, b, ...]");
     std::vector<std::string> out;
@@ -155,10 +176,11 @@ class Fields {
   }
 
   // `expected` says what the field could have been (default: a spelling hint).
+  // With a schema, the default hint lists the fields the table has here.
   void RejectUnknown(const std::string& expected = "") const {
     for (const auto& kv : node_) {
       const std::string key = kv.first.as<std::string>();
-      if (!used_.count(key)) Fail(key, "unknown field; " + (expected.empty() ? "check its spelling" : expected));
+      if (!used_.count(key)) Fail(key, "unknown field; " + (expected.empty() ? SpellingHint() : expected));
     }
   }
 
@@ -175,8 +197,56 @@ class Fields {
     return n;
   }
 
+  // Against the schema: the field must be in the table (or below a map of free names), of one of
+  // `types` (none: any); notes the read.
+  void Check(const std::string& key, std::initializer_list<YamlType> types) const {
+    if (!schema_) return;
+    const std::string path = YamlSchema::PathOf(path_, key);
+    const YamlField* field = schema_->Find(path);
+    if (!field) {
+      const YamlField* above = schema_->FindAncestor(path);
+      if (!above) throw std::logic_error(schema_->title() + " schema: no field '" + path + "' (" + file_ + ")");
+      return;  // a free name of a map: its value type is the map's
+    }
+    schema_->NoteRead(path);
+    if (types.size() == 0) return;
+    for (YamlType t : types)
+      if (t == field->type) return;
+    throw std::logic_error(schema_->title() + " schema: field '" + path + "' is read as another type than the table's");
+  }
+  // A default the reader takes must be the table's, when the table gives a literal one.
+  const YamlField* LiteralDefault(const std::string& key) const {
+    if (!schema_) return nullptr;
+    const YamlField* field = schema_->Find(YamlSchema::PathOf(path_, key));
+    return field && field->literal_default() ? field : nullptr;
+  }
+  [[noreturn]] void DefaultDiffers(const YamlField& field) const {
+    throw std::logic_error(schema_->title() + " schema: field '" + field.path + "' defaults to " + field.default_value +
+                           " in the table, to another value in the reader");
+  }
+  template <class T>
+  void CheckDefault(const std::string& key, const T& fallback) const {
+    if (const YamlField* field = LiteralDefault(key))
+      if (!(YAML::Load(field->default_value).as<T>() == fallback)) DefaultDiffers(*field);
+  }
+  void CheckDefault(const std::string& key, const Eigen::Vector3d& fallback) const {
+    const YamlField* field = LiteralDefault(key);
+    if (!field) return;
+    const YAML::Node n = YAML::Load(field->default_value);
+    for (int i = 0; i < 3; ++i)
+      if (!(n[i].as<double>() == fallback(i))) DefaultDiffers(*field);
+  }
+  std::string SpellingHint() const {
+    if (!schema_) return "check its spelling";
+    std::string names;
+    for (const YamlField* f : schema_->Children(YamlSchema::PathOf(path_, "")))
+      names += (names.empty() ? "" : ", ") + f->key();
+    return names.empty() ? "check its spelling" : "check its spelling (fields here: " + names + ")";
+  }
+
   YAML::Node node_;
   std::string file_, path_;
+  const YamlSchema* schema_ = nullptr;
   std::set<std::string> used_;
 };
 

@@ -5,7 +5,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_
 configure_file(default_scenario_text.h.in
   ${CMAKE_CURRENT_BINARY_DIR}/generated/scenarios/config/default_scenario_text.h @ONLY)
 
-add_library(forcesim_scenario_config scenario.cc)
+add_library(forcesim_scenario_config scenario.cc scenario_schema.cc)
 add_library(forcesim::scenario_config ALIAS forcesim_scenario_config)
 target_include_directories(forcesim_scenario_config PUBLIC ${PROJECT_SOURCE_DIR}
   PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)

@@ -14,6 +14,7 @@
 #include "models/robot_config/data_files.h"
 #include "models/robot_config/yaml_fields.h"
 #include "scenarios/config/default_scenario_text.h"
+#include "scenarios/config/scenario_schema.h"
 #include "sim/files.h"
 #include "sim/robot_layout.h"
 
@@ -37,7 +38,8 @@ void ReadVectorNoise(Fields& f, const std::string& prefix, sim::VectorChannelNoi
   noise.drift_rate_sigma = PerAxisNonNegative(f, prefix + "_drift_rate_sigma", noise.drift_rate_sigma);
 }
 
-sim::SensorNoiseSettings ReadNoise(const YAML::Node& node, const std::string& file, std::string& preset_name) {
+sim::SensorNoiseSettings ReadNoise(Fields& parent, const std::string& file, std::string& preset_name) {
+  const YAML::Node node = parent.Node("noise");
   auto preset = [&](const std::string& name, const std::string& field) {
     if (name == "ideal") return sim::SensorNoiseSettings::Ideal();
     if (name == "realistic" || name == "icub_2010") return sim::SensorNoiseSettings::Realistic();
@@ -52,7 +54,7 @@ sim::SensorNoiseSettings ReadNoise(const YAML::Node& node, const std::string& fi
     preset_name = node.as<std::string>();
     return preset(preset_name, "noise");
   }
-  Fields f(node, file, "noise");
+  Fields f(parent, node, "noise");
   preset_name = f.String("preset", "ideal");
   sim::SensorNoiseSettings s = preset(preset_name, "noise.preset");
   if (f.Has("seed")) {
@@ -66,7 +68,7 @@ sim::SensorNoiseSettings ReadNoise(const YAML::Node& node, const std::string& fi
     }
   }
   if (f.Has("ft")) {
-    Fields ft(f.Node("ft"), file, "noise.ft");
+    Fields ft(f, f.Node("ft"), "noise.ft");
     ReadVectorNoise(ft, "force", s.ft.force);
     ReadVectorNoise(ft, "torque", s.ft.torque);
     s.ft.bits = ft.Integer("bits", s.ft.bits);
@@ -78,7 +80,7 @@ sim::SensorNoiseSettings ReadNoise(const YAML::Node& node, const std::string& fi
     ft.RejectUnknown();
   }
   if (f.Has("imu")) {
-    Fields imu(f.Node("imu"), file, "noise.imu");
+    Fields imu(f, f.Node("imu"), "noise.imu");
     ReadVectorNoise(imu, "gyro", s.imu.angular_velocity);
     ReadVectorNoise(imu, "accelerometer", s.imu.linear_acceleration);
     ReadVectorNoise(imu, "angular_acceleration", s.imu.angular_acceleration);
@@ -92,7 +94,7 @@ sim::SensorNoiseSettings ReadNoise(const YAML::Node& node, const std::string& fi
   for (const auto& [key, encoder] : {std::pair<const char*, sim::EncoderNoise*>{"encoders", &s.encoders},
                                      std::pair<const char*, sim::EncoderNoise*>{"motor_encoders", &s.motor_encoders}}) {
     if (!f.Has(key)) continue;
-    Fields enc(f.Node(key), file, std::string("noise.") + key);
+    Fields enc(f, f.Node(key), std::string("noise.") + key);
     encoder->sigma = enc.NonNegative("sigma", encoder->sigma);
     encoder->offset = enc.Number("offset", encoder->offset);
     encoder->ticks_per_revolution = enc.Integer("ticks_per_revolution", encoder->ticks_per_revolution);
@@ -161,7 +163,7 @@ void ResolveGains(Fields& c, const std::string& path, const controllers::Control
     g.RejectUnknown(expected);
   };
   if (c.Has("gains")) {
-    Fields g(c.Node("gains"), c.file(), path + ".gains");
+    Fields g(c, c.Node("gains"), path + ".gains");
     read(g, std::vector<bool>(n, true));
   }
   if (c.Has("joint_gains")) {
@@ -180,7 +182,7 @@ void ResolveGains(Fields& c, const std::string& path, const controllers::Control
     }
     for (const auto& kv : joints) {
       const std::string prefix = kv.first.as<std::string>();
-      Fields g(kv.second, c.file(), path + ".joint_gains." + prefix);
+      Fields g(c, kv.second, path + ".joint_gains." + prefix);
       std::vector<bool> applies(n, false);
       bool matches = false;
       for (int k = 0; k < n; ++k) {
@@ -200,8 +202,82 @@ void ResolveGains(Fields& c, const std::string& path, const controllers::Control
                             NumberText(spec.minimum) + " [" + spec.unit + "], got " + NumberText(values[spec.name](k)));
 }
 
-// controllers: a list of {law, groups, period, gains, joints}; every joint in exactly one. Without
-// the field: joint_pd with its default gains on every joint.
+// The law's joints: its groups of the robot configuration, single joint names, or all; each
+// joint in one law (law_of_joint: per scene joint, the law that drives it, or -1).
+void ReadLawJoints(Fields& c, int law, const sim::RobotLayout& layout, const robot::RobotConfig& robot,
+                   std::vector<int>& law_of_joint, ControllerSettings& settings) {
+  const YAML::Node groups = c.Node("groups");
+  if (!groups)
+    c.Fail("groups",
+           "missing; expected a joint group, a list of them, or all (groups: " + robot.JointGroupNames() + ")");
+  if (groups.IsScalar())
+    settings.groups = {groups.as<std::string>()};
+  else
+    settings.groups = c.StringList("groups");
+  if (settings.groups.empty()) c.Fail("groups", "expected at least one joint group (or all)");
+  if (settings.groups.size() > 1 &&
+      std::find(settings.groups.begin(), settings.groups.end(), "all") != settings.groups.end())
+    c.Fail("groups", "'all' already means every joint; expected it alone");
+  std::vector<std::string> joint_names;
+  for (const std::string& g : settings.groups) {
+    if (g == "all") {
+      joint_names = layout.joint_names;
+      continue;
+    }
+    const robot::RobotConfig::JointGroup* group = robot.FindJointGroup(g);
+    if (group) {
+      joint_names.insert(joint_names.end(), group->joints.begin(), group->joints.end());
+    } else if (layout.FindJoint(g) >= 0) {
+      joint_names.push_back(g);  // one joint by its name
+    } else {
+      c.Fail("groups", "'" + g + "' is neither a joint group of " + robot.source +
+                           " nor a joint of the scene; groups are: all, " + robot.JointGroupNames());
+    }
+  }
+  for (const std::string& name : joint_names) {
+    const int k = layout.FindJoint(name);
+    if (k < 0)
+      c.Fail("groups", "joint '" + name + "' of the robot configuration is not in the scene " + layout.scene_file);
+    if (law_of_joint[k] >= 0)
+      c.Fail("groups", "joint '" + name + "' is already driven by controllers[" + std::to_string(law_of_joint[k]) +
+                           "]; expected each joint in one law");
+    law_of_joint[k] = law;
+    settings.setup.joints.push_back(k);
+    settings.setup.joint_names.push_back(name);
+  }
+}
+
+// schedule: [{time, gains, joint_gains}], each on top of the gains before it.
+void ReadGainSchedule(Fields& c, const std::string& path, const controllers::ControlLawInfo& info, double duration,
+                      ControllerSettings& settings) {
+  if (!c.Has("schedule")) return;
+  const YAML::Node list = c.Node("schedule");
+  if (!list.IsSequence()) c.Fail("schedule", "expected a list of {time, gains, joint_gains}");
+  std::map<std::string, Eigen::VectorXd> current = settings.setup.gains;
+  double previous = -1;
+  for (size_t k = 0; k < list.size(); ++k) {
+    const std::string entry_path = path + ".schedule[" + std::to_string(k) + "]";
+    Fields e(c, list[k], entry_path);
+    ControllerSettings::GainChange change;
+    change.time = e.Number("time");
+    if (change.time < 0) e.Fail("time", "expected a time >= 0 [s]");
+    if (change.time <= previous) e.Fail("time", "expected times in increasing order");
+    if (change.time >= duration)
+      e.Fail("time", "expected a time before the end of the run (duration " + NumberText(duration) + " s)");
+    previous = change.time;
+    if (!e.Has("gains") && !e.Has("joint_gains")) e.Fail("", "expected gains or joint_gains to change");
+    std::map<std::string, Eigen::VectorXd> next = current;
+    ResolveGains(e, entry_path, info, settings, /*runtime_only=*/true, next);
+    for (const auto& [name, values] : next)
+      if (values != current.at(name)) change.gains[name] = values;
+    e.RejectUnknown();
+    current = next;
+    settings.schedule.push_back(std::move(change));
+  }
+}
+
+// controllers: a list of {law, groups, period, gains, joint_gains, schedule}; every joint in
+// exactly one. Without the field: joint_pd with its default gains on every joint.
 std::vector<ControllerSettings> ReadControllers(Fields& f, const sim::RobotLayout& layout,
                                                 const robot::RobotConfig& robot, double duration) {
   YAML::Node list = f.Node("controllers");
@@ -211,87 +287,21 @@ std::vector<ControllerSettings> ReadControllers(Fields& f, const sim::RobotLayou
   std::vector<ControllerSettings> out;
   for (size_t i = 0; i < list.size(); ++i) {
     const std::string path = "controllers[" + std::to_string(i) + "]";
-    Fields c(list[i], f.file(), path);
+    Fields c(f, list[i], path);
     ControllerSettings settings;
     settings.law = c.String("law");
     const controllers::ControlLawInfo* info = controllers::FindControlLaw(settings.law);
-    if (!info) {
+    if (!info)
       c.Fail("law", "unknown control law '" + settings.law + "'; laws are: " + Join(controllers::ControlLawNames()));
-    }
-    const YAML::Node groups = c.Node("groups");
-    if (!groups)
-      c.Fail("groups",
-             "missing; expected a joint group, a list of them, or all (groups: " + robot.JointGroupNames() + ")");
-    if (groups.IsScalar())
-      settings.groups = {groups.as<std::string>()};
-    else
-      settings.groups = c.StringList("groups");
-    if (settings.groups.empty()) c.Fail("groups", "expected at least one joint group (or all)");
-    if (settings.groups.size() > 1 &&
-        std::find(settings.groups.begin(), settings.groups.end(), "all") != settings.groups.end())
-      c.Fail("groups", "'all' already means every joint; expected it alone");
-    std::vector<std::string> joint_names;
-    for (const std::string& g : settings.groups) {
-      if (g == "all") {
-        joint_names = layout.joint_names;
-        continue;
-      }
-      const robot::RobotConfig::JointGroup* group = robot.FindJointGroup(g);
-      if (group) {
-        joint_names.insert(joint_names.end(), group->joints.begin(), group->joints.end());
-      } else if (layout.FindJoint(g) >= 0) {
-        joint_names.push_back(g);  // one joint by its name
-      } else {
-        c.Fail("groups", "'" + g + "' is neither a joint group of " + robot.source +
-                             " nor a joint of the scene; groups are: all, " + robot.JointGroupNames());
-      }
-    }
-    for (const std::string& name : joint_names) {
-      const int k = layout.FindJoint(name);
-      if (k < 0)
-        c.Fail("groups", "joint '" + name + "' of the robot configuration is not in the scene " + layout.scene_file);
-      if (law_of_joint[k] >= 0)
-        c.Fail("groups", "joint '" + name + "' is already driven by controllers[" + std::to_string(law_of_joint[k]) +
-                             "]; expected each joint in one law");
-      law_of_joint[k] = static_cast<int>(i);
-      settings.setup.joints.push_back(k);
-      settings.setup.joint_names.push_back(name);
-    }
+    ReadLawJoints(c, static_cast<int>(i), layout, robot, law_of_joint, settings);
     settings.setup.period = Period(c, "period", layout.timestep, layout.timestep);
-
     // Gains: the law's defaults, then `gains` for all its joints, then `joint_gains` per joint
     // name prefix (the longest matching prefix wins).
     const int n = static_cast<int>(settings.setup.joints.size());
     for (const controllers::GainSpec& spec : info->gains)
       settings.setup.gains[spec.name] = Eigen::VectorXd::Constant(n, spec.default_value);
     ResolveGains(c, path, *info, settings, /*runtime_only=*/false, settings.setup.gains);
-
-    // schedule: [{time, gains, joint_gains}], each on top of the gains before it.
-    if (c.Has("schedule")) {
-      const YAML::Node list = c.Node("schedule");
-      if (!list.IsSequence()) c.Fail("schedule", "expected a list of {time, gains, joint_gains}");
-      std::map<std::string, Eigen::VectorXd> current = settings.setup.gains;
-      double previous = -1;
-      for (size_t k = 0; k < list.size(); ++k) {
-        const std::string entry_path = path + ".schedule[" + std::to_string(k) + "]";
-        Fields e(list[k], f.file(), entry_path);
-        ControllerSettings::GainChange change;
-        change.time = e.Number("time");
-        if (change.time < 0) e.Fail("time", "expected a time >= 0 [s]");
-        if (change.time <= previous) e.Fail("time", "expected times in increasing order");
-        if (change.time >= duration)
-          e.Fail("time", "expected a time before the end of the run (duration " + NumberText(duration) + " s)");
-        previous = change.time;
-        if (!e.Has("gains") && !e.Has("joint_gains")) e.Fail("", "expected gains or joint_gains to change");
-        std::map<std::string, Eigen::VectorXd> next = current;
-        ResolveGains(e, entry_path, *info, settings, /*runtime_only=*/true, next);
-        for (const auto& [name, values] : next)
-          if (values != current.at(name)) change.gains[name] = values;
-        e.RejectUnknown();
-        current = next;
-        settings.schedule.push_back(std::move(change));
-      }
-    }
+    ReadGainSchedule(c, path, *info, duration, settings);
     c.RejectUnknown();
     out.push_back(std::move(settings));
   }
@@ -343,404 +353,521 @@ void CheckUrdfOnce(const std::string& path) {
   if (cache_scenario_files) cached_valid_urdfs.insert(key);
 }
 
-Scenario Parse(const YAML::Node& root, const std::string& file, const std::string& base_dir) {
-  Fields f(root, file, "");
-  Scenario s;
-  s.source = file;
-  s.name = f.String("name");
-  if (s.name.empty() || s.name.find_first_of("/\\ ") != std::string::npos || s.name == "." || s.name == "..")
-    f.Fail("name", "expected a non-empty name without spaces or slashes, not . or .. (it names the output folder)");
-  s.description = f.String("description", "");
-  s.scene_file = ResolveFile(f.String("scene"), base_dir, f, "scene", "an MJCF scene file");
-  s.duration = f.Positive("duration");
-  if (s.duration > 1e6) f.Fail("duration", "expected at most 1e6 s");
-  s.keyframe = f.String("keyframe", "home");
-  s.noise = ReadNoise(f.Node("noise"), file, s.noise_preset);
+constexpr int kIcubOffsetSamples = 10;  // icub-main wholeBodyTorqueObserver: calibrateOffset(10)
 
-  // The robot configuration (names checked against its estimator URDF) and, below, every name
-  // against the scene itself.
+// One scenario document read into a Scenario, section by section, every field checked against
+// the schema table (scenario_schema.h) and every name against the scene and the robot.
+class ScenarioParser {
+ public:
+  ScenarioParser(const YAML::Node& root, const std::string& file, const std::string& base_dir)
+      : f_(root, file, "", &ScenarioSchema()), file_(file), base_dir_(base_dir) {}
+
+  Scenario Parse();
+
+ private:
+  void ReadHeader();
+  void ReadRobotAndScene();
+  void ReadActuation();
+  void ReadPlant();
+  void ReadContactDetection();
+  void ReadGravityCompensation();
+  void ReadDecoupling();
+  void CheckLawsSuitTheActuation();
+  void ReadTrajectory();
+  JointReference ReadJointReference(Fields& r);
+  void ReadExternalFt();
+  void ReadJointTorqueSensors();
+  void ReadPushes();
+  void ReadEstimator();
+  void ReadEstimatorModel(Fields& e);
+  void ReadOutages(Fields& e);
+  void ReadFtOffsetCalibration(Fields& e);
+  void ReadModelErrors(Fields& e);
+  void DefaultFtOffsetCalibration();
+  void ReadOutput();
+  void ReadVideo(Fields& o);
+  std::string KnownJoints() const;
+
+  Fields f_;
+  const std::string& file_;
+  const std::string& base_dir_;
+  sim::RobotLayout layout_;
+  Scenario s_;
+  bool offset_calibration_given_ = false;
+};
+
+Scenario ScenarioParser::Parse() {
+  ReadHeader();
+  ReadRobotAndScene();
+  s_.controllers = ReadControllers(f_, layout_, s_.robot, s_.duration);
+  ReadActuation();
+  ReadTrajectory();
+  ReadExternalFt();
+  ReadJointTorqueSensors();
+  ReadPushes();
+  ReadEstimator();
+  if (s_.contact_detection && !s_.estimator.enabled)
+    f_.Fail("contact_detection", "needs the estimator (estimator.enabled: true)");
+  if (s_.joint_torque_sensors && !s_.estimator.enabled)
+    f_.Fail("joint_torque_sensors", "needs the estimator (estimator.enabled: true)");
+  ReadOutput();
+  f_.RejectUnknown();
+  return s_;
+}
+
+void ScenarioParser::ReadHeader() {
+  s_.source = file_;
+  s_.name = f_.String("name");
+  if (s_.name.empty() || s_.name.find_first_of("/\\ ") != std::string::npos || s_.name == "." || s_.name == "..")
+    f_.Fail("name", "expected a non-empty name without spaces or slashes, not . or .. (it names the output folder)");
+  s_.description = f_.String("description", "");
+  s_.scene_file = ResolveFile(f_.String("scene"), base_dir_, f_, "scene", "an MJCF scene file");
+  s_.duration = f_.Positive("duration");
+  if (s_.duration > 1e6) f_.Fail("duration", "expected at most 1e6 s");
+  s_.keyframe = f_.String("keyframe", "home");
+  s_.noise = ReadNoise(f_, file_, s_.noise_preset);
+}
+
+// The robot configuration (names checked against its estimator URDF) and, from here on, every
+// name against the scene itself.
+void ScenarioParser::ReadRobotAndScene() {
   std::string robot_file = robot::DefaultRobotConfigFile();
-  if (f.Has("robot")) {
-    robot_file = ResolveFile(f.String("robot"), base_dir, f, "robot", "a robot configuration (robot.yaml)");
-  }
+  if (f_.Has("robot"))
+    robot_file = ResolveFile(f_.String("robot"), base_dir_, f_, "robot", "a robot configuration (robot.yaml)");
   try {
-    s.robot = LoadRobotConfigOnce(robot_file);
+    s_.robot = LoadRobotConfigOnce(robot_file);
   } catch (const InputError& e) {
-    f.Fail("robot", e.what());
+    f_.Fail("robot", e.what());
   }
-  sim::RobotLayout layout;
   try {
-    layout = LoadSceneLayoutOnce(s.scene_file);
+    layout_ = LoadSceneLayoutOnce(s_.scene_file);
   } catch (const sim::SimError& e) {
-    f.Fail("scene", e.what());
+    f_.Fail("scene", e.what());
   }
-  if (s.duration < layout.timestep)
-    f.Fail("duration", "expected at least one timestep of the scene (" + std::to_string(layout.timestep) + " s)");
-  if (std::find(layout.keyframe_names.begin(), layout.keyframe_names.end(), s.keyframe) == layout.keyframe_names.end())
-    f.Fail("keyframe", "unknown keyframe '" + s.keyframe + "' in " + s.scene_file);
-  auto known_joints = [&] {
-    std::string all;
-    for (const auto& n : layout.joint_names) all += (all.empty() ? "" : ", ") + n;
-    return all;
-  };
+  if (s_.duration < layout_.timestep)
+    f_.Fail("duration", "expected at least one timestep of the scene (" + std::to_string(layout_.timestep) + " s)");
+  if (std::find(layout_.keyframe_names.begin(), layout_.keyframe_names.end(), s_.keyframe) ==
+      layout_.keyframe_names.end())
+    f_.Fail("keyframe", "unknown keyframe '" + s_.keyframe + "' in " + s_.scene_file);
+}
 
-  s.controllers = ReadControllers(f, layout, s.robot, s.duration);
-  const std::string actuation = f.String("actuation", "motors");
+std::string ScenarioParser::KnownJoints() const {
+  std::string all;
+  for (const auto& n : layout_.joint_names) all += (all.empty() ? "" : ", ") + n;
+  return all;
+}
+
+// The actuation and what shapes it: the plant's scaling, contact detection, the gravity
+// compensator and the decoupling, then whether each law suits the actuation.
+void ScenarioParser::ReadActuation() {
+  const std::string actuation = f_.String("actuation", "motors");
   if (actuation != "motors" && actuation != "ideal_joint_torque")
-    f.Fail("actuation", "expected motors (the robot configuration's motors and transmissions) or ideal_joint_torque");
-  s.actuation = actuation == "motors" ? Scenario::Actuation::kMotors : Scenario::Actuation::kIdealJointTorque;
-  if (f.Has("plant")) {
-    Fields p(f.Node("plant"), file, "plant");
-    std::string names;
-    for (const auto& [name, parameter] : sim::ScalableMotorParameters()) {
-      names += (names.empty() ? "" : ", ") + name;
-      if (!p.Has(name)) continue;
-      const double factor = p.NonNegative(name, 1.0);
-      // only the inductance and the frictions may vanish
-      if (factor == 0 && name != "inductance" && name != "viscous_friction" && name != "static_friction")
-        p.Fail(name, "expected a factor > 0 (only the inductance and the frictions may vanish)");
-      s.plant_scale.emplace_back(parameter, factor);
-    }
-    p.RejectUnknown("expected a motor parameter to scale (" + names + ")");
+    f_.Fail("actuation", "expected motors (the robot configuration's motors and transmissions) or ideal_joint_torque");
+  s_.actuation = actuation == "motors" ? Scenario::Actuation::kMotors : Scenario::Actuation::kIdealJointTorque;
+  ReadPlant();
+  ReadContactDetection();
+  ReadGravityCompensation();
+  ReadDecoupling();
+  CheckLawsSuitTheActuation();
+}
+
+void ScenarioParser::ReadPlant() {
+  if (!f_.Has("plant")) return;
+  Fields p(f_, f_.Node("plant"), "plant");
+  std::string names;
+  for (const auto& [name, parameter] : sim::ScalableMotorParameters()) {
+    names += (names.empty() ? "" : ", ") + name;
+    if (!p.Has(name)) continue;
+    const double factor = p.NonNegative(name, 1.0);
+    // only the inductance and the frictions may vanish
+    if (factor == 0 && name != "inductance" && name != "viscous_friction" && name != "static_friction")
+      p.Fail(name, "expected a factor > 0 (only the inductance and the frictions may vanish)");
+    s_.plant_scale.emplace_back(parameter, factor);
   }
-  if (f.Has("contact_detection")) {
-    Fields c(f.Node("contact_detection"), file, "contact_detection");
-    s.contact_detection = c.Boolean("enabled", true);
-    s.contact_detector.calibration_time = c.Positive("calibration_time", s.contact_detector.calibration_time);
-    s.contact_detector.k = c.Positive("k", s.contact_detector.k);
-    s.contact_detector.release_ratio = c.Positive("release_ratio", s.contact_detector.release_ratio);
-    if (s.contact_detector.release_ratio > 1) c.Fail("release_ratio", "expected a ratio in (0, 1]");
-    const std::string residual = c.String("residual", "force");
-    if (residual != "force" && residual != "wrench")
-      c.Fail("residual",
-             "expected force (|f_measured - f_predicted|, eq. 6.1) or wrench (force and torque, each over its "
-             "no-contact RMS)");
-    s.contact_detector.residual = residual == "wrench" ? estimator::ContactDetectorSettings::Residual::kWrench
-                                                       : estimator::ContactDetectorSettings::Residual::kForce;
-    c.RejectUnknown();
-  }
-  if (f.Has("gravity_compensation")) {
-    Fields g(f.Node("gravity_compensation"), file, "gravity_compensation");
-    s.gravity_compensation.enabled = g.Boolean("enabled", true);
-    s.gravity_compensation.period = Period(g, "period", layout.timestep, s.gravity_compensation.period);
-    const std::string kinematics = g.String("kinematics", "imu");
-    if (kinematics != "imu" && kinematics != "fixed_base") g.Fail("kinematics", "expected imu or fixed_base");
-    s.gravity_compensation.fixed_base = kinematics == "fixed_base";
-    if (s.gravity_compensation.fixed_base && layout.floating_base)
-      g.Fail("kinematics", "fixed_base needs a scene whose robot is welded to the world; this one floats");
-    g.RejectUnknown();
-  }
-  if (f.Has("decoupling")) {
-    Fields d(f.Node("decoupling"), file, "decoupling");
-    s.decoupling.back_emf_compensation = d.NonNegative("back_emf_compensation", s.decoupling.back_emf_compensation);
-    s.decoupling.reflected_link_inertia = d.Boolean("reflected_link_inertia", s.decoupling.reflected_link_inertia);
-    s.decoupling.load_torque = d.Boolean("load_torque", s.decoupling.load_torque);
-    s.decoupling.shaft_speed_samples = d.Integer("shaft_speed_samples", s.decoupling.shaft_speed_samples);
-    s.decoupling.command_filter_cutoff = d.NonNegative("command_filter_cutoff", s.decoupling.command_filter_cutoff);
-    s.decoupling.coulomb_compensation = d.NonNegative("coulomb_compensation", s.decoupling.coulomb_compensation);
-    s.decoupling.coulomb_speed = d.Positive("coulomb_speed", s.decoupling.coulomb_speed);
-    s.decoupling.coulomb_at_rest = d.Boolean("coulomb_at_rest", s.decoupling.coulomb_at_rest);
-    if (s.decoupling.shaft_speed_samples < 1 || s.decoupling.shaft_speed_samples > 1000)
-      d.Fail("shaft_speed_samples", "expected 1 to 1000 samples");
-    d.RejectUnknown();
-    // the decoupling exists only for laws that command joint accelerations
-    bool decoupled = false;
-    for (const ControllerSettings& c : s.controllers)
-      decoupled |= controllers::FindControlLaw(c.law)->output == controllers::ActuatorCommand::Kind::kJointAcceleration;
-    if (!decoupled)
-      f.Fail("decoupling", "has no effect: no control law commands joint accelerations (position, torque, impedance)");
-  }
-  for (size_t i = 0; i < s.controllers.size(); ++i) {
-    const controllers::ActuatorCommand::Kind output = controllers::FindControlLaw(s.controllers[i].law)->output;
+  p.RejectUnknown("expected a motor parameter to scale (" + names + ")");
+}
+
+void ScenarioParser::ReadContactDetection() {
+  if (!f_.Has("contact_detection")) return;
+  Fields c(f_, f_.Node("contact_detection"), "contact_detection");
+  s_.contact_detection = c.Boolean("enabled", true);
+  estimator::ContactDetectorSettings& d = s_.contact_detector;
+  d.calibration_time = c.Positive("calibration_time", d.calibration_time);
+  d.k = c.Positive("k", d.k);
+  d.release_ratio = c.Positive("release_ratio", d.release_ratio);
+  if (d.release_ratio > 1) c.Fail("release_ratio", "expected a ratio in (0, 1]");
+  const std::string residual = c.String("residual", "force");
+  if (residual != "force" && residual != "wrench")
+    c.Fail("residual",
+           "expected force (|f_measured - f_predicted|, eq. 6.1) or wrench (force and torque, each over its "
+           "no-contact RMS)");
+  d.residual = residual == "wrench" ? estimator::ContactDetectorSettings::Residual::kWrench
+                                    : estimator::ContactDetectorSettings::Residual::kForce;
+  c.RejectUnknown();
+}
+
+void ScenarioParser::ReadGravityCompensation() {
+  if (!f_.Has("gravity_compensation")) return;
+  Fields g(f_, f_.Node("gravity_compensation"), "gravity_compensation");
+  s_.gravity_compensation.enabled = g.Boolean("enabled", true);
+  s_.gravity_compensation.period = Period(g, "period", layout_.timestep, s_.gravity_compensation.period);
+  const std::string kinematics = g.String("kinematics", "imu");
+  if (kinematics != "imu" && kinematics != "fixed_base") g.Fail("kinematics", "expected imu or fixed_base");
+  s_.gravity_compensation.fixed_base = kinematics == "fixed_base";
+  if (s_.gravity_compensation.fixed_base && layout_.floating_base)
+    g.Fail("kinematics", "fixed_base needs a scene whose robot is welded to the world; this one floats");
+  g.RejectUnknown();
+}
+
+void ScenarioParser::ReadDecoupling() {
+  if (!f_.Has("decoupling")) return;
+  Fields d(f_, f_.Node("decoupling"), "decoupling");
+  controllers::DecouplingOptions& o = s_.decoupling;
+  o.back_emf_compensation = d.NonNegative("back_emf_compensation", o.back_emf_compensation);
+  o.reflected_link_inertia = d.Boolean("reflected_link_inertia", o.reflected_link_inertia);
+  o.load_torque = d.Boolean("load_torque", o.load_torque);
+  o.shaft_speed_samples = d.Integer("shaft_speed_samples", o.shaft_speed_samples);
+  o.command_filter_cutoff = d.NonNegative("command_filter_cutoff", o.command_filter_cutoff);
+  o.coulomb_compensation = d.NonNegative("coulomb_compensation", o.coulomb_compensation);
+  o.coulomb_speed = d.Positive("coulomb_speed", o.coulomb_speed);
+  o.coulomb_at_rest = d.Boolean("coulomb_at_rest", o.coulomb_at_rest);
+  if (o.shaft_speed_samples < 1 || o.shaft_speed_samples > 1000)
+    d.Fail("shaft_speed_samples", "expected 1 to 1000 samples");
+  d.RejectUnknown();
+  // the decoupling exists only for laws that command joint accelerations
+  bool decoupled = false;
+  for (const ControllerSettings& c : s_.controllers)
+    decoupled |= controllers::FindControlLaw(c.law)->output == controllers::ActuatorCommand::Kind::kJointAcceleration;
+  if (!decoupled)
+    f_.Fail("decoupling", "has no effect: no control law commands joint accelerations (position, torque, impedance)");
+}
+
+void ScenarioParser::CheckLawsSuitTheActuation() {
+  for (size_t i = 0; i < s_.controllers.size(); ++i) {
+    const controllers::ActuatorCommand::Kind output = controllers::FindControlLaw(s_.controllers[i].law)->output;
     const std::string field = "controllers[" + std::to_string(i) + "].law";
     if (output == controllers::ActuatorCommand::Kind::kMotorDuty)
-      f.Fail(field, "'" + s.controllers[i].law +
-                        "' commands motor duty directly; expected a law of joint torques or accelerations");
-    if (output == controllers::ActuatorCommand::Kind::kJointAcceleration && s.actuation != Scenario::Actuation::kMotors)
-      f.Fail(field, "'" + s.controllers[i].law +
-                        "' commands joint accelerations through the decoupled motor input; expected actuation: motors");
+      f_.Fail(field, "'" + s_.controllers[i].law +
+                         "' commands motor duty directly; expected a law of joint torques or accelerations");
+    if (output == controllers::ActuatorCommand::Kind::kJointAcceleration &&
+        s_.actuation != Scenario::Actuation::kMotors)
+      f_.Fail(field,
+              "'" + s_.controllers[i].law +
+                  "' commands joint accelerations through the decoupled motor input; expected actuation: motors");
   }
+}
 
-  s.trajectory_start = f.NonNegative("trajectory_start", 0);
-  if (s.trajectory_start >= s.duration)
-    f.Fail("trajectory_start", "expected a time before the end of the run (duration " + NumberText(s.duration) + " s)");
-  if (f.Has("trajectory")) {
-    const YAML::Node list = f.Node("trajectory");
-    if (!list.IsSequence()) f.Fail("trajectory", "expected a list of joint references");
-    for (size_t i = 0; i < list.size(); ++i) {
-      Fields r(list[i], file, "trajectory[" + std::to_string(i) + "]");
-      JointReference ref;
-      ref.joint = r.String("joint");
-      if (layout.FindJoint(ref.joint) < 0)
-        r.Fail("joint", "unknown joint '" + ref.joint + "'; joints are: " + known_joints());
-      const std::string kind = r.String("type");
-      if (kind == "sine") {
-        ref.kind = JointReference::Kind::kSine;
-        if (r.Has("offset")) ref.offset = r.Number("offset");
-        ref.amplitude = r.Number("amplitude");
-        ref.frequency = r.NonNegative("frequency", 0);
-        ref.phase = r.Number("phase", 0);
-      } else if (kind == "waypoints") {
-        ref.kind = JointReference::Kind::kWaypoints;
-        const YAML::Node points = r.Node("points");
-        if (!points || !points.IsSequence() || points.size() == 0)
-          r.Fail("points", "expected a list of [time, position] pairs");
-        double last_time = -1;
-        for (size_t k = 0; k < points.size(); ++k) {
-          const std::string field = "points[" + std::to_string(k) + "]";
-          if (!points[k].IsSequence() || points[k].size() != 2) r.Fail(field, "expected [time [s], position [rad]]");
-          double t = 0, q = 0;
-          try {
-            t = points[k][0].as<double>();
-            q = points[k][1].as<double>();
-          } catch (const YAML::BadConversion&) {
-            r.Fail(field, "expected [time [s], position [rad]] as numbers");
-          }
-          if (!(t > last_time) || t < 0) r.Fail(field, "expected times that increase, starting at >= 0");
-          last_time = t;
-          ref.waypoints.emplace_back(t, q);
-        }
-      } else {
-        r.Fail("type", "expected sine or waypoints, got '" + kind + "'");
+void ScenarioParser::ReadTrajectory() {
+  s_.trajectory_start = f_.NonNegative("trajectory_start", 0);
+  if (s_.trajectory_start >= s_.duration)
+    f_.Fail("trajectory_start",
+            "expected a time before the end of the run (duration " + NumberText(s_.duration) + " s)");
+  if (!f_.Has("trajectory")) return;
+  const YAML::Node list = f_.Node("trajectory");
+  if (!list.IsSequence()) f_.Fail("trajectory", "expected a list of joint references");
+  for (size_t i = 0; i < list.size(); ++i) {
+    Fields r(f_, list[i], "trajectory[" + std::to_string(i) + "]");
+    const JointReference ref = ReadJointReference(r);
+    for (const auto& other : s_.references)
+      if (other.joint == ref.joint) r.Fail("joint", "'" + ref.joint + "' already has a reference");
+    s_.references.push_back(ref);
+  }
+}
+
+JointReference ScenarioParser::ReadJointReference(Fields& r) {
+  JointReference ref;
+  ref.joint = r.String("joint");
+  if (layout_.FindJoint(ref.joint) < 0)
+    r.Fail("joint", "unknown joint '" + ref.joint + "'; joints are: " + KnownJoints());
+  const std::string kind = r.String("type");
+  if (kind == "sine") {
+    ref.kind = JointReference::Kind::kSine;
+    if (r.Has("offset")) ref.offset = r.Number("offset");
+    ref.amplitude = r.Number("amplitude");
+    ref.frequency = r.NonNegative("frequency", 0);
+    ref.phase = r.Number("phase", 0);
+  } else if (kind == "waypoints") {
+    ref.kind = JointReference::Kind::kWaypoints;
+    const YAML::Node points = r.Node("points");
+    if (!points || !points.IsSequence() || points.size() == 0)
+      r.Fail("points", "expected a list of [time, position] pairs");
+    double last_time = -1;
+    for (size_t k = 0; k < points.size(); ++k) {
+      const std::string field = "points[" + std::to_string(k) + "]";
+      if (!points[k].IsSequence() || points[k].size() != 2) r.Fail(field, "expected [time [s], position [rad]]");
+      double t = 0, q = 0;
+      try {
+        t = points[k][0].as<double>();
+        q = points[k][1].as<double>();
+      } catch (const YAML::BadConversion&) {
+        r.Fail(field, "expected [time [s], position [rad]] as numbers");
       }
-      r.RejectUnknown();
-      for (const auto& other : s.references)
-        if (other.joint == ref.joint) r.Fail("joint", "'" + ref.joint + "' already has a reference");
-      s.references.push_back(ref);
+      if (!(t > last_time) || t < 0) r.Fail(field, "expected times that increase, starting at >= 0");
+      last_time = t;
+      ref.waypoints.emplace_back(t, q);
     }
+  } else {
+    r.Fail("type", "expected sine or waypoints, got '" + kind + "'");
   }
+  r.RejectUnknown();
+  return ref;
+}
 
-  if (f.Has("external_ft")) {
-    Fields x(f.Node("external_ft"), file, "external_ft");
-    sim::ExternalForceTorqueSensorSettings e;
-    e.link = x.String("link");
-    if (layout.FindLink(e.link) < 0) x.Fail("link", "unknown link '" + e.link + "'");
-    e.point_in_link = x.Vector3("point", e.point_in_link);
-    e.force_sigma = x.NonNegative("force_sigma", 0);
-    e.torque_sigma = x.NonNegative("torque_sigma", 0);
-    e.seed = static_cast<uint64_t>(x.Integer("seed", 1));
-    x.RejectUnknown();
-    s.external_ft = e;
-  }
-  if (f.Has("joint_torque_sensors")) {
-    Fields x(f.Node("joint_torque_sensors"), file, "joint_torque_sensors");
-    if (!s.external_ft) f.Fail("joint_torque_sensors", "needs external_ft (the wrench they are compared with)");
-    sim::JointTorqueSensorSettings j;
-    auto check_joints = [&](const std::vector<std::string>& names, const std::string& key) {
-      for (const std::string& n : names)
-        if (std::find(layout.joint_names.begin(), layout.joint_names.end(), n) == layout.joint_names.end())
-          x.Fail(key, "unknown joint '" + n + "' (known: " + known_joints() + ")");
-    };
-    j.joints = x.StringList("joints");
-    if (j.joints.empty()) x.Fail("joints", "expected at least one joint");
-    check_joints(j.joints, "joints");
-    s.joint_torque_virtual_joints =
-        x.Has("virtual_joints") ? x.StringList("virtual_joints") : std::vector<std::string>{};
-    check_joints(s.joint_torque_virtual_joints, "virtual_joints");
-    j.sigma = x.NonNegative("sigma", 0);
-    j.offset_sigma = x.NonNegative("offset_sigma", 0);
-    j.seed = static_cast<uint64_t>(x.Integer("seed", 1));
-    x.RejectUnknown();
-    s.joint_torque_sensors = j;
-  }
-  if (f.Has("pushes")) {
-    const YAML::Node list = f.Node("pushes");
-    if (!list.IsSequence()) f.Fail("pushes", "expected a list of pushes");
-    for (size_t i = 0; i < list.size(); ++i) {
-      Fields p(list[i], file, "pushes[" + std::to_string(i) + "]");
-      sim::Push push;
-      push.link = p.String("link");
-      if (layout.FindLink(push.link) < 0) {
-        std::string all;
-        for (const auto& n : layout.link_names) all += (all.empty() ? "" : ", ") + n;
-        p.Fail("link", "unknown link '" + push.link + "'; links are: " + all);
-      }
-      push.point_in_link = p.Vector3("point", Eigen::Vector3d::Zero());
-      push.force_world = p.Vector3("force", Eigen::Vector3d::Zero());
-      push.torque_world = p.Vector3("torque", Eigen::Vector3d::Zero());
-      push.start_time = p.NonNegative("start", 0);
-      push.duration = p.Positive("duration");
-      push.sensed_by_skin = p.Boolean("sensed_by_skin", true);
-      push.ramp_time = p.NonNegative("ramp", 0);
-      if (push.ramp_time > push.duration / 2)
-        p.Fail("ramp", "expected at most half the duration (" + NumberText(push.duration / 2) + " s)");
-      p.RejectUnknown();
-      s.pushes.push_back(push);
-    }
-  }
+void ScenarioParser::ReadExternalFt() {
+  if (!f_.Has("external_ft")) return;
+  Fields x(f_, f_.Node("external_ft"), "external_ft");
+  sim::ExternalForceTorqueSensorSettings e;
+  e.link = x.String("link");
+  if (layout_.FindLink(e.link) < 0) x.Fail("link", "unknown link '" + e.link + "'");
+  e.point_in_link = x.Vector3("point", e.point_in_link);
+  e.force_sigma = x.NonNegative("force_sigma", 0);
+  e.torque_sigma = x.NonNegative("torque_sigma", 0);
+  e.seed = static_cast<uint64_t>(x.Integer("seed", 1));
+  x.RejectUnknown();
+  s_.external_ft = e;
+}
 
-  s.estimator.urdf = s.robot.estimator_urdf;
-  constexpr int kIcubOffsetSamples = 10;  // icub-main wholeBodyTorqueObserver: calibrateOffset(10)
-  bool offset_calibration_given = false;
-  if (f.Has("estimator")) {
-    Fields e(f.Node("estimator"), file, "estimator");
-    s.estimator.enabled = e.Boolean("enabled", true);
-    s.estimator.period = Period(e, "period", layout.timestep, s.estimator.period);
-    const std::string derivatives = e.String("derivatives", "differentiate");
-    if (derivatives != "differentiate" && derivatives != "exact")
-      e.Fail("derivatives",
-             "expected differentiate (adaptive-window from the encoders) or exact (oracle from the truth)");
-    s.estimator.exact_derivatives = derivatives == "exact";
-    const std::string positions = e.String("joint_positions", "joint_encoders");
-    if (positions == "joint_encoders") {
-      s.estimator.joint_positions = EstimatorScenarioSettings::JointPositions::kJointEncoders;
-    } else if (positions == "motor_encoders") {
-      s.estimator.joint_positions = EstimatorScenarioSettings::JointPositions::kMotorEncoders;
-    } else if (positions == "mean") {
-      s.estimator.joint_positions = EstimatorScenarioSettings::JointPositions::kMean;
-    } else {
-      e.Fail("joint_positions",
-             "expected joint_encoders, motor_encoders (the hall encoders through the transmissions) or "
-             "mean (of the two)");
+void ScenarioParser::ReadJointTorqueSensors() {
+  if (!f_.Has("joint_torque_sensors")) return;
+  Fields x(f_, f_.Node("joint_torque_sensors"), "joint_torque_sensors");
+  if (!s_.external_ft) f_.Fail("joint_torque_sensors", "needs external_ft (the wrench they are compared with)");
+  sim::JointTorqueSensorSettings j;
+  auto check_joints = [&](const std::vector<std::string>& names, const std::string& key) {
+    for (const std::string& n : names)
+      if (std::find(layout_.joint_names.begin(), layout_.joint_names.end(), n) == layout_.joint_names.end())
+        x.Fail(key, "unknown joint '" + n + "' (known: " + KnownJoints() + ")");
+  };
+  j.joints = x.StringList("joints");
+  if (j.joints.empty()) x.Fail("joints", "expected at least one joint");
+  check_joints(j.joints, "joints");
+  s_.joint_torque_virtual_joints =
+      x.Has("virtual_joints") ? x.StringList("virtual_joints") : std::vector<std::string>{};
+  check_joints(s_.joint_torque_virtual_joints, "virtual_joints");
+  j.sigma = x.NonNegative("sigma", 0);
+  j.offset_sigma = x.NonNegative("offset_sigma", 0);
+  j.seed = static_cast<uint64_t>(x.Integer("seed", 1));
+  x.RejectUnknown();
+  s_.joint_torque_sensors = j;
+}
+
+void ScenarioParser::ReadPushes() {
+  if (!f_.Has("pushes")) return;
+  const YAML::Node list = f_.Node("pushes");
+  if (!list.IsSequence()) f_.Fail("pushes", "expected a list of pushes");
+  for (size_t i = 0; i < list.size(); ++i) {
+    Fields p(f_, list[i], "pushes[" + std::to_string(i) + "]");
+    sim::Push push;
+    push.link = p.String("link");
+    if (layout_.FindLink(push.link) < 0) {
+      std::string all;
+      for (const auto& n : layout_.link_names) all += (all.empty() ? "" : ", ") + n;
+      p.Fail("link", "unknown link '" + push.link + "'; links are: " + all);
     }
-    if (s.estimator.joint_positions != EstimatorScenarioSettings::JointPositions::kJointEncoders &&
-        s.actuation != Scenario::Actuation::kMotors)
-      e.Fail("joint_positions", "the motor encoders need the motors in the loop (actuation: motors)");
-    const std::string kinematics = e.String("kinematics", "imu");
-    if (kinematics != "imu" && kinematics != "fixed_base") e.Fail("kinematics", "expected imu or fixed_base");
-    s.estimator.fixed_base_kinematics = kinematics == "fixed_base";
-    if (s.estimator.fixed_base_kinematics && layout.floating_base)
-      e.Fail("kinematics", "fixed_base needs a scene whose robot is welded to the world; this one floats");
-    if (e.Has("urdf")) {
-      const std::string urdf = e.String("urdf");
-      const fs::path p(urdf);
-      s.estimator.urdf = (p.is_absolute() || base_dir.empty() ? p : fs::path(base_dir) / p).lexically_normal().string();
-      if (!IsRegularFile(s.estimator.urdf)) e.Fail("urdf", "file '" + s.estimator.urdf + "' not found");
-    }
-    try {
-      CheckUrdfOnce(s.estimator.urdf);
-    } catch (const DescriptionError& error) {
-      e.Fail("urdf", error.what());
-    }
+    push.point_in_link = p.Vector3("point", Eigen::Vector3d::Zero());
+    push.force_world = p.Vector3("force", Eigen::Vector3d::Zero());
+    push.torque_world = p.Vector3("torque", Eigen::Vector3d::Zero());
+    push.start_time = p.NonNegative("start", 0);
+    push.duration = p.Positive("duration");
+    push.sensed_by_skin = p.Boolean("sensed_by_skin", true);
+    push.ramp_time = p.NonNegative("ramp", 0);
+    if (push.ramp_time > push.duration / 2)
+      p.Fail("ramp", "expected at most half the duration (" + NumberText(push.duration / 2) + " s)");
+    p.RejectUnknown();
+    s_.pushes.push_back(push);
+  }
+}
+
+void ScenarioParser::ReadEstimator() {
+  s_.estimator.urdf = s_.robot.estimator_urdf;
+  if (f_.Has("estimator")) {
+    Fields e(f_, f_.Node("estimator"), "estimator");
+    EstimatorScenarioSettings& es = s_.estimator;
+    es.enabled = e.Boolean("enabled", true);
+    es.period = Period(e, "period", layout_.timestep, es.period);
+    ReadEstimatorModel(e);
     auto window = [&](const std::string& key, int fallback) {
       const int w = e.Integer(key, fallback);
       if (w < 3 || w > 200) e.Fail(key, "expected a window of 3 to 200 samples");
       return w;
     };
-    if (e.Has("outages")) {
-      if (!s.estimator.enabled) e.Fail("outages", "the estimator is off (enabled: false): no virtual torques to cut");
-      const YAML::Node list = e.Node("outages");
-      if (!list.IsSequence()) e.Fail("outages", "expected a list of {start, duration}");
-      double previous_end = -1;
-      for (size_t k = 0; k < list.size(); ++k) {
-        Fields o(list[k], file, "estimator.outages[" + std::to_string(k) + "]");
-        const double start = o.Number("start"), duration = o.Positive("duration");
-        if (start < 0) o.Fail("start", "expected a time >= 0 [s]");
-        if (start >= s.duration)
-          o.Fail("start", "expected a time before the end of the run (duration " + NumberText(s.duration) + " s)");
-        if (start < previous_end) o.Fail("start", "expected outages in time order, not overlapping");
-        previous_end = start + duration;
-        s.estimator.outages.emplace_back(start, duration);
-        o.RejectUnknown();
-      }
-    }
-    if (e.Has("ft_offset_calibration")) {
-      const YAML::Node n = e.Node("ft_offset_calibration");
-      if (n.IsScalar()) {
-        s.estimator.ft_offset_calibration_samples = e.Boolean("ft_offset_calibration", true) ? kIcubOffsetSamples : 0;
-      } else {
-        Fields c(n, file, "estimator.ft_offset_calibration");
-        s.estimator.ft_offset_calibration_samples = c.Integer("samples", kIcubOffsetSamples);
-        if (s.estimator.ft_offset_calibration_samples < 1) c.Fail("samples", "expected at least 1 sample");
-        if (c.Has("start")) {
-          s.estimator.ft_offset_calibration_start = c.NonNegative("start", 0);
-          if (*s.estimator.ft_offset_calibration_start >= s.duration)
-            c.Fail("start", "expected a time before the end of the run (duration " + NumberText(s.duration) + " s)");
-        }
-        c.RejectUnknown();
-      }
-      offset_calibration_given = true;
-    }
-    s.estimator.velocity_window = window("velocity_window", s.estimator.velocity_window);
-    s.estimator.acceleration_window = window("acceleration_window", s.estimator.acceleration_window);
-    s.estimator.imu_window = window("imu_window", s.estimator.imu_window);
+    ReadOutages(e);
+    ReadFtOffsetCalibration(e);
+    es.velocity_window = window("velocity_window", es.velocity_window);
+    es.acceleration_window = window("acceleration_window", es.acceleration_window);
+    es.imu_window = window("imu_window", es.imu_window);
     const std::string search = e.String("window_search", "icub");
     if (search != "full" && search != "icub")
       e.Fail("window_search",
              "expected full (every window each sample) or icub (iCub's ctrlLib: +-1 sample per sample)");
-    s.estimator.window_search = search == "icub" ? estimator::AdaptiveWindowSettings::Search::kIcub
-                                                 : estimator::AdaptiveWindowSettings::Search::kFull;
-    if (e.Has("encoder_threshold")) s.estimator.encoder_threshold = e.Positive("encoder_threshold");
-    if (e.Has("gyro_threshold")) s.estimator.gyro_threshold = e.Positive("gyro_threshold");
-    // model errors: one map per kind, link name -> factor or shift
-    auto per_link = [&](const std::string& key, auto read) {
-      if (!e.Has(key)) return;
-      const YAML::Node node = e.Node(key);
-      if (!node.IsMap()) e.Fail(key, "expected a map: link name -> value");
-      Fields links(node, file, "estimator." + key);
-      for (const auto& kv : node) {
-        const std::string link = kv.first.as<std::string>();
-        if (layout.FindLink(link) < 0) links.Fail(link, "unknown link '" + link + "'");
-        read(links, link);
-      }
-    };
-    per_link("mass_scale",
-             [&](Fields& l, const std::string& link) { s.estimator.mass_scale.emplace_back(link, l.Positive(link)); });
-    per_link("inertia_scale", [&](Fields& l, const std::string& link) {
-      s.estimator.inertia_scale.emplace_back(link, l.Positive(link));
-    });
-    per_link("com_shift",
-             [&](Fields& l, const std::string& link) { s.estimator.com_shift.emplace_back(link, l.Vector3(link)); });
+    es.window_search = search == "icub" ? estimator::AdaptiveWindowSettings::Search::kIcub
+                                        : estimator::AdaptiveWindowSettings::Search::kFull;
+    if (e.Has("encoder_threshold")) es.encoder_threshold = e.Positive("encoder_threshold");
+    if (e.Has("gyro_threshold")) es.gyro_threshold = e.Positive("gyro_threshold");
+    ReadModelErrors(e);
     e.RejectUnknown();
   }
-  if (!offset_calibration_given) {
-    const sim::VectorChannelNoise &force = s.noise.ft.force, &torque = s.noise.ft.torque;
-    const bool offsets =
-        force.random_offsets() || torque.random_offsets() || !force.offset.isZero() || !torque.offset.isZero();
-    s.estimator.ft_offset_calibration_samples = offsets ? kIcubOffsetSamples : 0;
-  }
+  if (!offset_calibration_given_) DefaultFtOffsetCalibration();
+}
 
-  if (s.contact_detection && !s.estimator.enabled)
-    f.Fail("contact_detection", "needs the estimator (estimator.enabled: true)");
-  if (s.joint_torque_sensors && !s.estimator.enabled)
-    f.Fail("joint_torque_sensors", "needs the estimator (estimator.enabled: true)");
-  if (f.Has("output")) {
-    Fields o(f.Node("output"), file, "output");
-    s.output.csv = o.Boolean("csv", true);
-    s.output.csv_every_ticks = o.Integer("csv_every_ticks", 1);
-    s.output.limb_contacts = o.Boolean("limb_contacts", false);
-    if (s.output.limb_contacts && !s.estimator.enabled)
-      o.Fail("limb_contacts", "needs the estimator (estimator.enabled: true)");
-    if (s.output.csv_every_ticks < 1) o.Fail("csv_every_ticks", "expected an integer >= 1");
-    if (o.Has("video")) {
-      const YAML::Node vnode = o.Node("video");
-      VideoSettings& v = s.output.video;
-      if (vnode.IsScalar()) {
-        try {
-          v.enabled = vnode.as<bool>();
-        } catch (const YAML::BadConversion&) {
-          o.Fail("video", "expected true, false or a map of video settings");
-        }
-      } else {
-        Fields vf(vnode, file, "output.video");
-        v.enabled = vf.Boolean("enabled", true);
-        v.width = vf.Integer("width", v.width);
-        v.height = vf.Integer("height", v.height);
-        if (v.width < 16 || v.height < 16 || v.width % 2 || v.height % 2)
-          vf.Fail("width", "expected even sizes of at least 16 pixels");
-        v.fps = vf.Positive("fps", v.fps);
-        if (v.fps > 1000) vf.Fail("fps", "expected at most 1000 frames/s (one per simulation tick)");
-        v.newtons_per_meter = vf.Positive("newtons_per_meter", v.newtons_per_meter);
-        v.transparent_robot = vf.Boolean("transparent_robot", v.transparent_robot);
-        v.shadows = vf.Boolean("shadows", v.shadows);
-        v.scale_bar = vf.Boolean("scale_bar", v.scale_bar);
-        v.camera_follow_base = vf.Boolean("camera_follow_base", v.camera_follow_base);
-        v.camera_azimuth = vf.Number("camera_azimuth", v.camera_azimuth);
-        v.camera_elevation = vf.Number("camera_elevation", v.camera_elevation);
-        v.camera_distance = vf.Positive("camera_distance", v.camera_distance);
-        v.camera_lookat = vf.Vector3("camera_lookat", v.camera_lookat);
-        if (vf.Has("inset")) {
-          v.inset_link = vf.String("inset");
-          if (layout.FindLink(v.inset_link) < 0) vf.Fail("inset", "unknown link '" + v.inset_link + "'");
-          if (!s.estimator.enabled) vf.Fail("inset", "needs the estimator (estimator.enabled: true)");
-        }
-        vf.RejectUnknown();
-      }
-    }
+// What the estimator reads and models: derivatives, joint angles, kinematic source, URDF.
+void ScenarioParser::ReadEstimatorModel(Fields& e) {
+  EstimatorScenarioSettings& es = s_.estimator;
+  const std::string derivatives = e.String("derivatives", "differentiate");
+  if (derivatives != "differentiate" && derivatives != "exact")
+    e.Fail("derivatives",
+           "expected differentiate (adaptive-window from the encoders) or exact (oracle from the truth)");
+  es.exact_derivatives = derivatives == "exact";
+  const std::string positions = e.String("joint_positions", "joint_encoders");
+  if (positions == "joint_encoders") {
+    es.joint_positions = EstimatorScenarioSettings::JointPositions::kJointEncoders;
+  } else if (positions == "motor_encoders") {
+    es.joint_positions = EstimatorScenarioSettings::JointPositions::kMotorEncoders;
+  } else if (positions == "mean") {
+    es.joint_positions = EstimatorScenarioSettings::JointPositions::kMean;
+  } else {
+    e.Fail("joint_positions",
+           "expected joint_encoders, motor_encoders (the hall encoders through the transmissions) or mean (of the "
+           "two)");
+  }
+  if (es.joint_positions != EstimatorScenarioSettings::JointPositions::kJointEncoders &&
+      s_.actuation != Scenario::Actuation::kMotors)
+    e.Fail("joint_positions", "the motor encoders need the motors in the loop (actuation: motors)");
+  const std::string kinematics = e.String("kinematics", "imu");
+  if (kinematics != "imu" && kinematics != "fixed_base") e.Fail("kinematics", "expected imu or fixed_base");
+  es.fixed_base_kinematics = kinematics == "fixed_base";
+  if (es.fixed_base_kinematics && layout_.floating_base)
+    e.Fail("kinematics", "fixed_base needs a scene whose robot is welded to the world; this one floats");
+  if (e.Has("urdf")) {
+    const fs::path p(e.String("urdf"));
+    es.urdf = (p.is_absolute() || base_dir_.empty() ? p : fs::path(base_dir_) / p).lexically_normal().string();
+    if (!IsRegularFile(es.urdf)) e.Fail("urdf", "file '" + es.urdf + "' not found");
+  }
+  try {
+    CheckUrdfOnce(es.urdf);
+  } catch (const DescriptionError& error) {
+    e.Fail("urdf", error.what());
+  }
+}
+
+void ScenarioParser::ReadOutages(Fields& e) {
+  if (!e.Has("outages")) return;
+  if (!s_.estimator.enabled) e.Fail("outages", "the estimator is off (enabled: false): no virtual torques to cut");
+  const YAML::Node list = e.Node("outages");
+  if (!list.IsSequence()) e.Fail("outages", "expected a list of {start, duration}");
+  double previous_end = -1;
+  for (size_t k = 0; k < list.size(); ++k) {
+    Fields o(e, list[k], "estimator.outages[" + std::to_string(k) + "]");
+    const double start = o.Number("start"), duration = o.Positive("duration");
+    if (start < 0) o.Fail("start", "expected a time >= 0 [s]");
+    if (start >= s_.duration)
+      o.Fail("start", "expected a time before the end of the run (duration " + NumberText(s_.duration) + " s)");
+    if (start < previous_end) o.Fail("start", "expected outages in time order, not overlapping");
+    previous_end = start + duration;
+    s_.estimator.outages.emplace_back(start, duration);
     o.RejectUnknown();
   }
-  f.RejectUnknown();
-  return s;
+}
+
+void ScenarioParser::ReadFtOffsetCalibration(Fields& e) {
+  if (!e.Has("ft_offset_calibration")) return;
+  EstimatorScenarioSettings& es = s_.estimator;
+  const YAML::Node n = e.Node("ft_offset_calibration");
+  if (n.IsScalar()) {
+    es.ft_offset_calibration_samples = e.Boolean("ft_offset_calibration", true) ? kIcubOffsetSamples : 0;
+  } else {
+    Fields c(e, n, "estimator.ft_offset_calibration");
+    es.ft_offset_calibration_samples = c.Integer("samples", kIcubOffsetSamples);
+    if (es.ft_offset_calibration_samples < 1) c.Fail("samples", "expected at least 1 sample");
+    if (c.Has("start")) {
+      es.ft_offset_calibration_start = c.NonNegative("start", 0);
+      if (*es.ft_offset_calibration_start >= s_.duration)
+        c.Fail("start", "expected a time before the end of the run (duration " + NumberText(s_.duration) + " s)");
+    }
+    c.RejectUnknown();
+  }
+  offset_calibration_given_ = true;
+}
+
+// Model errors: one map per kind, link name -> factor or shift.
+void ScenarioParser::ReadModelErrors(Fields& e) {
+  EstimatorScenarioSettings& es = s_.estimator;
+  auto per_link = [&](const std::string& key, auto read) {
+    if (!e.Has(key)) return;
+    const YAML::Node node = e.Node(key);
+    if (!node.IsMap()) e.Fail(key, "expected a map: link name -> value");
+    Fields links(e, node, "estimator." + key);
+    for (const auto& kv : node) {
+      const std::string link = kv.first.as<std::string>();
+      if (layout_.FindLink(link) < 0) links.Fail(link, "unknown link '" + link + "'");
+      read(links, link);
+    }
+  };
+  per_link("mass_scale",
+           [&](Fields& l, const std::string& link) { es.mass_scale.emplace_back(link, l.Positive(link)); });
+  per_link("inertia_scale",
+           [&](Fields& l, const std::string& link) { es.inertia_scale.emplace_back(link, l.Positive(link)); });
+  per_link("com_shift", [&](Fields& l, const std::string& link) { es.com_shift.emplace_back(link, l.Vector3(link)); });
+}
+
+// Without the field: calibrated (iCub's 10 samples) when the sensors have F/T offsets.
+void ScenarioParser::DefaultFtOffsetCalibration() {
+  const sim::VectorChannelNoise &force = s_.noise.ft.force, &torque = s_.noise.ft.torque;
+  const bool offsets =
+      force.random_offsets() || torque.random_offsets() || !force.offset.isZero() || !torque.offset.isZero();
+  s_.estimator.ft_offset_calibration_samples = offsets ? kIcubOffsetSamples : 0;
+}
+
+void ScenarioParser::ReadOutput() {
+  if (!f_.Has("output")) return;
+  Fields o(f_, f_.Node("output"), "output");
+  s_.output.csv = o.Boolean("csv", true);
+  s_.output.csv_every_ticks = o.Integer("csv_every_ticks", 1);
+  s_.output.limb_contacts = o.Boolean("limb_contacts", false);
+  if (s_.output.limb_contacts && !s_.estimator.enabled)
+    o.Fail("limb_contacts", "needs the estimator (estimator.enabled: true)");
+  if (s_.output.csv_every_ticks < 1) o.Fail("csv_every_ticks", "expected an integer >= 1");
+  if (o.Has("video")) ReadVideo(o);
+  o.RejectUnknown();
+}
+
+void ScenarioParser::ReadVideo(Fields& o) {
+  const YAML::Node vnode = o.Node("video");
+  VideoSettings& v = s_.output.video;
+  if (vnode.IsScalar()) {
+    try {
+      v.enabled = vnode.as<bool>();
+    } catch (const YAML::BadConversion&) {
+      o.Fail("video", "expected true, false or a map of video settings");
+    }
+    return;
+  }
+  Fields vf(o, vnode, "output.video");
+  v.enabled = vf.Boolean("enabled", true);
+  v.width = vf.Integer("width", v.width);
+  v.height = vf.Integer("height", v.height);
+  if (v.width < 16 || v.height < 16 || v.width % 2 || v.height % 2)
+    vf.Fail("width", "expected even sizes of at least 16 pixels");
+  v.fps = vf.Positive("fps", v.fps);
+  if (v.fps > 1000) vf.Fail("fps", "expected at most 1000 frames/s (one per simulation tick)");
+  v.newtons_per_meter = vf.Positive("newtons_per_meter", v.newtons_per_meter);
+  v.transparent_robot = vf.Boolean("transparent_robot", v.transparent_robot);
+  v.shadows = vf.Boolean("shadows", v.shadows);
+  v.scale_bar = vf.Boolean("scale_bar", v.scale_bar);
+  v.camera_follow_base = vf.Boolean("camera_follow_base", v.camera_follow_base);
+  v.camera_azimuth = vf.Number("camera_azimuth", v.camera_azimuth);
+  v.camera_elevation = vf.Number("camera_elevation", v.camera_elevation);
+  v.camera_distance = vf.Positive("camera_distance", v.camera_distance);
+  v.camera_lookat = vf.Vector3("camera_lookat", v.camera_lookat);
+  if (vf.Has("inset")) {
+    v.inset_link = vf.String("inset");
+    if (layout_.FindLink(v.inset_link) < 0) vf.Fail("inset", "unknown link '" + v.inset_link + "'");
+    if (!s_.estimator.enabled) vf.Fail("inset", "needs the estimator (estimator.enabled: true)");
+  }
+  vf.RejectUnknown();
+}
+
+Scenario Parse(const YAML::Node& root, const std::string& file, const std::string& base_dir) {
+  return ScenarioParser(root, file, base_dir).Parse();
 }
 
 }  // namespace

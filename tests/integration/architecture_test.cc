@@ -73,10 +73,13 @@ TEST(Architecture, IcubNamesLiveInItsConfigurationNotInTheLibraries) {
   std::vector<Hit> hits;
   for (const Hit& h : Find("scenarios", icub))
     if (h.line.find("//") == std::string::npos) hits.push_back(h);  // examples in comments are fine
-  // the one default: where the project's iCub configuration is
+  // the one default: where the project's iCub configuration is (the scenario schema documents it)
   std::vector<Hit> unexpected;
   for (const Hit& h : hits)
-    if (h.file.find("robot_config.cc") == std::string::npos) unexpected.push_back(h);
+    if (h.file.find("robot_config.cc") == std::string::npos &&
+        !(h.file.find("scenario_schema.cc") != std::string::npos &&
+          h.line.find("\"icub/robot.yaml\"") != std::string::npos))
+      unexpected.push_back(h);
   ExpectNone(unexpected, "iCub names outside robot_config.cc's default path");
 }
 
