@@ -70,6 +70,7 @@ forcesim_add_test(models/tools/model_consistency_test LABEL system TIMEOUT 20
 
 # scenarios/
 forcesim_add_test(scenarios/config/scenario_test LABEL unit TIMEOUT 60 LINKS forcesim::app forcesim::video)
+forcesim_add_test(scenarios/config/scenario_schema_test LABEL docs TIMEOUT 30 LINKS forcesim::scenario_config)
 forcesim_add_test(scenarios/session/session_test LABEL unit TIMEOUT 20 LINKS forcesim::session)
 forcesim_add_test(scenarios/observers/grading/estimate_grading_test LABEL system TIMEOUT 20
   LINKS forcesim::grading forcesim::app forcesim::recording)
@@ -113,5 +114,18 @@ forcesim_add_test(integration/architecture_test LABEL architecture TIMEOUT 20)
 if(NOT FORCESIM_SANITIZE AND NOT FORCESIM_FUZZ)
   forcesim_add_test(integration/allocation_test LABEL architecture TIMEOUT 20 LINKS forcesim::session)
 endif()
+
+# Scripts run by ctest: Debian's python3 (with python3-yaml and python3-jsonschema) and
+# universal-ctags, from scripts/debian_packages.txt. /usr/bin first: a user's own python3 on PATH
+# (pyenv, conda) lacks Debian's modules.
+find_program(FORCESIM_PYTHON3 python3 HINTS /usr/bin REQUIRED)
+add_test(NAME ScenarioSchema.ShippedScenariosValidateAgainstTheJsonSchema
+  COMMAND ${FORCESIM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/config/scenario_schema_validation_test.py
+          ${PROJECT_SOURCE_DIR})
+set_tests_properties(ScenarioSchema.ShippedScenariosValidateAgainstTheJsonSchema PROPERTIES LABELS docs TIMEOUT 60)
+add_test(NAME Architecture.NoFunctionOutsideTestsIsLongerThan80Lines
+  COMMAND ${FORCESIM_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/function_lengths.py --check --max 80
+          --root ${PROJECT_SOURCE_DIR})
+set_tests_properties(Architecture.NoFunctionOutsideTestsIsLongerThan80Lines PROPERTIES LABELS architecture TIMEOUT 60)
 
 add_subdirectory(fuzz)

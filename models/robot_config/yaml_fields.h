@@ -97,6 +97,7 @@ class Fields {
     }
   }
   double Number(const std::string& key, double fallback) {
+    Check(key, {YamlType::kNumber, YamlType::kNumberOrVector3});
     CheckDefault(key, fallback);
     return Has(key) ? Number(key) : (used_.insert(key), fallback);
   }
@@ -139,6 +140,7 @@ class Fields {
     return n.as<std::string>();
   }
   std::string String(const std::string& key, const std::string& fallback) {
+    Check(key, {YamlType::kString, YamlType::kStringOrMap});
     CheckDefault(key, fallback);
     return Has(key) ? String(key) : (used_.insert(key), fallback);
   }
@@ -158,6 +160,7 @@ class Fields {
     return v;
   }
   Eigen::Vector3d Vector3(const std::string& key, const Eigen::Vector3d& fallback) {
+    Check(key, {YamlType::kVector3, YamlType::kNumberOrVector3, YamlType::kMapOfVector3});
     CheckDefault(key, fallback);
     return Has(key) ? Vector3(key) : (used_.insert(key), fallback);
   }

@@ -88,8 +88,10 @@ const char* TypeName(YamlType t) {
 std::string ConstraintText(const YamlField& f) {
   std::string text;
   const bool low = std::isfinite(f.minimum), high = std::isfinite(f.maximum);
-  if (low && high)
-    text = NumberText(f.minimum) + (f.exclusive_minimum ? " (excluded)" : "") + " to " + NumberText(f.maximum);
+  if (low && high && !f.exclusive_minimum)
+    text = NumberText(f.minimum) + " to " + NumberText(f.maximum);
+  else if (low && high)
+    text = "> " + NumberText(f.minimum) + ", ≤ " + NumberText(f.maximum);
   else if (low)
     text = (f.exclusive_minimum ? "> " : "≥ ") + NumberText(f.minimum);
   else if (high)

@@ -12,6 +12,7 @@
 #include "scenarios/app/runner.h"
 #include "scenarios/app/sweep.h"
 #include "scenarios/config/scenario.h"
+#include "scenarios/config/scenario_schema.h"
 #include "scenarios/offline/offline_estimation.h"
 #include "scenarios/offline/yarp_dumper_log.h"
 #include "sim/files.h"
@@ -28,7 +29,8 @@ constexpr const char* kProgramDescription =
     "  icub_forcesim_run run scenario.yaml    a scenario file (format: scenarios/README.md)\n"
     "  icub_forcesim_run offline sensors.csv  the estimator alone on a recorded log\n"
     "  icub_forcesim_run sweep sweep.yaml     one run command per point of a sweep's grid\n"
-    "  icub_forcesim_run collect sweep.yaml   a sweep's runs gathered into sweep.csv\n\n"
+    "  icub_forcesim_run collect sweep.yaml   a sweep's runs gathered into sweep.csv\n"
+    "  icub_forcesim_run schema               the scenario files' JSON Schema (--markdown: their reference)\n\n"
     "`icub_forcesim_run <subcommand> --help` explains each. The earlier one-flag forms (a scenario file\n"
     "alone, --offline, --sweep, --collect) still work. Exit status: 0 done, 2 bad input (the message names\n"
     "the file, the field and what was expected), 3 the simulation diverged, 4 a collected sweep misses\n"
@@ -234,6 +236,22 @@ int Collect(const SweepArguments& a) {
 }
 
 // The job, with each kind of failure turned into its exit status (see command_line.h).
+// The scenario schema for an editor's YAML support (JSON Schema), or as the reference of
+// scenarios/README.md (Markdown).
+void AddSchemaCommand(CLI::App& app, bool& markdown) {
+  CLI::App* schema = app.add_subcommand("schema", "print the scenario files' JSON Schema, or their reference");
+  schema->add_flag("--markdown", markdown, "the reference tables of scenarios/README.md instead of the JSON Schema");
+  schema->footer(
+      "The schema is the one the loader checks every field against (scenarios/config/scenario_schema.cc).\n"
+      "A copy ships as scenarios/scenario.schema.json: point an editor's YAML support at it, e.g. with\n"
+      "the first line '# yaml-language-server: $schema=scenario.schema.json' in a scenario file.");
+}
+
+int PrintSchema(bool markdown) {
+  std::cout << (markdown ? ScenarioReference() : JsonSchema(ScenarioSchema()));
+  return 0;
+}
+
 int ExitStatusOf(const std::function<int()>& job) {
   try {
     return job();
@@ -250,7 +268,7 @@ int ExitStatusOf(const std::function<int()>& job) {
 }
 
 bool IsSubcommand(const std::string& word) {
-  return word == "run" || word == "offline" || word == "sweep" || word == "collect";
+  return word == "run" || word == "offline" || word == "sweep" || word == "collect" || word == "schema";
 }
 
 }  // namespace
@@ -294,6 +312,8 @@ int RunCommandLine(int argc, char** argv, const std::atomic<bool>& stop) {
   AddSweepCommand(app, "sweep",
                   "print one `run` command per point of a sweep's grid (for bash, GNU parallel, a Slurm array)", sweep);
   AddSweepCommand(app, "collect", "gather a sweep's runs into <output>/sweep.csv and its plots", collect);
+  bool markdown = false;
+  AddSchemaCommand(app, markdown);
   std::vector<std::string> arguments = SubcommandArguments(std::vector<std::string>(argv + 1, argv + argc));
   std::reverse(arguments.begin(), arguments.end());  // CLI11 takes the arguments last first
   try {
@@ -306,6 +326,7 @@ int RunCommandLine(int argc, char** argv, const std::atomic<bool>& stop) {
     if (app.got_subcommand("offline")) return Offline(offline, stop);
     if (app.got_subcommand("sweep")) return PrintSweepCommands(sweep, program);
     if (app.got_subcommand("collect")) return Collect(collect);
+    if (app.got_subcommand("schema")) return PrintSchema(markdown);
     return Run(run, stop);
   });
 }

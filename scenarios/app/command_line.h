@@ -3,6 +3,7 @@
 //   offline <log>         the estimator alone on a recorded sensor log (sensors.csv or yarpdatadumper)
 //   sweep <sweep.yaml>    print one `run` command per point of a sweep's grid
 //   collect <sweep.yaml>  gather a sweep's runs into sweep.csv and its plots
+//   schema [--markdown]   the scenario files' JSON Schema (for an editor's YAML support), or their reference
 // The one-flag forms of earlier versions (`icub_forcesim_run scenario.yaml`, `--offline <log>`,
 // `--sweep <file>`, `--collect <file>`) are read as the subcommands they stand for.
 //
