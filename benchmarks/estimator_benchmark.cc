@@ -30,6 +30,7 @@
 #include "estimator/robot_description.h"
 #include "estimator/whole_body_estimator.h"
 #include "estimator/wrench_pass.h"
+#include "models/robot_config/data_files.h"
 #include "sim/mujoco_eigen.h"
 #include "sim/simulator.h"
 #include "tests/support/icub.h"
@@ -44,7 +45,7 @@ using forcesim::estimator::EogModel;
 using forcesim::estimator::EogOptions;
 using forcesim::sim::Simulator;
 
-const std::string kModels = FORCESIM_MODELS_DIR;
+const std::string kModels = forcesim::ModelsDirectory();  // found beside the program (data_files.h)
 const std::string kUrdf = kModels + "/icub_urdf/icub.urdf";
 // One push per sub-graph: left arm, right arm, left leg, right leg, central.
 const std::vector<std::string> kPushedLinks = {"l_forearm", "r_hand", "l_lower_leg", "r_upper_leg", "chest"};

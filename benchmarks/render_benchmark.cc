@@ -13,6 +13,7 @@ extern "C" {
 #include <string>
 #include <vector>
 
+#include "models/robot_config/data_files.h"
 #include "sim/render/offscreen_renderer.h"
 #include "sim/render/video_writer.h"
 #include "sim/robot_layout.h"
@@ -36,7 +37,7 @@ struct Scene {
 
 Scene HomeScene() {
   Scene scene;
-  scene.model = forcesim::sim::LoadMujocoModel(std::string(FORCESIM_MODELS_DIR) + "/icub_mjcf/scene.xml");
+  scene.model = forcesim::sim::LoadMujocoModel(forcesim::ModelsDirectory() + "/icub_mjcf/scene.xml");
   scene.data.reset(mj_makeData(scene.model.get()));
   const int home = mj_name2id(scene.model.get(), mjOBJ_KEY, "home");
   mj_resetDataKeyframe(scene.model.get(), scene.data.get(), home < 0 ? 0 : home);

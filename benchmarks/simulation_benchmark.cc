@@ -4,6 +4,7 @@
 // sim_seconds is a rate: simulated seconds per wall second = real-time factor.
 #include <benchmark/benchmark.h>
 
+#include "models/robot_config/data_files.h"
 #include "scenarios/config/scenario.h"
 #include "scenarios/session/session.h"
 
@@ -57,7 +58,7 @@ BENCHMARK(BM_ClosedLoopWithMotorsAndEstimator)->Arg(1)->Arg(10)->Unit(benchmark:
 // estimator every Arg ms (10 as the shipped scenario, 1 for the fastest feedback).
 void BM_ImpedanceWithGravityCompensation(benchmark::State& state) {
   auto scenario =
-      forcesim::scenarios::LoadScenarioFile(std::string(FORCESIM_SCENARIOS_DIR) + "/impedance_right_arm.yaml");
+      forcesim::scenarios::LoadScenarioFile(forcesim::ShippedScenariosDirectory() + "/impedance_right_arm.yaml");
   scenario.estimator.period = 1e-3 * state.range(0);
   Session session(scenario);
   StepToTheEnd(state, session);

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=scenario.schema.json
 # The thesis' claim for proximal sensors: a contact anywhere on the limb, not only at the end
 # effector, is estimated from the F/T sensor after the shoulder once the skin locates it. The left
 # arm holds its posture (the position law with its integral) while a 6 N push acts on one link

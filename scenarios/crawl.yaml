@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=scenario.schema.json
 # The thesis' Fig. 4.5 (Sect. 4.2): the free-floating iCub crawling on hands and knees, where the
 # contacts that each sub-graph's unknown must follow change all the time. A scripted gait in place
 # after a still second: two cycles of a trot (the left hand with the right knee, then the right

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=scenario.schema.json
 # A harder free motion than iCub's yoga demo (scenarios/yoga_realistic.yaml): iCub on its pole
 # moves all its limbs along sines of 0.15-0.5 Hz without a pause (up to 54 deg/s and 170 deg/s^2;
 # the demo's minimum-jerk moves reach similar peaks but come to rest at every posture), on the

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=scenario.schema.json
 # The thesis' Fig. 6.12 setting: the right arm in impedance control (eq. 5.37, 0.3 N m/deg) moves
 # its shoulder pitch and elbow between two postures and holds each, on the thesis-era sensors and
 # motors. The gravity compensator (eq. 6.5) feeds tau_hat_d; the torque integral (eq. 5.38) is off.

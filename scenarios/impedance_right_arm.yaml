@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=scenario.schema.json
 # Impedance control of the right arm on the EOG's virtual joint torques (thesis Sect. 5.2.3,
 # eq. 5.37; Figs. 5.6-5.8): shoulder pitch, roll, yaw and elbow held at
 # q_d = [-30, 37, 6, 73] deg (Fig. 5.7) while the hand is pushed down twice at each of the three

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=scenario.schema.json
 # The thesis' second and third experiments (Sect. 4.3.2.2 and 4.3.2.3, Figs. 4.11 and 4.12): an
 # external 6-axis F/T sensor on the palm of the left hand measures the wrench an object applies
 # there, for several stimuli. It is the ground truth the real robot had. The estimator's external

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=scenario.schema.json
 # The free-floating iCub standing on its feet is pushed at the chest. Kinematics from the head
 # IMU; the feet's contacts are reported by the skin (sole sub-graphs), the push at the chest by
 # the skin too (central sub-graph): five unknowns, three of them in contact.

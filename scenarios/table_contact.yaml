@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=scenario.schema.json
 # The thesis' Fig. 6.4 (Sect. 6.3): contact detection at the proximal F/T sensor (eq. 6.1). The
 # left hand, its arm in position control, rises (shoulder pitch -0.6 rad), then comes down onto a
 # table by extending the elbow (the palm descends nearly vertically: 10 cm down for 5 cm

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=scenario.schema.json
 # The thesis' Sect. 6.2.1, Figs. 6.8 and 6.9: the iCub v2.0 arm, whose shoulder pitch, roll and
 # elbow have load-side joint torque sensors (the yaw's torque read from the proximal 6-axis F/T,
 # i.e. the virtual torque), and an additional 6-axis F/T sensor at the end of the forearm through

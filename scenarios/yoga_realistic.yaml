@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=scenario.schema.json
 # The thesis' model-validation experiment (Sect. 4.3.2.1, Table 4.1, Fig. 4.10) in simulation:
 # iCub on its pole performs iCub's yoga demo, the thesis' sensors (noise: realistic); the estimator
 # predicts the four F/T readings from the model alone and the summary prints predicted minus
