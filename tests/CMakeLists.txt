@@ -41,7 +41,7 @@ forcesim_add_test(estimator/robot_description_test LABEL unit TIMEOUT 20 LINKS f
 forcesim_add_test(estimator/eog_model_test LABEL unit TIMEOUT 20 LINKS forcesim::estimator forcesim::robot)
 forcesim_add_test(estimator/joint_space_inertia_test LABEL unit TIMEOUT 20
   LINKS forcesim::estimator forcesim::sim forcesim::robot)
-forcesim_add_test(estimator/whole_body_estimator_test LABEL unit TIMEOUT 20 LINKS forcesim::session)
+forcesim_add_test(estimator/whole_body_estimator_test LABEL unit TIMEOUT 20 LINKS forcesim::estimator forcesim::robot)
 forcesim_add_test(estimator/estimation_loop_test LABEL unit TIMEOUT 20 LINKS forcesim::estimator forcesim::robot)
 
 # sim/
@@ -53,11 +53,11 @@ forcesim_add_test(sim/transmission_test LABEL unit TIMEOUT 20 LINKS forcesim::ac
 forcesim_add_test(sim/brushless_motor_test LABEL unit TIMEOUT 20 LINKS forcesim::actuation forcesim::robot)
 forcesim_add_test(sim/render/render_test LABEL unit TIMEOUT 30 LINKS forcesim::render)
 
-# controllers/
-forcesim_add_test(controllers/joint_pd_test LABEL unit TIMEOUT 20 LINKS forcesim::session)
-forcesim_add_test(controllers/position_law_test LABEL unit TIMEOUT 20 LINKS forcesim::session)
-forcesim_add_test(controllers/impedance_law_test LABEL unit TIMEOUT 20 LINKS forcesim::session)
-forcesim_add_test(controllers/torque_law_test LABEL unit TIMEOUT 20 LINKS forcesim::session)
+# controllers/ (the laws in closed loop: on a session)
+forcesim_add_test(controllers/joint_pd_test LABEL unit TIMEOUT 20 LINKS forcesim::controllers forcesim::session)
+forcesim_add_test(controllers/position_law_test LABEL unit TIMEOUT 20 LINKS forcesim::controllers forcesim::session)
+forcesim_add_test(controllers/impedance_law_test LABEL unit TIMEOUT 20 LINKS forcesim::controllers forcesim::session)
+forcesim_add_test(controllers/torque_law_test LABEL unit TIMEOUT 20 LINKS forcesim::controllers forcesim::session)
 forcesim_add_test(controllers/gravity_compensator_test LABEL unit TIMEOUT 20
   LINKS forcesim::controllers forcesim::sim forcesim::robot)
 forcesim_add_test(controllers/board/motor_decoupling_test LABEL unit TIMEOUT 20
@@ -69,7 +69,8 @@ forcesim_add_test(models/tools/model_consistency_test LABEL system TIMEOUT 20
   LINKS forcesim::models_tools forcesim::robot forcesim::sim)
 
 # scenarios/
-forcesim_add_test(scenarios/config/scenario_test LABEL unit TIMEOUT 60 LINKS forcesim::app forcesim::video)
+forcesim_add_test(scenarios/config/scenario_test LABEL unit TIMEOUT 60
+  LINKS forcesim::scenario_config forcesim::app forcesim::video)
 forcesim_add_test(scenarios/config/scenario_schema_test LABEL docs TIMEOUT 30 LINKS forcesim::scenario_config)
 forcesim_add_test(scenarios/session/session_test LABEL unit TIMEOUT 20 LINKS forcesim::session)
 forcesim_add_test(scenarios/observers/grading/estimate_grading_test LABEL system TIMEOUT 20

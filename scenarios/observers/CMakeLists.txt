@@ -11,31 +11,8 @@ add_library(forcesim::observer ALIAS forcesim_observer)
 target_include_directories(forcesim_observer PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(forcesim_observer PUBLIC forcesim::session Eigen3::Eigen)
 
-add_library(forcesim_grading grading/estimate_grading.cc grading/grading_observer.cc
-  grading/sensor_statistics_observer.cc)
-add_library(forcesim::grading ALIAS forcesim_grading)
-target_link_libraries(forcesim_grading PUBLIC forcesim::observer forcesim::robot)
-
-# std::thread: each CSV writer writes on a thread of its own.
-add_library(forcesim_recording recording/csv_writer.cc recording/csv_reader.cc recording/run_recorder.cc
-  recording/sensor_log_description.cc recording/csv_observer.cc recording/progress_observer.cc)
-add_library(forcesim::recording ALIAS forcesim_recording)
-target_link_libraries(forcesim_recording PUBLIC forcesim::grading Threads::Threads PRIVATE csv yaml-cpp)
-
-add_library(forcesim_plots plots/gnuplot_jobs.cc plots/plot_decimation.cc plots/run_plots.cc plots/plot_observer.cc)
-add_library(forcesim::plots ALIAS forcesim_plots)
-target_link_libraries(forcesim_plots PUBLIC forcesim::grading forcesim::recording)
-
-# Boost.Math (header-only): Student's t quantiles for the stiffness fits' confidence intervals.
-add_library(forcesim_experiment_observers experiments/control_observer.cc experiments/stiffness_observer.cc
-  experiments/external_ft_observer.cc experiments/contact_detection_observer.cc
-  experiments/limb_contact_observer.cc experiments/line_fit.cc)
-add_library(forcesim::experiment_observers ALIAS forcesim_experiment_observers)
-target_link_libraries(forcesim_experiment_observers PUBLIC forcesim::grading forcesim::recording forcesim::plots
-  PRIVATE Boost::headers)
-
-# std::thread: the video observer renders on a thread of its own.
-add_library(forcesim_video video/video_overlays.cc video/video_observer.cc)
-add_library(forcesim::video ALIAS forcesim_video)
-target_link_libraries(forcesim_video PUBLIC forcesim::observer forcesim::render Threads::Threads
-  PRIVATE PkgConfig::LIBAV)
+add_subdirectory(grading)
+add_subdirectory(recording)
+add_subdirectory(plots)
+add_subdirectory(experiments)
+add_subdirectory(video)

@@ -9,7 +9,6 @@
 #include <iostream>
 #include <random>
 
-#include "scenarios/session/estimator_bridge.h"
 #include "tests/support/icub.h"
 
 namespace forcesim::estimator {

@@ -87,7 +87,21 @@ TEST(Architecture, IcubNamesLiveInItsConfigurationNotInTheLibraries) {
 struct Target {
   std::string type, folder;
   std::vector<std::string> links;
+  std::string source;              // a program's first source file, from its folder
+  std::vector<std::string> needs;  // programs it needs built
 };
+
+std::vector<std::string> SplitList(const std::string& text) {
+  std::vector<std::string> items;
+  std::istringstream in(text);
+  for (std::string item; std::getline(in, item, ';');) {
+    item.erase(0, item.find_first_not_of(' '));
+    item.erase(item.find_last_not_of(' ') + 1);
+    if (item.rfind("forcesim::", 0) == 0) item = "forcesim_" + item.substr(10);  // the alias's target
+    if (!item.empty()) items.push_back(item);
+  }
+  return items;
+}
 
 std::map<std::string, Target> ReadTargetGraph() {
   std::map<std::string, Target> graph;
@@ -99,11 +113,13 @@ std::map<std::string, Target> ReadTargetGraph() {
     std::string name;
     Target t;
     head >> name >> t.type >> t.folder;
-    std::istringstream links(line.substr(colon + 1));
-    for (std::string link; std::getline(links, link, ';');) {
-      link.erase(0, link.find_first_not_of(' '));
-      if (link.rfind("forcesim::", 0) == 0) link = "forcesim_" + link.substr(10);  // the alias's target
-      if (!link.empty()) t.links.push_back(link);
+    // "<links> | <source> | <needs>"
+    const std::string rest = line.substr(colon + 1);
+    const size_t bar1 = rest.find(" | "), bar2 = rest.find(" | ", bar1 + 3);
+    t.links = SplitList(rest.substr(0, bar1));
+    if (bar2 != std::string::npos) {
+      t.source = rest.substr(bar1 + 3, bar2 - bar1 - 3);
+      t.needs = SplitList(rest.substr(bar2 + 3));
     }
     graph[name] = t;
   }
@@ -198,6 +214,33 @@ TEST(Architecture, OnlyTheRendererAndTheVideoObserverIncludeOsmesaOrLibav) {
           h.file.find("/scenarios/observers/video/") == std::string::npos)
         hits.push_back(h);
   ExpectNone(hits, "drawing stays in sim/render and scenarios/observers/video");
+}
+
+// A test of tests/<folder>/ links a target of <folder> (the one it tests), or runs the program
+// of <folder>; what crosses the layers is in tests/integration/ and tests/fuzz/.
+TEST(Architecture, EachTestLinksTheTargetOfItsFolder) {
+  const auto graph = ReadTargetGraph();
+  int tests = 0;
+  for (const auto& [name, target] : graph) {
+    if (target.type != "EXECUTABLE" || target.folder.rfind("tests", 0) != 0) continue;
+    const std::string source = target.source;  // e.g. sim/render/render_test.cc, from tests/
+    const size_t slash = source.rfind('/');
+    if (slash == std::string::npos) continue;  // a harness's own main (fuzz/replay_main.cc is below fuzz/)
+    const std::string folder = source.substr(0, slash);
+    if (folder == "integration" || folder.rfind("fuzz", 0) == 0) continue;
+    ++tests;
+    bool tested = false;
+    for (const std::string& link : target.links) {
+      const auto it = graph.find(link);
+      tested |= it != graph.end() && it->second.folder == folder;
+    }
+    for (const std::string& program : target.needs) {
+      const auto it = graph.find(program);
+      tested |= it != graph.end() && it->second.folder == folder;
+    }
+    EXPECT_TRUE(tested) << name << " (tests/" << source << ") links no target of " << folder;
+  }
+  EXPECT_GE(tests, 35);
 }
 
 }  // namespace
