@@ -112,26 +112,10 @@ class Fields {
     return v;
   }
   int Integer(const std::string& key, int fallback) {
-    Check(key, {YamlType::kInteger, YamlType::kUnsigned64});
-    CheckDefault(key, fallback);
-    if (!Has(key)) return used_.insert(key), fallback;
-    const YAML::Node n = Node(key);
-    try {
-      return n.as<int>();
-    } catch (const YAML::BadConversion&) {
-      Fail(key, "expected an integer, got " + DescribeYamlValue(n));
-    }
+    return Scalar(key, fallback, {YamlType::kInteger, YamlType::kUnsigned64}, "expected an integer, got ");
   }
   bool Boolean(const std::string& key, bool fallback) {
-    Check(key, {YamlType::kBoolean, YamlType::kBooleanOrMap});
-    CheckDefault(key, fallback);
-    if (!Has(key)) return used_.insert(key), fallback;
-    const YAML::Node n = Node(key);
-    try {
-      return n.as<bool>();
-    } catch (const YAML::BadConversion&) {
-      Fail(key, "expected true or false, got " + DescribeYamlValue(n));
-    }
+    return Scalar(key, fallback, {YamlType::kBoolean, YamlType::kBooleanOrMap}, "expected true or false, got ");
   }
   std::string String(const std::string& key) {
     Check(key, {YamlType::kString, YamlType::kStringOrMap});
@@ -192,6 +176,19 @@ class Fields {
     std::ostringstream s;
     s << v;
     return s.str();
+  }
+  // An optional scalar of type T: the fallback when absent, else its value or an error naming it.
+  template <class T>
+  T Scalar(const std::string& key, T fallback, std::initializer_list<YamlType> types, const char* expected) {
+    Check(key, types);
+    CheckDefault(key, fallback);
+    if (!Has(key)) return used_.insert(key), fallback;
+    const YAML::Node n = Node(key);
+    try {
+      return n.as<T>();
+    } catch (const YAML::BadConversion&) {
+      Fail(key, expected + DescribeYamlValue(n));
+    }
   }
   YAML::Node Required(const std::string& key) {
     used_.insert(key);
