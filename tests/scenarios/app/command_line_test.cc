@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <string>
 #include <utility>
 
@@ -18,9 +19,13 @@ struct Result {
   std::string output;  // standard output and error
 };
 
-Result RunProgram(const std::string& arguments) {
-  const std::string command = "cd '" + std::string(FORCESIM_SOURCE_DIR) + "' && '" + std::string(FORCESIM_BINARY_DIR) +
-                              "/scenarios/icub_forcesim_run' " + arguments + " 2>&1";
+// The program (default: the build tree's) with `arguments`, from the source folder; `environment`
+// is put before the command (e.g. "ICUB_FORCESIM_DATA_DIR=/x").
+Result RunProgram(const std::string& arguments, const std::string& program = "", const std::string& environment = "") {
+  const std::string path =
+      program.empty() ? std::string(FORCESIM_BINARY_DIR) + "/scenarios/icub_forcesim_run" : program;
+  const std::string command =
+      "cd '" + std::string(FORCESIM_SOURCE_DIR) + "' && " + environment + " '" + path + "' " + arguments + " 2>&1";
   Result r;
   FILE* pipe = popen(command.c_str(), "r");
   if (!pipe) return r;
@@ -139,6 +144,44 @@ TEST(CommandLine, AShortenedRunSaysWhatItCutOff) {
   EXPECT_EQ(table.output.find("l_arm_ft               0.000"), std::string::npos) << table.output;
   EXPECT_EQ(test_support::ReadFile(out + "/table_contact/metrics.csv").find("contact.l_arm_ft.threshold"),
             std::string::npos);
+}
+
+// The program finds its models and scenarios beside itself (share/icub_forcesim/ in its folder
+// or a parent), else through ICUB_FORCESIM_DATA_DIR, never through the source path: a copy with
+// neither says where it looked; the variable, or an installation's layout, makes it run.
+TEST(CommandLine, TheDataAreFoundBesideTheProgramOrThroughTheEnvironment) {
+  namespace fs = std::filesystem;
+  const fs::path dir = test_support::TestTempDir();
+  const fs::path alone = dir / "alone" / "bin", installed = dir / "prefix" / "bin";
+  fs::create_directories(alone);
+  fs::create_directories(installed);
+  fs::create_directories(dir / "prefix" / "share" / "icub_forcesim");
+  const fs::path built = fs::path(FORCESIM_BINARY_DIR) / "scenarios" / "icub_forcesim_run";
+  fs::copy_file(built, alone / "icub_forcesim_run");
+  fs::copy_file(built, installed / "icub_forcesim_run");
+  for (const char* data : {"models", "scenarios"})
+    fs::create_directory_symlink(fs::path(FORCESIM_SOURCE_DIR) / data,
+                                 dir / "prefix" / "share" / "icub_forcesim" / data);
+  const std::string run = "run --duration 0.01 --no-video --no-plots -q -o '" + (dir / "out").string() + "'";
+
+  const Result lost = RunProgram(run, (alone / "icub_forcesim_run").string(), "env -u ICUB_FORCESIM_DATA_DIR");
+  EXPECT_EQ(lost.status, 1) << lost.output;
+  EXPECT_NE(
+      lost.output.find("no share/icub_forcesim/ in " + alone.string() + " or its parents; set ICUB_FORCESIM_DATA_DIR"),
+      std::string::npos)
+      << lost.output;
+  const Result by_variable = RunProgram(run, (alone / "icub_forcesim_run").string(),
+                                        "ICUB_FORCESIM_DATA_DIR='" + std::string(FORCESIM_SOURCE_DIR) + "'");
+  EXPECT_EQ(by_variable.status, 0) << by_variable.output;
+  const Result wrong_variable =
+      RunProgram(run, (alone / "icub_forcesim_run").string(), "ICUB_FORCESIM_DATA_DIR=/nonexistent");
+  EXPECT_EQ(wrong_variable.status, 1) << wrong_variable.output;
+  EXPECT_NE(wrong_variable.output.find("ICUB_FORCESIM_DATA_DIR=/nonexistent: expected the folder that holds"),
+            std::string::npos)
+      << wrong_variable.output;
+  const Result beside = RunProgram(run, (installed / "icub_forcesim_run").string(), "env -u ICUB_FORCESIM_DATA_DIR");
+  EXPECT_EQ(beside.status, 0) << beside.output;
+  EXPECT_EQ(test_support::ReadFile((dir / "out" / "left_arm_push" / "sensors.csv").string()).substr(0, 4), "time");
 }
 
 }  // namespace
