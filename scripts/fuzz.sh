@@ -28,10 +28,10 @@ cp "$root"/models/icub_urdf/*.urdf "$root"/tests/data/*.urdf "$seeds/urdf/" 2>/d
 sed -e "s|^\(urdf: *\)\(.*\)|\1$root/models/icub_mjcf/\2|" -e "s|^\(robot: *\)\(.*\)|\1$root/models/icub_mjcf/\2|" \
   "$root/models/icub_mjcf/generate.yaml" > "$seeds/mjcf_options/generate.yaml"
 if [ -x "$root/build/scenarios/icub_forcesim_run" ]; then
-  "$root/build/scenarios/icub_forcesim_run" --duration 0.02 --no-video -q -o "$seeds/run" >/dev/null
+  "$root/build/scenarios/icub_forcesim_run" run --duration 0.02 --no-video -q -o "$seeds/run" >/dev/null
   cp "$seeds/run/left_arm_push/sensors.csv" "$seeds/sensor_log/"
   cp "$seeds/run/left_arm_push/sensors.yaml" "$seeds/sensor_description/"
-  "$root/build/scenarios/icub_forcesim_run" "$root/scenarios/yoga_realistic.yaml" --duration 0.02 --no-video -q -o "$seeds/run" >/dev/null
+  "$root/build/scenarios/icub_forcesim_run" run "$root/scenarios/yoga_realistic.yaml" --duration 0.02 --no-video -q -o "$seeds/run" >/dev/null
   cp "$seeds/run/yoga_realistic/sensors.yaml" "$seeds/sensor_description/yoga.yaml"
 fi
 

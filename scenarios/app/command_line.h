@@ -10,7 +10,7 @@
 // Exit statuses: 0 done; 1 an error without a more specific status; 2 a bad input file or value
 // (InputError: the file, the field and what was expected); 3 the simulation diverged
 // (sim::SimError); 4 a collected sweep has points without results; 130 stopped by SIGINT or
-// SIGTERM (the outputs complete to the last tick or row); CLI11's own statuses (105-109) for
+// SIGTERM (the outputs complete to the last tick or row); CLI11's own statuses (100-114) for
 // options it rejects.
 #pragma once
 

@@ -301,7 +301,7 @@ SweepCollection CollectSweep(const Sweep& sweep) {
     throw InputError(sweep.source + ": output: none of the " + std::to_string(points.size()) + " runs is in '" +
                      (fs::path(sweep.output) / (points.front().name + "/metrics.csv")).string() +
                      "' and alike (relative to the working folder " + fs::current_path().string() +
-                     "); expected the runs of --sweep, run with the same output (-o)");
+                     "); expected the runs of `sweep`, run with the same output (-o)");
   fs::create_directories(sweep.output);
   collection.csv = (fs::path(sweep.output) / "sweep.csv").string();
   WriteSweepTable(sweep, points, metrics, collection.csv);

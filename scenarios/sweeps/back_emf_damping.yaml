@@ -3,8 +3,8 @@
 # input (eq. 5.25: 0 off, 1 full) and the desired damping D_d (0.01 to 0.1 N m s/deg): the RMS
 # tracking error of the elbow and the shoulder pitch as a map (Fig. 5.1), each run's
 # plots/control_positions.png for the trajectories (Fig. 5.2).
-#   build/scenarios/icub_forcesim_run --sweep scenarios/sweeps/back_emf_damping.yaml | parallel -j2
-#   build/scenarios/icub_forcesim_run --collect scenarios/sweeps/back_emf_damping.yaml
+#   build/scenarios/icub_forcesim_run sweep scenarios/sweeps/back_emf_damping.yaml | parallel -j2
+#   build/scenarios/icub_forcesim_run collect scenarios/sweeps/back_emf_damping.yaml
 name: back_emf_damping
 scenario: ../impedance_gravity.yaml
 output: runs/back_emf_damping

@@ -1,8 +1,8 @@
 # The thesis' Fig. 6.12 as a sweep: the impedance movement of ../impedance_gravity.yaml with and
 # without gravity compensation, and with and without the torque integral (ki 0 or 2 1/s): the
 # steady-state error of each joint at the end of the run.
-#   build/scenarios/icub_forcesim_run --sweep scenarios/sweeps/gravity_integral.yaml | parallel -j2
-#   build/scenarios/icub_forcesim_run --collect scenarios/sweeps/gravity_integral.yaml
+#   build/scenarios/icub_forcesim_run sweep scenarios/sweeps/gravity_integral.yaml | parallel -j2
+#   build/scenarios/icub_forcesim_run collect scenarios/sweeps/gravity_integral.yaml
 name: gravity_integral
 scenario: ../impedance_gravity.yaml
 output: runs/gravity_integral

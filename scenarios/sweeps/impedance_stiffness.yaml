@@ -1,8 +1,8 @@
 # The thesis' Fig. 5.8 as a sweep: the right-arm impedance experiment (../impedance_right_arm.yaml)
 # at one desired stiffness per run, 0.1, 0.3 and 0.6 N m/deg (5.73, 17.2, 34.4 N m/rad), two noise
 # seeds each; the plot shows the fitted stiffness of each joint against the desired one.
-#   build/scenarios/icub_forcesim_run --sweep scenarios/sweeps/impedance_stiffness.yaml | parallel -j2
-#   build/scenarios/icub_forcesim_run --collect scenarios/sweeps/impedance_stiffness.yaml
+#   build/scenarios/icub_forcesim_run sweep scenarios/sweeps/impedance_stiffness.yaml | parallel -j2
+#   build/scenarios/icub_forcesim_run collect scenarios/sweeps/impedance_stiffness.yaml
 name: impedance_stiffness
 scenario: ../impedance_right_arm.yaml
 output: runs/impedance_stiffness

@@ -2,8 +2,8 @@
 # every link's inertia about its centre of mass by -20 % and +20 %, one link per run, on the fast free motion (../free_motion_fast.yaml) with ideal sensors
 # and exact derivatives, so that the F/T prediction error is the model error alone. sweep.csv
 # has, per run, the prediction mean and sigma per limb and axis (estimator.<sensor>.prediction_*).
-#   build/scenarios/icub_forcesim_run --sweep scenarios/sweeps/model_error_inertia.yaml | parallel -j2
-#   build/scenarios/icub_forcesim_run --collect scenarios/sweeps/model_error_inertia.yaml
+#   build/scenarios/icub_forcesim_run sweep scenarios/sweeps/model_error_inertia.yaml | parallel -j2
+#   build/scenarios/icub_forcesim_run collect scenarios/sweeps/model_error_inertia.yaml
 name: model_error_inertia
 scenario: ../free_motion_fast.yaml
 output: runs/model_error_inertia

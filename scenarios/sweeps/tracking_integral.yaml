@@ -1,8 +1,8 @@
 # The thesis' Fig. 5.10 as a sweep: trajectory tracking in impedance mode (../impedance_gravity.yaml,
 # gravity compensation on) at the softest stiffness, 0.1 N m/deg, for several gains of the torque
 # integral (eq. 5.38): the RMS tracking error of each joint over the movement.
-#   build/scenarios/icub_forcesim_run --sweep scenarios/sweeps/tracking_integral.yaml | parallel -j2
-#   build/scenarios/icub_forcesim_run --collect scenarios/sweeps/tracking_integral.yaml
+#   build/scenarios/icub_forcesim_run sweep scenarios/sweeps/tracking_integral.yaml | parallel -j2
+#   build/scenarios/icub_forcesim_run collect scenarios/sweeps/tracking_integral.yaml
 name: tracking_integral
 scenario: ../impedance_gravity.yaml
 output: runs/tracking_integral

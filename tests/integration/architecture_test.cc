@@ -41,9 +41,10 @@ void ExpectNone(const std::vector<Hit>& hits, const std::string& rule) {
   for (const Hit& h : hits) ADD_FAILURE() << rule << ": " << h.file << ": " << h.line;
 }
 
-TEST(Architecture, EstimatorIncludesNoMujoco) {
+TEST(Architecture, EstimatorSeesNeitherMujocoNorTheTruth) {
   int files = 0;
-  ExpectNone(Find("estimator", {"mujoco", "mjData", "mjModel"}, &files), "estimator/ sees no simulator");
+  ExpectNone(Find("estimator", {"mujoco", "mjData", "mjModel", "truth_frame", "TruthFrame", "simulator.h"}, &files),
+             "estimator/ sees no simulator and no truth");
   EXPECT_GE(files, 10);
 }
 
