@@ -17,6 +17,7 @@ endif()
 
 option(FORCESIM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(FORCESIM_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(FORCESIM_BUILD_PYTHON "Build the Python module icub_forcesim (pybind11)" ON)
 option(FORCESIM_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 # Every target with AddressSanitizer and UndefinedBehaviorSanitizer (GCC or clang).
 option(FORCESIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
@@ -92,6 +93,10 @@ add_subdirectory(models/robot_config)  # robot.yaml, the YAML reader, where the 
 add_subdirectory(controllers)      # control laws; controllers/board: the motor boards' pieces
 add_subdirectory(scenarios)        # scenario config -> session -> observers, offline, the app
 add_subdirectory(models/tools)     # the MJCF generator and the model picture
+if(FORCESIM_BUILD_PYTHON)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "the Python the module is built for")
+  add_subdirectory(python)         # the Python module over the session and its frames
+endif()
 
 if(FORCESIM_BUILD_TESTS)
   enable_testing()

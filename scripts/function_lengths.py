@@ -15,7 +15,7 @@ KEPT_WHOLE = "Kept whole:"
 
 
 def sources(root):
-    for folder in ("benchmarks", "controllers", "estimator", "models", "scenarios", "sim"):
+    for folder in ("benchmarks", "controllers", "estimator", "models", "python", "scenarios", "sim"):
         for dirpath, _, files in os.walk(os.path.join(root, folder)):
             for f in sorted(files):
                 if f.endswith((".cc", ".h")):

@@ -129,4 +129,12 @@ add_test(NAME Architecture.NoFunctionOutsideTestsIsLongerThan80Lines
           --root ${PROJECT_SOURCE_DIR})
 set_tests_properties(Architecture.NoFunctionOutsideTestsIsLongerThan80Lines PROPERTIES LABELS architecture TIMEOUT 60)
 
+# The Python module (python/) through pytest: against the command line and the truth.
+if(FORCESIM_BUILD_PYTHON)
+  add_test(NAME Python.SessionAgainstTheCommandLineAndTheTruth
+    COMMAND ${FORCESIM_PYTHON3} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(Python.SessionAgainstTheCommandLineAndTheTruth PROPERTIES LABELS system TIMEOUT 300
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;FORCESIM_SOURCE_DIR=${PROJECT_SOURCE_DIR};FORCESIM_BINARY_DIR=${PROJECT_BINARY_DIR}")
+endif()
+
 add_subdirectory(fuzz)

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 #include "models/robot_config/input_error.h"
 #include "scenarios/session/model_errors.h"
@@ -70,6 +72,7 @@ void Session::SetUpMotors() {
 
 // Control laws, each on its joints at its period; one command vector they all write into.
 void Session::SetUpControlLaws() {
+  law_output_of_joint_.assign(simulator_.layout().num_joints(), controllers::ActuatorCommand::Kind::kJointTorque);
   for (const ControllerSettings& c : scenario_.controllers) {
     const controllers::ControlLawInfo* info = controllers::FindControlLaw(c.law);
     if (!info) throw InputError(scenario_.source + ": controllers: unknown control law '" + c.law + "'");
@@ -78,6 +81,7 @@ void Session::SetUpControlLaws() {
         (info->output == controllers::ActuatorCommand::Kind::kJointAcceleration && !to_duty_))
       throw InputError(scenario_.source + ": controllers: law '" + c.law + "' does not suit the scenario's actuation");
     laws_.push_back({info->make(c.setup), PeriodTicks(c.setup.period, simulator_.timestep()), info->output, &c, 0});
+    for (int j : c.setup.joints) law_output_of_joint_[j] = info->output;
     // the loader has checked the scheduled gains against the law's spec; a law must honour them
     for (const ControllerSettings::GainChange& change : c.schedule)
       for (const auto& [name, values] : change.gains) {
@@ -273,7 +277,34 @@ void Session::UpdateControlLaws() {
   ApplyGainChanges(t);
   for (LawInstance& l : laws_)
     if (tick_ % l.period_ticks == 0) l.law->Update(controller_input_, command_);
+  for (size_t k = 0; k < override_joints_.size(); ++k)
+    command_.joint_torque(override_joints_[k]) = override_torques_(k);
   law_joint_positions_ = controller_input_.sensors->joint_positions;  // for the outputs
+}
+
+void Session::SetJointTorqueOverride(const std::vector<int>& joints, const Eigen::VectorXd& torques) {
+  const sim::RobotLayout& layout = simulator_.layout();
+  if (static_cast<Eigen::Index>(joints.size()) != torques.size())
+    throw std::invalid_argument("joint torque override: " + std::to_string(joints.size()) + " joints but " +
+                                std::to_string(torques.size()) + " torques; expected one torque per joint");
+  std::vector<bool> seen(layout.num_joints(), false);
+  for (size_t k = 0; k < joints.size(); ++k) {
+    const int j = joints[k];
+    if (j < 0 || j >= layout.num_joints())
+      throw std::invalid_argument("joint torque override: joint index " + std::to_string(j) + " is not one of the " +
+                                  std::to_string(layout.num_joints()) + " joints");
+    const std::string& name = layout.joint_names[j];
+    if (seen[j]) throw std::invalid_argument("joint torque override: joint '" + name + "' given twice");
+    seen[j] = true;
+    if (!std::isfinite(torques(static_cast<Eigen::Index>(k))))
+      throw std::invalid_argument("joint torque override: joint '" + name + "': expected a finite torque [N m]");
+    if (law_output_of_joint_[j] == controllers::ActuatorCommand::Kind::kJointAcceleration)
+      throw std::invalid_argument("joint torque override: joint '" + name +
+                                  "' is driven by a law of joint accelerations (its motors take the decoupled input, "
+                                  "eq. 5.25); expected a joint whose law commands joint torques");
+  }
+  override_joints_ = joints;
+  override_torques_ = torques;
 }
 
 // 2. Actuation (held between the laws' updates): duty per motor, or the ideal joint torques.

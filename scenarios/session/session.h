@@ -46,6 +46,18 @@ class Session {
   void Step();
   bool finished() const { return tick_ >= num_ticks_; }
 
+  // From outside the scenario (a controller or a script in Python), between steps:
+  // A push, its start time counted like the scenario's pushes ([s] from Reset(); kept by Reset()).
+  // Throws sim::SimError naming the link or the value it rejects.
+  void AddPush(const sim::Push& push) { simulator_.AddPush(push); }
+  // Joint torques [N m] for the listed joints (robot joint order) in place of their laws'
+  // commands, from the next Step() on and held until changed; the other joints keep their laws.
+  // Throws std::invalid_argument for an unknown or repeated joint, a size mismatch, a non-finite
+  // torque, or a joint whose law commands joint accelerations (its motors take the decoupled input).
+  void SetJointTorqueOverride(const std::vector<int>& joints, const Eigen::VectorXd& torques);
+  void ClearJointTorqueOverride() { override_joints_.clear(); }
+  const std::vector<int>& joint_torque_override_joints() const { return override_joints_; }
+
   long tick() const { return tick_; }  // ticks stepped since Reset()
   long num_ticks() const { return num_ticks_; }
   double timestep() const { return simulator_.timestep(); }
@@ -126,6 +138,9 @@ class Session {
   const RobotDescription& NominalUrdf();
   std::unique_ptr<RobotDescription> nominal_urdf_;
   std::vector<bool> motor_decoupled_;  // per motor: its law commands joint accelerations
+  std::vector<controllers::ActuatorCommand::Kind> law_output_of_joint_;  // per joint, its law's command
+  std::vector<int> override_joints_;  // joints whose torque comes from outside (SetJointTorqueOverride)
+  Eigen::VectorXd override_torques_;  // [N m], one per override joint
   std::unique_ptr<controllers::GravityCompensator> gravity_compensator_;
   long gravity_period_ticks_ = 1, next_gravity_tick_ = 0;
   std::unique_ptr<controllers::BoardDerivative> shaft_speed_;  // from the hall encoders

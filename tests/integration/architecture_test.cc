@@ -156,7 +156,7 @@ const std::vector<std::vector<std::string>>& Layers() {
       {"forcesim_recording"},
       {"forcesim_plots"},
       {"forcesim_experiment_observers", "forcesim_video", "forcesim_offline"},
-      {"forcesim_app"}};
+      {"forcesim_app", "icub_forcesim_core"}};  // the command line's library; the Python module
   return layers;
 }
 

@@ -1,0 +1,182 @@
+// The Python module icub_forcesim._core (pybind11): scenarios, the session stepped tick by tick with
+// its sensor, truth, estimate and control frames as numpy arrays, commands and pushes from Python.
+// The project's own types only, never MuJoCo objects. Every accessor returns new arrays (copies):
+// a frame read stays as it was when the session steps on.
+#include <pybind11/eigen.h>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include "estimator/robot_description.h"
+#include "models/robot_config/input_error.h"
+#include "python/bindings/frames.h"
+#include "scenarios/config/scenario.h"
+#include "scenarios/config/scenario_schema.h"
+#include "scenarios/session/session.h"
+#include "sim/robot_layout.h"
+
+namespace py = pybind11;
+
+namespace forcesim::python {
+namespace {
+
+using scenarios::Scenario;
+using scenarios::ScenarioOverride;
+using scenarios::Session;
+
+// {"controllers[0].gains.kp": 3, "noise": {"preset": "realistic"}} -> --set overrides (YAML values).
+std::vector<ScenarioOverride> Overrides(const py::dict& overrides) {
+  std::vector<ScenarioOverride> out;
+  const py::object dumps = py::module_::import("json").attr("dumps");
+  for (const auto& [key, value] : overrides) {
+    // JSON is YAML: numbers, strings, lists and maps keep their types
+    out.push_back({py::str(key).cast<std::string>(), dumps(value).cast<std::string>()});
+  }
+  return out;
+}
+
+void BindScenario(py::module_& m) {
+  py::class_<Scenario>(m, "Scenario",
+                       "A scenario, read and checked against its scene and robot (scenarios/README.md). "
+                       "Make one with load_scenario, scenario_from_text or default_scenario.")
+      .def_readonly("name", &Scenario::name, "names the output folder")
+      .def_readonly("description", &Scenario::description)
+      .def_readonly("source", &Scenario::source, "the file it was read from")
+      .def_readonly("scene_file", &Scenario::scene_file, "the MJCF scene, resolved")
+      .def_readonly("duration", &Scenario::duration, "[s]")
+      .def("__repr__", [](const Scenario& s) { return "<Scenario " + s.name + " from " + s.source + ">"; });
+  m.def(
+      "load_scenario",
+      [](const std::string& path, const py::dict& overrides) {
+        Scenario s = scenarios::LoadScenarioFile(path, Overrides(overrides));
+        s.overrides = Overrides(overrides);
+        return s;
+      },
+      py::arg("path"), py::arg("overrides") = py::dict(),
+      "Reads a scenario file. overrides: {field path: value}, as the command line's --set "
+      "(e.g. {'duration': 1.0, 'controllers[0].gains.kp': 30}). Raises InputError naming the file, the field "
+      "and what was expected.");
+  m.def(
+      "scenario_from_text",
+      [](const std::string& text, const std::string& base_dir, const py::dict& overrides) {
+        Scenario s = scenarios::LoadScenarioText(text, "<text>", base_dir, Overrides(overrides));
+        s.overrides = Overrides(overrides);
+        return s;
+      },
+      py::arg("text"), py::arg("base_dir") = ".", py::arg("overrides") = py::dict(),
+      "Reads a scenario from YAML text; relative paths resolve in base_dir, then in the project's models.");
+  m.def(
+      "default_scenario", [](const py::dict& overrides) { return scenarios::DefaultScenario(Overrides(overrides)); },
+      py::arg("overrides") = py::dict(),
+      "The built-in default: the fixed-base iCub moves its left arm while its left hand is pushed.");
+  m.def(
+      "scenario_schema", [] { return JsonSchema(scenarios::ScenarioSchema()); },
+      "The scenario files' JSON Schema (as `icub_forcesim_run schema`).");
+}
+
+// Joint names -> robot joint indices; ValueError naming an unknown one.
+std::vector<int> JointIndices(const Session& s, const std::vector<std::string>& names) {
+  std::vector<int> joints;
+  for (const std::string& name : names) {
+    const int j = s.layout().FindJoint(name);
+    if (j < 0) throw py::value_error("unknown joint '" + name + "'; joints are: " + JoinNames(s.layout().joint_names));
+    joints.push_back(j);
+  }
+  return joints;
+}
+
+void SetJointTorques(Session& s, const py::dict& torques) {
+  std::vector<std::string> names;
+  std::vector<double> values;
+  for (const auto& [key, value] : torques) {
+    names.push_back(py::str(key).cast<std::string>());
+    values.push_back(value.cast<double>());
+  }
+  s.SetJointTorqueOverride(JointIndices(s, names), Eigen::Map<const Eigen::VectorXd>(values.data(), values.size()));
+}
+
+void AddPush(Session& s, const std::string& link, const Eigen::Vector3d& force, const Eigen::Vector3d& point,
+             const Eigen::Vector3d& torque, double duration, std::optional<double> start, bool sensed_by_skin,
+             double ramp) {
+  sim::Push p;
+  p.link = link;
+  p.force_world = force;
+  p.point_in_link = point;
+  p.torque_world = torque;
+  p.duration = duration;
+  p.start_time = start.value_or(s.tick() * s.timestep());
+  p.sensed_by_skin = sensed_by_skin;
+  p.ramp_time = ramp;
+  s.AddPush(p);
+}
+
+void BindSessionCommands(py::class_<Session>& c) {
+  c.def("set_joint_torques", &SetJointTorques, py::arg("torques"),
+        "Joint torques [N m] from Python, {joint name: torque}, in place of those joints' laws from the next step "
+        "on, held until changed; the scenario's laws keep the other joints. Raises ValueError for an unknown joint, a "
+        "non-finite torque or a joint whose law commands joint accelerations.");
+  c.def("clear_joint_torques", &Session::ClearJointTorqueOverride, "Gives the joints back to their laws.");
+  c.def("push", &AddPush, py::arg("link"), py::arg("force"), py::arg("point") = Eigen::Vector3d::Zero(),
+        py::arg("torque") = Eigen::Vector3d::Zero(), py::arg("duration") = 1.0, py::arg("start") = py::none(),
+        py::arg("sensed_by_skin") = true, py::arg("ramp") = 0.0,
+        "Pushes a link: force [N] and torque [N m] in the world frame at point [m] of the link frame, for duration "
+        "[s] from start [s since reset()] (default: now). Kept by reset(). Raises SimulationError for an unknown link "
+        "or a bad value.");
+}
+
+void BindSession(py::module_& m) {
+  py::class_<Session> c(m, "Session",
+                        "One run of a scenario stepped tick by tick (1 ms): the scenario's control laws, the motors, "
+                        "the physics, the estimator at its period. Records nothing (the command line records).");
+  c.def(py::init<const Scenario&>(), py::arg("scenario"))
+      .def("reset", &Session::Reset, "Back to t = 0 at the scenario's keyframe; pushes kept.")
+      .def(
+          "step",
+          [](Session& s, long n) {
+            if (n < 0) throw py::value_error("step: expected n >= 0 ticks, got " + std::to_string(n));
+            for (long k = 0; k < n && !s.finished(); ++k) s.Step();
+          },
+          py::arg("n") = 1, py::call_guard<py::gil_scoped_release>(),
+          "Steps n ticks in C++ (the GIL released), stopping at the end of the scenario. Raises SimulationError "
+          "on a divergence.")
+      .def_property_readonly(
+          "time", [](const Session& s) { return s.tick() * s.timestep(); }, "[s] since reset()")
+      .def_property_readonly("tick", &Session::tick)
+      .def_property_readonly("num_ticks", &Session::num_ticks)
+      .def_property_readonly("finished", &Session::finished)
+      .def_property_readonly("timestep", &Session::timestep, "[s]")
+      .def_property_readonly("has_estimator", &Session::has_estimator)
+      .def_property_readonly("estimated_this_tick", &Session::estimated_this_tick,
+                             "the estimator published in the last step");
+  BindFrames(c);
+  BindSessionCommands(c);
+}
+
+}  // namespace
+
+void BindModule(py::module_& m) {
+  m.doc() =
+      "icub_forcesim: the MuJoCo iCub's sensor streams, ground truth and EOG estimates as numpy arrays "
+      "(python/README.md).";
+  // a bad input file or value: the message names the file, the field and what was expected
+  static py::exception<InputError> input_error(m, "InputError", PyExc_ValueError);
+  // the simulation diverged, or a run-time push was refused
+  static py::exception<sim::SimError> simulation_error(m, "SimulationError", PyExc_RuntimeError);
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const InputError& e) {
+      input_error(e.what());
+    } catch (const DescriptionError& e) {  // a URDF the estimator cannot read
+      input_error(e.what());
+    } catch (const sim::SimError& e) {
+      simulation_error(e.what());
+    }
+  });
+  BindScenario(m);
+  BindSession(m);
+}
+
+}  // namespace forcesim::python
+
+PYBIND11_MODULE(_core, m) { forcesim::python::BindModule(m); }
