@@ -313,6 +313,15 @@ void BindNames(py::class_<Session>& c) {
   c.def_property_readonly("estimator_link_names", [](const Session& s) {
     return s.has_estimator() ? s.estimator_model().link_names() : std::vector<std::string>{};
   });
+  c.def(
+      "subgraph_of_link",
+      [](const Session& s, const std::string& link) {
+        const int l = s.has_estimator() ? s.estimator_model().FindLink(link) : -1;
+        if (l < 0) throw py::value_error("no estimator link '" + link + "'");
+        const estimator::EogModel& model = s.estimator_model();
+        return model.nodes()[model.link_frames()[l].node].subgraph;
+      },
+      py::arg("link"), "The estimator's sub-graph (index into subgraph_names) that holds a link.");
 }
 
 }  // namespace
