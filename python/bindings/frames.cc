@@ -293,29 +293,40 @@ std::map<std::string, std::string> Descriptions() {
   };
 }
 
-void BindNames(py::class_<Session>& c) {
-  c.def_property_readonly("joint_names", [](const Session& s) { return s.layout().joint_names; });
-  c.def_property_readonly("link_names", [](const Session& s) { return s.layout().link_names; });
-  c.def_property_readonly("ft_sensor_names", [](const Session& s) {
+void BindNames(py::class_<PySession>& c) {
+  c.def_property_readonly("joint_names", [](const PySession& p) {
+    const Session& s = p.session;
+    return s.layout().joint_names;
+  });
+  c.def_property_readonly("link_names", [](const PySession& p) {
+    const Session& s = p.session;
+    return s.layout().link_names;
+  });
+  c.def_property_readonly("ft_sensor_names", [](const PySession& p) {
+    const Session& s = p.session;
     std::vector<std::string> names;
     for (const auto& ft : s.layout().ft) names.push_back(ft.name);
     return names;
   });
-  c.def_property_readonly("motor_names", [](const Session& s) {
+  c.def_property_readonly("motor_names", [](const PySession& p) {
+    const Session& s = p.session;
     return s.simulator().has_motors() ? s.simulator().motors().motor_names() : std::vector<std::string>{};
   });
-  c.def_property_readonly("subgraph_names", [](const Session& s) {
+  c.def_property_readonly("subgraph_names", [](const PySession& p) {
+    const Session& s = p.session;
     std::vector<std::string> names;
     if (s.has_estimator())
       for (const auto& g : s.estimator_model().subgraphs()) names.push_back(g.default_link);
     return names;
   });
-  c.def_property_readonly("estimator_link_names", [](const Session& s) {
+  c.def_property_readonly("estimator_link_names", [](const PySession& p) {
+    const Session& s = p.session;
     return s.has_estimator() ? s.estimator_model().link_names() : std::vector<std::string>{};
   });
   c.def(
       "subgraph_of_link",
-      [](const Session& s, const std::string& link) {
+      [](const PySession& p, const std::string& link) {
+        const Session& s = p.session;
         const int l = s.has_estimator() ? s.estimator_model().FindLink(link) : -1;
         if (l < 0) throw py::value_error("no estimator link '" + link + "'");
         const estimator::EogModel& model = s.estimator_model();
@@ -332,15 +343,22 @@ std::string JoinNames(const std::vector<std::string>& names) {
   return all;
 }
 
-void BindFrames(py::class_<Session>& c) {
+void BindFrames(py::class_<PySession>& c) {
   PYBIND11_NUMPY_DTYPE(SkinRecord, link, centroid, points);
   PYBIND11_NUMPY_DTYPE(ContactRecord, link, other, position, normal, force);
   PYBIND11_NUMPY_DTYPE(ExternalRecord, link, point, point_in_link, force, torque, points);
-  c.def("sensors", &Sensors, "What the robot measured in the last step (a dict of new arrays; describe()).");
-  c.def("truth", &Truth, "What really happened at the same instant (a dict of new arrays; describe()).");
-  c.def("estimates", &Estimates,
-        "The estimator's outputs of its last update, held between updates; None without the estimator.");
-  c.def("controls", &Controls, "What the control laws saw and commanded in the last step.");
+  c.def(
+      "sensors", [](const PySession& p) { return Sensors(p.session); },
+      "What the robot measured in the last step (a dict of new arrays; describe()).");
+  c.def(
+      "truth", [](const PySession& p) { return Truth(p.session); },
+      "What really happened at the same instant (a dict of new arrays; describe()).");
+  c.def(
+      "estimates", [](const PySession& p) { return Estimates(p.session); },
+      "The estimator's outputs of its last update, held between updates; None without the estimator.");
+  c.def(
+      "controls", [](const PySession& p) { return Controls(p.session); },
+      "What the control laws saw and commanded in the last step.");
   c.def_static("describe", &Descriptions, "'<frame>.<key>' -> unit, frame and convention of each array.");
   BindNames(c);
 }

@@ -7,12 +7,12 @@
 #include <string>
 #include <vector>
 
-#include "scenarios/session/session.h"
+#include "python/bindings/py_session.h"
 
 namespace forcesim::python {
 
 // Adds sensors(), truth(), estimates(), controls(), the name lists and describe() to the class.
-void BindFrames(pybind11::class_<scenarios::Session>& session);
+void BindFrames(pybind11::class_<PySession>& session);
 
 std::string JoinNames(const std::vector<std::string>& names);
 

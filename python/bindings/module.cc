@@ -10,6 +10,7 @@
 #include "estimator/robot_description.h"
 #include "models/robot_config/input_error.h"
 #include "python/bindings/frames.h"
+#include "python/bindings/py_session.h"
 #include "scenarios/config/scenario.h"
 #include "scenarios/config/scenario_schema.h"
 #include "scenarios/session/session.h"
@@ -85,37 +86,41 @@ std::vector<int> JointIndices(const Session& s, const std::vector<std::string>& 
   return joints;
 }
 
-void SetJointTorques(Session& s, const py::dict& torques) {
+void SetJointTorques(PySession& p, const py::dict& torques) {
   std::vector<std::string> names;
   std::vector<double> values;
   for (const auto& [key, value] : torques) {
     names.push_back(py::str(key).cast<std::string>());
     values.push_back(value.cast<double>());
   }
-  s.SetJointTorqueOverride(JointIndices(s, names), Eigen::Map<const Eigen::VectorXd>(values.data(), values.size()));
+  p.session.SetJointTorqueOverride(JointIndices(p.session, names),
+                                   Eigen::Map<const Eigen::VectorXd>(values.data(), values.size()));
 }
 
-void AddPush(Session& s, const std::string& link, const Eigen::Vector3d& force, const Eigen::Vector3d& point,
+void AddPush(PySession& p, const std::string& link, const Eigen::Vector3d& force, const Eigen::Vector3d& point,
              const Eigen::Vector3d& torque, double duration, std::optional<double> start, bool sensed_by_skin,
              double ramp) {
-  sim::Push p;
-  p.link = link;
-  p.force_world = force;
-  p.point_in_link = point;
-  p.torque_world = torque;
-  p.duration = duration;
-  p.start_time = start.value_or(s.tick() * s.timestep());
-  p.sensed_by_skin = sensed_by_skin;
-  p.ramp_time = ramp;
-  s.AddPush(p);
+  Session& s = p.session;
+  sim::Push push;
+  push.link = link;
+  push.force_world = force;
+  push.point_in_link = point;
+  push.torque_world = torque;
+  push.duration = duration;
+  push.start_time = start.value_or(s.tick() * s.timestep());
+  push.sensed_by_skin = sensed_by_skin;
+  push.ramp_time = ramp;
+  s.AddPush(push);
 }
 
-void BindSessionCommands(py::class_<Session>& c) {
+void BindSessionCommands(py::class_<PySession>& c) {
   c.def("set_joint_torques", &SetJointTorques, py::arg("torques"),
         "Joint torques [N m] from Python, {joint name: torque}, in place of those joints' laws from the next step "
         "on, held until changed; the scenario's laws keep the other joints. Raises ValueError for an unknown joint, a "
         "non-finite torque or a joint whose law commands joint accelerations.");
-  c.def("clear_joint_torques", &Session::ClearJointTorqueOverride, "Gives the joints back to their laws.");
+  c.def(
+      "clear_joint_torques", [](PySession& p) { p.session.ClearJointTorqueOverride(); },
+      "Gives the joints back to their laws.");
   c.def("push", &AddPush, py::arg("link"), py::arg("force"), py::arg("point") = Eigen::Vector3d::Zero(),
         py::arg("torque") = Eigen::Vector3d::Zero(), py::arg("duration") = 1.0, py::arg("start") = py::none(),
         py::arg("sensed_by_skin") = true, py::arg("ramp") = 0.0,
@@ -124,30 +129,91 @@ void BindSessionCommands(py::class_<Session>& c) {
         "or a bad value.");
 }
 
-void BindSession(py::module_& m) {
-  py::class_<Session> c(m, "Session",
-                        "One run of a scenario stepped tick by tick (1 ms): the scenario's control laws, the motors, "
-                        "the physics, the estimator at its period. Records nothing (the command line records).");
-  c.def(py::init<const Scenario&>(), py::arg("scenario"))
-      .def("reset", &Session::Reset, "Back to t = 0 at the scenario's keyframe; pushes kept.")
-      .def(
-          "step",
-          [](Session& s, long n) {
-            if (n < 0) throw py::value_error("step: expected n >= 0 ticks, got " + std::to_string(n));
-            for (long k = 0; k < n && !s.finished(); ++k) s.Step();
-          },
-          py::arg("n") = 1, py::call_guard<py::gil_scoped_release>(),
-          "Steps n ticks in C++ (the GIL released), stopping at the end of the scenario. Raises SimulationError "
-          "on a divergence.")
+// n ticks, each followed by the recording's observers; a failure finishes the recording first
+// (its files complete to the last tick), then propagates.
+void Step(PySession& p, long n) {
+  if (n < 0) throw py::value_error("step: expected n >= 0 ticks, got " + std::to_string(n));
+  for (long k = 0; k < n && !p.session.finished(); ++k) {
+    if (!p.recording) {
+      p.session.Step();
+      continue;
+    }
+    try {
+      p.session.Step();
+    } catch (const std::exception& e) {
+      scenarios::RunSummary summary;
+      summary.stopped =
+          std::string("stopped by an error at tick ") + std::to_string(p.session.tick()) + ": " + e.what();
+      summary.failure = std::current_exception();
+      auto recording = std::move(p.recording);
+      recording->Finish(std::move(summary));  // rethrows the failure
+    }
+    p.recording->OnTick();
+  }
+}
+
+// The recording's files finished; its summary table. A session not at its end says where it stopped.
+std::string FinishRecording(PySession& p) {
+  if (!p.recording) throw py::value_error("finish: this session records nothing (Session(..., record=folder))");
+  scenarios::RunSummary summary;
+  if (!p.session.finished())
+    summary.stopped = "stopped from Python at t = " + std::to_string(p.session.tick() * p.session.timestep()) + " s";
+  auto recording = std::move(p.recording);
+  return recording->Finish(std::move(summary)).table;
+}
+
+std::unique_ptr<PySession> MakeSession(const Scenario& scenario, const std::optional<std::string>& record, bool csv,
+                                       bool plots, bool video) {
+  auto p = std::make_unique<PySession>(scenario);
+  if (record) {
+    scenarios::RunOptions options;
+    options.output_root = *record;
+    options.csv = csv;
+    options.plots = plots;
+    options.video = video;
+    p->recording = std::make_unique<scenarios::RunRecording>(p->session, options);
+  }
+  return p;
+}
+
+void BindSessionState(py::class_<PySession>& c) {
+  c.def_property_readonly(
+       "time", [](const PySession& p) { return p.session.tick() * p.session.timestep(); }, "[s] since reset()")
+      .def_property_readonly("tick", [](const PySession& p) { return p.session.tick(); })
+      .def_property_readonly("num_ticks", [](const PySession& p) { return p.session.num_ticks(); })
+      .def_property_readonly("finished", [](const PySession& p) { return p.session.finished(); })
       .def_property_readonly(
-          "time", [](const Session& s) { return s.tick() * s.timestep(); }, "[s] since reset()")
-      .def_property_readonly("tick", &Session::tick)
-      .def_property_readonly("num_ticks", &Session::num_ticks)
-      .def_property_readonly("finished", &Session::finished)
-      .def_property_readonly("timestep", &Session::timestep, "[s]")
-      .def_property_readonly("has_estimator", &Session::has_estimator)
-      .def_property_readonly("estimated_this_tick", &Session::estimated_this_tick,
-                             "the estimator published in the last step");
+          "timestep", [](const PySession& p) { return p.session.timestep(); }, "[s]")
+      .def_property_readonly("has_estimator", [](const PySession& p) { return p.session.has_estimator(); })
+      .def_property_readonly(
+          "estimated_this_tick", [](const PySession& p) { return p.session.estimated_this_tick(); },
+          "the estimator published in the last step")
+      .def_property_readonly(
+          "recording",
+          [](const PySession& p) { return p.recording ? py::cast(p.recording->output_dir()) : py::none(); },
+          "the folder the session records into, or None");
+}
+
+void BindSession(py::module_& m) {
+  py::class_<PySession> c(m, "Session",
+                          "One run of a scenario stepped tick by tick (1 ms): the scenario's control laws, the "
+                          "motors, the physics, the estimator at its period. With record=folder it writes what the "
+                          "command line writes into folder/<scenario name>/ (finish() completes the files).");
+  c.def(py::init(&MakeSession), py::arg("scenario"), py::arg("record") = py::none(), py::arg("csv") = true,
+        py::arg("plots") = true, py::arg("video") = false)
+      .def(
+          "reset",
+          [](PySession& p) {
+            if (p.recording) throw py::value_error("reset: finish() the recording first");
+            p.session.Reset();
+          },
+          "Back to t = 0 at the scenario's keyframe; pushes kept.")
+      .def("step", &Step, py::arg("n") = 1, py::call_guard<py::gil_scoped_release>(),
+           "Steps n ticks in C++ (the GIL released), stopping at the end of the scenario. Raises SimulationError on a "
+           "divergence (a recording's files are then complete to the last tick).")
+      .def("finish", &FinishRecording,
+           "Completes a recording (files, plots, summary.txt, metrics.csv) and returns its summary table.");
+  BindSessionState(c);
   BindFrames(c);
   BindSessionCommands(c);
 }

@@ -22,8 +22,7 @@
 
 namespace forcesim::scenarios {
 
-RunSummary RunSession(Session& session, const std::vector<RunObserver*>& observers, const std::atomic<bool>* stop) {
-  const auto start = std::chrono::steady_clock::now();
+RunSummary StepToTheEnd(Session& session, const std::vector<RunObserver*>& observers, const std::atomic<bool>* stop) {
   RunSummary summary;
   auto at = [&] {
     std::ostringstream t;
@@ -45,6 +44,10 @@ RunSummary RunSession(Session& session, const std::vector<RunObserver*>& observe
     }
     for (RunObserver* o : observers) o->OnTick(session);
   }
+  return summary;
+}
+
+void FinishObservers(const Session& session, const std::vector<RunObserver*>& observers, RunSummary& summary) {
   for (RunObserver* o : observers) {
     if (summary.stopped.empty()) {
       o->Finish(session, summary);
@@ -59,6 +62,12 @@ RunSummary RunSession(Session& session, const std::vector<RunObserver*>& observe
   summary.ticks = session.tick();
   summary.simulated_seconds = session.tick() * session.timestep();
   summary.simulation_wall_seconds = session.physics_wall_seconds();
+}
+
+RunSummary RunSession(Session& session, const std::vector<RunObserver*>& observers, const std::atomic<bool>* stop) {
+  const auto start = std::chrono::steady_clock::now();
+  RunSummary summary = StepToTheEnd(session, observers, stop);
+  FinishObservers(session, observers, summary);
   summary.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return summary;
 }
@@ -198,33 +207,49 @@ void WriteSummaryFiles(RunSummary& summary) {
 
 }  // namespace
 
-RunSummary RunScenario(const Scenario& scenario, const RunOptions& options) {
-  const auto wall_start = std::chrono::steady_clock::now();
-  const std::string output_dir = (std::filesystem::path(options.output_root) / scenario.name).string();
-  Session session(scenario);  // first: a scenario its models reject leaves no folder behind
-  std::filesystem::create_directories(output_dir);
-  RemoveEarlierRunOutputs(output_dir);
-  const bool csv = options.csv && scenario.output.csv;
-  const bool video = options.video && scenario.output.video.enabled;
-  GnuplotJobs plot_jobs;
-  const std::vector<std::unique_ptr<RunObserver>> owned = MakeObservers(session, options, output_dir, plot_jobs);
-  std::vector<RunObserver*> observers;
-  for (const auto& o : owned) observers.push_back(o.get());
+RunRecording::RunRecording(const Session& session, const RunOptions& options,
+                           std::chrono::steady_clock::time_point wall_start)
+    : session_(session),
+      options_(options),
+      output_dir_((std::filesystem::path(options.output_root) / session.scenario().name).string()),
+      wall_start_(wall_start) {
+  std::filesystem::create_directories(output_dir_);
+  RemoveEarlierRunOutputs(output_dir_);
+  owned_ = MakeObservers(session, options, output_dir_, plot_jobs_);
+  for (const auto& o : owned_) observers_.push_back(o.get());
+}
 
-  RunSummary summary = RunSession(session, observers, options.stop);
-  plot_jobs.Finish(summary);
+RunRecording::~RunRecording() = default;
+
+void RunRecording::OnTick() {
+  for (RunObserver* o : observers_) o->OnTick(session_);
+}
+
+RunSummary RunRecording::Finish(RunSummary summary) {
+  FinishObservers(session_, observers_, summary);
+  plot_jobs_.Finish(summary);
+  const Scenario& scenario = session_.scenario();
+  const bool csv = options_.csv && scenario.output.csv;
+  const bool video = options_.video && scenario.output.video.enabled;
   // A signal after the last tick, while the files and plots were finished (a terminal's Ctrl-C
   // also reaches gnuplot, which is in its process group), is a stop as well.
-  if (summary.stopped.empty() && options.stop && options.stop->load())
+  if (summary.stopped.empty() && options_.stop && options_.stop->load())
     summary.stopped =
         std::string("stopped by a signal after the simulation's last tick, while its outputs were finished") +
         (csv ? " (the CSV files are complete; see the plots' lines for what was not drawn)" : "");
-  summary.output_dir = output_dir;
-  summary.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  summary.table = SummaryTable(session, summary, csv, video);
+  summary.output_dir = output_dir_;
+  summary.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start_).count();
+  summary.table = SummaryTable(session_, summary, csv, video);
   WriteSummaryFiles(summary);
   if (summary.failure) std::rethrow_exception(summary.failure);
   return summary;
+}
+
+RunSummary RunScenario(const Scenario& scenario, const RunOptions& options) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  Session session(scenario);  // first: a scenario its models reject leaves no folder behind
+  RunRecording recording(session, options, wall_start);
+  return recording.Finish(StepToTheEnd(session, recording.observers(), options.stop));
 }
 
 }  // namespace forcesim::scenarios

@@ -3,12 +3,14 @@
 #pragma once
 
 #include <atomic>
+#include <chrono>
 #include <iosfwd>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "scenarios/config/scenario.h"
+#include "scenarios/observers/plots/gnuplot_jobs.h"
 #include "scenarios/observers/run_observer.h"
 #include "scenarios/session/session.h"
 
@@ -32,6 +34,40 @@ struct RunOptions {
 // and summary.failure holds the exception.
 RunSummary RunSession(Session& session, const std::vector<RunObserver*>& observers,
                       const std::atomic<bool>* stop = nullptr);
+
+// The two halves of RunSession: steps to the end (or a stop or a failure, noted in the summary)
+// calling the observers after each tick; then Finish() on each, and the summary's tick counts.
+RunSummary StepToTheEnd(Session& session, const std::vector<RunObserver*>& observers,
+                        const std::atomic<bool>* stop = nullptr);
+void FinishObservers(const Session& session, const std::vector<RunObserver*>& observers, RunSummary& summary);
+
+// The files of a run around a session that someone else steps (RunScenario below, or the Python
+// module): the output folder (an earlier run's outputs in it removed) and the observers the
+// options and the scenario ask for; OnTick() after each step, Finish() once at the end.
+class RunRecording {
+ public:
+  RunRecording(const Session& session, const RunOptions& options,
+               std::chrono::steady_clock::time_point wall_start = std::chrono::steady_clock::now());
+  ~RunRecording();
+  RunRecording(const RunRecording&) = delete;
+  RunRecording& operator=(const RunRecording&) = delete;
+
+  const std::string& output_dir() const { return output_dir_; }
+  const std::vector<RunObserver*>& observers() const { return observers_; }
+  void OnTick();
+  // The observers finish (files complete, plots drawn), then the summary's table, summary.txt and
+  // metrics.csv; `summary` carries why the run stopped early, if it did. Rethrows its failure.
+  RunSummary Finish(RunSummary summary);
+
+ private:
+  const Session& session_;
+  RunOptions options_;
+  std::string output_dir_;
+  std::chrono::steady_clock::time_point wall_start_;
+  GnuplotJobs plot_jobs_;  // before the observers: they start jobs on it
+  std::vector<std::unique_ptr<RunObserver>> owned_;
+  std::vector<RunObserver*> observers_;
+};
 
 // The names of the files a run writes into its folder (beside plots/): what a new run of the
 // same name removes first, so that nothing of an earlier run stays beside its outputs.

@@ -156,7 +156,8 @@ const std::vector<std::vector<std::string>>& Layers() {
       {"forcesim_recording"},
       {"forcesim_plots"},
       {"forcesim_experiment_observers", "forcesim_video", "forcesim_offline"},
-      {"forcesim_app", "icub_forcesim_core"}};  // the command line's library; the Python module
+      {"forcesim_app"},
+      {"icub_forcesim_core"}};  // the Python module
   return layers;
 }
 
@@ -193,7 +194,7 @@ TEST(Architecture, TheRobotsSoftwareLinksNoSimulatorAndPhysicsNoRenderer) {
       EXPECT_FALSE(closure.count(forbidden)) << target << " links " << forbidden;
   }
   // only what draws links OSMesa, libav and libpng
-  const std::set<std::string> drawing = {"forcesim_render", "forcesim_video", "forcesim_app"};
+  const std::set<std::string> drawing = {"forcesim_render", "forcesim_video", "forcesim_app", "icub_forcesim_core"};
   for (const auto& [name, target] : graph) {
     if (target.type == "EXECUTABLE" || drawing.count(name)) continue;
     const auto closure = LinkClosure(graph, name);

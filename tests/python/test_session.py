@@ -5,8 +5,9 @@ scenario's laws keep the others; a Python push is seen and estimated; bad input 
 message; sessions do not leak. Run by ctest (tests/CMakeLists.txt) with PYTHONPATH=build/python.
 """
 import os
-import resource
+import re
 import subprocess
+import sys
 import threading
 import time
 
@@ -28,11 +29,37 @@ def run_program(tmp_path, scenario, *sets):
 
 
 @pytest.fixture(scope="module")
-def default_run(tmp_path_factory):
+def default_run_folder(tmp_path_factory):
     """The default scenario shortened to 0.6 s (its push starts at 2 s: one moved to 0.3 s), run by the program."""
     out = tmp_path_factory.mktemp("cli")
     run_program(out, DEFAULT, "duration=0.6", "pushes[0].start=0.3")
-    return ifs.read_run(os.path.join(out, "left_arm_push"))
+    return os.path.join(out, "left_arm_push")
+
+
+@pytest.fixture(scope="module")
+def default_run(default_run_folder):
+    return ifs.read_run(default_run_folder)
+
+
+def test_a_recording_session_writes_the_command_lines_files(default_run_folder, tmp_path):
+    session = ifs.Session(ifs.load_scenario(DEFAULT, {"duration": 0.6, "pushes[0].start": 0.3}),
+                          record=str(tmp_path), plots=False)
+    assert session.recording == str(tmp_path / "left_arm_push")
+    session.step(250)
+    session.step(1000)  # to the end
+    table = session.finish()
+    assert "simulated       0.600 s in 600 ticks" in table
+    files = sorted(f for f in os.listdir(default_run_folder) if f.endswith(".csv") or f == "sensors.yaml")
+    assert len(files) >= 10
+    for name in files:
+        with open(os.path.join(default_run_folder, name), "rb") as a, open(tmp_path / "left_arm_push" / name, "rb") as b:
+            if name == "metrics.csv":  # but for its real-time factor, a timing
+                timing = re.compile(rb"run\.real_time_factor,[^\n]*\n")
+                assert timing.sub(b"", a.read()) == timing.sub(b"", b.read())
+            else:
+                assert a.read() == b.read(), name
+    with pytest.raises(ValueError, match="records nothing"):
+        session.finish()
 
 
 def test_python_steps_give_the_command_lines_streams_bit_for_bit(default_run):
@@ -140,21 +167,30 @@ def test_bad_input_raises_a_python_exception_with_its_message(tmp_path):
     assert session.finished and session.tick == 100
 
 
-def resident_megabytes():
+MEMORY_PROBE = """
+import ctypes, resource, sys
+import icub_forcesim as ifs
+libc = ctypes.CDLL("libc.so.6")
+def resident():  # after returning freed heap to the system: what the process still holds
+    libc.malloc_trim(0)
     with open("/proc/self/statm") as f:
         return int(f.read().split()[1]) * resource.getpagesize() / 2**20
+scenario = ifs.load_scenario(sys.argv[1], {"duration": 0.01})
+for _ in range(100):
+    ifs.Session(scenario).step(10)
+before = resident()
+for _ in range(900):
+    ifs.Session(scenario).step(10)
+print(before, resident() - before)
+"""
 
 
 def test_creating_and_dropping_a_thousand_sessions_leaves_memory_flat():
-    scenario = ifs.load_scenario(DEFAULT, {"duration": 0.01})
-    for _ in range(100):
-        ifs.Session(scenario).step(10)
-    before = resident_megabytes()
-    for _ in range(900):
-        ifs.Session(scenario).step(10)
-    grown = resident_megabytes() - before
+    # in a process of its own, so that what other tests freed does not count
+    out = subprocess.run([sys.executable, "-c", MEMORY_PROBE, DEFAULT], check=True, capture_output=True, text=True)
+    before, grown = map(float, out.stdout.split())
     print(f"resident memory after 100 sessions {before:.1f} MB, grown by {grown:.2f} MB over 900 more")
-    assert grown < 8.0  # one session holds about 3 MB (its MuJoCo data and the estimator's model)
+    assert grown < 1.0  # a leak of 1 kB per session would show; one session holds about 3 MB
 
 
 def test_two_sessions_step_in_two_threads():

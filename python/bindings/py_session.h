@@ -1,0 +1,18 @@
+// What the Python Session holds: the C++ session and, when it records, the run's files around it
+// (the command line's observers: CSV streams, plots, video, summary).
+#pragma once
+
+#include <memory>
+
+#include "scenarios/app/runner.h"
+#include "scenarios/session/session.h"
+
+namespace forcesim::python {
+
+struct PySession {
+  explicit PySession(const scenarios::Scenario& scenario) : session(scenario) {}
+  scenarios::Session session;
+  std::unique_ptr<scenarios::RunRecording> recording;  // null: records nothing (the default)
+};
+
+}  // namespace forcesim::python
