@@ -3,11 +3,12 @@
 # lacks Debian's numpy), pybind11-dev and python3-numpy.
 find_package(Python3 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
 find_package(pybind11 2.6 CONFIG REQUIRED)
-pybind11_add_module(icub_forcesim_core MODULE bindings/module.cc bindings/frames.cc)
+pybind11_add_module(icub_forcesim_core MODULE bindings/module.cc bindings/frames.cc bindings/estimator.cc)
 set_target_properties(icub_forcesim_core PROPERTIES OUTPUT_NAME _core
   LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python/icub_forcesim)
 target_include_directories(icub_forcesim_core PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(icub_forcesim_core PRIVATE forcesim::app forcesim::session forcesim::scenario_config forcesim::robot)
+target_link_libraries(icub_forcesim_core PRIVATE forcesim::app forcesim::offline forcesim::session forcesim::scenario_config
+  forcesim::robot)
 # the package's Python files beside the module
 foreach(file __init__.py runs.py)
   configure_file(icub_forcesim/${file} ${PROJECT_BINARY_DIR}/python/icub_forcesim/${file} COPYONLY)

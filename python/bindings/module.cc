@@ -7,8 +7,11 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <chrono>
+
 #include "estimator/robot_description.h"
 #include "models/robot_config/input_error.h"
+#include "python/bindings/estimator.h"
 #include "python/bindings/frames.h"
 #include "python/bindings/py_session.h"
 #include "scenarios/config/scenario.h"
@@ -194,7 +197,18 @@ void BindSessionState(py::class_<PySession>& c) {
           "the folder the session records into, or None");
 }
 
+// For the benchmark (benchmarks/python_benchmark.py): a session stepped in C++ alone, timed there.
+double CppTicksPerSecond(const Scenario& scenario, long ticks) {
+  Session session(scenario);
+  const auto start = std::chrono::steady_clock::now();
+  for (long k = 0; k < ticks && !session.finished(); ++k) session.Step();
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return session.tick() / seconds;
+}
+
 void BindSession(py::module_& m) {
+  m.def("_cpp_ticks_per_second", &CppTicksPerSecond, py::arg("scenario"), py::arg("ticks"),
+        py::call_guard<py::gil_scoped_release>(), "benchmark helper: a C++ session's ticks per second");
   py::class_<PySession> c(m, "Session",
                           "One run of a scenario stepped tick by tick (1 ms): the scenario's control laws, the "
                           "motors, the physics, the estimator at its period. With record=folder it writes what the "
@@ -241,6 +255,7 @@ void BindModule(py::module_& m) {
   });
   BindScenario(m);
   BindSession(m);
+  BindEstimator(m);
 }
 
 }  // namespace forcesim::python

@@ -10,9 +10,9 @@ Every array is float64 (or a numpy structured array), C-contiguous and a copy: a
 stays as it was when the session steps on. `Session.describe()` gives the unit, frame and
 convention of each array; python/README.md the rest.
 """
-from ._core import (InputError, Scenario, Session, SimulationError, default_scenario, load_scenario,
+from ._core import (Estimator, InputError, Scenario, Session, SimulationError, default_scenario, load_scenario,
                     scenario_from_text, scenario_schema)
 from .runs import read_run
 
-__all__ = ["InputError", "Scenario", "Session", "SimulationError", "default_scenario", "load_scenario",
+__all__ = ["Estimator", "InputError", "Scenario", "Session", "SimulationError", "default_scenario", "load_scenario",
            "read_run", "scenario_from_text", "scenario_schema"]

@@ -1,6 +1,6 @@
 # The estimator on a recorded sensor log instead of the simulator: the runner's sensors.csv (and
 # skin.csv, sensors.yaml) or iCub's yarpdatadumper folders; estimates, Table 4.1 and plots.
-add_library(forcesim_offline offline_estimation.cc yarp_dumper_log.cc)
+add_library(forcesim_offline offline_estimation.cc offline_setup.cc yarp_dumper_log.cc)
 add_library(forcesim::offline ALIAS forcesim_offline)
 target_include_directories(forcesim_offline PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(forcesim_offline PUBLIC forcesim::robot forcesim::estimator

@@ -19,6 +19,7 @@
 #include "scenarios/observers/recording/csv_reader.h"
 #include "scenarios/observers/recording/run_recorder.h"
 #include "scenarios/observers/recording/sensor_log_description.h"
+#include "scenarios/offline/offline_setup.h"
 #include "scenarios/session/estimator_bridge.h"
 #include "sim/files.h"
 
@@ -61,20 +62,6 @@ void RemoveEarlierOutputs(const std::string& dir, const std::vector<std::string>
   }
 }
 
-// The description of the log: the one named, else sensors.yaml beside the log if there is one.
-std::optional<SensorLogDescription> FindSensorLogDescription(const OfflineOptions& o) {
-  if (!o.use_sensor_description) return std::nullopt;
-  if (!o.sensor_description.empty()) return LoadSensorLogDescription(o.sensor_description);
-  const std::string beside = (fs::path(o.sensors_csv).parent_path() / "sensors.yaml").string();
-  if (!IsRegularFile(beside)) return std::nullopt;
-  return LoadSensorLogDescription(beside);
-}
-
-bool FixedBaseKinematics(const OfflineOptions& o, const std::optional<SensorLogDescription>& d) {
-  if (o.fixed_base_kinematics) return *o.fixed_base_kinematics;
-  return d && d->estimator && d->estimator->fixed_base_kinematics;
-}
-
 // Thrown out of the row callback when a stop is requested.
 struct StopReading {};
 
@@ -94,18 +81,8 @@ OfflineSummary Estimate(const OfflineOptions& o, const robot::RobotConfig& robot
 OfflineSummary RunOfflineEstimation(const OfflineOptions& o) {
   const robot::RobotConfig robot =
       robot::LoadRobotConfig(o.robot_config.empty() ? robot::DefaultRobotConfigFile() : o.robot_config);
-  const std::string urdf = o.urdf.empty() ? robot.estimator_urdf : o.urdf;
   const std::optional<SensorLogDescription> described = FindSensorLogDescription(o);  // its own errors
-  const RobotDescription description = LoadRobotDescription(urdf);
-  std::unique_ptr<estimator::EogModel> model;
-  try {
-    model = std::make_unique<estimator::EogModel>(
-        description, robot::EstimatorOptions(robot, FixedBaseKinematics(o, described), o.gravity_in_base));
-  } catch (const std::exception& e) {  // a URDF that loads but lacks the robot's frames
-    throw std::runtime_error((o.urdf.empty() ? "estimator_urdf " : "--urdf ") + urdf + ": " + e.what() +
-                             "; expected a model with the frames that " + robot.source +
-                             " names (F/T sensors, IMU, default contacts)");
-  }
+  const std::unique_ptr<estimator::EogModel> model = MakeOfflineModel(o, robot, described);
   return Estimate(o, robot, *model, described);
 }
 
@@ -135,85 +112,8 @@ LogSampling ReadLogSampling(const std::string& csv) {
     if (time_index >= static_cast<int>(f.size())) return;  // reported with the row in the main pass
     sampling.times.push_back(ParseNumber(f[time_index], csv, line, "time"));
   });
-  const std::vector<double>& times = sampling.times;
-  if (times.size() < 2) throw std::runtime_error(csv + ": document: expected a header and at least two rows");
-  std::vector<double> steps;
-  for (size_t i = 1; i < times.size(); ++i) {
-    if (!(times[i] > times[i - 1]))
-      throw std::runtime_error(csv + ": line " + std::to_string(i + 2) + ": time: expected increasing times");
-    steps.push_back(times[i] - times[i - 1]);
-  }
-  std::vector<double> sorted = steps;
-  std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
-  // on a nanosecond grid: printed times such as 0.049 differ from k * 0.001 in the last bits
-  const double dt = std::round(sorted[sorted.size() / 2] * 1e9) / 1e9;
-  for (size_t i = 0; i < steps.size(); ++i)
-    if (std::abs(steps[i] - dt) > 0.1 * dt)
-      throw std::runtime_error(csv + ": line " + std::to_string(i + 3) + ": time: expected uniform sampling every " +
-                               std::to_string(dt) + " s (the differentiators need it), got a step of " +
-                               std::to_string(steps[i]) + " s; resample the log");
-  sampling.dt = dt;
+  sampling.dt = UniformSampleTime(sampling.times, csv, [](size_t row) { return "line " + std::to_string(row + 2); });
   return sampling;
-}
-
-// The estimator's settings: each from the options, else the log's description, else offline
-// mode's default; what the run's estimator did and this one cannot is listed in the summary.
-struct OfflineEstimatorSetup {
-  int encoder_ticks = 200000;
-  bool imu_has_angular_acceleration = false;
-  double gyro_sigma = 0.0055;
-  double period = 0;  // [s]
-  estimator::AdaptiveWindowSettings::Search search = estimator::AdaptiveWindowSettings::Search::kIcub;
-  estimator::EstimatorSettings settings;
-  estimator::EstimationSchedule schedule;   // the run's period and F/T offset calibration, when it had them
-  std::vector<std::string> unlike_the_run;  // what the run's estimator did that this one does not
-};
-
-// The run's estimator period, in rows of the log: the estimate of every k-th row from the first.
-long RowsPerEstimate(const SensorLogDescription::Estimator* run, double dt, std::vector<std::string>& unlike_the_run) {
-  if (!run) return 1;
-  const long rows = std::max(1L, std::lround(run->period / dt));
-  if (std::abs(rows * dt - run->period) <= 1e-9) return rows;
-  unlike_the_run.push_back("it ran every " + NumberText(run->period) + " s, not a multiple of the log's " +
-                           NumberText(dt) + " s: this one estimates every row");
-  return 1;
-}
-
-OfflineEstimatorSetup SetUpEstimator(const OfflineOptions& o, const std::optional<SensorLogDescription>& described,
-                                     double dt) {
-  OfflineEstimatorSetup e;
-  const SensorLogDescription::Estimator* run = described && described->estimator ? &*described->estimator : nullptr;
-  e.encoder_ticks =
-      o.encoder_ticks_per_revolution.value_or(described ? described->encoder_ticks_per_revolution : 200000);
-  e.imu_has_angular_acceleration =
-      o.imu_has_angular_acceleration.value_or(described && described->imu_angular_acceleration);
-  e.gyro_sigma = o.gyro_sigma.value_or(described ? described->gyro_sigma : 0.0055);
-  e.schedule.period_samples = RowsPerEstimate(run, dt, e.unlike_the_run);
-  e.period = e.schedule.period_samples * dt;
-  e.settings = estimator::EstimatorSettings::ForSensors(e.encoder_ticks, described ? described->encoder_sigma : 0,
-                                                        e.imu_has_angular_acceleration, e.gyro_sigma, e.period);
-  if (run) {
-    e.settings.joint_velocity.max_window = run->velocity_window;
-    e.settings.joint_acceleration.max_window = run->acceleration_window;
-    e.settings.imu_angular_acceleration.max_window = run->imu_window;
-    if (!o.encoder_ticks_per_revolution) {  // as the run set them (a scenario may have chosen them)
-      e.settings.joint_velocity.threshold = run->velocity_threshold;
-      e.settings.joint_acceleration.threshold = run->acceleration_threshold;
-    }
-    if (!o.gyro_sigma) e.settings.imu_angular_acceleration.threshold = run->imu_threshold;
-    e.schedule.ft_offset_calibration_samples = run->ft_offset_calibration_samples;
-    e.schedule.ft_offset_calibration_start = run->ft_offset_calibration_start;
-    if (run->joint_positions != "joint_encoders")
-      e.unlike_the_run.push_back("it read the joint angles from " + run->joint_positions +
-                                 ", the log has the joint encoders'");
-    if (run->exact_derivatives) e.unlike_the_run.push_back("it had the simulator's exact dq and ddq");
-  }
-  if (described && std::abs(described->sample_time - dt) > 1e-9)
-    e.unlike_the_run.push_back(described->source + " gives a sample time of " + NumberText(described->sample_time) +
-                               " s, the log's rows are " + NumberText(dt) + " s apart");
-  e.search = o.window_search.value_or(run ? run->window_search : estimator::AdaptiveWindowSettings::Search::kIcub);
-  e.settings.SetWindowSearch(e.search);
-  return e;
 }
 
 // Skin contacts in time order (skin.csv format); empty without a skin log.
@@ -391,13 +291,9 @@ class OfflineEstimation {
 OfflineSummary OfflineEstimation::Run() {
   RemoveEarlierOutputs(o_.output_dir, {o_.sensors_csv, o_.skin_csv});
   sampling_ = ReadLogSampling(o_.sensors_csv);
-  setup_ = SetUpEstimator(o_, described_, sampling_.dt);
+  setup_ = SetUpOfflineEstimator(o_, described_, sampling_.dt);
   loop_ = std::make_unique<estimator::EstimationLoop>(model_, setup_.settings, setup_.schedule);
-  // Table 4.1 from when the longest window has filled, as a run grades (observers/grading_observer.h)
-  const estimator::EstimatorSettings& settings = setup_.settings;
-  const int longest_window = std::max({settings.joint_velocity.max_window, settings.joint_acceleration.max_window,
-                                       settings.imu_angular_acceleration.max_window});
-  grading_start_ = std::max(kGradingStart, longest_window * setup_.period);
+  grading_start_ = OfflineGradingStart(setup_);
   // Skin contacts in time order; each row joins the sensor row within half a sample of it.
   skin_csv_ = !o_.skin_csv.empty() ? o_.skin_csv : (fs::path(o_.sensors_csv).parent_path() / "skin.csv").string();
   if (!o_.skin_csv.empty() || IsRegularFile(skin_csv_)) skin_ = ReadSkinLog(skin_csv_, model_, urdf_);
