@@ -100,6 +100,17 @@ void SetJointTorques(PySession& p, const py::dict& torques) {
                                    Eigen::Map<const Eigen::VectorXd>(values.data(), values.size()));
 }
 
+void SetJointAccelerations(PySession& p, const py::dict& accelerations) {
+  std::vector<std::string> names;
+  std::vector<double> values;
+  for (const auto& [key, value] : accelerations) {
+    names.push_back(py::str(key).cast<std::string>());
+    values.push_back(value.cast<double>());
+  }
+  p.session.SetJointAccelerationOverride(JointIndices(p.session, names),
+                                         Eigen::Map<const Eigen::VectorXd>(values.data(), values.size()));
+}
+
 void AddPush(PySession& p, const std::string& link, const Eigen::Vector3d& force, const Eigen::Vector3d& point,
              const Eigen::Vector3d& torque, double duration, std::optional<double> start, bool sensed_by_skin,
              double ramp) {
@@ -123,6 +134,13 @@ void BindSessionCommands(py::class_<PySession>& c) {
         "non-finite torque or a joint whose law commands joint accelerations.");
   c.def(
       "clear_joint_torques", [](PySession& p) { p.session.ClearJointTorqueOverride(); },
+      "Gives the joints back to their laws.");
+  c.def("set_joint_accelerations", &SetJointAccelerations, py::arg("accelerations"),
+        "Joint accelerations [rad/s^2] from Python, {joint name: y}, the decoupled input of eq. 5.24 that the boards "
+        "turn into duty (eq. 5.25), in place of those joints' laws (position, impedance, torque) from the next step "
+        "on, held until changed. Raises ValueError for a joint whose law commands torques.");
+  c.def(
+      "clear_joint_accelerations", [](PySession& p) { p.session.ClearJointAccelerationOverride(); },
       "Gives the joints back to their laws.");
   c.def("push", &AddPush, py::arg("link"), py::arg("force"), py::arg("point") = Eigen::Vector3d::Zero(),
         py::arg("torque") = Eigen::Vector3d::Zero(), py::arg("duration") = 1.0, py::arg("start") = py::none(),

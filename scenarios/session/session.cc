@@ -279,32 +279,52 @@ void Session::UpdateControlLaws() {
     if (tick_ % l.period_ticks == 0) l.law->Update(controller_input_, command_);
   for (size_t k = 0; k < override_joints_.size(); ++k)
     command_.joint_torque(override_joints_[k]) = override_torques_(k);
+  for (size_t k = 0; k < acceleration_override_joints_.size(); ++k)
+    command_.joint_acceleration(acceleration_override_joints_[k]) = override_accelerations_(k);
   law_joint_positions_ = controller_input_.sensors->joint_positions;  // for the outputs
 }
 
-void Session::SetJointTorqueOverride(const std::vector<int>& joints, const Eigen::VectorXd& torques) {
+// An override's joints and values: known, once each, finite, and driven by a law of that kind.
+void Session::CheckOverride(const char* what, const std::vector<int>& joints, const Eigen::VectorXd& values,
+                            controllers::ActuatorCommand::Kind kind) const {
   const sim::RobotLayout& layout = simulator_.layout();
-  if (static_cast<Eigen::Index>(joints.size()) != torques.size())
-    throw std::invalid_argument("joint torque override: " + std::to_string(joints.size()) + " joints but " +
-                                std::to_string(torques.size()) + " torques; expected one torque per joint");
+  const std::string prefix = std::string("joint ") + what + " override: ";
+  if (static_cast<Eigen::Index>(joints.size()) != values.size())
+    throw std::invalid_argument(prefix + std::to_string(joints.size()) + " joints but " +
+                                std::to_string(values.size()) + " values; expected one per joint");
   std::vector<bool> seen(layout.num_joints(), false);
   for (size_t k = 0; k < joints.size(); ++k) {
     const int j = joints[k];
     if (j < 0 || j >= layout.num_joints())
-      throw std::invalid_argument("joint torque override: joint index " + std::to_string(j) + " is not one of the " +
+      throw std::invalid_argument(prefix + "joint index " + std::to_string(j) + " is not one of the " +
                                   std::to_string(layout.num_joints()) + " joints");
     const std::string& name = layout.joint_names[j];
-    if (seen[j]) throw std::invalid_argument("joint torque override: joint '" + name + "' given twice");
+    if (seen[j]) throw std::invalid_argument(prefix + "joint '" + name + "' given twice");
     seen[j] = true;
-    if (!std::isfinite(torques(static_cast<Eigen::Index>(k))))
-      throw std::invalid_argument("joint torque override: joint '" + name + "': expected a finite torque [N m]");
-    if (law_output_of_joint_[j] == controllers::ActuatorCommand::Kind::kJointAcceleration)
-      throw std::invalid_argument("joint torque override: joint '" + name +
+    if (!std::isfinite(values(static_cast<Eigen::Index>(k))))
+      throw std::invalid_argument(prefix + "joint '" + name + "': expected a finite " + what);
+    const bool torque_law = law_output_of_joint_[j] == controllers::ActuatorCommand::Kind::kJointTorque;
+    if (kind == controllers::ActuatorCommand::Kind::kJointTorque && !torque_law)
+      throw std::invalid_argument(prefix + "joint '" + name +
                                   "' is driven by a law of joint accelerations (its motors take the decoupled input, "
                                   "eq. 5.25); expected a joint whose law commands joint torques");
+    if (kind == controllers::ActuatorCommand::Kind::kJointAcceleration && torque_law)
+      throw std::invalid_argument(prefix + "joint '" + name +
+                                  "' is driven by a law of joint torques; expected a joint whose law commands joint "
+                                  "accelerations (position, impedance, torque)");
   }
+}
+
+void Session::SetJointTorqueOverride(const std::vector<int>& joints, const Eigen::VectorXd& torques) {
+  CheckOverride("torque", joints, torques, controllers::ActuatorCommand::Kind::kJointTorque);
   override_joints_ = joints;
   override_torques_ = torques;
+}
+
+void Session::SetJointAccelerationOverride(const std::vector<int>& joints, const Eigen::VectorXd& accelerations) {
+  CheckOverride("acceleration", joints, accelerations, controllers::ActuatorCommand::Kind::kJointAcceleration);
+  acceleration_override_joints_ = joints;
+  override_accelerations_ = accelerations;
 }
 
 // 2. Actuation (held between the laws' updates): duty per motor, or the ideal joint torques.

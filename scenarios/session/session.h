@@ -57,6 +57,10 @@ class Session {
   void SetJointTorqueOverride(const std::vector<int>& joints, const Eigen::VectorXd& torques);
   void ClearJointTorqueOverride() { override_joints_.clear(); }
   const std::vector<int>& joint_torque_override_joints() const { return override_joints_; }
+  // The same for joints whose law commands joint accelerations [rad/s^2] (the decoupled input y of
+  // eq. 5.24, turned into duty by eq. 5.25); throws for a joint whose law commands torques.
+  void SetJointAccelerationOverride(const std::vector<int>& joints, const Eigen::VectorXd& accelerations);
+  void ClearJointAccelerationOverride() { acceleration_override_joints_.clear(); }
 
   long tick() const { return tick_; }  // ticks stepped since Reset()
   long num_ticks() const { return num_ticks_; }
@@ -139,8 +143,12 @@ class Session {
   std::unique_ptr<RobotDescription> nominal_urdf_;
   std::vector<bool> motor_decoupled_;  // per motor: its law commands joint accelerations
   std::vector<controllers::ActuatorCommand::Kind> law_output_of_joint_;  // per joint, its law's command
-  std::vector<int> override_joints_;  // joints whose torque comes from outside (SetJointTorqueOverride)
-  Eigen::VectorXd override_torques_;  // [N m], one per override joint
+  std::vector<int> override_joints_;               // joints whose torque comes from outside (SetJointTorqueOverride)
+  Eigen::VectorXd override_torques_;               // [N m], one per override joint
+  std::vector<int> acceleration_override_joints_;  // (SetJointAccelerationOverride)
+  Eigen::VectorXd override_accelerations_;         // [rad/s^2]
+  void CheckOverride(const char* what, const std::vector<int>& joints, const Eigen::VectorXd& values,
+                     controllers::ActuatorCommand::Kind kind) const;
   std::unique_ptr<controllers::GravityCompensator> gravity_compensator_;
   long gravity_period_ticks_ = 1, next_gravity_tick_ = 0;
   std::unique_ptr<controllers::BoardDerivative> shaft_speed_;  // from the hall encoders

@@ -213,3 +213,32 @@ def test_two_sessions_step_in_two_threads():
     print(f"two sessions of 500 ticks: {serial:.3f} s one after the other, {parallel:.3f} s in two threads")
     assert all(s.finished for s in sessions)
     np.testing.assert_array_equal(sessions[0].truth()["q"], sessions[1].truth()["q"])
+
+
+def test_python_joint_accelerations_drive_a_decoupled_joint():
+    # the left arm under the position law (joint accelerations through the decoupling, eq. 5.25);
+    # Python takes the elbow's acceleration and holds it, as the law's own gains would
+    text = open(DEFAULT).read()
+    scenario = ifs.scenario_from_text(text, os.path.join(SOURCE, "scenarios"), {
+        "duration": 1.5, "pushes": [],
+        "controllers": [{"law": "joint_pd", "groups": ["torso", "head", "right_arm", "left_leg", "right_leg"],
+                         "gains": {"kp": 400, "kd": 8}},
+                        {"law": "position", "groups": "left_arm"}]})
+    session = ifs.Session(scenario)
+    elbow = session.joint_names.index("l_elbow")
+    session.step()
+    hold = session.sensors()["joint_positions"][elbow]
+    previous, worst = hold, 0.0
+    while not session.finished:
+        q = session.sensors()["joint_positions"][elbow]
+        dq = (q - previous) / session.timestep
+        previous = q
+        session.set_joint_accelerations({"l_elbow": 100.0 * (hold - q) - 20.0 * dq})  # [1/s^2], [1/s]
+        session.step()
+        worst = max(worst, abs(session.truth()["q"][elbow] - hold))
+    assert worst < 0.02  # the law alone would move the elbow by its 0.3 rad sine
+    assert session.controls()["joint_acceleration_command"][elbow] != 0
+    with pytest.raises(ValueError, match="'l_elbow' is driven by a law of joint accelerations"):
+        session.set_joint_torques({"l_elbow": 1.0})
+    with pytest.raises(ValueError, match="'r_elbow' is driven by a law of joint torques"):
+        session.set_joint_accelerations({"r_elbow": 1.0})
