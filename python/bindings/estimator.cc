@@ -201,19 +201,25 @@ void BindEstimator(py::module_& m) {
            "robot: a robot.yaml (default: the project iCub's); urdf: the estimator's model (default: the "
            "configuration's); sensors_yaml: what stands behind the log, as a run writes it (its estimator's windows, "
            "period and F/T offset calibration); fixed_base: kinematics from the fixed base instead of the IMU.")
-      .def_property_readonly("joint_names", [](const PyEstimator& e) { return e.model->joint_names(); })
-      .def_property_readonly("ft_sensor_names",
-                             [](const PyEstimator& e) {
-                               std::vector<std::string> names;
-                               for (const auto& s : e.model->ft_sensors()) names.push_back(s.name);
-                               return names;
-                             })
-      .def_property_readonly("subgraph_names",
-                             [](const PyEstimator& e) {
-                               std::vector<std::string> names;
-                               for (const auto& g : e.model->subgraphs()) names.push_back(g.default_link);
-                               return names;
-                             })
+      .def_property_readonly(
+          "joint_names", [](const PyEstimator& e) { return e.model->joint_names(); },
+          "the model's joints: the columns of joint_positions and of the joint outputs")
+      .def_property_readonly(
+          "ft_sensor_names",
+          [](const PyEstimator& e) {
+            std::vector<std::string> names;
+            for (const auto& s : e.model->ft_sensors()) names.push_back(s.name);
+            return names;
+          },
+          "the model's F/T sensors: the order of ft and predicted_ft")
+      .def_property_readonly(
+          "subgraph_names",
+          [](const PyEstimator& e) {
+            std::vector<std::string> names;
+            for (const auto& g : e.model->subgraphs()) names.push_back(g.default_link);
+            return names;
+          },
+          "the sub-graphs (named after their default link): the order of external_wrench")
       .def(
           "run", &Run, py::arg("time"), py::arg("joint_positions"), py::arg("ft"), py::arg("imu_angular_velocity"),
           py::arg("imu_linear_acceleration"), py::arg("imu_angular_acceleration") = py::none(),

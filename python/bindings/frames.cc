@@ -294,35 +294,53 @@ std::map<std::string, std::string> Descriptions() {
 }
 
 void BindNames(py::class_<PySession>& c) {
-  c.def_property_readonly("joint_names", [](const PySession& p) {
-    const Session& s = p.session;
-    return s.layout().joint_names;
-  });
-  c.def_property_readonly("link_names", [](const PySession& p) {
-    const Session& s = p.session;
-    return s.layout().link_names;
-  });
-  c.def_property_readonly("ft_sensor_names", [](const PySession& p) {
-    const Session& s = p.session;
-    std::vector<std::string> names;
-    for (const auto& ft : s.layout().ft) names.push_back(ft.name);
-    return names;
-  });
-  c.def_property_readonly("motor_names", [](const PySession& p) {
-    const Session& s = p.session;
-    return s.simulator().has_motors() ? s.simulator().motors().motor_names() : std::vector<std::string>{};
-  });
-  c.def_property_readonly("subgraph_names", [](const PySession& p) {
-    const Session& s = p.session;
-    std::vector<std::string> names;
-    if (s.has_estimator())
-      for (const auto& g : s.estimator_model().subgraphs()) names.push_back(g.default_link);
-    return names;
-  });
-  c.def_property_readonly("estimator_link_names", [](const PySession& p) {
-    const Session& s = p.session;
-    return s.has_estimator() ? s.estimator_model().link_names() : std::vector<std::string>{};
-  });
+  c.def_property_readonly(
+      "joint_names",
+      [](const PySession& p) {
+        const Session& s = p.session;
+        return s.layout().joint_names;
+      },
+      "the robot's movable joints, the order of every joint array");
+  c.def_property_readonly(
+      "link_names",
+      [](const PySession& p) {
+        const Session& s = p.session;
+        return s.layout().link_names;
+      },
+      "the robot's links (bodies), what link indices of sensors and truth index");
+  c.def_property_readonly(
+      "ft_sensor_names",
+      [](const PySession& p) {
+        const Session& s = p.session;
+        std::vector<std::string> names;
+        for (const auto& ft : s.layout().ft) names.push_back(ft.name);
+        return names;
+      },
+      "the F/T sensors, the order of every F/T array");
+  c.def_property_readonly(
+      "motor_names",
+      [](const PySession& p) {
+        const Session& s = p.session;
+        return s.simulator().has_motors() ? s.simulator().motors().motor_names() : std::vector<std::string>{};
+      },
+      "the motors (empty with ideal joint torques), the order of every motor array");
+  c.def_property_readonly(
+      "subgraph_names",
+      [](const PySession& p) {
+        const Session& s = p.session;
+        std::vector<std::string> names;
+        if (s.has_estimator())
+          for (const auto& g : s.estimator_model().subgraphs()) names.push_back(g.default_link);
+        return names;
+      },
+      "the estimator's sub-graphs (named after their default link), the order of its external wrenches");
+  c.def_property_readonly(
+      "estimator_link_names",
+      [](const PySession& p) {
+        const Session& s = p.session;
+        return s.has_estimator() ? s.estimator_model().link_names() : std::vector<std::string>{};
+      },
+      "the estimator model's links, what estimates()['external_link'] indexes");
   c.def(
       "subgraph_of_link",
       [](const PySession& p, const std::string& link) {

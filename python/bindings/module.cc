@@ -44,7 +44,7 @@ void BindScenario(py::module_& m) {
                        "A scenario, read and checked against its scene and robot (scenarios/README.md). "
                        "Make one with load_scenario, scenario_from_text or default_scenario.")
       .def_readonly("name", &Scenario::name, "names the output folder")
-      .def_readonly("description", &Scenario::description)
+      .def_readonly("description", &Scenario::description, "free text")
       .def_readonly("source", &Scenario::source, "the file it was read from")
       .def_readonly("scene_file", &Scenario::scene_file, "the MJCF scene, resolved")
       .def_readonly("duration", &Scenario::duration, "[s]")
@@ -200,12 +200,17 @@ std::unique_ptr<PySession> MakeSession(const Scenario& scenario, const std::opti
 void BindSessionState(py::class_<PySession>& c) {
   c.def_property_readonly(
        "time", [](const PySession& p) { return p.session.tick() * p.session.timestep(); }, "[s] since reset()")
-      .def_property_readonly("tick", [](const PySession& p) { return p.session.tick(); })
-      .def_property_readonly("num_ticks", [](const PySession& p) { return p.session.num_ticks(); })
-      .def_property_readonly("finished", [](const PySession& p) { return p.session.finished(); })
+      .def_property_readonly(
+          "tick", [](const PySession& p) { return p.session.tick(); }, "ticks stepped since reset()")
+      .def_property_readonly(
+          "num_ticks", [](const PySession& p) { return p.session.num_ticks(); }, "the scenario's duration in ticks")
+      .def_property_readonly(
+          "finished", [](const PySession& p) { return p.session.finished(); }, "the scenario's duration is reached")
       .def_property_readonly(
           "timestep", [](const PySession& p) { return p.session.timestep(); }, "[s]")
-      .def_property_readonly("has_estimator", [](const PySession& p) { return p.session.has_estimator(); })
+      .def_property_readonly(
+          "has_estimator", [](const PySession& p) { return p.session.has_estimator(); },
+          "the scenario runs the estimator")
       .def_property_readonly(
           "estimated_this_tick", [](const PySession& p) { return p.session.estimated_this_tick(); },
           "the estimator published in the last step")

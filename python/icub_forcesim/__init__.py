@@ -14,5 +14,9 @@ from ._core import (Estimator, InputError, Scenario, Session, SimulationError, d
                     scenario_from_text, scenario_schema)
 from .runs import read_run
 
+InputError.__doc__ = ("A bad scenario, robot configuration, URDF or sensors.yaml: the message names the file, the "
+                      "field and what was expected (a ValueError).")
+SimulationError.__doc__ = "The simulation diverged, or the simulator refused a push (a RuntimeError)."
+
 __all__ = ["Estimator", "InputError", "Scenario", "Session", "SimulationError", "default_scenario", "load_scenario",
            "read_run", "scenario_from_text", "scenario_schema"]

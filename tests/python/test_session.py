@@ -242,3 +242,16 @@ def test_python_joint_accelerations_drive_a_decoupled_joint():
         session.set_joint_torques({"l_elbow": 1.0})
     with pytest.raises(ValueError, match="'r_elbow' is driven by a law of joint torques"):
         session.set_joint_accelerations({"r_elbow": 1.0})
+
+
+def test_every_binding_has_a_docstring():
+    import inspect
+    missing = []
+    for name in ifs.__all__:
+        item = getattr(ifs, name)
+        if not (item.__doc__ or "").strip():
+            missing.append(name)
+        if inspect.isclass(item) and not issubclass(item, Exception):
+            missing += [f"{name}.{member}" for member, value in inspect.getmembers(item)
+                        if not member.startswith("_") and not (getattr(value, "__doc__", None) or "").strip()]
+    assert missing == []
