@@ -46,10 +46,13 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 # does not install, so the library is found directly.
 find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h REQUIRED)
 find_library(MUJOCO_LIBRARY mujoco REQUIRED)
+include(cmake/ForcesimInstall.cmake)
 add_library(forcesim_mujoco INTERFACE)
 add_library(forcesim::mujoco ALIAS forcesim_mujoco)
 target_include_directories(forcesim_mujoco INTERFACE ${MUJOCO_INCLUDE_DIR})
 target_link_libraries(forcesim_mujoco INTERFACE ${MUJOCO_LIBRARY})
+set_target_properties(forcesim_mujoco PROPERTIES EXPORT_NAME mujoco)
+set_property(GLOBAL APPEND PROPERTY FORCESIM_EXPORTED_TARGETS forcesim_mujoco)
 find_package(urdfdom REQUIRED)
 find_package(tinyxml2 REQUIRED)
 find_package(yaml-cpp REQUIRED)
@@ -107,6 +110,36 @@ endif()
 if(FORCESIM_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
 endif()
+
+# Installation (`cmake --install build --prefix P`): the libraries, their headers under
+# P/include/icub_forcesim/, the package configuration P/lib/cmake/icub_forcesim/, the program, and
+# the data the program finds beside it (models/robot_config/data_files.h) under P/share/icub_forcesim/.
+set(FORCESIM_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/icub_forcesim)
+get_property(FORCESIM_EXPORTED_TARGETS GLOBAL PROPERTY FORCESIM_EXPORTED_TARGETS)
+install(TARGETS ${FORCESIM_EXPORTED_TARGETS} EXPORT icub_forcesim_targets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS icub_forcesim_run RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+foreach(folder estimator sim controllers models/robot_config scenarios/config scenarios/session scenarios/observers
+               scenarios/offline scenarios/app)
+  install(DIRECTORY ${folder}/ DESTINATION ${FORCESIM_INSTALL_INCLUDEDIR}/${folder} FILES_MATCHING PATTERN "*.h")
+endforeach()
+install(EXPORT icub_forcesim_targets NAMESPACE icub_forcesim:: FILE icub_forcesimTargets.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/icub_forcesim)
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/icub_forcesimConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/icub_forcesimConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/icub_forcesim PATH_VARS FORCESIM_INSTALL_DATADIR)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/icub_forcesimConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/icub_forcesimConfig.cmake ${PROJECT_BINARY_DIR}/icub_forcesimConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/icub_forcesim)
+# the data: the models without the tools' and the configuration reader's code, the scenarios
+# without the layers' code
+install(DIRECTORY models/ DESTINATION ${FORCESIM_INSTALL_DATADIR}/models
+  PATTERN "tools" EXCLUDE PATTERN "robot_config" EXCLUDE PATTERN "*.cc" EXCLUDE PATTERN "*.h" EXCLUDE PATTERN "CMakeLists.txt" EXCLUDE)
+install(DIRECTORY scenarios/ DESTINATION ${FORCESIM_INSTALL_DATADIR}/scenarios
+  PATTERN "config" EXCLUDE PATTERN "session" EXCLUDE PATTERN "observers" EXCLUDE PATTERN "offline" EXCLUDE
+  PATTERN "app" EXCLUDE PATTERN "CMakeLists.txt" EXCLUDE)
 
 # The target graph as built, for tests/architecture_test: one line per library and program of the
 # project, "<target>: <what it links directly, PUBLIC and PRIVATE>".

@@ -2,7 +2,7 @@
 # Header-only wrench vocabulary shared with sim/ (estimator/spatial.h).
 add_library(forcesim_spatial INTERFACE)
 add_library(forcesim::spatial ALIAS forcesim_spatial)
-target_include_directories(forcesim_spatial INTERFACE ${PROJECT_SOURCE_DIR})
+forcesim_export(forcesim_spatial spatial)
 target_link_libraries(forcesim_spatial INTERFACE Eigen3::Eigen)
 
 add_library(forcesim_estimator
@@ -23,7 +23,7 @@ add_library(forcesim_estimator
   estimation_loop.cc
 )
 add_library(forcesim::estimator ALIAS forcesim_estimator)
-target_include_directories(forcesim_estimator PUBLIC ${PROJECT_SOURCE_DIR})
+forcesim_export(forcesim_estimator estimator)
 target_include_directories(forcesim_estimator PRIVATE ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(forcesim_estimator PUBLIC Eigen3::Eigen PRIVATE ${urdfdom_LIBRARIES} tinyxml2::tinyxml2 PkgConfig::TINYXML)
 # glibc's vector sin and cos for the joint transforms (estimator/joint_trigonometry.h): its

@@ -13,3 +13,9 @@ target_link_libraries(icub_forcesim_core PRIVATE forcesim::app forcesim::offline
 foreach(file __init__.py runs.py)
   configure_file(icub_forcesim/${file} ${PROJECT_BINARY_DIR}/python/icub_forcesim/${file} COPYONLY)
 endforeach()
+
+# Installed as Debian installs its own modules: <prefix>/lib/python3/dist-packages/icub_forcesim/
+# (the module finds the data four folders up: <prefix>/share/icub_forcesim/).
+set(FORCESIM_INSTALL_PYTHONDIR ${CMAKE_INSTALL_LIBDIR}/python3/dist-packages/icub_forcesim)
+install(TARGETS icub_forcesim_core LIBRARY DESTINATION ${FORCESIM_INSTALL_PYTHONDIR})
+install(FILES icub_forcesim/__init__.py icub_forcesim/runs.py DESTINATION ${FORCESIM_INSTALL_PYTHONDIR})

@@ -2,14 +2,14 @@
 # no MuJoCo), what the simulator produces and the controllers read.
 add_library(forcesim_sensor_frame INTERFACE)
 add_library(forcesim::sensor_frame ALIAS forcesim_sensor_frame)
-target_include_directories(forcesim_sensor_frame INTERFACE ${PROJECT_SOURCE_DIR})
+forcesim_export(forcesim_sensor_frame sensor_frame)
 target_link_libraries(forcesim_sensor_frame INTERFACE forcesim::spatial Eigen3::Eigen)
 
 # The actuation's parameters and algebra without MuJoCo (transmissions, motor electrics): the
 # plant is built from them here and the controllers' nominal models in controllers/.
 add_library(forcesim_actuation transmission.cc brushless_motor.cc)
 add_library(forcesim::actuation ALIAS forcesim_actuation)
-target_include_directories(forcesim_actuation PUBLIC ${PROJECT_SOURCE_DIR})
+forcesim_export(forcesim_actuation actuation)
 target_link_libraries(forcesim_actuation PUBLIC Eigen3::Eigen)
 
 # The MuJoCo side: scenes, the motor plant, sensor streams and ground truth (physics only; the
@@ -25,7 +25,7 @@ add_library(forcesim_sim
   joint_torque_sensor.cc
 )
 add_library(forcesim::sim ALIAS forcesim_sim)
-target_include_directories(forcesim_sim PUBLIC ${PROJECT_SOURCE_DIR})
+forcesim_export(forcesim_sim sim)
 target_link_libraries(forcesim_sim PUBLIC forcesim::mujoco forcesim::sensor_frame forcesim::actuation Eigen3::Eigen)
 
 add_subdirectory(render)

@@ -137,4 +137,8 @@ if(FORCESIM_BUILD_PYTHON)
     ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;FORCESIM_SOURCE_DIR=${PROJECT_SOURCE_DIR};FORCESIM_BINARY_DIR=${PROJECT_BINARY_DIR}")
 endif()
 
+# The installation: staged, consumed by a project of its own through find_package, moved, run.
+add_test(NAME Install.ConsumedMovedAndRun COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(Install.ConsumedMovedAndRun PROPERTIES LABELS system TIMEOUT 300)
+
 add_subdirectory(fuzz)

@@ -3,5 +3,5 @@
 # the boards' finite-difference derivative. Nominal parameters only: no MuJoCo, no truth.
 add_library(forcesim_board board_derivative.cc joint_torque_to_duty.cc motor_decoupling.cc)
 add_library(forcesim::board ALIAS forcesim_board)
-target_include_directories(forcesim_board PUBLIC ${PROJECT_SOURCE_DIR})
+forcesim_export(forcesim_board board)
 target_link_libraries(forcesim_board PUBLIC forcesim::actuation forcesim::estimator Eigen3::Eigen)

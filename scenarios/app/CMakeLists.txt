@@ -2,7 +2,7 @@
 # command line (command_line.h) over them and offline mode; icub_forcesim_run is main.cc alone.
 add_library(forcesim_app runner.cc sweep.cc command_line.cc)
 add_library(forcesim::app ALIAS forcesim_app)
-target_include_directories(forcesim_app PUBLIC ${PROJECT_SOURCE_DIR})
+forcesim_export(forcesim_app app)
 target_link_libraries(forcesim_app
   PUBLIC forcesim::session forcesim::observer
   PRIVATE forcesim::grading forcesim::recording forcesim::plots forcesim::experiment_observers forcesim::video

@@ -7,8 +7,8 @@ configure_file(default_scenario_text.h.in
 
 add_library(forcesim_scenario_config scenario.cc scenario_schema.cc)
 add_library(forcesim::scenario_config ALIAS forcesim_scenario_config)
-target_include_directories(forcesim_scenario_config PUBLIC ${PROJECT_SOURCE_DIR}
-  PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+forcesim_export(forcesim_scenario_config scenario_config)
+target_include_directories(forcesim_scenario_config PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(forcesim_scenario_config
   PUBLIC forcesim::robot forcesim::sim forcesim::controllers forcesim::board forcesim::estimator
   PRIVATE yaml-cpp)

@@ -8,7 +8,7 @@
 #   forcesim::video        the MP4 with force arrows (OSMesa, libav)           video/
 add_library(forcesim_observer six_axis_statistics.cc)
 add_library(forcesim::observer ALIAS forcesim_observer)
-target_include_directories(forcesim_observer PUBLIC ${PROJECT_SOURCE_DIR})
+forcesim_export(forcesim_observer observer)
 target_link_libraries(forcesim_observer PUBLIC forcesim::session Eigen3::Eigen)
 
 add_subdirectory(grading)

@@ -2,6 +2,6 @@
 # skin.csv, sensors.yaml) or iCub's yarpdatadumper folders; estimates, Table 4.1 and plots.
 add_library(forcesim_offline offline_estimation.cc offline_setup.cc yarp_dumper_log.cc)
 add_library(forcesim::offline ALIAS forcesim_offline)
-target_include_directories(forcesim_offline PUBLIC ${PROJECT_SOURCE_DIR})
+forcesim_export(forcesim_offline offline)
 target_link_libraries(forcesim_offline PUBLIC forcesim::robot forcesim::estimator
   PRIVATE forcesim::session forcesim::grading forcesim::recording forcesim::plots yaml-cpp)

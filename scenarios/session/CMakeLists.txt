@@ -3,6 +3,6 @@
 # plant. What the runner, the benchmarks and the tests step.
 add_library(forcesim_session session.cc estimator_bridge.cc trajectory.cc model_errors.cc)
 add_library(forcesim::session ALIAS forcesim_session)
-target_include_directories(forcesim_session PUBLIC ${PROJECT_SOURCE_DIR})
+forcesim_export(forcesim_session session)
 target_link_libraries(forcesim_session
   PUBLIC forcesim::scenario_config forcesim::sim forcesim::estimator forcesim::controllers forcesim::board)

@@ -5,3 +5,4 @@ add_library(forcesim_experiment_observers control_observer.cc stiffness_observer
 add_library(forcesim::experiment_observers ALIAS forcesim_experiment_observers)
 target_link_libraries(forcesim_experiment_observers PUBLIC forcesim::grading forcesim::recording forcesim::plots
   PRIVATE Boost::headers)
+forcesim_export(forcesim_experiment_observers experiment_observers)

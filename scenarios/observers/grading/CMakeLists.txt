@@ -3,3 +3,4 @@
 add_library(forcesim_grading estimate_grading.cc grading_observer.cc sensor_statistics_observer.cc)
 add_library(forcesim::grading ALIAS forcesim_grading)
 target_link_libraries(forcesim_grading PUBLIC forcesim::observer forcesim::robot)
+forcesim_export(forcesim_grading grading)

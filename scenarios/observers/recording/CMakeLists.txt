@@ -4,3 +4,4 @@ add_library(forcesim_recording csv_writer.cc csv_reader.cc run_recorder.cc senso
   progress_observer.cc)
 add_library(forcesim::recording ALIAS forcesim_recording)
 target_link_libraries(forcesim_recording PUBLIC forcesim::grading Threads::Threads PRIVATE csv yaml-cpp)
+forcesim_export(forcesim_recording recording)
