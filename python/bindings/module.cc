@@ -8,6 +8,7 @@
 #include <pybind11/stl.h>
 
 #include <chrono>
+#include <utility>
 
 #include "estimator/robot_description.h"
 #include "models/robot_config/input_error.h"
@@ -89,26 +90,25 @@ std::vector<int> JointIndices(const Session& s, const std::vector<std::string>& 
   return joints;
 }
 
-void SetJointTorques(PySession& p, const py::dict& torques) {
+// {joint name: value} -> the joints' indices and their values (ValueError for an unknown name).
+std::pair<std::vector<int>, Eigen::VectorXd> JointValues(const Session& s, const py::dict& values) {
   std::vector<std::string> names;
-  std::vector<double> values;
-  for (const auto& [key, value] : torques) {
+  Eigen::VectorXd v(static_cast<Eigen::Index>(values.size()));
+  for (const auto& [key, value] : values) {
+    v(static_cast<Eigen::Index>(names.size())) = value.cast<double>();
     names.push_back(py::str(key).cast<std::string>());
-    values.push_back(value.cast<double>());
   }
-  p.session.SetJointTorqueOverride(JointIndices(p.session, names),
-                                   Eigen::Map<const Eigen::VectorXd>(values.data(), values.size()));
+  return {JointIndices(s, names), v};
+}
+
+void SetJointTorques(PySession& p, const py::dict& torques) {
+  const auto [joints, values] = JointValues(p.session, torques);
+  p.session.SetJointTorqueOverride(joints, values);
 }
 
 void SetJointAccelerations(PySession& p, const py::dict& accelerations) {
-  std::vector<std::string> names;
-  std::vector<double> values;
-  for (const auto& [key, value] : accelerations) {
-    names.push_back(py::str(key).cast<std::string>());
-    values.push_back(value.cast<double>());
-  }
-  p.session.SetJointAccelerationOverride(JointIndices(p.session, names),
-                                         Eigen::Map<const Eigen::VectorXd>(values.data(), values.size()));
+  const auto [joints, values] = JointValues(p.session, accelerations);
+  p.session.SetJointAccelerationOverride(joints, values);
 }
 
 void AddPush(PySession& p, const std::string& link, const Eigen::Vector3d& force, const Eigen::Vector3d& point,
