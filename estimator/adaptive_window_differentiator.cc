@@ -25,11 +25,11 @@ struct LaneTypes {
 
 // Out-parameters, not return values: a 32-byte vector returned by value changes the baseline ABI.
 template <typename V>
-inline void LoadLanes(const double* p, V& v) {
+inline void LoadLanes(const void* p, V& v) {
   std::memcpy(&v, p, sizeof v);
 }
 template <typename V>
-inline void StoreLanes(double* p, const V& v) {
+inline void StoreLanes(void* p, const V& v) {
   std::memcpy(p, &v, sizeof v);
 }
 
@@ -163,138 +163,174 @@ void AdaptiveWindowDifferentiator::LoadWindow(int channel, int n) {
   for (int i = 0; i < n; ++i) z[i] = newest_first[static_cast<size_t>(i) * padded_channels_] - newest;
 }
 
-// Inlined into the two loops below, so that each compiles it for its own processor: a 32-byte
-// vector on SSE2 alone would be split into 64-bit integer pieces.
-// Kept whole: its lane vectors may not cross a call (a 32-byte argument or result changes the
-// baseline ABI), so the sums, the search and its lambdas stay in one always-inline body.
+namespace {
+
+// Search::kIcub's candidate windows in kWidth lanes: per lane the lengths w - 1, w, w + 1 (within
+// the fit's minimum and N) as candidates k = 0..2, each fitted and tested against the samples.
 template <int kWidth>
-__attribute__((always_inline)) inline void AdaptiveWindowDifferentiator::UpdateLanesIcub(int first_channel) {
-  constexpr int kLanes = kWidth;
+struct LaneCandidates {
+  int first[kWidth], count[kWidth], candidates = 0;
+  double c[3][3][kWidth];              // [candidate][coefficient][lane]; 0 where a lane has no such candidate
+  std::int64_t tested[3][kWidth];      // the candidate's length; 0: never rejected (or no candidate)
+  std::int64_t outside[3][kWidth]{};   // -1 where some sample lies outside the candidate's band
+};
+
+// The steps of UpdateLanesIcub, each always inlined into the clone that calls it (so compiled for
+// its instruction set). Lane vectors live only inside a step: a 32-byte argument or result would
+// change the baseline ABI, so steps pass arrays of doubles.
+
+// The window relative to the newest sample, z_i (kWidth per row), and the data's sums
+// y_p = sum i^p z_i for every length m <= longest (at (3 m + p) kWidth; DataSums' order and
+// arithmetic, as the full search's).
+template <int kWidth>
+FORCESIM_TICK_STEP void LaneDataSums(const double* newest_first, size_t stride, int longest, bool quadratic,
+                                     double* z, double* sums) {
+  using Lanes = typename LaneTypes<kWidth>::Lanes;
+  Lanes newest;
+  LoadLanes(newest_first, newest);
+  Lanes y0 = {}, y1 = {}, y2 = {};
+  for (int i = 0; i < longest; ++i) {
+    Lanes zi;
+    LoadLanes(newest_first + static_cast<size_t>(i) * stride, zi);
+    zi -= newest;
+    StoreLanes(z + i * kWidth, zi);
+    const double age = i;
+    y0 += zi;
+    y1 += age * zi;
+    if (quadratic) y2 += age * age * zi;
+    StoreLanes(sums + (3 * (i + 1) + 0) * kWidth, y0);
+    StoreLanes(sums + (3 * (i + 1) + 1) * kWidth, y1);
+    StoreLanes(sums + (3 * (i + 1) + 2) * kWidth, y2);
+  }
+}
+
+// Every lane's candidates and their fits, fit(m, lane) giving a length's coefficients.
+template <int kWidth, class Fit>
+FORCESIM_TICK_STEP void FitCandidates(const int* window, int minimum, int max_window, const Fit& fit,
+                                      LaneCandidates<kWidth>& cand) {
+  for (int l = 0; l < kWidth; ++l) {
+    cand.first[l] = std::max(window[l] - 1, minimum);
+    cand.count[l] = std::min(window[l] + 1, max_window) - cand.first[l] + 1;
+    cand.candidates = std::max(cand.candidates, cand.count[l]);
+    for (int k = 0; k < 3; ++k) {
+      const int m = cand.first[l] + k;
+      const Eigen::Vector3d coefficients = k < cand.count[l] ? fit(m, l) : Eigen::Vector3d::Zero();
+      for (int p = 0; p < 3; ++p) cand.c[k][p][l] = coefficients(p);
+      cand.tested[k][l] = k < cand.count[l] && m > minimum ? m : 0;  // the interpolating window is always accepted
+    }
+  }
+}
+
+// Candidate k's residuals tested in all lanes at once (FitsWithin's, to the bit). Comparisons by
+// sign bits, in arithmetic the baseline's SSE2 does in whole vectors (it has no 32-byte compare,
+// and GCC would split one into scalar ones): a lane's sample lies outside when threshold - |r| < 0,
+// and in the lane's window when age - length < 0 (the sign of a difference survives its rounding;
+// equal values give +0, "not outside"). `out` collects the sign bits; the other bits mean nothing.
+template <int kWidth, int kDegree>
+FORCESIM_TICK_STEP void TestCandidate(const double* z, double threshold, int k, LaneCandidates<kWidth>& cand) {
   using Lanes = typename LaneTypes<kWidth>::Lanes;
   using LaneMask = typename LaneTypes<kWidth>::Mask;
+  Lanes c0, c1, c2;
+  LoadLanes(cand.c[k][0], c0);
+  LoadLanes(cand.c[k][1], c1);
+  LoadLanes(cand.c[k][2], c2);
+  Lanes length;  // as doubles, exact
+  for (int l = 0; l < kWidth; ++l) length[l] = static_cast<double>(cand.tested[k][l]);
+  std::int64_t every = cand.tested[k][0], any = cand.tested[k][0];  // samples every lane tests, and some lane
+  for (int l = 1; l < kWidth; ++l) every = std::min(every, cand.tested[k][l]), any = std::max(any, cand.tested[k][l]);
+  LaneMask out = {};
+  auto test_sample = [&](int i, bool some_lanes) __attribute__((always_inline)) {
+    const double age = i;
+    Lanes zi;
+    LoadLanes(z + i * kWidth, zi);
+    const Lanes residual = zi - (kDegree == 2 ? c0 + (c1 + c2 * age) * age : c0 + c1 * age);
+    const Lanes magnitude = (Lanes)((LaneMask)residual & std::numeric_limits<std::int64_t>::max());  // |r|
+    const LaneMask beyond = (LaneMask)(threshold - magnitude);
+    out |= some_lanes ? beyond & (LaneMask)((Lanes{} + age) - length) : beyond;
+  };
+  int i = 0;
+  for (; i < every; ++i) test_sample(i, false);
+  for (; i < any; ++i) test_sample(i, true);  // the lanes whose candidate is longer
+  const LaneMask outside = out < 0;           // -1 where the sign bit is set
+  StoreLanes(cand.outside[k], outside);
+}
+
+// Per lane the first rejected candidate becomes the window, with its fit; with none rejected the
+// window stays and the estimate is the longest's (iCub's AWPolyEstimator). estimate(lane, window,
+// coefficient of degree kDegree) for the lanes 0 .. lanes - 1.
+template <int kWidth, int kDegree, class Estimate>
+FORCESIM_TICK_STEP void ChooseWindows(const LaneCandidates<kWidth>& cand, const int* window, int lanes,
+                                      const Estimate& estimate) {
+  for (int l = 0; l < lanes; ++l) {
+    int chosen = cand.count[l] - 1;
+    for (int k = 0; k < cand.count[l]; ++k)
+      if (cand.outside[k][l]) {
+        chosen = k;
+        break;
+      }
+    const bool rejected = cand.outside[chosen][l] != 0;
+    estimate(l, rejected ? cand.first[l] + chosen : window[l], cand.c[chosen][kDegree][l]);
+  }
+}
+
+// One fit's search in kWidth lanes: the candidates, their tests, the windows chosen.
+template <int kWidth, int kDegree, class Fit, class Estimate>
+FORCESIM_TICK_STEP void SearchLanes(const int* window, int minimum, int max_window, const double* z, double threshold,
+                                    int lanes, const Fit& fit, const Estimate& estimate) {
+  LaneCandidates<kWidth> cand;
+  FitCandidates<kWidth>(window, minimum, max_window, fit, cand);
+  for (int k = 0; k < cand.candidates; ++k) TestCandidate<kWidth, kDegree>(z, threshold, k, cand);
+  ChooseWindows<kWidth, kDegree>(cand, window, lanes, estimate);
+}
+
+}  // namespace
+
+// Inlined into the two loops below, so that each compiles it for its own processor: a 32-byte
+// vector on SSE2 alone would be split into 64-bit integer pieces. Its lambdas are always_inline
+// too, so that they are compiled into each clone.
+template <int kWidth>
+FORCESIM_TICK_STEP void AdaptiveWindowDifferentiator::UpdateLanesIcub(int first_channel) {
   const int n = settings_.max_window;
   const bool linear = settings_.fits != AdaptiveWindowSettings::Fits::kAccelerationOnly;
   const bool quadratic = settings_.fits != AdaptiveWindowSettings::Fits::kVelocityOnly;
+  const int lanes = std::min(kWidth, num_channels_ - first_channel);  // the lanes written back
   // Each lane's windows; a padding lane (past the last channel) has only zeros, which fit any
   // window: it takes the first lane's, so as to read no more samples, and is never written back.
-  int velocity_window[kLanes], acceleration_window[kLanes];
+  int velocity_window[kWidth], acceleration_window[kWidth];
   int longest = 0;  // the longest length any lane tries: the last window plus one
-  for (int l = 0; l < kLanes; ++l) {
-    const int channel = first_channel + l < num_channels_ ? first_channel + l : first_channel;
+  for (int l = 0; l < kWidth; ++l) {
+    const int channel = l < lanes ? first_channel + l : first_channel;
     velocity_window[l] = velocity_window_(channel);
     acceleration_window[l] = acceleration_window_(channel);
     if (linear) longest = std::max(longest, std::min(n, velocity_window[l] + 1));
     if (quadratic) longest = std::max(longest, std::min(n, acceleration_window[l] + 1));
   }
-  // The window relative to the newest sample, and the data's sums y_p = sum i^p z_i for every
-  // length m <= longest (DataSums' order and arithmetic, as the full search's).
   const double* newest_first = history_.data() + static_cast<size_t>(newest_column_) * padded_channels_ + first_channel;
-  Lanes newest;
-  LoadLanes(newest_first, newest);
-  Lanes y0 = {}, y1 = {}, y2 = {};
   double* z = lane_window_.data();
-  double* sums = lane_sums_.data();  // length m: y0, y1, y2 at (3 m + p) * kLanes
-  for (int i = 0; i < longest; ++i) {
-    Lanes zi;
-    LoadLanes(newest_first + static_cast<size_t>(i) * padded_channels_, zi);
-    zi -= newest;
-    StoreLanes(z + i * kLanes, zi);
-    const double age = i;
-    y0 += zi;
-    y1 += age * zi;
-    if (quadratic) y2 += age * age * zi;
-    StoreLanes(sums + (3 * (i + 1) + 0) * kLanes, y0);
-    StoreLanes(sums + (3 * (i + 1) + 1) * kLanes, y1);
-    StoreLanes(sums + (3 * (i + 1) + 2) * kLanes, y2);
-  }
-  auto sum = [&](int m, int p, int l) __attribute__((always_inline)) { return sums[(3 * m + p) * kLanes + l]; };
-
-  // Per lane the lengths w - 1, w, w + 1 (within the fit's minimum and N) as candidates k = 0..2,
-  // each fitted, then every candidate's residuals tested in all lanes at once; per lane the first
-  // rejected one becomes the window, with its fit; with none rejected the window stays and the
-  // estimate is the longest's (iCub's AWPolyEstimator).
-  // Its lambdas are always_inline, so that they are compiled into each clone of this function.
-  auto search = [&](const int* window, int minimum, auto degree_constant, const auto& fit, const auto& estimate)
-      __attribute__((always_inline)) {
-    constexpr int degree = decltype(degree_constant)::value;
-    int first[kLanes], count[kLanes], candidates = 0;
-    double c[3][3][kLanes];          // [candidate][coefficient][lane]; 0 where a lane has no such candidate
-    std::int64_t tested[3][kLanes];  // the candidate's length; 0: never rejected (or no candidate)
-    for (int l = 0; l < kLanes; ++l) {
-      first[l] = std::max(window[l] - 1, minimum);
-      count[l] = std::min(window[l] + 1, n) - first[l] + 1;
-      candidates = std::max(candidates, count[l]);
-      for (int k = 0; k < 3; ++k) {
-        const int m = first[l] + k;
-        const Eigen::Vector3d coefficients = k < count[l] ? fit(m, l) : Eigen::Vector3d::Zero();
-        for (int p = 0; p < 3; ++p) c[k][p][l] = coefficients(p);
-        tested[k][l] = k < count[l] && m > minimum ? m : 0;  // the interpolating window is always accepted
-      }
-    }
-    LaneMask outside[3] = {};
-    for (int k = 0; k < candidates; ++k) {
-      Lanes c0, c1, c2;
-      LoadLanes(c[k][0], c0);
-      LoadLanes(c[k][1], c1);
-      LoadLanes(c[k][2], c2);
-      Lanes length;  // as doubles, exact
-      for (int l = 0; l < kLanes; ++l) length[l] = static_cast<double>(tested[k][l]);
-      std::int64_t every = tested[k][0], any = tested[k][0];  // samples every lane tests, and some lane
-      for (int l = 1; l < kLanes; ++l) every = std::min(every, tested[k][l]), any = std::max(any, tested[k][l]);
-      // Comparisons by sign bits, in arithmetic the baseline's SSE2 does in whole vectors (it has no
-      // 32-byte compare, and GCC would split one into scalar ones): a lane's sample lies outside
-      // when threshold - |r| < 0, and in the lane's window when age - length < 0 (the sign of a
-      // difference survives its rounding; equal values give +0, "not outside"). `out` collects
-      // the sign bits; the other bits mean nothing. No vector crosses a call: a 32-byte argument or
-      // result would change the baseline ABI.
-      LaneMask out = {};
-      auto test_sample = [&](int i, bool some_lanes) __attribute__((always_inline)) {
-        const double age = i;
-        Lanes zi;
-        LoadLanes(z + i * kLanes, zi);
-        // FitsWithin's residual, to the bit; |r| by clearing the sign bit
-        const Lanes residual = zi - (degree == 2 ? c0 + (c1 + c2 * age) * age : c0 + c1 * age);
-        const Lanes magnitude = (Lanes)((LaneMask)residual & std::numeric_limits<std::int64_t>::max());
-        const LaneMask beyond = (LaneMask)(settings_.threshold - magnitude);
-        out |= some_lanes ? beyond & (LaneMask)((Lanes{} + age) - length) : beyond;
-      };
-      int i = 0;
-      for (; i < every; ++i) test_sample(i, false);
-      for (; i < any; ++i) test_sample(i, true);  // the lanes whose candidate is longer
-      outside[k] = out < 0;                       // -1 where the sign bit is set
-    }
-    for (int l = 0; l < kLanes && first_channel + l < num_channels_; ++l) {
-      int chosen = count[l] - 1;
-      for (int k = 0; k < count[l]; ++k)
-        if (outside[k][l]) {
-          chosen = k;
-          break;
-        }
-      const bool rejected = outside[chosen][l] != 0;
-      estimate(first_channel + l, rejected ? first[l] + chosen : window[l], c[chosen][degree][l]);
-    }
-  };
+  const double* sums = lane_sums_.data();
+  LaneDataSums<kWidth>(newest_first, padded_channels_, longest, quadratic, z, lane_sums_.data());
+  auto sum = [&](int m, int p, int l) __attribute__((always_inline)) { return sums[(3 * m + p) * kWidth + l]; };
   if (linear) {
-    search(
-        velocity_window, 2, std::integral_constant<int, 1>{},
+    SearchLanes<kWidth, 1>(
+        velocity_window, 2, n, z, settings_.threshold, lanes,
         [&](int m, int l) __attribute__((always_inline)) {
           const Eigen::Vector2d c = linear_inverse_[m] * Eigen::Vector2d(sum(m, 0, l), sum(m, 1, l));
           return Eigen::Vector3d(c(0), c(1), 0);
         },
-        [&](int channel, int window, double slope) __attribute__((always_inline)) {
-          velocity_window_(channel) = window;
-          velocity_(channel) = -slope / settings_.sample_time;
+        [&](int l, int window, double slope) __attribute__((always_inline)) {
+          velocity_window_(first_channel + l) = window;
+          velocity_(first_channel + l) = -slope / settings_.sample_time;
         });
   }
   if (quadratic) {
-    search(
-        acceleration_window, kMinWindow, std::integral_constant<int, 2>{},
+    SearchLanes<kWidth, 2>(
+        acceleration_window, kMinWindow, n, z, settings_.threshold, lanes,
         [&](int m, int l) __attribute__((always_inline)) {
           return Eigen::Vector3d(quadratic_inverse_[m] * Eigen::Vector3d(sum(m, 0, l), sum(m, 1, l), sum(m, 2, l)));
         },
-        [&](int channel, int window, double curvature) __attribute__((always_inline)) {
-          acceleration_window_(channel) = window;
-          acceleration_(channel) = 2 * curvature / (settings_.sample_time * settings_.sample_time);
+        [&](int l, int window, double curvature) __attribute__((always_inline)) {
+          acceleration_window_(first_channel + l) = window;
+          acceleration_(first_channel + l) = 2 * curvature / (settings_.sample_time * settings_.sample_time);
         });
   }
 }

@@ -87,28 +87,21 @@ class Fields {
 
   double Number(const std::string& key) {
     Check(key, {YamlType::kNumber, YamlType::kNumberOrVector3});
-    const YAML::Node n = Required(key);
-    try {
-      const double v = n.as<double>();
-      if (!std::isfinite(v)) Fail(key, "expected a finite number");
-      return v;
-    } catch (const YAML::BadConversion&) {
-      Fail(key, "expected a number, got " + DescribeYamlValue(n));
-    }
+    return ReadNumber(key);
   }
   double Number(const std::string& key, double fallback) {
     Check(key, {YamlType::kNumber, YamlType::kNumberOrVector3});
     CheckDefault(key, fallback);
-    return Has(key) ? Number(key) : (used_.insert(key), fallback);
+    return Has(key) ? ReadNumber(key) : Absent(key, fallback);
   }
   double Positive(const std::string& key, std::optional<double> fallback = std::nullopt) {
     const double v = fallback && !Has(key) ? Number(key, *fallback) : Number(key);
-    if (!(v > 0)) Fail(key, "expected a positive number, got " + Text(v));
+    if (!(v > 0)) Fail(key, "expected a positive number, got " + NumberText(v));
     return v;
   }
   double NonNegative(const std::string& key, double fallback) {
     const double v = Number(key, fallback);
-    if (v < 0) Fail(key, "expected a number >= 0, got " + Text(v));
+    if (v < 0) Fail(key, "expected a number >= 0, got " + NumberText(v));
     return v;
   }
   int Integer(const std::string& key, int fallback) {
@@ -119,34 +112,21 @@ class Fields {
   }
   std::string String(const std::string& key) {
     Check(key, {YamlType::kString, YamlType::kStringOrMap});
-    const YAML::Node n = Required(key);
-    if (!n.IsScalar()) Fail(key, "expected a string");
-    return n.as<std::string>();
+    return ReadString(key);
   }
   std::string String(const std::string& key, const std::string& fallback) {
     Check(key, {YamlType::kString, YamlType::kStringOrMap});
     CheckDefault(key, fallback);
-    return Has(key) ? String(key) : (used_.insert(key), fallback);
+    return Has(key) ? ReadString(key) : Absent(key, fallback);
   }
   Eigen::Vector3d Vector3(const std::string& key) {
     Check(key, {YamlType::kVector3, YamlType::kNumberOrVector3, YamlType::kMapOfVector3});
-    const YAML::Node n = Required(key);
-    if (!n.IsSequence() || n.size() != 3) Fail(key, "expected a list of three numbers [x, y, z]");
-    Eigen::Vector3d v;
-    for (int i = 0; i < 3; ++i) {
-      try {
-        v(i) = n[i].as<double>();
-      } catch (const YAML::BadConversion&) {
-        Fail(key, "expected a list of three numbers [x, y, z]");
-      }
-      if (!std::isfinite(v(i))) Fail(key, "expected finite numbers");
-    }
-    return v;
+    return ReadVector3(key);
   }
   Eigen::Vector3d Vector3(const std::string& key, const Eigen::Vector3d& fallback) {
     Check(key, {YamlType::kVector3, YamlType::kNumberOrVector3, YamlType::kMapOfVector3});
     CheckDefault(key, fallback);
-    return Has(key) ? Vector3(key) : (used_.insert(key), fallback);
+    return Has(key) ? ReadVector3(key) : Absent(key, fallback);
   }
 
   // A list of strings, e.g. [a, b, c].
@@ -172,18 +152,50 @@ class Fields {
   }
 
  private:
-  static std::string Text(double v) {
-    std::ostringstream s;
-    s << v;
-    return s.str();
+  // The reads after the schema check: the value of a present field, or an error naming it.
+  double ReadNumber(const std::string& key) {
+    const YAML::Node n = Required(key);
+    try {
+      const double v = n.as<double>();
+      if (!std::isfinite(v)) Fail(key, "expected a finite number");
+      return v;
+    } catch (const YAML::BadConversion&) {
+      Fail(key, "expected a number, got " + DescribeYamlValue(n));
+    }
+  }
+  std::string ReadString(const std::string& key) {
+    const YAML::Node n = Required(key);
+    if (!n.IsScalar()) Fail(key, "expected a string");
+    return n.as<std::string>();
+  }
+  Eigen::Vector3d ReadVector3(const std::string& key) {
+    const YAML::Node n = Required(key);
+    if (!n.IsSequence() || n.size() != 3) Fail(key, "expected a list of three numbers [x, y, z]");
+    Eigen::Vector3d v;
+    for (int i = 0; i < 3; ++i) {
+      try {
+        v(i) = n[i].as<double>();
+      } catch (const YAML::BadConversion&) {
+        Fail(key, "expected a list of three numbers [x, y, z]");
+      }
+      if (!std::isfinite(v(i))) Fail(key, "expected finite numbers");
+    }
+    return v;
+  }
+  // An absent optional field: noted as read, its default taken.
+  template <class T>
+  T Absent(const std::string& key, const T& fallback) {
+    used_.insert(key);
+    return fallback;
   }
   // An optional scalar of type T: the fallback when absent, else its value or an error naming it.
   template <class T>
   T Scalar(const std::string& key, T fallback, std::initializer_list<YamlType> types, const char* expected) {
     Check(key, types);
     CheckDefault(key, fallback);
-    if (!Has(key)) return used_.insert(key), fallback;
-    const YAML::Node n = Node(key);
+    if (!Has(key)) return Absent(key, fallback);
+    used_.insert(key);
+    const YAML::Node n = node_[key];
     try {
       return n.as<T>();
     } catch (const YAML::BadConversion&) {

@@ -32,7 +32,7 @@ std::string ContainerPath(const std::string& parent) {
 }
 
 // The shortest text that reads back as the same double.
-std::string NumberText(double v) {
+std::string ShortestNumberText(double v) {
   std::ostringstream text;
   for (int digits = 1; digits <= 17; ++digits) {
     text.str("");
@@ -89,13 +89,13 @@ std::string ConstraintText(const YamlField& f) {
   std::string text;
   const bool low = std::isfinite(f.minimum), high = std::isfinite(f.maximum);
   if (low && high && !f.exclusive_minimum)
-    text = NumberText(f.minimum) + " to " + NumberText(f.maximum);
+    text = ShortestNumberText(f.minimum) + " to " + ShortestNumberText(f.maximum);
   else if (low && high)
-    text = "> " + NumberText(f.minimum) + ", ≤ " + NumberText(f.maximum);
+    text = "> " + ShortestNumberText(f.minimum) + ", ≤ " + ShortestNumberText(f.maximum);
   else if (low)
-    text = (f.exclusive_minimum ? "> " : "≥ ") + NumberText(f.minimum);
+    text = (f.exclusive_minimum ? "> " : "≥ ") + ShortestNumberText(f.minimum);
   else if (high)
-    text = "≤ " + NumberText(f.maximum);
+    text = "≤ " + ShortestNumberText(f.maximum);
   if (!f.choices.empty()) {
     text += text.empty() ? "one of: " : "; one of: ";
     for (size_t i = 0; i < f.choices.size(); ++i) text += (i ? ", " : "") + f.choices[i];
@@ -134,15 +134,15 @@ std::string JsonDefault(const YamlField& f) {
     case YamlType::kNumber:
     case YamlType::kInteger:
     case YamlType::kUnsigned64:
-      return NumberText(n.as<double>());
+      return ShortestNumberText(n.as<double>());
     case YamlType::kBoolean:
     case YamlType::kBooleanOrMap:
       return n.as<bool>() ? "true" : "false";
     case YamlType::kNumberOrVector3:
     case YamlType::kVector3: {
-      if (n.IsScalar()) return NumberText(n.as<double>());
+      if (n.IsScalar()) return ShortestNumberText(n.as<double>());
       std::string v = "[";
-      for (size_t i = 0; i < n.size(); ++i) v += (i ? ", " : "") + NumberText(n[i].as<double>());
+      for (size_t i = 0; i < n.size(); ++i) v += (i ? ", " : "") + ShortestNumberText(n[i].as<double>());
       return v + "]";
     }
     case YamlType::kStringList: {
@@ -165,8 +165,8 @@ std::string JsonDefault(const YamlField& f) {
 std::string Bounds(const YamlField& f, const std::string& indent) {
   std::string b;
   if (std::isfinite(f.minimum))
-    b += ",\n" + indent + (f.exclusive_minimum ? "\"exclusiveMinimum\": " : "\"minimum\": ") + NumberText(f.minimum);
-  if (std::isfinite(f.maximum)) b += ",\n" + indent + "\"maximum\": " + NumberText(f.maximum);
+    b += ",\n" + indent + (f.exclusive_minimum ? "\"exclusiveMinimum\": " : "\"minimum\": ") + ShortestNumberText(f.minimum);
+  if (std::isfinite(f.maximum)) b += ",\n" + indent + "\"maximum\": " + ShortestNumberText(f.maximum);
   return b;
 }
 
@@ -282,9 +282,10 @@ std::string YamlField::key() const {
 
 YamlSchema::YamlSchema(std::string title, std::string description, std::vector<YamlField> fields)
     : title_(std::move(title)), description_(std::move(description)), fields_(std::move(fields)) {
-  std::set<std::string> paths;
+  for (size_t i = 0; i < fields_.size(); ++i)
+    if (!index_of_path_.emplace(fields_[i].path, i).second)
+      throw std::logic_error(title_ + " schema: field '" + fields_[i].path + "' given twice");
   for (const YamlField& f : fields_) {
-    if (!paths.insert(f.path).second) throw std::logic_error(title_ + " schema: field '" + f.path + "' given twice");
     const std::string parent = ParentPath(f.path);
     if (parent.empty()) continue;
     const YamlField* container = Find(ContainerPath(parent));
@@ -296,9 +297,8 @@ YamlSchema::YamlSchema(std::string title, std::string description, std::vector<Y
 }
 
 const YamlField* YamlSchema::Find(const std::string& path) const {
-  for (const YamlField& f : fields_)
-    if (f.path == path) return &f;
-  return nullptr;
+  const auto it = index_of_path_.find(path);
+  return it == index_of_path_.end() ? nullptr : &fields_[it->second];
 }
 
 std::vector<const YamlField*> YamlSchema::Children(const std::string& parent) const {

@@ -6,6 +6,8 @@
 #pragma once
 
 #include <limits>
+#include <map>
+#include <mutex>
 #include <set>
 #include <string>
 #include <vector>
@@ -70,15 +72,26 @@ class YamlSchema {
   // A reader's path and key as a table path: "controllers[2].gains" + "kp" -> "controllers[].gains.kp".
   static std::string PathOf(const std::string& reader_path, const std::string& key);
 
-  // The table paths the readers have read since the last ClearReads() (not thread-safe): a test
-  // checks that every entry is read by the parser.
-  void NoteRead(const std::string& path) const { reads_.insert(path); }
-  const std::set<std::string>& reads() const { return reads_; }
-  void ClearReads() const { reads_.clear(); }
+  // The table paths the readers have read since the last ClearReads(): a test checks that every
+  // entry is read by the parser. Guarded: files may be loaded on several threads at once.
+  void NoteRead(const std::string& path) const {
+    const std::lock_guard<std::mutex> lock(reads_mutex_);
+    reads_.insert(path);
+  }
+  std::set<std::string> reads() const {
+    const std::lock_guard<std::mutex> lock(reads_mutex_);
+    return reads_;
+  }
+  void ClearReads() const {
+    const std::lock_guard<std::mutex> lock(reads_mutex_);
+    reads_.clear();
+  }
 
  private:
   std::string title_, description_;
   std::vector<YamlField> fields_;
+  std::map<std::string, size_t> index_of_path_;  // into fields_
+  mutable std::mutex reads_mutex_;
   mutable std::set<std::string> reads_;
 };
 
