@@ -170,9 +170,9 @@ namespace {
 template <int kWidth>
 struct LaneCandidates {
   int first[kWidth], count[kWidth], candidates = 0;
-  double c[3][3][kWidth];              // [candidate][coefficient][lane]; 0 where a lane has no such candidate
-  std::int64_t tested[3][kWidth];      // the candidate's length; 0: never rejected (or no candidate)
-  std::int64_t outside[3][kWidth]{};   // -1 where some sample lies outside the candidate's band
+  double c[3][3][kWidth];             // [candidate][coefficient][lane]; 0 where a lane has no such candidate
+  std::int64_t tested[3][kWidth];     // the candidate's length; 0: never rejected (or no candidate)
+  std::int64_t outside[3][kWidth]{};  // -1 where some sample lies outside the candidate's band
 };
 
 // The steps of UpdateLanesIcub, each always inlined into the clone that calls it (so compiled for
@@ -183,8 +183,8 @@ struct LaneCandidates {
 // y_p = sum i^p z_i for every length m <= longest (at (3 m + p) kWidth; DataSums' order and
 // arithmetic, as the full search's).
 template <int kWidth>
-FORCESIM_TICK_STEP void LaneDataSums(const double* newest_first, size_t stride, int longest, bool quadratic,
-                                     double* z, double* sums) {
+FORCESIM_TICK_STEP void LaneDataSums(const double* newest_first, size_t stride, int longest, bool quadratic, double* z,
+                                     double* sums) {
   using Lanes = typename LaneTypes<kWidth>::Lanes;
   Lanes newest;
   LoadLanes(newest_first, newest);

@@ -165,7 +165,8 @@ std::string JsonDefault(const YamlField& f) {
 std::string Bounds(const YamlField& f, const std::string& indent) {
   std::string b;
   if (std::isfinite(f.minimum))
-    b += ",\n" + indent + (f.exclusive_minimum ? "\"exclusiveMinimum\": " : "\"minimum\": ") + ShortestNumberText(f.minimum);
+    b += ",\n" + indent + (f.exclusive_minimum ? "\"exclusiveMinimum\": " : "\"minimum\": ") +
+         ShortestNumberText(f.minimum);
   if (std::isfinite(f.maximum)) b += ",\n" + indent + "\"maximum\": " + ShortestNumberText(f.maximum);
   return b;
 }
