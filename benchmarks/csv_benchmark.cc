@@ -61,7 +61,7 @@ void BM_CsvWriter(benchmark::State& state) {
   const std::vector<std::string> columns(kColumns, "x [m]");
   const std::string path = state.range(0) ? TempPath() : "/dev/null";
   for (auto _ : state) {
-    forcesim::scenarios::CsvWriter csv(path, columns);
+    forcesim::scenarios::recording::CsvWriter csv(path, columns);
     const double* x = numbers.data();
     for (int r = 0; r < kRows; ++r) {
       for (int c = 0; c < kColumns; ++c) csv.Add(*x++);

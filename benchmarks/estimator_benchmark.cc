@@ -38,14 +38,14 @@
 
 namespace {
 
-using forcesim::Wrench;
 using forcesim::estimator::EogData;
 using forcesim::estimator::EogMeasurements;
 using forcesim::estimator::EogModel;
 using forcesim::estimator::EogOptions;
 using forcesim::sim::Simulator;
+using forcesim::spatial::Wrench;
 
-const std::string kModels = forcesim::ModelsDirectory();  // found beside the program (data_files.h)
+const std::string kModels = forcesim::robot::ModelsDirectory();  // found beside the program (data_files.h)
 const std::string kUrdf = kModels + "/icub_urdf/icub.urdf";
 // One push per sub-graph: left arm, right arm, left leg, right leg, central.
 const std::vector<std::string> kPushedLinks = {"l_forearm", "r_hand", "l_lower_leg", "r_upper_leg", "chest"};
@@ -66,7 +66,7 @@ EogOptions Options() { return forcesim::test_support::IcubEstimatorOptions(); }
 // Everything the benchmarks share, built once in main() before any timing.
 struct Testbed {
   Simulator sim{kModels + "/icub_mjcf/icub_floating.xml"};
-  EogModel model{forcesim::LoadRobotDescription(kUrdf), Options()};
+  EogModel model{forcesim::estimator::LoadRobotDescription(kUrdf), Options()};
   EogMeasurements measurements{model};
   EogData data{model};
   std::vector<int> sim_joint_of;  // estimator joint -> sim joint
@@ -158,7 +158,7 @@ void Testbed::FillEstimatorInput() {
   std::vector<int> sim_ft_of, est_link_of;
   for (const auto& s : model.ft_sensors()) sim_ft_of.push_back(layout.FindForceTorqueSensor(s.name));
   for (const auto& l : layout.link_names) est_link_of.push_back(model.FindLink(l));
-  const forcesim::sim::SensorFrame& s = sim.sensors();
+  const forcesim::sensors::SensorFrame& s = sim.sensors();
   const forcesim::sim::TruthFrame& t = sim.truth();
   for (int j = 0; j < kNumJoints; ++j) {
     measurements.q(j) = s.joint_positions(sim_joint_of[j]);
@@ -214,9 +214,10 @@ void Testbed::SetUpKdl() {
     if (!tree.getSegments().count(name)) Fail("pushed link " + name + " is not a KDL segment");
     const int l = layout.FindLink(name), b = layout.link_body[l];
     const forcesim::sim::ExternalWrenchTruth& e = t.external[l];
-    const Wrench w = forcesim::ExpressIn(
-        forcesim::sim::BodyRotation(mj.get(), b),
-        forcesim::ShiftWrench(e.wrench_at_point_in_world, e.point_world, forcesim::sim::BodyPosition(mj.get(), b)));
+    const Wrench w =
+        forcesim::spatial::ExpressIn(forcesim::sim::BodyRotation(mj.get(), b),
+                                     forcesim::spatial::ShiftWrench(e.wrench_at_point_in_world, e.point_world,
+                                                                    forcesim::sim::BodyPosition(mj.get(), b)));
     f_ext[name] = KDL::Wrench(KDL::Vector(w.force.x(), w.force.y(), w.force.z()),
                               KDL::Vector(w.torque.x(), w.torque.y(), w.torque.z()));
   }

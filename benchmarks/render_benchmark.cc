@@ -20,12 +20,12 @@ extern "C" {
 
 namespace {
 
-using forcesim::sim::ArrowOverlay;
+using forcesim::render::ArrowOverlay;
+using forcesim::render::OffscreenRenderer;
+using forcesim::render::PointOverlay;
+using forcesim::render::VideoWriter;
 using forcesim::sim::MjDataPtr;
 using forcesim::sim::MjModelPtr;
-using forcesim::sim::OffscreenRenderer;
-using forcesim::sim::PointOverlay;
-using forcesim::sim::VideoWriter;
 
 constexpr int kWidth = 640;
 constexpr int kHeight = 480;
@@ -37,7 +37,7 @@ struct Scene {
 
 Scene HomeScene() {
   Scene scene;
-  scene.model = forcesim::sim::LoadMujocoModel(forcesim::ModelsDirectory() + "/icub_mjcf/scene.xml");
+  scene.model = forcesim::sim::LoadMujocoModel(forcesim::robot::ModelsDirectory() + "/icub_mjcf/scene.xml");
   scene.data.reset(mj_makeData(scene.model.get()));
   const int home = mj_name2id(scene.model.get(), mjOBJ_KEY, "home");
   mj_resetDataKeyframe(scene.model.get(), scene.data.get(), home < 0 ? 0 : home);

@@ -10,9 +10,9 @@
 
 namespace {
 
-using forcesim::scenarios::DefaultScenario;
-using forcesim::scenarios::Scenario;
-using forcesim::scenarios::Session;
+using forcesim::scenarios::config::DefaultScenario;
+using forcesim::scenarios::config::Scenario;
+using forcesim::scenarios::session::Session;
 
 void StepToTheEnd(benchmark::State& state, Session& session) {
   long ticks = 0;
@@ -57,8 +57,8 @@ BENCHMARK(BM_ClosedLoopWithMotorsAndEstimator)->Arg(1)->Arg(10)->Unit(benchmark:
 // compensation every 10 ms, the position law with its integral on the other 28 joints) with the
 // estimator every Arg ms (10 as the shipped scenario, 1 for the fastest feedback).
 void BM_ImpedanceWithGravityCompensation(benchmark::State& state) {
-  auto scenario =
-      forcesim::scenarios::LoadScenarioFile(forcesim::ShippedScenariosDirectory() + "/impedance_right_arm.yaml");
+  auto scenario = forcesim::scenarios::config::LoadScenarioFile(forcesim::robot::ShippedScenariosDirectory() +
+                                                                "/impedance_right_arm.yaml");
   scenario.estimator.period = 1e-3 * state.range(0);
   Session session(scenario);
   StepToTheEnd(state, session);

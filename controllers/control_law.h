@@ -27,7 +27,7 @@ struct ControllerInput {
   double time = 0;  // [s], the instant the command will act from
   // The latest sensor frame (of the previous 1 ms tick; before the first tick every field is
   // zero except joint_positions, which hold the commanded start posture).
-  const sim::SensorFrame* sensors = nullptr;
+  const sensors::SensorFrame* sensors = nullptr;
   // The estimator's latest virtual joint torques (thesis eq. 4.1) [N m], held between its
   // updates; NaN where the estimator cannot observe a joint (between two contacts) or has not
   // run yet.

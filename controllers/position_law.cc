@@ -14,7 +14,8 @@ PositionLaw::PositionLaw(const ControlLawSetup& setup) : joints_(setup.joints), 
   kd_ = gain("kd");
   ki_ = gain("ki");
   integral_limit_ = gain("integral_limit");
-  derivative_ = std::make_unique<BoardDerivative>(DerivativeSamples(gain("derivative_samples"), "position"), period_);
+  derivative_ =
+      std::make_unique<board::BoardDerivative>(DerivativeSamples(gain("derivative_samples"), "position"), period_);
   integral_ = Eigen::VectorXd::Zero(n);
   BindGain("kp", &kp_);
   BindGain("kd", &kd_);

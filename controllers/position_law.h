@@ -31,7 +31,7 @@ class PositionLaw : public ControlLaw {
   std::vector<int> joints_;
   double period_;
   Eigen::VectorXd kp_, kd_, ki_, integral_limit_;
-  std::unique_ptr<BoardDerivative> derivative_;
+  std::unique_ptr<board::BoardDerivative> derivative_;
   Eigen::VectorXd integral_;
 };
 

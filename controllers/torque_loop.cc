@@ -12,8 +12,8 @@ TorqueLoop::TorqueLoop(const ControlLawSetup& setup, const std::string& law)
   gravity_compensation = GainOf(setup, "gravity_compensation", law);
   integral_limit_ = GainOf(setup, "integral_limit", law);
   integral_ = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(joints_.size()));
-  derivative_ =
-      std::make_unique<BoardDerivative>(DerivativeSamples(GainOf(setup, "derivative_samples", law), law), period_);
+  derivative_ = std::make_unique<board::BoardDerivative>(
+      DerivativeSamples(GainOf(setup, "derivative_samples", law), law), period_);
 }
 
 std::vector<GainSpec> TorqueLoop::Gains() {

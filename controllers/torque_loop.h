@@ -42,7 +42,7 @@ class TorqueLoop {
   std::vector<int> joints_;
   double period_;
   Eigen::VectorXd integral_limit_, integral_;
-  std::unique_ptr<BoardDerivative> derivative_;
+  std::unique_ptr<board::BoardDerivative> derivative_;
   TorqueFallback fallback_;
   const Eigen::VectorXd* velocities_ = nullptr;
 };

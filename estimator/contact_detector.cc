@@ -30,7 +30,8 @@ void ContactDetector::Reset() {
   std::fill(contact_.begin(), contact_.end(), false);
 }
 
-void ContactDetector::Update(const std::vector<Wrench>& measured, const std::vector<Wrench>& predicted) {
+void ContactDetector::Update(const std::vector<spatial::Wrench>& measured,
+                             const std::vector<spatial::Wrench>& predicted) {
   const bool calibrating = !calibrated();
   ++samples_;
   if (calibrating) ++calibration_samples_;

@@ -36,7 +36,7 @@ class ContactDetector {
   void Reset();
   // One estimator update: readings and no-contact predictions per F/T sensor (same order and
   // convention).
-  void Update(const std::vector<Wrench>& measured, const std::vector<Wrench>& predicted);
+  void Update(const std::vector<spatial::Wrench>& measured, const std::vector<spatial::Wrench>& predicted);
 
   bool calibrated() const { return samples_ * sample_time_ >= settings_.calibration_time; }
   const std::vector<bool>& contact() const { return contact_; }  // xi per sensor

@@ -6,7 +6,7 @@
 namespace forcesim::estimator {
 
 void SolveContactForces(const EogModel& model, const EogMeasurements& m, int subgraph, int node,
-                        const Eigen::Vector3d& point_in_node, const Wrench& resultant, const EogData& data,
+                        const Eigen::Vector3d& point_in_node, const spatial::Wrench& resultant, const EogData& data,
                         SubgraphEstimate& out) {
   using Matrix6d = Eigen::Matrix<double, 6, 6>;
   using Vector6d = Eigen::Matrix<double, 6, 1>;

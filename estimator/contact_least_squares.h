@@ -19,7 +19,7 @@ constexpr double kMomentScale = 0.1;  // [m]
 // system itself), out.determined, out.residual_norm [N, moment rows / kMomentScale].
 // Allocation-free (fixed 9 x 6 and 6 x 6 factorisations, any number of contacts).
 void SolveContactForces(const EogModel& model, const EogMeasurements& measurements, int subgraph, int node,
-                        const Eigen::Vector3d& point_in_node, const Wrench& resultant_at_point, const EogData& data,
-                        SubgraphEstimate& out);
+                        const Eigen::Vector3d& point_in_node, const spatial::Wrench& resultant_at_point,
+                        const EogData& data, SubgraphEstimate& out);
 
 }  // namespace forcesim::estimator

@@ -22,16 +22,16 @@ EogData::EogData(const EogModel& model) {
   p_ddot.assign(num_nodes, Eigen::Vector3d::Zero());
   R_root_node.assign(num_nodes, Eigen::Matrix3d::Identity());
   p_root_node.assign(num_nodes, Eigen::Vector3d::Zero());
-  inertial_wrench.assign(num_nodes, Wrench{});
-  known_wrench_on_node.assign(num_nodes, Wrench{});
-  wrench_from_rerooted_parent.assign(num_nodes, Wrench{});
-  edge_wrench_parent_on_child.assign(num_edges, Wrench{});
+  inertial_wrench.assign(num_nodes, spatial::Wrench{});
+  known_wrench_on_node.assign(num_nodes, spatial::Wrench{});
+  wrench_from_rerooted_parent.assign(num_nodes, spatial::Wrench{});
+  edge_wrench_parent_on_child.assign(num_edges, spatial::Wrench{});
   joint_torques = Eigen::VectorXd::Zero(model.num_joints());
   subgraphs.assign(model.subgraphs().size(), SubgraphEstimate{});
   for (auto& s : subgraphs) s.forces.reserve(model.max_contacts());
   contacts_beyond_node.assign(num_nodes, 0);
-  predicted_ft.assign(model.ft_sensors().size(), Wrench{});
-  predicted_wrench_parent_on_node.assign(num_nodes, Wrench{});
+  predicted_ft.assign(model.ft_sensors().size(), spatial::Wrench{});
+  predicted_wrench_parent_on_node.assign(num_nodes, spatial::Wrench{});
   contacts_of_subgraph.assign(model.subgraphs().size(), std::vector<int>{});
   for (auto& c : contacts_of_subgraph) c.reserve(model.max_contacts());
 }

@@ -25,7 +25,7 @@ struct EogMeasurements {
   Eigen::Vector3d imu_angular_acceleration = Eigen::Vector3d::Zero();
   Eigen::Vector3d imu_linear_acceleration = Eigen::Vector3d::Zero();
   // F/T readings, EogModel F/T order, in each sensor's frame and declared direction.
-  std::vector<Wrench> ft;
+  std::vector<spatial::Wrench> ft;
   // Skin contacts this tick (any order; capacity EogModel::max_contacts() reserved).
   std::vector<ContactLocation> contacts;
 
@@ -49,7 +49,7 @@ struct SubgraphEstimate {
   // The external wrench on `link` about `point_in_link`, in the link frame: with one contact
   // the contact wrench; with none the residual of the sub-graph's equations (Sect. 4.2.2), zero
   // up to noise and model error; with several, the resultant of all of them about this point.
-  Wrench wrench_at_point_in_link;
+  spatial::Wrench wrench_at_point_in_link;
   // Several contacts: pure forces at their points by least squares (beyond the thesis).
   // `rank` of the 6 x 3k system; `determined` is true only when rank == 3k (never for k >= 2,
   // whose squeeze along the line between two points the six equations cannot see); otherwise
@@ -76,7 +76,7 @@ struct EogData {
   // Per node, node frame, about its origin: the rate of change of its momentum (the right-hand
   // sides of eq. 3.11), the known wrenches acting on it (F/T sensors, estimated contacts) and the
   // wrench its neighbour toward the unknown exerts on it during the post-order visit.
-  std::vector<Wrench> inertial_wrench, known_wrench_on_node, wrench_from_rerooted_parent;
+  std::vector<spatial::Wrench> inertial_wrench, known_wrench_on_node, wrench_from_rerooted_parent;
 
   // Post-order scratch: skin contacts beyond each node of the re-rooted tree.
   std::vector<int> contacts_beyond_node;
@@ -86,13 +86,13 @@ struct EogData {
   // in the child frame; for an F/T edge it is the measurement turned into that convention.
   // NaN on an edge between two contacts of one sub-graph: the six equations cannot split the
   // resultant between them, so the wrench there is not determined (never a silent guess).
-  std::vector<Wrench> edge_wrench_parent_on_child;
+  std::vector<spatial::Wrench> edge_wrench_parent_on_child;
   Eigen::VectorXd joint_torques;  // eq. 4.1, EogModel joint order [N m]; NaN where undetermined
   std::vector<SubgraphEstimate> subgraphs;
   // F/T readings predicted with nothing touching the robot (Sect. 4.3.2.1, eq. 6.1), in each
   // sensor's frame and convention, and the RNEA wrench of that prediction per node.
-  std::vector<Wrench> predicted_ft;
-  std::vector<Wrench> predicted_wrench_parent_on_node;
+  std::vector<spatial::Wrench> predicted_ft;
+  std::vector<spatial::Wrench> predicted_wrench_parent_on_node;
   // Per sub-graph, contact indices of this tick's measurement (scratch).
   std::vector<std::vector<int>> contacts_of_subgraph;
 };

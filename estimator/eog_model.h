@@ -54,7 +54,7 @@ struct EogForceTorqueSensor {
   Eigen::Isometry3d X_child_sensor = Eigen::Isometry3d::Identity();  // sensor frame in the child node
   // child_to_parent: the reading is the wrench of the child (forward sub-link) on the parent
   // (backward sub-link), as iCub's sensors.
-  FtMeasureDirection direction = FtMeasureDirection::kChildToParent;
+  spatial::FtMeasureDirection direction = spatial::FtMeasureDirection::kChildToParent;
   int parent_subgraph = -1, child_subgraph = -1;
 };
 

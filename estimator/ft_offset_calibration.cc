@@ -11,13 +11,13 @@ FtOffsetCalibration::FtOffsetCalibration(int num_sensors, int samples)
 
 void FtOffsetCalibration::Reset() {
   added_ = 0;
-  for (Wrench& w : sum_) w = Wrench{};
-  for (Wrench& w : offsets_) w = Wrench{};
+  for (spatial::Wrench& w : sum_) w = spatial::Wrench{};
+  for (spatial::Wrench& w : offsets_) w = spatial::Wrench{};
   for (int& n : used_) n = 0;
 }
 
-void FtOffsetCalibration::Add(const std::vector<Wrench>& measured, const std::vector<Wrench>& predicted,
-                              const std::vector<bool>& touched) {
+void FtOffsetCalibration::Add(const std::vector<spatial::Wrench>& measured,
+                              const std::vector<spatial::Wrench>& predicted, const std::vector<bool>& touched) {
   if (done()) return;
   for (size_t i = 0; i < sum_.size(); ++i) {
     if (touched[i]) continue;
@@ -33,7 +33,7 @@ void FtOffsetCalibration::Add(const std::vector<Wrench>& measured, const std::ve
   }
 }
 
-void FtOffsetCalibration::Subtract(std::vector<Wrench>& readings) const {
+void FtOffsetCalibration::Subtract(std::vector<spatial::Wrench>& readings) const {
   for (size_t i = 0; i < readings.size(); ++i) {
     readings[i].force -= offsets_[i].force;
     readings[i].torque -= offsets_[i].torque;

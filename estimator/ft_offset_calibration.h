@@ -21,18 +21,19 @@ class FtOffsetCalibration {
   bool done() const { return added_ == samples_; }
   // One sample: raw readings, the no-contact prediction (per sensor in its frame) and whether
   // each sensor's distal side is touched. Ignored once done(). Allocation-free.
-  void Add(const std::vector<Wrench>& measured, const std::vector<Wrench>& predicted, const std::vector<bool>& touched);
+  void Add(const std::vector<spatial::Wrench>& measured, const std::vector<spatial::Wrench>& predicted,
+           const std::vector<bool>& touched);
   // Samples that went into sensor i's offset (0: not calibrated).
   int samples_used(int i) const { return used_[i]; }
   // Subtracts the offsets (zero until done()). Allocation-free.
-  void Subtract(std::vector<Wrench>& readings) const;
+  void Subtract(std::vector<spatial::Wrench>& readings) const;
   // Offset per sensor, in its frame [N, N m] (zero until done()).
-  const std::vector<Wrench>& offsets() const { return offsets_; }
+  const std::vector<spatial::Wrench>& offsets() const { return offsets_; }
 
  private:
   int samples_;
   int added_ = 0;
-  std::vector<Wrench> sum_, offsets_;
+  std::vector<spatial::Wrench> sum_, offsets_;
   std::vector<int> used_;
 };
 

@@ -9,10 +9,10 @@ namespace {
 // Backward pass (eq. 3.6 on the tree) at node v: parent on node = own momentum rate + what the
 // children need.
 inline void VisitBackward(const EogModel& model, int v, EogData& data) {
-  Wrench w = data.inertial_wrench[v];
+  spatial::Wrench w = data.inertial_wrench[v];
   for (int e : model.nodes()[v].child_edges)
-    w = w + TransportToParent(data.R_parent_child[e], data.p_parent_child[e],
-                              data.predicted_wrench_parent_on_node[model.edges()[e].child_node]);
+    w = w + spatial::TransportToParent(data.R_parent_child[e], data.p_parent_child[e],
+                                       data.predicted_wrench_parent_on_node[model.edges()[e].child_node]);
   data.predicted_wrench_parent_on_node[v] = w;
 }
 
@@ -27,10 +27,10 @@ FORCESIM_TICK_CLONES void PredictForceTorque(const EogModel& model, EogData& dat
   }
   for (size_t i = 0; i < model.ft_sensors().size(); ++i) {
     const EogForceTorqueSensor& s = model.ft_sensors()[i];
-    const Wrench parent_on_child = data.predicted_wrench_parent_on_node[model.edges()[s.edge].child_node];
-    const Wrench parent_on_child_in_sensor =
-        TransportToChild(s.X_child_sensor.linear(), s.X_child_sensor.translation(), parent_on_child);
-    data.predicted_ft[i] = FtReadingFromParentOnChild(parent_on_child_in_sensor, s.direction);
+    const spatial::Wrench parent_on_child = data.predicted_wrench_parent_on_node[model.edges()[s.edge].child_node];
+    const spatial::Wrench parent_on_child_in_sensor =
+        spatial::TransportToChild(s.X_child_sensor.linear(), s.X_child_sensor.translation(), parent_on_child);
+    data.predicted_ft[i] = spatial::FtReadingFromParentOnChild(parent_on_child_in_sensor, s.direction);
   }
 }
 

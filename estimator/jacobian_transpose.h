@@ -16,6 +16,6 @@ namespace forcesim::estimator {
 // wrench_at_point_in_link: on `link`, about `point_in_link`, in the link frame. tau: one per
 // model joint (resized once). Allocation-free when tau has the right size.
 void JacobianTransposeWrench(const EogModel& model, const EogData& data, int link, const Eigen::Vector3d& point_in_link,
-                             const Wrench& wrench_at_point_in_link, Eigen::VectorXd& tau);
+                             const spatial::Wrench& wrench_at_point_in_link, Eigen::VectorXd& tau);
 
 }  // namespace forcesim::estimator

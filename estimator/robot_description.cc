@@ -15,7 +15,7 @@
 #include <map>
 #include <sstream>
 
-namespace forcesim {
+namespace forcesim::estimator {
 namespace {
 
 // Collects urdfdom's console messages so that a parse failure can be reported in one
@@ -224,7 +224,7 @@ void ParseForceTorqueSensors(const std::string& file, const tinyxml2::XMLDocumen
     } else {
       Fail(file, element + " <frame>", "expected child, parent or sensor, got '" + frame + "'");
     }
-    if (!ParseFtMeasureDirection(direction, ft.direction))
+    if (!spatial::ParseFtMeasureDirection(direction, ft.direction))
       Fail(file, element + " <measure_direction>",
            "expected child_to_parent or parent_to_child, got '" + direction + "'");
     robot.ft_sensors.push_back(ft);
@@ -413,4 +413,4 @@ RobotDescription LoadRobotDescription(const std::string& file, MassPropertyCheck
   return robot;
 }
 
-}  // namespace forcesim
+}  // namespace forcesim::estimator

@@ -13,7 +13,7 @@
 
 #include "estimator/spatial.h"
 
-namespace forcesim {
+namespace forcesim::estimator {
 
 // Thrown when a robot description cannot be loaded; what() names the file, the element
 // and what was expected.
@@ -67,7 +67,7 @@ struct ForceTorqueSensorDescription {
   std::string name;
   int joint = -1;  // the fixed joint that cuts the link in two
   Frame frame = Frame::kChild;
-  FtMeasureDirection direction = FtMeasureDirection::kChildToParent;
+  spatial::FtMeasureDirection direction = spatial::FtMeasureDirection::kChildToParent;
   // Pose of the sensor frame in the child link frame (identity for Frame::kChild).
   Eigen::Isometry3d X_child_sensor = Eigen::Isometry3d::Identity();
 };
@@ -111,4 +111,4 @@ enum class MassPropertyCheck {
 RobotDescription LoadRobotDescription(const std::string& urdf_path,
                                       MassPropertyCheck check = MassPropertyCheck::kEquations);
 
-}  // namespace forcesim
+}  // namespace forcesim::estimator

@@ -11,7 +11,7 @@
 #include <Eigen/Geometry>
 #include <string>
 
-namespace forcesim {
+namespace forcesim::spatial {
 
 struct Wrench {
   Eigen::Vector3d force = Eigen::Vector3d::Zero();   // [N]
@@ -71,4 +71,4 @@ inline Wrench ChildOnParentFromFtReading(const Wrench& reading, FtMeasureDirecti
   return direction == FtMeasureDirection::kChildToParent ? reading : Reaction(reading);
 }
 
-}  // namespace forcesim
+}  // namespace forcesim::spatial

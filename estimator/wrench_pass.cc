@@ -30,7 +30,7 @@ void MarkUndeterminedEdges(const EogModel& model, const EogMeasurements& m, cons
 
 }  // namespace
 
-FORCESIM_TICK_CLONES Wrench SolveSubgraph(const EogModel& model, int unknown_node, EogData& data) {
+FORCESIM_TICK_CLONES spatial::Wrench SolveSubgraph(const EogModel& model, int unknown_node, EogData& data) {
   // The sub-graph re-arranged as a tree rooted at the unknown (Algorithm 4.2, line 5).
   const EogRerootedTree& tree = model.rerooted_tree(unknown_node);
   const int n = static_cast<int>(tree.order.size());
@@ -41,16 +41,17 @@ FORCESIM_TICK_CLONES Wrench SolveSubgraph(const EogModel& model, int unknown_nod
   for (int v : tree.order) data.wrench_from_rerooted_parent[v] = data.inertial_wrench[v] - data.known_wrench_on_node[v];
   for (int i = n - 1; i > 0; --i) {  // children before parents; the root (i = 0) last
     const int v = tree.order[i], parent = tree.parent_node[i], edge = tree.parent_edge[i];
-    const Wrench& T_v = data.wrench_from_rerooted_parent[v];
-    Wrench& T_parent = data.wrench_from_rerooted_parent[parent];
+    const spatial::Wrench& T_v = data.wrench_from_rerooted_parent[v];
+    spatial::Wrench& T_parent = data.wrench_from_rerooted_parent[parent];
     // The internal wrench of this edge is kept in the URDF orientation (parent on child, child frame).
     if (model.edges()[edge].child_node == v) {  // rerooted parent = the URDF parent: T_v is the edge's wrench
       data.edge_wrench_parent_on_child[edge] = T_v;
-      T_parent = T_parent + TransportToParent(data.R_parent_child[edge], data.p_parent_child[edge], T_v);
+      T_parent = T_parent + spatial::TransportToParent(data.R_parent_child[edge], data.p_parent_child[edge], T_v);
     } else {  // reversed edge, rerooted parent = the URDF child: T_v seen from it is minus the edge's wrench
-      const Wrench T_v_in_child = TransportToChild(data.R_parent_child[edge], data.p_parent_child[edge], T_v);
+      const spatial::Wrench T_v_in_child =
+          spatial::TransportToChild(data.R_parent_child[edge], data.p_parent_child[edge], T_v);
       T_parent = T_parent + T_v_in_child;
-      data.edge_wrench_parent_on_child[edge] = Reaction(T_v_in_child);
+      data.edge_wrench_parent_on_child[edge] = spatial::Reaction(T_v_in_child);
     }
   }
   // At the root the balance leaves the unknown: the external wrench on the unknown's node.
@@ -70,7 +71,7 @@ FORCESIM_TICK_STEP void ComputeMomentumRates(const EogModel& model, EogData& dat
     const Eigen::Vector3d f = node.mass * p_ddot_com;
     const Eigen::Vector3d mu_com = node.inertia_about_com * dw + w.cross(node.inertia_about_com * w);
     data.inertial_wrench[v] = {f, mu_com + node.com.cross(f)};
-    data.known_wrench_on_node[v] = Wrench{};
+    data.known_wrench_on_node[v] = spatial::Wrench{};
   }
 }
 
@@ -79,14 +80,14 @@ FORCESIM_TICK_STEP void AddForceTorqueReadings(const EogModel& model, const EogM
   for (size_t i = 0; i < model.ft_sensors().size(); ++i) {
     const EogForceTorqueSensor& s = model.ft_sensors()[i];
     const EogEdge& edge = model.edges()[s.edge];
-    const Wrench child_on_parent_in_sensor = ChildOnParentFromFtReading(m.ft[i], s.direction);
-    const Wrench child_on_parent_in_child =
-        TransportToParent(s.X_child_sensor.linear(), s.X_child_sensor.translation(), child_on_parent_in_sensor);
-    const Wrench parent_on_child_in_child = Reaction(child_on_parent_in_child);
+    const spatial::Wrench child_on_parent_in_sensor = spatial::ChildOnParentFromFtReading(m.ft[i], s.direction);
+    const spatial::Wrench child_on_parent_in_child = spatial::TransportToParent(
+        s.X_child_sensor.linear(), s.X_child_sensor.translation(), child_on_parent_in_sensor);
+    const spatial::Wrench parent_on_child_in_child = spatial::Reaction(child_on_parent_in_child);
     data.known_wrench_on_node[edge.child_node] = data.known_wrench_on_node[edge.child_node] + parent_on_child_in_child;
     data.known_wrench_on_node[edge.parent_node] =
         data.known_wrench_on_node[edge.parent_node] +
-        TransportToParent(data.R_parent_child[s.edge], data.p_parent_child[s.edge], child_on_parent_in_child);
+        spatial::TransportToParent(data.R_parent_child[s.edge], data.p_parent_child[s.edge], child_on_parent_in_child);
     data.edge_wrench_parent_on_child[s.edge] = parent_on_child_in_child;
   }
 }
@@ -111,7 +112,7 @@ FORCESIM_TICK_STEP void GroupContactsBySubgraph(const EogModel& model, const Eog
 // Several contacts on sub-graph g: pure forces by least squares, then the internal wrenches again
 // with every contact but the first known.
 FORCESIM_TICK_STEP void SolveSeveralContacts(const EogModel& model, const EogMeasurements& m, int g, int node,
-                                             const Eigen::Vector3d& point_in_node, const Wrench& at_point,
+                                             const Eigen::Vector3d& point_in_node, const spatial::Wrench& at_point,
                                              bool& poses_ready, EogData& data, SubgraphEstimate& out) {
   const auto& contacts = data.contacts_of_subgraph[g];
   if (!poses_ready) ComputeNodePoses(model, data);
@@ -123,7 +124,7 @@ FORCESIM_TICK_STEP void SolveSeveralContacts(const EogModel& model, const EogMea
     const Eigen::Vector3d force_in_node = f.X_node_link.linear() * c.force_in_link;
     const Eigen::Vector3d point = f.X_node_link * c.point_in_link;
     data.known_wrench_on_node[f.node] =
-        data.known_wrench_on_node[f.node] + Wrench{force_in_node, point.cross(force_in_node)};
+        data.known_wrench_on_node[f.node] + spatial::Wrench{force_in_node, point.cross(force_in_node)};
   }
   SolveSubgraph(model, node, data);
   MarkUndeterminedEdges(model, m, contacts, node, data);
@@ -155,10 +156,10 @@ FORCESIM_TICK_STEP void EstimateSubgraph(const EogModel& model, const EogMeasure
     out.link = sub.default_link_index;
     out.point_in_link = sub.default_point_in_link;
   }
-  const Wrench at_origin = SolveSubgraph(model, node, data);
-  const Wrench at_point = ShiftWrench(at_origin, Eigen::Vector3d::Zero(), point_in_node);
+  const spatial::Wrench at_origin = SolveSubgraph(model, node, data);
+  const spatial::Wrench at_point = spatial::ShiftWrench(at_origin, Eigen::Vector3d::Zero(), point_in_node);
   const Eigen::Matrix3d R_node_link = model.link_frames()[out.link].X_node_link.linear();
-  out.wrench_at_point_in_link = ExpressIn(R_node_link, at_point);
+  out.wrench_at_point_in_link = spatial::ExpressIn(R_node_link, at_point);
   if (contacts.size() >= 2) {
     SolveSeveralContacts(model, m, g, node, point_in_node, at_point, poses_ready, data, out);
   } else if (contacts.size() == 1) {

@@ -20,6 +20,6 @@ void ComputeWrenches(const EogModel& model, const EogMeasurements& measurements,
 // One post-order visit of the sub-graph of `unknown_node`, rooted there: fills
 // data.wrench_from_rerooted_parent and data.edge_wrench_parent_on_child for the sub-graph's
 // edges and returns the unknown wrench on that node (node frame, about its origin).
-Wrench SolveSubgraph(const EogModel& model, int unknown_node, EogData& data);
+spatial::Wrench SolveSubgraph(const EogModel& model, int unknown_node, EogData& data);
 
 }  // namespace forcesim::estimator

@@ -1,9 +1,9 @@
 # The robot's measurements as the robot's software receives them: one frame per tick (header-only,
 # no MuJoCo), what the simulator produces and the controllers read.
-add_library(forcesim_sensor_frame INTERFACE)
-add_library(forcesim::sensor_frame ALIAS forcesim_sensor_frame)
-forcesim_export(forcesim_sensor_frame sensor_frame)
-target_link_libraries(forcesim_sensor_frame INTERFACE forcesim::spatial Eigen3::Eigen)
+add_library(forcesim_sensors INTERFACE)
+add_library(forcesim::sensors ALIAS forcesim_sensors)
+forcesim_export(forcesim_sensors sensors)
+target_link_libraries(forcesim_sensors INTERFACE forcesim::spatial Eigen3::Eigen)
 
 # The actuation's parameters and algebra without MuJoCo (transmissions, motor electrics): the
 # plant is built from them here and the controllers' nominal models in controllers/.
@@ -26,6 +26,6 @@ add_library(forcesim_sim
 )
 add_library(forcesim::sim ALIAS forcesim_sim)
 forcesim_export(forcesim_sim sim)
-target_link_libraries(forcesim_sim PUBLIC forcesim::mujoco forcesim::sensor_frame forcesim::actuation Eigen3::Eigen)
+target_link_libraries(forcesim_sim PUBLIC forcesim::mujoco forcesim::sensors forcesim::actuation Eigen3::Eigen)
 
 add_subdirectory(render)

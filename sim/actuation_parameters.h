@@ -19,7 +19,7 @@
 #include <utility>
 #include <vector>
 
-namespace forcesim::sim {
+namespace forcesim::actuation {
 
 // One brushless motor and its power stage (thesis eq. 5.1-5.3, Table 5.1).
 struct BrushlessMotorParameters {
@@ -70,4 +70,4 @@ struct ActuationParameters {
   }
 };
 
-}  // namespace forcesim::sim
+}  // namespace forcesim::actuation

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace forcesim::sim {
+namespace forcesim::actuation {
 
 double MotorVoltageFromDuty(const BrushlessMotorParameters& motor, double duty) {
   const double clamped_duty = std::clamp(duty, -motor.duty_full_scale, motor.duty_full_scale);
@@ -22,4 +22,4 @@ MotorCurrentStep StepMotorCurrent(const BrushlessMotorParameters& motor, double 
   return {steady + (current - steady) * decay, mean};
 }
 
-}  // namespace forcesim::sim
+}  // namespace forcesim::actuation

@@ -9,7 +9,7 @@
 
 #include "sim/actuation_parameters.h"
 
-namespace forcesim::sim {
+namespace forcesim::actuation {
 
 // The voltage the bridge applies for a duty command: duty clamped to +-duty_full_scale, divided
 // by h, clamped to +-supply_voltage [V].
@@ -25,4 +25,4 @@ struct MotorCurrentStep {
 MotorCurrentStep StepMotorCurrent(const BrushlessMotorParameters& motor, double voltage, double shaft_speed,
                                   double current, double dt);
 
-}  // namespace forcesim::sim
+}  // namespace forcesim::actuation

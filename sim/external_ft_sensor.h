@@ -27,9 +27,9 @@ class ExternalForceTorqueSensor {
   ExternalForceTorqueSensor(const ExternalForceTorqueSensorSettings& settings, const RobotLayout& layout);
   void Reset();
   // Whether anything acts on the link at this instant, and the reading (zero plus noise when not).
-  bool Read(const TruthFrame& truth, Wrench& wrench_at_point_in_link);
+  bool Read(const TruthFrame& truth, spatial::Wrench& wrench_at_point_in_link);
   // The same without the noise (for grading).
-  Wrench TrueWrench(const TruthFrame& truth) const;
+  spatial::Wrench TrueWrench(const TruthFrame& truth) const;
   int link() const { return link_; }
   const ExternalForceTorqueSensorSettings& settings() const { return settings_; }
 

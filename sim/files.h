@@ -7,7 +7,7 @@
 #include <string>
 #include <system_error>
 
-namespace forcesim {
+namespace forcesim::sim {
 
 inline bool IsRegularFile(const std::filesystem::path& path) {
   std::error_code ec;
@@ -19,4 +19,4 @@ inline bool IsDirectory(const std::filesystem::path& path) {
   return std::filesystem::is_directory(path, ec) && !ec;
 }
 
-}  // namespace forcesim
+}  // namespace forcesim::sim

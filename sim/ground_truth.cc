@@ -11,15 +11,16 @@ void SizeTruthFrame(const mjModel* m, const RobotLayout& layout, TruthFrame& tru
   // one entry per robot side of a contact: two for a self-contact
   truth.contacts.reserve(2 * (m->nconmax > 0 ? m->nconmax : 1000));
   truth.external.assign(layout.num_links(), ExternalWrenchTruth{});
-  truth.joint_wrench_parent_on_child_at_joint_in_child.assign(n, Wrench{});
-  truth.ft.assign(layout.ft.size(), Wrench{});
+  truth.joint_wrench_parent_on_child_at_joint_in_child.assign(n, spatial::Wrench{});
+  truth.ft.assign(layout.ft.size(), spatial::Wrench{});
   truth.link_position_world.assign(layout.num_links(), Eigen::Vector3d::Zero());
   truth.link_rotation_world.assign(layout.num_links(), Eigen::Matrix3d::Identity());
 }
 
-Wrench ComBasedToWrenchAt(const mjModel* m, const mjData* d, int b, const mjtNum* com_based, const Eigen::Vector3d& p) {
+spatial::Wrench ComBasedToWrenchAt(const mjModel* m, const mjData* d, int b, const mjtNum* com_based,
+                                   const Eigen::Vector3d& p) {
   const Eigen::Vector3d c = Vec3(d->subtree_com + 3 * m->body_rootid[b]);
-  return ShiftWrench({Vec3(com_based + 3), Vec3(com_based)}, c, p);
+  return spatial::ShiftWrench({Vec3(com_based + 3), Vec3(com_based)}, c, p);
 }
 
 namespace {
@@ -117,17 +118,18 @@ void ExtractInternalWrenches(const mjModel* m, const mjData* d, const RobotLayou
     const int b = layout.joint_body[k];
     const int j = layout.joint_id[k];
     const Eigen::Vector3d anchor = Vec3(d->xanchor + 3 * j);
-    const Wrench w_world = ComBasedToWrenchAt(m, d, b, d->cfrc_int + 6 * b, anchor);
-    truth.joint_wrench_parent_on_child_at_joint_in_child[k] = ExpressIn(BodyRotation(d, b), w_world);
+    const spatial::Wrench w_world = ComBasedToWrenchAt(m, d, b, d->cfrc_int + 6 * b, anchor);
+    truth.joint_wrench_parent_on_child_at_joint_in_child[k] = spatial::ExpressIn(BodyRotation(d, b), w_world);
     truth.joint_torque(k) = Vec3(d->xaxis + 3 * j).dot(w_world.torque);
   }
   for (size_t i = 0; i < layout.ft.size(); ++i) {
     const ForceTorqueSensorLayout& ft = layout.ft[i];
     const Eigen::Vector3d site = Vec3(d->site_xpos + 3 * ft.site);
-    const Wrench parent_on_child_at_site_in_world = ComBasedToWrenchAt(m, d, ft.body, d->cfrc_int + 6 * ft.body, site);
-    const Wrench parent_on_child_in_site =
-        ExpressIn(Mat3(d->site_xmat + 9 * ft.site), parent_on_child_at_site_in_world);
-    truth.ft[i] = FtReadingFromParentOnChild(parent_on_child_in_site, ft.direction);
+    const spatial::Wrench parent_on_child_at_site_in_world =
+        ComBasedToWrenchAt(m, d, ft.body, d->cfrc_int + 6 * ft.body, site);
+    const spatial::Wrench parent_on_child_in_site =
+        spatial::ExpressIn(Mat3(d->site_xmat + 9 * ft.site), parent_on_child_at_site_in_world);
+    truth.ft[i] = spatial::FtReadingFromParentOnChild(parent_on_child_in_site, ft.direction);
   }
 }
 

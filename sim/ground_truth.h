@@ -22,6 +22,7 @@ void ExtractGroundTruth(const mjModel* m, const mjData* d, const RobotLayout& la
 
 // Wrench on body b's subtree from a MuJoCo com-based 6-vector ([torque, force] about the
 // subtree centre of mass of b's tree, world orientation), with the torque about point p.
-Wrench ComBasedToWrenchAt(const mjModel* m, const mjData* d, int b, const mjtNum* com_based, const Eigen::Vector3d& p);
+spatial::Wrench ComBasedToWrenchAt(const mjModel* m, const mjData* d, int b, const mjtNum* com_based,
+                                   const Eigen::Vector3d& p);
 
 }  // namespace forcesim::sim

@@ -7,10 +7,10 @@
 
 namespace forcesim::sim {
 
-MotorPlant::MotorPlant(mjModel* m, const RobotLayout& layout, const ActuationParameters& parameters)
+MotorPlant::MotorPlant(mjModel* m, const RobotLayout& layout, const actuation::ActuationParameters& parameters)
     : transmission_([&] {
         try {
-          return Transmission(parameters, layout.joint_names);
+          return actuation::Transmission(parameters, layout.joint_names);
         } catch (const std::invalid_argument& e) {
           throw SimError(layout.scene_file + ": motors: " + e.what());
         }
@@ -133,11 +133,12 @@ void MotorPlant::Actuate(mjData* d, const mjtNum* qpos, const mjtNum* qvel, doub
   transmission_.MotorAnglesFromJointAngles(q_, shaft_angle_);
   transmission_.MotorAnglesFromJointAngles(dq_, shaft_speed_);
   for (int k = 0; k < num_motors(); ++k) {
-    const BrushlessMotorParameters& motor = motors_[k];
-    voltage_(k) = MotorVoltageFromDuty(motor, duty_(k));
+    const actuation::BrushlessMotorParameters& motor = motors_[k];
+    voltage_(k) = actuation::MotorVoltageFromDuty(motor, duty_(k));
     back_emf_(k) = motor.back_emf_constant * shaft_speed_(k);
     // eq. 5.2 over the step, exactly; eq. 5.3
-    const MotorCurrentStep step = StepMotorCurrent(motor, voltage_(k), shaft_speed_(k), current_(k), dt);
+    const actuation::MotorCurrentStep step =
+        actuation::StepMotorCurrent(motor, voltage_(k), shaft_speed_(k), current_(k), dt);
     current_start_(k) = current_(k);
     current_mean_(k) = step.current_mean;
     current_(k) = step.current_end;

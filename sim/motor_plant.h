@@ -30,7 +30,7 @@ class MotorPlant {
   // Finds one tendon and one tendon motor per motor of `parameters` in `m`, checks that their
   // coefficients are G's, and writes the plant's friction and reflected armature into `m` (so a
   // scenario may perturb the plant's parameters). Throws SimError naming what is wrong.
-  MotorPlant(mjModel* m, const RobotLayout& layout, const ActuationParameters& parameters);
+  MotorPlant(mjModel* m, const RobotLayout& layout, const actuation::ActuationParameters& parameters);
 
   // Currents and commands to zero.
   void Reset();
@@ -46,8 +46,8 @@ class MotorPlant {
   // k_t i (eq. 5.3) on the tendon motors. Allocation-free.
   void Actuate(mjData* d, const mjtNum* qpos, const mjtNum* qvel, double dt);
 
-  const Transmission& transmission() const { return transmission_; }
-  const std::vector<BrushlessMotorParameters>& motors() const { return motors_; }  // transmission order
+  const actuation::Transmission& transmission() const { return transmission_; }
+  const std::vector<actuation::BrushlessMotorParameters>& motors() const { return motors_; }  // transmission order
   int num_motors() const { return transmission_.num_motors(); }
   const std::vector<std::string>& motor_names() const { return motor_names_; }
 
@@ -71,8 +71,8 @@ class MotorPlant {
     int address;  // into qM
     double value;
   };
-  Transmission transmission_;
-  std::vector<BrushlessMotorParameters> motors_;
+  actuation::Transmission transmission_;
+  std::vector<actuation::BrushlessMotorParameters> motors_;
   std::vector<std::string> motor_names_;
   std::vector<int> actuator_;                // MuJoCo actuator per motor
   std::vector<int> joint_qpos_, joint_dof_;  // layout joints

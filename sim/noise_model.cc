@@ -107,7 +107,7 @@ void NoiseModel::CorruptEncoders(const EncoderNoise& encoder, Eigen::VectorXd& a
   }
 }
 
-void NoiseModel::Corrupt(SensorFrame& frame) {
+void NoiseModel::Corrupt(sensors::SensorFrame& frame) {
   const ForceTorqueNoise& ft = settings_.ft;
   if (!drawn_) {  // once per run, at its first frame
     ft_force_.resize(frame.ft.size());
@@ -122,7 +122,7 @@ void NoiseModel::Corrupt(SensorFrame& frame) {
   }
   const double scale = std::ldexp(1.0, ft.bits - 1);  // full scale = 2^(bits - 1) quanta
   for (size_t s = 0; s < frame.ft.size(); ++s) {
-    Wrench& w = frame.ft[s];
+    spatial::Wrench& w = frame.ft[s];
     w.force = Perturb(w.force, ft.force) + At(ft_force_[s], frame.time);
     w.torque = Perturb(w.torque, ft.torque) + At(ft_torque_[s], frame.time);
     if (ft.bits > 0) {
@@ -144,8 +144,8 @@ void NoiseModel::Corrupt(SensorFrame& frame) {
       frame.motor_currents(i) += settings_.motor_current_sigma * normal_(generator_);
 }
 
-Wrench NoiseModel::ForceTorqueOffset(size_t index, double time) const {
-  Wrench w;
+spatial::Wrench NoiseModel::ForceTorqueOffset(size_t index, double time) const {
+  spatial::Wrench w;
   w.force = settings_.ft.force.offset;
   w.torque = settings_.ft.torque.offset;
   if (drawn_ && index < ft_force_.size()) {
@@ -155,7 +155,7 @@ Wrench NoiseModel::ForceTorqueOffset(size_t index, double time) const {
   return w;
 }
 
-void NoiseModel::CorruptImu(ImuMeasurement& out, double time) {
+void NoiseModel::CorruptImu(sensors::ImuMeasurement& out, double time) {
   const ImuNoise& imu = settings_.imu;
   const Eigen::Vector3d gyro = Perturb(out.angular_velocity, imu.angular_velocity) + At(gyro_bias_, time);
   const Eigen::Vector3d accelerometer =

@@ -88,17 +88,17 @@ class NoiseModel {
     ft_force_.resize(n);
     ft_torque_.resize(n);
   }
-  void Corrupt(SensorFrame& frame);
+  void Corrupt(sensors::SensorFrame& frame);
   const SensorNoiseSettings& settings() const { return settings_; }
   // For grading only: the offset F/T sensor `index` (RobotLayout::ft order) reads at `time`, the
   // constant one plus this run's start-up offset and drift (those only once the first frame
   // has drawn them).
-  Wrench ForceTorqueOffset(size_t index, double time) const;
+  spatial::Wrench ForceTorqueOffset(size_t index, double time) const;
 
  private:
   Eigen::Vector3d Perturb(const Eigen::Vector3d& v, const VectorChannelNoise& noise);
   void CorruptEncoders(const EncoderNoise& encoder, Eigen::VectorXd& angles);
-  void CorruptImu(ImuMeasurement& imu, double time);
+  void CorruptImu(sensors::ImuMeasurement& imu, double time);
   // The per-sensor start-up offsets and drift rates of this run (drawn at the first frame).
   struct RandomOffsets {
     Eigen::Vector3d offset = Eigen::Vector3d::Zero(), drift_rate = Eigen::Vector3d::Zero();

@@ -160,7 +160,7 @@ void FindForceTorqueSensors(const mjModel* m, const Fail& fail, RobotLayout& lay
            "\"> (child_to_parent or parent_to_child)");
     std::string direction(m->text_data + m->text_adr[text], m->text_size[text]);
     direction = direction.c_str();  // drop the terminating zero MuJoCo may count
-    if (!ParseFtMeasureDirection(direction, ft.direction))
+    if (!spatial::ParseFtMeasureDirection(direction, ft.direction))
       fail("<text name=\"ft_measure_direction:" + ft.name + "\">: expected child_to_parent or parent_to_child, got '" +
            direction + "'");
     if (layout.body_to_link[ft.body] < 0) fail("F/T sensor '" + ft.name + "': its site is not on the robot");

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/spatial.h"
+#include "estimator/spatial.h"
 
 namespace forcesim::sim {
 
@@ -41,7 +41,7 @@ struct ForceTorqueSensorLayout {
   int torque_adr = -1;
   // MuJoCo's force/torque sensors report the wrench of the parent on the child; the reading is
   // converted to this direction by FtReadingFromParentOnChild.
-  FtMeasureDirection direction = FtMeasureDirection::kChildToParent;
+  spatial::FtMeasureDirection direction = spatial::FtMeasureDirection::kChildToParent;
 };
 
 struct ImuLayout {

@@ -6,9 +6,9 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "sim/spatial.h"
+#include "estimator/spatial.h"
 
-namespace forcesim::sim {
+namespace forcesim::sensors {
 
 // One tactile-skin report: where a link is touched, never how hard.
 struct SkinContact {
@@ -31,7 +31,7 @@ struct SensorFrame {
   // One per F/T sensor, RobotLayout::ft order, in the sensor's own convention as its URDF
   // declares it (iCub: child_to_parent, i.e. the wrench the distal part exerts on the
   // proximal part), expressed in the sensor frame, torque about the sensor origin.
-  std::vector<Wrench> ft;
+  std::vector<spatial::Wrench> ft;
   ImuMeasurement imu;
   Eigen::VectorXd joint_positions;  // encoders [rad], RobotLayout::joint_names order
   std::vector<SkinContact> skin;    // one entry per link in contact (capacity reserved once)
@@ -41,4 +41,4 @@ struct SensorFrame {
   Eigen::VectorXd motor_currents;
 };
 
-}  // namespace forcesim::sim
+}  // namespace forcesim::sensors

@@ -4,19 +4,21 @@
 
 namespace forcesim::sim {
 
-void SizeSensorFrame(const RobotLayout& layout, SensorFrame& frame) {
-  frame.ft.assign(layout.ft.size(), Wrench{});
+void SizeSensorFrame(const RobotLayout& layout, sensors::SensorFrame& frame) {
+  frame.ft.assign(layout.ft.size(), spatial::Wrench{});
   frame.joint_positions = Eigen::VectorXd::Zero(layout.num_joints());
   frame.skin.clear();
   frame.skin.reserve(layout.num_links());
 }
 
-void ReadIdealSensors(const mjData* d, const RobotLayout& layout, const mjtNum* qpos_at_t, SensorFrame& frame) {
+void ReadIdealSensors(const mjData* d, const RobotLayout& layout, const mjtNum* qpos_at_t,
+                      sensors::SensorFrame& frame) {
   // F/T: MuJoCo gives the wrench of the parent on the child's subtree in the site frame.
   for (size_t i = 0; i < layout.ft.size(); ++i) {
     const ForceTorqueSensorLayout& ft = layout.ft[i];
-    const Wrench parent_on_child_in_site{Vec3(d->sensordata + ft.force_adr), Vec3(d->sensordata + ft.torque_adr)};
-    frame.ft[i] = FtReadingFromParentOnChild(parent_on_child_in_site, ft.direction);
+    const spatial::Wrench parent_on_child_in_site{Vec3(d->sensordata + ft.force_adr),
+                                                  Vec3(d->sensordata + ft.torque_adr)};
+    frame.ft[i] = spatial::FtReadingFromParentOnChild(parent_on_child_in_site, ft.direction);
   }
 
   // IMU: gyro and accelerometer are in the site frame; frameangacc is in the world frame.
@@ -31,12 +33,12 @@ void ReadIdealSensors(const mjData* d, const RobotLayout& layout, const mjtNum* 
 }
 
 void ReadTactileSkin(const mjModel* m, const mjData* d, const RobotLayout& layout,
-                     const std::vector<ResolvedPush>& active_pushes, std::vector<SkinContact>& skin) {
+                     const std::vector<ResolvedPush>& active_pushes, std::vector<sensors::SkinContact>& skin) {
   skin.clear();
   auto add_point = [&](int link, const Eigen::Vector3d& point_world) {
     const int b = layout.link_body[link];
     const Eigen::Vector3d p_in_link = BodyRotation(d, b).transpose() * (point_world - BodyPosition(d, b));
-    for (SkinContact& s : skin) {
+    for (sensors::SkinContact& s : skin) {
       if (s.link != link) continue;
       // running mean of the patch points
       s.centroid_in_link += (p_in_link - s.centroid_in_link) / (s.num_points + 1);

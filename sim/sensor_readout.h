@@ -15,13 +15,13 @@ namespace forcesim::sim {
 // Fills frame.ft, frame.imu and frame.joint_positions (from qpos_at_t, the state the
 // sensors describe). frame.skin is left to ReadTactileSkin. Allocation-free when frame
 // was sized by SizeSensorFrame.
-void ReadIdealSensors(const mjData* d, const RobotLayout& layout, const mjtNum* qpos_at_t, SensorFrame& frame);
+void ReadIdealSensors(const mjData* d, const RobotLayout& layout, const mjtNum* qpos_at_t, sensors::SensorFrame& frame);
 
 // The skin: for each robot link touched (contacts with anything, and pushes marked as
 // sensed), the centroid of its contact points in the link frame and their number.
 void ReadTactileSkin(const mjModel* m, const mjData* d, const RobotLayout& layout,
-                     const std::vector<ResolvedPush>& active_pushes, std::vector<SkinContact>& skin);
+                     const std::vector<ResolvedPush>& active_pushes, std::vector<sensors::SkinContact>& skin);
 
-void SizeSensorFrame(const RobotLayout& layout, SensorFrame& frame);
+void SizeSensorFrame(const RobotLayout& layout, sensors::SensorFrame& frame);
 
 }  // namespace forcesim::sim

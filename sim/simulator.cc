@@ -79,7 +79,7 @@ Simulator::Simulator(const std::string& scene_file, const SensorNoiseSettings& n
   Reset();
 }
 
-void Simulator::UseMotors(const ActuationParameters& plant) {
+void Simulator::UseMotors(const actuation::ActuationParameters& plant) {
   motors_ = std::make_unique<MotorPlant>(model_.get(), layout_, plant);
   // the constraint weights follow the plant's armature (mj_setConst recomputes *_invweight0)
   mj_setConst(model_.get(), data_.get());

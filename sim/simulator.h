@@ -37,7 +37,7 @@ class Simulator {
   // motors are slack: no friction, no electrics; the hinges keep their reflected armature).
   // UseMotors() puts the brushless motors and their transmissions in the loop (motor_plant.h)
   // with `plant` as the plant's own parameters; from then on the command is a duty per motor.
-  void UseMotors(const ActuationParameters& plant);
+  void UseMotors(const actuation::ActuationParameters& plant);
   bool has_motors() const { return motors_ != nullptr; }
   const MotorPlant& motors() const { return *motors_; }  // only with has_motors()
 
@@ -58,7 +58,7 @@ class Simulator {
   // acceleration that moves the state: dq(t + h) = dq(t) + h ddq(t).
   void Tick();
 
-  const SensorFrame& sensors() const { return sensors_; }
+  const sensors::SensorFrame& sensors() const { return sensors_; }
   const TruthFrame& truth() const { return truth_; }
   double time() const { return data_->time; }  // t of the next tick
   double timestep() const { return model_->opt.timestep; }
@@ -98,7 +98,7 @@ class Simulator {
   std::vector<mjtNum> qpos_at_t_, qvel_at_t_;
   std::vector<mjtNum> explicit_joint_damping_;  // [N m s/rad] per dof, applied in Tick()
   std::vector<int> warning_counts_;
-  SensorFrame sensors_;
+  sensors::SensorFrame sensors_;
   TruthFrame truth_;
   Eigen::VectorXd home_joint_positions_;
   std::unique_ptr<MotorPlant> motors_;

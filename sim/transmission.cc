@@ -5,7 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
-namespace forcesim::sim {
+namespace forcesim::actuation {
 
 Transmission::Transmission(const ActuationParameters& parameters, const std::vector<std::string>& joint_names)
     : num_joints_(static_cast<int>(joint_names.size())) {
@@ -95,4 +95,4 @@ Eigen::MatrixXd Transmission::ReflectedDiagonal(const Eigen::VectorXd& per_motor
   return G_.transpose() * per_motor.asDiagonal() * G_;
 }
 
-}  // namespace forcesim::sim
+}  // namespace forcesim::actuation

@@ -15,7 +15,7 @@
 
 #include "sim/actuation_parameters.h"
 
-namespace forcesim::sim {
+namespace forcesim::actuation {
 
 class Transmission {
  public:
@@ -57,4 +57,4 @@ class Transmission {
   Eigen::MatrixXd G_;
 };
 
-}  // namespace forcesim::sim
+}  // namespace forcesim::actuation

@@ -23,8 +23,8 @@
 #include <Eigen/Geometry>
 #include <vector>
 
+#include "estimator/spatial.h"
 #include "sim/sensor_frame.h"
-#include "sim/spatial.h"
 
 namespace forcesim::sim {
 
@@ -40,8 +40,8 @@ struct ExternalWrenchTruth {
   bool active = false;  // the link has contacts or pushes this instant
   Eigen::Vector3d point_world = Eigen::Vector3d::Zero();
   Eigen::Vector3d point_in_link = Eigen::Vector3d::Zero();
-  Wrench wrench_at_point_in_world;  // on the link, torque about point_world
-  int num_points = 0;               // contact and push points that make it up
+  spatial::Wrench wrench_at_point_in_world;  // on the link, torque about point_world
+  int num_points = 0;                        // contact and push points that make it up
 };
 
 // The motors' exact state over the step that starts at this instant, per motor in the plant's
@@ -68,12 +68,12 @@ struct TruthFrame {
   Eigen::Quaterniond base_orientation_world = Eigen::Quaterniond::Identity();
   Eigen::Vector3d base_linear_velocity_world = Eigen::Vector3d::Zero();
   Eigen::Vector3d base_angular_velocity_world = Eigen::Vector3d::Zero();
-  ImuMeasurement imu;                                                  // exact IMU kinematics in the IMU frame
-  std::vector<ContactTruth> contacts;                                  // every contact that touches the robot
-  std::vector<ExternalWrenchTruth> external;                           // one per link (RobotLayout::link_names)
-  std::vector<Wrench> joint_wrench_parent_on_child_at_joint_in_child;  // one per joint
-  std::vector<Wrench> ft;        // one per F/T sensor, noise-free, sensor convention
-  Eigen::VectorXd joint_torque;  // [N m], transmitted torque per joint
+  sensors::ImuMeasurement imu;                // exact IMU kinematics in the IMU frame
+  std::vector<ContactTruth> contacts;         // every contact that touches the robot
+  std::vector<ExternalWrenchTruth> external;  // one per link (RobotLayout::link_names)
+  std::vector<spatial::Wrench> joint_wrench_parent_on_child_at_joint_in_child;  // one per joint
+  std::vector<spatial::Wrench> ft;  // one per F/T sensor, noise-free, sensor convention
+  Eigen::VectorXd joint_torque;     // [N m], transmitted torque per joint
   // Pose of every link frame in W (RobotLayout::link_names order): for drawing and for
   // expressing the true external wrenches in link frames.
   std::vector<Eigen::Vector3d> link_position_world;

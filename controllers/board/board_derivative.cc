@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
-namespace forcesim::controllers {
+namespace forcesim::board {
 
 BoardDerivative::BoardDerivative(const Eigen::VectorXi& samples, double period) : samples_(samples), period_(period) {
   if (samples.size() == 0 || samples.minCoeff() < 1)
@@ -36,4 +36,4 @@ const Eigen::VectorXd& BoardDerivative::Update(const Eigen::VectorXd& q, const s
   return Update(selected_);
 }
 
-}  // namespace forcesim::controllers
+}  // namespace forcesim::board

@@ -6,7 +6,7 @@
 #include <Eigen/Core>
 #include <vector>
 
-namespace forcesim::controllers {
+namespace forcesim::board {
 
 class BoardDerivative {
  public:
@@ -28,4 +28,4 @@ class BoardDerivative {
   Eigen::VectorXd velocity_, selected_;
 };
 
-}  // namespace forcesim::controllers
+}  // namespace forcesim::board

@@ -13,21 +13,21 @@
 #include "sim/actuation_parameters.h"
 #include "sim/transmission.h"
 
-namespace forcesim::controllers {
+namespace forcesim::board {
 
 class JointTorqueToDuty {
  public:
   // joint_names: the robot's joint order. Throws std::invalid_argument as sim::Transmission.
-  JointTorqueToDuty(const sim::ActuationParameters& nominal, const std::vector<std::string>& joint_names);
+  JointTorqueToDuty(const actuation::ActuationParameters& nominal, const std::vector<std::string>& joint_names);
 
   // duty per motor (Transmission motor order) for joint torques tau_j [N m]. Allocation-free.
   void Convert(const Eigen::VectorXd& tau_j, Eigen::VectorXd& duty) const;
   int num_motors() const { return transmission_.num_motors(); }
 
  private:
-  sim::Transmission transmission_;
+  actuation::Transmission transmission_;
   Eigen::VectorXd duty_per_shaft_torque_;  // h R / k_t per motor
   mutable Eigen::VectorXd tau_m_;
 };
 
-}  // namespace forcesim::controllers
+}  // namespace forcesim::board

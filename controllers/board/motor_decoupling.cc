@@ -4,11 +4,11 @@
 #include <cmath>
 #include <stdexcept>
 
-namespace forcesim::controllers {
+namespace forcesim::board {
 
-MotorDecoupling::MotorDecoupling(const sim::ActuationParameters& nominal, const std::vector<std::string>& joint_names,
-                                 const DecouplingOptions& options, const RobotDescription* nominal_urdf,
-                                 double sample_time)
+MotorDecoupling::MotorDecoupling(const actuation::ActuationParameters& nominal,
+                                 const std::vector<std::string>& joint_names, const DecouplingOptions& options,
+                                 const estimator::RobotDescription* nominal_urdf, double sample_time)
     : transmission_(nominal, joint_names), options_(options) {
   if (!(sample_time > 0)) throw std::invalid_argument("MotorDecoupling: expected a positive sample time");
   if (!(options.command_filter_cutoff >= 0) || !(options.coulomb_compensation >= 0) || !(options.coulomb_speed > 0))
@@ -55,7 +55,7 @@ void MotorDecoupling::Compute(const Eigen::VectorXd& y, const Eigen::VectorXd& q
   transmission_.MotorAnglesFromJointAngles(y, motor_acceleration_);          // theta_m'' = G y (eq. 5.23)
   if (duty.size() != motor_torque_.size()) duty.resize(motor_torque_.size());
   for (size_t k = 0; k < motors_.size(); ++k) {
-    const sim::BrushlessMotorParameters& m = motors_[k];
+    const actuation::BrushlessMotorParameters& m = motors_[k];
     double commanded = m.rotor_inertia * motor_acceleration_(k) + motor_torque_(k);  // from y and the load
     if (options_.command_filter_cutoff > 0) {
       filtered_torque_(k) =
@@ -79,4 +79,4 @@ void MotorDecoupling::Compute(const Eigen::VectorXd& y, const Eigen::VectorXd& q
   filter_started_ = true;
 }
 
-}  // namespace forcesim::controllers
+}  // namespace forcesim::board

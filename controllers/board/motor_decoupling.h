@@ -34,7 +34,7 @@
 #include "sim/actuation_parameters.h"
 #include "sim/transmission.h"
 
-namespace forcesim::controllers {
+namespace forcesim::board {
 
 struct DecouplingOptions {
   double back_emf_compensation = 1.0;  // c
@@ -56,8 +56,8 @@ class MotorDecoupling {
   // model, needed only with reflected_link_inertia (may be null otherwise). Throws
   // std::invalid_argument for a bad transmission or a joint the URDF lacks.
   // sample_time: the period of Compute() calls (the filter's step).
-  MotorDecoupling(const sim::ActuationParameters& nominal, const std::vector<std::string>& joint_names,
-                  const DecouplingOptions& options, const RobotDescription* nominal_urdf = nullptr,
+  MotorDecoupling(const actuation::ActuationParameters& nominal, const std::vector<std::string>& joint_names,
+                  const DecouplingOptions& options, const estimator::RobotDescription* nominal_urdf = nullptr,
                   double sample_time = 1e-3);
   // Forgets the command filter's state.
   void Reset() { filter_started_ = false; }
@@ -68,13 +68,13 @@ class MotorDecoupling {
   void Compute(const Eigen::VectorXd& y, const Eigen::VectorXd& q, const Eigen::VectorXd& shaft_speed,
                const Eigen::VectorXd& tau_j, Eigen::VectorXd& duty);
 
-  const sim::Transmission& transmission() const { return transmission_; }
+  const actuation::Transmission& transmission() const { return transmission_; }
   const DecouplingOptions& options() const { return options_; }
 
  private:
-  sim::Transmission transmission_;
+  actuation::Transmission transmission_;
   DecouplingOptions options_;
-  std::vector<sim::BrushlessMotorParameters> motors_;  // transmission order
+  std::vector<actuation::BrushlessMotorParameters> motors_;  // transmission order
   std::unique_ptr<estimator::JointSpaceInertia> link_inertia_;
   std::vector<int> urdf_joint_of_joint_;
   Eigen::VectorXd q_urdf_, y_urdf_, joint_torque_, motor_torque_, motor_acceleration_, filtered_torque_;
@@ -83,4 +83,4 @@ class MotorDecoupling {
   Eigen::MatrixXd M_;
 };
 
-}  // namespace forcesim::controllers
+}  // namespace forcesim::board

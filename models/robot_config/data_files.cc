@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <system_error>
 
-namespace forcesim {
+namespace forcesim::robot {
 namespace {
 
 namespace fs = std::filesystem;
@@ -71,4 +71,4 @@ std::string ShippedScenariosDirectory() {
   return dir;
 }
 
-}  // namespace forcesim
+}  // namespace forcesim::robot

@@ -11,7 +11,7 @@
 
 #include <string>
 
-namespace forcesim {
+namespace forcesim::robot {
 
 // The data folder, holding models/ and scenarios/.
 const std::string& DataDirectory();
@@ -20,4 +20,4 @@ std::string ModelsDirectory();
 // DataDirectory()/scenarios: the shipped scenarios and sweeps.
 std::string ShippedScenariosDirectory();
 
-}  // namespace forcesim
+}  // namespace forcesim::robot

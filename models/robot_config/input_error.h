@@ -4,7 +4,7 @@
 
 #include <stdexcept>
 
-namespace forcesim {
+namespace forcesim::robot {
 
 // A malformed or inconsistent input file; what() is "<file>: <field>: <expectation>".
 class InputError : public std::runtime_error {
@@ -12,4 +12,4 @@ class InputError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-}  // namespace forcesim
+}  // namespace forcesim::robot

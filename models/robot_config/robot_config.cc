@@ -49,7 +49,7 @@ Eigen::MatrixXd Matrix(Fields& f, const std::string& key, int n) {
   return m;
 }
 
-using MotorTypes = std::map<std::string, sim::BrushlessMotorParameters>;
+using MotorTypes = std::map<std::string, actuation::BrushlessMotorParameters>;
 
 // Motor types: named parameter sets, each with its source.
 MotorTypes ReadMotorTypes(Fields& f, const std::string& path) {
@@ -57,7 +57,7 @@ MotorTypes ReadMotorTypes(Fields& f, const std::string& path) {
   if (!types || !types.IsMap()) f.Fail("motor_types", "expected a map: motor type -> parameters");
   MotorTypes type_of;
   for (const auto& kv : types) {
-    sim::BrushlessMotorParameters m;
+    actuation::BrushlessMotorParameters m;
     m.name = kv.first.as<std::string>();
     Fields p(kv.second, path, "motor_types." + m.name);
     m.resistance = p.Positive("resistance");
@@ -79,22 +79,22 @@ MotorTypes ReadMotorTypes(Fields& f, const std::string& path) {
 
 // A motor named `name` with the parameters of `type`.
 void AddMotorOfType(const MotorTypes& type_of, Fields& t, const std::string& key, const std::string& type,
-                    const std::string& name, sim::ActuationParameters& actuation) {
+                    const std::string& name, actuation::ActuationParameters& actuation) {
   const auto it = type_of.find(type);
   if (it == type_of.end()) t.Fail(key, "motor type '" + type + "' has no parameters in motor_types");
-  sim::BrushlessMotorParameters m = it->second;
+  actuation::BrushlessMotorParameters m = it->second;
   m.name = name;
   actuation.motors.push_back(m);
 }
 
 // Coupled transmissions: joints, one motor type per motor, M2J, gear ratios.
 void ReadCoupledTransmissions(Fields& f, const std::string& path, const MotorTypes& type_of,
-                              sim::ActuationParameters& actuation) {
+                              actuation::ActuationParameters& actuation) {
   const YAML::Node coupled = f.Node("transmissions");
   if (coupled && !coupled.IsSequence()) f.Fail("transmissions", "expected a list of transmissions");
   for (size_t i = 0; coupled && i < coupled.size(); ++i) {
     Fields t(coupled[i], path, "transmissions[" + std::to_string(i) + "]");
-    sim::TransmissionParameters tr;
+    actuation::TransmissionParameters tr;
     tr.name = t.String("name");
     tr.joints = t.StringList("joints");
     const int n = static_cast<int>(tr.joints.size());
@@ -123,7 +123,7 @@ void ReadCoupledTransmissions(Fields& f, const std::string& path, const MotorTyp
 
 // One motor per joint: a list of {joints, motor_type, gear_ratio, source}.
 void ReadSingleJointTransmissions(Fields& f, const std::string& path, const MotorTypes& type_of,
-                                  sim::ActuationParameters& actuation) {
+                                  actuation::ActuationParameters& actuation) {
   const YAML::Node single = f.Node("single_joint_transmissions");
   if (single && !single.IsSequence())
     f.Fail("single_joint_transmissions", "expected a list of {joints, motor_type, gear_ratio, source}");
@@ -135,7 +135,7 @@ void ReadSingleJointTransmissions(Fields& f, const std::string& path, const Moto
     const std::string source = t.String("source");
     t.RejectUnknown();
     for (const std::string& joint : joints) {
-      sim::TransmissionParameters tr;
+      actuation::TransmissionParameters tr;
       tr.name = joint;
       tr.joints = {joint};
       tr.motors = {joint + "_motor"};
@@ -148,18 +148,18 @@ void ReadSingleJointTransmissions(Fields& f, const std::string& path, const Moto
   }
 }
 
-void ReadActuation(Fields& f, const std::string& path, const RobotDescription& description,
-                   sim::ActuationParameters& actuation) {
+void ReadActuation(Fields& f, const std::string& path, const estimator::RobotDescription& description,
+                   actuation::ActuationParameters& actuation) {
   const MotorTypes type_of = ReadMotorTypes(f, path);
   ReadCoupledTransmissions(f, path, type_of, actuation);
   ReadSingleJointTransmissions(f, path, type_of, actuation);
   // The whole map must be valid on the URDF's joints: invertible couplings, each joint and
   // motor in one transmission.
   std::vector<std::string> joints;
-  for (const JointDescription& j : description.joints)
+  for (const estimator::JointDescription& j : description.joints)
     if (j.movable()) joints.push_back(j.name);
   try {
-    sim::Transmission check(actuation, joints);
+    actuation::Transmission check(actuation, joints);
   } catch (const std::invalid_argument& e) {
     f.Fail("transmissions", e.what());
   }
@@ -180,12 +180,13 @@ YAML::Node ReadRobotYaml(const std::string& path) {
   return root;
 }
 
-void NeedLink(const RobotDescription& description, const RobotConfig& r, Fields& fields, const std::string& key,
-              const std::string& link) {
+void NeedLink(const estimator::RobotDescription& description, const RobotConfig& r, Fields& fields,
+              const std::string& key, const std::string& link) {
   if (description.FindLink(link) < 0) fields.Fail(key, "unknown link '" + link + "' in " + r.estimator_urdf);
 }
 
-void ReadFtSensorLabels(Fields& f, const std::string& path, const RobotDescription& description, RobotConfig& r) {
+void ReadFtSensorLabels(Fields& f, const std::string& path, const estimator::RobotDescription& description,
+                        RobotConfig& r) {
   const YAML::Node sensors = f.Node("ft_sensors");
   if (!sensors || !sensors.IsSequence()) f.Fail("ft_sensors", "expected a list of {sensor, limb}");
   for (size_t i = 0; i < sensors.size(); ++i) {
@@ -198,7 +199,8 @@ void ReadFtSensorLabels(Fields& f, const std::string& path, const RobotDescripti
   }
 }
 
-void ReadDefaultContacts(Fields& f, const std::string& path, const RobotDescription& description, RobotConfig& r) {
+void ReadDefaultContacts(Fields& f, const std::string& path, const estimator::RobotDescription& description,
+                         RobotConfig& r) {
   const YAML::Node contacts = f.Node("default_contacts");
   if (!contacts || !contacts.IsSequence()) f.Fail("default_contacts", "expected a list of {link, point}");
   for (size_t i = 0; i < contacts.size(); ++i) {
@@ -213,7 +215,8 @@ void ReadDefaultContacts(Fields& f, const std::string& path, const RobotDescript
 }
 
 // Every movable joint in exactly one group.
-void ReadJointGroups(Fields& f, const std::string& path, const RobotDescription& description, RobotConfig& r) {
+void ReadJointGroups(Fields& f, const std::string& path, const estimator::RobotDescription& description,
+                     RobotConfig& r) {
   const YAML::Node groups = f.Node("joint_groups");
   if (!groups || !groups.IsMap()) f.Fail("joint_groups", "expected a map: group name -> [joints]");
   Fields g(groups, path, "joint_groups");
@@ -235,7 +238,7 @@ void ReadJointGroups(Fields& f, const std::string& path, const RobotDescription&
     }
     r.joint_groups.push_back(group);
   }
-  for (const JointDescription& j : description.joints)
+  for (const estimator::JointDescription& j : description.joints)
     if (j.movable() && !group_of_joint.count(j.name))
       g.Fail("", "joint '" + j.name + "' is in no group; expected every movable joint in one");
 }
@@ -251,10 +254,10 @@ RobotConfig LoadRobotConfig(const std::string& path) {
     r.name = f.String("name");
     const fs::path urdf(f.String("estimator_urdf"));
     r.estimator_urdf = (urdf.is_absolute() ? urdf : fs::path(path).parent_path() / urdf).lexically_normal().string();
-    RobotDescription description;
+    estimator::RobotDescription description;
     try {
-      description = LoadRobotDescription(r.estimator_urdf);
-    } catch (const DescriptionError& e) {
+      description = estimator::LoadRobotDescription(r.estimator_urdf);
+    } catch (const estimator::DescriptionError& e) {
       f.Fail("estimator_urdf", e.what());
     }
     r.imu_frame = f.String("imu_frame");

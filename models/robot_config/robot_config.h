@@ -34,7 +34,7 @@ struct RobotConfig {
   std::vector<JointGroup> joint_groups;  // every movable URDF joint in exactly one
   // Motors and transmissions (every movable joint in exactly one transmission), checked by
   // building a sim::Transmission on the URDF's joints.
-  sim::ActuationParameters actuation;
+  actuation::ActuationParameters actuation;
 
   // The group of that name, or nullptr.
   const JointGroup* FindJointGroup(const std::string& group) const;

@@ -21,7 +21,7 @@
 #include "models/robot_config/input_error.h"
 #include "models/robot_config/yaml_schema.h"
 
-namespace forcesim {
+namespace forcesim::robot {
 
 // A number as the error messages print it.
 inline std::string NumberText(double v) {
@@ -262,4 +262,4 @@ class Fields {
   std::set<std::string> used_;
 };
 
-}  // namespace forcesim
+}  // namespace forcesim::robot

@@ -8,7 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
-namespace forcesim {
+namespace forcesim::robot {
 namespace {
 
 bool IsContainer(YamlType t) {
@@ -352,4 +352,4 @@ std::string JsonSchema(const YamlSchema& schema) {
   return head + object.substr(2) + "\n";
 }
 
-}  // namespace forcesim
+}  // namespace forcesim::robot

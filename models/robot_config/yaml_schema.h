@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-namespace forcesim {
+namespace forcesim::robot {
 
 enum class YamlType {
   kString,
@@ -101,4 +101,4 @@ std::string MarkdownReference(const YamlSchema& schema);
 // bounds, required fields, defaults and descriptions.
 std::string JsonSchema(const YamlSchema& schema);
 
-}  // namespace forcesim
+}  // namespace forcesim::robot

@@ -10,7 +10,7 @@ int main(int argc, char** argv) {
   CLI::App app{"Render an MJCF scene at a keyframe off-screen (OSMesa) and write a PNG."};
   std::string scene, output, keyframe = "home";
   int width = 800, height = 600;
-  forcesim::sim::CameraSettings camera;
+  forcesim::render::CameraSettings camera;
   app.add_option("scene", scene, "MJCF scene")->required()->check(CLI::ExistingFile);
   app.add_option("output", output, "PNG to write")->required();
   app.add_option("--keyframe", keyframe, "keyframe name (default: home)");
@@ -27,8 +27,8 @@ int main(int argc, char** argv) {
     if (key < 0) throw forcesim::sim::SimError(scene + ": <keyframe>: unknown key '" + keyframe + "'");
     mj_resetDataKeyframe(model.get(), data.get(), key);
     mj_forward(model.get(), data.get());
-    forcesim::sim::OffscreenRenderer renderer(model.get(), width, height, camera);
-    forcesim::sim::WritePng(output, width, height, renderer.Render(data.get()).data());
+    forcesim::render::OffscreenRenderer renderer(model.get(), width, height, camera);
+    forcesim::render::WritePng(output, width, height, renderer.Render(data.get()).data());
     std::cout << "wrote " << output << "\n";
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";

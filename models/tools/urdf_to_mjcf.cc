@@ -76,16 +76,18 @@ T Optional(const YAML::Node& node, const std::string& file, const std::string& f
 class MjcfBuilder {
  public:
   MjcfBuilder(const MjcfOptions& options, const MjcfOutputSpec& output)
-      : options_(options), output_(output), robot_(LoadRobotDescription(options.urdf, MassPropertyCheck::kSimulation)) {
+      : options_(options),
+        output_(output),
+        robot_(estimator::LoadRobotDescription(options.urdf, estimator::MassPropertyCheck::kSimulation)) {
     try {
       actuation_ = robot::LoadRobotConfig(options.robot_config).actuation;
     } catch (const std::exception& e) {
       Fail(options.options_file, "robot", e.what());
     }
-    for (const JointDescription& j : robot_.joints)
+    for (const estimator::JointDescription& j : robot_.joints)
       if (j.movable()) movable_joints_.push_back(j.name);
     try {
-      transmission_ = std::make_unique<sim::Transmission>(actuation_, movable_joints_);
+      transmission_ = std::make_unique<actuation::Transmission>(actuation_, movable_joints_);
     } catch (const std::invalid_argument& e) {
       Fail(options.options_file, "robot", e.what());
     }
@@ -124,7 +126,7 @@ class MjcfBuilder {
     custom_ = doc_.NewElement("custom");
 
     auto* root = Child(worldbody, "body");
-    const LinkDescription& root_link = robot_.links[robot_.root_link];
+    const estimator::LinkDescription& root_link = robot_.links[robot_.root_link];
     root->SetAttribute("name", root_link.name.c_str());
     root->SetAttribute("childclass", options_.model_name.c_str());
     Isometry3d X_world_root = Isometry3d::Identity();
@@ -194,7 +196,7 @@ class MjcfBuilder {
   // Principal axes are computed here (Eigen's self-adjoint solver, accurate to round-off)
   // rather than by MuJoCo's compiler from fullinertia, whose iterative solver leaves
   // relative errors of ~1e-7 that would separate the simulator from the estimator's model.
-  void WriteInertial(tinyxml2::XMLElement* body, const LinkDescription& link) {
+  void WriteInertial(tinyxml2::XMLElement* body, const estimator::LinkDescription& link) {
     if (link.mass <= 0) return;
     auto* inertial = Child(body, "inertial");
     const Vector3d& c = link.com_in_link;
@@ -211,27 +213,27 @@ class MjcfBuilder {
     inertial->SetAttribute("diaginertia", Nums({moments(0), moments(1), moments(2)}).c_str());
   }
 
-  void WriteGeoms(tinyxml2::XMLElement* body, const LinkDescription& link, const Isometry3d& X_body_link) {
-    auto write = [&](const std::vector<GeometryDescription>& geoms, const char* cls) {
+  void WriteGeoms(tinyxml2::XMLElement* body, const estimator::LinkDescription& link, const Isometry3d& X_body_link) {
+    auto write = [&](const std::vector<estimator::GeometryDescription>& geoms, const char* cls) {
       for (size_t k = 0; k < geoms.size(); ++k) {
-        const GeometryDescription& g = geoms[k];
+        const estimator::GeometryDescription& g = geoms[k];
         auto* geom = Child(body, "geom");
         geom->SetAttribute("name", (link.name + "_" + cls + "_" + std::to_string(k)).c_str());
         geom->SetAttribute("class", cls);
         SetPose(geom, X_body_link * g.X_link_geometry);
         switch (g.shape) {
-          case GeometryDescription::Shape::kBox:
+          case estimator::GeometryDescription::Shape::kBox:
             geom->SetAttribute("type", "box");
             geom->SetAttribute("size", Nums({g.box_size.x() / 2, g.box_size.y() / 2, g.box_size.z() / 2}).c_str());
             break;
-          case GeometryDescription::Shape::kSphere:
+          case estimator::GeometryDescription::Shape::kSphere:
             geom->SetAttribute("type", "sphere");
             geom->SetAttribute("size", Num(g.radius).c_str());
             break;
-          case GeometryDescription::Shape::kMesh:
+          case estimator::GeometryDescription::Shape::kMesh:
             Fail(robot_.source_file, "link '" + link.name + "' <" + cls + ">",
                  "mesh geometry is not supported by the generator; expected box, cylinder or sphere");
-          case GeometryDescription::Shape::kCylinder:
+          case estimator::GeometryDescription::Shape::kCylinder:
             geom->SetAttribute("type", "capsule");
             geom->SetAttribute("size", Nums({g.radius, g.length / 2}).c_str());
             break;
@@ -256,11 +258,11 @@ class MjcfBuilder {
 
   // Writes the contents of `link` (placed at X_body_link in the current body) and recurses.
   void EmitLink(int link_index, const Isometry3d& X_body_link, tinyxml2::XMLElement* body) {
-    const LinkDescription& link = robot_.links[link_index];
+    const estimator::LinkDescription& link = robot_.links[link_index];
     WriteGeoms(body, link, X_body_link);
     for (int j : link.child_joints) {
-      const JointDescription& joint = robot_.joints[j];
-      const LinkDescription& child = robot_.links[joint.child_link];
+      const estimator::JointDescription& joint = robot_.joints[j];
+      const estimator::LinkDescription& child = robot_.links[joint.child_link];
       const Isometry3d X_body_child = X_body_link * joint.X_parent_child;
       const int ft = robot_.ForceTorqueSensorOnJoint(j);
       if (joint.movable() || ft >= 0) {
@@ -289,7 +291,7 @@ class MjcfBuilder {
     }
   }
 
-  void WriteJoint(tinyxml2::XMLElement* body, const JointDescription& joint) {
+  void WriteJoint(tinyxml2::XMLElement* body, const estimator::JointDescription& joint) {
     auto* hinge = Child(body, "joint");
     hinge->SetAttribute("name", joint.name.c_str());
     hinge->SetAttribute("axis",
@@ -321,7 +323,7 @@ class MjcfBuilder {
     auto* tendon = Child(mujoco, "tendon");
     const Eigen::MatrixXd& G = transmission_->joint_to_motor();
     for (int k = 0; k < transmission_->num_motors(); ++k) {
-      const sim::BrushlessMotorParameters& motor = actuation_.motors[transmission_->motor_parameters_index()[k]];
+      const actuation::BrushlessMotorParameters& motor = actuation_.motors[transmission_->motor_parameters_index()[k]];
       auto* fixed = Child(tendon, "fixed");
       fixed->SetAttribute("name", motor.name.c_str());
       fixed->SetAttribute("limited", "false");
@@ -340,7 +342,7 @@ class MjcfBuilder {
     }
   }
 
-  void WriteForceTorqueSensor(tinyxml2::XMLElement* body, const ForceTorqueSensorDescription& ft) {
+  void WriteForceTorqueSensor(tinyxml2::XMLElement* body, const estimator::ForceTorqueSensorDescription& ft) {
     auto* site = Child(body, "site");
     site->SetAttribute("name", ft.name.c_str());
     SetPose(site, ft.X_child_sensor);
@@ -355,7 +357,7 @@ class MjcfBuilder {
     // this tag to emulate the URDF's measure_direction.
     auto* text = Child(custom_, "text");
     text->SetAttribute("name", ("ft_measure_direction:" + ft.name).c_str());
-    text->SetAttribute("data", FtMeasureDirectionName(ft.direction));
+    text->SetAttribute("data", spatial::FtMeasureDirectionName(ft.direction));
   }
 
   void WriteImu(int imu_link) {
@@ -428,7 +430,7 @@ class MjcfBuilder {
       const int j = robot_.FindJoint(name);
       if (j < 0 || !robot_.joints[j].movable())
         Fail(options_.options_file, "home." + name, "unknown movable joint in " + options_.urdf);
-      const JointDescription& joint = robot_.joints[j];
+      const estimator::JointDescription& joint = robot_.joints[j];
       if (joint.has_position_limits && (value < joint.lower || value > joint.upper))
         Fail(options_.options_file, "home." + name,
              "expected a value within the joint limits [" + Num(joint.lower) + ", " + Num(joint.upper) + "]");
@@ -451,15 +453,15 @@ class MjcfBuilder {
 
   const MjcfOptions& options_;
   const MjcfOutputSpec& output_;
-  RobotDescription robot_;
+  estimator::RobotDescription robot_;
   tinyxml2::XMLDocument doc_;
   tinyxml2::XMLElement* sensors_ = nullptr;
   tinyxml2::XMLElement* actuators_ = nullptr;
   tinyxml2::XMLElement* custom_ = nullptr;
   std::vector<std::string> joint_order_;
-  sim::ActuationParameters actuation_;
+  actuation::ActuationParameters actuation_;
   std::vector<std::string> movable_joints_;  // URDF order, the transmission's joint order
-  std::unique_ptr<sim::Transmission> transmission_;
+  std::unique_ptr<actuation::Transmission> transmission_;
   Eigen::MatrixXd reflected_inertia_;
   std::set<std::string> site_names_;
 };

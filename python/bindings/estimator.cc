@@ -20,13 +20,13 @@ namespace py = pybind11;
 namespace forcesim::python {
 namespace {
 
-using scenarios::OfflineOptions;
+using scenarios::offline::OfflineOptions;
 using Rows = py::array_t<double, py::array::c_style | py::array::forcecast>;
 
 struct PyEstimator {
   robot::RobotConfig robot;
   OfflineOptions options;
-  std::optional<scenarios::SensorLogDescription> described;
+  std::optional<scenarios::recording::SensorLogDescription> described;
   std::unique_ptr<estimator::EogModel> model;
 };
 
@@ -38,8 +38,8 @@ std::unique_ptr<PyEstimator> MakeEstimator(const std::optional<std::string>& rob
   e->robot = robot::LoadRobotConfig(robot_config.value_or(robot::DefaultRobotConfigFile()));
   e->options.urdf = urdf.value_or("");
   e->options.fixed_base_kinematics = fixed_base;
-  if (sensors_yaml) e->described = scenarios::LoadSensorLogDescription(*sensors_yaml);
-  e->model = scenarios::MakeOfflineModel(e->options, e->robot, e->described);
+  if (sensors_yaml) e->described = scenarios::recording::LoadSensorLogDescription(*sensors_yaml);
+  e->model = scenarios::offline::MakeOfflineModel(e->options, e->robot, e->described);
   return e;
 }
 
@@ -81,7 +81,7 @@ void Record(const estimator::WholeBodyEstimator& est, double t, EstimateRows& ou
     for (int k = 0; k < 3; ++k) out.wrench.push_back(g.wrench_at_point_in_link.torque(k));
     out.contacts.push_back(g.num_contacts);
   }
-  for (const Wrench& w : d.predicted_ft) {
+  for (const spatial::Wrench& w : d.predicted_ft) {
     for (int k = 0; k < 3; ++k) out.predicted.push_back(w.force(k));
     for (int k = 0; k < 3; ++k) out.predicted.push_back(w.torque(k));
   }
@@ -165,12 +165,13 @@ py::dict Run(const PyEstimator& e, Rows time, Rows q, Rows ft, Rows gyro, Rows a
   const std::vector<double> times(time.data(), time.data() + rows);
   double dt = 0;
   try {
-    dt = scenarios::UniformSampleTime(
+    dt = scenarios::offline::UniformSampleTime(
         times, "arrays", [](size_t row) { return "row " + std::to_string(row); }, "time: expected at least two rows");
   } catch (const std::runtime_error& error) {
     throw py::value_error(error.what());
   }
-  const scenarios::OfflineEstimatorSetup setup = scenarios::SetUpOfflineEstimator(e.options, e.described, dt);
+  const scenarios::offline::OfflineEstimatorSetup setup =
+      scenarios::offline::SetUpOfflineEstimator(e.options, e.described, dt);
   if (setup.imu_has_angular_acceleration && !angular_acceleration)
     throw py::value_error("imu_angular_acceleration: the description says the IMU measures it; expected the array");
   estimator::EstimationLoop loop(*e.model, setup.settings, setup.schedule);

@@ -42,7 +42,7 @@ struct ExternalRecord {
 
 namespace {
 
-using scenarios::Session;
+using scenarios::session::Session;
 using Array = py::array_t<double>;
 
 Array Vector(const Eigen::VectorXd& v) {
@@ -54,10 +54,10 @@ Array Vector(const Eigen::VectorXd& v) {
 Array Vector3(const Eigen::Vector3d& v) { return Vector(Eigen::VectorXd(v)); }
 
 // One row [fx, fy, fz, tx, ty, tz] per wrench.
-Array Wrenches(const std::vector<Wrench>& wrenches) {
+Array Wrenches(const std::vector<spatial::Wrench>& wrenches) {
   Array a({static_cast<py::ssize_t>(wrenches.size()), py::ssize_t{6}});
   double* out = a.mutable_data();
-  for (const Wrench& w : wrenches) {
+  for (const spatial::Wrench& w : wrenches) {
     for (int k = 0; k < 3; ++k) *out++ = w.force(k);
     for (int k = 0; k < 3; ++k) *out++ = w.torque(k);
   }
@@ -68,10 +68,10 @@ void Copy3(const Eigen::Vector3d& v, double* out) {
   for (int k = 0; k < 3; ++k) out[k] = v(k);
 }
 
-py::array_t<SkinRecord> Skin(const sim::SensorFrame& s) {
+py::array_t<SkinRecord> Skin(const sensors::SensorFrame& s) {
   py::array_t<SkinRecord> a(static_cast<py::ssize_t>(s.skin.size()));
   SkinRecord* out = a.mutable_data();
-  for (const sim::SkinContact& c : s.skin) {
+  for (const sensors::SkinContact& c : s.skin) {
     out->link = c.link;
     Copy3(c.centroid_in_link, out->centroid);
     out->points = c.num_points;
@@ -81,7 +81,7 @@ py::array_t<SkinRecord> Skin(const sim::SensorFrame& s) {
 }
 
 py::dict Sensors(const Session& session) {
-  const sim::SensorFrame& s = session.sensors();
+  const sensors::SensorFrame& s = session.sensors();
   py::dict d;
   d["time"] = s.time;
   d["joint_positions"] = Vector(s.joint_positions);
@@ -171,7 +171,7 @@ py::dict Truth(const Session& session) {
 // the least squares' rank and residual.
 void AddSubgraphEstimates(const estimator::EogData& e, py::dict& d) {
   const auto n = static_cast<py::ssize_t>(e.subgraphs.size());
-  std::vector<Wrench> wrenches;
+  std::vector<spatial::Wrench> wrenches;
   Array point({n, py::ssize_t{3}}), residual(n);
   py::array_t<std::int32_t> link(n), contacts(n), rank(n);
   py::array_t<bool> contact(n);
@@ -200,7 +200,7 @@ py::object Estimates(const Session& session) {
   if (!session.has_estimator()) return py::none();
   const estimator::EogData& e = session.estimator().data();
   const estimator::EogMeasurements& m = session.estimator().measurements();
-  const scenarios::SimEstimatorMap& map = session.estimator_map();
+  const scenarios::session::SimEstimatorMap& map = session.estimator_map();
   const double nan = std::numeric_limits<double>::quiet_NaN();
   Eigen::VectorXd tau = Eigen::VectorXd::Constant(session.layout().num_joints(), nan), dq = tau, ddq = tau;
   for (size_t j = 0; j < map.sim_joint_of_estimator_joint.size(); ++j) {
@@ -208,7 +208,7 @@ py::object Estimates(const Session& session) {
     dq(map.sim_joint_of_estimator_joint[j]) = m.dq(j);
     ddq(map.sim_joint_of_estimator_joint[j]) = m.ddq(j);
   }
-  std::vector<Wrench> predicted(session.layout().ft.size());
+  std::vector<spatial::Wrench> predicted(session.layout().ft.size());
   for (size_t i = 0; i < map.sim_ft_of_estimator_ft.size(); ++i)
     predicted[map.sim_ft_of_estimator_ft[i]] = e.predicted_ft[i];
   py::dict d;

@@ -25,9 +25,9 @@ namespace py = pybind11;
 namespace forcesim::python {
 namespace {
 
-using scenarios::Scenario;
-using scenarios::ScenarioOverride;
-using scenarios::Session;
+using scenarios::config::Scenario;
+using scenarios::config::ScenarioOverride;
+using scenarios::session::Session;
 
 // {"controllers[0].gains.kp": 3, "noise": {"preset": "realistic"}} -> --set overrides (YAML values).
 std::vector<ScenarioOverride> Overrides(const py::dict& overrides) {
@@ -53,7 +53,7 @@ void BindScenario(py::module_& m) {
   m.def(
       "load_scenario",
       [](const std::string& path, const py::dict& overrides) {
-        Scenario s = scenarios::LoadScenarioFile(path, Overrides(overrides));
+        Scenario s = scenarios::config::LoadScenarioFile(path, Overrides(overrides));
         s.overrides = Overrides(overrides);
         return s;
       },
@@ -64,18 +64,19 @@ void BindScenario(py::module_& m) {
   m.def(
       "scenario_from_text",
       [](const std::string& text, const std::string& base_dir, const py::dict& overrides) {
-        Scenario s = scenarios::LoadScenarioText(text, "<text>", base_dir, Overrides(overrides));
+        Scenario s = scenarios::config::LoadScenarioText(text, "<text>", base_dir, Overrides(overrides));
         s.overrides = Overrides(overrides);
         return s;
       },
       py::arg("text"), py::arg("base_dir") = ".", py::arg("overrides") = py::dict(),
       "Reads a scenario from YAML text; relative paths resolve in base_dir, then in the project's models.");
   m.def(
-      "default_scenario", [](const py::dict& overrides) { return scenarios::DefaultScenario(Overrides(overrides)); },
+      "default_scenario",
+      [](const py::dict& overrides) { return scenarios::config::DefaultScenario(Overrides(overrides)); },
       py::arg("overrides") = py::dict(),
       "The built-in default: the fixed-base iCub moves its left arm while its left hand is pushed.");
   m.def(
-      "scenario_schema", [] { return JsonSchema(scenarios::ScenarioSchema()); },
+      "scenario_schema", [] { return robot::JsonSchema(scenarios::config::ScenarioSchema()); },
       "The scenario files' JSON Schema (as `icub_forcesim_run schema`).");
 }
 
@@ -162,7 +163,7 @@ void Step(PySession& p, long n) {
     try {
       p.session.Step();
     } catch (const std::exception& e) {
-      scenarios::RunSummary summary;
+      scenarios::observer::RunSummary summary;
       summary.stopped =
           std::string("stopped by an error at tick ") + std::to_string(p.session.tick()) + ": " + e.what();
       summary.failure = std::current_exception();
@@ -176,7 +177,7 @@ void Step(PySession& p, long n) {
 // The recording's files finished; its summary table. A session not at its end says where it stopped.
 std::string FinishRecording(PySession& p) {
   if (!p.recording) throw py::value_error("finish: this session records nothing (Session(..., record=folder))");
-  scenarios::RunSummary summary;
+  scenarios::observer::RunSummary summary;
   if (!p.session.finished())
     summary.stopped = "stopped from Python at t = " + std::to_string(p.session.tick() * p.session.timestep()) + " s";
   auto recording = std::move(p.recording);
@@ -187,12 +188,12 @@ std::unique_ptr<PySession> MakeSession(const Scenario& scenario, const std::opti
                                        bool plots, bool video) {
   auto p = std::make_unique<PySession>(scenario);
   if (record) {
-    scenarios::RunOptions options;
+    scenarios::app::RunOptions options;
     options.output_root = *record;
     options.csv = csv;
     options.plots = plots;
     options.video = video;
-    p->recording = std::make_unique<scenarios::RunRecording>(p->session, options);
+    p->recording = std::make_unique<scenarios::app::RunRecording>(p->session, options);
   }
   return p;
 }
@@ -262,15 +263,15 @@ void BindModule(py::module_& m) {
       "icub_forcesim: the MuJoCo iCub's sensor streams, ground truth and EOG estimates as numpy arrays "
       "(python/README.md).";
   // a bad input file or value: the message names the file, the field and what was expected
-  static py::exception<InputError> input_error(m, "InputError", PyExc_ValueError);
+  static py::exception<robot::InputError> input_error(m, "InputError", PyExc_ValueError);
   // the simulation diverged, or a run-time push was refused
   static py::exception<sim::SimError> simulation_error(m, "SimulationError", PyExc_RuntimeError);
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);
-    } catch (const InputError& e) {
+    } catch (const robot::InputError& e) {
       input_error(e.what());
-    } catch (const DescriptionError& e) {  // a URDF the estimator cannot read
+    } catch (const estimator::DescriptionError& e) {  // a URDF the estimator cannot read
       input_error(e.what());
     } catch (const sim::SimError& e) {
       simulation_error(e.what());

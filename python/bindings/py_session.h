@@ -10,9 +10,9 @@
 namespace forcesim::python {
 
 struct PySession {
-  explicit PySession(const scenarios::Scenario& scenario) : session(scenario) {}
-  scenarios::Session session;
-  std::unique_ptr<scenarios::RunRecording> recording;  // null: records nothing (the default)
+  explicit PySession(const scenarios::config::Scenario& scenario) : session(scenario) {}
+  scenarios::session::Session session;
+  std::unique_ptr<scenarios::app::RunRecording> recording;  // null: records nothing (the default)
 };
 
 }  // namespace forcesim::python

@@ -18,7 +18,7 @@
 #include "sim/files.h"
 #include "sim/robot_layout.h"
 
-namespace forcesim::scenarios {
+namespace forcesim::scenarios::app {
 namespace {
 
 constexpr const char* kProgramDescription =
@@ -44,7 +44,7 @@ struct RunArguments {
 };
 
 struct OfflineArguments {
-  OfflineOptions options;
+  offline::OfflineOptions options;
   std::string output = "runs", yarp_mapping, window_search = "icub";
   bool no_plots = false, no_description = false, fixed_base = false, imu_angular_acceleration = false;
   int encoder_ticks = 0;
@@ -171,13 +171,13 @@ void AddSweepCommand(CLI::App& app, const std::string& name, const std::string& 
 
 int Run(const RunArguments& a, const std::atomic<bool>& stop) {
   if (a.print_default) {
-    std::cout << DefaultScenarioText();
+    std::cout << config::DefaultScenarioText();
     return 0;
   }
-  std::vector<ScenarioOverride> overrides;
-  for (const std::string& assignment : a.sets) overrides.push_back(ParseScenarioOverride(assignment));
-  Scenario scenario =
-      a.scenario_file.empty() ? DefaultScenario(overrides) : LoadScenarioFile(a.scenario_file, overrides);
+  std::vector<config::ScenarioOverride> overrides;
+  for (const std::string& assignment : a.sets) overrides.push_back(config::ParseScenarioOverride(assignment));
+  config::Scenario scenario = a.scenario_file.empty() ? config::DefaultScenario(overrides)
+                                                      : config::LoadScenarioFile(a.scenario_file, overrides);
   scenario.overrides = overrides;
   if (a.duration) scenario.duration = *a.duration;
   RunOptions options;
@@ -187,13 +187,13 @@ int Run(const RunArguments& a, const std::atomic<bool>& stop) {
   options.plots = !a.no_plots;
   options.progress = a.quiet ? nullptr : &std::cerr;
   options.stop = &stop;
-  const RunSummary summary = RunScenario(scenario, options);
+  const observer::RunSummary summary = RunScenario(scenario, options);
   std::cout << summary.table;
   return summary.stopped.empty() ? 0 : 130;
 }
 
 int Offline(OfflineArguments& a, const std::atomic<bool>& stop) {
-  OfflineOptions& o = a.options;
+  offline::OfflineOptions& o = a.options;
   o.use_sensor_description = !a.no_description;
   if (a.fixed_base_option->count()) o.fixed_base_kinematics = a.fixed_base;
   if (a.imu_option->count()) o.imu_has_angular_acceleration = a.imu_angular_acceleration;
@@ -204,15 +204,16 @@ int Offline(OfflineArguments& a, const std::atomic<bool>& stop) {
                                                 : estimator::AdaptiveWindowSettings::Search::kFull;
   o.output_dir = a.output + "/offline";
   o.plots = !a.no_plots;
-  if (IsDirectory(o.sensors_csv)) {  // iCub's own logs: to sensors.csv first
-    const std::string mapping = a.yarp_mapping.empty() ? DefaultYarpMappingFile() : a.yarp_mapping;
-    const YarpLogConversion log = ConvertYarpDumperLog(o.sensors_csv, mapping, o.output_dir + "/sensors.csv");
+  if (sim::IsDirectory(o.sensors_csv)) {  // iCub's own logs: to sensors.csv first
+    const std::string mapping = a.yarp_mapping.empty() ? offline::DefaultYarpMappingFile() : a.yarp_mapping;
+    const offline::YarpLogConversion log =
+        offline::ConvertYarpDumperLog(o.sensors_csv, mapping, o.output_dir + "/sensors.csv");
     std::cout << "yarp log        " << o.sensors_csv << " -> " << log.sensors_csv << " (" << log.rows
               << " rows, mapping " << mapping << ")\n";
     o.sensors_csv = log.sensors_csv;
   }
   o.stop = &stop;
-  const OfflineSummary summary = RunOfflineEstimation(o);
+  const offline::OfflineSummary summary = offline::RunOfflineEstimation(o);
   std::cout << summary.table;
   return summary.stopped.empty() ? 0 : 130;
 }
@@ -248,14 +249,14 @@ void AddSchemaCommand(CLI::App& app, bool& markdown) {
 }
 
 int PrintSchema(bool markdown) {
-  std::cout << (markdown ? ScenarioReference() : JsonSchema(ScenarioSchema()));
+  std::cout << (markdown ? config::ScenarioReference() : robot::JsonSchema(config::ScenarioSchema()));
   return 0;
 }
 
 int ExitStatusOf(const std::function<int()>& job) {
   try {
     return job();
-  } catch (const InputError& e) {
+  } catch (const robot::InputError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;
   } catch (const sim::SimError& e) {
@@ -331,4 +332,4 @@ int RunCommandLine(int argc, char** argv, const std::atomic<bool>& stop) {
   });
 }
 
-}  // namespace forcesim::scenarios
+}  // namespace forcesim::scenarios::app

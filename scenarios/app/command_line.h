@@ -18,7 +18,7 @@
 #include <string>
 #include <vector>
 
-namespace forcesim::scenarios {
+namespace forcesim::scenarios::app {
 
 // Arguments (without the program name) in the subcommand form: the earlier one-flag forms
 // rewritten, no subcommand read as `run`.
@@ -28,4 +28,4 @@ std::vector<std::string> SubcommandArguments(const std::vector<std::string>& arg
 // (a signal handler) to end a run or an offline estimation after its current tick or row.
 int RunCommandLine(int argc, char** argv, const std::atomic<bool>& stop);
 
-}  // namespace forcesim::scenarios
+}  // namespace forcesim::scenarios::app

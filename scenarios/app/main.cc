@@ -17,5 +17,5 @@ extern "C" void RequestStop(int) { stop_requested = true; }
 int main(int argc, char** argv) {
   std::signal(SIGINT, RequestStop);  // from the start: a signal while loading stops before the first tick
   std::signal(SIGTERM, RequestStop);
-  return forcesim::scenarios::RunCommandLine(argc, argv, stop_requested);
+  return forcesim::scenarios::app::RunCommandLine(argc, argv, stop_requested);
 }

@@ -20,10 +20,11 @@
 #include "scenarios/observers/recording/progress_observer.h"
 #include "scenarios/observers/video/video_observer.h"
 
-namespace forcesim::scenarios {
+namespace forcesim::scenarios::app {
 
-RunSummary StepToTheEnd(Session& session, const std::vector<RunObserver*>& observers, const std::atomic<bool>* stop) {
-  RunSummary summary;
+observer::RunSummary StepToTheEnd(session::Session& session, const std::vector<observer::RunObserver*>& observers,
+                                  const std::atomic<bool>* stop) {
+  observer::RunSummary summary;
   auto at = [&] {
     std::ostringstream t;
     t << "at t = " << session.tick() * session.timestep() << " s (" << session.tick() << " of " << session.num_ticks()
@@ -42,13 +43,14 @@ RunSummary StepToTheEnd(Session& session, const std::vector<RunObserver*>& obser
       summary.failure = std::current_exception();
       break;
     }
-    for (RunObserver* o : observers) o->OnTick(session);
+    for (observer::RunObserver* o : observers) o->OnTick(session);
   }
   return summary;
 }
 
-void FinishObservers(const Session& session, const std::vector<RunObserver*>& observers, RunSummary& summary) {
-  for (RunObserver* o : observers) {
+void FinishObservers(const session::Session& session, const std::vector<observer::RunObserver*>& observers,
+                     observer::RunSummary& summary) {
+  for (observer::RunObserver* o : observers) {
     if (summary.stopped.empty()) {
       o->Finish(session, summary);
       continue;
@@ -64,9 +66,10 @@ void FinishObservers(const Session& session, const std::vector<RunObserver*>& ob
   summary.simulation_wall_seconds = session.physics_wall_seconds();
 }
 
-RunSummary RunSession(Session& session, const std::vector<RunObserver*>& observers, const std::atomic<bool>* stop) {
+observer::RunSummary RunSession(session::Session& session, const std::vector<observer::RunObserver*>& observers,
+                                const std::atomic<bool>* stop) {
   const auto start = std::chrono::steady_clock::now();
-  RunSummary summary = StepToTheEnd(session, observers, stop);
+  observer::RunSummary summary = StepToTheEnd(session, observers, stop);
   FinishObservers(session, observers, summary);
   summary.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return summary;
@@ -133,52 +136,57 @@ namespace {
 // that record its truth; the observers that draw plots before the CSV files, so that gnuplot
 // draws (on `plot_jobs`, in the background) while the CSV writers finish (the plots read files of
 // their own). The PNGs and the plots' lines therefore come last in the summary's files and footer.
-std::vector<std::unique_ptr<RunObserver>> MakeObservers(const Session& session, const RunOptions& options,
-                                                        const std::string& output_dir, GnuplotJobs& plot_jobs) {
-  const Scenario& scenario = session.scenario();
+std::vector<std::unique_ptr<observer::RunObserver>> MakeObservers(const session::Session& session,
+                                                                  const RunOptions& options,
+                                                                  const std::string& output_dir,
+                                                                  plots::GnuplotJobs& plot_jobs) {
+  const config::Scenario& scenario = session.scenario();
   const bool csv = options.csv && scenario.output.csv;
   const bool plots = csv && options.plots;
   const std::string csv_dir = csv ? output_dir : std::string();
-  std::vector<std::unique_ptr<RunObserver>> owned;
-  auto add = [&](std::unique_ptr<RunObserver> o) {
+  std::vector<std::unique_ptr<observer::RunObserver>> owned;
+  auto add = [&](std::unique_ptr<observer::RunObserver> o) {
     owned.push_back(std::move(o));
     return owned.back().get();
   };
-  add(std::make_unique<SensorStatisticsObserver>(session));
-  GradingObserver* grading = nullptr;
-  if (session.has_estimator()) grading = static_cast<GradingObserver*>(add(std::make_unique<GradingObserver>(session)));
-  if (session.contact_detector()) add(std::make_unique<ContactDetectionObserver>(session, csv_dir, plots, &plot_jobs));
-  if (grading && plots) add(std::make_unique<PlotObserver>(session, output_dir, *grading, &plot_jobs));
+  add(std::make_unique<grading::SensorStatisticsObserver>(session));
+  grading::GradingObserver* grading = nullptr;
+  if (session.has_estimator())
+    grading = static_cast<grading::GradingObserver*>(add(std::make_unique<grading::GradingObserver>(session)));
+  if (session.contact_detector())
+    add(std::make_unique<experiments::ContactDetectionObserver>(session, csv_dir, plots, &plot_jobs));
+  if (grading && plots) add(std::make_unique<plots::PlotObserver>(session, output_dir, *grading, &plot_jobs));
   if (!scenario.controllers.empty())
-    add(std::make_unique<ControlObserver>(session, csv_dir, scenario.output.csv_every_ticks, plots, &plot_jobs));
-  auto stiffness = std::make_unique<StiffnessObserver>(session, csv_dir, plots, &plot_jobs);
+    add(std::make_unique<experiments::ControlObserver>(session, csv_dir, scenario.output.csv_every_ticks, plots,
+                                                       &plot_jobs));
+  auto stiffness = std::make_unique<experiments::StiffnessObserver>(session, csv_dir, plots, &plot_jobs);
   if (!stiffness->empty()) add(std::move(stiffness));
   if (scenario.external_ft && session.has_estimator())
-    add(std::make_unique<ExternalFtObserver>(session, csv_dir, plots, &plot_jobs));
+    add(std::make_unique<experiments::ExternalFtObserver>(session, csv_dir, plots, &plot_jobs));
   if (scenario.output.limb_contacts && session.has_estimator())
-    add(std::make_unique<LimbContactObserver>(session, csv_dir, plots, &plot_jobs));
-  if (csv) add(std::make_unique<CsvObserver>(session, output_dir, scenario.output.csv_every_ticks, grading));
-  if (options.video && scenario.output.video.enabled) add(std::make_unique<VideoObserver>(session, output_dir));
-  if (options.progress) add(std::make_unique<ProgressObserver>(*options.progress));
+    add(std::make_unique<experiments::LimbContactObserver>(session, csv_dir, plots, &plot_jobs));
+  if (csv) add(std::make_unique<recording::CsvObserver>(session, output_dir, scenario.output.csv_every_ticks, grading));
+  if (options.video && scenario.output.video.enabled) add(std::make_unique<video::VideoObserver>(session, output_dir));
+  if (options.progress) add(std::make_unique<recording::ProgressObserver>(*options.progress));
   return owned;
 }
 
 // The summary's table: the run's header lines, then what the observers added.
-std::string SummaryTable(const Session& session, const RunSummary& summary, bool csv, bool video) {
-  const Scenario& scenario = session.scenario();
+std::string SummaryTable(const session::Session& session, const observer::RunSummary& summary, bool csv, bool video) {
+  const config::Scenario& scenario = session.scenario();
   std::ostringstream table;
   table << std::fixed;
   table << "scenario        " << scenario.name << "  (" << scenario.source << ")\n";
   table << "scene           " << scenario.scene_file << "\n";
   table << "robot           " << scenario.robot.name << " (" << scenario.robot.source << ")\n";
-  for (const ScenarioOverride& o : scenario.overrides)
+  for (const config::ScenarioOverride& o : scenario.overrides)
     table << "--set           " << o.path << " = " << o.value << "\n";
   table << "noise           " << scenario.noise_preset << " (seed " << scenario.noise.seed << ")\n";
   table << std::setprecision(3) << "simulated       " << summary.simulated_seconds << " s in " << summary.ticks
         << " ticks of " << session.timestep() * 1e3 << " ms\n";
   table << "controllers    ";
   for (size_t i = 0; i < scenario.controllers.size(); ++i) {
-    const ControllerSettings& c = scenario.controllers[i];
+    const config::ControllerSettings& c = scenario.controllers[i];
     table << (i ? "; " : " ") << c.law << " (";
     for (size_t g = 0; g < c.groups.size(); ++g) table << (g ? ", " : "") << c.groups[g];
     table << ") every " << std::setprecision(0) << c.setup.period * 1e3 << " ms";
@@ -194,12 +202,12 @@ std::string SummaryTable(const Session& session, const RunSummary& summary, bool
 }
 
 // summary.txt and metrics.csv (what a sweep collects: the observers' numbers and the run's own).
-void WriteSummaryFiles(RunSummary& summary) {
+void WriteSummaryFiles(observer::RunSummary& summary) {
   std::ofstream(summary.output_dir + "/summary.txt") << summary.table;
   summary.files.push_back(summary.output_dir + "/summary.txt");
   summary.metrics.emplace_back("run.real_time_factor", summary.simulated_seconds / summary.simulation_wall_seconds);
   summary.metrics.emplace_back("run.completed", summary.stopped.empty() ? 1.0 : 0.0);
-  CsvWriter metrics(summary.output_dir + "/metrics.csv", {"metric", "value"});
+  recording::CsvWriter metrics(summary.output_dir + "/metrics.csv", {"metric", "value"});
   for (const auto& [name, value] : summary.metrics) metrics.Add(name).Add(value).EndRow();
   metrics.Close();
   summary.files.push_back(summary.output_dir + "/metrics.csv");
@@ -207,7 +215,7 @@ void WriteSummaryFiles(RunSummary& summary) {
 
 }  // namespace
 
-RunRecording::RunRecording(const Session& session, const RunOptions& options,
+RunRecording::RunRecording(const session::Session& session, const RunOptions& options,
                            std::chrono::steady_clock::time_point wall_start)
     : session_(session),
       options_(options),
@@ -222,13 +230,13 @@ RunRecording::RunRecording(const Session& session, const RunOptions& options,
 RunRecording::~RunRecording() = default;
 
 void RunRecording::OnTick() {
-  for (RunObserver* o : observers_) o->OnTick(session_);
+  for (observer::RunObserver* o : observers_) o->OnTick(session_);
 }
 
-RunSummary RunRecording::Finish(RunSummary summary) {
+observer::RunSummary RunRecording::Finish(observer::RunSummary summary) {
   FinishObservers(session_, observers_, summary);
   plot_jobs_.Finish(summary);
-  const Scenario& scenario = session_.scenario();
+  const config::Scenario& scenario = session_.scenario();
   const bool csv = options_.csv && scenario.output.csv;
   const bool video = options_.video && scenario.output.video.enabled;
   // A signal after the last tick, while the files and plots were finished (a terminal's Ctrl-C
@@ -245,11 +253,11 @@ RunSummary RunRecording::Finish(RunSummary summary) {
   return summary;
 }
 
-RunSummary RunScenario(const Scenario& scenario, const RunOptions& options) {
+observer::RunSummary RunScenario(const config::Scenario& scenario, const RunOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
-  Session session(scenario);  // first: a scenario its models reject leaves no folder behind
+  session::Session session(scenario);  // first: a scenario its models reject leaves no folder behind
   RunRecording recording(session, options, wall_start);
   return recording.Finish(StepToTheEnd(session, recording.observers(), options.stop));
 }
 
-}  // namespace forcesim::scenarios
+}  // namespace forcesim::scenarios::app

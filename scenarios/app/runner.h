@@ -14,7 +14,7 @@
 #include "scenarios/observers/run_observer.h"
 #include "scenarios/session/session.h"
 
-namespace forcesim::scenarios {
+namespace forcesim::scenarios::app {
 
 struct RunOptions {
   std::string output_root = "runs";  // the run goes to <output_root>/<scenario name>/
@@ -32,41 +32,42 @@ struct RunOptions {
 // throws (a divergence, a non-finite measurement) or a set `stop` ends the run early: the
 // observers still finish (their files complete to the last whole tick), summary.stopped says why
 // and summary.failure holds the exception.
-RunSummary RunSession(Session& session, const std::vector<RunObserver*>& observers,
-                      const std::atomic<bool>* stop = nullptr);
+observer::RunSummary RunSession(session::Session& session, const std::vector<observer::RunObserver*>& observers,
+                                const std::atomic<bool>* stop = nullptr);
 
 // The two halves of RunSession: steps to the end (or a stop or a failure, noted in the summary)
 // calling the observers after each tick; then Finish() on each, and the summary's tick counts.
-RunSummary StepToTheEnd(Session& session, const std::vector<RunObserver*>& observers,
-                        const std::atomic<bool>* stop = nullptr);
-void FinishObservers(const Session& session, const std::vector<RunObserver*>& observers, RunSummary& summary);
+observer::RunSummary StepToTheEnd(session::Session& session, const std::vector<observer::RunObserver*>& observers,
+                                  const std::atomic<bool>* stop = nullptr);
+void FinishObservers(const session::Session& session, const std::vector<observer::RunObserver*>& observers,
+                     observer::RunSummary& summary);
 
 // The files of a run around a session that someone else steps (RunScenario below, or the Python
 // module): the output folder (an earlier run's outputs in it removed) and the observers the
 // options and the scenario ask for; OnTick() after each step, Finish() once at the end.
 class RunRecording {
  public:
-  RunRecording(const Session& session, const RunOptions& options,
+  RunRecording(const session::Session& session, const RunOptions& options,
                std::chrono::steady_clock::time_point wall_start = std::chrono::steady_clock::now());
   ~RunRecording();
   RunRecording(const RunRecording&) = delete;
   RunRecording& operator=(const RunRecording&) = delete;
 
   const std::string& output_dir() const { return output_dir_; }
-  const std::vector<RunObserver*>& observers() const { return observers_; }
+  const std::vector<observer::RunObserver*>& observers() const { return observers_; }
   void OnTick();
   // The observers finish (files complete, plots drawn), then the summary's table, summary.txt and
   // metrics.csv; `summary` carries why the run stopped early, if it did. Rethrows its failure.
-  RunSummary Finish(RunSummary summary);
+  observer::RunSummary Finish(observer::RunSummary summary);
 
  private:
-  const Session& session_;
+  const session::Session& session_;
   RunOptions options_;
   std::string output_dir_;
   std::chrono::steady_clock::time_point wall_start_;
-  GnuplotJobs plot_jobs_;  // before the observers: they start jobs on it
-  std::vector<std::unique_ptr<RunObserver>> owned_;
-  std::vector<RunObserver*> observers_;
+  plots::GnuplotJobs plot_jobs_;  // before the observers: they start jobs on it
+  std::vector<std::unique_ptr<observer::RunObserver>> owned_;
+  std::vector<observer::RunObserver*> observers_;
 };
 
 // The names of the files a run writes into its folder (beside plots/): what a new run of the
@@ -76,6 +77,6 @@ const std::vector<std::string>& RunOutputFileNames();
 // Throws InputError / sim::SimError with a clear message. A run that fails or is stopped
 // part-way still writes its files up to the last tick and a summary.txt that says why it stopped,
 // then rethrows the failure (a stop returns, with summary.stopped set).
-RunSummary RunScenario(const Scenario& scenario, const RunOptions& options);
+observer::RunSummary RunScenario(const config::Scenario& scenario, const RunOptions& options);
 
-}  // namespace forcesim::scenarios
+}  // namespace forcesim::scenarios::app

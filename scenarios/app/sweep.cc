@@ -15,7 +15,7 @@
 #include "scenarios/observers/recording/csv_reader.h"
 #include "sim/files.h"
 
-namespace forcesim::scenarios {
+namespace forcesim::scenarios::app {
 namespace {
 
 namespace fs = std::filesystem;
@@ -45,10 +45,11 @@ std::string Label(const std::string& text) {
 namespace {
 
 // {link: value} for each link with mass of the scenario's estimator URDF (or those listed).
-void ReadPerLinkValues(Fields& g, const Sweep& sweep, Sweep::Parameter& p) {
+void ReadPerLinkValues(robot::Fields& g, const Sweep& sweep, Sweep::Parameter& p) {
   const YAML::Node values = g.Node("per_link");
   if (!values.IsSequence() || values.size() == 0) g.Fail("per_link", "expected a non-empty list of values");
-  const RobotDescription robot = LoadRobotDescription(LoadScenarioFile(sweep.scenario, sweep.fixed).estimator.urdf);
+  const estimator::RobotDescription robot =
+      estimator::LoadRobotDescription(config::LoadScenarioFile(sweep.scenario, sweep.fixed).estimator.urdf);
   std::vector<std::string> links;
   if (g.Has("links")) {
     links = g.StringList("links");
@@ -56,18 +57,18 @@ void ReadPerLinkValues(Fields& g, const Sweep& sweep, Sweep::Parameter& p) {
     for (const std::string& l : links)
       if (robot.FindLink(l) < 0) g.Fail("links", "unknown link '" + l + "' in the scenario's estimator URDF");
   } else {
-    for (const LinkDescription& l : robot.links)
+    for (const estimator::LinkDescription& l : robot.links)
       if (l.mass > 0) links.push_back(l.name);
   }
   for (const std::string& l : links)
     for (const auto& v : values) p.values.push_back("{" + l + ": " + YamlText(v) + "}");
 }
 
-void ReadGrid(Fields& f, const std::string& path, Sweep& sweep) {
+void ReadGrid(robot::Fields& f, const std::string& path, Sweep& sweep) {
   const YAML::Node grid = f.Node("grid");
   if (!grid || !grid.IsSequence() || grid.size() == 0) f.Fail("grid", "expected a list of {field, values}");
   for (size_t i = 0; i < grid.size(); ++i) {
-    Fields g(grid[i], path, "grid[" + std::to_string(i) + "]");
+    robot::Fields g(grid[i], path, "grid[" + std::to_string(i) + "]");
     Sweep::Parameter p;
     p.field = g.String("field");
     if (g.Has("per_link")) {
@@ -90,9 +91,9 @@ bool IsGridField(const Sweep& sweep, const std::string& field) {
 }
 
 // plot: metrics against one grid field; map: one metric coloured over two grid fields.
-void ReadSweepFigures(Fields& f, const std::string& path, Sweep& sweep) {
+void ReadSweepFigures(robot::Fields& f, const std::string& path, Sweep& sweep) {
   if (f.Has("plot")) {
-    Fields p(f.Node("plot"), path, "plot");
+    robot::Fields p(f.Node("plot"), path, "plot");
     sweep.plot_x = p.String("x");
     sweep.plot_y = p.StringList("y");
     if (!IsGridField(sweep, sweep.plot_x)) p.Fail("x", "'" + sweep.plot_x + "' is not a grid field");
@@ -100,7 +101,7 @@ void ReadSweepFigures(Fields& f, const std::string& path, Sweep& sweep) {
     p.RejectUnknown();
   }
   if (f.Has("map")) {
-    Fields m(f.Node("map"), path, "map");
+    robot::Fields m(f.Node("map"), path, "map");
     sweep.map_x = m.String("x");
     sweep.map_y = m.String("y");
     sweep.map_z = m.String("z");
@@ -114,8 +115,8 @@ void ReadSweepFigures(Fields& f, const std::string& path, Sweep& sweep) {
 }  // namespace
 
 Sweep LoadSweepFile(const std::string& path, bool check_points) {
-  const YAML::Node root = LoadYamlFile(path, "a sweep YAML file (a map)");
-  Fields f(root, path, "");
+  const YAML::Node root = robot::LoadYamlFile(path, "a sweep YAML file (a map)");
+  robot::Fields f(root, path, "");
   Sweep sweep;
   sweep.source = path;
   sweep.name = f.String("name");
@@ -124,7 +125,7 @@ Sweep LoadSweepFile(const std::string& path, bool check_points) {
   const fs::path scenario = f.String("scenario");
   sweep.scenario =
       (scenario.is_absolute() ? scenario : fs::path(path).parent_path() / scenario).lexically_normal().string();
-  if (!IsRegularFile(sweep.scenario)) f.Fail("scenario", "file '" + sweep.scenario + "' not found");
+  if (!sim::IsRegularFile(sweep.scenario)) f.Fail("scenario", "file '" + sweep.scenario + "' not found");
   sweep.output = f.String("output", "runs/" + sweep.name);
   if (f.Has("set")) {
     const YAML::Node set = f.Node("set");
@@ -142,9 +143,9 @@ Sweep LoadSweepFile(const std::string& path, bool check_points) {
   if (!check_points) return sweep;
   for (const SweepPoint& point : ExpandSweep(sweep)) {
     try {
-      LoadScenarioFile(sweep.scenario, point.overrides);
-    } catch (const InputError& e) {
-      throw InputError(path + ": point " + point.name + ": " + e.what());
+      config::LoadScenarioFile(sweep.scenario, point.overrides);
+    } catch (const robot::InputError& e) {
+      throw robot::InputError(path + ": point " + point.name + ": " + e.what());
     }
   }
   return sweep;
@@ -180,7 +181,7 @@ std::vector<std::string> SweepCommands(const Sweep& sweep, const std::string& pr
   std::vector<std::string> commands;
   for (const SweepPoint& point : ExpandSweep(sweep)) {
     std::string c = ShellQuoted(program) + " run " + ShellQuoted(sweep.scenario);
-    for (const ScenarioOverride& o : point.overrides) c += " --set " + ShellQuoted(o.path + "=" + o.value);
+    for (const config::ScenarioOverride& o : point.overrides) c += " --set " + ShellQuoted(o.path + "=" + o.value);
     c += " -o " + ShellQuoted(sweep.output) + " -q";
     for (const std::string& flag : sweep.flags) c += " " + ShellQuoted(flag);
     commands.push_back(c);
@@ -201,13 +202,14 @@ SweepMetrics ReadSweepMetrics(const Sweep& sweep, const std::vector<SweepPoint>&
   metrics.of_point.resize(points.size());
   for (size_t k = 0; k < points.size(); ++k) {
     const std::string file = (fs::path(sweep.output) / points[k].name / "metrics.csv").string();
-    if (!IsRegularFile(file)) {
+    if (!sim::IsRegularFile(file)) {
       collection.missing.push_back(points[k].name);
       continue;
     }
-    ReadCsvRows(file, [&](const std::vector<std::string>& fields, long line) {
+    recording::ReadCsvRows(file, [&](const std::vector<std::string>& fields, long line) {
       if (line == 1) return;
-      if (fields.size() != 2) throw InputError(file + ": line " + std::to_string(line) + ": expected metric,value");
+      if (fields.size() != 2)
+        throw robot::InputError(file + ": line " + std::to_string(line) + ": expected metric,value");
       if (std::find(metrics.names.begin(), metrics.names.end(), fields[0]) == metrics.names.end())
         metrics.names.push_back(fields[0]);
       metrics.of_point[k][fields[0]] = fields[1];
@@ -219,7 +221,7 @@ SweepMetrics ReadSweepMetrics(const Sweep& sweep, const std::vector<SweepPoint>&
 void WriteSweepTable(const Sweep& sweep, const std::vector<SweepPoint>& points, const SweepMetrics& metrics,
                      const std::string& file) {
   std::ofstream csv(file);
-  if (!csv) throw InputError(file + ": cannot be written");
+  if (!csv) throw robot::InputError(file + ": cannot be written");
   csv << "run";
   for (const auto& p : sweep.grid) csv << "," << Label(p.field);
   for (const auto& m : metrics.names) csv << "," << Label(m);
@@ -246,7 +248,7 @@ int SweepColumn(const Sweep& sweep, const SweepMetrics& metrics, const std::stri
     if (m == name) return c;
     ++c;
   }
-  throw InputError(sweep.source + ": " + key + ": no run wrote the metric '" + name + "'");
+  throw robot::InputError(sweep.source + ": " + key + ": no run wrote the metric '" + name + "'");
 }
 
 void DrawSweepFigure(const Sweep& sweep, const std::string& script_name, const std::string& body) {
@@ -258,7 +260,7 @@ void DrawSweepFigure(const Sweep& sweep, const std::string& script_name, const s
                         << body;
   const std::string command = "cd '" + sweep.output + "' && gnuplot " + script_name + " 2> sweep_plot.log";
   if (std::system(command.c_str()) != 0)
-    throw InputError(script + ": gnuplot failed (see sweep_plot.log); install Debian's gnuplot-nox");
+    throw robot::InputError(script + ": gnuplot failed (see sweep_plot.log); install Debian's gnuplot-nox");
 }
 
 // Each y metric against the x field, one point per run.
@@ -296,12 +298,12 @@ SweepCollection CollectSweep(const Sweep& sweep) {
   const std::vector<SweepPoint> points = ExpandSweep(sweep);
   SweepCollection collection;
   const SweepMetrics metrics = ReadSweepMetrics(sweep, points, collection);
-  if (points.empty()) throw InputError(sweep.source + ": grid: no point to collect");
+  if (points.empty()) throw robot::InputError(sweep.source + ": grid: no point to collect");
   if (collection.missing.size() == points.size())  // an empty table would look like a result
-    throw InputError(sweep.source + ": output: none of the " + std::to_string(points.size()) + " runs is in '" +
-                     (fs::path(sweep.output) / (points.front().name + "/metrics.csv")).string() +
-                     "' and alike (relative to the working folder " + fs::current_path().string() +
-                     "); expected the runs of `sweep`, run with the same output (-o)");
+    throw robot::InputError(sweep.source + ": output: none of the " + std::to_string(points.size()) + " runs is in '" +
+                            (fs::path(sweep.output) / (points.front().name + "/metrics.csv")).string() +
+                            "' and alike (relative to the working folder " + fs::current_path().string() +
+                            "); expected the runs of `sweep`, run with the same output (-o)");
   fs::create_directories(sweep.output);
   collection.csv = (fs::path(sweep.output) / "sweep.csv").string();
   WriteSweepTable(sweep, points, metrics, collection.csv);
@@ -310,4 +312,4 @@ SweepCollection CollectSweep(const Sweep& sweep) {
   return collection;
 }
 
-}  // namespace forcesim::scenarios
+}  // namespace forcesim::scenarios::app

@@ -28,14 +28,14 @@
 
 #include "scenarios/config/scenario.h"
 
-namespace forcesim::scenarios {
+namespace forcesim::scenarios::app {
 
 struct Sweep {
   std::string source;  // the sweep file
   std::string name;
-  std::string scenario;                 // resolved path
-  std::string output;                   // folder that receives the runs
-  std::vector<ScenarioOverride> fixed;  // `set`
+  std::string scenario;                         // resolved path
+  std::string output;                           // folder that receives the runs
+  std::vector<config::ScenarioOverride> fixed;  // `set`
   struct Parameter {
     std::string field;
     std::vector<std::string> values;  // YAML text of each value
@@ -48,9 +48,9 @@ struct Sweep {
 };
 
 struct SweepPoint {
-  std::string name;                         // <sweep name>_<index, 3 digits>
-  std::vector<std::string> values;          // one per grid parameter
-  std::vector<ScenarioOverride> overrides;  // fixed, then the grid's, then name
+  std::string name;                                 // <sweep name>_<index, 3 digits>
+  std::vector<std::string> values;                  // one per grid parameter
+  std::vector<config::ScenarioOverride> overrides;  // fixed, then the grid's, then name
 };
 
 // Reads and checks a sweep file. With check_points every grid point's scenario is loaded once, so
@@ -71,4 +71,4 @@ struct SweepCollection {
 // wrote; empty where a run lacks it) and, with a plot, <output>/sweep.png (gnuplot).
 SweepCollection CollectSweep(const Sweep& sweep);
 
-}  // namespace forcesim::scenarios
+}  // namespace forcesim::scenarios::app

@@ -18,33 +18,34 @@
 #include "sim/files.h"
 #include "sim/robot_layout.h"
 
-namespace forcesim::scenarios {
+namespace forcesim::scenarios::config {
 namespace {
 
 namespace fs = std::filesystem;
 
 // A per-axis figure >= 0 given as one number (all axes) or as [x, y, z].
-Eigen::Vector3d PerAxisNonNegative(Fields& f, const std::string& key, const Eigen::Vector3d& fallback) {
+Eigen::Vector3d PerAxisNonNegative(robot::Fields& f, const std::string& key, const Eigen::Vector3d& fallback) {
   if (!f.Has(key)) return f.Vector3(key, fallback);
   const Eigen::Vector3d v = f.Node(key).IsSequence() ? f.Vector3(key) : Eigen::Vector3d::Constant(f.Number(key));
   if (!(v.array() >= 0).all()) f.Fail(key, "expected a number >= 0 or a list of three [x, y, z]");
   return v;
 }
 
-void ReadVectorNoise(Fields& f, const std::string& prefix, sim::VectorChannelNoise& noise) {
+void ReadVectorNoise(robot::Fields& f, const std::string& prefix, sim::VectorChannelNoise& noise) {
   noise.sigma = PerAxisNonNegative(f, prefix + "_sigma", noise.sigma);
   noise.offset = f.Vector3(prefix + "_offset", noise.offset);
   noise.offset_sigma = PerAxisNonNegative(f, prefix + "_offset_sigma", noise.offset_sigma);
   noise.drift_rate_sigma = PerAxisNonNegative(f, prefix + "_drift_rate_sigma", noise.drift_rate_sigma);
 }
 
-sim::SensorNoiseSettings ReadNoise(Fields& parent, const std::string& file, std::string& preset_name) {
+sim::SensorNoiseSettings ReadNoise(robot::Fields& parent, const std::string& file, std::string& preset_name) {
   const YAML::Node node = parent.Node("noise");
   auto preset = [&](const std::string& name, const std::string& field) {
     if (name == "ideal") return sim::SensorNoiseSettings::Ideal();
     if (name == "realistic" || name == "icub_2010") return sim::SensorNoiseSettings::Realistic();
     if (name == "fine") return sim::SensorNoiseSettings::Fine();
-    throw InputError(file + ": " + field + ": expected ideal, realistic (= icub_2010) or fine, got '" + name + "'");
+    throw robot::InputError(file + ": " + field + ": expected ideal, realistic (= icub_2010) or fine, got '" + name +
+                            "'");
   };
   if (!node) {
     preset_name = "ideal";
@@ -54,7 +55,7 @@ sim::SensorNoiseSettings ReadNoise(Fields& parent, const std::string& file, std:
     preset_name = node.as<std::string>();
     return preset(preset_name, "noise");
   }
-  Fields f(parent, node, "noise");
+  robot::Fields f(parent, node, "noise");
   preset_name = f.String("preset", "ideal");
   sim::SensorNoiseSettings s = preset(preset_name, "noise.preset");
   if (f.Has("seed")) {
@@ -64,11 +65,12 @@ sim::SensorNoiseSettings ReadNoise(Fields& parent, const std::string& file, std:
       if (text.empty() || text[0] == '-') throw YAML::BadConversion(seed.Mark());
       s.seed = seed.as<uint64_t>();
     } catch (const YAML::BadConversion&) {
-      f.Fail("seed", "expected an integer from 0 to 18446744073709551615 (2^64 - 1), got " + DescribeYamlValue(seed));
+      f.Fail("seed",
+             "expected an integer from 0 to 18446744073709551615 (2^64 - 1), got " + robot::DescribeYamlValue(seed));
     }
   }
   if (f.Has("ft")) {
-    Fields ft(f, f.Node("ft"), "noise.ft");
+    robot::Fields ft(f, f.Node("ft"), "noise.ft");
     ReadVectorNoise(ft, "force", s.ft.force);
     ReadVectorNoise(ft, "torque", s.ft.torque);
     s.ft.bits = ft.Integer("bits", s.ft.bits);
@@ -80,7 +82,7 @@ sim::SensorNoiseSettings ReadNoise(Fields& parent, const std::string& file, std:
     ft.RejectUnknown();
   }
   if (f.Has("imu")) {
-    Fields imu(f, f.Node("imu"), "noise.imu");
+    robot::Fields imu(f, f.Node("imu"), "noise.imu");
     ReadVectorNoise(imu, "gyro", s.imu.angular_velocity);
     ReadVectorNoise(imu, "accelerometer", s.imu.linear_acceleration);
     ReadVectorNoise(imu, "angular_acceleration", s.imu.angular_acceleration);
@@ -94,7 +96,7 @@ sim::SensorNoiseSettings ReadNoise(Fields& parent, const std::string& file, std:
   for (const auto& [key, encoder] : {std::pair<const char*, sim::EncoderNoise*>{"encoders", &s.encoders},
                                      std::pair<const char*, sim::EncoderNoise*>{"motor_encoders", &s.motor_encoders}}) {
     if (!f.Has(key)) continue;
-    Fields enc(f, f.Node(key), std::string("noise.") + key);
+    robot::Fields enc(f, f.Node(key), std::string("noise.") + key);
     encoder->sigma = enc.NonNegative("sigma", encoder->sigma);
     encoder->offset = enc.Number("offset", encoder->offset);
     encoder->ticks_per_revolution = enc.Integer("ticks_per_revolution", encoder->ticks_per_revolution);
@@ -107,20 +109,20 @@ sim::SensorNoiseSettings ReadNoise(Fields& parent, const std::string& file, std:
 }
 
 // A relative path resolves next to the scenario, then in the project's models folder.
-std::string ResolveFile(const std::string& file, const std::string& base_dir, const Fields& f, const std::string& key,
-                        const std::string& what) {
+std::string ResolveFile(const std::string& file, const std::string& base_dir, const robot::Fields& f,
+                        const std::string& key, const std::string& what) {
   const fs::path p(file);
   if (file.empty()) f.Fail(key, "expected the path of " + what);
   if (p.is_absolute()) {
-    if (!IsRegularFile(p)) f.Fail(key, "file '" + file + "' not found (or not a file)");
+    if (!sim::IsRegularFile(p)) f.Fail(key, "file '" + file + "' not found (or not a file)");
     return p.string();
   }
-  for (const fs::path& dir : {fs::path(base_dir), fs::path(ModelsDirectory())}) {
+  for (const fs::path& dir : {fs::path(base_dir), fs::path(robot::ModelsDirectory())}) {
     if (dir.empty()) continue;
     const fs::path candidate = (dir / p).lexically_normal();
-    if (IsRegularFile(candidate)) return candidate.string();
+    if (sim::IsRegularFile(candidate)) return candidate.string();
   }
-  f.Fail(key, "file '" + file + "' not found next to the scenario nor in " + ModelsDirectory());
+  f.Fail(key, "file '" + file + "' not found next to the scenario nor in " + robot::ModelsDirectory());
 }
 
 std::string Join(const std::vector<std::string>& names) {
@@ -130,19 +132,19 @@ std::string Join(const std::vector<std::string>& names) {
 }
 
 // A rate: a period [s] that is a whole number of simulation steps.
-double Period(Fields& f, const std::string& key, double timestep, double fallback) {
+double Period(robot::Fields& f, const std::string& key, double timestep, double fallback) {
   const double period = f.Positive(key, fallback);
   const double steps = period / timestep;
   if (std::abs(steps - std::round(steps)) > 1e-9 * steps || std::round(steps) < 1)
-    f.Fail(key,
-           "expected a multiple of the scene's timestep (" + NumberText(timestep) + " s), got " + NumberText(period));
+    f.Fail(key, "expected a multiple of the scene's timestep (" + robot::NumberText(timestep) + " s), got " +
+                    robot::NumberText(period));
   return std::round(steps) * timestep;
 }
 
 // Applies `gains` (all the law's joints) and then `joint_gains` (per joint name prefix, the longest
 // prefix winning) of node `c` to `values` (one vector per gain), and checks each against its
 // minimum. runtime_only: only gains a law can change during a run are accepted.
-void ResolveGains(Fields& c, const std::string& path, const controllers::ControlLawInfo& info,
+void ResolveGains(robot::Fields& c, const std::string& path, const controllers::ControlLawInfo& info,
                   const ControllerSettings& settings, bool runtime_only,
                   std::map<std::string, Eigen::VectorXd>& values) {
   const int n = static_cast<int>(settings.setup.joints.size());
@@ -152,7 +154,7 @@ void ResolveGains(Fields& c, const std::string& path, const controllers::Control
   const std::string expected =
       runtime_only ? "expected a gain of " + settings.law + " that can change during a run (" + accepted + ")"
                    : "expected a gain of " + settings.law + " (" + accepted + ")";
-  auto read = [&](Fields& g, const std::vector<bool>& applies) {
+  auto read = [&](robot::Fields& g, const std::vector<bool>& applies) {
     for (const controllers::GainSpec& spec : info.gains) {
       if (!g.Has(spec.name)) continue;
       if (runtime_only && !spec.runtime) g.Fail(spec.name, "cannot change during a run; " + expected);
@@ -163,7 +165,7 @@ void ResolveGains(Fields& c, const std::string& path, const controllers::Control
     g.RejectUnknown(expected);
   };
   if (c.Has("gains")) {
-    Fields g(c, c.Node("gains"), path + ".gains");
+    robot::Fields g(c, c.Node("gains"), path + ".gains");
     read(g, std::vector<bool>(n, true));
   }
   if (c.Has("joint_gains")) {
@@ -182,7 +184,7 @@ void ResolveGains(Fields& c, const std::string& path, const controllers::Control
     }
     for (const auto& kv : joints) {
       const std::string prefix = kv.first.as<std::string>();
-      Fields g(c, kv.second, path + ".joint_gains." + prefix);
+      robot::Fields g(c, kv.second, path + ".joint_gains." + prefix);
       std::vector<bool> applies(n, false);
       bool matches = false;
       for (int k = 0; k < n; ++k) {
@@ -198,13 +200,14 @@ void ResolveGains(Fields& c, const std::string& path, const controllers::Control
   for (const controllers::GainSpec& spec : info.gains)
     for (int k = 0; k < n; ++k)
       if (!(values[spec.name](k) >= spec.minimum))
-        c.Fail("gains", spec.name + " of joint " + settings.setup.joint_names[k] + ": expected >= " +
-                            NumberText(spec.minimum) + " [" + spec.unit + "], got " + NumberText(values[spec.name](k)));
+        c.Fail("gains", spec.name + " of joint " + settings.setup.joint_names[k] +
+                            ": expected >= " + robot::NumberText(spec.minimum) + " [" + spec.unit + "], got " +
+                            robot::NumberText(values[spec.name](k)));
 }
 
 // The law's joints: its groups of the robot configuration, single joint names, or all; each
 // joint in one law (law_of_joint: per scene joint, the law that drives it, or -1).
-void ReadLawJoints(Fields& c, int law, const sim::RobotLayout& layout, const robot::RobotConfig& robot,
+void ReadLawJoints(robot::Fields& c, int law, const sim::RobotLayout& layout, const robot::RobotConfig& robot,
                    std::vector<int>& law_of_joint, ControllerSettings& settings) {
   const YAML::Node groups = c.Node("groups");
   if (!groups)
@@ -248,8 +251,8 @@ void ReadLawJoints(Fields& c, int law, const sim::RobotLayout& layout, const rob
 }
 
 // schedule: [{time, gains, joint_gains}], each on top of the gains before it.
-void ReadGainSchedule(Fields& c, const std::string& path, const controllers::ControlLawInfo& info, double duration,
-                      ControllerSettings& settings) {
+void ReadGainSchedule(robot::Fields& c, const std::string& path, const controllers::ControlLawInfo& info,
+                      double duration, ControllerSettings& settings) {
   if (!c.Has("schedule")) return;
   const YAML::Node list = c.Node("schedule");
   if (!list.IsSequence()) c.Fail("schedule", "expected a list of {time, gains, joint_gains}");
@@ -257,13 +260,13 @@ void ReadGainSchedule(Fields& c, const std::string& path, const controllers::Con
   double previous = -1;
   for (size_t k = 0; k < list.size(); ++k) {
     const std::string entry_path = path + ".schedule[" + std::to_string(k) + "]";
-    Fields e(c, list[k], entry_path);
+    robot::Fields e(c, list[k], entry_path);
     ControllerSettings::GainChange change;
     change.time = e.Number("time");
     if (change.time < 0) e.Fail("time", "expected a time >= 0 [s]");
     if (change.time <= previous) e.Fail("time", "expected times in increasing order");
     if (change.time >= duration)
-      e.Fail("time", "expected a time before the end of the run (duration " + NumberText(duration) + " s)");
+      e.Fail("time", "expected a time before the end of the run (duration " + robot::NumberText(duration) + " s)");
     previous = change.time;
     if (!e.Has("gains") && !e.Has("joint_gains")) e.Fail("", "expected gains or joint_gains to change");
     std::map<std::string, Eigen::VectorXd> next = current;
@@ -278,7 +281,7 @@ void ReadGainSchedule(Fields& c, const std::string& path, const controllers::Con
 
 // controllers: a list of {law, groups, period, gains, joint_gains, schedule}; every joint in
 // exactly one. Without the field: joint_pd with its default gains on every joint.
-std::vector<ControllerSettings> ReadControllers(Fields& f, const sim::RobotLayout& layout,
+std::vector<ControllerSettings> ReadControllers(robot::Fields& f, const sim::RobotLayout& layout,
                                                 const robot::RobotConfig& robot, double duration) {
   YAML::Node list = f.Node("controllers");
   if (!list) list = YAML::Load("[{law: joint_pd, groups: all}]");
@@ -287,7 +290,7 @@ std::vector<ControllerSettings> ReadControllers(Fields& f, const sim::RobotLayou
   std::vector<ControllerSettings> out;
   for (size_t i = 0; i < list.size(); ++i) {
     const std::string path = "controllers[" + std::to_string(i) + "]";
-    Fields c(f, list[i], path);
+    robot::Fields c(f, list[i], path);
     ControllerSettings settings;
     settings.law = c.String("law");
     const controllers::ControlLawInfo* info = controllers::FindControlLaw(settings.law);
@@ -349,7 +352,7 @@ sim::RobotLayout LoadSceneLayoutOnce(const std::string& path) {
 void CheckUrdfOnce(const std::string& path) {
   const std::string key = cache_scenario_files ? FileKey(path) : std::string();
   if (cache_scenario_files && cached_valid_urdfs.count(key)) return;
-  LoadRobotDescription(path);
+  estimator::LoadRobotDescription(path);
   if (cache_scenario_files) cached_valid_urdfs.insert(key);
 }
 
@@ -374,21 +377,21 @@ class ScenarioParser {
   void ReadDecoupling();
   void CheckLawsSuitTheActuation();
   void ReadTrajectory();
-  JointReference ReadJointReference(Fields& r);
+  JointReference ReadJointReference(robot::Fields& r);
   void ReadExternalFt();
   void ReadJointTorqueSensors();
   void ReadPushes();
   void ReadEstimator();
-  void ReadEstimatorModel(Fields& e);
-  void ReadOutages(Fields& e);
-  void ReadFtOffsetCalibration(Fields& e);
-  void ReadModelErrors(Fields& e);
+  void ReadEstimatorModel(robot::Fields& e);
+  void ReadOutages(robot::Fields& e);
+  void ReadFtOffsetCalibration(robot::Fields& e);
+  void ReadModelErrors(robot::Fields& e);
   void DefaultFtOffsetCalibration();
   void ReadOutput();
-  void ReadVideo(Fields& o);
+  void ReadVideo(robot::Fields& o);
   std::string KnownJoints() const;
 
-  Fields f_;
+  robot::Fields f_;
   const std::string& file_;
   const std::string& base_dir_;
   sim::RobotLayout layout_;
@@ -436,7 +439,7 @@ void ScenarioParser::ReadRobotAndScene() {
     robot_file = ResolveFile(f_.String("robot"), base_dir_, f_, "robot", "a robot configuration (robot.yaml)");
   try {
     s_.robot = LoadRobotConfigOnce(robot_file);
-  } catch (const InputError& e) {
+  } catch (const robot::InputError& e) {
     f_.Fail("robot", e.what());
   }
   try {
@@ -473,9 +476,9 @@ void ScenarioParser::ReadActuation() {
 
 void ScenarioParser::ReadPlant() {
   if (!f_.Has("plant")) return;
-  Fields p(f_, f_.Node("plant"), "plant");
+  robot::Fields p(f_, f_.Node("plant"), "plant");
   std::string names;
-  for (const auto& [name, parameter] : sim::ScalableMotorParameters()) {
+  for (const auto& [name, parameter] : actuation::ScalableMotorParameters()) {
     names += (names.empty() ? "" : ", ") + name;
     if (!p.Has(name)) continue;
     const double factor = p.NonNegative(name, 1.0);
@@ -489,7 +492,7 @@ void ScenarioParser::ReadPlant() {
 
 void ScenarioParser::ReadContactDetection() {
   if (!f_.Has("contact_detection")) return;
-  Fields c(f_, f_.Node("contact_detection"), "contact_detection");
+  robot::Fields c(f_, f_.Node("contact_detection"), "contact_detection");
   s_.contact_detection = c.Boolean("enabled", true);
   estimator::ContactDetectorSettings& d = s_.contact_detector;
   d.calibration_time = c.Positive("calibration_time", d.calibration_time);
@@ -508,7 +511,7 @@ void ScenarioParser::ReadContactDetection() {
 
 void ScenarioParser::ReadGravityCompensation() {
   if (!f_.Has("gravity_compensation")) return;
-  Fields g(f_, f_.Node("gravity_compensation"), "gravity_compensation");
+  robot::Fields g(f_, f_.Node("gravity_compensation"), "gravity_compensation");
   s_.gravity_compensation.enabled = g.Boolean("enabled", true);
   s_.gravity_compensation.period = Period(g, "period", layout_.timestep, s_.gravity_compensation.period);
   const std::string kinematics = g.String("kinematics", "imu");
@@ -521,8 +524,8 @@ void ScenarioParser::ReadGravityCompensation() {
 
 void ScenarioParser::ReadDecoupling() {
   if (!f_.Has("decoupling")) return;
-  Fields d(f_, f_.Node("decoupling"), "decoupling");
-  controllers::DecouplingOptions& o = s_.decoupling;
+  robot::Fields d(f_, f_.Node("decoupling"), "decoupling");
+  board::DecouplingOptions& o = s_.decoupling;
   o.back_emf_compensation = d.NonNegative("back_emf_compensation", o.back_emf_compensation);
   o.reflected_link_inertia = d.Boolean("reflected_link_inertia", o.reflected_link_inertia);
   o.load_torque = d.Boolean("load_torque", o.load_torque);
@@ -561,12 +564,12 @@ void ScenarioParser::ReadTrajectory() {
   s_.trajectory_start = f_.NonNegative("trajectory_start", 0);
   if (s_.trajectory_start >= s_.duration)
     f_.Fail("trajectory_start",
-            "expected a time before the end of the run (duration " + NumberText(s_.duration) + " s)");
+            "expected a time before the end of the run (duration " + robot::NumberText(s_.duration) + " s)");
   if (!f_.Has("trajectory")) return;
   const YAML::Node list = f_.Node("trajectory");
   if (!list.IsSequence()) f_.Fail("trajectory", "expected a list of joint references");
   for (size_t i = 0; i < list.size(); ++i) {
-    Fields r(f_, list[i], "trajectory[" + std::to_string(i) + "]");
+    robot::Fields r(f_, list[i], "trajectory[" + std::to_string(i) + "]");
     const JointReference ref = ReadJointReference(r);
     for (const auto& other : s_.references)
       if (other.joint == ref.joint) r.Fail("joint", "'" + ref.joint + "' already has a reference");
@@ -574,7 +577,7 @@ void ScenarioParser::ReadTrajectory() {
   }
 }
 
-JointReference ScenarioParser::ReadJointReference(Fields& r) {
+JointReference ScenarioParser::ReadJointReference(robot::Fields& r) {
   JointReference ref;
   ref.joint = r.String("joint");
   if (layout_.FindJoint(ref.joint) < 0)
@@ -615,7 +618,7 @@ JointReference ScenarioParser::ReadJointReference(Fields& r) {
 
 void ScenarioParser::ReadExternalFt() {
   if (!f_.Has("external_ft")) return;
-  Fields x(f_, f_.Node("external_ft"), "external_ft");
+  robot::Fields x(f_, f_.Node("external_ft"), "external_ft");
   sim::ExternalForceTorqueSensorSettings e;
   e.link = x.String("link");
   if (layout_.FindLink(e.link) < 0) x.Fail("link", "unknown link '" + e.link + "'");
@@ -629,7 +632,7 @@ void ScenarioParser::ReadExternalFt() {
 
 void ScenarioParser::ReadJointTorqueSensors() {
   if (!f_.Has("joint_torque_sensors")) return;
-  Fields x(f_, f_.Node("joint_torque_sensors"), "joint_torque_sensors");
+  robot::Fields x(f_, f_.Node("joint_torque_sensors"), "joint_torque_sensors");
   if (!s_.external_ft) f_.Fail("joint_torque_sensors", "needs external_ft (the wrench they are compared with)");
   sim::JointTorqueSensorSettings j;
   auto check_joints = [&](const std::vector<std::string>& names, const std::string& key) {
@@ -655,7 +658,7 @@ void ScenarioParser::ReadPushes() {
   const YAML::Node list = f_.Node("pushes");
   if (!list.IsSequence()) f_.Fail("pushes", "expected a list of pushes");
   for (size_t i = 0; i < list.size(); ++i) {
-    Fields p(f_, list[i], "pushes[" + std::to_string(i) + "]");
+    robot::Fields p(f_, list[i], "pushes[" + std::to_string(i) + "]");
     sim::Push push;
     push.link = p.String("link");
     if (layout_.FindLink(push.link) < 0) {
@@ -671,7 +674,7 @@ void ScenarioParser::ReadPushes() {
     push.sensed_by_skin = p.Boolean("sensed_by_skin", true);
     push.ramp_time = p.NonNegative("ramp", 0);
     if (push.ramp_time > push.duration / 2)
-      p.Fail("ramp", "expected at most half the duration (" + NumberText(push.duration / 2) + " s)");
+      p.Fail("ramp", "expected at most half the duration (" + robot::NumberText(push.duration / 2) + " s)");
     p.RejectUnknown();
     s_.pushes.push_back(push);
   }
@@ -680,7 +683,7 @@ void ScenarioParser::ReadPushes() {
 void ScenarioParser::ReadEstimator() {
   s_.estimator.urdf = s_.robot.estimator_urdf;
   if (f_.Has("estimator")) {
-    Fields e(f_, f_.Node("estimator"), "estimator");
+    robot::Fields e(f_, f_.Node("estimator"), "estimator");
     EstimatorScenarioSettings& es = s_.estimator;
     es.enabled = e.Boolean("enabled", true);
     es.period = Period(e, "period", layout_.timestep, es.period);
@@ -710,7 +713,7 @@ void ScenarioParser::ReadEstimator() {
 }
 
 // What the estimator reads and models: derivatives, joint angles, kinematic source, URDF.
-void ScenarioParser::ReadEstimatorModel(Fields& e) {
+void ScenarioParser::ReadEstimatorModel(robot::Fields& e) {
   EstimatorScenarioSettings& es = s_.estimator;
   const std::string derivatives = e.String("derivatives", "differentiate");
   if (derivatives != "differentiate" && derivatives != "exact")
@@ -740,27 +743,27 @@ void ScenarioParser::ReadEstimatorModel(Fields& e) {
   if (e.Has("urdf")) {
     const fs::path p(e.String("urdf"));
     es.urdf = (p.is_absolute() || base_dir_.empty() ? p : fs::path(base_dir_) / p).lexically_normal().string();
-    if (!IsRegularFile(es.urdf)) e.Fail("urdf", "file '" + es.urdf + "' not found");
+    if (!sim::IsRegularFile(es.urdf)) e.Fail("urdf", "file '" + es.urdf + "' not found");
   }
   try {
     CheckUrdfOnce(es.urdf);
-  } catch (const DescriptionError& error) {
+  } catch (const estimator::DescriptionError& error) {
     e.Fail("urdf", error.what());
   }
 }
 
-void ScenarioParser::ReadOutages(Fields& e) {
+void ScenarioParser::ReadOutages(robot::Fields& e) {
   if (!e.Has("outages")) return;
   if (!s_.estimator.enabled) e.Fail("outages", "the estimator is off (enabled: false): no virtual torques to cut");
   const YAML::Node list = e.Node("outages");
   if (!list.IsSequence()) e.Fail("outages", "expected a list of {start, duration}");
   double previous_end = -1;
   for (size_t k = 0; k < list.size(); ++k) {
-    Fields o(e, list[k], "estimator.outages[" + std::to_string(k) + "]");
+    robot::Fields o(e, list[k], "estimator.outages[" + std::to_string(k) + "]");
     const double start = o.Number("start"), duration = o.Positive("duration");
     if (start < 0) o.Fail("start", "expected a time >= 0 [s]");
     if (start >= s_.duration)
-      o.Fail("start", "expected a time before the end of the run (duration " + NumberText(s_.duration) + " s)");
+      o.Fail("start", "expected a time before the end of the run (duration " + robot::NumberText(s_.duration) + " s)");
     if (start < previous_end) o.Fail("start", "expected outages in time order, not overlapping");
     previous_end = start + duration;
     s_.estimator.outages.emplace_back(start, duration);
@@ -768,20 +771,21 @@ void ScenarioParser::ReadOutages(Fields& e) {
   }
 }
 
-void ScenarioParser::ReadFtOffsetCalibration(Fields& e) {
+void ScenarioParser::ReadFtOffsetCalibration(robot::Fields& e) {
   if (!e.Has("ft_offset_calibration")) return;
   EstimatorScenarioSettings& es = s_.estimator;
   const YAML::Node n = e.Node("ft_offset_calibration");
   if (n.IsScalar()) {
     es.ft_offset_calibration_samples = e.Boolean("ft_offset_calibration", true) ? kIcubOffsetSamples : 0;
   } else {
-    Fields c(e, n, "estimator.ft_offset_calibration");
+    robot::Fields c(e, n, "estimator.ft_offset_calibration");
     es.ft_offset_calibration_samples = c.Integer("samples", kIcubOffsetSamples);
     if (es.ft_offset_calibration_samples < 1) c.Fail("samples", "expected at least 1 sample");
     if (c.Has("start")) {
       es.ft_offset_calibration_start = c.NonNegative("start", 0);
       if (*es.ft_offset_calibration_start >= s_.duration)
-        c.Fail("start", "expected a time before the end of the run (duration " + NumberText(s_.duration) + " s)");
+        c.Fail("start",
+               "expected a time before the end of the run (duration " + robot::NumberText(s_.duration) + " s)");
     }
     c.RejectUnknown();
   }
@@ -789,13 +793,13 @@ void ScenarioParser::ReadFtOffsetCalibration(Fields& e) {
 }
 
 // Model errors: one map per kind, link name -> factor or shift.
-void ScenarioParser::ReadModelErrors(Fields& e) {
+void ScenarioParser::ReadModelErrors(robot::Fields& e) {
   EstimatorScenarioSettings& es = s_.estimator;
   auto per_link = [&](const std::string& key, auto read) {
     if (!e.Has(key)) return;
     const YAML::Node node = e.Node(key);
     if (!node.IsMap()) e.Fail(key, "expected a map: link name -> value");
-    Fields links(e, node, "estimator." + key);
+    robot::Fields links(e, node, "estimator." + key);
     for (const auto& kv : node) {
       const std::string link = kv.first.as<std::string>();
       if (layout_.FindLink(link) < 0) links.Fail(link, "unknown link '" + link + "'");
@@ -803,10 +807,11 @@ void ScenarioParser::ReadModelErrors(Fields& e) {
     }
   };
   per_link("mass_scale",
-           [&](Fields& l, const std::string& link) { es.mass_scale.emplace_back(link, l.Positive(link)); });
+           [&](robot::Fields& l, const std::string& link) { es.mass_scale.emplace_back(link, l.Positive(link)); });
   per_link("inertia_scale",
-           [&](Fields& l, const std::string& link) { es.inertia_scale.emplace_back(link, l.Positive(link)); });
-  per_link("com_shift", [&](Fields& l, const std::string& link) { es.com_shift.emplace_back(link, l.Vector3(link)); });
+           [&](robot::Fields& l, const std::string& link) { es.inertia_scale.emplace_back(link, l.Positive(link)); });
+  per_link("com_shift",
+           [&](robot::Fields& l, const std::string& link) { es.com_shift.emplace_back(link, l.Vector3(link)); });
 }
 
 // Without the field: calibrated (iCub's 10 samples) when the sensors have F/T offsets.
@@ -819,7 +824,7 @@ void ScenarioParser::DefaultFtOffsetCalibration() {
 
 void ScenarioParser::ReadOutput() {
   if (!f_.Has("output")) return;
-  Fields o(f_, f_.Node("output"), "output");
+  robot::Fields o(f_, f_.Node("output"), "output");
   s_.output.csv = o.Boolean("csv", true);
   s_.output.csv_every_ticks = o.Integer("csv_every_ticks", 1);
   s_.output.limb_contacts = o.Boolean("limb_contacts", false);
@@ -830,7 +835,7 @@ void ScenarioParser::ReadOutput() {
   o.RejectUnknown();
 }
 
-void ScenarioParser::ReadVideo(Fields& o) {
+void ScenarioParser::ReadVideo(robot::Fields& o) {
   const YAML::Node vnode = o.Node("video");
   VideoSettings& v = s_.output.video;
   if (vnode.IsScalar()) {
@@ -841,7 +846,7 @@ void ScenarioParser::ReadVideo(Fields& o) {
     }
     return;
   }
-  Fields vf(o, vnode, "output.video");
+  robot::Fields vf(o, vnode, "output.video");
   v.enabled = vf.Boolean("enabled", true);
   v.width = vf.Integer("width", v.width);
   v.height = vf.Integer("height", v.height);
@@ -881,7 +886,7 @@ void ApplyOverride(YAML::Node& root, const ScenarioOverride& o, const std::strin
   try {
     value = YAML::Load(o.value);
   } catch (const YAML::Exception& e) {
-    throw InputError(where + "the value '" + o.value + "' is not YAML: " + e.msg);
+    throw robot::InputError(where + "the value '" + o.value + "' is not YAML: " + e.msg);
   }
   // tokens: keys and [index] parts, in order
   struct Step {
@@ -897,10 +902,10 @@ void ApplyOverride(YAML::Node& root, const ScenarioOverride& o, const std::strin
     }
     if (o.path[i] == '[') {
       const size_t close = o.path.find(']', i);
-      if (close == std::string::npos) throw InputError(where + "expected ']' after '['");
+      if (close == std::string::npos) throw robot::InputError(where + "expected ']' after '['");
       const std::string digits = o.path.substr(i + 1, close - i - 1);
       if (digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos)
-        throw InputError(where + "expected a whole number in [" + digits + "]");
+        throw robot::InputError(where + "expected a whole number in [" + digits + "]");
       steps.push_back({"", std::stol(digits)});
       i = close + 1;
       continue;
@@ -909,7 +914,7 @@ void ApplyOverride(YAML::Node& root, const ScenarioOverride& o, const std::strin
     steps.push_back({o.path.substr(i, end == std::string::npos ? std::string::npos : end - i), -1});
     i = end == std::string::npos ? o.path.size() : end;
   }
-  if (steps.empty()) throw InputError(where + "expected a field path");
+  if (steps.empty()) throw robot::InputError(where + "expected a field path");
   YAML::Node node;
   node.reset(root);
   std::string walked;
@@ -918,11 +923,11 @@ void ApplyOverride(YAML::Node& root, const ScenarioOverride& o, const std::strin
     const bool last = k + 1 == steps.size();
     if (step.index >= 0) {
       if (!node.IsSequence())
-        throw InputError(where + (walked.empty() ? "the document" : walked) +
-                         " is not a list; expected a field name, not [" + std::to_string(step.index) + "]");
+        throw robot::InputError(where + (walked.empty() ? "the document" : walked) +
+                                " is not a list; expected a field name, not [" + std::to_string(step.index) + "]");
       if (static_cast<size_t>(step.index) >= node.size())
-        throw InputError(where + walked + " has " + std::to_string(node.size()) +
-                         " entries; expected an index below that");
+        throw robot::InputError(where + walked + " has " + std::to_string(node.size()) +
+                                " entries; expected an index below that");
       walked += "[" + std::to_string(step.index) + "]";
       if (last) {
         node[static_cast<size_t>(step.index)] = value;
@@ -932,10 +937,10 @@ void ApplyOverride(YAML::Node& root, const ScenarioOverride& o, const std::strin
       node.reset(next);
     } else {
       if (!node.IsMap() && !node.IsNull())
-        throw InputError(where + walked + " is " +
-                         (node.IsScalar() ? "'" + node.Scalar() + "', not a map" : std::string("not a map")) +
-                         "; expected no field '" + step.key + "' below it (set the whole field instead, e.g. " +
-                         walked + "={..., " + step.key + ": ...})");
+        throw robot::InputError(where + walked + " is " +
+                                (node.IsScalar() ? "'" + node.Scalar() + "', not a map" : std::string("not a map")) +
+                                "; expected no field '" + step.key + "' below it (set the whole field instead, e.g. " +
+                                walked + "={..., " + step.key + ": ...})");
       walked += (walked.empty() ? "" : ".") + step.key;
       if (last) {
         node[step.key] = value;
@@ -954,7 +959,7 @@ void ApplyOverride(YAML::Node& root, const ScenarioOverride& o, const std::strin
 ScenarioOverride ParseScenarioOverride(const std::string& assignment) {
   const size_t equals = assignment.find('=');
   if (equals == std::string::npos || equals == 0)
-    throw InputError("--set " + assignment + ": expected field=value, e.g. controllers[0].gains.stiffness=30");
+    throw robot::InputError("--set " + assignment + ": expected field=value, e.g. controllers[0].gains.stiffness=30");
   return {assignment.substr(0, equals), assignment.substr(equals + 1)};
 }
 
@@ -972,20 +977,20 @@ Scenario LoadScenarioText(const std::string& text, const std::string& source, co
   try {
     root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    throw InputError(source + ": line " + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
+    throw robot::InputError(source + ": line " + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
   }
-  if (!root || root.IsNull()) throw InputError(source + ": document: empty; expected a scenario map");
+  if (!root || root.IsNull()) throw robot::InputError(source + ": document: empty; expected a scenario map");
   for (const ScenarioOverride& o : overrides) ApplyOverride(root, o, source);
   try {
     return Parse(root, source, base_dir);
   } catch (const YAML::Exception& e) {
-    throw InputError(source + ": line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
+    throw robot::InputError(source + ": line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
   }
 }
 
 Scenario LoadScenarioFile(const std::string& path, const std::vector<ScenarioOverride>& overrides) {
   std::ifstream in(path);
-  if (!in) throw InputError(path + ": file: cannot be opened; expected a scenario YAML file");
+  if (!in) throw robot::InputError(path + ": file: cannot be opened; expected a scenario YAML file");
   std::stringstream text;
   text << in.rdbuf();
   const fs::path folder = fs::path(path).parent_path();
@@ -1001,4 +1006,4 @@ Scenario DefaultScenario(const std::vector<ScenarioOverride>& overrides) {
   return LoadScenarioText(DefaultScenarioText(), "<built-in default scenario>", "", overrides);
 }
 
-}  // namespace forcesim::scenarios
+}  // namespace forcesim::scenarios::config

@@ -20,7 +20,7 @@
 #include "sim/noise_model.h"
 #include "sim/push.h"
 
-namespace forcesim::scenarios {
+namespace forcesim::scenarios::config {
 
 // Reference of one joint: offset + amplitude sin(2 pi f t + phase), or min-jerk segments
 // through waypoints (time [s], position [rad]); the offset defaults to the keyframe value.
@@ -134,7 +134,7 @@ struct Scenario {
   std::vector<ControllerSettings> controllers;  // every joint in exactly one
   // The plant's motors: the robot configuration's, each parameter scaled by these factors (the
   // controllers keep the nominal values): model error on purpose, or an idealised plant.
-  std::vector<std::pair<double sim::BrushlessMotorParameters::*, double>> plant_scale;  // parameter, factor
+  std::vector<std::pair<double actuation::BrushlessMotorParameters::*, double>> plant_scale;  // parameter, factor
   // Contact detection at the F/T sensors (thesis eq. 6.1), beside the estimator.
   bool contact_detection = false;
   estimator::ContactDetectorSettings contact_detector;
@@ -145,7 +145,7 @@ struct Scenario {
     bool fixed_base = false;  // gravity from the fixed base instead of the head IMU
   } gravity_compensation;
   // How laws that command joint accelerations (eq. 5.24) become duty (eq. 5.25).
-  controllers::DecouplingOptions decoupling;
+  board::DecouplingOptions decoupling;
   std::vector<JointReference> references;
   // The references hold their t = 0 values until this time [s] (a still start, e.g. for the
   // estimator's F/T offset calibration), then run from their own t = 0.
@@ -190,4 +190,4 @@ Scenario DefaultScenario(const std::vector<ScenarioOverride>& overrides = {});
 void CacheScenarioFiles(bool cache);
 const std::string& DefaultScenarioText();
 
-}  // namespace forcesim::scenarios
+}  // namespace forcesim::scenarios::config

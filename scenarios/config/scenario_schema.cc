@@ -5,12 +5,12 @@
 
 #include "controllers/control_law.h"
 
-namespace forcesim::scenarios {
+namespace forcesim::scenarios::config {
 namespace {
 
 // One row of the table, with its value constraints added in a chain.
-struct Field : YamlField {
-  Field(std::string path_, YamlType type_, std::string default_, std::string unit_, std::string doc_) {
+struct Field : robot::YamlField {
+  Field(std::string path_, robot::YamlType type_, std::string default_, std::string unit_, std::string doc_) {
     path = std::move(path_);
     type = type_;
     default_value = std::move(default_);
@@ -24,10 +24,10 @@ struct Field : YamlField {
   Field& Where(std::string words) { return constraint = std::move(words), *this; }
 };
 
-using T = YamlType;
+using T = robot::YamlType;
 constexpr const char* kPresets = "(the preset's)";
 
-void AddTopLevel(std::vector<YamlField>& t) {
+void AddTopLevel(std::vector<robot::YamlField>& t) {
   t.push_back(Field("name", T::kString, "", "", "names the output folder <output>/<name>/")
                   .Where("no spaces or slashes, not . or .."));
   t.push_back(Field("description", T::kString, "\"\"", "", "free text"));
@@ -49,7 +49,7 @@ void AddTopLevel(std::vector<YamlField>& t) {
 }
 
 // One noisy 3-axis channel: white noise, a fixed offset, an offset drawn per run, a drift.
-void AddVectorNoise(std::vector<YamlField>& t, const std::string& prefix, const std::string& what,
+void AddVectorNoise(std::vector<robot::YamlField>& t, const std::string& prefix, const std::string& what,
                     const std::string& unit) {
   t.push_back(Field(prefix + "_sigma", T::kNumberOrVector3, kPresets, unit, what + ": white noise per sample, per axis")
                   .AtLeast(0));
@@ -62,7 +62,7 @@ void AddVectorNoise(std::vector<YamlField>& t, const std::string& prefix, const 
                   .AtLeast(0));
 }
 
-void AddNoise(std::vector<YamlField>& t) {
+void AddNoise(std::vector<robot::YamlField>& t) {
   t.push_back(Field("noise", T::kStringOrMap, "ideal", "",
                     "the sensors' imperfections: a preset (realistic: the thesis-era iCub's sensors, every figure "
                     "sourced below), or a map that starts from a preset and changes some of its figures")
@@ -113,7 +113,7 @@ void AddNoise(std::vector<YamlField>& t) {
       Field("noise.motor_current_sigma", T::kNumber, kPresets, "A", "white noise of the motor currents").AtLeast(0));
 }
 
-void AddControllers(std::vector<YamlField>& t) {
+void AddControllers(std::vector<robot::YamlField>& t) {
   t.push_back(Field("controllers", T::kList, "(one joint_pd on all joints, with its default gains)", "",
                     "the control laws; every joint in exactly one"));
   t.push_back(Field("controllers[].law", T::kString, "", "",
@@ -141,7 +141,7 @@ void AddControllers(std::vector<YamlField>& t) {
   t.push_back(Field("controllers[].schedule[].joint_gains", T::kMapOfMaps, "{}", "", "as controllers[].joint_gains"));
 }
 
-void AddActuationOptions(std::vector<YamlField>& t) {
+void AddActuationOptions(std::vector<robot::YamlField>& t) {
   t.push_back(Field("plant", T::kMap, "{}", "",
                     "the plant's motors scaled against the controllers' nominal model (model error on purpose), "
                     "parameter -> factor"));
@@ -193,7 +193,7 @@ void AddActuationOptions(std::vector<YamlField>& t) {
                   .OneOf({"imu", "fixed_base"}));
 }
 
-void AddMotion(std::vector<YamlField>& t) {
+void AddMotion(std::vector<robot::YamlField>& t) {
   t.push_back(Field("trajectory_start", T::kNumber, "0", "s",
                     "the references hold their t = 0 values until then (a still start)")
                   .AtLeast(0)
@@ -227,7 +227,7 @@ void AddMotion(std::vector<YamlField>& t) {
                   .Where("at most duration / 2"));
 }
 
-void AddExtraSensors(std::vector<YamlField>& t) {
+void AddExtraSensors(std::vector<robot::YamlField>& t) {
   t.push_back(Field("contact_detection", T::kMap, "(off)", "",
                     "contact detection at each F/T sensor (eq. 6.1), graded against the truth; needs the estimator"));
   t.push_back(Field("contact_detection.enabled", T::kBoolean, "true", "", "on when the map is given"));
@@ -266,7 +266,7 @@ void AddExtraSensors(std::vector<YamlField>& t) {
   t.push_back(Field("joint_torque_sensors.seed", T::kInteger, "1", "", "their noise's seed"));
 }
 
-void AddEstimator(std::vector<YamlField>& t) {
+void AddEstimator(std::vector<robot::YamlField>& t) {
   t.push_back(Field("estimator", T::kMap, "{}", "",
                     "the EOG estimator beside the simulation (it reads the sensor "
                     "frame only)"));
@@ -330,7 +330,7 @@ void AddEstimator(std::vector<YamlField>& t) {
                     "model error: link -> shift of its centre of mass, link frame"));
 }
 
-void AddOutput(std::vector<YamlField>& t) {
+void AddOutput(std::vector<robot::YamlField>& t) {
   t.push_back(Field("output", T::kMap, "{}", "", "what the run writes (scenarios/OUTPUTS.md)"));
   t.push_back(Field("output.csv", T::kBoolean, "true", "", "write the CSV streams"));
   t.push_back(Field("output.csv_every_ticks", T::kInteger, "1", "", "decimation of the CSV rows").AtLeast(1));
@@ -363,8 +363,8 @@ void AddOutput(std::vector<YamlField>& t) {
                   .Where("a link of the scene"));
 }
 
-std::vector<YamlField> ScenarioFields() {
-  std::vector<YamlField> t;
+std::vector<robot::YamlField> ScenarioFields() {
+  std::vector<robot::YamlField> t;
   AddTopLevel(t);
   AddNoise(t);
   AddControllers(t);
@@ -384,8 +384,8 @@ std::string Number(double v) {
 
 }  // namespace
 
-const YamlSchema& ScenarioSchema() {
-  static const YamlSchema schema(
+const robot::YamlSchema& ScenarioSchema() {
+  static const robot::YamlSchema schema(
       "icub-forcesim scenario",
       "A scenario of icub_forcesim_run (scenarios/README.md): what to simulate, how the robot moves, what pushes "
       "it, how noisy its sensors are, what runs beside it and what to write. Units SI, angles in radians.",
@@ -409,8 +409,8 @@ std::string ControlLawReference() {
 }
 
 std::string ScenarioReference() {
-  return "### Fields\n\n" + MarkdownReference(ScenarioSchema()) + "\n### Control laws and their gains\n\n" +
+  return "### Fields\n\n" + robot::MarkdownReference(ScenarioSchema()) + "\n### Control laws and their gains\n\n" +
          ControlLawReference();
 }
 
-}  // namespace forcesim::scenarios
+}  // namespace forcesim::scenarios::config

@@ -9,9 +9,9 @@
 
 #include "models/robot_config/yaml_schema.h"
 
-namespace forcesim::scenarios {
+namespace forcesim::scenarios::config {
 
-const YamlSchema& ScenarioSchema();
+const robot::YamlSchema& ScenarioSchema();
 
 // The registered control laws and their gains (name, unit, default, minimum, whether a schedule
 // may change it, meaning) as Markdown, from the laws' own specifications (controllers/control_law.h).
@@ -20,4 +20,4 @@ std::string ControlLawReference();
 // The Markdown reference: the field table, then the laws' gains.
 std::string ScenarioReference();
 
-}  // namespace forcesim::scenarios
+}  // namespace forcesim::scenarios::config

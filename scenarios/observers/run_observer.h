@@ -12,7 +12,7 @@
 #include "scenarios/observers/six_axis_statistics.h"
 #include "scenarios/session/session.h"
 
-namespace forcesim::scenarios {
+namespace forcesim::scenarios::observer {
 
 // The estimator's grades of a run (empty when the estimator was off).
 struct EstimateReport {
@@ -51,9 +51,9 @@ class RunObserver {
  public:
   virtual ~RunObserver() = default;
   // After each Session::Step().
-  virtual void OnTick(const Session& session) = 0;
+  virtual void OnTick(const session::Session& session) = 0;
   // Once, after the last tick: close files, list them in summary.files, add summary lines.
-  virtual void Finish(const Session& session, RunSummary& summary) = 0;
+  virtual void Finish(const session::Session& session, RunSummary& summary) = 0;
 };
 
-}  // namespace forcesim::scenarios
+}  // namespace forcesim::scenarios::observer

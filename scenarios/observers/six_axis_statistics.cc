@@ -2,7 +2,7 @@
 
 #include <limits>
 
-namespace forcesim::scenarios {
+namespace forcesim::scenarios::observer {
 namespace {
 
 using Vector6d = Eigen::Matrix<double, 6, 1>;
@@ -29,4 +29,4 @@ Vector6d SixAxisStatistics::rms() const {
                 : Vector6d::Constant(std::numeric_limits<double>::quiet_NaN());
 }
 
-}  // namespace forcesim::scenarios
+}  // namespace forcesim::scenarios::observer

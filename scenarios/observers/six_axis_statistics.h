@@ -6,10 +6,10 @@
 
 #include "estimator/spatial.h"
 
-namespace forcesim::scenarios {
+namespace forcesim::scenarios::observer {
 
 // A wrench as one 6-vector [force; torque], the layout of the statistics below.
-inline Eigen::Matrix<double, 6, 1> Stack(const Wrench& w) {
+inline Eigen::Matrix<double, 6, 1> Stack(const spatial::Wrench& w) {
   return (Eigen::Matrix<double, 6, 1>() << w.force, w.torque).finished();
 }
 
@@ -31,4 +31,4 @@ class SixAxisStatistics {
   Eigen::Matrix<double, 6, 1> sum_sq_ = Eigen::Matrix<double, 6, 1>::Zero();
 };
 
-}  // namespace forcesim::scenarios
+}  // namespace forcesim::scenarios::observer

@@ -23,7 +23,7 @@
 #include "scenarios/session/estimator_bridge.h"
 #include "sim/files.h"
 
-namespace forcesim::scenarios {
+namespace forcesim::scenarios::offline {
 namespace {
 
 namespace fs = std::filesystem;
@@ -74,14 +74,14 @@ struct SkinRow {
 
 // The estimation itself, with the log's description (if any) already read.
 OfflineSummary Estimate(const OfflineOptions& o, const robot::RobotConfig& robot, const estimator::EogModel& model,
-                        const std::optional<SensorLogDescription>& described);
+                        const std::optional<recording::SensorLogDescription>& described);
 
 }  // namespace
 
 OfflineSummary RunOfflineEstimation(const OfflineOptions& o) {
   const robot::RobotConfig robot =
       robot::LoadRobotConfig(o.robot_config.empty() ? robot::DefaultRobotConfigFile() : o.robot_config);
-  const std::optional<SensorLogDescription> described = FindSensorLogDescription(o);  // its own errors
+  const std::optional<recording::SensorLogDescription> described = FindSensorLogDescription(o);  // its own errors
   const std::unique_ptr<estimator::EogModel> model = MakeOfflineModel(o, robot, described);
   return Estimate(o, robot, *model, described);
 }
@@ -102,10 +102,10 @@ struct LogSampling {
 LogSampling ReadLogSampling(const std::string& csv) {
   LogSampling sampling;
   int time_index = -1;
-  ReadCsvRows(csv, [&](const std::vector<std::string>& f, long line) {
+  recording::ReadCsvRows(csv, [&](const std::vector<std::string>& f, long line) {
     if (line == 1) {
       for (size_t i = 0; i < f.size(); ++i)
-        if (ColumnQuantity(f[i]) == "time") time_index = static_cast<int>(i);
+        if (recording::ColumnQuantity(f[i]) == "time") time_index = static_cast<int>(i);
       if (time_index < 0) throw std::runtime_error(csv + ": header: missing column 'time'");
       return;
     }
@@ -120,7 +120,7 @@ LogSampling ReadLogSampling(const std::string& csv) {
 std::vector<SkinRow> ReadSkinLog(const std::string& skin_csv, const estimator::EogModel& model,
                                  const std::string& urdf) {
   std::vector<SkinRow> skin;
-  ReadCsvRows(skin_csv, [&](const std::vector<std::string>& f, long line) {
+  recording::ReadCsvRows(skin_csv, [&](const std::vector<std::string>& f, long line) {
     if (line == 1) return;
     if (f.size() != 6)
       throw std::runtime_error(skin_csv + ": line " + std::to_string(line) +
@@ -164,7 +164,7 @@ struct LogColumns {
   void Find(const std::vector<std::string>& header, const std::string& csv, bool imu_has_angular_acceleration) {
     std::map<std::string, int> by_quantity;
     for (size_t i = 0; i < header.size(); ++i) {
-      const auto [it, added] = by_quantity.emplace(ColumnQuantity(header[i]), static_cast<int>(i));
+      const auto [it, added] = by_quantity.emplace(recording::ColumnQuantity(header[i]), static_cast<int>(i));
       if (!added)  // which one the estimator should read is not known
         throw std::runtime_error(csv + ": header: column '" + it->first + "' appears twice (columns " +
                                  std::to_string(it->second + 1) + " and " + std::to_string(i + 1) +
@@ -191,16 +191,16 @@ struct LogColumns {
 // the joints and sub-graphs they show.
 struct OfflinePlotSeries {
   static constexpr long kMaxPlotRows = 2000;
-  MinMaxDecimator streams, estimates;
+  plots::MinMaxDecimator streams, estimates;
   std::vector<double> stream_row, estimate_row;
   std::vector<double> torque_min, torque_max;
   std::vector<bool> subgraph_touched;
 
   OfflinePlotSeries(const estimator::EogModel& model, long rows)
-      : streams(static_cast<int>(RunPlotStreamColumns(model).size()),
-                MinMaxDecimator::TicksPerBucket(rows, kMaxPlotRows)),
-        estimates(static_cast<int>(RunPlotEstimateColumns(model).size()),
-                  MinMaxDecimator::TicksPerBucket(rows, kMaxPlotRows)),
+      : streams(static_cast<int>(plots::RunPlotStreamColumns(model).size()),
+                plots::MinMaxDecimator::TicksPerBucket(rows, kMaxPlotRows)),
+        estimates(static_cast<int>(plots::RunPlotEstimateColumns(model).size()),
+                  plots::MinMaxDecimator::TicksPerBucket(rows, kMaxPlotRows)),
         stream_row(streams.num_series()),
         estimate_row(estimates.num_series()),
         torque_min(model.num_joints(), 1e300),
@@ -213,7 +213,7 @@ struct OfflinePlotSeries {
       for (int a = 0; a < 3; ++a) stream_row[k++] = w.force(a);
     for (size_t j = 0; j < torque_min.size(); ++j) stream_row[k++] = std::nan("");  // no truth
     streams.Add(row, t, stream_row.data());
-    RunPlotEstimateRow(e, nullptr, nullptr, estimate_row);  // no truth
+    plots::RunPlotEstimateRow(e, nullptr, nullptr, estimate_row);  // no truth
     for (size_t j = 0; j < torque_min.size(); ++j) {
       torque_min[j] = std::min(torque_min[j], e.joint_torques(j));
       torque_max[j] = std::max(torque_max[j], e.joint_torques(j));
@@ -224,8 +224,8 @@ struct OfflinePlotSeries {
   }
 
   // As a run's plots: the six joints whose (estimated) torque varies most, every touched sub-graph.
-  PlotSelection Selection() const {
-    PlotSelection selection;
+  plots::PlotSelection Selection() const {
+    plots::PlotSelection selection;
     std::vector<int> order(torque_min.size());
     for (size_t j = 0; j < order.size(); ++j) order[j] = static_cast<int>(j);
     std::sort(order.begin(), order.end(),
@@ -242,7 +242,7 @@ struct OfflinePlotSeries {
 class OfflineEstimation {
  public:
   OfflineEstimation(const OfflineOptions& o, const robot::RobotConfig& robot, const estimator::EogModel& model,
-                    const std::optional<SensorLogDescription>& described)
+                    const std::optional<recording::SensorLogDescription>& described)
       : o_(o),
         robot_(robot),
         model_(model),
@@ -265,7 +265,7 @@ class OfflineEstimation {
   const OfflineOptions& o_;
   const robot::RobotConfig& robot_;
   const estimator::EogModel& model_;
-  const std::optional<SensorLogDescription>& described_;
+  const std::optional<recording::SensorLogDescription>& described_;
   const std::string urdf_;
   LogSampling sampling_;
   OfflineEstimatorSetup setup_;
@@ -275,9 +275,9 @@ class OfflineEstimation {
   std::vector<SkinRow> skin_;
   size_t next_skin_ = 0;
   LogColumns columns_;
-  std::unique_ptr<EstimateRecorder> recorder_;
+  std::unique_ptr<recording::EstimateRecorder> recorder_;
   std::unique_ptr<OfflinePlotSeries> plots_;
-  std::vector<SixAxisStatistics> prediction_;
+  std::vector<observer::SixAxisStatistics> prediction_;
   OfflineSummary summary_;
   double first_time_ = 0, last_time_ = -1e300;
   long log_rows_ = 0;           // data rows begun (the index of the next one)
@@ -296,7 +296,7 @@ OfflineSummary OfflineEstimation::Run() {
   grading_start_ = OfflineGradingStart(setup_);
   // Skin contacts in time order; each row joins the sensor row within half a sample of it.
   skin_csv_ = !o_.skin_csv.empty() ? o_.skin_csv : (fs::path(o_.sensors_csv).parent_path() / "skin.csv").string();
-  if (!o_.skin_csv.empty() || IsRegularFile(skin_csv_)) skin_ = ReadSkinLog(skin_csv_, model_, urdf_);
+  if (!o_.skin_csv.empty() || sim::IsRegularFile(skin_csv_)) skin_ = ReadSkinLog(skin_csv_, model_, urdf_);
   fs::create_directories(o_.output_dir);
   prediction_.resize(model_.ft_sensors().size());
   const long rows_per_estimate = setup_.schedule.period_samples;
@@ -319,11 +319,11 @@ OfflineSummary OfflineEstimation::Run() {
 // The main pass; a stop or an error after the header leaves the files complete to the last row.
 void OfflineEstimation::ReadLog() {
   try {
-    ReadCsvRows(o_.sensors_csv, [&](const std::vector<std::string>& f, long line) {
+    recording::ReadCsvRows(o_.sensors_csv, [&](const std::vector<std::string>& f, long line) {
       if (o_.stop && o_.stop->load()) throw StopReading{};
       if (line == 1) {
         columns_.Find(f, o_.sensors_csv, setup_.imu_has_angular_acceleration);
-        recorder_ = std::make_unique<EstimateRecorder>(o_.output_dir, model_);
+        recorder_ = std::make_unique<recording::EstimateRecorder>(o_.output_dir, model_);
         return;
       }
       ReadRow(f, line);
@@ -435,9 +435,9 @@ bool OfflineEstimation::CloseEstimates() {
 // The plots, and the summary's line about them.
 std::string OfflineEstimation::DrawOfflinePlots() {
   try {
-    const PlotScript plots = WriteRunPlots(o_.output_dir, model_, plots_->Selection(), plots_->streams,
-                                           plots_->estimates, /*with_truth=*/false);
-    DrawPlots(plots);
+    const plots::PlotScript plots = plots::WriteRunPlots(o_.output_dir, model_, plots_->Selection(), plots_->streams,
+                                                         plots_->estimates, /*with_truth=*/false);
+    plots::DrawPlots(plots);
     summary_.plots = plots.pngs;
     return "plots: " + (fs::path(o_.output_dir) / "plots").string() + "/ (gnuplot script plots.gp)\n";
   } catch (const std::runtime_error& e) {
@@ -457,7 +457,8 @@ std::string OfflineEstimation::SummaryTable(bool wrote_estimates, const std::str
         << " estimates (every " << setup_.period << " s"
         << (loop_->ft_offset_calibration()
                 ? ", F/T offsets calibrated over " + std::to_string(schedule.ft_offset_calibration_samples) +
-                      " samples from t = " + NumberText(first_time_ + schedule.ft_offset_calibration_start) + " s"
+                      " samples from t = " + robot::NumberText(first_time_ + schedule.ft_offset_calibration_start) +
+                      " s"
                 : std::string())
         << "); model " << urdf_ << "; kinematics from " << (fixed_base ? "the fixed base" : "the IMU")
         << "; IMU angular acceleration "
@@ -479,16 +480,16 @@ std::string OfflineEstimation::SummaryTable(bool wrote_estimates, const std::str
         << " window search; Table 4.1 graded from t = " << first_time_ + grading_start_ << " s\n";
   for (const std::string& u : setup_.unlike_the_run) table << "unlike the run's estimator: " << u << "\n";
   if (!stopped_.empty()) table << "STOPPED: " << stopped_ << "\n";
-  table << FormatPredictionErrorTable(robot_, names, prediction_);
+  table << grading::FormatPredictionErrorTable(robot_, names, prediction_);
   if (wrote_estimates) table << "estimates: " << summary_.estimates_csv << "\n";
   table << plots_line;
   return table.str();
 }
 
 OfflineSummary Estimate(const OfflineOptions& o, const robot::RobotConfig& robot, const estimator::EogModel& model,
-                        const std::optional<SensorLogDescription>& described) {
+                        const std::optional<recording::SensorLogDescription>& described) {
   return OfflineEstimation(o, robot, model, described).Run();
 }
 
 }  // namespace
-}  // namespace forcesim::scenarios
+}  // namespace forcesim::scenarios::offline

@@ -9,7 +9,7 @@
 #include "estimator/whole_body_estimator.h"
 #include "models/robot_config/robot_config.h"
 
-namespace forcesim::scenarios {
+namespace forcesim::scenarios::offline {
 
 struct OfflineOptions {
   std::string sensors_csv;   // required
@@ -56,4 +56,4 @@ OfflineSummary RunOfflineEstimation(const OfflineOptions& options);
 OfflineSummary RunOfflineEstimation(const OfflineOptions& options, const robot::RobotConfig& robot,
                                     const estimator::EogModel& model);
 
-}  // namespace forcesim::scenarios
+}  // namespace forcesim::scenarios::offline

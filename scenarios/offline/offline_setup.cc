@@ -9,41 +9,42 @@
 #include "scenarios/observers/grading/grading_observer.h"
 #include "sim/files.h"
 
-namespace forcesim::scenarios {
+namespace forcesim::scenarios::offline {
 namespace {
 
 namespace fs = std::filesystem;
 
 // The run's estimator period, in rows of the log: the estimate of every k-th row from the first.
-long RowsPerEstimate(const SensorLogDescription::Estimator* run, double dt, std::vector<std::string>& unlike_the_run) {
+long RowsPerEstimate(const recording::SensorLogDescription::Estimator* run, double dt,
+                     std::vector<std::string>& unlike_the_run) {
   if (!run) return 1;
   const long rows = std::max(1L, std::lround(run->period / dt));
   if (std::abs(rows * dt - run->period) <= 1e-9) return rows;
-  unlike_the_run.push_back("it ran every " + NumberText(run->period) + " s, not a multiple of the log's " +
-                           NumberText(dt) + " s: this one estimates every row");
+  unlike_the_run.push_back("it ran every " + robot::NumberText(run->period) + " s, not a multiple of the log's " +
+                           robot::NumberText(dt) + " s: this one estimates every row");
   return 1;
 }
 
 }  // namespace
 
 // The description of the log: the one named, else sensors.yaml beside the log if there is one.
-std::optional<SensorLogDescription> FindSensorLogDescription(const OfflineOptions& o) {
+std::optional<recording::SensorLogDescription> FindSensorLogDescription(const OfflineOptions& o) {
   if (!o.use_sensor_description) return std::nullopt;
-  if (!o.sensor_description.empty()) return LoadSensorLogDescription(o.sensor_description);
+  if (!o.sensor_description.empty()) return recording::LoadSensorLogDescription(o.sensor_description);
   const std::string beside = (fs::path(o.sensors_csv).parent_path() / "sensors.yaml").string();
-  if (!IsRegularFile(beside)) return std::nullopt;
-  return LoadSensorLogDescription(beside);
+  if (!sim::IsRegularFile(beside)) return std::nullopt;
+  return recording::LoadSensorLogDescription(beside);
 }
 
-bool FixedBaseKinematics(const OfflineOptions& o, const std::optional<SensorLogDescription>& d) {
+bool FixedBaseKinematics(const OfflineOptions& o, const std::optional<recording::SensorLogDescription>& d) {
   if (o.fixed_base_kinematics) return *o.fixed_base_kinematics;
   return d && d->estimator && d->estimator->fixed_base_kinematics;
 }
 
 std::unique_ptr<estimator::EogModel> MakeOfflineModel(const OfflineOptions& o, const robot::RobotConfig& robot,
-                                                      const std::optional<SensorLogDescription>& described) {
+                                                      const std::optional<recording::SensorLogDescription>& described) {
   const std::string urdf = o.urdf.empty() ? robot.estimator_urdf : o.urdf;
-  const RobotDescription description = LoadRobotDescription(urdf);
+  const estimator::RobotDescription description = estimator::LoadRobotDescription(urdf);
   try {
     return std::make_unique<estimator::EogModel>(
         description, robot::EstimatorOptions(robot, FixedBaseKinematics(o, described), o.gravity_in_base));
@@ -75,9 +76,11 @@ double UniformSampleTime(const std::vector<double>& times, const std::string& so
 }
 
 OfflineEstimatorSetup SetUpOfflineEstimator(const OfflineOptions& o,
-                                            const std::optional<SensorLogDescription>& described, double dt) {
+                                            const std::optional<recording::SensorLogDescription>& described,
+                                            double dt) {
   OfflineEstimatorSetup e;
-  const SensorLogDescription::Estimator* run = described && described->estimator ? &*described->estimator : nullptr;
+  const recording::SensorLogDescription::Estimator* run =
+      described && described->estimator ? &*described->estimator : nullptr;
   e.encoder_ticks =
       o.encoder_ticks_per_revolution.value_or(described ? described->encoder_ticks_per_revolution : 200000);
   e.imu_has_angular_acceleration =
@@ -104,8 +107,9 @@ OfflineEstimatorSetup SetUpOfflineEstimator(const OfflineOptions& o,
     if (run->exact_derivatives) e.unlike_the_run.push_back("it had the simulator's exact dq and ddq");
   }
   if (described && std::abs(described->sample_time - dt) > 1e-9)
-    e.unlike_the_run.push_back(described->source + " gives a sample time of " + NumberText(described->sample_time) +
-                               " s, the log's rows are " + NumberText(dt) + " s apart");
+    e.unlike_the_run.push_back(described->source + " gives a sample time of " +
+                               robot::NumberText(described->sample_time) + " s, the log's rows are " +
+                               robot::NumberText(dt) + " s apart");
   e.search = o.window_search.value_or(run ? run->window_search : estimator::AdaptiveWindowSettings::Search::kIcub);
   e.settings.SetWindowSearch(e.search);
   return e;
@@ -115,7 +119,7 @@ double OfflineGradingStart(const OfflineEstimatorSetup& setup) {
   const estimator::EstimatorSettings& settings = setup.settings;
   const int longest_window = std::max({settings.joint_velocity.max_window, settings.joint_acceleration.max_window,
                                        settings.imu_angular_acceleration.max_window});
-  return std::max(kGradingStart, longest_window * setup.period);
+  return std::max(grading::kGradingStart, longest_window * setup.period);
 }
 
-}  // namespace forcesim::scenarios
+}  // namespace forcesim::scenarios::offline

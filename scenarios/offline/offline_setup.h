@@ -15,18 +15,18 @@
 #include "scenarios/observers/recording/sensor_log_description.h"
 #include "scenarios/offline/offline_estimation.h"
 
-namespace forcesim::scenarios {
+namespace forcesim::scenarios::offline {
 
 // The description of the log: the one named, else sensors.yaml beside the log if there is one.
-std::optional<SensorLogDescription> FindSensorLogDescription(const OfflineOptions& o);
+std::optional<recording::SensorLogDescription> FindSensorLogDescription(const OfflineOptions& o);
 
 // Kinematics from the fixed base: the option, else the description's, else from the IMU.
-bool FixedBaseKinematics(const OfflineOptions& o, const std::optional<SensorLogDescription>& d);
+bool FixedBaseKinematics(const OfflineOptions& o, const std::optional<recording::SensorLogDescription>& d);
 
 // The estimator's model of the robot (options.urdf, else the configuration's); throws
 // std::runtime_error naming the URDF and the configuration when it lacks the robot's frames.
 std::unique_ptr<estimator::EogModel> MakeOfflineModel(const OfflineOptions& o, const robot::RobotConfig& robot,
-                                                      const std::optional<SensorLogDescription>& described);
+                                                      const std::optional<recording::SensorLogDescription>& described);
 
 // The rows' sample time [s] on a nanosecond grid (printed times such as 0.049 differ from
 // k * 0.001 in their last bits). Throws std::runtime_error "<source>: <where(row)>: time: ..." for
@@ -49,10 +49,10 @@ struct OfflineEstimatorSetup {
   std::vector<std::string> unlike_the_run;  // what the run's estimator did that this one does not
 };
 OfflineEstimatorSetup SetUpOfflineEstimator(const OfflineOptions& o,
-                                            const std::optional<SensorLogDescription>& described, double dt);
+                                            const std::optional<recording::SensorLogDescription>& described, double dt);
 
 // From when Table 4.1 is graded [s from the first row]: when the longest window has filled, as a
 // run grades (observers/grading_observer.h).
 double OfflineGradingStart(const OfflineEstimatorSetup& setup);
 
-}  // namespace forcesim::scenarios
+}  // namespace forcesim::scenarios::offline

@@ -15,7 +15,7 @@
 #include "models/robot_config/yaml_fields.h"
 #include "scenarios/observers/recording/csv_writer.h"
 
-namespace forcesim::scenarios {
+namespace forcesim::scenarios::offline {
 namespace {
 
 namespace fs = std::filesystem;
@@ -71,7 +71,7 @@ const std::vector<double>* Held(Stream& s, double t) {
 
 }  // namespace
 
-std::string DefaultYarpMappingFile() { return ModelsDirectory() + "/icub/yarp_dumper.yaml"; }
+std::string DefaultYarpMappingFile() { return robot::ModelsDirectory() + "/icub/yarp_dumper.yaml"; }
 
 namespace {
 
@@ -95,11 +95,11 @@ struct YarpLog {
   std::vector<std::string> columns{"time [s]"};
 };
 
-void ReadFtStreams(Fields& f, const std::string& mapping_file, const std::string& log_dir, YarpLog& log) {
+void ReadFtStreams(robot::Fields& f, const std::string& mapping_file, const std::string& log_dir, YarpLog& log) {
   const YAML::Node ft_list = f.Node("ft");
   if (!ft_list || !ft_list.IsSequence()) f.Fail("ft", "expected a list of {folder, sensor}");
   for (size_t i = 0; i < ft_list.size(); ++i) {
-    Fields e(ft_list[i], mapping_file, "ft[" + std::to_string(i) + "]");
+    robot::Fields e(ft_list[i], mapping_file, "ft[" + std::to_string(i) + "]");
     const std::string folder = e.String("folder");
     log.fts.push_back({ReadDataLog(log_dir, folder, 6), e.String("sensor")});
     log.folders.push_back(folder);
@@ -111,8 +111,8 @@ void ReadFtStreams(Fields& f, const std::string& mapping_file, const std::string
   }
 }
 
-void ReadImuStream(Fields& f, const std::string& mapping_file, const std::string& log_dir, YarpLog& log) {
-  Fields inertial(f.Node("inertial"), mapping_file, "inertial");
+void ReadImuStream(robot::Fields& f, const std::string& mapping_file, const std::string& log_dir, YarpLog& log) {
+  robot::Fields inertial(f.Node("inertial"), mapping_file, "inertial");
   log.imu = ReadDataLog(log_dir, inertial.String("folder"), 9);
   const std::string gyro_unit = inertial.String("gyro_unit");
   if (gyro_unit != "deg/s" && gyro_unit != "rad/s")
@@ -123,11 +123,11 @@ void ReadImuStream(Fields& f, const std::string& mapping_file, const std::string
     for (const char* axis : {"x", "y", "z"}) log.columns.push_back(std::string("imu.") + q + "." + axis);
 }
 
-void ReadJointStreams(Fields& f, const std::string& mapping_file, const std::string& log_dir, YarpLog& log) {
+void ReadJointStreams(robot::Fields& f, const std::string& mapping_file, const std::string& log_dir, YarpLog& log) {
   const YAML::Node joint_list = f.Node("joints");
   if (!joint_list || !joint_list.IsSequence()) f.Fail("joints", "expected a list of {folder, values}");
   for (size_t i = 0; i < joint_list.size(); ++i) {
-    Fields e(joint_list[i], mapping_file, "joints[" + std::to_string(i) + "]");
+    robot::Fields e(joint_list[i], mapping_file, "joints[" + std::to_string(i) + "]");
     const std::string folder = e.String("folder");
     std::vector<std::string> names = e.StringList("values");
     log.joints.push_back({ReadDataLog(log_dir, folder, names.size()), names});
@@ -140,7 +140,7 @@ void ReadJointStreams(Fields& f, const std::string& mapping_file, const std::str
 
 // The rows' times: a uniform grid from when every stream has data to when the first one ends, or
 // the clock stream's own stamps.
-std::vector<double> RowTimes(const YarpLog& log, Fields& f) {
+std::vector<double> RowTimes(const YarpLog& log, robot::Fields& f) {
   std::vector<double> stamps;
   if (log.period > 0) {
     double first = log.imu.time.front(), last = log.imu.time.back();
@@ -161,7 +161,7 @@ std::vector<double> RowTimes(const YarpLog& log, Fields& f) {
 }
 
 // One row per time at which every stream has data, time counted from the first; returns the rows.
-long WriteRows(YarpLog& log, const std::vector<double>& stamps, CsvWriter& csv) {
+long WriteRows(YarpLog& log, const std::vector<double>& stamps, recording::CsvWriter& csv) {
   long rows = 0;
   double start = 0;
   for (double t : stamps) {
@@ -190,8 +190,8 @@ long WriteRows(YarpLog& log, const std::vector<double>& stamps, CsvWriter& csv) 
 
 YarpLogConversion ConvertYarpDumperLog(const std::string& log_dir, const std::string& mapping_file,
                                        const std::string& output_csv) {
-  const YAML::Node root = LoadYamlFile(mapping_file, "a yarpdatadumper mapping (models/icub/yarp_dumper.yaml)");
-  Fields f(root, mapping_file, "");
+  const YAML::Node root = robot::LoadYamlFile(mapping_file, "a yarpdatadumper mapping (models/icub/yarp_dumper.yaml)");
+  robot::Fields f(root, mapping_file, "");
   YarpLog log;
   // the rows: a uniform grid (period), or one stream's own stamps (clock)
   log.period = f.Has("period") ? f.Positive("period") : 0;
@@ -206,11 +206,11 @@ YarpLogConversion ConvertYarpDumperLog(const std::string& log_dir, const std::st
   YarpLogConversion out;
   out.sensors_csv = output_csv;
   fs::create_directories(fs::path(output_csv).parent_path());
-  CsvWriter csv(output_csv, log.columns);
+  recording::CsvWriter csv(output_csv, log.columns);
   out.rows = WriteRows(log, stamps, csv);
   if (out.rows < 2) throw std::runtime_error(mapping_file + ": fewer than two rows at which every stream has data");
   csv.Close();
   return out;
 }
 
-}  // namespace forcesim::scenarios
+}  // namespace forcesim::scenarios::offline

@@ -19,7 +19,7 @@
 
 #include <string>
 
-namespace forcesim::scenarios {
+namespace forcesim::scenarios::offline {
 
 struct YarpLogConversion {
   std::string sensors_csv;  // the written log
@@ -36,4 +36,4 @@ std::string DefaultYarpMappingFile();
 YarpLogConversion ConvertYarpDumperLog(const std::string& log_dir, const std::string& mapping_file,
                                        const std::string& output_csv);
 
-}  // namespace forcesim::scenarios
+}  // namespace forcesim::scenarios::offline

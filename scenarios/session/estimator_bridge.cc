@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-namespace forcesim::scenarios {
+namespace forcesim::scenarios::session {
 
 SimEstimatorMap::SimEstimatorMap(const estimator::EogModel& model, const sim::RobotLayout& layout) {
   auto fail = [&](const std::string& what) {
@@ -52,7 +52,7 @@ bool EstimatedExternalForceInWorld(const estimator::SubgraphEstimate& e, const S
   return true;
 }
 
-void CopySensorFrame(const sim::SensorFrame& s, const SimEstimatorMap& map, estimator::EogMeasurements& out) {
+void CopySensorFrame(const sensors::SensorFrame& s, const SimEstimatorMap& map, estimator::EogMeasurements& out) {
   for (size_t j = 0; j < map.sim_joint_of_estimator_joint.size(); ++j)
     out.q(j) = s.joint_positions(map.sim_joint_of_estimator_joint[j]);
   out.imu_angular_velocity = s.imu.angular_velocity;
@@ -60,7 +60,7 @@ void CopySensorFrame(const sim::SensorFrame& s, const SimEstimatorMap& map, esti
   if (s.imu.has_angular_acceleration) out.imu_angular_acceleration = s.imu.angular_acceleration;
   for (size_t i = 0; i < map.sim_ft_of_estimator_ft.size(); ++i) out.ft[i] = s.ft[map.sim_ft_of_estimator_ft[i]];
   out.contacts.clear();
-  for (const sim::SkinContact& c : s.skin)
+  for (const sensors::SkinContact& c : s.skin)
     out.contacts.push_back({map.estimator_link_of_sim_link[c.link], c.centroid_in_link});
 }
 
@@ -71,4 +71,4 @@ void CopyExactDerivatives(const sim::TruthFrame& t, const SimEstimatorMap& map, 
   }
 }
 
-}  // namespace forcesim::scenarios
+}  // namespace forcesim::scenarios::session

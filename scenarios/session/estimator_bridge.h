@@ -12,7 +12,7 @@
 #include "sim/sensor_frame.h"
 #include "sim/truth_frame.h"
 
-namespace forcesim::scenarios {
+namespace forcesim::scenarios::session {
 
 // Index maps between a simulator layout and an estimator model; throws std::runtime_error naming
 // any joint, F/T sensor or link that one side has and the other lacks.
@@ -34,9 +34,9 @@ bool EstimatedExternalForceInWorld(const estimator::SubgraphEstimate& estimate, 
 
 // Copies encoders, IMU, F/T readings and skin contacts (not dq, ddq). When the IMU reports no
 // angular acceleration, the estimator's is left as is (the estimator differentiates the gyro).
-void CopySensorFrame(const sim::SensorFrame& sensors, const SimEstimatorMap& map, estimator::EogMeasurements& out);
+void CopySensorFrame(const sensors::SensorFrame& sensors, const SimEstimatorMap& map, estimator::EogMeasurements& out);
 
 // The oracle path: exact joint velocities and accelerations from the truth.
 void CopyExactDerivatives(const sim::TruthFrame& truth, const SimEstimatorMap& map, estimator::EogMeasurements& out);
 
-}  // namespace forcesim::scenarios
+}  // namespace forcesim::scenarios::session

@@ -2,16 +2,17 @@
 
 #include "models/robot_config/input_error.h"
 
-namespace forcesim::scenarios {
+namespace forcesim::scenarios::session {
 
-void ApplyModelErrors(const EstimatorScenarioSettings& s, const std::string& source, RobotDescription& description) {
-  auto link = [&](const std::string& field, const std::string& name) -> LinkDescription& {
+void ApplyModelErrors(const config::EstimatorScenarioSettings& s, const std::string& source,
+                      estimator::RobotDescription& description) {
+  auto link = [&](const std::string& field, const std::string& name) -> estimator::LinkDescription& {
     const int l = description.FindLink(name);
-    if (l < 0) throw InputError(source + ": estimator." + field + "." + name + ": unknown link in " + s.urdf);
+    if (l < 0) throw robot::InputError(source + ": estimator." + field + "." + name + ": unknown link in " + s.urdf);
     return description.links[l];
   };
   for (const auto& [name, factor] : s.mass_scale) {
-    LinkDescription& l = link("mass_scale", name);
+    estimator::LinkDescription& l = link("mass_scale", name);
     l.mass *= factor;
     l.inertia_about_com_in_link *= factor;
   }
@@ -19,4 +20,4 @@ void ApplyModelErrors(const EstimatorScenarioSettings& s, const std::string& sou
   for (const auto& [name, factor] : s.inertia_scale) link("inertia_scale", name).inertia_about_com_in_link *= factor;
 }
 
-}  // namespace forcesim::scenarios
+}  // namespace forcesim::scenarios::session

@@ -8,13 +8,13 @@
 #include "estimator/robot_description.h"
 #include "scenarios/config/scenario.h"
 
-namespace forcesim::scenarios {
+namespace forcesim::scenarios::session {
 
 // mass_scale multiplies a link's mass and inertia (the same body, denser); com_shift moves its
 // centre of mass in the link frame, the inertia about it unchanged; inertia_scale multiplies its
 // inertia about the centre of mass. Throws InputError naming `source` and the field for a link
 // the description lacks.
-void ApplyModelErrors(const EstimatorScenarioSettings& settings, const std::string& source,
-                      RobotDescription& description);
+void ApplyModelErrors(const config::EstimatorScenarioSettings& settings, const std::string& source,
+                      estimator::RobotDescription& description);
 
-}  // namespace forcesim::scenarios
+}  // namespace forcesim::scenarios::session

@@ -9,7 +9,7 @@
 #include "models/robot_config/input_error.h"
 #include "scenarios/session/model_errors.h"
 
-namespace forcesim::scenarios {
+namespace forcesim::scenarios::session {
 namespace {
 
 sim::Simulator& ResetTo(sim::Simulator& simulator, const std::string& keyframe) {
@@ -17,17 +17,17 @@ sim::Simulator& ResetTo(sim::Simulator& simulator, const std::string& keyframe) 
   return simulator;
 }
 
-std::unique_ptr<estimator::EogModel> MakeEstimatorModel(const Scenario& s, const sim::Simulator& simulator) {
-  const EstimatorScenarioSettings& es = s.estimator;
+std::unique_ptr<estimator::EogModel> MakeEstimatorModel(const config::Scenario& s, const sim::Simulator& simulator) {
+  const config::EstimatorScenarioSettings& es = s.estimator;
   if (!es.enabled) return nullptr;
-  RobotDescription description = LoadRobotDescription(es.urdf);
+  estimator::RobotDescription description = estimator::LoadRobotDescription(es.urdf);
   ApplyModelErrors(es, s.source, description);
   try {
     return std::make_unique<estimator::EogModel>(
         description, robot::EstimatorOptions(s.robot, es.fixed_base_kinematics, simulator.gravity_in_root_link()));
   } catch (const std::exception& e) {  // a URDF that loads but lacks the robot's frames
-    throw InputError(s.source + ": estimator.urdf: " + e.what() + "; expected a model with the frames that " +
-                     s.robot.source + " names (F/T sensors, IMU, default contacts)");
+    throw robot::InputError(s.source + ": estimator.urdf: " + e.what() + "; expected a model with the frames that " +
+                            s.robot.source + " names (F/T sensors, IMU, default contacts)");
   }
 }
 
@@ -35,7 +35,7 @@ std::unique_ptr<estimator::EogModel> MakeEstimatorModel(const Scenario& s, const
 
 long PeriodTicks(double period, double timestep) { return std::max(1L, std::lround(period / timestep)); }
 
-Session::Session(const Scenario& scenario)
+Session::Session(const config::Scenario& scenario)
     : scenario_(scenario),
       simulator_(scenario.scene_file, scenario.noise),
       trajectory_(scenario.references, simulator_.layout().joint_names,
@@ -54,41 +54,43 @@ Session::Session(const Scenario& scenario)
 // nominal copy.
 void Session::SetUpMotors() {
   const int n = simulator_.layout().num_joints();
-  if (scenario_.actuation == Scenario::Actuation::kMotors) {
-    sim::ActuationParameters plant = scenario_.robot.actuation;
-    for (sim::BrushlessMotorParameters& m : plant.motors)
+  if (scenario_.actuation == config::Scenario::Actuation::kMotors) {
+    actuation::ActuationParameters plant = scenario_.robot.actuation;
+    for (actuation::BrushlessMotorParameters& m : plant.motors)
       for (const auto& [parameter, factor] : scenario_.plant_scale) m.*parameter *= factor;
     simulator_.UseMotors(plant);
-    to_duty_ =
-        std::make_unique<controllers::JointTorqueToDuty>(scenario_.robot.actuation, simulator_.layout().joint_names);
+    to_duty_ = std::make_unique<board::JointTorqueToDuty>(scenario_.robot.actuation, simulator_.layout().joint_names);
   }
   command_ = controllers::ActuatorCommand::Idle(n, to_duty_ ? to_duty_->num_motors() : 0);
   // the loader checks this too; a scenario edited in code may not
   if (scenario_.estimator.enabled &&
-      scenario_.estimator.joint_positions != EstimatorScenarioSettings::JointPositions::kJointEncoders && !to_duty_)
-    throw InputError(scenario_.source +
-                     ": estimator.joint_positions: the motor encoders need the motors in the loop (actuation: motors)");
+      scenario_.estimator.joint_positions != config::EstimatorScenarioSettings::JointPositions::kJointEncoders &&
+      !to_duty_)
+    throw robot::InputError(
+        scenario_.source +
+        ": estimator.joint_positions: the motor encoders need the motors in the loop (actuation: motors)");
 }
 
 // Control laws, each on its joints at its period; one command vector they all write into.
 void Session::SetUpControlLaws() {
   law_output_of_joint_.assign(simulator_.layout().num_joints(), controllers::ActuatorCommand::Kind::kJointTorque);
-  for (const ControllerSettings& c : scenario_.controllers) {
+  for (const config::ControllerSettings& c : scenario_.controllers) {
     const controllers::ControlLawInfo* info = controllers::FindControlLaw(c.law);
-    if (!info) throw InputError(scenario_.source + ": controllers: unknown control law '" + c.law + "'");
+    if (!info) throw robot::InputError(scenario_.source + ": controllers: unknown control law '" + c.law + "'");
     // the loader checks that its output suits the actuation; a scenario edited in code may not
     if (info->output == controllers::ActuatorCommand::Kind::kMotorDuty ||
         (info->output == controllers::ActuatorCommand::Kind::kJointAcceleration && !to_duty_))
-      throw InputError(scenario_.source + ": controllers: law '" + c.law + "' does not suit the scenario's actuation");
+      throw robot::InputError(scenario_.source + ": controllers: law '" + c.law +
+                              "' does not suit the scenario's actuation");
     laws_.push_back({info->make(c.setup), PeriodTicks(c.setup.period, simulator_.timestep()), info->output, &c, 0});
     for (int j : c.setup.joints) law_output_of_joint_[j] = info->output;
     // the loader has checked the scheduled gains against the law's spec; a law must honour them
-    for (const ControllerSettings::GainChange& change : c.schedule)
+    for (const config::ControllerSettings::GainChange& change : c.schedule)
       for (const auto& [name, values] : change.gains) {
         try {
           laws_.back().law->SetGain(name, c.setup.gains.at(name));  // a dry run with the initial values
         } catch (const std::invalid_argument& e) {
-          throw InputError(scenario_.source + ": controllers: law '" + c.law + "': " + e.what());
+          throw robot::InputError(scenario_.source + ": controllers: law '" + c.law + "': " + e.what());
         }
       }
   }
@@ -101,14 +103,14 @@ void Session::SetUpMotorCommands() {
   std::vector<controllers::ActuatorCommand::Kind> kind_of_joint(n, controllers::ActuatorCommand::Kind::kJointTorque);
   for (size_t i = 0; i < laws_.size(); ++i)
     for (int j : scenario_.controllers[i].setup.joints) kind_of_joint[j] = laws_[i].output;
-  const sim::Transmission& t = simulator_.motors().transmission();
+  const actuation::Transmission& t = simulator_.motors().transmission();
   motor_decoupled_.assign(t.num_motors(), false);
   bool any = false;
-  for (const sim::Transmission::Block& b : t.blocks()) {
+  for (const actuation::Transmission::Block& b : t.blocks()) {
     const auto kind = kind_of_joint[b.joints[0]];
     for (int j : b.joints)
       if (kind_of_joint[j] != kind)
-        throw InputError(
+        throw robot::InputError(
             scenario_.source + ": controllers: joints '" + simulator_.layout().joint_names[b.joints[0]] + "' and '" +
             simulator_.layout().joint_names[j] +
             "' share motors through a coupling; expected one kind of law (torque or acceleration) on both");
@@ -117,13 +119,13 @@ void Session::SetUpMotorCommands() {
     any |= kind == controllers::ActuatorCommand::Kind::kJointAcceleration;
   }
   if (any) {
-    decoupling_ = std::make_unique<controllers::MotorDecoupling>(
+    decoupling_ = std::make_unique<board::MotorDecoupling>(
         scenario_.robot.actuation, simulator_.layout().joint_names, scenario_.decoupling,
         scenario_.decoupling.reflected_link_inertia ? &NominalUrdf() : nullptr, simulator_.timestep());
   }
   const int n_m = t.num_motors();
   duty_from_torque_ = duty_decoupled_ = Eigen::VectorXd::Zero(n_m);
-  shaft_speed_ = std::make_unique<controllers::BoardDerivative>(
+  shaft_speed_ = std::make_unique<board::BoardDerivative>(
       Eigen::VectorXi::Constant(n_m, scenario_.decoupling.shaft_speed_samples), simulator_.timestep());
   load_torque_ = Eigen::VectorXd::Zero(n);
   zero_speed_ = Eigen::VectorXd::Zero(n_m);
@@ -156,7 +158,7 @@ void Session::SetUpControllerInput() {
 void Session::SetUpEstimator() {
   eog_model_ = MakeEstimatorModel(scenario_, simulator_);
   if (eog_model_) {
-    const EstimatorScenarioSettings& es = scenario_.estimator;
+    const config::EstimatorScenarioSettings& es = scenario_.estimator;
     const long period_ticks = PeriodTicks(es.period, simulator_.timestep());
     const sim::SensorNoiseSettings& noise = scenario_.noise;
     estimator::EstimatorSettings settings = estimator::EstimatorSettings::ForSensors(
@@ -184,9 +186,10 @@ void Session::SetUpEstimator() {
   }
 }
 
-const RobotDescription& Session::NominalUrdf() {
+const estimator::RobotDescription& Session::NominalUrdf() {
   if (!nominal_urdf_)
-    nominal_urdf_ = std::make_unique<RobotDescription>(LoadRobotDescription(scenario_.robot.estimator_urdf));
+    nominal_urdf_ =
+        std::make_unique<estimator::RobotDescription>(estimator::LoadRobotDescription(scenario_.robot.estimator_urdf));
   return *nominal_urdf_;
 }
 
@@ -195,7 +198,7 @@ void Session::Reset() {
   for (LawInstance& l : laws_) {
     l.law->Reset();
     // back to the initial gains of the changed ones
-    for (const ControllerSettings::GainChange& change : l.settings->schedule)
+    for (const config::ControllerSettings::GainChange& change : l.settings->schedule)
       for (const auto& [name, values] : change.gains) l.law->SetGain(name, l.settings->setup.gains.at(name));
     l.next_change = 0;
   }
@@ -336,7 +339,7 @@ void Session::Actuate() {
   to_duty_->Convert(command_.joint_torque, duty_from_torque_);
   if (decoupling_) {
     // shaft speeds from the motor hall encoders (the boards' derivative), from the first real frame on
-    const sim::SensorFrame& s = *controller_input_.sensors;
+    const sensors::SensorFrame& s = *controller_input_.sensors;
     const Eigen::VectorXd* speed = &zero_speed_;
     if (&s != &start_frame_) speed = &shaft_speed_->Update(s.motor_positions);
     // the load term uses the estimator's held virtual torques where they are known
@@ -357,11 +360,11 @@ void Session::UpdateEstimator() {
   if (!estimated_this_tick_) return;
   estimator::EogMeasurements& in = estimation_->input();
   CopySensorFrame(simulator_.sensors(), *map_, in);
-  if (scenario_.estimator.joint_positions != EstimatorScenarioSettings::JointPositions::kJointEncoders) {
+  if (scenario_.estimator.joint_positions != config::EstimatorScenarioSettings::JointPositions::kJointEncoders) {
     // the joint angles the motors' hall encoders imply, alone or averaged with the joint encoders
-    const sim::SensorFrame& s = simulator_.sensors();
+    const sensors::SensorFrame& s = simulator_.sensors();
     simulator_.motors().transmission().JointAnglesFromMotorAngles(s.motor_positions, motor_encoder_joint_positions_);
-    const bool mean = scenario_.estimator.joint_positions == EstimatorScenarioSettings::JointPositions::kMean;
+    const bool mean = scenario_.estimator.joint_positions == config::EstimatorScenarioSettings::JointPositions::kMean;
     for (size_t j = 0; j < map_->sim_joint_of_estimator_joint.size(); ++j) {
       const int k = map_->sim_joint_of_estimator_joint[j];
       const double from_motors = motor_encoder_joint_positions_(k);
@@ -393,4 +396,4 @@ void Session::PublishEstimates() {
     contact_detector_->Update(estimation_->estimator().measurements().ft, estimation_->estimator().data().predicted_ft);
 }
 
-}  // namespace forcesim::scenarios
+}  // namespace forcesim::scenarios::session

@@ -31,12 +31,12 @@
 #include "scenarios/session/trajectory.h"
 #include "sim/simulator.h"
 
-namespace forcesim::scenarios {
+namespace forcesim::scenarios::session {
 
 class Session {
  public:
   // Throws InputError, sim::SimError or DescriptionError with a clear message.
-  explicit Session(const Scenario& scenario);
+  explicit Session(const config::Scenario& scenario);
 
   // Back to t = 0: the simulator at the scenario's keyframe, the estimator's and the control
   // laws' histories cleared, the pushes kept.
@@ -66,12 +66,12 @@ class Session {
   long num_ticks() const { return num_ticks_; }
   double timestep() const { return simulator_.timestep(); }
 
-  const Scenario& scenario() const { return scenario_; }
+  const config::Scenario& scenario() const { return scenario_; }
   const robot::RobotConfig& robot() const { return scenario_.robot; }
   const sim::Simulator& simulator() const { return simulator_; }
   const sim::RobotLayout& layout() const { return simulator_.layout(); }
   // Of the last Step(): what the robot measured and what really happened, at the same instant.
-  const sim::SensorFrame& sensors() const { return simulator_.sensors(); }
+  const sensors::SensorFrame& sensors() const { return simulator_.sensors(); }
   const sim::TruthFrame& truth() const { return simulator_.truth(); }
   // What the control laws saw and commanded in the last Step(): the held virtual torques and
   // tau_g, the references and the time of that step (the estimator's newest torques reach the laws
@@ -113,8 +113,8 @@ class Session {
     std::unique_ptr<controllers::ControlLaw> law;
     long period_ticks = 1;
     controllers::ActuatorCommand::Kind output;
-    const ControllerSettings* settings = nullptr;  // in scenario_
-    size_t next_change = 0;                        // of settings->schedule
+    const config::ControllerSettings* settings = nullptr;  // in scenario_
+    size_t next_change = 0;                                // of settings->schedule
   };
   // Construction, in order.
   void SetUpMotors();
@@ -131,16 +131,16 @@ class Session {
   void UpdateEstimator();
   void PublishEstimates();
 
-  Scenario scenario_;
+  config::Scenario scenario_;
   sim::Simulator simulator_;
   JointTrajectory trajectory_;
   std::vector<LawInstance> laws_;
-  std::unique_ptr<controllers::JointTorqueToDuty> to_duty_;   // with the motors: the nominal model
-  std::unique_ptr<controllers::MotorDecoupling> decoupling_;  // with joint-acceleration laws
+  std::unique_ptr<board::JointTorqueToDuty> to_duty_;   // with the motors: the nominal model
+  std::unique_ptr<board::MotorDecoupling> decoupling_;  // with joint-acceleration laws
   // The controllers' own model of the links (the robot configuration's URDF, loaded once, never
   // the estimator's possibly mass-scaled copy).
-  const RobotDescription& NominalUrdf();
-  std::unique_ptr<RobotDescription> nominal_urdf_;
+  const estimator::RobotDescription& NominalUrdf();
+  std::unique_ptr<estimator::RobotDescription> nominal_urdf_;
   std::vector<bool> motor_decoupled_;  // per motor: its law commands joint accelerations
   std::vector<controllers::ActuatorCommand::Kind> law_output_of_joint_;  // per joint, its law's command
   std::vector<int> override_joints_;               // joints whose torque comes from outside (SetJointTorqueOverride)
@@ -151,7 +151,7 @@ class Session {
                      controllers::ActuatorCommand::Kind kind) const;
   std::unique_ptr<controllers::GravityCompensator> gravity_compensator_;
   long gravity_period_ticks_ = 1, next_gravity_tick_ = 0;
-  std::unique_ptr<controllers::BoardDerivative> shaft_speed_;  // from the hall encoders
+  std::unique_ptr<board::BoardDerivative> shaft_speed_;  // from the hall encoders
   Eigen::VectorXd duty_from_torque_, duty_decoupled_, load_torque_, zero_speed_;
   Eigen::VectorXd motor_encoder_joint_positions_;  // q_j = G^-1 theta_m of the halls, robot joint order
   std::unique_ptr<estimator::EogModel> eog_model_;
@@ -163,7 +163,7 @@ class Session {
   long num_ticks_ = 0;
   long tick_ = 0;
   bool estimated_this_tick_ = false;
-  sim::SensorFrame start_frame_;         // the controllers' "latest measurements" before the first tick
+  sensors::SensorFrame start_frame_;     // the controllers' "latest measurements" before the first tick
   Eigen::VectorXd law_joint_positions_;  // the encoders the laws used in the last Step()
   // The estimator's newest torques, delivered to the laws at the next Step().
   Eigen::VectorXd delivered_torques_;
@@ -177,4 +177,4 @@ class Session {
 // A period [s] as a whole number of simulation steps (the scenario loader has checked it).
 long PeriodTicks(double period, double timestep);
 
-}  // namespace forcesim::scenarios
+}  // namespace forcesim::scenarios::session

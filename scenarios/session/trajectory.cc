@@ -2,16 +2,16 @@
 
 #include <cmath>
 
-namespace forcesim::scenarios {
+namespace forcesim::scenarios::session {
 
-JointTrajectory::JointTrajectory(const std::vector<JointReference>& references,
+JointTrajectory::JointTrajectory(const std::vector<config::JointReference>& references,
                                  const std::vector<std::string>& joint_names, const Eigen::VectorXd& home)
     : home_(home), ddq_scratch_(Eigen::VectorXd::Zero(home.size())) {
-  for (const JointReference& r : references) {
+  for (const config::JointReference& r : references) {
     int joint = -1;
     for (size_t k = 0; k < joint_names.size(); ++k)
       if (joint_names[k] == r.joint) joint = static_cast<int>(k);
-    if (joint < 0) throw InputError("trajectory: unknown joint '" + r.joint + "'");
+    if (joint < 0) throw robot::InputError("trajectory: unknown joint '" + r.joint + "'");
     entries_.push_back({joint, r, r.offset.value_or(home(joint))});
   }
 }
@@ -26,8 +26,8 @@ void JointTrajectory::Evaluate(double t, Eigen::VectorXd& q_ref, Eigen::VectorXd
   dq_ref.setZero(home_.size());
   ddq_ref.setZero(home_.size());
   for (const Entry& e : entries_) {
-    const JointReference& r = e.reference;
-    if (r.kind == JointReference::Kind::kSine) {
+    const config::JointReference& r = e.reference;
+    if (r.kind == config::JointReference::Kind::kSine) {
       const double w = 2 * M_PI * r.frequency;
       q_ref(e.joint) = e.offset + r.amplitude * std::sin(w * t + r.phase);
       dq_ref(e.joint) = r.amplitude * w * std::cos(w * t + r.phase);
@@ -59,4 +59,4 @@ void JointTrajectory::Evaluate(double t, Eigen::VectorXd& q_ref, Eigen::VectorXd
   }
 }
 
-}  // namespace forcesim::scenarios
+}  // namespace forcesim::scenarios::session

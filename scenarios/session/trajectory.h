@@ -6,13 +6,13 @@
 
 #include "scenarios/config/scenario.h"
 
-namespace forcesim::scenarios {
+namespace forcesim::scenarios::session {
 
 class JointTrajectory {
  public:
   // joint_names: the simulator's joint order; home: the keyframe positions (used for joints
   // without a reference and for omitted offsets).
-  JointTrajectory(const std::vector<JointReference>& references, const std::vector<std::string>& joint_names,
+  JointTrajectory(const std::vector<config::JointReference>& references, const std::vector<std::string>& joint_names,
                   const Eigen::VectorXd& home);
 
   // q_ref [rad] and dq_ref [rad/s] at time t [s].
@@ -23,7 +23,7 @@ class JointTrajectory {
  private:
   struct Entry {
     int joint;
-    JointReference reference;
+    config::JointReference reference;
     double offset;
   };
   std::vector<Entry> entries_;
@@ -31,4 +31,4 @@ class JointTrajectory {
   mutable Eigen::VectorXd ddq_scratch_;  // for the two-output Evaluate
 };
 
-}  // namespace forcesim::scenarios
+}  // namespace forcesim::scenarios::session

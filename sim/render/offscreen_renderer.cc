@@ -10,7 +10,7 @@
 #include "sim/robot_layout.h"
 #include "sim/simulator.h"
 
-namespace forcesim::sim {
+namespace forcesim::render {
 namespace {
 
 // Room for the model's geoms, MuJoCo's decorations and the overlays.
@@ -25,7 +25,7 @@ class ScopedThrowingMujocoErrors {
   ScopedThrowingMujocoErrors& operator=(const ScopedThrowingMujocoErrors&) = delete;
 
  private:
-  static void Throw(const char* message) { throw SimError(std::string("MuJoCo: ") + message); }
+  static void Throw(const char* message) { throw sim::SimError(std::string("MuJoCo: ") + message); }
   void (*previous_)(const char*);
 };
 
@@ -36,22 +36,22 @@ SceneSnapshot::SceneSnapshot(const mjModel* m) {
   mjv_makeScene(m, &scene_, kMaxSceneGeoms);
 }
 
-SceneSnapshot::SceneSnapshot(const Simulator& simulator) : SceneSnapshot(simulator.model()) {}
+SceneSnapshot::SceneSnapshot(const sim::Simulator& simulator) : SceneSnapshot(simulator.model()) {}
 
 SceneSnapshot::~SceneSnapshot() { mjv_freeScene(&scene_); }
 
 OffscreenRenderer::OffscreenRenderer(const mjModel* m, int width, int height, const CameraSettings& camera)
     : model_(m), width_(width), height_(height) {
   const std::string size = std::to_string(width) + "x" + std::to_string(height);
-  if (!m) throw SimError("OffscreenRenderer: no model");
-  if (width <= 0 || height <= 0) throw SimError("OffscreenRenderer: image size " + size + " must be positive");
+  if (!m) throw sim::SimError("OffscreenRenderer: no model");
+  if (width <= 0 || height <= 0) throw sim::SimError("OffscreenRenderer: image size " + size + " must be positive");
   const int off_width = m->vis.global.offwidth;
   const int off_height = m->vis.global.offheight;
   if (width > off_width || height > off_height) {
-    throw SimError("OffscreenRenderer: image size " + size + " exceeds the model's offscreen buffer " +
-                   std::to_string(off_width) + "x" + std::to_string(off_height) +
-                   "; raise <visual><global offwidth=\"" + std::to_string(std::max(width, off_width)) +
-                   "\" offheight=\"" + std::to_string(std::max(height, off_height)) + "\"/> in the scene");
+    throw sim::SimError("OffscreenRenderer: image size " + size + " exceeds the model's offscreen buffer " +
+                        std::to_string(off_width) + "x" + std::to_string(off_height) +
+                        "; raise <visual><global offwidth=\"" + std::to_string(std::max(width, off_width)) +
+                        "\" offheight=\"" + std::to_string(std::max(height, off_height)) + "\"/> in the scene");
   }
 
   mjv_defaultOption(&option_);
@@ -66,10 +66,10 @@ OffscreenRenderer::OffscreenRenderer(const mjModel* m, int width, int height, co
 
   try {
     gl_context_ = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 8, nullptr);
-    if (!gl_context_) throw SimError("OffscreenRenderer: OSMesaCreateContextExt failed");
+    if (!gl_context_) throw sim::SimError("OffscreenRenderer: OSMesaCreateContextExt failed");
     gl_buffer_.assign(static_cast<size_t>(width) * height * 4, 0);
     if (!OSMesaMakeCurrent(gl_context_, gl_buffer_.data(), GL_UNSIGNED_BYTE, width, height))
-      throw SimError("OffscreenRenderer: OSMesaMakeCurrent failed for " + size);
+      throw sim::SimError("OffscreenRenderer: OSMesaMakeCurrent failed for " + size);
 
     own_snapshot_ = std::make_unique<SceneSnapshot>(m);
     {
@@ -79,11 +79,11 @@ OffscreenRenderer::OffscreenRenderer(const mjModel* m, int width, int height, co
       mjr_setBuffer(mjFB_OFFSCREEN, &context_);
     }
     if (!context_.offFBO || context_.currentBuffer != mjFB_OFFSCREEN)
-      throw SimError("OffscreenRenderer: MuJoCo could not create its offscreen framebuffer (" +
-                     std::to_string(off_width) + "x" + std::to_string(off_height) + ")");
-  } catch (const SimError& e) {
+      throw sim::SimError("OffscreenRenderer: MuJoCo could not create its offscreen framebuffer (" +
+                          std::to_string(off_width) + "x" + std::to_string(off_height) + ")");
+  } catch (const sim::SimError& e) {
     Free();
-    throw SimError(std::string(e.what()) + " (OSMesa/OpenGL context for a " + size + " renderer)");
+    throw sim::SimError(std::string(e.what()) + " (OSMesa/OpenGL context for a " + size + " renderer)");
   } catch (...) {
     Free();
     throw;
@@ -105,10 +105,11 @@ OffscreenRenderer::OffscreenRenderer(const mjModel* m, int width, int height, co
   std::snprintf(figure_->yformat, sizeof(figure_->yformat), "%s", "%.3g");  // 250, not 2.5e+02
 }
 
-OffscreenRenderer::OffscreenRenderer(const Simulator& simulator, int width, int height, const CameraSettings& camera)
+OffscreenRenderer::OffscreenRenderer(const sim::Simulator& simulator, int width, int height,
+                                     const CameraSettings& camera)
     : OffscreenRenderer(simulator.model(), width, height, camera) {}
 
-const std::vector<uint8_t>& OffscreenRenderer::Render(const Simulator& simulator,
+const std::vector<uint8_t>& OffscreenRenderer::Render(const sim::Simulator& simulator,
                                                       const std::vector<ArrowOverlay>& arrows,
                                                       const std::vector<PointOverlay>& points,
                                                       const std::string& label) {
@@ -202,7 +203,7 @@ void OffscreenRenderer::UpdateScene(const mjData* d, const std::vector<ArrowOver
   }
 }
 
-void OffscreenRenderer::UpdateScene(const Simulator& simulator, const std::vector<ArrowOverlay>& arrows,
+void OffscreenRenderer::UpdateScene(const sim::Simulator& simulator, const std::vector<ArrowOverlay>& arrows,
                                     const std::vector<PointOverlay>& points, SceneSnapshot& snapshot) {
   UpdateScene(simulator.data(), arrows, points, snapshot);
 }
@@ -239,7 +240,7 @@ void OffscreenRenderer::DrawInset(const InsetPlot& inset) {
 }
 
 const std::vector<uint8_t>& OffscreenRenderer::DrawScene(SceneSnapshot& snapshot) {
-  if (!MakeCurrent()) throw SimError("OffscreenRenderer: OSMesaMakeCurrent failed");
+  if (!MakeCurrent()) throw sim::SimError("OffscreenRenderer: OSMesaMakeCurrent failed");
   const mjrRect viewport = {0, 0, width_, height_};
   mjr_render(viewport, &snapshot.scene_, &context_);
   if (!snapshot.top_left.empty())
@@ -267,4 +268,4 @@ const std::vector<uint8_t>& OffscreenRenderer::Render(const mjData* d, const std
   return DrawScene(*own_snapshot_);
 }
 
-}  // namespace forcesim::sim
+}  // namespace forcesim::render

@@ -14,8 +14,10 @@
 struct osmesa_context;
 
 namespace forcesim::sim {
-
 class Simulator;
+}  // namespace forcesim::sim
+
+namespace forcesim::render {
 
 // An arrow drawn on top of the scene, tip at from_world + vector_world; the head is the last
 // third of its length and 1.75 times as wide as the shaft (MuJoCo's arrow).
@@ -62,7 +64,7 @@ struct InsetPlot {
 class SceneSnapshot {
  public:
   explicit SceneSnapshot(const mjModel* m);
-  explicit SceneSnapshot(const Simulator& simulator);  // the simulator's scene
+  explicit SceneSnapshot(const sim::Simulator& simulator);  // the simulator's scene
   ~SceneSnapshot();
   SceneSnapshot(const SceneSnapshot&) = delete;
   SceneSnapshot& operator=(const SceneSnapshot&) = delete;
@@ -88,7 +90,7 @@ class OffscreenRenderer {
   // context cannot be created.
   OffscreenRenderer(const mjModel* m, int width, int height, const CameraSettings& camera = {});
   // The simulator's scene (the simulator must outlive the renderer).
-  OffscreenRenderer(const Simulator& simulator, int width, int height, const CameraSettings& camera = {});
+  OffscreenRenderer(const sim::Simulator& simulator, int width, int height, const CameraSettings& camera = {});
   ~OffscreenRenderer();
   OffscreenRenderer(const OffscreenRenderer&) = delete;
   OffscreenRenderer& operator=(const OffscreenRenderer&) = delete;
@@ -107,7 +109,7 @@ class OffscreenRenderer {
   // like Render(), on the thread that created the renderer (its OpenGL context is current there).
   void UpdateScene(const mjData* d, const std::vector<ArrowOverlay>& arrows, const std::vector<PointOverlay>& points,
                    SceneSnapshot& snapshot);
-  void UpdateScene(const Simulator& simulator, const std::vector<ArrowOverlay>& arrows,
+  void UpdateScene(const sim::Simulator& simulator, const std::vector<ArrowOverlay>& arrows,
                    const std::vector<PointOverlay>& points, SceneSnapshot& snapshot);
   const std::vector<uint8_t>& DrawScene(SceneSnapshot& snapshot);
 
@@ -123,7 +125,7 @@ class OffscreenRenderer {
                                      const std::vector<PointOverlay>& points = {}, const std::string& label = "");
 
   // The simulator's current state.
-  const std::vector<uint8_t>& Render(const Simulator& simulator, const std::vector<ArrowOverlay>& arrows = {},
+  const std::vector<uint8_t>& Render(const sim::Simulator& simulator, const std::vector<ArrowOverlay>& arrows = {},
                                      const std::vector<PointOverlay>& points = {}, const std::string& label = "");
 
   int width() const { return width_; }    // [pixels]
@@ -152,4 +154,4 @@ class OffscreenRenderer {
   std::vector<uint8_t> image_;         // top-down
 };
 
-}  // namespace forcesim::sim
+}  // namespace forcesim::render

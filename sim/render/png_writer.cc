@@ -6,12 +6,13 @@
 
 #include "sim/robot_layout.h"
 
-namespace forcesim::sim {
+namespace forcesim::render {
 
 void WritePng(const std::string& path, int width, int height, const uint8_t* rgb_top_down) {
   if (width <= 0 || height <= 0)
-    throw SimError(path + ": PNG: size " + std::to_string(width) + "x" + std::to_string(height) + " must be positive");
-  if (!rgb_top_down) throw SimError(path + ": PNG: no pixels");
+    throw sim::SimError(path + ": PNG: size " + std::to_string(width) + "x" + std::to_string(height) +
+                        " must be positive");
+  if (!rgb_top_down) throw sim::SimError(path + ": PNG: no pixels");
   png_image image;
   std::memset(&image, 0, sizeof(image));
   image.version = PNG_IMAGE_VERSION;
@@ -23,7 +24,7 @@ void WritePng(const std::string& path, int width, int height, const uint8_t* rgb
   const int ok = png_image_write_to_file(&image, path.c_str(), 0, rgb_top_down, row_stride, nullptr);
   const std::string message = image.message;
   png_image_free(&image);
-  if (!ok) throw SimError(path + ": PNG: cannot write: " + message);
+  if (!ok) throw sim::SimError(path + ": PNG: cannot write: " + message);
 }
 
-}  // namespace forcesim::sim
+}  // namespace forcesim::render

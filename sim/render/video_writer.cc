@@ -15,7 +15,7 @@ extern "C" {
 
 #include "sim/robot_layout.h"
 
-namespace forcesim::sim {
+namespace forcesim::render {
 namespace {
 
 std::string AvErrorString(int av_error) {
@@ -40,8 +40,9 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, double 
     : path_(path), width_(width), height_(height) {
   const std::string size = std::to_string(width) + "x" + std::to_string(height);
   if (width <= 0 || height <= 0 || width % 2 != 0 || height % 2 != 0)
-    throw SimError(path + ": video: size " + size + " must be positive and even (yuv420p)");
-  if (!std::isfinite(fps) || fps <= 0) throw SimError(path + ": video: fps " + std::to_string(fps) + " must be > 0");
+    throw sim::SimError(path + ": video: size " + size + " must be positive and even (yuv420p)");
+  if (!std::isfinite(fps) || fps <= 0)
+    throw sim::SimError(path + ": video: fps " + std::to_string(fps) + " must be > 0");
 
   try {
     int ret = avformat_alloc_output_context2(&format_, nullptr, "mp4", path.c_str());
@@ -132,8 +133,8 @@ VideoWriter::~VideoWriter() {
 }
 
 void VideoWriter::AddFrame(const uint8_t* rgb_top_down) {
-  if (closed_) throw SimError(path_ + ": video: AddFrame after Close");
-  if (!rgb_top_down) throw SimError(path_ + ": video: AddFrame without pixels");
+  if (closed_) throw sim::SimError(path_ + ": video: AddFrame after Close");
+  if (!rgb_top_down) throw sim::SimError(path_ + ": video: AddFrame without pixels");
   // The encoder may still hold the previous frame's buffer.
   int ret = av_frame_make_writable(frame_);
   if (ret < 0) Fail("cannot make the frame writable", ret);
@@ -194,7 +195,7 @@ void VideoWriter::Free() {
 }
 
 void VideoWriter::Fail(const std::string& what, int av_error) const {
-  throw SimError(path_ + ": video: " + what + (av_error < 0 ? ": " + AvErrorString(av_error) : std::string()));
+  throw sim::SimError(path_ + ": video: " + what + (av_error < 0 ? ": " + AvErrorString(av_error) : std::string()));
 }
 
-}  // namespace forcesim::sim
+}  // namespace forcesim::render

@@ -14,7 +14,7 @@ struct AVRational;
 struct AVStream;
 struct SwsContext;
 
-namespace forcesim::sim {
+namespace forcesim::render {
 
 // Encodes frames into an MP4 file as yuv420p: H.264 with FFmpeg's "libx264" encoder when it is
 // available, else any other H.264 encoder, else MPEG-4 Part 2. Not copyable.
@@ -63,4 +63,4 @@ class VideoWriter {
   int frames_written_ = 0;
 };
 
-}  // namespace forcesim::sim
+}  // namespace forcesim::render

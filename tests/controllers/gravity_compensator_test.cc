@@ -19,7 +19,7 @@ namespace {
 TEST(GravityCompensator, EqualsMujocosInverseDynamicsOfTheStillRobot) {
   sim::Simulator sim(std::string(FORCESIM_MODELS_DIR) + "/icub_mjcf/icub.xml");
   const sim::RobotLayout& layout = sim.layout();
-  const RobotDescription urdf = LoadRobotDescription(test_support::IcubUrdf());
+  const estimator::RobotDescription urdf = estimator::LoadRobotDescription(test_support::IcubUrdf());
   for (const bool fixed_base : {true, false}) {
     GravityCompensator gc(std::make_unique<estimator::EogModel>(
                               urdf, test_support::IcubEstimatorOptions(fixed_base, sim.gravity_in_root_link())),

@@ -22,10 +22,11 @@ const std::string kZeroGravity = std::string(FORCESIM_TEST_DATA_DIR) + "/icub_ze
 // The left arm in impedance control (K_d 20 N m/rad, 5 at the wrist), gravity off, the plant equal
 // to the nominal model but for the motors' inductance and friction, the hand pushed from 0.3 s on.
 // extra_gains goes into the law's gains, law_extra below the law (e.g. a schedule).
-Scenario PushedLeftArm(double duration, const std::string& decoupling, const std::string& extra_gains = "",
-                       const std::string& law_extra = "") {
-  return LoadScenarioText("name: pushed_left_arm\nscene: " + kZeroGravity + "\nduration: " + std::to_string(duration) +
-                              R"(
+config::Scenario PushedLeftArm(double duration, const std::string& decoupling, const std::string& extra_gains = "",
+                               const std::string& law_extra = "") {
+  return config::LoadScenarioText("name: pushed_left_arm\nscene: " + kZeroGravity +
+                                      "\nduration: " + std::to_string(duration) +
+                                      R"(
 estimator: {derivatives: exact, kinematics: fixed_base}
 plant: {inductance: 0, static_friction: 0}
 decoupling: )" + decoupling + R"(
@@ -33,26 +34,26 @@ controllers:
   - law: impedance
     groups: left_arm
     gains: {stiffness: 20, damping: 4, inertia: 0.5, derivative_samples: 1)" +
-                              extra_gains + R"(}
+                                      extra_gains + R"(}
     joint_gains: {l_elbow: {inertia: 0.2}, l_wrist: {inertia: 0.05, stiffness: 5, damping: 0.5}}
 )" + law_extra + R"(  - {law: position, groups: [torso, head, right_arm, left_leg, right_leg]}
 pushes:
   - {link: l_hand, point: [0.06, 0.0, -0.01], force: [0.0, 4.0, -6.0], start: 0.3, duration: 10}
 )",
-                          "<test>", "");
+                                  "<test>", "");
 }
 
 // At rest the joint transmits -tau_ext (it holds the push): the deflection tau_ext / K_d predicted
 // from the truth, and the actual one.
-double PredictedDeflection(const Session& session, int j, double stiffness) {
+double PredictedDeflection(const session::Session& session, int j, double stiffness) {
   return -session.truth().joint_torque(j) / stiffness;
 }
-double ActualDeflection(const Session& session, int j) {
+double ActualDeflection(const session::Session& session, int j) {
   return session.truth().q(j) - session.simulator().home_joint_positions()(j);
 }
 
 TEST(ImpedanceLaw, APushDeflectsEachJointByTheExternalTorqueOverTheStiffness) {
-  Session session(PushedLeftArm(4.0, "{load_torque: true, shaft_speed_samples: 1}"));
+  session::Session session(PushedLeftArm(4.0, "{load_torque: true, shaft_speed_samples: 1}"));
   while (!session.finished()) session.Step();
   const sim::RobotLayout& layout = session.layout();
   const robot::RobotConfig::JointGroup& arm = *session.robot().FindJointGroup("left_arm");
@@ -79,8 +80,8 @@ struct Deflection {
   double speed = 0;                 // largest joint speed at the end [rad/s]
 };
 Deflection PushedArmWithoutTheLoadTerm(double ki) {
-  Session session(PushedLeftArm(8.0, "{load_torque: false, shaft_speed_samples: 1}",
-                                ", integral_limit: 100, ki: " + std::to_string(ki)));
+  session::Session session(PushedLeftArm(8.0, "{load_torque: false, shaft_speed_samples: 1}",
+                                         ", integral_limit: 100, ki: " + std::to_string(ki)));
   while (!session.finished()) session.Step();
   Deflection d;
   for (const std::string& name : session.robot().FindJointGroup("left_arm")->joints) {
@@ -106,9 +107,10 @@ TEST(ImpedanceLaw, TheTorqueIntegralRemovesTheErrorOfANeglectedLoadTerm) {
 // Stiffness changed during the run (the scenario's schedule, as iCub's high-level commands did,
 // thesis Fig. 5.8): under the same push the deflection follows tau_ext / K_d before and after.
 TEST(ImpedanceLaw, AScheduledStiffnessChangesTheDeflectionDuringTheRun) {
-  Session session(PushedLeftArm(6.0, "{load_torque: true, shaft_speed_samples: 1}", "",
-                                "    schedule:\n      - {time: 3.0, gains: {stiffness: 40, damping: 6}, joint_gains: "
-                                "{l_wrist: {stiffness: 10, damping: 0.7}}}\n"));
+  session::Session session(
+      PushedLeftArm(6.0, "{load_torque: true, shaft_speed_samples: 1}", "",
+                    "    schedule:\n      - {time: 3.0, gains: {stiffness: 40, damping: 6}, joint_gains: "
+                    "{l_wrist: {stiffness: 10, damping: 0.7}}}\n"));
   const sim::RobotLayout& layout = session.layout();
   const int elbow = layout.FindJoint("l_elbow"), wrist = layout.FindJoint("l_wrist_pitch");
   auto deflection_error = [&](int j, double stiffness) {
@@ -133,13 +135,13 @@ TEST(ImpedanceLaw, AScheduledStiffnessChangesTheDeflectionDuringTheRun) {
 }
 
 TEST(ImpedanceLaw, WithoutVirtualTorquesItHoldsPositionAndSaysSo) {
-  Session session(LoadScenarioText("name: no_torques\nscene: " + kZeroGravity + R"(
+  session::Session session(config::LoadScenarioText("name: no_torques\nscene: " + kZeroGravity + R"(
 duration: 0.5
 estimator: {enabled: false}
 controllers:
   - {law: impedance, groups: all}
 )",
-                                   "<test>", ""));
+                                                    "<test>", ""));
   while (!session.finished()) session.Step();
   EXPECT_EQ(session.command().joint_fallback.sum(), session.layout().num_joints());
   EXPECT_LT((session.truth().q - session.simulator().home_joint_positions()).cwiseAbs().maxCoeff(), 0.05);
@@ -150,7 +152,7 @@ controllers:
 // its position within the boards' 200 ms plus one law period of the cut, holds still, and returns
 // to impedance control within one estimator period plus one law period of the link's return.
 TEST(ImpedanceLaw, WhenTheVirtualTorquesStopTheArmHoldsWithinTheWatchdogAndOnePeriod) {
-  Session session(LoadScenarioText("name: outage\nscene: " + kZeroGravity + R"(
+  session::Session session(config::LoadScenarioText("name: outage\nscene: " + kZeroGravity + R"(
 duration: 2.0
 estimator: {derivatives: exact, kinematics: fixed_base, period: 0.01, outages: [{start: 1.0, duration: 0.5}]}
 decoupling: {load_torque: true}
@@ -160,7 +162,7 @@ controllers:
 pushes:
   - {link: l_hand, point: [0.06, 0.0, -0.01], force: [0.0, 4.0, -6.0], start: 0.3, duration: 10}
 )",
-                                   "<test>", ""));
+                                                    "<test>", ""));
   const int elbow = session.layout().FindJoint("l_elbow");
   const double law_period = 1e-3, estimator_period = 0.01;
   double fallback_on = -1, fallback_off = -1, q_at_fallback = 0, worst_hold_motion = 0;
@@ -193,7 +195,7 @@ pushes:
 // guess). Those joints fall back to holding their position and say so; the others stay in
 // impedance control; no NaN reaches a command.
 TEST(ImpedanceLaw, JointsWhoseTorqueIsUnobservableFallBackAndTheOthersDoNot) {
-  Session session(LoadScenarioText("name: two_contacts\nscene: " + kZeroGravity + R"(
+  session::Session session(config::LoadScenarioText("name: two_contacts\nscene: " + kZeroGravity + R"(
 duration: 2.5
 estimator: {derivatives: exact, kinematics: fixed_base}
 plant: {static_friction: 0}
@@ -205,7 +207,7 @@ pushes:
   - {link: l_forearm, point: [0.0, 0.0, 0.0], force: [0.0, 0.0, -3.0], start: 0.3, duration: 10}
   - {link: l_hand, point: [0.06, 0.0, -0.01], force: [0.0, 4.0, -6.0], start: 0.3, duration: 10}
 )",
-                                   "<test>", ""));
+                                                    "<test>", ""));
   while (!session.finished()) {
     session.Step();
     ASSERT_TRUE(session.command().joint_acceleration.allFinite()) << session.truth().time;
@@ -230,7 +232,7 @@ TEST(ImpedanceLaw, TheWatchdogTripsWhenTheTorquesAreOlderThan200ms) {
   for (const auto& g : controllers::ImpedanceLaw::Info().gains)
     setup.gains[g.name] = Eigen::VectorXd::Constant(1, g.default_value);
   controllers::ImpedanceLaw law(setup);
-  sim::SensorFrame sensors;
+  sensors::SensorFrame sensors;
   sensors.joint_positions = Eigen::VectorXd::Constant(1, 0.3);
   controllers::ControllerInput input;
   input.sensors = &sensors;
@@ -257,7 +259,7 @@ TEST(ImpedanceLaw, TheWatchdogTripsWhenTheTorquesAreOlderThan200ms) {
 // percent of it.
 TEST(ImpedanceLaw, GravityCompensationRemovesTheStaticError) {
   auto static_error = [](bool compensate) {
-    Session session(LoadScenarioText(std::string(R"(name: gravity
+    session::Session session(config::LoadScenarioText(std::string(R"(name: gravity
 scene: icub_mjcf/scene.xml
 duration: 3.0
 estimator: {derivatives: exact, kinematics: fixed_base}
@@ -268,11 +270,11 @@ controllers:
   - law: impedance
     groups: left_arm
     gains: {stiffness: 20, damping: 4, inertia: 0.5, derivative_samples: 1, gravity_compensation: )") +
-                                         (compensate ? "1" : "0") + R"(}
+                                                          (compensate ? "1" : "0") + R"(}
     joint_gains: {l_elbow: {inertia: 0.2}, l_wrist: {inertia: 0.05, stiffness: 5, damping: 0.5}}
   - {law: position, groups: [torso, head, right_arm, left_leg, right_leg]}
 )",
-                                     "<test>", ""));
+                                                      "<test>", ""));
     while (!session.finished()) session.Step();
     const int j = session.layout().FindJoint("l_shoulder_pitch");
     return std::abs(session.truth().q(j) - session.simulator().home_joint_positions()(j));

@@ -20,15 +20,14 @@ struct Held {
 };
 
 Held HoldShoulderPitch(const std::string& gains) {
-  Session session(LoadScenarioText(R"(name: hold
+  session::Session session(config::LoadScenarioText(R"(name: hold
 scene: icub_mjcf/scene.xml
 duration: 4.0
 estimator: {enabled: false}
 actuation: ideal_joint_torque
 controllers:
-  - {law: joint_pd, groups: all, gains: )" +
-                                       gains + "}\n",
-                                   "<test>", ""));
+  - {law: joint_pd, groups: all, gains: )" + gains + "}\n",
+                                                    "<test>", ""));
   while (!session.finished()) session.Step();
   const int j = session.layout().FindJoint("l_shoulder_pitch");
   return {session.simulator().home_joint_positions()(j) - session.truth().q(j), session.truth().joint_torque(j)};

@@ -15,8 +15,9 @@
 namespace forcesim::scenarios {
 namespace {
 
-Scenario StepScenario(const std::string& scene, const std::string& joint, double target, const std::string& extra) {
-  return LoadScenarioText("name: step\nscene: " + scene + R"(
+config::Scenario StepScenario(const std::string& scene, const std::string& joint, double target,
+                              const std::string& extra) {
+  return config::LoadScenarioText("name: step\nscene: " + scene + R"(
 duration: 1.0
 estimator: {enabled: false}
 actuation: motors
@@ -24,13 +25,13 @@ controllers:
   - {law: position, groups: all, gains: {kp: 100, kd: 20, derivative_samples: 1}}
 trajectory:
   - {joint: )" + joint + ", type: waypoints, points: [[0.0, " +
-                              std::to_string(target) + "]]}\n" + extra,
-                          "<test>", "");
+                                      std::to_string(target) + "]]}\n" + extra,
+                                  "<test>", "");
 }
 
 // max |q(t) - (q_d - e(t))| over the run for a critically damped e(t) = e0 (1 + 10 t) e^(-10 t)
 // (kp = 100, kd = 20), and the largest motion of the other joints of `others`.
-std::pair<double, double> StepError(Session& session, const std::string& joint, double target,
+std::pair<double, double> StepError(session::Session& session, const std::string& joint, double target,
                                     const std::vector<std::string>& others) {
   const sim::RobotLayout& layout = session.layout();
   const int j = layout.FindJoint(joint);
@@ -58,7 +59,7 @@ const std::string kExactPlant =
 TEST(PositionLaw, StepResponseIsTheClosedFormOfEq527) {
   for (const auto& [joint, target] :
        std::vector<std::pair<std::string, double>>{{"l_elbow", 0.9}, {"l_shoulder_roll", 0.5}}) {
-    Session session(StepScenario(kZeroGravity, joint, target, kExactPlant));
+    session::Session session(StepScenario(kZeroGravity, joint, target, kExactPlant));
     const auto [worst, others] = StepError(session, joint, target, {"l_shoulder_pitch", "l_shoulder_yaw"});
     // 2 % of the 0.1 rad step: what the loop's one-sample delay and the backward-difference
     // derivative (together about 1.5 ms at a 10 rad/s bandwidth) leave
@@ -74,13 +75,14 @@ TEST(PositionLaw, OnTheRealPlantTheStepStopsWithinTheStaticFrictionBand) {
   // The decoupling as the robot ran it (links' inertia neglected), the plant with its inductance
   // and static friction: the roll stops where the law's restoring torque, I_r kp e with I_r the
   // roll's reflected rotor inertia, meets the friction its two motors reflect, sum_k |G_k| f_k.
-  Session session(StepScenario(kZeroGravity, "l_shoulder_roll", 0.5, "decoupling: {back_emf_compensation: 1}\n"));
+  session::Session session(
+      StepScenario(kZeroGravity, "l_shoulder_roll", 0.5, "decoupling: {back_emf_compensation: 1}\n"));
   const auto [worst, others] = StepError(session, "l_shoulder_roll", 0.5, {"l_shoulder_pitch", "l_shoulder_yaw"});
-  const sim::Transmission& t = session.simulator().motors().transmission();
+  const actuation::Transmission& t = session.simulator().motors().transmission();
   const int roll = session.layout().FindJoint("l_shoulder_roll");
   double friction = 0, rotor = 0;
   for (int k = 0; k < t.num_motors(); ++k) {
-    const sim::BrushlessMotorParameters& m = session.simulator().motors().motors()[k];
+    const actuation::BrushlessMotorParameters& m = session.simulator().motors().motors()[k];
     friction += std::abs(t.joint_to_motor()(k, roll)) * m.static_friction;
     rotor += m.rotor_inertia * t.joint_to_motor()(k, roll) * t.joint_to_motor()(k, roll);
   }
@@ -95,7 +97,7 @@ TEST(PositionLaw, CoulombCompensationShrinksTheStaticFrictionBand) {
   // The same step with Coulomb compensation (the nominal static friction, in the direction of the
   // commanded torque at rest): the roll stops much closer to its target.
   auto final_error = [](const std::string& decoupling) {
-    Session session(StepScenario(kZeroGravity, "l_shoulder_roll", 0.5, decoupling));
+    session::Session session(StepScenario(kZeroGravity, "l_shoulder_roll", 0.5, decoupling));
     while (!session.finished()) session.Step();
     return std::abs(session.truth().q(session.layout().FindJoint("l_shoulder_roll")) - 0.5);
   };
@@ -113,16 +115,15 @@ TEST(PositionLaw, CoulombCompensationShrinksTheStaticFrictionBand) {
 TEST(PositionLaw, TheIntegralRemovesTheErrorGravityLeaves) {
   // gravity on, not in the model (no load term): the PD keeps a steady error; eq. 5.29 removes it
   auto steady_error = [](const std::string& gains) {
-    Session session(LoadScenarioText(R"(name: hold
+    session::Session session(config::LoadScenarioText(R"(name: hold
 scene: icub_mjcf/scene.xml
 duration: 3.0
 estimator: {enabled: false}
 plant: {inductance: 0, static_friction: 0}
 decoupling: {reflected_link_inertia: true}
 controllers:
-  - {law: position, groups: all, gains: )" +
-                                         gains + "}\n",
-                                     "<test>", ""));
+  - {law: position, groups: all, gains: )" + gains + "}\n",
+                                                      "<test>", ""));
     while (!session.finished()) session.Step();
     const int j = session.layout().FindJoint("l_shoulder_pitch");
     return std::abs(session.truth().q(j) - session.simulator().home_joint_positions()(j));
@@ -147,15 +148,15 @@ struct Hold {
   double worst_ft_force_sigma = 0;  // [N], noise-free F/T force, any sensor and axis
 };
 Hold HoldPosture(int derivative_samples) {
-  Session session(LoadScenarioText(R"(name: hold
+  session::Session session(config::LoadScenarioText(R"(name: hold
 scene: icub_mjcf/scene.xml
 duration: 5.0
 noise: icub_2010
 estimator: {enabled: false}
 controllers:
   - {law: position, groups: all, gains: {kp: 400, kd: 40, ki: 2000, integral_limit: 1, derivative_samples: )" +
-                                       std::to_string(derivative_samples) + "}}\n",
-                                   "<test>", ""));
+                                                        std::to_string(derivative_samples) + "}}\n",
+                                                    "<test>", ""));
   const double ticks_per_rad = 4096 / (2 * M_PI);
   const int n = session.layout().num_joints();
   Eigen::VectorXd q_min = Eigen::VectorXd::Constant(n, 1e9), q_max = -q_min;

@@ -18,23 +18,23 @@ namespace {
 
 // The left arm in torque control in zero gravity (tau_d 0, I_d 0.5, D_d 5 unless joint_gains say
 // otherwise), the plant equal to the nominal model but for the motors' inductance and friction.
-Scenario FreeLeftArm(double duration, const std::string& joint_gains) {
-  return LoadScenarioText("name: torque\nscene: " + std::string(FORCESIM_TEST_DATA_DIR) +
-                              "/icub_zero_gravity.xml\nduration: " + std::to_string(duration) + R"(
+config::Scenario FreeLeftArm(double duration, const std::string& joint_gains) {
+  return config::LoadScenarioText("name: torque\nscene: " + std::string(FORCESIM_TEST_DATA_DIR) +
+                                      "/icub_zero_gravity.xml\nduration: " + std::to_string(duration) + R"(
 estimator: {derivatives: exact, kinematics: fixed_base}
 plant: {inductance: 0, static_friction: 0}
 decoupling: {load_torque: true, shaft_speed_samples: 1}
 controllers:
   - {law: torque, groups: [left_arm], gains: {torque: 0, inertia: 0.5, damping: 5, derivative_samples: 1},
      joint_gains: )" + joint_gains +
-                              R"(}
+                                      R"(}
   - {law: position, groups: [torso, head, right_arm, left_leg, right_leg]}
 )",
-                          "<test>", "");
+                                  "<test>", "");
 }
 
 TEST(TorqueLaw, AFreeJointSettlesAtTheTorqueErrorOverTheDamping) {
-  Session session(FreeLeftArm(1.2, "{l_elbow: {torque: 0.3, inertia: 0.2, damping: 1}}"));
+  session::Session session(FreeLeftArm(1.2, "{l_elbow: {torque: 0.3, inertia: 0.2, damping: 1}}"));
   while (!session.finished()) session.Step();
   const int elbow = session.layout().FindJoint("l_elbow");
   // I_d / D_d = 0.2 s: after 1.2 s the transient is e^-6 of the way
@@ -47,10 +47,10 @@ TEST(TorqueLaw, AFreeJointSettlesAtTheTorqueErrorOverTheDamping) {
 // The same on the coupled shoulder (three motors through the differential, eq. 5.42): each joint
 // settles at its own (tau_d - tau_hat) / D_d, the decoupling keeping them apart.
 TEST(TorqueLaw, TheCoupledShoulderSettlesAtTheTorqueErrorsOverTheDamping) {
-  Session session(FreeLeftArm(1.0,
-                              "{l_shoulder_pitch: {torque: 0.2, inertia: 0.1, damping: 1}, "
-                              "l_shoulder_roll: {torque: -0.15, inertia: 0.1, damping: 1}, "
-                              "l_shoulder_yaw: {torque: 0.1, inertia: 0.05, damping: 0.5}}"));
+  session::Session session(FreeLeftArm(1.0,
+                                       "{l_shoulder_pitch: {torque: 0.2, inertia: 0.1, damping: 1}, "
+                                       "l_shoulder_roll: {torque: -0.15, inertia: 0.1, damping: 1}, "
+                                       "l_shoulder_yaw: {torque: 0.1, inertia: 0.05, damping: 0.5}}"));
   while (!session.finished()) session.Step();
   // I_d / D_d = 0.1 s: after 1 s the transient is e^-10 of the way
   for (const auto& [name, tau_d, damping] :
@@ -75,7 +75,7 @@ struct Rest {
   double speed = 0;         // |dq| of the elbow at the end [rad/s]
 };
 Rest ElbowInTorqueControl(double ki) {
-  Session session(LoadScenarioText(R"(name: torque_integral
+  session::Session session(config::LoadScenarioText(R"(name: torque_integral
 scene: icub_mjcf/scene.xml
 duration: 10.0
 estimator: {derivatives: exact, kinematics: fixed_base}
@@ -83,11 +83,11 @@ plant: {inductance: 0, static_friction: 0}
 decoupling: {load_torque: false, shaft_speed_samples: 1}
 controllers:
   - {law: torque, groups: l_elbow, gains: {torque: 0.4, inertia: 0.2, damping: 1, derivative_samples: 1, integral_limit: 100, ki: )" +
-                                       std::to_string(ki) + R"(}}
+                                                        std::to_string(ki) + R"(}}
   - {law: position, groups: [torso, head, right_arm, left_leg, right_leg, l_shoulder_pitch, l_shoulder_roll, l_shoulder_yaw,
                              l_wrist_prosup, l_wrist_pitch, l_wrist_yaw]}
 )",
-                                   "<test>", ""));
+                                                    "<test>", ""));
   while (!session.finished()) session.Step();
   const int elbow = session.layout().FindJoint("l_elbow");
   return {session.command().desired_torque(elbow) - session.truth().joint_torque(elbow),

@@ -44,7 +44,7 @@ TEST(EogModel, IcubGraphHasFiveSubgraphsCutAtTheProximalSensors) {
     for (int v : model.subgraphs()[s.child_subgraph].nodes) distal += model.nodes()[v].mass;
     const double expected = s.name.find("arm") != std::string::npos ? (s.name[0] == 'l' ? 1.540843 : 1.542) : 4.195;
     EXPECT_NEAR(distal, expected, 1e-9) << s.name;
-    EXPECT_EQ(s.direction, FtMeasureDirection::kChildToParent);
+    EXPECT_EQ(s.direction, spatial::FtMeasureDirection::kChildToParent);
     // each sensor separates the central sub-graph from a limb's
     EXPECT_EQ(model.nodes()[model.link_frames()[model.FindLink("root_link")].node].subgraph, s.parent_subgraph);
   }
@@ -204,7 +204,7 @@ TEST(EogModel, SensorFramesAndDirectionsAreHonoured) {
       LoadRobotDescription(Write(small_with_sensor("parent", "parent_to_child"), "ft_parent.urdf")), o);
   ASSERT_NEAR((parent_frame.ft_sensors()[0].X_child_sensor.translation() - Eigen::Vector3d(0, 0, -0.2)).norm(), 0,
               1e-15);
-  EXPECT_EQ(parent_frame.ft_sensors()[0].direction, FtMeasureDirection::kParentToChild);
+  EXPECT_EQ(parent_frame.ft_sensors()[0].direction, spatial::FtMeasureDirection::kParentToChild);
   EogMeasurements m_ref(reference), m_par(parent_frame);
   m_ref.q << 0.3, -0.7;
   m_ref.dq << 0.5, 1.0;
@@ -215,8 +215,8 @@ TEST(EogModel, SensorFramesAndDirectionsAreHonoured) {
   // some reading in the child frame (b on a), and the same wrench as the parent-frame sensor sees
   // it: a on b, about the joint origin 0.2 m below b's origin
   m_ref.ft[0] = {Eigen::Vector3d(1.0, -2.0, -9.0), Eigen::Vector3d(0.3, 0.1, -0.2)};
-  const Wrench a_on_b_at_child = Reaction(m_ref.ft[0]);
-  m_par.ft[0] = ShiftWrench(a_on_b_at_child, Eigen::Vector3d::Zero(), Eigen::Vector3d(0, 0, -0.2));
+  const spatial::Wrench a_on_b_at_child = spatial::Reaction(m_ref.ft[0]);
+  m_par.ft[0] = spatial::ShiftWrench(a_on_b_at_child, Eigen::Vector3d::Zero(), Eigen::Vector3d(0, 0, -0.2));
   EogData d_ref(reference), d_par(parent_frame);
   ComputeKinematics(reference, m_ref, d_ref);
   ComputeWrenches(reference, m_ref, d_ref);

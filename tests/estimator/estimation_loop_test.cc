@@ -16,7 +16,7 @@ EogModel FixedBaseIcub() {
 }
 
 // The no-contact F/T readings of the still robot at q = 0 (the oracle path, dq = ddq = 0).
-std::vector<Wrench> NoContactReadings(const EogModel& model) {
+std::vector<spatial::Wrench> NoContactReadings(const EogModel& model) {
   WholeBodyEstimator plain(model, EstimatorSettings::ForSensors(0, 0, false, 0));
   plain.input().q.setZero();
   plain.input().dq.setZero();
@@ -26,14 +26,14 @@ std::vector<Wrench> NoContactReadings(const EogModel& model) {
 }
 
 // Sensor i reads the no-contact wrench plus an offset of (i + 1) x (1, -2, 3) N, (0.1, 0.2, -0.1) N m.
-Wrench Offset(size_t i) {
-  Wrench w;
+spatial::Wrench Offset(size_t i) {
+  spatial::Wrench w;
   w.force = (i + 1.0) * Eigen::Vector3d(1, -2, 3);
   w.torque = (i + 1.0) * Eigen::Vector3d(0.1, 0.2, -0.1);
   return w;
 }
 
-void FillStillSample(const EogModel& model, const std::vector<Wrench>& readings, EstimationLoop& loop) {
+void FillStillSample(const EogModel& model, const std::vector<spatial::Wrench>& readings, EstimationLoop& loop) {
   EogMeasurements& in = loop.input();
   in.q.setZero();
   in.dq.setZero();
@@ -54,7 +54,7 @@ TEST(EstimationLoop, UpdatesOnEveryKthSample) {
 
 TEST(EstimationLoop, CalibratesTheOffsetsFromItsStartThenSubtractsThem) {
   const EogModel model = FixedBaseIcub();
-  const std::vector<Wrench> readings = NoContactReadings(model);
+  const std::vector<spatial::Wrench> readings = NoContactReadings(model);
   EstimationSchedule schedule;
   schedule.ft_offset_calibration_samples = 4;
   schedule.ft_offset_calibration_start = 0.005;  // samples at t < 5 ms are not calibration samples
@@ -82,7 +82,7 @@ TEST(EstimationLoop, CalibratesTheOffsetsFromItsStartThenSubtractsThem) {
 // (offset zero, as iCub's legs on the ground); the others calibrate as usual.
 TEST(EstimationLoop, ASensorTouchedThroughoutIsNotCalibrated) {
   const EogModel model = FixedBaseIcub();
-  const std::vector<Wrench> readings = NoContactReadings(model);
+  const std::vector<spatial::Wrench> readings = NoContactReadings(model);
   const int touched_sensor = 0;
   const int subgraph = model.ft_sensors()[touched_sensor].child_subgraph;
   const int node = model.subgraphs()[subgraph].nodes.back();

@@ -8,7 +8,7 @@
 
 #include "tests/support/files.h"
 
-namespace forcesim {
+namespace forcesim::estimator {
 namespace {
 
 const std::string kUrdf = std::string(FORCESIM_MODELS_DIR) + "/icub_urdf/icub.urdf";
@@ -29,7 +29,7 @@ TEST(RobotDescription, LoadsTheProjectIcub) {
   EXPECT_NEAR(distal_mass("l_leg_ft"), 4.195, 1e-6);
   EXPECT_NEAR(distal_mass("r_leg_ft"), 4.195, 1e-6);
   for (const auto& ft : robot.ft_sensors) {
-    EXPECT_EQ(ft.direction, FtMeasureDirection::kChildToParent);
+    EXPECT_EQ(ft.direction, spatial::FtMeasureDirection::kChildToParent);
     EXPECT_EQ(ft.frame, ForceTorqueSensorDescription::Frame::kChild);
   }
   EXPECT_GE(robot.FindLink("imu_frame"), 0);
@@ -186,4 +186,4 @@ TEST_F(BrokenUrdf, UnsupportedJointType) {
 }
 
 }  // namespace
-}  // namespace forcesim
+}  // namespace forcesim::estimator

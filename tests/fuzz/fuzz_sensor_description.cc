@@ -12,8 +12,8 @@
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string path = forcesim::fuzz::WriteScratch(data, size, "sensors.yaml");
   try {
-    forcesim::scenarios::LoadSensorLogDescription(path);
-  } catch (const forcesim::InputError&) {
+    forcesim::scenarios::recording::LoadSensorLogDescription(path);
+  } catch (const forcesim::robot::InputError&) {
   }
   return 0;
 }

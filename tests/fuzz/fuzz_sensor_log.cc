@@ -16,7 +16,7 @@ namespace {
 
 struct Robot {
   forcesim::robot::RobotConfig config = forcesim::robot::LoadRobotConfig(forcesim::robot::DefaultRobotConfigFile());
-  forcesim::estimator::EogModel model{forcesim::LoadRobotDescription(config.estimator_urdf),
+  forcesim::estimator::EogModel model{forcesim::estimator::LoadRobotDescription(config.estimator_urdf),
                                       forcesim::robot::EstimatorOptions(config, false, {0, 0, -9.81})};
 };
 
@@ -24,13 +24,13 @@ struct Robot {
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   static const Robot robot;
-  forcesim::scenarios::OfflineOptions o;
+  forcesim::scenarios::offline::OfflineOptions o;
   o.sensors_csv = forcesim::fuzz::WriteScratch(data, size, "sensors.csv");
   o.skin_csv = forcesim::fuzz::WriteScratch(nullptr, 0, "skin.csv");  // the log alone
   o.output_dir = o.sensors_csv.substr(0, o.sensors_csv.rfind('/')) + "/offline";
   o.plots = false;
   try {
-    forcesim::scenarios::RunOfflineEstimation(o, robot.config, robot.model);
+    forcesim::scenarios::offline::RunOfflineEstimation(o, robot.config, robot.model);
   } catch (const std::runtime_error&) {
   }
   return 0;

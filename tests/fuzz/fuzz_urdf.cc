@@ -9,8 +9,8 @@
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string path = forcesim::fuzz::WriteScratch(data, size, "robot.urdf");
   try {
-    forcesim::LoadRobotDescription(path, forcesim::MassPropertyCheck::kSimulation);
-  } catch (const forcesim::DescriptionError&) {
+    forcesim::estimator::LoadRobotDescription(path, forcesim::estimator::MassPropertyCheck::kSimulation);
+  } catch (const forcesim::estimator::DescriptionError&) {
   }
   return 0;
 }

@@ -55,9 +55,10 @@ TEST(EstimatorAllocation, TickAllocatesNothing) {
     push.duration = 10;
     sim.AddPush(push);
   }
-  const estimator::EogModel model(LoadRobotDescription(std::string(FORCESIM_MODELS_DIR) + "/icub_urdf/icub.urdf"),
-                                  test_support::IcubEstimatorOptions(false, Eigen::Vector3d(0, 0, -9.81)));
-  const scenarios::SimEstimatorMap map(model, sim.layout());
+  const estimator::EogModel model(
+      estimator::LoadRobotDescription(std::string(FORCESIM_MODELS_DIR) + "/icub_urdf/icub.urdf"),
+      test_support::IcubEstimatorOptions(false, Eigen::Vector3d(0, 0, -9.81)));
+  const scenarios::session::SimEstimatorMap map(model, sim.layout());
   estimator::WholeBodyEstimator estimator(model, estimator::EstimatorSettings::ForSensors(200000, 0, false, 0.0055));
   ASSERT_EQ(model.num_joints(), 32);
 
@@ -67,9 +68,9 @@ TEST(EstimatorAllocation, TickAllocatesNothing) {
     ASSERT_EQ(sim.sensors().skin.size(), 6u);  // two contacts in the left arm's sub-graph
     allocations = 0;
     counting = true;
-    scenarios::CopySensorFrame(sim.sensors(), map, estimator.input());
+    scenarios::session::CopySensorFrame(sim.sensors(), map, estimator.input());
     estimator.Update();
-    scenarios::CopyExactDerivatives(sim.truth(), map, estimator.input());
+    scenarios::session::CopyExactDerivatives(sim.truth(), map, estimator.input());
     estimator.UpdateWithExactDerivatives();
     counting = false;
     worst = std::max(worst, allocations.load());
@@ -93,10 +94,10 @@ TEST(EstimatorAllocation, TickAllocatesNothing) {
 }
 
 TEST(ControllerAllocation, JointPdLawTickAllocatesNothing) {
-  const scenarios::Scenario scenario = scenarios::DefaultScenario();
+  const scenarios::config::Scenario scenario = scenarios::config::DefaultScenario();
   ASSERT_EQ(scenario.controllers.size(), 1u);
   controllers::JointPdLaw law(scenario.controllers[0].setup);
-  sim::SensorFrame sensors;
+  sensors::SensorFrame sensors;
   sensors.joint_positions = Eigen::VectorXd::LinSpaced(32, -0.5, 0.5);
   controllers::ControllerInput input;
   input.sensors = &sensors;
@@ -118,7 +119,7 @@ TEST(ControllerAllocation, JointPdLawTickAllocatesNothing) {
 }
 
 // The most heap allocations any of `ticks` session steps made.
-long WorstAllocationsPerStep(scenarios::Session& session, int ticks) {
+long WorstAllocationsPerStep(scenarios::session::Session& session, int ticks) {
   long worst = 0;
   for (int tick = 0; tick < ticks; ++tick) {
     allocations = 0;
@@ -131,7 +132,7 @@ long WorstAllocationsPerStep(scenarios::Session& session, int ticks) {
 }
 
 TEST(SessionAllocation, DecoupledPositionControlStepAllocatesNothing) {
-  const scenarios::Scenario scenario = scenarios::LoadScenarioText(R"(name: decoupled
+  const scenarios::config::Scenario scenario = scenarios::config::LoadScenarioText(R"(name: decoupled
 scene: icub_mjcf/scene.xml
 duration: 1
 noise: realistic
@@ -142,8 +143,8 @@ controllers:
 trajectory:
   - {joint: l_elbow, type: sine, amplitude: 0.3, frequency: 1}
 )",
-                                                                   "<test>", "");
-  scenarios::Session session(scenario);
+                                                                                   "<test>", "");
+  scenarios::session::Session session(scenario);
   EXPECT_EQ(WorstAllocationsPerStep(session, 60), 0) << "heap allocations in one step with the decoupled position law";
   EXPECT_NE(session.command().joint_acceleration.norm(), 0.0);
 }
@@ -152,7 +153,7 @@ trajectory:
 // command filter and Coulomb compensation, a gain change inside the measured ticks, contact
 // detection.
 TEST(SessionAllocation, ImpedanceWithGravityCompensationStepAllocatesNothing) {
-  const scenarios::Scenario scenario = scenarios::LoadScenarioText(R"(name: impedance
+  const scenarios::config::Scenario scenario = scenarios::config::LoadScenarioText(R"(name: impedance
 scene: icub_mjcf/scene.xml
 duration: 1
 noise: icub_2010
@@ -170,18 +171,18 @@ controllers:
 pushes:
   - {link: r_hand, force: [0, 0, -5], start: 0.02, duration: 1}
 )",
-                                                                   "<test>", "");
-  scenarios::Session session(scenario);
+                                                                                   "<test>", "");
+  scenarios::session::Session session(scenario);
   EXPECT_EQ(WorstAllocationsPerStep(session, 60), 0) << "heap allocations in one step of the impedance loop";
   EXPECT_TRUE(std::isfinite(session.command().desired_torque(session.layout().FindJoint("r_elbow"))));
   EXPECT_NE(session.controller_input().gravity_torques.norm(), 0.0);
 }
 
 TEST(SessionAllocation, StepAllocatesNothing) {
-  scenarios::Scenario scenario = scenarios::DefaultScenario();
+  scenarios::config::Scenario scenario = scenarios::config::DefaultScenario();
   scenario.noise = sim::SensorNoiseSettings::Realistic();
   scenario.pushes[0].start_time = 0.02;  // the hand pushed: skin contact, least squares
-  scenarios::Session session(scenario);
+  scenarios::session::Session session(scenario);
   EXPECT_EQ(WorstAllocationsPerStep(session, 60), 0) << "heap allocations in one session step";
   EXPECT_EQ(session.sensors().skin.size(), 1u);
 }

@@ -146,7 +146,7 @@ std::set<std::string> LinkClosure(const std::map<std::string, Target>& graph, co
 const std::vector<std::vector<std::string>>& Layers() {
   static const std::vector<std::vector<std::string>> layers = {
       {"forcesim_spatial", "forcesim_actuation", "forcesim_mujoco", "forcesim_kdl"},
-      {"forcesim_estimator", "forcesim_sensor_frame"},       // the robot's software; its sensor frame
+      {"forcesim_estimator", "forcesim_sensors"},            // the robot's software; its sensor frame
       {"forcesim_sim", "forcesim_robot", "forcesim_board"},  // the physics; robot.yaml; the motor boards
       {"forcesim_render", "forcesim_controllers", "forcesim_models_tools"},
       {"forcesim_scenario_config"},
@@ -186,7 +186,7 @@ TEST(Architecture, EachLibraryLinksOnlyLayersBelowIt) {
 
 TEST(Architecture, TheRobotsSoftwareLinksNoSimulatorAndPhysicsNoRenderer) {
   const auto graph = ReadTargetGraph();
-  for (const char* target : {"forcesim_estimator", "forcesim_sensor_frame", "forcesim_actuation", "forcesim_robot",
+  for (const char* target : {"forcesim_estimator", "forcesim_sensors", "forcesim_actuation", "forcesim_robot",
                              "forcesim_board", "forcesim_controllers"}) {
     ASSERT_TRUE(graph.count(target)) << target;
     const auto closure = LinkClosure(graph, target);
@@ -216,6 +216,77 @@ TEST(Architecture, OnlyTheRendererAndTheVideoObserverIncludeOsmesaOrLibav) {
           h.file.find("/scenarios/observers/video/") == std::string::npos)
         hits.push_back(h);
   ExpectNone(hits, "drawing stays in sim/render and scenarios/observers/video");
+}
+
+// One namespace per layer, named after it (README: "How it fits together"): the files of a
+// layer's folder declare into its namespace alone; nothing is left in a bare forcesim::. Another
+// layer's namespace is opened only to forward-declare one of its classes.
+std::string LayerNamespace(const std::string& file) {  // file: relative to the source root
+  static const std::vector<std::pair<std::string, std::string>> by_prefix = {
+      {"estimator/spatial.h", "forcesim::spatial"},
+      {"estimator/", "forcesim::estimator"},
+      {"sim/sensor_frame.h", "forcesim::sensors"},
+      {"sim/actuation_parameters.h", "forcesim::actuation"},
+      {"sim/transmission.", "forcesim::actuation"},
+      {"sim/brushless_motor.", "forcesim::actuation"},
+      {"sim/render/", "forcesim::render"},
+      {"sim/", "forcesim::sim"},
+      {"controllers/board/", "forcesim::board"},
+      {"controllers/", "forcesim::controllers"},
+      {"models/robot_config/", "forcesim::robot"},
+      {"models/tools/", "forcesim::models"},
+      {"scenarios/config/", "forcesim::scenarios::config"},
+      {"scenarios/session/", "forcesim::scenarios::session"},
+      {"scenarios/observers/grading/", "forcesim::scenarios::grading"},
+      {"scenarios/observers/recording/", "forcesim::scenarios::recording"},
+      {"scenarios/observers/plots/", "forcesim::scenarios::plots"},
+      {"scenarios/observers/experiments/", "forcesim::scenarios::experiments"},
+      {"scenarios/observers/video/", "forcesim::scenarios::video"},
+      {"scenarios/observers/", "forcesim::scenarios::observer"},
+      {"scenarios/offline/", "forcesim::scenarios::offline"},
+      {"scenarios/app/", "forcesim::scenarios::app"},
+      {"python/", "forcesim::python"}};
+  for (const auto& [prefix, ns] : by_prefix)
+    if (file.rfind(prefix, 0) == 0) return ns;
+  return "";
+}
+
+TEST(Architecture, EachLayerDeclaresIntoItsOwnNamespace) {
+  const std::string root = std::string(FORCESIM_SOURCE_DIR) + "/";
+  int files = 0, opened = 0;
+  for (const char* folder : {"estimator", "sim", "controllers", "models", "scenarios", "python"})
+    for (const auto& entry : fs::recursive_directory_iterator(root + folder)) {
+      const std::string ext = entry.path().extension();
+      if (ext != ".h" && ext != ".cc" && ext != ".in") continue;  // .in: a header CMake configures
+      const std::string file = entry.path().string().substr(root.size());
+      const std::string own = LayerNamespace(file);
+      ASSERT_FALSE(own.empty()) << file << " is in no layer of this test";
+      ++files;
+      std::ifstream in(entry.path());
+      std::string line, open;  // open: a named namespace of another layer being read
+      while (std::getline(in, line)) {
+        if (!open.empty()) {
+          if (line == "}  // namespace " + open) {
+            open.clear();
+          } else if (!line.empty() && !(line.rfind("class ", 0) == 0 || line.rfind("struct ", 0) == 0)) {
+            ADD_FAILURE() << file << " declares into " << open << ", not " << own << ": " << line;
+          } else if (!line.empty() && line.back() != ';') {
+            ADD_FAILURE() << file << " defines a class in " << open << ", not " << own << ": " << line;
+          }
+          continue;
+        }
+        if (line.rfind("namespace forcesim", 0) != 0 || line.find(" = ") != std::string::npos) continue;
+        const std::string ns = line.substr(10, line.find(" {") - 10);
+        if (ns == own) {
+          ++opened;
+          continue;
+        }
+        EXPECT_NE(ns, "forcesim") << file << " declares into the bare forcesim::";
+        open = ns;  // allowed only for forward declarations (checked line by line above)
+      }
+    }
+  EXPECT_GE(files, 150);
+  EXPECT_GE(opened, 140);
 }
 
 // A test of tests/<folder>/ links a target of <folder> (the one it tests), or runs the program

@@ -30,7 +30,8 @@ constexpr double kExact = 1e-8;
 struct ConstraintCounts {
   int self_contact_ticks = 0, limit_ticks = 0, floor_contact_points = 0;
 };
-ConstraintCounts RunCounting(Session& session, GradingObserver& grading, const std::string& limited_joint) {
+ConstraintCounts RunCounting(session::Session& session, grading::GradingObserver& grading,
+                             const std::string& limited_joint) {
   ConstraintCounts counts;
   const mjModel* m = session.simulator().model();
   const int joint = limited_joint.empty() ? -1 : mj_name2id(m, mjOBJ_JOINT, limited_joint.c_str());
@@ -57,9 +58,9 @@ ConstraintCounts RunCounting(Session& session, GradingObserver& grading, const s
   return counts;
 }
 
-void ExpectExact(const Session& session, const GradingObserver& grading,
+void ExpectExact(const session::Session& session, const grading::GradingObserver& grading,
                  const std::vector<std::string>& contact_subgraphs) {
-  const EstimateGrader& grader = grading.grader();
+  const grading::EstimateGrader& grader = grading.grader();
   EXPECT_LT(grader.joint_torque_max_abs_error(), kExact) << "N m";
   std::cout << "worst joint-torque error " << grader.joint_torque_max_abs_error() << " N m\n";
   const estimator::EogModel& model = session.estimator_model();
@@ -68,7 +69,7 @@ void ExpectExact(const Session& session, const GradingObserver& grading,
     for (size_t k = 0; k < model.subgraphs().size(); ++k)
       if (model.subgraphs()[k].default_link == name) g = static_cast<int>(k);
     ASSERT_GE(g, 0) << name;
-    const SixAxisStatistics& e = grader.external_error(g);
+    const observer::SixAxisStatistics& e = grader.external_error(g);
     EXPECT_GT(e.count(), 100) << name << ": too few ticks with exactly one contact";
     EXPECT_LT(e.max_abs().maxCoeff(), kExact) << name;
     std::cout << name << ": worst external-wrench error " << e.max_abs().maxCoeff() << " over " << e.count()
@@ -78,14 +79,14 @@ void ExpectExact(const Session& session, const GradingObserver& grading,
 
 TEST(EogConstraintExactness, StandingOnBothFeetWithAnElbowAtItsLimit) {
   // l_elbow's range ends at 106 deg (1.85 rad): its reference 2.2 rad presses it into the limit
-  const Scenario s = LoadScenarioFile(kScenarios + "stand_push.yaml",
-                                      {{"noise", "ideal"},
+  const config::Scenario s = config::LoadScenarioFile(
+      kScenarios + "stand_push.yaml", {{"noise", "ideal"},
                                        {"estimator.derivatives", "exact"},
                                        {"pushes", "[]"},
                                        {"duration", "1.5"},
                                        {"trajectory", "[{joint: l_elbow, type: waypoints, points: [[0.3, 2.2]]}]"}});
-  Session session(s);
-  GradingObserver grading(session);
+  session::Session session(s);
+  grading::GradingObserver grading(session);
   const ConstraintCounts counts = RunCounting(session, grading, "l_elbow");
   EXPECT_GT(counts.limit_ticks, 500);
   EXPECT_GE(counts.floor_contact_points, 6);  // several points per sole
@@ -94,16 +95,16 @@ TEST(EogConstraintExactness, StandingOnBothFeetWithAnElbowAtItsLimit) {
 
 TEST(EogConstraintExactness, ASelfContactBetweenTheLegs) {
   // l_hip_roll toward -0.8 rad swings the left leg across: the lower legs press on each other
-  const Scenario s =
-      LoadScenarioFile(kScenarios + "yoga_realistic.yaml",
-                       {{"noise", "ideal"},
-                        {"estimator.derivatives", "exact"},
-                        {"estimator.ft_offset_calibration", "false"},
-                        {"duration", "2.0"},
-                        {"trajectory_start", "0"},
-                        {"trajectory", "[{joint: l_hip_roll, type: waypoints, points: [[1.0, -0.8]]}]"}});
-  Session session(s);
-  GradingObserver grading(session);
+  const config::Scenario s =
+      config::LoadScenarioFile(kScenarios + "yoga_realistic.yaml",
+                               {{"noise", "ideal"},
+                                {"estimator.derivatives", "exact"},
+                                {"estimator.ft_offset_calibration", "false"},
+                                {"duration", "2.0"},
+                                {"trajectory_start", "0"},
+                                {"trajectory", "[{joint: l_hip_roll, type: waypoints, points: [[1.0, -0.8]]}]"}});
+  session::Session session(s);
+  grading::GradingObserver grading(session);
   const ConstraintCounts counts = RunCounting(session, grading, "");
   EXPECT_GT(counts.self_contact_ticks, 800);
   EXPECT_EQ(counts.floor_contact_points, 0);

@@ -43,8 +43,8 @@ class EogExactness : public ::testing::TestWithParam<bool> {};
 TEST_P(EogExactness, TorquesAndWrenchesEqualSimulatorTruth) {
   const bool fixed_base = GetParam();
   sim::Simulator sim(kModels + (fixed_base ? "/icub_mjcf/icub.xml" : "/icub_mjcf/icub_floating.xml"));
-  const EogModel model(LoadRobotDescription(kModels + "/icub_urdf/icub.urdf"), Options(fixed_base, sim));
-  const scenarios::SimEstimatorMap maps(model, sim.layout());
+  const EogModel model(estimator::LoadRobotDescription(kModels + "/icub_urdf/icub.urdf"), Options(fixed_base, sim));
+  const scenarios::session::SimEstimatorMap maps(model, sim.layout());
   EogMeasurements measurements(model);
   EogData data(model);
   const sim::RobotLayout& layout = sim.layout();
@@ -83,13 +83,13 @@ TEST_P(EogExactness, TorquesAndWrenchesEqualSimulatorTruth) {
     sim.Tick();
     ASSERT_EQ(sim.data()->ncon, 0);
 
-    scenarios::CopySensorFrame(sim.sensors(), maps, measurements);
-    scenarios::CopyExactDerivatives(sim.truth(), maps, measurements);
+    scenarios::session::CopySensorFrame(sim.sensors(), maps, measurements);
+    scenarios::session::CopyExactDerivatives(sim.truth(), maps, measurements);
     estimator::ComputeKinematics(model, measurements, data);
     estimator::ComputeWrenches(model, measurements, data);
     // the estimator's pass over the sensors' distal nodes only: the same bits as the whole tree's
     estimator::PredictForceTorque(model, data, estimator::PredictionNodes::kDistalToSensors);
-    const std::vector<Wrench> distal_only = data.predicted_ft;
+    const std::vector<spatial::Wrench> distal_only = data.predicted_ft;
     estimator::PredictForceTorque(model, data);
     for (size_t i = 0; i < model.ft_sensors().size(); ++i) {
       ASSERT_EQ(distal_only[i].force, data.predicted_ft[i].force) << model.ft_sensors()[i].name;
@@ -113,8 +113,8 @@ TEST_P(EogExactness, TorquesAndWrenchesEqualSimulatorTruth) {
       const double err = std::abs(data.joint_torques(j) - truth.joint_torque(k));
       worst_torque = std::max(worst_torque, err);
       ASSERT_LT(err, kTolerance) << model.joint_names()[j] << " trial " << trial;
-      const Wrench& est = data.edge_wrench_parent_on_child[model.joint_edges()[j]];
-      const Wrench& tru = truth.joint_wrench_parent_on_child_at_joint_in_child[k];
+      const spatial::Wrench& est = data.edge_wrench_parent_on_child[model.joint_edges()[j]];
+      const spatial::Wrench& tru = truth.joint_wrench_parent_on_child_at_joint_in_child[k];
       const double werr = std::max((est.force - tru.force).norm(), (est.torque - tru.torque).norm());
       worst_internal = std::max(worst_internal, werr);
       ASSERT_LT(werr, kTolerance) << model.joint_names()[j] << " trial " << trial;
@@ -135,9 +135,9 @@ TEST_P(EogExactness, TorquesAndWrenchesEqualSimulatorTruth) {
         // fixed base, central: the unknown at root_link's origin is the pole's wrench on the robot
         ASSERT_FALSE(est.contact);
         const int root = layout.root_body;
-        const Wrench pole_world = sim::ComBasedToWrenchAt(m, sim.data(), root, sim.data()->cfrc_int + 6 * root,
-                                                          sim::BodyPosition(sim.data(), root));
-        const Wrench pole = ExpressIn(sim::BodyRotation(sim.data(), root), pole_world);
+        const spatial::Wrench pole_world = sim::ComBasedToWrenchAt(m, sim.data(), root, sim.data()->cfrc_int + 6 * root,
+                                                                   sim::BodyPosition(sim.data(), root));
+        const spatial::Wrench pole = spatial::ExpressIn(sim::BodyRotation(sim.data(), root), pole_world);
         ASSERT_LT((est.wrench_at_point_in_link.force - pole.force).norm(), kTolerance);
         ASSERT_LT((est.wrench_at_point_in_link.torque - pole.torque).norm(), kTolerance);
         continue;
@@ -148,7 +148,7 @@ TEST_P(EogExactness, TorquesAndWrenchesEqualSimulatorTruth) {
       const sim::ExternalWrenchTruth& tru = truth.external[pushed_link[g]];
       ASSERT_LT((est.point_in_link - tru.point_in_link).norm(), 1e-12);
       const Eigen::Matrix3d R_world_link = sim::BodyRotation(sim.data(), layout.link_body[pushed_link[g]]);
-      const Wrench tru_in_link = ExpressIn(R_world_link, tru.wrench_at_point_in_world);
+      const spatial::Wrench tru_in_link = spatial::ExpressIn(R_world_link, tru.wrench_at_point_in_world);
       const double err = std::max((est.wrench_at_point_in_link.force - tru_in_link.force).norm(),
                                   (est.wrench_at_point_in_link.torque - tru_in_link.torque).norm());
       worst_external = std::max(worst_external, err);

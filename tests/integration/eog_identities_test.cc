@@ -22,7 +22,7 @@ namespace {
 const std::string kModels = FORCESIM_MODELS_DIR;
 
 struct Rig {
-  explicit Rig(const std::string& scene, bool fixed_base_kinematics, const RobotDescription& description)
+  explicit Rig(const std::string& scene, bool fixed_base_kinematics, const estimator::RobotDescription& description)
       : sim(kModels + scene),
         model(description,
               test_support::IcubEstimatorOptions(
@@ -31,7 +31,7 @@ struct Rig {
         map(model, sim.layout()),
         estimator(model, estimator::EstimatorSettings{}) {}
   explicit Rig(const std::string& scene, bool fixed_base_kinematics)
-      : Rig(scene, fixed_base_kinematics, LoadRobotDescription(kModels + "/icub_urdf/icub.urdf")) {}
+      : Rig(scene, fixed_base_kinematics, estimator::LoadRobotDescription(kModels + "/icub_urdf/icub.urdf")) {}
 
   // A random state and random motor torques (then Tick() samples it).
   void RandomState(std::mt19937_64& rng) {
@@ -40,8 +40,8 @@ struct Rig {
   }
   // Ideal sensors and exact derivatives into the estimator; skin as reported unless overridden.
   void Estimate() {
-    scenarios::CopySensorFrame(sim.sensors(), map, estimator.input());
-    scenarios::CopyExactDerivatives(sim.truth(), map, estimator.input());
+    scenarios::session::CopySensorFrame(sim.sensors(), map, estimator.input());
+    scenarios::session::CopyExactDerivatives(sim.truth(), map, estimator.input());
     estimator.UpdateWithExactDerivatives();
   }
   int SubgraphOf(const std::string& link) const {
@@ -50,7 +50,7 @@ struct Rig {
 
   sim::Simulator sim;
   estimator::EogModel model;
-  scenarios::SimEstimatorMap map;
+  scenarios::session::SimEstimatorMap map;
   estimator::WholeBodyEstimator estimator;
 };
 
@@ -227,7 +227,7 @@ TEST(EogIdentities, ContactOnTheWrongLinkChangesTheEstimate) {
 // A 10 % mass error beyond a sensor shows in that limb's F/T prediction, by exactly the weight
 // it adds, and nowhere else.
 TEST(EogIdentities, MassErrorBeyondASensorShowsInThatLimbsPrediction) {
-  RobotDescription wrong = LoadRobotDescription(kModels + "/icub_urdf/icub.urdf");
+  estimator::RobotDescription wrong = estimator::LoadRobotDescription(kModels + "/icub_urdf/icub.urdf");
   const int forearm = wrong.FindLink("l_forearm");
   const double forearm_mass = wrong.links[forearm].mass;
   wrong.links[forearm].mass *= 1.1;
@@ -247,7 +247,7 @@ TEST(EogIdentities, MassErrorBeyondASensorShowsInThatLimbsPrediction) {
   }
   const auto& model = rig.model;
   for (size_t i = 0; i < model.ft_sensors().size(); ++i) {
-    const Wrench measured = rig.sim.sensors().ft[rig.map.sim_ft_of_estimator_ft[i]];
+    const spatial::Wrench measured = rig.sim.sensors().ft[rig.map.sim_ft_of_estimator_ft[i]];
     const Eigen::Vector3d error = rig.estimator.data().predicted_ft[i].force - measured.force;
     const Eigen::Vector3d exact_error = right.estimator.data().predicted_ft[i].force - measured.force;
     EXPECT_LT(exact_error.norm(), 1e-9) << model.ft_sensors()[i].name;
@@ -264,16 +264,16 @@ TEST(EogIdentities, MassErrorBeyondASensorShowsInThatLimbsPrediction) {
 // the shift times the forearm's weight, R_sensor^T ((R_forearm dc) x m g); its inertia scaled
 // changes nothing (nothing rotates); its mass scaled by 1.1 adds 10 % of its weight.
 TEST(EogIdentities, ModelErrorsOfAScenarioShowInThePredictionAsStatics) {
-  const RobotDescription nominal = LoadRobotDescription(kModels + "/icub_urdf/icub.urdf");
+  const estimator::RobotDescription nominal = estimator::LoadRobotDescription(kModels + "/icub_urdf/icub.urdf");
   const double forearm_mass = nominal.links[nominal.FindLink("l_forearm")].mass;
   const Eigen::Vector3d shift(0.005, -0.005, 0.005);
-  scenarios::EstimatorScenarioSettings com, inertia, mass;
+  scenarios::config::EstimatorScenarioSettings com, inertia, mass;
   com.com_shift = {{"l_forearm", shift}};
   inertia.inertia_scale = {{"l_forearm", 1.2}};
   mass.mass_scale = {{"l_forearm", 1.1}};
   for (const auto* settings : {&com, &inertia, &mass}) {
-    RobotDescription wrong = nominal;
-    scenarios::ApplyModelErrors(*settings, "test", wrong);
+    estimator::RobotDescription wrong = nominal;
+    scenarios::session::ApplyModelErrors(*settings, "test", wrong);
     Rig rig("/icub_mjcf/icub.xml", true, wrong);
     mjData* d = rig.sim.mutable_data();
     mju_zero(d->qvel, rig.sim.model()->nv);
@@ -287,8 +287,8 @@ TEST(EogIdentities, ModelErrorsOfAScenarioShowInThePredictionAsStatics) {
     const auto& layout = rig.sim.layout();
     for (size_t i = 0; i < rig.model.ft_sensors().size(); ++i) {
       const int sim_ft = rig.map.sim_ft_of_estimator_ft[i];
-      const Wrench& measured = rig.sim.sensors().ft[sim_ft];
-      const Wrench& predicted = rig.estimator.data().predicted_ft[i];
+      const spatial::Wrench& measured = rig.sim.sensors().ft[sim_ft];
+      const spatial::Wrench& predicted = rig.estimator.data().predicted_ft[i];
       const std::string& name = rig.model.ft_sensors()[i].name;
       Eigen::Vector3d force_error = Eigen::Vector3d::Zero(), torque_error = Eigen::Vector3d::Zero();
       if (name == "l_arm_ft") {

@@ -20,45 +20,45 @@ namespace {
 namespace fs = std::filesystem;
 using Vector6d = Eigen::Matrix<double, 6, 1>;
 
-Scenario Yoga() {
-  Scenario s = LoadScenarioFile(std::string(FORCESIM_SOURCE_DIR) + "/scenarios/yoga_realistic.yaml");
+config::Scenario Yoga() {
+  config::Scenario s = config::LoadScenarioFile(std::string(FORCESIM_SOURCE_DIR) + "/scenarios/yoga_realistic.yaml");
   s.output.video.enabled = false;
   s.output.csv = false;
   return s;
 }
 
 // The same motion on the finer-than-the-robot sensors ("fine"), every 1 ms, no offsets to find.
-Scenario FineYoga() {
-  Scenario s = Yoga();
+config::Scenario FineYoga() {
+  config::Scenario s = Yoga();
   s.noise = sim::SensorNoiseSettings::Fine();
   s.estimator.period = 1e-3;
   s.estimator.ft_offset_calibration_samples = 0;
   return s;
 }
 
-RunSummary RunNamed(const Scenario& s, const std::string& name) {
-  Scenario named = s;
+observer::RunSummary RunNamed(const config::Scenario& s, const std::string& name) {
+  config::Scenario named = s;
   named.name = name;
-  RunOptions options;
+  app::RunOptions options;
   options.output_root = (fs::path(test_support::TestTempDir()) / "noise_runs").string();
-  return RunScenario(named, options);
+  return app::RunScenario(named, options);
 }
 
-double ForceRms(const SixAxisStatistics& s) { return s.rms().head<3>().norm(); }
+double ForceRms(const observer::SixAxisStatistics& s) { return s.rms().head<3>().norm(); }
 
 // With exact joint derivatives, an ideal IMU and F/T noise only, the model predicts the true
 // wrench: the prediction error is minus the sensor noise, so its statistics are the settings'.
 TEST(EogNoise, WithOnlyForceTorqueNoiseThePredictionErrorIsThatNoise) {
-  Scenario s = FineYoga();
+  config::Scenario s = FineYoga();
   s.noise = sim::SensorNoiseSettings::Ideal();
   s.noise.ft.force.sigma.setConstant(0.3);
   s.noise.ft.torque.sigma.setConstant(0.01);
   s.noise.seed = 3;
   s.estimator.exact_derivatives = true;
-  const RunSummary r = RunNamed(s, "ft_noise_only");
+  const observer::RunSummary r = RunNamed(s, "ft_noise_only");
   ASSERT_EQ(r.estimates.prediction_error.size(), 4u);
   for (size_t i = 0; i < 4; ++i) {
-    const SixAxisStatistics& e = r.estimates.prediction_error[i];
+    const observer::SixAxisStatistics& e = r.estimates.prediction_error[i];
     const double n = static_cast<double>(e.count());
     ASSERT_GT(n, 7000);
     for (int k = 0; k < 6; ++k) {
@@ -75,13 +75,13 @@ TEST(EogNoise, WithOnlyForceTorqueNoiseThePredictionErrorIsThatNoise) {
 // of its spread (noise and lag change sign over each period); and the simulated forces, which lack
 // the real robot's model errors, stay below its Table 4.1 spread.
 TEST(EogNoise, FineSensorsStayBelowTheTableOfTheThesis) {
-  const RunSummary r = RunNamed(FineYoga(), "yoga_fine");
+  const observer::RunSummary r = RunNamed(FineYoga(), "yoga_fine");
   std::cout << r.table;
   const std::map<std::string, double> thesis_max_force_sigma = {
       {"r_arm_ft", 0.7550}, {"l_arm_ft", 0.7920}, {"r_leg_ft", 3.3146}, {"l_leg_ft", 2.3490}};
   for (size_t i = 0; i < r.estimates.ft_sensors.size(); ++i) {
     const std::string& name = r.estimates.ft_sensors[i];
-    const SixAxisStatistics& e = r.estimates.prediction_error[i];
+    const observer::SixAxisStatistics& e = r.estimates.prediction_error[i];
     const Vector6d sigma = e.sigma(), mean = e.mean();
     for (int k = 0; k < 6; ++k) {
       EXPECT_GT(sigma(k), 0.95 * (k < 3 ? 0.3 : 0.01)) << name << " axis " << k << ": below the sensor noise";
@@ -94,7 +94,7 @@ TEST(EogNoise, FineSensorsStayBelowTheTableOfTheThesis) {
 // A push at the hand: the external wrench is the limb's prediction error moved to the hand, so
 // both have the same size; and the push itself is recovered without bias.
 TEST(EogNoise, PushAtTheHandIsRecoveredWithThePredictionsAccuracy) {
-  Scenario s = FineYoga();
+  config::Scenario s = FineYoga();
   sim::Push push;
   push.link = "l_hand";
   push.point_in_link << 0.06, 0.0, -0.01;
@@ -102,13 +102,13 @@ TEST(EogNoise, PushAtTheHandIsRecoveredWithThePredictionsAccuracy) {
   push.start_time = 2;
   push.duration = 4;
   s.pushes = {push};
-  const RunSummary r = RunNamed(s, "yoga_push");
+  const observer::RunSummary r = RunNamed(s, "yoga_push");
   std::cout << r.table;
   const auto sub = std::find(r.estimates.subgraphs.begin(), r.estimates.subgraphs.end(), "l_hand_dh_frame");
   ASSERT_NE(sub, r.estimates.subgraphs.end());
-  const SixAxisStatistics& external = r.estimates.external_error[sub - r.estimates.subgraphs.begin()];
+  const observer::SixAxisStatistics& external = r.estimates.external_error[sub - r.estimates.subgraphs.begin()];
   const auto ft = std::find(r.estimates.ft_sensors.begin(), r.estimates.ft_sensors.end(), "l_arm_ft");
-  const SixAxisStatistics& prediction = r.estimates.prediction_error[ft - r.estimates.ft_sensors.begin()];
+  const observer::SixAxisStatistics& prediction = r.estimates.prediction_error[ft - r.estimates.ft_sensors.begin()];
   EXPECT_GT(external.count(), 3900);
   EXPECT_GT(prediction.count(), 3900);
   const double ratio = ForceRms(external) / ForceRms(prediction);
@@ -124,7 +124,7 @@ TEST(EogNoise, PushAtTheHandIsRecoveredWithThePredictionsAccuracy) {
 // sigma per limb within 5 % of the figures scenarios/EXPERIMENTS.md reports (measured 2026-12-17), the means
 // near zero once the offsets are removed, and the offsets found to the noise of a 10-sample mean.
 TEST(EogNoise, ThesisHardwareGivesTheDocumentedTable41) {
-  const RunSummary r = RunNamed(Yoga(), "yoga_realistic");
+  const observer::RunSummary r = RunNamed(Yoga(), "yoga_realistic");
   std::cout << r.table;
   // scenarios/EXPERIMENTS.md, "Table 4.1": sigma fx fy fz mx my mz per sensor
   const std::map<std::string, Vector6d> readme = {
@@ -135,7 +135,7 @@ TEST(EogNoise, ThesisHardwareGivesTheDocumentedTable41) {
   ASSERT_EQ(r.estimates.ft_sensors.size(), 4u);
   for (size_t i = 0; i < r.estimates.ft_sensors.size(); ++i) {
     const std::string& name = r.estimates.ft_sensors[i];
-    const SixAxisStatistics& e = r.estimates.prediction_error[i];
+    const observer::SixAxisStatistics& e = r.estimates.prediction_error[i];
     EXPECT_GT(e.count(), 700);
     for (int k = 0; k < 6; ++k) {
       EXPECT_NEAR(e.sigma()(k), readme.at(name)(k), 0.05 * readme.at(name)(k)) << name << " axis " << k;
@@ -168,10 +168,10 @@ estimator: {period: 0.01, ft_offset_calibration: {start: 0.4}}
 controllers:
   - {law: joint_pd, groups: all, gains: {kp: 60, kd: 2}, joint_gains: {torso: {kp: 400, kd: 8}, l_wrist: {kp: 5, kd: 0.05}, r_wrist: {kp: 5, kd: 0.05}}}
 )";
-  Scenario s = LoadScenarioText(text, "offsets.yaml", std::string(FORCESIM_SOURCE_DIR) + "/scenarios");
+  config::Scenario s = config::LoadScenarioText(text, "offsets.yaml", std::string(FORCESIM_SOURCE_DIR) + "/scenarios");
   s.output.video.enabled = false;
   EXPECT_EQ(s.estimator.ft_offset_calibration_samples, 10);  // icub-main's 10 samples by default
-  const RunSummary calibrated = RunNamed(s, "calibrated");
+  const observer::RunSummary calibrated = RunNamed(s, "calibrated");
   int found = 0;
   for (const auto& [metric, value] : calibrated.metrics)
     if (metric.find("offset_force_error") != std::string::npos) {
@@ -180,7 +180,7 @@ controllers:
     }
   EXPECT_EQ(found, 4);
   s.estimator.ft_offset_calibration_samples = 0;
-  const RunSummary raw = RunNamed(s, "raw");
+  const observer::RunSummary raw = RunNamed(s, "raw");
   for (size_t i = 0; i < raw.estimates.ft_sensors.size(); ++i) {
     const Vector6d mean = raw.estimates.prediction_error[i].mean();
     EXPECT_NEAR(mean(0), -5, 0.5) << raw.estimates.ft_sensors[i];  // predicted minus measured
@@ -194,10 +194,10 @@ controllers:
 // soles touched through the whole calibration, so the legs' sensors are left uncalibrated (their
 // ground reaction is no offset) while the arms' offsets are found.
 TEST(EogNoise, SensorsWhoseLimbTouchesSomethingAreNotCalibrated) {
-  const Scenario s =
-      LoadScenarioFile(std::string(FORCESIM_SOURCE_DIR) + "/scenarios/stand_push.yaml", {{"duration", "0.3"}});
+  const config::Scenario s =
+      config::LoadScenarioFile(std::string(FORCESIM_SOURCE_DIR) + "/scenarios/stand_push.yaml", {{"duration", "0.3"}});
   ASSERT_EQ(s.estimator.ft_offset_calibration_samples, 10);
-  Session session(s);
+  session::Session session(s);
   session.Reset();
   while (!session.finished()) session.Step();
   const estimator::FtOffsetCalibration* calibration = session.ft_offset_calibration();
@@ -208,7 +208,7 @@ TEST(EogNoise, SensorsWhoseLimbTouchesSomethingAreNotCalibrated) {
     const std::string& name = model.ft_sensors()[i].name;
     const bool leg = name.find("leg") != std::string::npos;
     EXPECT_EQ(calibration->samples_used(static_cast<int>(i)), leg ? 0 : 10) << name;
-    const sim::Wrench truth =
+    const spatial::Wrench truth =
         session.simulator().noise().ForceTorqueOffset(session.estimator_map().sim_ft_of_estimator_ft[i], 0.03);
     const double error = (calibration->offsets()[i].force - truth.force).norm();
     if (leg) {

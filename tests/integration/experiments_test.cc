@@ -30,14 +30,14 @@ const std::string kScenarios = std::string(FORCESIM_SOURCE_DIR) + "/scenarios/";
 
 TEST(Experiments, APushOnTheUpperArmIsEstimatedAsWellAsOneOnTheHand) {
   for (const char* link : {"l_upper_arm", "l_forearm", "l_hand"}) {
-    const Scenario s =
-        LoadScenarioFile(kScenarios + "arm_pushes.yaml", {{"pushes[0].link", link}, {"duration", "2.0"}});
-    Session session(s);
-    GradingObserver grading(session);
-    RunSession(session, {&grading});
+    const config::Scenario s =
+        config::LoadScenarioFile(kScenarios + "arm_pushes.yaml", {{"pushes[0].link", link}, {"duration", "2.0"}});
+    session::Session session(s);
+    grading::GradingObserver grading(session);
+    app::RunSession(session, {&grading});
     const estimator::EogModel& model = session.estimator_model();
     const int arm = model.nodes()[model.link_frames()[model.FindLink(link)].node].subgraph;
-    const SixAxisStatistics& e = grading.grader().external_error(arm);
+    const observer::SixAxisStatistics& e = grading.grader().external_error(arm);
     EXPECT_GT(e.count(), 90) << link;  // 1 s of one-contact estimates, every 10 ms
     const double push = s.pushes[0].force_world.norm();
     // the thesis' sensors and observer (10 ms, offsets calibrated at start-up)
@@ -48,17 +48,18 @@ TEST(Experiments, APushOnTheUpperArmIsEstimatedAsWellAsOneOnTheHand) {
 
 TEST(Experiments, GravityCompensationRemovesMostOfTheImpedancesSag) {
   auto final_errors = [](const char* gravity_compensation) {
-    const Scenario s = LoadScenarioFile(kScenarios + "impedance_gravity.yaml",
-                                        {{"duration", "5.0"},
-                                         {"controllers[0].gains.gravity_compensation", gravity_compensation},
-                                         {"trajectory",
-                                          "[{joint: r_shoulder_pitch, type: waypoints, points: [[1.5, -0.5236]]}, "
-                                          "{joint: r_shoulder_roll, type: waypoints, points: [[1.5, 0.6458]]}, "
-                                          "{joint: r_shoulder_yaw, type: waypoints, points: [[1.5, 0.1047]]}, "
-                                          "{joint: r_elbow, type: waypoints, points: [[1.5, 1.2741]]}]"}});
-    Session session(s);
-    ControlObserver control(session, "", 1, false);
-    RunSession(session, {&control});
+    const config::Scenario s =
+        config::LoadScenarioFile(kScenarios + "impedance_gravity.yaml",
+                                 {{"duration", "5.0"},
+                                  {"controllers[0].gains.gravity_compensation", gravity_compensation},
+                                  {"trajectory",
+                                   "[{joint: r_shoulder_pitch, type: waypoints, points: [[1.5, -0.5236]]}, "
+                                   "{joint: r_shoulder_roll, type: waypoints, points: [[1.5, 0.6458]]}, "
+                                   "{joint: r_shoulder_yaw, type: waypoints, points: [[1.5, 0.1047]]}, "
+                                   "{joint: r_elbow, type: waypoints, points: [[1.5, 1.2741]]}]"}});
+    session::Session session(s);
+    experiments::ControlObserver control(session, "", 1, false);
+    app::RunSession(session, {&control});
     std::map<std::string, double> errors;
     for (const auto& g : control.grades()) errors[session.layout().joint_names[g.joint]] = std::abs(g.final_error);
     return errors;
@@ -72,13 +73,13 @@ TEST(Experiments, GravityCompensationRemovesMostOfTheImpedancesSag) {
 
 // RMS tracking error [deg] of the right arm's impedance-controlled joints over the movement of
 // scenarios/impedance_gravity.yaml (shortened to its 8 s of motion), with `overrides`.
-std::map<std::string, double> TrackingRms(const std::vector<ScenarioOverride>& overrides) {
-  std::vector<ScenarioOverride> all = {{"duration", "8.0"}};
+std::map<std::string, double> TrackingRms(const std::vector<config::ScenarioOverride>& overrides) {
+  std::vector<config::ScenarioOverride> all = {{"duration", "8.0"}};
   all.insert(all.end(), overrides.begin(), overrides.end());
-  const Scenario s = LoadScenarioFile(kScenarios + "impedance_gravity.yaml", all);
-  Session session(s);
-  ControlObserver control(session, "", 1, false);
-  RunSession(session, {&control});
+  const config::Scenario s = config::LoadScenarioFile(kScenarios + "impedance_gravity.yaml", all);
+  session::Session session(s);
+  experiments::ControlObserver control(session, "", 1, false);
+  app::RunSession(session, {&control});
   std::map<std::string, double> rms;
   for (const auto& g : control.grades()) rms[session.layout().joint_names[g.joint]] = g.PositionRms() * 180 / M_PI;
   return rms;
@@ -114,10 +115,10 @@ TEST(Experiments, BackEmfCompensationLowersTheTrackingError) {
 // the external wrench from four joint torques (eq. 6.3) cannot be right: J_m^T has rank 4, and
 // its error is several times the EOG's from the proximal F/T.
 TEST(Experiments, FourJointTorquesCannotGiveTheExternalWrench) {
-  const Scenario s = LoadScenarioFile(kScenarios + "v2_arm.yaml", {{"duration", "3.8"}});
-  Session session(s);
-  ExternalFtObserver external(session, "", false);
-  RunSession(session, {&external});
+  const config::Scenario s = config::LoadScenarioFile(kScenarios + "v2_arm.yaml", {{"duration", "3.8"}});
+  session::Session session(s);
+  experiments::ExternalFtObserver external(session, "", false);
+  app::RunSession(session, {&external});
   EXPECT_GT(external.samples(), 150);
   EXPECT_EQ(external.joint_torque_rank(), 4);
   ASSERT_EQ(external.sensed_joints().size(), 4u);
@@ -131,10 +132,10 @@ TEST(Experiments, FourJointTorquesCannotGiveTheExternalWrench) {
 // lifts off; eq. 6.1 at the arm's proximal F/T sensor detects the touch and the lift-off within a
 // few estimator updates and the other limbs see nothing.
 TEST(Experiments, TheHandOnTheTableIsDetectedAtTheArmsSensorOnly) {
-  const Scenario s = LoadScenarioFile(kScenarios + "table_contact.yaml");
-  Session session(s);
-  ContactDetectionObserver detection(session);
-  RunSession(session, {&detection});
+  const config::Scenario s = config::LoadScenarioFile(kScenarios + "table_contact.yaml");
+  session::Session session(s);
+  experiments::ContactDetectionObserver detection(session);
+  app::RunSession(session, {&detection});
   const auto& sensors = session.estimator_model().ft_sensors();
   for (size_t i = 0; i < sensors.size(); ++i) {
     const auto& g = detection.grades()[i];
@@ -157,10 +158,10 @@ TEST(Experiments, TheHandOnTheTableIsDetectedAtTheArmsSensorOnly) {
 // proximal F/T follows the external palm sensor, and tau_hat - tau_hat^I follows -J^T w^E on the
 // arm's joints.
 TEST(Experiments, TheExternalPalmSensorAndTheEstimateAgree) {
-  const Scenario s = LoadScenarioFile(kScenarios + "palm_push.yaml", {{"duration", "3.8"}});
-  Session session(s);
-  ExternalFtObserver palm(session, "", false);
-  RunSession(session, {&palm});
+  const config::Scenario s = config::LoadScenarioFile(kScenarios + "palm_push.yaml", {{"duration", "3.8"}});
+  session::Session session(s);
+  experiments::ExternalFtObserver palm(session, "", false);
+  app::RunSession(session, {&palm});
   EXPECT_GT(palm.samples(), 150);  // two 1 s stimuli every 10 ms
   // the stimuli reach 6.2 N: measured 0.80 N (estimate - sensor) and 0.65 N (estimate - truth)
   EXPECT_LT(palm.estimate_minus_sensor().rms().head<3>().norm(), 1.5);
@@ -183,12 +184,12 @@ TEST(Experiments, TheExternalPalmSensorAndTheEstimateAgree) {
 // resultant is exact while the split between the two is not determined; with the thesis' sensors
 // the estimates stay close to the truth.
 TEST(Experiments, CrawlingMakesAndBreaksContactsOnEveryLimbAndTheEstimatesFollow) {
-  auto run = [](const std::vector<ScenarioOverride>& overrides) {
-    Session session(LoadScenarioFile(kScenarios + "crawl.yaml", overrides));
-    LimbContactObserver limbs(session);
-    RunSession(session, {&limbs});
+  auto run = [](const std::vector<config::ScenarioOverride>& overrides) {
+    session::Session session(config::LoadScenarioFile(kScenarios + "crawl.yaml", overrides));
+    experiments::LimbContactObserver limbs(session);
+    app::RunSession(session, {&limbs});
     const estimator::EogModel& model = session.estimator_model();
-    std::map<std::string, LimbContactObserver::SubgraphGrade> grades;
+    std::map<std::string, experiments::LimbContactObserver::SubgraphGrade> grades;
     for (size_t g = 0; g < model.subgraphs().size(); ++g) grades[model.subgraphs()[g].default_link] = limbs.grades()[g];
     return grades;
   };
@@ -235,11 +236,11 @@ TEST(Experiments, CrawlingMakesAndBreaksContactsOnEveryLimbAndTheEstimatesFollow
 // order alone (another compiler, another summation), far outside its own 95 % interval (the
 // samples are correlated), so only its order and its lower r^2 are asserted.
 TEST(Experiments, TheImpedancesMeasuredStiffnessFollowsTheDesiredOne) {
-  auto fit = [](const std::vector<ScenarioOverride>& overrides) {
-    Session session(LoadScenarioFile(kScenarios + "impedance_right_arm.yaml", overrides));
-    StiffnessObserver stiffness(session, "", false);
-    RunSession(session, {&stiffness});
-    std::map<std::string, std::vector<StiffnessObserver::Phase>> by_joint;  // phases in time order
+  auto fit = [](const std::vector<config::ScenarioOverride>& overrides) {
+    session::Session session(config::LoadScenarioFile(kScenarios + "impedance_right_arm.yaml", overrides));
+    experiments::StiffnessObserver stiffness(session, "", false);
+    app::RunSession(session, {&stiffness});
+    std::map<std::string, std::vector<experiments::StiffnessObserver::Phase>> by_joint;  // phases in time order
     for (const auto& p : stiffness.phases()) by_joint[session.layout().joint_names[p.joint]].push_back(p);
     return by_joint;
   };

@@ -17,8 +17,8 @@ namespace {
 const std::string kScene = std::string(FORCESIM_MODELS_DIR) + "/icub_mjcf/icub.xml";
 
 // The iCub plant without inductance (the current is V/R at once) and without static friction.
-ActuationParameters Frictionless() {
-  ActuationParameters a = test_support::Icub().actuation;
+actuation::ActuationParameters Frictionless() {
+  actuation::ActuationParameters a = test_support::Icub().actuation;
   for (auto& m : a.motors) {
     m.inductance = 0;
     m.static_friction = 0;
@@ -40,7 +40,7 @@ TEST(MotorPlant, KnownMotorTorquesGiveTheAccelerationsOfTheReflectedInertia) {
   sim.Tick();
   Eigen::VectorXd tau_m(n_m);
   for (int k = 0; k < n_m; ++k) {
-    const BrushlessMotorParameters& p = plant.motors()[k];
+    const actuation::BrushlessMotorParameters& p = plant.motors()[k];
     tau_m(k) = p.torque_constant * (duty(k) / p.duty_per_volt) / p.resistance;
     EXPECT_NEAR(sim.truth().motors.shaft_torque(k), tau_m(k), 1e-12);
   }
@@ -84,7 +84,7 @@ TEST(MotorPlant, KnownMotorTorquesGiveTheAccelerationsOfTheReflectedInertia) {
 TEST(MotorPlant, ShortCircuitedMotorsDampTheJointsByTheirBackEmf) {
   Simulator sim(kScene);
   sim.mutable_model()->opt.gravity[2] = 0;
-  const ActuationParameters plant_parameters = Frictionless();
+  const actuation::ActuationParameters plant_parameters = Frictionless();
   sim.UseMotors(plant_parameters);
   sim.Reset("home");
   const RobotLayout& layout = sim.layout();
@@ -163,7 +163,7 @@ TEST(MotorPlant, BadMotorCommandsAndScenesAreNamedErrors) {
   } catch (const SimError& e) {
     EXPECT_NE(std::string(e.what()).find("expected 32 values, got 3"), std::string::npos) << e.what();
   }
-  ActuationParameters renamed = test_support::Icub().actuation;
+  actuation::ActuationParameters renamed = test_support::Icub().actuation;
   renamed.motors[0].name = "ghost_motor";
   renamed.transmissions[0].motors[0] = "ghost_motor";
   Simulator other(kScene);

@@ -9,9 +9,9 @@
 namespace forcesim::sim {
 namespace {
 
-SensorFrame ZeroFrame(int num_ft, int num_joints) {
-  SensorFrame f;
-  f.ft.assign(num_ft, Wrench{});
+sensors::SensorFrame ZeroFrame(int num_ft, int num_joints) {
+  sensors::SensorFrame f;
+  f.ft.assign(num_ft, spatial::Wrench{});
   f.joint_positions = Eigen::VectorXd::Zero(num_joints);
   return f;
 }
@@ -30,11 +30,11 @@ struct Stats {
 
 TEST(NoiseModel, IdealSettingsChangeNothing) {
   NoiseModel noise(SensorNoiseSettings::Ideal());
-  SensorFrame f = ZeroFrame(4, 32);
+  sensors::SensorFrame f = ZeroFrame(4, 32);
   f.ft[2].force << 1.25, -3.5, 41.153;
   f.imu.linear_acceleration << 0.1, 0.2, 9.81;
   f.joint_positions(5) = 0.123456789;
-  const SensorFrame before = f;
+  const sensors::SensorFrame before = f;
   noise.Corrupt(f);
   EXPECT_EQ(f.ft[2].force, before.ft[2].force);
   EXPECT_EQ(f.imu.linear_acceleration, before.imu.linear_acceleration);
@@ -55,7 +55,7 @@ TEST(NoiseModel, MeanAndSigmaMatchSettings) {
   constexpr int kSamples = 20000;
   Stats fx, fy, fz, tz, wy, az, q0;
   for (int i = 0; i < kSamples; ++i) {
-    SensorFrame f = ZeroFrame(4, 32);
+    sensors::SensorFrame f = ZeroFrame(4, 32);
     noise.Corrupt(f);
     fx.Add(f.ft[1].force.x());
     fy.Add(f.ft[1].force.y());
@@ -89,7 +89,7 @@ TEST(NoiseModel, SameSeedSameStreamOtherSeedOtherStream) {
   NoiseModel c(s);
   bool any_difference_to_c = false;
   for (int i = 0; i < 100; ++i) {
-    SensorFrame fa = ZeroFrame(4, 32), fb = ZeroFrame(4, 32), fc = ZeroFrame(4, 32);
+    sensors::SensorFrame fa = ZeroFrame(4, 32), fb = ZeroFrame(4, 32), fc = ZeroFrame(4, 32);
     a.Corrupt(fa);
     b.Corrupt(fb);
     c.Corrupt(fc);
@@ -102,7 +102,7 @@ TEST(NoiseModel, SameSeedSameStreamOtherSeedOtherStream) {
   }
   EXPECT_TRUE(any_difference_to_c);
   // Reset restarts the stream
-  SensorFrame first = ZeroFrame(4, 32), again = ZeroFrame(4, 32);
+  sensors::SensorFrame first = ZeroFrame(4, 32), again = ZeroFrame(4, 32);
   a.Reset();
   a.Corrupt(first);
   a.Reset();
@@ -117,7 +117,7 @@ TEST(NoiseModel, SixteenBitConverterQuantisesAndSaturates) {
   s.ft.torque_full_scale.setConstant(10);
   s.encoders.ticks_per_revolution = 4096;
   NoiseModel noise(s);
-  SensorFrame f = ZeroFrame(1, 1);
+  sensors::SensorFrame f = ZeroFrame(1, 1);
   f.ft[0].force << 1.0, 250.0, -250.0;
   f.ft[0].torque << 0.001, 0, 0;
   f.joint_positions(0) = 0.5;
@@ -137,7 +137,7 @@ TEST(NoiseModel, ImuWithoutAngularAccelerationReadsZero) {
   SensorNoiseSettings s;
   s.imu.provides_angular_acceleration = false;
   NoiseModel noise(s);
-  SensorFrame f = ZeroFrame(0, 0);
+  sensors::SensorFrame f = ZeroFrame(0, 0);
   f.imu.angular_acceleration << 1, 2, 3;
   noise.Corrupt(f);
   EXPECT_EQ(f.imu.angular_acceleration, Eigen::Vector3d::Zero());
@@ -151,8 +151,8 @@ TEST(NoiseModel, RealisticQuantisesJointsAt4096AndMotorsAt48TicksPerTurn) {
   EXPECT_EQ(s.encoders.ticks_per_revolution, 4096);
   EXPECT_NEAR(s.encoders.ticks_per_revolution / (2 * M_PI), 651.9, 0.05);
   NoiseModel noise(s);
-  SensorFrame frame;
-  frame.ft.assign(4, Wrench{});
+  sensors::SensorFrame frame;
+  frame.ft.assign(4, spatial::Wrench{});
   frame.joint_positions = Eigen::VectorXd::LinSpaced(7, -1.3, 0.9);
   frame.motor_positions = Eigen::VectorXd::LinSpaced(5, -40.0, 33.0);
   const Eigen::VectorXd q = frame.joint_positions, theta = frame.motor_positions;
@@ -178,7 +178,7 @@ TEST(NoiseModel, RealisticForceTorqueQuantisesEachAxisOnItsOwnFullScale) {
   s.ft.force.drift_rate_sigma.setZero();
   s.ft.torque.drift_rate_sigma.setZero();
   NoiseModel noise(s);
-  SensorFrame f = ZeroFrame(1, 0);
+  sensors::SensorFrame f = ZeroFrame(1, 0);
   f.ft[0].force << 0.3, 0.3, 3000;
   f.ft[0].torque << 0.01, 0.01, 0.01;
   noise.Corrupt(f);
@@ -199,9 +199,9 @@ TEST(NoiseModel, StartUpOffsetsAreDrawnPerSensorPerRunWithTheirSigma) {
   for (uint64_t seed = 1; seed <= 500; ++seed) {
     s.seed = seed;
     NoiseModel noise(s);
-    SensorFrame first = ZeroFrame(4, 0);
+    sensors::SensorFrame first = ZeroFrame(4, 0);
     noise.Corrupt(first);
-    SensorFrame later = ZeroFrame(4, 0);
+    sensors::SensorFrame later = ZeroFrame(4, 0);
     later.time = 10.0;
     noise.Corrupt(later);
     for (int k = 0; k < 4; ++k) {
@@ -211,7 +211,7 @@ TEST(NoiseModel, StartUpOffsetsAreDrawnPerSensorPerRunWithTheirSigma) {
     }
     EXPECT_NE(first.ft[0].force.x(), first.ft[1].force.x());  // each sensor its own
     NoiseModel again(s);
-    SensorFrame replay = ZeroFrame(4, 0);
+    sensors::SensorFrame replay = ZeroFrame(4, 0);
     again.Corrupt(replay);
     EXPECT_EQ(replay.ft[2].force, first.ft[2].force);
   }
@@ -226,10 +226,10 @@ TEST(NoiseModel, StartUpOffsetsAreDrawnPerSensorPerRunWithTheirSigma) {
   without.ft.force.offset_sigma.setZero();
   without.ft.force.drift_rate_sigma.setZero();
   NoiseModel a(with), b(without);
-  SensorFrame fa = ZeroFrame(4, 0), fb = ZeroFrame(4, 0);
+  sensors::SensorFrame fa = ZeroFrame(4, 0), fb = ZeroFrame(4, 0);
   a.Corrupt(fa);
   b.Corrupt(fb);
-  SensorFrame ga = ZeroFrame(4, 0), gb = ZeroFrame(4, 0);
+  sensors::SensorFrame ga = ZeroFrame(4, 0), gb = ZeroFrame(4, 0);
   ga.time = gb.time = 1e-3;
   a.Corrupt(ga);
   b.Corrupt(gb);
@@ -250,7 +250,7 @@ TEST(NoiseModel, RealisticImuIsBandLimitedAndSampledAt100Hz) {
   Eigen::Vector3d previous = Eigen::Vector3d::Constant(1e9);
   constexpr int kTicks = 200000;
   for (int t = 0; t < kTicks; ++t) {
-    SensorFrame f = ZeroFrame(0, 0);
+    sensors::SensorFrame f = ZeroFrame(0, 0);
     f.time = t * 1e-3;
     noise.Corrupt(f);
     if (f.imu.angular_velocity != previous) {
@@ -281,7 +281,7 @@ TEST(NoiseModel, RealisticImuIsBandLimitedAndSampledAt100Hz) {
   quiet.imu.output_rate = 100;
   NoiseModel step(quiet);
   for (int t = 0; t <= 30; ++t) {
-    SensorFrame f = ZeroFrame(0, 0);
+    sensors::SensorFrame f = ZeroFrame(0, 0);
     f.time = t * 1e-3;
     if (t > 0) f.imu.angular_velocity.x() = 1.0;
     step.Corrupt(f);

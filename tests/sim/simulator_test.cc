@@ -81,7 +81,7 @@ struct HoldController {
     return command.joint_torque;
   }
   std::unique_ptr<controllers::JointPdLaw> law;
-  sim::SensorFrame start;
+  sensors::SensorFrame start;
   controllers::ControllerInput input;
   controllers::ActuatorCommand command;
 };
@@ -89,7 +89,7 @@ struct HoldController {
 TEST(Simulator, StaticForceTorqueReadsDistalWeight) {
   Simulator sim(kRobotOnly);
   const RobotLayout& layout = sim.layout();
-  const RobotDescription urdf = LoadRobotDescription(kModels + "/icub_urdf/icub.urdf");
+  const estimator::RobotDescription urdf = estimator::LoadRobotDescription(kModels + "/icub_urdf/icub.urdf");
   const mjModel* m = sim.model();
   const double g = -m->opt.gravity[2];
   ASSERT_NEAR(g, 9.81, 1e-12);
@@ -192,7 +192,7 @@ TEST(Simulator, ImuAndForceTorqueTruthsEqualFiniteDifferencesOfThePoses) {
     std::vector<Pose> com;  // every body: COM position and inertia frame
     std::vector<Pose> ft_site;
     TruthFrame truth;
-    SensorFrame sensors;
+    sensors::SensorFrame sensors;
   };
   const std::vector<std::string> moving = {"torso_pitch",      "torso_yaw",       "neck_pitch", "neck_yaw",
                                            "l_shoulder_pitch", "l_shoulder_roll", "l_elbow",    "l_wrist_prosup"};
@@ -234,7 +234,7 @@ TEST(Simulator, ImuAndForceTorqueTruthsEqualFiniteDifferencesOfThePoses) {
     const Eigen::Vector3d a_fd = s.imu.R.transpose() * ((b.imu.p - 2 * s.imu.p + a.imu.p) / (h * h) - g);
     largest_omega = std::max(largest_omega, s.truth.imu.angular_velocity.norm());
     largest_motion_acceleration = std::max(largest_motion_acceleration, (a_fd + s.imu.R.transpose() * g).norm());
-    for (const ImuMeasurement* imu : {&s.truth.imu, &s.sensors.imu}) {
+    for (const sensors::ImuMeasurement* imu : {&s.truth.imu, &s.sensors.imu}) {
       worst_gyro =
           std::max(worst_gyro, (w_fd - (imu->angular_velocity + h / 2 * s.truth.imu.angular_acceleration)).norm());
       worst_accelerometer = std::max(worst_accelerometer, (a_fd - imu->linear_acceleration).norm());
@@ -262,7 +262,7 @@ TEST(Simulator, ImuAndForceTorqueTruthsEqualFiniteDifferencesOfThePoses) {
       }
       // the proximal side pushes the distal part with (force, torque): the reading is its opposite
       const Eigen::Matrix3d& R = s.ft_site[i].R;
-      for (const Wrench* w : {&s.truth.ft[i], &s.sensors.ft[i]}) {
+      for (const spatial::Wrench* w : {&s.truth.ft[i], &s.sensors.ft[i]}) {
         worst_force = std::max(worst_force, (w->force + R.transpose() * force).norm());
         worst_torque = std::max(worst_torque, (w->torque + R.transpose() * torque).norm());
       }
@@ -474,7 +474,7 @@ TEST(Simulator, ExternalWrenchTruthEqualsSumOfContactForces) {
   int checked = 0;
   for (int link = 0; link < layout.num_links(); ++link) {
     const ExternalWrenchTruth& e = truth.external[link];
-    Wrench sum;
+    spatial::Wrench sum;
     int n = 0;
     for (const ContactTruth& c : truth.contacts) {
       if (c.link != link) continue;
@@ -490,7 +490,7 @@ TEST(Simulator, ExternalWrenchTruthEqualsSumOfContactForces) {
   EXPECT_EQ(checked, 2);  // both feet
   // The skin reports the same links and centroids.
   ASSERT_EQ(sim.sensors().skin.size(), 2u);
-  for (const SkinContact& s : sim.sensors().skin)
+  for (const sensors::SkinContact& s : sim.sensors().skin)
     EXPECT_LT((s.centroid_in_link - truth.external[s.link].point_in_link).norm(), kExact);
 }
 

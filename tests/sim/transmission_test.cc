@@ -27,7 +27,7 @@ int Index(const std::vector<std::string>& names, const std::string& name) {
 
 TEST(Transmission, IcubHasOneMotorPerJointAndTheShoulderDifferential) {
   const auto joints = IcubJoints();
-  const Transmission t(test_support::Icub().actuation, joints);
+  const actuation::Transmission t(test_support::Icub().actuation, joints);
   EXPECT_EQ(t.num_joints(), 32);
   EXPECT_EQ(t.num_motors(), 32);
   // eq. 5.43: J2M = M2J^-1 = [[1,0,0],[-r,r,0],[-r,r,r]], r = 65/40; shaft angles = 100 J2M q_j
@@ -40,7 +40,7 @@ TEST(Transmission, IcubHasOneMotorPerJointAndTheShoulderDifferential) {
   q(yaw) = 0.5;
   t.MotorAnglesFromJointAngles(q, theta);
   const auto& blocks = t.blocks();
-  const auto shoulder = std::find_if(blocks.begin(), blocks.end(), [&](const Transmission::Block& b) {
+  const auto shoulder = std::find_if(blocks.begin(), blocks.end(), [&](const actuation::Transmission::Block& b) {
     return b.joints.size() == 3 && b.joints[0] == pitch;
   });
   ASSERT_NE(shoulder, blocks.end());
@@ -58,15 +58,15 @@ TEST(Transmission, IcubHasOneMotorPerJointAndTheShoulderDifferential) {
 
 TEST(Transmission, StalledShoulderMotorTorqueThroughTheDifferential) {
   const auto joints = IcubJoints();
-  const ActuationParameters& actuation = test_support::Icub().actuation;
-  const Transmission t(actuation, joints);
+  const actuation::ActuationParameters& actuation = test_support::Icub().actuation;
+  const actuation::Transmission t(actuation, joints);
   const int pitch = Index(joints, "l_shoulder_pitch"), roll = Index(joints, "l_shoulder_roll"),
             yaw = Index(joints, "l_shoulder_yaw");
   const auto& b = *std::find_if(t.blocks().begin(), t.blocks().end(),
-                                [&](const Transmission::Block& x) { return x.joints[0] == pitch; });
+                                [&](const actuation::Transmission::Block& x) { return x.joints[0] == pitch; });
   // Motor 2 stalled at 10 V: tau_m = k_t V / R (eq. 5.2, 5.3 at zero speed, steady state).
-  const BrushlessMotorParameters& m2 = actuation.motors[t.motor_parameters_index()[b.first_motor + 1]];
-  const MotorCurrentStep stall = StepMotorCurrent(m2, 10.0, 0.0, 10.0 / m2.resistance, 1e-3);
+  const actuation::BrushlessMotorParameters& m2 = actuation.motors[t.motor_parameters_index()[b.first_motor + 1]];
+  const actuation::MotorCurrentStep stall = actuation::StepMotorCurrent(m2, 10.0, 0.0, 10.0 / m2.resistance, 1e-3);
   const double tau_m2 = m2.torque_constant * stall.current_mean;
   EXPECT_NEAR(tau_m2, 0.0236 * 10 / 0.698, 1e-12);
   Eigen::VectorXd tau_m = Eigen::VectorXd::Zero(32), tau_j(32);
@@ -82,8 +82,8 @@ TEST(Transmission, StalledShoulderMotorTorqueThroughTheDifferential) {
 
 TEST(Transmission, PowerIsConservedAndReflectedInertiaIsTheRotorsKineticEnergy) {
   const auto joints = IcubJoints();
-  const ActuationParameters& actuation = test_support::Icub().actuation;
-  const Transmission t(actuation, joints);
+  const actuation::ActuationParameters& actuation = test_support::Icub().actuation;
+  const actuation::Transmission t(actuation, joints);
   Eigen::VectorXd I_m(32);
   for (int k = 0; k < 32; ++k) I_m(k) = actuation.motors[t.motor_parameters_index()[k]].rotor_inertia;
   const Eigen::MatrixXd I_r = t.ReflectedDiagonal(I_m);
@@ -110,7 +110,7 @@ TEST(Transmission, PowerIsConservedAndReflectedInertiaIsTheRotorsKineticEnergy) 
 // against the dense G (an independent product) on random angles.
 TEST(Transmission, JointAnglesFromMotorAnglesInvertTheCoupling) {
   const auto joints = IcubJoints();
-  const Transmission t(test_support::Icub().actuation, joints);
+  const actuation::Transmission t(test_support::Icub().actuation, joints);
   std::mt19937_64 rng(5);
   std::normal_distribution<double> n(0, 1);
   for (int trial = 0; trial < 20; ++trial) {
@@ -125,24 +125,24 @@ TEST(Transmission, JointAnglesFromMotorAnglesInvertTheCoupling) {
 
 TEST(Transmission, BadTransmissionsAreNamedErrors) {
   const auto joints = IcubJoints();
-  auto expect = [&](const ActuationParameters& a, const std::string& fragment) {
+  auto expect = [&](const actuation::ActuationParameters& a, const std::string& fragment) {
     try {
-      Transmission t(a, joints);
+      actuation::Transmission t(a, joints);
       ADD_FAILURE() << "no error, expected: " << fragment;
     } catch (const std::invalid_argument& e) {
       EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
     }
   };
-  ActuationParameters singular = test_support::Icub().actuation;
+  actuation::ActuationParameters singular = test_support::Icub().actuation;
   singular.transmissions[0].motor_to_joint.row(2) = singular.transmissions[0].motor_to_joint.row(1);
   expect(singular, "transmission 'l_shoulder': coupling matrix is singular");
-  ActuationParameters no_motor = test_support::Icub().actuation;
+  actuation::ActuationParameters no_motor = test_support::Icub().actuation;
   no_motor.transmissions[0].motors[1] = "ghost";
   expect(no_motor, "motor 'ghost' has no parameters");
-  ActuationParameters twice = test_support::Icub().actuation;
+  actuation::ActuationParameters twice = test_support::Icub().actuation;
   twice.transmissions[1].joints[0] = "l_shoulder_pitch";
   expect(twice, "joint 'l_shoulder_pitch' is already driven by transmission 'l_shoulder'");
-  ActuationParameters missing = test_support::Icub().actuation;
+  actuation::ActuationParameters missing = test_support::Icub().actuation;
   missing.transmissions.pop_back();
   expect(missing, "is in no transmission");
 }

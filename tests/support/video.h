@@ -32,7 +32,7 @@ inline double FocalLength(const mjModel* m, int height) {
 
 // Where MuJoCo's free camera puts a world point in a width x height image: the camera looks along
 // (cos el cos az, cos el sin az, sin el) from lookat - distance * forward, fovy vertical.
-inline Pixel Project(const mjModel* m, const sim::CameraSettings& camera, int width, int height,
+inline Pixel Project(const mjModel* m, const render::CameraSettings& camera, int width, int height,
                      const Eigen::Vector3d& p) {
   const double az = camera.azimuth * M_PI / 180, el = camera.elevation * M_PI / 180;
   const Eigen::Vector3d forward(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));

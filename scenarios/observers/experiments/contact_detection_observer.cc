@@ -8,10 +8,10 @@
 
 #include "scenarios/observers/plots/run_plots.h"
 
-namespace forcesim::scenarios {
+namespace forcesim::scenarios::experiments {
 
-ContactDetectionObserver::ContactDetectionObserver(const Session& session, const std::string& output_dir, bool plots,
-                                                   GnuplotJobs* jobs)
+ContactDetectionObserver::ContactDetectionObserver(const session::Session& session, const std::string& output_dir,
+                                                   bool plots, plots::GnuplotJobs* jobs)
     : output_dir_(output_dir), plots_(plots && !output_dir.empty()), jobs_(jobs) {
   const estimator::EogModel& model = session.estimator_model();
   for (const auto& s : model.ft_sensors()) child_subgraph_.push_back(s.child_subgraph);
@@ -33,11 +33,11 @@ ContactDetectionObserver::ContactDetectionObserver(const Session& session, const
       columns.push_back("xi." + s.name);
       columns.push_back("true_contact." + s.name);
     }
-    csv_ = std::make_unique<CsvWriter>(output_dir_ + "/contact_detection.csv", columns);
+    csv_ = std::make_unique<recording::CsvWriter>(output_dir_ + "/contact_detection.csv", columns);
   }
 }
 
-void ContactDetectionObserver::OnTick(const Session& session) {
+void ContactDetectionObserver::OnTick(const session::Session& session) {
   const estimator::ContactDetector* detector = session.contact_detector();
   if (!detector || !session.estimated_this_tick()) return;
   const sim::TruthFrame& truth = session.truth();
@@ -86,7 +86,7 @@ void ContactDetectionObserver::OnTick(const Session& session) {
   }
 }
 
-void ContactDetectionObserver::Finish(const Session& session, RunSummary& summary) {
+void ContactDetectionObserver::Finish(const session::Session& session, observer::RunSummary& summary) {
   const estimator::ContactDetector* detector = session.contact_detector();
   if (!detector) return;
   const bool wrench = detector->settings().residual == estimator::ContactDetectorSettings::Residual::kWrench;
@@ -117,8 +117,8 @@ void ContactDetectionObserver::Finish(const Session& session, RunSummary& summar
     if (plots_) {
       std::vector<std::string> sensors;
       for (const auto& s : session.estimator_model().ft_sensors()) sensors.push_back(s.name);
-      WriteAndDraw(jobs_, "contact plots   ", summary,
-                   [&] { return WriteContactDetectionPlots(output_dir_, sensors, wrench); });
+      plots::WriteAndDraw(jobs_, "contact plots   ", summary,
+                          [&] { return plots::WriteContactDetectionPlots(output_dir_, sensors, wrench); });
     }
   }
   if (!calibrated) return;
@@ -132,4 +132,4 @@ void ContactDetectionObserver::Finish(const Session& session, RunSummary& summar
   }
 }
 
-}  // namespace forcesim::scenarios
+}  // namespace forcesim::scenarios::experiments

@@ -14,9 +14,9 @@
 #include "scenarios/observers/recording/csv_writer.h"
 #include "scenarios/observers/run_observer.h"
 
-namespace forcesim::scenarios {
+namespace forcesim::scenarios::experiments {
 
-class ContactDetectionObserver : public RunObserver {
+class ContactDetectionObserver : public observer::RunObserver {
  public:
   struct SensorGrade {
     double false_positive_seconds = 0, missed_seconds = 0;
@@ -25,10 +25,10 @@ class ContactDetectionObserver : public RunObserver {
   };
 
   // output_dir empty: the grades only.
-  ContactDetectionObserver(const Session& session, const std::string& output_dir = "", bool plots = false,
-                           GnuplotJobs* jobs = nullptr);
-  void OnTick(const Session& session) override;
-  void Finish(const Session& session, RunSummary& summary) override;
+  ContactDetectionObserver(const session::Session& session, const std::string& output_dir = "", bool plots = false,
+                           plots::GnuplotJobs* jobs = nullptr);
+  void OnTick(const session::Session& session) override;
+  void Finish(const session::Session& session, observer::RunSummary& summary) override;
   const std::vector<SensorGrade>& grades() const { return grades_; }  // estimator F/T order
 
  private:
@@ -38,8 +38,8 @@ class ContactDetectionObserver : public RunObserver {
   std::vector<SensorGrade> grades_;
   std::string output_dir_;
   bool plots_ = false;
-  GnuplotJobs* jobs_ = nullptr;  // null: the plots are drawn in Finish()
-  std::unique_ptr<CsvWriter> csv_;
+  plots::GnuplotJobs* jobs_ = nullptr;  // null: the plots are drawn in Finish()
+  std::unique_ptr<recording::CsvWriter> csv_;
 };
 
-}  // namespace forcesim::scenarios
+}  // namespace forcesim::scenarios::experiments

@@ -10,7 +10,7 @@
 
 #include "scenarios/observers/plots/run_plots.h"
 
-namespace forcesim::scenarios {
+namespace forcesim::scenarios::experiments {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
@@ -28,10 +28,10 @@ double ControlObserver::JointGrade::SeenRms() const {
   return seen_ticks ? std::sqrt(seen_sum_squares / seen_ticks) : kNaN;
 }
 
-std::vector<std::string> ControlObserver::Columns(const Session& session) {
+std::vector<std::string> ControlObserver::Columns(const session::Session& session) {
   std::vector<std::string> c = {"time [s]"};
   const auto& names = session.layout().joint_names;
-  for (const ControllerSettings& s : session.scenario().controllers) {
+  for (const config::ControllerSettings& s : session.scenario().controllers) {
     const controllers::ControlLawInfo* info = controllers::FindControlLaw(s.law);
     const bool y = info && info->output == controllers::ActuatorCommand::Kind::kJointAcceleration;
     for (int j : s.setup.joints) {
@@ -56,10 +56,10 @@ std::vector<std::string> ControlObserver::Columns(const Session& session) {
   return c;
 }
 
-ControlObserver::ControlObserver(const Session& session, const std::string& output_dir, int every_ticks, bool plots,
-                                 GnuplotJobs* jobs)
+ControlObserver::ControlObserver(const session::Session& session, const std::string& output_dir, int every_ticks,
+                                 bool plots, plots::GnuplotJobs* jobs)
     : output_dir_(output_dir), every_ticks_(every_ticks), plots_(plots), jobs_(jobs) {
-  for (const ControllerSettings& s : session.scenario().controllers) {
+  for (const config::ControllerSettings& s : session.scenario().controllers) {
     const controllers::ControlLawInfo* info = controllers::FindControlLaw(s.law);
     for (int j : s.setup.joints) {
       JointGrade g;
@@ -72,12 +72,12 @@ ControlObserver::ControlObserver(const Session& session, const std::string& outp
     }
   }
   if (!output_dir_.empty() && !grades_.empty())
-    csv_ = std::make_unique<CsvWriter>(output_dir_ + "/controllers.csv", Columns(session));
+    csv_ = std::make_unique<recording::CsvWriter>(output_dir_ + "/controllers.csv", Columns(session));
   if (plots_ && csv_)  // the whole run's plot extract, allocated once
     plot_rows_.reserve(static_cast<size_t>(session.num_ticks() / kPlotStrideTicks + 1) * (1 + 5 * grades_.size()));
 }
 
-void ControlObserver::OnTick(const Session& session) {
+void ControlObserver::OnTick(const session::Session& session) {
   const controllers::ControllerInput& in = session.controller_input();
   const controllers::ActuatorCommand& cmd = session.command();
   const sim::TruthFrame& truth = session.truth();
@@ -135,7 +135,7 @@ void ControlObserver::OnTick(const Session& session) {
   csv_->EndRow();
 }
 
-void ControlObserver::Finish(const Session& session, RunSummary& summary) {
+void ControlObserver::Finish(const session::Session& session, observer::RunSummary& summary) {
   if (grades_.empty()) return;
   const auto& names = session.layout().joint_names;
   std::ostringstream out;
@@ -193,17 +193,17 @@ void ControlObserver::Finish(const Session& session, RunSummary& summary) {
   std::sort(order.begin(), order.end());
   std::vector<std::string> joints;
   for (size_t k : order) joints.push_back(names[grades_[k].joint]);
-  WriteAndDraw(jobs_, "control plots   ", summary, [&] {
+  plots::WriteAndDraw(jobs_, "control plots   ", summary, [&] {
     std::filesystem::create_directories(output_dir_ + "/plots");
     // one file per joint, positions in degrees: gnuplot reads a file once per curve and
     // parses every field of it, and an expression in `using` costs it a signal mask per point
     const size_t width = 1 + 5 * grades_.size();
     for (size_t k : order) {
       const std::string& joint = names[grades_[k].joint];
-      CsvWriter data(
-          output_dir_ + "/" + ControlPlotDataFile(joint),
+      recording::CsvWriter data(
+          output_dir_ + "/" + plots::ControlPlotDataFile(joint),
           {"time [s]", "q_ref [deg]", "q_true [deg]", "tau_desired [N m]", "tau_hat_seen [N m]", "tau_true [N m]"},
-          kPlotSignificantDigits);
+          recording::kPlotSignificantDigits);
       for (size_t row = 0; row + width <= plot_rows_.size(); row += width) {
         const double* joint_row = &plot_rows_[row + 1 + 5 * k];
         data.Add(plot_rows_[row]).Add(joint_row[0] * kDegrees).Add(joint_row[1] * kDegrees);
@@ -212,8 +212,8 @@ void ControlObserver::Finish(const Session& session, RunSummary& summary) {
       }
       data.Close();
     }
-    return WriteControlPlots(output_dir_, joints);
+    return plots::WriteControlPlots(output_dir_, joints);
   });
 }
 
-}  // namespace forcesim::scenarios
+}  // namespace forcesim::scenarios::experiments

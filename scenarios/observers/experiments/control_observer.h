@@ -14,9 +14,9 @@
 #include "scenarios/observers/recording/csv_writer.h"
 #include "scenarios/observers/run_observer.h"
 
-namespace forcesim::scenarios {
+namespace forcesim::scenarios::experiments {
 
-class ControlObserver : public RunObserver {
+class ControlObserver : public observer::RunObserver {
  public:
   struct JointGrade {
     int joint = 0;                                      // robot joint index
@@ -37,27 +37,27 @@ class ControlObserver : public RunObserver {
 
   // output_dir empty: no CSV and no plots, the grades only. every_ticks: CSV rows every so many
   // ticks (as the other streams).
-  ControlObserver(const Session& session, const std::string& output_dir, int every_ticks, bool plots,
-                  GnuplotJobs* jobs = nullptr);
-  void OnTick(const Session& session) override;
-  void Finish(const Session& session, RunSummary& summary) override;
+  ControlObserver(const session::Session& session, const std::string& output_dir, int every_ticks, bool plots,
+                  plots::GnuplotJobs* jobs = nullptr);
+  void OnTick(const session::Session& session) override;
+  void Finish(const session::Session& session, observer::RunSummary& summary) override;
   const std::vector<JointGrade>& grades() const { return grades_; }  // controlled joints, scenario order
 
   // The column names of controllers.csv.
-  static std::vector<std::string> Columns(const Session& session);
+  static std::vector<std::string> Columns(const session::Session& session);
 
  private:
   std::string output_dir_;
   int every_ticks_ = 1;
   bool plots_ = false;
-  GnuplotJobs* jobs_ = nullptr;  // null: the plots are drawn in Finish()
+  plots::GnuplotJobs* jobs_ = nullptr;  // null: the plots are drawn in Finish()
   std::vector<JointGrade> grades_;
   std::vector<bool> acceleration_output_;  // per graded joint: its law writes y
-  std::unique_ptr<CsvWriter> csv_;
+  std::unique_ptr<recording::CsvWriter> csv_;
   // For the plots, every kPlotStrideTicks ticks: time, then per graded joint q_ref, q_true, tau_d,
   // tau_hat as seen, tau_true (written per plotted joint to ControlPlotDataFile, small files gnuplot reads quickly).
   static constexpr int kPlotStrideTicks = 5;
   std::vector<double> plot_rows_;
 };
 
-}  // namespace forcesim::scenarios
+}  // namespace forcesim::scenarios::experiments

@@ -8,19 +8,19 @@
 #include "estimator/jacobian_transpose.h"
 #include "scenarios/observers/plots/run_plots.h"
 
-namespace forcesim::scenarios {
+namespace forcesim::scenarios::experiments {
 namespace {
 using Vector6d = Eigen::Matrix<double, 6, 1>;
 }  // namespace
 
-ExternalFtObserver::ExternalFtObserver(const Session& session, const std::string& output_dir, bool plots,
-                                       GnuplotJobs* jobs)
+ExternalFtObserver::ExternalFtObserver(const session::Session& session, const std::string& output_dir, bool plots,
+                                       plots::GnuplotJobs* jobs)
     : output_dir_(output_dir), plots_(plots), jobs_(jobs), sensor_(*session.scenario().external_ft, session.layout()) {
   const estimator::EogModel& model = session.estimator_model();
   link_ = model.FindLink(session.scenario().external_ft->link);
   if (link_ < 0)
-    throw InputError(session.scenario().source + ": external_ft.link: '" + session.scenario().external_ft->link +
-                     "' is not a link of the estimator's URDF " + session.scenario().estimator.urdf);
+    throw robot::InputError(session.scenario().source + ": external_ft.link: '" + session.scenario().external_ft->link +
+                            "' is not a link of the estimator's URDF " + session.scenario().estimator.urdf);
   subgraph_ = model.nodes()[model.link_frames()[link_].node].subgraph;
   for (int node = model.link_frames()[link_].node; model.nodes()[node].parent_edge >= 0;) {
     const estimator::EogEdge& e = model.edges()[model.nodes()[node].parent_edge];
@@ -45,8 +45,8 @@ ExternalFtObserver::ExternalFtObserver(const Session& session, const std::string
     for (const auto& names : {settings.joints, virtual_joints})
       for (const std::string& n : names)
         if (std::none_of(sensed_.begin(), sensed_.end(), [&](int j) { return model.joint_names()[j] == n; }))
-          throw InputError(session.scenario().source + ": joint_torque_sensors: '" + n +
-                           "' is not between the root and external_ft.link " + model.link_names()[link_]);
+          throw robot::InputError(session.scenario().source + ": joint_torque_sensors: '" + n +
+                                  "' is not between the root and external_ft.link " + model.link_names()[link_]);
     const auto n = static_cast<Eigen::Index>(sensed_.size());
     tau_s_ = tau_s_sum_ = tau_s_internal_ = Eigen::VectorXd::Zero(n);
     jt_sensed_ = Eigen::MatrixXd::Zero(n, 6);
@@ -72,13 +72,13 @@ ExternalFtObserver::ExternalFtObserver(const Session& session, const std::string
     for (const char* q :
          {"force.x [N]", "force.y [N]", "force.z [N]", "torque.x [N m]", "torque.y [N m]", "torque.z [N m]"})
       c.push_back(std::string("w_tau.") + q + frame + " {-(J_m^T)^+ (tau_s - tau_s_I)}");
-  csv_ = std::make_unique<CsvWriter>(output_dir_ + "/external_ft.csv", c);
+  csv_ = std::make_unique<recording::CsvWriter>(output_dir_ + "/external_ft.csv", c);
 }
 
-void ExternalFtObserver::OnTick(const Session& session) {
+void ExternalFtObserver::OnTick(const session::Session& session) {
   if (!session.estimated_this_tick()) return;
   const sim::TruthFrame& truth = session.truth();
-  Wrench measured;
+  spatial::Wrench measured;
   const bool touched = sensor_.Read(truth, measured);
   const estimator::EogData& data = session.estimator().data();
   if (torque_sensors_) {
@@ -113,11 +113,12 @@ void ExternalFtObserver::OnTick(const Session& session) {
   }
   if (estimate.num_contacts != 1 || estimate.link != link_) return;
   const Eigen::Vector3d& sensor_point = sensor_.settings().point_in_link;
-  const Wrench estimated = ShiftWrench(estimate.wrench_at_point_in_link, estimate.point_in_link, sensor_point);
-  const Wrench truth_wrench = sensor_.TrueWrench(truth);
-  wrench_vs_sensor_.Add(Stack(estimated) - Stack(measured));
-  wrench_vs_truth_.Add(Stack(estimated) - Stack(truth_wrench));
-  sensor_vs_truth_.Add(Stack(measured) - Stack(truth_wrench));
+  const spatial::Wrench estimated =
+      spatial::ShiftWrench(estimate.wrench_at_point_in_link, estimate.point_in_link, sensor_point);
+  const spatial::Wrench truth_wrench = sensor_.TrueWrench(truth);
+  wrench_vs_sensor_.Add(observer::Stack(estimated) - observer::Stack(measured));
+  wrench_vs_truth_.Add(observer::Stack(estimated) - observer::Stack(truth_wrench));
+  sensor_vs_truth_.Add(observer::Stack(measured) - observer::Stack(truth_wrench));
   estimator::JacobianTransposeWrench(session.estimator_model(), data, link_, sensor_point, measured, jt_w_);
   for (size_t k = 0; k < chain_.size(); ++k) {
     const int j = chain_[k];
@@ -129,7 +130,7 @@ void ExternalFtObserver::OnTick(const Session& session) {
   if (torque_sensors_) {
     // J_m^T column by column: the sensed joints' torques of a unit wrench at the sensor
     for (int axis = 0; axis < 6; ++axis) {
-      Wrench unit;
+      spatial::Wrench unit;
       (axis < 3 ? unit.force : unit.torque)(axis % 3) = 1;
       estimator::JacobianTransposeWrench(session.estimator_model(), data, link_, sensor_point, unit, unit_jt_);
       for (size_t k = 0; k < sensed_.size(); ++k) jt_sensed_(k, axis) = unit_jt_(sensed_[k]);
@@ -138,7 +139,7 @@ void ExternalFtObserver::OnTick(const Session& session) {
     svd_.compute(jt_sensed_, Eigen::ComputeThinU | Eigen::ComputeThinV);
     w_tau = -svd_.solve(tau_s_ - tau_s_internal_);
     rank_ = std::max(rank_, static_cast<int>(svd_.rank()));
-    w_tau_vs_sensor_.Add(w_tau - Stack(measured));
+    w_tau_vs_sensor_.Add(w_tau - observer::Stack(measured));
     for (size_t k = 0; k < sensed_.size(); ++k) {
       const double e = (tau_s_(k) - tau_s_internal_(k)) + jt_w_(sensed_[k]);
       tau_s_sum_sq_[k] += e * e;
@@ -160,13 +161,13 @@ std::vector<double> ExternalFtObserver::torque_rms() const {
   return rms;
 }
 
-void ExternalFtObserver::Finish(const Session& session, RunSummary& summary) {
+void ExternalFtObserver::Finish(const session::Session& session, observer::RunSummary& summary) {
   const estimator::EogModel& model = session.estimator_model();
   std::ostringstream out;
   char line[200];
   out << "\nexternal F/T     on " << model.link_names()[link_] << " (thesis Figs. 4.11, 4.12): " << samples()
       << " estimates in contact; wrench at the sensor, link frame\n";
-  auto row = [&](const char* what, const SixAxisStatistics& e) {
+  auto row = [&](const char* what, const observer::SixAxisStatistics& e) {
     const Vector6d rms = e.rms();
     std::snprintf(line, sizeof(line), "%-34s rms |f| %7.3f N   rms |mu| %7.4f N m\n", what, rms.head<3>().norm(),
                   rms.tail<3>().norm());
@@ -219,12 +220,13 @@ void ExternalFtObserver::Finish(const Session& session, RunSummary& summary) {
   if (!plots_) return;
   std::vector<std::string> joints;
   for (int j : chain_) joints.push_back(model.joint_names()[j]);
-  WriteAndDraw(jobs_, "ext. F/T plots  ", summary, [&] { return WriteExternalFtPlots(output_dir_, joints); });
+  plots::WriteAndDraw(jobs_, "ext. F/T plots  ", summary,
+                      [&] { return plots::WriteExternalFtPlots(output_dir_, joints); });
   if (!torque_sensors_) return;
   std::vector<std::string> sensed;
   for (int j : sensed_) sensed.push_back(model.joint_names()[j]);
-  WriteAndDraw(jobs_, "torque plots    ", summary,
-               [&] { return WriteJointTorqueSensorPlots(output_dir_, joints, sensed); });
+  plots::WriteAndDraw(jobs_, "torque plots    ", summary,
+                      [&] { return plots::WriteJointTorqueSensorPlots(output_dir_, joints, sensed); });
 }
 
-}  // namespace forcesim::scenarios
+}  // namespace forcesim::scenarios::experiments

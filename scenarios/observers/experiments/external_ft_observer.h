@@ -28,35 +28,36 @@
 #include "sim/external_ft_sensor.h"
 #include "sim/joint_torque_sensor.h"
 
-namespace forcesim::scenarios {
+namespace forcesim::scenarios::experiments {
 
-class ExternalFtObserver : public RunObserver {
+class ExternalFtObserver : public observer::RunObserver {
  public:
   // [s]: tau_hat^I is the mean estimate of the still robot from this long after the previous
   // contact (or the start) until the next one begins
   static constexpr double kSettleTime = 0.2;
   // output_dir empty: no files. Needs the scenario's external_ft and the estimator.
-  ExternalFtObserver(const Session& session, const std::string& output_dir, bool plots, GnuplotJobs* jobs = nullptr);
-  void OnTick(const Session& session) override;
-  void Finish(const Session& session, RunSummary& summary) override;
+  ExternalFtObserver(const session::Session& session, const std::string& output_dir, bool plots,
+                     plots::GnuplotJobs* jobs = nullptr);
+  void OnTick(const session::Session& session) override;
+  void Finish(const session::Session& session, observer::RunSummary& summary) override;
 
   long samples() const { return wrench_vs_sensor_.count(); }
-  const SixAxisStatistics& estimate_minus_sensor() const { return wrench_vs_sensor_; }
-  const SixAxisStatistics& estimate_minus_truth() const { return wrench_vs_truth_; }
+  const observer::SixAxisStatistics& estimate_minus_sensor() const { return wrench_vs_sensor_; }
+  const observer::SixAxisStatistics& estimate_minus_truth() const { return wrench_vs_truth_; }
   // per chain joint (chain_joints() order): rms of tau^E_hat - tau^E and the largest |tau^E|
   std::vector<double> torque_rms() const;
   const std::vector<double>& torque_largest() const { return torque_largest_; }
   const std::vector<int>& chain_joints() const { return chain_; }  // estimator joints
   // With joint torque sensors: w_tau - w^E, the rank of J_m^T (the largest seen) and the
   // sensed joints (estimator indices).
-  const SixAxisStatistics& joint_torque_wrench_minus_sensor() const { return w_tau_vs_sensor_; }
+  const observer::SixAxisStatistics& joint_torque_wrench_minus_sensor() const { return w_tau_vs_sensor_; }
   int joint_torque_rank() const { return rank_; }
   const std::vector<int>& sensed_joints() const { return sensed_; }
 
  private:
   std::string output_dir_;
   bool plots_ = false;
-  GnuplotJobs* jobs_ = nullptr;  // null: the plots are drawn in Finish()
+  plots::GnuplotJobs* jobs_ = nullptr;  // null: the plots are drawn in Finish()
   sim::ExternalForceTorqueSensor sensor_;
   int link_ = -1, subgraph_ = -1;  // estimator link and its sub-graph
   std::vector<int> chain_;         // estimator joints between the root and the link
@@ -64,9 +65,9 @@ class ExternalFtObserver : public RunObserver {
   long internal_count_ = 0;
   bool in_contact_ = false;
   double last_contact_end_ = 0;
-  SixAxisStatistics wrench_vs_sensor_, wrench_vs_truth_, sensor_vs_truth_;
+  observer::SixAxisStatistics wrench_vs_sensor_, wrench_vs_truth_, sensor_vs_truth_;
   std::vector<double> torque_sum_sq_, torque_largest_;
-  std::unique_ptr<CsvWriter> csv_;
+  std::unique_ptr<recording::CsvWriter> csv_;
   // joint torque sensors
   std::unique_ptr<sim::JointTorqueSensors> torque_sensors_;
   std::vector<int> sensed_;     // estimator joints, chain order
@@ -75,9 +76,9 @@ class ExternalFtObserver : public RunObserver {
   Eigen::MatrixXd jt_sensed_;  // J_m^T: sensed joints x 6
   Eigen::VectorXd unit_jt_;
   Eigen::JacobiSVD<Eigen::MatrixXd> svd_;  // of jt_sensed_, its storage kept between ticks
-  SixAxisStatistics w_tau_vs_sensor_;
+  observer::SixAxisStatistics w_tau_vs_sensor_;
   std::vector<double> tau_s_sum_sq_;  // per sensed joint: (tau_s - tau_s^I) - tau_e
   int rank_ = 0;
 };
 
-}  // namespace forcesim::scenarios
+}  // namespace forcesim::scenarios::experiments

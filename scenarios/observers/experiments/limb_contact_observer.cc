@@ -8,7 +8,7 @@
 #include "scenarios/observers/grading/grading_observer.h"
 #include "scenarios/observers/plots/run_plots.h"
 
-namespace forcesim::scenarios {
+namespace forcesim::scenarios::experiments {
 
 namespace {
 double RmsOrNan(double sum_sq, long n) { return n > 0 ? std::sqrt(sum_sq / static_cast<double>(n)) : std::nan(""); }
@@ -30,8 +30,8 @@ double LimbContactObserver::SubgraphGrade::PerContactErrorRms() const {
   return RmsOrNan(per_contact_error_sum_sq, per_contact_count);
 }
 
-LimbContactObserver::LimbContactObserver(const Session& session, const std::string& output_dir, bool plots,
-                                         GnuplotJobs* jobs)
+LimbContactObserver::LimbContactObserver(const session::Session& session, const std::string& output_dir, bool plots,
+                                         plots::GnuplotJobs* jobs)
     : output_dir_(output_dir), plots_(plots && !output_dir.empty()), jobs_(jobs) {
   const estimator::EogModel& model = session.estimator_model();
   const size_t n = model.subgraphs().size();
@@ -50,15 +50,15 @@ LimbContactObserver::LimbContactObserver(const Session& session, const std::stri
       for (const char* axis : {"x", "y", "z"}) columns.push_back("force_true." + name + "." + axis + " [N] {world}");
       for (const char* axis : {"x", "y", "z"}) columns.push_back("force_hat." + name + "." + axis + " [N] {world}");
     }
-    csv_ = std::make_unique<CsvWriter>(output_dir_ + "/limb_contacts.csv", columns);
+    csv_ = std::make_unique<recording::CsvWriter>(output_dir_ + "/limb_contacts.csv", columns);
   }
 }
 
-void LimbContactObserver::OnTick(const Session& session) {
+void LimbContactObserver::OnTick(const session::Session& session) {
   const sim::TruthFrame& truth = session.truth();
-  if (!session.estimated_this_tick() || truth.time < GradingStart(session)) return;
+  if (!session.estimated_this_tick() || truth.time < grading::GradingStart(session)) return;
   const estimator::EogData& estimate = session.estimator().data();
-  const SimEstimatorMap& map = session.estimator_map();
+  const session::SimEstimatorMap& map = session.estimator_map();
   const std::vector<Eigen::Matrix3d>& R_world_link = truth.link_rotation_world;  // for grading only
 
   // The truth: the force on each sub-graph from outside, summed over its touched links.
@@ -85,7 +85,8 @@ void LimbContactObserver::OnTick(const Session& session) {
       continue;
     }
     Eigen::Vector3d f_hat;
-    if (!EstimatedExternalForceInWorld(e, map, R_world_link, f_hat)) continue;  // a contact link without a body
+    if (!session::EstimatedExternalForceInWorld(e, map, R_world_link, f_hat))
+      continue;  // a contact link without a body
     grade.true_force_sum_sq += true_force_[g].squaredNorm();
     estimated_force_[g] = f_hat;
     if (contacts == 1) {
@@ -124,7 +125,7 @@ void LimbContactObserver::OnTick(const Session& session) {
   }
 }
 
-void LimbContactObserver::Finish(const Session& session, RunSummary& summary) {
+void LimbContactObserver::Finish(const session::Session& session, observer::RunSummary& summary) {
   const estimator::EogModel& model = session.estimator_model();
   std::ostringstream out;
   out << "\nexternal force per sub-graph by the skin's contact count, estimate against the truth, world frame [N]\n"
@@ -171,10 +172,10 @@ void LimbContactObserver::Finish(const Session& session, RunSummary& summary) {
         if (grades_[g].updates_by_contacts[1] + grades_[g].updates_by_contacts[2] > 0)
           touched.push_back(static_cast<int>(g));
       }
-      WriteAndDraw(jobs_, "limb plots      ", summary,
-                   [&] { return WriteLimbContactPlots(output_dir_, names, touched); });
+      plots::WriteAndDraw(jobs_, "limb plots      ", summary,
+                          [&] { return plots::WriteLimbContactPlots(output_dir_, names, touched); });
     }
   }
 }
 
-}  // namespace forcesim::scenarios
+}  // namespace forcesim::scenarios::experiments

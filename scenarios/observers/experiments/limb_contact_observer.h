@@ -18,9 +18,9 @@
 #include "scenarios/observers/recording/csv_writer.h"
 #include "scenarios/observers/run_observer.h"
 
-namespace forcesim::scenarios {
+namespace forcesim::scenarios::experiments {
 
-class LimbContactObserver : public RunObserver {
+class LimbContactObserver : public observer::RunObserver {
  public:
   // One-contact updates this long after the sub-graph's contact count last changed are also graded
   // apart: away from the impacts, which the differentiators' windows smooth over.
@@ -47,10 +47,10 @@ class LimbContactObserver : public RunObserver {
   };
 
   // Graded from GradingStart(session) on, like the estimate tables; output_dir empty: grades only.
-  explicit LimbContactObserver(const Session& session, const std::string& output_dir = "", bool plots = false,
-                               GnuplotJobs* jobs = nullptr);
-  void OnTick(const Session& session) override;
-  void Finish(const Session& session, RunSummary& summary) override;
+  explicit LimbContactObserver(const session::Session& session, const std::string& output_dir = "", bool plots = false,
+                               plots::GnuplotJobs* jobs = nullptr);
+  void OnTick(const session::Session& session) override;
+  void Finish(const session::Session& session, observer::RunSummary& summary) override;
   const std::vector<SubgraphGrade>& grades() const { return grades_; }  // estimator sub-graph order
 
  private:
@@ -61,8 +61,8 @@ class LimbContactObserver : public RunObserver {
   std::vector<SubgraphGrade> grades_;
   std::string output_dir_;
   bool plots_ = false;
-  GnuplotJobs* jobs_ = nullptr;  // null: the plots are drawn in Finish()
-  std::unique_ptr<CsvWriter> csv_;
+  plots::GnuplotJobs* jobs_ = nullptr;  // null: the plots are drawn in Finish()
+  std::unique_ptr<recording::CsvWriter> csv_;
 };
 
-}  // namespace forcesim::scenarios
+}  // namespace forcesim::scenarios::experiments

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-namespace forcesim::scenarios {
+namespace forcesim::scenarios::experiments {
 
 LineFit FitLine(const std::vector<double>& x, const std::vector<double>& y, double confidence) {
   if (x.size() != y.size()) throw std::invalid_argument("FitLine: x and y differ in length");
@@ -37,4 +37,4 @@ LineFit FitLine(const std::vector<double>& x, const std::vector<double>& y, doub
   return fit;
 }
 
-}  // namespace forcesim::scenarios
+}  // namespace forcesim::scenarios::experiments

@@ -6,7 +6,7 @@
 
 #include <vector>
 
-namespace forcesim::scenarios {
+namespace forcesim::scenarios::experiments {
 
 struct LineFit {
   long n = 0;
@@ -19,4 +19,4 @@ struct LineFit {
 
 LineFit FitLine(const std::vector<double>& x, const std::vector<double>& y, double confidence = 0.95);
 
-}  // namespace forcesim::scenarios
+}  // namespace forcesim::scenarios::experiments

@@ -11,23 +11,23 @@
 #include "scenarios/observers/plots/run_plots.h"
 #include "scenarios/observers/recording/csv_writer.h"
 
-namespace forcesim::scenarios {
+namespace forcesim::scenarios::experiments {
 namespace {
 
 constexpr double kDegrees = 180.0 / M_PI;
 
 }  // namespace
 
-StiffnessObserver::StiffnessObserver(const Session& session, const std::string& output_dir, bool plots,
-                                     GnuplotJobs* jobs)
+StiffnessObserver::StiffnessObserver(const session::Session& session, const std::string& output_dir, bool plots,
+                                     plots::GnuplotJobs* jobs)
     : output_dir_(output_dir), plots_(plots), jobs_(jobs) {
   const double duration = session.num_ticks() * session.timestep();
-  for (const ControllerSettings& c : session.scenario().controllers) {
+  for (const config::ControllerSettings& c : session.scenario().controllers) {
     if (c.law != "impedance") continue;
     // the gains of each phase: the initial ones, then each schedule entry on top
     std::vector<double> starts = {0.0};
     std::vector<std::map<std::string, Eigen::VectorXd>> gains = {c.setup.gains};
-    for (const ControllerSettings::GainChange& change : c.schedule) {
+    for (const config::ControllerSettings::GainChange& change : c.schedule) {
       std::map<std::string, Eigen::VectorXd> next = gains.back();
       for (const auto& [name, values] : change.gains) next[name] = values;
       starts.push_back(change.time);
@@ -47,7 +47,7 @@ StiffnessObserver::StiffnessObserver(const Session& session, const std::string& 
   }
 }
 
-void StiffnessObserver::OnTick(const Session& session) {
+void StiffnessObserver::OnTick(const session::Session& session) {
   if (phases_.empty() || session.tick() - 1 < next_sample_tick_) return;
   next_sample_tick_ = session.tick() - 1 + std::max(1L, std::lround(kSamplePeriod / session.timestep()));
   const controllers::ControllerInput& in = session.controller_input();
@@ -64,7 +64,7 @@ void StiffnessObserver::OnTick(const Session& session) {
   }
 }
 
-void StiffnessObserver::Finish(const Session& session, RunSummary& summary) {
+void StiffnessObserver::Finish(const session::Session& session, observer::RunSummary& summary) {
   if (phases_.empty()) return;
   for (Phase& p : phases_) p.fit = FitLine(p.deflection, p.external_torque);
   const auto& names = session.layout().joint_names;
@@ -102,9 +102,9 @@ void StiffnessObserver::Finish(const Session& session, RunSummary& summary) {
   if (output_dir_.empty()) return;
 
   {
-    CsvWriter csv(output_dir_ + "/stiffness.csv",
-                  {"joint", "phase_start [s]", "phase_end [s]", "desired_stiffness [N m/rad]",
-                   "deflection [rad] {q - q_d}", "external_torque [N m] {tau_hat_d - tau}"});
+    recording::CsvWriter csv(output_dir_ + "/stiffness.csv",
+                             {"joint", "phase_start [s]", "phase_end [s]", "desired_stiffness [N m/rad]",
+                              "deflection [rad] {q - q_d}", "external_torque [N m] {tau_hat_d - tau}"});
     for (const Phase& p : phases_)
       for (size_t k = 0; k < p.deflection.size(); ++k)
         csv.Add(names[p.joint])
@@ -118,11 +118,12 @@ void StiffnessObserver::Finish(const Session& session, RunSummary& summary) {
   }
   summary.files.push_back(output_dir_ + "/stiffness.csv");
   if (!plots_) return;
-  std::vector<StiffnessPlotPhase> plot;
+  std::vector<plots::StiffnessPlotPhase> plot;
   for (const Phase& p : phases_)
     plot.push_back({names[p.joint], p.start, p.end, p.desired_stiffness, p.fit.valid, p.fit.slope, p.fit.intercept,
                     p.fit.slope_half_interval, p.deflection, p.external_torque});
-  WriteAndDraw(jobs_, "stiffness plots ", summary, [&] { return WriteStiffnessPlots(output_dir_, plot); });
+  plots::WriteAndDraw(jobs_, "stiffness plots ", summary,
+                      [&] { return plots::WriteStiffnessPlots(output_dir_, plot); });
 }
 
-}  // namespace forcesim::scenarios
+}  // namespace forcesim::scenarios::experiments

@@ -17,9 +17,9 @@
 #include "scenarios/observers/plots/gnuplot_jobs.h"
 #include "scenarios/observers/run_observer.h"
 
-namespace forcesim::scenarios {
+namespace forcesim::scenarios::experiments {
 
-class StiffnessObserver : public RunObserver {
+class StiffnessObserver : public observer::RunObserver {
  public:
   static constexpr double kSamplePeriod = 0.02;      // [s]
   static constexpr double kSettleTime = 0.5;         // [s] after a phase starts
@@ -34,20 +34,21 @@ class StiffnessObserver : public RunObserver {
   };
 
   // output_dir empty: no files, the fits only. Watches every `impedance` law of the scenario.
-  StiffnessObserver(const Session& session, const std::string& output_dir, bool plots, GnuplotJobs* jobs = nullptr);
-  void OnTick(const Session& session) override;
-  void Finish(const Session& session, RunSummary& summary) override;
+  StiffnessObserver(const session::Session& session, const std::string& output_dir, bool plots,
+                    plots::GnuplotJobs* jobs = nullptr);
+  void OnTick(const session::Session& session) override;
+  void Finish(const session::Session& session, observer::RunSummary& summary) override;
   const std::vector<Phase>& phases() const { return phases_; }  // law, joint, phase order
   bool empty() const { return phases_.empty(); }
 
  private:
   std::string output_dir_;
   bool plots_ = false;
-  GnuplotJobs* jobs_ = nullptr;  // null: the plots are drawn in Finish()
+  plots::GnuplotJobs* jobs_ = nullptr;  // null: the plots are drawn in Finish()
   std::vector<Phase> phases_;
   // per phase: the law's torque offset and gravity-compensation scale for that joint
   std::vector<double> torque_offset_, gravity_scale_;
   long next_sample_tick_ = 0;
 };
 
-}  // namespace forcesim::scenarios
+}  // namespace forcesim::scenarios::experiments

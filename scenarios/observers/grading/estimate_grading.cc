@@ -6,7 +6,7 @@
 #include <limits>
 #include <sstream>
 
-namespace forcesim::scenarios {
+namespace forcesim::scenarios::grading {
 namespace {
 
 using Vector6d = Eigen::Matrix<double, 6, 1>;
@@ -25,7 +25,7 @@ const std::vector<ThesisTable41Row>& ThesisTable41() {
 }
 
 EstimateGrader::EstimateGrader(const estimator::EogModel& model, const sim::RobotLayout& layout,
-                               const SimEstimatorMap& map)
+                               const session::SimEstimatorMap& map)
     : model_(model),
       layout_(layout),
       map_(map),
@@ -48,9 +48,9 @@ void EstimateGrader::Add(const estimator::EogMeasurements& in, const estimator::
     const int k = map_.sim_joint_of_estimator_joint[j];
     dq_sum_sq_ += std::pow(in.dq(j) - truth.dq(k), 2);
     ddq_sum_sq_ += std::pow(in.ddq(j) - truth.ddq(k), 2);
-    const Wrench& e = est.edge_wrench_parent_on_child[model_.joint_edges()[j]];
+    const spatial::Wrench& e = est.edge_wrench_parent_on_child[model_.joint_edges()[j]];
     if (!e.force.allFinite()) continue;
-    const Wrench& t = truth.joint_wrench_parent_on_child_at_joint_in_child[k];
+    const spatial::Wrench& t = truth.joint_wrench_parent_on_child_at_joint_in_child[k];
     internal_force_sum_sq_ += (e.force - t.force).squaredNorm();
     internal_torque_sum_sq_ += (e.torque - t.torque).squaredNorm();
     ++internal_count_;
@@ -85,7 +85,7 @@ void EstimateGrader::Add(const estimator::EogMeasurements& in, const estimator::
   // as the estimator has it (with its start-up offsets removed, when it calibrates them).
   for (size_t i = 0; i < model_.ft_sensors().size(); ++i) {
     if (touched_links[model_.ft_sensors()[i].child_subgraph] > 0) continue;
-    prediction_error_[i].Add(Stack(est.predicted_ft[i]) - Stack(in.ft[i]));
+    prediction_error_[i].Add(observer::Stack(est.predicted_ft[i]) - observer::Stack(in.ft[i]));
   }
 
   // External wrench where exactly one link of a sub-graph is touched and the skin said so.
@@ -96,9 +96,9 @@ void EstimateGrader::Add(const estimator::EogMeasurements& in, const estimator::
     const int sim_link = touched[g];
     if (map_.estimator_link_of_sim_link[sim_link] != e.link) continue;
     const sim::ExternalWrenchTruth& t = truth.external[sim_link];
-    const Wrench in_link =
-        ShiftWrench(ExpressIn(R_world_link[sim_link], t.wrench_at_point_in_world), t.point_in_link, e.point_in_link);
-    external_error_[g].Add(Stack(e.wrench_at_point_in_link) - Stack(in_link));
+    const spatial::Wrench in_link = spatial::ShiftWrench(
+        spatial::ExpressIn(R_world_link[sim_link], t.wrench_at_point_in_world), t.point_in_link, e.point_in_link);
+    external_error_[g].Add(observer::Stack(e.wrench_at_point_in_link) - observer::Stack(in_link));
     last_truth_valid_[g] = true;
     last_truth_[g] = in_link;
   }
@@ -134,7 +134,7 @@ const ThesisTable41Row* FindThesisTable41Row(const std::string& limb) {
 }
 
 std::string FormatPredictionErrorTable(const robot::RobotConfig& robot, const std::vector<std::string>& ft_names,
-                                       const std::vector<SixAxisStatistics>& errors) {
+                                       const std::vector<observer::SixAxisStatistics>& errors) {
   std::ostringstream out;
   out << std::fixed << std::setprecision(4);
   out << "F/T prediction error, predicted minus measured (thesis Table 4.1 layout), f [N], mu [N m]\n";
@@ -148,7 +148,7 @@ std::string FormatPredictionErrorTable(const robot::RobotConfig& robot, const st
   for (const robot::RobotConfig::ForceTorqueSensorLabel& label : robot.ft_sensors) {
     const auto it = std::find(ft_names.begin(), ft_names.end(), label.sensor);
     if (it == ft_names.end()) continue;
-    const SixAxisStatistics& s = errors[it - ft_names.begin()];
+    const observer::SixAxisStatistics& s = errors[it - ft_names.begin()];
     if (s.count() == 0) {  // statistics over no sample are not a perfect 0
       out << std::setw(24) << std::left << (label.limb + " mean") << std::right << std::setw(54)
           << "not graded (touched at every graded tick, or none)"
@@ -205,7 +205,7 @@ std::string EstimateGrader::EstimateErrorTable() const {
       << std::setw(9) << "e_f2" << std::setw(9) << "e_mu0" << std::setw(9) << "e_mu1" << std::setw(9) << "e_mu2"
       << "   ticks\n";
   for (size_t g = 0; g < model_.subgraphs().size(); ++g) {
-    const SixAxisStatistics& s = external_error_[g];
+    const observer::SixAxisStatistics& s = external_error_[g];
     if (s.count() == 0) continue;
     const Vector6d mean = s.mean(), sigma = s.sigma();
     out << std::setw(24) << std::left << (model_.subgraphs()[g].default_link + " mean") << std::right;
@@ -218,4 +218,4 @@ std::string EstimateGrader::EstimateErrorTable() const {
   return out.str();
 }
 
-}  // namespace forcesim::scenarios
+}  // namespace forcesim::scenarios::grading

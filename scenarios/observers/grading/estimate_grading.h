@@ -14,7 +14,7 @@
 #include "sim/robot_layout.h"
 #include "sim/truth_frame.h"
 
-namespace forcesim::scenarios {
+namespace forcesim::scenarios::grading {
 
 // Thesis Table 4.1 as the reference text gives it: per limb five numbers for the mean and five
 // for the standard deviation (the sixth column did not survive in the text; which one is
@@ -33,11 +33,11 @@ const ThesisTable41Row* FindThesisTable41Row(const std::string& limb);
 // label) and the thesis' numbers beside where the thesis has that limb; `errors` is indexed like
 // `ft_names` (the estimator's sensor order).
 std::string FormatPredictionErrorTable(const robot::RobotConfig& robot, const std::vector<std::string>& ft_names,
-                                       const std::vector<SixAxisStatistics>& errors);
+                                       const std::vector<observer::SixAxisStatistics>& errors);
 
 class EstimateGrader {
  public:
-  EstimateGrader(const estimator::EogModel& model, const sim::RobotLayout& layout, const SimEstimatorMap& map);
+  EstimateGrader(const estimator::EogModel& model, const sim::RobotLayout& layout, const session::SimEstimatorMap& map);
 
   // Adds one tick: the estimator's input and estimate of this tick (its F/T input is the
   // measurement Table 4.1 compares with) and the truth of the same instant. R_world_link: link
@@ -51,8 +51,8 @@ class EstimateGrader {
   // Joint torque and external wrench errors.
   std::string EstimateErrorTable() const;
 
-  const SixAxisStatistics& prediction_error(int ft) const { return prediction_error_[ft]; }
-  const SixAxisStatistics& external_error(int subgraph) const { return external_error_[subgraph]; }
+  const observer::SixAxisStatistics& prediction_error(int ft) const { return prediction_error_[ft]; }
+  const observer::SixAxisStatistics& external_error(int subgraph) const { return external_error_[subgraph]; }
   double joint_torque_rms(int joint) const;
   double joint_torque_rms() const;  // over all joints
   double joint_torque_max_abs_error() const { return torque_max_abs_; }
@@ -62,14 +62,14 @@ class EstimateGrader {
   // Of the last Add(): per sub-graph, whether one link was touched and reported, and the true
   // external wrench there in the estimate's frame (contact link, about the estimate's point).
   const std::vector<bool>& last_truth_valid() const { return last_truth_valid_; }
-  const std::vector<Wrench>& last_truth_in_estimate_frame() const { return last_truth_; }
+  const std::vector<spatial::Wrench>& last_truth_in_estimate_frame() const { return last_truth_; }
 
  private:
   const estimator::EogModel& model_;
   const sim::RobotLayout& layout_;
-  const SimEstimatorMap& map_;
-  std::vector<SixAxisStatistics> prediction_error_;  // per estimator F/T sensor
-  std::vector<SixAxisStatistics> external_error_;    // per sub-graph, ticks with one contact
+  const session::SimEstimatorMap& map_;
+  std::vector<observer::SixAxisStatistics> prediction_error_;  // per estimator F/T sensor
+  std::vector<observer::SixAxisStatistics> external_error_;    // per sub-graph, ticks with one contact
   std::vector<double> torque_sum_sq_;
   std::vector<long> torque_count_;  // per joint, the ticks its torque was determined (graded)
   double torque_max_abs_ = 0;
@@ -78,9 +78,9 @@ class EstimateGrader {
   long internal_count_ = 0;
   std::vector<double> torque_truth_min_, torque_truth_max_;
   std::vector<bool> last_truth_valid_;
-  std::vector<Wrench> last_truth_;
+  std::vector<spatial::Wrench> last_truth_;
   std::vector<int> touched_links_, touched_link_;  // per sub-graph, scratch of Add()
   long ticks_ = 0;
 };
 
-}  // namespace forcesim::scenarios
+}  // namespace forcesim::scenarios::grading

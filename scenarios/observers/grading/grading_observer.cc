@@ -4,14 +4,16 @@
 #include <cmath>
 #include <sstream>
 
-namespace forcesim::scenarios {
+namespace forcesim::scenarios::grading {
 
-double GradingStart(const Session& session) { return std::max(kGradingStart, session.differentiators_filled_time()); }
+double GradingStart(const session::Session& session) {
+  return std::max(kGradingStart, session.differentiators_filled_time());
+}
 
-GradingObserver::GradingObserver(const Session& session)
+GradingObserver::GradingObserver(const session::Session& session)
     : grader_(session.estimator_model(), session.layout(), session.estimator_map()) {}
 
-void GradingObserver::OnTick(const Session& session) {
+void GradingObserver::OnTick(const session::Session& session) {
   const sim::TruthFrame& truth = session.truth();
   if (!session.estimated_this_tick() || truth.time < GradingStart(session)) return;
   grader_.Add(session.estimator().measurements(), session.estimator().data(), truth, truth.link_rotation_world);
@@ -19,8 +21,8 @@ void GradingObserver::OnTick(const Session& session) {
 
 // The start-up F/T offsets the estimator found against those the sensors really had (the truth,
 // at the middle of the calibration window), per sensor in its frame.
-void GradingObserver::OffsetTable(const Session& session, const estimator::FtOffsetCalibration& calibration,
-                                  std::ostream& out, RunSummary& summary) {
+void GradingObserver::OffsetTable(const session::Session& session, const estimator::FtOffsetCalibration& calibration,
+                                  std::ostream& out, observer::RunSummary& summary) {
   const estimator::EogModel& model = session.estimator_model();
   const double middle = session.ft_offset_calibration_start() +
                         (calibration.samples() - 1) * session.estimator_period_ticks() * session.timestep() / 2;
@@ -38,8 +40,8 @@ void GradingObserver::OffsetTable(const Session& session, const estimator::FtOff
       out << line;
       continue;
     }
-    const Wrench& estimated = calibration.offsets()[i];
-    const Wrench truth =
+    const spatial::Wrench& estimated = calibration.offsets()[i];
+    const spatial::Wrench truth =
         session.simulator().noise().ForceTorqueOffset(session.estimator_map().sim_ft_of_estimator_ft[i], middle);
     std::snprintf(line, sizeof(line),
                   "%-16s %8.3f %8.3f %8.3f  %8.3f %8.3f %8.3f  %6.3f %6.3f %6.3f  %6.3f %6.3f %6.3f\n",
@@ -55,8 +57,8 @@ void GradingObserver::OffsetTable(const Session& session, const estimator::FtOff
   if (!calibration.done()) out << "(the run ended before the calibration did)\n";
 }
 
-void GradingObserver::Finish(const Session& session, RunSummary& summary) {
-  const EstimatorScenarioSettings& es = session.scenario().estimator;
+void GradingObserver::Finish(const session::Session& session, observer::RunSummary& summary) {
+  const config::EstimatorScenarioSettings& es = session.scenario().estimator;
   std::ostringstream out;
   out << "\nestimator       EOG from " << es.urdf << "\n                kinematics from "
       << (es.fixed_base_kinematics ? "the fixed base" : "the head IMU") << ", joint derivatives "
@@ -70,7 +72,7 @@ void GradingObserver::Finish(const Session& session, RunSummary& summary) {
   summary.sections += out.str();
 
   const estimator::EogModel& model = session.estimator_model();
-  EstimateReport& r = summary.estimates;
+  observer::EstimateReport& r = summary.estimates;
   for (size_t i = 0; i < model.ft_sensors().size(); ++i) {
     r.ft_sensors.push_back(model.ft_sensors()[i].name);
     r.prediction_error.push_back(grader_.prediction_error(static_cast<int>(i)));
@@ -86,7 +88,7 @@ void GradingObserver::Finish(const Session& session, RunSummary& summary) {
     summary.metrics.emplace_back("estimator.joint_torque_max", r.joint_torque_max);
   }
   for (size_t g = 0; g < r.subgraphs.size(); ++g) {
-    const SixAxisStatistics& e = r.external_error[g];
+    const observer::SixAxisStatistics& e = r.external_error[g];
     if (e.count() == 0) continue;
     const Eigen::Matrix<double, 6, 1> rms = e.rms();
     summary.metrics.emplace_back("estimator.external." + r.subgraphs[g] + ".force_rms", rms.head<3>().norm());
@@ -106,4 +108,4 @@ void GradingObserver::Finish(const Session& session, RunSummary& summary) {
                                      r.prediction_error[i].mean()(a));
 }
 
-}  // namespace forcesim::scenarios
+}  // namespace forcesim::scenarios::grading

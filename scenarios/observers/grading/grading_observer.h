@@ -9,24 +9,24 @@
 #include "scenarios/observers/grading/estimate_grading.h"
 #include "scenarios/observers/run_observer.h"
 
-namespace forcesim::scenarios {
+namespace forcesim::scenarios::grading {
 
 // Grading starts once the adaptive windows are full: their longest window times the estimator's
 // period, and not before kGradingStart [s].
 constexpr double kGradingStart = 0.05;
-double GradingStart(const Session& session);
+double GradingStart(const session::Session& session);
 
-class GradingObserver : public RunObserver {
+class GradingObserver : public observer::RunObserver {
  public:
-  explicit GradingObserver(const Session& session);
-  void OnTick(const Session& session) override;
-  void Finish(const Session& session, RunSummary& summary) override;
+  explicit GradingObserver(const session::Session& session);
+  void OnTick(const session::Session& session) override;
+  void Finish(const session::Session& session, observer::RunSummary& summary) override;
   const EstimateGrader& grader() const { return grader_; }
 
  private:
-  static void OffsetTable(const Session& session, const estimator::FtOffsetCalibration& calibration, std::ostream& out,
-                          RunSummary& summary);
+  static void OffsetTable(const session::Session& session, const estimator::FtOffsetCalibration& calibration,
+                          std::ostream& out, observer::RunSummary& summary);
   EstimateGrader grader_;
 };
 
-}  // namespace forcesim::scenarios
+}  // namespace forcesim::scenarios::grading

@@ -5,7 +5,7 @@
 #include <iomanip>
 #include <sstream>
 
-namespace forcesim::scenarios {
+namespace forcesim::scenarios::grading {
 
 void SensorStatisticsObserver::Running::Add(double x) {
   sum += x;
@@ -13,14 +13,14 @@ void SensorStatisticsObserver::Running::Add(double x) {
   ++n;
 }
 
-void SensorStatisticsObserver::OnTick(const Session& session) {
-  const sim::SensorFrame& sensors = session.sensors();
+void SensorStatisticsObserver::OnTick(const session::Session& session) {
+  const sensors::SensorFrame& sensors = session.sensors();
   for (size_t i = 0; i < ft_force_norm_.size(); ++i) ft_force_norm_[i].Add(sensors.ft[i].force.norm());
   for (const sim::ContactTruth& c : session.truth().contacts) contact_force_.Add(c.force_on_link_world.norm());
   contact_ticks_ += !session.truth().contacts.empty();
 }
 
-void SensorStatisticsObserver::Finish(const Session& session, RunSummary& summary) {
+void SensorStatisticsObserver::Finish(const session::Session& session, observer::RunSummary& summary) {
   const sim::RobotLayout& layout = session.layout();
   std::ostringstream out;
   out << std::fixed << "\n"
@@ -40,4 +40,4 @@ void SensorStatisticsObserver::Finish(const Session& session, RunSummary& summar
   summary.sections += out.str();
 }
 
-}  // namespace forcesim::scenarios
+}  // namespace forcesim::scenarios::grading

@@ -6,13 +6,13 @@
 
 #include "scenarios/observers/run_observer.h"
 
-namespace forcesim::scenarios {
+namespace forcesim::scenarios::grading {
 
-class SensorStatisticsObserver : public RunObserver {
+class SensorStatisticsObserver : public observer::RunObserver {
  public:
-  explicit SensorStatisticsObserver(const Session& session) : ft_force_norm_(session.layout().ft.size()) {}
-  void OnTick(const Session& session) override;
-  void Finish(const Session& session, RunSummary& summary) override;
+  explicit SensorStatisticsObserver(const session::Session& session) : ft_force_norm_(session.layout().ft.size()) {}
+  void OnTick(const session::Session& session) override;
+  void Finish(const session::Session& session, observer::RunSummary& summary) override;
 
  private:
   struct Running {
@@ -26,4 +26,4 @@ class SensorStatisticsObserver : public RunObserver {
   long contact_ticks_ = 0;
 };
 
-}  // namespace forcesim::scenarios
+}  // namespace forcesim::scenarios::grading

@@ -14,7 +14,7 @@
 
 extern char** environ;
 
-namespace forcesim::scenarios {
+namespace forcesim::scenarios::plots {
 namespace {
 
 std::string LogName(const std::string& script) {
@@ -82,7 +82,7 @@ void GnuplotJobs::Start(PlotScript plot, std::string label, std::string done_lin
   jobs_.push_back(std::move(job));
 }
 
-void GnuplotJobs::Finish(RunSummary& summary) {
+void GnuplotJobs::Finish(observer::RunSummary& summary) {
   for (Job& job : jobs_) {  // a job waited for here has pid -1: the destructor waits for the rest
     std::string error = job.start_error;
     if (job.pid > 0) error = Wait(job.plot, job.pid);
@@ -97,7 +97,7 @@ void GnuplotJobs::Finish(RunSummary& summary) {
   jobs_.clear();
 }
 
-void WriteAndDraw(GnuplotJobs* jobs, const std::string& label, RunSummary& summary,
+void WriteAndDraw(GnuplotJobs* jobs, const std::string& label, observer::RunSummary& summary,
                   const std::function<PlotScript()>& write_script, const std::string& done_line) {
   PlotScript plot;
   try {
@@ -115,4 +115,4 @@ void WriteAndDraw(GnuplotJobs* jobs, const std::string& label, RunSummary& summa
   now.Finish(summary);
 }
 
-}  // namespace forcesim::scenarios
+}  // namespace forcesim::scenarios::plots

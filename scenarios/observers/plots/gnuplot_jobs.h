@@ -10,9 +10,11 @@
 #include <string>
 #include <vector>
 
-namespace forcesim::scenarios {
-
+namespace forcesim::scenarios::observer {
 struct RunSummary;
+}  // namespace forcesim::scenarios::observer
+
+namespace forcesim::scenarios::plots {
 
 // A written gnuplot script: `gnuplot <script>` run in `run_dir` draws `pngs`; gnuplot's messages
 // go to the script's name with ".log" for ".gp".
@@ -39,7 +41,7 @@ class GnuplotJobs {
   void Start(PlotScript plot, std::string label, std::string done_line = "");  // nothing for an empty script
   // Waits for every job, in start order: a drawn one adds its PNGs to summary.files and its
   // done_line to the footer; a failed one adds "<label>not drawn: <why>".
-  void Finish(RunSummary& summary);
+  void Finish(observer::RunSummary& summary);
   size_t running() const { return jobs_.size(); }  // started and not yet finished (or failed to start)
 
  private:
@@ -56,7 +58,7 @@ class GnuplotJobs {
 // without, draws it now and reports it to the summary as Finish() would. A script that cannot be
 // written (std::runtime_error) is reported like one that fails to draw: "<label>not drawn: <why>".
 // A script with no figure (empty `script`) does nothing.
-void WriteAndDraw(GnuplotJobs* jobs, const std::string& label, RunSummary& summary,
+void WriteAndDraw(GnuplotJobs* jobs, const std::string& label, observer::RunSummary& summary,
                   const std::function<PlotScript()>& write_script, const std::string& done_line = "");
 
-}  // namespace forcesim::scenarios
+}  // namespace forcesim::scenarios::plots

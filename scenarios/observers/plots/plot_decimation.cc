@@ -7,7 +7,7 @@
 
 #include "scenarios/observers/recording/csv_writer.h"
 
-namespace forcesim::scenarios {
+namespace forcesim::scenarios::plots {
 
 MinMaxDecimator::MinMaxDecimator(int num_series, long ticks_per_bucket)
     : num_series_(num_series), ticks_per_bucket_(std::max(1L, ticks_per_bucket)), min_(num_series), max_(num_series) {
@@ -70,7 +70,7 @@ void MinMaxDecimator::Write(const std::string& path, const std::vector<std::stri
     if (s < 0 || s >= num_series_) throw std::logic_error(path + ": no series " + std::to_string(s));
     header.push_back(columns[s]);
   }
-  CsvWriter csv(path, header, kPlotSignificantDigits);
+  recording::CsvWriter csv(path, header, recording::kPlotSignificantDigits);
   MinMaxDecimator open = *this;  // the open bucket is written without changing this one
   open.CloseBucket();
   for (size_t r = 0; r < open.times_.size(); ++r) {
@@ -82,4 +82,4 @@ void MinMaxDecimator::Write(const std::string& path, const std::vector<std::stri
   csv.Close();
 }
 
-}  // namespace forcesim::scenarios
+}  // namespace forcesim::scenarios::plots

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-namespace forcesim::scenarios {
+namespace forcesim::scenarios::plots {
 
 class MinMaxDecimator {
  public:
@@ -44,4 +44,4 @@ class MinMaxDecimator {
   std::vector<double> rows_;       // num_series_ per written row
 };
 
-}  // namespace forcesim::scenarios
+}  // namespace forcesim::scenarios::plots

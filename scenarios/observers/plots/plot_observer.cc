@@ -6,7 +6,7 @@
 
 #include "scenarios/observers/plots/run_plots.h"
 
-namespace forcesim::scenarios {
+namespace forcesim::scenarios::plots {
 namespace {
 
 // Rows of each decimated file: about two per pixel column of a 1400-pixel-wide plot.
@@ -14,8 +14,8 @@ constexpr long kMaxPlotRows = 2000;
 
 }  // namespace
 
-PlotObserver::PlotObserver(const Session& session, std::string output_dir, const GradingObserver& grading,
-                           GnuplotJobs* jobs)
+PlotObserver::PlotObserver(const session::Session& session, std::string output_dir,
+                           const grading::GradingObserver& grading, GnuplotJobs* jobs)
     : output_dir_(std::move(output_dir)),
       grading_(grading),
       jobs_(jobs),
@@ -27,9 +27,9 @@ PlotObserver::PlotObserver(const Session& session, std::string output_dir, const
       stream_row_(streams_.num_series()),
       estimate_row_(estimates_.num_series()) {}
 
-void PlotObserver::OnTick(const Session& session) {
+void PlotObserver::OnTick(const session::Session& session) {
   const estimator::EogModel& model = session.estimator_model();
-  const SimEstimatorMap& map = session.estimator_map();
+  const session::SimEstimatorMap& map = session.estimator_map();
   const double t = session.truth().time;
   // RunPlotStreamColumns: measured F/T forces, then true joint torques, estimator order
   size_t k = 0;
@@ -47,8 +47,8 @@ void PlotObserver::OnTick(const Session& session) {
   estimates_.Add(estimate_count_++, t, estimate_row_.data());
 }
 
-void PlotObserver::Finish(const Session& session, RunSummary& summary) {
-  const EstimateGrader& grader = grading_.grader();
+void PlotObserver::Finish(const session::Session& session, observer::RunSummary& summary) {
+  const grading::EstimateGrader& grader = grading_.grader();
   PlotSelection selection;
   const std::vector<double> range = grader.joint_torque_range();
   std::vector<int> order(range.size());
@@ -63,4 +63,4 @@ void PlotObserver::Finish(const Session& session, RunSummary& summary) {
       "plots           " + output_dir_ + "/plots/ (gnuplot script plots.gp)\n");
 }
 
-}  // namespace forcesim::scenarios
+}  // namespace forcesim::scenarios::plots

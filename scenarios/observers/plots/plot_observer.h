@@ -11,19 +11,19 @@
 #include "scenarios/observers/plots/plot_decimation.h"
 #include "scenarios/observers/run_observer.h"
 
-namespace forcesim::scenarios {
+namespace forcesim::scenarios::plots {
 
-class PlotObserver : public RunObserver {
+class PlotObserver : public observer::RunObserver {
  public:
   // After the grading observer (it reads that tick's truth in the estimate's frame).
-  PlotObserver(const Session& session, std::string output_dir, const GradingObserver& grading,
+  PlotObserver(const session::Session& session, std::string output_dir, const grading::GradingObserver& grading,
                GnuplotJobs* jobs = nullptr);
-  void OnTick(const Session& session) override;
-  void Finish(const Session& session, RunSummary& summary) override;
+  void OnTick(const session::Session& session) override;
+  void Finish(const session::Session& session, observer::RunSummary& summary) override;
 
  private:
   std::string output_dir_;
-  const GradingObserver& grading_;
+  const grading::GradingObserver& grading_;
   GnuplotJobs* jobs_ = nullptr;  // null: the plots are drawn in Finish()
   MinMaxDecimator streams_;      // every tick: RunPlotStreamColumns
   MinMaxDecimator estimates_;    // ticks the estimator published: RunPlotEstimateColumns
@@ -31,4 +31,4 @@ class PlotObserver : public RunObserver {
   std::vector<double> stream_row_, estimate_row_;
 };
 
-}  // namespace forcesim::scenarios
+}  // namespace forcesim::scenarios::plots

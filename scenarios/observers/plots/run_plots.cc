@@ -8,7 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
-namespace forcesim::scenarios {
+namespace forcesim::scenarios::plots {
 namespace {
 
 namespace fs = std::filesystem;
@@ -51,9 +51,9 @@ std::vector<std::string> RunPlotEstimateColumns(const estimator::EogModel& model
 }
 
 void RunPlotEstimateRow(const estimator::EogData& e, const std::vector<bool>* truth_valid,
-                        const std::vector<Wrench>* truth, std::vector<double>& row) {
+                        const std::vector<spatial::Wrench>* truth, std::vector<double>& row) {
   size_t k = 0;
-  for (const Wrench& w : e.predicted_ft)
+  for (const spatial::Wrench& w : e.predicted_ft)
     for (int a = 0; a < 3; ++a) row[k++] = w.force(a);
   for (Eigen::Index j = 0; j < e.joint_torques.size(); ++j) row[k++] = e.joint_torques(j);
   for (size_t g = 0; g < e.subgraphs.size(); ++g) {
@@ -451,4 +451,4 @@ PlotScript WriteStiffnessPlots(const std::string& run_dir, const std::vector<Sti
            (fs::path(run_dir) / "plots" / "stiffness_measured.png").string()}};
 }
 
-}  // namespace forcesim::scenarios
+}  // namespace forcesim::scenarios::plots

@@ -16,7 +16,7 @@
 #include "scenarios/observers/plots/gnuplot_jobs.h"
 #include "scenarios/observers/plots/plot_decimation.h"
 
-namespace forcesim::scenarios {
+namespace forcesim::scenarios::plots {
 
 struct PlotSelection {
   std::vector<int> joints;     // estimator joints to plot (a few)
@@ -34,7 +34,7 @@ std::vector<std::string> RunPlotEstimateColumns(const estimator::EogModel& model
 // One row of RunPlotEstimateColumns from an estimate (row sized to the columns). truth_valid and
 // truth (per sub-graph, the true external wrench in the estimate's frame) are null offline: NaN.
 void RunPlotEstimateRow(const estimator::EogData& estimate, const std::vector<bool>* truth_valid,
-                        const std::vector<Wrench>* truth, std::vector<double>& row);
+                        const std::vector<spatial::Wrench>* truth, std::vector<double>& row);
 
 // Writes <run_dir>/plots.gp for plots/ft_prediction.png, joint_torques.png and external_wrench.png
 // and, from the decimators, the files it reads, each with only the series of one figure:
@@ -101,4 +101,4 @@ struct StiffnessPlotPhase {
 // (Fig. 5.8).
 PlotScript WriteStiffnessPlots(const std::string& run_dir, const std::vector<StiffnessPlotPhase>& phases);
 
-}  // namespace forcesim::scenarios
+}  // namespace forcesim::scenarios::plots

@@ -2,11 +2,11 @@
 
 #include "scenarios/observers/recording/sensor_log_description.h"
 
-namespace forcesim::scenarios {
+namespace forcesim::scenarios::recording {
 namespace {
 
 // sensors.yaml: the sensors behind sensors.csv and the run's estimator settings, for offline mode.
-SensorLogDescription DescribeSensorLog(const Session& session, int every_ticks) {
+SensorLogDescription DescribeSensorLog(const session::Session& session, int every_ticks) {
   const sim::SensorNoiseSettings& noise = session.scenario().noise;
   SensorLogDescription d;
   d.sample_time = every_ticks * session.timestep();
@@ -15,7 +15,7 @@ SensorLogDescription DescribeSensorLog(const Session& session, int every_ticks) 
   d.imu_angular_acceleration = noise.imu.provides_angular_acceleration;
   d.gyro_sigma = noise.imu.GyroOutputSigma(session.timestep());
   if (!session.has_estimator()) return d;
-  const EstimatorScenarioSettings& es = session.scenario().estimator;
+  const config::EstimatorScenarioSettings& es = session.scenario().estimator;
   const estimator::EstimatorSettings& settings = session.estimator().settings();
   SensorLogDescription::Estimator e;
   e.fixed_base_kinematics = es.fixed_base_kinematics;
@@ -27,7 +27,7 @@ SensorLogDescription DescribeSensorLog(const Session& session, int every_ticks) 
   e.acceleration_threshold = settings.joint_acceleration.threshold;
   e.imu_threshold = settings.imu_angular_acceleration.threshold;
   e.period = session.estimator_period_ticks() * session.timestep();
-  using JP = EstimatorScenarioSettings::JointPositions;
+  using JP = config::EstimatorScenarioSettings::JointPositions;
   e.joint_positions = es.joint_positions == JP::kJointEncoders   ? "joint_encoders"
                       : es.joint_positions == JP::kMotorEncoders ? "motor_encoders"
                                                                  : "mean";
@@ -40,8 +40,8 @@ SensorLogDescription DescribeSensorLog(const Session& session, int every_ticks) 
 
 }  // namespace
 
-CsvObserver::CsvObserver(const Session& session, const std::string& output_dir, int every_ticks,
-                         const GradingObserver* grading)
+CsvObserver::CsvObserver(const session::Session& session, const std::string& output_dir, int every_ticks,
+                         const grading::GradingObserver* grading)
     : output_dir_(output_dir), every_ticks_(every_ticks), grading_(grading) {
   const std::vector<std::string> no_motors;
   streams_ = std::make_unique<RunRecorder>(
@@ -55,7 +55,7 @@ CsvObserver::CsvObserver(const Session& session, const std::string& output_dir, 
   }
 }
 
-void CsvObserver::OnTick(const Session& session) {
+void CsvObserver::OnTick(const session::Session& session) {
   if ((session.tick() - 1) % every_ticks_ != 0) return;
   streams_->Record(session.sensors(), session.truth());
   if (!estimates_ || !session.estimated_this_tick()) return;
@@ -65,7 +65,7 @@ void CsvObserver::OnTick(const Session& session) {
     grading_csv_->Record(t, grading_->grader().last_truth_valid(), grading_->grader().last_truth_in_estimate_frame());
 }
 
-void CsvObserver::Finish(const Session&, RunSummary& summary) {
+void CsvObserver::Finish(const session::Session&, observer::RunSummary& summary) {
   streams_->Close();  // a file that could not be written is the run's error
   streams_.reset();
   for (const char* f : {"sensors.csv", "sensors.yaml", "skin.csv", "truth.csv", "truth_contacts.csv",
@@ -85,4 +85,4 @@ void CsvObserver::Finish(const Session&, RunSummary& summary) {
   }
 }
 
-}  // namespace forcesim::scenarios
+}  // namespace forcesim::scenarios::recording

@@ -8,24 +8,25 @@
 #include "scenarios/observers/recording/run_recorder.h"
 #include "scenarios/observers/run_observer.h"
 
-namespace forcesim::scenarios {
+namespace forcesim::scenarios::recording {
 
-class CsvObserver : public RunObserver {
+class CsvObserver : public observer::RunObserver {
  public:
   // grading: the run's grading observer (for grading.csv), or nullptr without the estimator;
   // it must see each tick before this observer.
-  CsvObserver(const Session& session, const std::string& output_dir, int every_ticks, const GradingObserver* grading);
-  void OnTick(const Session& session) override;
-  void Finish(const Session& session, RunSummary& summary) override;
+  CsvObserver(const session::Session& session, const std::string& output_dir, int every_ticks,
+              const grading::GradingObserver* grading);
+  void OnTick(const session::Session& session) override;
+  void Finish(const session::Session& session, observer::RunSummary& summary) override;
 
  private:
   std::string output_dir_;
   int every_ticks_;
   bool has_motors_ = false;
-  const GradingObserver* grading_;
+  const grading::GradingObserver* grading_;
   std::unique_ptr<RunRecorder> streams_;
   std::unique_ptr<EstimateRecorder> estimates_;
   std::unique_ptr<GradingRecorder> grading_csv_;
 };
 
-}  // namespace forcesim::scenarios
+}  // namespace forcesim::scenarios::recording

@@ -6,7 +6,7 @@
 #include <memory>
 #include <stdexcept>
 
-namespace forcesim::scenarios {
+namespace forcesim::scenarios::recording {
 namespace {
 
 struct RowCollector {
@@ -56,4 +56,4 @@ std::string ColumnQuantity(const std::string& header) {
   return header.substr(0, end);
 }
 
-}  // namespace forcesim::scenarios
+}  // namespace forcesim::scenarios::recording

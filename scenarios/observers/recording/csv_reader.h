@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-namespace forcesim::scenarios {
+namespace forcesim::scenarios::recording {
 
 // Calls on_row(fields, line_number) for every row, the header included (line 1). Throws
 // std::runtime_error naming the file when it cannot be read or is not valid CSV, and passes on
@@ -16,4 +16,4 @@ void ReadCsvRows(const std::string& path,
 // The quantity part of a column header: "ft.l_arm_ft.force.x [N] {...}" -> "ft.l_arm_ft.force.x".
 std::string ColumnQuantity(const std::string& header);
 
-}  // namespace forcesim::scenarios
+}  // namespace forcesim::scenarios::recording

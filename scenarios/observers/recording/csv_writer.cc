@@ -5,7 +5,7 @@
 #include <iostream>
 #include <stdexcept>
 
-namespace forcesim::scenarios {
+namespace forcesim::scenarios::recording {
 namespace {
 
 // Fields per block handed to the writer thread: about 100 rows of the widest streams.
@@ -150,4 +150,4 @@ void CsvWriter::Close() {
   if (failed || close_failed) throw std::runtime_error(path_ + ": file: writing failed (is the disk full?)");
 }
 
-}  // namespace forcesim::scenarios
+}  // namespace forcesim::scenarios::recording

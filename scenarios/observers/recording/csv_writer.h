@@ -16,7 +16,7 @@
 #include <thread>
 #include <vector>
 
-namespace forcesim::scenarios {
+namespace forcesim::scenarios::recording {
 
 // Significant digits of the files written only for the plots (a 1400-pixel-wide plot resolves
 // about 3; 7 keeps the time to 10 us over 99 s).
@@ -88,4 +88,4 @@ class CsvWriter {
   std::thread thread_;
 };
 
-}  // namespace forcesim::scenarios
+}  // namespace forcesim::scenarios::recording

@@ -4,9 +4,9 @@
 #include <cmath>
 #include <iomanip>
 
-namespace forcesim::scenarios {
+namespace forcesim::scenarios::recording {
 
-void ProgressObserver::OnTick(const Session& session) {
+void ProgressObserver::OnTick(const session::Session& session) {
   if (session.scenario().duration < 2.0 || session.tick() < next_fraction_ * session.num_ticks()) return;
   const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   const double t = session.simulator().time();
@@ -16,4 +16,4 @@ void ProgressObserver::OnTick(const Session& session) {
   next_fraction_ += 0.1;
 }
 
-}  // namespace forcesim::scenarios
+}  // namespace forcesim::scenarios::recording

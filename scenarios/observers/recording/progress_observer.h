@@ -7,13 +7,13 @@
 
 #include "scenarios/observers/run_observer.h"
 
-namespace forcesim::scenarios {
+namespace forcesim::scenarios::recording {
 
-class ProgressObserver : public RunObserver {
+class ProgressObserver : public observer::RunObserver {
  public:
   explicit ProgressObserver(std::ostream& out) : out_(out), start_(std::chrono::steady_clock::now()) {}
-  void OnTick(const Session& session) override;
-  void Finish(const Session&, RunSummary&) override {}
+  void OnTick(const session::Session& session) override;
+  void Finish(const session::Session&, observer::RunSummary&) override {}
 
  private:
   std::ostream& out_;
@@ -21,4 +21,4 @@ class ProgressObserver : public RunObserver {
   double next_fraction_ = 0.1;
 };
 
-}  // namespace forcesim::scenarios
+}  // namespace forcesim::scenarios::recording

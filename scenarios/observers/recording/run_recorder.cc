@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-namespace forcesim::scenarios {
+namespace forcesim::scenarios::recording {
 namespace {
 
 void AddXyz(std::vector<std::string>& columns, const std::string& prefix, const std::string& unit_and_frame) {
@@ -90,7 +90,7 @@ RunRecorder::RunRecorder(const std::string& dir, const sim::RobotLayout& layout,
   joint_wrenches_ = std::make_unique<CsvWriter>(dir + "/truth_joint_wrenches.csv", w);
 }
 
-void RunRecorder::Record(const sim::SensorFrame& s, const sim::TruthFrame& t) {
+void RunRecorder::Record(const sensors::SensorFrame& s, const sim::TruthFrame& t) {
   sensors_->Add(s.time);
   for (const auto& w : s.ft) sensors_->Add(w.force).Add(w.torque);
   sensors_->Add(s.imu.angular_velocity).Add(s.imu.linear_acceleration).Add(s.imu.angular_acceleration);
@@ -202,7 +202,7 @@ GradingRecorder::GradingRecorder(const std::string& dir, const estimator::EogMod
   csv_ = std::make_unique<CsvWriter>(dir + "/grading.csv", GradingColumns(model));
 }
 
-void GradingRecorder::Record(double time, const std::vector<bool>& valid, const std::vector<Wrench>& truth) {
+void GradingRecorder::Record(double time, const std::vector<bool>& valid, const std::vector<spatial::Wrench>& truth) {
   csv_->Add(time);
   for (size_t g = 0; g < valid.size(); ++g) {
     csv_->Add(valid[g] ? 1.0 : 0.0);
@@ -235,10 +235,10 @@ void EstimateRecorder::Record(double time, const estimator::EogMeasurements& in,
   csv_->EndRow();
   joint_wrenches_->Add(time);
   for (int j = 0; j < model_.num_joints(); ++j) {
-    const Wrench& w = e.edge_wrench_parent_on_child[model_.joint_edges()[j]];
+    const spatial::Wrench& w = e.edge_wrench_parent_on_child[model_.joint_edges()[j]];
     joint_wrenches_->Add(w.force).Add(w.torque);
   }
   joint_wrenches_->EndRow();
 }
 
-}  // namespace forcesim::scenarios
+}  // namespace forcesim::scenarios::recording

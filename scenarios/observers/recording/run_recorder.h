@@ -11,7 +11,7 @@
 #include "sim/sensor_frame.h"
 #include "sim/truth_frame.h"
 
-namespace forcesim::scenarios {
+namespace forcesim::scenarios::recording {
 
 // Column names of sensors.csv in order (the offline estimator reads the same layout); with the
 // motors in the loop, their hall encoders and currents follow the joints.
@@ -51,7 +51,7 @@ std::vector<std::string> GradingColumns(const estimator::EogModel& model);
 class GradingRecorder {
  public:
   GradingRecorder(const std::string& output_dir, const estimator::EogModel& model);
-  void Record(double time, const std::vector<bool>& valid, const std::vector<Wrench>& truth_in_estimate_frame);
+  void Record(double time, const std::vector<bool>& valid, const std::vector<spatial::Wrench>& truth_in_estimate_frame);
   void Close() { csv_->Close(); }  // as EstimateRecorder::Close
 
  private:
@@ -63,7 +63,7 @@ class RunRecorder {
   // motors: the plant's motor names (empty with ideal joint torques: no motor columns).
   RunRecorder(const std::string& output_dir, const sim::RobotLayout& layout,
               const std::vector<std::string>& motors = {});
-  void Record(const sim::SensorFrame& sensors, const sim::TruthFrame& truth);
+  void Record(const sensors::SensorFrame& sensors, const sim::TruthFrame& truth);
   void Close();  // as EstimateRecorder::Close
 
  private:
@@ -71,4 +71,4 @@ class RunRecorder {
   std::unique_ptr<CsvWriter> sensors_, skin_, truth_, contacts_, external_, joint_wrenches_, motors_;
 };
 
-}  // namespace forcesim::scenarios
+}  // namespace forcesim::scenarios::recording

@@ -7,7 +7,7 @@
 
 #include "models/robot_config/yaml_fields.h"
 
-namespace forcesim::scenarios {
+namespace forcesim::scenarios::recording {
 
 void WriteSensorLogDescription(const std::string& path, const SensorLogDescription& d) {
   std::ofstream out(path);
@@ -42,20 +42,20 @@ void WriteSensorLogDescription(const std::string& path, const SensorLogDescripti
 }
 
 SensorLogDescription LoadSensorLogDescription(const std::string& path) {
-  const YAML::Node root = LoadYamlFile(path, "a sensors.yaml as a run writes it (a map)");
+  const YAML::Node root = robot::LoadYamlFile(path, "a sensors.yaml as a run writes it (a map)");
   SensorLogDescription d;
   d.source = path;
-  Fields f(root, path, "");
+  robot::Fields f(root, path, "");
   d.sample_time = f.Positive("sample_time");
   {
-    Fields e(f.Node("encoders"), path, "encoders");
+    robot::Fields e(f.Node("encoders"), path, "encoders");
     d.encoder_ticks_per_revolution = e.Integer("ticks_per_revolution", 0);
     if (d.encoder_ticks_per_revolution < 0) e.Fail("ticks_per_revolution", "expected an integer >= 0");
     d.encoder_sigma = e.NonNegative("sigma", 0);
     e.RejectUnknown();
   }
   {
-    Fields i(f.Node("imu"), path, "imu");
+    robot::Fields i(f.Node("imu"), path, "imu");
     const std::string a = i.String("angular_acceleration");
     if (a != "measured" && a != "from_gyro")
       i.Fail("angular_acceleration", "expected measured or from_gyro, got '" + a + "'");
@@ -64,7 +64,7 @@ SensorLogDescription LoadSensorLogDescription(const std::string& path) {
     i.RejectUnknown();
   }
   if (f.Has("estimator")) {
-    Fields e(f.Node("estimator"), path, "estimator");
+    robot::Fields e(f.Node("estimator"), path, "estimator");
     SensorLogDescription::Estimator est;
     const std::string kinematics = e.String("kinematics", "imu");
     if (kinematics != "imu" && kinematics != "fixed_base") e.Fail("kinematics", "expected imu or fixed_base");
@@ -95,4 +95,4 @@ SensorLogDescription LoadSensorLogDescription(const std::string& path) {
   return d;
 }
 
-}  // namespace forcesim::scenarios
+}  // namespace forcesim::scenarios::recording

@@ -11,7 +11,7 @@
 
 #include "estimator/whole_body_estimator.h"
 
-namespace forcesim::scenarios {
+namespace forcesim::scenarios::recording {
 
 struct SensorLogDescription {
   std::string source;         // the file it was read from
@@ -42,4 +42,4 @@ void WriteSensorLogDescription(const std::string& path, const SensorLogDescripti
 // Throws InputError naming the file and the field.
 SensorLogDescription LoadSensorLogDescription(const std::string& path);
 
-}  // namespace forcesim::scenarios
+}  // namespace forcesim::scenarios::recording

@@ -12,11 +12,11 @@ extern "C" {
 
 #include "scenarios/observers/video/video_overlays.h"
 
-namespace forcesim::scenarios {
+namespace forcesim::scenarios::video {
 namespace {
 
-sim::CameraSettings Camera(const VideoSettings& v, const Eigen::Vector3d& base_position) {
-  sim::CameraSettings camera;
+render::CameraSettings Camera(const config::VideoSettings& v, const Eigen::Vector3d& base_position) {
+  render::CameraSettings camera;
   camera.azimuth = v.camera_azimuth;
   camera.elevation = v.camera_elevation;
   camera.distance = v.camera_distance;
@@ -26,7 +26,7 @@ sim::CameraSettings Camera(const VideoSettings& v, const Eigen::Vector3d& base_p
 
 }  // namespace
 
-VideoObserver::VideoObserver(const Session& session, const std::string& output_dir)
+VideoObserver::VideoObserver(const session::Session& session, const std::string& output_dir)
     : settings_(session.scenario().output.video),
       path_(output_dir + "/video.mp4"),
       view_direction_(CameraForward(settings_.camera_azimuth, settings_.camera_elevation)) {
@@ -49,10 +49,10 @@ VideoObserver::VideoObserver(const Session& session, const std::string& output_d
 
 VideoObserver::~VideoObserver() { StopRenderThread(); }
 
-std::unique_ptr<sim::SceneSnapshot> VideoObserver::MakeSnapshot(const Session& session) const {
-  auto snapshot = std::make_unique<sim::SceneSnapshot>(session.simulator());
+std::unique_ptr<render::SceneSnapshot> VideoObserver::MakeSnapshot(const session::Session& session) const {
+  auto snapshot = std::make_unique<render::SceneSnapshot>(session.simulator());
   if (inset_subgraph_ >= 0) {
-    sim::InsetPlot& inset = snapshot->inset;
+    render::InsetPlot& inset = snapshot->inset;
     inset.enabled = true;
     inset.title = "|f| at " + settings_.inset_link + " [N]";
     inset.line_names[0] = "estimated";
@@ -76,13 +76,13 @@ void VideoObserver::StopRenderThread() {
 
 void VideoObserver::RenderThread(const sim::Simulator* simulator) {
   // The OpenGL context and the encoder are made, used and freed on this thread.
-  std::unique_ptr<sim::OffscreenRenderer> renderer;
-  std::unique_ptr<sim::VideoWriter> writer;
+  std::unique_ptr<render::OffscreenRenderer> renderer;
+  std::unique_ptr<render::VideoWriter> writer;
   try {
-    renderer = std::make_unique<sim::OffscreenRenderer>(*simulator, settings_.width, settings_.height);
+    renderer = std::make_unique<render::OffscreenRenderer>(*simulator, settings_.width, settings_.height);
     renderer->SetTransparentBodies(settings_.transparent_robot);
     renderer->SetShadows(settings_.shadows);
-    writer = std::make_unique<sim::VideoWriter>(path_, settings_.width, settings_.height, settings_.fps);
+    writer = std::make_unique<render::VideoWriter>(path_, settings_.width, settings_.height, settings_.fps);
   } catch (...) {
     std::lock_guard<std::mutex> lock(mutex_);
     failure_ = std::current_exception();
@@ -96,7 +96,7 @@ void VideoObserver::RenderThread(const sim::Simulator* simulator) {
   }
   changed_.notify_all();
   while (true) {
-    sim::SceneSnapshot* snapshot = nullptr;
+    render::SceneSnapshot* snapshot = nullptr;
     {
       std::unique_lock<std::mutex> lock(mutex_);
       changed_.wait(lock, [&] { return !queued_.empty() || stopping_; });
@@ -137,7 +137,7 @@ void VideoObserver::RenderThread(const sim::Simulator* simulator) {
   renderer.reset();  // its OpenGL context is current on this thread
 }
 
-void VideoObserver::OnTick(const Session& session) {
+void VideoObserver::OnTick(const session::Session& session) {
   const sim::TruthFrame& truth = session.truth();
   if (truth.time + 1e-9 < next_frame_time_) return;
   next_frame_time_ += 1.0 / settings_.fps;
@@ -145,7 +145,7 @@ void VideoObserver::OnTick(const Session& session) {
   BuildForceOverlays(truth, session.layout(), estimates ? &session.estimator().data() : nullptr,
                      estimates ? &session.estimator_map() : nullptr, settings_.newtons_per_meter, view_direction_,
                      arrows_, points_);
-  const sim::CameraSettings camera = Camera(settings_, truth.base_position_world);
+  const render::CameraSettings camera = Camera(settings_, truth.base_position_world);
   if (inset_subgraph_ >= 0) {
     // the sub-graph's external force: the truth summed over its touched links; the estimate where
     // the skin reported a contact (its contacts' resultant, turned with the truth's poses: display)
@@ -157,9 +157,10 @@ void VideoObserver::OnTick(const Session& session) {
         touched = true;
       }
     Eigen::Vector3d f_hat;
-    const bool estimated = EstimatedExternalForceInWorld(session.estimator().data().subgraphs[inset_subgraph_],
-                                                         session.estimator_map(), truth.link_rotation_world, f_hat);
-    if (inset_points_ == sim::InsetPlot::kMaxPoints) {  // drop the oldest
+    const bool estimated =
+        session::EstimatedExternalForceInWorld(session.estimator().data().subgraphs[inset_subgraph_],
+                                               session.estimator_map(), truth.link_rotation_world, f_hat);
+    if (inset_points_ == render::InsetPlot::kMaxPoints) {  // drop the oldest
       std::copy(inset_time_ + 1, inset_time_ + inset_points_, inset_time_);
       std::copy(inset_estimate_ + 1, inset_estimate_ + inset_points_, inset_estimate_);
       std::copy(inset_truth_ + 1, inset_truth_ + inset_points_, inset_truth_);
@@ -186,7 +187,7 @@ void VideoObserver::OnTick(const Session& session) {
   }
   changed_.wait(lock, [&] { return !free_.empty() || failure_; });
   if (failure_) std::rethrow_exception(failure_);
-  sim::SceneSnapshot& snapshot = *free_.back();
+  render::SceneSnapshot& snapshot = *free_.back();
   free_.pop_back();
   lock.unlock();                 // the snapshot is this thread's until it is queued
   renderer_->SetCamera(camera);  // the camera and options are read by UpdateScene only
@@ -197,7 +198,7 @@ void VideoObserver::OnTick(const Session& session) {
   snapshot.bottom_left = std::string("green: true force   red: contact") + (estimates ? "   orange: estimated" : "") +
                          (settings_.scale_bar ? std::string("   grey: ") + scale_label_ : std::string());
   if (inset_subgraph_ >= 0) {
-    sim::InsetPlot& inset = snapshot.inset;
+    render::InsetPlot& inset = snapshot.inset;
     inset.num_points = inset_points_;
     std::copy(inset_time_, inset_time_ + inset_points_, inset.x);
     std::copy(inset_estimate_, inset_estimate_ + inset_points_, inset.y[0]);
@@ -209,7 +210,7 @@ void VideoObserver::OnTick(const Session& session) {
   changed_.notify_all();
 }
 
-void VideoObserver::Finish(const Session&, RunSummary& summary) {
+void VideoObserver::Finish(const session::Session&, observer::RunSummary& summary) {
   StopRenderThread();  // draws what is filled, then closes the file
   if (failure_) std::rethrow_exception(failure_);
   summary.video_frames = frames_written_;
@@ -222,4 +223,4 @@ void VideoObserver::Finish(const Session&, RunSummary& summary) {
   summary.header_lines += line.str();
 }
 
-}  // namespace forcesim::scenarios
+}  // namespace forcesim::scenarios::video

@@ -26,47 +26,47 @@
 #include "sim/render/offscreen_renderer.h"
 #include "sim/render/video_writer.h"
 
-namespace forcesim::scenarios {
+namespace forcesim::scenarios::video {
 
-class VideoObserver : public RunObserver {
+class VideoObserver : public observer::RunObserver {
  public:
   // Snapshots made at most (about 1 MB each: MuJoCo's scene with room for 4000 geoms).
   static constexpr int kMaxQueuedFrames = 64;
 
   // Throws sim::SimError when the renderer or the encoder cannot be made (as they would inline).
-  VideoObserver(const Session& session, const std::string& output_dir);
+  VideoObserver(const session::Session& session, const std::string& output_dir);
   ~VideoObserver() override;
-  void OnTick(const Session& session) override;
-  void Finish(const Session& session, RunSummary& summary) override;
+  void OnTick(const session::Session& session) override;
+  void Finish(const session::Session& session, observer::RunSummary& summary) override;
 
  private:
-  std::unique_ptr<sim::SceneSnapshot> MakeSnapshot(const Session& session) const;
+  std::unique_ptr<render::SceneSnapshot> MakeSnapshot(const session::Session& session) const;
   void RenderThread(const sim::Simulator* simulator);  // reads only the model
   void StopRenderThread();
 
-  VideoSettings settings_;
+  config::VideoSettings settings_;
   std::string path_;
   Eigen::Vector3d view_direction_;
   double next_frame_time_ = 0;
-  std::vector<sim::ArrowOverlay> arrows_;
-  std::vector<sim::PointOverlay> points_;
+  std::vector<render::ArrowOverlay> arrows_;
+  std::vector<render::PointOverlay> points_;
   char scale_label_[16] = {};
   // The inset's sub-graph (-1: no inset) and its history, one entry per frame, oldest first.
   int inset_subgraph_ = -1;
   int inset_points_ = 0;
-  float inset_time_[sim::InsetPlot::kMaxPoints] = {}, inset_estimate_[sim::InsetPlot::kMaxPoints] = {},
-        inset_truth_[sim::InsetPlot::kMaxPoints] = {};
+  float inset_time_[render::InsetPlot::kMaxPoints] = {}, inset_estimate_[render::InsetPlot::kMaxPoints] = {},
+        inset_truth_[render::InsetPlot::kMaxPoints] = {};
 
   // Every snapshot made, up to kMaxQueuedFrames: the simulation thread's (the render thread
   // sees only the pointers in free_ and queued_).
-  std::vector<std::unique_ptr<sim::SceneSnapshot>> snapshots_;
+  std::vector<std::unique_ptr<render::SceneSnapshot>> snapshots_;
 
   // Shared with the render thread, under mutex_.
   std::mutex mutex_;
   std::condition_variable changed_;
-  sim::OffscreenRenderer* renderer_ = nullptr;  // owned by the render thread
-  std::vector<sim::SceneSnapshot*> free_;       // neither queued nor being filled or drawn
-  std::deque<sim::SceneSnapshot*> queued_;      // filled, oldest first
+  render::OffscreenRenderer* renderer_ = nullptr;  // owned by the render thread
+  std::vector<render::SceneSnapshot*> free_;       // neither queued nor being filled or drawn
+  std::deque<render::SceneSnapshot*> queued_;      // filled, oldest first
   bool started_ = false, stopping_ = false;
   std::exception_ptr failure_;  // the render thread's
   int frames_written_ = 0;
@@ -74,4 +74,4 @@ class VideoObserver : public RunObserver {
   std::thread thread_;
 };
 
-}  // namespace forcesim::scenarios
+}  // namespace forcesim::scenarios::video

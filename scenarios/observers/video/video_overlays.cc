@@ -4,7 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
-namespace forcesim::scenarios {
+namespace forcesim::scenarios::video {
 namespace {
 
 // A unit vector across the line of sight: perpendicular to `along` and to the view, or, with
@@ -24,13 +24,13 @@ Eigen::Vector3d CameraForward(double azimuth_deg, double elevation_deg) {
 }
 
 void BuildForceOverlays(const sim::TruthFrame& truth, const sim::RobotLayout& layout,
-                        const estimator::EogData* estimate, const SimEstimatorMap* map, double newtons_per_meter,
-                        const Eigen::Vector3d& view_direction, std::vector<sim::ArrowOverlay>& arrows,
-                        std::vector<sim::PointOverlay>& points) {
+                        const estimator::EogData* estimate, const session::SimEstimatorMap* map,
+                        double newtons_per_meter, const Eigen::Vector3d& view_direction,
+                        std::vector<render::ArrowOverlay>& arrows, std::vector<render::PointOverlay>& points) {
   arrows.clear();
   points.clear();
   auto add_arrow = [&](const Eigen::Vector3d& from, const Eigen::Vector3d& force, const float(&rgba)[4]) {
-    sim::ArrowOverlay a;
+    render::ArrowOverlay a;
     a.from_world = from;
     a.vector_world = force / newtons_per_meter;
     a.width = kArrowWidth;
@@ -60,7 +60,7 @@ void BuildForceOverlays(const sim::TruthFrame& truth, const sim::RobotLayout& la
     }
   }
   for (const sim::ContactTruth& c : truth.contacts) {
-    sim::PointOverlay p;
+    render::PointOverlay p;
     p.position_world = c.position_world;
     const float red[4] = {0.9f, 0.1f, 0.1f, 1.0f};
     std::copy(red, red + 4, p.rgba);
@@ -69,8 +69,8 @@ void BuildForceOverlays(const sim::TruthFrame& truth, const sim::RobotLayout& la
   }
 }
 
-sim::ArrowOverlay ScaleArrow(double newtons_per_meter, double max_length, const Eigen::Vector3d& tail,
-                             const Eigen::Vector3d& view_direction, char (&label)[16]) {
+render::ArrowOverlay ScaleArrow(double newtons_per_meter, double max_length, const Eigen::Vector3d& tail,
+                                const Eigen::Vector3d& view_direction, char (&label)[16]) {
   // the largest 1, 2, 5 x 10^k newtons within max_length
   const double most = max_length * newtons_per_meter;
   double force = std::pow(10.0, std::floor(std::log10(most)));
@@ -80,7 +80,7 @@ sim::ArrowOverlay ScaleArrow(double newtons_per_meter, double max_length, const 
       break;
     }
   std::snprintf(label, sizeof(label), "%g N", force);
-  sim::ArrowOverlay a;
+  render::ArrowOverlay a;
   a.from_world = tail;
   Eigen::Vector3d horizontal(view_direction.x(), view_direction.y(), 0);
   const Eigen::Vector3d across =
@@ -93,4 +93,4 @@ sim::ArrowOverlay ScaleArrow(double newtons_per_meter, double max_length, const 
   return a;
 }
 
-}  // namespace forcesim::scenarios
+}  // namespace forcesim::scenarios::video

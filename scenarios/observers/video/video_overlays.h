@@ -11,7 +11,7 @@
 #include "sim/render/offscreen_renderer.h"
 #include "sim/truth_frame.h"
 
-namespace forcesim::scenarios {
+namespace forcesim::scenarios::video {
 
 // How far beside the true arrow the estimated one is drawn [m]: their tails are this far apart,
 // perpendicular to the force and to the camera's line of sight, so neither hides the other.
@@ -26,14 +26,14 @@ Eigen::Vector3d CameraForward(double azimuth_deg, double elevation_deg);
 // The estimate's link-frame force is drawn with the truth's link pose (display only), its tail
 // kEstimateBeside from the contact point, perpendicular to the force and to `view_direction`.
 void BuildForceOverlays(const sim::TruthFrame& truth, const sim::RobotLayout& layout,
-                        const estimator::EogData* estimate, const SimEstimatorMap* map, double newtons_per_meter,
-                        const Eigen::Vector3d& view_direction, std::vector<sim::ArrowOverlay>& arrows,
-                        std::vector<sim::PointOverlay>& points);
+                        const estimator::EogData* estimate, const session::SimEstimatorMap* map,
+                        double newtons_per_meter, const Eigen::Vector3d& view_direction,
+                        std::vector<render::ArrowOverlay>& arrows, std::vector<render::PointOverlay>& points);
 
 // The scale arrow: the round force (1, 2 or 5 times a power of ten, in N) whose arrow is at most
 // max_length [m] long at newtons_per_meter, labelled (e.g. "10 N" in `label`, which must outlive
 // the arrow), drawn horizontally across the line of sight with its tail at `tail`.
-sim::ArrowOverlay ScaleArrow(double newtons_per_meter, double max_length, const Eigen::Vector3d& tail,
-                             const Eigen::Vector3d& view_direction, char (&label)[16]);
+render::ArrowOverlay ScaleArrow(double newtons_per_meter, double max_length, const Eigen::Vector3d& tail,
+                                const Eigen::Vector3d& view_direction, char (&label)[16]);
 
-}  // namespace forcesim::scenarios
+}  // namespace forcesim::scenarios::video

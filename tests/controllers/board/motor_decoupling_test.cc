@@ -13,11 +13,11 @@
 #include "tests/support/icub.h"
 #include "tests/support/random_state.h"
 
-namespace forcesim::controllers {
+namespace forcesim::board {
 namespace {
 
-sim::ActuationParameters Frictionless() {
-  sim::ActuationParameters a = test_support::Icub().actuation;
+actuation::ActuationParameters Frictionless() {
+  actuation::ActuationParameters a = test_support::Icub().actuation;
   for (auto& m : a.motors) m.inductance = m.static_friction = 0;
   return a;
 }
@@ -27,9 +27,9 @@ sim::ActuationParameters Frictionless() {
 std::pair<double, double> StepWithDecoupledDuty(const DecouplingOptions& options, std::mt19937_64& rng) {
   sim::Simulator sim(std::string(FORCESIM_MODELS_DIR) + "/icub_mjcf/icub.xml");
   sim.mutable_model()->opt.gravity[2] = 0;
-  const sim::ActuationParameters plant = Frictionless();
+  const actuation::ActuationParameters plant = Frictionless();
   sim.UseMotors(plant);
-  const RobotDescription urdf = LoadRobotDescription(test_support::IcubUrdf());
+  const estimator::RobotDescription urdf = estimator::LoadRobotDescription(test_support::IcubUrdf());
   const sim::RobotLayout& layout = sim.layout();
   MotorDecoupling decoupling(plant, layout.joint_names, options, &urdf);
   test_support::SetRandomState(sim, rng, 0.5);
@@ -76,9 +76,9 @@ TEST(MotorDecoupling, TheJointsAccelerateAsCommandedThroughEveryCoupling) {
 // the static friction torque, R tau_s / k_t h, in the direction of the speed when moving, in
 // proportion to the command at rest).
 TEST(MotorDecoupling, TheCommandFilterAndTheCoulombCompensationFollowTheirClosedForms) {
-  const sim::ActuationParameters nominal = test_support::Icub().actuation;
+  const actuation::ActuationParameters nominal = test_support::Icub().actuation;
   const std::vector<std::string> joints = {"l_elbow"};
-  sim::ActuationParameters elbow_only = nominal;
+  actuation::ActuationParameters elbow_only = nominal;
   elbow_only.transmissions.clear();
   for (const auto& t : nominal.transmissions)
     if (t.joints == joints) elbow_only.transmissions.push_back(t);
@@ -99,8 +99,8 @@ TEST(MotorDecoupling, TheCommandFilterAndTheCoulombCompensationFollowTheirClosed
   }
   EXPECT_NEAR(duty(0) / unfiltered(0), 1 - std::exp(-2 * M_PI * 3 * 0.2), 0.01);  // ~ the continuous filter
 
-  const sim::Transmission& t = plain.transmission();
-  const sim::BrushlessMotorParameters& m = nominal.motors[t.motor_parameters_index()[0]];
+  const actuation::Transmission& t = plain.transmission();
+  const actuation::BrushlessMotorParameters& m = nominal.motors[t.motor_parameters_index()[0]];
   const double friction_duty = m.duty_per_volt * m.resistance / m.torque_constant * m.static_friction;
   DecouplingOptions coulomb_options;
   coulomb_options.coulomb_compensation = 1;
@@ -134,4 +134,4 @@ TEST(MotorDecoupling, TheCommandFilterAndTheCoulombCompensationFollowTheirClosed
 }
 
 }  // namespace
-}  // namespace forcesim::controllers
+}  // namespace forcesim::board

@@ -9,14 +9,14 @@
 #include "estimator/whole_body_estimator.h"
 
 int main() {
-  using namespace forcesim;
+  using namespace forcesim::estimator;
   const RobotDescription robot = LoadRobotDescription(ICUB_URDF);
-  estimator::EogOptions options;
+  EogOptions options;
   options.fixed_base = true;
   options.base_link = "root_link";
   options.gravity_in_base = Eigen::Vector3d(0, 0, -9.81);
-  const estimator::EogModel model(robot, options);
-  estimator::WholeBodyEstimator estimator(model, estimator::EstimatorSettings{});
+  const EogModel model(robot, options);
+  WholeBodyEstimator estimator(model, EstimatorSettings{});
   estimator.input().q.setZero();
   estimator.input().dq.setZero();
   estimator.input().ddq.setZero();

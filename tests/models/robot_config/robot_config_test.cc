@@ -21,7 +21,7 @@ TEST(RobotConfig, IcubGroupsPartitionItsJointsAsItsControlBoardsDo) {
   const robot::RobotConfig& icub = test_support::Icub();
   EXPECT_EQ(icub.name, "icub");
   EXPECT_TRUE(fs::is_regular_file(icub.estimator_urdf));
-  const RobotDescription urdf = LoadRobotDescription(icub.estimator_urdf);
+  const estimator::RobotDescription urdf = estimator::LoadRobotDescription(icub.estimator_urdf);
   std::set<std::string> grouped;
   int count = 0;
   for (const auto& g : icub.joint_groups)
@@ -45,10 +45,11 @@ TEST(RobotConfig, IcubGroupsPartitionItsJointsAsItsControlBoardsDo) {
 TEST(RobotConfig, IcubSensorsAreTheThesisRowsAndEverySubgraphHasItsDefault) {
   const robot::RobotConfig& icub = test_support::Icub();
   ASSERT_EQ(icub.ft_sensors.size(), 4u);
-  for (const auto& label : icub.ft_sensors) EXPECT_NE(FindThesisTable41Row(label.limb), nullptr) << label.limb;
+  for (const auto& label : icub.ft_sensors) EXPECT_NE(grading::FindThesisTable41Row(label.limb), nullptr) << label.limb;
   // The Table 4.1 rows as the thesis orders them: right arm, left arm, right leg, left leg.
   EXPECT_EQ(robot::Table41Limbs(icub), (std::vector<std::string>{"right arm", "left arm", "right leg", "left leg"}));
-  const estimator::EogModel model(LoadRobotDescription(icub.estimator_urdf), robot::EstimatorOptions(icub, false));
+  const estimator::EogModel model(estimator::LoadRobotDescription(icub.estimator_urdf),
+                                  robot::EstimatorOptions(icub, false));
   ASSERT_EQ(model.subgraphs().size(), 5u);
   std::set<std::string> defaults;
   for (const auto& g : model.subgraphs()) defaults.insert(g.default_link);
@@ -71,7 +72,7 @@ void ExpectConfigError(const std::string& from, const std::string& to, const std
   try {
     robot::LoadRobotConfig(path);
     ADD_FAILURE() << "no error for " << field;
-  } catch (const InputError& e) {
+  } catch (const robot::InputError& e) {
     const std::string what = e.what();
     EXPECT_NE(what.find(path), std::string::npos) << what;
     EXPECT_NE(what.find(field), std::string::npos) << "field '" << field << "' not named in: " << what;

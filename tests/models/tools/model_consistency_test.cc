@@ -35,7 +35,7 @@ Eigen::Matrix3d QuatToMatrix(const mjtNum* q) { return Eigen::Quaterniond(q[0], 
 class ModelConsistency : public ::testing::TestWithParam<std::string> {
  protected:
   void SetUp() override {
-    robot_ = LoadRobotDescription(kUrdf);
+    robot_ = estimator::LoadRobotDescription(kUrdf);
     model_ = sim::LoadMujocoModel(kModels + "/icub_mjcf/" + GetParam());
     data_.reset(mj_makeData(model_.get()));
     mj_forward(model_.get(), data_.get());  // at qpos0: all hinges at 0
@@ -50,7 +50,7 @@ class ModelConsistency : public ::testing::TestWithParam<std::string> {
     return X;
   }
 
-  RobotDescription robot_;
+  estimator::RobotDescription robot_;
   sim::MjModelPtr model_;
   sim::MjDataPtr data_;
 };
@@ -58,7 +58,7 @@ class ModelConsistency : public ::testing::TestWithParam<std::string> {
 TEST_P(ModelConsistency, MassPropertiesAgreePerLink) {
   const mjModel* m = model_.get();
   int compared = 0;
-  for (const LinkDescription& link : robot_.links) {
+  for (const estimator::LinkDescription& link : robot_.links) {
     const int b = Body(link.name);
     if (b < 0) {
       // a fused frame: must be massless (the generator refuses otherwise)
@@ -98,7 +98,7 @@ TEST_P(ModelConsistency, LinkFramesAgreeAtZeroPose) {
 TEST_P(ModelConsistency, JointsAxesLimitsAndMotorsAgree) {
   const mjModel* m = model_.get();
   int hinges = 0;
-  for (const JointDescription& joint : robot_.joints) {
+  for (const estimator::JointDescription& joint : robot_.joints) {
     if (!joint.movable()) continue;
     ++hinges;
     const int j = mj_name2id(m, mjOBJ_JOINT, joint.name.c_str());
@@ -128,13 +128,13 @@ TEST_P(ModelConsistency, JointsAxesLimitsAndMotorsAgree) {
 // diagonal of G^T I_m G, eq. 5.18) from the tendons' own coefficients.
 TEST_P(ModelConsistency, MotorTendonsAndArmatureFollowTheTransmissions) {
   const mjModel* m = model_.get();
-  const sim::ActuationParameters& actuation = test_support::Icub().actuation;
+  const actuation::ActuationParameters& actuation = test_support::Icub().actuation;
   Eigen::VectorXd armature = Eigen::VectorXd::Zero(m->njnt);
   int tendons = 0;
-  for (const sim::TransmissionParameters& t : actuation.transmissions) {
+  for (const actuation::TransmissionParameters& t : actuation.transmissions) {
     const Eigen::MatrixXd J2M = t.motor_to_joint.inverse();
     for (size_t r = 0; r < t.motors.size(); ++r) {
-      const sim::BrushlessMotorParameters& motor = actuation.motors[actuation.FindMotor(t.motors[r])];
+      const actuation::BrushlessMotorParameters& motor = actuation.motors[actuation.FindMotor(t.motors[r])];
       const int tendon = mj_name2id(m, mjOBJ_TENDON, motor.name.c_str());
       ASSERT_GE(tendon, 0) << motor.name;
       ++tendons;
@@ -167,8 +167,8 @@ TEST_P(ModelConsistency, SensorFramesAgree) {
   const auto X_root_link = robot_.ZeroPosePoses();
   const Eigen::Isometry3d X_world_root = WorldFromRoot();
   ASSERT_EQ(robot_.ft_sensors.size(), 4u);
-  for (const ForceTorqueSensorDescription& ft : robot_.ft_sensors) {
-    const JointDescription& joint = robot_.joints[ft.joint];
+  for (const estimator::ForceTorqueSensorDescription& ft : robot_.ft_sensors) {
+    const estimator::JointDescription& joint = robot_.joints[ft.joint];
     const Eigen::Isometry3d X = X_world_root * X_root_link[joint.child_link] * ft.X_child_sensor;
     const int s = mj_name2id(model_.get(), mjOBJ_SITE, ft.name.c_str());
     ASSERT_GE(s, 0) << ft.name;
@@ -180,7 +180,7 @@ TEST_P(ModelConsistency, SensorFramesAgree) {
   const sim::RobotLayout layout = sim::DiscoverRobotLayout(model_.get(), GetParam());
   EXPECT_EQ(layout.imu.site_name, "imu_frame");
   EXPECT_EQ(layout.ft.size(), 4u);
-  for (const auto& ft : layout.ft) EXPECT_EQ(ft.direction, FtMeasureDirection::kChildToParent) << ft.name;
+  for (const auto& ft : layout.ft) EXPECT_EQ(ft.direction, spatial::FtMeasureDirection::kChildToParent) << ft.name;
 }
 
 INSTANTIATE_TEST_SUITE_P(FixedAndFloating, ModelConsistency, ::testing::Values("icub.xml", "icub_floating.xml"));

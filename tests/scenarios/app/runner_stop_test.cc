@@ -18,7 +18,7 @@
 #include "sim/robot_layout.h"
 #include "tests/support/files.h"
 
-namespace forcesim::scenarios {
+namespace forcesim::scenarios::app {
 namespace {
 
 namespace fs = std::filesystem;
@@ -27,7 +27,7 @@ namespace fs = std::filesystem;
 std::pair<long, double> RowsAndLastTime(const std::string& csv) {
   long rows = 0;
   double last = -1;
-  ReadCsvRows(csv, [&](const std::vector<std::string>& f, long line) {
+  recording::ReadCsvRows(csv, [&](const std::vector<std::string>& f, long line) {
     if (line == 1) return;
     ++rows;
     last = std::stod(f[0]);
@@ -36,7 +36,7 @@ std::pair<long, double> RowsAndLastTime(const std::string& csv) {
 }
 
 TEST(RunnerStop, ADivergenceLeavesTheFilesCompleteAndASummarySayingWhy) {
-  Scenario s = DefaultScenario(
+  config::Scenario s = config::DefaultScenario(
       {{"duration", "0.5"}, {"pushes", "[{link: l_hand, force: [0, 0, 1e12], start: 0.1, duration: 1}]"}});
   s.output.video.enabled = false;
   RunOptions options;
@@ -98,14 +98,14 @@ TEST(RunnerStop, ASignalWhileTheOutputsAreFinishedIsAStop) {
   RaiseAtTheEnd progress_buffer;
   progress_buffer.stop = &stop;
   std::ostream progress(&progress_buffer);
-  Scenario s = DefaultScenario({{"duration", "2.0"}});
+  config::Scenario s = config::DefaultScenario({{"duration", "2.0"}});
   s.output.video.enabled = false;
   RunOptions options;
   options.output_root = test_support::TestTempDir() + "late_signal";
   options.plots = false;
   options.progress = &progress;
   options.stop = &stop;
-  const RunSummary summary = RunScenario(s, options);
+  const observer::RunSummary summary = RunScenario(s, options);
   EXPECT_TRUE(stop.load());
   EXPECT_EQ(summary.ticks, 2000);  // the simulation ran to its end
   EXPECT_NE(summary.stopped.find("after the simulation's last tick"), std::string::npos) << summary.stopped;
@@ -122,7 +122,7 @@ TEST(RunnerStop, ASignalWhileTheOutputsAreFinishedIsAStop) {
 // of the earlier CSV files, video or plots stays beside the new summary; other files stay.
 TEST(RunnerStop, ARunReplacesTheOutputsOfAnEarlierOne) {
   const std::string root = test_support::TestTempDir() + "rerun";
-  Scenario s = DefaultScenario({{"duration", "0.1"}});
+  config::Scenario s = config::DefaultScenario({{"duration", "0.1"}});
   const std::string dir = root + "/" + s.name;
   fs::create_directories(dir + "/plots");
   for (const char* f : {"sensors.csv", "truth_motors.csv", "plots.gp", "plots.log", "video.mp4", "sensors.yaml",
@@ -152,7 +152,8 @@ TEST(RunnerStop, EveryFileARunWritesIsOneARerunRemoves) {
   const std::vector<std::string>& names = RunOutputFileNames();
   for (const std::string& scenario : {std::string(""), std::string(FORCESIM_SOURCE_DIR) + "/scenarios/palm_push.yaml",
                                       std::string(FORCESIM_SOURCE_DIR) + "/scenarios/table_contact.yaml"}) {
-    Scenario s = scenario.empty() ? DefaultScenario({{"duration", "0.2"}}) : LoadScenarioFile(scenario);
+    config::Scenario s =
+        scenario.empty() ? config::DefaultScenario({{"duration", "0.2"}}) : config::LoadScenarioFile(scenario);
     s.duration = 0.6;  // as --duration does: past the palm's F/T offset calibration, short of its pushes
     s.output.video.enabled = scenario.empty();  // the video once
     RunOptions options;
@@ -170,4 +171,4 @@ TEST(RunnerStop, EveryFileARunWritesIsOneARerunRemoves) {
 }
 
 }  // namespace
-}  // namespace forcesim::scenarios
+}  // namespace forcesim::scenarios::app

@@ -14,14 +14,14 @@
 #include "scenarios/app/runner.h"
 #include "scenarios/observers/recording/csv_reader.h"
 
-namespace forcesim::scenarios {
+namespace forcesim::scenarios::app {
 namespace {
 
 namespace fs = std::filesystem;
 
 std::map<std::string, std::string> MetricsOf(const std::string& file) {
   std::map<std::string, std::string> m;
-  ReadCsvRows(file, [&](const std::vector<std::string>& f, long line) {
+  recording::ReadCsvRows(file, [&](const std::vector<std::string>& f, long line) {
     if (line > 1) m[f[0]] = f[1];
   });
   return m;
@@ -70,14 +70,14 @@ TEST(Sweep, ExpandsIntoCommandsAndCollectsTheRunsMetrics) {
   RunOptions options;
   options.output_root = sweep.output;
   options.video = options.plots = false;
-  RunScenario(LoadScenarioFile(sweep.scenario, points[1].overrides), options);
+  RunScenario(config::LoadScenarioFile(sweep.scenario, points[1].overrides), options);
 
   const SweepCollection collection = CollectSweep(sweep);
   EXPECT_TRUE(collection.missing.empty());
   EXPECT_TRUE(fs::is_regular_file(collection.plot));
   EXPECT_TRUE(fs::is_regular_file(collection.map));
   std::vector<std::vector<std::string>> rows;
-  ReadCsvRows(collection.csv, [&](const std::vector<std::string>& f, long) { rows.push_back(f); });
+  recording::ReadCsvRows(collection.csv, [&](const std::vector<std::string>& f, long) { rows.push_back(f); });
   ASSERT_EQ(rows.size(), 3u);
   const auto& header = rows[0];
   const auto column = std::find(header.begin(), header.end(), "control.l_elbow.q_rms_deg") - header.begin();
@@ -108,9 +108,10 @@ TEST(Sweep, PerLinkValuesExpandOverTheEstimatorsLinks) {
   const SweepFiles all = WriteSweep("all",
                                     "  - {field: \"controllers[0].gains.kp\", values: [60]}\n"
                                     "  - {field: estimator.com_shift, per_link: [[0.005, 0, 0]]}\n");
-  const RobotDescription robot = LoadRobotDescription(std::string(FORCESIM_MODELS_DIR) + "/icub_urdf/icub.urdf");
+  const estimator::RobotDescription robot =
+      estimator::LoadRobotDescription(std::string(FORCESIM_MODELS_DIR) + "/icub_urdf/icub.urdf");
   size_t with_mass = 0;
-  for (const LinkDescription& l : robot.links) with_mass += l.mass > 0;
+  for (const estimator::LinkDescription& l : robot.links) with_mass += l.mass > 0;
   EXPECT_EQ(ExpandSweep(LoadSweepFile(all.sweep.string(), /*check_points=*/false)).size(), with_mass);
   EXPECT_GT(with_mass, 30u);
   const SweepFiles bad = WriteSweep("badlink",
@@ -119,7 +120,7 @@ TEST(Sweep, PerLinkValuesExpandOverTheEstimatorsLinks) {
   try {
     LoadSweepFile(bad.sweep.string());
     FAIL() << "expected an error";
-  } catch (const InputError& e) {
+  } catch (const robot::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("l_paw"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("links"), std::string::npos) << e.what();
   }
@@ -130,7 +131,7 @@ TEST(Sweep, BadGridValuesAndMissingRunsAreNamed) {
   try {
     LoadSweepFile(bad.sweep.string());
     FAIL() << "a negative kp was accepted";
-  } catch (const InputError& e) {
+  } catch (const robot::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("point bad_001"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("kp of joint"), std::string::npos) << e.what();
   }
@@ -140,7 +141,7 @@ TEST(Sweep, BadGridValuesAndMissingRunsAreNamed) {
   try {
     CollectSweep(unrun_sweep);
     FAIL() << "a sweep with no run was collected";
-  } catch (const InputError& e) {
+  } catch (const robot::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("none of the 3 runs"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find((unrun.dir / "runs" / "unrun_000" / "metrics.csv").string()),
               std::string::npos)
@@ -153,7 +154,7 @@ TEST(Sweep, BadGridValuesAndMissingRunsAreNamed) {
   const SweepCollection c = CollectSweep(unrun_sweep);
   EXPECT_EQ(c.missing, (std::vector<std::string>{"unrun_000", "unrun_002"}));
   std::vector<std::vector<std::string>> rows;
-  ReadCsvRows(c.csv, [&](const std::vector<std::string>& f, long) { rows.push_back(f); });
+  recording::ReadCsvRows(c.csv, [&](const std::vector<std::string>& f, long) { rows.push_back(f); });
   ASSERT_EQ(rows.size(), 4u);  // the header and one row per point
   const auto column = std::find(rows[0].begin(), rows[0].end(), "control.l_elbow.q_rms_deg") - rows[0].begin();
   ASSERT_LT(static_cast<size_t>(column), rows[0].size());
@@ -165,4 +166,4 @@ TEST(Sweep, BadGridValuesAndMissingRunsAreNamed) {
 }
 
 }  // namespace
-}  // namespace forcesim::scenarios
+}  // namespace forcesim::scenarios::app

@@ -14,7 +14,7 @@
 #include "scenarios/config/scenario.h"
 #include "tests/support/files.h"
 
-namespace forcesim::scenarios {
+namespace forcesim::scenarios::config {
 namespace {
 
 namespace fs = std::filesystem;
@@ -67,20 +67,21 @@ Scenario LoadDefaultWith(const std::string& snippet) {
 }
 
 TEST(ScenarioSchema, EveryFieldOfTheTableIsReadByTheLoader) {
-  const YamlSchema& schema = ScenarioSchema();
+  const robot::YamlSchema& schema = ScenarioSchema();
   schema.ClearReads();
   for (const auto& entry : fs::directory_iterator(kScenarios)) {
     if (entry.path().extension() != ".yaml") continue;
     ASSERT_NO_THROW(LoadScenarioFile(entry.path().string())) << entry.path();
   }
   for (const std::string& snippet : kSnippets) ASSERT_NO_THROW(LoadDefaultWith(snippet)) << snippet;
-  for (const YamlField& f : schema.fields()) EXPECT_TRUE(schema.reads().count(f.path)) << f.path << " never read";
+  for (const robot::YamlField& f : schema.fields())
+    EXPECT_TRUE(schema.reads().count(f.path)) << f.path << " never read";
   EXPECT_GE(schema.fields().size(), 120u);
 }
 
 // Compared by value: a stale copy names its command.
 TEST(ScenarioSchema, TheShippedJsonSchemaIsTheTables) {
-  EXPECT_EQ(test_support::ReadFile(kScenarios + "/scenario.schema.json"), JsonSchema(ScenarioSchema()))
+  EXPECT_EQ(test_support::ReadFile(kScenarios + "/scenario.schema.json"), robot::JsonSchema(ScenarioSchema()))
       << "stale: build/scenarios/icub_forcesim_run schema > scenarios/scenario.schema.json";
 }
 
@@ -95,8 +96,8 @@ TEST(ScenarioSchema, TheReadmesReferenceIsTheTables) {
       << "stale: scripts/update_scenario_reference.sh";
 }
 
-YamlField MakeField(const std::string& path, YamlType type, const std::string& default_value) {
-  YamlField f;
+robot::YamlField MakeField(const std::string& path, robot::YamlType type, const std::string& default_value) {
+  robot::YamlField f;
   f.path = path;
   f.type = type;
   f.default_value = default_value;
@@ -105,22 +106,24 @@ YamlField MakeField(const std::string& path, YamlType type, const std::string& d
 
 // The reader against a table that disagrees with it: every disagreement is a logic_error.
 TEST(YamlSchemaChecks, AFieldTheTableLacksAnotherTypeOrAnotherDefaultIsAProgrammingError) {
-  const YamlSchema schema("test", "", {MakeField("a", YamlType::kNumber, "2"), MakeField("b", YamlType::kString, "x")});
+  const robot::YamlSchema schema(
+      "test", "", {MakeField("a", robot::YamlType::kNumber, "2"), MakeField("b", robot::YamlType::kString, "x")});
   const YAML::Node doc = YAML::Load("{a: 1, b: y}");
-  Fields f(doc, "test.yaml", "", &schema);
+  robot::Fields f(doc, "test.yaml", "", &schema);
   EXPECT_EQ(f.Number("a", 2), 1);                        // the table's default: fine
   EXPECT_THROW(f.Number("a", 3), std::logic_error);      // another default
   EXPECT_THROW(f.Boolean("b", true), std::logic_error);  // another type
   EXPECT_THROW(f.String("c", ""), std::logic_error);     // not in the table
   EXPECT_EQ(f.String("b", "x"), "y");
-  EXPECT_THROW(YamlSchema("test", "", {MakeField("a.b", YamlType::kNumber, "1")}), std::logic_error);  // no map a
+  EXPECT_THROW(robot::YamlSchema("test", "", {MakeField("a.b", robot::YamlType::kNumber, "1")}),
+               std::logic_error);  // no map a
 }
 
 TEST(YamlSchemaChecks, AnUnknownFieldsMessageListsTheFieldsOfItsLevel) {
   try {
     LoadDefaultWith("estimator: {velocity_windw: 16}");
     FAIL() << "a typo was accepted";
-  } catch (const InputError& e) {
+  } catch (const robot::InputError& e) {
     const std::string what = e.what();
     EXPECT_NE(what.find("estimator.velocity_windw: unknown field; check its spelling (fields here: enabled, period"),
               std::string::npos)
@@ -130,4 +133,4 @@ TEST(YamlSchemaChecks, AnUnknownFieldsMessageListsTheFieldsOfItsLevel) {
 }
 
 }  // namespace
-}  // namespace forcesim::scenarios
+}  // namespace forcesim::scenarios::config

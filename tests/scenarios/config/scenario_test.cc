@@ -20,7 +20,7 @@
 #include "tests/support/files.h"
 #include "tests/support/video.h"
 
-namespace forcesim::scenarios {
+namespace forcesim::scenarios::config {
 namespace {
 
 namespace fs = std::filesystem;
@@ -48,7 +48,7 @@ void ExpectScenarioError(const std::string& text, const std::string& field, cons
   try {
     LoadScenarioFile(path);
     ADD_FAILURE() << "expected InputError for field " << field;
-  } catch (const InputError& e) {
+  } catch (const robot::InputError& e) {
     const std::string what = e.what();
     EXPECT_EQ(what.rfind(path + ": ", 0), 0u) << what;
     EXPECT_NE(what.find(field), std::string::npos) << "field '" << field << "' not named in: " << what;
@@ -299,7 +299,7 @@ controllers::ControlLawSetup TwoJointSetup(const controllers::ControlLawInfo& in
 
 // Three updates on fixed references with errors everywhere; the last command of both joints.
 Eigen::VectorXd CommandAfterThreeUpdates(controllers::ControlLaw& law, const controllers::ControlLawInfo& info) {
-  sim::SensorFrame sensors;
+  sensors::SensorFrame sensors;
   sensors.joint_positions = Eigen::Vector2d(0.1, -0.2);
   controllers::ControllerInput input;
   input.sensors = &sensors;
@@ -369,7 +369,7 @@ TEST(Scenario, OverridesReplaceFieldsBeforeParsing) {
   auto error_of = [](const std::string& assignment) {
     try {
       LoadScenarioText(kMinimal, "<test>", "", {ParseScenarioOverride(assignment)});
-    } catch (const InputError& e) {
+    } catch (const robot::InputError& e) {
       return std::string(e.what());
     }
     return std::string("no error");
@@ -381,7 +381,7 @@ TEST(Scenario, OverridesReplaceFieldsBeforeParsing) {
   EXPECT_NE(below_a_text.find("name={..., first: ...}"), std::string::npos) << below_a_text;
   EXPECT_NE(error_of("duration=[1, ").find("is not YAML"), std::string::npos);
   EXPECT_NE(error_of("duration=-1").find("duration"), std::string::npos);  // then the loader's own check
-  EXPECT_THROW(ParseScenarioOverride("no_equals_sign"), InputError);
+  EXPECT_THROW(ParseScenarioOverride("no_equals_sign"), robot::InputError);
 }
 
 TEST(Scenario, TrajectoryFollowsSineAndMinJerkWaypoints) {
@@ -394,7 +394,7 @@ TEST(Scenario, TrajectoryFollowsSineAndMinJerkWaypoints) {
   way.kind = JointReference::Kind::kWaypoints;
   way.waypoints = {{1.0, 1.0}, {3.0, -1.0}};
   const Eigen::Vector3d home(0.1, 0.3, 0.0);
-  const JointTrajectory trajectory({sine, way}, {"a", "b", "c"}, home);
+  const session::JointTrajectory trajectory({sine, way}, {"a", "b", "c"}, home);
   Eigen::VectorXd q(3), dq(3);
   trajectory.Evaluate(0.5, q, dq);
   EXPECT_DOUBLE_EQ(q(0), 0.1);  // untouched joint holds home
@@ -420,9 +420,9 @@ TEST(Runner, ShortRunWritesStreamsThatMatchTheSimulator) {
   s.duration = 0.05;
   s.output.video.enabled = false;
   s.pushes[0].start_time = 0.02;
-  RunOptions options;
+  app::RunOptions options;
   options.output_root = (fs::path(test_support::TestTempDir()) / "runs").string();
-  const RunSummary summary = RunScenario(s, options);
+  const observer::RunSummary summary = app::RunScenario(s, options);
   EXPECT_EQ(summary.ticks, 50);
   EXPECT_NE(summary.table.find("real-time factor"), std::string::npos);
 
@@ -431,7 +431,7 @@ TEST(Runner, ShortRunWritesStreamsThatMatchTheSimulator) {
   std::getline(sensors, header);
   sim::Simulator reference(s.scene_file, s.noise);
   reference.UseMotors(s.robot.actuation);
-  const auto expected_columns = SensorColumns(reference.layout(), reference.motors().motor_names());
+  const auto expected_columns = recording::SensorColumns(reference.layout(), reference.motors().motor_names());
   EXPECT_NE(header.find("motor.l_shoulder_m0.position [rad] {motor shaft; hall encoder}"), std::string::npos);
   EXPECT_EQ(SplitCsvLine(header), expected_columns);
   EXPECT_NE(header.find("ft.l_arm_ft.force.x [N] {l_arm_ft sensor frame}"), std::string::npos);
@@ -467,9 +467,9 @@ TEST(Runner, PlotsAreDrawnFromTheRunsFiles) {
   Scenario s = DefaultScenario();
   s.duration = 2.3;  // the push starts at 2 s: one graded contact
   s.output.video.enabled = false;
-  RunOptions options;
+  app::RunOptions options;
   options.output_root = test_support::TestTempDir() + "runs_plots";
-  const RunSummary summary = RunScenario(s, options);
+  const observer::RunSummary summary = app::RunScenario(s, options);
   for (const char* png : {"ft_prediction.png", "joint_torques.png", "external_wrench.png"}) {
     const std::string path = summary.output_dir + "/plots/" + png;
     ASSERT_TRUE(fs::exists(path)) << path << "\n" << summary.table;
@@ -482,12 +482,12 @@ TEST(Runner, PlotsAreDrawnFromTheRunsFiles) {
   // degrees, the torques in N m, each against the run's own streams at the same tick.
   auto read = [](const std::string& path) {
     std::vector<std::vector<std::string>> rows;
-    ReadCsvRows(path, [&](const std::vector<std::string>& fields, long) { rows.push_back(fields); });
+    recording::ReadCsvRows(path, [&](const std::vector<std::string>& fields, long) { rows.push_back(fields); });
     return rows;
   };
   auto column = [](const std::vector<std::string>& header, const std::string& quantity) {
     for (size_t c = 0; c < header.size(); ++c)
-      if (ColumnQuantity(header[c]) == quantity) return c;
+      if (recording::ColumnQuantity(header[c]) == quantity) return c;
     ADD_FAILURE() << "no column " << quantity;
     return size_t{0};
   };
@@ -530,9 +530,9 @@ TEST(Runner, VideoHasOneFramePerPeriodOfSimulatedTime) {
   s.output.video.width = 160;
   s.output.video.height = 120;
   s.output.video.fps = 25;
-  RunOptions options;
+  app::RunOptions options;
   options.output_root = (fs::path(test_support::TestTempDir()) / "runs_video").string();
-  const RunSummary summary = RunScenario(s, options);
+  const observer::RunSummary summary = app::RunScenario(s, options);
   EXPECT_EQ(summary.video_frames, 5);  // t = 0, 0.04, ..., 0.16 s
   EXPECT_GT(fs::file_size(summary.output_dir + "/video.mp4"), 1000u);
   EXPECT_FALSE(fs::exists(summary.output_dir + "/sensors.csv"));
@@ -561,7 +561,7 @@ TEST(Scenario, CachedFilesAreReadAgainWhenTheyChange) {
   const Scenario again = LoadScenarioText(text, "a.yaml", dir);
   EXPECT_EQ(first.robot.name, again.robot.name);
   std::ofstream(scene) << "<mujoco><worldbody><body name='only'/></worldbody></mujoco>\n";  // changed size
-  EXPECT_THROW(LoadScenarioText(text, "a.yaml", dir), InputError);
+  EXPECT_THROW(LoadScenarioText(text, "a.yaml", dir), robot::InputError);
 }
 
 // The run's MP4, decoded: the true (green) and estimated (orange) arrows of the push are found
@@ -570,27 +570,27 @@ TEST(Runner, VideoShowsTheArrowsWhereTheOverlaysPutThem) {
   Scenario s = DefaultScenario();
   s.duration = 2.45;  // the push starts at 2 s
   s.output.csv = false;
-  RunOptions options;
+  app::RunOptions options;
   options.output_root = (fs::path(test_support::TestTempDir()) / "runs_video_arrows").string();
-  const RunSummary summary = RunScenario(s, options);
+  const observer::RunSummary summary = app::RunScenario(s, options);
   const VideoSettings& v = s.output.video;
   constexpr int kPushFrame = 72, kQuietFrame = 30;  // t = 2.4 s, 1.0 s
 
   // The state of the push frame, stepped again (the run is deterministic), and its overlays.
-  Session session(s);
+  session::Session session(s);
   double next_frame_time = 0;
   for (int frame = 0; frame <= kPushFrame; ++frame) {
     do session.Step();
     while (session.truth().time + 1e-9 < next_frame_time);
     next_frame_time += 1.0 / v.fps;
   }
-  std::vector<sim::ArrowOverlay> arrows;
-  std::vector<sim::PointOverlay> points;
-  const Eigen::Vector3d view = CameraForward(v.camera_azimuth, v.camera_elevation);
-  BuildForceOverlays(session.truth(), session.layout(), &session.estimator().data(), &session.estimator_map(),
-                     v.newtons_per_meter, view, arrows, points);
+  std::vector<render::ArrowOverlay> arrows;
+  std::vector<render::PointOverlay> points;
+  const Eigen::Vector3d view = video::CameraForward(v.camera_azimuth, v.camera_elevation);
+  video::BuildForceOverlays(session.truth(), session.layout(), &session.estimator().data(), &session.estimator_map(),
+                            v.newtons_per_meter, view, arrows, points);
   ASSERT_EQ(arrows.size(), 2u);  // the push (no contact) and its estimate
-  sim::CameraSettings camera;
+  render::CameraSettings camera;
   camera.azimuth = v.camera_azimuth;
   camera.elevation = v.camera_elevation;
   camera.distance = v.camera_distance;
@@ -607,7 +607,7 @@ TEST(Runner, VideoShowsTheArrowsWhereTheOverlaysPutThem) {
     for (size_t i = 0; i < image.size(); i += 3) n += colour(&image[i]);
     return n;
   };
-  for (const sim::ArrowOverlay& a : arrows) {
+  for (const render::ArrowOverlay& a : arrows) {
     const bool green = a.rgba[1] > 0.8f;
     // sample the shaft out of the hand (the tail is inside it, the head is the last third) and
     // look within 3 pixels for the colour
@@ -642,9 +642,9 @@ TEST(Runner, VideoInsetPlotsTheEstimateAndTheTruth) {
   ASSERT_EQ(s.output.video.inset_link, "l_hand");
   s.duration = 2.45;  // the push starts at 2 s
   s.output.csv = false;
-  RunOptions options;
+  app::RunOptions options;
   options.output_root = (fs::path(test_support::TestTempDir()) / "runs_video_inset").string();
-  const RunSummary summary = RunScenario(s, options);
+  const observer::RunSummary summary = app::RunScenario(s, options);
   const VideoSettings& v = s.output.video;
   const auto push = test_support::ReadVideo(summary.output_dir + "/video.mp4", 72);   // t = 2.4 s
   const auto quiet = test_support::ReadVideo(summary.output_dir + "/video.mp4", 30);  // t = 1.0 s
@@ -669,15 +669,14 @@ TEST(Runner, VideoInsetPlotsTheEstimateAndTheTruth) {
   plain.duration = 1.05;
   plain.output.csv = false;
   options.output_root = (fs::path(test_support::TestTempDir()) / "runs_video_no_inset").string();
-  const RunSummary without = RunScenario(plain, options);
+  const observer::RunSummary without = app::RunScenario(plain, options);
   const auto sky = test_support::ReadVideo(without.output_dir + "/video.mp4", 30);
   EXPECT_LT(count(sky.frame, is_green, 4, y1), 5);
 }
 
 }  // namespace
-}  // namespace forcesim::scenarios
-
-namespace forcesim::scenarios {
+}  // namespace forcesim::scenarios::config
+namespace forcesim::scenarios::config {
 namespace {
 // The start-up F/T offset calibration is on by default exactly when the sensors have offsets to
 // find (the thesis' hardware, or a constant offset), with icub-main's 10 samples.
@@ -703,4 +702,4 @@ TEST(Scenario, OffsetCalibrationIsOnWhenTheSensorsHaveOffsets) {
   EXPECT_EQ(s.noise.ft.torque.sigma, Eigen::Vector3d::Constant(0.01));
 }
 }  // namespace
-}  // namespace forcesim::scenarios
+}  // namespace forcesim::scenarios::config

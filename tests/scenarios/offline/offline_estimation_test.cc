@@ -14,7 +14,7 @@
 #include "scenarios/config/scenario.h"
 #include "tests/support/files.h"
 
-namespace forcesim::scenarios {
+namespace forcesim::scenarios::offline {
 namespace {
 
 namespace fs = std::filesystem;
@@ -24,12 +24,12 @@ using test_support::ReadFile;
 class OfflineEstimation : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    Scenario s = DefaultScenario();
+    config::Scenario s = config::DefaultScenario();
     s.duration = 2.5;  // covers the push from t = 2 s
     s.output.video.enabled = false;
-    RunOptions options;
+    app::RunOptions options;
     options.output_root = (fs::path(test_support::TestTempDir()) / "offline_source").string();
-    run_dir_ = RunScenario(s, options).output_dir;
+    run_dir_ = app::RunScenario(s, options).output_dir;
   }
   static std::string run_dir_;
 };
@@ -178,13 +178,13 @@ TEST_F(OfflineEstimation, WithoutTheRunsDescriptionTheOptionsDecide) {
 // start-up, 4096-tick encoders, a gyro-differentiated IMU: its sensors.yaml alone makes offline
 // mode estimate as the run did, to the bit, and grade Table 4.1 over the same ticks.
 TEST(OfflineEstimationOfTheThesisRobot, FollowsTheRunsPeriodAndOffsetCalibration) {
-  Scenario s =
-      LoadScenarioFile(std::string(FORCESIM_SOURCE_DIR) + "/scenarios/yoga_realistic.yaml", {{"duration", "1.2"}});
+  config::Scenario s = config::LoadScenarioFile(std::string(FORCESIM_SOURCE_DIR) + "/scenarios/yoga_realistic.yaml",
+                                                {{"duration", "1.2"}});
   s.output.video.enabled = false;
-  RunOptions options;
+  app::RunOptions options;
   options.output_root = (fs::path(test_support::TestTempDir()) / "thesis_robot").string();
   options.plots = false;
-  const RunSummary run = RunScenario(s, options);
+  const observer::RunSummary run = app::RunScenario(s, options);
   const std::string yaml = ReadFile(run.output_dir + "/sensors.yaml");
   ASSERT_NE(yaml.find("period: 0.01"), std::string::npos) << yaml;
   ASSERT_NE(yaml.find("ft_offset_calibration_samples: 10"), std::string::npos) << yaml;
@@ -212,15 +212,15 @@ TEST(OfflineEstimationOfTheThesisRobot, FollowsTheRunsPeriodAndOffsetCalibration
 // 3 ms, not a multiple of the rows' 2 ms, it estimates every row and says why they differ.
 TEST(OfflineEstimationOfTheThesisRobot, LogsRecordedEverySecondTick) {
   for (const char* period : {"0.004", "0.003"}) {
-    Scenario s = DefaultScenario({{"duration", "0.6"},
-                                  {"output.csv_every_ticks", "2"},
-                                  {"estimator.period", period},
-                                  {"name", std::string("every_second_tick_") + period}});
+    config::Scenario s = config::DefaultScenario({{"duration", "0.6"},
+                                                  {"output.csv_every_ticks", "2"},
+                                                  {"estimator.period", period},
+                                                  {"name", std::string("every_second_tick_") + period}});
     s.output.video.enabled = false;
-    RunOptions options;
+    app::RunOptions options;
     options.output_root = (fs::path(test_support::TestTempDir()) / "decimated").string();
     options.plots = false;
-    const RunSummary run = RunScenario(s, options);
+    const observer::RunSummary run = app::RunScenario(s, options);
     OfflineOptions o;
     o.sensors_csv = run.output_dir + "/sensors.csv";
     o.plots = false;
@@ -289,4 +289,4 @@ TEST_F(OfflineEstimation, AStopOrABadRowLeavesCompleteFilesAndASummarySayingWhy)
 }
 
 }  // namespace
-}  // namespace forcesim::scenarios
+}  // namespace forcesim::scenarios::offline

@@ -20,7 +20,7 @@
 #include "scenarios/offline/offline_estimation.h"
 #include "tests/support/files.h"
 
-namespace forcesim::scenarios {
+namespace forcesim::scenarios::offline {
 namespace {
 
 namespace fs = std::filesystem;
@@ -38,9 +38,9 @@ struct Table {
 };
 Table Read(const std::string& file) {
   Table t;
-  ReadCsvRows(file, [&](const std::vector<std::string>& f, long line) {
+  recording::ReadCsvRows(file, [&](const std::vector<std::string>& f, long line) {
     if (line == 1) {
-      for (const auto& h : f) t.names.push_back(ColumnQuantity(h));
+      for (const auto& h : f) t.names.push_back(recording::ColumnQuantity(h));
     } else {
       t.rows.push_back(f);
     }
@@ -103,13 +103,14 @@ void WriteDumperFolders(const std::string& sensors_csv, const std::string& mappi
 }
 
 TEST(YarpDumperLog, TheRunsPortsReadBackGiveTheRunsEstimates) {
-  Scenario s = LoadScenarioFile(std::string(FORCESIM_SOURCE_DIR) + "/scenarios/yoga_realistic.yaml",
-                                {{"duration", "1.5"}, {"noise", "ideal"}, {"estimator.period", "0.001"}});
+  config::Scenario s =
+      config::LoadScenarioFile(std::string(FORCESIM_SOURCE_DIR) + "/scenarios/yoga_realistic.yaml",
+                               {{"duration", "1.5"}, {"noise", "ideal"}, {"estimator.period", "0.001"}});
   s.output.video.enabled = false;
-  RunOptions options;
+  app::RunOptions options;
   options.output_root = test_support::TestTempDir() + "run";
   options.plots = false;
-  const std::string run = RunScenario(s, options).output_dir;
+  const std::string run = app::RunScenario(s, options).output_dir;
   const std::string log_dir = test_support::TestTempDir() + "yarp_log";
   WriteDumperFolders(run + "/sensors.csv", DefaultYarpMappingFile(), log_dir);
   // the shipped mapping with rows every 1 ms, the run's own rate
@@ -152,13 +153,13 @@ TEST(YarpDumperLog, TheRunsPortsReadBackGiveTheRunsEstimates) {
 // Stamps that jitter by +-0.3 ms, as a sender's clock gives them: the shipped mapping lays the
 // rows on its 10 ms grid, which the offline estimator takes.
 TEST(YarpDumperLog, JitteredStampsAreLaidOnTheMappingsGrid) {
-  Scenario s = LoadScenarioFile(std::string(FORCESIM_SOURCE_DIR) + "/scenarios/yoga_realistic.yaml",
-                                {{"duration", "1.0"}, {"noise", "ideal"}});
+  config::Scenario s = config::LoadScenarioFile(std::string(FORCESIM_SOURCE_DIR) + "/scenarios/yoga_realistic.yaml",
+                                                {{"duration", "1.0"}, {"noise", "ideal"}});
   s.output.video.enabled = false;
-  RunOptions options;
+  app::RunOptions options;
   options.output_root = test_support::TestTempDir() + "run";
   options.plots = false;
-  const std::string run = RunScenario(s, options).output_dir;
+  const std::string run = app::RunScenario(s, options).output_dir;
   const std::string log_dir = test_support::TestTempDir() + "jittered";
   WriteDumperFolders(run + "/sensors.csv", DefaultYarpMappingFile(), log_dir, 3e-4);
   const YarpLogConversion log = ConvertYarpDumperLog(log_dir, DefaultYarpMappingFile(), log_dir + "/out/sensors.csv");
@@ -184,4 +185,4 @@ TEST(YarpDumperLog, AShortLineNamesTheFileAndLine) {
 }
 
 }  // namespace
-}  // namespace forcesim::scenarios
+}  // namespace forcesim::scenarios::offline

@@ -16,13 +16,13 @@
 #include "sim/simulator.h"
 #include "tests/support/icub.h"
 
-namespace forcesim::scenarios {
+namespace forcesim::scenarios::session {
 namespace {
 
 // What a tick leaves behind, to compare runs bit for bit.
 struct TickRecord {
   Eigen::VectorXd joint_torque_truth, encoders, estimated_torques, command;
-  Wrench ft0;
+  spatial::Wrench ft0;
 };
 
 std::vector<TickRecord> StepAndRecord(Session& session, int ticks) {
@@ -51,8 +51,8 @@ void ExpectIdentical(const std::vector<TickRecord>& a, const std::vector<TickRec
   }
 }
 
-Scenario ShortDefault(double duration, bool realistic) {
-  Scenario s = DefaultScenario();
+config::Scenario ShortDefault(double duration, bool realistic) {
+  config::Scenario s = config::DefaultScenario();
   s.duration = duration;
   s.pushes[0].start_time = 0.1;  // the hand pushed during the run
   if (realistic) s.noise = sim::SensorNoiseSettings::Fine();
@@ -73,13 +73,13 @@ TEST(Session, ResetRunsTheSameScenarioAgainBitForBit) {
 // estimator from the robot configuration), in the robot's order: command from the previous
 // tick's encoders, physics, estimator on this tick's frame.
 TEST(Session, EqualsTheLoopWiredByHand) {
-  const Scenario scenario = ShortDefault(0.3, true);
+  const config::Scenario scenario = ShortDefault(0.3, true);
   Session session(scenario);
   const auto from_session = StepAndRecord(session, 300);
 
   sim::Simulator simulator(scenario.scene_file, scenario.noise);
   simulator.UseMotors(scenario.robot.actuation);
-  const controllers::JointTorqueToDuty to_duty(scenario.robot.actuation, simulator.layout().joint_names);
+  const board::JointTorqueToDuty to_duty(scenario.robot.actuation, simulator.layout().joint_names);
   Eigen::VectorXd duty(to_duty.num_motors());
   simulator.Reset(scenario.keyframe);
   for (const sim::Push& p : scenario.pushes) simulator.AddPush(p);
@@ -87,7 +87,7 @@ TEST(Session, EqualsTheLoopWiredByHand) {
   const JointTrajectory trajectory(scenario.references, simulator.layout().joint_names,
                                    simulator.home_joint_positions());
   controllers::JointPdLaw pd(scenario.controllers[0].setup);
-  const estimator::EogModel model(LoadRobotDescription(test_support::IcubUrdf()),
+  const estimator::EogModel model(estimator::LoadRobotDescription(test_support::IcubUrdf()),
                                   test_support::IcubEstimatorOptions(false, simulator.gravity_in_root_link()));
   const sim::SensorNoiseSettings& noise = scenario.noise;
   estimator::EstimatorSettings settings = estimator::EstimatorSettings::ForSensors(
@@ -96,7 +96,7 @@ TEST(Session, EqualsTheLoopWiredByHand) {
   settings.SetWindowSearch(estimator::AdaptiveWindowSettings::Search::kIcub);  // the scenarios' default
   estimator::WholeBodyEstimator estimator(model, settings);
   const SimEstimatorMap map(model, simulator.layout());
-  sim::SensorFrame start;
+  sensors::SensorFrame start;
   start.joint_positions = simulator.home_joint_positions();
   controllers::ControllerInput input;
   input.sensors = &start;
@@ -126,7 +126,7 @@ TEST(Session, EqualsTheLoopWiredByHand) {
 // the last virtual torques, unchanged; at its updates (ideal sensors, exact derivatives) they are
 // the true joint torques of that instant.
 TEST(Session, EstimatorRunsAtItsPeriodAndItsOutputsAreHeld) {
-  Scenario scenario = ShortDefault(0.2, false);
+  config::Scenario scenario = ShortDefault(0.2, false);
   scenario.estimator.period = 0.01;
   scenario.estimator.exact_derivatives = true;
   Session session(scenario);
@@ -175,12 +175,12 @@ TEST(Session, EstimatorRunsAtItsPeriodAndItsOutputsAreHeld) {
 // The estimator is untouched by the motors (the F/T sensors sit after the shoulder): with ideal
 // sensors and exact derivatives its torques are the simulator's, motors or ideal joint torques.
 TEST(Session, EstimatesStayExactWithTheMotorsInTheLoop) {
-  for (const auto actuation : {Scenario::Actuation::kMotors, Scenario::Actuation::kIdealJointTorque}) {
-    Scenario scenario = ShortDefault(0.3, false);
+  for (const auto actuation : {config::Scenario::Actuation::kMotors, config::Scenario::Actuation::kIdealJointTorque}) {
+    config::Scenario scenario = ShortDefault(0.3, false);
     scenario.actuation = actuation;
     scenario.estimator.exact_derivatives = true;
     Session session(scenario);
-    EXPECT_EQ(session.simulator().has_motors(), actuation == Scenario::Actuation::kMotors);
+    EXPECT_EQ(session.simulator().has_motors(), actuation == config::Scenario::Actuation::kMotors);
     double worst_torque = 0, worst_wrench = 0;
     for (int k = 0; k < 300; ++k) {
       session.Step();
@@ -211,11 +211,11 @@ TEST(Session, EstimatesStayExactWithTheMotorsInTheLoop) {
 // halls and 4096-tick joint encoders they differ by about a tick, and the mean lies halfway.
 TEST(Session, TheEstimatorCanReadTheMotorEncoders) {
   auto largest_difference = [](const char* positions, bool realistic) {
-    Scenario scenario = ShortDefault(0.2, false);
+    config::Scenario scenario = ShortDefault(0.2, false);
     if (realistic) scenario.noise = sim::SensorNoiseSettings::Realistic();
     scenario.estimator.joint_positions = positions == std::string("mean")
-                                             ? EstimatorScenarioSettings::JointPositions::kMean
-                                             : EstimatorScenarioSettings::JointPositions::kMotorEncoders;
+                                             ? config::EstimatorScenarioSettings::JointPositions::kMean
+                                             : config::EstimatorScenarioSettings::JointPositions::kMotorEncoders;
     Session session(scenario);
     const SimEstimatorMap& map = session.estimator_map();
     double worst = 0;
@@ -236,16 +236,16 @@ TEST(Session, TheEstimatorCanReadTheMotorEncoders) {
   EXPECT_NEAR(mean, 0.5 * motors, 1e-12);
 
   // without the motors there are no hall encoders to read: an error, not a crash
-  Scenario ideal = ShortDefault(0.2, false);
-  ideal.actuation = Scenario::Actuation::kIdealJointTorque;
-  ideal.estimator.joint_positions = EstimatorScenarioSettings::JointPositions::kMean;
-  EXPECT_THROW(Session{ideal}, InputError);
+  config::Scenario ideal = ShortDefault(0.2, false);
+  ideal.actuation = config::Scenario::Actuation::kIdealJointTorque;
+  ideal.estimator.joint_positions = config::EstimatorScenarioSettings::JointPositions::kMean;
+  EXPECT_THROW(Session{ideal}, robot::InputError);
 }
 
 // A law every 5 ms holds its joints' commands between its updates; a 1 ms law on the other
 // joints updates every tick; the simulator receives the held command.
 TEST(Session, EachControlLawRunsAtItsPeriodAndItsCommandIsHeld) {
-  Scenario scenario = LoadScenarioText(R"(name: rates
+  config::Scenario scenario = config::LoadScenarioText(R"(name: rates
 scene: icub_mjcf/scene.xml
 duration: 0.1
 controllers:
@@ -257,7 +257,7 @@ trajectory:
 estimator: {enabled: false}
 actuation: ideal_joint_torque
 )",
-                                       "<test>", "");
+                                                       "<test>", "");
   Session session(scenario);
   const sim::RobotLayout& layout = session.layout();
   const int l_elbow = layout.FindJoint("l_elbow"), r_elbow = layout.FindJoint("r_elbow");
@@ -279,4 +279,4 @@ actuation: ideal_joint_torque
 }
 
 }  // namespace
-}  // namespace forcesim::scenarios
+}  // namespace forcesim::scenarios::session

@@ -18,7 +18,7 @@
 #include "tests/support/files.h"
 #include "tests/support/video.h"
 
-namespace forcesim::sim {
+namespace forcesim::render {
 namespace {
 
 constexpr int kWidth = 640;
@@ -93,7 +93,7 @@ class RenderTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     av_log_set_level(AV_LOG_ERROR);  // x264's statistics are not test output
-    model_ = LoadMujocoModel(std::string(FORCESIM_MODELS_DIR) + "/icub_mjcf/scene.xml").release();
+    model_ = sim::LoadMujocoModel(std::string(FORCESIM_MODELS_DIR) + "/icub_mjcf/scene.xml").release();
     data_ = mj_makeData(model_);
     mj_resetDataKeyframe(model_, data_, 0);
     mj_forward(model_, data_);
@@ -309,11 +309,11 @@ TEST_F(RenderTest, SizeBeyondTheOffscreenBufferThrowsNamingOffwidth) {
   try {
     OffscreenRenderer renderer(m(), 1921, 1080);
     FAIL() << "expected SimError";
-  } catch (const SimError& e) {
+  } catch (const sim::SimError& e) {
     EXPECT_NE(std::string(e.what()).find("offwidth"), std::string::npos) << e.what();
   }
-  EXPECT_THROW(OffscreenRenderer(m(), 1920, 1081), SimError);
-  EXPECT_THROW(OffscreenRenderer(m(), 0, 480), SimError);
+  EXPECT_THROW(OffscreenRenderer(m(), 1920, 1081), sim::SimError);
+  EXPECT_THROW(OffscreenRenderer(m(), 0, 480), sim::SimError);
 }
 
 TEST_F(RenderTest, VideoWriterWritesAnMp4ThatReadsBack) {
@@ -332,7 +332,7 @@ TEST_F(RenderTest, VideoWriterWritesAnMp4ThatReadsBack) {
     EXPECT_EQ(writer.frames_written(), 20);
     writer.Close();
     writer.Close();  // a second Close does nothing
-    EXPECT_THROW(writer.AddFrame(first.data()), SimError);
+    EXPECT_THROW(writer.AddFrame(first.data()), sim::SimError);
   }
 
   const DecodedVideo video = ReadVideo(path);
@@ -358,17 +358,17 @@ TEST(VideoWriter, RejectsOddSizesAndUnwritablePaths) {
   try {
     VideoWriter writer(path, 641, 480, 25);
     FAIL() << "expected SimError";
-  } catch (const SimError& e) {
+  } catch (const sim::SimError& e) {
     EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("even"), std::string::npos) << e.what();
   }
-  EXPECT_THROW(VideoWriter(path, 640, 480, 0), SimError);
-  EXPECT_THROW(VideoWriter(path, 640, 480, NAN), SimError);
+  EXPECT_THROW(VideoWriter(path, 640, 480, 0), sim::SimError);
+  EXPECT_THROW(VideoWriter(path, 640, 480, NAN), sim::SimError);
   const std::string unwritable = "/nonexistent-forcesim-dir/video.mp4";
   try {
     VideoWriter writer(unwritable, 640, 480, 25);
     FAIL() << "expected SimError";
-  } catch (const SimError& e) {
+  } catch (const sim::SimError& e) {
     EXPECT_NE(std::string(e.what()).find(unwritable), std::string::npos) << e.what();
   }
 }
@@ -411,15 +411,15 @@ TEST_F(RenderTest, PngReadsBackPixelForPixel) {
     for (size_t c = 0; c < 3; ++c) EXPECT_EQ(read[i + c], image[i + c]) << "byte " << i + c;
   EXPECT_EQ(CountDifferentBytes(read, image), 0u);
 
-  EXPECT_THROW(WritePng(path, 0, kHeight, image.data()), SimError);
+  EXPECT_THROW(WritePng(path, 0, kHeight, image.data()), sim::SimError);
   const std::string unwritable = "/nonexistent-forcesim-dir/image.png";
   try {
     WritePng(unwritable, kWidth, kHeight, image.data());
     FAIL() << "expected SimError";
-  } catch (const SimError& e) {
+  } catch (const sim::SimError& e) {
     EXPECT_NE(std::string(e.what()).find(unwritable), std::string::npos) << e.what();
   }
 }
 
 }  // namespace
-}  // namespace forcesim::sim
+}  // namespace forcesim::render

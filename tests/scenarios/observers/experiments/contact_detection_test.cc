@@ -14,11 +14,11 @@
 #include "scenarios/observers/experiments/contact_detection_observer.h"
 #include "scenarios/session/session.h"
 
-namespace forcesim::scenarios {
+namespace forcesim::scenarios::experiments {
 namespace {
 
-Scenario DefaultWithDetection(double duration, bool push) {
-  Scenario s = DefaultScenario();
+config::Scenario DefaultWithDetection(double duration, bool push) {
+  config::Scenario s = config::DefaultScenario();
   s.duration = duration;
   s.noise = sim::SensorNoiseSettings::Fine();
   s.contact_detection = true;
@@ -26,18 +26,18 @@ Scenario DefaultWithDetection(double duration, bool push) {
   return s;
 }
 
-int Sensor(const Session& session, const std::string& name) {
+int Sensor(const session::Session& session, const std::string& name) {
   return session.estimator_model().FindForceTorqueSensor(name);
 }
 
 TEST(ContactDetection, NoFalsePositiveOverTenSecondsOfFreeMotion) {
   for (const auto residual :
        {estimator::ContactDetectorSettings::Residual::kForce, estimator::ContactDetectorSettings::Residual::kWrench}) {
-    Scenario s = DefaultWithDetection(10.0, false);
+    config::Scenario s = DefaultWithDetection(10.0, false);
     s.contact_detector.residual = residual;
-    Session session(s);
+    session::Session session(s);
     ContactDetectionObserver grading(session);
-    RunSession(session, {&grading});
+    app::RunSession(session, {&grading});
     for (size_t i = 0; i < grading.grades().size(); ++i) {
       EXPECT_EQ(grading.grades()[i].false_positive_seconds, 0.0) << session.estimator_model().ft_sensors()[i].name;
       EXPECT_GT(session.contact_detector()->threshold()[i], 0.0);
@@ -50,9 +50,10 @@ TEST(ContactDetection, NoFalsePositiveOverTenSecondsOfFreeMotion) {
 }
 
 TEST(ContactDetection, APushOnTheHandIsDetectedWithin20msAndReleasedWithin50ms) {
-  Session session(DefaultWithDetection(5.0, true));  // the default push: 7.2 N on the left hand from 2 s to 4 s
+  session::Session session(
+      DefaultWithDetection(5.0, true));  // the default push: 7.2 N on the left hand from 2 s to 4 s
   ContactDetectionObserver grading(session);
-  RunSession(session, {&grading});
+  app::RunSession(session, {&grading});
   const auto& arm = grading.grades()[Sensor(session, "l_arm_ft")];
   EXPECT_EQ(arm.onsets, 1);
   EXPECT_EQ(arm.detected_onsets, 1);
@@ -71,14 +72,14 @@ TEST(ContactDetection, APushOnTheHandIsDetectedWithin20msAndReleasedWithin50ms) 
 // residual does, and it keeps the free-motion record clean.
 TEST(ContactDetection, TheWrenchResidualSeesACoupleTheForceResidualMisses) {
   auto grade_couple = [](estimator::ContactDetectorSettings::Residual residual) {
-    Scenario s = DefaultWithDetection(5.0, true);
+    config::Scenario s = DefaultWithDetection(5.0, true);
     s.pushes[0].force_world = Eigen::Vector3d::Zero();
     s.pushes[0].torque_world = Eigen::Vector3d(
         0.0, 1.5, 0.0);  // [N m], world frame: a twist of the hand (0.8 N m stays below eta: residual 4.7)
     s.contact_detector.residual = residual;
-    Session session(s);
+    session::Session session(s);
     ContactDetectionObserver grading(session);
-    RunSession(session, {&grading});
+    app::RunSession(session, {&grading});
     return grading.grades()[Sensor(session, "l_arm_ft")];
   };
   const auto force = grade_couple(estimator::ContactDetectorSettings::Residual::kForce);
@@ -102,7 +103,7 @@ TEST(ContactDetection, TheWrenchResidualIsStationaryOnStationaryNoise) {
   estimator::ContactDetector detector(1, settings, 1e-3);
   std::mt19937_64 rng(5);
   std::normal_distribution<double> force(0, 0.3), torque(0, 0.01);
-  std::vector<Wrench> measured(1), predicted(1);
+  std::vector<spatial::Wrench> measured(1), predicted(1);
   double sum_squares = 0, worst = 0;
   long late = 0;
   for (long k = 0; k < 100000; ++k) {  // 100 s at 1 kHz
@@ -127,4 +128,4 @@ TEST(ContactDetection, BadSettingsAreRejected) {
 }
 
 }  // namespace
-}  // namespace forcesim::scenarios
+}  // namespace forcesim::scenarios::experiments

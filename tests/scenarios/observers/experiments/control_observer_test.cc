@@ -18,7 +18,7 @@
 #include "scenarios/observers/recording/csv_reader.h"
 #include "scenarios/session/session.h"
 
-namespace forcesim::scenarios {
+namespace forcesim::scenarios::experiments {
 namespace {
 
 const std::string kZeroGravity = std::string(FORCESIM_TEST_DATA_DIR) + "/icub_zero_gravity.xml";
@@ -27,10 +27,10 @@ const std::string kZeroGravity = std::string(FORCESIM_TEST_DATA_DIR) + "/icub_ze
 std::map<std::string, std::vector<double>> ReadColumns(const std::string& path) {
   std::vector<std::string> names;
   std::map<std::string, std::vector<double>> columns;
-  ReadCsvRows(path, [&](const std::vector<std::string>& fields, long line) {
+  recording::ReadCsvRows(path, [&](const std::vector<std::string>& fields, long line) {
     for (size_t c = 0; c < fields.size(); ++c) {
       if (line == 1)
-        names.push_back(ColumnQuantity(fields[c]));
+        names.push_back(recording::ColumnQuantity(fields[c]));
       else
         columns[names[c]].push_back(std::stod(fields[c]));
     }
@@ -42,7 +42,7 @@ TEST(ControlObserver, ItsGradesEqualTheOnesComputedFromItsFiles) {
   const std::string dir = (std::filesystem::temp_directory_path() / "forcesim_control_observer_test").string();
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
-  Session session(LoadScenarioText("name: observed\nscene: " + kZeroGravity + R"(
+  session::Session session(config::LoadScenarioText("name: observed\nscene: " + kZeroGravity + R"(
 duration: 2.5
 estimator: {derivatives: exact, kinematics: fixed_base}
 plant: {static_friction: 0}
@@ -56,9 +56,9 @@ trajectory:
 pushes:
   - {link: l_hand, point: [0.06, 0.0, -0.01], force: [0.0, 4.0, -6.0], start: 0.5, duration: 10}
 )",
-                                   "<test>", ""));
+                                                    "<test>", ""));
   ControlObserver observer(session, dir, 1, false);
-  RunSession(session, {&observer});
+  app::RunSession(session, {&observer});
 
   auto control = ReadColumns(dir + "/controllers.csv");
   ASSERT_FALSE(control.empty());
@@ -137,4 +137,4 @@ pushes:
 }
 
 }  // namespace
-}  // namespace forcesim::scenarios
+}  // namespace forcesim::scenarios::experiments

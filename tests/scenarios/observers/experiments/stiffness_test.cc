@@ -12,7 +12,7 @@
 #include "scenarios/observers/experiments/stiffness_observer.h"
 #include "scenarios/session/session.h"
 
-namespace forcesim::scenarios {
+namespace forcesim::scenarios::experiments {
 namespace {
 
 TEST(LineFit, MatchesAWorkedExample) {
@@ -37,8 +37,8 @@ TEST(LineFit, MatchesAWorkedExample) {
 // The right arm at q_d = [-30, 37, 6, 73] deg, three phases at 34.4, 17.2 and 5.73 N m/rad, each
 // with two push levels at the hand (3.5 s each in the soft phase, whose slow pole K_d / D_d = 2/s
 // needs them); `extra` sets noise and plant.
-Scenario ThreeStiffnesses(const std::string& extra) {
-  return LoadScenarioText(R"(name: stiffness
+config::Scenario ThreeStiffnesses(const std::string& extra) {
+  return config::LoadScenarioText(R"(name: stiffness
 scene: icub_mjcf/scene.xml
 duration: 18.0
 estimator: {period: 0.01}
@@ -67,13 +67,13 @@ pushes:
   - {link: r_hand, force: [0, 0, -1.5], start: 11.0, duration: 3.5}
   - {link: r_hand, force: [0, 0, -3], start: 14.5, duration: 3.5}
 )" + extra,
-                          "<test>", "");
+                                  "<test>", "");
 }
 
-std::vector<StiffnessObserver::Phase> FitStiffness(const Scenario& scenario) {
-  Session session(scenario);
+std::vector<StiffnessObserver::Phase> FitStiffness(const config::Scenario& scenario) {
+  session::Session session(scenario);
   StiffnessObserver observer(session, "", false);
-  RunSession(session, {&observer});
+  app::RunSession(session, {&observer});
   return observer.phases();
 }
 
@@ -100,4 +100,4 @@ TEST(StiffnessObserver, OnTheThesisHardwareTheStiffnessStillRisesWithTheDesiredO
 }
 
 }  // namespace
-}  // namespace forcesim::scenarios
+}  // namespace forcesim::scenarios::experiments

@@ -15,16 +15,16 @@
 #include "scenarios/session/session.h"
 #include "tests/support/files.h"
 
-namespace forcesim::scenarios {
+namespace forcesim::scenarios::grading {
 namespace {
 
 TEST(EstimateGrader, TorqueErrorsSkipUndeterminedTicksAndDivideByTheTicksUsed) {
-  const Scenario s = LoadScenarioText("name: grading\nscene: icub_mjcf/icub.xml\nduration: 0.1\n", "grading.yaml",
-                                      std::string(FORCESIM_SOURCE_DIR) + "/scenarios");
-  Session session(s);
+  const config::Scenario s = config::LoadScenarioText("name: grading\nscene: icub_mjcf/icub.xml\nduration: 0.1\n",
+                                                      "grading.yaml", std::string(FORCESIM_SOURCE_DIR) + "/scenarios");
+  session::Session session(s);
   session.Reset();
   session.Step();
-  const SimEstimatorMap& map = session.estimator_map();
+  const session::SimEstimatorMap& map = session.estimator_map();
   const sim::TruthFrame& truth = session.truth();
   EstimateGrader grader(session.estimator_model(), session.layout(), map);
   estimator::EogData estimate = session.estimator().data();
@@ -54,18 +54,19 @@ pushes:
   - {link: l_forearm, point: [0.01, 0.08, 0.01], force: [2, -3, 4], start: 0.05, duration: 0.1}
   - {link: l_hand, point: [0.05, 0.0, -0.01], force: [-1, 5, 2], start: 0.05, duration: 0.1}
 )";
-  Scenario s = LoadScenarioText(text, "two_contacts.yaml", std::string(FORCESIM_SOURCE_DIR) + "/scenarios");
+  config::Scenario s =
+      config::LoadScenarioText(text, "two_contacts.yaml", std::string(FORCESIM_SOURCE_DIR) + "/scenarios");
   s.output.video.enabled = false;
-  RunOptions options;
+  app::RunOptions options;
   options.plots = false;
   options.output_root = test_support::TestTempDir();
-  RunScenario(s, options);
+  app::RunScenario(s, options);
   const std::string dir = options.output_root + "/two_contacts";
   std::map<std::string, size_t> column;
   int two_contact_rows = 0;
-  ReadCsvRows(dir + "/estimates.csv", [&](const std::vector<std::string>& f, long line) {
+  recording::ReadCsvRows(dir + "/estimates.csv", [&](const std::vector<std::string>& f, long line) {
     if (line == 1) {
-      for (size_t i = 0; i < f.size(); ++i) column[ColumnQuantity(f[i])] = i;
+      for (size_t i = 0; i < f.size(); ++i) column[recording::ColumnQuantity(f[i])] = i;
       return;
     }
     if (std::stod(f[column.at("external_hat.l_hand_dh_frame.contacts")]) != 2) return;
@@ -75,7 +76,7 @@ pushes:
   });
   EXPECT_GT(two_contact_rows, 90);
   std::map<double, int> rows_per_tick;
-  ReadCsvRows(dir + "/estimates_contact_forces.csv", [&](const std::vector<std::string>& f, long line) {
+  recording::ReadCsvRows(dir + "/estimates_contact_forces.csv", [&](const std::vector<std::string>& f, long line) {
     if (line == 1) {
       EXPECT_EQ(f[1], "subgraph");
       return;
@@ -91,7 +92,7 @@ pushes:
 // Statistics over too few samples are not defined (NaN), never a perfect 0: no RMS without a
 // sample, no sample standard deviation below two; two samples a and b give |a - b| / sqrt(2).
 TEST(SixAxisStatistics, TooFewSamplesGiveNoStatistic) {
-  SixAxisStatistics s;
+  observer::SixAxisStatistics s;
   EXPECT_TRUE(s.rms().array().isNaN().all());
   EXPECT_TRUE(s.sigma().array().isNaN().all());
   Eigen::Matrix<double, 6, 1> a, b;
@@ -108,4 +109,4 @@ TEST(SixAxisStatistics, TooFewSamplesGiveNoStatistic) {
 }
 
 }  // namespace
-}  // namespace forcesim::scenarios
+}  // namespace forcesim::scenarios::grading

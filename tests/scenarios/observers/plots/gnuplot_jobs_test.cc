@@ -12,7 +12,7 @@
 #include "scenarios/observers/run_observer.h"
 #include "tests/support/files.h"
 
-namespace forcesim::scenarios {
+namespace forcesim::scenarios::plots {
 namespace {
 
 namespace fs = std::filesystem;
@@ -37,7 +37,7 @@ TEST(GnuplotJobs, JobsStartedTogetherAllDrawAndReportInStartOrder) {
   jobs.Start(OnePlot(dir, "a", "plot 'a.csv' skip 1 using 1:2 with lines"), "a plots         ", "a drawn\n");
   jobs.Start(OnePlot(dir, "b", "plot 'b.csv' skip 1 using 1:2 with lines"), "b plots         ");
   EXPECT_EQ(jobs.running(), 3u);
-  RunSummary summary;
+  observer::RunSummary summary;
   jobs.Finish(summary);
   EXPECT_EQ(jobs.running(), 0u);
   ASSERT_EQ(summary.files.size(), 3u);
@@ -53,7 +53,7 @@ TEST(GnuplotJobs, AFailedScriptIsReportedWithItsLogAndTheOthersStillDraw) {
   GnuplotJobs jobs;
   jobs.Start(OnePlot(dir, "broken", "plot 'no_such_file.csv' using 1:2"), "broken plots    ", "never\n");
   jobs.Start(OnePlot(dir, "fine", "plot 'fine.csv' skip 1 using 1:2 with lines"), "fine plots      ");
-  RunSummary summary;
+  observer::RunSummary summary;
   jobs.Finish(summary);
   ASSERT_EQ(summary.files.size(), 1u);
   EXPECT_TRUE(IsPng(summary.files[0]));
@@ -71,7 +71,7 @@ TEST(GnuplotJobs, WithoutGnuplotTheSummarySaysWhatToInstall) {
   const PlotScript plot = OnePlot(dir, "p", "plot x");
   const std::string path = std::getenv("PATH") ? std::getenv("PATH") : "";
   setenv("PATH", (dir + "/empty_bin").c_str(), 1);
-  RunSummary summary;
+  observer::RunSummary summary;
   WriteAndDraw(
       nullptr, "plots           ", summary, [&] { return plot; }, "drawn\n");
   std::string thrown;
@@ -92,7 +92,7 @@ TEST(GnuplotJobs, WithoutGnuplotTheSummarySaysWhatToInstall) {
 // posix_spawn reports a failed chdir like a missing program: the folder is checked first.
 TEST(GnuplotJobs, AMissingRunFolderIsNamedAsSuch) {
   const std::string dir = test_support::TestTempDir() + "no such folder";
-  RunSummary summary;
+  observer::RunSummary summary;
   WriteAndDraw(nullptr, "plots           ", summary, [&] { return PlotScript{dir, "p.gp", {dir + "/p.png"}}; });
   EXPECT_EQ(summary.footer_lines, "plots           not drawn: " + dir + "/p.gp: the run folder does not exist\n");
 }
@@ -100,7 +100,7 @@ TEST(GnuplotJobs, AMissingRunFolderIsNamedAsSuch) {
 // No shell between the runner and gnuplot: a run folder with a space and a quote is drawn in.
 TEST(GnuplotJobs, ARunFolderWithASpaceAndAQuoteIsDrawnIn) {
   const std::string dir = test_support::TestTempDir() + "it's a run";
-  RunSummary summary;
+  observer::RunSummary summary;
   WriteAndDraw(nullptr, "plots           ", summary,
                [&] { return OnePlot(dir, "q", "plot 'q.csv' skip 1 using 1:2 with lines"); });
   ASSERT_EQ(summary.files.size(), 1u) << summary.footer_lines;
@@ -109,7 +109,7 @@ TEST(GnuplotJobs, ARunFolderWithASpaceAndAQuoteIsDrawnIn) {
 
 TEST(GnuplotJobs, WriteAndDrawWithoutJobsDrawsBeforeReturning) {
   const std::string dir = test_support::TestTempDir() + "now";
-  RunSummary summary;
+  observer::RunSummary summary;
   WriteAndDraw(
       nullptr, "plots           ", summary,
       [&] { return OnePlot(dir, "now", "plot 'now.csv' skip 1 using 1:2 with lines"); }, "drawn\n");
@@ -126,7 +126,7 @@ TEST(GnuplotJobs, WriteAndDrawWithoutJobsDrawsBeforeReturning) {
 TEST(GnuplotJobs, AScriptThatCannotBeWrittenIsReportedAndNothingStarts) {
   const std::string dir = test_support::TestTempDir() + "unwritten";
   GnuplotJobs jobs;
-  RunSummary summary;
+  observer::RunSummary summary;
   WriteAndDraw(
       &jobs, "broken plots    ", summary,
       []() -> PlotScript { throw std::runtime_error("/x/plots.gp: file: cannot be written"); }, "never\n");
@@ -153,4 +153,4 @@ TEST(GnuplotJobs, TheDestructorWaitsForUnfinishedJobs) {
 }
 
 }  // namespace
-}  // namespace forcesim::scenarios
+}  // namespace forcesim::scenarios::plots

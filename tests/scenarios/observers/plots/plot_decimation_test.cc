@@ -16,13 +16,15 @@
 #include "scenarios/observers/recording/csv_writer.h"
 #include "tests/support/files.h"
 
-namespace forcesim::scenarios {
+namespace forcesim::scenarios::plots {
 namespace {
 
 namespace fs = std::filesystem;
 
 // The plot files keep kPlotSignificantDigits: a number read back is the written one rounded there.
-double PlotTolerance(double x) { return 0.5 * std::pow(10.0, 1 - kPlotSignificantDigits) * std::abs(x) * (1 + 1e-9); }
+double PlotTolerance(double x) {
+  return 0.5 * std::pow(10.0, 1 - recording::kPlotSignificantDigits) * std::abs(x) * (1 + 1e-9);
+}
 void ExpectPlotted(std::pair<double, double> plotted, std::pair<double, double> exact, const std::string& what) {
   EXPECT_NEAR(plotted.first, exact.first, PlotTolerance(exact.first)) << what;
   EXPECT_NEAR(plotted.second, exact.second, PlotTolerance(exact.second)) << what;
@@ -33,7 +35,7 @@ struct Table {
   std::vector<std::vector<double>> rows;
   int Column(const std::string& quantity) const {
     for (size_t c = 0; c < header.size(); ++c)
-      if (ColumnQuantity(header[c]) == quantity) return static_cast<int>(c);
+      if (recording::ColumnQuantity(header[c]) == quantity) return static_cast<int>(c);
     ADD_FAILURE() << "no column " << quantity;
     return 0;
   }
@@ -41,7 +43,7 @@ struct Table {
 
 Table Read(const std::string& path) {
   Table t;
-  ReadCsvRows(path, [&](const std::vector<std::string>& fields, long line) {
+  recording::ReadCsvRows(path, [&](const std::vector<std::string>& fields, long line) {
     if (line == 1) {
       t.header = fields;
       return;
@@ -119,12 +121,12 @@ TEST(MinMaxDecimator, ABucketWithOneSampleWritesOneRow) {
 
 // The series the plots draw carry the same extremes as the CSV streams of the run.
 TEST(MinMaxDecimator, RunPlotDataKeepsTheStreamsExtremes) {
-  Scenario s = DefaultScenario();
+  config::Scenario s = config::DefaultScenario();
   s.duration = 2.5;  // the push starts at 2 s
   s.output.video.enabled = false;
-  RunOptions options;
+  app::RunOptions options;
   options.output_root = test_support::TestTempDir() + "runs_plot_data";
-  const RunSummary summary = RunScenario(s, options);
+  const observer::RunSummary summary = app::RunScenario(s, options);
   const Table truth = Read(summary.output_dir + "/truth.csv");
   const Table sensors = Read(summary.output_dir + "/sensors.csv");
   const Table estimates = Read(summary.output_dir + "/estimates.csv");
@@ -141,7 +143,7 @@ TEST(MinMaxDecimator, RunPlotDataKeepsTheStreamsExtremes) {
     EXPECT_LE(plotted.rows.size(), 2001u) << file;
     EXPECT_GE(plotted.rows.size(), 1000u) << file;
     for (size_t c = 1; c < plotted.header.size(); ++c) {
-      const std::string q = ColumnQuantity(plotted.header[c]);
+      const std::string q = recording::ColumnQuantity(plotted.header[c]);
       ExpectPlotted(extremes(plotted, static_cast<int>(c)), extremes(source, source.Column(q)), file + ": " + q);
     }
     return plotted;
@@ -153,7 +155,7 @@ TEST(MinMaxDecimator, RunPlotDataKeepsTheStreamsExtremes) {
   // the six joints whose true torque varies most: the pushed arm's and the torso's
   for (const std::string q : {"tau.l_elbow", "tau.l_shoulder_pitch", "tau.torso_pitch"})
     EXPECT_NE(std::find_if(torques.header.begin(), torques.header.end(),
-                           [&](const std::string& h) { return ColumnQuantity(h) == q; }),
+                           [&](const std::string& h) { return recording::ColumnQuantity(h) == q; }),
               torques.header.end())
         << q;
   const Table plotted_estimates = Read(summary.output_dir + "/plots/external_forces.csv");
@@ -171,4 +173,4 @@ TEST(MinMaxDecimator, RunPlotDataKeepsTheStreamsExtremes) {
 }
 
 }  // namespace
-}  // namespace forcesim::scenarios
+}  // namespace forcesim::scenarios::plots

@@ -15,7 +15,7 @@
 #include "scenarios/observers/recording/csv_reader.h"
 #include "tests/support/files.h"
 
-namespace forcesim::scenarios {
+namespace forcesim::scenarios::recording {
 namespace {
 
 uint64_t Bits(double x) {
@@ -156,4 +156,4 @@ TEST(CsvWriter, ErrorsNameTheFile) {
 }
 
 }  // namespace
-}  // namespace forcesim::scenarios
+}  // namespace forcesim::scenarios::recording

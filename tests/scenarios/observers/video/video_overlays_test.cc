@@ -11,7 +11,7 @@
 #include "sim/simulator.h"
 #include "tests/support/icub.h"
 
-namespace forcesim::scenarios {
+namespace forcesim::scenarios::video {
 namespace {
 
 const std::string kModels = FORCESIM_MODELS_DIR;
@@ -24,17 +24,17 @@ TEST(VideoOverlays, EstimatedArrowsCoincideWithTrueOnesForIdealSensors) {
   push.force_world << 2, -6, 4;
   push.duration = 1;
   sim.AddPush(push);
-  const estimator::EogModel model(LoadRobotDescription(kModels + "/icub_urdf/icub.urdf"),
+  const estimator::EogModel model(estimator::LoadRobotDescription(kModels + "/icub_urdf/icub.urdf"),
                                   test_support::IcubEstimatorOptions(false, Eigen::Vector3d(0, 0, -9.81)));
-  const SimEstimatorMap map(model, sim.layout());
+  const session::SimEstimatorMap map(model, sim.layout());
   estimator::WholeBodyEstimator estimator(model, estimator::EstimatorSettings{});
   for (int tick = 0; tick < 20; ++tick) sim.Tick();  // standing: the feet touch the floor
-  CopySensorFrame(sim.sensors(), map, estimator.input());
-  CopyExactDerivatives(sim.truth(), map, estimator.input());
+  session::CopySensorFrame(sim.sensors(), map, estimator.input());
+  session::CopyExactDerivatives(sim.truth(), map, estimator.input());
   estimator.UpdateWithExactDerivatives();
 
-  std::vector<sim::ArrowOverlay> arrows;
-  std::vector<sim::PointOverlay> points;
+  std::vector<render::ArrowOverlay> arrows;
+  std::vector<render::PointOverlay> points;
   constexpr double kNewtonsPerMeter = 50;
   const Eigen::Vector3d view = CameraForward(150, -10);
   BuildForceOverlays(sim.truth(), sim.layout(), &estimator.data(), &map, kNewtonsPerMeter, view, arrows, points);
@@ -42,7 +42,7 @@ TEST(VideoOverlays, EstimatedArrowsCoincideWithTrueOnesForIdealSensors) {
   ASSERT_GE(contacts.size(), 4u);
   EXPECT_EQ(points.size(), contacts.size());
   // green: one per contact plus the push; orange: the forearm and the two feet
-  const auto is_green = [](const sim::ArrowOverlay& a) { return a.rgba[1] > 0.8f && a.rgba[3] == 1.0f; };
+  const auto is_green = [](const render::ArrowOverlay& a) { return a.rgba[1] > 0.8f && a.rgba[3] == 1.0f; };
   const auto green = std::count_if(arrows.begin(), arrows.end(), is_green);
   EXPECT_EQ(green, static_cast<long>(contacts.size()) + 1);
   EXPECT_EQ(static_cast<long>(arrows.size()) - green, 3);
@@ -86,7 +86,7 @@ TEST(VideoOverlays, ScaleArrowIsTheLargestRoundForceThatFits) {
                                                             {10, 2, "2 N"},
                                                             {2000, 500, "500 N"},
                                                             {4, 1, "1 N"}}) {
-    const sim::ArrowOverlay a = ScaleArrow(newtons_per_meter, 0.25, Eigen::Vector3d(1, 2, 3), view, label);
+    const render::ArrowOverlay a = ScaleArrow(newtons_per_meter, 0.25, Eigen::Vector3d(1, 2, 3), view, label);
     EXPECT_NEAR(a.vector_world.norm() * newtons_per_meter, force, 1e-9) << newtons_per_meter;
     EXPECT_LE(a.vector_world.norm(), 0.25 + 1e-12);
     EXPECT_EQ(std::string(a.label), text);
@@ -99,4 +99,4 @@ TEST(VideoOverlays, ScaleArrowIsTheLargestRoundForceThatFits) {
 }
 
 }  // namespace
-}  // namespace forcesim::scenarios
+}  // namespace forcesim::scenarios::video
