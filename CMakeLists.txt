@@ -63,6 +63,9 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale)
 pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
+find_package(ZLIB REQUIRED)  # the run log's chunks, deflated as HDF5's filter does
+pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5)   # the MAT v7.3 run log (scenarios/observers/recording/mat_file.h)
+pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio) # the tests read run.mat with MATLAB's other reader
 # TinyXML 1, the parser urdfdom reads a URDF with: the URDF loader checks the tree urdfdom sees.
 pkg_check_modules(TINYXML REQUIRED IMPORTED_TARGET tinyxml)
 # Orocos KDL and kdl_parser: an independent reader and solver of the URDF, for the tests that

@@ -76,6 +76,9 @@ forcesim_add_test(scenarios/session/session_test LABEL unit TIMEOUT 20 LINKS for
 forcesim_add_test(scenarios/observers/grading/estimate_grading_test LABEL system TIMEOUT 20
   LINKS forcesim::grading forcesim::app forcesim::recording)
 forcesim_add_test(scenarios/observers/recording/csv_writer_test LABEL unit TIMEOUT 20 LINKS forcesim::recording)
+forcesim_add_test(scenarios/observers/recording/mat_channels_test LABEL unit TIMEOUT 20 LINKS forcesim::recording)
+forcesim_add_test(scenarios/observers/recording/run_log_test LABEL system TIMEOUT 120
+  LINKS forcesim::recording forcesim::app PkgConfig::MATIO)
 forcesim_add_test(scenarios/observers/plots/plot_decimation_test LABEL unit TIMEOUT 20
   LINKS forcesim::plots forcesim::app)
 forcesim_add_test(scenarios/observers/plots/gnuplot_jobs_test LABEL unit TIMEOUT 20 LINKS forcesim::plots)
@@ -128,6 +131,11 @@ add_test(NAME Architecture.NoFunctionOutsideTestsIsLongerThan80Lines
   COMMAND ${FORCESIM_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/function_lengths.py --check --max 80
           --root ${PROJECT_SOURCE_DIR})
 set_tests_properties(Architecture.NoFunctionOutsideTestsIsLongerThan80Lines PROPERTIES LABELS architecture TIMEOUT 60)
+
+add_test(NAME RunLog.RunMatReadsAsRobotLogVisualizerReadsItsLogs
+  COMMAND ${FORCESIM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/observers/recording/run_mat_h5py_test.py
+          $<TARGET_FILE:icub_forcesim_run> ${CMAKE_CURRENT_BINARY_DIR}/run_mat_h5py_scratch)
+set_tests_properties(RunLog.RunMatReadsAsRobotLogVisualizerReadsItsLogs PROPERTIES LABELS system TIMEOUT 120)
 
 # The Python module (python/) through pytest: against the command line and the truth.
 if(FORCESIM_BUILD_PYTHON)

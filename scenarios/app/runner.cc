@@ -18,6 +18,7 @@
 #include "scenarios/observers/recording/csv_observer.h"
 #include "scenarios/observers/recording/csv_writer.h"
 #include "scenarios/observers/recording/progress_observer.h"
+#include "scenarios/observers/recording/run_log.h"
 #include "scenarios/observers/video/video_observer.h"
 
 namespace forcesim::scenarios::app {
@@ -102,6 +103,7 @@ const std::vector<std::string>& RunOutputFileNames() {
         // streams (observers/csv_observer.cc, run_recorder.cc) and the optional observers' files
         "sensors.csv",
         "sensors.yaml",
+        "run.mat",
         "skin.csv",
         "truth.csv",
         "truth_contacts.csv",
@@ -132,6 +134,24 @@ const std::vector<std::string>& RunOutputFileNames() {
 
 namespace {
 
+// The scenario behind a run, inside its MAT log: the file's text (or the built-in default's) and
+// the --set overrides applied to it.
+void DescribeRun(const session::Session& session, recording::RunLog& log) {
+  if (!log.mat()) return;
+  const config::Scenario& scenario = session.scenario();
+  std::string text = config::DefaultScenarioText(), overrides;
+  if (std::filesystem::is_regular_file(scenario.source)) {
+    std::ifstream in(scenario.source);
+    std::stringstream s;
+    s << in.rdbuf();
+    text = s.str();
+  }
+  for (const config::ScenarioOverride& o : scenario.overrides) overrides += o.path + " = " + o.value + "\n";
+  log.AddDescription("scenario_source", scenario.source);
+  log.AddDescription("scenario", text);
+  log.AddDescription("overrides", overrides);
+}
+
 // The observers a run asks for, in the order they must see each tick: grading before the files
 // that record its truth; the observers that draw plots before the CSV files, so that gnuplot
 // draws (on `plot_jobs`, in the background) while the CSV writers finish (the plots read files of
@@ -149,25 +169,36 @@ std::vector<std::unique_ptr<observer::RunObserver>> MakeObservers(const session:
     owned.push_back(std::move(o));
     return owned.back().get();
   };
+  std::unique_ptr<recording::RunLogObserver> log_owner;
+  recording::RunLog* log = nullptr;
+  if (csv) {
+    log_owner = std::make_unique<recording::RunLogObserver>(
+        std::make_unique<recording::RunLog>(output_dir, scenario.output.format, scenario.robot.name,
+                                            session.layout().joint_names, scenario.output.mat_deflate));
+    log = &log_owner->log();
+    DescribeRun(session, *log);
+  }
   add(std::make_unique<grading::SensorStatisticsObserver>(session));
   grading::GradingObserver* grading = nullptr;
   if (session.has_estimator())
     grading = static_cast<grading::GradingObserver*>(add(std::make_unique<grading::GradingObserver>(session)));
   if (session.contact_detector())
-    add(std::make_unique<experiments::ContactDetectionObserver>(session, csv_dir, plots, &plot_jobs));
+    add(std::make_unique<experiments::ContactDetectionObserver>(session, csv_dir, plots, &plot_jobs, log));
   if (grading && plots) add(std::make_unique<plots::PlotObserver>(session, output_dir, *grading, &plot_jobs));
   if (!scenario.controllers.empty())
     add(std::make_unique<experiments::ControlObserver>(session, csv_dir, scenario.output.csv_every_ticks, plots,
-                                                       &plot_jobs));
+                                                       &plot_jobs, log));
   auto stiffness = std::make_unique<experiments::StiffnessObserver>(session, csv_dir, plots, &plot_jobs);
   if (!stiffness->empty()) add(std::move(stiffness));
   if (scenario.external_ft && session.has_estimator())
-    add(std::make_unique<experiments::ExternalFtObserver>(session, csv_dir, plots, &plot_jobs));
+    add(std::make_unique<experiments::ExternalFtObserver>(session, csv_dir, plots, &plot_jobs, log));
   if (scenario.output.limb_contacts && session.has_estimator())
-    add(std::make_unique<experiments::LimbContactObserver>(session, csv_dir, plots, &plot_jobs));
-  if (csv) add(std::make_unique<recording::CsvObserver>(session, output_dir, scenario.output.csv_every_ticks, grading));
+    add(std::make_unique<experiments::LimbContactObserver>(session, csv_dir, plots, &plot_jobs, log));
+  if (log)
+    add(std::make_unique<recording::CsvObserver>(session, *log, output_dir, scenario.output.csv_every_ticks, grading));
   if (options.video && scenario.output.video.enabled) add(std::make_unique<video::VideoObserver>(session, output_dir));
   if (options.progress) add(std::make_unique<recording::ProgressObserver>(*options.progress));
+  if (log_owner) add(std::move(log_owner));  // last: completes run.mat after every table
   return owned;
 }
 

@@ -827,6 +827,16 @@ void ScenarioParser::ReadOutput() {
   robot::Fields o(f_, f_.Node("output"), "output");
   s_.output.csv = o.Boolean("csv", true);
   s_.output.csv_every_ticks = o.Integer("csv_every_ticks", 1);
+  const std::string format = o.String("format", "csv");
+  if (format == "csv" || format == "mat" || format == "both")
+    s_.output.format = format == "csv"   ? OutputSettings::Format::kCsv
+                       : format == "mat" ? OutputSettings::Format::kMat
+                                         : OutputSettings::Format::kBoth;
+  else
+    o.Fail("format", "expected csv (one CSV file per stream), mat (one MATLAB v7.3 file, run.mat) or both");
+  s_.output.mat_deflate = o.Integer("mat_deflate", 0);
+  if (s_.output.mat_deflate < 0 || s_.output.mat_deflate > 9)
+    o.Fail("mat_deflate", "expected an integer from 0 (chunks as they are) to 9 (deflate's smallest)");
   s_.output.limb_contacts = o.Boolean("limb_contacts", false);
   if (s_.output.limb_contacts && !s_.estimator.enabled)
     o.Fail("limb_contacts", "needs the estimator (estimator.enabled: true)");

@@ -104,8 +104,11 @@ struct EstimatorScenarioSettings {
 };
 
 struct OutputSettings {
-  bool csv = true;
+  bool csv = true;          // record the streams (in `format`)
   int csv_every_ticks = 1;  // 1: every 1 ms tick
+  // csv: one file per stream; mat: one MATLAB v7.3 file, run.mat (recording/run_log.h); both.
+  enum class Format { kCsv, kMat, kBoth } format = Format::kCsv;
+  int mat_deflate = 0;  // run.mat's chunks: 0 as they are, 1-9 shuffled and deflated at that level
   // Per sub-graph external force against the truth by the skin's contact count
   // (scenarios/observers/experiments/limb_contact_observer.h: limb_contacts.csv, a table, a plot).
   bool limb_contacts = false;

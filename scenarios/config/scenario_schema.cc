@@ -334,6 +334,13 @@ void AddOutput(std::vector<robot::YamlField>& t) {
   t.push_back(Field("output", T::kMap, "{}", "", "what the run writes (scenarios/OUTPUTS.md)"));
   t.push_back(Field("output.csv", T::kBoolean, "true", "", "write the CSV streams"));
   t.push_back(Field("output.csv_every_ticks", T::kInteger, "1", "", "decimation of the CSV rows").AtLeast(1));
+  t.push_back(Field("output.format", T::kString, "csv", "",
+                    "the streams as CSV files, one MATLAB v7.3 file (run.mat, the iCub lab's logger layout) or both")
+                  .OneOf({"csv", "mat", "both"}));
+  t.push_back(Field("output.mat_deflate", T::kInteger, "0", "",
+                    "run.mat's chunks: 0 stored as they are, 1-9 shuffled and deflated (smaller, slower)")
+                  .AtLeast(0)
+                  .AtMost(9));
   t.push_back(Field("output.limb_contacts", T::kBoolean, "false", "",
                     "per sub-graph, the external force against the truth by the number of links touched (Fig. 4.5); "
                     "needs the estimator"));

@@ -275,6 +275,7 @@ class OfflineEstimation {
   std::vector<SkinRow> skin_;
   size_t next_skin_ = 0;
   LogColumns columns_;
+  std::unique_ptr<recording::RunLog> run_log_;  // CSV (before recorder_: outlives its tables)
   std::unique_ptr<recording::EstimateRecorder> recorder_;
   std::unique_ptr<OfflinePlotSeries> plots_;
   std::vector<observer::SixAxisStatistics> prediction_;
@@ -323,7 +324,9 @@ void OfflineEstimation::ReadLog() {
       if (o_.stop && o_.stop->load()) throw StopReading{};
       if (line == 1) {
         columns_.Find(f, o_.sensors_csv, setup_.imu_has_angular_acceleration);
-        recorder_ = std::make_unique<recording::EstimateRecorder>(o_.output_dir, model_);
+        run_log_ = std::make_unique<recording::RunLog>(o_.output_dir, recording::LogFormat::kCsv, "",
+                                                       std::vector<std::string>{});
+        recorder_ = std::make_unique<recording::EstimateRecorder>(*run_log_, model_);
         return;
       }
       ReadRow(f, line);

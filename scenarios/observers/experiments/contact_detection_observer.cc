@@ -11,7 +11,7 @@
 namespace forcesim::scenarios::experiments {
 
 ContactDetectionObserver::ContactDetectionObserver(const session::Session& session, const std::string& output_dir,
-                                                   bool plots, plots::GnuplotJobs* jobs)
+                                                   bool plots, plots::GnuplotJobs* jobs, recording::RunLog* log)
     : output_dir_(output_dir), plots_(plots && !output_dir.empty()), jobs_(jobs) {
   const estimator::EogModel& model = session.estimator_model();
   for (const auto& s : model.ft_sensors()) child_subgraph_.push_back(s.child_subgraph);
@@ -33,7 +33,9 @@ ContactDetectionObserver::ContactDetectionObserver(const session::Session& sessi
       columns.push_back("xi." + s.name);
       columns.push_back("true_contact." + s.name);
     }
-    csv_ = std::make_unique<recording::CsvWriter>(output_dir_ + "/contact_detection.csv", columns);
+    csv_ = log ? log->Table("contact_detection", columns, plots_)
+               : std::make_unique<recording::CsvWriter>(output_dir_ + "/contact_detection.csv", columns);
+    csv_file_ = !log || log->csv() || plots_;
   }
 }
 
@@ -113,7 +115,7 @@ void ContactDetectionObserver::Finish(const session::Session& session, observer:
   if (csv_) {
     csv_->Close();
     csv_.reset();
-    summary.files.push_back(output_dir_ + "/contact_detection.csv");
+    if (csv_file_) summary.files.push_back(output_dir_ + "/contact_detection.csv");
     if (plots_) {
       std::vector<std::string> sensors;
       for (const auto& s : session.estimator_model().ft_sensors()) sensors.push_back(s.name);

@@ -12,6 +12,7 @@
 
 #include "scenarios/observers/plots/gnuplot_jobs.h"
 #include "scenarios/observers/recording/csv_writer.h"
+#include "scenarios/observers/recording/run_log.h"
 #include "scenarios/observers/run_observer.h"
 
 namespace forcesim::scenarios::experiments {
@@ -26,7 +27,7 @@ class ContactDetectionObserver : public observer::RunObserver {
 
   // output_dir empty: the grades only.
   ContactDetectionObserver(const session::Session& session, const std::string& output_dir = "", bool plots = false,
-                           plots::GnuplotJobs* jobs = nullptr);
+                           plots::GnuplotJobs* jobs = nullptr, recording::RunLog* log = nullptr);
   void OnTick(const session::Session& session) override;
   void Finish(const session::Session& session, observer::RunSummary& summary) override;
   const std::vector<SensorGrade>& grades() const { return grades_; }  // estimator F/T order
@@ -39,7 +40,8 @@ class ContactDetectionObserver : public observer::RunObserver {
   std::string output_dir_;
   bool plots_ = false;
   plots::GnuplotJobs* jobs_ = nullptr;  // null: the plots are drawn in Finish()
-  std::unique_ptr<recording::CsvWriter> csv_;
+  std::unique_ptr<recording::TableWriter> csv_;
+  bool csv_file_ = true;  // csv_ writes contact_detection.csv (else only run.mat)
 };
 
 }  // namespace forcesim::scenarios::experiments

@@ -57,7 +57,7 @@ std::vector<std::string> ControlObserver::Columns(const session::Session& sessio
 }
 
 ControlObserver::ControlObserver(const session::Session& session, const std::string& output_dir, int every_ticks,
-                                 bool plots, plots::GnuplotJobs* jobs)
+                                 bool plots, plots::GnuplotJobs* jobs, recording::RunLog* log)
     : output_dir_(output_dir), every_ticks_(every_ticks), plots_(plots), jobs_(jobs) {
   for (const config::ControllerSettings& s : session.scenario().controllers) {
     const controllers::ControlLawInfo* info = controllers::FindControlLaw(s.law);
@@ -72,7 +72,9 @@ ControlObserver::ControlObserver(const session::Session& session, const std::str
     }
   }
   if (!output_dir_.empty() && !grades_.empty())
-    csv_ = std::make_unique<recording::CsvWriter>(output_dir_ + "/controllers.csv", Columns(session));
+    csv_ = log ? log->Table("controllers", Columns(session))
+               : std::make_unique<recording::CsvWriter>(output_dir_ + "/controllers.csv", Columns(session));
+  csv_file_ = !log || log->csv();
   if (plots_ && csv_)  // the whole run's plot extract, allocated once
     plot_rows_.reserve(static_cast<size_t>(session.num_ticks() / kPlotStrideTicks + 1) * (1 + 5 * grades_.size()));
 }
@@ -175,7 +177,7 @@ void ControlObserver::Finish(const session::Session& session, observer::RunSumma
   if (!csv_) return;
   csv_->Close();  // complete before the plots read it; a failed write is the run's error
   csv_.reset();
-  summary.files.push_back(output_dir_ + "/controllers.csv");
+  if (csv_file_) summary.files.push_back(output_dir_ + "/controllers.csv");
   if (!plots_) return;
   // At most six joints, in the scenario's order: those whose law tracks a torque first, then
   // those that moved most; a joint that moved less than 0.2 deg and tracks no torque is left out.

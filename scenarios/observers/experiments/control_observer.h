@@ -12,6 +12,7 @@
 
 #include "scenarios/observers/plots/gnuplot_jobs.h"
 #include "scenarios/observers/recording/csv_writer.h"
+#include "scenarios/observers/recording/run_log.h"
 #include "scenarios/observers/run_observer.h"
 
 namespace forcesim::scenarios::experiments {
@@ -38,7 +39,7 @@ class ControlObserver : public observer::RunObserver {
   // output_dir empty: no CSV and no plots, the grades only. every_ticks: CSV rows every so many
   // ticks (as the other streams).
   ControlObserver(const session::Session& session, const std::string& output_dir, int every_ticks, bool plots,
-                  plots::GnuplotJobs* jobs = nullptr);
+                  plots::GnuplotJobs* jobs = nullptr, recording::RunLog* log = nullptr);
   void OnTick(const session::Session& session) override;
   void Finish(const session::Session& session, observer::RunSummary& summary) override;
   const std::vector<JointGrade>& grades() const { return grades_; }  // controlled joints, scenario order
@@ -53,7 +54,8 @@ class ControlObserver : public observer::RunObserver {
   plots::GnuplotJobs* jobs_ = nullptr;  // null: the plots are drawn in Finish()
   std::vector<JointGrade> grades_;
   std::vector<bool> acceleration_output_;  // per graded joint: its law writes y
-  std::unique_ptr<recording::CsvWriter> csv_;
+  std::unique_ptr<recording::TableWriter> csv_;
+  bool csv_file_ = true;  // csv_ writes controllers.csv (else only run.mat)
   // For the plots, every kPlotStrideTicks ticks: time, then per graded joint q_ref, q_true, tau_d,
   // tau_hat as seen, tau_true (written per plotted joint to ControlPlotDataFile, small files gnuplot reads quickly).
   static constexpr int kPlotStrideTicks = 5;

@@ -14,7 +14,7 @@ using Vector6d = Eigen::Matrix<double, 6, 1>;
 }  // namespace
 
 ExternalFtObserver::ExternalFtObserver(const session::Session& session, const std::string& output_dir, bool plots,
-                                       plots::GnuplotJobs* jobs)
+                                       plots::GnuplotJobs* jobs, recording::RunLog* log)
     : output_dir_(output_dir), plots_(plots), jobs_(jobs), sensor_(*session.scenario().external_ft, session.layout()) {
   const estimator::EogModel& model = session.estimator_model();
   link_ = model.FindLink(session.scenario().external_ft->link);
@@ -72,7 +72,9 @@ ExternalFtObserver::ExternalFtObserver(const session::Session& session, const st
     for (const char* q :
          {"force.x [N]", "force.y [N]", "force.z [N]", "torque.x [N m]", "torque.y [N m]", "torque.z [N m]"})
       c.push_back(std::string("w_tau.") + q + frame + " {-(J_m^T)^+ (tau_s - tau_s_I)}");
-  csv_ = std::make_unique<recording::CsvWriter>(output_dir_ + "/external_ft.csv", c);
+  csv_ = log ? log->Table("external_ft", c, plots_)
+             : std::make_unique<recording::CsvWriter>(output_dir_ + "/external_ft.csv", c);
+  csv_file_ = !log || log->csv() || plots_;
 }
 
 void ExternalFtObserver::OnTick(const session::Session& session) {
@@ -214,7 +216,7 @@ void ExternalFtObserver::Finish(const session::Session& session, observer::RunSu
   }
   summary.metrics.emplace_back("external_ft.samples", static_cast<double>(samples()));
   if (!csv_) return;
-  summary.files.push_back(csv_->path());
+  if (csv_file_) summary.files.push_back(output_dir_ + "/external_ft.csv");
   csv_->Close();
   csv_.reset();
   if (!plots_) return;

@@ -24,6 +24,7 @@
 
 #include "scenarios/observers/plots/gnuplot_jobs.h"
 #include "scenarios/observers/recording/csv_writer.h"
+#include "scenarios/observers/recording/run_log.h"
 #include "scenarios/observers/run_observer.h"
 #include "sim/external_ft_sensor.h"
 #include "sim/joint_torque_sensor.h"
@@ -37,7 +38,7 @@ class ExternalFtObserver : public observer::RunObserver {
   static constexpr double kSettleTime = 0.2;
   // output_dir empty: no files. Needs the scenario's external_ft and the estimator.
   ExternalFtObserver(const session::Session& session, const std::string& output_dir, bool plots,
-                     plots::GnuplotJobs* jobs = nullptr);
+                     plots::GnuplotJobs* jobs = nullptr, recording::RunLog* log = nullptr);
   void OnTick(const session::Session& session) override;
   void Finish(const session::Session& session, observer::RunSummary& summary) override;
 
@@ -67,7 +68,8 @@ class ExternalFtObserver : public observer::RunObserver {
   double last_contact_end_ = 0;
   observer::SixAxisStatistics wrench_vs_sensor_, wrench_vs_truth_, sensor_vs_truth_;
   std::vector<double> torque_sum_sq_, torque_largest_;
-  std::unique_ptr<recording::CsvWriter> csv_;
+  std::unique_ptr<recording::TableWriter> csv_;
+  bool csv_file_ = true;  // csv_ writes external_ft.csv (else only run.mat)
   // joint torque sensors
   std::unique_ptr<sim::JointTorqueSensors> torque_sensors_;
   std::vector<int> sensed_;     // estimator joints, chain order

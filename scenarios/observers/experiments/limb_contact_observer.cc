@@ -31,7 +31,7 @@ double LimbContactObserver::SubgraphGrade::PerContactErrorRms() const {
 }
 
 LimbContactObserver::LimbContactObserver(const session::Session& session, const std::string& output_dir, bool plots,
-                                         plots::GnuplotJobs* jobs)
+                                         plots::GnuplotJobs* jobs, recording::RunLog* log)
     : output_dir_(output_dir), plots_(plots && !output_dir.empty()), jobs_(jobs) {
   const estimator::EogModel& model = session.estimator_model();
   const size_t n = model.subgraphs().size();
@@ -50,7 +50,9 @@ LimbContactObserver::LimbContactObserver(const session::Session& session, const 
       for (const char* axis : {"x", "y", "z"}) columns.push_back("force_true." + name + "." + axis + " [N] {world}");
       for (const char* axis : {"x", "y", "z"}) columns.push_back("force_hat." + name + "." + axis + " [N] {world}");
     }
-    csv_ = std::make_unique<recording::CsvWriter>(output_dir_ + "/limb_contacts.csv", columns);
+    csv_ = log ? log->Table("limb_contacts", columns, plots_)
+               : std::make_unique<recording::CsvWriter>(output_dir_ + "/limb_contacts.csv", columns);
+    csv_file_ = !log || log->csv() || plots_;
   }
 }
 
@@ -163,7 +165,7 @@ void LimbContactObserver::Finish(const session::Session& session, observer::RunS
   if (csv_) {
     csv_->Close();
     csv_.reset();
-    summary.files.push_back(output_dir_ + "/limb_contacts.csv");
+    if (csv_file_) summary.files.push_back(output_dir_ + "/limb_contacts.csv");
     if (plots_) {
       std::vector<std::string> names;
       std::vector<int> touched;

@@ -16,6 +16,7 @@
 
 #include "scenarios/observers/plots/gnuplot_jobs.h"
 #include "scenarios/observers/recording/csv_writer.h"
+#include "scenarios/observers/recording/run_log.h"
 #include "scenarios/observers/run_observer.h"
 
 namespace forcesim::scenarios::experiments {
@@ -48,7 +49,7 @@ class LimbContactObserver : public observer::RunObserver {
 
   // Graded from GradingStart(session) on, like the estimate tables; output_dir empty: grades only.
   explicit LimbContactObserver(const session::Session& session, const std::string& output_dir = "", bool plots = false,
-                               plots::GnuplotJobs* jobs = nullptr);
+                               plots::GnuplotJobs* jobs = nullptr, recording::RunLog* log = nullptr);
   void OnTick(const session::Session& session) override;
   void Finish(const session::Session& session, observer::RunSummary& summary) override;
   const std::vector<SubgraphGrade>& grades() const { return grades_; }  // estimator sub-graph order
@@ -62,7 +63,8 @@ class LimbContactObserver : public observer::RunObserver {
   std::string output_dir_;
   bool plots_ = false;
   plots::GnuplotJobs* jobs_ = nullptr;  // null: the plots are drawn in Finish()
-  std::unique_ptr<recording::CsvWriter> csv_;
+  std::unique_ptr<recording::TableWriter> csv_;
+  bool csv_file_ = true;  // csv_ writes limb_contacts.csv (else only run.mat)
 };
 
 }  // namespace forcesim::scenarios::experiments

@@ -1,5 +1,8 @@
 #include "scenarios/observers/recording/csv_observer.h"
 
+#include <fstream>
+#include <sstream>
+
 #include "scenarios/observers/recording/sensor_log_description.h"
 
 namespace forcesim::scenarios::recording {
@@ -40,18 +43,25 @@ SensorLogDescription DescribeSensorLog(const session::Session& session, int ever
 
 }  // namespace
 
-CsvObserver::CsvObserver(const session::Session& session, const std::string& output_dir, int every_ticks,
+CsvObserver::CsvObserver(const session::Session& session, RunLog& log, const std::string& output_dir, int every_ticks,
                          const grading::GradingObserver* grading)
-    : output_dir_(output_dir), every_ticks_(every_ticks), grading_(grading) {
+    : log_(log), output_dir_(output_dir), every_ticks_(every_ticks), grading_(grading) {
   const std::vector<std::string> no_motors;
   streams_ = std::make_unique<RunRecorder>(
-      output_dir, session.layout(),
-      session.simulator().has_motors() ? session.simulator().motors().motor_names() : no_motors);
+      log, session.layout(), session.simulator().has_motors() ? session.simulator().motors().motor_names() : no_motors);
   has_motors_ = session.simulator().has_motors();
+  session_has_estimator_ = session.has_estimator();
+  has_grading_ = session.has_estimator() && grading_;
   WriteSensorLogDescription(output_dir + "/sensors.yaml", DescribeSensorLog(session, every_ticks));
+  if (log.mat()) {
+    std::ifstream yaml(output_dir + "/sensors.yaml");
+    std::stringstream text;
+    text << yaml.rdbuf();
+    log.AddDescription("sensors_yaml", text.str());
+  }
   if (session.has_estimator()) {
-    estimates_ = std::make_unique<EstimateRecorder>(output_dir, session.estimator_model());
-    if (grading_) grading_csv_ = std::make_unique<GradingRecorder>(output_dir, session.estimator_model());
+    estimates_ = std::make_unique<EstimateRecorder>(log, session.estimator_model());
+    if (grading_) grading_csv_ = std::make_unique<GradingRecorder>(log, session.estimator_model());
   }
 }
 
@@ -68,21 +78,23 @@ void CsvObserver::OnTick(const session::Session& session) {
 void CsvObserver::Finish(const session::Session&, observer::RunSummary& summary) {
   streams_->Close();  // a file that could not be written is the run's error
   streams_.reset();
+  if (estimates_) estimates_->Close();
+  estimates_.reset();
+  if (grading_csv_) grading_csv_->Close();
+  grading_csv_.reset();
+  if (!log_.csv()) {
+    summary.files.push_back(output_dir_ + "/sensors.yaml");
+    return;
+  }
   for (const char* f : {"sensors.csv", "sensors.yaml", "skin.csv", "truth.csv", "truth_contacts.csv",
                         "truth_external_wrenches.csv", "truth_joint_wrenches.csv"})
     summary.files.push_back(output_dir_ + "/" + f);
   if (has_motors_) summary.files.push_back(output_dir_ + "/truth_motors.csv");
-  if (estimates_) {
-    estimates_->Close();
-    estimates_.reset();
+  if (session_has_estimator_) {
     summary.files.push_back(output_dir_ + "/estimates.csv");
     summary.files.push_back(output_dir_ + "/estimates_joint_wrenches.csv");
   }
-  if (grading_csv_) {
-    grading_csv_->Close();
-    grading_csv_.reset();
-    summary.files.push_back(output_dir_ + "/grading.csv");
-  }
+  if (has_grading_) summary.files.push_back(output_dir_ + "/grading.csv");
 }
 
 }  // namespace forcesim::scenarios::recording

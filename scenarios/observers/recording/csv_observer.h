@@ -1,5 +1,6 @@
-// Writes a run's CSV streams: sensors, skin and truth every `every_ticks` ticks; with the
-// estimator, its estimates and the matching truth (grading.csv) at the ticks it updated.
+// Records a run's streams into its RunLog (CSV files, run.mat or both): sensors, skin and truth
+// every `every_ticks` ticks; with the estimator, its estimates and the matching truth (grading) at
+// the ticks it updated; sensors.yaml beside them (and inside run.mat).
 #pragma once
 
 #include <memory>
@@ -14,15 +15,16 @@ class CsvObserver : public observer::RunObserver {
  public:
   // grading: the run's grading observer (for grading.csv), or nullptr without the estimator;
   // it must see each tick before this observer.
-  CsvObserver(const session::Session& session, const std::string& output_dir, int every_ticks,
+  CsvObserver(const session::Session& session, RunLog& log, const std::string& output_dir, int every_ticks,
               const grading::GradingObserver* grading);
   void OnTick(const session::Session& session) override;
   void Finish(const session::Session& session, observer::RunSummary& summary) override;
 
  private:
+  RunLog& log_;
   std::string output_dir_;
   int every_ticks_;
-  bool has_motors_ = false;
+  bool has_motors_ = false, session_has_estimator_ = false, has_grading_ = false;
   const grading::GradingObserver* grading_;
   std::unique_ptr<RunRecorder> streams_;
   std::unique_ptr<EstimateRecorder> estimates_;

@@ -8,7 +8,6 @@
 // formatting. The file is complete once Close() (or the destructor) returns.
 #pragma once
 
-#include <Eigen/Core>
 #include <condition_variable>
 #include <cstdio>
 #include <mutex>
@@ -16,35 +15,37 @@
 #include <thread>
 #include <vector>
 
+#include "scenarios/observers/recording/table_writer.h"
+
 namespace forcesim::scenarios::recording {
 
 // Significant digits of the files written only for the plots (a 1400-pixel-wide plot resolves
 // about 3; 7 keeps the time to 10 us over 99 s).
 constexpr int kPlotSignificantDigits = 7;
 
-class CsvWriter {
+class CsvWriter : public TableWriter {
  public:
   // Throws std::runtime_error naming the path when the file cannot be created.
   // significant_digits: 0 writes each number exactly (the shortest round-trip text); n > 0 rounds
   // it to n significant digits (plot data: smaller files that gnuplot parses faster).
   CsvWriter(const std::string& path, const std::vector<std::string>& columns, int significant_digits = 0);
   // Closes the file if still open; a write error is printed on stderr (call Close() to see it).
-  ~CsvWriter();
+  ~CsvWriter() override;
   CsvWriter(const CsvWriter&) = delete;
   CsvWriter& operator=(const CsvWriter&) = delete;
 
   // Fields after Close() are a std::logic_error.
-  CsvWriter& Add(double value);
-  CsvWriter& Add(const std::string& text);  // a label column (no commas allowed)
-  CsvWriter& Add(const Eigen::Vector3d& v) { return Add(v.x()).Add(v.y()).Add(v.z()); }
+  using TableWriter::Add;
+  CsvWriter& Add(double value) override;
+  CsvWriter& Add(const std::string& text) override;  // a label column (no commas allowed)
   // Ends the row; throws std::logic_error if it does not have one field per column.
-  void EndRow();
+  void EndRow() override;
   // Writes what is left and closes the file; throws std::runtime_error naming the path when a
   // write failed (e.g. a full disk). Later calls do nothing.
-  void Close();
+  void Close() override;
 
   const std::string& path() const { return path_; }
-  size_t rows() const { return rows_; }
+  size_t rows() const override { return rows_; }
 
  private:
   // Fields in order, row after row (a new row every columns_ fields): the numbers, and the texts

@@ -62,32 +62,31 @@ std::vector<std::string> TruthColumns(const sim::RobotLayout& layout) {
   return t;
 }
 
-RunRecorder::RunRecorder(const std::string& dir, const sim::RobotLayout& layout, const std::vector<std::string>& motors)
+RunRecorder::RunRecorder(RunLog& log, const sim::RobotLayout& layout, const std::vector<std::string>& motors)
     : layout_(layout) {
-  sensors_ = std::make_unique<CsvWriter>(dir + "/sensors.csv", SensorColumns(layout, motors));
-  if (!motors.empty()) motors_ = std::make_unique<CsvWriter>(dir + "/truth_motors.csv", MotorTruthColumns(motors));
-  skin_ = std::make_unique<CsvWriter>(
-      dir + "/skin.csv", std::vector<std::string>{"time [s]", "link", "centroid.x [m] {link}", "centroid.y [m] {link}",
-                                                  "centroid.z [m] {link}", "points"});
+  sensors_ = log.Table("sensors", SensorColumns(layout, motors));
+  if (!motors.empty()) motors_ = log.Table("truth_motors", MotorTruthColumns(motors));
+  skin_ = log.Table("skin", std::vector<std::string>{"time [s]", "link", "centroid.x [m] {link}",
+                                                     "centroid.y [m] {link}", "centroid.z [m] {link}", "points"});
 
-  truth_ = std::make_unique<CsvWriter>(dir + "/truth.csv", TruthColumns(layout));
+  truth_ = log.Table("truth", TruthColumns(layout));
 
   std::vector<std::string> c{"time [s]", "link", "other"};
   AddXyz(c, "position", "[m] {world}");
   AddXyz(c, "normal", "{world}");
   AddXyz(c, "force_on_link", "[N] {world}");
-  contacts_ = std::make_unique<CsvWriter>(dir + "/truth_contacts.csv", c);
+  contacts_ = log.Table("truth_contacts", c);
 
   std::vector<std::string> e{"time [s]", "link"};
   AddXyz(e, "point", "[m] {world}");
   AddXyz(e, "point_in_link", "[m] {link}");
   AddWrenchColumns(e, "wrench_on_link_at_point", "world");
   e.push_back("points");
-  external_ = std::make_unique<CsvWriter>(dir + "/truth_external_wrenches.csv", e);
+  external_ = log.Table("truth_external_wrenches", e);
 
   std::vector<std::string> w{"time [s]"};
   for (const auto& j : layout.joint_names) AddWrenchColumns(w, "parent_on_child." + j, j + " child link frame");
-  joint_wrenches_ = std::make_unique<CsvWriter>(dir + "/truth_joint_wrenches.csv", w);
+  joint_wrenches_ = log.Table("truth_joint_wrenches", w);
 }
 
 void RunRecorder::Record(const sensors::SensorFrame& s, const sim::TruthFrame& t) {
@@ -177,15 +176,15 @@ std::vector<std::string> EstimateColumns(const estimator::EogModel& model) {
   return c;
 }
 
-EstimateRecorder::EstimateRecorder(const std::string& dir, const estimator::EogModel& model) : model_(model) {
-  csv_ = std::make_unique<CsvWriter>(dir + "/estimates.csv", EstimateColumns(model));
+EstimateRecorder::EstimateRecorder(RunLog& log, const estimator::EogModel& model) : model_(model) {
+  csv_ = log.Table("estimates", EstimateColumns(model));
   std::vector<std::string> w{"time [s]"};
   for (const auto& j : model.joint_names()) AddWrenchColumns(w, "parent_on_child_hat." + j, j + " child link frame");
-  joint_wrenches_ = std::make_unique<CsvWriter>(dir + "/estimates_joint_wrenches.csv", w);
+  joint_wrenches_ = log.Table("estimates_joint_wrenches", w);
   std::vector<std::string> f{"time [s]", "subgraph", "link"};
   AddXyz(f, "point", "[m] {link}");
   AddXyz(f, "force_on_link", "[N] {link}");
-  contact_forces_ = std::make_unique<CsvWriter>(dir + "/estimates_contact_forces.csv", f);
+  contact_forces_ = log.Table("estimates_contact_forces", f);
 }
 
 std::vector<std::string> GradingColumns(const estimator::EogModel& model) {
@@ -198,8 +197,8 @@ std::vector<std::string> GradingColumns(const estimator::EogModel& model) {
   return c;
 }
 
-GradingRecorder::GradingRecorder(const std::string& dir, const estimator::EogModel& model) {
-  csv_ = std::make_unique<CsvWriter>(dir + "/grading.csv", GradingColumns(model));
+GradingRecorder::GradingRecorder(RunLog& log, const estimator::EogModel& model) {
+  csv_ = log.Table("grading", GradingColumns(model));
 }
 
 void GradingRecorder::Record(double time, const std::vector<bool>& valid, const std::vector<spatial::Wrench>& truth) {

@@ -1,12 +1,12 @@
-// Writes the sensor and truth streams of a run as CSV (see scenarios/OUTPUTS.md for every
-// column's quantity, unit, frame and direction).
+// Writes the sensor and truth streams of a run as tables of its RunLog (CSV, MAT or both) (see scenarios/OUTPUTS.md for
+// every column's quantity, unit, frame and direction).
 #pragma once
 
 #include <memory>
 #include <string>
 
 #include "estimator/eog_data.h"
-#include "scenarios/observers/recording/csv_writer.h"
+#include "scenarios/observers/recording/run_log.h"
 #include "sim/robot_layout.h"
 #include "sim/sensor_frame.h"
 #include "sim/truth_frame.h"
@@ -34,14 +34,14 @@ std::vector<std::string> TruthColumns(const sim::RobotLayout& layout);
 std::vector<std::string> EstimateColumns(const estimator::EogModel& model);
 class EstimateRecorder {
  public:
-  EstimateRecorder(const std::string& output_dir, const estimator::EogModel& model);
+  EstimateRecorder(RunLog& log, const estimator::EogModel& model);
   void Record(double time, const estimator::EogMeasurements& input, const estimator::EogData& estimate);
   // Completes the files; throws std::runtime_error naming a file that could not be written.
   void Close();
 
  private:
   const estimator::EogModel& model_;
-  std::unique_ptr<CsvWriter> csv_, joint_wrenches_, contact_forces_;  // estimates*.csv
+  std::unique_ptr<TableWriter> csv_, joint_wrenches_, contact_forces_;  // estimates*.csv
 };
 
 // grading.csv: per tick and sub-graph, the true external wrench in the estimate's frame (contact
@@ -50,25 +50,24 @@ class EstimateRecorder {
 std::vector<std::string> GradingColumns(const estimator::EogModel& model);
 class GradingRecorder {
  public:
-  GradingRecorder(const std::string& output_dir, const estimator::EogModel& model);
+  GradingRecorder(RunLog& log, const estimator::EogModel& model);
   void Record(double time, const std::vector<bool>& valid, const std::vector<spatial::Wrench>& truth_in_estimate_frame);
   void Close() { csv_->Close(); }  // as EstimateRecorder::Close
 
  private:
-  std::unique_ptr<CsvWriter> csv_;
+  std::unique_ptr<TableWriter> csv_;
 };
 
 class RunRecorder {
  public:
   // motors: the plant's motor names (empty with ideal joint torques: no motor columns).
-  RunRecorder(const std::string& output_dir, const sim::RobotLayout& layout,
-              const std::vector<std::string>& motors = {});
+  RunRecorder(RunLog& log, const sim::RobotLayout& layout, const std::vector<std::string>& motors = {});
   void Record(const sensors::SensorFrame& sensors, const sim::TruthFrame& truth);
   void Close();  // as EstimateRecorder::Close
 
  private:
   const sim::RobotLayout& layout_;
-  std::unique_ptr<CsvWriter> sensors_, skin_, truth_, contacts_, external_, joint_wrenches_, motors_;
+  std::unique_ptr<TableWriter> sensors_, skin_, truth_, contacts_, external_, joint_wrenches_, motors_;
 };
 
 }  // namespace forcesim::scenarios::recording
