@@ -14,6 +14,7 @@ namespace forcesim::scenarios::recording {
 namespace {
 
 static_assert(std::is_same_v<hid_t, MatFile::Node>, "MatFile::Node holds an hid_t");
+static_assert(sizeof(hobj_ref_t) == sizeof(std::uint64_t), "a reference fits the text table");
 
 constexpr hsize_t kUserBlock = 512;  // MATLAB's: the MAT header, then HDF5's superblock
 
@@ -86,7 +87,22 @@ MatFile::MatFile(const std::string& path) : path_(path) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors are this class's exceptions, not HDF5's prints
   const hid_t create = H5Pcreate(H5P_FILE_CREATE);
   H5Pset_userblock(create, kUserBlock);
-  file_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, create, H5P_DEFAULT);
+  const hid_t access = H5Pcreate(H5P_FILE_ACCESS);
+  // A metadata cache that holds the run's few thousand objects: HDF5's default (2 MB, adaptive)
+  // evicts and rereads them while the channels are made, which doubled the cost of an empty run.
+  H5AC_cache_config_t cache;
+  cache.version = H5AC__CURR_CACHE_CONFIG_VERSION;
+  H5Pget_mdc_config(access, &cache);
+  cache.set_initial_size = true;
+  cache.initial_size = 32 << 20;
+  cache.min_size = 16 << 20;
+  cache.max_size = 64 << 20;
+  cache.incr_mode = H5C_incr__off;
+  cache.flash_incr_mode = H5C_flash_incr__off;
+  cache.decr_mode = H5C_decr__off;
+  H5Pset_mdc_config(access, &cache);
+  file_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, create, access);
+  H5Pclose(access);
   H5Pclose(create);
   if (file_ < 0) throw std::runtime_error(path + ": cannot create the MAT file");
   root_ = H5Gopen2(file_, "/", H5P_DEFAULT);
@@ -135,14 +151,40 @@ MatFile::Node MatFile::CreateTextDataset(Node parent, const std::string& name, c
   return set;
 }
 
+bool MatFile::LinkShared(Node parent, const std::string& name, const std::string& key) {
+  const auto it = shared_.find(key);
+  if (it == shared_.end()) return false;
+  Check(H5Lcreate_hard(file_, it->second.c_str(), parent, name.c_str(), H5P_DEFAULT, H5P_DEFAULT) >= 0, name);
+  if (fields_.count(parent)) fields_[parent].push_back(name);
+  return true;
+}
+
+void MatFile::Share(Node parent, const std::string& name, const std::string& key) {
+  char path[1024];
+  const hid_t set = H5Dopen2(parent, name.c_str(), H5P_DEFAULT);
+  if (set >= 0 && H5Iget_name(set, path, sizeof path) > 0) shared_.emplace(key, path);
+  if (set >= 0) H5Dclose(set);
+}
+
 void MatFile::AddText(Node parent, const std::string& name, const std::string& text) {
   Require();
+  const std::string key = "char:" + text;
+  if (LinkShared(parent, name, key)) return;
   H5Dclose(CreateTextDataset(parent, name, text));
   if (fields_.count(parent)) fields_[parent].push_back(name);
+  Share(parent, name, key);
 }
 
 void MatFile::AddTextCell(Node parent, const std::string& name, const std::vector<std::string>& texts) {
   Require();
+  std::string key = "cell:";
+  for (const std::string& t : texts) key += t + '\x1f';
+  if (LinkShared(parent, name, key)) return;
+  AddUnsharedTextCell(parent, name, texts);
+  Share(parent, name, key);
+}
+
+void MatFile::AddUnsharedTextCell(Node parent, const std::string& name, const std::vector<std::string>& texts) {
   if (refs_ < 0) {
     refs_ = H5Gcreate2(file_, "#refs#", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
     Check(refs_ >= 0, "#refs#");
@@ -150,9 +192,15 @@ void MatFile::AddTextCell(Node parent, const std::string& name, const std::vecto
   }
   std::vector<hobj_ref_t> refs(texts.size());
   for (size_t i = 0; i < texts.size(); ++i) {
-    const std::string element = "e" + std::to_string(refs_made_++);
-    H5Dclose(CreateTextDataset(refs_, element, texts[i]));
-    Check(H5Rcreate(&refs[i], refs_, element.c_str(), H5R_OBJECT, -1) >= 0, name + " (a reference)");
+    auto known = text_refs_.find(texts[i]);  // each text once: cells share their elements
+    if (known == text_refs_.end()) {
+      const std::string element = "e" + std::to_string(text_refs_.size());
+      H5Dclose(CreateTextDataset(refs_, element, texts[i]));
+      hobj_ref_t ref;
+      Check(H5Rcreate(&ref, refs_, element.c_str(), H5R_OBJECT, -1) >= 0, name + " (a reference)");
+      known = text_refs_.emplace(texts[i], ref).first;
+    }
+    refs[i] = known->second;
   }
   const hsize_t dims[2] = {1, texts.size()};  // MATLAB [n x 1], as robometry writes its cells
   const hid_t space = H5Screate_simple(2, dims, nullptr);
@@ -174,10 +222,11 @@ void MatFile::ReplaceTextCell(Node parent, const std::string& name, const std::v
     for (auto it = names.begin(); it != names.end(); ++it)
       if (*it == name) {
         names.erase(it);
+        fields_written_[parent] = static_cast<std::size_t>(-1);  // rewritten at the next flush
         break;
       }
   }
-  AddTextCell(parent, name, texts);
+  AddUnsharedTextCell(parent, name, texts);  // replaced again later: a link of its own
 }
 
 void MatFile::AddRow(Node parent, const std::string& name, const std::vector<double>& values) {
@@ -265,7 +314,11 @@ void MatFile::Link(Node parent, const std::string& name, Node target) {
 }
 
 void MatFile::WriteFieldLists() {
-  for (const auto& [group, names] : fields_) Check(SetFieldNames(group, names), "a struct's field names");
+  for (auto& [group, names] : fields_)
+    if (names.size() != fields_written_[group]) {
+      Check(SetFieldNames(group, names), "a struct's field names");
+      fields_written_[group] = names.size();
+    }
 }
 
 void MatFile::Flush() {

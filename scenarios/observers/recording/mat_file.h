@@ -30,7 +30,8 @@ class MatFile {
   // A char row vector (MATLAB stores characters as UTF-16 code units; these texts are ASCII or UTF-8
   // bytes, each byte a unit).
   void AddText(Node parent, const std::string& name, const std::string& text);
-  // An n x 1 cell array of char row vectors (its elements live in the file's "#refs#" group).
+  // An n x 1 cell array of char row vectors (its elements live in the file's "#refs#" group, each
+  // text once however many cells hold it).
   void AddTextCell(Node parent, const std::string& name, const std::vector<std::string>& texts);
   // Replaces an earlier AddTextCell of the same field (a list that grows during a run).
   void ReplaceTextCell(Node parent, const std::string& name, const std::vector<std::string>& texts);
@@ -58,12 +59,20 @@ class MatFile {
   void Check(bool ok, const std::string& what) const;  // throws std::runtime_error naming path and what
   void WriteFieldLists();
   Node CreateTextDataset(Node parent, const std::string& name, const std::string& text);
+  void AddUnsharedTextCell(Node parent, const std::string& name, const std::vector<std::string>& texts);
+  // A text or cell already written with the same content is linked (HDF5 hard link), not rewritten:
+  // most channels share their element names, units and frame with others.
+  bool LinkShared(Node parent, const std::string& name, const std::string& key);
+  void Share(Node parent, const std::string& name, const std::string& key);
   void Require() const;
 
   std::string path_;
   Node file_ = -1, root_ = -1, refs_ = -1;
-  std::size_t refs_made_ = 0;
+  std::map<std::string, std::uint64_t> text_refs_;
+  std::map<std::string, std::string>
+      shared_;  // content -> the path of the dataset holding it  // "#refs#" texts (hobj_ref_t) by their text
   std::map<Node, std::vector<std::string>> fields_;  // struct -> its field names in order
+  std::map<Node, std::size_t> fields_written_;       // struct -> how many of them MATLAB_fields holds
   std::vector<Node> open_;                           // groups and datasets to close
   struct Growing {
     std::size_t rows, chunk_samples;

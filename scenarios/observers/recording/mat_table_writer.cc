@@ -67,46 +67,34 @@ MatTableWriter::~MatTableWriter() {
   }
 }
 
-void MatTableWriter::Require() const {
-  if (closed_) throw std::logic_error(file_.path() + ": a field added to a MAT table after Close()");
-  if (field_ >= columns_.size()) throw std::logic_error(file_.path() + ": a row with more fields than columns");
-}
-
-void MatTableWriter::Field(double v) {
-  const int c = channel_of_column_[field_];
-  if (c < 0)
-    time_block_.push_back(v);
-  else
-    block_[c].push_back(v);
-}
+void MatTableWriter::Fail(const std::string& why) const { throw std::logic_error(file_.path() + ": " + why); }
 
 TableWriter& MatTableWriter::Add(double value) {
-  Require();
+  if (closed_ || field_ >= columns_.size()) Fail(closed_ ? "a field after Close()" : "a row with too many fields");
   if (!planned_) {
     first_numbers_[field_++] = value;
     return *this;
   }
-  const int c = channel_of_column_[field_];
-  if (c >= 0 && channels_[c].labels)
-    throw std::logic_error(file_.path() + ": a number in the label column " + columns_[field_]);
-  Field(value);
+  const Destination& d = destination_[field_];
+  if (d.label) Fail("a number in the label column " + columns_[field_]);
+  d.first[block_rows_ * d.stride] = value;
   ++field_;
   return *this;
 }
 
 TableWriter& MatTableWriter::Add(const std::string& text) {
-  Require();
+  if (closed_ || field_ >= columns_.size()) Fail(closed_ ? "a field after Close()" : "a row with too many fields");
   if (!planned_) {
     first_is_text_[field_] = true;
     first_texts_[field_++] = text;
     return *this;
   }
+  const Destination& d = destination_[field_];
+  if (!d.label) Fail("a text in the number column " + columns_[field_]);
   const int c = channel_of_column_[field_];
-  if (c < 0 || !channels_[c].labels)
-    throw std::logic_error(file_.path() + ": a text in the number column " + columns_[field_]);
   auto [it, added] = label_index_[c].emplace(text, static_cast<int>(label_names_[c].size()) + 1);
   if (added) label_names_[c].push_back(text);
-  Field(it->second);
+  d.first[block_rows_ * d.stride] = it->second;
   ++field_;
   return *this;
 }
@@ -131,7 +119,8 @@ void MatTableWriter::Plan() {
   std::map<std::string, MatFile::Node> made;
   std::set<std::string> taken;
   timestamps_ = file_.AddGrowingMatrix(parent_, "timestamps", 1, block_samples_, deflate_level_);
-  time_block_.reserve(block_samples_);
+  time_block_.assign(block_samples_, 0.0);
+  block_.resize(channels_.size());
   for (size_t k = 0; k < channels_.size(); ++k) {
     const MatChannel& c = channels_[k];
     for (int i = 0; i < c.count; ++i) channel_of_column_[c.first_column + i] = static_cast<int>(k);
@@ -143,8 +132,12 @@ void MatTableWriter::Plan() {
     file_.AddText(node, "name", Joined(c.path, "::"));
     if (!c.frame.empty()) file_.AddText(node, "frame", c.frame);
     channel_node_.push_back(node);
-    block_.emplace_back().reserve(static_cast<size_t>(block_samples_) * c.count);
+    block_[k].assign(static_cast<size_t>(block_samples_) * c.count, 0.0);  // never reallocated
   }
+  destination_.assign(columns_.size(), Destination{time_block_.data(), 1, false});
+  for (size_t k = 0; k < channels_.size(); ++k)
+    for (int e = 0; e < channels_[k].count; ++e)
+      destination_[channels_[k].first_column + e] = {block_[k].data() + e, channels_[k].count, channels_[k].labels};
   label_index_.resize(channels_.size());
   label_names_.resize(channels_.size());
   label_names_written_.assign(channels_.size(), 0);
@@ -153,10 +146,8 @@ void MatTableWriter::Plan() {
 
 void MatTableWriter::WriteBlock() {
   file_.Append(timestamps_, time_block_.data(), block_rows_);
-  time_block_.clear();
   for (size_t k = 0; k < channels_.size(); ++k) {
     file_.Append(data_[k], block_[k].data(), block_rows_);
-    block_[k].clear();
     if (channels_[k].labels && label_names_[k].size() != label_names_written_[k]) {
       file_.ReplaceTextCell(channel_node_[k], "labels", label_names_[k]);
       label_names_written_[k] = label_names_[k].size();

@@ -34,10 +34,9 @@ class MatTableWriter : public TableWriter {
   std::size_t rows() const override { return rows_; }
 
  private:
-  void Plan();           // creates the channels from the first row
-  void WriteBlock();     // appends the block to the file and flushes it
-  void Field(double v);  // the next field's value into its channel's block
-  void Require() const;
+  void Plan();                                           // creates the channels from the first row
+  void WriteBlock();                                     // appends the block to the file and flushes it
+  [[noreturn]] void Fail(const std::string& why) const;  // a std::logic_error naming the file
 
   std::shared_ptr<MatFile> keep_;  // the file outlives its tables, whatever the order they go in
   MatFile& file_;
@@ -52,7 +51,13 @@ class MatTableWriter : public TableWriter {
   std::vector<bool> first_is_text_;
   std::vector<MatChannel> channels_;
   std::vector<int> channel_of_column_;      // -1: time
-  std::vector<std::vector<double>> block_;  // per channel: samples x elements
+  std::vector<std::vector<double>> block_;  // per channel: samples x elements, sized once
+  struct Destination {                      // where a column's field of row r goes: first[r * stride]
+    double* first;
+    int stride;
+    bool label;
+  };
+  std::vector<Destination> destination_;  // per column
   std::vector<double> time_block_;
   std::vector<MatFile::Node> data_;  // per channel
   MatFile::Node timestamps_ = -1;
