@@ -137,6 +137,11 @@ add_test(NAME RunLog.RunMatReadsAsRobotLogVisualizerReadsItsLogs
           $<TARGET_FILE:icub_forcesim_run> ${CMAKE_CURRENT_BINARY_DIR}/run_mat_h5py_scratch)
 set_tests_properties(RunLog.RunMatReadsAsRobotLogVisualizerReadsItsLogs PROPERTIES LABELS system TIMEOUT 120)
 
+add_test(NAME OfflineEstimation.MatLogsGiveTheEstimatesOfTheirCsv
+  COMMAND ${FORCESIM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/offline/mat_log_test.py
+          $<TARGET_FILE:icub_forcesim_run> ${CMAKE_CURRENT_BINARY_DIR}/mat_log_scratch)
+set_tests_properties(OfflineEstimation.MatLogsGiveTheEstimatesOfTheirCsv PROPERTIES LABELS system TIMEOUT 180)
+
 # The Python module (python/) through pytest: against the command line and the truth.
 if(FORCESIM_BUILD_PYTHON)
   add_test(NAME Python.SessionAgainstTheCommandLineAndTheTruth

@@ -13,6 +13,7 @@
 #include "scenarios/app/sweep.h"
 #include "scenarios/config/scenario.h"
 #include "scenarios/config/scenario_schema.h"
+#include "scenarios/offline/mat_log.h"
 #include "scenarios/offline/offline_estimation.h"
 #include "scenarios/offline/yarp_dumper_log.h"
 #include "sim/files.h"
@@ -45,7 +46,7 @@ struct RunArguments {
 
 struct OfflineArguments {
   offline::OfflineOptions options;
-  std::string output = "runs", yarp_mapping, window_search = "icub";
+  std::string output = "runs", yarp_mapping, mat_mapping, window_search = "icub";
   bool no_plots = false, no_description = false, fixed_base = false, imu_angular_acceleration = false;
   int encoder_ticks = 0;
   double gyro_sigma = 0;
@@ -96,9 +97,11 @@ void AddRunCommand(CLI::App& app, RunArguments& a) {
 
 void AddOfflineInputs(CLI::App& offline, OfflineArguments& a) {
   offline
-      .add_option("log", a.options.sensors_csv,
-                  "the sensor log: a sensors.csv file, or a folder of yarpdatadumper port folders (iCub's own logs, "
-                  "read through --yarp-mapping)")
+      .add_option(
+          "log", a.options.sensors_csv,
+          "the sensor log: a sensors.csv file, a MAT v7.3 file (a run's run.mat, or the lab's "
+          "YarpRobotLoggerDevice log through --mat-mapping), or a folder of yarpdatadumper port folders (iCub's "
+          "own logs, read through --yarp-mapping)")
       ->required()
       ->check(CLI::ExistingPath);
   offline.add_option("-o,--output", a.output, "folder that receives offline/ (default: runs)");
@@ -107,6 +110,11 @@ void AddOfflineInputs(CLI::App& offline, OfflineArguments& a) {
       .add_option("--yarp-mapping", a.yarp_mapping,
                   "what each yarpdatadumper folder holds (default: models/icub/yarp_dumper.yaml, the 2011 iCub's "
                   "ports)")
+      ->check(CLI::ExistingFile);
+  offline
+      .add_option("--mat-mapping", a.mat_mapping,
+                  "which channels of a MAT log hold the joints, F/T sensors and IMU (default: run.mat's own layout; "
+                  "the format is in scenarios/offline/README.md)")
       ->check(CLI::ExistingFile);
   offline.add_option("--skin", a.options.skin_csv, "skin log (skin.csv format; default: skin.csv next to the log)")
       ->check(CLI::ExistingFile);
@@ -155,7 +163,8 @@ void AddOfflineCommand(CLI::App& app, OfflineArguments& a) {
   offline->footer(
       "The log is in the format of a run's sensors.csv (+ skin.csv, sensors.yaml), from the simulator or the real\n"
       "robot; estimates.csv, plots and the thesis' Table 4.1 (predicted minus measured F/T) go to\n"
-      "<output>/offline/. Given a folder, it reads iCub's own yarpdatadumper logs through --yarp-mapping\n"
+      "<output>/offline/. Given a folder, it reads iCub's own yarpdatadumper logs through --yarp-mapping;\n"
+      "given a MAT v7.3 file, a run's run.mat or (through --mat-mapping) the lab's YarpRobotLoggerDevice log\n"
       "(scenarios/offline/README.md).");
   AddOfflineInputs(*offline, a);
   AddOfflineSensorSettings(*offline, a);
@@ -210,6 +219,12 @@ int Offline(OfflineArguments& a, const std::atomic<bool>& stop) {
         offline::ConvertYarpDumperLog(o.sensors_csv, mapping, o.output_dir + "/sensors.csv");
     std::cout << "yarp log        " << o.sensors_csv << " -> " << log.sensors_csv << " (" << log.rows
               << " rows, mapping " << mapping << ")\n";
+    o.sensors_csv = log.sensors_csv;
+  }
+  if (offline::IsMatV73File(o.sensors_csv)) {  // a MAT log: to sensors.csv (and skin.csv, sensors.yaml) first
+    const offline::MatLogConversion log = offline::ConvertMatLog(o.sensors_csv, a.mat_mapping, o.output_dir);
+    std::cout << "MAT log         " << o.sensors_csv << " -> " << log.sensors_csv << " (" << log.rows << " rows"
+              << (a.mat_mapping.empty() ? ", run.mat's layout" : ", mapping " + a.mat_mapping) << ")\n";
     o.sensors_csv = log.sensors_csv;
   }
   o.stop = &stop;
