@@ -305,6 +305,23 @@ void MatFile::Append(Node matrix, const double* values, std::size_t samples) {
   g.samples += samples;
 }
 
+void MatFile::SetTextsAttribute(Node node, const std::string& name, const std::vector<std::string>& texts) {
+  Require();
+  std::vector<const char*> c_texts;
+  for (const std::string& t : texts) c_texts.push_back(t.c_str());
+  const hid_t type = H5Tcopy(H5T_C_S1);
+  H5Tset_size(type, H5T_VARIABLE);
+  H5Tset_cset(type, H5T_CSET_UTF8);
+  const hsize_t n = texts.size();
+  const hid_t space = H5Screate_simple(1, &n, nullptr);
+  const hid_t attr = H5Acreate2(node, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT);
+  const bool ok = attr >= 0 && H5Awrite(attr, type, c_texts.data()) >= 0;
+  if (attr >= 0) H5Aclose(attr);
+  H5Sclose(space);
+  H5Tclose(type);
+  Check(ok, name + " (an attribute)");
+}
+
 void MatFile::Link(Node parent, const std::string& name, Node target) {
   Require();
   char target_path[1024];

@@ -43,6 +43,9 @@ class MatFile {
   // Appends `samples` columns of a growing matrix (values[s * rows + r] is row r of sample s) as
   // one chunk, written directly: at most chunk_samples, and only the last append may have fewer.
   void Append(Node matrix, const double* values, std::size_t samples);
+  // A list of texts as an attribute of `node` (variable-length strings; MATLAB ignores attributes
+  // that are not its own, h5py reads them).
+  void SetTextsAttribute(Node node, const std::string& name, const std::vector<std::string>& texts);
   // `name` in `parent` is the same object as `target` (an HDF5 hard link: stored once).
   void Link(Node parent, const std::string& name, Node target);
 

@@ -119,6 +119,7 @@ void MatTableWriter::Plan() {
   std::map<std::string, MatFile::Node> made;
   std::set<std::string> taken;
   timestamps_ = file_.AddGrowingMatrix(parent_, "timestamps", 1, block_samples_, deflate_level_);
+  file_.SetTextsAttribute(timestamps_, "csv_columns", {columns_[0]});
   time_block_.assign(block_samples_, 0.0);
   block_.resize(channels_.size());
   for (size_t k = 0; k < channels_.size(); ++k) {
@@ -126,6 +127,8 @@ void MatTableWriter::Plan() {
     for (int i = 0; i < c.count; ++i) channel_of_column_[c.first_column + i] = static_cast<int>(k);
     const MatFile::Node node = ChannelStruct(file_, parent_, c.path, made, taken);
     data_.push_back(file_.AddGrowingMatrix(node, "data", c.count, block_samples_, deflate_level_));
+    file_.SetTextsAttribute(data_.back(), "csv_columns",  // the CSV headers of its elements
+                            {columns_.begin() + c.first_column, columns_.begin() + c.first_column + c.count});
     file_.Link(node, "timestamps", timestamps_);
     file_.AddTextCell(node, "elements_names", c.elements);
     file_.AddTextCell(node, "units_of_measure", c.units);
