@@ -132,6 +132,11 @@ Sweep LoadSweepFile(const std::string& path, bool check_points) {
     if (!set.IsMap()) f.Fail("set", "expected a map field -> value");
     for (const auto& kv : set) sweep.fixed.push_back({kv.first.as<std::string>(), YamlText(kv.second)});
   }
+  // A sweep's runs write run.mat unless its `set` says otherwise: 0.44 of the CSV files' size at
+  // 0.64 of their cost on the default run (benchmarks/README.md), and collecting reads metrics.csv.
+  bool format_set = false;
+  for (const config::ScenarioOverride& o : sweep.fixed) format_set |= o.path == "output.format";
+  if (!format_set) sweep.fixed.insert(sweep.fixed.begin(), {"output.format", "mat"});
   ReadGrid(f, path, sweep);
   if (f.Has("flags")) sweep.flags = f.StringList("flags");
   for (const std::string& flag : sweep.flags)

@@ -35,7 +35,7 @@ struct Sweep {
   std::string name;
   std::string scenario;                         // resolved path
   std::string output;                           // folder that receives the runs
-  std::vector<config::ScenarioOverride> fixed;  // `set`
+  std::vector<config::ScenarioOverride> fixed;  // `set` (output.format: mat first unless it names one)
   struct Parameter {
     std::string field;
     std::vector<std::string> values;  // YAML text of each value

@@ -13,6 +13,7 @@
 
 #include "scenarios/app/runner.h"
 #include "scenarios/observers/recording/csv_reader.h"
+#include "tests/support/files.h"
 
 namespace forcesim::scenarios::app {
 namespace {
@@ -49,6 +50,24 @@ SweepFiles WriteSweep(const std::string& name, const std::string& grid) {
   return files;
 }
 
+TEST(Sweep, ASweepsRunsWriteRunMatUnlessItsSetNamesAFormat) {
+  const SweepFiles files = WriteSweep("format", "  - {field: \"controllers[0].gains.kp\", values: [30]}\n");
+  Sweep sweep = LoadSweepFile(files.sweep.string());
+  ASSERT_FALSE(sweep.fixed.empty());
+  EXPECT_EQ(sweep.fixed[0].path, "output.format");
+  EXPECT_EQ(sweep.fixed[0].value, "mat");
+  const auto point = ExpandSweep(sweep)[0];
+  EXPECT_EQ(config::LoadScenarioFile(sweep.scenario, point.overrides).output.format,
+            config::OutputSettings::Format::kMat);
+  std::string text = test_support::ReadFile(files.sweep.string());
+  text.replace(text.find("set: {duration: 0.2}"), 20, "set: {duration: 0.2, output.format: csv}");
+  std::ofstream(files.sweep) << text;
+  sweep = LoadSweepFile(files.sweep.string());
+  int formats = 0;
+  for (const auto& o : sweep.fixed) formats += o.path == "output.format" ? (o.value == "csv" ? 1 : 100) : 0;
+  EXPECT_EQ(formats, 1);
+}
+
 TEST(Sweep, ExpandsIntoCommandsAndCollectsTheRunsMetrics) {
   const SweepFiles files = WriteSweep("kp",
                                       "  - {field: \"controllers[0].gains.kp\", values: [30, 90]}\n"
@@ -65,6 +84,7 @@ TEST(Sweep, ExpandsIntoCommandsAndCollectsTheRunsMetrics) {
   ASSERT_EQ(commands.size(), 2u);
   EXPECT_NE(commands[0].find("--set 'controllers[0].gains.kp=30'"), std::string::npos) << commands[0];
   EXPECT_NE(commands[0].find("--set 'name=kp_000'"), std::string::npos) << commands[0];
+  EXPECT_NE(commands[0].find("--set 'output.format=mat'"), std::string::npos) << commands[0];  // a sweep's default
   // the shell runs the first command as printed; the second runs in this process
   ASSERT_EQ(std::system((commands[0] + " > /dev/null").c_str()), 0) << commands[0];
   RunOptions options;
