@@ -142,6 +142,11 @@ add_test(NAME OfflineEstimation.MatLogsGiveTheEstimatesOfTheirCsv
           $<TARGET_FILE:icub_forcesim_run> ${CMAKE_CURRENT_BINARY_DIR}/mat_log_scratch)
 set_tests_properties(OfflineEstimation.MatLogsGiveTheEstimatesOfTheirCsv PROPERTIES LABELS system TIMEOUT 180)
 
+add_test(NAME Sweep.InterruptedAndResumedThroughGnuParallelGivesTheSameTable
+  COMMAND ${FORCESIM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/app/sweep_resume_test.py
+          $<TARGET_FILE:icub_forcesim_run> ${CMAKE_CURRENT_BINARY_DIR}/sweep_resume_scratch)
+set_tests_properties(Sweep.InterruptedAndResumedThroughGnuParallelGivesTheSameTable PROPERTIES LABELS system TIMEOUT 180)
+
 # The Python module (python/) through pytest: against the command line and the truth.
 if(FORCESIM_BUILD_PYTHON)
   add_test(NAME Python.SessionAgainstTheCommandLineAndTheTruth

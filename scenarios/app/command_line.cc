@@ -34,8 +34,8 @@ constexpr const char* kProgramDescription =
     "  icub_forcesim_run schema               the scenario files' JSON Schema (--markdown: their reference)\n\n"
     "`icub_forcesim_run <subcommand> --help` explains each. The earlier one-flag forms (a scenario file\n"
     "alone, --offline, --sweep, --collect) still work. Exit status: 0 done, 2 bad input (the message names\n"
-    "the file, the field and what was expected), 3 the simulation diverged, 4 a collected sweep misses\n"
-    "runs, 130 stopped by a signal (outputs complete to the last tick), 1 other errors.";
+    "the file, the field and what was expected), 3 the simulation diverged, 4 a collected sweep has runs\n"
+    "not run or not completed, 130 stopped by a signal (outputs complete to the last tick), 1 other errors.";
 
 struct RunArguments {
   std::string scenario_file, output = "runs";
@@ -56,6 +56,7 @@ struct OfflineArguments {
 
 struct SweepArguments {
   std::string file, output;
+  bool all = false;  // sweep: every point, the completed ones too
 };
 
 // CLI11's PositiveNumber lets NaN through (every comparison with it is false) and names DBL_MAX in full.
@@ -176,6 +177,10 @@ void AddSweepCommand(CLI::App& app, const std::string& name, const std::string& 
       ->required()
       ->check(CLI::ExistingFile);
   sweep->add_option("-o,--output", a.output, "folder of the sweep's runs (default: the sweep file's output)");
+  if (name == "sweep")
+    sweep->add_flag("--all", a.all,
+                    "every point's command (default: only the points whose metrics.csv does not say the run "
+                    "completed, so that printing the commands again resumes a sweep)");
 }
 
 int Run(const RunArguments& a, const std::atomic<bool>& stop) {
@@ -236,7 +241,10 @@ int Offline(OfflineArguments& a, const std::atomic<bool>& stop) {
 int PrintSweepCommands(const SweepArguments& a, const std::string& program) {
   Sweep sweep = LoadSweepFile(a.file);
   if (!a.output.empty()) sweep.output = a.output;
-  for (const std::string& command : SweepCommands(sweep, program)) std::cout << command << "\n";
+  int skipped = 0;
+  for (const std::string& command : SweepCommands(sweep, program, !a.all, &skipped)) std::cout << command << "\n";
+  if (skipped > 0)
+    std::cerr << "sweep: " << skipped << " point(s) already completed in " << sweep.output << ", left out (--all: every point)\n";
   return 0;
 }
 
@@ -248,7 +256,8 @@ int Collect(const SweepArguments& a) {
   if (!c.plot.empty()) std::cout << "sweep plot      " << c.plot << "\n";
   if (!c.map.empty()) std::cout << "sweep map       " << c.map << "\n";
   for (const std::string& m : c.missing) std::cout << "not run         " << m << " (no metrics.csv)\n";
-  return c.missing.empty() ? 0 : 4;
+  for (const std::string& m : c.failed) std::cout << "not completed   " << m << " (metrics.csv: run.completed 0)\n";
+  return c.missing.empty() && c.failed.empty() ? 0 : 4;
 }
 
 // The job, with each kind of failure turned into its exit status (see command_line.h).

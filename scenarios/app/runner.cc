@@ -238,6 +238,7 @@ void WriteSummaryFiles(observer::RunSummary& summary) {
   summary.files.push_back(summary.output_dir + "/summary.txt");
   summary.metrics.emplace_back("run.real_time_factor", summary.simulated_seconds / summary.simulation_wall_seconds);
   summary.metrics.emplace_back("run.completed", summary.stopped.empty() ? 1.0 : 0.0);
+  summary.metrics.emplace_back("run.noise_seed", static_cast<double>(summary.noise_seed));  // to rerun it
   recording::CsvWriter metrics(summary.output_dir + "/metrics.csv", {"metric", "value"});
   for (const auto& [name, value] : summary.metrics) metrics.Add(name).Add(value).EndRow();
   metrics.Close();
@@ -277,6 +278,7 @@ observer::RunSummary RunRecording::Finish(observer::RunSummary summary) {
         std::string("stopped by a signal after the simulation's last tick, while its outputs were finished") +
         (csv ? " (the CSV files are complete; see the plots' lines for what was not drawn)" : "");
   summary.output_dir = output_dir_;
+  summary.noise_seed = scenario.noise.seed;
   summary.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start_).count();
   summary.table = SummaryTable(session_, summary, csv, video);
   WriteSummaryFiles(summary);

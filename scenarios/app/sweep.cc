@@ -182,9 +182,29 @@ std::vector<SweepPoint> ExpandSweep(const Sweep& sweep) {
   return points;
 }
 
-std::vector<std::string> SweepCommands(const Sweep& sweep, const std::string& program) {
+bool SweepPointCompleted(const Sweep& sweep, const SweepPoint& point) {
+  const std::string file = (fs::path(sweep.output) / point.name / "metrics.csv").string();
+  if (!sim::IsRegularFile(file)) return false;
+  bool completed = false;
+  try {
+    recording::ReadCsvRows(file, [&](const std::vector<std::string>& f, long) {
+      completed |= f.size() == 2 && f[0] == "run.completed" && f[1] == "1";
+    });
+  } catch (const std::runtime_error&) {
+    return false;  // unreadable: run it again
+  }
+  return completed;
+}
+
+std::vector<std::string> SweepCommands(const Sweep& sweep, const std::string& program, bool skip_completed,
+                                       int* skipped) {
   std::vector<std::string> commands;
+  if (skipped) *skipped = 0;
   for (const SweepPoint& point : ExpandSweep(sweep)) {
+    if (skip_completed && SweepPointCompleted(sweep, point)) {
+      if (skipped) ++*skipped;
+      continue;
+    }
     std::string c = ShellQuoted(program) + " run " + ShellQuoted(sweep.scenario);
     for (const config::ScenarioOverride& o : point.overrides) c += " --set " + ShellQuoted(o.path + "=" + o.value);
     c += " -o " + ShellQuoted(sweep.output) + " -q";
@@ -219,6 +239,8 @@ SweepMetrics ReadSweepMetrics(const Sweep& sweep, const std::vector<SweepPoint>&
         metrics.names.push_back(fields[0]);
       metrics.of_point[k][fields[0]] = fields[1];
     });
+    const auto completed = metrics.of_point[k].find("run.completed");
+    if (completed == metrics.of_point[k].end() || completed->second != "1") collection.failed.push_back(points[k].name);
   }
   return metrics;
 }

@@ -58,14 +58,20 @@ struct SweepPoint {
 // collecting runs that already ran does not). Throws InputError naming the file.
 Sweep LoadSweepFile(const std::string& path, bool check_points = true);
 std::vector<SweepPoint> ExpandSweep(const Sweep& sweep);
-// One shell command per point: `program run scenario --set 'field=value'... -o output -q flags`.
-std::vector<std::string> SweepCommands(const Sweep& sweep, const std::string& program);
+// Whether the point's <output>/<name>/metrics.csv says the run completed (run.completed 1): done,
+// so that a resumed sweep (after a time limit, a crash or a signal) skips it.
+bool SweepPointCompleted(const Sweep& sweep, const SweepPoint& point);
+// One shell command per point: `program run scenario --set 'field=value'... -o output -q flags`;
+// with skip_completed, none for the points already completed (their count in *skipped).
+std::vector<std::string> SweepCommands(const Sweep& sweep, const std::string& program, bool skip_completed = false,
+                                       int* skipped = nullptr);
 
 struct SweepCollection {
   std::string csv;                   // <output>/sweep.csv
   std::string plot;                  // <output>/sweep.png, or empty
   std::string map;                   // <output>/sweep_map.png, or empty
-  std::vector<std::string> missing;  // points without a metrics.csv (not run, or failed)
+  std::vector<std::string> missing;  // points without a metrics.csv (not run, or killed)
+  std::vector<std::string> failed;   // points whose metrics.csv says the run did not complete
 };
 // Writes <output>/sweep.csv: one row per point (name, the grid values, every metric any run
 // wrote; empty where a run lacks it) and, with a plot, <output>/sweep.png (gnuplot).

@@ -26,6 +26,7 @@ struct EstimateReport {
 
 struct RunSummary {
   std::string output_dir;
+  unsigned long noise_seed = 0;  // the scenario's noise.seed (metrics.csv: run.noise_seed)
   std::vector<std::string> files;
   long ticks = 0;
   double simulated_seconds = 0;
