@@ -147,6 +147,11 @@ add_test(NAME Sweep.InterruptedAndResumedThroughGnuParallelGivesTheSameTable
           $<TARGET_FILE:icub_forcesim_run> ${CMAKE_CURRENT_BINARY_DIR}/sweep_resume_scratch)
 set_tests_properties(Sweep.InterruptedAndResumedThroughGnuParallelGivesTheSameTable PROPERTIES LABELS system TIMEOUT 180)
 
+# A real single-node Slurm on this machine, when slurm-wlm and munge are installed and ctest runs
+# as root (else skipped: status 77).
+add_test(NAME Sweep.RunsAsASlurmArrayJob COMMAND ${PROJECT_SOURCE_DIR}/scripts/slurm_sweep.sh $<TARGET_FILE:icub_forcesim_run>)
+set_tests_properties(Sweep.RunsAsASlurmArrayJob PROPERTIES LABELS system TIMEOUT 180 SKIP_RETURN_CODE 77)
+
 # The Python module (python/) through pytest: against the command line and the truth.
 if(FORCESIM_BUILD_PYTHON)
   add_test(NAME Python.SessionAgainstTheCommandLineAndTheTruth
