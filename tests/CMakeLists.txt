@@ -79,6 +79,7 @@ forcesim_add_test(scenarios/observers/recording/csv_writer_test LABEL unit TIMEO
 forcesim_add_test(scenarios/observers/recording/mat_channels_test LABEL unit TIMEOUT 20 LINKS forcesim::recording)
 forcesim_add_test(scenarios/observers/recording/run_log_test LABEL system TIMEOUT 120
   LINKS forcesim::recording forcesim::app PkgConfig::MATIO)
+add_dependencies(run_log_test icub_forcesim_run)
 forcesim_add_test(scenarios/observers/plots/plot_decimation_test LABEL unit TIMEOUT 20
   LINKS forcesim::plots forcesim::app)
 forcesim_add_test(scenarios/observers/plots/gnuplot_jobs_test LABEL unit TIMEOUT 20 LINKS forcesim::plots)

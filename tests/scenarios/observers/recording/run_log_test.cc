@@ -3,6 +3,7 @@
 // for bit; and a run stopped by an error leaves a run.mat that opens, up to the last tick.
 #include <gtest/gtest.h>
 #include <matio.h>
+#include <sys/wait.h>
 
 #include <algorithm>
 #include <cmath>
@@ -277,6 +278,33 @@ TEST(RunLog, ARunStoppedByAnErrorLeavesARunMatUpToItsLastTick) {
   EXPECT_NEAR(t.back(), 0.099, 1e-9);
   Numbers(run.Field({"estimates", "tau_hat", "data"}), &rows, &samples);
   EXPECT_EQ(samples, 100u);
+}
+
+// Through the program: SIGINT after 2 s of a 60 s run with run.mat alone; the file opens and holds
+// every tick the summary names.
+TEST(RunLog, ASignalLeavesARunMatUpToTheTickTheSummaryNames) {
+  const std::string out = test_support::TestTempDir() + "signal";
+  const std::string command = "timeout --preserve-status -s INT 2 '" + std::string(FORCESIM_BINARY_DIR) +
+                              "/scenarios/icub_forcesim_run' --set duration=60 --set output.format=mat --no-video "
+                              "--no-plots -q -o '" +
+                              out + "' > '" + out + ".log' 2>&1";
+  const int status = std::system(command.c_str());
+  ASSERT_TRUE(WIFEXITED(status)) << command;
+  EXPECT_EQ(WEXITSTATUS(status), 130) << test_support::ReadFile(out + ".log");
+  const std::string dir = out + "/left_arm_push";
+  const std::string summary = test_support::ReadFile(dir + "/summary.txt");
+  const size_t at = summary.find("STOPPED         stopped by a signal at t = ");
+  ASSERT_NE(at, std::string::npos) << summary;
+  const long ticks = std::stol(summary.substr(summary.find('(', at) + 1));
+  ASSERT_GT(ticks, 0);
+  MatRun run(dir + "/run.mat");
+  ASSERT_TRUE(run.ok());
+  for (const char* stream : {"truth", "truth_joint_wrenches", "estimates", "controllers"}) {
+    size_t rows = 0, samples = 0;
+    const auto t = Numbers(run.Field({stream, "timestamps"}), &rows, &samples);
+    ASSERT_EQ(samples, static_cast<size_t>(ticks)) << stream;
+    EXPECT_NEAR(t.back(), (ticks - 1) * 1e-3, 1e-9) << stream;
+  }
 }
 
 TEST(RunLog, ABadFormatIsNamed) {
