@@ -79,13 +79,14 @@ class MjcfBuilder {
       : options_(options),
         output_(output),
         robot_(estimator::LoadRobotDescription(options.urdf, estimator::MassPropertyCheck::kSimulation)) {
+    for (const estimator::JointDescription& j : robot_.joints)
+      if (j.movable()) movable_joints_.push_back(j.name);
+    if (options.robot_config.empty()) return;  // no motors: ideal joint torques only, no armature
     try {
       actuation_ = robot::LoadRobotConfig(options.robot_config).actuation;
     } catch (const std::exception& e) {
       Fail(options.options_file, "robot", e.what());
     }
-    for (const estimator::JointDescription& j : robot_.joints)
-      if (j.movable()) movable_joints_.push_back(j.name);
     try {
       transmission_ = std::make_unique<actuation::Transmission>(actuation_, movable_joints_);
     } catch (const std::invalid_argument& e) {
@@ -252,6 +253,7 @@ class MjcfBuilder {
 
   // The rotor inertia its motors reflect onto the joint: diag(G^T I_m G) (eq. 5.18).
   double ArmatureFor(const std::string& joint) const {
+    if (!transmission_) return 0;
     const auto it = std::find(movable_joints_.begin(), movable_joints_.end(), joint);
     return reflected_inertia_(it - movable_joints_.begin(), it - movable_joints_.begin());
   }
@@ -320,6 +322,7 @@ class MjcfBuilder {
   // One fixed tendon per motor: length = shaft angle (row k of G = N J2M), damping = D_m,
   // frictionloss = the static friction; a motor on it whose force is the shaft torque.
   void WriteMotorTendons(tinyxml2::XMLElement* mujoco) {
+    if (!transmission_) return;
     auto* tendon = Child(mujoco, "tendon");
     const Eigen::MatrixXd& G = transmission_->joint_to_motor();
     for (int k = 0; k < transmission_->num_motors(); ++k) {
@@ -498,7 +501,8 @@ MjcfOptions LoadMjcfOptionsFromYaml(const std::string& file) {
   if (!imu || !imu.IsMap()) Fail(file, "imu", "missing; expected a map with frame and name");
   o.imu_frame = Required<std::string>(imu, file + ": imu", "frame");
   o.imu_name = Required<std::string>(imu, file + ": imu", "name");
-  o.robot_config = (dir / Required<std::string>(root, file, "robot")).lexically_normal().string();
+  // without a robot configuration: no motors (a model for ideal joint torques)
+  if (root["robot"]) o.robot_config = (dir / Required<std::string>(root, file, "robot")).lexically_normal().string();
   o.joint_damping = Required<double>(root, file, "joint_damping");
   if (!(o.joint_damping >= 0)) Fail(file, "joint_damping", "expected a damping >= 0 [N m s/rad]");
   const YAML::Node collision = root["collision"];

@@ -39,7 +39,7 @@ struct MjcfOptions {
   double timestep = 0.001;
   std::string imu_frame;
   std::string imu_name;
-  std::string robot_config;         // the robot configuration (motors, transmissions), resolved
+  std::string robot_config;         // the robot configuration (motors, transmissions), resolved; empty: none
   double joint_damping = 0;         // [N m s/rad] on every hinge
   double exclusion_margin = 0.005;  // [m]
   double friction[3] = {1, 0.005, 0.0001};

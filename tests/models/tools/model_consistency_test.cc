@@ -200,6 +200,29 @@ TEST(GeneratedMjcf, CommittedFilesAreUpToDate) {
   }
 }
 
+// Without a robot configuration (a robot without sourced motors): no motor tendons and their
+// actuators, no armature; the same bodies, joints, F/T sites and joint-torque actuators.
+TEST(GeneratedMjcf, WithoutARobotConfigurationTheModelHasNoMotors) {
+  auto options = models::LoadMjcfOptions(kOptions);
+  options.robot_config.clear();
+  const fs::path tmp = fs::path(test_support::TestTempDir()) / "no_motors";
+  fs::create_directories(tmp);
+  const std::string xml = models::GenerateMjcf(options, options.outputs[0]);
+  std::ofstream(tmp / "icub_ideal.xml") << xml;
+  char error[1000] = "";
+  mjModel* ideal = mj_loadXML((tmp / "icub_ideal.xml").c_str(), nullptr, error, sizeof error);
+  ASSERT_NE(ideal, nullptr) << error;
+  const sim::MjModelPtr motors = sim::LoadMujocoModel(kModels + "/icub_mjcf/icub.xml");
+  EXPECT_EQ(ideal->ntendon, 0);
+  EXPECT_GT(motors->ntendon, 0);
+  EXPECT_EQ(ideal->nu, motors->nu - motors->ntendon);  // the joints' torque actuators only
+  EXPECT_EQ(ideal->nbody, motors->nbody);
+  EXPECT_EQ(ideal->njnt, motors->njnt);
+  EXPECT_EQ(ideal->nsite, motors->nsite);
+  for (int d = 0; d < ideal->nv; ++d) EXPECT_EQ(ideal->dof_armature[d], 0.0) << d;
+  mj_deleteModel(ideal);
+}
+
 TEST(GeneratedMjcf, CollisionGeometryCoversTheBody) {
   const sim::MjModelPtr m = sim::LoadMujocoModel(kModels + "/icub_mjcf/icub.xml");
   for (const char* link :
