@@ -11,6 +11,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <map>
 #include <memory>
 #include <queue>
@@ -97,6 +98,8 @@ class MjcfBuilder {
       rotor_inertia(k) = actuation_.motors[transmission_->motor_parameters_index()[k]].rotor_inertia;
     reflected_inertia_ = transmission_->ReflectedDiagonal(rotor_inertia);
   }
+
+  const std::vector<std::string>& repairs() const { return repairs_; }
 
   std::string Build() {
     const int imu_link = robot_.FindLink(options_.imu_frame);
@@ -231,9 +234,24 @@ class MjcfBuilder {
             geom->SetAttribute("type", "sphere");
             geom->SetAttribute("size", Num(g.radius).c_str());
             break;
-          case estimator::GeometryDescription::Shape::kMesh:
-            Fail(robot_.source_file, "link '" + link.name + "' <" + cls + ">",
-                 "mesh geometry is not supported by the generator; expected box, cylinder or sphere");
+          case estimator::GeometryDescription::Shape::kMesh: {
+            if (options_.mesh_geometry != "inertia_box")
+              Fail(robot_.source_file, "link '" + link.name + "' <" + cls + ">",
+                   "mesh geometry is not supported by the generator; expected box, cylinder or sphere, or "
+                   "mesh_geometry: inertia_box in " +
+                       options_.options_file);
+            const InertiaBox box = InertiaBoxOf(link.mass, link.inertia_about_com_in_link);
+            Isometry3d X_link_box = Isometry3d::Identity();
+            X_link_box.linear() = box.R_link_box;
+            X_link_box.translation() = link.com_in_link;
+            SetPose(geom, X_body_link * X_link_box);
+            geom->SetAttribute("type", "box");
+            geom->SetAttribute("size", Nums({box.size.x() / 2, box.size.y() / 2, box.size.z() / 2}).c_str());
+            repairs_.push_back("link '" + link.name + "' <" + cls + ">: mesh '" + g.mesh_filename +
+                               "' -> inertia box " + Nums({box.size.x(), box.size.y(), box.size.z()}) + " m" +
+                               (box.clamped ? " (an edge clamped to 0.01 m)" : ""));
+            break;
+          }
           case estimator::GeometryDescription::Shape::kCylinder:
             geom->SetAttribute("type", "capsule");
             geom->SetAttribute("size", Nums({g.radius, g.length / 2}).c_str());
@@ -464,6 +482,7 @@ class MjcfBuilder {
   std::vector<std::string> joint_order_;
   actuation::ActuationParameters actuation_;
   std::vector<std::string> movable_joints_;  // URDF order, the transmission's joint order
+  std::vector<std::string> repairs_;         // what the URDF needed to be simulated, one line each
   std::unique_ptr<actuation::Transmission> transmission_;
   Eigen::MatrixXd reflected_inertia_;
   std::set<std::string> site_names_;
@@ -518,6 +537,11 @@ MjcfOptions LoadMjcfOptionsFromYaml(const std::string& file) {
   if (root["home"]) {
     for (const auto& kv : root["home"]) o.home.emplace_back(kv.first.as<std::string>(), kv.second.as<double>());
   }
+  if (root["mesh_geometry"]) {
+    o.mesh_geometry = Required<std::string>(root, file, "mesh_geometry");
+    if (o.mesh_geometry != "error" && o.mesh_geometry != "inertia_box")
+      Fail(file, "mesh_geometry", "expected error (meshes are refused) or inertia_box");
+  }
   const YAML::Node outputs = root["outputs"];
   if (!outputs || !outputs.IsSequence() || outputs.size() == 0) Fail(file, "outputs", "expected a non-empty list");
   for (size_t i = 0; i < outputs.size(); ++i) {
@@ -540,15 +564,35 @@ MjcfOptions LoadMjcfOptionsFromYaml(const std::string& file) {
   return o;
 }
 
-std::string GenerateMjcf(const MjcfOptions& options, const MjcfOutputSpec& output) {
-  return MjcfBuilder(options, output).Build();
+std::string GenerateMjcf(const MjcfOptions& options, const MjcfOutputSpec& output, std::vector<std::string>* repairs) {
+  MjcfBuilder builder(options, output);
+  std::string xml = builder.Build();
+  if (repairs) *repairs = builder.repairs();
+  return xml;
+}
+
+InertiaBox InertiaBoxOf(double mass, const Eigen::Matrix3d& inertia_about_com, double min_edge) {
+  InertiaBox box;
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> principal(inertia_about_com);
+  const Eigen::Vector3d I = principal.eigenvalues();
+  box.R_link_box = principal.eigenvectors();
+  if (box.R_link_box.determinant() < 0) box.R_link_box.col(2) *= -1;  // a rotation
+  for (int k = 0; k < 3; ++k) {
+    const double others = I((k + 1) % 3) + I((k + 2) % 3) - I(k);  // m (edge_k)^2 / 6
+    const double edge = mass > 0 && others > 0 ? std::sqrt(6 * others / mass) : 0;
+    box.size(k) = std::max(edge, min_edge);
+    box.clamped |= edge < min_edge;
+  }
+  return box;
 }
 
 std::vector<std::string> WriteMjcfFiles(const MjcfOptions& options, const std::string& out_dir) {
   const fs::path dir = out_dir.empty() ? fs::path(options.options_file).parent_path() : fs::path(out_dir);
   std::vector<std::string> written;
   for (const auto& output : options.outputs) {
-    const std::string text = GenerateMjcf(options, output);
+    std::vector<std::string> repairs;
+    const std::string text = GenerateMjcf(options, output, &repairs);
+    for (const std::string& r : repairs) std::cerr << "repaired " << output.file << ": " << r << "\n";
     const fs::path path = dir / output.file;
     std::ofstream out(path);
     if (!out) Fail(path.string(), "file", "cannot be written");

@@ -20,6 +20,7 @@
 //    not collide with each other; MuJoCo itself finds them on the generated model.
 #pragma once
 
+#include <Eigen/Core>
 #include <string>
 #include <vector>
 
@@ -44,14 +45,31 @@ struct MjcfOptions {
   double exclusion_margin = 0.005;  // [m]
   double friction[3] = {1, 0.005, 0.0001};
   std::vector<std::pair<std::string, double>> home;  // joint name -> position [rad]
+  // A mesh geometry (the generator writes no meshes): "error" (the default), or "inertia_box":
+  // the link's meshes of a kind (visual, collision) become one box with the link's mass and
+  // principal moments of inertia, at its centre of mass along its principal axes (InertiaBox).
+  std::string mesh_geometry = "error";
   std::vector<MjcfOutputSpec> outputs;
 };
 
 // Reads the generator options. Throws std::runtime_error naming file, field and expectation.
 MjcfOptions LoadMjcfOptions(const std::string& options_file);
 
+// The box of uniform density with the given mass and inertia about its centre (principal axes
+// R_link_box, full edge lengths `size`): I_xx = m (b^2 + c^2) / 12 and alike, so
+// a = sqrt(6 (I_yy + I_zz - I_xx) / m). An edge the inertia leaves shorter than min_edge (a
+// triangle inequality met with equality, a flat or massless link) is min_edge; `clamped` says so.
+struct InertiaBox {
+  Eigen::Matrix3d R_link_box = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();
+  bool clamped = false;
+};
+InertiaBox InertiaBoxOf(double mass, const Eigen::Matrix3d& inertia_about_com, double min_edge = 0.01);
+
 // Returns the MJCF text of one output.
-std::string GenerateMjcf(const MjcfOptions& options, const MjcfOutputSpec& output);
+// repairs: what the URDF needed to be simulated (e.g. meshes as inertia boxes), one line each.
+std::string GenerateMjcf(const MjcfOptions& options, const MjcfOutputSpec& output,
+                         std::vector<std::string>* repairs = nullptr);
 
 // Writes every output next to the options file (or into out_dir when not empty);
 // returns the written paths.

@@ -7,6 +7,7 @@
 #include <Eigen/LU>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <sstream>
 
 #include "estimator/robot_description.h"
@@ -221,6 +222,35 @@ TEST(GeneratedMjcf, WithoutARobotConfigurationTheModelHasNoMotors) {
   EXPECT_EQ(ideal->nsite, motors->nsite);
   for (int d = 0; d < ideal->nv; ++d) EXPECT_EQ(ideal->dof_armature[d], 0.0) << d;
   mj_deleteModel(ideal);
+}
+
+// The inertia box of a mesh link: MuJoCo, computing a box geom's inertia from its size and mass,
+// gives back the link's principal moments (an independent computation); a flat inertia clamps.
+TEST(GeneratedMjcf, AnInertiaBoxHasTheLinksMassAndInertia) {
+  Eigen::Matrix3d R = Eigen::AngleAxisd(0.4, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  const Eigen::Vector3d moments(0.012, 0.009, 0.005);  // [kg m^2], meeting the triangle inequalities
+  const double mass = 1.7;
+  const models::InertiaBox box = models::InertiaBoxOf(mass, R * moments.asDiagonal() * R.transpose());
+  EXPECT_FALSE(box.clamped);
+  EXPECT_NEAR((box.R_link_box.transpose() * box.R_link_box - Eigen::Matrix3d::Identity()).norm(), 0, 1e-12);
+  EXPECT_NEAR(box.R_link_box.determinant(), 1, 1e-12);
+  const fs::path file = fs::path(test_support::TestTempDir()) / "inertia_box.xml";
+  std::ofstream xml(file);
+  xml << std::setprecision(17) << "<mujoco><worldbody><body><freejoint/><geom type='box' size='" << box.size.x() / 2
+      << " " << box.size.y() / 2 << " " << box.size.z() / 2 << "' mass='" << mass << "'/></body></worldbody></mujoco>";
+  xml.close();
+  char error[500] = "";
+  mjModel* m = mj_loadXML(file.c_str(), nullptr, error, sizeof error);
+  ASSERT_NE(m, nullptr) << error;
+  // MuJoCo's body inertia is diagonal in the box's axes; the solver's moments ascend along them
+  const Eigen::Matrix3d I_link = R * moments.asDiagonal() * R.transpose();
+  const Eigen::Matrix3d I_box = box.R_link_box.transpose() * I_link * box.R_link_box;
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(m->body_inertia[3 + k], I_box(k, k), 1e-6 * moments.maxCoeff()) << k;
+  EXPECT_NEAR(m->body_mass[1], mass, 1e-6);
+  mj_deleteModel(m);
+  const models::InertiaBox flat = models::InertiaBoxOf(0.5, Eigen::Vector3d(0.002, 0.001, 0.001).asDiagonal());
+  EXPECT_TRUE(flat.clamped);  // I_xx = I_yy + I_zz: a plate of no thickness
+  EXPECT_DOUBLE_EQ(flat.size.minCoeff(), 0.01);
 }
 
 TEST(GeneratedMjcf, CollisionGeometryCoversTheBody) {
