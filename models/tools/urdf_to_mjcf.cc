@@ -300,7 +300,12 @@ class MjcfBuilder {
         if (child.mass > 0)
           Fail(robot_.source_file, "link '" + child.name + "'",
                "has mass but hangs on fixed joint '" + joint.name + "'; the generator only fuses massless frames");
-        if (!site_names_.count(child.name)) {
+        // a frame named as an F/T sensor (icub-models' l_arm_ft link beside its l_arm_ft sensor): the
+        // sensor's site stands for it, whichever comes first
+        if (robot_.FindForceTorqueSensor(child.name) >= 0) {
+          repairs_.push_back("frame link '" + child.name + "' has the name of an F/T sensor: no site of its own (the " +
+                             "sensor's site stands for it)");
+        } else if (!site_names_.count(child.name)) {
           auto* site = Child(body, "site");
           site->SetAttribute("name", child.name.c_str());
           SetPose(site, X_body_child);

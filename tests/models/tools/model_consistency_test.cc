@@ -253,6 +253,63 @@ TEST(GeneratedMjcf, AnInertiaBoxHasTheLinksMassAndInertia) {
   EXPECT_DOUBLE_EQ(flat.size.minCoeff(), 0.01);
 }
 
+// A frame link named as the F/T sensor beside it (iCub 2's l_arm_ft, met before the sensor's
+// joint): the sensor's site alone, the repair listed; a mesh becomes an inertia box.
+TEST(GeneratedMjcf, AFrameNamedAsItsSensorKeepsTheSensorsName) {
+  const fs::path dir = fs::path(test_support::TestTempDir()) / "frame_named_as_sensor";
+  fs::create_directories(dir);
+  const std::string inertial =
+      "<inertial><mass value='1'/><inertia ixx='0.01' iyy='0.01' izz='0.01' ixy='0' "
+      "ixz='0' iyz='0'/></inertial>";
+  std::ofstream(dir / "arm.urdf")
+      << "<robot name='arm'>"
+      << "<link name='base'>" << inertial << "<visual><geometry><mesh filename='base.stl'/></geometry></visual></link>"
+      << "<link name='upper'>" << inertial << "</link><link name='lower'>" << inertial << "</link>"
+      << "<link name='arm_ft'/><link name='imu_frame'/>"
+      << "<joint name='shoulder' type='revolute'><parent link='base'/><child link='upper'/><axis xyz='0 1 0'/>"
+      << "<limit lower='-1' upper='1' effort='10' velocity='1'/></joint>"
+      << "<joint name='arm_ft_frame_joint' type='fixed'><parent link='upper'/><child link='arm_ft'/>"
+      << "<origin xyz='0 0 -0.2'/></joint>"
+      << "<joint name='arm_ft_joint' type='fixed'><parent link='upper'/><child link='lower'/>"
+      << "<origin xyz='0 0 -0.2'/></joint>"
+      << "<joint name='imu_joint' type='fixed'><parent link='base'/><child link='imu_frame'/></joint>"
+      << "<sensor name='arm_ft' type='force_torque'><parent joint='arm_ft_joint'/><force_torque><frame>child</frame>"
+      << "<measure_direction>child_to_parent</measure_direction></force_torque></sensor></robot>";
+  models::MjcfOptions options;
+  options.options_file = (dir / "generate.yaml").string();
+  options.urdf = (dir / "arm.urdf").string();
+  options.model_name = "arm";
+  options.imu_frame = "imu_frame";
+  options.imu_name = "imu";
+  options.mesh_geometry = "inertia_box";
+  models::MjcfOutputSpec output;
+  output.file = "arm.xml";
+  output.base_quaternion[0] = 1;
+  std::vector<std::string> repairs;
+  const std::string xml = models::GenerateMjcf(options, output, &repairs);
+  std::ofstream(dir / "arm.xml") << xml;
+  char error[500] = "";
+  mjModel* m = mj_loadXML((dir / "arm.xml").c_str(), nullptr, error, sizeof error);
+  ASSERT_NE(m, nullptr) << error;
+  EXPECT_GE(mj_name2id(m, mjOBJ_SITE, "arm_ft"), 0);
+  int named = 0;
+  for (int k = 0; k < m->nsite; ++k) named += std::string(mj_id2name(m, mjOBJ_SITE, k)).rfind("arm_ft", 0) == 0;
+  EXPECT_EQ(named, 1);
+  EXPECT_GE(mj_name2id(m, mjOBJ_SENSOR, "arm_ft_force"), 0);
+  mj_deleteModel(m);
+  ASSERT_EQ(repairs.size(), 2u);
+  EXPECT_NE(repairs[0].find("link 'base' <visual>: mesh 'base.stl' -> inertia box"), std::string::npos) << repairs[0];
+  EXPECT_NE(repairs[1].find("frame link 'arm_ft' has the name of an F/T sensor: no site of its own"), std::string::npos)
+      << repairs[1];
+  options.mesh_geometry = "error";  // the default: meshes refused, naming the option
+  try {
+    models::GenerateMjcf(options, output);
+    FAIL() << "a mesh was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("mesh_geometry: inertia_box"), std::string::npos) << e.what();
+  }
+}
+
 TEST(GeneratedMjcf, CollisionGeometryCoversTheBody) {
   const sim::MjModelPtr m = sim::LoadMujocoModel(kModels + "/icub_mjcf/icub.xml");
   for (const char* link :
