@@ -1,8 +1,5 @@
 #include "scenarios/observers/recording/csv_observer.h"
 
-#include <fstream>
-#include <sstream>
-
 #include "scenarios/observers/recording/sensor_log_description.h"
 
 namespace forcesim::scenarios::recording {
@@ -52,13 +49,9 @@ CsvObserver::CsvObserver(const session::Session& session, RunLog& log, const std
   has_motors_ = session.simulator().has_motors();
   session_has_estimator_ = session.has_estimator();
   has_grading_ = session.has_estimator() && grading_;
-  WriteSensorLogDescription(output_dir + "/sensors.yaml", DescribeSensorLog(session, every_ticks));
-  if (log.mat()) {
-    std::ifstream yaml(output_dir + "/sensors.yaml");
-    std::stringstream text;
-    text << yaml.rdbuf();
-    log.AddDescription("sensors_yaml", text.str());
-  }
+  const SensorLogDescription description = DescribeSensorLog(session, every_ticks);
+  WriteSensorLogDescription(output_dir + "/sensors.yaml", description);
+  log.AddDescription("sensors_yaml", SensorLogDescriptionText(description));  // run.mat only
   if (session.has_estimator()) {
     estimates_ = std::make_unique<EstimateRecorder>(log, session.estimator_model());
     if (grading_) grading_csv_ = std::make_unique<GradingRecorder>(log, session.estimator_model());

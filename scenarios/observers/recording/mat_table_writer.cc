@@ -92,8 +92,11 @@ TableWriter& MatTableWriter::Add(const std::string& text) {
   const Destination& d = destination_[field_];
   if (!d.label) Fail("a text in the number column " + columns_[field_]);
   const int c = channel_of_column_[field_];
-  auto [it, added] = label_index_[c].emplace(text, static_cast<int>(label_names_[c].size()) + 1);
-  if (added) label_names_[c].push_back(text);
+  auto it = label_index_[c].find(text);  // find first: emplace would make a node every row
+  if (it == label_index_[c].end()) {
+    it = label_index_[c].emplace(text, static_cast<int>(label_names_[c].size()) + 1).first;
+    label_names_[c].push_back(text);
+  }
   d.first[block_rows_ * d.stride] = it->second;
   ++field_;
   return *this;

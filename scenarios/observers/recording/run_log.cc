@@ -5,18 +5,6 @@
 
 namespace forcesim::scenarios::recording {
 
-const char* LogFormatName(LogFormat format) {
-  switch (format) {
-    case LogFormat::kCsv:
-      return "csv";
-    case LogFormat::kMat:
-      return "mat";
-    case LogFormat::kBoth:
-      return "both";
-  }
-  return "?";
-}
-
 RunLog::RunLog(const std::string& output_dir, LogFormat format, const std::string& robot_name,
                const std::vector<std::string>& joints, int deflate_level)
     : output_dir_(output_dir), format_(format), deflate_level_(deflate_level) {

@@ -17,7 +17,6 @@
 namespace forcesim::scenarios::recording {
 
 using LogFormat = config::OutputSettings::Format;
-const char* LogFormatName(LogFormat format);  // "csv", "mat", "both"
 
 // The samples of a MAT channel per HDF5 chunk (and per block a table appends).
 constexpr int kMatBlockSamples = 1000;

@@ -3,14 +3,15 @@
 #include <fstream>
 #include <iomanip>
 #include <limits>
+#include <sstream>
 #include <stdexcept>
 
 #include "models/robot_config/yaml_fields.h"
 
 namespace forcesim::scenarios::recording {
 
-void WriteSensorLogDescription(const std::string& path, const SensorLogDescription& d) {
-  std::ofstream out(path);
+std::string SensorLogDescriptionText(const SensorLogDescription& d) {
+  std::ostringstream out;
   out << std::setprecision(std::numeric_limits<double>::max_digits10);  // thresholds read back exactly
   out << "# What stands behind sensors.csv, written by icub_forcesim_run. Offline mode (--offline) reads it\n"
          "# from beside the log and estimates as the run did; its options override these fields.\n";
@@ -37,6 +38,12 @@ void WriteSensorLogDescription(const std::string& path, const SensorLogDescripti
         << "  ft_offset_calibration_start: " << e.ft_offset_calibration_start << "   # [s]\n"
         << "  exact_derivatives: " << (e.exact_derivatives ? "true" : "false") << "\n";
   }
+  return out.str();
+}
+
+void WriteSensorLogDescription(const std::string& path, const SensorLogDescription& d) {
+  std::ofstream out(path);
+  out << SensorLogDescriptionText(d);
   out.close();
   if (!out) throw std::runtime_error(path + ": cannot be written");
 }

@@ -37,6 +37,8 @@ struct SensorLogDescription {
   std::optional<Estimator> estimator;
 };
 
+// `d` as YAML with a comment per field (what WriteSensorLogDescription writes).
+std::string SensorLogDescriptionText(const SensorLogDescription& d);
 // Writes `d` as YAML with a comment per field; throws std::runtime_error naming the file.
 void WriteSensorLogDescription(const std::string& path, const SensorLogDescription& d);
 // Throws InputError naming the file and the field.

@@ -105,6 +105,11 @@ bool SameBits(double mat, const std::string& csv) {
   return std::memcmp(&mat, &parsed, sizeof mat) == 0;
 }
 
+std::vector<std::string> Under(std::vector<std::string> path, const std::string& field) {
+  path.push_back(field);
+  return path;
+}
+
 std::string Joined(const std::vector<std::string>& path) {
   std::string s;
   for (const std::string& p : path) s += (s.empty() ? "" : "::") + p;
@@ -125,25 +130,11 @@ void CompareTable(const MatRun& run, const std::string& dir, const std::string& 
     std::vector<std::string> path = lab ? std::vector<std::string>{} : std::vector<std::string>{stem};
     for (const std::string& p : c.path) path.push_back(MatFieldName(p));
     const std::string where = stem + ": " + Joined(c.path);
-    matvar_t* data = run.Field([&] {
-      auto p = path;
-      p.push_back("data");
-      return p;
-    }());
-    matvar_t* time = run.Field([&] {
-      auto p = path;
-      p.push_back("timestamps");
-      return p;
-    }());
+    matvar_t* data = run.Field(Under(path, "data"));
+    matvar_t* time = run.Field(Under(path, "timestamps"));
     size_t rows = 0, samples = 0, time_samples = 0;
     const std::vector<double> values = Numbers(data, &rows, &samples), t = Numbers(time, nullptr, &time_samples);
-    EXPECT_EQ(Text(run.Field([&] {
-                auto p = path;
-                p.push_back("name");
-                return p;
-              }())),
-              Joined(c.path))
-        << where;
+    EXPECT_EQ(Text(run.Field(Under(path, "name"))), Joined(c.path)) << where;
     if (csv.rows.empty()) {  // an empty stream: its channels, without samples
       EXPECT_TRUE(data) << where;
       covered += c.count;
@@ -152,20 +143,9 @@ void CompareTable(const MatRun& run, const std::string& dir, const std::string& 
     ASSERT_EQ(rows, static_cast<size_t>(c.count)) << where;
     ASSERT_EQ(samples, csv.rows.size()) << where;
     ASSERT_EQ(time_samples, csv.rows.size()) << where;
-    EXPECT_EQ(Texts(run.Field([&] {
-                auto p = path;
-                p.push_back("elements_names");
-                return p;
-              }())),
-              c.elements)
-        << where;
+    EXPECT_EQ(Texts(run.Field(Under(path, "elements_names"))), c.elements) << where;
     std::vector<std::string> names;
-    if (c.labels)
-      names = Texts(run.Field([&] {
-        auto p = path;
-        p.push_back("labels");
-        return p;
-      }()));
+    if (c.labels) names = Texts(run.Field(Under(path, "labels")));
     for (size_t s = 0; s < samples; ++s) {
       ASSERT_TRUE(SameBits(t[s], csv.rows[s][0])) << where << " time, sample " << s;
       for (int e = 0; e < c.count; ++e) {
