@@ -148,8 +148,16 @@ void ReadSingleJointTransmissions(Fields& f, const std::string& path, const Moto
   }
 }
 
-void ReadActuation(Fields& f, const std::string& path, const estimator::RobotDescription& description,
-                   actuation::ActuationParameters& actuation) {
+void ReadActuation(Fields& f, const std::string& path, const estimator::RobotDescription& description, RobotConfig& r) {
+  actuation::ActuationParameters& actuation = r.actuation;
+  if (f.Has("ideal_actuation")) {
+    // no motors: why, in the file's own words; no motor field may be given beside it
+    r.ideal_actuation_reason = f.String("ideal_actuation");
+    if (r.ideal_actuation_reason.empty()) f.Fail("ideal_actuation", "expected the reason the robot has no motors");
+    for (const char* key : {"motor_types", "transmissions", "single_joint_transmissions"})
+      if (f.Has(key)) f.Fail(key, "not expected beside ideal_actuation (a robot without motors)");
+    return;
+  }
   const MotorTypes type_of = ReadMotorTypes(f, path);
   ReadCoupledTransmissions(f, path, type_of, actuation);
   ReadSingleJointTransmissions(f, path, type_of, actuation);
@@ -267,7 +275,7 @@ RobotConfig LoadRobotConfig(const std::string& path) {
     ReadFtSensorLabels(f, path, description, r);
     ReadDefaultContacts(f, path, description, r);
     ReadJointGroups(f, path, description, r);
-    ReadActuation(f, path, description, r.actuation);
+    ReadActuation(f, path, description, r);
     f.RejectUnknown();
   } catch (const YAML::Exception& e) {
     throw InputError(path + ": line " + std::to_string(e.mark.line + 1) + ": " + e.msg);

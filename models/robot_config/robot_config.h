@@ -35,6 +35,10 @@ struct RobotConfig {
   // Motors and transmissions (every movable joint in exactly one transmission), checked by
   // building a sim::Transmission on the URDF's joints.
   actuation::ActuationParameters actuation;
+  // Non-empty for a robot without motors (ideal_actuation: the reason no source gives them):
+  // ideal joint torques only, `actuation` empty.
+  std::string ideal_actuation_reason;
+  bool has_motors() const { return ideal_actuation_reason.empty(); }
 
   // The group of that name, or nullptr.
   const JointGroup* FindJointGroup(const std::string& group) const;

@@ -1,5 +1,5 @@
 # The MJCF generator: project URDF (+ generate.yaml) -> models/icub_mjcf/*.xml
-add_library(forcesim_models_tools urdf_to_mjcf.cc)
+add_library(forcesim_models_tools urdf_to_mjcf.cc link_poses.cc sole_box.cc standing_pose.cc)
 add_library(forcesim::models_tools ALIAS forcesim_models_tools)
 target_include_directories(forcesim_models_tools PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(forcesim_models_tools PUBLIC forcesim::estimator PRIVATE forcesim::robot forcesim::mujoco

@@ -21,6 +21,8 @@
 
 #include "estimator/robot_description.h"
 #include "models/robot_config/robot_config.h"
+#include "models/tools/link_poses.h"
+#include "models/tools/standing_pose.h"
 #include "sim/transmission.h"
 
 namespace forcesim::models {
@@ -54,7 +56,8 @@ void SetPose(tinyxml2::XMLElement* e, const Isometry3d& X) {
   Eigen::Quaterniond q(X.linear());
   q.normalize();
   if (q.w() < 0) q.coeffs() *= -1;
-  if (std::abs(q.w() - 1) > 1e-15) e->SetAttribute("quat", Nums({q.w(), q.x(), q.y(), q.z()}).c_str());
+  // the vector part decides: w = cos(angle / 2) is 1 to round-off for angles below 4e-8 rad
+  if (q.vec().norm() > 1e-15) e->SetAttribute("quat", Nums({q.w(), q.x(), q.y(), q.z()}).c_str());
 }
 
 template <typename T>
@@ -129,16 +132,14 @@ class MjcfBuilder {
     actuators_ = doc_.NewElement("actuator");
     custom_ = doc_.NewElement("custom");
 
+    PlaceSoleBoxes();
+    FindGeometryBelowSoles();
+    if (options_.has_standing) stand_ = Stand();
     auto* root = Child(worldbody, "body");
     const estimator::LinkDescription& root_link = robot_.links[robot_.root_link];
     root->SetAttribute("name", root_link.name.c_str());
     root->SetAttribute("childclass", options_.model_name.c_str());
-    Isometry3d X_world_root = Isometry3d::Identity();
-    X_world_root.translation() << output_.base_position[0], output_.base_position[1], output_.base_position[2];
-    X_world_root.linear() = Eigen::Quaterniond(output_.base_quaternion[0], output_.base_quaternion[1],
-                                               output_.base_quaternion[2], output_.base_quaternion[3])
-                                .normalized()
-                                .toRotationMatrix();
+    const Isometry3d X_world_root = output_.base_on_soles ? stand_.X_world_root : GivenBasePose();
     SetPose(root, X_world_root);
     WriteInertial(root, root_link);
     if (output_.floating) {
@@ -164,6 +165,16 @@ class MjcfBuilder {
   }
 
  private:
+  Isometry3d GivenBasePose() const {
+    Isometry3d X = Isometry3d::Identity();
+    X.translation() << output_.base_position[0], output_.base_position[1], output_.base_position[2];
+    X.linear() = Eigen::Quaterniond(output_.base_quaternion[0], output_.base_quaternion[1], output_.base_quaternion[2],
+                                    output_.base_quaternion[3])
+                     .normalized()
+                     .toRotationMatrix();
+    return X;
+  }
+
   tinyxml2::XMLElement* Child(tinyxml2::XMLElement* parent, const char* name) {
     auto* e = doc_.NewElement(name);
     parent->InsertEndChild(e);
@@ -221,6 +232,7 @@ class MjcfBuilder {
     auto write = [&](const std::vector<estimator::GeometryDescription>& geoms, const char* cls) {
       for (size_t k = 0; k < geoms.size(); ++k) {
         const estimator::GeometryDescription& g = geoms[k];
+        if (std::string(cls) == "collision" && below_sole_.count({link.name, static_cast<int>(k)})) continue;
         auto* geom = Child(body, "geom");
         geom->SetAttribute("name", (link.name + "_" + cls + "_" + std::to_string(k)).c_str());
         geom->SetAttribute("class", cls);
@@ -266,12 +278,130 @@ class MjcfBuilder {
       }
     };
     write(link.visuals, "visual");
-    write(link.collisions, "collision");
+    const SoleSpec* sole = SoleOfLink(link.name);
+    if (sole) {
+      WriteSoleBox(body, link, X_body_link, *sole);
+    } else {
+      write(link.collisions, "collision");
+    }
+  }
+
+  const SoleSpec* SoleOfLink(const std::string& link) const {
+    for (const SoleSpec& sole : options_.soles)
+      if (std::find(sole.links.begin(), sole.links.end(), link) != sole.links.end()) return &sole;
+    return nullptr;
+  }
+
+  // The link's collision geometry as boxes in its frame (meshes as their inertia box).
+  std::vector<LinkBox> CollisionBoxes(const estimator::LinkDescription& link) const {
+    std::vector<LinkBox> boxes;
+    for (const estimator::GeometryDescription& g : link.collisions) {
+      LinkBox b;
+      b.X_link_box = g.X_link_geometry;
+      switch (g.shape) {
+        case estimator::GeometryDescription::Shape::kBox:
+          b.half_size = g.box_size / 2;
+          break;
+        case estimator::GeometryDescription::Shape::kSphere:
+          b.half_size.setConstant(g.radius);
+          break;
+        case estimator::GeometryDescription::Shape::kCylinder:
+          b.half_size << g.radius, g.radius, g.length / 2;
+          break;
+        case estimator::GeometryDescription::Shape::kMesh: {
+          const InertiaBox box = InertiaBoxOf(link.mass, link.inertia_about_com_in_link);
+          b.X_link_box = Isometry3d::Identity();
+          b.X_link_box.linear() = box.R_link_box;
+          b.X_link_box.translation() = link.com_in_link;
+          b.half_size = box.size / 2;
+          break;
+        }
+      }
+      boxes.push_back(b);
+    }
+    return boxes;
+  }
+
+  // The flat box of every sole link (sole_box.h), before any body is written.
+  void PlaceSoleBoxes() {
+    for (const SoleSpec& sole : options_.soles) {
+      const int frame = robot_.FindLink(sole.frame);
+      if (frame < 0)
+        Fail(options_.options_file, "soles", "unknown sole frame '" + sole.frame + "' in " + options_.urdf);
+      for (const std::string& name : sole.links) {
+        const std::string field = "soles (link '" + name + "', frame '" + sole.frame + "')";
+        const int link = robot_.FindLink(name);
+        if (link < 0) Fail(options_.options_file, field, "unknown link in " + options_.urdf);
+        try {
+          sole_boxes_.push_back({link, FlatSoleBox(CollisionBoxes(robot_.links[link]),
+                                                   RigidTransform(robot_, link, frame), options_.sole_thickness)});
+        } catch (const std::runtime_error& e) {
+          Fail(options_.options_file, field, e.what());
+        }
+      }
+    }
+  }
+
+  // Collision geometry rigidly joined to a sole that reaches below its plane would stand the
+  // robot on something other than its soles (and past the foot's F/T sensor): it is left out.
+  void FindGeometryBelowSoles() {
+    for (const SoleSpec& sole : options_.soles) {
+      const int frame = robot_.FindLink(sole.frame);
+      for (size_t l = 0; l < robot_.links.size(); ++l) {
+        const estimator::LinkDescription& link = robot_.links[l];
+        if (SoleOfLink(link.name) || link.collisions.empty()) continue;
+        Isometry3d X_sole_link;
+        try {
+          X_sole_link = RigidTransform(robot_, frame, static_cast<int>(l));
+        } catch (const std::runtime_error&) {
+          continue;  // a movable joint in between: the link moves with respect to the sole
+        }
+        const std::vector<LinkBox> boxes = CollisionBoxes(link);
+        for (size_t k = 0; k < boxes.size(); ++k) {
+          double lowest = 0;
+          for (const Vector3d& corner : BoxCorners(boxes[k])) lowest = std::min(lowest, (X_sole_link * corner).z());
+          if (lowest >= 0 || !below_sole_.insert({link.name, static_cast<int>(k)}).second) continue;
+          repairs_.push_back("link '" + link.name + "' <collision> " + std::to_string(k) + ": reaches " + Num(-lowest) +
+                             " m below the sole plane of '" + sole.frame +
+                             "': left out of the collision geometry (the sole boxes carry the contact)");
+        }
+      }
+    }
+  }
+
+  void WriteSoleBox(tinyxml2::XMLElement* body, const estimator::LinkDescription& link, const Isometry3d& X_body_link,
+                    const SoleSpec& sole) {
+    const int index = robot_.FindLink(link.name);
+    const auto placed =
+        std::find_if(sole_boxes_.begin(), sole_boxes_.end(), [&](const PlacedSoleBox& b) { return b.link == index; });
+    const LinkBox& box = placed->box;
+    auto* geom = Child(body, "geom");
+    geom->SetAttribute("name", (link.name + "_sole").c_str());
+    geom->SetAttribute("class", "collision");
+    SetPose(geom, X_body_link * box.X_link_box);
+    geom->SetAttribute("type", "box");
+    geom->SetAttribute("size", Nums({box.half_size.x(), box.half_size.y(), box.half_size.z()}).c_str());
+    repairs_.push_back("link '" + link.name + "' <collision>: a flat sole box " +
+                       Nums({2 * box.half_size.x(), 2 * box.half_size.y(), 2 * box.half_size.z()}) +
+                       " m on the plane of '" + sole.frame + "' (the footprint of its collision geometry)");
+  }
+
+  // The standing posture's base pose on the soles (standing_pose.h).
+  StandingPose Stand() const {
+    const std::map<std::string, double> q = CheckedJointValues(options_.standing, "standing");
+    std::vector<int> frames;
+    for (const SoleSpec& sole : options_.soles) frames.push_back(robot_.FindLink(sole.frame));
+    if (frames.empty()) Fail(options_.options_file, "standing", "expected soles to stand on (the soles field)");
+    try {
+      return StandOnSoles(robot_, q, frames, sole_boxes_);
+    } catch (const std::runtime_error& e) {
+      Fail(options_.options_file, "standing", e.what());
+    }
   }
 
   // The rotor inertia its motors reflect onto the joint: diag(G^T I_m G) (eq. 5.18).
   double ArmatureFor(const std::string& joint) const {
-    if (!transmission_) return 0;
+    if (!transmission_) return options_.stand_in_armature;
     const auto it = std::find(movable_joints_.begin(), movable_joints_.end(), joint);
     return reflected_inertia_(it - movable_joints_.begin(), it - movable_joints_.begin());
   }
@@ -422,6 +552,7 @@ class MjcfBuilder {
     mj_deleteFileVFS(vfs.get(), name);
     if (!m) Fail(options_.options_file, "collision", std::string("MuJoCo rejects the generated model: ") + error);
     for (int g = 0; g < m->ngeom; ++g) m->geom_margin[g] = options_.exclusion_margin;
+    m->nconmax = std::max(m->nconmax, 2000);  // inertia boxes of a whole robot can overlap by the hundred
     std::unique_ptr<mjData, void (*)(mjData*)> d(mj_makeData(m.get()), mj_deleteData);
     std::set<std::pair<std::string, std::string>> pairs;
     for (int key = 0; key < m->nkey; ++key) {
@@ -450,17 +581,23 @@ class MjcfBuilder {
     }
   }
 
-  void WriteKeyframe(tinyxml2::XMLElement* mujoco, const Isometry3d& X_world_root) {
-    std::map<std::string, double> home(options_.home.begin(), options_.home.end());
-    for (const auto& [name, value] : options_.home) {
+  // Joint angles of the options (home, standing), each a movable joint within its limits.
+  std::map<std::string, double> CheckedJointValues(const std::vector<std::pair<std::string, double>>& values,
+                                                   const std::string& field) const {
+    for (const auto& [name, value] : values) {
       const int j = robot_.FindJoint(name);
       if (j < 0 || !robot_.joints[j].movable())
-        Fail(options_.options_file, "home." + name, "unknown movable joint in " + options_.urdf);
+        Fail(options_.options_file, field + "." + name, "unknown movable joint in " + options_.urdf);
       const estimator::JointDescription& joint = robot_.joints[j];
       if (joint.has_position_limits && (value < joint.lower || value > joint.upper))
-        Fail(options_.options_file, "home." + name,
+        Fail(options_.options_file, field + "." + name,
              "expected a value within the joint limits [" + Num(joint.lower) + ", " + Num(joint.upper) + "]");
     }
+    return std::map<std::string, double>(values.begin(), values.end());
+  }
+
+  void WriteKeyframe(tinyxml2::XMLElement* mujoco, const Isometry3d& X_world_root) {
+    const std::map<std::string, double> home = CheckedJointValues(options_.home, "home");
     std::string qpos;
     if (output_.floating) {
       const Vector3d p = X_world_root.translation();
@@ -475,6 +612,28 @@ class MjcfBuilder {
     auto* key = Child(keyframe, "key");
     key->SetAttribute("name", "home");
     key->SetAttribute("qpos", qpos.c_str());
+    if (options_.has_standing) WriteStandingKeyframe(keyframe);
+  }
+
+  // Keyframe `stand`: the standing joint angles and, floating, the base pose on the soles.
+  void WriteStandingKeyframe(tinyxml2::XMLElement* keyframe) {
+    const std::map<std::string, double> q(options_.standing.begin(), options_.standing.end());
+    std::string qpos;
+    if (output_.floating) {
+      const Vector3d p = stand_.X_world_root.translation();
+      const Eigen::Quaterniond r(stand_.X_world_root.linear());
+      qpos = Nums({p.x(), p.y(), p.z(), r.w(), r.x(), r.y(), r.z()});
+    }
+    for (const auto& name : joint_order_) {
+      const auto it = q.find(name);
+      qpos += (qpos.empty() ? "" : " ") + Num(it == q.end() ? 0.0 : it->second);
+    }
+    auto* key = Child(keyframe, "key");
+    key->SetAttribute("name", "stand");
+    key->SetAttribute("qpos", qpos.c_str());
+    const Vector3d& c = stand_.com_in_world;
+    repairs_.push_back("keyframe 'stand': the soles on z = 0, centre of mass " + Nums({c.x(), c.y(), c.z()}) + " m, " +
+                       Num(stand_.balance_margin) + " m inside the support polygon");
   }
 
   const MjcfOptions& options_;
@@ -491,6 +650,9 @@ class MjcfBuilder {
   std::unique_ptr<actuation::Transmission> transmission_;
   Eigen::MatrixXd reflected_inertia_;
   std::set<std::string> site_names_;
+  std::vector<PlacedSoleBox> sole_boxes_;
+  std::set<std::pair<std::string, int>> below_sole_;  // (link, collision index) left out
+  StandingPose stand_;                                // with options_.has_standing
 };
 
 }  // namespace
@@ -502,6 +664,30 @@ MjcfOptions LoadMjcfOptions(const std::string& file) {
     return LoadMjcfOptionsFromYaml(file);
   } catch (const YAML::Exception& e) {
     Fail(file, "line " + std::to_string(e.mark.line + 1), "unexpected value: " + e.msg);
+  }
+}
+
+// soles: {thickness, feet: [{frame, links}]}; standing: {joint: angle}.
+void ReadSolesAndStanding(const YAML::Node& root, const std::string& file, MjcfOptions& o) {
+  if (const YAML::Node soles = root["soles"]) {
+    o.sole_thickness = Optional<double>(soles, file + ": soles", "thickness", 0.01);
+    if (!(o.sole_thickness > 0)) Fail(file, "soles.thickness", "expected a thickness > 0 [m]");
+    const YAML::Node feet = soles["feet"];
+    if (!feet || !feet.IsSequence() || feet.size() == 0)
+      Fail(file, "soles.feet", "expected a non-empty list of {frame, links}");
+    for (size_t i = 0; i < feet.size(); ++i) {
+      const std::string field = file + ": soles.feet[" + std::to_string(i) + "]";
+      SoleSpec sole;
+      sole.frame = Required<std::string>(feet[i], field, "frame");
+      sole.links = Required<std::vector<std::string>>(feet[i], field, "links");
+      if (sole.links.empty()) Fail(field, "links", "expected the foot links that stand on this sole");
+      o.soles.push_back(sole);
+    }
+  }
+  if (const YAML::Node standing = root["standing"]) {
+    if (!standing.IsMap()) Fail(file, "standing", "expected a map: joint -> angle [rad] ({} for all zero)");
+    o.has_standing = true;
+    for (const auto& kv : standing) o.standing.emplace_back(kv.first.as<std::string>(), kv.second.as<double>());
   }
 }
 
@@ -547,6 +733,13 @@ MjcfOptions LoadMjcfOptionsFromYaml(const std::string& file) {
     if (o.mesh_geometry != "error" && o.mesh_geometry != "inertia_box")
       Fail(file, "mesh_geometry", "expected error (meshes are refused) or inertia_box");
   }
+  ReadSolesAndStanding(root, file, o);
+  if (const YAML::Node armature = root["stand_in_armature"]) {
+    if (o.robot_config.size()) Fail(file, "stand_in_armature", "not expected with a robot configuration's motors");
+    o.stand_in_armature = Required<double>(armature, file + ": stand_in_armature", "value");
+    if (!(o.stand_in_armature > 0)) Fail(file, "stand_in_armature.value", "expected an armature > 0 [kg m^2]");
+    Required<std::string>(armature, file + ": stand_in_armature", "source");  // said, not used
+  }
   const YAML::Node outputs = root["outputs"];
   if (!outputs || !outputs.IsSequence() || outputs.size() == 0) Fail(file, "outputs", "expected a non-empty list");
   for (size_t i = 0; i < outputs.size(); ++i) {
@@ -556,8 +749,16 @@ MjcfOptions LoadMjcfOptionsFromYaml(const std::string& file) {
     const std::string base = Required<std::string>(outputs[i], field, "base");
     if (base != "fixed" && base != "floating") Fail(field, "base", "expected fixed or floating, got '" + base + "'");
     spec.floating = base == "floating";
+    const YAML::Node position = outputs[i]["base_position"];
+    if (position && position.IsScalar() && position.as<std::string>() == "on_soles") {
+      if (!spec.floating || !o.has_standing)
+        Fail(field, "base_position", "on_soles needs a floating base and the standing field");
+      spec.base_on_soles = true;  // the standing keyframe's base pose, for the body and home
+      o.outputs.push_back(spec);
+      continue;
+    }
     const auto p = Required<std::vector<double>>(outputs[i], field, "base_position");
-    if (p.size() != 3) Fail(field, "base_position", "expected three numbers [m]");
+    if (p.size() != 3) Fail(field, "base_position", "expected three numbers [m] or on_soles");
     for (int k = 0; k < 3; ++k) spec.base_position[k] = p[k];
     if (outputs[i]["base_quaternion"]) {
       const auto q = Required<std::vector<double>>(outputs[i], field, "base_quaternion");

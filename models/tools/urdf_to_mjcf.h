@@ -24,6 +24,8 @@
 #include <string>
 #include <vector>
 
+#include "models/tools/sole_box.h"
+
 namespace forcesim::models {
 
 struct MjcfOutputSpec {
@@ -31,6 +33,7 @@ struct MjcfOutputSpec {
   bool floating = false;  // free joint on the root, or the root welded to the world
   double base_position[3] = {0, 0, 0};
   double base_quaternion[4] = {1, 0, 0, 0};  // w x y z
+  bool base_on_soles = false;                // base_position: on_soles (floating): the standing keyframe's base pose
 };
 
 struct MjcfOptions {
@@ -49,6 +52,17 @@ struct MjcfOptions {
   // the link's meshes of a kind (visual, collision) become one box with the link's mass and
   // principal moments of inertia, at its centre of mass along its principal axes (InertiaBox).
   std::string mesh_geometry = "error";
+  // Flat sole boxes (sole_box.h): each foot's links get one box on its sole frame's plane in
+  // place of their collision geometry; empty: none.
+  std::vector<SoleSpec> soles;
+  double sole_thickness = 0.01;  // [m]
+  // The standing keyframe `stand` (standing_pose.h): joint angles [rad] (others 0) that put the
+  // soles flat on the floor in static balance; floating outputs get the base pose that stands.
+  // Without a robot configuration's motors: the armature of every hinge [kg m^2], with its
+  // source (stand_in_armature: {value, source}); 0: none.
+  double stand_in_armature = 0;
+  bool has_standing = false;
+  std::vector<std::pair<std::string, double>> standing;
   std::vector<MjcfOutputSpec> outputs;
 };
 

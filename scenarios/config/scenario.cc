@@ -467,6 +467,9 @@ void ScenarioParser::ReadActuation() {
   if (actuation != "motors" && actuation != "ideal_joint_torque")
     f_.Fail("actuation", "expected motors (the robot configuration's motors and transmissions) or ideal_joint_torque");
   s_.actuation = actuation == "motors" ? Scenario::Actuation::kMotors : Scenario::Actuation::kIdealJointTorque;
+  if (s_.actuation == Scenario::Actuation::kMotors && !s_.robot.has_motors())
+    f_.Fail("actuation", "robot '" + s_.robot.name + "' has no motors (" + s_.robot.source + ": ideal_actuation: " +
+                             s_.robot.ideal_actuation_reason + "); expected actuation: ideal_joint_torque");
   ReadPlant();
   ReadContactDetection();
   ReadGravityCompensation();

@@ -33,11 +33,40 @@ using test_support::ReadFile;
 
 Eigen::Matrix3d QuatToMatrix(const mjtNum* q) { return Eigen::Quaterniond(q[0], q[1], q[2], q[3]).toRotationMatrix(); }
 
-class ModelConsistency : public ::testing::TestWithParam<std::string> {
+// One generated model and what its URDF says independently of the project's reader: the
+// number of links with mass and their total (summed from the URDF text by hand, 2026-12-22),
+// the hinges, the F/T sensors, the IMU frame, and whether a robot configuration's motors drive it.
+struct GeneratedModel {
+  std::string folder, file, urdf;
+  int bodies;         // links with a body: with mass, plus massless moving links
+  double total_mass;  // [kg]
+  int hinges, ft_sensors;
+  std::string imu_site;
+  bool motors;
+};
+std::ostream& operator<<(std::ostream& os, const GeneratedModel& g) { return os << g.file; }
+
+const GeneratedModel kGeneratedModels[] = {
+    // 46 URDF links, 9 of them massless frames; icub_params.md 25.9449 kg + 6 x 1 g repairs
+    {"icub_mjcf", "icub.xml", "icub_urdf/icub.urdf", 37, 25.95087, 32, 4, "imu_frame", true},
+    {"icub_mjcf", "icub_floating.xml", "icub_urdf/icub.urdf", 37, 25.95087, 32, 4, "imu_frame", true},
+    // 161 URDF links, 39 with mass
+    {"icub_genova02_mjcf", "icub_genova02.xml", "icub_genova02_urdf/model.urdf", 39, 33.0582287, 32, 6, "head_imu_0",
+     false},
+    {"icub_genova02_mjcf", "icub_genova02_floating.xml", "icub_genova02_urdf/model.urdf", 39, 33.0582287, 32, 6,
+     "head_imu_0", false},
+    // 204 URDF links, 66 with mass
+    {"ergocub_sn001_mjcf", "ergocub_sn001.xml", "ergocub_sn001_urdf/model.urdf", 66, 56.650650198202726, 57, 8,
+     "head_imu_0", false},
+    {"ergocub_sn001_mjcf", "ergocub_sn001_floating.xml", "ergocub_sn001_urdf/model.urdf", 66, 56.650650198202726, 57, 8,
+     "head_imu_0", false},
+};
+
+class ModelConsistency : public ::testing::TestWithParam<GeneratedModel> {
  protected:
   void SetUp() override {
-    robot_ = estimator::LoadRobotDescription(kUrdf);
-    model_ = sim::LoadMujocoModel(kModels + "/icub_mjcf/" + GetParam());
+    robot_ = estimator::LoadRobotDescription(kModels + "/" + GetParam().urdf);
+    model_ = sim::LoadMujocoModel(kModels + "/" + GetParam().folder + "/" + GetParam().file);
     data_.reset(mj_makeData(model_.get()));
     mj_forward(model_.get(), data_.get());  // at qpos0: all hinges at 0
   }
@@ -49,6 +78,10 @@ class ModelConsistency : public ::testing::TestWithParam<std::string> {
     X.translation() = sim::BodyPosition(data_.get(), root);
     X.linear() = sim::BodyRotation(data_.get(), root);
     return X;
+  }
+
+  models::MjcfOptions Options() const {
+    return models::LoadMjcfOptions(kModels + "/" + GetParam().folder + "/generate.yaml");
   }
 
   estimator::RobotDescription robot_;
@@ -74,9 +107,9 @@ TEST_P(ModelConsistency, MassPropertiesAgreePerLink) {
     const Eigen::Matrix3d I = R * sim::Vec3(m->body_inertia + 3 * b).asDiagonal() * R.transpose();
     EXPECT_LT((I - link.inertia_about_com_in_link).norm(), kTol * link.inertia_about_com_in_link.norm()) << link.name;
   }
-  EXPECT_EQ(compared, 37);  // 46 URDF links, 9 of them massless frames fused into sites
+  EXPECT_EQ(compared, GetParam().bodies);  // the other URDF links: massless frames fused into sites
   EXPECT_NEAR(mj_getTotalmass(m), robot_.TotalMass(), kTol);
-  EXPECT_NEAR(robot_.TotalMass(), 25.95087, 1e-9);  // icub_params.md 25.9449 kg + 6 x 1 g repairs
+  EXPECT_NEAR(robot_.TotalMass(), GetParam().total_mass, 1e-7);
 }
 
 TEST_P(ModelConsistency, LinkFramesAgreeAtZeroPose) {
@@ -91,8 +124,11 @@ TEST_P(ModelConsistency, LinkFramesAgreeAtZeroPose) {
                                      : Eigen::Vector3d(sim::Vec3(data_->site_xpos + 3 * s));
     const Eigen::Matrix3d R = b >= 0 ? Eigen::Matrix3d(sim::BodyRotation(data_.get(), b))
                                      : Eigen::Matrix3d(sim::Mat3(data_->site_xmat + 9 * s));
+    // a frame link named as an F/T sensor is that sensor's site (the generator's repair); ergoCub
+    // SN001's URDF gives such a frame and its sensor tag orientations 7e-6 rad apart
+    const bool sensor_site = b < 0 && robot_.FindForceTorqueSensor(robot_.links[i].name) >= 0;
     EXPECT_LT((p - X.translation()).norm(), kTol) << robot_.links[i].name;
-    EXPECT_LT((R - X.linear()).norm(), kTol) << robot_.links[i].name;
+    EXPECT_LT((R - X.linear()).norm(), sensor_site ? 1e-5 : kTol) << robot_.links[i].name;
   }
 }
 
@@ -113,21 +149,27 @@ TEST_P(ModelConsistency, JointsAxesLimitsAndMotorsAgree) {
     EXPECT_NEAR(m->jnt_range[2 * j + 1], joint.upper, kTol) << joint.name;
     // the URDF's damping="1" has no physical source: the joints get generate.yaml's (0); the
     // motors' friction lives on their tendons
-    EXPECT_NEAR(m->dof_damping[m->jnt_dofadr[j]], models::LoadMjcfOptions(kOptions).joint_damping, kTol) << joint.name;
+    EXPECT_NEAR(m->dof_damping[m->jnt_dofadr[j]], Options().joint_damping, kTol) << joint.name;
     const int a = mj_name2id(m, mjOBJ_ACTUATOR, joint.name.c_str());
     ASSERT_GE(a, 0) << "no motor named after " << joint.name;
     EXPECT_EQ(m->actuator_trnid[2 * a], j);
     EXPECT_NEAR(m->actuator_ctrlrange[2 * a + 1], joint.effort, kTol) << joint.name;
     EXPECT_NEAR(m->actuator_ctrlrange[2 * a], -joint.effort, kTol) << joint.name;
   }
-  EXPECT_EQ(hinges, 32);
-  EXPECT_EQ(m->nu, 64);  // an ideal torque motor per joint, a motor per tendon
+  EXPECT_EQ(hinges, GetParam().hinges);
+  // an ideal torque motor per joint, and a motor per tendon where the motors are modelled
+  EXPECT_EQ(m->nu, GetParam().motors ? 2 * hinges : hinges);
+  if (!GetParam().motors)  // the stand-in rotor inertia of generate.yaml on every hinge
+    for (int d = 0; d < m->nv; ++d)
+      if (m->dof_jntid[d] >= 0 && m->jnt_type[m->dof_jntid[d]] == mjJNT_HINGE)
+        EXPECT_EQ(m->dof_armature[d], Options().stand_in_armature) << d;
 }
 
 // The motors' tendons against the robot configuration by hand: coefficients = N M2J^-1 row by
 // row, friction on the tendon, and each hinge's armature = sum over its motors of I_m g^2 (the
 // diagonal of G^T I_m G, eq. 5.18) from the tendons' own coefficients.
 TEST_P(ModelConsistency, MotorTendonsAndArmatureFollowTheTransmissions) {
+  if (!GetParam().motors) GTEST_SKIP() << "no motors in this model (ideal joint torques)";
   const mjModel* m = model_.get();
   const actuation::ActuationParameters& actuation = test_support::Icub().actuation;
   Eigen::VectorXd armature = Eigen::VectorXd::Zero(m->njnt);
@@ -167,7 +209,7 @@ TEST_P(ModelConsistency, MotorTendonsAndArmatureFollowTheTransmissions) {
 TEST_P(ModelConsistency, SensorFramesAgree) {
   const auto X_root_link = robot_.ZeroPosePoses();
   const Eigen::Isometry3d X_world_root = WorldFromRoot();
-  ASSERT_EQ(robot_.ft_sensors.size(), 4u);
+  ASSERT_EQ(robot_.ft_sensors.size(), static_cast<size_t>(GetParam().ft_sensors));
   for (const estimator::ForceTorqueSensorDescription& ft : robot_.ft_sensors) {
     const estimator::JointDescription& joint = robot_.joints[ft.joint];
     const Eigen::Isometry3d X = X_world_root * X_root_link[joint.child_link] * ft.X_child_sensor;
@@ -178,26 +220,40 @@ TEST_P(ModelConsistency, SensorFramesAgree) {
     EXPECT_LT((sim::Vec3(data_->site_xpos + 3 * s) - X.translation()).norm(), kTol) << ft.name;
     EXPECT_LT((sim::Mat3(data_->site_xmat + 9 * s) - X.linear()).norm(), kTol) << ft.name;
   }
-  const sim::RobotLayout layout = sim::DiscoverRobotLayout(model_.get(), GetParam());
-  EXPECT_EQ(layout.imu.site_name, "imu_frame");
-  EXPECT_EQ(layout.ft.size(), 4u);
-  for (const auto& ft : layout.ft) EXPECT_EQ(ft.direction, spatial::FtMeasureDirection::kChildToParent) << ft.name;
+  const sim::RobotLayout layout = sim::DiscoverRobotLayout(model_.get(), GetParam().file);
+  EXPECT_EQ(layout.imu.site_name, GetParam().imu_site);
+  EXPECT_EQ(layout.ft.size(), static_cast<size_t>(GetParam().ft_sensors));
+  // the URDF's measure_direction: iCub's all child_to_parent; ergoCub SN001's 4 of 8
+  // parent_to_child (the feet's), counted in its text
+  int parent_to_child = 0;
+  for (const auto& ft : layout.ft) {
+    const int i = robot_.FindForceTorqueSensor(ft.name);
+    ASSERT_GE(i, 0) << ft.name;
+    EXPECT_EQ(ft.direction, robot_.ft_sensors[i].direction) << ft.name;
+    parent_to_child += ft.direction == spatial::FtMeasureDirection::kParentToChild;
+  }
+  EXPECT_EQ(parent_to_child, GetParam().folder == "ergocub_sn001_mjcf" ? 4 : 0);
 }
 
-INSTANTIATE_TEST_SUITE_P(FixedAndFloating, ModelConsistency, ::testing::Values("icub.xml", "icub_floating.xml"));
+INSTANTIATE_TEST_SUITE_P(EveryRobot, ModelConsistency, ::testing::ValuesIn(kGeneratedModels), [](const auto& info) {
+  std::string name = info.param.file.substr(0, info.param.file.size() - 4);
+  return name;
+});
 
 TEST(GeneratedMjcf, CommittedFilesAreUpToDate) {
-  const auto options = models::LoadMjcfOptions(kOptions);
-  const fs::path tmp = fs::path(test_support::TestTempDir()) / "regenerated_mjcf";
-  fs::create_directories(tmp);
-  const auto written = models::WriteMjcfFiles(options, tmp.string());
-  ASSERT_EQ(written.size(), options.outputs.size());
-  for (const auto& output : options.outputs) {
-    const std::string committed = ReadFile(kModels + "/icub_mjcf/" + output.file);
-    const std::string fresh = ReadFile((tmp / output.file).string());
-    EXPECT_FALSE(fresh.empty());
-    EXPECT_TRUE(committed == fresh) << "models/icub_mjcf/" << output.file
-                                    << " is stale: run `cmake --build build --target regenerate_mjcf` and commit";
+  for (const char* folder : {"icub_mjcf", "icub_genova02_mjcf", "ergocub_sn001_mjcf"}) {
+    const auto options = models::LoadMjcfOptions(kModels + "/" + folder + "/generate.yaml");
+    const fs::path tmp = fs::path(test_support::TestTempDir()) / folder;
+    fs::create_directories(tmp);
+    const auto written = models::WriteMjcfFiles(options, tmp.string());
+    ASSERT_EQ(written.size(), options.outputs.size());
+    for (const auto& output : options.outputs) {
+      const std::string committed = ReadFile(kModels + "/" + folder + "/" + output.file);
+      const std::string fresh = ReadFile((tmp / output.file).string());
+      EXPECT_FALSE(fresh.empty());
+      EXPECT_TRUE(committed == fresh) << "models/" << folder << "/" << output.file
+                                      << " is stale: run `cmake --build build --target regenerate_mjcf` and commit";
+    }
   }
 }
 

@@ -1,0 +1,54 @@
+# Inputs of the MJCF generator that a URDF cannot carry (models/tools/urdf_to_mjcf.h). After
+# editing this file or ../icub_genova02_urdf/model.urdf, regenerate with:
+#   cmake --build build --target regenerate_mjcf
+urdf: ../icub_genova02_urdf/model.urdf
+model_name: icub_genova02
+timestep: 0.001          # [s], 1 kHz as the robot's control loop
+
+imu:
+  frame: head_imu_0      # the head IMU (icub-models' head_imu_0 frame)
+  name: imu
+
+# No robot configuration with motors: no robotology file gives this robot's motors and
+# couplings in a form the generator reads (../icub_genova02/robot.yaml says so); the joints
+# have ideal torque motors and no armature.
+joint_damping: 0         # the URDF's damping has no physical source (as for the thesis robot)
+
+# Rotor inertia reflected onto each joint. NO SOURCE for this robot's motors (see above): the
+# thesis robot's Kollmorgen RBE-01210 rotor (9.2e-6 kg m^2, thesis Table 5.1) through a 100:1
+# harmonic drive stands in for every joint, the fingers included. Without it the lightest
+# links (7 g fingers, wrists of 1e-5 kg m^2) make the 1 ms explicit step unstable under any
+# useful joint damping (h kd / I > 2).
+stand_in_armature: {value: 0.092, source: "NO SOURCE: thesis Table 5.1 RBE-01210 rotor through 100:1 as a stand-in"}
+
+collision:
+  exclusion_margin: 0.005
+  friction: [1.0, 0.005, 0.0001]
+
+# The URDF draws every link with meshes that are not redistributed: each becomes a box of the
+# link's mass and inertia (models/tools/urdf_to_mjcf.h, InertiaBox).
+mesh_geometry: inertia_box
+
+# The feet stand on flat boxes at the sole frames the robot's balancing controllers use
+# (l_sole, r_sole; whole-body-controllers' iCubGenova02 configRobot.m), the footprint of
+# the foot link's inertia box (0.193 x 0.087 m; whole-body-controllers' torque balancing
+# takes 0.19 x 0.095 m for iCub's foot).
+soles:
+  thickness: 0.01        # [m]
+  feet:
+    - {frame: l_sole, links: [l_foot]}
+    - {frame: r_sole, links: [r_foot]}
+
+# Home and standing: every joint at 0 (straight legs, arms down), feet flat, the centre of
+# mass above the soles; the generator reports its margin.
+home: {}
+standing: {}
+
+outputs:
+  - file: icub_genova02.xml           # root_link welded to the world, facing +x
+    base: fixed
+    base_position: [0, 0, 0.75]
+    base_quaternion: [0, 0, 0, 1]     # root_link x points backward
+  - file: icub_genova02_floating.xml  # free-floating, standing on z = 0
+    base: floating
+    base_position: on_soles
