@@ -65,6 +65,9 @@ forcesim_add_test(controllers/board/motor_decoupling_test LABEL unit TIMEOUT 20
 
 # models/
 forcesim_add_test(models/robot_config/robot_config_test LABEL unit TIMEOUT 20 LINKS forcesim::robot forcesim::grading)
+# today's robots: their static F/T against KDL, standing, the README's repairs
+forcesim_add_test(models/tools/robots_test LABEL system TIMEOUT 60
+  LINKS forcesim::models_tools forcesim::robot forcesim::sim forcesim::session forcesim::kdl)
 forcesim_add_test(models/tools/model_consistency_test LABEL system TIMEOUT 20
   LINKS forcesim::models_tools forcesim::robot forcesim::sim)
 

@@ -6,6 +6,7 @@
 #include <mujoco/mujoco.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <random>
 
 #include "sim/simulator.h"
@@ -37,12 +38,15 @@ inline void SetRandomState(sim::Simulator& sim, std::mt19937_64& rng, double vel
   } while (d->ncon > 0);
 }
 
-// Motor torques of `fraction` x a uniform draw in [-1, 1] x each joint's effort limit.
+// Motor torques of `fraction` x a uniform draw in [-1, 1] x each joint's effort limit (at most 100 N m).
 inline void CommandRandomTorques(sim::Simulator& sim, std::mt19937_64& rng, double fraction = 0.2) {
   std::uniform_real_distribution<double> u(-1, 1);
   const sim::RobotLayout& layout = sim.layout();
   Eigen::VectorXd tau(layout.num_joints());
-  for (int k = 0; k < layout.num_joints(); ++k) tau(k) = fraction * u(rng) * layout.joint_effort_limit[k];
+  // efforts of 5e4 (iCubGenova02) or 1e9 N m (ergoCub's fingers) are icub-models' "no limit": capped
+  // at 100 N m, above every effort the thesis iCub's URDF gives (84 N m)
+  for (int k = 0; k < layout.num_joints(); ++k)
+    tau(k) = fraction * u(rng) * std::min(layout.joint_effort_limit[k], 100.0);
   sim.SetJointTorqueCommand(tau);
 }
 
