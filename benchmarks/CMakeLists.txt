@@ -16,3 +16,7 @@ target_link_libraries(estimator_benchmark PRIVATE forcesim::session forcesim::kd
 # A run's CSV writer per number against std::to_chars alone.
 add_executable(csv_benchmark csv_benchmark.cc)
 target_link_libraries(csv_benchmark PRIVATE forcesim::recording benchmark::benchmark)
+
+# Today's robots against the thesis iCub: closed-loop real-time factor, estimator tick against mj_rne.
+add_executable(robots_benchmark robots_benchmark.cc)
+target_link_libraries(robots_benchmark PRIVATE forcesim::session forcesim::robot benchmark::benchmark)

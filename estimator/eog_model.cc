@@ -133,6 +133,12 @@ void EogModel::BuildSubgraphs() {
     subgraphs_[s.parent_subgraph].ft_sensors.push_back(static_cast<int>(&s - ft_sensors_.data()));
     subgraphs_[s.child_subgraph].ft_sensors.push_back(static_cast<int>(&s - ft_sensors_.data()));
   }
+  for (auto& s : ft_sensors_) {
+    s.subgraphs_beyond = {s.child_subgraph};
+    for (size_t k = 0; k < s.subgraphs_beyond.size(); ++k)
+      for (const auto& further : ft_sensors_)
+        if (further.parent_subgraph == s.subgraphs_beyond[k]) s.subgraphs_beyond.push_back(further.child_subgraph);
+  }
   for (size_t g = 0; g < subgraphs_.size(); ++g) {
     double mass = 0;
     for (int v : subgraphs_[g].nodes) mass += nodes_[v].mass;

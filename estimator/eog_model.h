@@ -56,6 +56,10 @@ struct EogForceTorqueSensor {
   // (backward sub-link), as iCub's sensors.
   spatial::FtMeasureDirection direction = spatial::FtMeasureDirection::kChildToParent;
   int parent_subgraph = -1, child_subgraph = -1;
+  // Every sub-graph on the child side: child_subgraph and, through further sensors down the
+  // chain, theirs (iCub 2's leg sensor: the leg and the foot). A contact on any of them breaks
+  // the no-contact prediction of this sensor's reading (Sect. 4.3.2.1).
+  std::vector<int> subgraphs_beyond;
 };
 
 // Where a URDF link lives in the graph.

@@ -26,8 +26,11 @@ bool EstimationLoop::Update(double time_since_start, Derivatives derivatives) {
   // raw readings against the no-contact prediction, skipping what the skin reports touched
   if (time_since_start >= schedule_.ft_offset_calibration_start - 1e-12) {
     const auto& sensors = estimator_.model().ft_sensors();
-    for (size_t i = 0; i < sensors.size(); ++i)
-      ft_touched_[i] = estimator_.data().subgraphs[sensors[i].child_subgraph].contact;
+    for (size_t i = 0; i < sensors.size(); ++i) {
+      ft_touched_[i] = false;  // a contact on any sub-graph beyond the sensor (iCub 2's foot, for its leg's)
+      for (int g : sensors[i].subgraphs_beyond)
+        ft_touched_[i] = ft_touched_[i] || estimator_.data().subgraphs[g].contact;
+    }
     calibration_->Add(estimator_.measurements().ft, estimator_.data().predicted_ft, ft_touched_);
   }
   return false;

@@ -550,7 +550,6 @@
         <exclude body1="l_hip_2" body2="root_link"/>
         <exclude body1="r_hand_palm" body2="r_wrist_1"/>
         <exclude body1="r_hand_pinkie_2" body2="r_hand_ring_2"/>
-        <exclude body1="r_hand_thumb_1" body2="r_wrist_1"/>
         <exclude body1="r_hand_thumb_1" body2="r_wrist_2"/>
         <exclude body1="r_hip_1" body2="root_link"/>
         <exclude body1="r_hip_2" body2="root_link"/>
@@ -647,7 +646,7 @@
         <text name="ft_measure_direction:r_arm_ft" data="child_to_parent"/>
     </custom>
     <keyframe>
-        <key name="home" qpos="0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0"/>
-        <key name="stand" qpos="0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0"/>
+        <key name="home" qpos="0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0.1 0 0.1 0 0.1 0 0 0 0.1 0.1 0 0.1 0 0 0 0 0 0 0 0 0 0 0 0.1 0 0.1 0 0.1 0 0 0 0.1 0.1 0 0.1"/>
+        <key name="stand" qpos="0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0.1 0 0.1 0 0.1 0 0 0 0.1 0.1 0 0.1 0 0 0 0 0 0 0 0 0 0 0 0.1 0 0.1 0 0.1 0 0 0 0.1 0.1 0 0.1"/>
     </keyframe>
 </mujoco>

@@ -37,8 +37,12 @@ soles:
     - {frame: l_sole, links: [l_foot_front, l_foot_rear]}
     - {frame: r_sole, links: [r_foot_front, r_foot_rear]}
 
-home: {}
-standing: {}
+# Home and standing: straight legs, arms down, the fingers 0.1 rad off the lower limit that 12 of
+# them have at 0 (a limit constraint row each, every step, at 0).
+home: &stand {l_index_add: 0.1, l_thumb_add: 0.1, l_thumb_dist: 0.1, l_ring_dist: 0.1, l_middle_dist: 0.1,
+              l_index_dist: 0.1, r_index_add: 0.1, r_thumb_add: 0.1, r_thumb_dist: 0.1, r_ring_dist: 0.1,
+              r_middle_dist: 0.1, r_index_dist: 0.1}
+standing: *stand
 
 outputs:
   - file: ergocub_sn001.xml           # root_link welded to the world

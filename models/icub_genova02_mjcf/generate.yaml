@@ -39,10 +39,11 @@ soles:
     - {frame: l_sole, links: [l_foot]}
     - {frame: r_sole, links: [r_foot]}
 
-# Home and standing: every joint at 0 (straight legs, arms down), feet flat, the centre of
+# Home and standing: straight legs, arms down and 0.15 rad away from the body (at 0 the
+# shoulder roll sits on its lower limit, a constraint row every step), feet flat, the centre of
 # mass above the soles; the generator reports its margin.
-home: {}
-standing: {}
+home: &stand {l_shoulder_roll: 0.15, r_shoulder_roll: 0.15}
+standing: *stand
 
 outputs:
   - file: icub_genova02.xml           # root_link welded to the world, facing +x

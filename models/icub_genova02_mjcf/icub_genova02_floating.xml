@@ -366,36 +366,14 @@
         </body>
     </worldbody>
     <contact>
-        <exclude body1="chest" body2="r_upper_arm"/>
         <exclude body1="head" body2="neck_1"/>
         <exclude body1="l_elbow_1" body2="root_link"/>
-        <exclude body1="l_forearm" body2="l_hip_1"/>
-        <exclude body1="l_forearm" body2="l_hip_2"/>
-        <exclude body1="l_forearm" body2="root_link"/>
-        <exclude body1="l_hand" body2="l_hip_1"/>
-        <exclude body1="l_hand" body2="l_hip_2"/>
-        <exclude body1="l_hand" body2="l_hip_3"/>
-        <exclude body1="l_hand" body2="l_upper_leg"/>
-        <exclude body1="l_hand" body2="root_link"/>
-        <exclude body1="l_hip_1" body2="l_wrist_1"/>
         <exclude body1="l_hip_2" body2="root_link"/>
         <exclude body1="l_shoulder_1" body2="l_shoulder_3"/>
-        <exclude body1="l_upper_arm" body2="root_link"/>
-        <exclude body1="l_wrist_1" body2="root_link"/>
         <exclude body1="r_elbow_1" body2="root_link"/>
-        <exclude body1="r_forearm" body2="r_hip_1"/>
-        <exclude body1="r_forearm" body2="r_hip_2"/>
-        <exclude body1="r_forearm" body2="root_link"/>
-        <exclude body1="r_hand" body2="r_hip_1"/>
-        <exclude body1="r_hand" body2="r_hip_2"/>
-        <exclude body1="r_hand" body2="r_hip_3"/>
-        <exclude body1="r_hand" body2="r_upper_leg"/>
-        <exclude body1="r_hand" body2="root_link"/>
-        <exclude body1="r_hip_1" body2="r_wrist_1"/>
         <exclude body1="r_hip_2" body2="root_link"/>
         <exclude body1="r_shoulder_1" body2="r_shoulder_3"/>
         <exclude body1="r_upper_arm" body2="root_link"/>
-        <exclude body1="r_wrist_1" body2="root_link"/>
         <exclude body1="root_link" body2="torso_2"/>
     </contact>
     <actuator>
@@ -458,7 +436,7 @@
         <text name="ft_measure_direction:r_arm_ft" data="child_to_parent"/>
     </custom>
     <keyframe>
-        <key name="home" qpos="0.007360807880069397 6.232520610716108e-09 0.6244860006079666 -1.3394511751399355e-09 6.309244217350685e-09 4.998919045938962e-09 1 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0"/>
-        <key name="stand" qpos="0.007360807880069397 6.232520610716108e-09 0.6244860006079666 -1.3394511751399355e-09 6.309244217350685e-09 4.998919045938962e-09 1 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0"/>
+        <key name="home" qpos="0.007360807880069397 6.232520610716108e-09 0.6244860006079666 -1.3394511751399355e-09 6.309244217350685e-09 4.998919045938962e-09 1 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0.15 0 0 0 0 0 0 0 0 0 0.15 0 0 0 0 0"/>
+        <key name="stand" qpos="0.007360807880069397 6.232520610716108e-09 0.6244860006079666 -1.3394511751399355e-09 6.309244217350685e-09 4.998919045938962e-09 1 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0.15 0 0 0 0 0 0 0 0 0 0.15 0 0 0 0 0"/>
     </keyframe>
 </mujoco>

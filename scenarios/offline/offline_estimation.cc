@@ -404,7 +404,9 @@ void OfflineEstimation::GradeFtPrediction(double t) {
   const estimator::WholeBodyEstimator& estimator = loop_->estimator();
   const estimator::EogMeasurements& in = estimator.measurements();
   for (size_t i = 0; i < model_.ft_sensors().size() && t - first_time_ >= grading_start_ - 1e-9; ++i) {
-    if (estimator.data().subgraphs[model_.ft_sensors()[i].child_subgraph].contact) continue;
+    const std::vector<int>& beyond = model_.ft_sensors()[i].subgraphs_beyond;
+    if (std::any_of(beyond.begin(), beyond.end(), [&](int g) { return estimator.data().subgraphs[g].contact; }))
+      continue;
     Eigen::Matrix<double, 6, 1> e;
     e << estimator.data().predicted_ft[i].force - in.ft[i].force,
         estimator.data().predicted_ft[i].torque - in.ft[i].torque;

@@ -14,8 +14,8 @@ ContactDetectionObserver::ContactDetectionObserver(const session::Session& sessi
                                                    bool plots, plots::GnuplotJobs* jobs, recording::RunLog* log)
     : output_dir_(output_dir), plots_(plots && !output_dir.empty()), jobs_(jobs) {
   const estimator::EogModel& model = session.estimator_model();
-  for (const auto& s : model.ft_sensors()) child_subgraph_.push_back(s.child_subgraph);
-  const size_t n = child_subgraph_.size();
+  for (const auto& s : model.ft_sensors()) subgraphs_beyond_.push_back(s.subgraphs_beyond);
+  const size_t n = subgraphs_beyond_.size();
   truth_.assign(n, false);
   previous_truth_.assign(n, false);
   detected_.assign(n, false);
@@ -47,8 +47,9 @@ void ContactDetectionObserver::OnTick(const session::Session& session) {
   std::fill(truth_.begin(), truth_.end(), false);
   for (size_t l = 0; l < truth.external.size(); ++l) {
     if (!truth.external[l].active) continue;
-    for (size_t i = 0; i < child_subgraph_.size(); ++i)
-      truth_[i] = truth_[i] || session.estimator_map().subgraph_of_sim_link[l] == child_subgraph_[i];
+    const int g = session.estimator_map().subgraph_of_sim_link[l];
+    for (size_t i = 0; i < subgraphs_beyond_.size(); ++i)
+      truth_[i] = truth_[i] || std::count(subgraphs_beyond_[i].begin(), subgraphs_beyond_[i].end(), g) > 0;
   }
   if (csv_) {  // eta (and so xi) only once the calibration window is over
     csv_->Add(t);

@@ -33,7 +33,7 @@ class ContactDetectionObserver : public observer::RunObserver {
   const std::vector<SensorGrade>& grades() const { return grades_; }  // estimator F/T order
 
  private:
-  std::vector<int> child_subgraph_;  // per sensor
+  std::vector<std::vector<int>> subgraphs_beyond_;  // per sensor: a contact there is one for it
   std::vector<bool> truth_, previous_truth_, detected_;
   std::vector<double> onset_time_, offset_time_;  // of the pending transition, -1 when none
   std::vector<SensorGrade> grades_;

@@ -84,7 +84,8 @@ void EstimateGrader::Add(const estimator::EogMeasurements& in, const estimator::
   // Table 4.1: predicted minus measured, for sensors whose distal side nothing touches; measured
   // as the estimator has it (with its start-up offsets removed, when it calibrates them).
   for (size_t i = 0; i < model_.ft_sensors().size(); ++i) {
-    if (touched_links[model_.ft_sensors()[i].child_subgraph] > 0) continue;
+    const std::vector<int>& beyond = model_.ft_sensors()[i].subgraphs_beyond;
+    if (std::any_of(beyond.begin(), beyond.end(), [&](int g) { return touched_links[g] > 0; })) continue;
     prediction_error_[i].Add(observer::Stack(est.predicted_ft[i]) - observer::Stack(in.ft[i]));
   }
 

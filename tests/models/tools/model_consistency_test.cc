@@ -16,6 +16,7 @@
 #include "sim/robot_layout.h"
 #include "tests/support/files.h"
 #include "tests/support/icub.h"
+#include "tests/support/mjcf_options.h"
 
 namespace forcesim {
 namespace {
@@ -331,16 +332,9 @@ TEST(GeneratedMjcf, AFrameNamedAsItsSensorKeepsTheSensorsName) {
       << "<joint name='imu_joint' type='fixed'><parent link='base'/><child link='imu_frame'/></joint>"
       << "<sensor name='arm_ft' type='force_torque'><parent joint='arm_ft_joint'/><force_torque><frame>child</frame>"
       << "<measure_direction>child_to_parent</measure_direction></force_torque></sensor></robot>";
-  models::MjcfOptions options;
-  options.options_file = (dir / "generate.yaml").string();
-  options.urdf = (dir / "arm.urdf").string();
-  options.model_name = "arm";
-  options.imu_frame = "imu_frame";
-  options.imu_name = "imu";
+  models::MjcfOptions options = test_support::SyntheticMjcfOptions(dir, "arm");
   options.mesh_geometry = "inertia_box";
-  models::MjcfOutputSpec output;
-  output.file = "arm.xml";
-  output.base_quaternion[0] = 1;
+  const models::MjcfOutputSpec& output = options.outputs[0];
   std::vector<std::string> repairs;
   const std::string xml = models::GenerateMjcf(options, output, &repairs);
   std::ofstream(dir / "arm.xml") << xml;

@@ -29,6 +29,7 @@
 #include "sim/mujoco_eigen.h"
 #include "sim/simulator.h"
 #include "tests/support/files.h"
+#include "tests/support/mjcf_options.h"
 
 namespace forcesim {
 namespace {
@@ -264,15 +265,7 @@ TEST_P(FtConventions, SimulatorAndEstimatorReadTheDistalWeightInTheTagsFrameAndS
   const fs::path dir = fs::path(test_support::TestTempDir()) / (GetParam().frame + "_" + GetParam().direction);
   fs::create_directories(dir);
   std::ofstream(dir / "arm.urdf") << SyntheticArmUrdf(GetParam());
-  models::MjcfOptions options;
-  options.options_file = (dir / "generate.yaml").string();
-  options.urdf = (dir / "arm.urdf").string();
-  options.model_name = "arm";
-  options.imu_frame = "imu_frame";
-  options.imu_name = "imu";
-  models::MjcfOutputSpec output;
-  output.file = "arm.xml";
-  options.outputs = {output};
+  const models::MjcfOptions options = test_support::SyntheticMjcfOptions(dir, "arm");
   models::WriteMjcfFiles(options);
   sim::Simulator sim((dir / "arm.xml").string());
   estimator::EogOptions eog;
