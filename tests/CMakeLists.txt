@@ -136,6 +136,12 @@ add_test(NAME Architecture.NoFunctionOutsideTestsIsLongerThan80Lines
           --root ${PROJECT_SOURCE_DIR})
 set_tests_properties(Architecture.NoFunctionOutsideTestsIsLongerThan80Lines PROPERTIES LABELS architecture TIMEOUT 60)
 
+add_test(NAME DeriveUrdf.RepairsWhatASimulatorCannotTakeAndReportsIt
+  COMMAND ${FORCESIM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/models/tools/derive_urdf_test.py
+          ${PROJECT_SOURCE_DIR}/models/tools/derive_urdf.py $<TARGET_FILE:forcesim_urdf_to_mjcf>
+          ${CMAKE_CURRENT_BINARY_DIR}/derive_urdf_scratch)
+set_tests_properties(DeriveUrdf.RepairsWhatASimulatorCannotTakeAndReportsIt PROPERTIES LABELS unit TIMEOUT 60)
+
 add_test(NAME RunLog.RunMatReadsAsRobotLogVisualizerReadsItsLogs
   COMMAND ${FORCESIM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/observers/recording/run_mat_h5py_test.py
           $<TARGET_FILE:icub_forcesim_run> ${CMAKE_CURRENT_BINARY_DIR}/run_mat_h5py_scratch)

@@ -3,6 +3,7 @@
   Derived by icub-forcesim (models/tools/derive_urdf.py) from icub-tech-iit/ergocub-software urdf/ergoCub/robots/ergoCubSN001/model.urdf, commit 7e8c3d6.
   Licence: BSD 3-Clause (LICENSE in this folder).
   Changes: 114 <gazebo> blocks and 15 non-F/T <sensor> tags removed;
+  no mass property needed a repair;
   nothing else. Meshes are referenced, not included.
 -->
 <robot name="ergoCub">

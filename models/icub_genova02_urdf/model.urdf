@@ -3,6 +3,7 @@
   Derived by icub-forcesim (models/tools/derive_urdf.py) from robotology/icub-models iCub/robots/iCubGenova02/model.urdf, commit dca8c61.
   Licence: CC BY-SA 4.0 (LICENSE in this folder).
   Changes: 130 <gazebo> blocks and 70 non-F/T <sensor> tags removed;
+  no mass property needed a repair;
   nothing else. Meshes are referenced, not included.
 -->
 <robot name="iCub">
