@@ -8,6 +8,7 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include <Eigen/Geometry>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -24,6 +25,7 @@
 #include "estimator/kinematic_pass.h"
 #include "estimator/wrench_pass.h"
 #include "models/robot_config/robot_config.h"
+#include "models/tools/sole_box.h"
 #include "models/tools/urdf_to_mjcf.h"
 #include "scenarios/session/estimator_bridge.h"
 #include "sim/mujoco_eigen.h"
@@ -209,6 +211,68 @@ TEST_P(NewRobots, ReadmeListsEveryRepair) {
   EXPECT_GT(repairs.size(), 10u);
   for (const std::string& repair : repairs)
     EXPECT_NE(readme.find("- " + repair + "\n"), std::string::npos) << "not in " << folder << "/README.md: " << repair;
+}
+
+// A foot link's sole box by hand: one collision box 0.2 x 0.1 x 0.05 m centred 3 cm above a sole
+// frame turned 0.3 rad about z: the footprint's bounding rectangle in the sole plane, the bottom
+// face on it; geometry below the plane is refused, naming the sole frame's direction.
+TEST(SoleBox, FootprintOnTheSolePlaneAndGeometryBelowItRefused) {
+  models::LinkBox foot;
+  foot.X_link_box.translation() << 0.05, 0, 0.03;
+  foot.half_size << 0.1, 0.05, 0.025;
+  Eigen::Isometry3d X_link_sole = Eigen::Isometry3d::Identity();
+  X_link_sole.linear() = Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const models::LinkBox sole = models::FlatSoleBox({foot}, X_link_sole, 0.01);
+  // the foot's corners (+-0.1, +-0.05) seen from axes turned by 0.3 rad
+  const double c = std::cos(0.3), s = std::sin(0.3);
+  EXPECT_NEAR(sole.half_size.x(), 0.1 * c + 0.05 * s, 1e-12);
+  EXPECT_NEAR(sole.half_size.y(), 0.1 * s + 0.05 * c, 1e-12);
+  EXPECT_NEAR(sole.half_size.z(), 0.005, 1e-15);
+  const Eigen::Vector3d centre_in_sole = X_link_sole.inverse() * sole.X_link_box.translation();
+  EXPECT_NEAR(centre_in_sole.x(), 0.05 * c, 1e-12);
+  EXPECT_NEAR(centre_in_sole.y(), -0.05 * s, 1e-12);
+  EXPECT_NEAR(centre_in_sole.z(), 0.005, 1e-15);  // bottom face at z = 0
+  EXPECT_LT((sole.X_link_box.linear() - X_link_sole.linear()).norm(), 1e-15);
+  foot.X_link_box.translation().z() = -0.03;  // the foot below its sole: the frame's z points out
+  try {
+    models::FlatSoleBox({foot}, X_link_sole, 0.01);
+    FAIL() << "geometry below the sole plane was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("z axis to point into the foot"), std::string::npos) << e.what();
+  }
+}
+
+// The standing keyframe refuses a posture whose soles are not on one plane, and one whose centre
+// of mass is outside the soles, naming the options file and the field.
+TEST(StandingKeyframe, UnevenSolesAndAnUnbalancedPostureAreRefused) {
+  models::MjcfOptions options = models::LoadMjcfOptions(kModels + "/icub_genova02_mjcf/generate.yaml");
+  const auto refusal = [&](std::vector<std::pair<std::string, double>> standing) {
+    options.standing = std::move(standing);
+    try {
+      models::GenerateMjcf(options, options.outputs[1]);
+    } catch (const std::runtime_error& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  const std::string uneven = refusal({{"l_knee", -0.5}});  // one knee bent: that sole lifts and tilts
+  EXPECT_NE(uneven.find("generate.yaml: standing: sole"), std::string::npos) << uneven;
+  EXPECT_NE(uneven.find("not flat on the floor"), std::string::npos) << uneven;
+  // hips and ankles bent the same way: flat soles, the body far in front of them
+  const std::string leaning = refusal({{"l_hip_pitch", 0.3},
+                                       {"l_knee", -0.6},
+                                       {"l_ankle_pitch", 0.3},
+                                       {"r_hip_pitch", 0.3},
+                                       {"r_knee", -0.6},
+                                       {"r_ankle_pitch", 0.3}});
+  EXPECT_NE(leaning.find("outside the support polygon"), std::string::npos) << leaning;
+  EXPECT_EQ(refusal({{"l_hip_pitch", 0.3},
+                     {"l_knee", -0.6},
+                     {"l_ankle_pitch", -0.3},
+                     {"r_hip_pitch", 0.3},
+                     {"r_knee", -0.6},
+                     {"r_ankle_pitch", -0.3}}),
+            "accepted");  // a squat: the centre of mass stays above the soles
 }
 
 // Every form of the URDF F/T sensor tag (frame child, parent or sensor; measure_direction
