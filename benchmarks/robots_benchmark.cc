@@ -1,7 +1,7 @@
 // Today's robots against the thesis iCub, in one run: the closed loop's real-time factor (each
-// robot's push scenario: thesis-era sensors, ideal joint torques, joint PD, the estimator every
-// 1 ms, no rendering or files) and the estimator tick (Algorithms 4.1 and 4.2 with the torques)
-// against MuJoCo's inverse dynamics (mj_kinematics + mj_comPos + mj_comVel + mj_rne) on the same
+// robot's push scenario: thesis-era sensors, joint PD, the estimator every 1 ms, no rendering or
+// files; ideal joint torques, and the motors where the robot has them) and the estimator tick (Algorithms 4.1 and 4.2
+// with the torques) against MuJoCo's inverse dynamics (mj_kinematics + mj_comPos + mj_comVel + mj_rne) on the same
 // model and state. Prints `rtf <robot> <x>` and `ratio <robot> <estimator / mj_rne>` last.
 #include <benchmark/benchmark.h>
 #include <mujoco/mujoco.h>
@@ -43,7 +43,7 @@ void BM_ClosedLoop(benchmark::State& state) {
                                                                 robot.scenario + ".yaml");
   scenario.estimator.period = 1e-3;
   scenario.estimator.enabled = state.range(1) != 0;
-  scenario.actuation = forcesim::scenarios::config::Scenario::Actuation::kIdealJointTorque;
+  if (state.range(2) == 0) scenario.actuation = forcesim::scenarios::config::Scenario::Actuation::kIdealJointTorque;
   Session session(scenario);
   long ticks = 0;
   for (auto _ : state) {
@@ -53,7 +53,8 @@ void BM_ClosedLoop(benchmark::State& state) {
     ++ticks;
   }
   state.counters["sim_seconds"] = benchmark::Counter(ticks * session.timestep(), benchmark::Counter::kIsRate);
-  state.SetLabel(std::string(robot.name) + (state.range(1) ? "" : ", estimator off"));
+  state.SetLabel(std::string(robot.name) + (state.range(1) ? "" : ", estimator off") +
+                 (state.range(2) ? ", motors" : ", ideal joint torques"));
 }
 
 // One robot's estimator and MuJoCo on the same random floating-base state (contacts off; the
@@ -141,10 +142,11 @@ int main(int argc, char** argv) {
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   for (const Robot& r : kRobots) beds.push_back(std::make_unique<Testbed>(r));
   for (int r = 0; r < 3; ++r) {
-    benchmark::RegisterBenchmark("BM_ClosedLoop", BM_ClosedLoop)
-        ->Args({r, 1})
-        ->Args({r, 0})
-        ->Unit(benchmark::kMicrosecond);
+    // (robot, estimator on, motors): ideal joint torques with and without the estimator; the motors
+    // where the robot configuration has them
+    auto* loop = benchmark::RegisterBenchmark("BM_ClosedLoop", BM_ClosedLoop)->Args({r, 1, 0})->Args({r, 0, 0});
+    if (beds[r]->config.has_motors()) loop->Args({r, 1, 1});
+    loop->Unit(benchmark::kMicrosecond);
     benchmark::RegisterBenchmark("BM_EstimatorTick", BM_EstimatorTick)->Arg(r)->Unit(benchmark::kMicrosecond);
     benchmark::RegisterBenchmark("BM_MujocoRne", BM_MujocoRne)->Arg(r)->Unit(benchmark::kMicrosecond);
   }
@@ -152,10 +154,13 @@ int main(int argc, char** argv) {
   benchmark::RunSpecifiedBenchmarks(&reporter);
   benchmark::Shutdown();
   for (int r = 0; r < 3; ++r) {
-    const std::string arg = "/" + std::to_string(r), loop = "BM_ClosedLoop" + arg + "/1";
-    std::printf("rtf %s %.1f (closed loop, estimator every 1 ms: %.1f us per 1 ms tick; %.1f us without it)\n",
+    const std::string arg = "/" + std::to_string(r), loop = "BM_ClosedLoop" + arg + "/1/0";
+    std::printf("rtf %s %.1f (ideal joint torques, estimator every 1 ms: %.1f us per 1 ms tick; %.1f us without it)\n",
                 kRobots[r].name, 1e-3 / reporter.Seconds(loop), 1e6 * reporter.Seconds(loop),
-                1e6 * reporter.Seconds("BM_ClosedLoop" + arg + "/0"));
+                1e6 * reporter.Seconds("BM_ClosedLoop" + arg + "/0/0"));
+    if (beds[r]->config.has_motors())
+      std::printf("rtf_motors %s %.1f (motors and transmissions in the loop, estimator every 1 ms)\n", kRobots[r].name,
+                  1e-3 / reporter.Seconds("BM_ClosedLoop" + arg + "/1/1"));
     std::printf("ratio %s %.3f (estimator %.2f us / mj_rne %.2f us)\n", kRobots[r].name,
                 reporter.Seconds("BM_EstimatorTick" + arg) / reporter.Seconds("BM_MujocoRne" + arg),
                 1e6 * reporter.Seconds("BM_EstimatorTick" + arg), 1e6 * reporter.Seconds("BM_MujocoRne" + arg));

@@ -3,17 +3,14 @@
 # the chest (4 to 6 s, 15 N backward), each ramped over 0.3 s and felt by the skin. The thesis-era
 # sensors (noise: realistic; the robot's own F/T figures have no source here) and the estimator
 # differentiating the encoders: each pushed sub-graph's wrench and the feet's, estimate beside
-# truth. Balance: a stiff joint PD (ideal joint torques; the configuration has no motors). With no
-# motor between the law and the joint, the encoders' noise reaches the torques directly and the
-# legs vibrate (true joint accelerations of 3.3-3.4 rad/s^2 rms against 0.3 with ideal sensors);
-# the legs' damping is kept low for that reason.
+# truth. Balance: a stiff joint PD through the robot configuration's motors and transmissions
+# (couplings and gears of iCubGenova02, motor constants iCubGenova01's as a stand-in).
 name: icub_genova02_push
 robot: icub_genova02/robot.yaml
 scene: icub_genova02_mjcf/scene_floating.xml
 keyframe: stand
 duration: 7.0
 noise: realistic
-actuation: ideal_joint_torque
 
 controllers:
   - law: joint_pd
@@ -21,7 +18,7 @@ controllers:
     gains: {kp: 60, kd: 2}
   - law: joint_pd
     groups: [torso, left_leg, right_leg]
-    gains: {kp: 400, kd: 4}
+    gains: {kp: 400, kd: 8}
 
 pushes:
   - {link: r_forearm, point: [0.0, 0.0, 0.0], force: [0.0, -10.0, 0.0], start: 1.0, duration: 2.0, ramp: 0.3}

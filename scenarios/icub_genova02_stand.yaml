@@ -3,15 +3,15 @@
 # squats and rises (hips and ankles 0.25 rad, knees 0.5 rad, minimum jerk). Ideal sensors and the
 # estimator's exact-derivative oracle: each foot's external wrench from the 6 F/T sensors equals
 # the simulator's resultant of the contact points under the sole. Balance kept simple: a joint PD
-# on every joint, stiff on legs and torso (the impedance law needs the motors, which this robot's
-# configuration does not have: ideal joint torques).
+# on every joint, stiff on legs and torso, through the robot configuration's motors and
+# transmissions (models/icub_genova02/robot.yaml: couplings and gears of iCubGenova02, motor
+# constants iCubGenova01's as a stand-in).
 name: icub_genova02_stand
 robot: icub_genova02/robot.yaml
 scene: icub_genova02_mjcf/scene_floating.xml
 keyframe: stand
 duration: 8.0
 noise: ideal
-actuation: ideal_joint_torque
 estimator: {derivatives: exact}
 
 controllers:

@@ -9,17 +9,13 @@ imu:
   frame: head_imu_0      # the head IMU (icub-models' head_imu_0 frame)
   name: imu
 
-# No robot configuration with motors: no robotology file gives this robot's motors and
-# couplings in a form the generator reads (../icub_genova02/robot.yaml says so); the joints
-# have ideal torque motors and no armature.
-joint_damping: 0         # the URDF's damping has no physical source (as for the thesis robot)
+# The robot configuration: its motors and transmissions become one fixed tendon per motor (as
+# the thesis robot's, ../icub_mjcf/generate.yaml) and each hinge's armature is the rotor inertia
+# reflected onto it. Couplings and gears from robots-configuration's iCubGenova02 files, motor
+# constants iCubGenova01's as a stand-in (../icub_genova02/robot.yaml says which).
+robot: ../icub_genova02/robot.yaml
 
-# Rotor inertia reflected onto each joint. NO SOURCE for this robot's motors (see above): the
-# thesis robot's Kollmorgen RBE-01210 rotor (9.2e-6 kg m^2, thesis Table 5.1) through a 100:1
-# harmonic drive stands in for every joint, the fingers included. Without it the lightest
-# links (7 g fingers, wrists of 1e-5 kg m^2) make the 1 ms explicit step unstable under any
-# useful joint damping (h kd / I > 2).
-stand_in_armature: {value: 0.092, source: "NO SOURCE: thesis Table 5.1 RBE-01210 rotor through 100:1 as a stand-in"}
+joint_damping: 0         # the URDF's damping has no physical source (as for the thesis robot)
 
 collision:
   exclusion_margin: 0.005

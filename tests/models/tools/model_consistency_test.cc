@@ -38,9 +38,9 @@ Eigen::Matrix3d QuatToMatrix(const mjtNum* q) { return Eigen::Quaterniond(q[0], 
 // number of links with mass and their total (summed from the URDF text by hand, 2026-12-22),
 // the hinges, the F/T sensors, the IMU frame, and whether a robot configuration's motors drive it.
 struct GeneratedModel {
-  std::string folder, file, urdf;
-  int bodies;         // links with a body: with mass, plus massless moving links
-  double total_mass;  // [kg]
+  std::string folder, file, urdf, config;  // config: models/<robot>/robot.yaml
+  int bodies;                              // links with a body: with mass, plus massless moving links
+  double total_mass;                       // [kg]
   int hinges, ft_sensors;
   std::string imu_site;
   bool motors;
@@ -49,18 +49,18 @@ std::ostream& operator<<(std::ostream& os, const GeneratedModel& g) { return os 
 
 const GeneratedModel kGeneratedModels[] = {
     // 46 URDF links, 9 of them massless frames; icub_params.md 25.9449 kg + 6 x 1 g repairs
-    {"icub_mjcf", "icub.xml", "icub_urdf/icub.urdf", 37, 25.95087, 32, 4, "imu_frame", true},
-    {"icub_mjcf", "icub_floating.xml", "icub_urdf/icub.urdf", 37, 25.95087, 32, 4, "imu_frame", true},
+    {"icub_mjcf", "icub.xml", "icub_urdf/icub.urdf", "icub", 37, 25.95087, 32, 4, "imu_frame", true},
+    {"icub_mjcf", "icub_floating.xml", "icub_urdf/icub.urdf", "icub", 37, 25.95087, 32, 4, "imu_frame", true},
     // 161 URDF links, 39 with mass
-    {"icub_genova02_mjcf", "icub_genova02.xml", "icub_genova02_urdf/model.urdf", 39, 33.0582287, 32, 6, "head_imu_0",
-     false},
-    {"icub_genova02_mjcf", "icub_genova02_floating.xml", "icub_genova02_urdf/model.urdf", 39, 33.0582287, 32, 6,
-     "head_imu_0", false},
+    {"icub_genova02_mjcf", "icub_genova02.xml", "icub_genova02_urdf/model.urdf", "icub_genova02", 39, 33.0582287, 32, 6,
+     "head_imu_0", true},
+    {"icub_genova02_mjcf", "icub_genova02_floating.xml", "icub_genova02_urdf/model.urdf", "icub_genova02", 39,
+     33.0582287, 32, 6, "head_imu_0", true},
     // 204 URDF links, 66 with mass
-    {"ergocub_sn001_mjcf", "ergocub_sn001.xml", "ergocub_sn001_urdf/model.urdf", 66, 56.650650198202726, 57, 8,
-     "head_imu_0", false},
-    {"ergocub_sn001_mjcf", "ergocub_sn001_floating.xml", "ergocub_sn001_urdf/model.urdf", 66, 56.650650198202726, 57, 8,
-     "head_imu_0", false},
+    {"ergocub_sn001_mjcf", "ergocub_sn001.xml", "ergocub_sn001_urdf/model.urdf", "ergocub_sn001", 66,
+     56.650650198202726, 57, 8, "head_imu_0", false},
+    {"ergocub_sn001_mjcf", "ergocub_sn001_floating.xml", "ergocub_sn001_urdf/model.urdf", "ergocub_sn001", 66,
+     56.650650198202726, 57, 8, "head_imu_0", false},
 };
 
 class ModelConsistency : public ::testing::TestWithParam<GeneratedModel> {
@@ -172,7 +172,8 @@ TEST_P(ModelConsistency, JointsAxesLimitsAndMotorsAgree) {
 TEST_P(ModelConsistency, MotorTendonsAndArmatureFollowTheTransmissions) {
   if (!GetParam().motors) GTEST_SKIP() << "no motors in this model (ideal joint torques)";
   const mjModel* m = model_.get();
-  const actuation::ActuationParameters& actuation = test_support::Icub().actuation;
+  const actuation::ActuationParameters actuation =
+      robot::LoadRobotConfig(kModels + "/" + GetParam().config + "/robot.yaml").actuation;
   Eigen::VectorXd armature = Eigen::VectorXd::Zero(m->njnt);
   int tendons = 0;
   for (const actuation::TransmissionParameters& t : actuation.transmissions) {

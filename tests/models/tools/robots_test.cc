@@ -43,9 +43,10 @@ struct NewRobot {
   std::string name;  // models/<name>/, <name>_urdf/, <name>_mjcf/
   int ft_sensors, joints, groups;
   double stand_kp, stand_kd;  // the joint PD that holds it standing [N m/rad], [N m s/rad]
+  bool motors;                // its configuration has motors and transmissions
 };
 std::ostream& operator<<(std::ostream& os, const NewRobot& r) { return os << r.name; }
-const NewRobot kNewRobots[] = {{"icub_genova02", 6, 32, 6, 400, 8}, {"ergocub_sn001", 8, 57, 8, 1000, 10}};
+const NewRobot kNewRobots[] = {{"icub_genova02", 6, 32, 6, 400, 8, true}, {"ergocub_sn001", 8, 57, 8, 1000, 10, false}};
 
 std::string Mjcf(const NewRobot& r, bool floating) {
   return kModels + "/" + r.name + "_mjcf/" + (floating ? "scene_floating.xml" : r.name + ".xml");
@@ -53,12 +54,16 @@ std::string Mjcf(const NewRobot& r, bool floating) {
 
 class NewRobots : public ::testing::TestWithParam<NewRobot> {};
 
-TEST_P(NewRobots, ConfigurationLoadsWithItsSensorsAndNoMotors) {
+TEST_P(NewRobots, ConfigurationLoadsWithItsSensorsAndActuation) {
   const robot::RobotConfig config = robot::LoadRobotConfig(kModels + "/" + GetParam().name + "/robot.yaml");
   EXPECT_EQ(config.ft_sensors.size(), static_cast<size_t>(GetParam().ft_sensors));
   EXPECT_EQ(config.joint_groups.size(), static_cast<size_t>(GetParam().groups));
-  EXPECT_FALSE(config.has_motors());
-  EXPECT_NE(config.ideal_actuation_reason.find("NO SOURCE"), std::string::npos);
+  EXPECT_EQ(config.has_motors(), GetParam().motors);
+  if (GetParam().motors) {
+    EXPECT_EQ(config.actuation.motors.size(), static_cast<size_t>(GetParam().joints));  // one per joint
+  } else {
+    EXPECT_NE(config.ideal_actuation_reason.find("NO SOURCE"), std::string::npos);
+  }
   for (bool floating : {false, true}) {
     const sim::Simulator sim(Mjcf(GetParam(), floating));
     EXPECT_EQ(sim.layout().num_joints(), GetParam().joints);
