@@ -42,4 +42,11 @@ joint_groups:
   left_leg: [l_hip_pitch, l_hip_roll, l_hip_yaw, l_knee, l_ankle_pitch, l_ankle_roll]
   right_leg: [r_hip_pitch, r_hip_roll, r_hip_yaw, r_knee, r_ankle_pitch, r_ankle_roll]
 
-ideal_actuation: "NO SOURCE checked: ergocub-software's motor and coupling files not yet read into this configuration"
+# No motors. robots-configuration's ergoCubSN001/hardware (commit f3caa03) gives the gears
+# (Gearbox_M2J 100 or 160 on torso, shoulders, elbows and legs, 392 on the wrists, 159 on the
+# hands), the motors' part numbers (Moog C2900575, C2900576, C2900580; Faulhaber; brushed DC) and
+# a torque constant kt, but no resistance, inductance or rotor inertia; its couplings are all
+# identity (the parallel wrist's kinematics run in the firmware), and the fingers follow a
+# nonlinear four-bar law of their two motors per finger group (ergocub-software
+# couplingXCubHandMk5), which a linear transmission cannot carry. Ideal joint torques.
+ideal_actuation: "NO SOURCE for ergoCub's motor constants (robots-configuration ergoCubSN001: gears, Moog part numbers and kt only; fingers coupled nonlinearly)"
