@@ -28,6 +28,9 @@ collision:
 # URDF collision boxes (0.117 x 0.1 x 0.006 m, 2 mm above the sole frame) give the sole boxes
 # their footprint.
 mesh_geometry: inertia_box
+# Each mesh's inertia box is drawn and collided alike: one geom does both (the visual duplicate
+# cost the broadphase about 4 us of a 47 us step).
+share_identical_geoms: true
 
 # Each foot stands on two F/T sensors, front and rear: each half of the foot gets its own flat
 # box on the sole plane, so that each sensor carries the load under its half.

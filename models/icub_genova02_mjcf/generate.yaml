@@ -24,6 +24,9 @@ collision:
 # The URDF draws every link with meshes that are not redistributed: each becomes a box of the
 # link's mass and inertia (models/tools/urdf_to_mjcf.h, InertiaBox).
 mesh_geometry: inertia_box
+# Each mesh's inertia box is drawn and collided alike: one geom does both (the visual duplicate
+# cost the broadphase about 4 us of a 47 us step).
+share_identical_geoms: true
 
 # The feet stand on flat boxes at the sole frames the robot's balancing controllers use
 # (l_sole, r_sole; whole-body-controllers' iCubGenova02 configRobot.m), the footprint of

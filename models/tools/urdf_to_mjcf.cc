@@ -284,6 +284,31 @@ class MjcfBuilder {
     } else {
       write(link.collisions, "collision");
     }
+    if (options_.share_identical_geoms) ShareIdenticalGeoms(body, link.name);
+  }
+
+  // A visual geom the same as a collision geom of its link (type, pose, size: a mesh's inertia box
+  // drawn and collided alike) becomes the collision geom, drawn in the visual group with its
+  // colour: MuJoCo's broadphase would otherwise test both (about 4 us of iCubGenova02's 47 us step).
+  void ShareIdenticalGeoms(tinyxml2::XMLElement* body, const std::string& link) {
+    auto same = [](const tinyxml2::XMLElement* a, const tinyxml2::XMLElement* b) {
+      for (const char* attribute : {"type", "pos", "quat", "size"}) {
+        const char *x = a->Attribute(attribute), *y = b->Attribute(attribute);
+        if ((x == nullptr) != (y == nullptr) || (x && std::strcmp(x, y) != 0)) return false;
+      }
+      return true;
+    };
+    const std::string visual_prefix = link + "_visual_", collision_prefix = link + "_collision_";
+    for (auto* c = body->FirstChildElement("geom"); c; c = c->NextSiblingElement("geom")) {
+      if (std::string(c->Attribute("name")).rfind(collision_prefix, 0) != 0) continue;
+      for (auto* v = body->FirstChildElement("geom"); v; v = v->NextSiblingElement("geom")) {
+        if (std::string(v->Attribute("name")).rfind(visual_prefix, 0) != 0 || !same(v, c)) continue;
+        c->SetAttribute("group", "2");
+        c->SetAttribute("rgba", v->Attribute("rgba"));
+        body->DeleteChild(v);
+        break;
+      }
+    }
   }
 
   const SoleSpec* SoleOfLink(const std::string& link) const {
@@ -734,6 +759,7 @@ MjcfOptions LoadMjcfOptionsFromYaml(const std::string& file) {
       Fail(file, "mesh_geometry", "expected error (meshes are refused) or inertia_box");
   }
   ReadSolesAndStanding(root, file, o);
+  o.share_identical_geoms = Optional<bool>(root, file, "share_identical_geoms", false);
   if (const YAML::Node armature = root["stand_in_armature"]) {
     if (o.robot_config.size()) Fail(file, "stand_in_armature", "not expected with a robot configuration's motors");
     o.stand_in_armature = Required<double>(armature, file + ": stand_in_armature", "value");

@@ -61,6 +61,9 @@ struct MjcfOptions {
   // Without a robot configuration's motors: the armature of every hinge [kg m^2], with its
   // source (stand_in_armature: {value, source}); 0: none.
   double stand_in_armature = 0;
+  // A visual geom equal to one of its link's collision geoms (type, pose, size) is dropped and
+  // the collision geom drawn in its place (visual group and colour); off: both are written.
+  bool share_identical_geoms = false;
   bool has_standing = false;
   std::vector<std::pair<std::string, double>> standing;
   std::vector<MjcfOutputSpec> outputs;

@@ -206,6 +206,31 @@ TEST_P(NewRobots, StandsFiveSecondsOnItsSoles) {
   }
 }
 
+// share_identical_geoms: a mesh's inertia box is one geom that collides and is drawn (group 2, the
+// URDF's colour); no body keeps a visual geom equal to one of its collision geoms, and the models
+// collide with the same geometry as without the option.
+TEST_P(NewRobots, IdenticalVisualAndCollisionGeomsAreOne) {
+  models::MjcfOptions options = models::LoadMjcfOptions(kModels + "/" + GetParam().name + "_mjcf/generate.yaml");
+  ASSERT_TRUE(options.share_identical_geoms);
+  const auto load = [&](bool share) {
+    options.share_identical_geoms = share;
+    const fs::path file = fs::path(test_support::TestTempDir()) / (GetParam().name + (share ? "_shared.xml" : ".xml"));
+    std::ofstream(file) << models::GenerateMjcf(options, options.outputs[1]);
+    return sim::LoadMujocoModel(file.string());
+  };
+  const sim::MjModelPtr shared = load(true), separate = load(false);
+  int drawn_colliding = 0, colliding_shared = 0, colliding_separate = 0;
+  for (int g = 0; g < shared->ngeom; ++g) {
+    const bool collides = shared->geom_contype[g] != 0;
+    colliding_shared += collides;
+    drawn_colliding += collides && shared->geom_group[g] == 2;
+  }
+  for (int g = 0; g < separate->ngeom; ++g) colliding_separate += separate->geom_contype[g] != 0;
+  EXPECT_EQ(colliding_shared, colliding_separate);              // the same collision geometry
+  EXPECT_EQ(separate->ngeom - shared->ngeom, drawn_colliding);  // each shared geom replaced a visual one
+  EXPECT_GT(drawn_colliding, 30);
+}
+
 // The model's README lists every repair the generator reports for it.
 TEST_P(NewRobots, ReadmeListsEveryRepair) {
   const std::string folder = kModels + "/" + GetParam().name + "_mjcf";
