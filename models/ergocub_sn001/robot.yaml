@@ -4,7 +4,9 @@ name: ergocub_sn001
 
 estimator_urdf: ../ergocub_sn001_urdf/model.urdf
 
-imu_frame: head_imu_0
+# The IMU the robot's own estimator reads: the waist's (robots-configuration
+# ergoCubSN001/estimators/wholebodydynamics.xml, imuFrameName waist_imu_0).
+imu_frame: waist_imu_0
 base_link: root_link
 
 # The 8 F/T sensors: Table 4.1's rows (arms, legs), then front and rear under each foot.
@@ -18,7 +20,8 @@ ft_sensors:
   - {sensor: l_foot_front_ft, limb: left foot front}
   - {sensor: l_foot_rear_ft, limb: left foot rear}
 
-# One unknown wrench per sub-graph: palms, thighs, each half of each foot, the root link.
+# One unknown wrench per sub-graph, where the robot's own estimator puts it (wholebodydynamics.xml's
+# defaultContactFrames): palms, thighs, each half of each foot, the root link.
 default_contacts:
   - {link: l_hand_palm}
   - {link: r_hand_palm}

@@ -6,7 +6,7 @@ model_name: ergocub_sn001
 timestep: 0.001          # [s], 1 kHz as the robot's control loop
 
 imu:
-  frame: head_imu_0      # the head IMU (ergocub-software's head_imu_0 frame)
+  frame: waist_imu_0    # the waist IMU the robot's own estimator reads (wholebodydynamics.xml)
   name: imu
 
 # No robot configuration with motors (../ergocub_sn001/robot.yaml says why): ideal joint

@@ -5,9 +5,10 @@ name: icub_genova02
 
 estimator_urdf: ../icub_genova02_urdf/model.urdf
 
-# Kinematic sources: the head IMU (icub-models' head_imu_0 frame) for a free robot; the
+# Kinematic sources: the head IMU for a free robot (imu_frame, the frame the robot's own estimator
+# reads: robots-configuration iCubGenova02/estimators/wholebodydynamics.xml, imuFrameName); the
 # grounded link for a robot on its pole.
-imu_frame: head_imu_0
+imu_frame: imu_frame
 base_link: root_link
 
 # The 6 F/T sensors: the thesis' Table 4.1 rows (arms, legs), then the two under the feet.
@@ -19,14 +20,17 @@ ft_sensors:
   - {sensor: r_foot_ft, limb: right foot}
   - {sensor: l_foot_ft, limb: left foot}
 
-# One unknown wrench per sub-graph where the skin reports no contact: the hands, the feet's
-# soles, the legs between their two sensors at the thigh (as whole-body-estimators' iCub
-# configurations place it) and the root link.
+# One unknown wrench per sub-graph where the skin reports no contact, where the robot's own
+# estimator puts it: wholebodydynamics.xml's defaultContactFrames (l_hand, r_hand, root_link,
+# l_sole, r_sole, r_lower_leg, l_lower_leg, l_elbow_1, r_elbow_1; iDynTree takes the first of the
+# list in each sub-graph, so the elbows are never used). The leg's sub-graph between its two
+# sensors takes it at the shank: which link carries it decides the leg's joint torques when
+# something touches the leg elsewhere (models/README.md).
 default_contacts:
-  - {link: l_hand_dh_frame}
-  - {link: r_hand_dh_frame}
-  - {link: l_upper_leg}
-  - {link: r_upper_leg}
+  - {link: l_hand}
+  - {link: r_hand}
+  - {link: l_lower_leg}
+  - {link: r_lower_leg}
   - {link: l_sole}
   - {link: r_sole}
   - {link: root_link}

@@ -6,7 +6,7 @@ model_name: icub_genova02
 timestep: 0.001          # [s], 1 kHz as the robot's control loop
 
 imu:
-  frame: head_imu_0      # the head IMU (icub-models' head_imu_0 frame)
+  frame: imu_frame      # the head IMU the robot's own estimator reads (wholebodydynamics.xml)
   name: imu
 
 # The robot configuration: its motors and transmissions become one fixed tendon per motor (as

@@ -529,9 +529,9 @@
         <torque name="l_arm_ft_torque" site="l_arm_ft"/>
         <force name="r_arm_ft_force" site="r_arm_ft"/>
         <torque name="r_arm_ft_torque" site="r_arm_ft"/>
-        <gyro name="imu_gyro" site="head_imu_0"/>
-        <accelerometer name="imu_accelerometer" site="head_imu_0"/>
-        <frameangacc name="imu_angular_acceleration_world" objtype="site" objname="head_imu_0"/>
+        <gyro name="imu_gyro" site="imu_frame"/>
+        <accelerometer name="imu_accelerometer" site="imu_frame"/>
+        <frameangacc name="imu_angular_acceleration_world" objtype="site" objname="imu_frame"/>
     </sensor>
     <custom>
         <text name="ft_measure_direction:l_leg_ft" data="child_to_parent"/>

@@ -53,14 +53,14 @@ const GeneratedModel kGeneratedModels[] = {
     {"icub_mjcf", "icub_floating.xml", "icub_urdf/icub.urdf", "icub", 37, 25.95087, 32, 4, "imu_frame", true},
     // 161 URDF links, 39 with mass
     {"icub_genova02_mjcf", "icub_genova02.xml", "icub_genova02_urdf/model.urdf", "icub_genova02", 39, 33.0582287, 32, 6,
-     "head_imu_0", true},
+     "imu_frame", true},
     {"icub_genova02_mjcf", "icub_genova02_floating.xml", "icub_genova02_urdf/model.urdf", "icub_genova02", 39,
-     33.0582287, 32, 6, "head_imu_0", true},
+     33.0582287, 32, 6, "imu_frame", true},
     // 204 URDF links, 66 with mass
     {"ergocub_sn001_mjcf", "ergocub_sn001.xml", "ergocub_sn001_urdf/model.urdf", "ergocub_sn001", 66,
-     56.650650198202726, 57, 8, "head_imu_0", false},
+     56.650650198202726, 57, 8, "waist_imu_0", false},
     {"ergocub_sn001_mjcf", "ergocub_sn001_floating.xml", "ergocub_sn001_urdf/model.urdf", "ergocub_sn001", 66,
-     56.650650198202726, 57, 8, "head_imu_0", false},
+     56.650650198202726, 57, 8, "waist_imu_0", false},
 };
 
 class ModelConsistency : public ::testing::TestWithParam<GeneratedModel> {
