@@ -50,6 +50,7 @@ struct OfflineArguments {
   bool no_plots = false, no_description = false, fixed_base = false, imu_angular_acceleration = false;
   int encoder_ticks = 0;
   double gyro_sigma = 0;
+  std::vector<double> gravity;  // --gravity: three numbers
   CLI::Option *fixed_base_option = nullptr, *imu_option = nullptr, *ticks_option = nullptr, *gyro_option = nullptr,
               *search_option = nullptr;
 };
@@ -142,6 +143,14 @@ void AddOfflineSensorSettings(CLI::App& offline, OfflineArguments& a) {
   a.fixed_base_option = offline.add_flag("--fixed-base", a.fixed_base,
                                          "kinematics from a fixed base with gravity -z in the configuration's base "
                                          "link (default: from the IMU; =false to override sensors.yaml)");
+  offline.add_option("--base-link", a.options.base_link,
+                     "kinematics from this link assumed fixed (e.g. l_sole for a robot standing "
+                     "on its left foot; default: the configuration's base_link); implies "
+                     "--fixed-base");
+  offline
+      .add_option("--gravity", a.gravity,
+                  "gravity in the fixed link's frame [m/s^2] (default: 0 0 -9.81, the link's z axis up)")
+      ->expected(3);
   a.imu_option = offline.add_flag("--imu-angular-acceleration", a.imu_angular_acceleration,
                                   "use the log's IMU angular acceleration (default: differentiate the gyro; =false to "
                                   "override sensors.yaml)");
@@ -210,6 +219,7 @@ int Offline(OfflineArguments& a, const std::atomic<bool>& stop) {
   offline::OfflineOptions& o = a.options;
   o.use_sensor_description = !a.no_description;
   if (a.fixed_base_option->count()) o.fixed_base_kinematics = a.fixed_base;
+  if (a.gravity.size() == 3) o.gravity_in_base = Eigen::Vector3d(a.gravity[0], a.gravity[1], a.gravity[2]);
   if (a.imu_option->count()) o.imu_has_angular_acceleration = a.imu_angular_acceleration;
   if (a.ticks_option->count()) o.encoder_ticks_per_revolution = a.encoder_ticks;
   if (a.gyro_option->count()) o.gyro_sigma = a.gyro_sigma;
@@ -244,7 +254,8 @@ int PrintSweepCommands(const SweepArguments& a, const std::string& program) {
   int skipped = 0;
   for (const std::string& command : SweepCommands(sweep, program, !a.all, &skipped)) std::cout << command << "\n";
   if (skipped > 0)
-    std::cerr << "sweep: " << skipped << " point(s) already completed in " << sweep.output << ", left out (--all: every point)\n";
+    std::cerr << "sweep: " << skipped << " point(s) already completed in " << sweep.output
+              << ", left out (--all: every point)\n";
   return 0;
 }
 

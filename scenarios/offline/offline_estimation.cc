@@ -465,7 +465,12 @@ std::string OfflineEstimation::SummaryTable(bool wrote_estimates, const std::str
                       " samples from t = " + robot::NumberText(first_time_ + schedule.ft_offset_calibration_start) +
                       " s"
                 : std::string())
-        << "); model " << urdf_ << "; kinematics from " << (fixed_base ? "the fixed base" : "the IMU")
+        << "); model " << urdf_ << "; kinematics from "
+        << (!fixed_base ? std::string("the IMU")
+                        : "the fixed " + std::string(o_.base_link.empty() ? "base link" : "link " + o_.base_link) +
+                              ", gravity " + robot::NumberText(o_.gravity_in_base.x()) + " " +
+                              robot::NumberText(o_.gravity_in_base.y()) + " " +
+                              robot::NumberText(o_.gravity_in_base.z()) + " m/s^2 in its frame")
         << "; IMU angular acceleration "
         << (setup_.imu_has_angular_acceleration ? "from the log" : "differentiated from the gyro") << "\n";
   table << "sensors: "

@@ -22,8 +22,11 @@ struct OfflineOptions {
   bool use_sensor_description = true;
   // Each set one overrides the description; unset ones without a description take the default
   // in brackets (offline mode's defaults).
-  std::optional<bool> fixed_base_kinematics;         // [false: from the IMU]
-  Eigen::Vector3d gravity_in_base{0, 0, -9.81};      // fixed base only
+  std::optional<bool> fixed_base_kinematics;  // [false: from the IMU]
+  // The link assumed fixed (a sole the robot stands on, a root on its pole), for fixed-base
+  // kinematics; empty: the robot configuration's base_link. Setting it implies fixed_base_kinematics.
+  std::string base_link;
+  Eigen::Vector3d gravity_in_base{0, 0, -9.81};      // [m/s^2] in that link's frame; fixed base only
   std::optional<bool> imu_has_angular_acceleration;  // [false: differentiated from the gyro]
   std::optional<int> encoder_ticks_per_revolution;   // sets the differentiators' thresholds [200000]
   std::optional<double> gyro_sigma;                  // [rad/s] [0.0055]

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "models/robot_config/input_error.h"
 #include "models/robot_config/yaml_fields.h"
 #include "scenarios/observers/grading/grading_observer.h"
 #include "sim/files.h"
@@ -38,6 +39,7 @@ std::optional<recording::SensorLogDescription> FindSensorLogDescription(const Of
 
 bool FixedBaseKinematics(const OfflineOptions& o, const std::optional<recording::SensorLogDescription>& d) {
   if (o.fixed_base_kinematics) return *o.fixed_base_kinematics;
+  if (!o.base_link.empty()) return true;
   return d && d->estimator && d->estimator->fixed_base_kinematics;
 }
 
@@ -45,9 +47,15 @@ std::unique_ptr<estimator::EogModel> MakeOfflineModel(const OfflineOptions& o, c
                                                       const std::optional<recording::SensorLogDescription>& described) {
   const std::string urdf = o.urdf.empty() ? robot.estimator_urdf : o.urdf;
   const estimator::RobotDescription description = estimator::LoadRobotDescription(urdf);
+  estimator::EogOptions options = robot::EstimatorOptions(robot, FixedBaseKinematics(o, described), o.gravity_in_base);
+  if (!o.base_link.empty()) {
+    if (description.FindLink(o.base_link) < 0)
+      throw robot::InputError("--base-link: unknown link '" + o.base_link + "' in " + urdf +
+                              "; expected the link assumed fixed (e.g. the sole the robot stands on)");
+    options.base_link = o.base_link;
+  }
   try {
-    return std::make_unique<estimator::EogModel>(
-        description, robot::EstimatorOptions(robot, FixedBaseKinematics(o, described), o.gravity_in_base));
+    return std::make_unique<estimator::EogModel>(description, options);
   } catch (const std::exception& e) {  // a URDF that loads but lacks the robot's frames
     throw std::runtime_error((o.urdf.empty() ? "estimator_urdf " : "--urdf ") + urdf + ": " + e.what() +
                              "; expected a model with the frames that " + robot.source +

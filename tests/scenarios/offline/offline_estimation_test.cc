@@ -6,8 +6,10 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <sstream>
 
 #include "scenarios/app/runner.h"
@@ -204,6 +206,80 @@ TEST(OfflineEstimationOfTheThesisRobot, FollowsTheRunsPeriodAndOffsetCalibration
     ASSERT_NE(in_run, std::string::npos) << limb << " not in:\n" << run.table;
     EXPECT_EQ(offline.table.substr(in_offline, offline.table.find('\n', in_offline) - in_offline),
               run.table.substr(in_run, run.table.find('\n', in_run) - in_run));
+  }
+}
+
+// The joint torques (tau_hat.* columns) of an estimates.csv, row by row.
+std::vector<std::vector<double>> JointTorqueColumns(const std::string& csv) {
+  std::istringstream in(ReadFile(csv));
+  std::string line, cell;
+  std::getline(in, line);
+  std::vector<bool> keep;
+  for (std::istringstream header(line); std::getline(header, cell, ',');) keep.push_back(cell.rfind("tau", 0) == 0);
+  std::vector<std::vector<double>> rows;
+  while (std::getline(in, line)) {
+    rows.emplace_back();
+    size_t k = 0;
+    for (std::istringstream row(line); std::getline(row, cell, ','); ++k)
+      if (k < keep.size() && keep[k]) rows.back().push_back(std::stod(cell));
+  }
+  return rows;
+}
+
+// From row `first` on (the differentiators' windows filled); `where` receives the worst row and column.
+double LargestDifference(const std::vector<std::vector<double>>& a, const std::vector<std::vector<double>>& b,
+                         size_t first, std::string* where = nullptr) {
+  EXPECT_EQ(a.size(), b.size());
+  double worst = 0;
+  for (size_t r = first; r < std::min(a.size(), b.size()); ++r)
+    for (size_t k = 0; k < std::min(a[r].size(), b[r].size()); ++k)
+      if (std::abs(a[r][k] - b[r][k]) > worst) {
+        worst = std::abs(a[r][k] - b[r][k]);
+        if (where) *where = "row " + std::to_string(r) + ", torque column " + std::to_string(k);
+      }
+  return worst;
+}
+
+// iCubGenova02 standing still (ideal sensors), replayed with its kinematics from the left sole
+// assumed fixed (--base-link l_sole, gravity along the sole's -z) instead of the head IMU: the
+// same joint torques to within the sole's sinking into the floor; gravity the wrong way round
+// changes them by tens of N m; an unknown link is refused naming the option.
+TEST(OfflineEstimationOfIcubGenova02, KinematicsFromTheStandingSoleAgreeWithTheImus) {
+  config::Scenario s = config::LoadScenarioFile(
+      std::string(FORCESIM_SOURCE_DIR) + "/scenarios/icub_genova02_stand.yaml", {{"duration", "1.0"}});
+  s.output.video.enabled = false;
+  app::RunOptions options;
+  options.output_root = (fs::path(test_support::TestTempDir()) / "icub_genova02").string();
+  options.plots = false;
+  const observer::RunSummary run = app::RunScenario(s, options);
+  const auto replay = [&](const std::string& name, const std::string& base_link, const Eigen::Vector3d& gravity) {
+    OfflineOptions o;
+    o.sensors_csv = run.output_dir + "/sensors.csv";
+    o.robot_config = std::string(FORCESIM_MODELS_DIR) + "/icub_genova02/robot.yaml";
+    o.base_link = base_link;
+    o.gravity_in_base = gravity;
+    o.plots = false;
+    o.output_dir = run.output_dir + "_" + name;
+    const OfflineSummary summary = RunOfflineEstimation(o);
+    if (!base_link.empty()) EXPECT_NE(summary.table.find("the fixed link " + base_link), std::string::npos);
+    return JointTorqueColumns(summary.estimates_csv);
+  };
+  const auto imu = replay("imu", "", Eigen::Vector3d(0, 0, -9.81));
+  const auto sole = replay("sole", "l_sole", Eigen::Vector3d(0, 0, -9.81));
+  const auto upside_down = replay("upside_down", "l_sole", Eigen::Vector3d(0, 0, 9.81));
+  ASSERT_GT(imu.size(), 900u);
+  ASSERT_EQ(imu[0].size(), 32u);
+  std::string where;
+  EXPECT_LT(LargestDifference(imu, sole, 300, &where), 0.05) << "N m at " << where;
+  // gravity acts only on the links between each joint and its nearest sensor: a few N m
+  EXPECT_GT(LargestDifference(imu, upside_down, 300), 2.0) << "N m";
+  std::cout << "from the sole: " << LargestDifference(imu, sole, 300)
+            << " N m from the IMU's; gravity reversed: " << LargestDifference(imu, upside_down, 300) << " N m\n";
+  try {
+    replay("unknown", "no_such_link", Eigen::Vector3d(0, 0, -9.81));
+    FAIL() << "an unknown base link was accepted";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("--base-link: unknown link 'no_such_link'"), std::string::npos) << e.what();
   }
 }
 
