@@ -232,8 +232,12 @@ int Offline(OfflineArguments& a, const std::atomic<bool>& stop) {
     const std::string mapping = a.yarp_mapping.empty() ? offline::DefaultYarpMappingFile() : a.yarp_mapping;
     const offline::YarpLogConversion log =
         offline::ConvertYarpDumperLog(o.sensors_csv, mapping, o.output_dir + "/sensors.csv");
+    offline::CheckKinematicSource(log, !o.base_link.empty() || o.fixed_base_kinematics.value_or(false));
     std::cout << "yarp log        " << o.sensors_csv << " -> " << log.sensors_csv << " (" << log.rows
-              << " rows, mapping " << mapping << ")\n";
+              << " rows, mapping " << mapping << (log.has_imu ? "" : "; no IMU: its columns are zeros") << ")\n";
+    if (!log.constants.empty())
+      std::cout << "                " << log.constants.size()
+                << " joints not logged, held at the mapping's constants\n";
     o.sensors_csv = log.sensors_csv;
   }
   if (offline::IsMatV73File(o.sensors_csv)) {  // a MAT log: to sensors.csv (and skin.csv, sensors.yaml) first

@@ -6,12 +6,14 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <memory>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
 
 #include "models/robot_config/data_files.h"
+#include "models/robot_config/input_error.h"
 #include "models/robot_config/yaml_fields.h"
 #include "scenarios/observers/recording/csv_writer.h"
 
@@ -88,10 +90,12 @@ struct YarpLog {
   double period = 0;  // [s], or 0: the rows are the clock stream's stamps
   std::string clock;
   std::vector<Ft> fts;
+  bool has_imu = false;
   Stream imu;
   double gyro_scale = 1;  // to rad/s
   std::vector<Joints> joints;
-  std::vector<std::string> folders;  // of fts, then joints
+  std::vector<std::pair<std::string, double>> constants;  // joint, angle [rad]
+  std::vector<std::string> folders;                       // of fts, then joints
   std::vector<std::string> columns{"time [s]"};
 };
 
@@ -112,6 +116,10 @@ void ReadFtStreams(robot::Fields& f, const std::string& mapping_file, const std:
 }
 
 void ReadImuStream(robot::Fields& f, const std::string& mapping_file, const std::string& log_dir, YarpLog& log) {
+  for (const char* q : {"angular_velocity", "linear_acceleration"})
+    for (const char* axis : {"x", "y", "z"}) log.columns.push_back(std::string("imu.") + q + "." + axis);
+  if (!f.Has("inertial")) return;  // no IMU: zeros, and kinematics from a fixed link only
+  log.has_imu = true;
   robot::Fields inertial(f.Node("inertial"), mapping_file, "inertial");
   log.imu = ReadDataLog(log_dir, inertial.String("folder"), 9);
   const std::string gyro_unit = inertial.String("gyro_unit");
@@ -119,8 +127,19 @@ void ReadImuStream(robot::Fields& f, const std::string& mapping_file, const std:
     inertial.Fail("gyro_unit", "expected deg/s (icub-main from August 2011) or rad/s (before)");
   log.gyro_scale = gyro_unit == "deg/s" ? M_PI / 180 : 1.0;
   inertial.RejectUnknown();
-  for (const char* q : {"angular_velocity", "linear_acceleration"})
-    for (const char* axis : {"x", "y", "z"}) log.columns.push_back(std::string("imu.") + q + "." + axis);
+}
+
+// constants: {joint: angle [rad]}, joints the log lacks, held; after the logged joints.
+void ReadConstantJoints(robot::Fields& f, YarpLog& log) {
+  if (!f.Has("constants")) return;
+  const YAML::Node constants = f.Node("constants");
+  if (!constants.IsMap()) f.Fail("constants", "expected a map: joint -> angle [rad]");
+  robot::Fields c(constants, f.file(), "constants");
+  for (const auto& kv : constants) {
+    const std::string joint = kv.first.as<std::string>();
+    log.constants.emplace_back(joint, c.Number(joint));
+    log.columns.push_back("q." + joint + " [rad]");
+  }
 }
 
 void ReadJointStreams(robot::Fields& f, const std::string& mapping_file, const std::string& log_dir, YarpLog& log) {
@@ -143,7 +162,8 @@ void ReadJointStreams(robot::Fields& f, const std::string& mapping_file, const s
 std::vector<double> RowTimes(const YarpLog& log, robot::Fields& f) {
   std::vector<double> stamps;
   if (log.period > 0) {
-    double first = log.imu.time.front(), last = log.imu.time.back();
+    double first = -std::numeric_limits<double>::infinity(), last = std::numeric_limits<double>::infinity();
+    if (log.has_imu) first = log.imu.time.front(), last = log.imu.time.back();
     for (const YarpLog::Ft& s : log.fts)
       first = std::max(first, s.stream.time.front()), last = std::min(last, s.stream.time.back());
     for (const YarpLog::Joints& j : log.joints)
@@ -168,18 +188,19 @@ long WriteRows(YarpLog& log, const std::vector<double>& stamps, recording::CsvWr
     std::vector<const std::vector<double>*> ft_values, joint_values;
     bool all = true;
     for (YarpLog::Ft& s : log.fts) all &= (ft_values.emplace_back(Held(s.stream, t)) != nullptr);
-    const std::vector<double>* imu_values = Held(log.imu, t);
+    const std::vector<double>* imu_values = log.has_imu ? Held(log.imu, t) : nullptr;
     for (YarpLog::Joints& j : log.joints) all &= (joint_values.emplace_back(Held(j.stream, t)) != nullptr);
-    if (!all || !imu_values) continue;
+    if (!all || (log.has_imu && !imu_values)) continue;
     if (rows == 0) start = t;
     csv.Add(t - start);
     for (const auto* v : ft_values)
       for (int k = 0; k < 6; ++k) csv.Add((*v)[k]);
-    for (int k = 0; k < 3; ++k) csv.Add(log.gyro_scale * (*imu_values)[6 + k]);
-    for (int k = 0; k < 3; ++k) csv.Add((*imu_values)[3 + k]);
+    for (int k = 0; k < 3; ++k) csv.Add(imu_values ? log.gyro_scale * (*imu_values)[6 + k] : 0.0);
+    for (int k = 0; k < 3; ++k) csv.Add(imu_values ? (*imu_values)[3 + k] : 0.0);
     for (size_t j = 0; j < log.joints.size(); ++j)
       for (size_t k = 0; k < log.joints[j].names.size(); ++k)
         if (log.joints[j].names[k] != "-") csv.Add((*joint_values[j])[k] * M_PI / 180);
+    for (const auto& [joint, angle] : log.constants) csv.Add(angle);
     csv.EndRow();
     ++rows;
   }
@@ -201,16 +222,28 @@ YarpLogConversion ConvertYarpDumperLog(const std::string& log_dir, const std::st
   ReadFtStreams(f, mapping_file, log_dir, log);
   ReadImuStream(f, mapping_file, log_dir, log);
   ReadJointStreams(f, mapping_file, log_dir, log);
+  ReadConstantJoints(f, log);
   f.RejectUnknown();
   const std::vector<double> stamps = RowTimes(log, f);
   YarpLogConversion out;
   out.sensors_csv = output_csv;
+  out.mapping_file = mapping_file;
+  out.has_imu = log.has_imu;
+  for (const auto& [joint, angle] : log.constants) out.constants.push_back(joint);
   fs::create_directories(fs::path(output_csv).parent_path());
   recording::CsvWriter csv(output_csv, log.columns);
   out.rows = WriteRows(log, stamps, csv);
   if (out.rows < 2) throw std::runtime_error(mapping_file + ": fewer than two rows at which every stream has data");
   csv.Close();
   return out;
+}
+
+void CheckKinematicSource(const YarpLogConversion& log, bool fixed_base) {
+  if (log.has_imu || fixed_base) return;
+  throw robot::InputError(log.mapping_file +
+                          ": inertial: absent, so the log has no IMU; expected an inertial stream, or kinematics "
+                          "from a link assumed fixed (--base-link LINK, or --fixed-base for the configuration's "
+                          "base_link)");
 }
 
 }  // namespace forcesim::scenarios::offline

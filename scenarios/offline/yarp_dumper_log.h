@@ -8,7 +8,11 @@
 //     - {folder: left_arm_state, values: [l_shoulder_pitch, l_shoulder_roll, ..., "-", "-"]}
 //   ft:                                   # /icub/<part>/analog:o: fx fy fz [N], tx ty tz [N m]
 //     - {folder: left_arm_analog, sensor: l_arm_ft}
-//   inertial: {folder: inertial, gyro_unit: deg/s}   # /icub/inertial, 12 values
+//   inertial: {folder: inertial, gyro_unit: deg/s}   # /icub/inertial, 12 values; optional
+//   constants: {l_wrist_pitch: 0.0}       # joints not logged, held at an angle [rad]; optional
+//
+// Without an inertial stream the IMU columns are written as zeros and the log can only be
+// estimated with kinematics from a link assumed fixed (CheckKinematicSource).
 //
 // "-" skips a value (e.g. the hand's joints on an arm's port). The inertial port carries Euler
 // angles [deg], the accelerometer [m/s^2], the gyro (deg/s since icub-main of August 2011, rad/s
@@ -18,13 +22,21 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 namespace forcesim::scenarios::offline {
 
 struct YarpLogConversion {
   std::string sensors_csv;  // the written log
   long rows = 0;
+  std::string mapping_file;
+  bool has_imu = true;                 // the mapping names an inertial stream
+  std::vector<std::string> constants;  // joints held at a constant angle
 };
+
+// A log without an IMU needs kinematics from a link assumed fixed: throws robot::InputError
+// "<mapping>: inertial: ..." naming the options that give one, unless `fixed_base` says so.
+void CheckKinematicSource(const YarpLogConversion& log, bool fixed_base);
 
 // The project iCub's mapping (models/icub/yarp_dumper.yaml).
 std::string DefaultYarpMappingFile();

@@ -63,8 +63,8 @@ void WriteDumperFolders(const std::string& sensors_csv, const std::string& mappi
   std::map<std::string, std::unique_ptr<std::ofstream>> logs;
   for (const auto& ft : mapping["ft"]) logs[ft["folder"].as<std::string>()] = open(ft["folder"].as<std::string>());
   for (const auto& j : mapping["joints"]) logs[j["folder"].as<std::string>()] = open(j["folder"].as<std::string>());
-  const std::string inertial = mapping["inertial"]["folder"].as<std::string>();
-  logs[inertial] = open(inertial);
+  const std::string inertial = mapping["inertial"] ? mapping["inertial"]["folder"].as<std::string>() : "";
+  if (!inertial.empty()) logs[inertial] = open(inertial);
   auto value = [&](const std::vector<std::string>& row, const std::string& q) { return std::stod(row[s.Column(q)]); };
   char number[40];
   auto put = [&](std::ofstream& out, double x) {
@@ -92,6 +92,7 @@ void WriteDumperFolders(const std::string& sensors_csv, const std::string& mappi
         put(out, name.as<std::string>() == "-" ? 12.5 : value(row, "q." + name.as<std::string>()) * 180 / M_PI);
       out << "\n";
     }
+    if (inertial.empty()) continue;
     std::ofstream& out = *logs[inertial];
     start(out);
     for (int k = 0; k < 3; ++k) put(out, 30.0 + k);  // Euler angles [deg], unused
@@ -148,6 +149,88 @@ TEST(YarpDumperLog, TheRunsPortsReadBackGiveTheRunsEstimates) {
   // encoders the adaptive windows meet exact ties with their threshold, which a 1e-16 round trip
   // can tip to another window in the first ticks.
   EXPECT_LT(worst, 1e-8);
+}
+
+// A log without an IMU (2.x robots' dumps often have none), its head's joints not logged but held
+// by the mapping: with kinematics from the fixed base it gives the estimates of the run's own
+// sensors.csv with the same kinematics (to the degree round trip) where the head is where the
+// mapping holds it; without a fixed base it is refused, naming the mapping and what would do.
+TEST(YarpDumperLog, WithoutAnImuTheFixedBaseKinematicsReplayTheRun) {
+  config::Scenario s = config::DefaultScenario();
+  s.duration = 1.0;
+  s.output.video.enabled = false;
+  app::RunOptions options;
+  options.output_root = test_support::TestTempDir() + "run_no_imu";
+  options.plots = false;
+  const std::string run = app::RunScenario(s, options).output_dir;
+  std::string mapping = test_support::ReadFile(DefaultYarpMappingFile());
+  for (const char* line :
+       {"inertial: {folder: inertial, gyro_unit: deg/s}\n",
+        "  - {folder: head_state, values: [neck_pitch, neck_roll, neck_yaw, \"-\", \"-\", \"-\"]}\n"}) {
+    const size_t at = mapping.find(line);
+    ASSERT_NE(at, std::string::npos) << line;
+    mapping.erase(at, std::string(line).size());
+  }
+  mapping.replace(mapping.find("period: 0.01 "), 13, "period: 0.001 ");
+  mapping += "constants: {neck_pitch: 0.1, neck_roll: 0, neck_yaw: 0}\n";
+  const std::string mapping_file = test_support::TestTempDir() + "mapping_no_imu.yaml";
+  std::ofstream(mapping_file) << mapping;
+  const std::string log_dir = test_support::TestTempDir() + "yarp_log_no_imu";
+  WriteDumperFolders(run + "/sensors.csv", mapping_file, log_dir);
+  const YarpLogConversion log = ConvertYarpDumperLog(log_dir, mapping_file, log_dir + "/out/sensors.csv");
+  EXPECT_FALSE(log.has_imu);
+  EXPECT_EQ(log.constants, (std::vector<std::string>{"neck_pitch", "neck_roll", "neck_yaw"}));
+  const Table converted = Read(log.sensors_csv);
+  for (const auto& row : converted.rows) {
+    ASSERT_EQ(std::stod(row[converted.Column("q.neck_pitch")]), 0.1);
+    ASSERT_EQ(std::stod(row[converted.Column("imu.linear_acceleration.z")]), 0.0);
+  }
+  try {
+    CheckKinematicSource(log, false);
+    FAIL() << "a log without an IMU was accepted for IMU kinematics";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find(mapping_file + ": inertial: absent"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("--base-link"), std::string::npos) << e.what();
+  }
+  EXPECT_NO_THROW(CheckKinematicSource(log, true));
+  // the run's own log with the head where the mapping holds it, fixed-base kinematics for both
+  std::string direct_csv = test_support::ReadFile(run + "/sensors.csv");
+  const Table original = Read(run + "/sensors.csv");
+  std::ofstream held(test_support::TestTempDir() + "held.csv");
+  held << direct_csv.substr(0, direct_csv.find('\n') + 1);
+  for (auto row : original.rows) {
+    row[original.Column("q.neck_pitch")] = "0.1";
+    row[original.Column("q.neck_roll")] = row[original.Column("q.neck_yaw")] = "0";
+    for (size_t c = 0; c < row.size(); ++c) held << (c ? "," : "") << row[c];
+    held << "\n";
+  }
+  held.close();
+  auto estimate = [&](const std::string& sensors_csv, const std::string& out) {
+    OfflineOptions o;
+    o.sensors_csv = sensors_csv;
+    o.skin_csv = run + "/skin.csv";
+    o.sensor_description = run + "/sensors.yaml";
+    o.fixed_base_kinematics = true;
+    o.imu_has_angular_acceleration = false;  // iCub's ports have none (and here no IMU at all)
+    o.output_dir = test_support::TestTempDir() + out;
+    o.plots = false;
+    return Read(RunOfflineEstimation(o).estimates_csv);
+  };
+  const Table direct = estimate(test_support::TestTempDir() + "held.csv", "held"),
+              through_yarp = estimate(log.sensors_csv, "yarp_no_imu");
+  ASSERT_EQ(direct.rows.size(), through_yarp.rows.size());
+  double worst = 0, largest = 0;
+  for (size_t c = 0; c < direct.names.size(); ++c) {
+    if (direct.names[c].rfind("tau_hat.", 0) != 0) continue;
+    const size_t d = through_yarp.Column(direct.names[c]);
+    for (size_t r = 0; r < direct.rows.size(); ++r) {
+      const double a = std::stod(direct.rows[r][c]), b = std::stod(through_yarp.rows[r][d]);
+      worst = std::max(worst, std::abs(a - b));
+      largest = std::max(largest, std::abs(a));
+    }
+  }
+  EXPECT_LT(worst, 1e-8) << "N m";
+  EXPECT_GT(largest, 1.0) << "N m";  // the torques are not trivial
 }
 
 // Stamps that jitter by +-0.3 ms, as a sender's clock gives them: the shipped mapping lays the
