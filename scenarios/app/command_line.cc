@@ -235,6 +235,9 @@ int Offline(OfflineArguments& a, const std::atomic<bool>& stop) {
     offline::CheckKinematicSource(log, !o.base_link.empty() || o.fixed_base_kinematics.value_or(false));
     std::cout << "yarp log        " << o.sensors_csv << " -> " << log.sensors_csv << " (" << log.rows
               << " rows, mapping " << mapping << (log.has_imu ? "" : "; no IMU: its columns are zeros") << ")\n";
+    for (const auto& [file, lines] : log.skipped_stamps)
+      std::cout << "                " << file << ": " << lines
+                << " lines left out (time stamp repeated or going back)\n";
     if (!log.constants.empty())
       std::cout << "                " << log.constants.size()
                 << " joints not logged, held at the mapping's constants\n";

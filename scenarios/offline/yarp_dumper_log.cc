@@ -27,7 +27,8 @@ struct Stream {
   std::string file;
   std::vector<double> time;
   std::vector<std::vector<double>> values;
-  size_t next = 0;  // sample-and-hold cursor
+  size_t next = 0;   // sample-and-hold cursor
+  long skipped = 0;  // lines whose stamp repeats or goes back (a sender's restart, a port's resend)
 };
 
 Stream ReadDataLog(const std::string& log_dir, const std::string& folder, size_t min_values) {
@@ -55,9 +56,10 @@ Stream ReadDataLog(const std::string& log_dir, const std::string& folder, size_t
       throw std::runtime_error(s.file + ": line " + std::to_string(number) +
                                ": expected a packet id, a time stamp and " + std::to_string(min_values) +
                                " values, got " + std::to_string(v.size()) + " numbers");
-    if (!s.time.empty() && !(v[1] > s.time.back()))
-      throw std::runtime_error(s.file + ": line " + std::to_string(number) +
-                               ": time stamp: expected increasing time stamps");
+    if (!s.time.empty() && !(v[1] > s.time.back())) {  // kept: the first sample at each stamp
+      ++s.skipped;
+      continue;
+    }
     s.time.push_back(v[1]);
     s.values.emplace_back(v.begin() + 2, v.end());
   }
@@ -230,6 +232,12 @@ YarpLogConversion ConvertYarpDumperLog(const std::string& log_dir, const std::st
   out.mapping_file = mapping_file;
   out.has_imu = log.has_imu;
   for (const auto& [joint, angle] : log.constants) out.constants.push_back(joint);
+  auto count = [&](const Stream& stream) {
+    if (stream.skipped) out.skipped_stamps.emplace_back(stream.file, stream.skipped);
+  };
+  for (const YarpLog::Ft& ft : log.fts) count(ft.stream);
+  if (log.has_imu) count(log.imu);
+  for (const YarpLog::Joints& j : log.joints) count(j.stream);
   fs::create_directories(fs::path(output_csv).parent_path());
   recording::CsvWriter csv(output_csv, log.columns);
   out.rows = WriteRows(log, stamps, csv);

@@ -22,6 +22,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace forcesim::scenarios::offline {
@@ -32,6 +33,9 @@ struct YarpLogConversion {
   std::string mapping_file;
   bool has_imu = true;                 // the mapping names an inertial stream
   std::vector<std::string> constants;  // joints held at a constant angle
+  // Per data.log, the lines left out because their stamp repeats or goes back (the first sample at
+  // each stamp is kept).
+  std::vector<std::pair<std::string, long>> skipped_stamps;
 };
 
 // A log without an IMU needs kinematics from a link assumed fixed: throws robot::InputError
@@ -44,7 +48,7 @@ std::string DefaultYarpMappingFile();
 // Reads the folders under log_dir named by mapping_file and writes output_csv in the format of
 // sensors.csv (scenarios/offline/README.md). Throws std::runtime_error naming the file, line and
 // field: a missing folder or data.log, a line with too few values, a non-number or non-finite value,
-// time stamps that do not increase, an unknown unit.
+// an unknown unit. Lines whose stamp repeats or goes back are left out and counted.
 YarpLogConversion ConvertYarpDumperLog(const std::string& log_dir, const std::string& mapping_file,
                                        const std::string& output_csv);
 

@@ -13,6 +13,7 @@
 #include <fstream>
 #include <map>
 #include <random>
+#include <sstream>
 
 #include "scenarios/app/runner.h"
 #include "scenarios/config/scenario.h"
@@ -152,9 +153,10 @@ TEST(YarpDumperLog, TheRunsPortsReadBackGiveTheRunsEstimates) {
 }
 
 // A log without an IMU (2.x robots' dumps often have none), its head's joints not logged but held
-// by the mapping: with kinematics from the fixed base it gives the estimates of the run's own
-// sensors.csv with the same kinematics (to the degree round trip) where the head is where the
-// mapping holds it; without a fixed base it is refused, naming the mapping and what would do.
+// by the mapping, one port resending a sample and sending one from the past: with kinematics from
+// the fixed base it gives the estimates of the run's own sensors.csv with the same kinematics (to
+// the degree round trip) where the head is where the mapping holds it, the two lines left out and
+// counted; without a fixed base it is refused, naming the mapping and what would do.
 TEST(YarpDumperLog, WithoutAnImuTheFixedBaseKinematicsReplayTheRun) {
   config::Scenario s = config::DefaultScenario();
   s.duration = 1.0;
@@ -177,7 +179,23 @@ TEST(YarpDumperLog, WithoutAnImuTheFixedBaseKinematicsReplayTheRun) {
   std::ofstream(mapping_file) << mapping;
   const std::string log_dir = test_support::TestTempDir() + "yarp_log_no_imu";
   WriteDumperFolders(run + "/sensors.csv", mapping_file, log_dir);
+  {  // a port that resends a sample (same stamp) and one from the past with other values
+    const std::string port = log_dir + "/left_arm_analog/data.log";
+    std::istringstream lines(test_support::ReadFile(port));
+    std::ostringstream edited;
+    std::string line;
+    for (int n = 0; std::getline(lines, line); ++n) {
+      edited << line << "\n";
+      if (n == 10)
+        edited << line << "\n"
+               << "11 1000.0005 99 99 99 99 99 99\n";
+    }
+    std::ofstream(port) << edited.str();
+  }
   const YarpLogConversion log = ConvertYarpDumperLog(log_dir, mapping_file, log_dir + "/out/sensors.csv");
+  ASSERT_EQ(log.skipped_stamps.size(), 1u);
+  EXPECT_EQ(log.skipped_stamps[0].second, 2);  // both left out, the first sample at each stamp kept
+  EXPECT_NE(log.skipped_stamps[0].first.find("left_arm_analog"), std::string::npos);
   EXPECT_FALSE(log.has_imu);
   EXPECT_EQ(log.constants, (std::vector<std::string>{"neck_pitch", "neck_roll", "neck_yaw"}));
   const Table converted = Read(log.sensors_csv);
