@@ -151,6 +151,9 @@ void AddOfflineSensorSettings(CLI::App& offline, OfflineArguments& a) {
       .add_option("--gravity", a.gravity,
                   "gravity in the fixed link's frame [m/s^2] (default: 0 0 -9.81, the link's z axis up)")
       ->expected(3);
+  offline.add_option("--reference-prefix", a.options.reference_prefix,
+                     "grade the estimated joint torques against the log's columns <prefix><joint> (e.g. the robot's "
+                     "own estimates): RMS, correlation, RMS without the means, best lag");
   a.imu_option = offline.add_flag("--imu-angular-acceleration", a.imu_angular_acceleration,
                                   "use the log's IMU angular acceleration (default: differentiate the gyro; =false to "
                                   "override sensors.yaml)");

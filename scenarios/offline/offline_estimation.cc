@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -20,6 +21,7 @@
 #include "scenarios/observers/recording/run_recorder.h"
 #include "scenarios/observers/recording/sensor_log_description.h"
 #include "scenarios/offline/offline_setup.h"
+#include "scenarios/offline/reference_comparison.h"
 #include "scenarios/session/estimator_bridge.h"
 #include "sim/files.h"
 
@@ -257,6 +259,9 @@ class OfflineEstimation {
   void ReadRow(const std::vector<std::string>& f, long line);
   void FillMeasurements(const std::vector<std::string>& f, long line, double t);
   void GradeFtPrediction(double t);
+  void FindReferenceColumns(const std::vector<std::string>& header);
+  void CompareWithReference(const std::vector<std::string>& f, long line);
+  std::string ReferenceTable() const;
   void NoteStop();
   bool CloseEstimates();
   std::string DrawOfflinePlots();
@@ -279,6 +284,10 @@ class OfflineEstimation {
   std::unique_ptr<recording::EstimateRecorder> recorder_;
   std::unique_ptr<OfflinePlotSeries> plots_;
   std::vector<observer::SixAxisStatistics> prediction_;
+  // --reference-prefix: per compared joint, its index in the model and column in the log
+  std::vector<std::pair<int, int>> reference_columns_;
+  std::unique_ptr<ReferenceComparison> reference_;
+  std::vector<double> estimate_row_, reference_row_;
   OfflineSummary summary_;
   double first_time_ = 0, last_time_ = -1e300;
   long log_rows_ = 0;           // data rows begun (the index of the next one)
@@ -324,6 +333,7 @@ void OfflineEstimation::ReadLog() {
       if (o_.stop && o_.stop->load()) throw StopReading{};
       if (line == 1) {
         columns_.Find(f, o_.sensors_csv, setup_.imu_has_angular_acceleration);
+        if (!o_.reference_prefix.empty()) FindReferenceColumns(f);
         run_log_ = std::make_unique<recording::RunLog>(o_.output_dir, recording::LogFormat::kCsv, "",
                                                        std::vector<std::string>{});
         recorder_ = std::make_unique<recording::EstimateRecorder>(*run_log_, model_);
@@ -371,7 +381,52 @@ void OfflineEstimation::ReadRow(const std::vector<std::string>& f, long line) {
   recorder_->Record(t, estimator.measurements(), estimator.data());
   if (o_.plots) plots_->Add(summary_.rows, t, estimator.measurements(), estimator.data());
   GradeFtPrediction(t);
+  if (reference_) CompareWithReference(f, line);
   ++summary_.rows;
+}
+
+// The log's columns <prefix><joint>, one per joint that has one; none is an error.
+void OfflineEstimation::FindReferenceColumns(const std::vector<std::string>& header) {
+  std::vector<std::string> joints;
+  for (int j = 0; j < model_.num_joints(); ++j)
+    for (size_t c = 0; c < header.size(); ++c)
+      if (recording::ColumnQuantity(header[c]) == o_.reference_prefix + model_.joint_names()[j]) {
+        reference_columns_.emplace_back(j, static_cast<int>(c));
+        joints.push_back(model_.joint_names()[j]);
+      }
+  if (joints.empty())
+    throw std::runtime_error(o_.sensors_csv + ": header: no column '" + o_.reference_prefix + "<joint>' for any of " +
+                             std::to_string(model_.num_joints()) + " joints (--reference-prefix)");
+  reference_ = std::make_unique<ReferenceComparison>(joints);
+  estimate_row_.resize(joints.size());
+  reference_row_.resize(joints.size());
+}
+
+void OfflineEstimation::CompareWithReference(const std::vector<std::string>& f, long line) {
+  const estimator::EogData& data = loop_->estimator().data();
+  for (size_t k = 0; k < reference_columns_.size(); ++k) {
+    const auto [joint, column] = reference_columns_[k];
+    estimate_row_[k] = data.joint_torques(joint);
+    reference_row_[k] = ParseNumber(f[column], o_.sensors_csv, line, o_.reference_prefix + model_.joint_names()[joint]);
+  }
+  reference_->Add(estimate_row_, reference_row_);
+}
+
+// Per joint: the estimated torque against the log's own, with the lag that best aligns them
+// (searched over +-0.5 s).
+std::string OfflineEstimation::ReferenceTable() const {
+  if (!reference_) return "";
+  const double period = setup_.period;
+  std::ostringstream t;
+  t << "joint torques against the log's " << o_.reference_prefix << "* columns [N m]\n"
+    << "joint                   RMS      corr   RMS-mean   best lag [s]  corr there  samples\n";
+  for (const ReferenceAgreement& a : reference_->Agreements(std::lround(0.5 / period))) {
+    char row[200];
+    std::snprintf(row, sizeof row, "%-20s %8.4f %8.4f %10.4f %14.3f %11.4f %8ld\n", a.joint.c_str(), a.rms,
+                  a.correlation, a.rms_centred, a.best_lag * period, a.best_correlation, a.samples);
+    t << row;
+  }
+  return t.str();
 }
 
 // The row's encoders, F/T readings, IMU and the skin contacts within half a sample of it.
@@ -491,6 +546,7 @@ std::string OfflineEstimation::SummaryTable(bool wrote_estimates, const std::str
   for (const std::string& u : setup_.unlike_the_run) table << "unlike the run's estimator: " << u << "\n";
   if (!stopped_.empty()) table << "STOPPED: " << stopped_ << "\n";
   table << grading::FormatPredictionErrorTable(robot_, names, prediction_);
+  table << ReferenceTable();
   if (wrote_estimates) table << "estimates: " << summary_.estimates_csv << "\n";
   table << plots_line;
   return table.str();

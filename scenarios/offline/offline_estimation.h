@@ -31,8 +31,11 @@ struct OfflineOptions {
   std::optional<int> encoder_ticks_per_revolution;   // sets the differentiators' thresholds [200000]
   std::optional<double> gyro_sigma;                  // [rad/s] [0.0055]
   std::optional<estimator::AdaptiveWindowSettings::Search> window_search;  // [iCub's]
-  std::string output_dir;                                                  // receives estimates.csv and summary.txt
-  bool plots = true;  // the run's PNG plots without the truth (plots/, gnuplot)
+  // Columns "<reference_prefix><joint>" of the log (the robot's own joint-torque estimates, say)
+  // that the estimated joint torques are graded against; empty: none.
+  std::string reference_prefix;
+  std::string output_dir;  // receives estimates.csv and summary.txt
+  bool plots = true;       // the run's PNG plots without the truth (plots/, gnuplot)
   // Set from outside (main's SIGINT/SIGTERM handler): the estimation ends after the current row,
   // its files complete to that row and its summary saying why (nullptr: to the end of the log).
   const std::atomic<bool>* stop = nullptr;

@@ -14,6 +14,7 @@
 
 #include "scenarios/app/runner.h"
 #include "scenarios/config/scenario.h"
+#include "scenarios/offline/reference_comparison.h"
 #include "tests/support/files.h"
 
 namespace forcesim::scenarios::offline {
@@ -207,6 +208,82 @@ TEST(OfflineEstimationOfTheThesisRobot, FollowsTheRunsPeriodAndOffsetCalibration
     EXPECT_EQ(offline.table.substr(in_offline, offline.table.find('\n', in_offline) - in_offline),
               run.table.substr(in_run, run.table.find('\n', in_run) - in_run));
   }
+}
+
+// The comparison by hand: a reference that is the estimate shifted by 7 samples plus an offset of
+// 2: RMS includes the offset, the mean-removed RMS and the lag find the shift, and the correlation
+// at the best lag is 1.
+TEST(ReferenceComparison, FindsTheOffsetAndTheLag) {
+  ReferenceComparison comparison({"j"});
+  std::vector<double> signal(400);
+  for (size_t k = 0; k < signal.size(); ++k) signal[k] = std::sin(0.05 * k) + 0.3 * std::sin(0.21 * k);
+  for (size_t k = 7; k < signal.size(); ++k) comparison.Add({signal[k]}, {signal[k - 7] + 2.0});
+  const ReferenceAgreement a = comparison.Agreements(20)[0];
+  EXPECT_EQ(a.samples, 393);
+  EXPECT_EQ(a.best_lag, 7);  // the estimate at k is the reference at k + 7
+  EXPECT_NEAR(a.best_correlation, 1.0, 1e-12);
+  EXPECT_LT(a.correlation, 0.99);
+  EXPECT_GT(a.rms, 1.9);
+  EXPECT_LT(a.rms_centred, a.rms - 1.5);  // the offset of 2 is gone
+  EXPECT_NEAR(LaggedCorrelation(signal, signal, 0), 1.0, 1e-12);
+}
+
+// Offline estimates graded against columns of the log: the run's true joint torques, written
+// into its sensors.csv as tau_robot.<joint> and, once more, 20 ms late as tau_late.<joint>.
+TEST_F(OfflineEstimation, GradesAgainstAColumnOfTheLog) {
+  const std::string sensors = ReadFile(run_dir_ + "/sensors.csv"), truth = ReadFile(run_dir_ + "/truth.csv");
+  std::istringstream s_lines(sensors), t_lines(truth);
+  std::string s_line, t_line;
+  std::getline(s_lines, s_line);
+  std::getline(t_lines, t_line);
+  std::vector<size_t> tau;
+  std::vector<std::string> names;
+  {
+    std::istringstream header(t_line);
+    std::string cell;
+    for (size_t c = 0; std::getline(header, cell, ','); ++c)
+      if (cell.rfind("tau.", 0) == 0) tau.push_back(c), names.push_back(cell.substr(4, cell.find(' ') - 4));
+  }
+  ASSERT_EQ(tau.size(), 32u);
+  std::ofstream out(test_support::TestTempDir() + "with_reference.csv");
+  out << s_line;
+  for (const std::string& n : names) out << ",tau_robot." << n << " [N m]";
+  for (const std::string& n : names) out << ",tau_late." << n << " [N m]";
+  out << "\n";
+  std::vector<std::vector<std::string>> history;
+  while (std::getline(s_lines, s_line) && std::getline(t_lines, t_line)) {
+    std::vector<std::string> cells;
+    std::istringstream row(t_line);
+    for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
+    history.push_back(cells);
+    const auto& late = history[history.size() > 20 ? history.size() - 21 : 0];
+    out << s_line;
+    for (size_t c : tau) out << "," << cells[c];
+    for (size_t c : tau) out << "," << late[c];
+    out << "\n";
+  }
+  out.close();
+  OfflineOptions o;
+  o.sensors_csv = test_support::TestTempDir() + "with_reference.csv";
+  o.sensor_description = run_dir_ + "/sensors.yaml";
+  o.skin_csv = run_dir_ + "/skin.csv";
+  o.plots = false;
+  o.output_dir = test_support::TestTempDir() + "reference";
+  for (const char* prefix : {"tau_robot.", "tau_late."}) {
+    o.reference_prefix = prefix;
+    const std::string table = RunOfflineEstimation(o).table;
+    ASSERT_NE(table.find(std::string("against the log's ") + prefix), std::string::npos) << table;
+    const size_t row = table.find("\nl_shoulder_pitch ", table.find("against the log's"));
+    ASSERT_NE(row, std::string::npos) << table;
+    std::istringstream fields(table.substr(row + 1));
+    std::string joint;
+    double rms, corr, rms_centred, lag, corr_there;
+    fields >> joint >> rms >> corr >> rms_centred >> lag >> corr_there;
+    EXPECT_GT(corr_there, 0.99) << prefix;  // the estimator follows the truth
+    EXPECT_NEAR(lag, prefix[4] == 'l' ? 0.020 : 0.0, 0.0015) << prefix;
+  }
+  o.reference_prefix = "tau_nowhere.";
+  EXPECT_THROW(RunOfflineEstimation(o), std::runtime_error);
 }
 
 // The joint torques (tau_hat.* columns) of an estimates.csv, row by row.
