@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <stdexcept>
@@ -148,6 +149,7 @@ struct LogColumns {
   struct Column {
     std::string quantity;
     int index = -1;
+    double min = std::numeric_limits<double>::infinity(), max = -std::numeric_limits<double>::infinity();
   };
   std::vector<Column> q, ft, imu;
   int time = -1;
@@ -262,6 +264,7 @@ class OfflineEstimation {
   void FindReferenceColumns(const std::vector<std::string>& header);
   void CompareWithReference(const std::vector<std::string>& f, long line);
   std::string ReferenceTable() const;
+  std::string ConstantStreamWarnings() const;
   void NoteStop();
   bool CloseEstimates();
   std::string DrawOfflinePlots();
@@ -414,6 +417,23 @@ void OfflineEstimation::CompareWithReference(const std::vector<std::string>& f, 
 
 // Per joint: the estimated torque against the log's own, with the lag that best aligns them
 // (searched over +-0.5 s).
+// The streams the estimator used that never changed over the log: a joint not logged, a sensor
+// that is off, a fake stream put in its place. The IMU's only where it gave the kinematics.
+std::string OfflineEstimation::ConstantStreamWarnings() const {
+  if (rows_read_ < 2) return "";
+  std::vector<const LogColumns::Column*> used;
+  for (const auto& c : columns_.q) used.push_back(&c);
+  for (const auto& c : columns_.ft) used.push_back(&c);
+  if (!FixedBaseKinematics(o_, described_))
+    for (size_t k = 0; k < 6; ++k) used.push_back(&columns_.imu[k]);
+  std::ostringstream w;
+  for (const LogColumns::Column* c : used)
+    if (c->min == c->max)
+      w << "warning: " << c->quantity << " is constant over the log (" << robot::NumberText(c->min)
+        << "): a stream not logged or stood in for, a sensor that is off, or a joint held still\n";
+  return w.str();
+}
+
 std::string OfflineEstimation::ReferenceTable() const {
   if (!reference_) return "";
   const double period = setup_.period;
@@ -431,15 +451,19 @@ std::string OfflineEstimation::ReferenceTable() const {
 
 // The row's encoders, F/T readings, IMU and the skin contacts within half a sample of it.
 void OfflineEstimation::FillMeasurements(const std::vector<std::string>& f, long line, double t) {
-  auto value = [&](const LogColumns::Column& c) { return ParseNumber(f[c.index], o_.sensors_csv, line, c.quantity); };
+  auto value = [&](LogColumns::Column& c) {
+    const double x = ParseNumber(f[c.index], o_.sensors_csv, line, c.quantity);
+    c.min = std::min(c.min, x), c.max = std::max(c.max, x);  // for the constant-stream warning
+    return x;
+  };
   estimator::EogMeasurements& in = loop_->input();
   for (size_t j = 0; j < columns_.q.size(); ++j) in.q(j) = value(columns_.q[j]);
-  const auto& ft = columns_.ft;
+  auto& ft = columns_.ft;
   for (size_t i = 0; i < model_.ft_sensors().size(); ++i) {
     in.ft[i].force << value(ft[6 * i]), value(ft[6 * i + 1]), value(ft[6 * i + 2]);
     in.ft[i].torque << value(ft[6 * i + 3]), value(ft[6 * i + 4]), value(ft[6 * i + 5]);
   }
-  const auto& imu = columns_.imu;
+  auto& imu = columns_.imu;
   in.imu_angular_velocity << value(imu[0]), value(imu[1]), value(imu[2]);
   in.imu_linear_acceleration << value(imu[3]), value(imu[4]), value(imu[5]);
   if (setup_.imu_has_angular_acceleration) in.imu_angular_acceleration << value(imu[6]), value(imu[7]), value(imu[8]);
@@ -545,6 +569,7 @@ std::string OfflineEstimation::SummaryTable(bool wrote_estimates, const std::str
         << " window search; Table 4.1 graded from t = " << first_time_ + grading_start_ << " s\n";
   for (const std::string& u : setup_.unlike_the_run) table << "unlike the run's estimator: " << u << "\n";
   if (!stopped_.empty()) table << "STOPPED: " << stopped_ << "\n";
+  table << ConstantStreamWarnings();
   table << grading::FormatPredictionErrorTable(robot_, names, prediction_);
   table << ReferenceTable();
   if (wrote_estimates) table << "estimates: " << summary_.estimates_csv << "\n";

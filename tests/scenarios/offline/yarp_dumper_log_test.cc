@@ -156,7 +156,8 @@ TEST(YarpDumperLog, TheRunsPortsReadBackGiveTheRunsEstimates) {
 // by the mapping, one port resending a sample and sending one from the past: with kinematics from
 // the fixed base it gives the estimates of the run's own sensors.csv with the same kinematics (to
 // the degree round trip) where the head is where the mapping holds it, the two lines left out and
-// counted; without a fixed base it is refused, naming the mapping and what would do.
+// counted, the held joints warned of as constant streams; without a fixed base it is refused,
+// naming the mapping and what would do.
 TEST(YarpDumperLog, WithoutAnImuTheFixedBaseKinematicsReplayTheRun) {
   config::Scenario s = config::DefaultScenario();
   s.duration = 1.0;
@@ -232,7 +233,12 @@ TEST(YarpDumperLog, WithoutAnImuTheFixedBaseKinematicsReplayTheRun) {
     o.imu_has_angular_acceleration = false;  // iCub's ports have none (and here no IMU at all)
     o.output_dir = test_support::TestTempDir() + out;
     o.plots = false;
-    return Read(RunOfflineEstimation(o).estimates_csv);
+    const OfflineSummary summary = RunOfflineEstimation(o);
+    // the held joints are named as constant streams; the IMU, unused here, is not
+    EXPECT_NE(summary.table.find("warning: q.neck_pitch is constant over the log (0.1)"), std::string::npos)
+        << summary.table;
+    EXPECT_EQ(summary.table.find("warning: imu."), std::string::npos) << summary.table;
+    return Read(summary.estimates_csv);
   };
   const Table direct = estimate(test_support::TestTempDir() + "held.csv", "held"),
               through_yarp = estimate(log.sensors_csv, "yarp_no_imu");
