@@ -151,6 +151,11 @@ void AddOfflineSensorSettings(CLI::App& offline, OfflineArguments& a) {
       .add_option("--gravity", a.gravity,
                   "gravity in the fixed link's frame [m/s^2] (default: 0 0 -9.81, the link's z axis up)")
       ->expected(3);
+  offline
+      .add_option("--ft-offsets", a.options.ft_offsets,
+                  "F/T offsets known beforehand, subtracted from every reading (YAML: <sensor>: {force: [x, y, z], "
+                  "torque: [x, y, z]}, sensor frame, measured minus true)")
+      ->check(CLI::ExistingFile);
   offline.add_option("--reference-prefix", a.options.reference_prefix,
                      "grade the estimated joint torques against the log's columns <prefix><joint> (e.g. the robot's "
                      "own estimates): RMS, correlation, RMS without the means, best lag");

@@ -1,5 +1,7 @@
 #include "scenarios/offline/offline_estimation.h"
 
+#include <yaml-cpp/yaml.h>
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -12,6 +14,7 @@
 #include <stdexcept>
 
 #include "estimator/estimation_loop.h"
+#include "models/robot_config/input_error.h"
 #include "models/robot_config/robot_config.h"
 #include "models/robot_config/yaml_fields.h"
 #include "scenarios/observers/grading/estimate_grading.h"
@@ -262,6 +265,7 @@ class OfflineEstimation {
   void FillMeasurements(const std::vector<std::string>& f, long line, double t);
   void GradeFtPrediction(double t);
   void FindReferenceColumns(const std::vector<std::string>& header);
+  void ReadFtOffsets();
   void CompareWithReference(const std::vector<std::string>& f, long line);
   std::string ReferenceTable() const;
   std::string ConstantStreamWarnings() const;
@@ -291,6 +295,7 @@ class OfflineEstimation {
   std::vector<std::pair<int, int>> reference_columns_;
   std::unique_ptr<ReferenceComparison> reference_;
   std::vector<double> estimate_row_, reference_row_;
+  std::vector<spatial::Wrench> ft_offsets_;  // per sensor, subtracted from each reading (zero: none)
   OfflineSummary summary_;
   double first_time_ = 0, last_time_ = -1e300;
   long log_rows_ = 0;           // data rows begun (the index of the next one)
@@ -312,6 +317,7 @@ OfflineSummary OfflineEstimation::Run() {
   if (!o_.skin_csv.empty() || sim::IsRegularFile(skin_csv_)) skin_ = ReadSkinLog(skin_csv_, model_, urdf_);
   fs::create_directories(o_.output_dir);
   prediction_.resize(model_.ft_sensors().size());
+  ReadFtOffsets();
   const long rows_per_estimate = setup_.schedule.period_samples;
   plots_ = std::make_unique<OfflinePlotSeries>(
       model_, (static_cast<long>(sampling_.times.size()) + rows_per_estimate - 1) / rows_per_estimate);
@@ -388,6 +394,27 @@ void OfflineEstimation::ReadRow(const std::vector<std::string>& f, long line) {
   ++summary_.rows;
 }
 
+// --ft-offsets: <sensor>: {force, torque}, each sensor one of the model's.
+void OfflineEstimation::ReadFtOffsets() {
+  ft_offsets_.assign(model_.ft_sensors().size(), spatial::Wrench{});
+  if (o_.ft_offsets.empty()) return;
+  const YAML::Node root =
+      robot::LoadYamlFile(o_.ft_offsets, "F/T offsets: <sensor>: {force: [x, y, z], torque: [x, y, z]}");
+  if (!root.IsMap()) throw robot::InputError(o_.ft_offsets + ": document: expected a map <sensor>: {force, torque}");
+  robot::Fields f(root, o_.ft_offsets, "");
+  for (const auto& kv : root) {
+    const std::string sensor = kv.first.as<std::string>();
+    int i = -1;
+    for (size_t k = 0; k < model_.ft_sensors().size(); ++k)
+      if (model_.ft_sensors()[k].name == sensor) i = static_cast<int>(k);
+    if (i < 0) f.Fail(sensor, "unknown F/T sensor in " + urdf_);
+    robot::Fields s(kv.second, o_.ft_offsets, sensor);
+    ft_offsets_[i].force = s.Vector3("force", Eigen::Vector3d::Zero());
+    ft_offsets_[i].torque = s.Vector3("torque", Eigen::Vector3d::Zero());
+    s.RejectUnknown();
+  }
+}
+
 // The log's columns <prefix><joint>, one per joint that has one; none is an error.
 void OfflineEstimation::FindReferenceColumns(const std::vector<std::string>& header) {
   std::vector<std::string> joints;
@@ -462,6 +489,8 @@ void OfflineEstimation::FillMeasurements(const std::vector<std::string>& f, long
   for (size_t i = 0; i < model_.ft_sensors().size(); ++i) {
     in.ft[i].force << value(ft[6 * i]), value(ft[6 * i + 1]), value(ft[6 * i + 2]);
     in.ft[i].torque << value(ft[6 * i + 3]), value(ft[6 * i + 4]), value(ft[6 * i + 5]);
+    in.ft[i].force -= ft_offsets_[i].force;  // --ft-offsets (zero without)
+    in.ft[i].torque -= ft_offsets_[i].torque;
   }
   auto& imu = columns_.imu;
   in.imu_angular_velocity << value(imu[0]), value(imu[1]), value(imu[2]);

@@ -34,6 +34,10 @@ struct OfflineOptions {
   // Columns "<reference_prefix><joint>" of the log (the robot's own joint-torque estimates, say)
   // that the estimated joint torques are graded against; empty: none.
   std::string reference_prefix;
+  // F/T offsets known beforehand (a YAML file: <sensor>: {force: [x, y, z], torque: [x, y, z]},
+  // N and N m in the sensor frame, measured minus true), subtracted from every reading: a
+  // standing robot cannot calibrate at start-up as if nothing touched it. Empty: none.
+  std::string ft_offsets;
   std::string output_dir;  // receives estimates.csv and summary.txt
   bool plots = true;       // the run's PNG plots without the truth (plots/, gnuplot)
   // Set from outside (main's SIGINT/SIGTERM handler): the estimation ends after the current row,

@@ -317,6 +317,51 @@ double LargestDifference(const std::vector<std::vector<double>>& a, const std::v
   return worst;
 }
 
+// F/T offsets known beforehand (--ft-offsets): a run whose sensors read a fixed offset, replayed
+// with that offset given, gives the estimates of the same run on offset-free sensors; without it
+// the torques are off; an unknown sensor in the file is an input error naming file and field.
+TEST(OfflineEstimationWithGivenOffsets, SubtractsThemFromEveryReading) {
+  const auto run = [](const std::string& name, bool offset) {
+    config::Scenario s = config::DefaultScenario();
+    s.duration = 1.0;
+    s.output.video.enabled = false;
+    s.name = name;
+    if (offset) {
+      s.noise.ft.force.offset << 1.0, -2.0, 3.0;
+      s.noise.ft.torque.offset << 0.1, 0.2, -0.3;
+    }
+    app::RunOptions options;
+    options.output_root = (fs::path(test_support::TestTempDir()) / "given_offsets").string();
+    options.plots = false;
+    return app::RunScenario(s, options).output_dir;
+  };
+  const std::string clean = run("clean", false), biased = run("biased", true);
+  const std::string offsets = test_support::TestTempDir() + "offsets.yaml";
+  std::ofstream file(offsets);
+  for (const char* sensor : {"l_arm_ft", "r_arm_ft", "l_leg_ft", "r_leg_ft"})
+    file << sensor << ": {force: [1.0, -2.0, 3.0], torque: [0.1, 0.2, -0.3]}\n";
+  file.close();
+  const auto replay = [&](const std::string& dir, const std::string& ft_offsets, const std::string& out) {
+    OfflineOptions o;
+    o.sensors_csv = dir + "/sensors.csv";
+    o.use_sensor_description = false;  // the same estimator settings for all, no start-up calibration
+    o.ft_offsets = ft_offsets;
+    o.plots = false;
+    o.output_dir = test_support::TestTempDir() + out;
+    return JointTorqueColumns(RunOfflineEstimation(o).estimates_csv);
+  };
+  const auto reference = replay(clean, "", "clean_offline");
+  EXPECT_LT(LargestDifference(reference, replay(biased, offsets, "given"), 0), 1e-9) << "N m";
+  EXPECT_GT(LargestDifference(reference, replay(biased, "", "not_given"), 0), 0.1) << "N m";
+  std::ofstream(offsets) << "l_wrist_ft: {force: [1, 2, 3]}\n";
+  try {
+    replay(biased, offsets, "bad");
+    FAIL() << "an unknown sensor was accepted";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find(offsets + ": l_wrist_ft: unknown F/T sensor"), std::string::npos) << e.what();
+  }
+}
+
 // iCubGenova02 standing still (ideal sensors), replayed with its kinematics from the left sole
 // assumed fixed (--base-link l_sole, gravity along the sole's -z) instead of the head IMU: the
 // same joint torques to within the sole's sinking into the floor; gravity the wrong way round
