@@ -41,7 +41,15 @@ struct ExactnessCase {
   bool fixed_base;
   size_t subgraphs;
   bool contacts_off;
+  // ergoCub only: wrench errors bounded relative to the wrench (see below); absolute elsewhere
+  bool relative_wrench_bound = false;
 };
+
+// The wrench bound: kTolerance, or kTolerance per unit of the true wrench's size.
+double WrenchBound(const ExactnessCase& c, const spatial::Wrench& truth) {
+  return c.relative_wrench_bound ? kTolerance * std::max(1.0, std::max(truth.force.norm(), truth.torque.norm()))
+                                 : kTolerance;
+}
 std::ostream& operator<<(std::ostream& os, const ExactnessCase& c) {
   return os << c.robot << (c.fixed_base ? " fixed" : " floating");
 }
@@ -147,11 +155,10 @@ TEST_P(EogExactness, TorquesAndWrenchesEqualSimulatorTruth) {
       const spatial::Wrench& tru = truth.joint_wrench_parent_on_child_at_joint_in_child[k];
       const double werr = std::max((est.force - tru.force).norm(), (est.torque - tru.torque).norm());
       worst_internal = std::max(worst_internal, werr);
-      // relative to the wrench: ergoCub's fingers (l_hand_index_2, _3), pushed with 20 N, carry up to
+      // ergoCub only, relative to the wrench: its fingers (l_hand_index_2, _3), pushed with 20 N, carry up to
       // 30 N and show errors of 6e-10 of that (1.8e-8 N), not yet explained (their frames agree with
       // the URDF to 1e-16); the thesis iCub and iCubGenova02 stay below 1e-12 N
-      ASSERT_LT(werr, kTolerance * std::max(1.0, std::max(tru.force.norm(), tru.torque.norm())))
-          << model.joint_names()[j] << " trial " << trial;
+      ASSERT_LT(werr, WrenchBound(GetParam(), tru)) << model.joint_names()[j] << " trial " << trial;
     }
 
     // External wrench per sub-graph, in the contact link frame about the contact point.
@@ -186,9 +193,8 @@ TEST_P(EogExactness, TorquesAndWrenchesEqualSimulatorTruth) {
       const double err = std::max((est.wrench_at_point_in_link.force - tru_in_link.force).norm(),
                                   (est.wrench_at_point_in_link.torque - tru_in_link.torque).norm());
       worst_external = std::max(worst_external, err);
-      // relative, as the internal wrenches (a push is up to 20 N and 1 N m)
-      ASSERT_LT(err, kTolerance * std::max(1.0, std::max(tru_in_link.force.norm(), tru_in_link.torque.norm())))
-          << layout.link_names[pushed_link[g]] << " trial " << trial;
+      // as the internal wrenches: absolute, relative for ergoCub (a push is up to 20 N and 1 N m)
+      ASSERT_LT(err, WrenchBound(GetParam(), tru_in_link)) << layout.link_names[pushed_link[g]] << " trial " << trial;
     }
   }
   EXPECT_GT(non_end_effector_pushes, fixed_base ? 100 : 50);  // forearms, upper arms, thighs, shins, chest, ...
@@ -203,15 +209,17 @@ TEST_P(EogExactness, TorquesAndWrenchesEqualSimulatorTruth) {
             << ", worst external wrench error " << worst_external << "\n";
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    EveryRobot, EogExactness,
-    ::testing::Values(ExactnessCase{"icub", true, 5, false}, ExactnessCase{"icub", false, 5, false},
-                      ExactnessCase{"icub_genova02", true, 7, true}, ExactnessCase{"icub_genova02", false, 7, true},
-                      ExactnessCase{"ergocub_sn001", true, 9, true}, ExactnessCase{"ergocub_sn001", false, 9, true}),
-    [](const auto& info) {
-      return (info.param.robot == "icub" ? std::string("") : info.param.robot + "_") +
-             (info.param.fixed_base ? "FixedBase" : "FloatingBase");
-    });
+INSTANTIATE_TEST_SUITE_P(EveryRobot, EogExactness,
+                         ::testing::Values(ExactnessCase{"icub", true, 5, false},
+                                           ExactnessCase{"icub", false, 5, false},
+                                           ExactnessCase{"icub_genova02", true, 7, true},
+                                           ExactnessCase{"icub_genova02", false, 7, true},
+                                           ExactnessCase{"ergocub_sn001", true, 9, true, true},
+                                           ExactnessCase{"ergocub_sn001", false, 9, true, true}),
+                         [](const auto& info) {
+                           return (info.param.robot == "icub" ? std::string("") : info.param.robot + "_") +
+                                  (info.param.fixed_base ? "FixedBase" : "FloatingBase");
+                         });
 
 }  // namespace
 }  // namespace forcesim

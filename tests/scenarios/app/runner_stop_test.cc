@@ -17,6 +17,7 @@
 #include "scenarios/observers/recording/csv_reader.h"
 #include "sim/robot_layout.h"
 #include "tests/support/files.h"
+#include "tests/support/interrupted_run.h"
 
 namespace forcesim::scenarios::app {
 namespace {
@@ -60,19 +61,9 @@ TEST(RunnerStop, ADivergenceLeavesTheFilesCompleteAndASummarySayingWhy) {
 // Through the program: SIGINT after 3 s of a 60 s run ends it with status 130, the summary
 // saying so, and the files complete up to the tick it names.
 TEST(RunnerStop, ASignalEndsTheRunAfterTheCurrentTick) {
-  const std::string out = test_support::TestTempDir() + "signal";
-  const std::string command = "timeout --preserve-status -s INT 3 '" + std::string(FORCESIM_BINARY_DIR) +
-                              "/scenarios/icub_forcesim_run' --set duration=60 --no-video --no-plots -q -o '" + out +
-                              "' > '" + out + ".log' 2>&1";
-  const int status = std::system(command.c_str());
-  ASSERT_TRUE(WIFEXITED(status)) << command;
-  EXPECT_EQ(WEXITSTATUS(status), 130) << test_support::ReadFile(out + ".log");
-  const std::string dir = out + "/left_arm_push";
-  const std::string summary = test_support::ReadFile(dir + "/summary.txt");
-  const size_t at = summary.find("STOPPED         stopped by a signal at t = ");
-  ASSERT_NE(at, std::string::npos) << summary;
-  const size_t open = summary.find('(', at);
-  const long ticks = std::stol(summary.substr(open + 1));
+  const test_support::InterruptedRun stopped = test_support::InterruptRun(test_support::TestTempDir() + "signal", 3);
+  const std::string& dir = stopped.dir;
+  const long ticks = stopped.ticks;
   EXPECT_GT(ticks, 0);
   EXPECT_LT(ticks, 60000);
   const auto [rows, last] = RowsAndLastTime(dir + "/sensors.csv");

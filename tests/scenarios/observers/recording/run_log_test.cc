@@ -20,6 +20,7 @@
 #include "scenarios/observers/recording/csv_reader.h"
 #include "scenarios/observers/recording/mat_channels.h"
 #include "tests/support/files.h"
+#include "tests/support/interrupted_run.h"
 
 namespace forcesim::scenarios::recording {
 namespace {
@@ -263,19 +264,10 @@ TEST(RunLog, ARunStoppedByAnErrorLeavesARunMatUpToItsLastTick) {
 // Through the program: SIGINT after 2 s of a 60 s run with run.mat alone; the file opens and holds
 // every tick the summary names.
 TEST(RunLog, ASignalLeavesARunMatUpToTheTickTheSummaryNames) {
-  const std::string out = test_support::TestTempDir() + "signal";
-  const std::string command = "timeout --preserve-status -s INT 2 '" + std::string(FORCESIM_BINARY_DIR) +
-                              "/scenarios/icub_forcesim_run' --set duration=60 --set output.format=mat --no-video "
-                              "--no-plots -q -o '" +
-                              out + "' > '" + out + ".log' 2>&1";
-  const int status = std::system(command.c_str());
-  ASSERT_TRUE(WIFEXITED(status)) << command;
-  EXPECT_EQ(WEXITSTATUS(status), 130) << test_support::ReadFile(out + ".log");
-  const std::string dir = out + "/left_arm_push";
-  const std::string summary = test_support::ReadFile(dir + "/summary.txt");
-  const size_t at = summary.find("STOPPED         stopped by a signal at t = ");
-  ASSERT_NE(at, std::string::npos) << summary;
-  const long ticks = std::stol(summary.substr(summary.find('(', at) + 1));
+  const test_support::InterruptedRun stopped =
+      test_support::InterruptRun(test_support::TestTempDir() + "signal", 2, "--set output.format=mat");
+  const std::string& dir = stopped.dir;
+  const long ticks = stopped.ticks;
   ASSERT_GT(ticks, 0);
   MatRun run(dir + "/run.mat");
   ASSERT_TRUE(run.ok());
