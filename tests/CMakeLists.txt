@@ -95,6 +95,7 @@ forcesim_add_test(scenarios/observers/experiments/contact_detection_test LABEL s
 forcesim_add_test(scenarios/observers/video/video_overlays_test LABEL unit TIMEOUT 20
   LINKS forcesim::video forcesim::robot)
 forcesim_add_test(scenarios/offline/offline_estimation_test LABEL system TIMEOUT 30 LINKS forcesim::offline forcesim::app)
+forcesim_add_test(scenarios/offline/yarp_joint_data_test LABEL unit TIMEOUT 20 LINKS forcesim::offline)
 forcesim_add_test(scenarios/offline/yarp_dumper_log_test LABEL system TIMEOUT 30
   LINKS forcesim::offline forcesim::app forcesim::recording yaml-cpp)
 # these run the program: built first

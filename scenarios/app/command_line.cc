@@ -246,10 +246,13 @@ int Offline(OfflineArguments& a, const std::atomic<bool>& stop) {
     for (const auto& [file, lines] : log.skipped_stamps)
       std::cout << "                " << file << ": " << lines
                 << " lines left out (time stamp repeated or going back)\n";
+    for (const auto& [file, lines] : log.invalid_samples)
+      std::cout << "                " << file << ": " << lines << " lines left out (flagged [fail] by the board)\n";
     if (!log.constants.empty())
       std::cout << "                " << log.constants.size()
                 << " joints not logged, held at the mapping's constants\n";
     o.sensors_csv = log.sensors_csv;
+    o.log_start_stamp = log.start_stamp;
   }
   if (offline::IsMatV73File(o.sensors_csv)) {  // a MAT log: to sensors.csv (and skin.csv, sensors.yaml) first
     const offline::MatLogConversion log = offline::ConvertMatLog(o.sensors_csv, a.mat_mapping, o.output_dir);

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <limits>
 #include <map>
 #include <sstream>
@@ -596,6 +597,9 @@ std::string OfflineEstimation::SummaryTable(bool wrote_estimates, const std::str
         << " rad, " << settings.imu_angular_acceleration.threshold << " rad/s, "
         << (setup_.search == estimator::AdaptiveWindowSettings::Search::kIcub ? "iCub's" : "the full")
         << " window search; Table 4.1 graded from t = " << first_time_ + grading_start_ << " s\n";
+  if (o_.log_start_stamp)
+    table << "time 0 is the log's time stamp " << std::fixed << std::setprecision(6) << *o_.log_start_stamp
+          << std::defaultfloat << std::setprecision(6) << " s\n";
   for (const std::string& u : setup_.unlike_the_run) table << "unlike the run's estimator: " << u << "\n";
   if (!stopped_.empty()) table << "STOPPED: " << stopped_ << "\n";
   table << ConstantStreamWarnings();

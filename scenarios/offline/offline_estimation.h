@@ -38,6 +38,9 @@ struct OfflineOptions {
   // N and N m in the sensor frame, measured minus true), subtracted from every reading: a
   // standing robot cannot calibrate at start-up as if nothing touched it. Empty: none.
   std::string ft_offsets;
+  // The log's absolute time at its time 0 (a yarpdatadumper log's first stamp) [s], for the
+  // summary; unset: not known.
+  std::optional<double> log_start_stamp;
   std::string output_dir;  // receives estimates.csv and summary.txt
   bool plots = true;       // the run's PNG plots without the truth (plots/, gnuplot)
   // Set from outside (main's SIGINT/SIGTERM handler): the estimation ends after the current row,

@@ -16,6 +16,7 @@
 #include "models/robot_config/input_error.h"
 #include "models/robot_config/yaml_fields.h"
 #include "scenarios/observers/recording/csv_writer.h"
+#include "scenarios/offline/yarp_joint_data.h"
 
 namespace forcesim::scenarios::offline {
 namespace {
@@ -29,9 +30,49 @@ struct Stream {
   std::vector<std::vector<double>> values;
   size_t next = 0;   // sample-and-hold cursor
   long skipped = 0;  // lines whose stamp repeats or goes back (a sender's restart, a port's resend)
+  long invalid = 0;  // stateExt:o lines whose board flags a vector read as [fail]
 };
 
-Stream ReadDataLog(const std::string& log_dir, const std::string& folder, size_t min_values) {
+// How a port's lines hold their values: numbers (state:o, analog:o, inertial), or a stateExt:o
+// jointData bottle (yarp_joint_data.h) whose joint positions, then torques if asked, are read.
+struct PortFormat {
+  bool joint_data = false;
+  bool torques = false;
+};
+
+[[noreturn]] void FailLine(const Stream& s, long number, const std::string& what) {
+  throw std::runtime_error(s.file + ": line " + std::to_string(number) + ": " + what);
+}
+
+double ParseFinite(const Stream& s, long number, const std::string& token) {
+  char* end = nullptr;
+  const double x = std::strtod(token.c_str(), &end);
+  if (end == token.c_str() || *end != '\0' || !std::isfinite(x))
+    FailLine(s, number, "expected finite numbers, got '" + token + "'");
+  return x;
+}
+
+// The values of a stateExt:o line (after id and stamp), or none when the board flags them invalid.
+bool JointDataValues(Stream& s, long number, const std::string& rest, size_t min_values, bool torques,
+                     std::vector<double>& v) {
+  JointDataSample j;
+  try {
+    j = ParseJointData(rest);
+  } catch (const std::exception& e) {
+    FailLine(s, number, e.what());
+  }
+  if (j.joint_position.size() < min_values || (torques && j.torque.size() < min_values))
+    FailLine(s, number,
+             "expected " + std::to_string(min_values) + " joint positions" + (torques ? " and torques" : "") +
+                 ", got " + std::to_string(j.joint_position.size()) +
+                 (torques ? " and " + std::to_string(j.torque.size()) : ""));
+  if (!j.joint_position_valid || (torques && !j.torque_valid)) return ++s.invalid, false;
+  v.insert(v.end(), j.joint_position.begin(), j.joint_position.begin() + min_values);
+  if (torques) v.insert(v.end(), j.torque.begin(), j.torque.begin() + min_values);
+  return true;
+}
+
+Stream ReadDataLog(const std::string& log_dir, const std::string& folder, size_t min_values, PortFormat format = {}) {
   Stream s;
   s.file = (fs::path(log_dir) / folder / "data.log").string();
   std::ifstream in(s.file);
@@ -43,19 +84,18 @@ Stream ReadDataLog(const std::string& log_dir, const std::string& folder, size_t
     std::istringstream fields(line);
     std::vector<double> v;
     std::string token;
-    while (fields >> token) {
-      char* end = nullptr;
-      const double x = std::strtod(token.c_str(), &end);
-      if (end == token.c_str() || *end != '\0' || !std::isfinite(x))
-        throw std::runtime_error(s.file + ": line " + std::to_string(number) + ": expected finite numbers, got '" +
-                                 token + "'");
-      v.push_back(x);
-    }
+    while ((!format.joint_data || v.size() < 2) && fields >> token) v.push_back(ParseFinite(s, number, token));
     if (v.empty()) continue;
-    if (v.size() < 2 + min_values)
-      throw std::runtime_error(s.file + ": line " + std::to_string(number) +
-                               ": expected a packet id, a time stamp and " + std::to_string(min_values) +
-                               " values, got " + std::to_string(v.size()) + " numbers");
+    if (format.joint_data) {
+      if (v.size() < 2) FailLine(s, number, "expected a packet id, a time stamp and a jointData bottle");
+      std::string rest;
+      std::getline(fields, rest);
+      if (!JointDataValues(s, number, rest, min_values, format.torques, v)) continue;
+    } else if (v.size() < 2 + min_values) {
+      FailLine(s, number,
+               "expected a packet id, a time stamp and " + std::to_string(min_values) + " values, got " +
+                   std::to_string(v.size()) + " numbers");
+    }
     if (!s.time.empty() && !(v[1] > s.time.back())) {  // kept: the first sample at each stamp
       ++s.skipped;
       continue;
@@ -84,6 +124,7 @@ struct YarpLog {
   struct Joints {
     Stream stream;
     std::vector<std::string> names;  // per value, "-" skipped
+    bool torques = false;            // stateExt:o: the board's torques follow the positions in values
   };
   struct Ft {
     Stream stream;
@@ -151,12 +192,24 @@ void ReadJointStreams(robot::Fields& f, const std::string& mapping_file, const s
     robot::Fields e(joint_list[i], mapping_file, "joints[" + std::to_string(i) + "]");
     const std::string folder = e.String("folder");
     std::vector<std::string> names = e.StringList("values");
-    log.joints.push_back({ReadDataLog(log_dir, folder, names.size()), names});
+    const std::string format = e.String("format", "state");
+    if (format != "state" && format != "stateExt")
+      e.Fail("format", "expected state (state:o, the values as numbers) or stateExt (stateExt:o jointData bottles)");
+    PortFormat port{format == "stateExt", e.Boolean("torques", false)};
+    if (port.torques && !port.joint_data) e.Fail("torques", "expected only with format: stateExt");
+    log.joints.push_back({ReadDataLog(log_dir, folder, names.size(), port), names, port.torques});
     log.folders.push_back(folder);
     e.RejectUnknown();
     for (const std::string& n : names)
       if (n != "-") log.columns.push_back("q." + n + " [rad]");
   }
+}
+
+// The boards' own joint torques, after every joint and constant: tau_log.<joint> [N m].
+void AddLoggedTorqueColumns(YarpLog& log) {
+  for (const YarpLog::Joints& j : log.joints)
+    for (const std::string& n : j.names)
+      if (j.torques && n != "-") log.columns.push_back("tau_log." + n + " [N m]");
 }
 
 // The rows' times: a uniform grid from when every stream has data to when the first one ends, or
@@ -183,9 +236,8 @@ std::vector<double> RowTimes(const YarpLog& log, robot::Fields& f) {
 }
 
 // One row per time at which every stream has data, time counted from the first; returns the rows.
-long WriteRows(YarpLog& log, const std::vector<double>& stamps, recording::CsvWriter& csv) {
+long WriteRows(YarpLog& log, const std::vector<double>& stamps, recording::CsvWriter& csv, double& start) {
   long rows = 0;
-  double start = 0;
   for (double t : stamps) {
     std::vector<const std::vector<double>*> ft_values, joint_values;
     bool all = true;
@@ -203,6 +255,11 @@ long WriteRows(YarpLog& log, const std::vector<double>& stamps, recording::CsvWr
       for (size_t k = 0; k < log.joints[j].names.size(); ++k)
         if (log.joints[j].names[k] != "-") csv.Add((*joint_values[j])[k] * M_PI / 180);
     for (const auto& [joint, angle] : log.constants) csv.Add(angle);
+    for (size_t j = 0; j < log.joints.size(); ++j) {
+      const size_t n = log.joints[j].names.size();
+      for (size_t k = 0; k < n && log.joints[j].torques; ++k)
+        if (log.joints[j].names[k] != "-") csv.Add((*joint_values[j])[n + k]);
+    }
     csv.EndRow();
     ++rows;
   }
@@ -225,6 +282,7 @@ YarpLogConversion ConvertYarpDumperLog(const std::string& log_dir, const std::st
   ReadImuStream(f, mapping_file, log_dir, log);
   ReadJointStreams(f, mapping_file, log_dir, log);
   ReadConstantJoints(f, log);
+  AddLoggedTorqueColumns(log);
   f.RejectUnknown();
   const std::vector<double> stamps = RowTimes(log, f);
   YarpLogConversion out;
@@ -234,13 +292,14 @@ YarpLogConversion ConvertYarpDumperLog(const std::string& log_dir, const std::st
   for (const auto& [joint, angle] : log.constants) out.constants.push_back(joint);
   auto count = [&](const Stream& stream) {
     if (stream.skipped) out.skipped_stamps.emplace_back(stream.file, stream.skipped);
+    if (stream.invalid) out.invalid_samples.emplace_back(stream.file, stream.invalid);
   };
   for (const YarpLog::Ft& ft : log.fts) count(ft.stream);
   if (log.has_imu) count(log.imu);
   for (const YarpLog::Joints& j : log.joints) count(j.stream);
   fs::create_directories(fs::path(output_csv).parent_path());
   recording::CsvWriter csv(output_csv, log.columns);
-  out.rows = WriteRows(log, stamps, csv);
+  out.rows = WriteRows(log, stamps, csv, out.start_stamp);
   if (out.rows < 2) throw std::runtime_error(mapping_file + ": fewer than two rows at which every stream has data");
   csv.Close();
   return out;

@@ -6,6 +6,7 @@
 //   clock: left_arm_analog                # ... one stream's own stamps as the rows
 //   joints:                               # /icub/<part>/state:o: joint positions [deg]
 //     - {folder: left_arm_state, values: [l_shoulder_pitch, l_shoulder_roll, ..., "-", "-"]}
+//     - {folder: left_leg_stateExt, format: stateExt, torques: true, values: [l_hip_pitch, ...]}
 //   ft:                                   # /icub/<part>/analog:o: fx fy fz [N], tx ty tz [N m]
 //     - {folder: left_arm_analog, sensor: l_arm_ft}
 //   inertial: {folder: inertial, gyro_unit: deg/s}   # /icub/inertial, 12 values; optional
@@ -13,6 +14,11 @@
 //
 // Without an inertial stream the IMU columns are written as zeros and the log can only be
 // estimated with kinematics from a link assumed fixed (CheckKinematicSource).
+//
+// format: stateExt reads /icub/<part>/stateExt:o's jointData bottles (yarp_joint_data.h): the
+// joint positions [deg] and, with torques: true, the board's joint torques [N m] as columns
+// tau_log.<joint> (offline --reference-prefix tau_log. grades against them); a line whose board
+// flags them [fail] is left out and counted.
 //
 // "-" skips a value (e.g. the hand's joints on an arm's port). The inertial port carries Euler
 // angles [deg], the accelerometer [m/s^2], the gyro (deg/s since icub-main of August 2011, rad/s
@@ -36,6 +42,10 @@ struct YarpLogConversion {
   // Per data.log, the lines left out because their stamp repeats or goes back (the first sample at
   // each stamp is kept).
   std::vector<std::pair<std::string, long>> skipped_stamps;
+  // Per stateExt:o data.log, the lines left out because the board flags the positions (or the
+  // torques read) as [fail].
+  std::vector<std::pair<std::string, long>> invalid_samples;
+  double start_stamp = 0;  // the first row's time stamp [s, the sender's clock]: its time 0
 };
 
 // A log without an IMU needs kinematics from a link assumed fixed: throws robot::InputError

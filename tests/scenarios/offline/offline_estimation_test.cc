@@ -383,7 +383,9 @@ TEST(OfflineEstimationOfIcubGenova02, KinematicsFromTheStandingSoleAgreeWithTheI
     o.plots = false;
     o.output_dir = run.output_dir + "_" + name;
     const OfflineSummary summary = RunOfflineEstimation(o);
-    if (!base_link.empty()) EXPECT_NE(summary.table.find("the fixed link " + base_link), std::string::npos);
+    if (!base_link.empty()) {
+      EXPECT_NE(summary.table.find("the fixed link " + base_link), std::string::npos);
+    }
     return JointTorqueColumns(summary.estimates_csv);
   };
   const auto imu = replay("imu", "", Eigen::Vector3d(0, 0, -9.81));

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
+#include <atomic>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -15,6 +16,7 @@
 #include <random>
 #include <sstream>
 
+#include "scenarios/app/command_line.h"
 #include "scenarios/app/runner.h"
 #include "scenarios/config/scenario.h"
 #include "scenarios/observers/recording/csv_reader.h"
@@ -49,13 +51,16 @@ Table Read(const std::string& file) {
   return t;
 }
 
-// Writes the run's sensors.csv as yarpdatadumper folders laid out as the mapping says.
+// Writes the run's sensors.csv as yarpdatadumper folders laid out as the mapping says: state:o
+// ports as numbers, stateExt:o ports as tagged jointData bottles (positions [deg] first, the
+// run's true joint torques from truth_csv seventh, if given; zeros else).
 // jitter: each port's stamps off by up to this much [s], as a sender's clock gives them
 void WriteDumperFolders(const std::string& sensors_csv, const std::string& mapping_file, const std::string& log_dir,
-                        double jitter = 0) {
+                        double jitter = 0, const std::string& truth_csv = "") {
   std::mt19937_64 rng(4);
   std::uniform_real_distribution<double> off(-jitter, jitter);
   const Table s = Read(sensors_csv);
+  const Table truth = truth_csv.empty() ? Table{} : Read(truth_csv);
   const YAML::Node mapping = YAML::LoadFile(mapping_file);
   auto open = [&](const std::string& folder) {
     fs::create_directories(fs::path(log_dir) / folder);
@@ -89,8 +94,21 @@ void WriteDumperFolders(const std::string& sensors_csv, const std::string& mappi
     for (const auto& j : mapping["joints"]) {
       std::ofstream& out = *logs[j["folder"].as<std::string>()];
       start(out);
+      const bool joint_data = j["format"] && j["format"].as<std::string>() == "stateExt";
+      if (joint_data) out << " (";
       for (const auto& name : j["values"])
         put(out, name.as<std::string>() == "-" ? 12.5 : value(row, "q." + name.as<std::string>()) * 180 / M_PI);
+      if (joint_data) {
+        out << ") [ok]";
+        for (int vector = 1; vector < 11; ++vector) {  // velocities ... interaction modes
+          out << " (";
+          for (const auto& name : j["values"])
+            put(out, vector == 6 && !truth.rows.empty() && name.as<std::string>() != "-"
+                         ? std::stod(truth.rows[r][truth.Column("tau." + name.as<std::string>())])
+                         : 0.0);
+          out << ") [ok]";
+        }
+      }
       out << "\n";
     }
     if (inertial.empty()) continue;
@@ -257,6 +275,102 @@ TEST(YarpDumperLog, WithoutAnImuTheFixedBaseKinematicsReplayTheRun) {
   EXPECT_GT(largest, 1.0) << "N m";  // the torques are not trivial
 }
 
+// The real log, simulated: iCubGenova02 standing on its left foot
+// (scenarios/icub_genova02_one_foot.yaml) dumped as in 2016: its six analog:o F/T ports, every
+// part's stateExt:o bottles (tagged, with the run's true joint torques as the boards' own), no
+// inertial port. One command (offline, the shipped 2.x mapping, kinematics from the standing sole)
+// gives the joint torques the run's estimator computed from the simulator's exact kinematics,
+// and grades them against the logged torques.
+TEST(YarpDumperLog, AnIcubGenova02OnOneFootWithoutAnImuReplaysInOneCommand) {
+  config::Scenario s =
+      config::LoadScenarioFile(std::string(FORCESIM_SOURCE_DIR) + "/scenarios/icub_genova02_one_foot.yaml", {});
+  s.output.video.enabled = false;
+  app::RunOptions options;
+  options.output_root = test_support::TestTempDir() + "run_one_foot";
+  options.plots = false;
+  const std::string run = app::RunScenario(s, options).output_dir;
+  const std::string shipped = std::string(FORCESIM_SOURCE_DIR) + "/models/icub_genova02/yarp_dumper.yaml";
+  std::string mapping = test_support::ReadFile(shipped);
+  ASSERT_EQ(mapping.find("inertial:"), std::string::npos);               // the 2.x mapping has no IMU
+  mapping.replace(mapping.find("period: 0.01 "), 13, "period: 0.001 ");  // the run's own rate
+  const std::string mapping_file = test_support::TestTempDir() + "mapping_2x.yaml";
+  std::ofstream(mapping_file) << mapping;
+  const std::string log_dir = test_support::TestTempDir() + "dump_2016";
+  WriteDumperFolders(run + "/sensors.csv", mapping_file, log_dir, 0, run + "/truth.csv");
+  EXPECT_NE(test_support::ReadFile(log_dir + "/left_leg_stateExt/data.log").find(") [ok] ("), std::string::npos);
+
+  const std::string out = test_support::TestTempDir() + "replay_2016";
+  std::vector<std::string> words = {"icub_forcesim_run",
+                                    "offline",
+                                    log_dir,
+                                    "--yarp-mapping",
+                                    mapping_file,
+                                    "--robot",
+                                    std::string(FORCESIM_SOURCE_DIR) + "/models/icub_genova02/robot.yaml",
+                                    "--base-link",
+                                    "l_sole",
+                                    "--encoder-ticks",
+                                    "0",
+                                    "--reference-prefix",
+                                    "tau_log.",
+                                    "--no-plots",
+                                    "-o",
+                                    out};
+  std::vector<char*> argv;
+  for (std::string& w : words) argv.push_back(w.data());
+  std::atomic<bool> stop{false};
+  ASSERT_EQ(app::RunCommandLine(static_cast<int>(argv.size()), argv.data(), stop), 0);
+
+  const Table online = Read(run + "/estimates.csv"), replay = Read(out + "/offline/estimates.csv");
+  ASSERT_EQ(online.rows.size(), replay.rows.size());
+  // Largest |online - replay| and the RMS over the torques of joints whose name starts with
+  // `prefix`, over rows from t0 [s]; the largest |online| beside.
+  struct Agreement {
+    double worst = 0, rms = 0, largest = 0;
+  };
+  auto agreement = [&](const std::string& prefix, double t0) {
+    Agreement g;
+    long n = 0;
+    for (size_t c = 0; c < online.names.size(); ++c) {
+      if (online.names[c].rfind("tau_hat." + prefix, 0) != 0) continue;
+      const size_t d = replay.Column(online.names[c]);
+      for (size_t r = 0; r < online.rows.size(); ++r) {
+        if (std::stod(online.rows[r][0]) < t0) continue;
+        const double a = std::stod(online.rows[r][c]), e = a - std::stod(replay.rows[r][d]);
+        g.worst = std::max(g.worst, std::abs(e)), g.largest = std::max(g.largest, std::abs(a));
+        g.rms += e * e, ++n;
+      }
+    }
+    g.rms = std::sqrt(g.rms / std::max(n, 1L));
+    return g;
+  };
+  // From 0.5 s (the keyframe's settling over), the encoders differentiated offline against the
+  // simulator's exact derivatives online. The standing leg: measured 0.022 N m at worst.
+  for (const char* leg_joint : {"l_hip", "l_knee", "l_ankle"}) {
+    const Agreement leg = agreement(leg_joint, 0.5);
+    EXPECT_LT(leg.worst, 0.05) << leg_joint << " [N m]";
+    EXPECT_GT(leg.largest, 0.5) << leg_joint << " [N m]: the torques are not trivial";
+  }
+  // Every joint on one foot (from 5 s): measured 0.088 N m at worst (torso roll).
+  EXPECT_LT(agreement("", 5.0).worst, 0.15) << "N m";
+  // Every joint over the log: RMS measured 0.03 N m; the worst, 2.1 N m on the torso's roll, is
+  // at the right foot's lift-off (3.9 s), which the differentiated encoders lag.
+  EXPECT_LT(agreement("", 0.5).rms, 0.05) << "N m";
+  const std::string summary = test_support::ReadFile(out + "/offline/summary.txt");
+  EXPECT_NE(summary.find("kinematics from the fixed link l_sole"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("time 0 is the log's time stamp 1000.000000 s"), std::string::npos) << summary;
+  for (const char* joint : {"l_hip_roll", "l_knee", "l_ankle_roll", "r_hip_pitch", "l_shoulder_pitch"}) {
+    const size_t at = summary.find("\n" + std::string(joint) + " ");
+    ASSERT_NE(at, std::string::npos) << joint << "\n" << summary;
+    std::istringstream row(summary.substr(at + 1));
+    std::string name;
+    double rms = 0, correlation = 0;
+    row >> name >> rms >> correlation;
+    EXPECT_GT(correlation, 0.99) << joint;  // the estimate follows the logged (true) torque
+    EXPECT_LT(rms, 0.5) << joint << " [N m]";
+  }
+}
+
 // Stamps that jitter by +-0.3 ms, as a sender's clock gives them: the shipped mapping lays the
 // rows on its 10 ms grid, which the offline estimator takes.
 TEST(YarpDumperLog, JitteredStampsAreLaidOnTheMappingsGrid) {
@@ -275,6 +389,50 @@ TEST(YarpDumperLog, JitteredStampsAreLaidOnTheMappingsGrid) {
   o.sensors_csv = log.sensors_csv;
   o.output_dir = log_dir + "/offline";
   EXPECT_NO_THROW(RunOfflineEstimation(o));
+}
+
+// Ports at different rates, as a robot's are: an F/T port every 1 ms, a stateExt:o port every
+// 4 ms (one of its lines flagged [fail] by the board), rows every 2 ms. Each row holds each
+// port's latest sample at or before it; the flagged line is left out and counted; a malformed
+// bottle names the file and line.
+TEST(YarpDumperLog, PortsAtDifferentRatesAreHeldOnTheGrid) {
+  const std::string dir = test_support::TestTempDir() + "rates";
+  for (const char* folder : {"ft", "leg"}) fs::create_directories(fs::path(dir) / folder);
+  std::ofstream ft(fs::path(dir) / "ft" / "data.log"), leg(fs::path(dir) / "leg" / "data.log");
+  for (int k = 0; k <= 40; ++k) ft << k << " " << 100.0 + 0.001 * k << " " << k << " 0 0 0 0 0\n";
+  for (int k = 0; k <= 10; ++k) {
+    const std::string tag = k == 5 ? "fail" : "ok";  // the sample at 100.020 s
+    leg << k << " " << 100.0 + 0.004 * k << " (" << 10 * k << " 0) [" << tag << "]";
+    for (int v = 1; v < 11; ++v) leg << " (" << (v == 6 ? std::to_string(k) + " 0" : "0 0") << ") [ok]";
+    leg << "\n";
+  }
+  ft.close(), leg.close();
+  const std::string mapping = dir + "/mapping.yaml";
+  std::ofstream(mapping) << "period: 0.002\nft: [{folder: ft, sensor: l_arm_ft}]\n"
+                            "joints: [{folder: leg, format: stateExt, torques: true, values: [l_knee, \"-\"]}]\n";
+  const YarpLogConversion log = ConvertYarpDumperLog(dir, mapping, dir + "/out/sensors.csv");
+  EXPECT_EQ(log.rows, 21);  // 100.000 to 100.040 s every 2 ms
+  EXPECT_DOUBLE_EQ(log.start_stamp, 100.0);
+  ASSERT_EQ(log.invalid_samples.size(), 1u);
+  EXPECT_EQ(log.invalid_samples[0].second, 1);
+  const Table t = Read(log.sensors_csv);
+  for (size_t r = 0; r < t.rows.size(); ++r) {
+    const int ms = static_cast<int>(std::lround(std::stod(t.rows[r][0]) * 1000));
+    EXPECT_EQ(ms, 2 * static_cast<int>(r));
+    EXPECT_EQ(std::stod(t.rows[r][t.Column("ft.l_arm_ft.force.x")]), ms) << ms;  // the 1 ms port: its own
+    int k = ms / 4;                                                              // the 4 ms port: its latest
+    if (k == 5) k = 4;                                                           // ... valid sample
+    EXPECT_NEAR(std::stod(t.rows[r][t.Column("q.l_knee")]), 10 * k * M_PI / 180, 1e-12) << ms;
+    EXPECT_EQ(std::stod(t.rows[r][t.Column("tau_log.l_knee")]), k) << ms;
+  }
+  std::ofstream(fs::path(dir) / "leg" / "data.log", std::ios::app) << "11 100.044 (1 2) [ok] (3 4\n";
+  try {
+    ConvertYarpDumperLog(dir, mapping, dir + "/out/sensors.csv");
+    FAIL() << "expected an error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("leg/data.log: line 12: a '(' without its ')'"), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(YarpDumperLog, AShortLineNamesTheFileAndLine) {
