@@ -1,10 +1,41 @@
 #include "estimator/estimation_loop.h"
 
+#include <algorithm>
+
 namespace forcesim::estimator {
+namespace {
+
+bool AnyOf(const std::vector<int>& subgraphs, const std::vector<int>& among) {
+  return std::any_of(subgraphs.begin(), subgraphs.end(),
+                     [&](int g) { return std::find(among.begin(), among.end(), g) != among.end(); });
+}
+
+// Which side of each sensor is free of the declared contacts (EstimationSchedule).
+std::vector<EstimationLoop::CalibrationSide> CalibrationSides(const EogModel& model, const std::vector<int>& declared) {
+  std::vector<EstimationLoop::CalibrationSide> sides;
+  for (const EogForceTorqueSensor& s : model.ft_sensors()) {
+    std::vector<int> proximal;
+    for (int g = 0; g < static_cast<int>(model.subgraphs().size()); ++g)
+      if (std::find(s.subgraphs_beyond.begin(), s.subgraphs_beyond.end(), g) == s.subgraphs_beyond.end())
+        proximal.push_back(g);
+    const bool distal_touched = AnyOf(s.subgraphs_beyond, declared), proximal_touched = AnyOf(proximal, declared);
+    sides.push_back(!distal_touched     ? EstimationLoop::CalibrationSide::kDistal
+                    : !proximal_touched ? EstimationLoop::CalibrationSide::kProximal
+                                        : EstimationLoop::CalibrationSide::kNeither);
+  }
+  return sides;
+}
+
+}  // namespace
 
 EstimationLoop::EstimationLoop(const EogModel& model, const EstimatorSettings& settings,
                                const EstimationSchedule& schedule)
-    : estimator_(model, settings), schedule_(schedule), ft_touched_(model.ft_sensors().size(), false) {
+    : estimator_(model, settings),
+      schedule_(schedule),
+      sides_(CalibrationSides(model, schedule.ft_offset_calibration_contact_subgraphs)),
+      ft_touched_(model.ft_sensors().size(), false),
+      distal_contact_(model),
+      calibration_prediction_(model.ft_sensors().size()) {
   if (schedule_.ft_offset_calibration_samples > 0)
     calibration_ = std::make_unique<FtOffsetCalibration>(static_cast<int>(model.ft_sensors().size()),
                                                          schedule_.ft_offset_calibration_samples);
@@ -23,17 +54,29 @@ bool EstimationLoop::Update(double time_since_start, Derivatives derivatives) {
   else
     estimator_.Update();
   if (!calibrating) return true;
-  // raw readings against the no-contact prediction, skipping what the skin reports touched
-  if (time_since_start >= schedule_.ft_offset_calibration_start - 1e-12) {
-    const auto& sensors = estimator_.model().ft_sensors();
-    for (size_t i = 0; i < sensors.size(); ++i) {
-      ft_touched_[i] = false;  // a contact on any sub-graph beyond the sensor (iCub 2's foot, for its leg's)
-      for (int g : sensors[i].subgraphs_beyond)
-        ft_touched_[i] = ft_touched_[i] || estimator_.data().subgraphs[g].contact;
-    }
-    calibration_->Add(estimator_.measurements().ft, estimator_.data().predicted_ft, ft_touched_);
-  }
+  if (time_since_start >= schedule_.ft_offset_calibration_start - 1e-12) AddCalibrationSample();
   return false;
+}
+
+// Raw readings against each sensor's prediction from its side, skipping a sample where the skin
+// reports that side touched (iCub 2's foot, for its leg's sensor's distal side).
+void EstimationLoop::AddCalibrationSample() {
+  const EogModel& model = estimator_.model();
+  const EogData& data = estimator_.data();
+  const bool any_proximal = std::find(sides_.begin(), sides_.end(), CalibrationSide::kProximal) != sides_.end();
+  if (any_proximal) PredictForceTorqueWithDistalContacts(model, data, distal_contact_);
+  for (size_t i = 0; i < sides_.size(); ++i) {
+    const std::vector<int>& beyond = model.ft_sensors()[i].subgraphs_beyond;
+    bool touched = sides_[i] == CalibrationSide::kNeither;
+    for (int g = 0; g < static_cast<int>(data.subgraphs.size()) && !touched; ++g) {
+      const bool distal = std::find(beyond.begin(), beyond.end(), g) != beyond.end();
+      touched = data.subgraphs[g].contact && distal == (sides_[i] == CalibrationSide::kDistal);
+    }
+    ft_touched_[i] = touched;
+    calibration_prediction_[i] =
+        sides_[i] == CalibrationSide::kProximal ? distal_contact_.predicted_ft[i] : data.predicted_ft[i];
+  }
+  calibration_->Add(estimator_.measurements().ft, calibration_prediction_, ft_touched_);
 }
 
 }  // namespace forcesim::estimator

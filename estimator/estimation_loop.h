@@ -10,14 +10,20 @@
 #include <vector>
 
 #include "estimator/ft_offset_calibration.h"
+#include "estimator/ft_prediction.h"
 #include "estimator/whole_body_estimator.h"
 
 namespace forcesim::estimator {
 
 struct EstimationSchedule {
-  long period_samples = 1;                // an update every k-th sample, from the first
-  int ft_offset_calibration_samples = 0;  // updates that calibrate the F/T offsets (0: none)
+  long period_samples = 1;                 // an update every k-th sample, from the first
+  int ft_offset_calibration_samples = 0;   // updates that calibrate the F/T offsets (0: none)
   double ft_offset_calibration_start = 0;  // [s] from the first sample
+  // Sub-graphs known to touch the world while calibrating (a sole on the floor); empty: nothing.
+  // Each sensor is then predicted from its side without them: the no-contact prediction when its
+  // distal side has none, else the distal-contact one (ft_prediction.h); a sensor with them on
+  // both sides is not calibrated.
+  std::vector<int> ft_offset_calibration_contact_subgraphs;
 };
 
 class EstimationLoop {
@@ -46,11 +52,20 @@ class EstimationLoop {
   // The start-up F/T offset calibration; null when the schedule has none.
   const FtOffsetCalibration* ft_offset_calibration() const { return calibration_.get(); }
 
+  // Per F/T sensor, the side its calibration prediction comes from.
+  enum class CalibrationSide { kDistal, kProximal, kNeither };
+  const std::vector<CalibrationSide>& calibration_sides() const { return sides_; }
+
  private:
+  void AddCalibrationSample();
+
   WholeBodyEstimator estimator_;
   EstimationSchedule schedule_;
   std::unique_ptr<FtOffsetCalibration> calibration_;
-  std::vector<bool> ft_touched_;  // per F/T sensor: the skin reports its distal side touched
+  std::vector<CalibrationSide> sides_;
+  std::vector<bool> ft_touched_;  // per F/T sensor: its predicted side touched (skin, or both declared)
+  DistalContactPrediction distal_contact_;
+  std::vector<spatial::Wrench> calibration_prediction_;  // per sensor, from its side
 };
 
 }  // namespace forcesim::estimator

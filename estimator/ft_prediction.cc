@@ -34,4 +34,35 @@ FORCESIM_TICK_CLONES void PredictForceTorque(const EogModel& model, EogData& dat
   }
 }
 
+DistalContactPrediction::DistalContactPrediction(const EogModel& model)
+    : predicted_ft(model.ft_sensors().size()),
+      subtree_wrench(model.num_nodes()),
+      whole_robot_wrench(model.num_nodes()) {}
+
+void PredictForceTorqueWithDistalContacts(const EogModel& model, const EogData& data, DistalContactPrediction& out) {
+  for (int v = model.num_nodes() - 1; v >= 0; --v) {  // children before parents
+    spatial::Wrench w = data.inertial_wrench[v];
+    for (int e : model.nodes()[v].child_edges)
+      w = w + spatial::TransportToParent(data.R_parent_child[e], data.p_parent_child[e],
+                                         out.subtree_wrench[model.edges()[e].child_node]);
+    out.subtree_wrench[v] = w;
+  }
+  for (int v = 0; v < model.num_nodes(); ++v) {  // the root's subtree is the robot; parents first
+    const int e = model.nodes()[v].parent_edge;
+    out.whole_robot_wrench[v] = e < 0 ? out.subtree_wrench[v]
+                                      : spatial::TransportToChild(data.R_parent_child[e], data.p_parent_child[e],
+                                                                  out.whole_robot_wrench[model.edges()[e].parent_node]);
+  }
+  for (size_t i = 0; i < model.ft_sensors().size(); ++i) {
+    const EogForceTorqueSensor& s = model.ft_sensors()[i];
+    const int c = model.edges()[s.edge].child_node;
+    spatial::Wrench parent_on_child = out.subtree_wrench[c];
+    parent_on_child.force -= out.whole_robot_wrench[c].force;
+    parent_on_child.torque -= out.whole_robot_wrench[c].torque;
+    out.predicted_ft[i] = spatial::FtReadingFromParentOnChild(
+        spatial::TransportToChild(s.X_child_sensor.linear(), s.X_child_sensor.translation(), parent_on_child),
+        s.direction);
+  }
+}
+
 }  // namespace forcesim::estimator

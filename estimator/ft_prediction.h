@@ -19,4 +19,19 @@ enum class PredictionNodes { kWholeTree, kDistalToSensors };
 // PredictionNodes: a distal node's children are distal). Allocation-free.
 void PredictForceTorque(const EogModel& model, EogData& data, PredictionNodes nodes = PredictionNodes::kWholeTree);
 
+// The other side's prediction: each sensor's reading when external wrenches act on its distal
+// side alone (a foot on the floor, nothing else touching), which is what its proximal side needs.
+// Newton-Euler on the proximal side (eq. 3.6 summed over its links): parent on child = the distal
+// side's momentum rate minus the whole robot's, both at the sensor's child node. The F/T offsets
+// of a robot standing on one foot are calibrated against it (ft_offset_calibration.h).
+struct DistalContactPrediction {
+  explicit DistalContactPrediction(const EogModel& model);
+  std::vector<spatial::Wrench> predicted_ft;  // per sensor, in its frame and convention
+  // Per node, node frame about its origin: its subtree's momentum rate (the backward pass) and the
+  // whole robot's.
+  std::vector<spatial::Wrench> subtree_wrench, whole_robot_wrench;
+};
+// Needs ComputeKinematics and the inertial wrenches of ComputeWrenches in data. Allocation-free.
+void PredictForceTorqueWithDistalContacts(const EogModel& model, const EogData& data, DistalContactPrediction& out);
+
 }  // namespace forcesim::estimator

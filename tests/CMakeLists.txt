@@ -43,6 +43,7 @@ forcesim_add_test(estimator/joint_space_inertia_test LABEL unit TIMEOUT 20
   LINKS forcesim::estimator forcesim::sim forcesim::robot)
 forcesim_add_test(estimator/whole_body_estimator_test LABEL unit TIMEOUT 20 LINKS forcesim::estimator forcesim::robot)
 forcesim_add_test(estimator/estimation_loop_test LABEL unit TIMEOUT 20 LINKS forcesim::estimator forcesim::robot)
+forcesim_add_test(estimator/ft_prediction_test LABEL unit TIMEOUT 20 LINKS forcesim::estimator forcesim::robot)
 
 # sim/
 forcesim_add_test(sim/simulator_test LABEL unit TIMEOUT 20 LINKS forcesim::sim forcesim::controllers)
@@ -94,7 +95,8 @@ forcesim_add_test(scenarios/observers/experiments/contact_detection_test LABEL s
   LINKS forcesim::experiment_observers forcesim::app)
 forcesim_add_test(scenarios/observers/video/video_overlays_test LABEL unit TIMEOUT 20
   LINKS forcesim::video forcesim::robot)
-forcesim_add_test(scenarios/offline/offline_estimation_test LABEL system TIMEOUT 30 LINKS forcesim::offline forcesim::app)
+forcesim_add_test(scenarios/offline/offline_estimation_test LABEL system TIMEOUT 30
+  LINKS forcesim::offline forcesim::app yaml-cpp)
 forcesim_add_test(scenarios/offline/yarp_joint_data_test LABEL unit TIMEOUT 20 LINKS forcesim::offline)
 forcesim_add_test(scenarios/offline/yarp_dumper_log_test LABEL system TIMEOUT 30
   LINKS forcesim::offline forcesim::app forcesim::recording yaml-cpp)

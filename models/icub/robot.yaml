@@ -13,7 +13,8 @@ imu_frame: imu_frame
 base_link: root_link
 
 # The proximal 6-axis F/T sensors, in the row order of the thesis' Table 4.1, with the limb
-# label each row carries there.
+# label each row carries there; the graded tables print the thesis' own rows beside them.
+thesis_robot: true
 ft_sensors:
   - {sensor: r_arm_ft, limb: right arm}
   - {sensor: l_arm_ft, limb: left arm}

@@ -273,6 +273,7 @@ RobotConfig LoadRobotConfig(const std::string& path) {
     r.base_link = f.String("base_link");
     NeedLink(description, r, f, "base_link", r.base_link);
     ReadFtSensorLabels(f, path, description, r);
+    r.thesis_robot = f.Boolean("thesis_robot", false);
     ReadDefaultContacts(f, path, description, r);
     ReadJointGroups(f, path, description, r);
     ReadActuation(f, path, description, r);

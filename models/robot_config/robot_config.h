@@ -30,6 +30,10 @@ struct RobotConfig {
   std::string imu_frame;                           // floating base: the IMU link
   std::string base_link;                           // fixed base: the grounded link
   std::vector<ForceTorqueSensorLabel> ft_sensors;  // Table 4.1 row order
+  // The robot of Fumagalli's thesis (thesis_robot: true): the graded F/T prediction tables print
+  // the thesis' Table 4.1 row beside each sensor of the same limb. Other robots' sensors share
+  // the limb labels but not the robot, its sensors or its experiment.
+  bool thesis_robot = false;
   std::vector<estimator::DefaultContact> default_contacts;
   std::vector<JointGroup> joint_groups;  // every movable URDF joint in exactly one
   // Motors and transmissions (every movable joint in exactly one transmission), checked by

@@ -51,6 +51,7 @@ struct OfflineArguments {
   int encoder_ticks = 0;
   double gyro_sigma = 0;
   std::vector<double> gravity;  // --gravity: three numbers
+  std::vector<double> window;   // --ft-offsets-window: T0 T1
   CLI::Option *fixed_base_option = nullptr, *imu_option = nullptr, *ticks_option = nullptr, *gyro_option = nullptr,
               *search_option = nullptr;
 };
@@ -156,6 +157,17 @@ void AddOfflineSensorSettings(CLI::App& offline, OfflineArguments& a) {
                   "F/T offsets known beforehand, subtracted from every reading (YAML: <sensor>: {force: [x, y, z], "
                   "torque: [x, y, z]}, sensor frame, measured minus true)")
       ->check(CLI::ExistingFile);
+  offline
+      .add_option("--ft-offsets-window", a.window,
+                  "F/T offsets from the log's window T0 T1 [s from its first row], in which the robot touches the "
+                  "world only at --window-contacts (written to <output>/offline/ft_offsets.yaml, then the whole log "
+                  "estimated with them)")
+      ->expected(2);
+  offline
+      .add_option("--window-contacts", a.options.window_contacts,
+                  "the links touching the world during --ft-offsets-window, comma-separated (e.g. l_sole for a "
+                  "robot standing on its left foot; default: none)")
+      ->delimiter(',');
   offline.add_option("--reference-prefix", a.options.reference_prefix,
                      "grade the estimated joint torques against the log's columns <prefix><joint> (e.g. the robot's "
                      "own estimates): RMS, correlation, RMS without the means, best lag");
@@ -227,6 +239,9 @@ int Offline(OfflineArguments& a, const std::atomic<bool>& stop) {
   offline::OfflineOptions& o = a.options;
   o.use_sensor_description = !a.no_description;
   if (a.fixed_base_option->count()) o.fixed_base_kinematics = a.fixed_base;
+  if (a.window.size() == 2) o.ft_offset_window = std::make_pair(a.window[0], a.window[1]);
+  if (!o.window_contacts.empty() && !o.ft_offset_window)
+    throw robot::InputError("--window-contacts: expected only with --ft-offsets-window");
   if (a.gravity.size() == 3) o.gravity_in_base = Eigen::Vector3d(a.gravity[0], a.gravity[1], a.gravity[2]);
   if (a.imu_option->count()) o.imu_has_angular_acceleration = a.imu_angular_acceleration;
   if (a.ticks_option->count()) o.encoder_ticks_per_revolution = a.encoder_ticks;

@@ -25,6 +25,7 @@
 #include "scenarios/observers/recording/csv_reader.h"
 #include "scenarios/observers/recording/run_recorder.h"
 #include "scenarios/observers/recording/sensor_log_description.h"
+#include "scenarios/offline/ft_offset_window.h"
 #include "scenarios/offline/offline_setup.h"
 #include "scenarios/offline/reference_comparison.h"
 #include "scenarios/session/estimator_bridge.h"
@@ -57,7 +58,7 @@ void RemoveEarlierOutputs(const std::string& dir, const std::vector<std::string>
     return false;
   };
   for (const char* name : {"summary.txt", "estimates.csv", "estimates_joint_wrenches.csv",
-                           "estimates_contact_forces.csv", "plots.gp", "plots.log"}) {
+                           "estimates_contact_forces.csv", "plots.gp", "plots.log", "ft_offsets.yaml"}) {
     const fs::path p = fs::path(dir) / name;
     if (!is_input(p)) fs::remove(p, ec);
   }
@@ -71,6 +72,11 @@ void RemoveEarlierOutputs(const std::string& dir, const std::vector<std::string>
 
 // Thrown out of the row callback when a stop is requested.
 struct StopReading {};
+// ... and when the F/T offset window's pass has what it needs.
+struct WindowDone {};
+
+// The F/T offset window's first pass (ft_offset_window.h), or the estimation of the whole log.
+enum class Pass { kEstimate, kOffsetWindow };
 
 struct SkinRow {
   int link;
@@ -250,17 +256,22 @@ struct OfflinePlotSeries {
 class OfflineEstimation {
  public:
   OfflineEstimation(const OfflineOptions& o, const robot::RobotConfig& robot, const estimator::EogModel& model,
-                    const std::optional<recording::SensorLogDescription>& described)
+                    const std::optional<recording::SensorLogDescription>& described, Pass pass = Pass::kEstimate,
+                    std::string offsets_note = "")
       : o_(o),
         robot_(robot),
         model_(model),
         described_(described),
+        pass_(pass),
+        offsets_note_(std::move(offsets_note)),
         urdf_(o.urdf.empty() ? robot.estimator_urdf : o.urdf),
         columns_(model) {}
 
   OfflineSummary Run();
+  const estimator::EstimationLoop& loop() const { return *loop_; }
 
  private:
+  void ScheduleOffsetWindow();
   void ReadLog();
   void ReadRow(const std::vector<std::string>& f, long line);
   void FillMeasurements(const std::vector<std::string>& f, long line, double t);
@@ -279,6 +290,8 @@ class OfflineEstimation {
   const robot::RobotConfig& robot_;
   const estimator::EogModel& model_;
   const std::optional<recording::SensorLogDescription>& described_;
+  const Pass pass_;
+  const std::string offsets_note_;  // the summary's line on the window's offsets, or empty
   const std::string urdf_;
   LogSampling sampling_;
   OfflineEstimatorSetup setup_;
@@ -308,9 +321,10 @@ class OfflineEstimation {
 };
 
 OfflineSummary OfflineEstimation::Run() {
-  RemoveEarlierOutputs(o_.output_dir, {o_.sensors_csv, o_.skin_csv});
+  RemoveEarlierOutputs(o_.output_dir, {o_.sensors_csv, o_.skin_csv, o_.ft_offsets});
   sampling_ = ReadLogSampling(o_.sensors_csv);
   setup_ = SetUpOfflineEstimator(o_, described_, sampling_.dt);
+  if (o_.ft_offset_window) ScheduleOffsetWindow();
   loop_ = std::make_unique<estimator::EstimationLoop>(model_, setup_.settings, setup_.schedule);
   grading_start_ = OfflineGradingStart(setup_);
   // Skin contacts in time order; each row joins the sensor row within half a sample of it.
@@ -336,11 +350,25 @@ OfflineSummary OfflineEstimation::Run() {
   return summary_;
 }
 
+// The window's pass calibrates over the window (and stops there); the whole log's has its
+// offsets from that pass, so no start-up calibration.
+void OfflineEstimation::ScheduleOffsetWindow() {
+  estimator::EstimationSchedule& schedule = setup_.schedule;
+  schedule.ft_offset_calibration_samples = 0;
+  if (pass_ != Pass::kOffsetWindow) return;
+  const auto [from, to] = *o_.ft_offset_window;
+  schedule.ft_offset_calibration_start = from;
+  schedule.ft_offset_calibration_samples =
+      WindowSamples(from, to, setup_.period, sampling_.times.back() - sampling_.times.front());
+  schedule.ft_offset_calibration_contact_subgraphs = WindowContactSubgraphs(model_, o_.window_contacts, urdf_);
+}
+
 // The main pass; a stop or an error after the header leaves the files complete to the last row.
 void OfflineEstimation::ReadLog() {
   try {
     recording::ReadCsvRows(o_.sensors_csv, [&](const std::vector<std::string>& f, long line) {
       if (o_.stop && o_.stop->load()) throw StopReading{};
+      if (pass_ == Pass::kOffsetWindow && loop_ && loop_->ft_offset_calibration()->done()) throw WindowDone{};
       if (line == 1) {
         columns_.Find(f, o_.sensors_csv, setup_.imu_has_angular_acceleration);
         if (!o_.reference_prefix.empty()) FindReferenceColumns(f);
@@ -355,6 +383,7 @@ void OfflineEstimation::ReadLog() {
       throw std::runtime_error(skin_csv_ + ": line " + std::to_string(skin_[next_skin_].line) +
                                ": time: " + std::to_string(skin_[next_skin_].time) + " s is after the last row of " +
                                o_.sensors_csv);
+  } catch (const WindowDone&) {
   } catch (const StopReading&) {
     stopped_ = "stopped by a signal after line " + std::to_string(last_line_) + " of " + o_.sensors_csv;
   } catch (const std::exception& e) {
@@ -600,6 +629,7 @@ std::string OfflineEstimation::SummaryTable(bool wrote_estimates, const std::str
   if (o_.log_start_stamp)
     table << "time 0 is the log's time stamp " << std::fixed << std::setprecision(6) << *o_.log_start_stamp
           << std::defaultfloat << std::setprecision(6) << " s\n";
+  if (!offsets_note_.empty()) table << offsets_note_ << "\n";
   for (const std::string& u : setup_.unlike_the_run) table << "unlike the run's estimator: " << u << "\n";
   if (!stopped_.empty()) table << "STOPPED: " << stopped_ << "\n";
   table << ConstantStreamWarnings();
@@ -612,7 +642,23 @@ std::string OfflineEstimation::SummaryTable(bool wrote_estimates, const std::str
 
 OfflineSummary Estimate(const OfflineOptions& o, const robot::RobotConfig& robot, const estimator::EogModel& model,
                         const std::optional<recording::SensorLogDescription>& described) {
-  return OfflineEstimation(o, robot, model, described).Run();
+  if (!o.ft_offset_window) return OfflineEstimation(o, robot, model, described).Run();
+  if (!o.ft_offsets.empty())
+    throw robot::InputError("--ft-offsets-window: expected either it or --ft-offsets " + o.ft_offsets + ", not both");
+  OfflineOptions window = o;  // the first pass: over the window only, nothing drawn or graded
+  window.output_dir = (fs::path(o.output_dir) / "ft_offset_window").string();
+  window.plots = false;
+  window.reference_prefix.clear();
+  OfflineEstimation first(window, robot, model, described, Pass::kOffsetWindow);
+  const OfflineSummary first_summary = first.Run();
+  fs::remove_all(window.output_dir);
+  if (!first_summary.stopped.empty()) return first_summary;
+  if (!first.loop().ft_offset_calibration()->done())
+    throw std::runtime_error(o.sensors_csv + ": --ft-offsets-window: the log ends before the window's updates do");
+  OfflineOptions whole = o;
+  whole.ft_offsets = (fs::path(o.output_dir) / "ft_offsets.yaml").string();
+  const std::string note = WriteWindowOffsets(o, model, first.loop(), whole.ft_offsets);
+  return OfflineEstimation(whole, robot, model, described, Pass::kEstimate, note).Run();
 }
 
 }  // namespace

@@ -5,6 +5,8 @@
 #include <atomic>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "estimator/whole_body_estimator.h"
 #include "models/robot_config/robot_config.h"
@@ -38,6 +40,13 @@ struct OfflineOptions {
   // N and N m in the sensor frame, measured minus true), subtracted from every reading: a
   // standing robot cannot calibrate at start-up as if nothing touched it. Empty: none.
   std::string ft_offsets;
+  // F/T offsets from a window of the log, {T0, T1} [s from its first row], in which the robot
+  // touches the world only at the links of window_contacts (none: nothing touches it): each
+  // sensor calibrated against the prediction from its side without them (ft_offset_window.h). A
+  // first pass over the window writes them to <output_dir>/ft_offsets.yaml; the whole log is then
+  // estimated with them, in place of any start-up calibration. Excludes ft_offsets.
+  std::optional<std::pair<double, double>> ft_offset_window;
+  std::vector<std::string> window_contacts;  // URDF links
   // The log's absolute time at its time 0 (a yarpdatadumper log's first stamp) [s], for the
   // summary; unset: not known.
   std::optional<double> log_start_stamp;

@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <memory>
+
 #include "tests/support/icub.h"
 
 namespace forcesim::estimator {
@@ -102,6 +104,62 @@ TEST(EstimationLoop, ASensorTouchedThroughoutIsNotCalibrated) {
   EXPECT_EQ(calibration.samples_used(touched_sensor), 0);
   EXPECT_EQ(calibration.offsets()[touched_sensor].force.norm(), 0.0);
   EXPECT_EQ(calibration.samples_used(1), 3) << model.ft_sensors()[1].name;
+}
+
+// A robot standing still on its left leg (floating base), each sensor reading what that stance
+// gives (ft_prediction.h) plus its offset. Declared, the leg's contact makes the leg's sensor
+// calibrate against the other side's prediction and every offset comes out; undeclared, the
+// leg's offset takes the robot's weight; with both legs declared, their sensors, touched on both
+// sides, are left uncalibrated and the arms' still calibrate.
+TEST(EstimationLoop, DeclaredContactsCalibrateEachSensorFromItsFreeSide) {
+  const EogModel model(LoadRobotDescription(test_support::IcubUrdf()), test_support::IcubEstimatorOptions(false));
+  int leg = -1, other_leg = -1, arm = -1;
+  for (size_t i = 0; i < model.ft_sensors().size(); ++i) {
+    const std::string& name = model.ft_sensors()[i].name;
+    (name == "l_leg_ft" ? leg : name == "r_leg_ft" ? other_leg : arm) = static_cast<int>(i);
+  }
+  ASSERT_TRUE(leg >= 0 && other_leg >= 0 && arm >= 0);
+  WholeBodyEstimator plain(model, EstimatorSettings::ForSensors(0, 0, false, 0));
+  for (int j = 0; j < model.num_joints(); ++j) plain.input().q(j) = 0.05 * (j % 7) - 0.15;
+  plain.input().dq.setZero();
+  plain.input().ddq.setZero();
+  plain.input().imu_linear_acceleration << 0.3, -0.2, 9.8;  // gravity, up to a tilt
+  plain.UpdateWithExactDerivatives();
+  DistalContactPrediction stance(model);
+  PredictForceTorqueWithDistalContacts(model, plain.data(), stance);
+  std::vector<spatial::Wrench> readings = plain.data().predicted_ft;
+  readings[leg] = stance.predicted_ft[leg];
+  auto calibrate = [&](const std::vector<int>& declared) {
+    EstimationSchedule schedule;
+    schedule.ft_offset_calibration_samples = 3;
+    schedule.ft_offset_calibration_contact_subgraphs = declared;
+    auto loop = std::make_unique<EstimationLoop>(model, EstimatorSettings::ForSensors(0, 0, false, 0), schedule);
+    for (int k = 0; k < 3; ++k) {
+      EogMeasurements& in = loop->input();
+      in = plain.input();
+      for (size_t i = 0; i < model.ft_sensors().size(); ++i)
+        in.ft[i] = {readings[i].force + Offset(i).force, readings[i].torque + Offset(i).torque};
+      loop->Update(1e-3 * k, EstimationLoop::Derivatives::kExact);
+    }
+    return loop;
+  };
+  const int stance_subgraph = model.ft_sensors()[leg].child_subgraph;
+  const auto declared = calibrate({stance_subgraph});
+  EXPECT_EQ(declared->calibration_sides()[leg], EstimationLoop::CalibrationSide::kProximal);
+  EXPECT_EQ(declared->calibration_sides()[arm], EstimationLoop::CalibrationSide::kDistal);
+  for (size_t i = 0; i < model.ft_sensors().size(); ++i) {
+    const spatial::Wrench& o = declared->ft_offset_calibration()->offsets()[i];
+    EXPECT_LT((o.force - Offset(i).force).norm(), 1e-9) << model.ft_sensors()[i].name;
+    EXPECT_LT((o.torque - Offset(i).torque).norm(), 1e-9) << model.ft_sensors()[i].name;
+  }
+  const auto undeclared = calibrate({});
+  EXPECT_GT((undeclared->ft_offset_calibration()->offsets()[leg].force - Offset(leg).force).norm(), 100.0);
+  const auto both = calibrate({stance_subgraph, model.ft_sensors()[other_leg].child_subgraph});
+  EXPECT_EQ(both->calibration_sides()[leg], EstimationLoop::CalibrationSide::kNeither);
+  EXPECT_EQ(both->ft_offset_calibration()->samples_used(leg), 0);
+  EXPECT_EQ(both->ft_offset_calibration()->samples_used(other_leg), 0);
+  EXPECT_EQ(both->ft_offset_calibration()->samples_used(arm), 3);
+  EXPECT_LT((both->ft_offset_calibration()->offsets()[arm].force - Offset(arm).force).norm(), 1e-9);
 }
 
 TEST(EstimationLoop, WithoutACalibrationEveryUpdatePublishes) {

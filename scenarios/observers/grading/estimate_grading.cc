@@ -161,14 +161,15 @@ std::string FormatPredictionErrorTable(const robot::RobotConfig& robot, const st
       row(label.limb + " sigma", sigma.data(), 6);
       out << "\n";
     }
-    const ThesisTable41Row* t = FindThesisTable41Row(label.limb);
+    const ThesisTable41Row* t = robot.thesis_robot ? FindThesisTable41Row(label.limb) : nullptr;
     if (!t) continue;
     row("  thesis mean (5 of 6)", t->mean, 5);
     out << "\n";
     row("  thesis sigma (5 of 6)", t->sigma, 5);
     out << "\n";
   }
-  out << "(the thesis text keeps five of the six columns of Table 4.1; which one is missing is not known)\n";
+  if (robot.thesis_robot)
+    out << "(the thesis text keeps five of the six columns of Table 4.1; which one is missing is not known)\n";
   return out.str();
 }
 

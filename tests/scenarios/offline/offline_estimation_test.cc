@@ -3,6 +3,7 @@
 #include "scenarios/offline/offline_estimation.h"
 
 #include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <atomic>
@@ -12,6 +13,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "models/robot_config/input_error.h"
 #include "scenarios/app/runner.h"
 #include "scenarios/config/scenario.h"
 #include "scenarios/offline/reference_comparison.h"
@@ -360,6 +362,83 @@ TEST(OfflineEstimationWithGivenOffsets, SubtractsThemFromEveryReading) {
   } catch (const std::exception& e) {
     EXPECT_NE(std::string(e.what()).find(offsets + ": l_wrist_ft: unknown F/T sensor"), std::string::npos) << e.what();
   }
+}
+
+// F/T offsets from a window of the log (--ft-offsets-window): iCubGenova02 on its left foot
+// standing still, every sensor reading a fixed offset; over 5.7 to 6.4 s, declared touching the
+// world at l_sole only, the window gives each of the six sensors' offsets (the legs' and feet's
+// from their proximal side, the foot being touched), writes them as an --ft-offsets file, and the
+// whole log's estimates are then those of the offset-free log. A window outside the log and an
+// unknown contact link are input errors naming the option.
+TEST(OfflineEstimationWithGivenOffsets, AWindowOnOneFootGivesEverySensorsOffset) {
+  const auto run = [](const std::string& name, bool offset) {
+    config::Scenario s = config::LoadScenarioFile(
+        std::string(FORCESIM_SOURCE_DIR) + "/scenarios/icub_genova02_one_foot.yaml", {{"duration", "8.0"}});
+    s.output.video.enabled = false;
+    s.name = name;
+    if (offset) {
+      s.noise.ft.force.offset << 1.0, -2.0, 3.0;
+      s.noise.ft.torque.offset << 0.1, 0.2, -0.3;
+    }
+    app::RunOptions options;
+    options.output_root = (fs::path(test_support::TestTempDir()) / "window").string();
+    options.plots = false;
+    return app::RunScenario(s, options).output_dir;
+  };
+  const std::string clean = run("clean", false), biased = run("biased", true);
+  const auto options = [&](const std::string& dir, const std::string& out) {
+    OfflineOptions o;
+    o.sensors_csv = dir + "/sensors.csv";
+    o.robot_config = std::string(FORCESIM_MODELS_DIR) + "/icub_genova02/robot.yaml";
+    o.base_link = "l_sole";
+    o.use_sensor_description = false;
+    o.encoder_ticks_per_revolution = 0;  // ideal encoders
+    o.plots = false;
+    o.output_dir = test_support::TestTempDir() + out;
+    return o;
+  };
+  const auto reference = JointTorqueColumns(RunOfflineEstimation(options(clean, "clean_offline")).estimates_csv);
+  OfflineOptions o = options(biased, "windowed");
+  o.ft_offset_window = std::make_pair(5.7, 6.4);
+  o.window_contacts = {"l_sole"};
+  const OfflineSummary summary = RunOfflineEstimation(o);
+  EXPECT_NE(summary.table.find("F/T offsets from the window 5.7 to 6.4 s, touching the world at l_sole: " +
+                               o.output_dir + "/ft_offsets.yaml\n"),
+            std::string::npos)
+      << summary.table;
+  const YAML::Node offsets = YAML::LoadFile(o.output_dir + "/ft_offsets.yaml");
+  double worst_force = 0, worst_torque = 0;
+  for (const char* sensor : {"l_arm_ft", "r_arm_ft", "l_leg_ft", "r_leg_ft", "l_foot_ft", "r_foot_ft"}) {
+    ASSERT_TRUE(offsets[sensor]) << sensor;
+    const Eigen::Vector3d f(offsets[sensor]["force"][0].as<double>(), offsets[sensor]["force"][1].as<double>(),
+                            offsets[sensor]["force"][2].as<double>());
+    const Eigen::Vector3d t(offsets[sensor]["torque"][0].as<double>(), offsets[sensor]["torque"][1].as<double>(),
+                            offsets[sensor]["torque"][2].as<double>());
+    worst_force = std::max(worst_force, (f - Eigen::Vector3d(1, -2, 3)).norm());
+    worst_torque = std::max(worst_torque, (t - Eigen::Vector3d(0.1, 0.2, -0.3)).norm());
+  }
+  // Measured 0.76 N and 0.41 N m, on the left foot's sensor: the sole assumed level tilts 0.0024
+  // rad into the soft floor by then, and 33 kg x 9.81 m/s^2 x 0.0024 = 0.76 N of the robot's
+  // weight goes sideways; the arms' sensors, with 1.5 kg beyond each, are within 0.05 N.
+  EXPECT_LT(worst_force, 1.0) << "N";
+  EXPECT_LT(worst_torque, 0.5) << "N m";
+  EXPECT_LT(LargestDifference(reference, JointTorqueColumns(summary.estimates_csv), 500), 0.5) << "N m";  // 0.35
+  o.ft_offset_window.reset();
+  o.window_contacts.clear();
+  EXPECT_GT(LargestDifference(reference, JointTorqueColumns(RunOfflineEstimation(o).estimates_csv), 500), 0.1);
+  auto error = [&](std::pair<double, double> window, const std::string& link) {
+    o.ft_offset_window = window;
+    o.window_contacts = {link};
+    try {
+      RunOfflineEstimation(o);
+    } catch (const robot::InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(error({6.0, 9.0}, "l_sole").find("--ft-offsets-window: 6 9: expected T0 <= T1 inside the log"),
+            std::string::npos);
+  EXPECT_NE(error({6.0, 7.0}, "l_toe").find("--window-contacts: unknown link 'l_toe'"), std::string::npos);
 }
 
 // iCubGenova02 standing still (ideal sensors), replayed with its kinematics from the left sole

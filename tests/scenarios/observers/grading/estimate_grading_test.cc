@@ -108,5 +108,26 @@ TEST(SixAxisStatistics, TooFewSamplesGiveNoStatistic) {
   }
 }
 
+// The thesis' Table 4.1 rows appear beside the thesis robot's graded sensors only: another robot
+// with the same limb labels (iCubGenova02's arms) gets its own rows alone.
+TEST(PredictionErrorTable, TheThesisRowsOnlyForTheThesisRobot) {
+  std::vector<observer::SixAxisStatistics> errors(2);
+  Eigen::Matrix<double, 6, 1> a, b;
+  a << 1, 2, 3, 0.1, 0.2, 0.3;
+  b << 3, 2, 1, 0.3, 0.2, 0.1;
+  for (auto& e : errors) e.Add(a), e.Add(b);
+  robot::RobotConfig robot;
+  robot.ft_sensors = {{"r_arm_ft", "right arm"}, {"l_arm_ft", "left arm"}};
+  const std::vector<std::string> names = {"r_arm_ft", "l_arm_ft"};
+  const std::string other = FormatPredictionErrorTable(robot, names, errors);
+  EXPECT_NE(other.find("right arm mean             2.0000   2.0000   2.0000"), std::string::npos) << other;
+  EXPECT_EQ(other.find("thesis", other.find("(thesis Table 4.1 layout)") + 2), std::string::npos)
+      << other;  // only the title's
+  robot.thesis_robot = true;
+  const std::string thesis = FormatPredictionErrorTable(robot, names, errors);
+  EXPECT_NE(thesis.find("  thesis sigma (5 of 6)    0.5845   0.7550"), std::string::npos) << thesis;  // right arm
+  EXPECT_NE(thesis.find("  thesis mean (5 of 6)    -0.0908   0.8699"), std::string::npos) << thesis;  // left arm
+}
+
 }  // namespace
 }  // namespace forcesim::scenarios::grading
