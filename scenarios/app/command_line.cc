@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <functional>
 #include <iostream>
 #include <optional>
@@ -50,8 +51,9 @@ struct OfflineArguments {
   bool no_plots = false, no_description = false, fixed_base = false, imu_angular_acceleration = false;
   int encoder_ticks = 0;
   double gyro_sigma = 0;
-  std::vector<double> gravity;  // --gravity: three numbers
-  std::vector<double> window;   // --ft-offsets-window: T0 T1
+  std::vector<double> gravity;        // --gravity: three numbers
+  std::vector<double> window;         // --ft-offsets-window: T0 T1
+  std::vector<std::string> switches;  // --base-link-switch: T:LINK
   CLI::Option *fixed_base_option = nullptr, *imu_option = nullptr, *ticks_option = nullptr, *gyro_option = nullptr,
               *search_option = nullptr;
 };
@@ -148,6 +150,9 @@ void AddOfflineSensorSettings(CLI::App& offline, OfflineArguments& a) {
                      "kinematics from this link assumed fixed (e.g. l_sole for a robot standing "
                      "on its left foot; default: the configuration's base_link); implies "
                      "--fixed-base");
+  offline.add_option("--base-link-switch", a.switches,
+                     "T:LINK: from T [s from the log's first row] on, this link is the one assumed fixed (the "
+                     "standing foot changes; repeat for each change); implies --fixed-base");
   offline
       .add_option("--gravity", a.gravity,
                   "gravity in the fixed link's frame [m/s^2] (default: 0 0 -9.81, the link's z axis up)")
@@ -239,6 +244,14 @@ int Offline(OfflineArguments& a, const std::atomic<bool>& stop) {
   offline::OfflineOptions& o = a.options;
   o.use_sensor_description = !a.no_description;
   if (a.fixed_base_option->count()) o.fixed_base_kinematics = a.fixed_base;
+  for (const std::string& entry : a.switches) {
+    const size_t colon = entry.find(':');
+    char* end = nullptr;
+    const double from = colon == std::string::npos ? 0 : std::strtod(entry.c_str(), &end);
+    if (colon == std::string::npos || end != entry.c_str() + colon || !std::isfinite(from) || colon + 1 == entry.size())
+      throw robot::InputError("--base-link-switch: " + entry + ": expected T:LINK, e.g. 12.5:r_sole");
+    o.base_link_switches.emplace_back(from, entry.substr(colon + 1));
+  }
   if (a.window.size() == 2) o.ft_offset_window = std::make_pair(a.window[0], a.window[1]);
   if (!o.window_contacts.empty() && !o.ft_offset_window)
     throw robot::InputError("--window-contacts: expected only with --ft-offsets-window");

@@ -75,6 +75,13 @@ struct StopReading {};
 // ... and when the F/T offset window's pass has what it needs.
 struct WindowDone {};
 
+// ", then r_sole from 12.5 s, ..." for --base-link-switch.
+std::string SwitchesText(const std::vector<std::pair<double, std::string>>& switches) {
+  std::string text;
+  for (const auto& [from, link] : switches) text += ", then " + link + " from " + robot::NumberText(from) + " s";
+  return text;
+}
+
 // The F/T offset window's first pass (ft_offset_window.h), or the estimation of the whole log.
 enum class Pass { kEstimate, kOffsetWindow };
 
@@ -268,10 +275,12 @@ class OfflineEstimation {
         columns_(model) {}
 
   OfflineSummary Run();
-  const estimator::EstimationLoop& loop() const { return *loop_; }
+  const estimator::EstimationLoop& loop() const { return *active_; }
 
  private:
   void ScheduleOffsetWindow();
+  void MakeSwitchLoops();
+  bool UpdateLoops(double time_since_start);
   void ReadLog();
   void ReadRow(const std::vector<std::string>& f, long line);
   void FillMeasurements(const std::vector<std::string>& f, long line, double t);
@@ -295,8 +304,12 @@ class OfflineEstimation {
   const std::string urdf_;
   LogSampling sampling_;
   OfflineEstimatorSetup setup_;
-  std::unique_ptr<estimator::EstimationLoop> loop_;
-  double grading_start_ = 0;  // [s] from the first row
+  std::unique_ptr<estimator::EstimationLoop> loop_;  // the model's: kinematics from base_link, or the IMU
+  // --base-link-switch: per switch, the model with that link fixed and its loop, fed alike
+  std::vector<std::unique_ptr<estimator::EogModel>> switch_models_;
+  std::vector<std::unique_ptr<estimator::EstimationLoop>> switch_loops_;
+  const estimator::EstimationLoop* active_ = nullptr;  // the loop whose estimates are published
+  double grading_start_ = 0;                           // [s] from the first row
   std::string skin_csv_;
   std::vector<SkinRow> skin_;
   size_t next_skin_ = 0;
@@ -326,6 +339,8 @@ OfflineSummary OfflineEstimation::Run() {
   setup_ = SetUpOfflineEstimator(o_, described_, sampling_.dt);
   if (o_.ft_offset_window) ScheduleOffsetWindow();
   loop_ = std::make_unique<estimator::EstimationLoop>(model_, setup_.settings, setup_.schedule);
+  active_ = loop_.get();
+  MakeSwitchLoops();
   grading_start_ = OfflineGradingStart(setup_);
   // Skin contacts in time order; each row joins the sensor row within half a sample of it.
   skin_csv_ = !o_.skin_csv.empty() ? o_.skin_csv : (fs::path(o_.sensors_csv).parent_path() / "skin.csv").string();
@@ -363,12 +378,50 @@ void OfflineEstimation::ScheduleOffsetWindow() {
   schedule.ft_offset_calibration_contact_subgraphs = WindowContactSubgraphs(model_, o_.window_contacts, urdf_);
 }
 
+// --base-link-switch: a model and loop per switch, the link assumed fixed changed.
+void OfflineEstimation::MakeSwitchLoops() {
+  double last = 0;
+  for (const auto& [from, link] : o_.base_link_switches) {
+    if (!(from > last))
+      throw robot::InputError("--base-link-switch: " + robot::NumberText(from) + ":" + link +
+                              ": expected times that increase from after 0 s");
+    if (!FixedBaseKinematics(o_, described_))
+      throw robot::InputError("--base-link-switch: expected kinematics from a fixed link, not --fixed-base=false");
+    last = from;
+    OfflineOptions with_link = o_;
+    with_link.base_link = link;
+    try {
+      switch_models_.push_back(MakeOfflineModel(with_link, robot_, described_));
+    } catch (const robot::InputError& e) {
+      throw robot::InputError("--base-link-switch " + robot::NumberText(from) + ":" + link + ": " + e.what());
+    }
+    switch_loops_.push_back(
+        std::make_unique<estimator::EstimationLoop>(*switch_models_.back(), setup_.settings, setup_.schedule));
+  }
+}
+
+// Every loop on the row's measurements (their differentiators alike), the one whose link is fixed
+// at this time published; returns whether it publishes.
+bool OfflineEstimation::UpdateLoops(double time_since_start) {
+  active_ = loop_.get();
+  for (size_t k = 0; k < switch_loops_.size(); ++k) {
+    switch_loops_[k]->input() = loop_->input();
+    if (time_since_start >= o_.base_link_switches[k].first - 1e-9) active_ = switch_loops_[k].get();
+  }
+  bool published = loop_->Update(time_since_start);
+  for (const auto& l : switch_loops_) {
+    const bool p = l->Update(time_since_start);
+    if (l.get() == active_) published = p;
+  }
+  return published;
+}
+
 // The main pass; a stop or an error after the header leaves the files complete to the last row.
 void OfflineEstimation::ReadLog() {
   try {
     recording::ReadCsvRows(o_.sensors_csv, [&](const std::vector<std::string>& f, long line) {
       if (o_.stop && o_.stop->load()) throw StopReading{};
-      if (pass_ == Pass::kOffsetWindow && loop_ && loop_->ft_offset_calibration()->done()) throw WindowDone{};
+      if (pass_ == Pass::kOffsetWindow && active_ && active_->ft_offset_calibration()->done()) throw WindowDone{};
       if (line == 1) {
         columns_.Find(f, o_.sensors_csv, setup_.imu_has_angular_acceleration);
         if (!o_.reference_prefix.empty()) FindReferenceColumns(f);
@@ -411,12 +464,12 @@ void OfflineEstimation::ReadRow(const std::vector<std::string>& f, long line) {
   if (!loop_->IsDue(row)) return;  // between the run's estimator updates
   bool published = false;          // not while the F/T offsets are calibrated, as in the run
   try {
-    published = loop_->Update(t - first_time_);
+    published = UpdateLoops(t - first_time_);
   } catch (const std::invalid_argument& e) {
     throw std::runtime_error(o_.sensors_csv + ": line " + std::to_string(line) + ": " + e.what());
   }
   if (!published) return;
-  const estimator::WholeBodyEstimator& estimator = loop_->estimator();
+  const estimator::WholeBodyEstimator& estimator = active_->estimator();
   recorder_->Record(t, estimator.measurements(), estimator.data());
   if (o_.plots) plots_->Add(summary_.rows, t, estimator.measurements(), estimator.data());
   GradeFtPrediction(t);
@@ -463,7 +516,7 @@ void OfflineEstimation::FindReferenceColumns(const std::vector<std::string>& hea
 }
 
 void OfflineEstimation::CompareWithReference(const std::vector<std::string>& f, long line) {
-  const estimator::EogData& data = loop_->estimator().data();
+  const estimator::EogData& data = active_->estimator().data();
   for (size_t k = 0; k < reference_columns_.size(); ++k) {
     const auto [joint, column] = reference_columns_[k];
     estimate_row_[k] = data.joint_torques(joint);
@@ -539,7 +592,7 @@ void OfflineEstimation::FillMeasurements(const std::vector<std::string>& f, long
 
 // Table 4.1 from the log alone: predicted minus measured where the skin feels nothing.
 void OfflineEstimation::GradeFtPrediction(double t) {
-  const estimator::WholeBodyEstimator& estimator = loop_->estimator();
+  const estimator::WholeBodyEstimator& estimator = active_->estimator();
   const estimator::EogMeasurements& in = estimator.measurements();
   for (size_t i = 0; i < model_.ft_sensors().size() && t - first_time_ >= grading_start_ - 1e-9; ++i) {
     const std::vector<int>& beyond = model_.ft_sensors()[i].subgraphs_beyond;
@@ -604,11 +657,12 @@ std::string OfflineEstimation::SummaryTable(bool wrote_estimates, const std::str
                       " s"
                 : std::string())
         << "); model " << urdf_ << "; kinematics from "
-        << (!fixed_base ? std::string("the IMU")
-                        : "the fixed " + std::string(o_.base_link.empty() ? "base link" : "link " + o_.base_link) +
-                              ", gravity " + robot::NumberText(o_.gravity_in_base.x()) + " " +
-                              robot::NumberText(o_.gravity_in_base.y()) + " " +
-                              robot::NumberText(o_.gravity_in_base.z()) + " m/s^2 in its frame")
+        << (!fixed_base
+                ? std::string("the IMU")
+                : "the fixed " + std::string(o_.base_link.empty() ? "base link" : "link " + o_.base_link) +
+                      SwitchesText(o_.base_link_switches) + ", gravity " + robot::NumberText(o_.gravity_in_base.x()) +
+                      " " + robot::NumberText(o_.gravity_in_base.y()) + " " +
+                      robot::NumberText(o_.gravity_in_base.z()) + " m/s^2 in its frame")
         << "; IMU angular acceleration "
         << (setup_.imu_has_angular_acceleration ? "from the log" : "differentiated from the gyro") << "\n";
   table << "sensors: "

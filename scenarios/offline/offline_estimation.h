@@ -28,7 +28,11 @@ struct OfflineOptions {
   // The link assumed fixed (a sole the robot stands on, a root on its pole), for fixed-base
   // kinematics; empty: the robot configuration's base_link. Setting it implies fixed_base_kinematics.
   std::string base_link;
-  Eigen::Vector3d gravity_in_base{0, 0, -9.81};      // [m/s^2] in that link's frame; fixed base only
+  Eigen::Vector3d gravity_in_base{0, 0, -9.81};  // [m/s^2] in that link's frame; fixed base only
+  // The standing foot changes: from each time [s from the first row, increasing] on, the link
+  // assumed fixed is this one instead (gravity_in_base in its frame too). Implies fixed-base
+  // kinematics; before the first, base_link's. Empty: one link throughout.
+  std::vector<std::pair<double, std::string>> base_link_switches;
   std::optional<bool> imu_has_angular_acceleration;  // [false: differentiated from the gyro]
   std::optional<int> encoder_ticks_per_revolution;   // sets the differentiators' thresholds [200000]
   std::optional<double> gyro_sigma;                  // [rad/s] [0.0055]

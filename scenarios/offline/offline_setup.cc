@@ -39,7 +39,7 @@ std::optional<recording::SensorLogDescription> FindSensorLogDescription(const Of
 
 bool FixedBaseKinematics(const OfflineOptions& o, const std::optional<recording::SensorLogDescription>& d) {
   if (o.fixed_base_kinematics) return *o.fixed_base_kinematics;
-  if (!o.base_link.empty()) return true;
+  if (!o.base_link.empty() || !o.base_link_switches.empty()) return true;
   return d && d->estimator && d->estimator->fixed_base_kinematics;
 }
 

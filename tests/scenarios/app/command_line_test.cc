@@ -72,6 +72,22 @@ TEST(CommandLine, OneJobPerCall) {
   }
 }
 
+// Offline options that take a form of their own are refused with the option and the form expected
+// (exit status 2): a link switch without its time, window contacts without a window.
+TEST(CommandLine, OfflineOptionFormsAreChecked) {
+  const std::string log = std::string(FORCESIM_SOURCE_DIR) + "/tests/fuzz/corpus/sensor_log/header_only.csv";
+  const std::pair<std::string, std::string> cases[] = {
+      {"--base-link-switch r_sole", "--base-link-switch: r_sole: expected T:LINK, e.g. 12.5:r_sole"},
+      {"--base-link-switch 1.5:", "--base-link-switch: 1.5:: expected T:LINK"},
+      {"--base-link-switch soon:r_sole", "--base-link-switch: soon:r_sole: expected T:LINK"},
+      {"--window-contacts l_sole", "--window-contacts: expected only with --ft-offsets-window"}};
+  for (const auto& [option, expected] : cases) {
+    const Result r = RunProgram("offline '" + log + "' " + option + " -o '" + test_support::TestTempDir() + "'");
+    EXPECT_EQ(r.status, 2) << option << ": " << r.output;
+    EXPECT_NE(r.output.find(expected), std::string::npos) << option << ": " << r.output;
+  }
+}
+
 // The subcommand form and the one-flag form of each job do the same.
 TEST(CommandLine, SubcommandsAndTheEarlierFormsAgree) {
   const std::string sweep = "scenarios/sweeps/impedance_stiffness.yaml";

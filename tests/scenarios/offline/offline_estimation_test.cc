@@ -444,7 +444,8 @@ TEST(OfflineEstimationWithGivenOffsets, AWindowOnOneFootGivesEverySensorsOffset)
 // iCubGenova02 standing still (ideal sensors), replayed with its kinematics from the left sole
 // assumed fixed (--base-link l_sole, gravity along the sole's -z) instead of the head IMU: the
 // same joint torques to within the sole's sinking into the floor; gravity the wrong way round
-// changes them by tens of N m; an unknown link is refused naming the option.
+// changes them by tens of N m; the standing foot can change during the log; an unknown link is
+// refused naming the option.
 TEST(OfflineEstimationOfIcubGenova02, KinematicsFromTheStandingSoleAgreeWithTheImus) {
   config::Scenario s = config::LoadScenarioFile(
       std::string(FORCESIM_SOURCE_DIR) + "/scenarios/icub_genova02_stand.yaml", {{"duration", "1.0"}});
@@ -453,11 +454,13 @@ TEST(OfflineEstimationOfIcubGenova02, KinematicsFromTheStandingSoleAgreeWithTheI
   options.output_root = (fs::path(test_support::TestTempDir()) / "icub_genova02").string();
   options.plots = false;
   const observer::RunSummary run = app::RunScenario(s, options);
-  const auto replay = [&](const std::string& name, const std::string& base_link, const Eigen::Vector3d& gravity) {
+  const auto replay = [&](const std::string& name, const std::string& base_link, const Eigen::Vector3d& gravity,
+                          std::vector<std::pair<double, std::string>> switches = {}) {
     OfflineOptions o;
     o.sensors_csv = run.output_dir + "/sensors.csv";
     o.robot_config = std::string(FORCESIM_MODELS_DIR) + "/icub_genova02/robot.yaml";
     o.base_link = base_link;
+    o.base_link_switches = std::move(switches);
     o.gravity_in_base = gravity;
     o.plots = false;
     o.output_dir = run.output_dir + "_" + name;
@@ -478,6 +481,26 @@ TEST(OfflineEstimationOfIcubGenova02, KinematicsFromTheStandingSoleAgreeWithTheI
   EXPECT_GT(LargestDifference(imu, upside_down, 300), 2.0) << "N m";
   std::cout << "from the sole: " << LargestDifference(imu, sole, 300)
             << " N m from the IMU's; gravity reversed: " << LargestDifference(imu, upside_down, 300) << " N m\n";
+  // The standing foot changes at 0.5 s (--base-link-switch 0.5:r_sole): up to then the left
+  // sole's estimates, from then on the right sole's, to the bit (both soles are on the floor
+  // here, so the two agree within the soles' sinking into it).
+  const auto right = replay("right", "r_sole", Eigen::Vector3d(0, 0, -9.81));
+  const auto switched = replay("switched", "l_sole", Eigen::Vector3d(0, 0, -9.81), {{0.5, "r_sole"}});
+  ASSERT_EQ(switched.size(), sole.size());
+  for (size_t r = 0; r < switched.size(); ++r) ASSERT_EQ(switched[r], r < 500 ? sole[r] : right[r]) << "row " << r;
+  EXPECT_LT(LargestDifference(sole, right, 300), 0.05) << "N m";
+  EXPECT_GT(LargestDifference(sole, right, 300), 0.0) << "N m: the two soles' kinematics differ";
+  for (const auto& [switches, expected] :
+       std::vector<std::pair<std::vector<std::pair<double, std::string>>, std::string>>{
+           {{{0.5, "r_toe"}}, "--base-link-switch 0.5:r_toe: --base-link: unknown link 'r_toe'"},
+           {{{0.5, "r_sole"}, {0.3, "l_sole"}}, "--base-link-switch: 0.3:l_sole: expected times that increase"}}) {
+    try {
+      replay("bad_switch", "l_sole", Eigen::Vector3d(0, 0, -9.81), switches);
+      ADD_FAILURE() << "accepted: " << expected;
+    } catch (const robot::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
+    }
+  }
   try {
     replay("unknown", "no_such_link", Eigen::Vector3d(0, 0, -9.81));
     FAIL() << "an unknown base link was accepted";
