@@ -158,6 +158,11 @@ void ReadActuation(Fields& f, const std::string& path, const estimator::RobotDes
       if (f.Has(key)) f.Fail(key, "not expected beside ideal_actuation (a robot without motors)");
     return;
   }
+  if (!f.Has("motor_types") && !f.Has("transmissions") && !f.Has("single_joint_transmissions")) {
+    // a configuration for the estimator alone (offline mode never drives motors)
+    r.ideal_actuation_reason = "no motors given in " + path + ": a configuration for the estimator alone";
+    return;
+  }
   const MotorTypes type_of = ReadMotorTypes(f, path);
   ReadCoupledTransmissions(f, path, type_of, actuation);
   ReadSingleJointTransmissions(f, path, type_of, actuation);

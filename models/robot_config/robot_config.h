@@ -39,7 +39,8 @@ struct RobotConfig {
   // Motors and transmissions (every movable joint in exactly one transmission), checked by
   // building a sim::Transmission on the URDF's joints.
   actuation::ActuationParameters actuation;
-  // Non-empty for a robot without motors (ideal_actuation: the reason no source gives them):
+  // Non-empty for a robot without motors (ideal_actuation: the reason no source gives them; or
+  // none of the motor fields, a configuration for the estimator alone, as offline mode needs):
   // ideal joint torques only, `actuation` empty.
   std::string ideal_actuation_reason;
   bool has_motors() const { return ideal_actuation_reason.empty(); }

@@ -80,6 +80,38 @@ void ExpectConfigError(const std::string& from, const std::string& to, const std
   }
 }
 
+// A configuration for the estimator alone (offline mode): without any motor field it loads as a
+// robot without motors, saying so (the reason a run on motors is refused with, as ergoCub's in
+// robots_test); motor types without transmissions are still an error.
+TEST(RobotConfig, AConfigurationWithoutMotorsIsForTheEstimatorAlone) {
+  std::string text = test_support::ReadFile(robot::DefaultRobotConfigFile());
+  text = text.substr(0, text.find("\nmotor_types:") + 1);
+  const size_t u = text.find("estimator_urdf: ../icub_urdf/icub.urdf");
+  ASSERT_NE(u, std::string::npos);
+  text.replace(u, std::string("estimator_urdf: ../icub_urdf/icub.urdf").size(),
+               "estimator_urdf: " + test_support::IcubUrdf());
+  ASSERT_EQ(text.find("\ntransmissions:"), std::string::npos);
+  const std::string path = test_support::TestTempDir() + "robot.yaml";
+  std::ofstream(path) << text;
+  const robot::RobotConfig r = robot::LoadRobotConfig(path);
+  EXPECT_FALSE(r.has_motors());
+  EXPECT_EQ(r.ideal_actuation_reason, "no motors given in " + path + ": a configuration for the estimator alone");
+  EXPECT_EQ(r.ft_sensors.size(), 4u);
+  // motor types without their transmissions are still checked as the whole actuation
+  std::string partial = test_support::ReadFile(robot::DefaultRobotConfigFile());
+  partial = partial.substr(0, partial.find("\ntransmissions:") + 1);
+  partial.replace(partial.find("estimator_urdf: ../icub_urdf/icub.urdf"),
+                  std::string("estimator_urdf: ../icub_urdf/icub.urdf").size(),
+                  "estimator_urdf: " + test_support::IcubUrdf());
+  std::ofstream(path) << partial;
+  try {
+    robot::LoadRobotConfig(path);
+    ADD_FAILURE() << "motor types without transmissions were accepted";
+  } catch (const robot::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(path + ": transmissions"), std::string::npos) << e.what();
+  }
+}
+
 TEST(RobotConfig, BadConfigurationsNameFileFieldAndExpectation) {
   ExpectConfigError("l_elbow, l_wrist_prosup", "l_elbw, l_wrist_prosup", "joint_groups.left_arm[3]",
                     "unknown movable joint 'l_elbw'");
