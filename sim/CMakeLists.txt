@@ -17,6 +17,7 @@ target_link_libraries(forcesim_actuation PUBLIC Eigen3::Eigen)
 add_library(forcesim_sim
   robot_layout.cc
   noise_model.cc
+  sensor_faults.cc
   sensor_readout.cc
   ground_truth.cc
   simulator.cc

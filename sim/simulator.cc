@@ -104,6 +104,7 @@ void Simulator::Reset(const std::string& keyframe) {
   gravity_in_root_link_ = BodyRotation(data_.get(), layout_.root_body).transpose() * Vec3(model_->opt.gravity);
   for (int w = 0; w < mjNWARNING; ++w) warning_counts_[w] = data_->warning[w].number;
   noise_.Reset();
+  faults_.Reset();
   if (motors_) {
     motors_->Reset();
     for (int k = 0; k < layout_.num_joints(); ++k) data_->ctrl[layout_.joint_actuator[k]] = 0;  // no keyframe ctrl
@@ -201,6 +202,7 @@ void Simulator::Tick() {
   }
   sensors_.time = t;
   noise_.Corrupt(sensors_);
+  faults_.Apply(sensors_, model_->opt.timestep);
   ExtractGroundTruth(m, d, layout_, active_pushes_, qpos_at_t_.data(), qvel_at_t_.data(), truth_);
   truth_.time = t;
   if (motors_) {

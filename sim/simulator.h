@@ -19,6 +19,7 @@
 #include "sim/noise_model.h"
 #include "sim/push.h"
 #include "sim/robot_layout.h"
+#include "sim/sensor_faults.h"
 #include "sim/sensor_frame.h"
 #include "sim/truth_frame.h"
 
@@ -47,6 +48,11 @@ class Simulator {
   void SetJointTorqueCommand(const Eigen::VectorXd& torques);
   // With the motors: PWM duty per motor (MotorPlant order), held until the next call.
   void SetMotorDutyCommand(const Eigen::VectorXd& duty);
+
+  // Faults of the robot's own sensors (sensor_faults.h), applied to sensors() after the noise,
+  // never to the truth; their state restarts at Reset().
+  void SetSensorFaults(SensorFaults faults) { faults_ = std::move(faults); }
+  const SensorFaults& sensor_faults() const { return faults_; }
 
   // Schedules a push; throws SimError for an unknown link or a non-finite or negative field.
   void AddPush(const Push& push);
@@ -92,6 +98,7 @@ class Simulator {
   MjDataPtr data_;
   RobotLayout layout_;
   NoiseModel noise_;
+  SensorFaults faults_;
   long tick_ = 0;  // ticks since Reset(); time = tick_ * timestep exactly (no drift)
   std::vector<ResolvedPush> pushes_;
   std::vector<ResolvedPush> active_pushes_;  // capacity reserved when pushes are added

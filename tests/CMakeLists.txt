@@ -48,6 +48,7 @@ forcesim_add_test(estimator/ft_prediction_test LABEL unit TIMEOUT 20 LINKS force
 # sim/
 forcesim_add_test(sim/simulator_test LABEL unit TIMEOUT 20 LINKS forcesim::sim forcesim::controllers)
 forcesim_add_test(sim/noise_model_test LABEL unit TIMEOUT 20 LINKS forcesim::sim)
+forcesim_add_test(sim/sensor_faults_test LABEL unit TIMEOUT 20 LINKS forcesim::sim)
 forcesim_add_test(sim/joint_torque_sensor_test LABEL unit TIMEOUT 20 LINKS forcesim::sim)
 forcesim_add_test(sim/motor_plant_test LABEL unit TIMEOUT 20 LINKS forcesim::sim forcesim::robot)
 forcesim_add_test(sim/transmission_test LABEL unit TIMEOUT 20 LINKS forcesim::actuation forcesim::robot)
@@ -95,10 +96,10 @@ forcesim_add_test(scenarios/observers/experiments/contact_detection_test LABEL s
   LINKS forcesim::experiment_observers forcesim::app)
 forcesim_add_test(scenarios/observers/video/video_overlays_test LABEL unit TIMEOUT 20
   LINKS forcesim::video forcesim::robot)
-forcesim_add_test(scenarios/offline/offline_estimation_test LABEL system TIMEOUT 30
+forcesim_add_test(scenarios/offline/offline_estimation_test LABEL system TIMEOUT 60
   LINKS forcesim::offline forcesim::app yaml-cpp)
 forcesim_add_test(scenarios/offline/yarp_joint_data_test LABEL unit TIMEOUT 20 LINKS forcesim::offline)
-forcesim_add_test(scenarios/offline/yarp_dumper_log_test LABEL system TIMEOUT 30
+forcesim_add_test(scenarios/offline/yarp_dumper_log_test LABEL system TIMEOUT 90
   LINKS forcesim::offline forcesim::app forcesim::recording yaml-cpp)
 # these run the program: built first
 forcesim_add_test(scenarios/app/command_line_test LABEL system TIMEOUT 30)

@@ -1,11 +1,13 @@
 #include "scenarios/app/runner.h"
 
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <sstream>
 
+#include "models/robot_config/yaml_fields.h"
 #include "scenarios/observers/experiments/contact_detection_observer.h"
 #include "scenarios/observers/experiments/control_observer.h"
 #include "scenarios/observers/experiments/external_ft_observer.h"
@@ -202,6 +204,20 @@ std::vector<std::unique_ptr<observer::RunObserver>> MakeObservers(const session:
   return owned;
 }
 
+// "fault           ft.l_arm_ft.force.z saturation 25 from 1 s for 0.5 s", one line per fault.
+std::string SensorFaultLines(const std::vector<sim::SensorFault>& faults) {
+  std::ostringstream lines;
+  for (const sim::SensorFault& f : faults) {
+    lines << "fault           " << f.channel << " " << sim::SensorFaultKindNames()[static_cast<int>(f.kind)];
+    if (f.kind == sim::SensorFault::Kind::kBurstLoss) lines << " " << f.lost << " of " << f.of << " frames";
+    if (f.magnitude != 0) lines << " " << robot::NumberText(f.magnitude);
+    lines << " from " << robot::NumberText(f.start) << " s"
+          << (std::isinf(f.duration) ? std::string(" to the end") : " for " + robot::NumberText(f.duration) + " s")
+          << "\n";
+  }
+  return lines.str();
+}
+
 // The summary's table: the run's header lines, then what the observers added.
 std::string SummaryTable(const session::Session& session, const observer::RunSummary& summary, bool csv, bool video) {
   const config::Scenario& scenario = session.scenario();
@@ -213,6 +229,7 @@ std::string SummaryTable(const session::Session& session, const observer::RunSum
   for (const config::ScenarioOverride& o : scenario.overrides)
     table << "--set           " << o.path << " = " << o.value << "\n";
   table << "noise           " << scenario.noise_preset << " (seed " << scenario.noise.seed << ")\n";
+  table << SensorFaultLines(scenario.faults);
   table << std::setprecision(3) << "simulated       " << summary.simulated_seconds << " s in " << summary.ticks
         << " ticks of " << session.timestep() * 1e3 << " ms\n";
   table << "controllers    ";

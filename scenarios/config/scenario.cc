@@ -381,6 +381,8 @@ class ScenarioParser {
   void ReadExternalFt();
   void ReadJointTorqueSensors();
   void ReadPushes();
+  void ReadSensorFaults();
+  sim::SensorFault ReadSensorFault(robot::Fields& f);
   void ReadEstimator();
   void ReadEstimatorModel(robot::Fields& e);
   void ReadOutages(robot::Fields& e);
@@ -408,6 +410,7 @@ Scenario ScenarioParser::Parse() {
   ReadExternalFt();
   ReadJointTorqueSensors();
   ReadPushes();
+  ReadSensorFaults();
   ReadEstimator();
   if (s_.contact_detection && !s_.estimator.enabled)
     f_.Fail("contact_detection", "needs the estimator (estimator.enabled: true)");
@@ -681,6 +684,54 @@ void ScenarioParser::ReadPushes() {
     p.RejectUnknown();
     s_.pushes.push_back(push);
   }
+}
+
+void ScenarioParser::ReadSensorFaults() {
+  if (!f_.Has("faults")) return;
+  const YAML::Node list = f_.Node("faults");
+  if (!list.IsSequence()) f_.Fail("faults", "expected a list of faults");
+  sim::SensorChannelNames names;
+  for (const sim::ForceTorqueSensorLayout& ft : layout_.ft) names.ft_sensors.push_back(ft.name);
+  names.joints = layout_.joint_names;
+  if (s_.actuation == Scenario::Actuation::kMotors && s_.robot.has_motors())
+    names.motors = sim::MotorNames(s_.robot.actuation, layout_.joint_names);
+  for (size_t i = 0; i < list.size(); ++i) {
+    robot::Fields f(f_, list[i], "faults[" + std::to_string(i) + "]");
+    s_.faults.push_back(ReadSensorFault(f));
+    try {
+      sim::SensorFaults check({s_.faults.back()}, names, 1);
+    } catch (const std::invalid_argument& e) {
+      f.Fail("channel", e.what());
+    }
+    f.RejectUnknown();
+  }
+}
+
+sim::SensorFault ScenarioParser::ReadSensorFault(robot::Fields& f) {
+  using Kind = sim::SensorFault::Kind;
+  sim::SensorFault fault;
+  fault.channel = f.String("channel");
+  const std::string kind = f.String("kind");
+  const auto& kinds = sim::SensorFaultKindNames();
+  const auto it = std::find(kinds.begin(), kinds.end(), kind);
+  if (it == kinds.end()) {
+    std::string all;
+    for (const std::string& k : kinds) all += (all.empty() ? "" : ", ") + k;
+    f.Fail("kind", "unknown fault '" + kind + "'; expected one of: " + all);
+  }
+  fault.kind = static_cast<Kind>(it - kinds.begin());
+  fault.start = f.NonNegative("start", 0);
+  if (f.Has("duration")) fault.duration = f.Positive("duration");
+  const bool sized = fault.kind != Kind::kDropout && fault.kind != Kind::kBurstLoss && fault.kind != Kind::kNan;
+  if (sized) fault.magnitude = f.Number("magnitude");
+  if (!sized && f.Has("magnitude")) f.Fail("magnitude", "not expected for a " + kind + " fault");
+  if (fault.kind == Kind::kSaturation && !(fault.magnitude > 0))
+    f.Fail("magnitude", "expected the full scale, a positive number");
+  if (fault.kind == Kind::kBurstLoss) {
+    fault.lost = f.Integer("lost", 0);
+    fault.of = f.Integer("of", 0);
+  }
+  return fault;
 }
 
 void ScenarioParser::ReadEstimator() {

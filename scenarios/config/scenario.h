@@ -19,6 +19,7 @@
 #include "sim/joint_torque_sensor.h"
 #include "sim/noise_model.h"
 #include "sim/push.h"
+#include "sim/sensor_faults.h"
 
 namespace forcesim::scenarios::config {
 
@@ -154,6 +155,8 @@ struct Scenario {
   // estimator's F/T offset calibration), then run from their own t = 0.
   double trajectory_start = 0;
   std::vector<sim::Push> pushes;
+  // Faults of the robot's own sensors (sim/sensor_faults.h), channels checked against the robot.
+  std::vector<sim::SensorFault> faults;
   // An F/T sensor outside the robot between the pushes and a link (thesis Sect. 4.3.2.2, Figs.
   // 4.11-4.12: on the left palm), graded against the estimate; none when unset.
   std::optional<sim::ExternalForceTorqueSensorSettings> external_ft;

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "controllers/control_law.h"
+#include "sim/sensor_faults.h"
 
 namespace forcesim::scenarios::config {
 namespace {
@@ -227,6 +228,31 @@ void AddMotion(std::vector<robot::YamlField>& t) {
                   .Where("at most duration / 2"));
 }
 
+// Faults of the robot's own sensors (sim/sensor_faults.h), in what its software receives.
+void AddSensorFaults(std::vector<robot::YamlField>& t) {
+  t.push_back(Field("faults", T::kList, "[]", "",
+                    "faults of the robot's sensors, applied after the noise, never "
+                    "to the truth (sim/sensor_faults.h)"));
+  t.push_back(Field("faults[].channel", T::kString, "", "",
+                    "ft.<sensor>[.force|.torque[.x|.y|.z]], imu.<angular_velocity|linear_acceleration|"
+                    "angular_acceleration>[.x|.y|.z], encoder.<joint>, motor_encoder.<motor>")
+                  .Where("a sensor, joint or motor of the robot"));
+  t.push_back(Field("faults[].kind", T::kString, "", "",
+                    "saturation at +-magnitude, dropout (held), burst_loss (lost of every `of` frames held), nan, "
+                    "garbage (uniform +-magnitude), offset (+magnitude), drift (+magnitude per s), bias_walk "
+                    "(random walk, magnitude per sqrt(s)), spike (+magnitude for one frame)")
+                  .OneOf(sim::SensorFaultKindNames()));
+  t.push_back(Field("faults[].start", T::kNumber, "0", "s", "when it begins").AtLeast(0));
+  t.push_back(Field("faults[].duration", T::kNumber, "(to the end)", "s", "how long it lasts").Above(0));
+  t.push_back(Field("faults[].magnitude", T::kNumber, "(required but for dropout, burst_loss, nan)",
+                    "the channel's unit (per s, per sqrt(s))", "the kind's size (above)"));
+  t.push_back(
+      Field("faults[].lost", T::kInteger, "(required for burst_loss)", "frames", "frames lost in each `of`").Above(0));
+  t.push_back(Field("faults[].of", T::kInteger, "(required for burst_loss)", "frames", "the burst's period")
+                  .Above(0)
+                  .Where("at least lost"));
+}
+
 void AddExtraSensors(std::vector<robot::YamlField>& t) {
   t.push_back(Field("contact_detection", T::kMap, "(off)", "",
                     "contact detection at each F/T sensor (eq. 6.1), graded against the truth; needs the estimator"));
@@ -378,6 +404,7 @@ std::vector<robot::YamlField> ScenarioFields() {
   AddActuationOptions(t);
   AddMotion(t);
   AddExtraSensors(t);
+  AddSensorFaults(t);
   AddEstimator(t);
   AddOutput(t);
   return t;

@@ -42,6 +42,7 @@ Session::Session(const config::Scenario& scenario)
                   ResetTo(simulator_, scenario.keyframe).home_joint_positions()) {
   for (const sim::Push& p : scenario_.pushes) simulator_.AddPush(p);
   SetUpMotors();
+  SetUpSensorFaults();
   num_ticks_ = std::max(1L, static_cast<long>(std::llround(scenario_.duration / simulator_.timestep())));
   SetUpControlLaws();
   if (to_duty_) SetUpMotorCommands();
@@ -69,6 +70,21 @@ void Session::SetUpMotors() {
     throw robot::InputError(
         scenario_.source +
         ": estimator.joint_positions: the motor encoders need the motors in the loop (actuation: motors)");
+}
+
+// The scenario's sensor faults on the simulator's frame (checked by the loader; a scenario edited
+// in code is checked here).
+void Session::SetUpSensorFaults() {
+  if (scenario_.faults.empty()) return;
+  sim::SensorChannelNames names;
+  for (const sim::ForceTorqueSensorLayout& ft : simulator_.layout().ft) names.ft_sensors.push_back(ft.name);
+  names.joints = simulator_.layout().joint_names;
+  if (simulator_.has_motors()) names.motors = simulator_.motors().motor_names();
+  try {
+    simulator_.SetSensorFaults(sim::SensorFaults(scenario_.faults, names, scenario_.noise.seed));
+  } catch (const std::invalid_argument& e) {
+    throw robot::InputError(scenario_.source + ": faults: " + e.what());
+  }
 }
 
 // Control laws, each on its joints at its period; one command vector they all write into.

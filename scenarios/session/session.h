@@ -118,6 +118,7 @@ class Session {
   };
   // Construction, in order.
   void SetUpMotors();
+  void SetUpSensorFaults();
   void SetUpControlLaws();
   void SetUpMotorCommands();
   void SetUpControllerInput();

@@ -568,5 +568,43 @@ TEST(Simulator, BadInputIsAClearError) {
       {"simulation stopped in the step from t ="});
 }
 
+// Sensor faults act on what the robot's software receives and never on the truth: with an offset
+// on one F/T axis and a dropout on one encoder, the same open-loop run gives the same truth to
+// the bit and the same sensor frame but for those two channels in their windows.
+TEST(Simulator, SensorFaultsNeverReachTheTruth) {
+  Simulator plain(kRobotOnly), faulty(kRobotOnly);
+  SensorChannelNames names;
+  for (const auto& ft : faulty.layout().ft) names.ft_sensors.push_back(ft.name);
+  names.joints = faulty.layout().joint_names;
+  SensorFault offset, dropout;
+  offset.channel = "ft." + names.ft_sensors[0] + ".torque.y";
+  offset.kind = SensorFault::Kind::kOffset;
+  offset.magnitude = 0.25;
+  offset.start = 0.01;
+  dropout.channel = "encoder." + names.joints[2];
+  dropout.kind = SensorFault::Kind::kDropout;
+  dropout.start = 0.02;
+  dropout.duration = 0.01;
+  faulty.SetSensorFaults(SensorFaults({offset, dropout}, names, 1));
+  plain.Reset();
+  faulty.Reset();
+  double held = 0;
+  for (int n = 0; n < 40; ++n) {
+    plain.Tick();
+    faulty.Tick();
+    const double t = plain.sensors().time;
+    ASSERT_EQ(plain.truth().joint_torque, faulty.truth().joint_torque) << t;
+    ASSERT_EQ(plain.truth().q, faulty.truth().q) << t;
+    const sensors::SensorFrame &a = plain.sensors(), &b = faulty.sensors();
+    EXPECT_EQ(b.ft[0].torque.y(), a.ft[0].torque.y() + (t >= 0.01 - 1e-9 ? 0.25 : 0.0)) << t;
+    EXPECT_EQ(b.ft[0].force, a.ft[0].force);
+    for (size_t i = 1; i < a.ft.size(); ++i) EXPECT_EQ(b.ft[i].torque, a.ft[i].torque);
+    const bool stale = t >= 0.02 - 1e-9 && t < 0.03 - 1e-9;
+    if (!stale) held = a.joint_positions(2);
+    EXPECT_EQ(b.joint_positions(2), held) << t;
+    EXPECT_EQ(b.joint_positions(3), a.joint_positions(3));
+  }
+}
+
 }  // namespace
 }  // namespace forcesim::sim

@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 
 #include <cstdlib>
+#include <fstream>
 #include <string>
 
 #include "tests/support/files.h"
@@ -17,11 +18,17 @@ struct InterruptedRun {
   long ticks = -1;  // completed ticks the summary names
 };
 
-// extra_args: further command-line options (e.g. "--set output.format=mat").
+// extra_args: further command-line options (e.g. "--set output.format=mat"). The signal comes
+// `seconds` after the run's output folder appears (its set-up done), so that a loaded machine's
+// slow start does not leave it no tick to stop after.
 inline InterruptedRun InterruptRun(const std::string& out, int seconds, const std::string& extra_args = "") {
-  const std::string command = "timeout --preserve-status -s INT " + std::to_string(seconds) + " '" +
-                              std::string(FORCESIM_BINARY_DIR) + "/scenarios/icub_forcesim_run' --set duration=60 " +
-                              extra_args + " --no-video --no-plots -q -o '" + out + "' > '" + out + ".log' 2>&1";
+  const std::string script = out + ".sh";
+  std::ofstream(script) << "\"" << FORCESIM_BINARY_DIR << "/scenarios/icub_forcesim_run\" --set duration=60 "
+                        << extra_args << " --no-video --no-plots -q -o '" << out << "' > '" << out
+                        << ".log' 2>&1 &\npid=$!\nfor i in $(seq 600); do [ -d '" << out
+                        << "/left_arm_push' ] && break; sleep 0.1; done\nsleep " << seconds
+                        << "\nkill -INT $pid\nwait $pid\n";
+  const std::string command = "bash '" + script + "'";
   InterruptedRun run;
   const int status = std::system(command.c_str());
   EXPECT_TRUE(WIFEXITED(status)) << command;

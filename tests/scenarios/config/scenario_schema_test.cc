@@ -46,6 +46,8 @@ const std::vector<std::string> kSnippets = {
     "sensed_by_skin: true, ramp: 0.1}]\nexternal_ft: {link: l_hand, point: [0, 0, 0], force_sigma: 0, torque_sigma: "
     "0, seed: 2}\njoint_torque_sensors: {joints: [l_elbow], virtual_joints: [l_shoulder_yaw], sigma: 0, "
     "offset_sigma: 0, seed: 3}",
+    "faults: [{channel: ft.l_arm_ft.force.x, kind: saturation, start: 0.5, duration: 0.2, magnitude: 20}, "
+    "{channel: encoder.l_elbow, kind: burst_loss, lost: 1, of: 3}]",
     "estimator: {enabled: true, period: 0.001, derivatives: differentiate, joint_positions: joint_encoders, "
     "kinematics: fixed_base, urdf: ../models/icub_urdf/icub.urdf, outages: [{start: 1, duration: 0.1}], "
     "ft_offset_calibration: {samples: 10, start: 0.1}, velocity_window: 16, acceleration_window: 25, imu_window: 16, "

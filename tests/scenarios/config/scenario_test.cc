@@ -230,6 +230,36 @@ TEST(Scenario, BadScenariosNameFileFieldAndExpectation) {
   ExpectScenarioError("", "document", "empty");
 }
 
+// faults: parsed as the schema says, each wrong one named by its field.
+TEST(Scenario, SensorFaultsAreReadAndCheckedAgainstTheRobot) {
+  const Scenario s = LoadScenarioText(std::string(kMinimal) + R"(faults:
+  - {channel: ft.l_arm_ft.force.z, kind: saturation, magnitude: 25, start: 0.02, duration: 0.05}
+  - {channel: encoder.l_knee, kind: burst_loss, lost: 2, of: 5}
+  - {channel: imu.angular_velocity, kind: bias_walk, magnitude: 0.001}
+)",
+                                      "<test>", "");
+  ASSERT_EQ(s.faults.size(), 3u);
+  EXPECT_EQ(s.faults[0].kind, sim::SensorFault::Kind::kSaturation);
+  EXPECT_EQ(s.faults[0].magnitude, 25);
+  EXPECT_EQ(s.faults[0].start, 0.02);
+  EXPECT_EQ(s.faults[0].duration, 0.05);
+  EXPECT_EQ(s.faults[1].lost, 2);
+  EXPECT_EQ(s.faults[1].of, 5);
+  EXPECT_TRUE(std::isinf(s.faults[2].duration));  // to the end
+  const std::string m = std::string(kMinimal) + "faults:\n  - ";
+  ExpectScenarioError(m + "{channel: ft.l_paw_ft, kind: nan}\n", "faults[0].channel", "unknown F/T sensor 'l_paw_ft'");
+  ExpectScenarioError(m + "{channel: ft.l_arm_ft, kind: melt}\n", "faults[0].kind", "unknown fault 'melt'");
+  ExpectScenarioError(m + "{channel: ft.l_arm_ft, kind: offset}\n", "faults[0].magnitude", "missing");
+  ExpectScenarioError(m + "{channel: ft.l_arm_ft, kind: nan, magnitude: 1}\n", "faults[0].magnitude", "not expected");
+  ExpectScenarioError(m + "{channel: ft.l_arm_ft, kind: saturation, magnitude: -3}\n", "faults[0].magnitude",
+                      "the full scale");
+  ExpectScenarioError(m + "{channel: encoder.l_knee, kind: burst_loss, lost: 6, of: 5}\n", "faults[0].channel",
+                      "0 < lost <= of");
+  ExpectScenarioError(m + "{channel: motor_encoder.m0, kind: dropout}\n", "faults[0].channel",
+                      "unknown motor 'm0'; the motors (with the motors in the loop) are: l_shoulder_m0, ");
+  ExpectScenarioError(m + "{channel: encoder.l_knee, kind: dropout, start: -1}\n", "faults[0].start", ">= 0");
+}
+
 TEST(Scenario, ControllersResolveGroupsGainsAndPeriods) {
   const Scenario s = LoadScenarioText(std::string(kMinimal) + R"(controllers:
   - law: joint_pd
