@@ -9,6 +9,7 @@ add_library(forcesim_estimator
   robot_description.cc
   eog_model.cc
   eog_data.cc
+  input_checks.cc
   joint_trigonometry.cc
   kinematic_pass.cc
   wrench_pass.cc

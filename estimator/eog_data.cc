@@ -11,6 +11,8 @@ EogMeasurements::EogMeasurements(const EogModel& model)
 }
 
 EogData::EogData(const EogModel& model) {
+  input_flags.ft.assign(model.ft_sensors().size(), InputFlag::kValid);
+  input_flags.joints.assign(model.num_joints(), InputFlag::kValid);
   const size_t num_edges = model.edges().size();
   const size_t num_nodes = model.nodes().size();
   sin_q = Eigen::VectorXd::Zero(model.num_joints());

@@ -60,8 +60,20 @@ struct SubgraphEstimate {
   std::vector<ContactForceEstimate> forces;
 };
 
+// What the input checks found in this tick's measurement, per channel (input_checks.h).
+enum class InputFlag : unsigned char { kValid, kNotFinite, kSaturated };
+struct InputFlags {
+  std::vector<InputFlag> ft;      // per F/T sensor
+  std::vector<InputFlag> joints;  // per joint encoder
+  InputFlag imu = InputFlag::kValid;
+  bool all_flagged = false;  // the IMU gives the kinematics and is flagged: every estimate is NaN
+};
+
 struct EogData {
   explicit EogData(const EogModel& model);
+
+  // This tick's input checks (input_checks.h).
+  InputFlags input_flags;
 
   // Per joint: sin and cos of q (the kinematic pass's joint transforms).
   Eigen::VectorXd sin_q, cos_q;

@@ -48,6 +48,7 @@ void EstimationLoop::Reset() {
 
 bool EstimationLoop::Update(double time_since_start, Derivatives derivatives) {
   const bool calibrating = calibration_ && !calibration_->done();
+  estimator_.CheckInputs();  // on the raw readings: a full scale is the sensor's own
   if (calibration_ && !calibrating) calibration_->Subtract(estimator_.input().ft);
   if (derivatives == Derivatives::kExact)
     estimator_.UpdateWithExactDerivatives();
@@ -67,7 +68,8 @@ void EstimationLoop::AddCalibrationSample() {
   if (any_proximal) PredictForceTorqueWithDistalContacts(model, data, distal_contact_);
   for (size_t i = 0; i < sides_.size(); ++i) {
     const std::vector<int>& beyond = model.ft_sensors()[i].subgraphs_beyond;
-    bool touched = sides_[i] == CalibrationSide::kNeither;
+    bool touched = sides_[i] == CalibrationSide::kNeither || data.input_flags.ft[i] != InputFlag::kValid ||
+                   data.input_flags.all_flagged;
     for (int g = 0; g < static_cast<int>(data.subgraphs.size()) && !touched; ++g) {
       const bool distal = std::find(beyond.begin(), beyond.end(), g) != beyond.end();
       touched = data.subgraphs[g].contact && distal == (sides_[i] == CalibrationSide::kDistal);

@@ -1,6 +1,7 @@
 #include "estimator/whole_body_estimator.h"
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -9,6 +10,22 @@
 #include "estimator/wrench_pass.h"
 
 namespace forcesim::estimator {
+namespace {
+
+// The kinematic source is flagged: no estimate of this tick is known (input_checks.h).
+void MarkEverythingUnknown(EogData& data) {
+  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  auto unknown = [&](spatial::Wrench& w) { w.force.setConstant(kNaN), w.torque.setConstant(kNaN); };
+  data.joint_torques.setConstant(kNaN);
+  for (spatial::Wrench& w : data.edge_wrench_parent_on_child) unknown(w);
+  for (spatial::Wrench& w : data.predicted_ft) unknown(w);
+  for (SubgraphEstimate& g : data.subgraphs) {
+    unknown(g.wrench_at_point_in_link);
+    for (ContactForceEstimate& f : g.forces) f.force_in_link.setConstant(kNaN);
+  }
+}
+
+}  // namespace
 
 EstimatorSettings EstimatorSettings::ForSensors(int ticks_per_revolution, double encoder_sigma,
                                                 bool imu_has_angular_acceleration, double gyro_sigma,
@@ -33,34 +50,33 @@ WholeBodyEstimator::WholeBodyEstimator(const EogModel& model, const EstimatorSet
       settings_(settings),
       measurements_(model),
       data_(model),
+      input_checker_(model, settings.ft_full_scale),
       joint_velocity_(std::max(1, model.num_joints()), settings.joint_velocity),
       joint_acceleration_(std::max(1, model.num_joints()), settings.joint_acceleration),
       imu_differentiator_(3, settings.imu_angular_acceleration) {}
 
 void WholeBodyEstimator::Reset() {
+  input_checker_.Reset();
+  inputs_checked_ = false;
   joint_velocity_.Reset();
   joint_acceleration_.Reset();
   imu_differentiator_.Reset();
 }
 
+// What the input checks do not cover: the skin's contact points (a simulator's, not a sensor's).
 void WholeBodyEstimator::CheckFinite() const {
-  const EogMeasurements& m = measurements_;
-  auto fail = [](const std::string& what) {
-    throw std::invalid_argument("estimator input: " + what + " is not finite");
-  };
-  for (int j = 0; j < model_.num_joints(); ++j)
-    if (!std::isfinite(m.q(j))) fail("encoder of joint '" + model_.joint_names()[j] + "'");
-  if (!m.imu_angular_velocity.allFinite()) fail("IMU angular velocity");
-  if (!m.imu_linear_acceleration.allFinite()) fail("IMU linear acceleration");
-  if (!m.imu_angular_acceleration.allFinite()) fail("IMU angular acceleration");
-  for (size_t i = 0; i < m.ft.size(); ++i)
-    if (!m.ft[i].force.allFinite() || !m.ft[i].torque.allFinite())
-      fail("F/T sensor '" + model_.ft_sensors()[i].name + "'");
-  for (const ContactLocation& c : m.contacts)
-    if (!c.point_in_link.allFinite()) fail("skin contact point");
+  for (const ContactLocation& c : measurements_.contacts)
+    if (!c.point_in_link.allFinite()) throw std::invalid_argument("estimator input: skin contact point is not finite");
+}
+
+void WholeBodyEstimator::CheckInputs() {
+  input_checker_.Check(measurements_, !model_.fixed_base(), data_.input_flags);
+  inputs_checked_ = true;
 }
 
 void WholeBodyEstimator::Update() {
+  if (!inputs_checked_) CheckInputs();
+  inputs_checked_ = false;
   CheckFinite();
   joint_velocity_.Update(measurements_.q);
   joint_acceleration_.Update(measurements_.q);
@@ -71,6 +87,8 @@ void WholeBodyEstimator::Update() {
 }
 
 void WholeBodyEstimator::UpdateWithExactDerivatives() {
+  if (!inputs_checked_) CheckInputs();
+  inputs_checked_ = false;
   CheckFinite();
   if (!measurements_.dq.allFinite() || !measurements_.ddq.allFinite())
     throw std::invalid_argument("estimator input: joint velocity or acceleration is not finite");
@@ -88,6 +106,7 @@ void WholeBodyEstimator::Estimate() {
   ComputeKinematics(model_, measurements_, data_);
   ComputeWrenches(model_, measurements_, data_);
   PredictForceTorque(model_, data_, PredictionNodes::kDistalToSensors);
+  if (data_.input_flags.all_flagged) MarkEverythingUnknown(data_);
 }
 
 }  // namespace forcesim::estimator

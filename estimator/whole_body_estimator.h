@@ -14,6 +14,7 @@
 #include "estimator/adaptive_window_differentiator.h"
 #include "estimator/eog_data.h"
 #include "estimator/eog_model.h"
+#include "estimator/input_checks.h"
 
 namespace forcesim::estimator {
 
@@ -30,6 +31,9 @@ struct EstimatorSettings {
   void SetWindowSearch(AdaptiveWindowSettings::Search search) {
     joint_velocity.search = joint_acceleration.search = imu_angular_acceleration.search = search;
   }
+  // Per F/T sensor (model order) and axis, its full scale [N, N m], for the input checks
+  // (input_checks.h); empty: no saturation check.
+  std::vector<spatial::Wrench> ft_full_scale;
   // Settings for encoders of `ticks_per_revolution` and an IMU with gyro noise `gyro_sigma`.
   static EstimatorSettings ForSensors(int ticks_per_revolution, double encoder_sigma, bool imu_has_angular_acceleration,
                                       double gyro_sigma, double sample_time = 1e-3);
@@ -46,10 +50,16 @@ class WholeBodyEstimator {
   EogMeasurements& input() { return measurements_; }
   const EogMeasurements& measurements() const { return measurements_; }
 
-  // Encoder path: differentiates q (and the gyro when configured), then estimates.
-  // Throws std::invalid_argument for a non-finite input, naming the channel. Allocation-free.
+  // The input checks on input() as it is (input_checks.h): flags in data().input_flags, flagged
+  // channels repaired or made NaN. Update() runs them itself unless they ran since the last
+  // update (the estimation loop runs them on the raw readings, before subtracting offsets).
+  void CheckInputs();
+  // Encoder path: differentiates q (and the gyro when configured), then estimates. A sensor's
+  // non-finite or saturated reading is flagged, never thrown; throws std::invalid_argument for a
+  // non-finite skin contact point. Allocation-free.
   void Update();
-  // Oracle path: dq and ddq in input() are used as given. Allocation-free.
+  // Oracle path: dq and ddq in input() are used as given (throws std::invalid_argument when they
+  // are not finite). Allocation-free.
   void UpdateWithExactDerivatives();
 
   const EogModel& model() const { return model_; }
@@ -65,6 +75,8 @@ class WholeBodyEstimator {
   EstimatorSettings settings_;
   EogMeasurements measurements_;
   EogData data_;
+  InputChecker input_checker_;
+  bool inputs_checked_ = false;  // since the last update
   AdaptiveWindowDifferentiator joint_velocity_, joint_acceleration_, imu_differentiator_;
 };
 

@@ -104,6 +104,7 @@ forcesim_add_test(scenarios/offline/yarp_dumper_log_test LABEL system TIMEOUT 90
 # these run the program: built first
 forcesim_add_test(scenarios/app/command_line_test LABEL system TIMEOUT 30)
 forcesim_add_test(scenarios/app/runner_stop_test LABEL system TIMEOUT 60 LINKS forcesim::app forcesim::recording)
+forcesim_add_test(scenarios/app/sensor_fault_run_test LABEL system TIMEOUT 60 LINKS forcesim::app forcesim::recording)
 forcesim_add_test(scenarios/app/sweep_test LABEL system TIMEOUT 60 LINKS forcesim::app forcesim::recording)
 add_dependencies(command_line_test icub_forcesim_run)
 add_dependencies(runner_stop_test icub_forcesim_run)

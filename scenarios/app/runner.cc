@@ -14,6 +14,7 @@
 #include "scenarios/observers/experiments/limb_contact_observer.h"
 #include "scenarios/observers/experiments/stiffness_observer.h"
 #include "scenarios/observers/grading/grading_observer.h"
+#include "scenarios/observers/grading/input_flags_observer.h"
 #include "scenarios/observers/grading/sensor_statistics_observer.h"
 #include "scenarios/observers/plots/gnuplot_jobs.h"
 #include "scenarios/observers/plots/plot_observer.h"
@@ -184,6 +185,7 @@ std::vector<std::unique_ptr<observer::RunObserver>> MakeObservers(const session:
   grading::GradingObserver* grading = nullptr;
   if (session.has_estimator())
     grading = static_cast<grading::GradingObserver*>(add(std::make_unique<grading::GradingObserver>(session)));
+  if (session.has_estimator()) add(std::make_unique<grading::InputFlagsObserver>(session));
   if (session.contact_detector())
     add(std::make_unique<experiments::ContactDetectionObserver>(session, csv_dir, plots, &plot_jobs, log));
   if (grading && plots) add(std::make_unique<plots::PlotObserver>(session, output_dir, *grading, &plot_jobs));

@@ -598,6 +598,8 @@ void OfflineEstimation::GradeFtPrediction(double t) {
     const std::vector<int>& beyond = model_.ft_sensors()[i].subgraphs_beyond;
     if (std::any_of(beyond.begin(), beyond.end(), [&](int g) { return estimator.data().subgraphs[g].contact; }))
       continue;
+    const estimator::InputFlags& flags = estimator.data().input_flags;
+    if (flags.ft[i] != estimator::InputFlag::kValid || flags.all_flagged) continue;  // not read
     Eigen::Matrix<double, 6, 1> e;
     e << estimator.data().predicted_ft[i].force - in.ft[i].force,
         estimator.data().predicted_ft[i].torque - in.ft[i].torque;

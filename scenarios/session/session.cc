@@ -187,6 +187,9 @@ void Session::SetUpEstimator() {
     if (es.encoder_threshold)
       settings.joint_velocity.threshold = settings.joint_acceleration.threshold = *es.encoder_threshold;
     if (es.gyro_threshold) settings.imu_angular_acceleration.threshold = *es.gyro_threshold;
+    if (noise.ft.bits > 0)  // the converter's range, which the robot's software knows: its saturation
+      settings.ft_full_scale.assign(eog_model_->ft_sensors().size(),
+                                    spatial::Wrench{noise.ft.force_full_scale, noise.ft.torque_full_scale});
     const int longest_window = std::max({es.velocity_window, es.acceleration_window, es.imu_window});
     differentiators_filled_time_ = longest_window * period_ticks * simulator_.timestep();
     estimator::EstimationSchedule schedule;

@@ -1,6 +1,6 @@
 // The per-tick pipeline: the gyro's derivative when the IMU has no angular-acceleration output
-// (a known signal with noise: error and lag reported), the two input paths kept apart, and
-// non-finite inputs named.
+// (a known signal with noise: error and lag reported), and the input checks: a flagged sensor's
+// sub-graphs NaN and every other as before, encoders and the IMU held at their last valid value.
 #include "estimator/whole_body_estimator.h"
 
 #include <gtest/gtest.h>
@@ -60,25 +60,117 @@ TEST(WholeBodyEstimator, GyroIsDifferentiatedWhenTheImuHasNoAngularAcceleration)
   EXPECT_EQ(estimator.measurements().imu_angular_acceleration.x(), 0.0);
 }
 
-TEST(WholeBodyEstimator, NonFiniteInputsAreNamed) {
+// A random state and random F/T readings (the oracle path: no differentiator history).
+void FillRandom(const EogModel& model, EogMeasurements& in, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int j = 0; j < model.num_joints(); ++j) in.q(j) = 0.5 * u(rng), in.dq(j) = u(rng), in.ddq(j) = u(rng);
+  in.imu_angular_velocity << u(rng), u(rng), u(rng);
+  in.imu_angular_acceleration << u(rng), u(rng), u(rng);
+  in.imu_linear_acceleration << u(rng), u(rng), 9.81 + u(rng);
+  for (auto& w : in.ft) w.force << 20 * u(rng), 20 * u(rng), 20 * u(rng), w.torque << u(rng), u(rng), u(rng);
+}
+
+int SubgraphOfJoint(const EogModel& model, int joint) {
+  return model.nodes()[model.edges()[model.joint_edges()[joint]].child_node].subgraph;
+}
+
+// One F/T sensor not finite, or at its full scale: it is flagged; the two sub-graphs it bounds
+// come out NaN (external wrench, joint torques); every other sub-graph's estimate is the clean
+// estimator's to the bit.
+TEST(WholeBodyEstimator, AFlaggedSensorLeavesEveryOtherSubgraphAsItWas) {
   const EogModel model = IcubModel();
-  WholeBodyEstimator estimator(model, EstimatorSettings{});
-  auto expect = [&](const std::string& fragment) {
-    try {
-      estimator.Update();
-      ADD_FAILURE() << "expected an error naming " << fragment;
-    } catch (const std::invalid_argument& e) {
-      EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+  const int sensor = model.FindForceTorqueSensor("l_arm_ft");
+  const EogForceTorqueSensor& s = model.ft_sensors()[sensor];
+  EstimatorSettings settings;
+  settings.ft_full_scale.assign(model.ft_sensors().size(), spatial::Wrench{});
+  settings.ft_full_scale[sensor].force << 100, 100, 100;
+  for (const char* fault : {"nan", "saturated"}) {
+    WholeBodyEstimator clean(model, settings), faulty(model, settings);
+    FillRandom(model, clean.input(), 7);
+    FillRandom(model, faulty.input(), 7);
+    if (std::string(fault) == "nan")
+      faulty.input().ft[sensor].torque.y() = std::nan("");
+    else
+      faulty.input().ft[sensor].force.z() = -100;  // at the full scale
+    clean.UpdateWithExactDerivatives();
+    faulty.UpdateWithExactDerivatives();
+    EXPECT_EQ(faulty.data().input_flags.ft[sensor],
+              std::string(fault) == "nan" ? InputFlag::kNotFinite : InputFlag::kSaturated);
+    EXPECT_EQ(clean.data().input_flags.ft[sensor], InputFlag::kValid);
+    for (int g = 0; g < static_cast<int>(model.subgraphs().size()); ++g) {
+      const spatial::Wrench& a = clean.data().subgraphs[g].wrench_at_point_in_link;
+      const spatial::Wrench& b = faulty.data().subgraphs[g].wrench_at_point_in_link;
+      if (g == s.parent_subgraph || g == s.child_subgraph) {
+        EXPECT_TRUE(b.force.array().isNaN().all()) << fault << ", sub-graph " << g;
+      } else {
+        EXPECT_EQ(a.force, b.force) << fault << ", sub-graph " << g;
+        EXPECT_EQ(a.torque, b.torque) << fault << ", sub-graph " << g;
+      }
     }
-  };
-  estimator.input().q(model.FindJoint("l_elbow")) = std::nan("");
-  expect("encoder of joint 'l_elbow'");
-  estimator.input().q.setZero();
-  estimator.input().ft[model.FindForceTorqueSensor("r_leg_ft")].torque.y() = INFINITY;
-  expect("F/T sensor 'r_leg_ft'");
-  estimator.input().ft[model.FindForceTorqueSensor("r_leg_ft")].torque.setZero();
-  estimator.input().imu_linear_acceleration.z() = std::nan("");
-  expect("IMU linear acceleration");
+    int nan_joints = 0;
+    for (int j = 0; j < model.num_joints(); ++j) {
+      const int g = SubgraphOfJoint(model, j);
+      if (g == s.parent_subgraph || g == s.child_subgraph) {
+        nan_joints += std::isnan(faulty.data().joint_torques(j));
+      } else {
+        EXPECT_EQ(faulty.data().joint_torques(j), clean.data().joint_torques(j)) << model.joint_names()[j];
+      }
+    }
+    EXPECT_GT(nan_joints, 3) << fault;  // the arm's and the torso's
+  }
+  // just inside the full scale: valid
+  WholeBodyEstimator inside(model, settings);
+  FillRandom(model, inside.input(), 7);
+  inside.input().ft[sensor].force.z() = 99.999;
+  inside.UpdateWithExactDerivatives();
+  EXPECT_EQ(inside.data().input_flags.ft[sensor], InputFlag::kValid);
+  EXPECT_TRUE(std::isfinite(inside.data().joint_torques(model.FindJoint("l_elbow"))));
+}
+
+// An encoder not finite holds its last valid angle (flagged); the IMU not finite holds its last
+// reading, and with the IMU as the kinematic source makes every estimate NaN; on a fixed base
+// it is flagged and nothing else. A skin point not finite is still an error naming it.
+TEST(WholeBodyEstimator, EncodersAndTheImuHoldTheirLastValidValue) {
+  const EogModel model = IcubModel();
+  WholeBodyEstimator held(model, EstimatorSettings{}), reference(model, EstimatorSettings{});
+  FillRandom(model, held.input(), 3);
+  held.UpdateWithExactDerivatives();
+  const double last_elbow = held.input().q(model.FindJoint("l_elbow"));
+  FillRandom(model, held.input(), 4);
+  FillRandom(model, reference.input(), 4);
+  held.input().q(model.FindJoint("l_elbow")) = std::nan("");
+  reference.input().q(model.FindJoint("l_elbow")) = last_elbow;
+  held.UpdateWithExactDerivatives();
+  reference.UpdateWithExactDerivatives();
+  EXPECT_EQ(held.data().input_flags.joints[model.FindJoint("l_elbow")], InputFlag::kNotFinite);
+  EXPECT_EQ(held.data().joint_torques, reference.data().joint_torques);
+
+  held.input().imu_linear_acceleration.z() = std::nan("");
+  held.UpdateWithExactDerivatives();
+  EXPECT_EQ(held.data().input_flags.imu, InputFlag::kNotFinite);
+  EXPECT_TRUE(held.data().input_flags.all_flagged);
+  EXPECT_TRUE(held.data().joint_torques.array().isNaN().all());
+  EXPECT_TRUE(held.measurements().imu_linear_acceleration.allFinite());  // the last valid one
+
+  const EogModel fixed(LoadRobotDescription(kUrdf),
+                       test_support::IcubEstimatorOptions(true, Eigen::Vector3d(0, 0, -9.81)));
+  WholeBodyEstimator on_pole(fixed, EstimatorSettings{});
+  FillRandom(fixed, on_pole.input(), 5);
+  on_pole.input().imu_angular_velocity.x() = INFINITY;
+  on_pole.UpdateWithExactDerivatives();
+  EXPECT_EQ(on_pole.data().input_flags.imu, InputFlag::kNotFinite);
+  EXPECT_FALSE(on_pole.data().input_flags.all_flagged);
+  EXPECT_TRUE(on_pole.data().joint_torques.allFinite());
+
+  held.input().imu_linear_acceleration.z() = 9.81;
+  held.input().contacts = {{model.FindLink("l_hand"), Eigen::Vector3d(std::nan(""), 0, 0)}};
+  try {
+    held.UpdateWithExactDerivatives();
+    ADD_FAILURE() << "a non-finite skin point was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("skin contact point"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

@@ -57,10 +57,16 @@ def test_bad_arrays_raise_value_errors_naming_them(run_and_offline):
     good = arrays(estimator, run["sensors"], run["skin"])
     with pytest.raises(ValueError, match=r"joint_positions: expected an array of shape \(800, 32\), got \(800, 5\)"):
         estimator.run(**dict(good, joint_positions=good["joint_positions"][:, :5]))
+    # a sensor's NaN is a fault of the robot, not bad input: flagged, its two sub-graphs NaN at
+    # that row alone, every other sub-graph and row as without it
     nan = good["ft"].copy()
     nan[100, 0, 2] = np.nan
-    with pytest.raises(ValueError, match=r"row 100: .*F/T sensor"):
-        estimator.run(**dict(good, ft=nan))
+    faulty, clean = estimator.run(**dict(good, ft=nan)), estimator.run(**good)
+    wrench = faulty["external_wrench"]
+    assert np.isnan(wrench[100]).any() and not np.isnan(wrench[100]).all()
+    unaffected = ~np.isnan(wrench[100])
+    np.testing.assert_array_equal(wrench[100][unaffected], clean["external_wrench"][100][unaffected])
+    np.testing.assert_array_equal(wrench[101:], clean["external_wrench"][101:])
     with pytest.raises(ValueError, match="row 3: time: expected increasing times"):
         estimator.run(**dict(good, time=np.concatenate([good["time"][:3], good["time"][:1], good["time"][4:]])))
     with pytest.raises(ValueError, match="unknown link 'l_hnd'"):

@@ -86,6 +86,7 @@ void EstimateGrader::Add(const estimator::EogMeasurements& in, const estimator::
   for (size_t i = 0; i < model_.ft_sensors().size(); ++i) {
     const std::vector<int>& beyond = model_.ft_sensors()[i].subgraphs_beyond;
     if (std::any_of(beyond.begin(), beyond.end(), [&](int g) { return touched_links[g] > 0; })) continue;
+    if (est.input_flags.ft[i] != estimator::InputFlag::kValid || est.input_flags.all_flagged) continue;  // not read
     prediction_error_[i].Add(observer::Stack(est.predicted_ft[i]) - observer::Stack(in.ft[i]));
   }
 
@@ -94,6 +95,7 @@ void EstimateGrader::Add(const estimator::EogMeasurements& in, const estimator::
     const estimator::SubgraphEstimate& e = est.subgraphs[g];
     last_truth_valid_[g] = false;
     if (touched_links[g] != 1 || !e.contact || e.num_contacts != 1) continue;
+    if (!e.wrench_at_point_in_link.force.allFinite()) continue;  // a flagged sensor bounds it
     const int sim_link = touched[g];
     if (map_.estimator_link_of_sim_link[sim_link] != e.link) continue;
     const sim::ExternalWrenchTruth& t = truth.external[sim_link];

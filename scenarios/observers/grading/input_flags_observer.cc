@@ -1,0 +1,48 @@
+#include "scenarios/observers/grading/input_flags_observer.h"
+
+#include <sstream>
+
+namespace forcesim::scenarios::grading {
+
+InputFlagsObserver::InputFlagsObserver(const session::Session& session) {
+  const estimator::EogModel& model = session.estimator_model();
+  for (const auto& s : model.ft_sensors()) channels_.push_back({"ft." + s.name});
+  for (const std::string& j : model.joint_names()) channels_.push_back({"encoder." + j});
+  channels_.push_back({"imu"});
+}
+
+void InputFlagsObserver::Count(Channel& c, estimator::InputFlag flag, double t) {
+  if (flag == estimator::InputFlag::kValid) return;
+  ++(flag == estimator::InputFlag::kSaturated ? c.saturated : c.not_finite);
+  if (c.first < 0) c.first = t;
+  c.last = t;
+}
+
+void InputFlagsObserver::OnTick(const session::Session& session) {
+  if (!session.estimated_this_tick()) return;
+  const estimator::InputFlags& flags = session.estimator().data().input_flags;
+  const double t = session.truth().time;
+  size_t k = 0;
+  for (estimator::InputFlag f : flags.ft) Count(channels_[k++], f, t);
+  for (estimator::InputFlag f : flags.joints) Count(channels_[k++], f, t);
+  Count(channels_[k], flags.imu, t);
+  all_flagged_ += flags.all_flagged;
+}
+
+void InputFlagsObserver::Finish(const session::Session&, observer::RunSummary& summary) {
+  std::ostringstream out;
+  for (const Channel& c : channels_) {
+    if (c.not_finite + c.saturated == 0) continue;
+    out << "input flags     " << c.name << ":";
+    if (c.not_finite) out << " not finite at " << c.not_finite << " updates";
+    if (c.saturated) out << (c.not_finite ? "," : "") << " saturated at " << c.saturated << " updates";
+    out << ", from t = " << c.first << " to " << c.last << " s\n";
+    summary.metrics.emplace_back("estimator.input_flags." + c.name, static_cast<double>(c.not_finite + c.saturated));
+  }
+  if (all_flagged_ > 0)
+    out << "input flags     every estimate NaN at " << all_flagged_
+        << " updates: the IMU, the kinematic source, was flagged\n";
+  summary.header_lines += out.str();
+}
+
+}  // namespace forcesim::scenarios::grading

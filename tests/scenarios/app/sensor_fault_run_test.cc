@@ -1,0 +1,75 @@
+// A sensor fault the software survives: the right arm's F/T sensor reads NaN for 0.5 s while an
+// impedance law drives the right arm on the estimator's torques. The run goes to its end; the
+// summary names the flag with its updates and times; the arm's joints fall back to holding
+// their position during the fault, never receiving a NaN command, and return to the law after.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <sstream>
+
+#include "scenarios/app/runner.h"
+#include "scenarios/config/scenario.h"
+#include "scenarios/observers/recording/csv_reader.h"
+#include "tests/support/files.h"
+
+namespace forcesim::scenarios {
+namespace {
+
+// The right elbow's seconds of fallback in the run's control table.
+double ElbowFallbackSeconds(const std::string& table) {
+  const size_t row = table.find("\nr_elbow ");
+  if (row == std::string::npos) {
+    ADD_FAILURE() << table;
+    return 0;
+  }
+  std::istringstream cells(table.substr(row + 1, table.find('\n', row + 1) - row - 1));
+  std::vector<std::string> words;
+  for (std::string w; cells >> w;) words.push_back(w);
+  return std::stod(words.back());
+}
+
+observer::RunSummary RunArm(const std::string& name, const std::string& faults) {
+  config::Scenario s = config::LoadScenarioFile(
+      std::string(FORCESIM_SOURCE_DIR) + "/scenarios/impedance_right_arm.yaml",
+      {{"duration", "3.0"}, {"name", name}, {"controllers[0].schedule", "[]"}, {"faults", faults}});
+  s.output.video.enabled = false;
+  app::RunOptions options;
+  options.output_root = test_support::TestTempDir();
+  options.plots = false;
+  return app::RunScenario(s, options);
+}
+
+TEST(SensorFaultRun, ANanOnAnArmSensorIsSurvivedAndTheLawFallsBack) {
+  const observer::RunSummary clean = RunArm("clean", "[]");
+  const observer::RunSummary summary =
+      RunArm("faulty", "[{channel: ft.r_arm_ft, kind: nan, start: 1.0, duration: 0.5}]");
+  EXPECT_TRUE(summary.stopped.empty()) << summary.stopped;
+  EXPECT_NE(summary.table.find("fault           ft.r_arm_ft nan from 1 s for 0.5 s"), std::string::npos)
+      << summary.table;
+  // the estimator every 10 ms: 50 updates flagged, the first at 1.0 s
+  EXPECT_NE(summary.table.find("input flags     ft.r_arm_ft: not finite at 50 updates, from t = 1"), std::string::npos)
+      << summary.table;
+  EXPECT_EQ(clean.table.find("input flags"), std::string::npos) << clean.table;
+  // the right elbow holds its position for the fault's 0.5 s more than without it (both hold
+  // while the start-up calibration publishes nothing), then the law has it back
+  const double extra = ElbowFallbackSeconds(summary.table) - ElbowFallbackSeconds(clean.table);
+  EXPECT_GT(extra, 0.45) << "s";
+  EXPECT_LT(extra, 0.6) << "s";
+  // no command was ever a NaN: the joint torque commands and the motors' duties
+  long rows = 0;
+  std::vector<size_t> commands;
+  recording::ReadCsvRows(summary.output_dir + "/controllers.csv", [&](const std::vector<std::string>& f, long line) {
+    if (line == 1) {
+      for (size_t c = 0; c < f.size(); ++c)
+        if (f[c].rfind("tau_command.", 0) == 0 || f[c].rfind("duty.", 0) == 0) commands.push_back(c);
+      return;
+    }
+    ++rows;
+    for (size_t c : commands) ASSERT_TRUE(std::isfinite(std::stod(f[c]))) << "line " << line << ", column " << c;
+  });
+  EXPECT_GE(commands.size(), 32u);
+  EXPECT_EQ(rows, 3000);
+}
+
+}  // namespace
+}  // namespace forcesim::scenarios
