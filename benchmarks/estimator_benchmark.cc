@@ -299,6 +299,21 @@ void BM_EstimatorFullUpdate(benchmark::State& state) {
   }
 }
 
+// The input checks alone (estimator/input_checks.h) on the same valid streams, saturation checked
+// on every axis: what they add to each update.
+void BM_InputChecks(benchmark::State& state) {
+  Wrench full_scale;
+  full_scale.force << 1500, 1500, 2000;
+  full_scale.torque << 35, 35, 25;
+  forcesim::estimator::InputChecker checker(bed->model, std::vector<Wrench>(bed->model.ft_sensors().size(), full_scale));
+  forcesim::estimator::InputFlags flags = bed->data.input_flags;  // sized once
+  for (auto _ : state) {
+    checker.Check(bed->measurements, true, flags);
+    benchmark::DoNotOptimize(flags.ft.data());
+    benchmark::ClobberMemory();
+  }
+}
+
 // mj_rne reads cdof_dot and cvel, which mj_comVel computes; without it the RNE would use stale values.
 void BM_MujocoRne(benchmark::State& state) {
   const mjModel* m = bed->sim.model();
@@ -377,6 +392,7 @@ int main(int argc, char** argv) {
   benchmark::RegisterBenchmark("BM_EstimatorTick", BM_EstimatorTick)->Unit(benchmark::kMicrosecond);
   benchmark::RegisterBenchmark("BM_EstimatorFullUpdate", BM_EstimatorFullUpdate)->Arg(0)->Unit(benchmark::kMicrosecond);
   benchmark::RegisterBenchmark("BM_EstimatorFullUpdate", BM_EstimatorFullUpdate)->Arg(1)->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark("BM_InputChecks", BM_InputChecks)->Unit(benchmark::kMicrosecond);
   benchmark::RegisterBenchmark("BM_MujocoRne", BM_MujocoRne)->Unit(benchmark::kMicrosecond);
   benchmark::RegisterBenchmark("BM_MujocoInverse", BM_MujocoInverse)->Unit(benchmark::kMicrosecond);
   benchmark::RegisterBenchmark("BM_KdlTreeRne", BM_KdlTreeRne)->Unit(benchmark::kMicrosecond);
@@ -396,6 +412,10 @@ int main(int argc, char** argv) {
               1e6 * reporter.Seconds("BM_EstimatorFullUpdate/1"));
   for (const auto& [label, name] : peers) std::printf("time %s %.3f us\n", label, 1e6 * reporter.Seconds(name));
   for (const auto& [label, name] : peers) std::printf("ratio %s %.4f\n", label, estimator / reporter.Seconds(name));
+  // The input checks against the whole update they are part of (issue 27's target: <= 0.05).
+  std::printf("time input_checks %.3f us\n", 1e6 * reporter.Seconds("BM_InputChecks"));
+  std::printf("ratio input_checks_over_full_update %.4f\n",
+              reporter.Seconds("BM_InputChecks") / reporter.Seconds("BM_EstimatorFullUpdate/1"));
   // The whole per-tick pipeline against the passes alone (issue 11's target: <= 3).
   std::printf("ratio full_update_icub_search_over_passes %.3f\n",
               reporter.Seconds("BM_EstimatorFullUpdate/1") / estimator);
