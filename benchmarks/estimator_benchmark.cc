@@ -305,7 +305,8 @@ void BM_InputChecks(benchmark::State& state) {
   Wrench full_scale;
   full_scale.force << 1500, 1500, 2000;
   full_scale.torque << 35, 35, 25;
-  forcesim::estimator::InputChecker checker(bed->model, std::vector<Wrench>(bed->model.ft_sensors().size(), full_scale));
+  forcesim::estimator::InputChecker checker(bed->model,
+                                            std::vector<Wrench>(bed->model.ft_sensors().size(), full_scale));
   forcesim::estimator::InputFlags flags = bed->data.input_flags;  // sized once
   for (auto _ : state) {
     checker.Check(bed->measurements, true, flags);

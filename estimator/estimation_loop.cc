@@ -36,32 +36,70 @@ EstimationLoop::EstimationLoop(const EogModel& model, const EstimatorSettings& s
       ft_touched_(model.ft_sensors().size(), false),
       distal_contact_(model),
       calibration_prediction_(model.ft_sensors().size()) {
-  if (schedule_.ft_offset_calibration_samples > 0)
-    calibration_ = std::make_unique<FtOffsetCalibration>(static_cast<int>(model.ft_sensors().size()),
-                                                         schedule_.ft_offset_calibration_samples);
+  const int sensors = static_cast<int>(model.ft_sensors().size());
+  if (schedule_.ft_offset_calibration_samples > 0) {
+    calibration_ = std::make_unique<FtOffsetCalibration>(sensors, schedule_.ft_offset_calibration_samples);
+    recalibration_ = std::make_unique<FtOffsetCalibration>(sensors, schedule_.ft_offset_calibration_samples);
+  }
+  recalibrations_.assign(schedule_.ft_offset_recalibration_times.size(),
+                         {-1, -1, std::vector<spatial::Wrench>(sensors), std::vector<spatial::Wrench>(sensors)});
+  raw_ft_.resize(sensors);
 }
 
 void EstimationLoop::Reset() {
   estimator_.Reset();
-  if (calibration_) calibration_->Reset();
+  if (calibration_) calibration_->Reset(), recalibration_->Reset();
+  for (FtOffsetRecalibration& r : recalibrations_) r.start = r.end = -1;
+  next_recalibration_ = 0;
+  recalibrating_ = false;
 }
 
 bool EstimationLoop::Update(double time_since_start, Derivatives derivatives) {
   const bool calibrating = calibration_ && !calibration_->done();
   estimator_.CheckInputs();  // on the raw readings: a full scale is the sensor's own
+  for (size_t i = 0; i < raw_ft_.size(); ++i) raw_ft_[i] = estimator_.input().ft[i];
   if (calibration_ && !calibrating) calibration_->Subtract(estimator_.input().ft);
   if (derivatives == Derivatives::kExact)
     estimator_.UpdateWithExactDerivatives();
   else
     estimator_.Update();
-  if (!calibrating) return true;
-  if (time_since_start >= schedule_.ft_offset_calibration_start - 1e-12) AddCalibrationSample();
+  if (!calibrating) {
+    Recalibrate(time_since_start);
+    return true;
+  }
+  if (time_since_start >= schedule_.ft_offset_calibration_start - 1e-12) AddCalibrationSample(*calibration_, raw_ft_);
   return false;
+}
+
+// A recalibration due or under way: this update's raw readings added; once it has its samples,
+// its offsets replace the applied ones (a sensor it could not calibrate keeps its own).
+void EstimationLoop::Recalibrate(double time_since_start) {
+  const std::vector<double>& times = schedule_.ft_offset_recalibration_times;
+  if (!recalibrating_) {
+    if (!calibration_ || next_recalibration_ >= times.size() || time_since_start < times[next_recalibration_] - 1e-12)
+      return;
+    recalibration_->Reset();
+    recalibrating_ = true;
+    FtOffsetRecalibration& r = recalibrations_[next_recalibration_];
+    r.start = time_since_start;
+    for (size_t i = 0; i < r.before.size(); ++i) r.before[i] = calibration_->offsets()[i];
+  }
+  AddCalibrationSample(*recalibration_, raw_ft_);
+  if (!recalibration_->done()) return;
+  FtOffsetRecalibration& r = recalibrations_[next_recalibration_++];
+  for (size_t i = 0; i < r.after.size(); ++i) {
+    const int k = static_cast<int>(i);
+    if (recalibration_->samples_used(k) > 0) calibration_->SetOffset(k, recalibration_->offsets()[i]);
+    r.after[i] = calibration_->offsets()[i];
+  }
+  r.end = time_since_start;
+  recalibrating_ = false;
 }
 
 // Raw readings against each sensor's prediction from its side, skipping a sample where the skin
 // reports that side touched (iCub 2's foot, for its leg's sensor's distal side).
-void EstimationLoop::AddCalibrationSample() {
+void EstimationLoop::AddCalibrationSample(FtOffsetCalibration& calibration,
+                                          const std::vector<spatial::Wrench>& raw_ft) {
   const EogModel& model = estimator_.model();
   const EogData& data = estimator_.data();
   const bool any_proximal = std::find(sides_.begin(), sides_.end(), CalibrationSide::kProximal) != sides_.end();
@@ -78,7 +116,7 @@ void EstimationLoop::AddCalibrationSample() {
     calibration_prediction_[i] =
         sides_[i] == CalibrationSide::kProximal ? distal_contact_.predicted_ft[i] : data.predicted_ft[i];
   }
-  calibration_->Add(estimator_.measurements().ft, calibration_prediction_, ft_touched_);
+  calibration.Add(raw_ft, calibration_prediction_, ft_touched_);
 }
 
 }  // namespace forcesim::estimator

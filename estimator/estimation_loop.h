@@ -24,6 +24,18 @@ struct EstimationSchedule {
   // distal side has none, else the distal-contact one (ft_prediction.h); a sensor with them on
   // both sides is not calibrated.
   std::vector<int> ft_offset_calibration_contact_subgraphs;
+  // The robot's `calib` service called again at these times [s from the first sample, increasing,
+  // after the start-up calibration]: the offsets estimated anew over as many updates, against the
+  // same prediction, while the old ones stay applied; then the new ones replace them (a sensor
+  // touched throughout keeps its old one).
+  std::vector<double> ft_offset_recalibration_times;
+};
+
+// One recalibration: when it began and ended [s from the first sample], and the offsets before
+// and after, per sensor in its frame.
+struct FtOffsetRecalibration {
+  double start = -1, end = -1;  // -1: not (yet) done
+  std::vector<spatial::Wrench> before, after;
 };
 
 class EstimationLoop {
@@ -52,16 +64,25 @@ class EstimationLoop {
   // The start-up F/T offset calibration; null when the schedule has none.
   const FtOffsetCalibration* ft_offset_calibration() const { return calibration_.get(); }
 
+  // One per scheduled recalibration, in order (start -1 for those not reached).
+  const std::vector<FtOffsetRecalibration>& recalibrations() const { return recalibrations_; }
+
   // Per F/T sensor, the side its calibration prediction comes from.
   enum class CalibrationSide { kDistal, kProximal, kNeither };
   const std::vector<CalibrationSide>& calibration_sides() const { return sides_; }
 
  private:
-  void AddCalibrationSample();
+  void AddCalibrationSample(FtOffsetCalibration& calibration, const std::vector<spatial::Wrench>& raw_ft);
+  void Recalibrate(double time_since_start);
 
   WholeBodyEstimator estimator_;
   EstimationSchedule schedule_;
   std::unique_ptr<FtOffsetCalibration> calibration_;
+  std::unique_ptr<FtOffsetCalibration> recalibration_;  // the one under way, or idle
+  std::vector<FtOffsetRecalibration> recalibrations_;
+  size_t next_recalibration_ = 0;
+  bool recalibrating_ = false;
+  std::vector<spatial::Wrench> raw_ft_;  // this update's readings before the offsets came off
   std::vector<CalibrationSide> sides_;
   std::vector<bool> ft_touched_;  // per F/T sensor: its predicted side touched (skin, or both declared)
   DistalContactPrediction distal_contact_;

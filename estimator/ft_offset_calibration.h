@@ -29,6 +29,8 @@ class FtOffsetCalibration {
   void Subtract(std::vector<spatial::Wrench>& readings) const;
   // Offset per sensor, in its frame [N, N m] (zero until done()).
   const std::vector<spatial::Wrench>& offsets() const { return offsets_; }
+  // Replaces sensor i's offset (a recalibration's result, estimation_loop.h).
+  void SetOffset(int i, const spatial::Wrench& offset) { offsets_[i] = offset; }
 
  private:
   int samples_;

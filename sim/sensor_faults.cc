@@ -136,6 +136,24 @@ double& SensorFaults::Value(sensors::SensorFrame& frame, const Slot& slot) {
   return frame.motor_positions(slot.index);
 }
 
+spatial::Wrench SensorFaults::ForceTorqueOffset(int sensor, double time) const {
+  using Kind = SensorFault::Kind;
+  spatial::Wrench offset;
+  for (size_t f = 0; f < faults_.size(); ++f) {
+    const SensorFault& fault = faults_[f];
+    if ((fault.kind != Kind::kOffset && fault.kind != Kind::kDrift) || time < fault.start - 1e-9 ||
+        time >= fault.start + fault.duration - 1e-9)
+      continue;
+    const double value = fault.kind == Kind::kOffset ? fault.magnitude : fault.magnitude * (time - fault.start);
+    for (const Slot& slot : slots_[f]) {
+      if (slot.index != sensor) continue;
+      if (slot.stream == Slot::Stream::kFtForce) offset.force(slot.component) += value;
+      if (slot.stream == Slot::Stream::kFtTorque) offset.torque(slot.component) += value;
+    }
+  }
+  return offset;
+}
+
 void SensorFaults::Apply(sensors::SensorFrame& frame, double dt) {
   for (size_t f = 0; f < faults_.size(); ++f) ApplyOne(f, frame, dt);
 }

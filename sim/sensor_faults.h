@@ -63,6 +63,9 @@ class SensorFaults {
   // step). Allocation-free.
   void Apply(sensors::SensorFrame& frame, double dt);
   const std::vector<SensorFault>& faults() const { return faults_; }
+  // For grading only: the offset the offset and drift faults add to F/T sensor `sensor`
+  // (RobotLayout::ft order) at `time`, per axis in its frame.
+  spatial::Wrench ForceTorqueOffset(int sensor, double time) const;
   bool empty() const { return faults_.empty(); }
 
  private:

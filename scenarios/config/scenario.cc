@@ -382,6 +382,7 @@ class ScenarioParser {
   void ReadJointTorqueSensors();
   void ReadPushes();
   void ReadSensorFaults();
+  void ReadFtOffsetRecalibrations(robot::Fields& c);
   sim::SensorFault ReadSensorFault(robot::Fields& f);
   void ReadEstimator();
   void ReadEstimatorModel(robot::Fields& e);
@@ -825,6 +826,26 @@ void ScenarioParser::ReadOutages(robot::Fields& e) {
   }
 }
 
+// recalibrations: [{time}], increasing, after the start-up calibration's start, within the run.
+void ScenarioParser::ReadFtOffsetRecalibrations(robot::Fields& c) {
+  if (!c.Has("recalibrations")) return;
+  const YAML::Node list = c.Node("recalibrations");
+  if (!list.IsSequence()) c.Fail("recalibrations", "expected a list of {time}");
+  std::vector<double>& times = s_.estimator.ft_offset_recalibration_times;
+  for (size_t k = 0; k < list.size(); ++k) {
+    robot::Fields r(c, list[k], "estimator.ft_offset_calibration.recalibrations[" + std::to_string(k) + "]");
+    const double t = r.Positive("time");
+    const double after = times.empty() ? s_.estimator.ft_offset_calibration_start.value_or(0) : times.back();
+    if (!(t > after) || t >= s_.duration)
+      r.Fail("time", "expected a time after " + robot::NumberText(after) +
+                         " s (the calibration before it) and before "
+                         "the end of the run (" +
+                         robot::NumberText(s_.duration) + " s)");
+    times.push_back(t);
+    r.RejectUnknown();
+  }
+}
+
 void ScenarioParser::ReadFtOffsetCalibration(robot::Fields& e) {
   if (!e.Has("ft_offset_calibration")) return;
   EstimatorScenarioSettings& es = s_.estimator;
@@ -841,6 +862,7 @@ void ScenarioParser::ReadFtOffsetCalibration(robot::Fields& e) {
         c.Fail("start",
                "expected a time before the end of the run (duration " + robot::NumberText(s_.duration) + " s)");
     }
+    ReadFtOffsetRecalibrations(c);
     c.RejectUnknown();
   }
   offset_calibration_given_ = true;

@@ -102,6 +102,9 @@ struct EstimatorScenarioSettings {
   int ft_offset_calibration_samples = 0;
   // From this time on [s] (default: when the longest differentiator window has filled).
   std::optional<double> ft_offset_calibration_start;
+  // The calib service called again at these times [s, increasing]: as many samples, the old
+  // offsets applied until the new ones are in (estimator/estimation_loop.h).
+  std::vector<double> ft_offset_recalibration_times;
 };
 
 struct OutputSettings {

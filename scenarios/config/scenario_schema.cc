@@ -330,6 +330,12 @@ void AddEstimator(std::vector<robot::YamlField>& t) {
                     "(when the longest differentiator window has filled)", "s", "from when it averages")
                   .AtLeast(0)
                   .Where("before the end of the run"));
+  t.push_back(Field("estimator.ft_offset_calibration.recalibrations", T::kList, "[]", "",
+                    "the calib service called again: the offsets estimated anew over as many updates, the old "
+                    "ones applied until then"));
+  t.push_back(Field("estimator.ft_offset_calibration.recalibrations[].time", T::kNumber, "", "s", "when it begins")
+                  .Above(0)
+                  .Where("increasing, after the calibration before it, before the end of the run"));
   for (const auto& [key, fallback] : {std::pair<const char*, const char*>{"velocity_window", "16"},
                                       {"acceleration_window", "25"},
                                       {"imu_window", "16"}})

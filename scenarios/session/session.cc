@@ -196,6 +196,7 @@ void Session::SetUpEstimator() {
     schedule.period_samples = period_ticks;
     schedule.ft_offset_calibration_samples = es.ft_offset_calibration_samples;
     schedule.ft_offset_calibration_start = es.ft_offset_calibration_start.value_or(differentiators_filled_time_);
+    schedule.ft_offset_recalibration_times = es.ft_offset_recalibration_times;
     estimation_ = std::make_unique<estimator::EstimationLoop>(*eog_model_, settings, schedule);
     map_ = std::make_unique<SimEstimatorMap>(*eog_model_, simulator_.layout());
     if (scenario_.contact_detection)

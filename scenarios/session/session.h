@@ -90,6 +90,11 @@ class Session {
   // updated, and its start-up F/T offset calibration, if any, is over.
   bool estimated_this_tick() const { return estimated_this_tick_; }
   // The start-up F/T offset calibration (estimator order); null when the scenario runs none.
+  // The scheduled recalibrations of the F/T offsets (empty without the estimator).
+  const std::vector<estimator::FtOffsetRecalibration>& ft_offset_recalibrations() const {
+    static const std::vector<estimator::FtOffsetRecalibration> none;
+    return estimation_ ? estimation_->recalibrations() : none;
+  }
   const estimator::FtOffsetCalibration* ft_offset_calibration() const {
     return estimation_ ? estimation_->ft_offset_calibration() : nullptr;
   }

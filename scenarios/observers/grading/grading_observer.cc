@@ -19,6 +19,44 @@ void GradingObserver::OnTick(const session::Session& session) {
   grader_.Add(session.estimator().measurements(), session.estimator().data(), truth, truth.link_rotation_world);
 }
 
+// The offset estimator F/T sensor i really had at `time`: the noise's and the faults'.
+spatial::Wrench TrueOffset(const session::Session& session, size_t i, double time) {
+  const int sim = session.estimator_map().sim_ft_of_estimator_ft[i];
+  const spatial::Wrench noise = session.simulator().noise().ForceTorqueOffset(sim, time);
+  const spatial::Wrench faults = session.simulator().sensor_faults().ForceTorqueOffset(sim, time);
+  return {noise.force + faults.force, noise.torque + faults.torque};
+}
+
+// Each recalibration's offsets, before and after, against the true ones at its middle, per sensor.
+void GradingObserver::RecalibrationTables(const session::Session& session, std::ostream& out,
+                                          observer::RunSummary& summary) {
+  const estimator::EogModel& model = session.estimator_model();
+  const auto& recalibrations = session.ft_offset_recalibrations();
+  for (size_t k = 0; k < recalibrations.size(); ++k) {
+    const estimator::FtOffsetRecalibration& r = recalibrations[k];
+    if (r.end < 0) {
+      out << "\nF/T offsets     recalibration " << k + 1 << ": not done before the end of the run\n";
+      continue;
+    }
+    const double middle = (r.start + r.end) / 2;
+    out << "\nF/T offsets     recalibrated from t = " << r.start << " to " << r.end
+        << " s (measured minus predicted; before, after, true at the middle), sensor frame [N | N m]\n";
+    char line[256];
+    for (size_t i = 0; i < model.ft_sensors().size(); ++i) {
+      const spatial::Wrench truth = TrueOffset(session, i, middle);
+      std::snprintf(line, sizeof(line), "%-16s %8.3f %8.3f %8.3f | %8.3f %8.3f %8.3f | %8.3f %8.3f %8.3f force\n",
+                    model.ft_sensors()[i].name.c_str(), r.before[i].force.x(), r.before[i].force.y(),
+                    r.before[i].force.z(), r.after[i].force.x(), r.after[i].force.y(), r.after[i].force.z(),
+                    truth.force.x(), truth.force.y(), truth.force.z());
+      out << line;
+      const std::string name = "estimator." + model.ft_sensors()[i].name + ".recalibration" + std::to_string(k + 1);
+      summary.metrics.emplace_back(name + ".offset_force_error_before", (r.before[i].force - truth.force).norm());
+      summary.metrics.emplace_back(name + ".offset_force_error", (r.after[i].force - truth.force).norm());
+      summary.metrics.emplace_back(name + ".offset_torque_error", (r.after[i].torque - truth.torque).norm());
+    }
+  }
+}
+
 // The start-up F/T offsets the estimator found against those the sensors really had (the truth,
 // at the middle of the calibration window), per sensor in its frame.
 void GradingObserver::OffsetTable(const session::Session& session, const estimator::FtOffsetCalibration& calibration,
@@ -41,8 +79,7 @@ void GradingObserver::OffsetTable(const session::Session& session, const estimat
       continue;
     }
     const spatial::Wrench& estimated = calibration.offsets()[i];
-    const spatial::Wrench truth =
-        session.simulator().noise().ForceTorqueOffset(session.estimator_map().sim_ft_of_estimator_ft[i], middle);
+    const spatial::Wrench truth = TrueOffset(session, i, middle);
     std::snprintf(line, sizeof(line),
                   "%-16s %8.3f %8.3f %8.3f  %8.3f %8.3f %8.3f  %6.3f %6.3f %6.3f  %6.3f %6.3f %6.3f\n",
                   model.ft_sensors()[i].name.c_str(), estimated.force.x(), estimated.force.y(), estimated.force.z(),
@@ -69,6 +106,7 @@ void GradingObserver::Finish(const session::Session& session, observer::RunSumma
   out << grader_.EstimateErrorTable() << grader_.PredictionErrorTable(session.robot());
   if (const estimator::FtOffsetCalibration* calibration = session.ft_offset_calibration())
     OffsetTable(session, *calibration, out, summary);
+  RecalibrationTables(session, out, summary);
   summary.sections += out.str();
 
   const estimator::EogModel& model = session.estimator_model();

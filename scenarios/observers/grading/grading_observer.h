@@ -24,6 +24,7 @@ class GradingObserver : public observer::RunObserver {
   const EstimateGrader& grader() const { return grader_; }
 
  private:
+  static void RecalibrationTables(const session::Session& session, std::ostream& out, observer::RunSummary& summary);
   static void OffsetTable(const session::Session& session, const estimator::FtOffsetCalibration& calibration,
                           std::ostream& out, observer::RunSummary& summary);
   EstimateGrader grader_;

@@ -71,5 +71,34 @@ TEST(SensorFaultRun, ANanOnAnArmSensorIsSurvivedAndTheLawFallsBack) {
   EXPECT_EQ(rows, 3000);
 }
 
+// An offset that drifts (the right arm's force axes at 2 N/s from 0.3 s, as temperature does) and
+// the calib service called again at 1 s: the recalibrated offset is the true one at the middle
+// of its samples to 1e-4 N, where the start-up offset is 1.4 N per axis off by then.
+TEST(SensorFaultRun, ARecalibrationCatchesADriftingOffset) {
+  config::Scenario s =
+      config::DefaultScenario({{"duration", "1.2"},
+                               {"estimator.ft_offset_calibration", "{samples: 10, recalibrations: [{time: 1.0}]}"},
+                               {"faults", "[{channel: ft.r_arm_ft.force, kind: drift, magnitude: 2.0, start: 0.3}]"}});
+  s.output.video.enabled = false;
+  app::RunOptions options;
+  options.output_root = test_support::TestTempDir();
+  options.plots = false;
+  const observer::RunSummary summary = app::RunScenario(s, options);
+  auto metric = [&](const std::string& name) {
+    for (const auto& [n, v] : summary.metrics)
+      if (n == name) return v;
+    ADD_FAILURE() << "no metric " << name;
+    return 0.0;
+  };
+  EXPECT_NE(summary.table.find("F/T offsets     recalibrated from t = 1"), std::string::npos) << summary.table;
+  // before: the start-up offset (zero) against 2 N/s x about 0.71 s on each force axis
+  const double before = metric("estimator.r_arm_ft.recalibration1.offset_force_error_before");
+  EXPECT_GT(before, std::sqrt(3.0) * 2 * 0.70);
+  EXPECT_LT(before, std::sqrt(3.0) * 2 * 0.72);
+  // after: the differentiated encoders' prediction error alone (measured 5e-6 N and 5e-5 N)
+  EXPECT_LT(metric("estimator.r_arm_ft.recalibration1.offset_force_error"), 1e-4);
+  EXPECT_LT(metric("estimator.l_leg_ft.recalibration1.offset_force_error"), 1e-3);  // no drift there
+}
+
 }  // namespace
 }  // namespace forcesim::scenarios

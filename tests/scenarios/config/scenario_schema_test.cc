@@ -50,7 +50,8 @@ const std::vector<std::string> kSnippets = {
     "{channel: encoder.l_elbow, kind: burst_loss, lost: 1, of: 3}]",
     "estimator: {enabled: true, period: 0.001, derivatives: differentiate, joint_positions: joint_encoders, "
     "kinematics: fixed_base, urdf: ../models/icub_urdf/icub.urdf, outages: [{start: 1, duration: 0.1}], "
-    "ft_offset_calibration: {samples: 10, start: 0.1}, velocity_window: 16, acceleration_window: 25, imu_window: 16, "
+    "ft_offset_calibration: {samples: 10, start: 0.1, recalibrations: [{time: 0.5}]}, velocity_window: 16, "
+    "acceleration_window: 25, imu_window: 16, "
     "window_search: full, encoder_threshold: 0.001, gyro_threshold: 0.01, mass_scale: {l_hand: 1.1}, inertia_scale: "
     "{l_hand: 1.1}, com_shift: {l_hand: [0, 0, 0.01]}}",
     "output: {csv: true, csv_every_ticks: 1, limb_contacts: true, video: {enabled: true, width: 640, height: 480, fps: "
