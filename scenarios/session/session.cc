@@ -33,6 +33,29 @@ std::unique_ptr<estimator::EogModel> MakeEstimatorModel(const config::Scenario& 
 
 }  // namespace
 
+// The frame the laws and the gravity compensator see: the sensors', with every value that is not
+// finite (a faulty sensor: sim/sensor_faults.h) held at its last finite one, as the estimator's
+// input checks do for its own input, so that no NaN reaches a command. Allocation-free once sized.
+void HoldLastValid(const sensors::SensorFrame& in, sensors::SensorFrame& held) {
+  auto hold = [](double x, double& last) {
+    if (std::isfinite(x)) last = x;
+  };
+  held.time = in.time;
+  for (size_t i = 0; i < in.ft.size(); ++i)
+    for (int k = 0; k < 3; ++k)
+      hold(in.ft[i].force(k), held.ft[i].force(k)), hold(in.ft[i].torque(k), held.ft[i].torque(k));
+  for (int k = 0; k < 3; ++k) {
+    hold(in.imu.angular_velocity(k), held.imu.angular_velocity(k));
+    hold(in.imu.linear_acceleration(k), held.imu.linear_acceleration(k));
+    hold(in.imu.angular_acceleration(k), held.imu.angular_acceleration(k));
+  }
+  held.imu.has_angular_acceleration = in.imu.has_angular_acceleration;
+  for (Eigen::Index j = 0; j < in.joint_positions.size(); ++j) hold(in.joint_positions(j), held.joint_positions(j));
+  for (Eigen::Index m = 0; m < in.motor_positions.size(); ++m) hold(in.motor_positions(m), held.motor_positions(m));
+  for (Eigen::Index m = 0; m < in.motor_currents.size(); ++m) hold(in.motor_currents(m), held.motor_currents(m));
+  held.skin = in.skin;
+}
+
 long PeriodTicks(double period, double timestep) { return std::max(1L, std::lround(period / timestep)); }
 
 Session::Session(const config::Scenario& scenario)
@@ -168,6 +191,8 @@ void Session::SetUpControllerInput() {
   delivered_torques_ = controller_input_.virtual_joint_torques;
   law_joint_positions_ = Eigen::VectorXd::Zero(n);
   start_frame_ = simulator_.sensors();
+  law_frame_ = start_frame_;
+  law_frame_.skin.reserve(simulator_.sensors().skin.capacity());  // copied each tick without allocating
 }
 
 // The estimator: its own URDF model, fed with the sensor frame only, at its own period.
@@ -225,6 +250,8 @@ void Session::Reset() {
   if (estimation_) estimation_->Reset();
   if (contact_detector_) contact_detector_->Reset();
   start_frame_.joint_positions = simulator_.home_joint_positions();
+  law_frame_.joint_positions = start_frame_.joint_positions;  // the laws' last valid values before the
+  law_frame_.imu = start_frame_.imu;                          // first tick
   controller_input_.sensors = &start_frame_;
   controller_input_.virtual_joint_torques.setConstant(std::numeric_limits<double>::quiet_NaN());
   controller_input_.gravity_torques.setZero();
@@ -265,7 +292,8 @@ void Session::Step() {
   const auto physics_start = std::chrono::steady_clock::now();
   simulator_.Tick();
   physics_wall_ += std::chrono::steady_clock::now() - physics_start;
-  controller_input_.sensors = &simulator_.sensors();
+  HoldLastValid(simulator_.sensors(), law_frame_);
+  controller_input_.sensors = &law_frame_;
   UpdateEstimator();
   if (estimated_this_tick_) PublishEstimates();
   ++tick_;

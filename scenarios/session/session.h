@@ -170,6 +170,7 @@ class Session {
   long tick_ = 0;
   bool estimated_this_tick_ = false;
   sensors::SensorFrame start_frame_;     // the controllers' "latest measurements" before the first tick
+  sensors::SensorFrame law_frame_;       // the latest measurements as the laws see them (HoldLastValid)
   Eigen::VectorXd law_joint_positions_;  // the encoders the laws used in the last Step()
   // The estimator's newest torques, delivered to the laws at the next Step().
   Eigen::VectorXd delivered_torques_;

@@ -71,6 +71,33 @@ TEST(SensorFaultRun, ANanOnAnArmSensorIsSurvivedAndTheLawFallsBack) {
   EXPECT_EQ(rows, 3000);
 }
 
+// An encoder that reads NaN (the left elbow's, 0.2 s) and the IMU's accelerometer (0.1 s): the
+// laws and the gravity compensator see their last valid values, so the run goes on and no command
+// is a NaN; the estimator flags both, and every estimate of the IMU's updates is NaN.
+TEST(SensorFaultRun, ANanOnAnEncoderOrTheImuReachesNoCommand) {
+  const observer::RunSummary summary =
+      RunArm("encoder",
+             "[{channel: encoder.l_elbow, kind: nan, start: 1.0, duration: 0.2}, "
+             "{channel: imu.linear_acceleration, kind: nan, start: 2.0, duration: 0.1}]");
+  EXPECT_TRUE(summary.stopped.empty()) << summary.stopped;
+  EXPECT_NE(summary.table.find("input flags     encoder.l_elbow: not finite at 20 updates, from t = 1"),
+            std::string::npos)
+      << summary.table;
+  EXPECT_NE(summary.table.find("input flags     imu: not finite at 10 updates, from t = 2"), std::string::npos)
+      << summary.table;
+  EXPECT_NE(summary.table.find("input flags     every estimate NaN at 10 updates"), std::string::npos) << summary.table;
+  std::vector<size_t> commands;
+  recording::ReadCsvRows(summary.output_dir + "/controllers.csv", [&](const std::vector<std::string>& f, long line) {
+    if (line == 1) {
+      for (size_t c = 0; c < f.size(); ++c)
+        if (f[c].rfind("tau_command.", 0) == 0 || f[c].rfind("duty.", 0) == 0) commands.push_back(c);
+      return;
+    }
+    for (size_t c : commands) ASSERT_TRUE(std::isfinite(std::stod(f[c]))) << "line " << line << ", column " << c;
+  });
+  EXPECT_GE(commands.size(), 32u);
+}
+
 // An offset that drifts (the right arm's force axes at 2 N/s from 0.3 s, as temperature does) and
 // the calib service called again at 1 s: the recalibrated offset is the true one at the middle
 // of its samples to 1e-4 N, where the start-up offset is 1.4 N per axis off by then.
