@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <utility>
 
 #include "scenarios/app/runner.h"
 #include "scenarios/config/scenario.h"
@@ -39,6 +40,23 @@ observer::RunSummary RunArm(const std::string& name, const std::string& faults) 
   return app::RunScenario(s, options);
 }
 
+// Every joint torque command and motor duty of a run's controllers.csv is finite; returns how
+// many such columns and how many rows it has.
+std::pair<size_t, long> ExpectEveryCommandFinite(const std::string& controllers_csv) {
+  std::vector<size_t> commands;
+  long rows = 0;
+  recording::ReadCsvRows(controllers_csv, [&](const std::vector<std::string>& f, long line) {
+    if (line == 1) {
+      for (size_t c = 0; c < f.size(); ++c)
+        if (f[c].rfind("tau_command.", 0) == 0 || f[c].rfind("duty.", 0) == 0) commands.push_back(c);
+      return;
+    }
+    ++rows;
+    for (size_t c : commands) ASSERT_TRUE(std::isfinite(std::stod(f[c]))) << "line " << line << ", column " << c;
+  });
+  return {commands.size(), rows};
+}
+
 TEST(SensorFaultRun, ANanOnAnArmSensorIsSurvivedAndTheLawFallsBack) {
   const observer::RunSummary clean = RunArm("clean", "[]");
   const observer::RunSummary summary =
@@ -56,18 +74,8 @@ TEST(SensorFaultRun, ANanOnAnArmSensorIsSurvivedAndTheLawFallsBack) {
   EXPECT_GT(extra, 0.45) << "s";
   EXPECT_LT(extra, 0.6) << "s";
   // no command was ever a NaN: the joint torque commands and the motors' duties
-  long rows = 0;
-  std::vector<size_t> commands;
-  recording::ReadCsvRows(summary.output_dir + "/controllers.csv", [&](const std::vector<std::string>& f, long line) {
-    if (line == 1) {
-      for (size_t c = 0; c < f.size(); ++c)
-        if (f[c].rfind("tau_command.", 0) == 0 || f[c].rfind("duty.", 0) == 0) commands.push_back(c);
-      return;
-    }
-    ++rows;
-    for (size_t c : commands) ASSERT_TRUE(std::isfinite(std::stod(f[c]))) << "line " << line << ", column " << c;
-  });
-  EXPECT_GE(commands.size(), 32u);
+  const auto [columns, rows] = ExpectEveryCommandFinite(summary.output_dir + "/controllers.csv");
+  EXPECT_GE(columns, 32u);
   EXPECT_EQ(rows, 3000);
 }
 
@@ -86,16 +94,7 @@ TEST(SensorFaultRun, ANanOnAnEncoderOrTheImuReachesNoCommand) {
   EXPECT_NE(summary.table.find("input flags     imu: not finite at 10 updates, from t = 2"), std::string::npos)
       << summary.table;
   EXPECT_NE(summary.table.find("input flags     every estimate NaN at 10 updates"), std::string::npos) << summary.table;
-  std::vector<size_t> commands;
-  recording::ReadCsvRows(summary.output_dir + "/controllers.csv", [&](const std::vector<std::string>& f, long line) {
-    if (line == 1) {
-      for (size_t c = 0; c < f.size(); ++c)
-        if (f[c].rfind("tau_command.", 0) == 0 || f[c].rfind("duty.", 0) == 0) commands.push_back(c);
-      return;
-    }
-    for (size_t c : commands) ASSERT_TRUE(std::isfinite(std::stod(f[c]))) << "line " << line << ", column " << c;
-  });
-  EXPECT_GE(commands.size(), 32u);
+  EXPECT_GE(ExpectEveryCommandFinite(summary.output_dir + "/controllers.csv").first, 32u);
 }
 
 // An offset that drifts (the right arm's force axes at 2 N/s from 0.3 s, as temperature does) and

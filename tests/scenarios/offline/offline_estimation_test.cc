@@ -319,6 +319,21 @@ double LargestDifference(const std::vector<std::vector<double>>& a, const std::v
   return worst;
 }
 
+// The scenario run as `name` into <temp>/<folder>, its F/T sensors reading an offset of
+// (1, -2, 3) N and (0.1, 0.2, -0.3) N m when `offset`; returns its folder.
+std::string RunWithFtOffsets(config::Scenario s, const std::string& name, bool offset, const std::string& folder) {
+  s.output.video.enabled = false;
+  s.name = name;
+  if (offset) {
+    s.noise.ft.force.offset << 1.0, -2.0, 3.0;
+    s.noise.ft.torque.offset << 0.1, 0.2, -0.3;
+  }
+  app::RunOptions options;
+  options.output_root = (fs::path(test_support::TestTempDir()) / folder).string();
+  options.plots = false;
+  return app::RunScenario(s, options).output_dir;
+}
+
 // F/T offsets known beforehand (--ft-offsets): a run whose sensors read a fixed offset, replayed
 // with that offset given, gives the estimates of the same run on offset-free sensors; without it
 // the torques are off; an unknown sensor in the file is an input error naming file and field.
@@ -326,16 +341,7 @@ TEST(OfflineEstimationWithGivenOffsets, SubtractsThemFromEveryReading) {
   const auto run = [](const std::string& name, bool offset) {
     config::Scenario s = config::DefaultScenario();
     s.duration = 1.0;
-    s.output.video.enabled = false;
-    s.name = name;
-    if (offset) {
-      s.noise.ft.force.offset << 1.0, -2.0, 3.0;
-      s.noise.ft.torque.offset << 0.1, 0.2, -0.3;
-    }
-    app::RunOptions options;
-    options.output_root = (fs::path(test_support::TestTempDir()) / "given_offsets").string();
-    options.plots = false;
-    return app::RunScenario(s, options).output_dir;
+    return RunWithFtOffsets(s, name, offset, "given_offsets");
   };
   const std::string clean = run("clean", false), biased = run("biased", true);
   const std::string offsets = test_support::TestTempDir() + "offsets.yaml";
@@ -372,18 +378,10 @@ TEST(OfflineEstimationWithGivenOffsets, SubtractsThemFromEveryReading) {
 // unknown contact link are input errors naming the option.
 TEST(OfflineEstimationWithGivenOffsets, AWindowOnOneFootGivesEverySensorsOffset) {
   const auto run = [](const std::string& name, bool offset) {
-    config::Scenario s = config::LoadScenarioFile(
-        std::string(FORCESIM_SOURCE_DIR) + "/scenarios/icub_genova02_one_foot.yaml", {{"duration", "8.0"}});
-    s.output.video.enabled = false;
-    s.name = name;
-    if (offset) {
-      s.noise.ft.force.offset << 1.0, -2.0, 3.0;
-      s.noise.ft.torque.offset << 0.1, 0.2, -0.3;
-    }
-    app::RunOptions options;
-    options.output_root = (fs::path(test_support::TestTempDir()) / "window").string();
-    options.plots = false;
-    return app::RunScenario(s, options).output_dir;
+    return RunWithFtOffsets(
+        config::LoadScenarioFile(std::string(FORCESIM_SOURCE_DIR) + "/scenarios/icub_genova02_one_foot.yaml",
+                                 {{"duration", "8.0"}}),
+        name, offset, "window");
   };
   const std::string clean = run("clean", false), biased = run("biased", true);
   const auto options = [&](const std::string& dir, const std::string& out) {
