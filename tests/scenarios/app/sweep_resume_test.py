@@ -75,7 +75,12 @@ def main(program, scratch):
     lines, _ = commands(program, sweep, cut)
     subprocess.run(lines[0], shell=True, check=True, stdout=subprocess.DEVNULL)
     second = subprocess.Popen("exec " + lines[1], shell=True, stdout=subprocess.DEVNULL, start_new_session=True)
-    time.sleep(0.5)
+    # the signal once the point's run has set up (its folder made, the program's handlers long
+    # installed), not after a fixed time: a loaded machine's slow start would meet it unhandled,
+    # an idle machine would have finished the point
+    deadline = time.time() + 60
+    while time.time() < deadline and not any(d.startswith("kp_001") for _, ds, _ in os.walk(cut) for d in ds):
+        time.sleep(0.01)
     os.killpg(second.pid, signal.SIGTERM)
     check(second.wait() == 130, "a point stopped by SIGTERM exits 130")
     r = subprocess.run([program, "collect", sweep, "-o", cut], capture_output=True, text=True)
