@@ -66,7 +66,6 @@ class SensorFaults {
   // For grading only: the offset the offset and drift faults add to F/T sensor `sensor`
   // (RobotLayout::ft order) at `time`, per axis in its frame.
   spatial::Wrench ForceTorqueOffset(int sensor, double time) const;
-  bool empty() const { return faults_.empty(); }
 
  private:
   // One scalar of the frame: which stream, which sensor/joint/motor, which component.

@@ -19,6 +19,8 @@ void GradingObserver::OnTick(const session::Session& session) {
   grader_.Add(session.estimator().measurements(), session.estimator().data(), truth, truth.link_rotation_world);
 }
 
+namespace {
+
 // The offset estimator F/T sensor i really had at `time`: the noise's and the faults'.
 spatial::Wrench TrueOffset(const session::Session& session, size_t i, double time) {
   const int sim = session.estimator_map().sim_ft_of_estimator_ft[i];
@@ -26,6 +28,8 @@ spatial::Wrench TrueOffset(const session::Session& session, size_t i, double tim
   const spatial::Wrench faults = session.simulator().sensor_faults().ForceTorqueOffset(sim, time);
   return {noise.force + faults.force, noise.torque + faults.torque};
 }
+
+}  // namespace
 
 // Each recalibration's offsets, before and after, against the true ones at its middle, per sensor.
 void GradingObserver::RecalibrationTables(const session::Session& session, std::ostream& out,

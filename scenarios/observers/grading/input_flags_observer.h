@@ -21,7 +21,6 @@ class InputFlagsObserver : public observer::RunObserver {
     long not_finite = 0, saturated = 0;
     double first = -1, last = -1;  // [s]
   };
-  const std::vector<Channel>& channels() const { return channels_; }
 
  private:
   void Count(Channel& c, estimator::InputFlag flag, double t);
