@@ -281,6 +281,14 @@ void BM_EstimatorTick(benchmark::State& state) {
   }
 }
 
+// Every channel sampled at this update's instant: the staleness checks run and pass.
+void StampFresh(forcesim::estimator::EogMeasurements& in) {
+  in.time = 1.0;
+  std::fill(in.ft_sampled_at.begin(), in.ft_sampled_at.end(), in.time);
+  in.imu_sampled_at = in.time;
+  in.q_sampled_at.setConstant(in.time);
+}
+
 // The full tick: WholeBodyEstimator::Update() on the same streams (q, IMU, F/T, skin). With the
 // same q every iteration the adaptive windows stay at their longest: the costliest case.
 // Arg 0: the full window search; 1: iCub's.
@@ -292,6 +300,7 @@ void BM_EstimatorFullUpdate(benchmark::State& state) {
   input.imu_linear_acceleration = bed->measurements.imu_linear_acceleration;
   input.ft = bed->measurements.ft;
   input.contacts = bed->measurements.contacts;
+  StampFresh(input);
   for (auto _ : state) {
     pipeline.Update();
     benchmark::DoNotOptimize(pipeline.data().joint_torques.data());
@@ -299,17 +308,19 @@ void BM_EstimatorFullUpdate(benchmark::State& state) {
   }
 }
 
-// The input checks alone (estimator/input_checks.h) on the same valid streams, saturation checked
-// on every axis: what they add to each update.
+// The input checks alone (estimator/input_checks.h) on the same valid streams, saturation and
+// staleness checked on every channel: what they add to each update.
 void BM_InputChecks(benchmark::State& state) {
   Wrench full_scale;
   full_scale.force << 1500, 1500, 2000;
   full_scale.torque << 35, 35, 25;
-  forcesim::estimator::InputChecker checker(bed->model,
-                                            std::vector<Wrench>(bed->model.ft_sensors().size(), full_scale));
+  forcesim::estimator::InputChecker checker(bed->model, std::vector<Wrench>(bed->model.ft_sensors().size(), full_scale),
+                                            0.01);
   forcesim::estimator::InputFlags flags = bed->data.input_flags;  // sized once
+  forcesim::estimator::EogMeasurements in = bed->measurements;
+  StampFresh(in);
   for (auto _ : state) {
-    checker.Check(bed->measurements, true, flags);
+    checker.Check(in, true, flags);
     benchmark::DoNotOptimize(flags.ft.data());
     benchmark::ClobberMemory();
   }

@@ -6,7 +6,9 @@ EogMeasurements::EogMeasurements(const EogModel& model)
     : q(Eigen::VectorXd::Zero(model.num_joints())),
       dq(Eigen::VectorXd::Zero(model.num_joints())),
       ddq(Eigen::VectorXd::Zero(model.num_joints())),
-      ft(model.ft_sensors().size()) {
+      ft(model.ft_sensors().size()),
+      ft_sampled_at(model.ft_sensors().size(), std::numeric_limits<double>::quiet_NaN()),
+      q_sampled_at(Eigen::VectorXd::Constant(model.num_joints(), std::numeric_limits<double>::quiet_NaN())) {
   contacts.reserve(model.max_contacts());
 }
 

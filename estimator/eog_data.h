@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <limits>
 #include <vector>
 
 #include "estimator/eog_model.h"
@@ -28,6 +29,12 @@ struct EogMeasurements {
   std::vector<spatial::Wrench> ft;
   // Skin contacts this tick (any order; capacity EogModel::max_contacts() reserved).
   std::vector<ContactLocation> contacts;
+  // For the staleness check (input_checks.h), optional: this update's instant and when each
+  // channel's value was sampled [s, one clock]. NaN (the default): not known, not checked.
+  double time = std::numeric_limits<double>::quiet_NaN();
+  std::vector<double> ft_sampled_at;  // per F/T sensor
+  double imu_sampled_at = std::numeric_limits<double>::quiet_NaN();
+  Eigen::VectorXd q_sampled_at;  // per joint encoder
 
   explicit EogMeasurements(const EogModel& model);
 };
@@ -61,7 +68,8 @@ struct SubgraphEstimate {
 };
 
 // What the input checks found in this tick's measurement, per channel (input_checks.h).
-enum class InputFlag : unsigned char { kValid, kNotFinite, kSaturated };
+// The codes are input_flags.csv's (scenarios/OUTPUTS.md).
+enum class InputFlag : unsigned char { kValid = 0, kNotFinite = 1, kSaturated = 2, kStale = 3 };
 struct InputFlags {
   std::vector<InputFlag> ft;      // per F/T sensor
   std::vector<InputFlag> joints;  // per joint encoder

@@ -34,6 +34,8 @@ EstimationLoop::EstimationLoop(const EogModel& model, const EstimatorSettings& s
       schedule_(schedule),
       sides_(CalibrationSides(model, schedule.ft_offset_calibration_contact_subgraphs)),
       ft_touched_(model.ft_sensors().size(), false),
+      keep_requested_(model.ft_sensors().size(), false),
+      keep_(model.ft_sensors().size(), false),
       distal_contact_(model),
       calibration_prediction_(model.ft_sensors().size()) {
   const int sensors = static_cast<int>(model.ft_sensors().size());
@@ -41,17 +43,23 @@ EstimationLoop::EstimationLoop(const EogModel& model, const EstimatorSettings& s
     calibration_ = std::make_unique<FtOffsetCalibration>(sensors, schedule_.ft_offset_calibration_samples);
     recalibration_ = std::make_unique<FtOffsetCalibration>(sensors, schedule_.ft_offset_calibration_samples);
   }
-  recalibrations_.assign(schedule_.ft_offset_recalibration_times.size(),
-                         {-1, -1, std::vector<spatial::Wrench>(sensors), std::vector<spatial::Wrench>(sensors)});
+  // every record allocated here, so that beginning one allocates nothing
+  recalibrations_.reserve(schedule_.ft_offset_recalibration_times.size() + kMaxRequestedRecalibrations);
+  spare_records_.assign(recalibrations_.capacity(),
+                        {-1, -1, false, std::vector<spatial::Wrench>(sensors), std::vector<spatial::Wrench>(sensors)});
   raw_ft_.resize(sensors);
 }
 
 void EstimationLoop::Reset() {
   estimator_.Reset();
   if (calibration_) calibration_->Reset(), recalibration_->Reset();
-  for (FtOffsetRecalibration& r : recalibrations_) r.start = r.end = -1;
+  while (!recalibrations_.empty()) {  // back to the spares, their vectors kept
+    spare_records_.push_back(std::move(recalibrations_.back()));
+    recalibrations_.pop_back();
+  }
   next_recalibration_ = 0;
-  recalibrating_ = false;
+  recalibrating_ = recalibration_requested_ = false;
+  requested_recalibrations_ = 0;
 }
 
 bool EstimationLoop::Update(double time_since_start, Derivatives derivatives) {
@@ -71,29 +79,50 @@ bool EstimationLoop::Update(double time_since_start, Derivatives derivatives) {
   return false;
 }
 
-// A recalibration due or under way: this update's raw readings added; once it has its samples,
-// its offsets replace the applied ones (a sensor it could not calibrate keeps its own).
+// A recalibration due (scheduled or requested) or under way: this update's raw readings added;
+// once it has its samples, its offsets replace the applied ones (a sensor it could not calibrate
+// keeps its own).
 void EstimationLoop::Recalibrate(double time_since_start) {
-  const std::vector<double>& times = schedule_.ft_offset_recalibration_times;
-  if (!recalibrating_) {
-    if (!calibration_ || next_recalibration_ >= times.size() || time_since_start < times[next_recalibration_] - 1e-12)
-      return;
-    recalibration_->Reset();
-    recalibrating_ = true;
-    FtOffsetRecalibration& r = recalibrations_[next_recalibration_];
-    r.start = time_since_start;
-    for (size_t i = 0; i < r.before.size(); ++i) r.before[i] = calibration_->offsets()[i];
-  }
+  if (!recalibrating_ && !BeginRecalibration(time_since_start)) return;
   AddCalibrationSample(*recalibration_, raw_ft_);
   if (!recalibration_->done()) return;
-  FtOffsetRecalibration& r = recalibrations_[next_recalibration_++];
+  FtOffsetRecalibration& r = recalibrations_.back();
   for (size_t i = 0; i < r.after.size(); ++i) {
     const int k = static_cast<int>(i);
-    if (recalibration_->samples_used(k) > 0) calibration_->SetOffset(k, recalibration_->offsets()[i]);
+    if (recalibration_->samples_used(k) > 0 && !keep_[i]) calibration_->SetOffset(k, recalibration_->offsets()[i]);
     r.after[i] = calibration_->offsets()[i];
   }
   r.end = time_since_start;
   recalibrating_ = false;
+}
+
+void EstimationLoop::RequestRecalibration(const std::vector<bool>& keep) {
+  if (recalibrating_) return;  // the one under way answers it
+  recalibration_requested_ = true;
+  for (size_t i = 0; i < keep_requested_.size(); ++i) keep_requested_[i] = i < keep.size() && keep[i];
+}
+
+// Begins the scheduled recalibration whose time has come, else a requested one; false if none.
+bool EstimationLoop::BeginRecalibration(double time_since_start) {
+  const std::vector<double>& times = schedule_.ft_offset_recalibration_times;
+  const bool scheduled = next_recalibration_ < times.size() && time_since_start >= times[next_recalibration_] - 1e-12;
+  const bool requested =
+      !scheduled && recalibration_requested_ && requested_recalibrations_ < kMaxRequestedRecalibrations;
+  recalibration_requested_ = false;
+  if (!calibration_ || !(scheduled || requested)) return false;
+  next_recalibration_ += scheduled;
+  requested_recalibrations_ += requested;
+  for (size_t i = 0; i < keep_.size(); ++i) keep_[i] = requested && keep_requested_[i];
+  recalibration_->Reset();
+  recalibrating_ = true;
+  recalibrations_.push_back(std::move(spare_records_.back()));  // within the reserved capacity
+  spare_records_.pop_back();
+  FtOffsetRecalibration& r = recalibrations_.back();
+  r.start = time_since_start;
+  r.end = -1;
+  r.requested = requested;
+  for (size_t i = 0; i < r.before.size(); ++i) r.before[i] = calibration_->offsets()[i];
+  return true;
 }
 
 // Raw readings against each sensor's prediction from its side, skipping a sample where the skin

@@ -31,10 +31,11 @@ struct EstimationSchedule {
   std::vector<double> ft_offset_recalibration_times;
 };
 
-// One recalibration: when it began and ended [s from the first sample], and the offsets before
-// and after, per sensor in its frame.
+// One recalibration: when it began and ended [s from the first sample], why, and the offsets
+// before and after, per sensor in its frame.
 struct FtOffsetRecalibration {
-  double start = -1, end = -1;  // -1: not (yet) done
+  double start = -1, end = -1;  // end -1: still under way
+  bool requested = false;       // by RequestRecalibration() (false: at a scheduled time)
   std::vector<spatial::Wrench> before, after;
 };
 
@@ -64,8 +65,19 @@ class EstimationLoop {
   // The start-up F/T offset calibration; null when the schedule has none.
   const FtOffsetCalibration* ft_offset_calibration() const { return calibration_.get(); }
 
-  // One per scheduled recalibration, in order (start -1 for those not reached).
+  // The calib service called now (e.g. when the contact detector has seen no contact for a
+  // while): a recalibration begins at the next update, unless one is under way or there is no
+  // start-up calibration; the sensors marked in `keep` (per sensor; empty: none) keep their
+  // offsets. At most kMaxRequestedRecalibrations of them after each Reset(). Allocation-free.
+  static constexpr int kMaxRequestedRecalibrations = 100;
+  void RequestRecalibration(const std::vector<bool>& keep = {});
+  bool recalibrating() const { return recalibrating_; }
+
+  // The recalibrations begun, in order; and how many scheduled times were not reached.
   const std::vector<FtOffsetRecalibration>& recalibrations() const { return recalibrations_; }
+  size_t scheduled_recalibrations_not_reached() const {
+    return schedule_.ft_offset_recalibration_times.size() - next_recalibration_;
+  }
 
   // Per F/T sensor, the side its calibration prediction comes from.
   enum class CalibrationSide { kDistal, kProximal, kNeither };
@@ -74,17 +86,21 @@ class EstimationLoop {
  private:
   void AddCalibrationSample(FtOffsetCalibration& calibration, const std::vector<spatial::Wrench>& raw_ft);
   void Recalibrate(double time_since_start);
+  bool BeginRecalibration(double time_since_start);
 
   WholeBodyEstimator estimator_;
   EstimationSchedule schedule_;
   std::unique_ptr<FtOffsetCalibration> calibration_;
   std::unique_ptr<FtOffsetCalibration> recalibration_;  // the one under way, or idle
   std::vector<FtOffsetRecalibration> recalibrations_;
-  size_t next_recalibration_ = 0;
-  bool recalibrating_ = false;
+  std::vector<FtOffsetRecalibration> spare_records_;  // sized at construction
+  size_t next_recalibration_ = 0;                     // the next scheduled time
+  bool recalibrating_ = false, recalibration_requested_ = false;
+  int requested_recalibrations_ = 0;
   std::vector<spatial::Wrench> raw_ft_;  // this update's readings before the offsets came off
   std::vector<CalibrationSide> sides_;
-  std::vector<bool> ft_touched_;  // per F/T sensor: its predicted side touched (skin, or both declared)
+  std::vector<bool> ft_touched_;             // per F/T sensor: its predicted side touched (skin, or both declared)
+  std::vector<bool> keep_requested_, keep_;  // per F/T sensor: not recalibrated (the request's, the one under way's)
   DistalContactPrediction distal_contact_;
   std::vector<spatial::Wrench> calibration_prediction_;  // per sensor, from its side
 };

@@ -50,7 +50,7 @@ WholeBodyEstimator::WholeBodyEstimator(const EogModel& model, const EstimatorSet
       settings_(settings),
       measurements_(model),
       data_(model),
-      input_checker_(model, settings.ft_full_scale),
+      input_checker_(model, settings.ft_full_scale, settings.max_sample_age),
       joint_velocity_(std::max(1, model.num_joints()), settings.joint_velocity),
       joint_acceleration_(std::max(1, model.num_joints()), settings.joint_acceleration),
       imu_differentiator_(3, settings.imu_angular_acceleration) {}

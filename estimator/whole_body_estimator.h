@@ -34,6 +34,10 @@ struct EstimatorSettings {
   // Per F/T sensor (model order) and axis, its full scale [N, N m], for the input checks
   // (input_checks.h); empty: no saturation check.
   std::vector<spatial::Wrench> ft_full_scale;
+  // A channel whose value was sampled longer ago than this [s] is stale (input_checks.h); the
+  // default is the timeout of YARP's multipleanalogsensorsclient (its `timeout`, 0.01 s), which
+  // sets MAS_TIMEOUT on the robot's F/T and IMU streams. Infinity: not checked.
+  double max_sample_age = 0.01;
   // Settings for encoders of `ticks_per_revolution` and an IMU with gyro noise `gyro_sigma`.
   static EstimatorSettings ForSensors(int ticks_per_revolution, double encoder_sigma, bool imu_has_angular_acceleration,
                                       double gyro_sigma, double sample_time = 1e-3);

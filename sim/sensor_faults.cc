@@ -77,10 +77,13 @@ SensorFaults::SensorFaults(std::vector<SensorFault> faults, const SensorChannelN
       } else {
         Refuse(c, "expected ft.<sensor>, ft.<sensor>.force or .torque, with an axis or none");
       }
+    } else if (parts.size() == 1 && parts[0] == "imu") {  // its three streams, as one frame
+      for (Stream stream : {Stream::kGyro, Stream::kAccelerometer, Stream::kAngularAcceleration})
+        add(stream, 0, {0, 1, 2});
     } else if (parts.size() >= 2 && parts[0] == "imu") {
       const std::vector<std::string> streams = {"angular_velocity", "linear_acceleration", "angular_acceleration"};
       const int s = IndexOf(streams, parts[1]);
-      if (s < 0) Refuse(c, "expected imu.angular_velocity, imu.linear_acceleration or imu.angular_acceleration");
+      if (s < 0) Refuse(c, "expected imu, imu.angular_velocity, imu.linear_acceleration or imu.angular_acceleration");
       add(s == 0   ? Stream::kGyro
           : s == 1 ? Stream::kAccelerometer
                    : Stream::kAngularAcceleration,
@@ -95,13 +98,14 @@ SensorFaults::SensorFaults(std::vector<SensorFault> faults, const SensorChannelN
       add(motor ? Stream::kMotorEncoder : Stream::kEncoder, i, {0});
     } else {
       Refuse(c,
-             "expected ft.<sensor>[.force|.torque[.x|.y|.z]], imu.<stream>[.x|.y|.z], encoder.<joint> or "
+             "expected ft.<sensor>[.force|.torque[.x|.y|.z]], imu[.<stream>[.x|.y|.z]], encoder.<joint> or "
              "motor_encoder.<motor>");
     }
     if (fault.kind == SensorFault::Kind::kBurstLoss && !(fault.lost > 0 && fault.lost <= fault.of))
       Refuse(c, "burst_loss: expected 0 < lost <= of frames, got lost " + std::to_string(fault.lost) + " of " +
                     std::to_string(fault.of));
     held_.emplace_back(slots.size(), 0.0);
+    held_sampled_at_.emplace_back(slots.size(), 0.0);
     walk_.emplace_back(slots.size(), 0.0);
     slots_.push_back(std::move(slots));
   }
@@ -112,6 +116,7 @@ SensorFaults::SensorFaults(std::vector<SensorFault> faults, const SensorChannelN
 void SensorFaults::Reset() {
   generator_.seed(seed_ ^ 0x5eedfa17u);  // a stream of its own: the noise's is the same with or without faults
   for (auto& h : held_) std::fill(h.begin(), h.end(), 0.0);
+  for (auto& h : held_sampled_at_) std::fill(h.begin(), h.end(), 0.0);
   for (auto& w : walk_) std::fill(w.begin(), w.end(), 0.0);
   std::fill(frames_in_fault_.begin(), frames_in_fault_.end(), 0);
 }
@@ -134,6 +139,23 @@ double& SensorFaults::Value(sensors::SensorFrame& frame, const Slot& slot) {
       break;
   }
   return frame.motor_positions(slot.index);
+}
+
+double& SensorFaults::SampleTime(sensors::SensorFrame& frame, const Slot& slot) {
+  switch (slot.stream) {
+    case Slot::Stream::kFtForce:
+    case Slot::Stream::kFtTorque:
+      return frame.sampled_at.ft[slot.index];
+    case Slot::Stream::kGyro:
+    case Slot::Stream::kAccelerometer:
+    case Slot::Stream::kAngularAcceleration:
+      return frame.sampled_at.imu;
+    case Slot::Stream::kEncoder:
+      return frame.sampled_at.joints(slot.index);
+    case Slot::Stream::kMotorEncoder:
+      break;
+  }
+  return frame.sampled_at.motors(slot.index);
 }
 
 spatial::Wrench SensorFaults::ForceTorqueOffset(int sensor, double time) const {
@@ -164,22 +186,28 @@ void SensorFaults::ApplyOne(size_t f, sensors::SensorFrame& frame, double dt) {
   const double t = frame.time, eps = 1e-9;
   const bool active = t >= fault.start - eps && t < fault.start + fault.duration - eps;
   std::vector<double>& held = held_[f];
+  const long n = frames_in_fault_[f];
+  const bool lost =
+      active && (fault.kind == Kind::kDropout || (fault.kind == Kind::kBurstLoss && n % fault.of < fault.lost));
   for (size_t k = 0; k < slots_[f].size(); ++k) {
     double& x = Value(frame, slots_[f][k]);
+    double& sampled_at = SampleTime(frame, slots_[f][k]);
+    if (lost) {  // not received: the last value and its time stamp stay
+      x = held[k];
+      sampled_at = held_sampled_at_[f][k];
+      continue;
+    }
+    held_sampled_at_[f][k] = sampled_at;
     if (!active) {
       held[k] = x;  // what the software received last
       continue;
     }
-    const long n = frames_in_fault_[f];
     switch (fault.kind) {
       case Kind::kSaturation:
         x = std::clamp(x, -fault.magnitude, fault.magnitude);
         break;
       case Kind::kDropout:
-        x = held[k];
-        break;
       case Kind::kBurstLoss:
-        if (n % fault.of < fault.lost) x = held[k];
         break;
       case Kind::kNan:
         x = std::numeric_limits<double>::quiet_NaN();

@@ -3,8 +3,8 @@
 // channel from its start for its duration; every one is seeded and reproducible:
 //
 //   saturation  the value clipped to +-magnitude (a full scale)        [u]
-//   dropout     no new value: the last one received is held (stale)
-//   burst_loss  `lost` of every `of` frames not received (held), from the start
+//   dropout     no new value: the last one received is held, with its sample time (stale)
+//   burst_loss  `lost` of every `of` frames not received (held, as dropout), from the start
 //   nan         not a number (a board sending garbage the link layer passes)
 //   garbage     uniform in +-magnitude instead of the value            [u]
 //   offset      the value plus magnitude                               [u]
@@ -13,7 +13,7 @@
 //   spike       plus magnitude for one frame, at the start             [u]
 //
 // Channels: "ft.<sensor>" (its 6 axes), "ft.<sensor>.force" or ".torque" (3), one axis
-// "ft.<sensor>.force.x"; "imu.angular_velocity", "imu.linear_acceleration",
+// "ft.<sensor>.force.x"; "imu" (its 9 axes), "imu.angular_velocity", "imu.linear_acceleration",
 // "imu.angular_acceleration" (3), one axis ".x/.y/.z"; "encoder.<joint>";
 // "motor_encoder.<motor>". The unit u is the channel's: N, N m, rad/s, m/s^2, rad/s^2, rad.
 #pragma once
@@ -59,8 +59,9 @@ class SensorFaults {
   // joint, motor, stream or axis; burst_loss without 0 < lost <= of).
   SensorFaults(std::vector<SensorFault> faults, const SensorChannelNames& names, uint64_t seed);
   void Reset();  // every fault's state and the random stream back to the start
-  // The frame as the software receives it at frame.time; dt [s] between frames (the bias walk's
-  // step). Allocation-free.
+  // The frame as the software receives it at frame.time, its sample times included (sized and
+  // stamped: SizeSensorFrame, StampSensorFrame); dt [s] between frames (the bias walk's step).
+  // Allocation-free.
   void Apply(sensors::SensorFrame& frame, double dt);
   const std::vector<SensorFault>& faults() const { return faults_; }
   // For grading only: the offset the offset and drift faults add to F/T sensor `sensor`
@@ -75,13 +76,15 @@ class SensorFaults {
     int index = 0, component = 0;
   };
   static double& Value(sensors::SensorFrame& frame, const Slot& slot);
+  static double& SampleTime(sensors::SensorFrame& frame, const Slot& slot);  // its sensor's, joint's or motor's
   void ApplyOne(size_t f, sensors::SensorFrame& frame, double dt);
 
   std::vector<SensorFault> faults_;
-  std::vector<std::vector<Slot>> slots_;   // per fault
-  std::vector<std::vector<double>> held_;  // per fault and slot: the last value received
-  std::vector<std::vector<double>> walk_;  // per fault and slot: the bias walk's value
-  std::vector<long> frames_in_fault_;      // per fault: frames since its start
+  std::vector<std::vector<Slot>> slots_;              // per fault
+  std::vector<std::vector<double>> held_;             // per fault and slot: the last value received
+  std::vector<std::vector<double>> held_sampled_at_;  // and when it was sampled [s]
+  std::vector<std::vector<double>> walk_;             // per fault and slot: the bias walk's value
+  std::vector<long> frames_in_fault_;                 // per fault: frames since its start
   uint64_t seed_ = 1;
   std::mt19937_64 generator_;
   std::normal_distribution<double> normal_{0.0, 1.0};

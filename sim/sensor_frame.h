@@ -26,6 +26,16 @@ struct ImuMeasurement {
   bool has_angular_acceleration = true;
 };
 
+// When each channel's value was sampled [s], as the robot's bus stamps it (YARP's envelope):
+// the frame's time for a value received this tick, an earlier one for a value held because its
+// frame was lost (sim/sensor_faults.h: dropout, burst_loss). The software sees a channel go stale.
+struct SampleTimes {
+  std::vector<double> ft;  // per F/T sensor
+  double imu = 0;
+  Eigen::VectorXd joints;  // per joint encoder
+  Eigen::VectorXd motors;  // per motor encoder (with the motors in the loop)
+};
+
 struct SensorFrame {
   double time = 0;  // [s], the instant all fields describe
   // One per F/T sensor, RobotLayout::ft order, in the sensor's own convention as its URDF
@@ -39,6 +49,7 @@ struct SensorFrame {
   // encoders' shaft angle [rad at the motor shaft] and the measured current [A].
   Eigen::VectorXd motor_positions;
   Eigen::VectorXd motor_currents;
+  SampleTimes sampled_at;
 };
 
 }  // namespace forcesim::sensors

@@ -1,5 +1,7 @@
 #include "sim/sensor_readout.h"
 
+#include <algorithm>
+
 #include "sim/mujoco_eigen.h"
 
 namespace forcesim::sim {
@@ -9,6 +11,16 @@ void SizeSensorFrame(const RobotLayout& layout, sensors::SensorFrame& frame) {
   frame.joint_positions = Eigen::VectorXd::Zero(layout.num_joints());
   frame.skin.clear();
   frame.skin.reserve(layout.num_links());
+  frame.sampled_at.ft.assign(layout.ft.size(), 0.0);
+  frame.sampled_at.joints = Eigen::VectorXd::Zero(layout.num_joints());
+}
+
+void StampSensorFrame(double time, sensors::SensorFrame& frame) {
+  frame.time = time;
+  std::fill(frame.sampled_at.ft.begin(), frame.sampled_at.ft.end(), time);
+  frame.sampled_at.imu = time;
+  frame.sampled_at.joints.setConstant(time);
+  frame.sampled_at.motors.setConstant(time);  // sized with the motors (Simulator)
 }
 
 void ReadIdealSensors(const mjData* d, const RobotLayout& layout, const mjtNum* qpos_at_t,

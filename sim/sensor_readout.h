@@ -23,5 +23,8 @@ void ReadTactileSkin(const mjModel* m, const mjData* d, const RobotLayout& layou
                      const std::vector<ResolvedPush>& active_pushes, std::vector<sensors::SkinContact>& skin);
 
 void SizeSensorFrame(const RobotLayout& layout, sensors::SensorFrame& frame);
+// The frame's time, and every channel's sample time, set to `time` (all received this tick);
+// sampled_at.motors sized like motor_positions beforehand.
+void StampSensorFrame(double time, sensors::SensorFrame& frame);
 
 }  // namespace forcesim::sim

@@ -85,7 +85,7 @@ void Simulator::UseMotors(const actuation::ActuationParameters& plant) {
   mj_setConst(model_.get(), data_.get());
   for (int k = 0; k < layout_.num_joints(); ++k) data_->ctrl[layout_.joint_actuator[k]] = 0;
   const int n = motors_->num_motors();
-  sensors_.motor_positions = sensors_.motor_currents = Eigen::VectorXd::Zero(n);
+  sensors_.motor_positions = sensors_.motor_currents = sensors_.sampled_at.motors = Eigen::VectorXd::Zero(n);
   MotorTruth& t = truth_.motors;
   t.shaft_angle = t.shaft_speed = t.duty = t.voltage = t.back_emf_voltage = t.current = t.mean_current =
       t.shaft_torque = t.electrical_power = t.mechanical_power = Eigen::VectorXd::Zero(n);
@@ -200,7 +200,7 @@ void Simulator::Tick() {
     sensors_.motor_positions = motors_->shaft_angle();
     sensors_.motor_currents = motors_->current();
   }
-  sensors_.time = t;
+  StampSensorFrame(t, sensors_);
   noise_.Corrupt(sensors_);
   faults_.Apply(sensors_, model_->opt.timestep);
   ExtractGroundTruth(m, d, layout_, active_pushes_, qpos_at_t_.data(), qvel_at_t_.data(), truth_);

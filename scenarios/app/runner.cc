@@ -13,6 +13,7 @@
 #include "scenarios/observers/experiments/external_ft_observer.h"
 #include "scenarios/observers/experiments/limb_contact_observer.h"
 #include "scenarios/observers/experiments/stiffness_observer.h"
+#include "scenarios/observers/grading/fault_grading_observer.h"
 #include "scenarios/observers/grading/grading_observer.h"
 #include "scenarios/observers/grading/input_flags_observer.h"
 #include "scenarios/observers/grading/sensor_statistics_observer.h"
@@ -20,6 +21,7 @@
 #include "scenarios/observers/plots/plot_observer.h"
 #include "scenarios/observers/recording/csv_observer.h"
 #include "scenarios/observers/recording/csv_writer.h"
+#include "scenarios/observers/recording/input_flags_recorder.h"
 #include "scenarios/observers/recording/progress_observer.h"
 #include "scenarios/observers/recording/run_log.h"
 #include "scenarios/observers/video/video_observer.h"
@@ -192,12 +194,15 @@ std::vector<std::unique_ptr<observer::RunObserver>> MakeObservers(const session:
   if (!scenario.controllers.empty())
     add(std::make_unique<experiments::ControlObserver>(session, csv_dir, scenario.output.csv_every_ticks, plots,
                                                        &plot_jobs, log));
+  if (grading && !scenario.faults.empty()) add(std::make_unique<grading::FaultGradingObserver>(session, *grading));
   auto stiffness = std::make_unique<experiments::StiffnessObserver>(session, csv_dir, plots, &plot_jobs);
   if (!stiffness->empty()) add(std::move(stiffness));
   if (scenario.external_ft && session.has_estimator())
     add(std::make_unique<experiments::ExternalFtObserver>(session, csv_dir, plots, &plot_jobs, log));
   if (scenario.output.limb_contacts && session.has_estimator())
     add(std::make_unique<experiments::LimbContactObserver>(session, csv_dir, plots, &plot_jobs, log));
+  if (log && session.has_estimator() && !scenario.faults.empty())
+    add(std::make_unique<recording::InputFlagsRecorder>(session, output_dir, log));
   if (log)
     add(std::make_unique<recording::CsvObserver>(session, *log, output_dir, scenario.output.csv_every_ticks, grading));
   if (options.video && scenario.output.video.enabled) add(std::make_unique<video::VideoObserver>(session, output_dir));

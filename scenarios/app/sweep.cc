@@ -98,6 +98,13 @@ void ReadSweepFigures(robot::Fields& f, const std::string& path, Sweep& sweep) {
     sweep.plot_y = p.StringList("y");
     if (!IsGridField(sweep, sweep.plot_x)) p.Fail("x", "'" + sweep.plot_x + "' is not a grid field");
     if (sweep.plot_y.empty()) p.Fail("y", "expected at least one metric");
+    sweep.plot_by = p.String("by", "");
+    if (!sweep.plot_by.empty() && (!IsGridField(sweep, sweep.plot_by) || sweep.plot_by == sweep.plot_x))
+      p.Fail("by", "'" + sweep.plot_by + "' is not a grid field other than x");
+    for (const std::string& axis : p.Has("log") ? p.StringList("log") : std::vector<std::string>{}) {
+      if (axis != "x" && axis != "y") p.Fail("log", "expected the axes on a log scale, x and/or y; got '" + axis + "'");
+      (axis == "x" ? sweep.plot_log_x : sweep.plot_log_y) = true;
+    }
     p.RejectUnknown();
   }
   if (f.Has("map")) {
@@ -290,16 +297,44 @@ void DrawSweepFigure(const Sweep& sweep, const std::string& script_name, const s
     throw robot::InputError(script + ": gnuplot failed (see sweep_plot.log); install Debian's gnuplot-nox");
 }
 
+// With `by`: one panel per y metric, one curve per value of the `by` field.
+void SweepPanels(const Sweep& sweep, const SweepMetrics& metrics, std::ostream& gp) {
+  auto column = [&](const std::string& name, const std::string& key) { return SweepColumn(sweep, metrics, name, key); };
+  const int by = column(sweep.plot_by, "plot.by"), x = column(sweep.plot_x, "plot.x");
+  const Sweep::Parameter* parameter = nullptr;
+  for (const auto& p : sweep.grid)
+    if (p.field == sweep.plot_by) parameter = &p;
+  gp << "set terminal pngcairo size 1200," << std::max<size_t>(800, 260 * sweep.plot_y.size())
+     << " font ',10' noenhanced\nset multiplot layout " << sweep.plot_y.size() << ",1 title '" << Label(sweep.name) << " by "
+     << Label(sweep.plot_by) << "'\n";
+  for (const std::string& y : sweep.plot_y) {
+    gp << "set title '" << Label(y) << "'\nset xlabel '" << Label(sweep.plot_x) << "'\nplot ";
+    for (size_t k = 0; k < parameter->values.size(); ++k) {
+      const std::string value = Label(parameter->values[k]);
+      gp << (k ? ", " : "") << "'sweep.csv' skip 1 using (strcol(" << by << ") eq '" << value << "' ? $" << x
+         << " : 1/0):" << column(y, "plot.y") << " with linespoints pt 7 ps 1.2 title '" << value << "'";
+    }
+    gp << "\n";
+  }
+  gp << "unset multiplot\n";
+}
+
 // Each y metric against the x field, one point per run.
 void DrawSweepPlot(const Sweep& sweep, const SweepMetrics& metrics, SweepCollection& collection) {
   auto column = [&](const std::string& name, const std::string& key) { return SweepColumn(sweep, metrics, name, key); };
   std::ostringstream gp;
-  gp << "set output 'sweep.png'\nset key top left\nset title '" << Label(sweep.name) << ": metrics against "
-     << Label(sweep.plot_x) << "'\nset xlabel '" << Label(sweep.plot_x) << "'\nplot ";
-  for (size_t k = 0; k < sweep.plot_y.size(); ++k)
-    gp << (k ? ", " : "") << "'sweep.csv' skip 1 using " << column(sweep.plot_x, "plot.x") << ":"
-       << column(sweep.plot_y[k], "plot.y") << " with points pt 7 ps 1.2 title '" << Label(sweep.plot_y[k]) << "'";
-  gp << "\n";
+  gp << "set output 'sweep.png'\nset key top left\n"
+     << (sweep.plot_log_x ? "set logscale x\n" : "") << (sweep.plot_log_y ? "set logscale y\n" : "");
+  if (!sweep.plot_by.empty()) {
+    SweepPanels(sweep, metrics, gp);
+  } else {
+    gp << "set title '" << Label(sweep.name) << ": metrics against " << Label(sweep.plot_x) << "'\nset xlabel '"
+       << Label(sweep.plot_x) << "'\nplot ";
+    for (size_t k = 0; k < sweep.plot_y.size(); ++k)
+      gp << (k ? ", " : "") << "'sweep.csv' skip 1 using " << column(sweep.plot_x, "plot.x") << ":"
+         << column(sweep.plot_y[k], "plot.y") << " with points pt 7 ps 1.2 title '" << Label(sweep.plot_y[k]) << "'";
+    gp << "\n";
+  }
   DrawSweepFigure(sweep, "sweep.gp", gp.str());
   collection.plot = (fs::path(sweep.output) / "sweep.png").string();
 }

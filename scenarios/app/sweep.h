@@ -16,7 +16,9 @@
 //   flags: [--no-video]                   # extra runner options
 //   plot: {x: "controllers[0].gains.stiffness", y: [stiffness.r_elbow.phase0.fit]}
 //   map: {x: "decoupling.back_emf_compensation", y: "controllers[0].gains.damping", z: control.r_elbow.q_rms_deg}
-// (plot: metrics against one grid field; map: one metric coloured over two grid fields.)
+//   plot: {x: "faults[0].magnitude", y: [faults.1.torque_rms_during], by: "faults[0].kind", log: [x, y]}
+// (plot: metrics against one grid field, with `by` one curve per value of another and one panel
+// per metric, `log` the axes on a log scale; map: one metric coloured over two grid fields.)
 // A grid field can also take `per_link: [v1, v2]` (optionally `links: [...]`): the values
 // {link: v1}, {link: v2} for every link with mass of the scenario's estimator URDF, for the model
 // errors estimator.mass_scale, com_shift and inertia_scale.
@@ -44,6 +46,8 @@ struct Sweep {
   std::vector<std::string> flags;
   std::string plot_x;               // a grid field, or empty: no plot
   std::vector<std::string> plot_y;  // metrics
+  std::string plot_by;              // a grid field: one curve per value, one panel per metric; or empty
+  bool plot_log_x = false, plot_log_y = false;
   std::string map_x, map_y, map_z;  // two grid fields and a metric, or empty: no map
 };
 

@@ -415,6 +415,9 @@ Scenario ScenarioParser::Parse() {
   ReadEstimator();
   if (s_.contact_detection && !s_.estimator.enabled)
     f_.Fail("contact_detection", "needs the estimator (estimator.enabled: true)");
+  if (s_.estimator.recalibrate_when_quiet.window > 0 && !s_.contact_detection)
+    f_.Fail("estimator.ft_offset_calibration.recalibrate_when_quiet",
+            "needs the contact detector (contact_detection: {...}), which says when there is no contact");
   if (s_.joint_torque_sensors && !s_.estimator.enabled)
     f_.Fail("joint_torque_sensors", "needs the estimator (estimator.enabled: true)");
   ReadOutput();
@@ -761,6 +764,7 @@ void ScenarioParser::ReadEstimator() {
                                         : estimator::AdaptiveWindowSettings::Search::kFull;
     if (e.Has("encoder_threshold")) es.encoder_threshold = e.Positive("encoder_threshold");
     if (e.Has("gyro_threshold")) es.gyro_threshold = e.Positive("gyro_threshold");
+    es.max_sample_age = e.Positive("max_sample_age", es.max_sample_age);
     ReadModelErrors(e);
     e.RejectUnknown();
   }
@@ -863,6 +867,12 @@ void ScenarioParser::ReadFtOffsetCalibration(robot::Fields& e) {
                "expected a time before the end of the run (duration " + robot::NumberText(s_.duration) + " s)");
     }
     ReadFtOffsetRecalibrations(c);
+    if (c.Has("recalibrate_when_quiet")) {
+      robot::Fields q(c, c.Node("recalibrate_when_quiet"), "estimator.ft_offset_calibration.recalibrate_when_quiet");
+      es.recalibrate_when_quiet.window = q.Positive("window");
+      es.recalibrate_when_quiet.interval = q.Positive("interval", es.recalibrate_when_quiet.window);
+      q.RejectUnknown();
+    }
     c.RejectUnknown();
   }
   offset_calibration_given_ = true;

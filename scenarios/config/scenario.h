@@ -92,6 +92,9 @@ struct EstimatorScenarioSettings {
   estimator::AdaptiveWindowSettings::Search window_search = estimator::AdaptiveWindowSettings::Search::kIcub;
   std::optional<double> encoder_threshold;  // [rad]
   std::optional<double> gyro_threshold;     // [rad/s]
+  // A sensor channel sampled longer ago than this is stale, flagged and not used [s]
+  // (estimator/input_checks.h; YARP multipleanalogsensorsclient's timeout).
+  double max_sample_age = 0.01;
   // Windows [start, start + duration) [s] in which the virtual torques do not reach the
   // controllers (a lost link to the boards); the estimator itself runs on.
   std::vector<std::pair<double, double>> outages;  // (start, duration), in time order
@@ -105,6 +108,12 @@ struct EstimatorScenarioSettings {
   // The calib service called again at these times [s, increasing]: as many samples, the old
   // offsets applied until the new ones are in (estimator/estimation_loop.h).
   std::vector<double> ft_offset_recalibration_times;
+  // The calib service called whenever the contact detector has seen no contact on a sensor for
+  // `window` [s], at most once every `interval` [s]; the sensors not quiet that long keep their
+  // offsets. Window 0: never.
+  struct QuietRecalibration {
+    double window = 0, interval = 0;
+  } recalibrate_when_quiet;
 };
 
 struct OutputSettings {

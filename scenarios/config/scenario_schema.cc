@@ -234,11 +234,12 @@ void AddSensorFaults(std::vector<robot::YamlField>& t) {
                     "faults of the robot's sensors, applied after the noise, never "
                     "to the truth (sim/sensor_faults.h)"));
   t.push_back(Field("faults[].channel", T::kString, "", "",
-                    "ft.<sensor>[.force|.torque[.x|.y|.z]], imu.<angular_velocity|linear_acceleration|"
-                    "angular_acceleration>[.x|.y|.z], encoder.<joint>, motor_encoder.<motor>")
+                    "ft.<sensor>[.force|.torque[.x|.y|.z]], imu[.<angular_velocity|linear_acceleration|"
+                    "angular_acceleration>[.x|.y|.z]], encoder.<joint>, motor_encoder.<motor>")
                   .Where("a sensor, joint or motor of the robot"));
   t.push_back(Field("faults[].kind", T::kString, "", "",
-                    "saturation at +-magnitude, dropout (held), burst_loss (lost of every `of` frames held), nan, "
+                    "saturation at +-magnitude, dropout (held, with its time stamp: stale), burst_loss (lost of every "
+                    "`of` frames held), nan, "
                     "garbage (uniform +-magnitude), offset (+magnitude), drift (+magnitude per s), bias_walk "
                     "(random walk, magnitude per sqrt(s)), spike (+magnitude for one frame)")
                   .OneOf(sim::SensorFaultKindNames()));
@@ -292,6 +293,35 @@ void AddExtraSensors(std::vector<robot::YamlField>& t) {
   t.push_back(Field("joint_torque_sensors.seed", T::kInteger, "1", "", "their noise's seed"));
 }
 
+// The start-up F/T offset calibration and the calib service called again.
+void AddFtOffsetCalibration(std::vector<robot::YamlField>& t) {
+  t.push_back(Field("estimator.ft_offset_calibration", T::kBooleanOrMap,
+                    "(on, 10 samples, when the sensors have F/T offsets; else off)", "",
+                    "the start-up F/T offset calibration of iCub's observer; nothing is published before it ends"));
+  t.push_back(Field("estimator.ft_offset_calibration.samples", T::kInteger, "10", "",
+                    "updates it averages (icub-main's calibrateOffset(10))")
+                  .AtLeast(1));
+  t.push_back(Field("estimator.ft_offset_calibration.start", T::kNumber,
+                    "(when the longest differentiator window has filled)", "s", "from when it averages")
+                  .AtLeast(0)
+                  .Where("before the end of the run"));
+  t.push_back(Field("estimator.ft_offset_calibration.recalibrations", T::kList, "[]", "",
+                    "the calib service called again: the offsets estimated anew over as many updates, the old "
+                    "ones applied until then"));
+  t.push_back(Field("estimator.ft_offset_calibration.recalibrations[].time", T::kNumber, "", "s", "when it begins")
+                  .Above(0)
+                  .Where("increasing, after the calibration before it, before the end of the run"));
+  t.push_back(Field("estimator.ft_offset_calibration.recalibrate_when_quiet", T::kMap, "(never)", "",
+                    "the calib service called whenever the contact detector has seen no contact for a while; needs "
+                    "contact_detection"));
+  t.push_back(Field("estimator.ft_offset_calibration.recalibrate_when_quiet.window", T::kNumber, "", "s",
+                    "no contact on any sensor for this long")
+                  .Above(0));
+  t.push_back(Field("estimator.ft_offset_calibration.recalibrate_when_quiet.interval", T::kNumber, "(the window)", "s",
+                    "at most one call per interval")
+                  .Above(0));
+}
+
 void AddEstimator(std::vector<robot::YamlField>& t) {
   t.push_back(Field("estimator", T::kMap, "{}", "",
                     "the EOG estimator beside the simulation (it reads the sensor "
@@ -320,22 +350,7 @@ void AddEstimator(std::vector<robot::YamlField>& t) {
                   .AtLeast(0)
                   .Where("in time order, before the end of the run"));
   t.push_back(Field("estimator.outages[].duration", T::kNumber, "", "s", "for how long").Above(0));
-  t.push_back(Field("estimator.ft_offset_calibration", T::kBooleanOrMap,
-                    "(on, 10 samples, when the sensors have F/T offsets; else off)", "",
-                    "the start-up F/T offset calibration of iCub's observer; nothing is published before it ends"));
-  t.push_back(Field("estimator.ft_offset_calibration.samples", T::kInteger, "10", "",
-                    "updates it averages (icub-main's calibrateOffset(10))")
-                  .AtLeast(1));
-  t.push_back(Field("estimator.ft_offset_calibration.start", T::kNumber,
-                    "(when the longest differentiator window has filled)", "s", "from when it averages")
-                  .AtLeast(0)
-                  .Where("before the end of the run"));
-  t.push_back(Field("estimator.ft_offset_calibration.recalibrations", T::kList, "[]", "",
-                    "the calib service called again: the offsets estimated anew over as many updates, the old "
-                    "ones applied until then"));
-  t.push_back(Field("estimator.ft_offset_calibration.recalibrations[].time", T::kNumber, "", "s", "when it begins")
-                  .Above(0)
-                  .Where("increasing, after the calibration before it, before the end of the run"));
+  AddFtOffsetCalibration(t);
   for (const auto& [key, fallback] : {std::pair<const char*, const char*>{"velocity_window", "16"},
                                       {"acceleration_window", "25"},
                                       {"imu_window", "16"}})
@@ -351,6 +366,10 @@ void AddEstimator(std::vector<robot::YamlField>& t) {
                   .Above(0));
   t.push_back(Field("estimator.gyro_threshold", T::kNumber, "(5 sigma of the gyro noise)", "rad/s",
                     "the largest residual the gyro's window accepts")
+                  .Above(0));
+  t.push_back(Field("estimator.max_sample_age", T::kNumber, "0.01", "s",
+                    "a sensor channel sampled longer ago is stale: flagged, not used (YARP "
+                    "multipleanalogsensorsclient's timeout)")
                   .Above(0));
   t.push_back(
       Field("estimator.mass_scale", T::kMapOfNumbers, "{}", "", "model error: link -> factor on its mass and inertia")

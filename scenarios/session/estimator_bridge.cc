@@ -53,12 +53,19 @@ bool EstimatedExternalForceInWorld(const estimator::SubgraphEstimate& e, const S
 }
 
 void CopySensorFrame(const sensors::SensorFrame& s, const SimEstimatorMap& map, estimator::EogMeasurements& out) {
-  for (size_t j = 0; j < map.sim_joint_of_estimator_joint.size(); ++j)
+  for (size_t j = 0; j < map.sim_joint_of_estimator_joint.size(); ++j) {
     out.q(j) = s.joint_positions(map.sim_joint_of_estimator_joint[j]);
+    out.q_sampled_at(j) = s.sampled_at.joints(map.sim_joint_of_estimator_joint[j]);
+  }
+  out.time = s.time;
+  out.imu_sampled_at = s.sampled_at.imu;
   out.imu_angular_velocity = s.imu.angular_velocity;
   out.imu_linear_acceleration = s.imu.linear_acceleration;
   if (s.imu.has_angular_acceleration) out.imu_angular_acceleration = s.imu.angular_acceleration;
-  for (size_t i = 0; i < map.sim_ft_of_estimator_ft.size(); ++i) out.ft[i] = s.ft[map.sim_ft_of_estimator_ft[i]];
+  for (size_t i = 0; i < map.sim_ft_of_estimator_ft.size(); ++i) {
+    out.ft[i] = s.ft[map.sim_ft_of_estimator_ft[i]];
+    out.ft_sampled_at[i] = s.sampled_at.ft[map.sim_ft_of_estimator_ft[i]];
+  }
   out.contacts.clear();
   for (const sensors::SkinContact& c : s.skin)
     out.contacts.push_back({map.estimator_link_of_sim_link[c.link], c.centroid_in_link});

@@ -32,7 +32,7 @@ struct SimEstimatorMap {
 bool EstimatedExternalForceInWorld(const estimator::SubgraphEstimate& estimate, const SimEstimatorMap& map,
                                    const std::vector<Eigen::Matrix3d>& R_world_link, Eigen::Vector3d& f);
 
-// Copies encoders, IMU, F/T readings and skin contacts (not dq, ddq). When the IMU reports no
+// Copies encoders, IMU, F/T readings, their sample times and skin contacts (not dq, ddq). When the IMU reports no
 // angular acceleration, the estimator's is left as is (the estimator differentiates the gyro).
 void CopySensorFrame(const sensors::SensorFrame& sensors, const SimEstimatorMap& map, estimator::EogMeasurements& out);
 

@@ -212,6 +212,7 @@ void Session::SetUpEstimator() {
     if (es.encoder_threshold)
       settings.joint_velocity.threshold = settings.joint_acceleration.threshold = *es.encoder_threshold;
     if (es.gyro_threshold) settings.imu_angular_acceleration.threshold = *es.gyro_threshold;
+    settings.max_sample_age = es.max_sample_age;
     if (noise.ft.bits > 0)  // the converter's range, which the robot's software knows: its saturation
       settings.ft_full_scale.assign(eog_model_->ft_sensors().size(),
                                     spatial::Wrench{noise.ft.force_full_scale, noise.ft.torque_full_scale});
@@ -228,6 +229,8 @@ void Session::SetUpEstimator() {
       contact_detector_ = std::make_unique<estimator::ContactDetector>(
           static_cast<int>(eog_model_->ft_sensors().size()), scenario_.contact_detector,
           period_ticks * simulator_.timestep());
+    quiet_since_.assign(eog_model_->ft_sensors().size(), 0.0);
+    not_quiet_.assign(eog_model_->ft_sensors().size(), false);
   }
 }
 
@@ -249,6 +252,8 @@ void Session::Reset() {
   }
   if (estimation_) estimation_->Reset();
   if (contact_detector_) contact_detector_->Reset();
+  std::fill(quiet_since_.begin(), quiet_since_.end(), 0.0);
+  last_quiet_recalibration_ = 0;
   start_frame_.joint_positions = simulator_.home_joint_positions();
   law_frame_.joint_positions = start_frame_.joint_positions;  // the laws' last valid values before the
   law_frame_.imu = start_frame_.imu;                          // first tick
@@ -418,6 +423,7 @@ void Session::UpdateEstimator() {
       const double from_motors = motor_encoder_joint_positions_(k);
       in.q(static_cast<Eigen::Index>(j)) = mean ? 0.5 * (from_motors + s.joint_positions(k)) : from_motors;
     }
+    in.q_sampled_at.setConstant(std::numeric_limits<double>::quiet_NaN());  // through the couplings: not checked
   }
   const bool exact = scenario_.estimator.exact_derivatives;
   if (exact) CopyExactDerivatives(simulator_.truth(), *map_, in);
@@ -440,8 +446,28 @@ void Session::PublishEstimates() {
     delivered_time_ = now;
     delivery_pending_ = true;
   }
-  if (contact_detector_)
+  if (contact_detector_) {
     contact_detector_->Update(estimation_->estimator().measurements().ft, estimation_->estimator().data().predicted_ft);
+    RecalibrateWhenQuiet(now);
+  }
+}
+
+// The calib service called when the detector, calibrated, has seen no contact on a sensor for the
+// scenario's window, at most once per interval (never while a recalibration is under way); the
+// sensors not quiet that long keep their offsets.
+void Session::RecalibrateWhenQuiet(double now) {
+  const config::EstimatorScenarioSettings::QuietRecalibration& quiet = scenario_.estimator.recalibrate_when_quiet;
+  if (quiet.window <= 0) return;
+  const std::vector<bool>& contact = contact_detector_->contact();
+  bool any_quiet = false;
+  for (size_t i = 0; i < contact.size(); ++i) {
+    if (!contact_detector_->calibrated() || contact[i] || estimation_->recalibrating()) quiet_since_[i] = now;
+    not_quiet_[i] = now - quiet_since_[i] < quiet.window - 1e-12;
+    any_quiet = any_quiet || !not_quiet_[i];
+  }
+  if (!any_quiet || now - last_quiet_recalibration_ < quiet.interval - 1e-12) return;
+  estimation_->RequestRecalibration(not_quiet_);
+  last_quiet_recalibration_ = now;
 }
 
 }  // namespace forcesim::scenarios::session

@@ -95,6 +95,9 @@ class Session {
     static const std::vector<estimator::FtOffsetRecalibration> none;
     return estimation_ ? estimation_->recalibrations() : none;
   }
+  size_t ft_offset_recalibrations_not_reached() const {
+    return estimation_ ? estimation_->scheduled_recalibrations_not_reached() : 0;
+  }
   const estimator::FtOffsetCalibration* ft_offset_calibration() const {
     return estimation_ ? estimation_->ft_offset_calibration() : nullptr;
   }
@@ -136,6 +139,7 @@ class Session {
   void Actuate();
   void UpdateEstimator();
   void PublishEstimates();
+  void RecalibrateWhenQuiet(double now);
 
   config::Scenario scenario_;
   sim::Simulator simulator_;
@@ -165,6 +169,9 @@ class Session {
   std::unique_ptr<estimator::EstimationLoop> estimation_;
   std::unique_ptr<SimEstimatorMap> map_;
   std::unique_ptr<estimator::ContactDetector> contact_detector_;
+  std::vector<double> quiet_since_;  // per F/T sensor (detector order) [s] (recalibrate_when_quiet)
+  std::vector<bool> not_quiet_;      // per F/T sensor, scratch
+  double last_quiet_recalibration_ = 0;
   double differentiators_filled_time_ = 0;  // [s]
   long num_ticks_ = 0;
   long tick_ = 0;

@@ -106,6 +106,43 @@ TEST(EstimationLoop, ASensorTouchedThroughoutIsNotCalibrated) {
   EXPECT_EQ(calibration.samples_used(1), 3) << model.ft_sensors()[1].name;
 }
 
+// The calib service called on request: the offsets change by +1 N on every force axis after the
+// start-up calibration; a request with sensor 0 kept recalibrates the others to the new offsets
+// over as many updates and leaves sensor 0's as it was; a second request while one is under way
+// changes nothing; Reset() forgets them.
+TEST(EstimationLoop, ARequestedRecalibrationKeepsTheMarkedSensors) {
+  const EogModel model = FixedBaseIcub();
+  const std::vector<spatial::Wrench> readings = NoContactReadings(model);
+  EstimationSchedule schedule;
+  schedule.ft_offset_calibration_samples = 3;
+  EstimationLoop loop(model, EstimatorSettings::ForSensors(0, 0, false, 0), schedule);
+  const size_t sensors = model.ft_sensors().size();
+  auto update = [&](int k, double extra) {
+    FillStillSample(model, readings, loop);
+    for (auto& w : loop.input().ft) w.force += Eigen::Vector3d::Constant(extra);
+    return loop.Update(1e-3 * k, EstimationLoop::Derivatives::kExact);
+  };
+  for (int k = 0; k < 4; ++k) update(k, 0.0);  // 3 calibrate, the 4th is published
+  std::vector<bool> keep(sensors, false);
+  keep[0] = true;
+  loop.RequestRecalibration(keep);
+  for (int k = 4; k < 10; ++k) {
+    update(k, 1.0);
+    if (k == 5) loop.RequestRecalibration();  // under way: ignored
+  }
+  ASSERT_EQ(loop.recalibrations().size(), 1u);
+  const FtOffsetRecalibration& r = loop.recalibrations()[0];
+  EXPECT_TRUE(r.requested);
+  EXPECT_NEAR(r.start, 4e-3, 1e-12);
+  EXPECT_NEAR(r.end, 6e-3, 1e-12);  // three updates
+  EXPECT_EQ(r.after[0].force, r.before[0].force);
+  for (size_t i = 1; i < sensors; ++i)
+    EXPECT_LT((r.after[i].force - Offset(i).force - Eigen::Vector3d::Constant(1.0)).norm(), 1e-9) << i;
+  EXPECT_EQ(loop.scheduled_recalibrations_not_reached(), 0u);
+  loop.Reset();
+  EXPECT_TRUE(loop.recalibrations().empty());
+}
+
 // A robot standing still on its left leg (floating base), each sensor reading what that stance
 // gives (ft_prediction.h) plus its offset. Declared, the leg's contact makes the leg's sensor
 // calibrate against the other side's prediction and every offset comes out; undeclared, the

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <random>
@@ -126,6 +127,74 @@ TEST(WholeBodyEstimator, AFlaggedSensorLeavesEveryOtherSubgraphAsItWas) {
   inside.UpdateWithExactDerivatives();
   EXPECT_EQ(inside.data().input_flags.ft[sensor], InputFlag::kValid);
   EXPECT_TRUE(std::isfinite(inside.data().joint_torques(model.FindJoint("l_elbow"))));
+}
+
+// Every channel sampled at `sampled_at`, the update at `now` [s].
+void Stamp(EogMeasurements& in, double now, double sampled_at) {
+  in.time = now;
+  std::fill(in.ft_sampled_at.begin(), in.ft_sampled_at.end(), sampled_at);
+  in.imu_sampled_at = sampled_at;
+  in.q_sampled_at.setConstant(sampled_at);
+}
+
+// A channel sampled longer ago than the maximum age is stale: an F/T sensor's two sub-graphs come
+// out NaN, every other is the fresh estimator's to the bit; at the maximum age it is still valid;
+// without sample times nothing is checked. A stale encoder holds its last valid angle; a stale IMU
+// under a floating base flags everything.
+TEST(WholeBodyEstimator, AChannelSampledLongerAgoThanItsMaximumAgeIsStale) {
+  const EogModel model = IcubModel();
+  const int sensor = model.FindForceTorqueSensor("r_leg_ft");
+  const EogForceTorqueSensor& s = model.ft_sensors()[sensor];
+  EstimatorSettings settings;
+  settings.max_sample_age = 0.01;
+  WholeBodyEstimator fresh(model, settings), stale(model, settings), unknown(model, settings), aged(model, settings);
+  for (WholeBodyEstimator* e : {&fresh, &stale, &unknown, &aged}) FillRandom(model, e->input(), 11);
+  Stamp(fresh.input(), 2.0, 2.0);
+  Stamp(stale.input(), 2.0, 2.0);
+  stale.input().ft_sampled_at[sensor] = 1.989;  // 11 ms old
+  Stamp(aged.input(), 2.0, 2.0);
+  aged.input().ft_sampled_at[sensor] = 1.99;    // 10 ms old: at the maximum age, valid
+  unknown.input().ft_sampled_at[sensor] = 0.0;  // no update time: not checked
+  for (WholeBodyEstimator* e : {&fresh, &stale, &unknown, &aged}) e->UpdateWithExactDerivatives();
+  EXPECT_EQ(stale.data().input_flags.ft[sensor], InputFlag::kStale);
+  EXPECT_EQ(aged.data().input_flags.ft[sensor], InputFlag::kValid);
+  EXPECT_EQ(unknown.data().input_flags.ft[sensor], InputFlag::kValid);
+  EXPECT_STREQ(InputFlagName(InputFlag::kStale), "stale");
+  for (int g = 0; g < static_cast<int>(model.subgraphs().size()); ++g) {
+    const spatial::Wrench& a = fresh.data().subgraphs[g].wrench_at_point_in_link;
+    const spatial::Wrench& b = stale.data().subgraphs[g].wrench_at_point_in_link;
+    if (g == s.parent_subgraph || g == s.child_subgraph) {
+      EXPECT_TRUE(b.force.array().isNaN().all()) << "sub-graph " << g;
+    } else {
+      EXPECT_EQ(a.force, b.force) << "sub-graph " << g;
+      EXPECT_EQ(a.torque, b.torque) << "sub-graph " << g;
+    }
+    EXPECT_EQ(aged.data().subgraphs[g].wrench_at_point_in_link.force, a.force) << "sub-graph " << g;
+  }
+
+  // an encoder: its last valid angle held
+  const int elbow = model.FindJoint("r_elbow");
+  const double last_elbow = fresh.input().q(elbow);
+  WholeBodyEstimator reference(model, settings);
+  FillRandom(model, fresh.input(), 12);
+  FillRandom(model, reference.input(), 12);
+  Stamp(fresh.input(), 2.01, 2.01);
+  fresh.input().q_sampled_at(elbow) = 1.99;  // 20 ms old
+  fresh.input().q(elbow) += 0.3;             // what a stale frame would not carry
+  reference.input().q(elbow) = last_elbow;
+  fresh.UpdateWithExactDerivatives();
+  reference.UpdateWithExactDerivatives();
+  EXPECT_EQ(fresh.data().input_flags.joints[elbow], InputFlag::kStale);
+  EXPECT_EQ(fresh.measurements().q(elbow), last_elbow);
+  EXPECT_EQ(fresh.data().joint_torques, reference.data().joint_torques);
+
+  // the IMU, as the kinematic source
+  Stamp(fresh.input(), 2.02, 2.02);
+  fresh.input().imu_sampled_at = 2.0;
+  fresh.UpdateWithExactDerivatives();
+  EXPECT_EQ(fresh.data().input_flags.imu, InputFlag::kStale);
+  EXPECT_TRUE(fresh.data().input_flags.all_flagged);
+  EXPECT_TRUE(fresh.data().joint_torques.array().isNaN().all());
 }
 
 // An encoder not finite holds its last valid angle (flagged); the IMU not finite holds its last

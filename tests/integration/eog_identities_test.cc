@@ -117,6 +117,68 @@ TEST(EogIdentities, TorquesUnderAPushAreTorquesWithoutItMinusJacobianTransposeWr
   }
 }
 
+// A constant offset delta on one F/T sensor's reading (a fault, or an offset never calibrated):
+// with ideal sensors elsewhere, the external wrench of the sensor's distal sub-graph shifts by
+// delta carried from the sensor frame to that sub-graph's contact point (MuJoCo's poses: its site
+// and the link's body), the proximal sub-graph's by minus delta carried to its own point, and no
+// other estimate changes, to the bit.
+TEST(EogIdentities, AnOffsetOnOneSensorShiftsItsTwoSubgraphsByTheOffsetCarriedAndNothingElse) {
+  Rig rig("/icub_mjcf/icub_floating.xml", false);
+  const auto& layout = rig.sim.layout();
+  std::mt19937_64 rng(31);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (const std::string sensor : {"r_arm_ft", "l_leg_ft"}) {
+    rig.RandomState(rng);
+    rig.sim.ClearPushes();
+    rig.sim.AddPush(MakePush(sensor[0] == 'r' ? "r_hand" : "l_foot", Eigen::Vector3d(0.01, 0.02, -0.01),
+                             Eigen::Vector3d(4, -3, 6), Eigen::Vector3d::Zero(), rig.sim.time()));
+    rig.sim.Tick();
+    rig.Estimate();
+    const estimator::EogData clean = rig.estimator.data();
+    const int i = rig.model.FindForceTorqueSensor(sensor);
+    const spatial::Wrench delta{Eigen::Vector3d(3 * u(rng), 3 * u(rng), 3 * u(rng)),
+                                Eigen::Vector3d(0.3 * u(rng), 0.3 * u(rng), 0.3 * u(rng))};
+    scenarios::session::CopySensorFrame(rig.sim.sensors(), rig.map, rig.estimator.input());
+    scenarios::session::CopyExactDerivatives(rig.sim.truth(), rig.map, rig.estimator.input());
+    rig.estimator.input().ft[i].force += delta.force;
+    rig.estimator.input().ft[i].torque += delta.torque;
+    rig.estimator.UpdateWithExactDerivatives();
+    const estimator::EogData& offset = rig.estimator.data();
+    const int site = layout.ft[rig.map.sim_ft_of_estimator_ft[i]].site;
+    const Eigen::Matrix3d R_world_sensor = sim::Mat3(rig.sim.data()->site_xmat + 9 * site);
+    const Eigen::Vector3d p_world_sensor = sim::Vec3(rig.sim.data()->site_xpos + 3 * site);
+    const estimator::EogForceTorqueSensor& s = rig.model.ft_sensors()[i];
+    for (int g = 0; g < static_cast<int>(rig.model.subgraphs().size()); ++g) {
+      const estimator::SubgraphEstimate& before = clean.subgraphs[g];
+      const estimator::SubgraphEstimate& after = offset.subgraphs[g];
+      if (g != s.child_subgraph && g != s.parent_subgraph) {
+        EXPECT_EQ(after.wrench_at_point_in_link.force, before.wrench_at_point_in_link.force) << sensor << " " << g;
+        EXPECT_EQ(after.wrench_at_point_in_link.torque, before.wrench_at_point_in_link.torque) << sensor << " " << g;
+        continue;
+      }
+      const int body = layout.link_body[rig.map.sim_link_of_estimator_link[after.link]];
+      const Eigen::Matrix3d R_link_sensor = sim::BodyRotation(rig.sim.data(), body).transpose() * R_world_sensor;
+      const Eigen::Vector3d p_sensor_in_link = sim::BodyRotation(rig.sim.data(), body).transpose() *
+                                               (p_world_sensor - sim::BodyPosition(rig.sim.data(), body));
+      const double sign = g == s.child_subgraph ? 1 : -1;  // the reading is the distal part's wrench on the proximal
+      const Eigen::Vector3d df = sign * R_link_sensor * delta.force;
+      const Eigen::Vector3d dtau =
+          sign * R_link_sensor * delta.torque + (p_sensor_in_link - after.point_in_link).cross(df);
+      EXPECT_LT((after.wrench_at_point_in_link.force - before.wrench_at_point_in_link.force - df).norm(), 1e-9)
+          << sensor << " sub-graph " << g;
+      EXPECT_LT((after.wrench_at_point_in_link.torque - before.wrench_at_point_in_link.torque - dtau).norm(), 1e-9)
+          << sensor << " sub-graph " << g;
+      EXPECT_GT(df.norm(), 0.1);
+    }
+    for (int j = 0; j < rig.model.num_joints(); ++j) {
+      const int g = rig.model.nodes()[rig.model.edges()[rig.model.joint_edges()[j]].child_node].subgraph;
+      if (g != s.child_subgraph && g != s.parent_subgraph) {
+        EXPECT_EQ(offset.joint_torques(j), clean.joint_torques(j)) << rig.model.joint_names()[j];
+      }
+    }
+  }
+}
+
 // Two pure forces in one sub-graph: the six equations fix their resultant but not the squeeze
 // along the line between the points; the estimator says so (rank 5 of 6) and its minimum-norm
 // forces differ from the true ones only along that line.

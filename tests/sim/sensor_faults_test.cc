@@ -32,6 +32,7 @@ sensors::SensorFrame Frame(double t) {
   }
   f.joint_positions = Eigen::Vector3d(Clean(30, t), Clean(31, t), Clean(32, t));
   f.motor_positions = Eigen::Vector2d(Clean(40, t), Clean(41, t));
+  f.sampled_at = {{t, t}, t, Eigen::Vector3d::Constant(t), Eigen::Vector2d::Constant(t)};  // all received now
   return f;
 }
 
@@ -98,13 +99,48 @@ TEST(SensorFaults, BurstLossHoldsTheLostFrames) {
   SensorFault f = Fault("encoder.l_knee", SensorFault::Kind::kBurstLoss);
   f.lost = 2, f.of = 5;
   SensorFaults faults({f}, kNames, 3);
-  double last_received = 0;
+  double last_received = 0, last_received_at = 0;
   RunFrames(faults, [&](double t, const sensors::SensorFrame& frame) {
     const long n = std::lround((t - 0.02) / kDt);
     const bool lost = Inside(t) && n % 5 < 2;
-    if (!lost) last_received = Clean(31, t);
+    if (!lost) last_received = Clean(31, t), last_received_at = t;
     EXPECT_NEAR(frame.joint_positions(1), last_received, 1e-12) << t;
+    EXPECT_EQ(frame.sampled_at.joints(1), last_received_at) << t;  // stale on a lost frame
+    EXPECT_EQ(frame.sampled_at.joints(0), t);
   });
+}
+
+// The whole IMU ("imu"): its nine axes, as one frame.
+TEST(SensorFaults, TheWholeImuIsNineAxes) {
+  SensorFaults nan({Fault("imu", SensorFault::Kind::kNan)}, kNames, 3);
+  RunFrames(nan, [&](double t, const sensors::SensorFrame& f) {
+    EXPECT_EQ(f.imu.angular_velocity.array().isNaN().count(), Inside(t) ? 3 : 0) << t;
+    EXPECT_EQ(f.imu.linear_acceleration.array().isNaN().count(), Inside(t) ? 3 : 0) << t;
+    EXPECT_EQ(f.imu.angular_acceleration.array().isNaN().count(), Inside(t) ? 3 : 0) << t;
+    EXPECT_EQ(f.joint_positions(0), Clean(30, t));
+  });
+}
+
+// A dropout holds the value and its sample time: the software sees the channel's age grow from
+// the fault's start and come back to zero at its end; every other channel stays fresh.
+TEST(SensorFaults, ADropoutHoldsTheSampleTime) {
+  for (const char* channel : {"ft.r_arm_ft.torque.z", "imu.angular_velocity", "motor_encoder.m1"}) {
+    SensorFaults faults({Fault(channel, SensorFault::Kind::kDropout)}, kNames, 3);
+    RunFrames(faults, [&](double t, const sensors::SensorFrame& f) {
+      const double held_at = Inside(t) ? 0.019 : t;
+      const std::string c = channel;
+      EXPECT_NEAR(c[0] == 'f'   ? f.sampled_at.ft[1]
+                  : c[0] == 'i' ? f.sampled_at.imu
+                                : f.sampled_at.motors(1),
+                  held_at, 1e-12)
+          << channel << " at " << t;
+      EXPECT_EQ(f.sampled_at.ft[0], t);
+      EXPECT_EQ(f.sampled_at.motors(0), t);
+      if (c[0] != 'i') {
+        EXPECT_EQ(f.sampled_at.imu, t);
+      }
+    });
+  }
 }
 
 // Garbage within its bound and the bias walk's spread as a random walk's, both the same from the
@@ -148,7 +184,7 @@ TEST(SensorFaults, WrongChannelsAreNamed) {
       std::string::npos);
   EXPECT_NE(error("ft.l_arm_ft.force.w").find("expected an axis x, y or z"), std::string::npos);
   EXPECT_NE(error("ft.l_arm_ft.moment").find("expected ft.<sensor>, ft.<sensor>.force or .torque"), std::string::npos);
-  EXPECT_NE(error("imu.magnetometer").find("expected imu.angular_velocity"), std::string::npos);
+  EXPECT_NE(error("imu.magnetometer").find("expected imu, imu.angular_velocity"), std::string::npos);
   EXPECT_NE(error("encoder.l_wrist").find("unknown joint 'l_wrist'"), std::string::npos);
   EXPECT_NE(error("motor_encoder.m7").find("unknown motor 'm7'"), std::string::npos);
   EXPECT_NE(error("skin.l_hand").find("expected ft.<sensor>"), std::string::npos);

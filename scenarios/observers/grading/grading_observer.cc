@@ -39,12 +39,14 @@ void GradingObserver::RecalibrationTables(const session::Session& session, std::
   for (size_t k = 0; k < recalibrations.size(); ++k) {
     const estimator::FtOffsetRecalibration& r = recalibrations[k];
     if (r.end < 0) {
-      out << "\nF/T offsets     recalibration " << k + 1 << ": not done before the end of the run\n";
+      out << "\nF/T offsets     recalibration " << k + 1 << " from t = " << r.start
+          << " s: still under way at the end of the run\n";
       continue;
     }
     const double middle = (r.start + r.end) / 2;
-    out << "\nF/T offsets     recalibrated from t = " << r.start << " to " << r.end
-        << " s (measured minus predicted; before, after, true at the middle), sensor frame [N | N m]\n";
+    out << "\nF/T offsets     recalibrated from t = " << r.start << " to " << r.end << " s"
+        << (r.requested ? ", the contact detector quiet" : "")
+        << " (measured minus predicted; before, after, true at the middle), sensor frame [N | N m]\n";
     char line[256];
     for (size_t i = 0; i < model.ft_sensors().size(); ++i) {
       const spatial::Wrench truth = TrueOffset(session, i, middle);
@@ -59,6 +61,10 @@ void GradingObserver::RecalibrationTables(const session::Session& session, std::
       summary.metrics.emplace_back(name + ".offset_torque_error", (r.after[i].torque - truth.torque).norm());
     }
   }
+  if (const size_t missed = session.ft_offset_recalibrations_not_reached())
+    out << "\nF/T offsets     " << missed << " scheduled recalibration(s) not reached before the end of the run\n";
+  if (!recalibrations.empty())
+    summary.metrics.emplace_back("estimator.recalibrations", static_cast<double>(recalibrations.size()));
 }
 
 // The start-up F/T offsets the estimator found against those the sensors really had (the truth,

@@ -1,6 +1,7 @@
 #include "scenarios/observers/grading/input_flags_observer.h"
 
 #include <sstream>
+#include <utility>
 
 namespace forcesim::scenarios::grading {
 
@@ -13,7 +14,9 @@ InputFlagsObserver::InputFlagsObserver(const session::Session& session) {
 
 void InputFlagsObserver::Count(Channel& c, estimator::InputFlag flag, double t) {
   if (flag == estimator::InputFlag::kValid) return;
-  ++(flag == estimator::InputFlag::kSaturated ? c.saturated : c.not_finite);
+  ++(flag == estimator::InputFlag::kSaturated ? c.saturated
+     : flag == estimator::InputFlag::kStale   ? c.stale
+                                              : c.not_finite);
   if (c.first < 0) c.first = t;
   c.last = t;
 }
@@ -32,12 +35,18 @@ void InputFlagsObserver::OnTick(const session::Session& session) {
 void InputFlagsObserver::Finish(const session::Session&, observer::RunSummary& summary) {
   std::ostringstream out;
   for (const Channel& c : channels_) {
-    if (c.not_finite + c.saturated == 0) continue;
+    const long flagged = c.not_finite + c.saturated + c.stale;
+    if (flagged == 0) continue;
     out << "input flags     " << c.name << ":";
-    if (c.not_finite) out << " not finite at " << c.not_finite << " updates";
-    if (c.saturated) out << (c.not_finite ? "," : "") << " saturated at " << c.saturated << " updates";
+    const char* separator = "";
+    for (const auto& [count, reason] :
+         {std::pair<long, const char*>{c.not_finite, "not finite"}, {c.saturated, "saturated"}, {c.stale, "stale"}}) {
+      if (count == 0) continue;
+      out << separator << " " << reason << " at " << count << " updates";
+      separator = ",";
+    }
     out << ", from t = " << c.first << " to " << c.last << " s\n";
-    summary.metrics.emplace_back("estimator.input_flags." + c.name, static_cast<double>(c.not_finite + c.saturated));
+    summary.metrics.emplace_back("estimator.input_flags." + c.name, static_cast<double>(flagged));
   }
   if (all_flagged_ > 0)
     out << "input flags     every estimate NaN at " << all_flagged_

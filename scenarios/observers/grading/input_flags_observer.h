@@ -18,7 +18,7 @@ class InputFlagsObserver : public observer::RunObserver {
 
   struct Channel {
     std::string name;  // "ft.l_arm_ft", "encoder.l_knee", "imu"
-    long not_finite = 0, saturated = 0;
+    long not_finite = 0, saturated = 0, stale = 0;
     double first = -1, last = -1;  // [s]
   };
 

@@ -113,6 +113,51 @@ TEST(Sweep, ExpandsIntoCommandsAndCollectsTheRunsMetrics) {
   EXPECT_LT(std::stod(rows[2][column]), std::stod(rows[1][column]));
 }
 
+// plot `by` another grid field: one panel per metric, one curve per value of that field (the
+// fault sweep's kinds), on a log x axis; `by` must be another grid field, `log` x or y.
+TEST(Sweep, APlotByAGridFieldDrawsACurvePerValue) {
+  const SweepFiles files = WriteSweep("by",
+                                      "  - {field: \"controllers[0].gains.kp\", values: [30, 90]}\n"
+                                      "  - {field: \"controllers[0].gains.kd\", values: [2, 4]}\n");
+  std::string text = test_support::ReadFile(files.sweep.string());
+  const std::string plain = "y: [control.l_elbow.q_rms_deg]}";
+  text.replace(text.find(plain), plain.size(),
+               "y: [control.l_elbow.q_rms_deg, control.l_elbow.q_max_deg], by: \"controllers[0].gains.kd\", log: [x]}");
+  std::ofstream(files.sweep) << text;
+  const Sweep sweep = LoadSweepFile(files.sweep.string());
+  EXPECT_EQ(sweep.plot_by, "controllers[0].gains.kd");
+  EXPECT_TRUE(sweep.plot_log_x);
+  EXPECT_FALSE(sweep.plot_log_y);
+  RunOptions options;
+  options.output_root = sweep.output;
+  options.video = options.plots = false;
+  for (const SweepPoint& point : ExpandSweep(sweep))
+    RunScenario(config::LoadScenarioFile(sweep.scenario, point.overrides), options);
+  const SweepCollection collection = CollectSweep(sweep);
+  EXPECT_TRUE(fs::is_regular_file(collection.plot));
+  const std::string gp = test_support::ReadFile((fs::path(sweep.output) / "sweep.gp").string());
+  EXPECT_NE(gp.find("set logscale x"), std::string::npos) << gp;
+  EXPECT_NE(gp.find("set multiplot layout 2,1"), std::string::npos) << gp;
+  EXPECT_NE(gp.find("strcol(3) eq '2' ? $2 : 1/0):"), std::string::npos) << gp;  // kd is column 3, kp 2
+  EXPECT_NE(gp.find("strcol(3) eq '4' ? $2 : 1/0):"), std::string::npos) << gp;
+
+  for (const auto& [plot, message] :
+       {std::pair<std::string, std::string>{"by: \"controllers[0].gains.kp\"", "not a grid field other than x"},
+        {"log: [z]", "expected the axes on a log scale"}}) {
+    std::string bad = test_support::ReadFile(files.sweep.string());
+    const std::string by = "by: \"controllers[0].gains.kd\", log: [x]";
+    bad.replace(bad.find(by), by.size(), plot);
+    std::ofstream(files.sweep) << bad;
+    try {
+      LoadSweepFile(files.sweep.string(), false);
+      ADD_FAILURE() << plot << " was accepted";
+    } catch (const std::exception& e) {
+      EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
+    }
+    std::ofstream(files.sweep) << text;
+  }
+}
+
 // per_link: one value per link and value, {link: value}, for the model-error sweeps; every link
 // with mass of the estimator's URDF when none are listed; an unknown link is named.
 TEST(Sweep, PerLinkValuesExpandOverTheEstimatorsLinks) {

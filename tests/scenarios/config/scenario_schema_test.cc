@@ -35,6 +35,8 @@ const std::vector<std::string> kSnippets = {
     "robot: icub/robot.yaml\nactuation: motors\nplant: {resistance: 1.1, inductance: 1, torque_constant: 1, "
     "back_emf_constant: 1, rotor_inertia: 1, viscous_friction: 1, static_friction: 1}",
     "contact_detection: {enabled: true, calibration_time: 1, k: 6, release_ratio: 0.7, residual: wrench}",
+    "contact_detection: {enabled: true}\n"
+    "estimator: {ft_offset_calibration: {recalibrate_when_quiet: {window: 0.5, interval: 1}}}",
     "gravity_compensation: {enabled: true, period: 0.01, kinematics: fixed_base}\n"
     "controllers: [{law: impedance, groups: all, period: 0.001, gains: {stiffness: 5}, joint_gains: {l_: "
     "{damping: 1}}, schedule: [{time: 1, gains: {stiffness: 6}, joint_gains: {l_: {damping: 2}}}]}]\n"
@@ -52,7 +54,8 @@ const std::vector<std::string> kSnippets = {
     "kinematics: fixed_base, urdf: ../models/icub_urdf/icub.urdf, outages: [{start: 1, duration: 0.1}], "
     "ft_offset_calibration: {samples: 10, start: 0.1, recalibrations: [{time: 0.5}]}, velocity_window: 16, "
     "acceleration_window: 25, imu_window: 16, "
-    "window_search: full, encoder_threshold: 0.001, gyro_threshold: 0.01, mass_scale: {l_hand: 1.1}, inertia_scale: "
+    "window_search: full, encoder_threshold: 0.001, gyro_threshold: 0.01, max_sample_age: 0.02, mass_scale: {l_hand: "
+    "1.1}, inertia_scale: "
     "{l_hand: 1.1}, com_shift: {l_hand: [0, 0, 0.01]}}",
     "output: {csv: true, csv_every_ticks: 1, limb_contacts: true, video: {enabled: true, width: 640, height: 480, fps: "
     "30, newtons_per_meter: 100, transparent_robot: false, shadows: false, scale_bar: true, camera_follow_base: true, "

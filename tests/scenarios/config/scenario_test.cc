@@ -210,6 +210,14 @@ TEST(Scenario, BadScenariosNameFileFieldAndExpectation) {
                       "output.video.inset", "needs the estimator");
   ExpectScenarioError(std::string(kMinimal) + "estimator: {joint_positions: both}\n", "estimator.joint_positions",
                       "motor_encoders");
+  ExpectScenarioError(
+      std::string(kMinimal) + "estimator: {ft_offset_calibration: {recalibrate_when_quiet: {window: 0.5}}}\n",
+      "estimator.ft_offset_calibration.recalibrate_when_quiet", "needs the contact detector");
+  ExpectScenarioError(
+      std::string(kMinimal) + "estimator: {ft_offset_calibration: {recalibrate_when_quiet: {window: -1}}}\n",
+      "estimator.ft_offset_calibration.recalibrate_when_quiet.window", "expected a positive number, got -1");
+  ExpectScenarioError(std::string(kMinimal) + "estimator: {max_sample_age: 0}\n", "estimator.max_sample_age",
+                      "expected a positive number, got 0");
   ExpectScenarioError(std::string(kMinimal) + "actuation: ideal_joint_torque\nestimator: {joint_positions: mean}\n",
                       "estimator.joint_positions", "actuation: motors");
   {
