@@ -153,9 +153,7 @@ Channel MatReader::ReadChannel(const std::string& path) const {
   c.elements = c.data.size() / c.time.size();
   for (size_t s = 1; s < c.time.size(); ++s)
     if (!(c.time[s] >= c.time[s - 1])) Fail(path + "/timestamps", "decrease at sample " + std::to_string(s + 1));
-  for (size_t i = 0; i < c.data.size(); ++i)
-    if (!std::isfinite(c.data[i]))
-      Fail(path + "/data", "a non-finite value at sample " + std::to_string(i / c.elements + 1));
+  // a non-finite value in data is a sensor's fault, flagged by the estimator's input checks
   c.names = Texts(path + "/elements_names");
   c.units = Texts(path + "/units_of_measure");
   if (Exists(path + "/frame")) c.frame = Text(path + "/frame");

@@ -36,14 +36,18 @@ namespace {
 
 namespace fs = std::filesystem;
 
-double ParseNumber(const std::string& text, const std::string& file, long line, const std::string& column) {
+// sensor_value: NaN and infinities accepted (nan, NaN, inf): a fault of the robot's sensor, which
+// the estimator's input checks flag, not bad input.
+double ParseNumber(const std::string& text, const std::string& file, long line, const std::string& column,
+                   bool sensor_value = false) {
   double value = 0;
   const char* begin = text.data();
   const char* end = begin + text.size();
   const auto result = std::from_chars(begin, end, value);
-  if (result.ec != std::errc() || result.ptr != end || !std::isfinite(value))
-    throw std::runtime_error(file + ": line " + std::to_string(line) + ": " + column +
-                             ": expected a finite number, got '" + text + "'");
+  if (result.ec != std::errc() || result.ptr != end || (!sensor_value && !std::isfinite(value)))
+    throw std::runtime_error(file + ": line " + std::to_string(line) + ": " + column + ": expected a " +
+                             (sensor_value ? "number (nan for a sensor's missing value)" : "finite number") +
+                             ", got '" + text + "'");
   return value;
 }
 
@@ -290,6 +294,8 @@ class OfflineEstimation {
   void CompareWithReference(const std::vector<std::string>& f, long line);
   std::string ReferenceTable() const;
   std::string ConstantStreamWarnings() const;
+  void CountInputFlags(double t);
+  std::string InputFlagsLine() const;
   void NoteStop();
   bool CloseEstimates();
   std::string DrawOfflinePlots();
@@ -331,6 +337,8 @@ class OfflineEstimation {
   long rows_read_ = 0;          // rows read whole
   std::string stopped_;         // why the log was not read to its end
   std::exception_ptr failure_;  // rethrown once the files and summary are written
+  std::vector<long> flagged_;   // per channel, the updates its input was flagged (CountInputFlags)
+  double first_flag_time_ = -1;
 };
 
 OfflineSummary OfflineEstimation::Run() {
@@ -468,6 +476,7 @@ void OfflineEstimation::ReadRow(const std::vector<std::string>& f, long line) {
   } catch (const std::invalid_argument& e) {
     throw std::runtime_error(o_.sensors_csv + ": line " + std::to_string(line) + ": " + e.what());
   }
+  CountInputFlags(t);
   if (!published) return;
   const estimator::WholeBodyEstimator& estimator = active_->estimator();
   recorder_->Record(t, estimator.measurements(), estimator.data());
@@ -475,6 +484,40 @@ void OfflineEstimation::ReadRow(const std::vector<std::string>& f, long line) {
   GradeFtPrediction(t);
   if (reference_) CompareWithReference(f, line);
   ++summary_.rows;
+}
+
+// The input checks' flags of this update (a sensor's NaN in the log, a reading at the full scale),
+// per channel: F/T sensors, then joints, then the IMU.
+void OfflineEstimation::CountInputFlags(double t) {
+  const estimator::InputFlags& flags = active_->estimator().data().input_flags;
+  if (flagged_.empty()) flagged_.assign(flags.ft.size() + flags.joints.size() + 1, 0);
+  size_t k = 0;
+  bool any = false;
+  auto count = [&](estimator::InputFlag f) {
+    const bool flagged = f != estimator::InputFlag::kValid;
+    flagged_[k++] += flagged;
+    any = any || flagged;
+  };
+  for (estimator::InputFlag f : flags.ft) count(f);
+  for (estimator::InputFlag f : flags.joints) count(f);
+  count(flags.imu);
+  if (any && first_flag_time_ < 0) first_flag_time_ = t;
+}
+
+// "input flags: ft.l_arm_ft at 3 updates, ... from t = ... s", or empty.
+std::string OfflineEstimation::InputFlagsLine() const {
+  std::string channels;
+  for (size_t k = 0; k < flagged_.size(); ++k) {
+    if (flagged_[k] == 0) continue;
+    const size_t sensors = model_.ft_sensors().size(), joints = model_.joint_names().size();
+    const std::string name = k < sensors            ? "ft." + model_.ft_sensors()[k].name
+                             : k < sensors + joints ? "encoder." + model_.joint_names()[k - sensors]
+                                                    : std::string("imu");
+    channels += (channels.empty() ? "" : ", ") + name + " at " + std::to_string(flagged_[k]) + " updates";
+  }
+  if (channels.empty()) return "";
+  return "input flags: " + channels + ", the first at t = " + robot::NumberText(first_flag_time_) +
+         " s (not finite or at the full scale: not used, estimator/input_checks.h)\n";
 }
 
 // --ft-offsets: <sensor>: {force, torque}, each sensor one of the model's.
@@ -562,7 +605,7 @@ std::string OfflineEstimation::ReferenceTable() const {
 // The row's encoders, F/T readings, IMU and the skin contacts within half a sample of it.
 void OfflineEstimation::FillMeasurements(const std::vector<std::string>& f, long line, double t) {
   auto value = [&](LogColumns::Column& c) {
-    const double x = ParseNumber(f[c.index], o_.sensors_csv, line, c.quantity);
+    const double x = ParseNumber(f[c.index], o_.sensors_csv, line, c.quantity, true);
     c.min = std::min(c.min, x), c.max = std::max(c.max, x);  // for the constant-stream warning
     return x;
   };
@@ -688,7 +731,7 @@ std::string OfflineEstimation::SummaryTable(bool wrote_estimates, const std::str
   if (!offsets_note_.empty()) table << offsets_note_ << "\n";
   for (const std::string& u : setup_.unlike_the_run) table << "unlike the run's estimator: " << u << "\n";
   if (!stopped_.empty()) table << "STOPPED: " << stopped_ << "\n";
-  table << ConstantStreamWarnings();
+  table << ConstantStreamWarnings() << InputFlagsLine();
   table << grading::FormatPredictionErrorTable(robot_, names, prediction_);
   table << ReferenceTable();
   if (wrote_estimates) table << "estimates: " << summary_.estimates_csv << "\n";

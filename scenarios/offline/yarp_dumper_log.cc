@@ -44,11 +44,14 @@ struct PortFormat {
   throw std::runtime_error(s.file + ": line " + std::to_string(number) + ": " + what);
 }
 
-double ParseFinite(const Stream& s, long number, const std::string& token) {
+// A number of the line; the packet id and the stamp finite, a sensor's value NaN or infinite
+// too (a fault of the sensor, flagged by the estimator's input checks, not bad input).
+double ParseValue(const Stream& s, long number, const std::string& token, bool sensor_value) {
   char* end = nullptr;
   const double x = std::strtod(token.c_str(), &end);
-  if (end == token.c_str() || *end != '\0' || !std::isfinite(x))
-    FailLine(s, number, "expected finite numbers, got '" + token + "'");
+  if (end == token.c_str() || *end != '\0' || (!sensor_value && !std::isfinite(x)))
+    FailLine(s, number,
+             std::string("expected ") + (sensor_value ? "numbers" : "finite numbers") + ", got '" + token + "'");
   return x;
 }
 
@@ -84,7 +87,8 @@ Stream ReadDataLog(const std::string& log_dir, const std::string& folder, size_t
     std::istringstream fields(line);
     std::vector<double> v;
     std::string token;
-    while ((!format.joint_data || v.size() < 2) && fields >> token) v.push_back(ParseFinite(s, number, token));
+    while ((!format.joint_data || v.size() < 2) && fields >> token)
+      v.push_back(ParseValue(s, number, token, v.size() >= 2));
     if (v.empty()) continue;
     if (format.joint_data) {
       if (v.size() < 2) FailLine(s, number, "expected a packet id, a time stamp and a jointData bottle");

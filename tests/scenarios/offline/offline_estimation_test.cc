@@ -26,6 +26,19 @@ namespace fs = std::filesystem;
 
 using test_support::ReadFile;
 
+// Every row's fields of a CSV file (no quoting).
+std::vector<std::vector<std::string>> CsvFields(const std::string& path) {
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream text(ReadFile(path));
+  for (std::string line; std::getline(text, line);) {
+    std::vector<std::string> fields;
+    std::stringstream s(line);
+    for (std::string f; std::getline(s, f, ',');) fields.push_back(f);
+    rows.push_back(fields);
+  }
+  return rows;
+}
+
 class OfflineEstimation : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
@@ -64,21 +77,10 @@ TEST_F(OfflineEstimation, ReproducesTheOnlineEstimatesExactly) {
   // Each figure's data file: the columns both hold equal field by field, the truth NaN offline.
   // The joints drawn are chosen by the true torque online and by the estimated one offline, so
   // only the F/T files must have the same columns.
-  auto read_fields = [](const std::string& path) {
-    std::vector<std::vector<std::string>> rows;
-    std::istringstream text(ReadFile(path));
-    for (std::string line; std::getline(text, line);) {
-      std::vector<std::string> fields;
-      std::stringstream s(line);
-      for (std::string f; std::getline(s, f, ',');) fields.push_back(f);
-      rows.push_back(fields);
-    }
-    return rows;
-  };
   for (const char* file :
        {"ft_measured.csv", "ft_predicted.csv", "joint_torques_estimated.csv", "external_forces.csv"}) {
-    const auto online = read_fields(run_dir_ + "/plots/" + file);
-    const auto offline = read_fields(o.output_dir + "/plots/" + file);
+    const auto online = CsvFields(run_dir_ + "/plots/" + file);
+    const auto offline = CsvFields(o.output_dir + "/plots/" + file);
     ASSERT_GT(online.size(), 1000u) << file;
     ASSERT_EQ(online.size(), offline.size()) << file;
     if (std::string(file).rfind("ft_", 0) == 0) {
@@ -137,12 +139,16 @@ TEST_F(OfflineEstimation, BadLogsNameFileLineAndColumn) {
   const std::string no_elbow =
       header.substr(0, header.find(",q.l_elbow")) + header.substr(header.find(',', header.find(",q.l_elbow") + 1));
   expect(no_elbow + "\n" + row + "\n" + row2 + "\n", {"sensors.csv", "header", "missing column 'q.l_elbow'"});
-  // a NaN in a stream
-  std::string nan_row = row;
-  const size_t first_comma = nan_row.find(',');
-  nan_row.replace(first_comma + 1, nan_row.find(',', first_comma + 1) - first_comma - 1, "nan");
-  expect(header + "\n" + nan_row + "\n" + row2 + "\n",
-         {"sensors.csv", "line 2", "ft.l_leg_ft.force.x", "finite number", "'nan'"});
+  // a stream's value that is no number (a NaN is a sensor's fault, flagged: see below)
+  std::string bad_row = row;
+  const size_t first_comma = bad_row.find(',');
+  bad_row.replace(first_comma + 1, bad_row.find(',', first_comma + 1) - first_comma - 1, "1.5x");
+  expect(header + "\n" + bad_row + "\n" + row2 + "\n",
+         {"sensors.csv", "line 2", "ft.l_leg_ft.force.x", "expected a number", "'1.5x'"});
+  // a time that is not finite
+  std::string nan_time = row;
+  nan_time.replace(0, first_comma, "nan");
+  expect(header + "\n" + nan_time + "\n" + row2 + "\n", {"line 2", "time", "finite number", "'nan'"});
   // time that goes back
   expect(header + "\n" + row + "\n" + row + "\n", {"line 3", "time", "increasing"});
   // a short row
@@ -161,6 +167,68 @@ TEST_F(OfflineEstimation, BadLogsNameFileLineAndColumn) {
 
 // Without sensors.yaml (a log from elsewhere) the defaults hold, and the summary says so; the
 // options alone give the run's estimates back.
+// A sensor's NaN in a log (the right arm's F/T force x, 50 rows from t = 1 s) is the sensor's
+// fault, not bad input: the estimator flags it at those rows' updates; the two sub-graphs the
+// sensor bounds are NaN there, every other estimate is the online run's to the bit.
+TEST_F(OfflineEstimation, ASensorsNanInTheLogIsFlaggedNotRefused) {
+  const std::string dir = (fs::path(test_support::TestTempDir()) / "nan_log").string();
+  fs::create_directories(dir);
+  std::ifstream source(run_dir_ + "/sensors.csv");
+  std::ofstream faulty(dir + "/sensors.csv");
+  std::string line;
+  size_t column = 0;
+  long rows = 0, nan_rows = 0;
+  for (long n = 0; std::getline(source, line); ++n) {
+    std::vector<std::string> f;
+    std::stringstream cells(line);
+    for (std::string c; std::getline(cells, c, ',');) f.push_back(c);
+    if (n == 0) {
+      column = std::find_if(f.begin(), f.end(),
+                            [](const std::string& h) { return h.rfind("ft.r_arm_ft.force.x", 0) == 0; }) -
+               f.begin();
+      ASSERT_LT(column, f.size());
+    } else {
+      ++rows;
+      const double t = std::stod(f[0]);
+      if (t >= 1.0 - 1e-9 && t < 1.05 - 1e-9) f[column] = "nan", ++nan_rows;
+    }
+    for (size_t c = 0; c < f.size(); ++c) faulty << (c ? "," : "") << f[c];
+    faulty << "\n";
+  }
+  faulty.close();
+  ASSERT_EQ(nan_rows, 50);
+  fs::copy_file(run_dir_ + "/sensors.yaml", dir + "/sensors.yaml", fs::copy_options::overwrite_existing);
+  fs::copy_file(run_dir_ + "/skin.csv", dir + "/skin.csv", fs::copy_options::overwrite_existing);
+  OfflineOptions o;
+  o.sensors_csv = dir + "/sensors.csv";
+  o.output_dir = dir + "/out";
+  const OfflineSummary summary = RunOfflineEstimation(o);
+  EXPECT_TRUE(summary.stopped.empty()) << summary.stopped;
+  EXPECT_EQ(summary.rows, rows);
+  EXPECT_NE(summary.table.find("input flags: ft.r_arm_ft at 50 updates, the first at t = 1 s"), std::string::npos)
+      << summary.table;
+  // the right arm's torques NaN at those rows, the left knee's as online
+  const auto online = CsvFields(run_dir_ + "/estimates.csv");
+  const auto offline = CsvFields(o.output_dir + "/estimates.csv");
+  ASSERT_EQ(online.size(), offline.size());
+  auto col = [&](const std::string& prefix) {
+    return std::find_if(offline[0].begin(), offline[0].end(),
+                        [&](const std::string& h) { return h.rfind(prefix, 0) == 0; }) -
+           offline[0].begin();
+  };
+  const size_t elbow = col("tau_hat.r_elbow "), knee = col("tau_hat.l_knee ");
+  long nan_elbow = 0;
+  for (size_t r = 1; r < offline.size(); ++r) {
+    const double t = std::stod(offline[r][0]);
+    const bool faulty_row = t >= 1.0 - 1e-9 && t < 1.05 - 1e-9;
+    const bool nan = std::isnan(std::stod(offline[r][elbow]));  // written nan or -nan
+    nan_elbow += nan;
+    EXPECT_EQ(nan, faulty_row) << t;
+    EXPECT_EQ(offline[r][knee], online[r][knee]) << t;
+  }
+  EXPECT_EQ(nan_elbow, 50);
+}
+
 TEST_F(OfflineEstimation, WithoutTheRunsDescriptionTheOptionsDecide) {
   OfflineOptions o;
   o.sensors_csv = run_dir_ + "/sensors.csv";
@@ -559,12 +627,12 @@ TEST_F(OfflineEstimation, AStopOrABadRowLeavesCompleteFilesAndASummarySayingWhy)
   EXPECT_FALSE(fs::exists(o.output_dir + "/plots/joint_torques.png"));
   EXPECT_EQ(ReadFile(o.output_dir + "/notes.txt"), "the user's");
 
-  // a NaN in row 201 of 2500: 200 rows estimated, the error rethrown after the summary
+  // a bad number in row 201 of 2500: 200 rows estimated, the error rethrown after the summary
   std::ifstream source(run_dir_ + "/sensors.csv");
   std::ostringstream log;
   std::string line;
   for (int k = 0; k <= 202 && std::getline(source, line); ++k) {
-    if (k == 201) line.replace(line.find(',') + 1, line.find(',', line.find(',') + 1) - line.find(',') - 1, "nan");
+    if (k == 201) line.replace(line.find(',') + 1, line.find(',', line.find(',') + 1) - line.find(',') - 1, "x");
     log << line << "\n";
   }
   fs::create_directories(dir + "/log");
@@ -575,7 +643,7 @@ TEST_F(OfflineEstimation, AStopOrABadRowLeavesCompleteFilesAndASummarySayingWhy)
   o.stop = nullptr;
   try {
     RunOfflineEstimation(o);
-    FAIL() << "a NaN was accepted";
+    FAIL() << "a bad number was accepted";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("line 202"), std::string::npos) << e.what();
   }
