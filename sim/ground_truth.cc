@@ -6,7 +6,7 @@ namespace forcesim::sim {
 
 void SizeTruthFrame(const mjModel* m, const RobotLayout& layout, TruthFrame& truth) {
   const int n = layout.num_joints();
-  truth.q = truth.dq = truth.ddq = truth.joint_torque = Eigen::VectorXd::Zero(n);
+  truth.q = truth.dq = truth.ddq = truth.joint_torque = truth.external_joint_torque = Eigen::VectorXd::Zero(n);
   truth.contacts.clear();
   // one entry per robot side of a contact: two for a self-contact
   truth.contacts.reserve(2 * (m->nconmax > 0 ? m->nconmax : 1000));
@@ -110,6 +110,25 @@ void ExtractExternalWrenches(const mjModel* m, const mjData* d, const RobotLayou
   }
 }
 
+// J^T w of every link's external wrench: each joint between the link and the root, its axis
+// through its anchor, takes a . (torque about the point + (point - anchor) x force).
+void ExtractExternalJointTorques(const mjModel* m, const mjData* d, const RobotLayout& layout, TruthFrame& truth) {
+  truth.external_joint_torque.setZero();
+  for (int link = 0; link < layout.num_links(); ++link) {
+    const ExternalWrenchTruth& e = truth.external[link];
+    if (!e.active) continue;
+    for (int b = layout.link_body[link]; b > 0; b = m->body_parentid[b])
+      for (int k = 0; k < layout.num_joints(); ++k) {
+        if (layout.joint_body[k] != b) continue;
+        const int j = layout.joint_id[k];
+        const Eigen::Vector3d lever = e.point_world - Vec3(d->xanchor + 3 * j);
+        truth.external_joint_torque(k) +=
+            Vec3(d->xaxis + 3 * j)
+                .dot(e.wrench_at_point_in_world.torque + lever.cross(e.wrench_at_point_in_world.force));
+      }
+  }
+}
+
 // Internal wrench at every joint (parent on child, about the joint origin, child frame) and the
 // torque the joint transmits; at every F/T sensor the same internal wrench at its site, in the
 // sensor convention.
@@ -142,6 +161,7 @@ void ExtractGroundTruth(const mjModel* m, const mjData* d, const RobotLayout& la
   ExtractImu(m, d, layout, truth);
   ExtractContacts(m, d, layout, truth);
   ExtractExternalWrenches(m, d, layout, active_pushes, truth);
+  ExtractExternalJointTorques(m, d, layout, truth);
   ExtractInternalWrenches(m, d, layout, truth);
 }
 

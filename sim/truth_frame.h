@@ -74,6 +74,9 @@ struct TruthFrame {
   std::vector<spatial::Wrench> joint_wrench_parent_on_child_at_joint_in_child;  // one per joint
   std::vector<spatial::Wrench> ft;  // one per F/T sensor, noise-free, sensor convention
   Eigen::VectorXd joint_torque;     // [N m], transmitted torque per joint
+  // [N m] per joint: the joint-space torque of every external wrench on the robot (contacts and
+  // pushes), J^T w: the torque each exerts about the joint's axis when it acts beyond the joint.
+  Eigen::VectorXd external_joint_torque;
   // Pose of every link frame in W (RobotLayout::link_names order): for drawing and for
   // expressing the true external wrenches in link frames.
   std::vector<Eigen::Vector3d> link_position_world;

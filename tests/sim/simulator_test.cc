@@ -341,8 +341,27 @@ TEST(Simulator, PushAppearsInTruthAsTheAppliedWrench) {
     EXPECT_EQ(sim.sensors().skin[0].link, link);
     EXPECT_EQ(sim.sensors().skin[0].num_points, 1);
     EXPECT_LT((sim.sensors().skin[0].centroid_in_link - push.point_in_link).norm(), kExact);
+    // J^T w of both pushes against MuJoCo's Jacobians at their points, at the truth's state
+    const mjModel* m = sim.model();
+    MjDataPtr d(mj_makeData(m));
+    for (int k = 0; k < layout.num_joints(); ++k) d->qpos[layout.joint_qpos_adr[k]] = truth.q(k);
+    mj_kinematics(m, d.get());
+    mj_comPos(m, d.get());
+    Eigen::VectorXd expected = Eigen::VectorXd::Zero(layout.num_joints());
+    for (int l : {link, chest}) {
+      const ExternalWrenchTruth& w = truth.external[l];
+      std::vector<mjtNum> jacp(3 * m->nv), jacr(3 * m->nv);
+      mj_jac(m, d.get(), jacp.data(), jacr.data(), w.point_world.data(), layout.link_body[l]);
+      for (int k = 0; k < layout.num_joints(); ++k)
+        for (int r = 0; r < 3; ++r)
+          expected(k) += jacp[r * m->nv + layout.joint_dof_adr[k]] * w.wrench_at_point_in_world.force(r) +
+                         jacr[r * m->nv + layout.joint_dof_adr[k]] * w.wrench_at_point_in_world.torque(r);
+    }
+    EXPECT_LT((truth.external_joint_torque - expected).norm(), 1e-10) << truth.time;
+    EXPECT_GT(expected.norm(), 0.5);
   }
   EXPECT_EQ(active_ticks, 10);
+  EXPECT_EQ(sim.truth().external_joint_torque.norm(), 0.0);  // after the pushes
 }
 
 // A ramped push (a slowly varying force): a trapezoid in time, 0 -> full over the ramp, held,

@@ -61,20 +61,22 @@ void StiffnessObserver::OnTick(const session::Session& session) {
     const double tau_hat_d = torque_offset_[i] + gravity_scale_[i] * in.gravity_torques(j);
     p.deflection.push_back(truth.q(j) - in.joint_position_reference(j));
     p.external_torque.push_back(tau_hat_d - truth.joint_torque(j));
+    p.true_external_torque.push_back(truth.external_joint_torque(j));
   }
 }
 
-void StiffnessObserver::Finish(const session::Session& session, observer::RunSummary& summary) {
-  if (phases_.empty()) return;
-  for (Phase& p : phases_) p.fit = FitLine(p.deflection, p.external_torque);
+// The summary's table: per joint and phase K_d, the fit, its interval, r^2, n, and the truth's fit.
+std::string StiffnessObserver::Table(const session::Session& session) const {
   const auto& names = session.layout().joint_names;
   std::ostringstream out;
   out << std::fixed
       << "\nimpedance stiffness (thesis Figs. 5.7, 5.8): tau_ext = tau_hat_d - tau against q - q_d, quasi-static "
-         "samples every 20 ms, least squares with the 95 % interval\n"
+         "samples every 20 ms, least squares with the 95 % interval; K truth: the true external torque J^T w "
+         "against q - q_d on the same samples\n"
       << std::left << std::setw(20) << "joint" << std::right << std::setw(14) << "phase [s]" << std::setw(15)
       << "K_d [Nm/rad]" << std::setw(17) << "K fit [Nm/rad]" << std::setw(12) << "95 % +-" << std::setw(14)
       << "K_d [Nm/deg]" << std::setw(16) << "K fit [Nm/deg]" << std::setw(7) << "r^2" << std::setw(6) << "n"
+      << std::setw(17) << "K truth [Nm/rad]" << std::setw(15) << "truth/K_d - 1" << std::setw(16) << "fit/truth - 1"
       << "\n";
   for (const Phase& p : phases_) {
     std::ostringstream phase;
@@ -88,9 +90,43 @@ void StiffnessObserver::Finish(const session::Session& session, observer::RunSum
     else
       out << std::setw(17) << "-" << std::setw(12) << "-" << std::setprecision(3) << std::setw(14)
           << p.desired_stiffness / kDegrees << std::setw(16) << "-" << std::setw(7) << "-";
-    out << std::setw(6) << p.fit.n << "\n";
+    out << std::setw(6) << p.fit.n;
+    if (p.truth_fit.valid && p.fit.valid)
+      out << std::setprecision(2) << std::setw(17) << p.truth_fit.slope << std::setprecision(0) << std::setw(14)
+          << 100 * (p.truth_fit.slope / p.desired_stiffness - 1) << "%" << std::setw(15)
+          << 100 * (p.fit.slope / p.truth_fit.slope - 1) << "%";
+    out << "\n";
   }
-  summary.sections += out.str();
+  return out.str();
+}
+
+void StiffnessObserver::WriteCsv(const session::Session& session) const {
+  const auto& names = session.layout().joint_names;
+  recording::CsvWriter csv(
+      output_dir_ + "/stiffness.csv",
+      {"joint", "phase_start [s]", "phase_end [s]", "desired_stiffness [N m/rad]", "deflection [rad] {q - q_d}",
+       "external_torque [N m] {tau_hat_d - tau}", "true_external_torque [N m] {J^T w of the truth}"});
+  for (const Phase& p : phases_)
+    for (size_t k = 0; k < p.deflection.size(); ++k)
+      csv.Add(names[p.joint])
+          .Add(p.start)
+          .Add(p.end)
+          .Add(p.desired_stiffness)
+          .Add(p.deflection[k])
+          .Add(p.external_torque[k])
+          .Add(p.true_external_torque[k])
+          .EndRow();
+  csv.Close();
+}
+
+void StiffnessObserver::Finish(const session::Session& session, observer::RunSummary& summary) {
+  if (phases_.empty()) return;
+  for (Phase& p : phases_) {
+    p.fit = FitLine(p.deflection, p.external_torque);
+    p.truth_fit = FitLine(p.deflection, p.true_external_torque);
+  }
+  const auto& names = session.layout().joint_names;
+  summary.sections += Table(session);
   std::map<int, int> phase_number;  // per joint, counting its phases
   for (const Phase& p : phases_) {
     const std::string prefix = "stiffness." + names[p.joint] + ".phase" + std::to_string(phase_number[p.joint]++) + ".";
@@ -98,24 +134,10 @@ void StiffnessObserver::Finish(const session::Session& session, observer::RunSum
     if (!p.fit.valid) continue;
     summary.metrics.emplace_back(prefix + "fit", p.fit.slope);
     summary.metrics.emplace_back(prefix + "half_interval", p.fit.slope_half_interval);
+    if (p.truth_fit.valid) summary.metrics.emplace_back(prefix + "fit_truth", p.truth_fit.slope);
   }
   if (output_dir_.empty()) return;
-
-  {
-    recording::CsvWriter csv(output_dir_ + "/stiffness.csv",
-                             {"joint", "phase_start [s]", "phase_end [s]", "desired_stiffness [N m/rad]",
-                              "deflection [rad] {q - q_d}", "external_torque [N m] {tau_hat_d - tau}"});
-    for (const Phase& p : phases_)
-      for (size_t k = 0; k < p.deflection.size(); ++k)
-        csv.Add(names[p.joint])
-            .Add(p.start)
-            .Add(p.end)
-            .Add(p.desired_stiffness)
-            .Add(p.deflection[k])
-            .Add(p.external_torque[k])
-            .EndRow();
-    csv.Close();
-  }
+  WriteCsv(session);
   summary.files.push_back(output_dir_ + "/stiffness.csv");
   if (!plots_) return;
   std::vector<plots::StiffnessPlotPhase> plot;

@@ -77,6 +77,7 @@ std::vector<StiffnessObserver::Phase> FitStiffness(const config::Scenario& scena
   return observer.phases();
 }
 
+// Ideal sensors, no friction: the fit, and the one from the true external torques, give K_d.
 TEST(StiffnessObserver, WithoutFrictionTheFittedStiffnessIsTheDesiredOne) {
   const auto phases = FitStiffness(ThreeStiffnesses("noise: ideal\nplant: {static_friction: 0}\n"));
   ASSERT_EQ(phases.size(), 12u);  // 4 joints x 3 phases
@@ -84,6 +85,10 @@ TEST(StiffnessObserver, WithoutFrictionTheFittedStiffnessIsTheDesiredOne) {
     ASSERT_TRUE(p.fit.valid) << p.joint << " " << p.start;
     EXPECT_GT(p.fit.n, 50) << p.joint << " " << p.start;
     EXPECT_NEAR(p.fit.slope, p.desired_stiffness, 0.05 * p.desired_stiffness) << p.joint << " " << p.start;
+    // from the truth alone (MuJoCo's external wrenches through J^T): the same, and the fit's
+    ASSERT_TRUE(p.truth_fit.valid) << p.joint << " " << p.start;
+    EXPECT_NEAR(p.truth_fit.slope, p.desired_stiffness, 0.05 * p.desired_stiffness) << p.joint << " " << p.start;
+    EXPECT_NEAR(p.truth_fit.slope, p.fit.slope, 0.02 * p.desired_stiffness) << p.joint << " " << p.start;
   }
 }
 
