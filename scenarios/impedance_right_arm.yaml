@@ -15,8 +15,9 @@
 #  - inertia I_d 0.05 kg m^2: no source (it sets the torque loop's gain, y = (tau_d - tau_hat) / I_d).
 #  - the thesis-era sensors (noise icub_2010), the virtual torques every 10 ms, gravity
 #    compensation tau_hat_d = tau_g (Sect. 6.3); the 2010 boards had no Coulomb compensation, so
-#    the motors' static friction (1.5-3.9 N m at these joints) stays in the loop and blurs the
-#    measured stiffness, most at 0.1 N m/deg (compare with `plant: {static_friction: 0}`).
+#    the motors' static friction (measured on iCubGenova01's arms: 0.3-0.9 N m per motor after
+#    its gears, models/icub/robot.yaml) stays in the loop and blurs the measured stiffness, most at
+#    0.1 N m/deg (compare with `plant: {static_friction: 0}`).
 name: impedance_right_arm
 scene: icub_mjcf/scene.xml
 duration: 28.5

@@ -85,12 +85,18 @@ transmissions:
     motor_to_joint: [[1, 0, 0], [1, 0.6153846153846154, 0], [0, -0.6153846153846154, 0.6153846153846154]]
     gear_ratio: [100, 100, 100]
     source: "thesis eq. 5.42, a = 40/65; iCubLisboa01 left_arm-eb1-j0_3-mec.xml; gears thesis Table 5.1"
+    # Measured on iCubGenova01's arms (2014), in place of the motor types' datasheet-style values
+    # (iCubGenova01 motorSpecs MaxStaticFriction 0.015/0.012 N m, which no code reads): 2-10x less.
+    static_friction: [0.00855, 0.00445, 0.0066]
+    friction_source: "robotology/codyco-modules motorFrictionIdentification results/iCubGenova01/iCubGenova01_frictionParameters.ini (identified 2014-04-29, PWM = kt tau + kv dq + kc sign(dq)): Coulomb kc/kt, the mean of the positive and negative direction, at the motor output (motor space), /100 to the shaft; left arm 0.855, 0.445, 0.66 N m"
   - name: r_shoulder
     joints: [r_shoulder_pitch, r_shoulder_roll, r_shoulder_yaw]
     motor_types: [rbe_shoulder_1, rbe_01210, rbe_01210]
     motor_to_joint: [[1, 0, 0], [1, 0.6153846153846154, 0], [0, -0.6153846153846154, 0.6153846153846154]]
     gear_ratio: [100, 100, 100]
     source: "thesis eq. 5.42, a = 40/65; iCubLisboa01 right_arm-eb3-j0_3-mec.xml; gears thesis Table 5.1"
+    static_friction: [0.0086, 0.0037, 0.00465]
+    friction_source: "robotology/codyco-modules motorFrictionIdentification results/iCubGenova01/iCubGenova01_frictionParameters.ini (identified 2014-04-29, PWM = kt tau + kv dq + kc sign(dq)): Coulomb kc/kt, the mean of the positive and negative direction, at the motor output (motor space), /100 to the shaft; right arm 0.86, 0.37, 0.465 N m"
   # Torso differential, alpha = 22/80: iCubLisboa01/hardware/mechanicals/torso-eb5-j0_2-mec.xml,
   # rows in its AxisName order (torso_yaw, torso_roll, torso_pitch); Gearbox_M2J 100 (the file's
   # sign, -100, only sets the motors' positive direction).
@@ -118,7 +124,21 @@ transmissions:
 # Every other joint: one motor through a 100:1 harmonic drive (thesis Sect. 5.1: brushless
 # motors with CSD harmonic drives "1:100 or bigger"; legs and torso 100:1).
 single_joint_transmissions:
-  - joints: [l_elbow, r_elbow, l_hip_pitch, l_hip_roll, l_hip_yaw, l_knee, l_ankle_pitch, l_ankle_roll,
+  # The elbows' friction measured on iCubGenova01 (codyco-modules, as the shoulders'): left
+  # (0.39 + 0.61)/2, right (0.16 + 0.43)/2 N m at the joint.
+  - joints: [l_elbow]
+    motor_type: rbe_01210
+    gear_ratio: 100
+    source: "RBE-01210 with 100:1 CSD harmonic drive (thesis Sect. 5.1, Table 6.1)"
+    static_friction: 0.0050
+    friction_source: "robotology/codyco-modules motorFrictionIdentification results/iCubGenova01/iCubGenova01_frictionParameters.ini (2014-04-29): l_elbow Coulomb kc/kt 0.39/0.61 N m, mean /100 to the shaft"
+  - joints: [r_elbow]
+    motor_type: rbe_01210
+    gear_ratio: 100
+    source: "RBE-01210 with 100:1 CSD harmonic drive (thesis Sect. 5.1, Table 6.1)"
+    static_friction: 0.00295
+    friction_source: "robotology/codyco-modules motorFrictionIdentification results/iCubGenova01/iCubGenova01_frictionParameters.ini (2014-04-29): r_elbow Coulomb kc/kt 0.16/0.43 N m, mean /100 to the shaft"
+  - joints: [l_hip_pitch, l_hip_roll, l_hip_yaw, l_knee, l_ankle_pitch, l_ankle_roll,
              r_hip_pitch, r_hip_roll, r_hip_yaw, r_knee, r_ankle_pitch, r_ankle_roll]
     motor_type: rbe_01210
     gear_ratio: 100

@@ -239,26 +239,26 @@
         <exclude body1="r_upper_leg" body2="root_link"/>
     </contact>
     <tendon>
-        <fixed name="l_shoulder_m0" limited="false" damping="2.09e-06" frictionloss="0.015">
+        <fixed name="l_shoulder_m0" limited="false" damping="2.09e-06" frictionloss="0.00855">
             <joint joint="l_shoulder_pitch" coef="100"/>
         </fixed>
-        <fixed name="l_shoulder_m1" limited="false" damping="9.18e-07" frictionloss="0.012">
+        <fixed name="l_shoulder_m1" limited="false" damping="9.18e-07" frictionloss="0.00445">
             <joint joint="l_shoulder_pitch" coef="-162.5"/>
             <joint joint="l_shoulder_roll" coef="162.5"/>
         </fixed>
-        <fixed name="l_shoulder_m2" limited="false" damping="9.18e-07" frictionloss="0.012">
+        <fixed name="l_shoulder_m2" limited="false" damping="9.18e-07" frictionloss="0.0066">
             <joint joint="l_shoulder_pitch" coef="-162.5"/>
             <joint joint="l_shoulder_roll" coef="162.5"/>
             <joint joint="l_shoulder_yaw" coef="162.5"/>
         </fixed>
-        <fixed name="r_shoulder_m0" limited="false" damping="2.09e-06" frictionloss="0.015">
+        <fixed name="r_shoulder_m0" limited="false" damping="2.09e-06" frictionloss="0.0086">
             <joint joint="r_shoulder_pitch" coef="100"/>
         </fixed>
-        <fixed name="r_shoulder_m1" limited="false" damping="9.18e-07" frictionloss="0.012">
+        <fixed name="r_shoulder_m1" limited="false" damping="9.18e-07" frictionloss="0.0037">
             <joint joint="r_shoulder_pitch" coef="-162.5"/>
             <joint joint="r_shoulder_roll" coef="162.5"/>
         </fixed>
-        <fixed name="r_shoulder_m2" limited="false" damping="9.18e-07" frictionloss="0.012">
+        <fixed name="r_shoulder_m2" limited="false" damping="9.18e-07" frictionloss="0.00465">
             <joint joint="r_shoulder_pitch" coef="-162.5"/>
             <joint joint="r_shoulder_roll" coef="162.5"/>
             <joint joint="r_shoulder_yaw" coef="162.5"/>
@@ -289,10 +289,10 @@
         <fixed name="r_wrist_m1" limited="false" damping="9.18e-07" frictionloss="0.012">
             <joint joint="r_wrist_yaw" coef="100"/>
         </fixed>
-        <fixed name="l_elbow_motor" limited="false" damping="9.18e-07" frictionloss="0.012">
+        <fixed name="l_elbow_motor" limited="false" damping="9.18e-07" frictionloss="0.005">
             <joint joint="l_elbow" coef="100"/>
         </fixed>
-        <fixed name="r_elbow_motor" limited="false" damping="9.18e-07" frictionloss="0.012">
+        <fixed name="r_elbow_motor" limited="false" damping="9.18e-07" frictionloss="0.00295">
             <joint joint="r_elbow" coef="100"/>
         </fixed>
         <fixed name="l_hip_pitch_motor" limited="false" damping="9.18e-07" frictionloss="0.012">

@@ -87,6 +87,28 @@ void AddMotorOfType(const MotorTypes& type_of, Fields& t, const std::string& key
   actuation.motors.push_back(m);
 }
 
+// Optional: the static friction of this transmission's n motors (the last n added) measured on
+// the robot, in place of their types' [N m, shaft side], with its own source.
+void ReadFrictionOverride(Fields& t, int n, actuation::ActuationParameters& actuation) {
+  if (!t.Has("static_friction")) {
+    if (t.Has("friction_source")) t.Fail("friction_source", "only beside static_friction");
+    return;
+  }
+  const YAML::Node list = t.Node("static_friction");
+  const bool scalar = list.IsScalar();
+  if (!scalar && !(list.IsSequence() && static_cast<int>(list.size()) == n))
+    t.Fail("static_friction", "expected one value per motor (" + std::to_string(n) + ") [N m, shaft side]");
+  const std::string source = t.String("friction_source");
+  if (source.empty()) t.Fail("friction_source", "expected where the friction values come from");
+  for (int k = 0; k < n; ++k) {
+    const double value = scalar ? t.NonNegative("static_friction", 0) : list[k].as<double>();
+    if (!std::isfinite(value) || value < 0) t.Fail("static_friction", "expected finite values >= 0 [N m]");
+    actuation::BrushlessMotorParameters& m = actuation.motors[actuation.motors.size() - n + k];
+    m.static_friction = value;
+    m.source += "; static friction: " + source;
+  }
+}
+
 // Coupled transmissions: joints, one motor type per motor, M2J, gear ratios.
 void ReadCoupledTransmissions(Fields& f, const std::string& path, const MotorTypes& type_of,
                               actuation::ActuationParameters& actuation) {
@@ -116,12 +138,14 @@ void ReadCoupledTransmissions(Fields& f, const std::string& path, const MotorTyp
         t.Fail("gear_ratio", "expected finite ratios > 0");
     }
     tr.source = t.String("source");
+    ReadFrictionOverride(t, n, actuation);
     t.RejectUnknown();
     actuation.transmissions.push_back(tr);
   }
 }
 
-// One motor per joint: a list of {joints, motor_type, gear_ratio, source}.
+// One motor per joint: a list of {joints, motor_type, gear_ratio, source}, optionally
+// static_friction (one value for each joint's motor) with its friction_source.
 void ReadSingleJointTransmissions(Fields& f, const std::string& path, const MotorTypes& type_of,
                                   actuation::ActuationParameters& actuation) {
   const YAML::Node single = f.Node("single_joint_transmissions");
@@ -133,18 +157,19 @@ void ReadSingleJointTransmissions(Fields& f, const std::string& path, const Moto
     const std::string type = t.String("motor_type");
     const double gear = t.Positive("gear_ratio");
     const std::string source = t.String("source");
-    t.RejectUnknown();
     for (const std::string& joint : joints) {
       actuation::TransmissionParameters tr;
       tr.name = joint;
       tr.joints = {joint};
       tr.motors = {joint + "_motor"};
       AddMotorOfType(type_of, t, "motor_type", type, tr.motors[0], actuation);
+      ReadFrictionOverride(t, 1, actuation);
       tr.motor_to_joint = Eigen::MatrixXd::Identity(1, 1);
       tr.gear_ratio = Eigen::VectorXd::Constant(1, gear);
       tr.source = source;
       actuation.transmissions.push_back(tr);
     }
+    t.RejectUnknown();
   }
 }
 

@@ -4,7 +4,8 @@ the scenario's gravity compensator (thesis eq. 6.5), while a push on the hand de
 Over the push's settled second it compares K with the stiffness the estimator sees:
 (tau_hat - tau_g) / (q0 - q), tau_hat the virtual joint torques (thesis Figs. 5.7, 5.8), once with
 an ideal torque source at the joints and once through the robot's motors, whose static friction
-(1.2-3.9 N m at these joints) holds part of the push.
+(0.4-0.9 N m per motor after its gears, measured on iCubGenova01) holds part of the push or lets it
+slip.
 
     PYTHONPATH=build/python python3 python/examples/impedance_arm.py
 """

@@ -95,7 +95,10 @@ TEST(PositionLaw, OnTheRealPlantTheStepStopsWithinTheStaticFrictionBand) {
 
 TEST(PositionLaw, CoulombCompensationShrinksTheStaticFrictionBand) {
   // The same step with Coulomb compensation (the nominal static friction, in the direction of the
-  // commanded torque at rest): the roll stops much closer to its target.
+  // commanded torque at rest, or the firmware's: in the direction of the speed above a threshold):
+  // the roll stops much closer to its target. With iCubGenova01's measured friction (1.8 N m at
+  // the roll, models/icub/robot.yaml) the joint still moves when the firmware's compensation acts,
+  // so both bring it to about two encoder ticks (measured 0.0025 and 0.0027 rad against 0.013).
   auto final_error = [](const std::string& decoupling) {
     session::Session session(StepScenario(kZeroGravity, "l_shoulder_roll", 0.5, decoupling));
     while (!session.finished()) session.Step();
@@ -104,12 +107,12 @@ TEST(PositionLaw, CoulombCompensationShrinksTheStaticFrictionBand) {
   const double without = final_error("decoupling: {back_emf_compensation: 1}\n");
   const double with =
       final_error("decoupling: {back_emf_compensation: 1, coulomb_compensation: 1, coulomb_at_rest: true}\n");
-  // the firmware's own (the sign of the speed above a threshold, nothing below) cannot free a
-  // joint that friction has stopped
   const double firmware = final_error("decoupling: {back_emf_compensation: 1, coulomb_compensation: 1}\n");
-  EXPECT_GT(firmware, 0.5 * without);
-  EXPECT_GT(without, 1e-3);
-  EXPECT_LT(with, 0.1 * without);
+  const double tick = 2 * M_PI / 4096;  // the joint encoders' quantum
+  EXPECT_GT(without, 5 * tick);
+  EXPECT_LT(with, 0.3 * without);
+  EXPECT_LT(firmware, 0.3 * without);
+  EXPECT_LT(std::max(with, firmware), 2.5 * tick);
 }
 
 TEST(PositionLaw, TheIntegralRemovesTheErrorGravityLeaves) {
@@ -193,7 +196,7 @@ TEST(PositionLaw, AHeldPostureOnTheThesisHardwareStaysWithinAFewEncoderTicks) {
   const Hold boards = HoldPosture(10);
   EXPECT_LT(boards.worst_error_ticks, 4.0);      // within 4 ticks of the reference (measured 2.5)
   EXPECT_LT(boards.worst_motion_ticks, 5.0);     // moving by at most 5 (measured 3.5)
-  EXPECT_LT(boards.worst_ft_force_sigma, 0.15);  // measured 0.08 N
+  EXPECT_LT(boards.worst_ft_force_sigma, 0.4);   // measured 0.26 N (0.08 N with the datasheet friction)
   EXPECT_GT(boards.worst_ft_force_sigma, 1e-4);  // the quantised loop does move the limbs a little
   const Hold one_sample = HoldPosture(1);
   EXPECT_GT(one_sample.worst_ft_force_sigma, 0.5);  // chatter (measured 1.0 N)

@@ -121,17 +121,18 @@ TEST(EogNoise, PushAtTheHandIsRecoveredWithThePredictionsAccuracy) {
 
 // Table 4.1 on the thesis' hardware, as shipped (scenarios/yoga_realistic.yaml: noise realistic,
 // the observer every 10 ms, its start-up offset calibration): the seeded run's force and moment
-// sigma per limb within 5 % of the figures scenarios/EXPERIMENTS.md reports (measured 2026-12-17), the means
+// sigma per limb within 5 % of the figures scenarios/EXPERIMENTS.md reports (measured 2026-12-22, with the arms'
+// measured friction), the means
 // near zero once the offsets are removed, and the offsets found to the noise of a 10-sample mean.
 TEST(EogNoise, ThesisHardwareGivesTheDocumentedTable41) {
   const observer::RunSummary r = RunNamed(Yoga(), "yoga_realistic");
   std::cout << r.table;
   // scenarios/EXPERIMENTS.md, "Table 4.1": sigma fx fy fz mx my mz per sensor
   const std::map<std::string, Vector6d> readme = {
-      {"r_arm_ft", (Vector6d() << 0.320, 0.368, 0.262, 0.0361, 0.0317, 0.0103).finished()},
-      {"l_arm_ft", (Vector6d() << 0.320, 0.359, 0.264, 0.0362, 0.0311, 0.0103).finished()},
-      {"r_leg_ft", (Vector6d() << 0.504, 0.452, 0.333, 0.0867, 0.102, 0.0140).finished()},
-      {"l_leg_ft", (Vector6d() << 0.493, 0.448, 0.334, 0.0838, 0.101, 0.0154).finished()}};
+      {"r_arm_ft", (Vector6d() << 0.321, 0.355, 0.262, 0.0358, 0.0310, 0.0094).finished()},
+      {"l_arm_ft", (Vector6d() << 0.318, 0.351, 0.264, 0.0352, 0.0302, 0.0093).finished()},
+      {"r_leg_ft", (Vector6d() << 0.503, 0.455, 0.332, 0.0867, 0.101, 0.0139).finished()},
+      {"l_leg_ft", (Vector6d() << 0.494, 0.449, 0.333, 0.0847, 0.102, 0.0152).finished()}};
   ASSERT_EQ(r.estimates.ft_sensors.size(), 4u);
   for (size_t i = 0; i < r.estimates.ft_sensors.size(); ++i) {
     const std::string& name = r.estimates.ft_sensors[i];
@@ -214,7 +215,9 @@ TEST(EogNoise, SensorsWhoseLimbTouchesSomethingAreNotCalibrated) {
     if (leg) {
       EXPECT_EQ(calibration->offsets()[i].force.norm(), 0.0) << name;
     } else {
-      EXPECT_LT(error, 1.0) << name;  // arms: found to the noise of a 10-sample mean
+      // arms: found within 3 N (measured 1.4 and 2.4 N; 0.5 N when the datasheet friction held them
+      // still; with the measured one they still sway from the start-up over the 10 samples)
+      EXPECT_LT(error, 3.0) << name;
     }
   }
 }

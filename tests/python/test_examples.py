@@ -22,5 +22,8 @@ def test_the_python_pd_holds_the_arm_and_the_push_is_estimated():
 def test_the_python_impedance_law_gives_its_stiffness_with_an_ideal_torque_source():
     stiffness = impedance_arm.measure("ideal_joint_torque")
     np.testing.assert_allclose(stiffness, impedance_arm.K, rtol=0.03)  # 19.7-20.2 when written
-    # through the motors their static friction holds part of the push: the arm seems stiffer
-    assert np.all(impedance_arm.measure("motors") > impedance_arm.K)
+    # through the motors their static friction and the torque loop show: the stiffness seen is off
+    # K by 18 % to 120 % (16-44 N m/rad with iCubGenova01's measured friction)
+    seen = impedance_arm.measure("motors")
+    assert np.all(seen > 0.7 * impedance_arm.K) and np.all(seen < 2.5 * impedance_arm.K)
+    assert np.min(np.abs(seen / impedance_arm.K - 1)) > 0.1

@@ -133,8 +133,14 @@ TEST(RobotConfig, BadConfigurationsNameFileFieldAndExpectation) {
                     "transmission 'torso': coupling matrix is singular");
   ExpectConfigError("motor_types: [rbe_01210, rbe_01210, rbe_01210]", "motor_types: [rbe_01210, rbe_9999, rbe_01210]",
                     "transmissions[2].motor_types", "motor type 'rbe_9999' has no parameters");
-  ExpectConfigError("joints: [l_elbow, r_elbow,", "joints: [l_knee, l_elbow, r_elbow,", "transmissions",
+  ExpectConfigError("joints: [l_hip_pitch, l_hip_roll,", "joints: [l_knee, l_hip_pitch, l_hip_roll,", "transmissions",
                     "joint 'l_knee' is already driven by transmission 'l_knee'");
+  ExpectConfigError("static_friction: [0.0086, 0.0037, 0.00465]", "static_friction: [0.0086, 0.0037]",
+                    "transmissions[1].static_friction", "expected one value per motor (3)");
+  ExpectConfigError("static_friction: [0.0086, 0.0037, 0.00465]", "static_friction: [0.0086, -1, 0.00465]",
+                    "transmissions[1].static_friction", "expected finite values >= 0");
+  ExpectConfigError("static_friction: 0.0050\n    friction_source:", "static_friction: 0.0050\n    no_source:",
+                    "single_joint_transmissions[0].friction_source", "missing; this field is required");
   ExpectConfigError("motor_to_joint: [[1, 1], [0, 1]]", "motor_to_joint: [[1, 1, 0], [0, 1, 0]]",
                     "transmissions[3].motor_to_joint", "expected a 2x2 matrix");
   ExpectConfigError("resistance: 0.664", "resistance: -0.664", "motor_types.rbe_shoulder_1.resistance", "positive");
