@@ -10,6 +10,7 @@ add_library(forcesim_estimator
   eog_model.cc
   eog_data.cc
   input_checks.cc
+  low_pass_front_end.cc
   joint_trigonometry.cc
   kinematic_pass.cc
   wrench_pass.cc

@@ -51,12 +51,14 @@ WholeBodyEstimator::WholeBodyEstimator(const EogModel& model, const EstimatorSet
       measurements_(model),
       data_(model),
       input_checker_(model, settings.ft_full_scale, settings.max_sample_age),
+      low_pass_(model, settings.low_pass, settings.sample_time),
       joint_velocity_(std::max(1, model.num_joints()), settings.joint_velocity),
       joint_acceleration_(std::max(1, model.num_joints()), settings.joint_acceleration),
       imu_differentiator_(3, settings.imu_angular_acceleration) {}
 
 void WholeBodyEstimator::Reset() {
   input_checker_.Reset();
+  low_pass_.Reset();
   inputs_checked_ = false;
   joint_velocity_.Reset();
   joint_acceleration_.Reset();
@@ -83,6 +85,8 @@ void WholeBodyEstimator::Update() {
   measurements_.dq = joint_velocity_.velocity();
   measurements_.ddq = joint_acceleration_.acceleration();
   DifferentiateGyro();
+  if (settings_.front_end == EstimatorSettings::FrontEnd::kWholeBodyDynamics)
+    low_pass_.Apply(measurements_, data_.input_flags);
   Estimate();
 }
 

@@ -8,13 +8,14 @@
 //    dq and ddq (and the IMU's angular acceleration when the IMU has none) are differentiated here.
 //  - UpdateWithExactDerivatives(): the caller also supplies dq and ddq (an "oracle", e.g. the
 //    simulator's truth), for exactness tests; only the gyro is differentiated, when the IMU has no
-//    angular acceleration output.
+//    angular acceleration output. The low-pass front end, if chosen, runs on the first path only.
 #pragma once
 
 #include "estimator/adaptive_window_differentiator.h"
 #include "estimator/eog_data.h"
 #include "estimator/eog_model.h"
 #include "estimator/input_checks.h"
+#include "estimator/low_pass_front_end.h"
 
 namespace forcesim::estimator {
 
@@ -38,6 +39,11 @@ struct EstimatorSettings {
   // default is the timeout of YARP's multipleanalogsensorsclient (its `timeout`, 0.01 s), which
   // sets MAS_TIMEOUT on the robot's F/T and IMU streams. Infinity: not checked.
   double max_sample_age = 0.01;
+  // What feeds the passes: the thesis' adaptive windows (the velocities and accelerations
+  // differentiated, the rest as read), or today's wholeBodyDynamics front end on top of them
+  // (low_pass_front_end.h: F/T, IMU and joint velocities low-pass filtered, accelerations zero).
+  enum class FrontEnd { kAdaptiveWindows, kWholeBodyDynamics } front_end = FrontEnd::kAdaptiveWindows;
+  LowPassFrontEndSettings low_pass;
   // Settings for encoders of `ticks_per_revolution` and an IMU with gyro noise `gyro_sigma`.
   static EstimatorSettings ForSensors(int ticks_per_revolution, double encoder_sigma, bool imu_has_angular_acceleration,
                                       double gyro_sigma, double sample_time = 1e-3);
@@ -80,6 +86,7 @@ class WholeBodyEstimator {
   EogMeasurements measurements_;
   EogData data_;
   InputChecker input_checker_;
+  LowPassFrontEnd low_pass_;     // used with FrontEnd::kWholeBodyDynamics
   bool inputs_checked_ = false;  // since the last update
   AdaptiveWindowDifferentiator joint_velocity_, joint_acceleration_, imu_differentiator_;
 };

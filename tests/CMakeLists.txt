@@ -42,6 +42,7 @@ forcesim_add_test(estimator/eog_model_test LABEL unit TIMEOUT 20 LINKS forcesim:
 forcesim_add_test(estimator/joint_space_inertia_test LABEL unit TIMEOUT 20
   LINKS forcesim::estimator forcesim::sim forcesim::robot)
 forcesim_add_test(estimator/whole_body_estimator_test LABEL unit TIMEOUT 20 LINKS forcesim::estimator forcesim::robot)
+forcesim_add_test(estimator/low_pass_front_end_test LABEL unit TIMEOUT 20 LINKS forcesim::estimator forcesim::robot)
 forcesim_add_test(estimator/estimation_loop_test LABEL unit TIMEOUT 20 LINKS forcesim::estimator forcesim::robot)
 forcesim_add_test(estimator/ft_prediction_test LABEL unit TIMEOUT 20 LINKS forcesim::estimator forcesim::robot)
 

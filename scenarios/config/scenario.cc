@@ -389,6 +389,7 @@ class ScenarioParser {
   void ReadOutages(robot::Fields& e);
   void ReadFtOffsetCalibration(robot::Fields& e);
   void ReadModelErrors(robot::Fields& e);
+  void ReadFrontEnd(robot::Fields& e);
   void DefaultFtOffsetCalibration();
   void ReadOutput();
   void ReadVideo(robot::Fields& o);
@@ -765,10 +766,31 @@ void ScenarioParser::ReadEstimator() {
     if (e.Has("encoder_threshold")) es.encoder_threshold = e.Positive("encoder_threshold");
     if (e.Has("gyro_threshold")) es.gyro_threshold = e.Positive("gyro_threshold");
     es.max_sample_age = e.Positive("max_sample_age", es.max_sample_age);
+    ReadFrontEnd(e);
     ReadModelErrors(e);
     e.RejectUnknown();
   }
   if (!offset_calibration_given_) DefaultFtOffsetCalibration();
+}
+
+// front_end: adaptive_windows (the thesis') or whole_body_dynamics, with low_pass's cut-offs.
+void ScenarioParser::ReadFrontEnd(robot::Fields& e) {
+  EstimatorScenarioSettings& es = s_.estimator;
+  const std::string front_end = e.String("front_end", "adaptive_windows");
+  if (front_end != "adaptive_windows" && front_end != "whole_body_dynamics")
+    e.Fail("front_end", "expected adaptive_windows (the thesis') or whole_body_dynamics (today's low-pass filters)");
+  using FrontEnd = estimator::EstimatorSettings::FrontEnd;
+  es.front_end = front_end == "adaptive_windows" ? FrontEnd::kAdaptiveWindows : FrontEnd::kWholeBodyDynamics;
+  if (!e.Has("low_pass")) return;
+  if (es.front_end != FrontEnd::kWholeBodyDynamics) e.Fail("low_pass", "only with front_end: whole_body_dynamics");
+  robot::Fields l(e, e.Node("low_pass"), "estimator.low_pass");
+  estimator::LowPassFrontEndSettings& lp = es.low_pass;
+  lp.ft_cutoff = l.Positive("ft_cutoff", lp.ft_cutoff);
+  lp.imu_cutoff = l.Positive("imu_cutoff", lp.imu_cutoff);
+  lp.joint_velocity_cutoff = l.Positive("joint_velocity_cutoff", lp.joint_velocity_cutoff);
+  lp.joint_acceleration_cutoff = l.Positive("joint_acceleration_cutoff", lp.joint_acceleration_cutoff);
+  lp.use_joint_acceleration = l.Boolean("use_joint_acceleration", lp.use_joint_acceleration);
+  l.RejectUnknown();
 }
 
 // What the estimator reads and models: derivatives, joint angles, kinematic source, URDF.

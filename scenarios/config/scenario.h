@@ -13,6 +13,7 @@
 #include "controllers/control_law.h"
 #include "estimator/adaptive_window_differentiator.h"
 #include "estimator/contact_detector.h"
+#include "estimator/whole_body_estimator.h"
 #include "models/robot_config/input_error.h"
 #include "models/robot_config/robot_config.h"
 #include "sim/external_ft_sensor.h"
@@ -95,6 +96,10 @@ struct EstimatorScenarioSettings {
   // A sensor channel sampled longer ago than this is stale, flagged and not used [s]
   // (estimator/input_checks.h; YARP multipleanalogsensorsclient's timeout).
   double max_sample_age = 0.01;
+  // The thesis' adaptive windows alone, or today's wholeBodyDynamics front end on them
+  // (estimator/low_pass_front_end.h) with its cut-offs [Hz].
+  estimator::EstimatorSettings::FrontEnd front_end = estimator::EstimatorSettings::FrontEnd::kAdaptiveWindows;
+  estimator::LowPassFrontEndSettings low_pass;
   // Windows [start, start + duration) [s] in which the virtual torques do not reach the
   // controllers (a lost link to the boards); the estimator itself runs on.
   std::vector<std::pair<double, double>> outages;  // (start, duration), in time order

@@ -367,6 +367,17 @@ void AddEstimator(std::vector<robot::YamlField>& t) {
   t.push_back(Field("estimator.gyro_threshold", T::kNumber, "(5 sigma of the gyro noise)", "rad/s",
                     "the largest residual the gyro's window accepts")
                   .Above(0));
+  t.push_back(Field("estimator.front_end", T::kString, "adaptive_windows", "",
+                    "what feeds the passes: the thesis' adaptive windows, or today's wholeBodyDynamics "
+                    "(robotology/whole-body-estimators) low-pass filters on them")
+                  .OneOf({"adaptive_windows", "whole_body_dynamics"}));
+  t.push_back(Field("estimator.low_pass", T::kMap, "{}", "",
+                    "wholeBodyDynamics' first-order filters (robots-configuration's iCub files: 3 Hz)"));
+  for (const char* key : {"ft_cutoff", "imu_cutoff", "joint_velocity_cutoff", "joint_acceleration_cutoff"})
+    t.push_back(
+        Field(std::string("estimator.low_pass.") + key, T::kNumber, "3", "Hz", "the filter's cut-off").Above(0));
+  t.push_back(Field("estimator.low_pass.use_joint_acceleration", T::kBoolean, "false", "",
+                    "filtered joint accelerations, else zero (the iCub files' useJointAcceleration)"));
   t.push_back(Field("estimator.max_sample_age", T::kNumber, "0.01", "s",
                     "a sensor channel sampled longer ago is stale: flagged, not used (YARP "
                     "multipleanalogsensorsclient's timeout)")

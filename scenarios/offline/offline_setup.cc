@@ -113,6 +113,10 @@ OfflineEstimatorSetup SetUpOfflineEstimator(const OfflineOptions& o,
       e.unlike_the_run.push_back("it read the joint angles from " + run->joint_positions +
                                  ", the log has the joint encoders'");
     if (run->exact_derivatives) e.unlike_the_run.push_back("it had the simulator's exact dq and ddq");
+    if (run->low_pass) {  // today's front end, as the run had it
+      e.settings.front_end = estimator::EstimatorSettings::FrontEnd::kWholeBodyDynamics;
+      e.settings.low_pass = *run->low_pass;
+    }
   }
   if (described && std::abs(described->sample_time - dt) > 1e-9)
     e.unlike_the_run.push_back(described->source + " gives a sample time of " +

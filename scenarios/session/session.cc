@@ -213,6 +213,8 @@ void Session::SetUpEstimator() {
       settings.joint_velocity.threshold = settings.joint_acceleration.threshold = *es.encoder_threshold;
     if (es.gyro_threshold) settings.imu_angular_acceleration.threshold = *es.gyro_threshold;
     settings.max_sample_age = es.max_sample_age;
+    settings.front_end = es.front_end;
+    settings.low_pass = es.low_pass;
     if (noise.ft.bits > 0)  // the converter's range, which the robot's software knows: its saturation
       settings.ft_full_scale.assign(eog_model_->ft_sensors().size(),
                                     spatial::Wrench{noise.ft.force_full_scale, noise.ft.torque_full_scale});

@@ -34,6 +34,7 @@ SensorLogDescription DescribeSensorLog(const session::Session& session, int ever
   e.ft_offset_calibration_samples = es.ft_offset_calibration_samples;
   e.ft_offset_calibration_start = session.ft_offset_calibration_start();
   e.exact_derivatives = es.exact_derivatives;
+  if (es.front_end == estimator::EstimatorSettings::FrontEnd::kWholeBodyDynamics) e.low_pass = es.low_pass;
   d.estimator = e;
   return d;
 }

@@ -37,6 +37,12 @@ std::string SensorLogDescriptionText(const SensorLogDescription& d) {
         << "  ft_offset_calibration_samples: " << e.ft_offset_calibration_samples << "\n"
         << "  ft_offset_calibration_start: " << e.ft_offset_calibration_start << "   # [s]\n"
         << "  exact_derivatives: " << (e.exact_derivatives ? "true" : "false") << "\n";
+    if (e.low_pass)
+      out << "  front_end: whole_body_dynamics\n"
+          << "  low_pass: {ft_cutoff: " << e.low_pass->ft_cutoff << ", imu_cutoff: " << e.low_pass->imu_cutoff
+          << ", joint_velocity_cutoff: " << e.low_pass->joint_velocity_cutoff
+          << ", joint_acceleration_cutoff: " << e.low_pass->joint_acceleration_cutoff
+          << ", use_joint_acceleration: " << (e.low_pass->use_joint_acceleration ? "true" : "false") << "}   # [Hz]\n";
   }
   return out.str();
 }
@@ -47,6 +53,27 @@ void WriteSensorLogDescription(const std::string& path, const SensorLogDescripti
   out.close();
   if (!out) throw std::runtime_error(path + ": cannot be written");
 }
+
+namespace {
+
+// front_end and low_pass, as a run with today's front end writes them.
+void ReadLowPass(robot::Fields& e, SensorLogDescription::Estimator& est) {
+  const std::string front_end = e.String("front_end", "adaptive_windows");
+  if (front_end != "adaptive_windows" && front_end != "whole_body_dynamics")
+    e.Fail("front_end", "expected adaptive_windows or whole_body_dynamics");
+  if (front_end == "adaptive_windows") return;
+  robot::Fields l(e.Node("low_pass"), e.file(), "estimator.low_pass");
+  estimator::LowPassFrontEndSettings lp;
+  lp.ft_cutoff = l.Positive("ft_cutoff");
+  lp.imu_cutoff = l.Positive("imu_cutoff");
+  lp.joint_velocity_cutoff = l.Positive("joint_velocity_cutoff");
+  lp.joint_acceleration_cutoff = l.Positive("joint_acceleration_cutoff");
+  lp.use_joint_acceleration = l.Boolean("use_joint_acceleration", false);
+  l.RejectUnknown();
+  est.low_pass = lp;
+}
+
+}  // namespace
 
 SensorLogDescription LoadSensorLogDescription(const std::string& path) {
   const YAML::Node root = robot::LoadYamlFile(path, "a sensors.yaml as a run writes it (a map)");
@@ -95,6 +122,7 @@ SensorLogDescription LoadSensorLogDescription(const std::string& path) {
     if (est.ft_offset_calibration_samples < 0) e.Fail("ft_offset_calibration_samples", "expected an integer >= 0");
     est.ft_offset_calibration_start = e.NonNegative("ft_offset_calibration_start", 0);
     est.exact_derivatives = e.Boolean("exact_derivatives", false);
+    ReadLowPass(e, est);
     e.RejectUnknown();
     d.estimator = est;
   }

@@ -33,6 +33,8 @@ struct SensorLogDescription {
     int ft_offset_calibration_samples = 0;           // F/T offsets from the first samples (0: none)
     double ft_offset_calibration_start = 0;          // [s] from the log's first row
     bool exact_derivatives = false;                  // the simulator's dq, ddq instead of differentiated encoders
+    // front_end: whole_body_dynamics, with its filters (estimator/low_pass_front_end.h); written only then
+    std::optional<estimator::LowPassFrontEndSettings> low_pass;
   };
   std::optional<Estimator> estimator;
 };

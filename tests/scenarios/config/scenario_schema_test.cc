@@ -35,6 +35,8 @@ const std::vector<std::string> kSnippets = {
     "robot: icub/robot.yaml\nactuation: motors\nplant: {resistance: 1.1, inductance: 1, torque_constant: 1, "
     "back_emf_constant: 1, rotor_inertia: 1, viscous_friction: 1, static_friction: 1}",
     "contact_detection: {enabled: true, calibration_time: 1, k: 6, release_ratio: 0.7, residual: wrench}",
+    "estimator: {front_end: whole_body_dynamics, low_pass: {ft_cutoff: 3, imu_cutoff: 3, joint_velocity_cutoff: 3, "
+    "joint_acceleration_cutoff: 3, use_joint_acceleration: false}}",
     "contact_detection: {enabled: true}\n"
     "estimator: {ft_offset_calibration: {recalibrate_when_quiet: {window: 0.5, interval: 1}}}",
     "gravity_compensation: {enabled: true, period: 0.01, kinematics: fixed_base}\n"

@@ -218,6 +218,10 @@ TEST(Scenario, BadScenariosNameFileFieldAndExpectation) {
       "estimator.ft_offset_calibration.recalibrate_when_quiet.window", "expected a positive number, got -1");
   ExpectScenarioError(std::string(kMinimal) + "estimator: {max_sample_age: 0}\n", "estimator.max_sample_age",
                       "expected a positive number, got 0");
+  ExpectScenarioError(std::string(kMinimal) + "estimator: {low_pass: {ft_cutoff: 2}}\n", "estimator.low_pass",
+                      "only with front_end: whole_body_dynamics");
+  ExpectScenarioError(std::string(kMinimal) + "estimator: {front_end: kalman}\n", "estimator.front_end",
+                      "expected adaptive_windows (the thesis') or whole_body_dynamics");
   ExpectScenarioError(std::string(kMinimal) + "actuation: ideal_joint_torque\nestimator: {joint_positions: mean}\n",
                       "estimator.joint_positions", "actuation: motors");
   {

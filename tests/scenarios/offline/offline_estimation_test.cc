@@ -112,6 +112,27 @@ TEST_F(OfflineEstimation, ReproducesTheOnlineEstimatesExactly) {
   EXPECT_FALSE(fs::exists(o.output_dir + "/plots/joint_torques_true.csv"));  // no truth offline
 }
 
+// A run with today's front end (wholeBodyDynamics' low-pass filters, 2 Hz on the F/T) writes it
+// into sensors.yaml, and offline mode estimates as that run did, to the bit.
+TEST(OfflineEstimationOfTodaysFrontEnd, ReproducesTheRunsLowPassEstimates) {
+  config::Scenario s = config::DefaultScenario(
+      {{"duration", "2.2"}, {"estimator", "{period: 0.01, front_end: whole_body_dynamics, low_pass: {ft_cutoff: 2}}"}});
+  s.output.video.enabled = false;
+  app::RunOptions options;
+  options.output_root = (fs::path(test_support::TestTempDir()) / "low_pass_run").string();
+  options.plots = false;
+  const std::string run = app::RunScenario(s, options).output_dir;
+  EXPECT_NE(ReadFile(run + "/sensors.yaml").find("low_pass: {ft_cutoff: 2, imu_cutoff: 3"), std::string::npos);
+  OfflineOptions o;
+  o.sensors_csv = run + "/sensors.csv";
+  o.output_dir = run + "/offline";
+  o.plots = false;
+  const OfflineSummary summary = RunOfflineEstimation(o);
+  const std::string online = ReadFile(run + "/estimates.csv");
+  ASSERT_FALSE(online.empty());
+  EXPECT_TRUE(online == ReadFile(summary.estimates_csv)) << "offline estimates differ from the online ones";
+}
+
 TEST_F(OfflineEstimation, BadLogsNameFileLineAndColumn) {
   const std::string dir = (fs::path(test_support::TestTempDir()) / "bad_logs").string();
   fs::create_directories(dir);

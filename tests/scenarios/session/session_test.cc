@@ -59,6 +59,52 @@ config::Scenario ShortDefault(double duration, bool realistic) {
   return s;
 }
 
+// Today's wholeBodyDynamics front end (estimator/low_pass_front_end.h) against the thesis'
+// adaptive windows on the same run (the default scenario, ideal sensors, the estimator every
+// 10 ms, the left arm still): before the push both give the same joint torques (the filters' DC
+// gain is 1); the push on the hand (2 s) shows in the left arm's external force at once through the
+// windows, and through 3 Hz filters as 1 - exp(-t / tau), tau = 53 ms: 63 % after one tau.
+TEST(Session, TheLowPassFrontEndLagsTheAdaptiveWindowsByItsTimeConstant) {
+  auto run = [](const std::string& front_end) {
+    config::Scenario s = config::DefaultScenario(
+        {{"duration", "2.3"}, {"trajectory", "[]"}, {"estimator", "{period: 0.01, front_end: " + front_end + "}"}});
+    session::Session session(s);
+    session.Reset();
+    std::vector<std::pair<double, double>> force;  // (time, |external force| on the left hand's sub-graph)
+    Eigen::VectorXd torques_at_rest;
+    const int g =
+        session.estimator_model()
+            .nodes()[session.estimator_model().link_frames()[session.estimator_model().FindLink("l_hand")].node]
+            .subgraph;
+    while (!session.finished()) {
+      session.Step();
+      if (!session.estimated_this_tick()) continue;
+      const double t = session.truth().time;
+      if (std::abs(t - 1.99) < 1e-9) torques_at_rest = session.estimator().data().joint_torques;
+      force.emplace_back(t, session.estimator().data().subgraphs[g].wrench_at_point_in_link.force.norm());
+    }
+    return std::make_pair(torques_at_rest, force);
+  };
+  const auto [windows_rest, windows] = run("adaptive_windows");
+  const auto [low_pass_rest, low_pass] = run("whole_body_dynamics");
+  ASSERT_EQ(windows_rest.size(), low_pass_rest.size());
+  EXPECT_LT((windows_rest - low_pass_rest).cwiseAbs().maxCoeff(), 0.02);  // N m, the filters settled
+  auto at = [](const std::vector<std::pair<double, double>>& f, double t) {
+    for (const auto& [time, value] : f)
+      if (std::abs(time - t) < 1e-9) return value;
+    ADD_FAILURE() << "no update at " << t;
+    return 0.0;
+  };
+  const double tau = 1 / (2 * M_PI * 3.0);
+  const double full = at(windows, 2.25), before = at(low_pass, 1.99);
+  EXPECT_GT(full, 5.0);                               // the push, about 7.2 N
+  EXPECT_NEAR(at(windows, 2.05), full, 0.05 * full);  // the windows: there at once
+  // the filters: 63 % of the step one tau (53 ms, 5 updates) after it, 99 % after 5 tau
+  const double step = full - before;
+  EXPECT_NEAR(at(low_pass, 2.0 + std::round(tau / 0.01) * 0.01) - before, (1 - std::exp(-1.0)) * step, 0.1 * step);
+  EXPECT_NEAR(at(low_pass, 2.27), full, 0.03 * full);
+}
+
 TEST(Session, ResetRunsTheSameScenarioAgainBitForBit) {
   Session session(ShortDefault(0.3, true));
   const auto first = StepAndRecord(session, 300);
