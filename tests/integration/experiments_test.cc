@@ -153,6 +153,30 @@ TEST(Experiments, TheHandOnTheTableIsDetectedAtTheArmsSensorOnly) {
   }
 }
 
+// Today's front end (wholeBodyDynamics' 3 Hz low-pass filters) against the thesis' on the table
+// contact (Fig. 6.4): the hand's landing is detected later, by about the filters' lag (measured
+// 0.27 s against 0), and none is missed altogether.
+TEST(Experiments, TodaysLowPassFrontEndDetectsTheTableLater) {
+  auto latency = [](const std::string& front_end) {
+    session::Session session(
+        config::LoadScenarioFile(kScenarios + "table_contact.yaml", {{"estimator.front_end", front_end}}));
+    experiments::ContactDetectionObserver detection(session);
+    app::RunSession(session, {&detection});
+    const auto& sensors = session.estimator_model().ft_sensors();
+    for (size_t i = 0; i < sensors.size(); ++i)
+      if (sensors[i].name == "l_arm_ft") {
+        EXPECT_EQ(detection.grades()[i].detected_onsets, detection.grades()[i].onsets) << front_end;
+        return detection.grades()[i].worst_onset_latency;
+      }
+    ADD_FAILURE() << "no l_arm_ft";
+    return 0.0;
+  };
+  const double windows = latency("adaptive_windows"), low_pass = latency("whole_body_dynamics");
+  EXPECT_LE(windows, 0.05);
+  EXPECT_GT(low_pass, windows + 0.1);  // more than two of the filters' 53 ms time constants
+  EXPECT_LT(low_pass, 0.5);
+}
+
 // Figs. 4.11 and 4.12 (scenarios/palm_push.yaml, its first two stimuli: 0.5 s to settle, so the
 // calibration and tau_hat^I are those of the still arm): the estimate from the
 // proximal F/T follows the external palm sensor, and tau_hat - tau_hat^I follows -J^T w^E on the
