@@ -295,6 +295,7 @@ class OfflineEstimation {
   std::string ReferenceTable() const;
   std::string ConstantStreamWarnings() const;
   void CountInputFlags(double t);
+  std::string FrontEndLine() const;
   std::string InputFlagsLine() const;
   void NoteStop();
   bool CloseEstimates();
@@ -502,6 +503,18 @@ void OfflineEstimation::CountInputFlags(double t) {
   for (estimator::InputFlag f : flags.joints) count(f);
   count(flags.imu);
   if (any && first_flag_time_ < 0) first_flag_time_ = t;
+}
+
+// Today's front end, when the run had it (low_pass_front_end.h), or empty.
+std::string OfflineEstimation::FrontEndLine() const {
+  const estimator::EstimatorSettings& settings = setup_.settings;
+  if (settings.front_end != estimator::EstimatorSettings::FrontEnd::kWholeBodyDynamics) return "";
+  const estimator::LowPassFrontEndSettings& lp = settings.low_pass;
+  return "front end: wholeBodyDynamics' low-pass filters, F/T " + robot::NumberText(lp.ft_cutoff) + " Hz, IMU " +
+         robot::NumberText(lp.imu_cutoff) + " Hz, joint velocities " + robot::NumberText(lp.joint_velocity_cutoff) +
+         " Hz, joint accelerations " +
+         (lp.use_joint_acceleration ? robot::NumberText(lp.joint_acceleration_cutoff) + " Hz" : std::string("zero")) +
+         " (as the run's)\n";
 }
 
 // "input flags: ft.l_arm_ft at 3 updates, ... from t = ... s", or empty.
@@ -724,7 +737,8 @@ std::string OfflineEstimation::SummaryTable(bool wrote_estimates, const std::str
         << " samples, thresholds " << settings.joint_velocity.threshold << "/" << settings.joint_acceleration.threshold
         << " rad, " << settings.imu_angular_acceleration.threshold << " rad/s, "
         << (setup_.search == estimator::AdaptiveWindowSettings::Search::kIcub ? "iCub's" : "the full")
-        << " window search; Table 4.1 graded from t = " << first_time_ + grading_start_ << " s\n";
+        << " window search; Table 4.1 graded from t = " << first_time_ + grading_start_ << " s\n"
+        << FrontEndLine();
   if (o_.log_start_stamp)
     table << "time 0 is the log's time stamp " << std::fixed << std::setprecision(6) << *o_.log_start_stamp
           << std::defaultfloat << std::setprecision(6) << " s\n";

@@ -131,6 +131,10 @@ TEST(OfflineEstimationOfTodaysFrontEnd, ReproducesTheRunsLowPassEstimates) {
   const std::string online = ReadFile(run + "/estimates.csv");
   ASSERT_FALSE(online.empty());
   EXPECT_TRUE(online == ReadFile(summary.estimates_csv)) << "offline estimates differ from the online ones";
+  EXPECT_NE(summary.table.find("front end: wholeBodyDynamics' low-pass filters, F/T 2 Hz, IMU 3 Hz, joint velocities "
+                               "3 Hz, joint accelerations zero (as the run's)"),
+            std::string::npos)
+      << summary.table;
 }
 
 TEST_F(OfflineEstimation, BadLogsNameFileLineAndColumn) {
