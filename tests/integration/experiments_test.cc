@@ -151,6 +151,19 @@ TEST(Experiments, TheHandOnTheTableIsDetectedAtTheArmsSensorOnly) {
       EXPECT_LT(g.false_positive_seconds, 0.1) << sensors[i].name;
     }
   }
+  // metrics: a latency only where there was an onset to time (no 0 for the other sensors)
+  observer::RunSummary summary;
+  detection.Finish(session, summary);
+  auto has = [&](const std::string& name) {
+    for (const auto& [n, v] : summary.metrics)
+      if (n == name) return true;
+    return false;
+  };
+  EXPECT_TRUE(has("contact.l_arm_ft.onset_latency"));
+  EXPECT_TRUE(has("contact.l_arm_ft.offset_latency"));
+  EXPECT_FALSE(has("contact.r_arm_ft.onset_latency"));
+  EXPECT_FALSE(has("contact.r_leg_ft.offset_latency"));
+  EXPECT_TRUE(has("contact.r_arm_ft.false_positive_seconds"));
 }
 
 // Today's front end (wholeBodyDynamics' 3 Hz low-pass filters) against the thesis' on the table

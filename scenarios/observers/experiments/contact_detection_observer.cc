@@ -81,6 +81,7 @@ void ContactDetectionObserver::OnTick(const session::Session& session) {
     }
     if (!xi && offset_time_[i] >= 0) {
       g.worst_offset_latency = std::max(g.worst_offset_latency, t - offset_time_[i]);
+      ++g.detected_offsets;
       offset_time_[i] = -1;
     }
     if (xi && !truth_[i]) g.false_positive_seconds += dt;
@@ -128,8 +129,10 @@ void ContactDetectionObserver::Finish(const session::Session& session, observer:
   for (size_t i = 0; i < grades_.size(); ++i) {
     const std::string prefix = "contact." + session.estimator_model().ft_sensors()[i].name + ".";
     summary.metrics.emplace_back(prefix + "threshold", detector->threshold()[i]);
-    summary.metrics.emplace_back(prefix + "onset_latency", grades_[i].worst_onset_latency);
-    summary.metrics.emplace_back(prefix + "offset_latency", grades_[i].worst_offset_latency);
+    if (grades_[i].detected_onsets > 0)  // a latency over no onset is no statistic: left out
+      summary.metrics.emplace_back(prefix + "onset_latency", grades_[i].worst_onset_latency);
+    if (grades_[i].detected_offsets > 0)
+      summary.metrics.emplace_back(prefix + "offset_latency", grades_[i].worst_offset_latency);
     summary.metrics.emplace_back(prefix + "false_positive_seconds", grades_[i].false_positive_seconds);
     summary.metrics.emplace_back(prefix + "missed_seconds", grades_[i].missed_seconds);
   }

@@ -21,8 +21,8 @@ class ContactDetectionObserver : public observer::RunObserver {
  public:
   struct SensorGrade {
     double false_positive_seconds = 0, missed_seconds = 0;
-    double worst_onset_latency = 0, worst_offset_latency = 0;  // [s]
-    int onsets = 0, offsets = 0, detected_onsets = 0;
+    double worst_onset_latency = 0, worst_offset_latency = 0;                // [s]
+    int onsets = 0, offsets = 0, detected_onsets = 0, detected_offsets = 0;  // the latencies' samples
   };
 
   // output_dir empty: the grades only.
