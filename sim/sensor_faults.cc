@@ -176,6 +176,22 @@ spatial::Wrench SensorFaults::ForceTorqueOffset(int sensor, double time) const {
   return offset;
 }
 
+SensorFaults::Target SensorFaults::TargetOf(size_t f) const {
+  const Slot& slot = slots_[f].front();  // every slot of a fault is of one unit
+  switch (slot.stream) {
+    case Slot::Stream::kFtForce:
+    case Slot::Stream::kFtTorque:
+      return {Target::Unit::kForceTorque, slot.index};
+    case Slot::Stream::kEncoder:
+      return {Target::Unit::kJoint, slot.index};
+    case Slot::Stream::kMotorEncoder:
+      return {Target::Unit::kMotor, slot.index};
+    default:
+      break;
+  }
+  return {Target::Unit::kImu, 0};
+}
+
 void SensorFaults::Apply(sensors::SensorFrame& frame, double dt) {
   for (size_t f = 0; f < faults_.size(); ++f) ApplyOne(f, frame, dt);
 }

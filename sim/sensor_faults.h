@@ -64,6 +64,13 @@ class SensorFaults {
   // Allocation-free.
   void Apply(sensors::SensorFrame& frame, double dt);
   const std::vector<SensorFault>& faults() const { return faults_; }
+  // What fault f acts on, as its channel resolved: an F/T sensor (RobotLayout::ft order), the IMU,
+  // a joint encoder (RobotLayout joint order) or a motor encoder (MotorNames order).
+  struct Target {
+    enum class Unit { kForceTorque, kImu, kJoint, kMotor } unit = Unit::kImu;
+    int index = 0;
+  };
+  Target TargetOf(size_t f) const;
   // For grading only: the offset the offset and drift faults add to F/T sensor `sensor`
   // (RobotLayout::ft order) at `time`, per axis in its frame.
   spatial::Wrench ForceTorqueOffset(int sensor, double time) const;

@@ -110,6 +110,21 @@ TEST(SensorFaults, BurstLossHoldsTheLostFrames) {
   });
 }
 
+// Each fault's target, its channel resolved: the unit and its index in the layout's order.
+TEST(SensorFaults, TargetsAreTheChannelsUnits) {
+  using Unit = SensorFaults::Target::Unit;
+  SensorFaults faults(
+      {Fault("ft.r_arm_ft.torque.z", SensorFault::Kind::kNan), Fault("imu.angular_velocity.x", SensorFault::Kind::kNan),
+       Fault("encoder.torso_yaw", SensorFault::Kind::kNan), Fault("motor_encoder.m1", SensorFault::Kind::kNan)},
+      kNames, 3);
+  const std::vector<std::pair<Unit, int>> expected = {
+      {Unit::kForceTorque, 1}, {Unit::kImu, 0}, {Unit::kJoint, 2}, {Unit::kMotor, 1}};
+  for (size_t f = 0; f < expected.size(); ++f) {
+    EXPECT_EQ(faults.TargetOf(f).unit, expected[f].first) << f;
+    EXPECT_EQ(faults.TargetOf(f).index, expected[f].second) << f;
+  }
+}
+
 // The whole IMU ("imu"): its nine axes, as one frame.
 TEST(SensorFaults, TheWholeImuIsNineAxes) {
   SensorFaults nan({Fault("imu", SensorFault::Kind::kNan)}, kNames, 3);

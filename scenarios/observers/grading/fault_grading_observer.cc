@@ -13,14 +13,6 @@ namespace {
 constexpr double kEps = 1e-9;
 constexpr double kRecoveryFactor = 3;  // error back under this times its rms before the fault
 
-std::string Part(const std::string& channel, int k) {  // the k-th dot-separated part, or ""
-  std::stringstream s(channel);
-  std::string part;
-  for (int i = 0; i <= k; ++i)
-    if (!std::getline(s, part, '.')) return "";
-  return part;
-}
-
 // "0.12 | 0.34", "-" for no samples, into a buffer of 40.
 void BeforeAndDuring(const FaultGradingObserver::RmsSum& before, const FaultGradingObserver::RmsSum& during,
                      char* cell) {
@@ -44,7 +36,8 @@ double FaultGradingObserver::RmsSum::Rms() const {
 
 FaultGradingObserver::FaultGradingObserver(const session::Session& session, const GradingObserver& grading)
     : grading_(grading) {
-  for (const sim::SensorFault& fault : session.scenario().faults) grades_.push_back(MakeGrade(session, fault));
+  const sim::SensorFaults& faults = session.simulator().sensor_faults();
+  for (size_t f = 0; f < faults.faults().size(); ++f) grades_.push_back(MakeGrade(session, faults, f));
   for (const config::ControllerSettings& c : session.scenario().controllers) {
     controller_joints_.push_back(c.setup.joints);
     controller_laws_.push_back(c.law);
@@ -54,33 +47,37 @@ FaultGradingObserver::FaultGradingObserver(const session::Session& session, cons
 
 // Which estimator input a fault's channel is, and which estimates depend on it.
 FaultGradingObserver::FaultGrade FaultGradingObserver::MakeGrade(const session::Session& session,
-                                                                 const sim::SensorFault& fault) const {
+                                                                 const sim::SensorFaults& faults, size_t f) const {
+  const sim::SensorFault& fault = faults.faults()[f];
+  const sim::SensorFaults::Target target = faults.TargetOf(f);
+  const session::SimEstimatorMap& map = session.estimator_map();
+  auto estimator_index = [](const std::vector<int>& sim_of_estimator, int sim) {
+    return static_cast<int>(std::find(sim_of_estimator.begin(), sim_of_estimator.end(), sim) -
+                            sim_of_estimator.begin());
+  };
   const estimator::EogModel& model = session.estimator_model();
   FaultGrade g;
   g.channel = fault.channel;
   g.kind = sim::SensorFaultKindNames()[static_cast<int>(fault.kind)];
   g.start = fault.start;
   g.end = fault.start + fault.duration;
-  const std::string stream = Part(fault.channel, 0);
   const std::vector<int> all_joints = All(model.num_joints()), all_subgraphs = All(model.subgraphs().size());
-  if (stream == "ft") {
-    g.unit = FaultGrade::Unit::kForceTorque;
-    g.index = model.FindForceTorqueSensor(Part(fault.channel, 1));
+  g.unit = target.unit;
+  using Unit = sim::SensorFaults::Target::Unit;
+  if (target.unit == Unit::kForceTorque) {
+    g.index = estimator_index(map.sim_ft_of_estimator_ft, target.index);
     const estimator::EogForceTorqueSensor& s = model.ft_sensors()[g.index];
     g.subgraphs = {s.parent_subgraph, s.child_subgraph};
     for (int j : all_joints) {
       const int subgraph = model.nodes()[model.edges()[model.joint_edges()[j]].child_node].subgraph;
       if (subgraph == s.parent_subgraph || subgraph == s.child_subgraph) g.joints.push_back(j);
     }
-  } else if (stream == "imu") {
-    g.unit = FaultGrade::Unit::kImu;
+  } else if (target.unit == Unit::kImu) {
     if (!model.fixed_base()) g.joints = all_joints, g.subgraphs = all_subgraphs;
-  } else if (stream == "encoder") {
-    g.unit = FaultGrade::Unit::kJoint;
-    g.index = model.FindJoint(Part(fault.channel, 1));
+  } else if (target.unit == Unit::kJoint) {
+    g.index = estimator_index(map.sim_joint_of_estimator_joint, target.index);
     g.joints = all_joints, g.subgraphs = all_subgraphs;
   } else {
-    g.unit = FaultGrade::Unit::kMotor;
     using JointPositions = config::EstimatorScenarioSettings::JointPositions;
     if (session.scenario().estimator.joint_positions != JointPositions::kJointEncoders)
       g.joints = all_joints, g.subgraphs = all_subgraphs;
@@ -91,14 +88,15 @@ FaultGradingObserver::FaultGrade FaultGradingObserver::MakeGrade(const session::
 }
 
 estimator::InputFlag FaultGradingObserver::FlagOf(const FaultGrade& g, const estimator::InputFlags& flags) const {
+  using Unit = sim::SensorFaults::Target::Unit;
   switch (g.unit) {
-    case FaultGrade::Unit::kForceTorque:
+    case Unit::kForceTorque:
       return flags.ft[g.index];
-    case FaultGrade::Unit::kJoint:
+    case Unit::kJoint:
       return flags.joints[g.index];
-    case FaultGrade::Unit::kImu:
+    case Unit::kImu:
       return flags.imu;
-    case FaultGrade::Unit::kMotor:
+    case Unit::kMotor:
       break;
   }
   return estimator::InputFlag::kValid;  // the estimator does not check the motors' encoders
@@ -137,8 +135,9 @@ bool FaultGradingObserver::AnyFaultActive(double t) const {
 
 void FaultGradingObserver::GradeUpdate(const session::Session& session, FaultGrade& g, double t) {
   const estimator::InputFlag flag = FlagOf(g, session.estimator().data().input_flags);
-  const bool flagged = flag != estimator::InputFlag::kValid || (g.unit == FaultGrade::Unit::kImu && !g.joints.empty() &&
-                                                                session.estimator().data().input_flags.all_flagged);
+  const bool flagged =
+      flag != estimator::InputFlag::kValid || (g.unit == sim::SensorFaults::Target::Unit::kImu && !g.joints.empty() &&
+                                               session.estimator().data().input_flags.all_flagged);
   if (t < g.start - kEps) {
     if (AnyFaultActive(t)) return;  // the baseline is the fault-free run's
     TorqueError(session, g, &g.torque_before);

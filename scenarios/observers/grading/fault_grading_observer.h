@@ -40,7 +40,7 @@ class FaultGradingObserver : public observer::RunObserver {
   struct FaultGrade {
     std::string channel, kind;
     double start = 0, end = 0;  // [s], the truth; end infinite for a fault lasting the run
-    enum class Unit { kForceTorque, kJoint, kImu, kMotor } unit = Unit::kForceTorque;
+    sim::SensorFaults::Target::Unit unit = sim::SensorFaults::Target::Unit::kForceTorque;
     int index = 0;                        // estimator F/T sensor or joint
     std::vector<int> joints;              // estimator joints whose torques it can affect
     std::vector<bool> affects_sim_joint;  // the same, per simulator joint
@@ -55,7 +55,7 @@ class FaultGradingObserver : public observer::RunObserver {
   const std::vector<FaultGrade>& grades() const { return grades_; }
 
  private:
-  FaultGrade MakeGrade(const session::Session& session, const sim::SensorFault& fault) const;
+  FaultGrade MakeGrade(const session::Session& session, const sim::SensorFaults& faults, size_t f) const;
   estimator::InputFlag FlagOf(const FaultGrade& g, const estimator::InputFlags& flags) const;
   double TorqueError(const session::Session& session, const FaultGrade& g, RmsSum* sum) const;
   void ForceError(const session::Session& session, const FaultGrade& g, RmsSum& sum) const;
